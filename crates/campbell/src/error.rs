@@ -1,0 +1,49 @@
+//! The error type of the root finder.
+
+use gyrobeam_pde::PdeError;
+
+/// Everything that can go wrong when finding natural frequencies.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+#[non_exhaustive]
+pub enum CampbellError {
+    /// The model or an argument was rejected by the continuum model.
+    #[error(transparent)]
+    Pde(#[from] PdeError),
+    /// A spin specification could not be parsed or is empty.
+    #[error("{spec:?} is not a spin specification: {reason} (expected W or START:STOP:COUNT)")]
+    SpinSpec {
+        /// The text that was given.
+        spec: String,
+        /// What is wrong with it.
+        reason: String,
+    },
+    /// A spin rate is not finite.
+    #[error("spin must be finite, got {value}")]
+    InvalidSpin {
+        /// The rejected value [rad/s].
+        value: f64,
+    },
+    /// The number of requested modes is zero.
+    #[error("the number of modes must be >= 1, got {value}")]
+    InvalidModeCount {
+        /// The rejected value.
+        value: usize,
+    },
+    /// A frequency bound is not finite and positive.
+    #[error("the frequency bound must be finite and > 0, got {value}")]
+    InvalidBound {
+        /// The rejected value [rad/s].
+        value: f64,
+    },
+    /// The root count did not reach the requested number of modes below the largest
+    /// representable frequency (should not happen for a valid model).
+    #[error("found only {found} of {requested} natural frequencies below {omega_max_rad_s} rad/s")]
+    TooFewRoots {
+        /// Number requested.
+        requested: usize,
+        /// Number found.
+        found: usize,
+        /// Largest frequency tried [rad/s].
+        omega_max_rad_s: f64,
+    },
+}

@@ -1,0 +1,21 @@
+//! # gyrobeam-campbell: natural frequencies against spin rate
+//!
+//! Solves the characteristic equation of [`gyrobeam_pde`] for any number of modes at any
+//! spin, with a guarantee that no root is missed or counted twice ([`Spectrum`]), and sweeps
+//! spin ranges by continuation ([`sweep`]). Frequencies are even in the spin; whirl labels
+//! flip with its sign.
+#![warn(missing_docs)]
+#![deny(clippy::float_cmp)]
+
+mod error;
+pub mod spectrum;
+pub mod sweep;
+pub mod zeroin;
+
+pub use error::CampbellError;
+pub use spectrum::{natural_frequencies, NaturalFrequency, SearchStats, Spectrum, ROOT_RTOL};
+pub use sweep::{
+    sweep, sweep_with_progress, BranchEvent, CampbellDiagram, EventKind, SpinSpec, SweepOptions,
+    VEERING_GAP,
+};
+pub use zeroin::{zeroin, Bracketed, RelativeConvergency};

@@ -1,0 +1,184 @@
+//! Brent's zeroin on a sign-change bracket, with a relative tolerance.
+//!
+//! The characteristic function's magnitude varies over hundreds of decades between the
+//! nutation root ($\sim10^{-6}$ rad/s at low spin) and high modes, so any test on $|f|$ or an
+//! absolute $|\Delta x|$ is meaningless: convergence here is declared only on the bracket
+//! width relative to the root, $|b - a| \le 2\epsilon|b| + r_{tol}|b|$. This is the classic
+//! Forsythe-Malcolm-Moler `zeroin` (Brent 1973, ch. 4). The `roots` crate's Brent, given
+//! the same relative criterion through [`RelativeConvergency`], is kept for comparison
+//! (benchmark `campbell/root_polish`): both need about the same number of evaluations;
+//! ours takes the already-evaluated bracket ends and so saves two evaluations per root.
+
+/// A root found by [`zeroin`].
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Bracketed {
+    /// The root estimate (the bracket end with the smaller |f|).
+    pub x: f64,
+    /// Final bracket, containing a sign change.
+    pub bracket: (f64, f64),
+    /// Function evaluations spent inside [`zeroin`] (the two end values are not counted).
+    pub evaluations: usize,
+}
+
+/// Finds a zero of `f` in $[a, b]$ given $f(a) = f_a$ and $f(b) = f_b$ of opposite sign (or
+/// zero). Stops when the bracket is narrower than $4\epsilon|x| + r_{tol}|x|$ or after
+/// `max_evaluations`. Returns `None` if the end values do not bracket a sign change.
+pub fn zeroin<F: FnMut(f64) -> f64>(
+    mut f: F,
+    a: f64,
+    fa: f64,
+    b: f64,
+    fb: f64,
+    rtol: f64,
+    max_evaluations: usize,
+) -> Option<Bracketed> {
+    if fa == 0.0 {
+        return Some(Bracketed {
+            x: a,
+            bracket: (a, a),
+            evaluations: 0,
+        });
+    }
+    if fb == 0.0 {
+        return Some(Bracketed {
+            x: b,
+            bracket: (b, b),
+            evaluations: 0,
+        });
+    }
+    if (fa > 0.0) == (fb > 0.0) || !fa.is_finite() || !fb.is_finite() {
+        return None;
+    }
+    let (mut a, mut fa, mut b, mut fb) = (a, fa, b, fb);
+    let (mut c, mut fc) = (a, fa);
+    let mut d = b - a;
+    let mut e = d;
+    let mut evaluations = 0;
+    loop {
+        if (fb > 0.0) == (fc > 0.0) {
+            c = a;
+            fc = fa;
+            d = b - a;
+            e = d;
+        }
+        if fc.abs() < fb.abs() {
+            a = b;
+            b = c;
+            c = a;
+            fa = fb;
+            fb = fc;
+            fc = fa;
+        }
+        let tol = 2.0 * f64::EPSILON * b.abs() + 0.5 * rtol * b.abs();
+        let m = 0.5 * (c - b);
+        if m.abs() <= tol || fb == 0.0 || evaluations >= max_evaluations {
+            let (lo, hi) = if b < c { (b, c) } else { (c, b) };
+            return Some(Bracketed {
+                x: b,
+                bracket: (lo, hi),
+                evaluations,
+            });
+        }
+        if e.abs() < tol || fa.abs() <= fb.abs() {
+            d = m;
+            e = m;
+        } else {
+            let s = fb / fa;
+            let (mut p, mut q);
+            if a.to_bits() == c.to_bits() {
+                p = 2.0 * m * s;
+                q = 1.0 - s;
+            } else {
+                let qq = fa / fc;
+                let r = fb / fc;
+                p = s * (2.0 * m * qq * (qq - r) - (b - a) * (r - 1.0));
+                q = (qq - 1.0) * (r - 1.0) * (s - 1.0);
+            }
+            if p > 0.0 {
+                q = -q;
+            } else {
+                p = -p;
+            }
+            if 2.0 * p < 3.0 * m * q - (tol * q).abs() && p < (0.5 * e * q).abs() {
+                e = d;
+                d = p / q;
+            } else {
+                d = m;
+                e = m;
+            }
+        }
+        a = b;
+        fa = fb;
+        b += if d.abs() > tol { d } else { tol.copysign(m) };
+        fb = f(b);
+        evaluations += 1;
+    }
+}
+
+/// A [`roots::Convergency`] that declares convergence on the relative bracket width only
+/// (never on $|f|$, which is meaningless for the scaled characteristic function).
+#[derive(Debug, Clone, Copy)]
+pub struct RelativeConvergency {
+    /// Relative tolerance on the bracket width.
+    pub rtol: f64,
+    /// Iteration limit.
+    pub max_iterations: usize,
+}
+
+impl roots::Convergency<f64> for RelativeConvergency {
+    fn is_root_found(&mut self, y: f64) -> bool {
+        y == 0.0
+    }
+    fn is_converged(&mut self, x1: f64, x2: f64) -> bool {
+        (x1 - x2).abs() <= (self.rtol + 2.0 * f64::EPSILON) * x1.abs().max(x2.abs())
+    }
+    fn is_iteration_limit_reached(&mut self, iter: usize) -> bool {
+        iter >= self.max_iterations
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn finds_tiny_root_of_tiny_function_to_relative_precision() {
+        // f(x) = 1e-300 (x - 3e-7): |f| is below any absolute tolerance everywhere.
+        let r = zeroin(
+            |x| 1e-300 * (x - 3e-7),
+            1e-7,
+            -2e-307,
+            1e-6,
+            7e-307,
+            1e-15,
+            200,
+        )
+        .unwrap();
+        assert!((r.x - 3e-7).abs() <= 1e-15 * 3e-7, "{r:?}");
+    }
+
+    #[test]
+    fn rejects_non_bracket() {
+        assert!(zeroin(|x| x * x + 1.0, -1.0, 2.0, 1.0, 2.0, 1e-15, 100).is_none());
+    }
+
+    #[test]
+    fn cubic_converges_superlinearly() {
+        let f = |x: f64| x * x * x - 2.0;
+        let r = zeroin(f, 1.0, f(1.0), 2.0, f(2.0), 1e-15, 100).unwrap();
+        assert!((r.x - 2f64.cbrt()).abs() < 4e-16 * 2.0);
+        assert!(r.evaluations < 15, "{r:?}");
+    }
+
+    #[test]
+    fn roots_crate_with_relative_convergency_agrees() {
+        let f = |x: f64| 1e-200 * (x.cos() - x);
+        let mut conv = RelativeConvergency {
+            rtol: 1e-15,
+            max_iterations: 100,
+        };
+        let a = roots::find_root_brent(0.0, 1.0, f, &mut conv).unwrap();
+        let b = zeroin(f, 0.0, f(0.0), 1.0, f(1.0), 1e-15, 100).unwrap();
+        assert!((a - b.x).abs() < 1e-14, "{a} {}", b.x);
+    }
+}

@@ -1,0 +1,255 @@
+//! The characteristic function of the coupled bending-torsion problem (thesis eq. 5.63,
+//! re-derived) and its Wittrick-Williams root count.
+//!
+//! # Derivation
+//!
+//! With $u_1 = f(z)e^{i\omega t}$, $\psi = h(z)e^{i\omega t}$ the field equations (5.40) give
+//! $f'''' = \beta_1^4 f$, $h'' = -\beta_2^2 h$ with $\beta_1^4 = m\omega^2/EI_1$,
+//! $\beta_2^2 = I_P\omega^2/GJ$ (eq. 5.62). The free end $f''(0) = f'''(0) = h'(0) = 0$ leaves
+//! (eq. 5.60) $f = A(\sin\beta_1 z + \sinh\beta_1 z) + B(\cos\beta_1 z + \cosh\beta_1 z)$ and
+//! $h = C\cos\beta_2 z$. The tip conditions (eq. 5.59, with $\Omega$ the spin rate) are
+//!
+//! $$EI_1 f''(L) - \omega^2 I_T f'(L) + i\omega I_S\Omega\, h(L) = 0,\quad
+//!   EI_1 f'''(L) + \omega^2 M_R f(L) = 0,\quad
+//!   GJ h'(L) - \omega^2 I_T h(L) - i\omega I_S \Omega f'(L) = 0.$$
+//!
+//! Their $3\times3$ matrix in $(A, B, C)$ is [`crate::boundary_matrix`] (eq. 5.61). With
+//! $x = \beta_1 L$, $y = \beta_2 L$, $c, s = \cos x, \sin x$, $ch, sh = \cosh x, \sinh x$,
+//! expanding along the torsion column gives $\det = 2\beta_1\,\Delta(\omega)$ where
+//!
+//! $$\Delta = \mathcal B\,\mathcal T - (\omega I_S\Omega)^2 \cos y\;\mathcal Q,$$
+//!
+//! $$\mathcal B = EI_1\, m\omega^2 (1 - c\,ch) + EI_1\beta_1^3\omega^2 I_T (s\,ch + c\,sh) +
+//!   EI_1\beta_1\omega^2 M_R (s\,ch - c\,sh) + \omega^4 M_R I_T (1 + c\,ch),$$
+//!
+//! $$\mathcal Q = EI_1\beta_1^3 (s\,ch + c\,sh) + \omega^2 M_R (1 + c\,ch),\qquad
+//!   \mathcal T = GJ\beta_2 \sin y + \omega^2 I_T \cos y.$$
+//!
+//! $\mathcal B = 0$ is the frequency equation of a free beam with tip mass and rotary inertia,
+//! $\mathcal T = 0$ that of a free shaft with tip inertia, $\tan y = -I_T\omega/\sqrt{I_P GJ}$;
+//! the spin couples them through the last term, which depends on $\Omega^2$ only, so the
+//! frequencies are even in the spin. The thesis' printed eq. (5.63) equals
+//! $-(\beta_1/\omega^3)\Delta$ except that its trigonometric combinations are garbled
+//! ($\cos(\sin+\sinh)$ for $s\,ch + c\,sh$, and $\cos^2 + c\,ch - s\,sh$ for $1 + c\,ch$).
+//!
+//! # Numerics
+//!
+//! [`Characteristic::evaluate`] returns $\Delta/\cosh x$, built from
+//! [`crate::functions::ScaledBeamFunctions`]: bounded for every mode number, with the two
+//! combinations that cancel at low frequency summed from series. The remaining cancellation
+//! is the one that defines the root.
+//!
+//! # Counting roots (Wittrick-Williams)
+//!
+//! Condensing the beam onto the tip coordinates $q = (f(L), f'(L), h(L))$ gives the
+//! dynamic stiffness [`crate::dynamic_stiffness`] $H(\omega) = D(\omega) + R(\omega)$,
+//! Hermitian because the gyroscopic term enters as $i\omega I_S\Omega$. For the discretised
+//! system $K - \omega^2 M + i\omega G$ every eigenvalue $\mu(\omega)$ crosses zero downward
+//! at $\omega > 0$: $d\mu/d\omega = -(\omega^2 v^*Mv + v^*Kv)/\omega < 0$. Hence the number of
+//! natural frequencies in $(0, \omega)$ is, by Sylvester's law of inertia on the Schur
+//! complement,
+//!
+//! $$N(\omega) = J_0(\omega) + s\{H(\omega)\} - s\{H(0^+)\},$$
+//!
+//! where $J_0$ counts the frequencies with the tip clamped (cantilever bending roots of
+//! $1 + c\,ch = 0$, one in each interval $((j-1)\pi, j\pi)$, and torsion roots
+//! $y = (k - 1/2)\pi$), $s\{\cdot\}$ is the number of negative eigenvalues, and
+//! $s\{H(0^+)\} = 2$ (translation plus one of the two gyroscopically paired rigid rotations;
+//! at zero spin both rotations are negative and mode 1 sits at 0 Hz). $H$ is tridiagonal, so
+//! $s\{H\}$ is the number of negative Sturm pivots $-\mathcal Q/(1 + c\,ch)$,
+//! $-\mathcal B/\mathcal Q$ and $-\Delta/(\mathcal B \cos y)$, all formed from the same
+//! scaled values as $\Delta$: one evaluation yields the value and the exact count.
+
+use crate::functions::ScaledBeamFunctions;
+use crate::{Model, PdeError};
+
+/// The characteristic function of one model at one spin rate, with its constants
+/// precomputed.
+#[derive(Debug, Clone, Copy)]
+pub struct Characteristic {
+    /// $(m/EI_1)^{1/4}$, so that $\beta_1 = k_b\sqrt\omega$.
+    kb: f64,
+    /// $\sqrt{I_P/GJ}$, so that $\beta_2 = k_t\,\omega$.
+    kt: f64,
+    length: f64,
+    ei: f64,
+    ei_m: f64,
+    gj_kt: f64,
+    mr: f64,
+    it: f64,
+    /// $I_S\Omega$ [kg m^2/s].
+    h_spin: f64,
+    spin: f64,
+}
+
+/// One evaluation of the characteristic function.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Sample {
+    /// Frequency $\omega$ [rad/s].
+    pub omega_rad_s: f64,
+    /// $\Delta(\omega)/\cosh(\beta_1 L)$ (see the module docs); changes sign at every
+    /// simple natural frequency. Units are irrelevant: only its sign and zeros are used.
+    pub value: f64,
+    /// $N(\omega)$: the number of natural frequencies in $(0, \omega)$, counted with
+    /// multiplicity, mode 1 at 0 Hz included when the spin is zero.
+    pub count: usize,
+}
+
+/// Whirl direction of a mode: the sense in which the rotor-shaft tip travels round its
+/// ellipse, relative to the spin about $+\hat b_1$.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, serde::Serialize, serde::Deserialize)]
+#[serde(rename_all = "lowercase")]
+pub enum Whirl {
+    /// The tip cones in the same sense as the spin.
+    Forward,
+    /// The tip cones against the spin.
+    Backward,
+    /// No whirl: the ellipse degenerates to a line (zero spin, zero $I_S$) or a point.
+    None,
+}
+
+impl Whirl {
+    /// `"forward"`, `"backward"` or `"none"`.
+    pub fn as_str(self) -> &'static str {
+        match self {
+            Whirl::Forward => "forward",
+            Whirl::Backward => "backward",
+            Whirl::None => "none",
+        }
+    }
+}
+
+impl std::fmt::Display for Whirl {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str(self.as_str())
+    }
+}
+
+impl Characteristic {
+    /// Prepares the characteristic function of `model` at spin `spin_rad_s` (any sign).
+    pub fn new(model: &Model, spin_rad_s: f64) -> Result<Self, PdeError> {
+        if !spin_rad_s.is_finite() {
+            return Err(PdeError::InvalidArgument {
+                name: "spin_rad_s",
+                value: spin_rad_s,
+                requirement: "finite",
+            });
+        }
+        model.validate()?;
+        let b = &model.beam;
+        let kt = (b.polar_inertia_per_length_kg_m / b.gj_n_m2).sqrt();
+        Ok(Characteristic {
+            kb: (b.mass_per_length_kg_m / b.ei_in_plane_n_m2).powf(0.25),
+            kt,
+            length: b.length_m,
+            ei: b.ei_in_plane_n_m2,
+            ei_m: b.ei_in_plane_n_m2 * b.mass_per_length_kg_m,
+            gj_kt: b.gj_n_m2 * kt,
+            mr: model.rotor.mass_kg,
+            it: model.rotor.transverse_inertia_kg_m2,
+            h_spin: model.rotor.spin_inertia_kg_m2 * spin_rad_s,
+            spin: spin_rad_s,
+        })
+    }
+
+    /// The spin rate $\Omega$ [rad/s].
+    pub fn spin_rad_s(&self) -> f64 {
+        self.spin
+    }
+
+    /// $x = \beta_1 L$ and $y = \beta_2 L$ at frequency `omega_rad_s`.
+    pub fn wavenumbers(&self, omega_rad_s: f64) -> (f64, f64) {
+        (
+            self.kb * omega_rad_s.sqrt() * self.length,
+            self.kt * omega_rad_s * self.length,
+        )
+    }
+
+    /// The building blocks $(\mathcal B, \mathcal Q, \mathcal T, 1 + c\,ch)$, the first two and
+    /// the last divided by $\cosh x$, and $\cos y$.
+    fn blocks(&self, w: f64) -> (f64, f64, f64, f64, f64) {
+        let (x, y) = self.wavenumbers(w);
+        let f = ScaledBeamFunctions::new(x);
+        let beta = x / self.length;
+        let w2 = w * w;
+        let ei_b = self.ei * beta;
+        let ei_b3 = ei_b * beta * beta;
+        let q = ei_b3 * f.sc_plus_cs + w2 * self.mr * f.one_plus_cc;
+        let bb = self.ei_m * w2 * f.one_minus_cc
+            + ei_b3 * w2 * self.it * f.sc_plus_cs
+            + ei_b * w2 * self.mr * f.sc_minus_cs
+            + w2 * w2 * self.mr * self.it * f.one_plus_cc;
+        let (sy, cy) = y.sin_cos();
+        let t = self.gj_kt * w * sy + w2 * self.it * cy;
+        (bb, q, t, f.one_plus_cc, cy)
+    }
+
+    /// Evaluates $\Delta/\cosh x$ and the root count $N(\omega)$ at `omega_rad_s > 0`.
+    pub fn evaluate(&self, omega_rad_s: f64) -> Sample {
+        let w = omega_rad_s;
+        let (bb, q, t, d, cy) = self.blocks(w);
+        let value = bb * t - (w * self.h_spin).powi(2) * cy * q;
+        let (x, y) = self.wavenumbers(w);
+        // Clamped-tip counts J0, consistent with the signs of the same computed values.
+        let nb = (x / std::f64::consts::PI).floor();
+        let parity_b = if (nb as i64) % 2 == 0 { 1.0 } else { -1.0 };
+        let j0b = nb as i64 + i64::from(d * parity_b < 0.0);
+        let nt = (y / std::f64::consts::PI).floor();
+        let parity_t = if (nt as i64) % 2 == 0 { 1.0 } else { -1.0 };
+        let j0t = nt as i64 + i64::from(cy * parity_t < 0.0);
+        // Negative Sturm pivots of the tridiagonal H.
+        let neg =
+            i64::from(q * d > 0.0) + i64::from(bb * q > 0.0) + i64::from(value * bb * cy > 0.0);
+        let count = (j0b + j0t + neg - 2).max(0) as usize;
+        Sample {
+            omega_rad_s: w,
+            value,
+            count,
+        }
+    }
+
+    /// $\Delta(\omega)/\cosh x$ alone.
+    pub fn value(&self, omega_rad_s: f64) -> f64 {
+        let (bb, q, t, _, cy) = self.blocks(omega_rad_s);
+        bb * t - (omega_rad_s * self.h_spin).powi(2) * cy * q
+    }
+
+    /// The unscaled $\Delta(\omega)$ (overflows for $\beta_1 L \gtrsim 710$); for tests and
+    /// comparison with the direct determinant, $\det = 2\beta_1\Delta$.
+    pub fn delta_unscaled(&self, omega_rad_s: f64) -> f64 {
+        let (x, _) = self.wavenumbers(omega_rad_s);
+        self.value(omega_rad_s) * x.cosh()
+    }
+
+    /// The frequency equation of the bending part alone, $\mathcal B/\cosh x$ (free beam with
+    /// tip mass and tip rotary inertia).
+    pub fn bending_value(&self, omega_rad_s: f64) -> f64 {
+        self.blocks(omega_rad_s).0
+    }
+
+    /// The frequency equation of the torsion part alone, $\mathcal T$ (free shaft with tip
+    /// inertia).
+    pub fn torsion_value(&self, omega_rad_s: f64) -> f64 {
+        self.blocks(omega_rad_s).2
+    }
+
+    /// Whirl direction of the mode at natural frequency `omega_rad_s`.
+    ///
+    /// From the torsion tip condition the tip twist is
+    /// $h(L) = -i\omega I_S\Omega\, f'(L)\cos y/\mathcal T$; in the real motion
+    /// $u_1 = f\cos\omega t$, $\psi = g\sin\omega t$ (eq. 5.68) the shaft tip moves by
+    /// $(\psi(L), -u_1'(L))$ in $(\hat b_2, \hat b_3)$, whose sense about $\hat b_1$ is the sign of
+    /// $f'(L) g(L) = \omega I_S\Omega f'(L)^2\cos y/\mathcal T$. So the whirl is forward iff
+    /// $\Omega\,\mathcal T\cos y > 0$.
+    pub fn whirl(&self, omega_rad_s: f64) -> Whirl {
+        let (_, _, t, _, cy) = self.blocks(omega_rad_s);
+        let s = self.h_spin * t * cy;
+        if self.h_spin == 0.0 || omega_rad_s <= 0.0 || !s.is_finite() || s == 0.0 {
+            Whirl::None
+        } else if s > 0.0 {
+            Whirl::Forward
+        } else {
+            Whirl::Backward
+        }
+    }
+}

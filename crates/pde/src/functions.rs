@@ -1,0 +1,164 @@
+//! Cancellation-free combinations of circular and hyperbolic functions.
+//!
+//! Every bending quantity of the characteristic function is linear in $\cosh x$,
+//! $\sinh x$ and 1 (with $x = \beta_1 L$), so dividing by $\cosh x$ leaves bounded
+//! functions that cannot overflow for any mode number. Two of them, $1 - \cos x\cosh x$
+//! ($= x^4/6 + \dots$) and $\sin x\cosh x - \cos x \sinh x$ ($= 2x^3/3 + \dots$), lose
+//! all significance at small $x$ when formed directly; they are summed from their
+//! Taylor series below $x = 1.5$.
+
+/// Below this $x$ the two cancelling combinations are summed from their series.
+pub(crate) const SERIES_THRESHOLD: f64 = 1.5;
+
+/// The scaled combinations at one $x = \beta_1 L \ge 0$; every field is divided by $\cosh x$
+/// except `cos`, `sin` and `cosh_inv` itself.
+#[derive(Debug, Clone, Copy)]
+pub struct ScaledBeamFunctions {
+    /// $\cos x$.
+    pub cos: f64,
+    /// $\sin x$.
+    pub sin: f64,
+    /// $\operatorname{sech} x = 1/\cosh x$ (underflows gracefully to 0).
+    pub cosh_inv: f64,
+    /// $\tanh x$.
+    pub tanh: f64,
+    /// $(1 + \cos x \cosh x)/\cosh x$: zero at the clamped-free (cantilever) roots.
+    pub one_plus_cc: f64,
+    /// $(1 - \cos x \cosh x)/\cosh x$: zero at the free-free roots.
+    pub one_minus_cc: f64,
+    /// $(\sin x \cosh x + \cos x \sinh x)/\cosh x$.
+    pub sc_plus_cs: f64,
+    /// $(\sin x \cosh x - \cos x \sinh x)/\cosh x$.
+    pub sc_minus_cs: f64,
+    /// $\sin x \sinh x / \cosh x$.
+    pub ss: f64,
+}
+
+/// $1 - \cos x \cosh x = -\sum_{k\ge1} (-4)^k x^{4k}/(4k)!$, accurate for $|x| \lesssim 2$.
+pub fn one_minus_cos_cosh_series(x: f64) -> f64 {
+    let x4 = x.powi(4);
+    let mut term = 1.0; // k = 0 term of cos x cosh x
+    let mut sum = 0.0;
+    let mut k = 0.0_f64;
+    loop {
+        term *= -4.0 * x4 / ((4.0 * k + 1.0) * (4.0 * k + 2.0) * (4.0 * k + 3.0) * (4.0 * k + 4.0));
+        k += 1.0;
+        sum -= term;
+        if term.abs() <= 1e-18 * sum.abs() || k > 40.0 {
+            break;
+        }
+    }
+    sum
+}
+
+/// $\sin x \cosh x - \cos x \sinh x = -\sum_{k\ge1} (-4)^k x^{4k-1}/(4k-1)!$, accurate for
+/// $|x| \lesssim 2$.
+pub fn sin_cosh_minus_cos_sinh_series(x: f64) -> f64 {
+    let x4 = x.powi(4);
+    // k = 1 term: 4 x^3 / 3! = 2x^3/3
+    let mut term = -4.0 * x.powi(3) / 6.0; // (-4)^1 x^3 / 3!
+    let mut sum = -term;
+    let mut k = 1.0_f64;
+    loop {
+        term *= -4.0 * x4 / ((4.0 * k) * (4.0 * k + 1.0) * (4.0 * k + 2.0) * (4.0 * k + 3.0));
+        k += 1.0;
+        sum -= term;
+        if term.abs() <= 1e-18 * sum.abs() || k > 40.0 {
+            break;
+        }
+    }
+    sum
+}
+
+/// $\operatorname{sech} x$ without overflow.
+pub fn sech(x: f64) -> f64 {
+    let e = (-x.abs()).exp();
+    2.0 * e / (1.0 + e * e)
+}
+
+impl ScaledBeamFunctions {
+    /// Evaluates all combinations at $x \ge 0$.
+    pub fn new(x: f64) -> Self {
+        let (sin, cos) = x.sin_cos();
+        let cosh_inv = sech(x);
+        let tanh = x.tanh();
+        let (one_minus_cc, sc_minus_cs) = if x < SERIES_THRESHOLD {
+            (
+                one_minus_cos_cosh_series(x) * cosh_inv,
+                sin_cosh_minus_cos_sinh_series(x) * cosh_inv,
+            )
+        } else {
+            (cosh_inv - cos, sin - cos * tanh)
+        };
+        ScaledBeamFunctions {
+            cos,
+            sin,
+            cosh_inv,
+            tanh,
+            one_plus_cc: cosh_inv + cos,
+            one_minus_cc,
+            sc_plus_cs: sin + cos * tanh,
+            sc_minus_cs,
+            ss: sin * tanh,
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use approx::assert_relative_eq;
+
+    #[test]
+    fn series_match_direct_forms_where_direct_is_accurate() {
+        // At x = 1.4 the direct forms lose at most a factor ~10 of their precision.
+        for &x in &[0.9_f64, 1.2, 1.4, 1.49] {
+            let direct = 1.0 - x.cos() * x.cosh();
+            assert_relative_eq!(one_minus_cos_cosh_series(x), direct, max_relative = 1e-13);
+            let direct = x.sin() * x.cosh() - x.cos() * x.sinh();
+            assert_relative_eq!(
+                sin_cosh_minus_cos_sinh_series(x),
+                direct,
+                max_relative = 1e-13
+            );
+        }
+    }
+
+    #[test]
+    fn series_leading_terms_at_tiny_x() {
+        // Leading Taylor terms x^4/6 and 2x^3/3 (next terms are O(x^8), O(x^7)).
+        let x = 1e-4_f64;
+        assert_relative_eq!(
+            one_minus_cos_cosh_series(x),
+            x.powi(4) / 6.0,
+            max_relative = 1e-15
+        );
+        assert_relative_eq!(
+            sin_cosh_minus_cos_sinh_series(x),
+            2.0 * x.powi(3) / 3.0,
+            max_relative = 1e-15
+        );
+    }
+
+    #[test]
+    fn scaled_functions_are_finite_far_beyond_cosh_overflow() {
+        let f = ScaledBeamFunctions::new(2000.0);
+        for v in [
+            f.one_plus_cc,
+            f.one_minus_cc,
+            f.sc_plus_cs,
+            f.sc_minus_cs,
+            f.ss,
+        ] {
+            assert!(v.is_finite() && v.abs() <= 2.0);
+        }
+    }
+
+    #[test]
+    fn continuity_across_series_threshold() {
+        let a = ScaledBeamFunctions::new(SERIES_THRESHOLD * (1.0 - 1e-12));
+        let b = ScaledBeamFunctions::new(SERIES_THRESHOLD * (1.0 + 1e-12));
+        assert_relative_eq!(a.one_minus_cc, b.one_minus_cc, max_relative = 1e-12);
+        assert_relative_eq!(a.sc_minus_cs, b.sc_minus_cs, max_relative = 1e-12);
+    }
+}

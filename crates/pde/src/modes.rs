@@ -1,0 +1,347 @@
+//! Complex mode shapes $f(z)$, $h(z)$ (eq. 5.64), the real motion (eq. 5.68) and the
+//! rotor-shaft tip ellipse.
+//!
+//! # Conventions
+//!
+//! * A mode at frequency $\omega > 0$ is $u_1 = \mathrm{Re}[f(z)e^{i\omega t}]$,
+//!   $\psi = \mathrm{Re}[h(z)e^{i\omega t}]$ with $f$ real and $h = -i\,g$, $g$ real: the real
+//!   motion is $u_1 = f(z)\cos\omega t$, $\psi = g(z)\sin\omega t$ (eq. 5.68), bending and
+//!   torsion a quarter period apart.
+//! * Normalisation: $\int_0^L (m f^2 + I_P g^2)\,dz + M_R f(L)^2 + I_T(f'(L)^2 + g(L)^2)
+//!   = 1$ kg m^2 (unit modal mass of the kinetic energy, $f$ in m, $g$ in rad), sign such that
+//!   $f(L) > 0$ (or $f'(L) > 0$, or $g(L) > 0$ when the earlier ones vanish).
+//! * The rotor-shaft tip (unit distance along $\hat b_1$) moves by $(0, \psi(L,t), -u_1'(L,t))$
+//!   in $(\hat b_1, \hat b_2, \hat b_3)$: an ellipse with semi-axes $|g(L)|$ along $\hat b_2$
+//!   and $|f'(L)|$ along $\hat b_3$, travelled forward (with the spin about $+\hat b_1$) iff
+//!   $f'(L)\,g(L) > 0$.
+//!
+//! # Evaluation
+//!
+//! The thesis' basis $\sin + \sinh$, $\cos + \cosh$ (eq. 5.64) has $R_1 \to -1$ for high modes
+//! and cancels catastrophically; shapes are therefore evaluated in the equivalent bounded
+//! basis $f = a_1\cos\beta z + a_2\sin\beta z + a_3 e^{-\beta z} + a_4 e^{-\beta(L - z)}$, with
+//! the coefficients from the null vector (SVD) of the $5\times5$ boundary matrix.
+//! [`ModeShape::thesis_constants`] gives the thesis' $R_1$, $R_2$ (eq. 5.65, re-derived).
+
+use nalgebra::{Matrix5, Vector5};
+use num_complex::Complex64;
+
+use crate::{Model, PdeError, Whirl};
+
+/// A natural mode of the coupled bending-torsion problem at one spin rate.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct ModeShape {
+    omega: f64,
+    spin: f64,
+    beta1: f64,
+    beta2: f64,
+    length: f64,
+    /// $a_1..a_4$ of the bending basis [m].
+    bending: [f64; 4],
+    /// $g(z) = a_5\cos\beta_2 z$ [rad].
+    torsion: f64,
+}
+
+const GAUSS_X: [f64; 4] = [
+    0.183_434_642_495_649_8,
+    0.525_532_409_916_329,
+    0.796_666_477_413_626_7,
+    0.960_289_856_497_536_3,
+];
+const GAUSS_W: [f64; 4] = [
+    0.362_683_783_378_362,
+    0.313_706_645_877_887_3,
+    0.222_381_034_453_374_5,
+    0.101_228_536_290_376_3,
+];
+
+impl ModeShape {
+    /// Computes the mode at the natural frequency `omega_rad_s` of `model` spinning at
+    /// `spin_rad_s`. Fails with [`PdeError::NotAnEigenvalue`] if the boundary matrix has no
+    /// clear one-dimensional null space there (not a root, or a double root).
+    pub fn new(model: &Model, spin_rad_s: f64, omega_rad_s: f64) -> Result<Self, PdeError> {
+        model.validate()?;
+        if !(omega_rad_s.is_finite() && omega_rad_s > 0.0) {
+            return Err(PdeError::InvalidArgument {
+                name: "omega_rad_s",
+                value: omega_rad_s,
+                requirement: "finite and > 0",
+            });
+        }
+        if !spin_rad_s.is_finite() {
+            return Err(PdeError::InvalidArgument {
+                name: "spin_rad_s",
+                value: spin_rad_s,
+                requirement: "finite",
+            });
+        }
+        let b = &model.beam;
+        let w = omega_rad_s;
+        let beta = (b.mass_per_length_kg_m * w * w / b.ei_in_plane_n_m2).powf(0.25);
+        let beta2 = w * (b.polar_inertia_per_length_kg_m / b.gj_n_m2).sqrt();
+        let l = b.length_m;
+        let (x, y) = (beta * l, beta2 * l);
+        let (s, c) = x.sin_cos();
+        let e = (-x).exp();
+        let ei = b.ei_in_plane_n_m2;
+        let gj = b.gj_n_m2;
+        let mr = model.rotor.mass_kg;
+        let it = model.rotor.transverse_inertia_kg_m2;
+        let g = w * model.rotor.spin_inertia_kg_m2 * spin_rad_s;
+        let w2 = w * w;
+        let (sy, cy) = y.sin_cos();
+        let r = |v: f64| Complex64::new(v, 0.0);
+        let i = |v: f64| Complex64::new(0.0, v);
+        // Basis values at z = L: f, f'/beta, f''/beta^2, f'''/beta^3.
+        let f_l = [c, s, e, 1.0];
+        let f1_l = [-s, c, -e, 1.0];
+        let f2_l = [-c, -s, e, 1.0];
+        let f3_l = [s, -c, -e, 1.0];
+        let s3 = ei * beta * beta + w2 * it * beta + g.abs();
+        let s4 = ei * beta.powi(3) + w2 * mr;
+        let s5 = gj * beta2 + w2 * it + g.abs() * beta;
+        let mut a = Matrix5::<Complex64>::zeros();
+        // f''(0) = 0 and f'''(0) = 0.
+        a[(0, 0)] = r(-1.0);
+        a[(0, 2)] = r(1.0);
+        a[(0, 3)] = r(e);
+        a[(1, 1)] = r(-1.0);
+        a[(1, 2)] = r(-1.0);
+        a[(1, 3)] = r(e);
+        for k in 0..4 {
+            a[(2, k)] = r((ei * beta * beta * f2_l[k] - w2 * it * beta * f1_l[k]) / s3);
+            a[(3, k)] = r((ei * beta.powi(3) * f3_l[k] + w2 * mr * f_l[k]) / s4);
+            a[(4, k)] = i(-g * beta * f1_l[k] / s5);
+        }
+        a[(2, 4)] = i(g * cy / s3);
+        a[(4, 4)] = r(-(gj * beta2 * sy + w2 * it * cy) / s5);
+        let col_scale = {
+            let n = a.column(4).norm();
+            if n > 0.0 {
+                1.0 / n
+            } else {
+                1.0
+            }
+        };
+        for k in 0..5 {
+            a[(k, 4)] *= col_scale;
+        }
+        let svd = a.svd(false, true);
+        let sv = svd.singular_values;
+        let mut order: Vec<usize> = (0..5).collect();
+        order.sort_by(|&p, &q| sv[p].total_cmp(&sv[q]));
+        let ratio = sv[order[0]] / sv[order[1]];
+        if ratio.is_nan() || ratio >= 1e-5 {
+            return Err(PdeError::NotAnEigenvalue { omega_rad_s, ratio });
+        }
+        let vt = svd.v_t.expect("requested");
+        let mut v: Vector5<Complex64> = vt.row(order[0]).transpose().map(|z| z.conj());
+        v[4] *= col_scale;
+        // Phase: make the bending part real; then g = i a5 is real.
+        let (kmax, amax) =
+            (0..4)
+                .map(|k| (k, v[k].norm()))
+                .fold((0, 0.0), |acc, p| if p.1 > acc.1 { p } else { acc });
+        let phase = if amax > 1e-12 * v[4].norm() {
+            v[kmax].conj() / v[kmax].norm()
+        } else {
+            // Pure torsion: make g = i a5 real.
+            let t = Complex64::new(0.0, 1.0) * v[4];
+            t.conj() / t.norm()
+        };
+        let v = v.map(|z| z * phase);
+        let mut mode = ModeShape {
+            omega: w,
+            spin: spin_rad_s,
+            beta1: beta,
+            beta2,
+            length: l,
+            bending: [v[0].re, v[1].re, v[2].re, v[3].re],
+            torsion: (Complex64::new(0.0, 1.0) * v[4]).re,
+        };
+        mode.normalise(model);
+        Ok(mode)
+    }
+
+    fn normalise(&mut self, model: &Model) {
+        let b = &model.beam;
+        let l = self.length;
+        let panels = ((self.beta1.max(self.beta2) * l / 2.0).ceil() as usize).max(8);
+        let h = l / panels as f64;
+        let mut integral = 0.0;
+        for p in 0..panels {
+            let mid = (p as f64 + 0.5) * h;
+            for (gx, gw) in GAUSS_X.iter().zip(GAUSS_W) {
+                for z in [mid - 0.5 * h * gx, mid + 0.5 * h * gx] {
+                    let f = self.bending(z);
+                    let g = self.torsion(z);
+                    integral += 0.5
+                        * h
+                        * gw
+                        * (b.mass_per_length_kg_m * f * f
+                            + b.polar_inertia_per_length_kg_m * g * g);
+                }
+            }
+        }
+        let r = &model.rotor;
+        let (fl, sl, gl) = (self.bending(l), self.bending_slope(l), self.torsion(l));
+        let mu = integral + r.mass_kg * fl * fl + r.transverse_inertia_kg_m2 * (sl * sl + gl * gl);
+        let fmax = (0..=16)
+            .map(|k| self.bending(l * k as f64 / 16.0).abs())
+            .fold(0.0, f64::max);
+        let sign = if fl.abs() > 1e-9 * fmax {
+            fl.signum()
+        } else if sl.abs() * l > 1e-9 * fmax && fmax > 0.0 {
+            sl.signum()
+        } else if fmax > 0.0 {
+            1.0
+        } else {
+            gl.signum()
+        };
+        let scale = sign / mu.sqrt();
+        for a in &mut self.bending {
+            *a *= scale;
+        }
+        self.torsion *= scale;
+    }
+
+    /// Natural frequency $\omega$ [rad/s].
+    pub fn omega_rad_s(&self) -> f64 {
+        self.omega
+    }
+
+    /// Natural frequency [Hz].
+    pub fn frequency_hz(&self) -> f64 {
+        self.omega / (2.0 * std::f64::consts::PI)
+    }
+
+    /// Period $2\pi/\omega$ [s].
+    pub fn period_s(&self) -> f64 {
+        2.0 * std::f64::consts::PI / self.omega
+    }
+
+    /// Spin rate $\Omega$ [rad/s] the mode belongs to.
+    pub fn spin_rad_s(&self) -> f64 {
+        self.spin
+    }
+
+    /// Beam length $L$ [m].
+    pub fn length_m(&self) -> f64 {
+        self.length
+    }
+
+    fn basis(&self, z: f64, derivative: u32) -> f64 {
+        let b = self.beta1;
+        let (s, c) = (b * z).sin_cos();
+        let e0 = (-b * z).exp();
+        let el = (-b * (self.length - z)).exp();
+        let [a1, a2, a3, a4] = self.bending;
+        let v = match derivative % 4 {
+            0 => a1 * c + a2 * s + a3 * e0 + a4 * el,
+            1 => -a1 * s + a2 * c - a3 * e0 + a4 * el,
+            2 => -a1 * c - a2 * s + a3 * e0 + a4 * el,
+            _ => a1 * s - a2 * c - a3 * e0 + a4 * el,
+        };
+        v * b.powi(derivative as i32)
+    }
+
+    /// In-plane bending shape $f(z)$ [m] (eq. 5.64).
+    pub fn bending(&self, z_m: f64) -> f64 {
+        self.basis(z_m, 0)
+    }
+
+    /// Bending slope $f'(z)$ [rad].
+    pub fn bending_slope(&self, z_m: f64) -> f64 {
+        self.basis(z_m, 1)
+    }
+
+    /// Bending curvature $f''(z)$ [1/m].
+    pub fn bending_curvature(&self, z_m: f64) -> f64 {
+        self.basis(z_m, 2)
+    }
+
+    /// $f'''(z)$ [1/m^2].
+    pub fn bending_third_derivative(&self, z_m: f64) -> f64 {
+        self.basis(z_m, 3)
+    }
+
+    /// Torsion shape $g(z) = g_0\cos\beta_2 z$ [rad], so $h = -i g$ (eq. 5.64).
+    pub fn torsion(&self, z_m: f64) -> f64 {
+        self.torsion * (self.beta2 * z_m).cos()
+    }
+
+    /// Torsion derivative $g'(z)$ [rad/m].
+    pub fn torsion_slope(&self, z_m: f64) -> f64 {
+        -self.torsion * self.beta2 * (self.beta2 * z_m).sin()
+    }
+
+    /// The complex torsion shape $h(z) = -i\,g(z)$ of the separated solution.
+    pub fn complex_torsion(&self, z_m: f64) -> Complex64 {
+        Complex64::new(0.0, -self.torsion(z_m))
+    }
+
+    /// Tip slope $f'(L)$ [rad]: the semi-axis of the tip ellipse along $\hat b_3$.
+    pub fn tip_slope(&self) -> f64 {
+        self.bending_slope(self.length)
+    }
+
+    /// Tip twist $g(L)$ [rad]: the semi-axis of the tip ellipse along $\hat b_2$.
+    pub fn tip_twist(&self) -> f64 {
+        self.torsion(self.length)
+    }
+
+    /// Whirl direction: forward iff $f'(L) g(L) > 0$ (see the module docs).
+    pub fn whirl(&self) -> Whirl {
+        let p = self.tip_slope() * self.tip_twist();
+        let scale = self.tip_slope().abs().max(self.tip_twist().abs());
+        if p.abs() <= 1e-12 * scale * scale || self.spin == 0.0 {
+            Whirl::None
+        } else if p > 0.0 {
+            Whirl::Forward
+        } else {
+            Whirl::Backward
+        }
+    }
+
+    /// The real motion of eq. (5.68) at time `t_s`: $(u_1(z,t), \psi(z,t))$ = $(f\cos\omega t,
+    /// g\sin\omega t)$ [m, rad].
+    pub fn displacement(&self, z_m: f64, t_s: f64) -> (f64, f64) {
+        let (s, c) = (self.omega * t_s).sin_cos();
+        (self.bending(z_m) * c, self.torsion(z_m) * s)
+    }
+
+    /// Position of the rotor-shaft tip (unit distance along $\hat b_1$) at time `t_s` in the
+    /// $(\hat b_2, \hat b_3)$ plane: $(\psi(L,t), -u_1'(L,t))$ [rad].
+    pub fn tip_path(&self, t_s: f64) -> (f64, f64) {
+        let (s, c) = (self.omega * t_s).sin_cos();
+        (self.tip_twist() * s, -self.tip_slope() * c)
+    }
+
+    /// The thesis' real constants $(R_1, R_2)$ of eq. (5.65), re-derived: with
+    /// $f = C_1[\sin\beta_1 z + \sinh\beta_1 z + R_1(\cos\beta_1 z + \cosh\beta_1 z)]$ and
+    /// $g = C_1 R_2\cos\beta_2 z$,
+    ///
+    /// $$R_1 = -\frac{EI\beta^3(ch - c) + \omega^2M_R(s + sh)}{EI\beta^3(s + sh) + \omega^2M_R(c + ch)},\quad
+    /// R_2 = \frac{\omega I_S\Omega\,\beta\,[(c + ch) + R_1(sh - s)]}{GJ\beta_2\sin y + \omega^2 I_T\cos y}.$$
+    ///
+    /// The printed (5.65) drops $\omega^{-1/2}$ from the $M_R$ terms of $R_1$. The moment
+    /// condition gives the equivalent $R_2 = -[EI\beta^2(sh - s + R_1(ch - c)) - \omega^2I_T\beta(c + ch
+    /// + R_1(sh - s))]/(\omega I_S\Omega\cos y)$ at a root. Only usable while $\beta_1L \lesssim 30$.
+    pub fn thesis_constants(model: &Model, spin_rad_s: f64, omega_rad_s: f64) -> (f64, f64) {
+        let b = &model.beam;
+        let w = omega_rad_s;
+        let beta = (b.mass_per_length_kg_m * w * w / b.ei_in_plane_n_m2).powf(0.25);
+        let beta2 = w * (b.polar_inertia_per_length_kg_m / b.gj_n_m2).sqrt();
+        let (x, y) = (beta * b.length_m, beta2 * b.length_m);
+        let (s, c) = x.sin_cos();
+        let (sh, ch) = (x.sinh(), x.cosh());
+        let k = b.ei_in_plane_n_m2 * beta.powi(3);
+        let mr = model.rotor.mass_kg * w * w;
+        let r1 = -(k * (ch - c) + mr * (s + sh)) / (k * (s + sh) + mr * (c + ch));
+        let t =
+            b.gj_n_m2 * beta2 * y.sin() + w * w * model.rotor.transverse_inertia_kg_m2 * y.cos();
+        let g = w * model.rotor.spin_inertia_kg_m2 * spin_rad_s;
+        let r2 = g * beta * ((c + ch) + r1 * (sh - s)) / t;
+        (r1, r2)
+    }
+}

@@ -1,0 +1,211 @@
+//! # gyrobeam
+//!
+//! Vibration of a free-free beam carrying a spinning axisymmetric rotor at its tip, after
+//! J. R. Canavin, *Vibration of a Flexible Spacecraft with Momentum Exchange Controllers*
+//! (UCLA-ENG-7631, 1976). This facade re-exports the workspace crates and provides the
+//! report types behind the `gyrobeam` command line, which is a thin layer over them.
+//!
+//! * [`pde`]: the continuum model, its boundary-value problem, characteristic function,
+//!   root count and complex mode shapes (thesis chapter 5).
+//! * [`campbell`]: natural frequencies at any spin, and sweeps against spin rate.
+//!
+//! ```
+//! use gyrobeam::{campbell_report, modes_report, pde::Model};
+//! let model = Model::thesis();
+//! let report = campbell_report(&model, &[0.0, 500.0, 1000.0], 3).unwrap();
+//! assert_eq!(report.frequency_hz.len(), 3);
+//! let modes = modes_report(&model, 1000.0, 2, 11).unwrap();
+//! assert_eq!(modes.modes[0].whirl, gyrobeam::pde::Whirl::Forward);
+//! ```
+#![warn(missing_docs)]
+#![deny(clippy::float_cmp)]
+
+pub use gyrobeam_campbell as campbell;
+pub use gyrobeam_pde as pde;
+
+use campbell::{BranchEvent, CampbellError, SweepOptions};
+use pde::{ModeShape, Model, PdeError, Whirl};
+use serde::Serialize;
+
+/// Errors of the facade: those of the crates, plus file I/O.
+#[derive(Debug, thiserror::Error)]
+#[non_exhaustive]
+pub enum Error {
+    /// From the continuum model.
+    #[error(transparent)]
+    Pde(#[from] PdeError),
+    /// From the root finder.
+    #[error(transparent)]
+    Campbell(#[from] CampbellError),
+    /// A file could not be read or written.
+    #[error("{path}: {message}")]
+    Io {
+        /// The file.
+        path: String,
+        /// The operating system's description.
+        message: String,
+    },
+}
+
+/// A Campbell diagram in the JSON contract of `gyrobeam campbell --format json`.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct CampbellReport {
+    /// The model the diagram belongs to.
+    pub model: Model,
+    /// Spin rates [rad/s].
+    pub spin_rad_s: Vec<f64>,
+    /// `frequency_hz[j][k]`: mode `k + 1` at spin `j` [Hz].
+    pub frequency_hz: Vec<Vec<f64>>,
+    /// `whirl[j][k]`: `"forward"`, `"backward"` or `"none"` (zero spin).
+    pub whirl: Vec<Vec<Whirl>>,
+    /// Veerings and crossings between neighbouring modes.
+    pub events: Vec<BranchEvent>,
+}
+
+/// Solves the first `modes` frequencies of `model` at each of `spins_rad_s`.
+pub fn campbell_report(
+    model: &Model,
+    spins_rad_s: &[f64],
+    modes: usize,
+) -> Result<CampbellReport, Error> {
+    campbell_report_with_progress(model, spins_rad_s, modes, &|_| {})
+}
+
+/// [`campbell_report`] with a progress callback (number of spins just finished).
+pub fn campbell_report_with_progress(
+    model: &Model,
+    spins_rad_s: &[f64],
+    modes: usize,
+    progress: &(dyn Fn(usize) + Sync),
+) -> Result<CampbellReport, Error> {
+    let d = campbell::sweep_with_progress(
+        model,
+        spins_rad_s,
+        modes,
+        SweepOptions::default(),
+        progress,
+    )?;
+    Ok(CampbellReport {
+        model: *model,
+        frequency_hz: d.frequency_hz(),
+        whirl: d.whirl(),
+        spin_rad_s: d.spin_rad_s,
+        events: d.events,
+    })
+}
+
+/// Tip amplitudes of a mode: the semi-axes of the rotor-shaft tip ellipse.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct TipAmplitudes {
+    /// $f'(L)$ [rad], the bending slope at the tip (semi-axis along $\hat b_3$).
+    pub slope: f64,
+    /// $g(L)$ [rad], the twist at the tip (semi-axis along $\hat b_2$).
+    pub twist: f64,
+}
+
+/// One mode in the JSON contract of `gyrobeam modes --format json`.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct ModeReport {
+    /// Mode number (1 = nutation branch).
+    pub index: usize,
+    /// Frequency [Hz].
+    pub frequency_hz: f64,
+    /// Circular frequency [rad/s].
+    pub omega_rad_s: f64,
+    /// Period [s] (infinite for the 0 Hz mode at zero spin).
+    pub period_s: f64,
+    /// Whirl direction.
+    pub whirl: Whirl,
+    /// Tip slope and twist amplitudes.
+    pub tip: TipAmplitudes,
+    /// Sample points $z$ [m].
+    pub z_m: Vec<f64>,
+    /// $f(z)$ [m]: real motion $u_1 = f\cos\omega t$.
+    pub bending: Vec<f64>,
+    /// $g(z)$ [rad]: real motion $\psi = g\sin\omega t$.
+    pub torsion: Vec<f64>,
+}
+
+/// The modes of one spin rate in the JSON contract of `gyrobeam modes --format json`.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct ModesReport {
+    /// Spin rate [rad/s].
+    pub spin_rad_s: f64,
+    /// How the shapes are scaled.
+    pub normalisation: &'static str,
+    /// The modes, ascending in frequency.
+    pub modes: Vec<ModeReport>,
+}
+
+/// Normalisation statement used in [`ModesReport`].
+pub const NORMALISATION: &str = "int_0^L (m f^2 + I_P g^2) dz + M_R f(L)^2 + I_T (f'(L)^2 + g(L)^2) = 1 kg m^2; f(L) > 0; u1 = f cos(wt), psi = g sin(wt)";
+
+/// The first `modes` mode shapes of `model` at `spin_rad_s`, each sampled at `points >= 2`
+/// evenly spaced stations from $z = 0$ to $z = L$.
+///
+/// At zero spin mode 1 is the 0 Hz rigid rotation; its shape is reported as the rigid
+/// rotation about the centre of mass ($f = z - z_c$, scaled to unit modal mass).
+pub fn modes_report(
+    model: &Model,
+    spin_rad_s: f64,
+    modes: usize,
+    points: usize,
+) -> Result<ModesReport, Error> {
+    let freqs = campbell::natural_frequencies(model, spin_rad_s, modes)?;
+    let points = points.max(2);
+    let l = model.beam.length_m;
+    let z_m: Vec<f64> = (0..points)
+        .map(|i| l * i as f64 / (points - 1) as f64)
+        .collect();
+    let mut out = Vec::with_capacity(modes);
+    for f in &freqs {
+        if f.omega_rad_s <= 0.0 {
+            let zc = model.centre_of_mass_m();
+            let scale = 1.0 / model.bending_rigid_inertia_kg_m2().sqrt();
+            out.push(ModeReport {
+                index: f.index,
+                frequency_hz: 0.0,
+                omega_rad_s: 0.0,
+                period_s: f64::INFINITY,
+                whirl: Whirl::None,
+                tip: TipAmplitudes {
+                    slope: scale,
+                    twist: 0.0,
+                },
+                bending: z_m.iter().map(|z| (z - zc) * scale).collect(),
+                torsion: vec![0.0; points],
+                z_m: z_m.clone(),
+            });
+            continue;
+        }
+        let shape = ModeShape::new(model, spin_rad_s, f.omega_rad_s)?;
+        out.push(ModeReport {
+            index: f.index,
+            frequency_hz: f.frequency_hz,
+            omega_rad_s: f.omega_rad_s,
+            period_s: shape.period_s(),
+            whirl: f.whirl,
+            tip: TipAmplitudes {
+                slope: shape.tip_slope(),
+                twist: shape.tip_twist(),
+            },
+            bending: z_m.iter().map(|&z| shape.bending(z)).collect(),
+            torsion: z_m.iter().map(|&z| shape.torsion(z)).collect(),
+            z_m: z_m.clone(),
+        });
+    }
+    Ok(ModesReport {
+        spin_rad_s,
+        normalisation: NORMALISATION,
+        modes: out,
+    })
+}
+
+/// Reads a model file (the JSON contract of [`pde::model`]); errors name the field.
+pub fn read_model_file(path: &str) -> Result<Model, Error> {
+    let text = std::fs::read_to_string(path).map_err(|e| Error::Io {
+        path: path.to_string(),
+        message: e.to_string(),
+    })?;
+    Ok(Model::from_json_str(&text)?)
+}

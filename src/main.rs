@@ -1,0 +1,322 @@
+//! The `gyrobeam` command line: a thin layer over the `gyrobeam` library.
+#![deny(clippy::float_cmp)]
+
+use std::io::{IsTerminal, Write};
+use std::process::ExitCode;
+use std::sync::atomic::{AtomicUsize, Ordering};
+
+use clap::{Parser, Subcommand, ValueEnum};
+use gyrobeam::campbell::SpinSpec;
+use gyrobeam::pde::Model;
+use gyrobeam::{CampbellReport, ModesReport};
+
+/// Vibration of a free-free beam with a spinning tip rotor (Canavin 1976).
+#[derive(Parser, Debug)]
+#[command(name = "gyrobeam", version, about)]
+struct Cli {
+    #[command(subcommand)]
+    command: Command,
+}
+
+#[derive(Clone, Copy, Debug, ValueEnum, PartialEq, Eq)]
+enum Format {
+    Table,
+    Json,
+    Csv,
+}
+
+#[derive(Subcommand, Debug)]
+enum Command {
+    /// Natural frequencies against spin rate (a Campbell diagram).
+    Campbell {
+        /// Spin rate(s) [rad/s]: W, or START:STOP:COUNT (COUNT values, STOP included).
+        #[arg(long, value_parser = parse_spin)]
+        spin: SpinSpec,
+        /// Number of modes (mode 1 is the nutation branch).
+        #[arg(long, value_parser = clap::value_parser!(u32).range(1..=100_000))]
+        modes: u32,
+        /// Model file (JSON, see `gyrobeam model --default`); the thesis' model if absent.
+        #[arg(long)]
+        config: Option<String>,
+        /// Output format.
+        #[arg(long, value_enum, default_value_t = Format::Table)]
+        format: Format,
+        /// Write to this file instead of standard output.
+        #[arg(long)]
+        out: Option<String>,
+    },
+    /// Complex mode shapes, whirl and tip amplitudes at one spin rate.
+    Modes {
+        /// Spin rate [rad/s].
+        #[arg(long, value_parser = parse_one_spin, allow_hyphen_values = true)]
+        spin: f64,
+        /// Number of modes.
+        #[arg(long, value_parser = clap::value_parser!(u32).range(1..=10_000))]
+        modes: u32,
+        /// Sample points along the beam, z = 0 to L.
+        #[arg(long, default_value_t = 21, value_parser = clap::value_parser!(u32).range(2..=1_000_000))]
+        points: u32,
+        /// Model file (JSON); the thesis' model if absent.
+        #[arg(long)]
+        config: Option<String>,
+        /// Output format.
+        #[arg(long, value_enum, default_value_t = Format::Table)]
+        format: Format,
+        /// Write to this file instead of standard output.
+        #[arg(long)]
+        out: Option<String>,
+    },
+    /// Print a model file.
+    Model {
+        /// Print the thesis' section 5.4 model (the default model).
+        #[arg(long)]
+        default: bool,
+        /// Validate and print this model file instead.
+        #[arg(long, conflicts_with = "default")]
+        config: Option<String>,
+    },
+}
+
+fn parse_spin(s: &str) -> Result<SpinSpec, String> {
+    SpinSpec::parse(s).map_err(|e| e.to_string())
+}
+
+fn parse_one_spin(s: &str) -> Result<f64, String> {
+    let v: f64 = s
+        .trim()
+        .parse()
+        .map_err(|_| format!("{s:?} is not a number"))?;
+    if v.is_finite() {
+        Ok(v)
+    } else {
+        Err(format!("spin must be finite, got {v}"))
+    }
+}
+
+struct Failure(String);
+
+impl<E: std::fmt::Display> From<E> for Failure {
+    fn from(e: E) -> Self {
+        Failure(e.to_string())
+    }
+}
+
+fn load_model(config: &Option<String>) -> Result<Model, Failure> {
+    match config {
+        None => Ok(Model::thesis()),
+        Some(path) => gyrobeam::read_model_file(path).map_err(|e| Failure(format!("--config {e}"))),
+    }
+}
+
+fn emit(out: &Option<String>, text: &str) -> Result<(), Failure> {
+    match out {
+        None => {
+            let mut stdout = std::io::stdout().lock();
+            // A closed pipe (e.g. `| head`) is not an error worth a message.
+            let _ = stdout.write_all(text.as_bytes());
+            Ok(())
+        }
+        Some(path) => std::fs::write(path, text).map_err(|e| Failure(format!("--out {path}: {e}"))),
+    }
+}
+
+fn campbell_text(r: &CampbellReport, format: Format) -> String {
+    let modes = r.frequency_hz.first().map_or(0, Vec::len);
+    let mut s = String::new();
+    match format {
+        Format::Json => {
+            s = serde_json::to_string(r).expect("report serialises");
+            s.push('\n');
+        }
+        Format::Csv => {
+            s.push_str("spin_rad_s,mode,frequency_hz,whirl\n");
+            for (j, spin) in r.spin_rad_s.iter().enumerate() {
+                for k in 0..modes {
+                    s.push_str(&format!(
+                        "{spin},{},{:e},{}\n",
+                        k + 1,
+                        r.frequency_hz[j][k],
+                        r.whirl[j][k]
+                    ));
+                }
+            }
+        }
+        Format::Table => {
+            s.push_str(&format!("{:>12}", "spin [rad/s]"));
+            for k in 1..=modes {
+                s.push_str(&format!(" {:>13}", format!("mode {k} [Hz]")));
+            }
+            s.push('\n');
+            for (j, spin) in r.spin_rad_s.iter().enumerate() {
+                s.push_str(&format!("{spin:>12.4}"));
+                for k in 0..modes {
+                    let mark = match r.whirl[j][k] {
+                        gyrobeam::pde::Whirl::Forward => 'F',
+                        gyrobeam::pde::Whirl::Backward => 'B',
+                        gyrobeam::pde::Whirl::None => ' ',
+                    };
+                    s.push_str(&format!(" {:>11.6} {mark}", r.frequency_hz[j][k]));
+                }
+                s.push('\n');
+            }
+            s.push_str("F = forward whirl, B = backward whirl (relative to the spin)\n");
+            for e in &r.events {
+                s.push_str(&format!(
+                    "{:?} of modes {} and {} near spin {} rad/s: gap {:.4e} Hz ({:.2e} relative)\n",
+                    e.kind,
+                    e.lower,
+                    e.lower + 1,
+                    e.spin_rad_s,
+                    e.gap_hz,
+                    e.relative_gap
+                ));
+            }
+        }
+    }
+    s
+}
+
+fn modes_text(r: &ModesReport, format: Format) -> String {
+    let mut s = String::new();
+    match format {
+        Format::Json => {
+            s = serde_json::to_string(r).expect("report serialises");
+            s.push('\n');
+        }
+        Format::Csv => {
+            s.push_str("mode,frequency_hz,whirl,z_m,bending_m,torsion_rad\n");
+            for m in &r.modes {
+                for i in 0..m.z_m.len() {
+                    s.push_str(&format!(
+                        "{},{:e},{},{},{:e},{:e}\n",
+                        m.index, m.frequency_hz, m.whirl, m.z_m[i], m.bending[i], m.torsion[i]
+                    ));
+                }
+            }
+        }
+        Format::Table => {
+            s.push_str(&format!(
+                "spin {} rad/s; shapes: {}\n",
+                r.spin_rad_s, r.normalisation
+            ));
+            s.push_str(&format!(
+                "{:>4} {:>14} {:>10} {:>8} {:>14} {:>14}\n",
+                "mode", "frequency [Hz]", "period [s]", "whirl", "tip slope", "tip twist"
+            ));
+            for m in &r.modes {
+                s.push_str(&format!(
+                    "{:>4} {:>14.6} {:>10.4} {:>8} {:>14.6e} {:>14.6e}\n",
+                    m.index, m.frequency_hz, m.period_s, m.whirl, m.tip.slope, m.tip.twist
+                ));
+            }
+            s.push_str(&format!("\n{:>8}", "z [m]"));
+            for m in &r.modes {
+                s.push_str(&format!(
+                    " {:>12} {:>12}",
+                    format!("f{} [m]", m.index),
+                    format!("g{} [rad]", m.index)
+                ));
+            }
+            s.push('\n');
+            if let Some(first) = r.modes.first() {
+                for i in 0..first.z_m.len() {
+                    s.push_str(&format!("{:>8.4}", first.z_m[i]));
+                    for m in &r.modes {
+                        s.push_str(&format!(" {:>12.4e} {:>12.4e}", m.bending[i], m.torsion[i]));
+                    }
+                    s.push('\n');
+                }
+            }
+        }
+    }
+    s
+}
+
+fn run(cli: Cli) -> Result<(), Failure> {
+    match cli.command {
+        Command::Campbell {
+            spin,
+            modes,
+            config,
+            format,
+            out,
+        } => {
+            let model = load_model(&config)?;
+            let spins = spin.values();
+            let show = std::io::stderr().is_terminal() && spins.len() >= 200;
+            let done = AtomicUsize::new(0);
+            let total = spins.len();
+            let progress = |n: usize| {
+                if show {
+                    let d = done.fetch_add(n, Ordering::Relaxed) + n;
+                    if d % (total / 20).max(1) == 0 || d == total {
+                        eprint!("\rcampbell: {d}/{total} spins");
+                        if d == total {
+                            eprintln!();
+                        }
+                    }
+                }
+            };
+            let report =
+                gyrobeam::campbell_report_with_progress(&model, spins, modes as usize, &progress)?;
+            emit(&out, &campbell_text(&report, format))
+        }
+        Command::Modes {
+            spin,
+            modes,
+            points,
+            config,
+            format,
+            out,
+        } => {
+            let model = load_model(&config)?;
+            let report = gyrobeam::modes_report(&model, spin, modes as usize, points as usize)?;
+            emit(&out, &modes_text(&report, format))
+        }
+        Command::Model { default, config } => {
+            let model = if default || config.is_none() {
+                Model::thesis()
+            } else {
+                load_model(&config)?
+            };
+            emit(&None, &(model.to_json_pretty() + "\n"))
+        }
+    }
+}
+
+fn main() -> ExitCode {
+    let cli = match Cli::try_parse() {
+        Ok(cli) => cli,
+        Err(e) => {
+            use clap::error::ErrorKind;
+            if matches!(
+                e.kind(),
+                ErrorKind::DisplayHelp
+                    | ErrorKind::DisplayVersion
+                    | ErrorKind::DisplayHelpOnMissingArgumentOrSubcommand
+            ) {
+                let _ = e.print();
+                return if e.kind() == ErrorKind::DisplayHelpOnMissingArgumentOrSubcommand {
+                    ExitCode::from(2)
+                } else {
+                    ExitCode::SUCCESS
+                };
+            }
+            let text = e.render().to_string();
+            let line = text
+                .lines()
+                .find(|l| !l.trim().is_empty())
+                .unwrap_or("invalid arguments")
+                .trim_start_matches("error: ");
+            eprintln!("gyrobeam: {line}");
+            return ExitCode::from(2);
+        }
+    };
+    match run(cli) {
+        Ok(()) => ExitCode::SUCCESS,
+        Err(Failure(msg)) => {
+            eprintln!("gyrobeam: {}", msg.lines().next().unwrap_or(""));
+            ExitCode::from(2)
+        }
+    }
+}
