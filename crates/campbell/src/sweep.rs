@@ -263,7 +263,7 @@ pub fn sweep_with_progress(
 /// let spins = SpinSpec::parse("0:1000:11").unwrap();
 /// let d = sweep(&Model::thesis(), spins.values(), 4, SweepOptions::default()).unwrap();
 /// assert_eq!(d.frequency_hz()[0][0], 0.0); // mode 1 starts at 0 Hz
-/// assert!(d.frequency_hz()[10][0] > 0.2); // and rises with spin
+/// assert!(d.frequency_hz()[10][0] > 0.17); // and rises with spin (0.174 Hz at 1000 rad/s)
 /// ```
 pub fn sweep(
     model: &Model,

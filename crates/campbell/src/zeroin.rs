@@ -170,15 +170,36 @@ mod tests {
         assert!(r.evaluations < 15, "{r:?}");
     }
 
+    /// Why not `roots::find_root_brent`: in roots 0.0.8 it re-evaluates f at a bracket end
+    /// in every iteration (two evaluations per step) and, when `is_converged(a, b)` fires,
+    /// returns `c`, the previous iterate, instead of the bracketed estimate. On the Dottie
+    /// number (the fixed point of cos, 0.7390851332151607) it returns a stale point.
     #[test]
-    fn roots_crate_with_relative_convergency_agrees() {
-        let f = |x: f64| 1e-200 * (x.cos() - x);
+    fn zeroin_beats_roots_crate_brent_on_accuracy_and_evaluations() {
+        use std::cell::Cell;
+        let dottie = 0.739_085_133_215_160_7;
+        let n_roots = Cell::new(0usize);
+        let f = |x: f64| {
+            n_roots.set(n_roots.get() + 1);
+            1e-200 * (x.cos() - x)
+        };
         let mut conv = RelativeConvergency {
             rtol: 1e-15,
             max_iterations: 100,
         };
-        let a = roots::find_root_brent(0.0, 1.0, f, &mut conv).unwrap();
-        let b = zeroin(f, 0.0, f(0.0), 1.0, f(1.0), 1e-15, 100).unwrap();
-        assert!((a - b.x).abs() < 1e-14, "{a} {}", b.x);
+        let theirs = roots::find_root_brent(0.0, 1.0, f, &mut conv).unwrap();
+        let their_evals = n_roots.get();
+        let g = |x: f64| 1e-200 * (x.cos() - x);
+        let ours = zeroin(g, 0.0, g(0.0), 1.0, g(1.0), 1e-15, 100).unwrap();
+        assert!((ours.x - dottie).abs() <= 4e-16, "{ours:?}");
+        assert!(
+            ours.evaluations + 2 < their_evals,
+            "{} vs {their_evals}",
+            ours.evaluations
+        );
+        assert!(
+            (theirs - dottie).abs() > 1e-6,
+            "roots crate fixed? {theirs}"
+        );
     }
 }

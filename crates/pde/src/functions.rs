@@ -155,10 +155,19 @@ mod tests {
     }
 
     #[test]
-    fn continuity_across_series_threshold() {
-        let a = ScaledBeamFunctions::new(SERIES_THRESHOLD * (1.0 - 1e-12));
-        let b = ScaledBeamFunctions::new(SERIES_THRESHOLD * (1.0 + 1e-12));
-        assert_relative_eq!(a.one_minus_cc, b.one_minus_cc, max_relative = 1e-12);
-        assert_relative_eq!(a.sc_minus_cs, b.sc_minus_cs, max_relative = 1e-12);
+    fn both_forms_agree_at_the_series_threshold() {
+        // At the switch-over both the series and the direct (scaled) forms are accurate, so
+        // they must agree to a few ulps at the same x (no jump in the function).
+        for x in [
+            0.99 * SERIES_THRESHOLD,
+            SERIES_THRESHOLD,
+            1.01 * SERIES_THRESHOLD,
+        ] {
+            let sech_x = sech(x);
+            let series = one_minus_cos_cosh_series(x) * sech_x;
+            assert_relative_eq!(series, sech_x - x.cos(), max_relative = 1e-14);
+            let series = sin_cosh_minus_cos_sinh_series(x) * sech_x;
+            assert_relative_eq!(series, x.sin() - x.cos() * x.tanh(), max_relative = 1e-14);
+        }
     }
 }

@@ -226,10 +226,10 @@ impl Model {
         let beam_v = top.get("beam").ok_or(PdeError::MissingField {
             field: "beam".into(),
         })?;
+        let b = read_fields::<6>(beam_v, "beam", &BEAM_FIELDS, BEAM_EXPECTED)?;
         let rotor_v = top.get("rotor").ok_or(PdeError::MissingField {
             field: "rotor".into(),
         })?;
-        let b = read_fields::<6>(beam_v, "beam", &BEAM_FIELDS, BEAM_EXPECTED)?;
         let r = read_fields::<3>(rotor_v, "rotor", &ROTOR_FIELDS, ROTOR_EXPECTED)?;
         Model::new(
             Beam {

@@ -115,8 +115,11 @@ impl ModeShape {
         }
         a[(2, 4)] = i(g * cy / s3);
         a[(4, 4)] = r(-(gj * beta2 * sy + w2 * it * cy) / s5);
+        // Scale the torsion column by the size of its terms (not of their sum, which
+        // vanishes at a pure-torsion root).
         let col_scale = {
-            let n = a.column(4).norm();
+            let n =
+                (g.abs() * cy.abs() / s3).max((gj * beta2 * sy.abs() + w2 * it * cy.abs()) / s5);
             if n > 0.0 {
                 1.0 / n
             } else {

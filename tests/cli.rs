@@ -1,0 +1,233 @@
+//! The command line: output contracts and bad input (exit 2, one line naming the field).
+
+use std::process::{Command, Output};
+
+fn gyrobeam(args: &[&str]) -> Output {
+    Command::new(env!("CARGO_BIN_EXE_gyrobeam"))
+        .args(args)
+        .output()
+        .expect("binary runs")
+}
+
+fn tmp(name: &str, text: &str) -> String {
+    let dir = std::env::temp_dir().join(format!("gyrobeam-cli-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let p = dir.join(name);
+    std::fs::write(&p, text).unwrap();
+    p.to_string_lossy().into_owned()
+}
+
+fn assert_usage_error(args: &[&str], needle: &str) {
+    let o = gyrobeam(args);
+    let err = String::from_utf8_lossy(&o.stderr);
+    assert_eq!(o.status.code(), Some(2), "{args:?}: {err}");
+    assert_eq!(
+        err.trim_end().lines().count(),
+        1,
+        "{args:?}: one line, got {err:?}"
+    );
+    assert!(
+        err.contains(needle),
+        "{args:?}: {err:?} should name {needle:?}"
+    );
+    assert!(!err.contains("panicked"), "{err}");
+    assert!(o.stdout.is_empty());
+}
+
+#[test]
+fn campbell_json_contract() {
+    let o = gyrobeam(&[
+        "campbell",
+        "--spin",
+        "0:1000:11",
+        "--modes",
+        "3",
+        "--format",
+        "json",
+    ]);
+    assert!(o.status.success());
+    let v: serde_json::Value = serde_json::from_slice(&o.stdout).unwrap();
+    assert_eq!(v["spin_rad_s"].as_array().unwrap().len(), 11);
+    assert_eq!(v["frequency_hz"][10].as_array().unwrap().len(), 3);
+    assert_eq!(v["whirl"][10][0], "forward");
+    assert_eq!(v["whirl"][0][0], "none");
+    assert_eq!(v["frequency_hz"][0][0], 0.0);
+    assert_eq!(v["model"]["beam"]["gj_n_m2"], 25000.0);
+    assert_eq!(v["model"]["rotor"]["spin_inertia_kg_m2"], 0.2909);
+    // The same numbers as the library.
+    let lib = gyrobeam::campbell::natural_frequencies(&gyrobeam::pde::Model::thesis(), 1000.0, 3)
+        .unwrap();
+    assert_eq!(
+        v["frequency_hz"][10][2].as_f64().unwrap(),
+        lib[2].frequency_hz
+    );
+}
+
+#[test]
+fn campbell_csv_and_table_and_out_file() {
+    let o = gyrobeam(&[
+        "campbell", "--spin", "10", "--modes", "2", "--format", "csv",
+    ]);
+    let text = String::from_utf8(o.stdout).unwrap();
+    let mut lines = text.lines();
+    assert_eq!(lines.next(), Some("spin_rad_s,mode,frequency_hz,whirl"));
+    assert_eq!(lines.count(), 2);
+    let o = gyrobeam(&["campbell", "--spin", "0:100:3", "--modes", "2"]);
+    let text = String::from_utf8(o.stdout).unwrap();
+    assert!(text.contains("mode 2 [Hz]") && text.contains("forward whirl"));
+    let out = tmp("c.json", "");
+    let o = gyrobeam(&[
+        "campbell", "--spin", "5", "--modes", "2", "--format", "json", "--out", &out,
+    ]);
+    assert!(o.status.success() && o.stdout.is_empty());
+    let v: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(&out).unwrap()).unwrap();
+    assert_eq!(v["spin_rad_s"][0], 5.0);
+}
+
+#[test]
+fn modes_json_contract() {
+    let o = gyrobeam(&[
+        "modes", "--spin", "1000", "--modes", "3", "--points", "11", "--format", "json",
+    ]);
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let v: serde_json::Value = serde_json::from_slice(&o.stdout).unwrap();
+    assert_eq!(v["spin_rad_s"], 1000.0);
+    let m = &v["modes"][0];
+    for key in [
+        "index",
+        "frequency_hz",
+        "whirl",
+        "tip",
+        "z_m",
+        "bending",
+        "torsion",
+    ] {
+        assert!(!m[key].is_null(), "missing {key}");
+    }
+    assert_eq!(m["z_m"].as_array().unwrap().len(), 11);
+    assert_eq!(m["whirl"], "forward");
+    assert!(m["tip"]["slope"].is_number() && m["tip"]["twist"].is_number());
+    // Zero spin: mode 1 is the 0 Hz rigid rotation.
+    let o = gyrobeam(&["modes", "--spin", "0", "--modes", "2", "--format", "json"]);
+    let v: serde_json::Value = serde_json::from_slice(&o.stdout).unwrap();
+    assert_eq!(v["modes"][0]["frequency_hz"], 0.0);
+    assert_eq!(v["modes"][0]["whirl"], "none");
+}
+
+#[test]
+fn model_default_round_trips_through_config() {
+    let o = gyrobeam(&["model", "--default"]);
+    assert!(o.status.success());
+    let text = String::from_utf8(o.stdout).unwrap();
+    let path = tmp("model.json", &text);
+    let a = gyrobeam(&[
+        "campbell", "--spin", "7", "--modes", "4", "--format", "json", "--config", &path,
+    ]);
+    let b = gyrobeam(&[
+        "campbell", "--spin", "7", "--modes", "4", "--format", "json",
+    ]);
+    assert!(a.status.success());
+    assert_eq!(a.stdout, b.stdout);
+}
+
+#[test]
+fn bad_config_files_name_the_field() {
+    let good: serde_json::Value =
+        serde_json::from_str(&gyrobeam::pde::Model::thesis().to_json_pretty()).unwrap();
+    let mut v = good.clone();
+    v["beam"]["gj_n_m2"] = serde_json::json!(-1);
+    let p = tmp("neg.json", &v.to_string());
+    assert_usage_error(
+        &["campbell", "--spin", "1", "--modes", "1", "--config", &p],
+        "beam.gj_n_m2 must be > 0, got -1",
+    );
+    let mut v = good.clone();
+    v["rotor"]["mass_kg"] = serde_json::json!("x");
+    let p = tmp("nan.json", &v.to_string());
+    assert_usage_error(
+        &["modes", "--spin", "1", "--modes", "1", "--config", &p],
+        "rotor.mass_kg",
+    );
+    let mut v = good.clone();
+    v["beam"]["length_m"] = serde_json::json!(0.0);
+    let p = tmp("zero.json", &v.to_string());
+    assert_usage_error(
+        &["campbell", "--spin", "1", "--modes", "1", "--config", &p],
+        "beam.length_m must be > 0, got 0",
+    );
+    let mut v = good.clone();
+    v["beam"]
+        .as_object_mut()
+        .unwrap()
+        .remove("ei_in_plane_n_m2");
+    let p = tmp("missing.json", &v.to_string());
+    assert_usage_error(
+        &["campbell", "--spin", "1", "--modes", "1", "--config", &p],
+        "beam.ei_in_plane_n_m2 is missing",
+    );
+    // A non-finite number is not representable in JSON; 1e999 overflows the parser.
+    let p = tmp("inf.json", &good.to_string().replace("25000.0", "1e999"));
+    assert_usage_error(
+        &["campbell", "--spin", "1", "--modes", "1", "--config", &p],
+        "line 1",
+    );
+    let p = tmp("bad.json", "{\n \"beam\": {\n  \"length_m\": 10,,\n");
+    assert_usage_error(
+        &["campbell", "--spin", "1", "--modes", "1", "--config", &p],
+        "line 3, column",
+    );
+    assert_usage_error(
+        &[
+            "campbell",
+            "--spin",
+            "1",
+            "--modes",
+            "1",
+            "--config",
+            "/nonexistent/m.json",
+        ],
+        "--config /nonexistent/m.json",
+    );
+}
+
+#[test]
+fn bad_flags_exit_2_with_one_line() {
+    assert_usage_error(
+        &["campbell", "--spin", "0:1000:0", "--modes", "3"],
+        "--spin",
+    );
+    assert_usage_error(
+        &["campbell", "--spin", "0:1000:2.5", "--modes", "3"],
+        "COUNT",
+    );
+    assert_usage_error(&["campbell", "--spin", "inf", "--modes", "3"], "--spin");
+    assert_usage_error(&["campbell", "--spin", "NaN", "--modes", "3"], "--spin");
+    assert_usage_error(&["campbell", "--spin", "10", "--modes", "0"], "--modes");
+    assert_usage_error(&["campbell", "--spin", "10", "--modes", "three"], "--modes");
+    assert_usage_error(&["campbell", "--spin", "ten", "--modes", "3"], "--spin");
+    assert_usage_error(
+        &[
+            "campbell", "--spin", "10", "--modes", "3", "--format", "xml",
+        ],
+        "--format",
+    );
+    assert_usage_error(&["modes", "--spin", "inf", "--modes", "3"], "--spin");
+    assert_usage_error(
+        &["modes", "--spin", "1", "--modes", "3", "--points", "1"],
+        "--points",
+    );
+    assert_usage_error(
+        &[
+            "campbell",
+            "--spin",
+            "10",
+            "--modes",
+            "3",
+            "--out",
+            "/nonexistent/dir/x",
+        ],
+        "--out",
+    );
+    assert_usage_error(&["frobnicate"], "frobnicate");
+}

@@ -1,0 +1,11 @@
+//! The single integration-test binary of the workspace (one link, one module per area).
+// Tests compare values that are exact by construction (parsed spins, JSON round trips,
+// identical computations): exact float equality is the point there.
+#![allow(clippy::float_cmp)]
+
+mod characteristic;
+mod cli;
+mod common;
+mod model;
+mod modes;
+mod spectrum;
