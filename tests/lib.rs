@@ -1,0 +1,3 @@
+//! Integration tests of the `gyrobeam` workspace, gathered in one test binary.
+
+mod highprec;
