@@ -6,6 +6,7 @@
 mod characteristic;
 mod cli;
 mod common;
+mod highprec;
 mod model;
 mod modes;
 mod spectrum;
