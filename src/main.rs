@@ -104,7 +104,10 @@ impl<E: std::fmt::Display> From<E> for Failure {
 fn load_model(config: &Option<String>) -> Result<Model, Failure> {
     match config {
         None => Ok(Model::thesis()),
-        Some(path) => gyrobeam::read_model_file(path).map_err(|e| Failure(format!("--config {e}"))),
+        Some(path) => gyrobeam::read_model_file(path).map_err(|e| match e {
+            gyrobeam::Error::Io { .. } => Failure(format!("--config {e}")),
+            other => Failure(format!("--config {path}: {other}")),
+        }),
     }
 }
 

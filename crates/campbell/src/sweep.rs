@@ -188,16 +188,34 @@ fn block_sweep(
             spectrum.first_with_stats(modes, &mut stats)?
         } else {
             let prev = &rows[j - 1];
+            // Predict by extrapolating the last three (or two) spins; the bracket half-width
+            // is the disagreement between the quadratic and linear predictions, an estimate of
+            // the prediction error (the bracket is certified anyway).
             let (guess, width): (Vec<f64>, Vec<f64>) = if j >= 2 {
                 let pp = &rows[j - 2];
-                let t = (spin - spins[j - 1]) / (spins[j - 1] - spins[j - 2]);
-                let t = if t.is_finite() { t } else { 0.0 };
-                prev.iter()
-                    .zip(pp)
-                    .map(|(a, b)| {
-                        let g = a.omega_rad_s + t * (a.omega_rad_s - b.omega_rad_s);
-                        let step = (a.omega_rad_s - b.omega_rad_s).abs() * t.abs();
-                        (g, 0.5 * step / g.abs().max(f64::MIN_POSITIVE) + 1e-11)
+                let (s0, s1, s2) = (spins[j - 2], spins[j - 1], spin);
+                (0..modes)
+                    .map(|k| {
+                        let (w0, w1) = (pp[k].omega_rad_s, prev[k].omega_rad_s);
+                        let lin = w1 + (w1 - w0) * (s2 - s1) / (s1 - s0);
+                        let (quad, spread) = if j >= 3 {
+                            let w_m = rows[j - 3][k].omega_rad_s;
+                            let s_m = spins[j - 3];
+                            // Lagrange through (s_m, w_m), (s0, w0), (s1, w1) at s2.
+                            let l0 = (s2 - s0) * (s2 - s1) / ((s_m - s0) * (s_m - s1));
+                            let l1 = (s2 - s_m) * (s2 - s1) / ((s0 - s_m) * (s0 - s1));
+                            let l2 = (s2 - s_m) * (s2 - s0) / ((s1 - s_m) * (s1 - s0));
+                            let q = l0 * w_m + l1 * w0 + l2 * w1;
+                            (q, (q - lin).abs())
+                        } else {
+                            (lin, (w1 - w0).abs())
+                        };
+                        let g = if quad.is_finite() && quad > 0.0 {
+                            quad
+                        } else {
+                            w1
+                        };
+                        (g, 2.0 * spread / g.max(f64::MIN_POSITIVE) + 1e-12)
                     })
                     .unzip()
             } else {

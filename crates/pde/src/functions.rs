@@ -80,15 +80,21 @@ impl ScaledBeamFunctions {
     /// Evaluates all combinations at $x \ge 0$.
     pub fn new(x: f64) -> Self {
         let (sin, cos) = x.sin_cos();
-        let cosh_inv = sech(x);
-        let tanh = x.tanh();
-        let (one_minus_cc, sc_minus_cs) = if x < SERIES_THRESHOLD {
+        let (cosh_inv, tanh, one_minus_cc, sc_minus_cs) = if x < SERIES_THRESHOLD {
+            let cosh_inv = sech(x);
             (
+                cosh_inv,
+                x.tanh(),
                 one_minus_cos_cosh_series(x) * cosh_inv,
                 sin_cosh_minus_cos_sinh_series(x) * cosh_inv,
             )
         } else {
-            (cosh_inv - cos, sin - cos * tanh)
+            // One exponential for both: no cancellation in 1 - e^{-2x} for x >= 1.5.
+            let e = (-x).exp();
+            let e2 = e * e;
+            let cosh_inv = 2.0 * e / (1.0 + e2);
+            let tanh = (1.0 - e2) / (1.0 + e2);
+            (cosh_inv, tanh, cosh_inv - cos, sin - cos * tanh)
         };
         ScaledBeamFunctions {
             cos,
@@ -138,6 +144,15 @@ mod tests {
             2.0 * x.powi(3) / 3.0,
             max_relative = 1e-15
         );
+    }
+
+    #[test]
+    fn exponential_forms_match_libm() {
+        for &x in &[1.5, 2.0, 7.3, 30.0, 400.0] {
+            let f = ScaledBeamFunctions::new(x);
+            assert_relative_eq!(f.tanh, x.tanh(), max_relative = 4e-16);
+            assert_relative_eq!(f.cosh_inv, 1.0 / x.cosh(), max_relative = 4e-16);
+        }
     }
 
     #[test]
