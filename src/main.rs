@@ -25,6 +25,20 @@ enum Format {
     Csv,
 }
 
+/// The options every computing subcommand shares.
+#[derive(clap::Args, Debug)]
+struct Io {
+    /// Model file (JSON, see `gyrobeam model --default`); the thesis' model if absent.
+    #[arg(long)]
+    config: Option<String>,
+    /// Output format.
+    #[arg(long, value_enum, default_value_t = Format::Table)]
+    format: Format,
+    /// Write to this file instead of standard output.
+    #[arg(long)]
+    out: Option<String>,
+}
+
 #[derive(Subcommand, Debug)]
 enum Command {
     /// Natural frequencies against spin rate (a Campbell diagram).
@@ -35,15 +49,8 @@ enum Command {
         /// Number of modes (mode 1 is the nutation branch).
         #[arg(long, value_parser = clap::value_parser!(u32).range(1..=100_000))]
         modes: u32,
-        /// Model file (JSON, see `gyrobeam model --default`); the thesis' model if absent.
-        #[arg(long)]
-        config: Option<String>,
-        /// Output format.
-        #[arg(long, value_enum, default_value_t = Format::Table)]
-        format: Format,
-        /// Write to this file instead of standard output.
-        #[arg(long)]
-        out: Option<String>,
+        #[command(flatten)]
+        io: Io,
     },
     /// Complex mode shapes, whirl and tip amplitudes at one spin rate.
     Modes {
@@ -56,15 +63,8 @@ enum Command {
         /// Sample points along the beam, z = 0 to L.
         #[arg(long, default_value_t = 21, value_parser = clap::value_parser!(u32).range(2..=1_000_000))]
         points: u32,
-        /// Model file (JSON); the thesis' model if absent.
-        #[arg(long)]
-        config: Option<String>,
-        /// Output format.
-        #[arg(long, value_enum, default_value_t = Format::Table)]
-        format: Format,
-        /// Write to this file instead of standard output.
-        #[arg(long)]
-        out: Option<String>,
+        #[command(flatten)]
+        io: Io,
     },
     /// Print a model file.
     Model {
@@ -240,9 +240,12 @@ fn run(cli: Cli) -> Result<(), Failure> {
         Command::Campbell {
             spin,
             modes,
-            config,
-            format,
-            out,
+            io:
+                Io {
+                    config,
+                    format,
+                    out,
+                },
         } => {
             let model = load_model(&config)?;
             let spins = spin.values();
@@ -268,9 +271,12 @@ fn run(cli: Cli) -> Result<(), Failure> {
             spin,
             modes,
             points,
-            config,
-            format,
-            out,
+            io:
+                Io {
+                    config,
+                    format,
+                    out,
+                },
         } => {
             let model = load_model(&config)?;
             let report = gyrobeam::modes_report(&model, spin, modes as usize, points as usize)?;

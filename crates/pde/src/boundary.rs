@@ -10,11 +10,47 @@ use num_complex::Complex64;
 
 use crate::Model;
 
-fn wavenumbers(model: &Model, omega: f64) -> (f64, f64) {
-    let b = &model.beam;
-    let beta1 = (b.mass_per_length_kg_m * omega * omega / b.ei_in_plane_n_m2).powf(0.25);
-    let beta2 = omega * (b.polar_inertia_per_length_kg_m / b.gj_n_m2).sqrt();
-    (beta1, beta2)
+/// The quantities both matrices are built from, at one frequency and spin.
+struct TipTerms {
+    beta: f64,
+    beta2: f64,
+    y: f64,
+    s: f64,
+    c: f64,
+    sh: f64,
+    ch: f64,
+    ei: f64,
+    gj: f64,
+    mr: f64,
+    it: f64,
+    /// $\omega I_S \Omega$.
+    g: f64,
+    w2: f64,
+}
+
+impl TipTerms {
+    fn new(model: &Model, spin_rad_s: f64, w: f64) -> Self {
+        let b = &model.beam;
+        let beta = (b.mass_per_length_kg_m * w * w / b.ei_in_plane_n_m2).powf(0.25);
+        let beta2 = w * (b.polar_inertia_per_length_kg_m / b.gj_n_m2).sqrt();
+        let x = beta * b.length_m;
+        let (s, c) = x.sin_cos();
+        TipTerms {
+            beta,
+            beta2,
+            y: beta2 * b.length_m,
+            s,
+            c,
+            sh: x.sinh(),
+            ch: x.cosh(),
+            ei: b.ei_in_plane_n_m2,
+            gj: b.gj_n_m2,
+            mr: model.rotor.mass_kg,
+            it: model.rotor.transverse_inertia_kg_m2,
+            g: w * model.rotor.spin_inertia_kg_m2 * spin_rad_s,
+            w2: w * w,
+        }
+    }
 }
 
 /// The $3\times3$ complex matrix of the tip conditions in the unknowns $(A, B, C)$ of
@@ -29,18 +65,21 @@ fn wavenumbers(model: &Model, omega: f64) -> (f64, f64) {
 ///
 /// Its determinant is $2\beta_1\Delta(\omega)$ (see [`crate::characteristic`]).
 pub fn boundary_matrix(model: &Model, spin_rad_s: f64, omega_rad_s: f64) -> Matrix3<Complex64> {
-    let w = omega_rad_s;
-    let (beta, beta2) = wavenumbers(model, w);
-    let l = model.beam.length_m;
-    let (x, y) = (beta * l, beta2 * l);
-    let (s, c) = x.sin_cos();
-    let (sh, ch) = (x.sinh(), x.cosh());
-    let ei = model.beam.ei_in_plane_n_m2;
-    let gj = model.beam.gj_n_m2;
-    let mr = model.rotor.mass_kg;
-    let it = model.rotor.transverse_inertia_kg_m2;
-    let g = w * model.rotor.spin_inertia_kg_m2 * spin_rad_s;
-    let w2 = w * w;
+    let TipTerms {
+        beta,
+        beta2,
+        y,
+        s,
+        c,
+        sh,
+        ch,
+        ei,
+        gj,
+        mr,
+        it,
+        g,
+        w2,
+    } = TipTerms::new(model, spin_rad_s, omega_rad_s);
     let re = |v: f64| Complex64::new(v, 0.0);
     let im = |v: f64| Complex64::new(0.0, v);
     Matrix3::new(
@@ -70,21 +109,26 @@ pub fn boundary_matrix(model: &Model, spin_rad_s: f64, omega_rad_s: f64) -> Matr
 ///
 /// It has poles at the clamped-tip frequencies ($d = 0$, $\cos y = 0$).
 pub fn dynamic_stiffness(model: &Model, spin_rad_s: f64, omega_rad_s: f64) -> Matrix3<Complex64> {
-    let w = omega_rad_s;
-    let (beta, beta2) = wavenumbers(model, w);
-    let l = model.beam.length_m;
-    let (x, y) = (beta * l, beta2 * l);
-    let (s, c) = x.sin_cos();
-    let (sh, ch) = (x.sinh(), x.cosh());
+    let TipTerms {
+        beta,
+        beta2,
+        y,
+        s,
+        c,
+        sh,
+        ch,
+        ei,
+        gj,
+        mr,
+        it,
+        g,
+        w2,
+    } = TipTerms::new(model, spin_rad_s, omega_rad_s);
     let d = 1.0 + c * ch;
-    let ei = model.beam.ei_in_plane_n_m2;
-    let w2 = w * w;
-    let g = w * model.rotor.spin_inertia_kg_m2 * spin_rad_s;
-    let it = model.rotor.transverse_inertia_kg_m2;
-    let d11 = -ei * beta.powi(3) * (s * ch + c * sh) / d - w2 * model.rotor.mass_kg;
+    let d11 = -ei * beta.powi(3) * (s * ch + c * sh) / d - w2 * mr;
     let d12 = ei * beta * beta * s * sh / d;
     let d22 = -ei * beta * (s * ch - c * sh) / d - w2 * it;
-    let d33 = -model.beam.gj_n_m2 * beta2 * y.tan() - w2 * it;
+    let d33 = -gj * beta2 * y.tan() - w2 * it;
     let re = |v: f64| Complex64::new(v, 0.0);
     Matrix3::new(
         re(d11),
