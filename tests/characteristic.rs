@@ -186,7 +186,7 @@ fn nutation_root_matches_rigid_gyroscope_at_low_spin() {
     // Closed form for a rigid body with a rotor: w = I_S Omega / sqrt(J_2 J_3); the beam's
     // flexibility corrects it by O((w/w_elastic)^2), below 1e-12 at these spins.
     let m = Model::thesis();
-    for &spin in &[1e-9, 1e-3] {
+    for &spin in &[1e-300, 1e-100, 1e-9, 1e-3] {
         let f = natural_frequencies(&m, spin, 2).unwrap();
         let rigid = m.rigid_nutation_rad_s(spin);
         assert!(

@@ -19,7 +19,7 @@ fn shapes(m: &Model, spin: f64, n: usize) -> Vec<ModeShape> {
 #[test]
 fn shapes_satisfy_every_boundary_condition() {
     let m = Model::thesis();
-    for &spin in &[0.0, 10.0, 1000.0, -3000.0] {
+    for &spin in &[1e-300, 1e-3, 0.0, 10.0, 1000.0, -3000.0] {
         for s in shapes(&m, spin, 40) {
             let r = field_residuals(&m, &s);
             assert!(r.max() < 1e-9, "spin {spin} w {}: {r:?}", s.omega_rad_s());

@@ -267,7 +267,10 @@ impl Spectrum {
             return;
         }
         let (a, b) = (lo.omega_rad_s, hi.omega_rad_s);
-        if last == first {
+        // Polish only brackets within a factor 4: Brent's bisection steps are arithmetic,
+        // so a bracket spanning decades (the nutation root at tiny spin) is first narrowed
+        // geometrically by the count.
+        if last == first && b <= 4.0 * a {
             if let Some(x) = self.polish(lo, hi, stats) {
                 out[first - 1] = x;
                 return;
@@ -280,8 +283,9 @@ impl Spectrum {
             }
             return;
         }
+        // Geometric mean as sqrt(a) sqrt(b): a * b underflows for tiny nutation roots.
         let mid = if b > 2.0 * a {
-            (a * b).sqrt()
+            a.sqrt() * b.sqrt()
         } else {
             0.5 * (a + b)
         };
@@ -304,7 +308,7 @@ impl Spectrum {
             ROOT_RTOL,
             200,
         )?;
-        Some(r.x)
+        r.converged.then_some(r.x)
     }
 
     fn finish(&self, roots: &[f64]) -> Vec<NaturalFrequency> {

@@ -18,6 +18,8 @@ pub struct Bracketed {
     pub bracket: (f64, f64),
     /// Function evaluations spent inside [`zeroin`] (the two end values are not counted).
     pub evaluations: usize,
+    /// Whether the tolerance was met (false: `max_evaluations` ran out first).
+    pub converged: bool,
 }
 
 /// Finds a zero of `f` in $[a, b]$ given $f(a) = f_a$ and $f(b) = f_b$ of opposite sign (or
@@ -37,6 +39,7 @@ pub fn zeroin<F: FnMut(f64) -> f64>(
             x: a,
             bracket: (a, a),
             evaluations: 0,
+            converged: true,
         });
     }
     if fb == 0.0 {
@@ -44,6 +47,7 @@ pub fn zeroin<F: FnMut(f64) -> f64>(
             x: b,
             bracket: (b, b),
             evaluations: 0,
+            converged: true,
         });
     }
     if (fa > 0.0) == (fb > 0.0) || !fa.is_finite() || !fb.is_finite() {
@@ -71,12 +75,14 @@ pub fn zeroin<F: FnMut(f64) -> f64>(
         }
         let tol = 2.0 * f64::EPSILON * b.abs() + 0.5 * rtol * b.abs();
         let m = 0.5 * (c - b);
-        if m.abs() <= tol || fb == 0.0 || evaluations >= max_evaluations {
+        let converged = m.abs() <= tol || fb == 0.0;
+        if converged || evaluations >= max_evaluations {
             let (lo, hi) = if b < c { (b, c) } else { (c, b) };
             return Some(Bracketed {
                 x: b,
                 bracket: (lo, hi),
                 evaluations,
+                converged,
             });
         }
         if e.abs() < tol || fa.abs() <= fb.abs() {

@@ -34,10 +34,22 @@
 //!
 //! # Numerics
 //!
-//! [`Characteristic::evaluate`] returns $\Delta/\cosh x$, built from
-//! [`crate::functions::ScaledBeamFunctions`]: bounded for every mode number, with the two
-//! combinations that cancel at low frequency summed from series. The remaining cancellation
-//! is the one that defines the root.
+//! With $\omega^2 = EI_1 x^4/(mL^4)$ every term of $\mathcal B$ carries $EI_1\omega^2x^4$, of
+//! $\mathcal Q$ $EI_1x^4$ and of $\mathcal T$ $\omega^2$, so
+//!
+//! $$\Delta = EI_1\,\omega^4 x^4 \cosh x\; F,\qquad
+//!   F = \hat{\mathcal B}\,\hat{\mathcal T} - (I_S\Omega/\omega)^2\cos y\;\hat{\mathcal Q},$$
+//! $$\hat{\mathcal B} = m S_1 + \frac{I_T}{L^3} S_3 + \frac{M_R}{L} S_2 + \frac{M_R I_T}{mL^4} S_d,\quad
+//!   \hat{\mathcal Q} = \frac{S_3}{L^3} + \frac{M_R}{mL^4} S_d,\quad
+//!   \hat{\mathcal T} = I_P L\,\frac{\sin y}{y} + I_T\cos y,$$
+//!
+//! with $S_1 = (1 - c\,ch)/(x^4 ch)$, $S_2 = (s\,ch - c\,sh)/(x^3 ch)$,
+//! $S_3 = (s\,ch + c\,sh)/(x\,ch)$, $S_d = (1 + c\,ch)/ch$
+//! ([`crate::functions::ScaledBeamFunctions`]). [`Characteristic::evaluate`] returns $F$.
+//! It is bounded for every mode number (no $\cosh$ overflow), needs no power of $\omega$
+//! (no underflow: the nutation root at $10^{-300}$ rad/s spin is as accurate as any), and the
+//! two combinations that cancel at low frequency are summed from series below $x = 1.5$.
+//! The remaining cancellation is the one that defines the root.
 //!
 //! # Counting roots (Wittrick-Williams)
 //!
@@ -72,11 +84,15 @@ pub struct Characteristic {
     /// $\sqrt{I_P/GJ}$, so that $\beta_2 = k_t\,\omega$.
     kt: f64,
     length: f64,
-    ei: f64,
-    ei_m: f64,
-    gj_kt: f64,
-    mr: f64,
+    /// Coefficients of $\hat{\mathcal B}$: $m$, $I_T/L^3$, $M_R/L$, $M_RI_T/(mL^4)$.
+    b_coef: [f64; 4],
+    /// Coefficients of $\hat{\mathcal Q}$: $1/L^3$, $M_R/(mL^4)$.
+    q_coef: [f64; 2],
+    /// $I_P L$ [kg m^2].
+    ip_l: f64,
     it: f64,
+    /// $EI_1$, the dropped positive factor (for [`Characteristic::delta_unscaled`]).
+    ei: f64,
     /// $I_S\Omega$ [kg m^2/s].
     h_spin: f64,
     spin: f64,
@@ -137,17 +153,25 @@ impl Characteristic {
         }
         model.validate()?;
         let b = &model.beam;
-        let kt = (b.polar_inertia_per_length_kg_m / b.gj_n_m2).sqrt();
+        let r = &model.rotor;
+        let l = b.length_m;
+        let m = b.mass_per_length_kg_m;
+        let l4 = l.powi(4);
         Ok(Characteristic {
-            kb: (b.mass_per_length_kg_m / b.ei_in_plane_n_m2).powf(0.25),
-            kt,
-            length: b.length_m,
+            kb: (m / b.ei_in_plane_n_m2).powf(0.25),
+            kt: (b.polar_inertia_per_length_kg_m / b.gj_n_m2).sqrt(),
+            length: l,
+            b_coef: [
+                m,
+                r.transverse_inertia_kg_m2 / l.powi(3),
+                r.mass_kg / l,
+                r.mass_kg * r.transverse_inertia_kg_m2 / (m * l4),
+            ],
+            q_coef: [1.0 / l.powi(3), r.mass_kg / (m * l4)],
+            ip_l: b.polar_inertia_per_length_kg_m * l,
+            it: r.transverse_inertia_kg_m2,
             ei: b.ei_in_plane_n_m2,
-            ei_m: b.ei_in_plane_n_m2 * b.mass_per_length_kg_m,
-            gj_kt: b.gj_n_m2 * kt,
-            mr: model.rotor.mass_kg,
-            it: model.rotor.transverse_inertia_kg_m2,
-            h_spin: model.rotor.spin_inertia_kg_m2 * spin_rad_s,
+            h_spin: r.spin_inertia_kg_m2 * spin_rad_s,
             spin: spin_rad_s,
         })
     }
@@ -165,30 +189,33 @@ impl Characteristic {
         )
     }
 
-    /// The building blocks $(\mathcal B, \mathcal Q, \mathcal T, 1 + c\,ch)$, the first two and
-    /// the last divided by $\cosh x$, and $\cos y$.
+    /// The reduced blocks $(\hat{\mathcal B}, \hat{\mathcal Q}, \hat{\mathcal T}, S_d, \cos y)$.
     fn blocks(&self, w: f64) -> (f64, f64, f64, f64, f64) {
         let (x, y) = self.wavenumbers(w);
         let f = ScaledBeamFunctions::new(x);
-        let beta = x / self.length;
-        let w2 = w * w;
-        let ei_b = self.ei * beta;
-        let ei_b3 = ei_b * beta * beta;
-        let q = ei_b3 * f.sc_plus_cs + w2 * self.mr * f.one_plus_cc;
-        let bb = self.ei_m * w2 * f.one_minus_cc
-            + ei_b3 * w2 * self.it * f.sc_plus_cs
-            + ei_b * w2 * self.mr * f.sc_minus_cs
-            + w2 * w2 * self.mr * self.it * f.one_plus_cc;
+        let [b1, b2, b3, b4] = self.b_coef;
+        let bb = b1 * f.one_minus_cc_x4
+            + b2 * f.sc_plus_cs_x
+            + b3 * f.sc_minus_cs_x3
+            + b4 * f.one_plus_cc;
+        let q = self.q_coef[0] * f.sc_plus_cs_x + self.q_coef[1] * f.one_plus_cc;
         let (sy, cy) = y.sin_cos();
-        let t = self.gj_kt * w * sy + w2 * self.it * cy;
+        let sinc = if y > 1e-4 { sy / y } else { 1.0 - y * y / 6.0 };
+        let t = self.ip_l * sinc + self.it * cy;
         (bb, q, t, f.one_plus_cc, cy)
     }
 
-    /// Evaluates $\Delta/\cosh x$ and the root count $N(\omega)$ at `omega_rad_s > 0`.
+    fn combine(&self, w: f64, bb: f64, q: f64, t: f64, cy: f64) -> f64 {
+        let r = self.h_spin / w;
+        bb * t - r * r * cy * q
+    }
+
+    /// Evaluates $F = \Delta/(EI_1\omega^4x^4\cosh x)$ and the root count $N(\omega)$ at
+    /// `omega_rad_s > 0`.
     pub fn evaluate(&self, omega_rad_s: f64) -> Sample {
         let w = omega_rad_s;
         let (bb, q, t, d, cy) = self.blocks(w);
-        let value = bb * t - (w * self.h_spin).powi(2) * cy * q;
+        let value = self.combine(w, bb, q, t, cy);
         let (x, y) = self.wavenumbers(w);
         // Clamped-tip counts J0, consistent with the signs of the same computed values.
         let nb = (x / std::f64::consts::PI).floor();
@@ -208,32 +235,34 @@ impl Characteristic {
         }
     }
 
-    /// $\Delta(\omega)/\cosh x$ alone.
+    /// $F(\omega)$ alone.
     pub fn value(&self, omega_rad_s: f64) -> f64 {
         let (bb, q, t, _, cy) = self.blocks(omega_rad_s);
-        bb * t - (omega_rad_s * self.h_spin).powi(2) * cy * q
+        self.combine(omega_rad_s, bb, q, t, cy)
     }
 
     /// The unscaled $\Delta(\omega)$ (overflows for $\beta_1 L \gtrsim 710$); for tests and
     /// comparison with the direct determinant, $\det = 2\beta_1\Delta$.
     pub fn delta_unscaled(&self, omega_rad_s: f64) -> f64 {
-        let (x, _) = self.wavenumbers(omega_rad_s);
-        self.value(omega_rad_s) * x.cosh()
+        let w = omega_rad_s;
+        let (x, _) = self.wavenumbers(w);
+        self.ei * w.powi(4) * x.powi(4) * x.cosh() * self.value(w)
     }
 
-    /// The frequency equation of the bending part alone, $\mathcal B/\cosh x$ (free beam with
-    /// tip mass and tip rotary inertia).
+    /// The frequency function of the bending part alone, $\hat{\mathcal B} =
+    /// \mathcal B/(EI_1\omega^2x^4\cosh x)$ (free beam with tip mass and tip rotary inertia).
     pub fn bending_value(&self, omega_rad_s: f64) -> f64 {
         self.blocks(omega_rad_s).0
     }
 
-    /// The frequency equation of the torsion part alone, $\mathcal T$ (free shaft with tip
-    /// inertia).
+    /// The frequency function of the torsion part alone, $\hat{\mathcal T} = \mathcal T/\omega^2$
+    /// (free shaft with tip inertia).
     pub fn torsion_value(&self, omega_rad_s: f64) -> f64 {
         self.blocks(omega_rad_s).2
     }
 
-    /// Whirl direction of the mode at natural frequency `omega_rad_s`.
+    /// Whirl direction of the mode at natural frequency `omega_rad_s`
+    /// (with $\hat{\mathcal T}$ in place of $\mathcal T$, a positive multiple).
     ///
     /// From the torsion tip condition the tip twist is
     /// $h(L) = -i\omega I_S\Omega\, f'(L)\cos y/\mathcal T$; in the real motion

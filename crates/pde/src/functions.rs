@@ -32,6 +32,12 @@ pub struct ScaledBeamFunctions {
     pub sc_minus_cs: f64,
     /// $\sin x \sinh x / \cosh x$.
     pub ss: f64,
+    /// $(1 - \cos x\cosh x)/(x^4\cosh x)$, $\to 1/6$ as $x \to 0$ (no underflow).
+    pub one_minus_cc_x4: f64,
+    /// $(\sin x\cosh x - \cos x\sinh x)/(x^3\cosh x)$, $\to 2/3$ as $x \to 0$.
+    pub sc_minus_cs_x3: f64,
+    /// $(\sin x\cosh x + \cos x\sinh x)/(x\cosh x)$, $\to 2$ as $x \to 0$.
+    pub sc_plus_cs_x: f64,
 }
 
 /// $1 - \cos x \cosh x = -\sum_{k\ge1} (-4)^k x^{4k}/(4k)!$, accurate for $|x| \lesssim 2$.
@@ -70,6 +76,44 @@ pub fn sin_cosh_minus_cos_sinh_series(x: f64) -> f64 {
     sum
 }
 
+/// $(1 - \cos x\cosh x)/x^4 = -\sum_{k\ge1} (-4)^k x^{4k-4}/(4k)!$ (no underflow at tiny $x$).
+pub fn one_minus_cos_cosh_over_x4_series(x: f64) -> f64 {
+    series(x, |k| 1.0 / factorial(4 * k), 1)
+}
+
+/// $(\sin x\cosh x - \cos x\sinh x)/x^3 = -\sum_{k\ge1} (-4)^k x^{4k-4}/(4k-1)!$.
+pub fn sin_cosh_minus_cos_sinh_over_x3_series(x: f64) -> f64 {
+    series(x, |k| 1.0 / factorial(4 * k - 1), 1)
+}
+
+/// $(\sin x\cosh x + \cos x\sinh x)/x = 2\sum_{k\ge0} (-4)^k x^{4k}/(4k+1)!$.
+pub fn sin_cosh_plus_cos_sinh_over_x_series(x: f64) -> f64 {
+    -2.0 * series(x, |k| 1.0 / factorial(4 * k + 1), 0)
+}
+
+fn factorial(n: u32) -> f64 {
+    (1..=n).map(f64::from).product()
+}
+
+/// $-\sum_{k \ge k_0} (-4)^k c_k x^{4(k - k_0)}$ for $|x| \lesssim 2$, summed until the terms
+/// no longer matter.
+fn series(x: f64, coefficient: impl Fn(u32) -> f64, k0: u32) -> f64 {
+    let x4 = x.powi(4);
+    let mut sum = 0.0;
+    let mut power = 1.0; // x^{4(k - k0)}
+    let mut sign4 = (-4.0_f64).powi(k0 as i32);
+    for k in k0..k0 + 24 {
+        let term = sign4 * coefficient(k) * power;
+        sum -= term;
+        if term.abs() <= 1e-18 * sum.abs() {
+            break;
+        }
+        power *= x4;
+        sign4 *= -4.0;
+    }
+    sum
+}
+
 /// $\operatorname{sech} x$ without overflow.
 pub fn sech(x: f64) -> f64 {
     let e = (-x.abs()).exp();
@@ -80,32 +124,44 @@ impl ScaledBeamFunctions {
     /// Evaluates all combinations at $x \ge 0$.
     pub fn new(x: f64) -> Self {
         let (sin, cos) = x.sin_cos();
-        let (cosh_inv, tanh, one_minus_cc, sc_minus_cs) = if x < SERIES_THRESHOLD {
-            let cosh_inv = sech(x);
-            (
-                cosh_inv,
-                x.tanh(),
-                one_minus_cos_cosh_series(x) * cosh_inv,
-                sin_cosh_minus_cos_sinh_series(x) * cosh_inv,
-            )
-        } else {
-            // One exponential for both: no cancellation in 1 - e^{-2x} for x >= 1.5.
-            let e = (-x).exp();
-            let e2 = e * e;
-            let cosh_inv = 2.0 * e / (1.0 + e2);
-            let tanh = (1.0 - e2) / (1.0 + e2);
-            (cosh_inv, tanh, cosh_inv - cos, sin - cos * tanh)
-        };
+        let (cosh_inv, tanh, one_minus_cc_x4, sc_minus_cs_x3, sc_plus_cs_x) =
+            if x < SERIES_THRESHOLD {
+                let cosh_inv = sech(x);
+                (
+                    cosh_inv,
+                    x.tanh(),
+                    one_minus_cos_cosh_over_x4_series(x) * cosh_inv,
+                    sin_cosh_minus_cos_sinh_over_x3_series(x) * cosh_inv,
+                    sin_cosh_plus_cos_sinh_over_x_series(x) * cosh_inv,
+                )
+            } else {
+                // One exponential for both: no cancellation in 1 - e^{-2x} for x >= 1.5.
+                let e = (-x).exp();
+                let e2 = e * e;
+                let cosh_inv = 2.0 * e / (1.0 + e2);
+                let tanh = (1.0 - e2) / (1.0 + e2);
+                (
+                    cosh_inv,
+                    tanh,
+                    (cosh_inv - cos) / x.powi(4),
+                    (sin - cos * tanh) / x.powi(3),
+                    (sin + cos * tanh) / x,
+                )
+            };
+        let (x3, x4) = (x.powi(3), x.powi(4));
         ScaledBeamFunctions {
             cos,
             sin,
             cosh_inv,
             tanh,
             one_plus_cc: cosh_inv + cos,
-            one_minus_cc,
-            sc_plus_cs: sin + cos * tanh,
-            sc_minus_cs,
+            one_minus_cc: one_minus_cc_x4 * x4,
+            sc_plus_cs: sc_plus_cs_x * x,
+            sc_minus_cs: sc_minus_cs_x3 * x3,
             ss: sin * tanh,
+            one_minus_cc_x4,
+            sc_minus_cs_x3,
+            sc_plus_cs_x,
         }
     }
 }
@@ -128,6 +184,32 @@ mod tests {
                 max_relative = 1e-13
             );
         }
+    }
+
+    #[test]
+    fn reduced_series_match_full_series_and_survive_underflow() {
+        for &x in &[0.3_f64, 1.0, 1.49] {
+            assert_relative_eq!(
+                one_minus_cos_cosh_over_x4_series(x) * x.powi(4),
+                one_minus_cos_cosh_series(x),
+                max_relative = 1e-15
+            );
+            assert_relative_eq!(
+                sin_cosh_minus_cos_sinh_over_x3_series(x) * x.powi(3),
+                sin_cosh_minus_cos_sinh_series(x),
+                max_relative = 1e-15
+            );
+            assert_relative_eq!(
+                sin_cosh_plus_cos_sinh_over_x_series(x) * x,
+                x.sin() * x.cosh() + x.cos() * x.sinh(),
+                max_relative = 1e-15
+            );
+        }
+        // x^4 underflows at 1e-100; the reduced functions do not.
+        let f = ScaledBeamFunctions::new(1e-100);
+        assert_relative_eq!(f.one_minus_cc_x4, 1.0 / 6.0, max_relative = 1e-15);
+        assert_relative_eq!(f.sc_minus_cs_x3, 2.0 / 3.0, max_relative = 1e-15);
+        assert_relative_eq!(f.sc_plus_cs_x, 2.0, max_relative = 1e-15);
     }
 
     #[test]

@@ -23,20 +23,96 @@
 //! the coefficients from the null vector (SVD) of the $5\times5$ boundary matrix.
 //! [`ModeShape::thesis_constants`] gives the thesis' $R_1$, $R_2$ (eq. 5.65, re-derived).
 
-use nalgebra::{Matrix5, Vector5};
+use nalgebra::{Matrix3, Matrix5, Vector5};
 use num_complex::Complex64;
 
 use crate::{Model, PdeError, Whirl};
 
+/// Below this $\beta_1 L$ the bounded exponential basis degenerates (its four functions
+/// tend to one another) and the free-end basis of eq. (5.64), in reduced form, is used.
+const SMALL_X: f64 = 3.0;
+
+/// Which bending basis the coefficients refer to.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+enum Basis {
+    /// $a_1\cos\beta z + a_2\sin\beta z + a_3e^{-\beta z} + a_4e^{-\beta(L-z)}$.
+    Exponential,
+    /// $A(\sin\beta z + \sinh\beta z)/(2\beta) + B(\cos\beta z + \cosh\beta z)/2$.
+    FreeEnd,
+}
+
+/// $(\sinh u - \sin u)/u^3$, $(\cosh u - \cos u)/u^2$, $(\sinh u + \sin u)/u$, without
+/// cancellation or underflow at small $u$.
+fn reduced_hyperbolic(u: f64) -> (f64, f64, f64) {
+    if u < 1.5 {
+        let u4 = u.powi(4);
+        let (mut sa, mut sb, mut sc) = (0.0, 0.0, 0.0);
+        let mut p = 1.0;
+        for k in 0..20 {
+            let k4 = 4.0 * f64::from(k);
+            let f1 = (1..=(4 * k + 1)).map(f64::from).product::<f64>();
+            sc += 2.0 * p / f1;
+            sb += 2.0 * p / (f1 * (k4 + 2.0));
+            sa += 2.0 * p / (f1 * (k4 + 2.0) * (k4 + 3.0));
+            p *= u4;
+            if p < 1e-18 * f1 {
+                break;
+            }
+        }
+        (sa, sb, sc)
+    } else {
+        let (s, c) = u.sin_cos();
+        let (sh, ch) = (u.sinh(), u.cosh());
+        ((sh - s) / u.powi(3), (ch - c) / (u * u), (sh + s) / u)
+    }
+}
+
+/// Recomputes the subdominant part of a null vector from the dominant one.
+///
+/// The SVD null vector is accurate to $\epsilon\|v\|$ in every component, so a part that is
+/// many orders smaller than the other (the torsion of a bending mode at low spin, where the
+/// coupling is $\propto I_S\Omega$) has no correct digits. With the torsion unknown last
+/// (index `n - 1 = t`) and the torque condition the last row: if bending dominates, the
+/// torsion coefficient follows from the torque row; otherwise the bending coefficients follow
+/// from the other rows, a square system with the torsion as forcing.
+fn refine_subdominant<M>(a: &M, v: &mut [Complex64], t: usize)
+where
+    M: std::ops::Index<(usize, usize), Output = Complex64>,
+{
+    let bending = v[..t].iter().map(|z| z.norm()).fold(0.0, f64::max);
+    if bending >= v[t].norm() {
+        let mut sum = Complex64::new(0.0, 0.0);
+        for (k, vk) in v[..t].iter().enumerate() {
+            sum += a[(t, k)] * vk;
+        }
+        if a[(t, t)].norm() > 0.0 {
+            v[t] = -sum / a[(t, t)];
+        }
+    } else {
+        let mut m = nalgebra::DMatrix::<Complex64>::zeros(t, t);
+        let mut rhs = nalgebra::DVector::<Complex64>::zeros(t);
+        for r in 0..t {
+            for c in 0..t {
+                m[(r, c)] = a[(r, c)];
+            }
+            rhs[r] = -a[(r, t)] * v[t];
+        }
+        if let Some(sol) = m.lu().solve(&rhs) {
+            v[..t].copy_from_slice(sol.as_slice());
+        }
+    }
+}
+
 /// A natural mode of the coupled bending-torsion problem at one spin rate.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct ModeShape {
+    basis: Basis,
     omega: f64,
     spin: f64,
     beta1: f64,
     beta2: f64,
     length: f64,
-    /// $a_1..a_4$ of the bending basis [m].
+    /// Coefficients of the bending basis ($a_1..a_4$, or $A, B, 0, 0$) [m].
     bending: [f64; 4],
     /// $g(z) = a_5\cos\beta_2 z$ [rad].
     torsion: f64,
@@ -79,6 +155,27 @@ impl ModeShape {
         let w = omega_rad_s;
         let beta = (b.mass_per_length_kg_m * w * w / b.ei_in_plane_n_m2).powf(0.25);
         let beta2 = w * (b.polar_inertia_per_length_kg_m / b.gj_n_m2).sqrt();
+        let x = beta * b.length_m;
+        if x < SMALL_X {
+            let mut mode = Self::free_end_basis(model, spin_rad_s, w, beta, beta2)?;
+            mode.normalise(model);
+            return Ok(mode);
+        }
+        let mut mode = Self::exponential_basis(model, spin_rad_s, w, beta, beta2)?;
+        mode.normalise(model);
+        Ok(mode)
+    }
+
+    /// The mode in the bounded exponential basis (any $\beta_1 L$ not too small).
+    fn exponential_basis(
+        model: &Model,
+        spin_rad_s: f64,
+        w: f64,
+        beta: f64,
+        beta2: f64,
+    ) -> Result<Self, PdeError> {
+        let omega_rad_s = w;
+        let b = &model.beam;
         let l = b.length_m;
         let (x, y) = (beta * l, beta2 * l);
         let (s, c) = x.sin_cos();
@@ -129,7 +226,12 @@ impl ModeShape {
         for k in 0..5 {
             a[(k, 4)] *= col_scale;
         }
-        let svd = a.svd(false, true);
+        let svd =
+            a.try_svd(false, true, f64::EPSILON, 10_000)
+                .ok_or(PdeError::NotAnEigenvalue {
+                    omega_rad_s,
+                    ratio: f64::NAN,
+                })?;
         let sv = svd.singular_values;
         let mut order: Vec<usize> = (0..5).collect();
         order.sort_by(|&p, &q| sv[p].total_cmp(&sv[q]));
@@ -139,6 +241,7 @@ impl ModeShape {
         }
         let vt = svd.v_t.expect("requested");
         let mut v: Vector5<Complex64> = vt.row(order[0]).transpose().map(|z| z.conj());
+        refine_subdominant(&a, v.as_mut_slice(), 4);
         v[4] *= col_scale;
         // Phase: make the bending part real; then g = i a5 is real.
         let (kmax, amax) =
@@ -153,7 +256,8 @@ impl ModeShape {
             t.conj() / t.norm()
         };
         let v = v.map(|z| z * phase);
-        let mut mode = ModeShape {
+        Ok(ModeShape {
+            basis: Basis::Exponential,
             omega: w,
             spin: spin_rad_s,
             beta1: beta,
@@ -161,9 +265,106 @@ impl ModeShape {
             length: l,
             bending: [v[0].re, v[1].re, v[2].re, v[3].re],
             torsion: (Complex64::new(0.0, 1.0) * v[4]).re,
+        })
+    }
+
+    /// The mode in the free-end basis for small $\beta_1 L$: the three tip conditions in
+    /// $(A, B, C)$, each divided analytically by its leading power of $\omega$ (moment and
+    /// shear by $EI_1x^4$, torque by $\omega^2$, using $\omega^2 = EI_1x^4/(mL^4)$), so that no
+    /// entry underflows even at $\omega \sim 10^{-300}$ rad/s.
+    fn free_end_basis(
+        model: &Model,
+        spin_rad_s: f64,
+        w: f64,
+        beta: f64,
+        beta2: f64,
+    ) -> Result<Self, PdeError> {
+        let b = &model.beam;
+        let r = &model.rotor;
+        let l = b.length_m;
+        let m = b.mass_per_length_kg_m;
+        let ml4 = m * l.powi(4);
+        let (x, y) = (beta * l, beta2 * l);
+        let (sa, sb, sc) = reduced_hyperbolic(x);
+        let cc = 0.5 * (x.cos() + x.cosh());
+        let hw = r.spin_inertia_kg_m2 * spin_rad_s / w;
+        let (sy, cy) = y.sin_cos();
+        let sinc = if y > 1e-4 { sy / y } else { 1.0 - y * y / 6.0 };
+        let t = b.polar_inertia_per_length_kg_m * l * sinc + r.transverse_inertia_kg_m2 * cy;
+        let x4 = x.powi(4);
+        let it = r.transverse_inertia_kg_m2;
+        let re = |v: f64| Complex64::new(v, 0.0);
+        let im = |v: f64| Complex64::new(0.0, v);
+        let mut a = Matrix3::new(
+            re(sa / (2.0 * l) - it * cc / ml4),
+            re(sb / (2.0 * l * l) - it * x4 * sa / (2.0 * ml4 * l)),
+            im(hw * cy / ml4),
+            re(sb / (2.0 * l * l) + r.mass_kg * l * sc / (2.0 * ml4)),
+            re(sc / (2.0 * l.powi(3)) + r.mass_kg * cc / ml4),
+            re(0.0),
+            im(-hw * cc),
+            im(-hw * x4 * sa / (2.0 * l)),
+            re(-t),
+        );
+        // Equilibrate rows by the size of their terms, and the torsion column likewise.
+        let row_scale = [
+            sa / (2.0 * l) + it * cc / ml4 + hw.abs() * cy.abs() / ml4,
+            sb / (2.0 * l * l) + r.mass_kg * l * sc / (2.0 * ml4) + sc / (2.0 * l.powi(3)),
+            hw.abs() * cc + b.polar_inertia_per_length_kg_m * l * sinc.abs() + it * cy.abs(),
+        ];
+        for (k, s) in row_scale.iter().enumerate() {
+            for c in 0..3 {
+                a[(k, c)] /= *s;
+            }
+        }
+        let col = (hw.abs() * cy.abs() / ml4 / row_scale[0])
+            .max((b.polar_inertia_per_length_kg_m * l * sinc.abs() + it * cy.abs()) / row_scale[2]);
+        let col = if col > 0.0 { 1.0 / col } else { 1.0 };
+        for k in 0..3 {
+            a[(k, 2)] *= col;
+        }
+        let svd =
+            a.try_svd(false, true, f64::EPSILON, 10_000)
+                .ok_or(PdeError::NotAnEigenvalue {
+                    omega_rad_s: w,
+                    ratio: f64::NAN,
+                })?;
+        let sv = svd.singular_values;
+        let mut order = [0usize, 1, 2];
+        order.sort_by(|&p, &q| sv[p].total_cmp(&sv[q]));
+        let ratio = sv[order[0]] / sv[order[1]];
+        if ratio.is_nan() || ratio >= 1e-5 {
+            return Err(PdeError::NotAnEigenvalue {
+                omega_rad_s: w,
+                ratio,
+            });
+        }
+        let vt = svd.v_t.expect("requested");
+        let mut v = vt.row(order[0]).transpose().map(|z| z.conj());
+        refine_subdominant(&a, v.as_mut_slice(), 2);
+        v[2] *= col;
+        let big = if v[0].norm() >= v[1].norm() {
+            v[0]
+        } else {
+            v[1]
         };
-        mode.normalise(model);
-        Ok(mode)
+        let phase = if big.norm() > 1e-12 * v[2].norm() {
+            big.conj() / big.norm()
+        } else {
+            let t = Complex64::new(0.0, 1.0) * v[2];
+            t.conj() / t.norm()
+        };
+        let v = v.map(|z| z * phase);
+        Ok(ModeShape {
+            basis: Basis::FreeEnd,
+            omega: w,
+            spin: spin_rad_s,
+            beta1: beta,
+            beta2,
+            length: l,
+            bending: [v[0].re, v[1].re, 0.0, 0.0],
+            torsion: (Complex64::new(0.0, 1.0) * v[2]).re,
+        })
     }
 
     fn normalise(&mut self, model: &Model) {
@@ -235,17 +436,35 @@ impl ModeShape {
 
     fn basis(&self, z: f64, derivative: u32) -> f64 {
         let b = self.beta1;
-        let (s, c) = (b * z).sin_cos();
-        let e0 = (-b * z).exp();
-        let el = (-b * (self.length - z)).exp();
-        let [a1, a2, a3, a4] = self.bending;
-        let v = match derivative % 4 {
-            0 => a1 * c + a2 * s + a3 * e0 + a4 * el,
-            1 => -a1 * s + a2 * c - a3 * e0 + a4 * el,
-            2 => -a1 * c - a2 * s + a3 * e0 + a4 * el,
-            _ => a1 * s - a2 * c - a3 * e0 + a4 * el,
-        };
-        v * b.powi(derivative as i32)
+        match self.basis {
+            Basis::Exponential => {
+                let (s, c) = (b * z).sin_cos();
+                let e0 = (-b * z).exp();
+                let el = (-b * (self.length - z)).exp();
+                let [a1, a2, a3, a4] = self.bending;
+                let v = match derivative % 4 {
+                    0 => a1 * c + a2 * s + a3 * e0 + a4 * el,
+                    1 => -a1 * s + a2 * c - a3 * e0 + a4 * el,
+                    2 => -a1 * c - a2 * s + a3 * e0 + a4 * el,
+                    _ => a1 * s - a2 * c - a3 * e0 + a4 * el,
+                };
+                v * b.powi(derivative as i32)
+            }
+            Basis::FreeEnd => {
+                let [a, bb, _, _] = self.bending;
+                let u = b * z;
+                let (sa, sb, sc) = reduced_hyperbolic(u);
+                let cc = 0.5 * (u.cos() + u.cosh());
+                // phi_A = z S_c/2, phi_B = (cos + cosh)/2 and their derivatives, each written
+                // with the reduced functions (u^3 S_a = sinh - sin, u^2 S_b = cosh - cos).
+                match derivative {
+                    0 => a * 0.5 * z * sc + bb * cc,
+                    1 => a * cc + bb * 0.5 * b * u.powi(3) * sa,
+                    2 => a * 0.5 * b * u.powi(3) * sa + bb * 0.5 * b * b * u * u * sb,
+                    _ => a * 0.5 * b * b * u * u * sb + bb * 0.5 * b.powi(3) * u * sc,
+                }
+            }
+        }
     }
 
     /// In-plane bending shape $f(z)$ [m] (eq. 5.64).
@@ -346,5 +565,64 @@ impl ModeShape {
         let g = w * model.rotor.spin_inertia_kg_m2 * spin_rad_s;
         let r2 = g * beta * ((c + ch) + r1 * (sh - s)) / t;
         (r1, r2)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The two bases are independent evaluations of the same mode: where both are well
+    /// conditioned (1 < beta L < 8) they must give the same normalised shape.
+    #[test]
+    fn free_end_and_exponential_bases_agree() {
+        let model = Model::thesis();
+        let ch = crate::Characteristic::new(&model, 1000.0).unwrap();
+        // Thesis model at 1000 rad/s: modes 1-4 (beta L from 2.0 to 7.6), from a fine scan.
+        let mut roots = Vec::new();
+        let mut prev = ch.evaluate(0.5);
+        for i in 1..=20_000 {
+            let w = 0.5 + 40.0 * f64::from(i) / 20_000.0;
+            let s = ch.evaluate(w);
+            if s.count > prev.count {
+                let (mut a, mut b) = (prev.omega_rad_s, w);
+                for _ in 0..100 {
+                    let m = 0.5 * (a + b);
+                    if ch.evaluate(m).count > prev.count {
+                        b = m
+                    } else {
+                        a = m
+                    }
+                }
+                roots.push(0.5 * (a + b));
+            }
+            prev = s;
+        }
+        assert!(roots.len() >= 4);
+        let b = &model.beam;
+        for &w in &roots[..4] {
+            let beta = (b.mass_per_length_kg_m * w * w / b.ei_in_plane_n_m2).powf(0.25);
+            let beta2 = w * (b.polar_inertia_per_length_kg_m / b.gj_n_m2).sqrt();
+            let mut p = ModeShape::free_end_basis(&model, 1000.0, w, beta, beta2).unwrap();
+            let mut q = ModeShape::exponential_basis(&model, 1000.0, w, beta, beta2).unwrap();
+            p.normalise(&model);
+            q.normalise(&model);
+            for k in 0..=10 {
+                let z = f64::from(k);
+                for d in 0..4 {
+                    let (u, v) = (p.basis(z, d), q.basis(z, d));
+                    let scale = (0..=10)
+                        .map(|j| q.basis(f64::from(j), d).abs())
+                        .fold(0.0, f64::max);
+                    assert!(
+                        (u - v).abs() < 1e-9 * scale,
+                        "w {w} z {z} d {d}: {u} vs {v}"
+                    );
+                }
+                assert!(
+                    (p.torsion(z) - q.torsion(z)).abs() < 1e-9 * q.torsion(0.0).abs().max(1e-9)
+                );
+            }
+        }
     }
 }
