@@ -1,6 +1,8 @@
 //! The `gyrobeam` command line: a thin layer over the `gyrobeam` library.
 #![deny(clippy::float_cmp)]
 
+mod cli_figures;
+
 use std::io::{IsTerminal, Write};
 use std::process::ExitCode;
 use std::sync::atomic::{AtomicUsize, Ordering};
@@ -66,6 +68,8 @@ enum Command {
         #[arg(long)]
         out: Option<String>,
     },
+    /// Regenerate the thesis' figures as SVG and PNG.
+    Figures(cli_figures::FiguresArgs),
     /// Print a model file.
     Model {
         /// Print the thesis' section 5.4 model (the default model).
@@ -273,6 +277,7 @@ fn run(cli: Cli) -> Result<(), Failure> {
             let report = gyrobeam::modes_report(&model, spin, modes as usize, points as usize)?;
             emit(&out, &modes_text(&report, format))
         }
+        Command::Figures(args) => cli_figures::run(args),
         Command::Model { default, config } => {
             let model = if default || config.is_none() {
                 Model::thesis()

@@ -1,0 +1,234 @@
+//! The plain-data description of a figure: panels of series and shapes in data coordinates.
+//!
+//! Everything here is owned data (`String`, `Vec<f64>`), so any crate can describe a figure
+//! without depending on plotters: the finite-element crate's results (Chapter 6) become
+//! [`Series`] of body positions or time histories and are drawn by the same renderer.
+
+use crate::style::{Colour, Dash, Marker};
+
+/// A figure: one or more panels on a grid, rendered to SVG and PNG by [`crate::render`].
+#[derive(Debug, Clone, PartialEq)]
+pub struct Figure {
+    /// File stem, e.g. `"fig5_3"` (the files are `fig5_3.svg`, `fig5_3.png`).
+    pub name: String,
+    /// Title drawn across the top.
+    pub title: String,
+    /// Width of the image [px] (SVG user units and PNG pixels alike).
+    pub width_px: u32,
+    /// Height of the image [px].
+    pub height_px: u32,
+    /// Panel grid `(rows, columns)`; panels fill it row by row.
+    pub grid: (usize, usize),
+    /// The panels, at most `rows * columns`.
+    pub panels: Vec<Panel>,
+}
+
+/// One set of axes with its series, shapes and legend.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Panel {
+    /// Title above the panel (may be empty).
+    pub title: String,
+    /// Horizontal axis.
+    pub x_axis: Axis,
+    /// Vertical axis.
+    pub y_axis: Axis,
+    /// Data series, drawn in order.
+    pub series: Vec<Series>,
+    /// Annotations (arrows, text, schematic shapes), drawn after the series.
+    pub shapes: Vec<Shape>,
+    /// Scale both axes equally (one data unit is as long across as up), widening the range
+    /// of whichever axis has room to spare. Needed for ellipses and drawings.
+    pub equal_aspect: bool,
+    /// Where the legend goes; [`LegendPosition::None`] hides it. Only series with a label
+    /// appear in it.
+    pub legend: LegendPosition,
+}
+
+/// An axis: its title (with unit) and range.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Axis {
+    /// Axis title including the unit, e.g. `"spin rate Ω [rad/s]"`.
+    pub label: String,
+    /// Fixed range `(min, max)`; `None` fits the data with a small margin.
+    pub range: Option<(f64, f64)>,
+    /// Draw tick labels and the axis title (false for schematic panels).
+    pub visible: bool,
+}
+
+impl Axis {
+    /// A visible axis fitted to the data.
+    pub fn auto(label: impl Into<String>) -> Self {
+        Axis {
+            label: label.into(),
+            range: None,
+            visible: true,
+        }
+    }
+
+    /// A visible axis with a fixed range.
+    pub fn fixed(label: impl Into<String>, min: f64, max: f64) -> Self {
+        Axis {
+            label: label.into(),
+            range: Some((min, max)),
+            visible: true,
+        }
+    }
+
+    /// A hidden axis (no ticks, no title) with a fixed range.
+    pub fn hidden(min: f64, max: f64) -> Self {
+        Axis {
+            label: String::new(),
+            range: Some((min, max)),
+            visible: false,
+        }
+    }
+}
+
+/// A data series: `x_data[i]`, `y_data[i]` joined in order.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Series {
+    /// Legend text; `None` keeps the series out of the legend.
+    pub label: Option<String>,
+    /// Abscissae.
+    pub x_data: Vec<f64>,
+    /// Ordinates, as many as `x_data`.
+    pub y_data: Vec<f64>,
+    /// How it is drawn.
+    pub style: SeriesStyle,
+}
+
+/// Colour, line and marker of a series.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct SeriesStyle {
+    /// Colour.
+    pub colour: Colour,
+    /// Line pattern; `None` draws markers only.
+    pub dash: Option<Dash>,
+    /// Line width [px].
+    pub width_px: u32,
+    /// Marker at every point, if any.
+    pub marker: Option<Marker>,
+}
+
+impl SeriesStyle {
+    /// A line of the given colour and pattern, 3 px wide, no markers.
+    pub fn line(colour: Colour, dash: Dash) -> Self {
+        SeriesStyle {
+            colour,
+            dash: Some(dash),
+            width_px: 3,
+            marker: None,
+        }
+    }
+
+    /// Markers only.
+    pub fn markers(colour: Colour, marker: Marker) -> Self {
+        SeriesStyle {
+            colour,
+            dash: None,
+            width_px: 2,
+            marker: Some(marker),
+        }
+    }
+}
+
+/// Where a panel's legend is drawn.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum LegendPosition {
+    /// No legend.
+    None,
+    /// Inside the plot, upper left.
+    UpperLeft,
+    /// Inside the plot, upper right.
+    UpperRight,
+    /// Inside the plot, lower left.
+    LowerLeft,
+    /// Inside the plot, lower right.
+    LowerRight,
+}
+
+/// Horizontal anchoring of a text shape relative to its position.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Anchor {
+    /// Text starts at the position.
+    Left,
+    /// Text is centred on the position.
+    Centre,
+    /// Text ends at the position.
+    Right,
+}
+
+/// An annotation in data coordinates.
+#[derive(Debug, Clone, PartialEq)]
+pub enum Shape {
+    /// A straight arrow from `from` to `to` with a head of fixed pixel size at `to`.
+    Arrow {
+        /// Tail `(x, y)`.
+        from: (f64, f64),
+        /// Head `(x, y)`.
+        to: (f64, f64),
+        /// Colour.
+        colour: Colour,
+        /// Shaft width [px].
+        width_px: u32,
+    },
+    /// An arrowhead only, at `at`, pointing along `direction` (a data-space vector).
+    Arrowhead {
+        /// Tip of the head `(x, y)`.
+        at: (f64, f64),
+        /// Direction of travel `(dx, dy)` in data units.
+        direction: (f64, f64),
+        /// Colour.
+        colour: Colour,
+        /// Length of the head [px].
+        size_px: u32,
+    },
+    /// Text at a point, optionally shifted by a pixel offset.
+    Text {
+        /// The text.
+        text: String,
+        /// Anchor point `(x, y)`.
+        at: (f64, f64),
+        /// Pixel offset `(right, down)` from the anchor.
+        offset_px: (i32, i32),
+        /// Horizontal anchoring.
+        anchor: Anchor,
+        /// Font size [px].
+        size_px: u32,
+        /// Colour.
+        colour: Colour,
+    },
+    /// An axis-aligned rectangle between two corners.
+    Rectangle {
+        /// One corner `(x, y)`.
+        corner_a: (f64, f64),
+        /// The opposite corner `(x, y)`.
+        corner_b: (f64, f64),
+        /// Fill colour, if filled.
+        fill: Option<Colour>,
+        /// Outline colour.
+        outline: Colour,
+    },
+    /// A polyline (closed if the last point repeats the first).
+    Polyline {
+        /// Vertices `(x, y)`.
+        points: Vec<(f64, f64)>,
+        /// Colour.
+        colour: Colour,
+        /// Pattern.
+        dash: Dash,
+        /// Width [px].
+        width_px: u32,
+    },
+    /// A circle of fixed pixel radius (a point marker, a node, "out of the page" symbol).
+    Dot {
+        /// Centre `(x, y)`.
+        at: (f64, f64),
+        /// Radius [px].
+        radius_px: u32,
+        /// Colour.
+        colour: Colour,
+        /// Filled or outline only.
+        filled: bool,
+    },
+}

@@ -1,0 +1,103 @@
+//! The one visual style of every figure: palette, line patterns, markers, font sizes.
+//!
+//! Colours are the Okabe-Ito colour-blind-safe palette (Okabe & Ito, *Color Universal
+//! Design*, 2008), without its yellow, which is unreadable on white. Anything that carries
+//! meaning (forward against backward whirl, closed form against finite elements) is also
+//! told apart by line pattern or marker, so the figures read in grey-scale too.
+
+/// An sRGB colour.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct Colour {
+    /// Red 0..=255.
+    pub r: u8,
+    /// Green 0..=255.
+    pub g: u8,
+    /// Blue 0..=255.
+    pub b: u8,
+}
+
+impl Colour {
+    /// A colour from its components.
+    pub const fn rgb(r: u8, g: u8, b: u8) -> Self {
+        Colour { r, g, b }
+    }
+}
+
+/// Black.
+pub const BLACK: Colour = Colour::rgb(0, 0, 0);
+/// Mid grey, for guides and schematic parts.
+pub const GREY: Colour = Colour::rgb(120, 120, 120);
+/// Light grey, for the grid.
+pub const LIGHT_GREY: Colour = Colour::rgb(225, 225, 225);
+/// White.
+pub const WHITE: Colour = Colour::rgb(255, 255, 255);
+
+/// The Okabe-Ito palette less yellow, in the order series use it.
+pub const PALETTE: [Colour; 7] = [
+    Colour::rgb(0, 114, 178),   // blue
+    Colour::rgb(213, 94, 0),    // vermillion
+    Colour::rgb(0, 158, 115),   // bluish green
+    Colour::rgb(204, 121, 167), // reddish purple
+    Colour::rgb(230, 159, 0),   // orange
+    Colour::rgb(86, 180, 233),  // sky blue
+    Colour::rgb(0, 0, 0),       // black
+];
+
+/// The `i`-th palette colour (cycling).
+pub fn palette(i: usize) -> Colour {
+    PALETTE[i % PALETTE.len()]
+}
+
+/// A line pattern.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Dash {
+    /// Continuous.
+    Solid,
+    /// Long dashes (backward whirl in every figure).
+    Dashed,
+    /// Dots.
+    Dotted,
+}
+
+impl Dash {
+    /// `(dash, gap)` lengths [px] of the pattern, `None` for a solid line.
+    pub fn pattern_px(self) -> Option<(u32, u32)> {
+        match self {
+            Dash::Solid => None,
+            Dash::Dashed => Some((14, 8)),
+            Dash::Dotted => Some((3, 6)),
+        }
+    }
+}
+
+/// A point marker.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Marker {
+    /// Filled circle.
+    Circle,
+    /// Hollow circle.
+    HollowCircle,
+    /// Filled triangle, point up.
+    Triangle,
+    /// Filled square.
+    Square,
+    /// Filled diamond.
+    Diamond,
+}
+
+/// Font family name the embedded DejaVu Sans is registered under.
+pub const FONT_FAMILY: &str = "sans-serif";
+/// Figure title size [px].
+pub const TITLE_PX: u32 = 28;
+/// Panel title size [px].
+pub const PANEL_TITLE_PX: u32 = 22;
+/// Axis title size [px].
+pub const AXIS_TITLE_PX: u32 = 22;
+/// Tick label size [px].
+pub const TICK_PX: u32 = 18;
+/// Legend text size [px].
+pub const LEGEND_PX: u32 = 18;
+/// Annotation text size [px].
+pub const NOTE_PX: u32 = 18;
+/// Marker radius [px].
+pub const MARKER_PX: u32 = 6;

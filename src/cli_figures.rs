@@ -1,0 +1,95 @@
+//! `gyrobeam figures`: regenerates the thesis' figures as SVG and PNG (crate gyrobeam-plot).
+
+use std::path::Path;
+use std::time::Instant;
+
+use gyrobeam_plot::{render, thesis, FigureId, Format, PlotError};
+
+use super::{load_model, Failure};
+
+/// Arguments of `gyrobeam figures`.
+#[derive(clap::Args, Debug)]
+pub struct FiguresArgs {
+    /// Directory to write into (created if absent).
+    #[arg(long, default_value = "figures")]
+    out: String,
+    /// Comma-separated formats: svg, png.
+    #[arg(long, default_value = "svg,png")]
+    format: String,
+    /// Comma-separated figure names (e.g. fig5_3,fig5_10,campbell); all available if absent.
+    #[arg(long)]
+    only: Option<String>,
+    /// Model file (JSON); the thesis' model if absent.
+    #[arg(long)]
+    config: Option<String>,
+    /// Also write the numbers behind each figure as NAME.csv beside it.
+    #[arg(long)]
+    data: bool,
+}
+
+fn parse_list<T>(
+    flag: &str,
+    text: &str,
+    parse: impl Fn(&str) -> Result<T, PlotError>,
+) -> Result<Vec<T>, Failure>
+where
+    T: PartialEq,
+{
+    let mut out = Vec::new();
+    for item in text.split(',').map(str::trim).filter(|s| !s.is_empty()) {
+        let v = parse(item).map_err(|e| Failure(format!("{flag}: {e}")))?;
+        if !out.contains(&v) {
+            out.push(v);
+        }
+    }
+    if out.is_empty() {
+        return Err(Failure(format!("{flag}: empty list")));
+    }
+    Ok(out)
+}
+
+/// Runs `gyrobeam figures`.
+pub fn run(args: FiguresArgs) -> Result<(), Failure> {
+    let start = Instant::now();
+    let formats = parse_list("--format", &args.format, Format::parse)?;
+    let figures = match &args.only {
+        None => FigureId::available(),
+        Some(list) => parse_list("--only", list, |name| {
+            let id = FigureId::parse(name)?;
+            match id.needs() {
+                Some(needs) => Err(PlotError::Unavailable {
+                    name: id.name(),
+                    needs,
+                }),
+                None => Ok(id),
+            }
+        })?,
+    };
+    let model = load_model(&args.config)?;
+    let dir = Path::new(&args.out);
+    std::fs::create_dir_all(dir).map_err(|e| Failure(format!("--out {}: {e}", args.out)))?;
+    let out_err = |e: PlotError| match e {
+        PlotError::Io { path, message } => Failure(format!("--out {path}: {message}")),
+        other => Failure(other.to_string()),
+    };
+    let mut files = 0;
+    for id in &figures {
+        let built = thesis::build(*id, &model)?;
+        let mut written = render::write_figure(&built.figure, dir, &formats).map_err(out_err)?;
+        if args.data {
+            let path = dir.join(format!("{}.csv", built.figure.name));
+            std::fs::write(&path, &built.csv)
+                .map_err(|e| Failure(format!("--out {}: {e}", path.display())))?;
+            written.push(path);
+        }
+        files += written.len();
+        let names: Vec<String> = written.iter().map(|p| p.display().to_string()).collect();
+        println!("{}: {}", id.name(), names.join(" "));
+    }
+    println!(
+        "{} figures, {files} files in {:.2} s",
+        figures.len(),
+        start.elapsed().as_secs_f64()
+    );
+    Ok(())
+}
