@@ -533,6 +533,12 @@ pub fn mode_shape_figure(name: &str, thesis_figure: &str, data: &ModeShapeData) 
         let span = (hi - lo).max(1e-12);
         let y_axis = Axis::fixed(ylabel, lo - 0.1 * span, hi + 0.32 * span);
         let tip = values.last().copied().unwrap_or(0.0);
+        // Label the rotor on the side of the tip away from the curve just before it.
+        let before = values
+            .get(values.len().saturating_sub(1 + values.len() / 12))
+            .copied()
+            .unwrap_or(tip);
+        let label_dy = if before > tip { 20 } else { -20 };
         panels.push(Panel {
             title: title.into(),
             x_axis: Axis::fixed("position along the beam z [m]", 0.0, l),
@@ -545,7 +551,7 @@ pub fn mode_shape_figure(name: &str, thesis_figure: &str, data: &ModeShapeData) 
                     colour: BLACK,
                     filled: true,
                 },
-                text("rotor", (l, tip), (-14, -18), Anchor::Right),
+                text("rotor", (l, tip), (-14, label_dy), Anchor::Right),
             ],
             equal_aspect: false,
             legend: if data.fe_bodies.is_some() {
