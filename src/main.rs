@@ -10,6 +10,8 @@ use gyrobeam::campbell::SpinSpec;
 use gyrobeam::pde::Model;
 use gyrobeam::{CampbellReport, ModesReport};
 
+mod cli_frames;
+
 /// Vibration of a free-free beam with a spinning tip rotor (Canavin 1976).
 #[derive(Parser, Debug)]
 #[command(name = "gyrobeam", version, about)]
@@ -75,6 +77,8 @@ enum Command {
         #[arg(long, conflicts_with = "default")]
         config: Option<String>,
     },
+    /// Floating reference frames of a deformable body (thesis ch. 2-3).
+    Frames(cli_frames::FramesArgs),
 }
 
 fn parse_spin(s: &str) -> Result<SpinSpec, String> {
@@ -281,6 +285,7 @@ fn run(cli: Cli) -> Result<(), Failure> {
             };
             emit(&None, &(model.to_json_pretty() + "\n"))
         }
+        Command::Frames(args) => cli_frames::run(args),
     }
 }
 
