@@ -11,6 +11,7 @@ use gyrobeam::pde::Model;
 use gyrobeam::{CampbellReport, ModesReport};
 
 mod cli_frames;
+mod cli_outofplane;
 
 /// Vibration of a free-free beam with a spinning tip rotor (Canavin 1976).
 #[derive(Parser, Debug)]
@@ -79,6 +80,8 @@ enum Command {
     },
     /// Floating reference frames of a deformable body (thesis ch. 2-3).
     Frames(cli_frames::FramesArgs),
+    /// Out-of-plane bending under a rotor spin-rate change (thesis section 5.3).
+    Outofplane(cli_outofplane::OutofplaneArgs),
 }
 
 fn parse_spin(s: &str) -> Result<SpinSpec, String> {
@@ -286,6 +289,7 @@ fn run(cli: Cli) -> Result<(), Failure> {
             emit(&None, &(model.to_json_pretty() + "\n"))
         }
         Command::Frames(args) => cli_frames::run(args),
+        Command::Outofplane(args) => cli_outofplane::run(args),
     }
 }
 

@@ -20,6 +20,11 @@
 //! converging choice. The thesis' $S = z^2/(2EI)$ on $[L-\varepsilon, L]$ (eq. 5.31) is
 //! discontinuous at $L-\varepsilon$ (a jump of $(L-\varepsilon)^2/2EI$), which is the
 //! "spatial continuity" worry voiced after eq. 5.39.
+//!
+//! Caveat (measured): right after a jump of $\dot\Omega$ the exact $u_2$ is continuous
+//! in time, but the $S$ term jumps by $\Delta T\,(S - \sum c_n g_n)$, the static residual
+//! the missing high modes would cancel; the $S$ term helps only once those modes have
+//! had time to matter (beyond a few periods of the $N$-th mode).
 
 use serde::Serialize;
 
