@@ -218,7 +218,7 @@ pub(crate) fn run(a: OutofplaneArgs) -> Result<(), Failure> {
         }
         Format::Table => {
             let mut s = format!(
-                "{kind:?} model, {} deformational modes; structure rate at t_end {:.6e} rad/s (expected -I_S dOmega/(J + I_S) = {:.6e})\n",
+                "{kind:?} model, {} deformational modes; structure rate at t_end {:.6e} rad/s (expected -I_S dOmega/(J + tip inertia) = {:.6e}; simplified: no tip inertia)\n",
                 a.modes, h.structure_rate_rad_s[n - 1], expected
             );
             s.push_str(&format!(
