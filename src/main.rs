@@ -12,6 +12,9 @@ use gyrobeam::campbell::SpinSpec;
 use gyrobeam::pde::Model;
 use gyrobeam::{CampbellReport, ModesReport};
 
+mod cli_frames;
+mod cli_outofplane;
+
 /// Vibration of a free-free beam with a spinning tip rotor (Canavin 1976).
 #[derive(Parser, Debug)]
 #[command(name = "gyrobeam", version, about)]
@@ -79,6 +82,10 @@ enum Command {
         #[arg(long, conflicts_with = "default")]
         config: Option<String>,
     },
+    /// Floating reference frames of a deformable body (thesis ch. 2-3).
+    Frames(cli_frames::FramesArgs),
+    /// Out-of-plane bending under a rotor spin-rate change (thesis section 5.3).
+    Outofplane(cli_outofplane::OutofplaneArgs),
 }
 
 fn parse_spin(s: &str) -> Result<SpinSpec, String> {
@@ -295,6 +302,8 @@ fn run(cli: Cli) -> Result<(), Failure> {
             };
             emit(&None, &(model.to_json_pretty() + "\n"))
         }
+        Command::Frames(args) => cli_frames::run(args),
+        Command::Outofplane(args) => cli_outofplane::run(args),
     }
 }
 
