@@ -1,0 +1,35 @@
+//! # gyrobeam-fe: finite-element models of Canavin (1976), chapters 4 and 6
+//!
+//! * [`lumped`]: the thesis' chain of rigid bodies joined by massless beams (section 6.2),
+//!   with its compatibility matrices and both stiffness constructions.
+//! * [`consistent`]: Hermite-cubic elements with consistent mass, rotor at $z = L$, which
+//!   converge to the closed form of `gyrobeam_pde`.
+//! * [`frozen`]: frozen-rotor real modes, rigid modes, system inertia.
+//! * [`spinning`]: the spinning eigenproblem on the frozen modes (full or truncated),
+//!   complex modes and whirl; [`full`]: the same in physical coordinates, banded.
+//!
+//! Conventions are those of `gyrobeam_pde`: $u_1$ along the rotor axis $\hat b_1$, spin
+//! $\Omega > 0$ right-handed about $+\hat b_1$, $e^{+i\omega t}$, mode 1 the nutation branch.
+#![warn(missing_docs)]
+#![deny(clippy::float_cmp)]
+// Index loops mirror the matrix formulas (band offsets, element maps).
+#![allow(clippy::needless_range_loop)]
+
+pub mod consistent;
+pub mod convergence;
+pub mod element;
+mod error;
+pub mod frozen;
+pub mod full;
+pub mod lumped;
+pub mod roots;
+pub mod spinning;
+pub mod structure;
+
+pub use consistent::consistent_model;
+pub use error::FeError;
+pub use frozen::{FrozenModes, RealModes};
+pub use full::BandedGyroscopicModel;
+pub use lumped::lumped_model;
+pub use spinning::{GyroscopicModalModel, Keep, SpinningMode};
+pub use structure::{Discretisation, MatrixPair, StructuralModel};

@@ -1,0 +1,112 @@
+//! The frozen-rotor structural matrices common to both discretisations.
+//!
+//! With the rotor not spinning, in-plane bending ($u_1$) and torsion ($\psi$) decouple,
+//! so a [`StructuralModel`] holds two symmetric pairs $(M, K)$ and the indices of the rotor
+//! degrees of freedom through which the spin couples them (chapter 4, eq. 4.42):
+//! the gyroscopic matrix is $G = I_S\Omega\,(e_\theta e_\psi^T - e_\psi e_\theta^T)$, see
+//! [`crate::spinning`].
+
+use nalgebra::{DMatrix, DVector};
+
+/// Which discretisation produced a [`StructuralModel`].
+#[derive(Debug, Clone, Copy, PartialEq, Eq, serde::Serialize)]
+#[serde(rename_all = "snake_case")]
+pub enum Discretisation {
+    /// Hermite-cubic elements with consistent mass, rotor at $z = L$ ([`crate::consistent`]).
+    Consistent {
+        /// Number of elements.
+        elements: usize,
+    },
+    /// The thesis' chapter-6 chain of rigid bodies ([`crate::lumped`]).
+    Lumped {
+        /// Number of bodies.
+        bodies: usize,
+    },
+}
+
+/// A symmetric mass/stiffness pair.
+#[derive(Debug, Clone, PartialEq)]
+pub struct MatrixPair {
+    /// Mass matrix $M$ (kg, kg m, kg m^2 entries by degree of freedom).
+    pub mass: DMatrix<f64>,
+    /// Stiffness matrix $K$.
+    pub stiffness: DMatrix<f64>,
+}
+
+/// Frozen-rotor matrices of one discretisation, plus the maps from the generalised
+/// coordinates to physical quantities.
+#[derive(Debug, Clone, PartialEq)]
+pub struct StructuralModel {
+    /// The continuum model discretised.
+    pub model: gyrobeam_pde::Model,
+    /// Which discretisation.
+    pub discretisation: Discretisation,
+    /// In-plane bending.
+    pub bending: MatrixPair,
+    /// Torsion.
+    pub torsion: MatrixPair,
+    /// Index of the rotor's bending rotation $\theta_2 = u_1'$ in the bending coordinates.
+    pub tip_slope_dof: usize,
+    /// Index of the rotor's twist $\psi$ in the torsion coordinates.
+    pub tip_twist_dof: usize,
+    /// Axial stations $z_k$ [m] where displacements are reported (nodes or body centres).
+    pub stations_m: Vec<f64>,
+    /// `displacement_map * q` gives $u_1$ [m] at the stations.
+    pub displacement_map: DMatrix<f64>,
+    /// `slope_map * q` gives $u_1'$ (or the body rotation $\beta_2$) [rad] at the stations.
+    pub slope_map: DMatrix<f64>,
+    /// `twist_map * q_t` gives $\psi$ [rad] at the stations.
+    pub twist_map: DMatrix<f64>,
+    /// Rigid bending translation ($u_1 = 1$ m everywhere) in bending coordinates.
+    pub rigid_translation: DVector<f64>,
+    /// Rigid bending rotation about $z = 0$ ($u_1 = z$, slope 1 rad) in bending coordinates.
+    pub rigid_rotation: DVector<f64>,
+    /// Rigid twist ($\psi = 1$ rad) in torsion coordinates.
+    pub rigid_twist: DVector<f64>,
+    /// Axial position of the rotor [m] ($L$ for the consistent model, the last body's
+    /// centre for the lumped one).
+    pub rotor_position_m: f64,
+}
+
+impl StructuralModel {
+    /// Number of bending coordinates.
+    pub fn bending_dofs(&self) -> usize {
+        self.bending.mass.nrows()
+    }
+
+    /// Number of torsion coordinates.
+    pub fn torsion_dofs(&self) -> usize {
+        self.torsion.mass.nrows()
+    }
+
+    /// Total mass $m^T M m$ of the rigid translation [kg].
+    pub fn total_mass_kg(&self) -> f64 {
+        quad(&self.bending.mass, &self.rigid_translation)
+    }
+
+    /// Axial centre of mass [m] from the mass matrix.
+    pub fn centre_of_mass_m(&self) -> f64 {
+        let t = &self.rigid_translation;
+        let r = &self.rigid_rotation;
+        (t.transpose() * &self.bending.mass * r)[(0, 0)] / self.total_mass_kg()
+    }
+
+    /// System moments of inertia $(I_1, I_2, I_3)$ [kg m^2] about the centre of mass:
+    /// $I_2$ is the bending rigid rotation $u_1 = z - z_c$ through the mass matrix (so the
+    /// rotor contributes $I_T$), $I_1$ the same rigid rotation in the other plane, where
+    /// the rotor contributes its spin inertia $I_S$ instead, and $I_3$ the rigid twist.
+    pub fn system_inertia_kg_m2(&self) -> [f64; 3] {
+        let zc = self.centre_of_mass_m();
+        let r = &self.rigid_rotation - &self.rigid_translation * zc;
+        let i2 = quad(&self.bending.mass, &r);
+        let rotor = &self.model.rotor;
+        let i1 = i2 - rotor.transverse_inertia_kg_m2 + rotor.spin_inertia_kg_m2;
+        let i3 = quad(&self.torsion.mass, &self.rigid_twist);
+        [i1, i2, i3]
+    }
+}
+
+/// $v^T A v$.
+pub(crate) fn quad(a: &DMatrix<f64>, v: &DVector<f64>) -> f64 {
+    (v.transpose() * a * v)[(0, 0)]
+}

@@ -1,0 +1,182 @@
+//! Integration tests of `gyrobeam-fe` against the closed form (`gyrobeam-campbell`, an
+//! independent method) and the thesis' Table 6.1.
+use gyrobeam::campbell::natural_frequencies;
+use gyrobeam::pde::{Model, Whirl};
+use gyrobeam_fe::convergence::{study, Family};
+use gyrobeam_fe::{
+    consistent_model, lumped_model, BandedGyroscopicModel, FrozenModes, GyroscopicModalModel, Keep,
+};
+
+fn closed_form(model: &Model, spin: f64, n: usize) -> Vec<(f64, Whirl)> {
+    natural_frequencies(model, spin, n)
+        .unwrap()
+        .iter()
+        .map(|f| (f.omega_rad_s, f.whirl))
+        .collect()
+}
+
+/// Issue point 7 acceptance: 200 elements, first 6 modes, spins 10..3000 rad/s, 1e-4
+/// relative against the closed form; whirl labels equal. Both FE solvers (modal with all
+/// modes, banded physical) are checked, and they must agree with each other to 1e-6.
+#[test]
+fn two_hundred_elements_match_the_closed_form_to_1e_4() {
+    let model = Model::thesis();
+    let s = consistent_model(&model, 200).unwrap();
+    let fm = FrozenModes::new(&s).unwrap();
+    let modal = GyroscopicModalModel::new(&fm, model.rotor.spin_inertia_kg_m2, Keep::ALL);
+    let band = BandedGyroscopicModel::new(&model, 200).unwrap();
+    for spin in [10.0, 30.0, 100.0, 300.0, 1000.0, 2000.0, 3000.0] {
+        let cf = closed_form(&model, spin, 6);
+        let m = modal.modes(spin, 6).unwrap();
+        let b = band.frequencies_rad_s(spin, 6).unwrap();
+        for k in 0..6 {
+            let e = (m[k].omega_rad_s - cf[k].0).abs() / cf[k].0;
+            assert!(e < 1e-4, "spin {spin} mode {} modal error {e:e}", k + 1);
+            let eb = (b[k] - cf[k].0).abs() / cf[k].0;
+            assert!(eb < 1e-4, "spin {spin} mode {} banded error {eb:e}", k + 1);
+            assert!((b[k] - m[k].omega_rad_s).abs() < 1e-6 * cf[k].0);
+            assert_eq!(m[k].whirl, cf[k].1, "spin {spin} mode {}", k + 1);
+        }
+    }
+}
+
+/// Negative spin: frequencies even in the spin, whirl labels flipped (closed-form
+/// convention, `gyrobeam-campbell` docs).
+#[test]
+fn negative_spin_flips_whirl_and_keeps_frequencies() {
+    let model = Model::thesis();
+    let s = consistent_model(&model, 40).unwrap();
+    let fm = FrozenModes::new(&s).unwrap();
+    let modal = GyroscopicModalModel::new(&fm, model.rotor.spin_inertia_kg_m2, Keep::ALL);
+    let p = modal.modes(500.0, 5).unwrap();
+    let n = modal.modes(-500.0, 5).unwrap();
+    let cf = closed_form(&model, -500.0, 5);
+    for k in 0..5 {
+        assert!((p[k].omega_rad_s - n[k].omega_rad_s).abs() < 1e-12 * p[k].omega_rad_s);
+        assert_eq!(n[k].whirl, cf[k].1);
+        assert_ne!(n[k].whirl, p[k].whirl);
+    }
+}
+
+/// Issue point 7: observed orders. Hermite cubic bending converges at O(h^4) in the
+/// eigenvalues (energy error O(h^2), squared), torsion at O(h^6); the closed form is the
+/// reference. The lumped chain is at best O(h) here because it moves the rotor to
+/// L - dz, and at 512 it is still far worse than 16 consistent elements.
+#[test]
+fn convergence_orders_against_the_closed_form() {
+    let model = Model::thesis();
+    let sizes = [4, 8, 16, 32, 64, 128, 256, 512];
+    for spin in [10.0, 1000.0, 3000.0] {
+        let cf: Vec<f64> = closed_form(&model, spin, 10).iter().map(|x| x.0).collect();
+        let rows = study(&model, Family::Consistent, &sizes, spin, &cf).unwrap();
+        // On 16 -> 32 -> 64 elements (asymptotic for all ten modes, above rounding), bending-dominated
+        // modes show order ~4 or higher: require every mode's order >= 3.5 where measurable.
+        for row in &rows[3..5] {
+            for (k, p) in row.observed_order.iter().enumerate() {
+                if let Some(p) = p {
+                    assert!(
+                        *p > 3.5,
+                        "spin {spin} size {} mode {} order {p}",
+                        row.size,
+                        k + 1
+                    );
+                }
+            }
+        }
+        let last = rows.last().unwrap();
+        assert!(
+            last.relative_error.iter().all(|e| *e < 1e-6),
+            "{:?}",
+            last.relative_error
+        );
+    }
+}
+
+#[test]
+fn lumped_chain_converges_slowly() {
+    let model = Model::thesis();
+    let cf: Vec<f64> = closed_form(&model, 1000.0, 6).iter().map(|x| x.0).collect();
+    let lumped = study(&model, Family::Lumped, &[15, 30, 60, 120], 1000.0, &cf).unwrap();
+    let consistent = study(&model, Family::Consistent, &[16], 1000.0, &cf).unwrap();
+    let worst = |r: &[f64]| r.iter().cloned().fold(0.0, f64::max);
+    // Even 120 bodies are worse than 16 elements.
+    assert!(worst(&lumped[3].relative_error) > 10.0 * worst(&consistent[0].relative_error));
+    // ... and the error does fall, at first order or better for mode 2.
+    for w in lumped.windows(2) {
+        assert!(w[1].relative_error[1] < w[0].relative_error[1]);
+    }
+}
+
+/// Thesis Table 6.1: natural frequencies [Hz] of the 15-body model.
+const TABLE_6_1_TORSION_HZ: [f64; 14] = [
+    4.880, 9.718, 14.471, 19.091, 23.527, 27.727, 31.641, 35.218, 38.415, 41.190, 43.511, 45.346,
+    46.673, 47.477,
+];
+const TABLE_6_1_BENDING_HZ: [f64; 14] = [
+    0.964, 2.713, 5.427, 9.165, 14.023, 20.138, 27.741, 37.273, 49.649, 66.720, 92.398, 136.712,
+    236.365, 723.839,
+];
+
+/// Issue point 2 acceptance: every Table 6.1 frequency to 0.05 % except at most the
+/// highest bending mode (723.839 Hz printed; that mode is the nearly massless rotation of
+/// the last body, governed by I_T alone and extremely sensitive to it: see the report).
+#[test]
+fn fifteen_bodies_reproduce_table_6_1() {
+    let s = lumped_model(&Model::thesis(), 15).unwrap();
+    let fm = FrozenModes::new(&s).unwrap();
+    let b = fm.bending.elastic_frequencies_hz();
+    let t = fm.torsion.elastic_frequencies_hz();
+    assert_eq!(b.len(), 14);
+    assert_eq!(t.len(), 14);
+    for k in 0..14 {
+        let et = (t[k] - TABLE_6_1_TORSION_HZ[k]).abs() / TABLE_6_1_TORSION_HZ[k];
+        assert!(
+            et < 5e-4,
+            "torsion {k}: {} vs {}",
+            t[k],
+            TABLE_6_1_TORSION_HZ[k]
+        );
+        let eb = (b[k] - TABLE_6_1_BENDING_HZ[k]).abs() / TABLE_6_1_BENDING_HZ[k];
+        if k < 13 {
+            assert!(
+                eb < 5e-4,
+                "bending {k}: {} vs {}",
+                b[k],
+                TABLE_6_1_BENDING_HZ[k]
+            );
+        } else {
+            assert!(
+                eb < 5e-3,
+                "highest bending: {} vs {}",
+                b[k],
+                TABLE_6_1_BENDING_HZ[k]
+            );
+        }
+    }
+    // The Mode Shape Constraint (eq. 4.52): elastic modes carry no rigid momentum.
+    assert!(fm.mode_shape_constraint_residual(&s) < 1e-10);
+}
+
+/// System inertia: the consistent model integrates the rigid rotation exactly, so it must
+/// equal the continuum's $I_2$ from `gyrobeam-pde` (an independent formula), and the
+/// lumped chain must equal the hand sum over its bodies.
+#[test]
+fn system_inertia_matches_independent_sums() {
+    let model = Model::thesis();
+    let s = consistent_model(&model, 10).unwrap();
+    let i = s.system_inertia_kg_m2();
+    assert!((i[1] - model.bending_rigid_inertia_kg_m2()).abs() < 1e-9 * i[1]);
+    assert!((i[2] - 25.5818).abs() < 1e-12);
+    let l = lumped_model(&model, 15).unwrap();
+    let il = l.system_inertia_kg_m2();
+    let mut masses: Vec<(f64, f64)> = (0..15).map(|k| (10.0, k as f64 * 2.0 / 3.0)).collect();
+    masses[14].0 += 5.236;
+    let mt: f64 = masses.iter().map(|m| m.0).sum();
+    let zc = masses.iter().map(|m| m.0 * m.1).sum::<f64>() / mt;
+    let hand = masses.iter().map(|m| m.0 * (m.1 - zc).powi(2)).sum::<f64>();
+    assert!((il[1] - (hand + 0.5818)).abs() < 1e-9 * hand);
+    assert!((il[0] - (hand + 0.2909)).abs() < 1e-9 * hand);
+    assert!((il[2] - (15.0 * 2.5 * 2.0 / 3.0 + 0.5818)).abs() < 1e-12);
+    let fm = FrozenModes::new(&l).unwrap();
+    assert!(fm.mode_shape_constraint_residual(&l) < 1e-10);
+}
