@@ -83,9 +83,17 @@ fn convergence_orders_against_the_closed_form() {
                 }
             }
         }
+        // Beyond ~128 elements rounding dominates: the discrete eigenvalues are only
+        // determined to ~eps * lambda_max / lambda, which grows like N^4 (measured: ~1e-8
+        // at 200-256 elements, up to 2e-6 at 512). Every mode gets below 1e-7 on some
+        // mesh, and 512 elements stay below 1e-5.
+        for k in 0..10 {
+            let best = rows.iter().map(|r| r.relative_error[k]).fold(1.0, f64::min);
+            assert!(best < 1e-7, "spin {spin} mode {} best {best:e}", k + 1);
+        }
         let last = rows.last().unwrap();
         assert!(
-            last.relative_error.iter().all(|e| *e < 1e-6),
+            last.relative_error.iter().all(|e| *e < 1e-5),
             "{:?}",
             last.relative_error
         );
