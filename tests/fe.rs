@@ -188,3 +188,129 @@ fn system_inertia_matches_independent_sums() {
     let fm = FrozenModes::new(&l).unwrap();
     assert!(fm.mode_shape_constraint_residual(&l) < 1e-10);
 }
+
+mod experiment {
+    use super::*;
+    use gyrobeam_fe::experiment::{run, ExperimentOptions};
+    use gyrobeam_fe::integrate::{integrate, Integrator};
+    use gyrobeam_fe::tisserand::TisserandSystem;
+    use gyrobeam_fe::FeError;
+
+    /// Issue point 4 acceptance, Table 6.2: closed form 0.27 0.53 0.80 1.06 s; numerical
+    /// integration (u_1) 0.26 0.52 0.78 1.04 s. Ours: 15 bodies, theta + first bending +
+    /// first torsion, RK4 at 0.01 s over 1.06 s, tip bending relative to the floating frame.
+    #[test]
+    fn thesis_experiment_reproduces_table_6_2() {
+        let s = lumped_model(&Model::thesis(), 15).unwrap();
+        let r = run(&s, &ExperimentOptions::thesis()).unwrap();
+        let q = &r.quarter_times_s;
+        for (t, thesis) in q.closed_form.iter().zip([0.27, 0.53, 0.80, 1.06]) {
+            assert!((t - thesis).abs() <= 0.01, "closed form {t} vs {thesis}");
+        }
+        assert_eq!(q.bending.len(), 4, "{q:?}");
+        for (t, thesis) in q.bending.iter().zip([0.26, 0.52, 0.78, 1.04]) {
+            assert!((t - thesis).abs() <= 0.01, "bending {t} vs {thesis}");
+        }
+        // RK4 at 0.01 s on the 4-coordinate set keeps the invariants closely.
+        assert!(r.energy_drift < 1e-6, "{}", r.energy_drift);
+        assert!(r.momentum_drift < 1e-9, "{}", r.momentum_drift);
+        // Amplitude-free ratio of Table 6.1, first bending velocity over first torsion
+        // coordinate: thesis -0.072829664 / 4.7711837e-6 = -15264 1/s (the OCR drops the
+        // minus sign of the velocity; signs depend on conventions, the ratio's does not).
+        let ratio = r.ratio_bending_velocity_to_torsion_coordinate_per_s;
+        assert!(
+            ratio < 0.0 && (ratio.abs() / 15264.0 - 1.0).abs() < 0.1,
+            "{ratio}"
+        );
+    }
+
+    /// The whole chain (projection, Tisserand equations, signs of G and Delta) checked
+    /// against the closed form: on a fine consistent mesh with every mode kept, the
+    /// simulated normal mode keeps the closed-form period to 1e-5 s, inertially and in
+    /// the floating frame.
+    #[test]
+    fn consistent_full_set_keeps_the_closed_form_period() {
+        let s = consistent_model(&Model::thesis(), 60).unwrap();
+        let mut o = ExperimentOptions::thesis();
+        o.keep = Keep::ALL;
+        o.integrator = Integrator::ImplicitMidpoint;
+        o.dt_s = 0.001;
+        o.t_end_s = 1.1;
+        let r = run(&s, &o).unwrap();
+        let q = &r.quarter_times_s;
+        for times in [
+            &q.bending,
+            &q.torsion,
+            &q.bending_inertial,
+            &q.torsion_inertial,
+        ] {
+            assert_eq!(times.len(), 4);
+            for (t, c) in times.iter().zip(&q.closed_form) {
+                assert!((t - c).abs() < 1e-5, "{t} vs {c}");
+            }
+        }
+        assert!(r.energy_drift < 1e-9);
+        assert!(r.momentum_drift < 1e-6, "{}", r.momentum_drift);
+        // The continuum mode has (nearly) zero rigid rotation rate in the Tisserand frame:
+        // |theta_2 rate| = |h psi_R| / I_2 ~ 4e-8 rad/s.
+        assert!(r.initial.theta_rate_rad_s[0].abs() < 1e-7);
+    }
+
+    /// The full 15-body set at 0.01 s: RK4 is unstable (highest mode 722 Hz, w dt = 45 >
+    /// 2 sqrt 2), the implicit midpoint rule is stable and conserves energy; RK4 at
+    /// 2.5e-4 s (w dt = 1.1) is stable too and agrees with the midpoint rule on the
+    /// quarter times to the midpoint rule's O(dt^2) error.
+    #[test]
+    fn full_lumped_set_needs_a_stable_integrator() {
+        let s = lumped_model(&Model::thesis(), 15).unwrap();
+        let mut o = ExperimentOptions::thesis();
+        o.keep = Keep::ALL;
+        assert!(matches!(run(&s, &o), Err(FeError::Diverged { .. })));
+        o.integrator = Integrator::ImplicitMidpoint;
+        let mid = run(&s, &o).unwrap();
+        assert!(mid.energy_drift < 1e-10, "{}", mid.energy_drift);
+        o.integrator = Integrator::Rk4;
+        o.dt_s = 2.5e-4;
+        let rk = run(&s, &o).unwrap();
+        for (a, b) in mid
+            .quarter_times_s
+            .bending
+            .iter()
+            .zip(&rk.quarter_times_s.bending)
+        {
+            assert!((a - b).abs() < 2e-3, "{a} vs {b}");
+        }
+    }
+
+    /// RK4 on the truncated Tisserand system: halving the step divides the error by ~16.
+    /// Reference: RK4 at 1/64 of the coarse step (its error is 16^-4 of the coarsest one).
+    #[test]
+    fn rk4_error_ratio_is_sixteen_on_the_tisserand_system() {
+        let s = lumped_model(&Model::thesis(), 15).unwrap();
+        let fm = FrozenModes::new(&s).unwrap();
+        let keep = Keep {
+            bending: 3,
+            torsion: 3,
+        };
+        let sys = TisserandSystem::new(&s, &fm, 10.0, keep, 0.01);
+        let mut y0 = nalgebra::DVector::zeros(2 * sys.coordinates());
+        y0[2] = 1e-3;
+        y0[sys.coordinates() + sys.twist_index() + 1] = 1e-3;
+        let t = 1.0;
+        let end = |dt: f64| {
+            let n = (t / dt).round() as usize;
+            integrate(&sys.state_matrix, &y0, dt, n, Integrator::Rk4).unwrap()[n].clone()
+        };
+        // Steps in the asymptotic range (w dt <= 0.17 for the fastest kept mode, 34 rad/s;
+        // at 0.01 s the ratio is still 18.3 from the next term of the error series).
+        let reference = end(0.005 / 64.0);
+        let e: Vec<f64> = [0.005, 0.0025, 0.00125]
+            .iter()
+            .map(|&dt| (end(dt) - &reference).norm())
+            .collect();
+        for w in e.windows(2) {
+            let r = w[0] / w[1];
+            assert!((r - 16.0).abs() < 1.5, "ratio {r}, errors {e:?}");
+        }
+    }
+}

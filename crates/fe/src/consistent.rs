@@ -72,6 +72,9 @@ pub fn consistent_model(
     Ok(StructuralModel {
         model: *model,
         discretisation: Discretisation::Consistent { elements: n },
+        bending_projection: mb.clone(),
+        torsion_projection: mt.clone(),
+        torsion_slopes: true,
         bending: MatrixPair {
             mass: mb,
             stiffness: kb,

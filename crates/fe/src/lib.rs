@@ -19,12 +19,15 @@ pub mod consistent;
 pub mod convergence;
 pub mod element;
 mod error;
+pub mod experiment;
 pub mod frozen;
 pub mod full;
+pub mod integrate;
 pub mod lumped;
 pub mod roots;
 pub mod spinning;
 pub mod structure;
+pub mod tisserand;
 
 pub use consistent::consistent_model;
 pub use error::FeError;

@@ -138,6 +138,9 @@ pub fn lumped_model(
     Ok(StructuralModel {
         model: *model,
         discretisation: Discretisation::Lumped { bodies: n },
+        bending_projection: c.transpose() * &m,
+        torsion_projection: mt.clone(),
+        torsion_slopes: false,
         bending: MatrixPair {
             mass: mb,
             stiffness: kb,

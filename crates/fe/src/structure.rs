@@ -63,6 +63,16 @@ pub struct StructuralModel {
     pub rigid_rotation: DVector<f64>,
     /// Rigid twist ($\psi = 1$ rad) in torsion coordinates.
     pub rigid_twist: DVector<f64>,
+    /// `bending_projection * q_phys` is $M q$ for a physical bending state sampled at the
+    /// stations, $q_{phys} = (u_1(z_1), u_1'(z_1), u_1(z_2), \dots)$: the mass matrix for
+    /// the consistent model, $C^TM$ for the lumped one (where the body values need not
+    /// satisfy the hinge constraints). Modal coordinates are $\eta = \phi^T M q$ (6.38).
+    pub bending_projection: DMatrix<f64>,
+    /// The same for torsion: $q_{phys} = (\psi(z_1), \psi'(z_1), \dots)$ when
+    /// [`StructuralModel::torsion_slopes`] is set (consistent model), else $(\psi(z_k))$.
+    pub torsion_projection: DMatrix<f64>,
+    /// Whether torsion coordinates include $\psi'$ at each station.
+    pub torsion_slopes: bool,
     /// Axial position of the rotor [m] ($L$ for the consistent model, the last body's
     /// centre for the lumped one).
     pub rotor_position_m: f64,
