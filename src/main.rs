@@ -10,6 +10,8 @@ use gyrobeam::campbell::SpinSpec;
 use gyrobeam::pde::Model;
 use gyrobeam::{CampbellReport, ModesReport};
 
+mod cli_fe;
+
 /// Vibration of a free-free beam with a spinning tip rotor (Canavin 1976).
 #[derive(Parser, Debug)]
 #[command(name = "gyrobeam", version, about)]
@@ -66,6 +68,13 @@ enum Command {
         #[arg(long)]
         out: Option<String>,
     },
+    /// Finite-element models (thesis chapters 4 and 6).
+    Fe {
+        #[command(subcommand)]
+        cmd: cli_fe::FeCommand,
+    },
+    /// FE natural frequencies against the closed form (exit 1 if --tol is exceeded).
+    Validate(cli_fe::ValidateArgs),
     /// Print a model file.
     Model {
         /// Print the thesis' section 5.4 model (the default model).
@@ -234,6 +243,14 @@ fn modes_text(r: &ModesReport, format: Format) -> String {
 
 fn run(cli: Cli) -> Result<(), Failure> {
     match cli.command {
+        Command::Fe { cmd } => cli_fe::run_fe(cmd),
+        Command::Validate(args) => {
+            if cli_fe::run_validate(args)? {
+                Ok(())
+            } else {
+                std::process::exit(1)
+            }
+        }
         Command::Campbell {
             spin,
             modes,

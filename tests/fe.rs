@@ -314,3 +314,68 @@ mod experiment {
         }
     }
 }
+
+mod cli {
+    use std::process::Command;
+
+    fn gyrobeam(args: &[&str]) -> (i32, String, String) {
+        let out = Command::new(env!("CARGO_BIN_EXE_gyrobeam"))
+            .args(args)
+            .output()
+            .unwrap();
+        (
+            out.status.code().unwrap_or(-1),
+            String::from_utf8_lossy(&out.stdout).into_owned(),
+            String::from_utf8_lossy(&out.stderr).into_owned(),
+        )
+    }
+
+    /// `fe modes` JSON contract; values against Table 6.1 (first bending 0.964 Hz, first
+    /// torsion 4.880 Hz) and I_3 = I_P L + I_T = 25.5818 kg m^2.
+    #[test]
+    fn fe_modes_json() {
+        let (code, out, _) = gyrobeam(&["fe", "modes", "--bodies", "15", "--format", "json"]);
+        assert_eq!(code, 0);
+        let v: serde_json::Value = serde_json::from_str(&out).unwrap();
+        let b = v["bending_hz"].as_array().unwrap();
+        assert_eq!(b.len(), 14);
+        assert!((b[0].as_f64().unwrap() - 0.964).abs() < 5e-4);
+        assert!((v["torsion_hz"][0].as_f64().unwrap() - 4.880).abs() < 5e-4 * 4.88);
+        assert!((v["system_inertia_kg_m2"][2].as_f64().unwrap() - 25.5818).abs() < 1e-9);
+    }
+
+    #[test]
+    fn validate_exit_status_follows_the_tolerance() {
+        let args = [
+            "validate",
+            "--elements",
+            "50",
+            "--spin",
+            "1000",
+            "--modes",
+            "3",
+        ];
+        let (ok, _, _) = gyrobeam(&[&args[..], &["--tol", "1e-4"]].concat());
+        assert_eq!(ok, 0);
+        let (fail, _, _) = gyrobeam(&[&args[..], &["--tol", "1e-14"]].concat());
+        assert_eq!(fail, 1);
+    }
+
+    #[test]
+    fn bad_input_names_the_flag_and_exits_2() {
+        for (args, flag) in [
+            (vec!["fe", "simulate", "--dt", "-1"], "--dt"),
+            (vec!["fe", "simulate", "--keep", "3"], "--keep"),
+            (
+                vec!["validate", "--against", "/nonexistent.csv"],
+                "--against",
+            ),
+            (vec!["fe", "modes", "--bodies", "1"], "--bodies"),
+        ] {
+            let (code, _, err) = gyrobeam(&args);
+            assert_eq!(code, 2, "{args:?}");
+            assert!(err.contains(flag), "{args:?}: {err}");
+            assert!(!err.contains("panicked"));
+        }
+    }
+}
