@@ -147,12 +147,15 @@ fn json<T: Serialize>(v: &T) -> String {
     serde_json::to_string(v).expect("report serialises") + "\n"
 }
 
+/// `frequency_hz[j][k]` and `whirl[j][k]` of an FE Campbell diagram.
+type CampbellTables = (Vec<Vec<f64>>, Vec<Vec<Whirl>>);
+
 /// The FE Campbell diagram: frozen modes once, the rank-2 gyroscopic count per spin.
 fn fe_campbell(
     s: &StructuralModel,
     spins: &[f64],
     modes: usize,
-) -> Result<(Vec<Vec<f64>>, Vec<Vec<Whirl>>), Failure> {
+) -> Result<CampbellTables, Failure> {
     let fm = FrozenModes::new(s)?;
     let gm = GyroscopicModalModel::new(&fm, s.model.rotor.spin_inertia_kg_m2, Keep::ALL);
     let (mut f, mut w) = (Vec::new(), Vec::new());
@@ -424,12 +427,12 @@ pub fn run_validate(a: ValidateArgs) -> Result<bool, Failure> {
         for spin in spins {
             let nmax = data
                 .iter()
-                .filter(|d| d.0 == spin)
+                .filter(|d| d.0.total_cmp(&spin).is_eq())
                 .map(|d| d.1)
                 .max()
                 .unwrap_or(0);
             let cf = gyrobeam::campbell::natural_frequencies(&model, spin, nmax)?;
-            for d in data.iter().filter(|d| d.0 == spin) {
+            for d in data.iter().filter(|d| d.0.total_cmp(&spin).is_eq()) {
                 let c = cf[d.1 - 1].frequency_hz;
                 rows.push(ValidateRow {
                     spin_rad_s: spin,
