@@ -111,7 +111,10 @@ mod tests {
         let err = |dt: f64| {
             let n = (1.0 / dt).round() as usize;
             let y = integrate(&a, &y0, dt, n, Integrator::Rk4).unwrap();
-            (y[n][0] - (6.0_f64).cos()).abs()
+            // Phase-plane error (x, v / w): a single component can sit near a zero of
+            // the oscillating error and give an irregular ratio.
+            let (x, v) = ((6.0_f64).cos(), -(6.0_f64).sin());
+            (y[n][0] - x).hypot((y[n][1] / 6.0) - v)
         };
         let (e1, e2, e3) = (err(0.02), err(0.01), err(0.005));
         for r in [e1 / e2, e2 / e3] {
