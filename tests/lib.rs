@@ -6,6 +6,7 @@
 mod characteristic;
 mod cli;
 mod common;
+mod fe;
 mod figures;
 mod frames;
 mod highprec;

@@ -1,0 +1,381 @@
+//! Integration tests of `gyrobeam-fe` against the closed form (`gyrobeam-campbell`, an
+//! independent method) and the thesis' Table 6.1.
+use gyrobeam::campbell::natural_frequencies;
+use gyrobeam::pde::{Model, Whirl};
+use gyrobeam_fe::convergence::{study, Family};
+use gyrobeam_fe::{
+    consistent_model, lumped_model, BandedGyroscopicModel, FrozenModes, GyroscopicModalModel, Keep,
+};
+
+fn closed_form(model: &Model, spin: f64, n: usize) -> Vec<(f64, Whirl)> {
+    natural_frequencies(model, spin, n)
+        .unwrap()
+        .iter()
+        .map(|f| (f.omega_rad_s, f.whirl))
+        .collect()
+}
+
+/// Issue point 7 acceptance: 200 elements, first 6 modes, spins 10..3000 rad/s, 1e-4
+/// relative against the closed form; whirl labels equal. Both FE solvers (modal with all
+/// modes, banded physical) are checked, and they must agree with each other to 1e-6.
+#[test]
+fn two_hundred_elements_match_the_closed_form_to_1e_4() {
+    let model = Model::thesis();
+    let s = consistent_model(&model, 200).unwrap();
+    let fm = FrozenModes::new(&s).unwrap();
+    let modal = GyroscopicModalModel::new(&fm, model.rotor.spin_inertia_kg_m2, Keep::ALL);
+    let band = BandedGyroscopicModel::new(&model, 200).unwrap();
+    for spin in [10.0, 30.0, 100.0, 300.0, 1000.0, 2000.0, 3000.0] {
+        let cf = closed_form(&model, spin, 6);
+        let m = modal.modes(spin, 6).unwrap();
+        let b = band.frequencies_rad_s(spin, 6).unwrap();
+        for k in 0..6 {
+            let e = (m[k].omega_rad_s - cf[k].0).abs() / cf[k].0;
+            assert!(e < 1e-4, "spin {spin} mode {} modal error {e:e}", k + 1);
+            let eb = (b[k] - cf[k].0).abs() / cf[k].0;
+            assert!(eb < 1e-4, "spin {spin} mode {} banded error {eb:e}", k + 1);
+            assert!((b[k] - m[k].omega_rad_s).abs() < 1e-6 * cf[k].0);
+            assert_eq!(m[k].whirl, cf[k].1, "spin {spin} mode {}", k + 1);
+        }
+    }
+}
+
+/// Negative spin: frequencies even in the spin, whirl labels flipped (closed-form
+/// convention, `gyrobeam-campbell` docs).
+#[test]
+fn negative_spin_flips_whirl_and_keeps_frequencies() {
+    let model = Model::thesis();
+    let s = consistent_model(&model, 40).unwrap();
+    let fm = FrozenModes::new(&s).unwrap();
+    let modal = GyroscopicModalModel::new(&fm, model.rotor.spin_inertia_kg_m2, Keep::ALL);
+    let p = modal.modes(500.0, 5).unwrap();
+    let n = modal.modes(-500.0, 5).unwrap();
+    let cf = closed_form(&model, -500.0, 5);
+    for k in 0..5 {
+        assert!((p[k].omega_rad_s - n[k].omega_rad_s).abs() < 1e-12 * p[k].omega_rad_s);
+        assert_eq!(n[k].whirl, cf[k].1);
+        assert_ne!(n[k].whirl, p[k].whirl);
+    }
+}
+
+/// Issue point 7: observed orders. Hermite cubic bending converges at O(h^4) in the
+/// eigenvalues (energy error O(h^2), squared), torsion at O(h^6); the closed form is the
+/// reference. The lumped chain is at best O(h) here because it moves the rotor to
+/// L - dz, and at 512 it is still far worse than 16 consistent elements.
+#[test]
+fn convergence_orders_against_the_closed_form() {
+    let model = Model::thesis();
+    let sizes = [4, 8, 16, 32, 64, 128, 256, 512];
+    for spin in [10.0, 1000.0, 3000.0] {
+        let cf: Vec<f64> = closed_form(&model, spin, 10).iter().map(|x| x.0).collect();
+        let rows = study(&model, Family::Consistent, &sizes, spin, &cf).unwrap();
+        // On 16 -> 32 -> 64 elements (asymptotic for all ten modes, above rounding), bending-dominated
+        // modes show order ~4 or higher: require every mode's order >= 3.5 where measurable.
+        for row in &rows[3..5] {
+            for (k, p) in row.observed_order.iter().enumerate() {
+                if let Some(p) = p {
+                    assert!(
+                        *p > 3.5,
+                        "spin {spin} size {} mode {} order {p}",
+                        row.size,
+                        k + 1
+                    );
+                }
+            }
+        }
+        // Beyond ~128 elements rounding dominates: the discrete eigenvalues are only
+        // determined to ~eps * lambda_max / lambda, which grows like N^4 (measured: ~1e-8
+        // at 200-256 elements, up to 2e-6 at 512). Every mode gets below 1e-7 on some
+        // mesh, and 512 elements stay below 1e-5.
+        for k in 0..10 {
+            let best = rows.iter().map(|r| r.relative_error[k]).fold(1.0, f64::min);
+            assert!(best < 1e-7, "spin {spin} mode {} best {best:e}", k + 1);
+        }
+        let last = rows.last().unwrap();
+        assert!(
+            last.relative_error.iter().all(|e| *e < 1e-5),
+            "{:?}",
+            last.relative_error
+        );
+    }
+}
+
+#[test]
+fn lumped_chain_converges_slowly() {
+    let model = Model::thesis();
+    let cf: Vec<f64> = closed_form(&model, 1000.0, 6).iter().map(|x| x.0).collect();
+    let lumped = study(&model, Family::Lumped, &[15, 30, 60, 120], 1000.0, &cf).unwrap();
+    let consistent = study(&model, Family::Consistent, &[16], 1000.0, &cf).unwrap();
+    let worst = |r: &[f64]| r.iter().cloned().fold(0.0, f64::max);
+    // Even 120 bodies are worse than 16 elements.
+    assert!(worst(&lumped[3].relative_error) > 10.0 * worst(&consistent[0].relative_error));
+    // ... and the error does fall, at first order or better for mode 2.
+    for w in lumped.windows(2) {
+        assert!(w[1].relative_error[1] < w[0].relative_error[1]);
+    }
+}
+
+/// Thesis Table 6.1: natural frequencies [Hz] of the 15-body model.
+const TABLE_6_1_TORSION_HZ: [f64; 14] = [
+    4.880, 9.718, 14.471, 19.091, 23.527, 27.727, 31.641, 35.218, 38.415, 41.190, 43.511, 45.346,
+    46.673, 47.477,
+];
+const TABLE_6_1_BENDING_HZ: [f64; 14] = [
+    0.964, 2.713, 5.427, 9.165, 14.023, 20.138, 27.741, 37.273, 49.649, 66.720, 92.398, 136.712,
+    236.365, 723.839,
+];
+
+/// Issue point 2 acceptance: every Table 6.1 frequency to 0.05 % except at most the
+/// highest bending mode (723.839 Hz printed; that mode is the nearly massless rotation of
+/// the last body, governed by I_T alone and extremely sensitive to it: see the report).
+#[test]
+fn fifteen_bodies_reproduce_table_6_1() {
+    let s = lumped_model(&Model::thesis(), 15).unwrap();
+    let fm = FrozenModes::new(&s).unwrap();
+    let b = fm.bending.elastic_frequencies_hz();
+    let t = fm.torsion.elastic_frequencies_hz();
+    assert_eq!(b.len(), 14);
+    assert_eq!(t.len(), 14);
+    for k in 0..14 {
+        let et = (t[k] - TABLE_6_1_TORSION_HZ[k]).abs() / TABLE_6_1_TORSION_HZ[k];
+        assert!(
+            et < 5e-4,
+            "torsion {k}: {} vs {}",
+            t[k],
+            TABLE_6_1_TORSION_HZ[k]
+        );
+        let eb = (b[k] - TABLE_6_1_BENDING_HZ[k]).abs() / TABLE_6_1_BENDING_HZ[k];
+        if k < 13 {
+            assert!(
+                eb < 5e-4,
+                "bending {k}: {} vs {}",
+                b[k],
+                TABLE_6_1_BENDING_HZ[k]
+            );
+        } else {
+            assert!(
+                eb < 5e-3,
+                "highest bending: {} vs {}",
+                b[k],
+                TABLE_6_1_BENDING_HZ[k]
+            );
+        }
+    }
+    // The Mode Shape Constraint (eq. 4.52): elastic modes carry no rigid momentum.
+    assert!(fm.mode_shape_constraint_residual(&s) < 1e-10);
+}
+
+/// System inertia: the consistent model integrates the rigid rotation exactly, so it must
+/// equal the continuum's $I_2$ from `gyrobeam-pde` (an independent formula), and the
+/// lumped chain must equal the hand sum over its bodies.
+#[test]
+fn system_inertia_matches_independent_sums() {
+    let model = Model::thesis();
+    let s = consistent_model(&model, 10).unwrap();
+    let i = s.system_inertia_kg_m2();
+    assert!((i[1] - model.bending_rigid_inertia_kg_m2()).abs() < 1e-9 * i[1]);
+    assert!((i[2] - 25.5818).abs() < 1e-12);
+    let l = lumped_model(&model, 15).unwrap();
+    let il = l.system_inertia_kg_m2();
+    let mut masses: Vec<(f64, f64)> = (0..15).map(|k| (10.0, k as f64 * 2.0 / 3.0)).collect();
+    masses[14].0 += 5.236;
+    let mt: f64 = masses.iter().map(|m| m.0).sum();
+    let zc = masses.iter().map(|m| m.0 * m.1).sum::<f64>() / mt;
+    let hand = masses.iter().map(|m| m.0 * (m.1 - zc).powi(2)).sum::<f64>();
+    assert!((il[1] - (hand + 0.5818)).abs() < 1e-9 * hand);
+    assert!((il[0] - (hand + 0.2909)).abs() < 1e-9 * hand);
+    assert!((il[2] - (15.0 * 2.5 * 2.0 / 3.0 + 0.5818)).abs() < 1e-12);
+    let fm = FrozenModes::new(&l).unwrap();
+    assert!(fm.mode_shape_constraint_residual(&l) < 1e-10);
+}
+
+mod experiment {
+    use super::*;
+    use gyrobeam_fe::experiment::{run, ExperimentOptions};
+    use gyrobeam_fe::integrate::{integrate, Integrator};
+    use gyrobeam_fe::tisserand::TisserandSystem;
+    use gyrobeam_fe::FeError;
+
+    /// Issue point 4 acceptance, Table 6.2: closed form 0.27 0.53 0.80 1.06 s; numerical
+    /// integration (u_1) 0.26 0.52 0.78 1.04 s. Ours: 15 bodies, theta + first bending +
+    /// first torsion, RK4 at 0.01 s over 1.06 s, tip bending relative to the floating frame.
+    #[test]
+    fn thesis_experiment_reproduces_table_6_2() {
+        let s = lumped_model(&Model::thesis(), 15).unwrap();
+        let r = run(&s, &ExperimentOptions::thesis()).unwrap();
+        let q = &r.quarter_times_s;
+        for (t, thesis) in q.closed_form.iter().zip([0.27, 0.53, 0.80, 1.06]) {
+            assert!((t - thesis).abs() <= 0.01, "closed form {t} vs {thesis}");
+        }
+        assert_eq!(q.bending.len(), 4, "{q:?}");
+        for (t, thesis) in q.bending.iter().zip([0.26, 0.52, 0.78, 1.04]) {
+            assert!((t - thesis).abs() <= 0.01, "bending {t} vs {thesis}");
+        }
+        // RK4 at 0.01 s on the 4-coordinate set keeps the invariants closely.
+        assert!(r.energy_drift < 1e-6, "{}", r.energy_drift);
+        assert!(r.momentum_drift < 1e-9, "{}", r.momentum_drift);
+        // Amplitude-free ratio of Table 6.1, first bending velocity over first torsion
+        // coordinate: thesis -0.072829664 / 4.7711837e-6 = -15264 1/s (the OCR drops the
+        // minus sign of the velocity; signs depend on conventions, the ratio's does not).
+        let ratio = r.ratio_bending_velocity_to_torsion_coordinate_per_s;
+        assert!(
+            ratio < 0.0 && (ratio.abs() / 15264.0 - 1.0).abs() < 0.1,
+            "{ratio}"
+        );
+    }
+
+    /// The whole chain (projection, Tisserand equations, signs of G and Delta) checked
+    /// against the closed form: on a fine consistent mesh with every mode kept, the
+    /// simulated normal mode keeps the closed-form period to 1e-5 s, inertially and in
+    /// the floating frame.
+    #[test]
+    fn consistent_full_set_keeps_the_closed_form_period() {
+        let s = consistent_model(&Model::thesis(), 60).unwrap();
+        let mut o = ExperimentOptions::thesis();
+        o.keep = Keep::ALL;
+        o.integrator = Integrator::ImplicitMidpoint;
+        o.dt_s = 0.001;
+        o.t_end_s = 1.1;
+        let r = run(&s, &o).unwrap();
+        let q = &r.quarter_times_s;
+        for times in [
+            &q.bending,
+            &q.torsion,
+            &q.bending_inertial,
+            &q.torsion_inertial,
+        ] {
+            assert_eq!(times.len(), 4);
+            for (t, c) in times.iter().zip(&q.closed_form) {
+                assert!((t - c).abs() < 1e-5, "{t} vs {c}");
+            }
+        }
+        assert!(r.energy_drift < 1e-9);
+        assert!(r.momentum_drift < 1e-6, "{}", r.momentum_drift);
+        // The continuum mode has (nearly) zero rigid rotation rate in the Tisserand frame:
+        // |theta_2 rate| = |h psi_R| / I_2 ~ 4e-8 rad/s.
+        assert!(r.initial.theta_rate_rad_s[0].abs() < 1e-7);
+    }
+
+    /// The full 15-body set at 0.01 s: RK4 is unstable (highest mode 722 Hz, w dt = 45 >
+    /// 2 sqrt 2), the implicit midpoint rule is stable and conserves energy; RK4 at
+    /// 2.5e-4 s (w dt = 1.1) is stable too and agrees with the midpoint rule on the
+    /// quarter times to the midpoint rule's O(dt^2) error.
+    #[test]
+    fn full_lumped_set_needs_a_stable_integrator() {
+        let s = lumped_model(&Model::thesis(), 15).unwrap();
+        let mut o = ExperimentOptions::thesis();
+        o.keep = Keep::ALL;
+        assert!(matches!(run(&s, &o), Err(FeError::Diverged { .. })));
+        o.integrator = Integrator::ImplicitMidpoint;
+        let mid = run(&s, &o).unwrap();
+        assert!(mid.energy_drift < 1e-10, "{}", mid.energy_drift);
+        o.integrator = Integrator::Rk4;
+        o.dt_s = 2.5e-4;
+        let rk = run(&s, &o).unwrap();
+        for (a, b) in mid
+            .quarter_times_s
+            .bending
+            .iter()
+            .zip(&rk.quarter_times_s.bending)
+        {
+            assert!((a - b).abs() < 2e-3, "{a} vs {b}");
+        }
+    }
+
+    /// RK4 on the truncated Tisserand system: halving the step divides the error by ~16.
+    /// Reference: RK4 at 1/64 of the coarse step (its error is 16^-4 of the coarsest one).
+    #[test]
+    fn rk4_error_ratio_is_sixteen_on_the_tisserand_system() {
+        let s = lumped_model(&Model::thesis(), 15).unwrap();
+        let fm = FrozenModes::new(&s).unwrap();
+        let keep = Keep {
+            bending: 3,
+            torsion: 3,
+        };
+        let sys = TisserandSystem::new(&s, &fm, 10.0, keep, 0.01);
+        let mut y0 = nalgebra::DVector::zeros(2 * sys.coordinates());
+        y0[2] = 1e-3;
+        y0[sys.coordinates() + sys.twist_index() + 1] = 1e-3;
+        let t = 1.0;
+        let end = |dt: f64| {
+            let n = (t / dt).round() as usize;
+            integrate(&sys.state_matrix, &y0, dt, n, Integrator::Rk4).unwrap()[n].clone()
+        };
+        // Steps in the asymptotic range (w dt <= 0.17 for the fastest kept mode, 34 rad/s;
+        // at 0.01 s the ratio is still 18.3 from the next term of the error series).
+        let reference = end(0.005 / 64.0);
+        let e: Vec<f64> = [0.005, 0.0025, 0.00125]
+            .iter()
+            .map(|&dt| (end(dt) - &reference).norm())
+            .collect();
+        for w in e.windows(2) {
+            let r = w[0] / w[1];
+            assert!((r - 16.0).abs() < 1.5, "ratio {r}, errors {e:?}");
+        }
+    }
+}
+
+mod cli {
+    use std::process::Command;
+
+    fn gyrobeam(args: &[&str]) -> (i32, String, String) {
+        let out = Command::new(env!("CARGO_BIN_EXE_gyrobeam"))
+            .args(args)
+            .output()
+            .unwrap();
+        (
+            out.status.code().unwrap_or(-1),
+            String::from_utf8_lossy(&out.stdout).into_owned(),
+            String::from_utf8_lossy(&out.stderr).into_owned(),
+        )
+    }
+
+    /// `fe modes` JSON contract; values against Table 6.1 (first bending 0.964 Hz, first
+    /// torsion 4.880 Hz) and I_3 = I_P L + I_T = 25.5818 kg m^2.
+    #[test]
+    fn fe_modes_json() {
+        let (code, out, _) = gyrobeam(&["fe", "modes", "--bodies", "15", "--format", "json"]);
+        assert_eq!(code, 0);
+        let v: serde_json::Value = serde_json::from_str(&out).unwrap();
+        let b = v["bending_hz"].as_array().unwrap();
+        assert_eq!(b.len(), 14);
+        assert!((b[0].as_f64().unwrap() - 0.964).abs() < 5e-4);
+        assert!((v["torsion_hz"][0].as_f64().unwrap() - 4.880).abs() < 5e-4 * 4.88);
+        assert!((v["system_inertia_kg_m2"][2].as_f64().unwrap() - 25.5818).abs() < 1e-9);
+    }
+
+    #[test]
+    fn validate_exit_status_follows_the_tolerance() {
+        let args = [
+            "validate",
+            "--elements",
+            "50",
+            "--spin",
+            "1000",
+            "--modes",
+            "3",
+        ];
+        let (ok, _, _) = gyrobeam(&[&args[..], &["--tol", "1e-4"]].concat());
+        assert_eq!(ok, 0);
+        let (fail, _, _) = gyrobeam(&[&args[..], &["--tol", "1e-14"]].concat());
+        assert_eq!(fail, 1);
+    }
+
+    #[test]
+    fn bad_input_names_the_flag_and_exits_2() {
+        for (args, flag) in [
+            (vec!["fe", "simulate", "--dt", "-1"], "--dt"),
+            (vec!["fe", "simulate", "--keep", "3"], "--keep"),
+            (
+                vec!["validate", "--against", "/nonexistent.csv"],
+                "--against",
+            ),
+            (vec!["fe", "modes", "--bodies", "1"], "--bodies"),
+        ] {
+            let (code, _, err) = gyrobeam(&args);
+            assert_eq!(code, 2, "{args:?}");
+            assert!(err.contains(flag), "{args:?}: {err}");
+            assert!(!err.contains("panicked"));
+        }
+    }
+}
