@@ -12,9 +12,9 @@ use gyrobeam::campbell::SpinSpec;
 use gyrobeam::pde::Model;
 use gyrobeam::{CampbellReport, ModesReport};
 
+mod cli_fe;
 mod cli_frames;
 mod cli_outofplane;
-mod cli_fe;
 
 /// Vibration of a free-free beam with a spinning tip rotor (Canavin 1976).
 #[derive(Parser, Debug)]
