@@ -67,6 +67,28 @@ fn reduced_hyperbolic(u: f64) -> (f64, f64, f64) {
     }
 }
 
+/// The unit phase that makes the bending coefficients of a null vector real (then the
+/// torsion coefficient is imaginary and $g = i a_t$ real); for a pure-torsion mode, the one
+/// that makes $g$ real.
+fn real_phase(bending: &[Complex64], torsion: Complex64) -> Complex64 {
+    let big = bending
+        .iter()
+        .copied()
+        .fold(Complex64::new(0.0, 0.0), |a, z| {
+            if z.norm() > a.norm() {
+                z
+            } else {
+                a
+            }
+        });
+    if big.norm() > 1e-12 * torsion.norm() {
+        big.conj() / big.norm()
+    } else {
+        let t = Complex64::new(0.0, 1.0) * torsion;
+        t.conj() / t.norm()
+    }
+}
+
 /// Recomputes the subdominant part of a null vector from the dominant one.
 ///
 /// The SVD null vector is accurate to $\epsilon\|v\|$ in every component, so a part that is
@@ -243,18 +265,7 @@ impl ModeShape {
         let mut v: Vector5<Complex64> = vt.row(order[0]).transpose().map(|z| z.conj());
         refine_subdominant(&a, v.as_mut_slice(), 4);
         v[4] *= col_scale;
-        // Phase: make the bending part real; then g = i a5 is real.
-        let (kmax, amax) =
-            (0..4)
-                .map(|k| (k, v[k].norm()))
-                .fold((0, 0.0), |acc, p| if p.1 > acc.1 { p } else { acc });
-        let phase = if amax > 1e-12 * v[4].norm() {
-            v[kmax].conj() / v[kmax].norm()
-        } else {
-            // Pure torsion: make g = i a5 real.
-            let t = Complex64::new(0.0, 1.0) * v[4];
-            t.conj() / t.norm()
-        };
+        let phase = real_phase(&v.as_slice()[..4], v[4]);
         let v = v.map(|z| z * phase);
         Ok(ModeShape {
             basis: Basis::Exponential,
@@ -343,17 +354,7 @@ impl ModeShape {
         let mut v = vt.row(order[0]).transpose().map(|z| z.conj());
         refine_subdominant(&a, v.as_mut_slice(), 2);
         v[2] *= col;
-        let big = if v[0].norm() >= v[1].norm() {
-            v[0]
-        } else {
-            v[1]
-        };
-        let phase = if big.norm() > 1e-12 * v[2].norm() {
-            big.conj() / big.norm()
-        } else {
-            let t = Complex64::new(0.0, 1.0) * v[2];
-            t.conj() / t.norm()
-        };
+        let phase = real_phase(&v.as_slice()[..2], v[2]);
         let v = v.map(|z| z * phase);
         Ok(ModeShape {
             basis: Basis::FreeEnd,
