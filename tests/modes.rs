@@ -165,3 +165,25 @@ proptest! {
         }
     }
 }
+
+#[test]
+fn whirl_follows_the_tip_curvature_as_the_thesis_says() {
+    // Section 5.4: the coning direction "is determined by the moment applied to the rotor
+    // ... a function of the curvature of the mode shape evaluated at the beam tip". From the
+    // moment condition EI f''(L) - w^2 I_T f'(L) + w I_S Omega g(L) = 0, forward whirl
+    // (f'(L) g(L) > 0) at Omega > 0 is w^2 I_T f'(L)^2 > EI f'(L) f''(L).
+    let m = Model::thesis();
+    for &spin in &[10.0, 1000.0] {
+        for s in shapes(&m, spin, 20) {
+            let l = m.beam.length_m;
+            let w = s.omega_rad_s();
+            let moment_rule = w * w * m.rotor.transverse_inertia_kg_m2 * s.tip_slope().powi(2)
+                > m.beam.ei_in_plane_n_m2 * s.tip_slope() * s.bending_curvature(l);
+            assert_eq!(
+                moment_rule,
+                s.whirl() == Whirl::Forward,
+                "spin {spin} w {w}"
+            );
+        }
+    }
+}
