@@ -50,7 +50,7 @@ enum Command {
     /// Natural frequencies against spin rate (a Campbell diagram).
     Campbell {
         /// Spin rate(s) [rad/s]: W, or START:STOP:COUNT (COUNT values, STOP included).
-        #[arg(long, value_parser = parse_spin)]
+        #[arg(long, value_parser = parse_spin, allow_hyphen_values = true)]
         spin: SpinSpec,
         /// Number of modes (mode 1 is the nutation branch).
         #[arg(long, value_parser = clap::value_parser!(u32).range(1..=100_000))]
@@ -142,6 +142,17 @@ fn emit(out: &Option<String>, text: &str) -> Result<(), Failure> {
     }
 }
 
+/// A number for a terminal table: fixed point in the ordinary range, exponential outside it
+/// (so 1e-300 does not print as 0.0000 and 1e300 not as 300 digits).
+fn num(v: f64, width: usize, decimals: usize) -> String {
+    let a = v.abs();
+    if v == 0.0 || (1e-3..1e7).contains(&a) {
+        format!("{v:>width$.decimals$}")
+    } else {
+        format!("{v:>width$.prec$e}", prec = decimals.clamp(3, 6))
+    }
+}
+
 fn campbell_text(r: &CampbellReport, format: Format) -> String {
     let modes = r.frequency_hz.first().map_or(0, Vec::len);
     let mut s = String::new();
@@ -170,18 +181,18 @@ fn campbell_text(r: &CampbellReport, format: Format) -> String {
             }
             s.push('\n');
             for (j, spin) in r.spin_rad_s.iter().enumerate() {
-                s.push_str(&format!("{spin:>12.4}"));
+                s.push_str(&num(*spin, 12, 4));
                 for k in 0..modes {
                     let mark = match r.whirl[j][k] {
                         gyrobeam::pde::Whirl::Forward => 'F',
                         gyrobeam::pde::Whirl::Backward => 'B',
                         gyrobeam::pde::Whirl::None => ' ',
                     };
-                    s.push_str(&format!(" {:>11.6} {mark}", r.frequency_hz[j][k]));
+                    s.push_str(&format!(" {} {mark}", num(r.frequency_hz[j][k], 11, 6)));
                 }
                 s.push('\n');
             }
-            s.push_str("F = forward whirl, B = backward whirl (relative to the spin)\n");
+            s.push_str("F/B = forward/backward whirl: the shaft tip travels counter-clockwise/clockwise about +b1 (the sense of a positive spin)\n");
             for e in &r.events {
                 s.push_str(&format!(
                     "{:?} of modes {} and {} near spin {} rad/s: gap {:.4e} Hz ({:.2e} relative)\n",

@@ -74,7 +74,7 @@ fn campbell_csv_and_table_and_out_file() {
     assert_eq!(lines.count(), 2);
     let o = gyrobeam(&["campbell", "--spin", "0:100:3", "--modes", "2"]);
     let text = String::from_utf8(o.stdout).unwrap();
-    assert!(text.contains("mode 2 [Hz]") && text.contains("forward whirl"));
+    assert!(text.contains("mode 2 [Hz]") && text.contains("forward/backward whirl"));
     let out = tmp("c.json", "");
     let o = gyrobeam(&[
         "campbell", "--spin", "5", "--modes", "2", "--format", "json", "--out", &out,
@@ -189,6 +189,23 @@ fn bad_config_files_name_the_field() {
         ],
         "--config /nonexistent/m.json",
     );
+}
+
+#[test]
+fn negative_spins_need_no_equals_sign() {
+    // Review: clap took "-1000" for a flag.
+    for spin in ["-1000", "-1000:1000:3"] {
+        let o = gyrobeam(&[
+            "campbell", "--spin", spin, "--modes", "2", "--format", "csv",
+        ]);
+        assert!(
+            o.status.success(),
+            "{spin}: {}",
+            String::from_utf8_lossy(&o.stderr)
+        );
+    }
+    let o = gyrobeam(&["modes", "--spin", "-5", "--modes", "1", "--format", "json"]);
+    assert!(o.status.success());
 }
 
 #[test]

@@ -206,3 +206,73 @@ proptest! {
         }
     }
 }
+
+/// Textbook limit for huge spin: the gyroscopic stiffness pins the tip rotations, so the
+/// spectrum tends to the union of a free beam whose tip is guided (f'(L) = 0, tip mass M_R)
+/// and a free shaft clamped at the tip (cos(beta2 L) = 0). Reference roots from a sign-change
+/// scan of the 4x4 real determinant of the guided beam (independent of the crate's algebra)
+/// and the closed form y = (k - 1/2) pi. Review found garbage here before the root count was
+/// made overflow-free (thesis model at 1e30 rad/s gave 1.2e23 Hz).
+#[test]
+fn huge_spin_tends_to_the_tip_constrained_limit() {
+    let m = Model::thesis();
+    let b = &m.beam;
+    let guided_det = |w: f64| {
+        let beta = (b.mass_per_length_kg_m * w * w / b.ei_in_plane_n_m2).powf(0.25);
+        let x = beta * b.length_m;
+        let (s, c, sh, ch) = (x.sin(), x.cos(), x.sinh(), x.cosh());
+        let ei = b.ei_in_plane_n_m2;
+        let mr = m.rotor.mass_kg;
+        // basis (sin, cos, sinh, cosh)(beta z); rows f''(0), f'''(0), f'(L)/beta,
+        // (EI f'''(L) + w^2 M_R f(L)) / (EI beta^3)
+        let k = w * w * mr / (ei * beta.powi(3));
+        nalgebra::Matrix4::new(
+            0.0,
+            -1.0,
+            0.0,
+            1.0,
+            -1.0,
+            0.0,
+            1.0,
+            0.0,
+            c,
+            -s,
+            ch,
+            sh,
+            -c + k * s,
+            s + k * c,
+            ch + k * sh,
+            sh + k * ch,
+        )
+        .determinant()
+    };
+    let mut reference = crate::common::scan_roots(guided_det, 1e-2, 30.0, 30_000);
+    let wt = |k: f64| {
+        (k - 0.5) * std::f64::consts::PI / b.length_m
+            * (b.gj_n_m2 / b.polar_inertia_per_length_kg_m).sqrt()
+    };
+    reference.extend([wt(1.0)].into_iter().filter(|w| *w < 30.0));
+    reference.sort_by(f64::total_cmp);
+    for &spin in &[1e12, 1e30, -1e100] {
+        let f = natural_frequencies(&m, spin, reference.len()).unwrap();
+        for (r, want) in f.iter().zip(&reference) {
+            // At 1e12 rad/s the finite-spin correction is O(1/spin^2) ~ 1e-24 relative.
+            assert!(
+                rel(r.omega_rad_s, *want) < 1e-9,
+                "spin {spin}: {r:?} vs {want}"
+            );
+        }
+    }
+}
+
+#[test]
+fn root_count_is_monotone_far_beyond_any_mode() {
+    // Review: the count overflowed i64 at w ~ 1e21 rad/s (panic in debug builds).
+    let ch = Characteristic::new(&Model::thesis(), 0.0).unwrap();
+    let mut prev = 0;
+    for e in 0..=300 {
+        let n = ch.evaluate(10f64.powi(e)).count;
+        assert!(n >= prev, "N(1e{e}) = {n} < {prev}");
+        prev = n;
+    }
+}

@@ -84,7 +84,13 @@ impl Spectrum {
         if self.zero_mode {
             return None;
         }
-        let mut w = 1e-3 * self.model.rigid_nutation_rad_s(self.ch.spin_rad_s());
+        // Mode 1 lies below the rigid nutation frequency and below the first elastic one
+        // (at huge spin it tends to the tip-constrained limit, not to the rigid estimate).
+        let mut w = 1e-3
+            * self
+                .model
+                .rigid_nutation_rad_s(self.ch.spin_rad_s())
+                .min(self.upper_guess(1));
         loop {
             let s = self.eval(w, stats);
             if s.count == 0 || w < 1e-300 {
@@ -212,6 +218,13 @@ impl Spectrum {
             let mut hi = self.eval(hi_w, stats);
             while hi.count < kmax {
                 hi_w *= 2.0;
+                if !hi_w.is_finite() || hi_w > 1e200 {
+                    return Err(CampbellError::TooFewRoots {
+                        requested: kmax,
+                        found: hi.count,
+                        omega_max_rad_s: hi_w,
+                    });
+                }
                 hi = self.eval(hi_w, stats);
             }
             let mut all = vec![f64::NAN; kmax];
@@ -267,6 +280,10 @@ impl Spectrum {
             return;
         }
         let (a, b) = (lo.omega_rad_s, hi.omega_rad_s);
+        if a >= b {
+            debug_assert!(a < b, "isolate needs lo < hi: {a} {b}");
+            return;
+        }
         // Polish only brackets within a factor 4: Brent's bisection steps are arithmetic,
         // so a bracket spanning decades (the nutation root at tiny spin) is first narrowed
         // geometrically by the count.

@@ -112,13 +112,16 @@ pub struct Sample {
 }
 
 /// Whirl direction of a mode: the sense in which the rotor-shaft tip travels round its
-/// ellipse, relative to the spin about $+\hat b_1$.
+/// ellipse about the fixed axis $+\hat b_1$. Forward is counter-clockwise seen from
+/// $+\hat b_1$ ($\hat b_2 \to \hat b_3$), the sense of a positive spin; so for a negative
+/// spin (rotor turning the other way) the labels flip, and a mode whirling with the rotor is
+/// labelled backward. The sense relative to the rotor is the label times $\mathrm{sign}\,\Omega$.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, serde::Serialize, serde::Deserialize)]
 #[serde(rename_all = "lowercase")]
 pub enum Whirl {
-    /// The tip cones in the same sense as the spin.
+    /// The tip travels counter-clockwise about $+\hat b_1$ (with a positive spin).
     Forward,
-    /// The tip cones against the spin.
+    /// The tip travels clockwise about $+\hat b_1$ (against a positive spin).
     Backward,
     /// No whirl: the ellipse degenerates to a line (zero spin, zero $I_S$) or a point.
     None,
@@ -218,16 +221,18 @@ impl Characteristic {
         let value = self.combine(w, bb, q, t, cy);
         let (x, y) = self.wavenumbers(w);
         // Clamped-tip counts J0, consistent with the signs of the same computed values.
+        // Arithmetic in f64 (exact below 2^53; beyond, x and y carry no phase anyway) and a
+        // saturating conversion: no integer overflow at absurd frequencies.
         let nb = (x / std::f64::consts::PI).floor();
-        let parity_b = if (nb as i64) % 2 == 0 { 1.0 } else { -1.0 };
-        let j0b = nb as i64 + i64::from(d * parity_b < 0.0);
+        let parity_b = if nb % 2.0 == 0.0 { 1.0 } else { -1.0 };
+        let j0b = nb + f64::from(u8::from(d * parity_b < 0.0));
         let nt = (y / std::f64::consts::PI).floor();
-        let parity_t = if (nt as i64) % 2 == 0 { 1.0 } else { -1.0 };
-        let j0t = nt as i64 + i64::from(cy * parity_t < 0.0);
+        let parity_t = if nt % 2.0 == 0.0 { 1.0 } else { -1.0 };
+        let j0t = nt + f64::from(u8::from(cy * parity_t < 0.0));
         // Negative Sturm pivots of the tridiagonal H.
-        let neg =
-            i64::from(q * d > 0.0) + i64::from(bb * q > 0.0) + i64::from(value * bb * cy > 0.0);
-        let count = (j0b + j0t + neg - 2).max(0) as usize;
+        let neg = u8::from(q * d > 0.0) + u8::from(bb * q > 0.0) + u8::from(value * bb * cy > 0.0);
+        // `as` saturates: negative (never, for valid input) -> 0, huge -> usize::MAX.
+        let count = (j0b + j0t + f64::from(neg) - 2.0) as usize;
         Sample {
             omega_rad_s: w,
             value,
@@ -268,12 +273,19 @@ impl Characteristic {
     /// $h(L) = -i\omega I_S\Omega\, f'(L)\cos y/\mathcal T$; in the real motion
     /// $u_1 = f\cos\omega t$, $\psi = g\sin\omega t$ (eq. 5.68) the shaft tip moves by
     /// $(\psi(L), -u_1'(L))$ in $(\hat b_2, \hat b_3)$, whose sense about $\hat b_1$ is the sign of
-    /// $f'(L) g(L) = \omega I_S\Omega f'(L)^2\cos y/\mathcal T$. So the whirl is forward iff
-    /// $\Omega\,\mathcal T\cos y > 0$.
+    /// $f'(L) g(L) = \omega I_S\Omega f'(L)^2\cos y/\mathcal T$. So the tip travels counter-clockwise about
+    /// $+\hat b_1$ (labelled forward, the sense of a positive spin) iff
+    /// $\Omega\,\mathcal T\cos y > 0$. [`Whirl::None`] when the ellipse is degenerate to
+    /// rounding: zero spin, or $\cos y$ or $\mathcal T$ negligible against their terms (the
+    /// tip twist or the tip slope vanishes).
     pub fn whirl(&self, omega_rad_s: f64) -> Whirl {
         let (_, _, t, _, cy) = self.blocks(omega_rad_s);
+        let (x, y) = self.wavenumbers(omega_rad_s);
+        let sinc = if y > 1e-4 { y.sin() / y } else { 1.0 };
+        let t_scale = self.ip_l * sinc.abs() + self.it * cy.abs();
         let s = self.h_spin * t * cy;
-        if self.h_spin == 0.0 || omega_rad_s <= 0.0 || !s.is_finite() || s == 0.0 {
+        let degenerate = cy.abs() <= 1e-12 || t.abs() <= 1e-12 * t_scale || !x.is_finite();
+        if self.h_spin == 0.0 || omega_rad_s <= 0.0 || !s.is_finite() || s == 0.0 || degenerate {
             Whirl::None
         } else if s > 0.0 {
             Whirl::Forward

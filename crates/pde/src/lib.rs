@@ -29,7 +29,11 @@
 //!   $\psi = g\sin\omega t$ ([`ModeShape`]).
 //! * Tip small rotations: $\theta_2 = u_1'(L)$ about $\hat b_2$, $\psi(L)$ about $\hat b_3$; the
 //!   shaft tip moves by $(\psi(L), -u_1'(L))$ in $(\hat b_2, \hat b_3)$.
-//! * Whirl is forward when the shaft tip travels its ellipse in the sense of the spin.
+//! * Whirl is forward when the shaft tip travels its ellipse counter-clockwise about
+//!   $+\hat b_1$ ($\hat b_2 \to \hat b_3$), the sense of a positive spin. The axis is fixed,
+//!   so the labels flip with the sign of the spin: at negative spin a mode that whirls with
+//!   the rotor is labelled backward (multiply by $\mathrm{sign}\,\Omega$ for the sense
+//!   relative to the rotor).
 //! * Mode numbering: mode 1 is the nutation branch (0 Hz at zero spin, from the rigid
 //!   rotations; thesis Fig. 5.3), then ascending frequency. The rigid translation and the
 //!   zero-frequency rigid rotation are not counted.

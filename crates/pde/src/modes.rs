@@ -12,7 +12,8 @@
 //!   $f(L) > 0$ (or $f'(L) > 0$, or $g(L) > 0$ when the earlier ones vanish).
 //! * The rotor-shaft tip (unit distance along $\hat b_1$) moves by $(0, \psi(L,t), -u_1'(L,t))$
 //!   in $(\hat b_1, \hat b_2, \hat b_3)$: an ellipse with semi-axes $|g(L)|$ along $\hat b_2$
-//!   and $|f'(L)|$ along $\hat b_3$, travelled forward (with the spin about $+\hat b_1$) iff
+//!   and $|f'(L)|$ along $\hat b_3$, travelled forward (counter-clockwise about $+\hat b_1$, the sense
+//!   of a positive spin; see [`crate::Whirl`]) iff
 //!   $f'(L)\,g(L) > 0$.
 //!
 //! # Evaluation
