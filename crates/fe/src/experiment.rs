@@ -130,6 +130,8 @@ pub struct ExperimentResult {
     pub closed_form_frequency_hz: f64,
     /// Closed-form period [s].
     pub closed_form_period_s: f64,
+    /// Amplitude $A$ of the closed-form reference motion (see [`reference_motion`]).
+    pub amplitude: f64,
     /// Quarter-cycle times.
     pub quarter_times_s: QuarterTimes,
     /// The projected initial state.
@@ -147,6 +149,27 @@ pub struct ExperimentResult {
     pub energy_drift: f64,
     /// Largest $|H - H_0|/|H_0|$ over the run ($H = (H_2, H_3)$).
     pub momentum_drift: f64,
+}
+
+/// The closed-form reference motion of the experiment at station `z_m` and time `t_s`:
+/// $(u_1, \dot u_1, \psi)$ = $(A f(z)\sin\omega t,\ A\omega f(z)\cos\omega t,\ -A g(z)\cos\omega t)$
+/// [m, m/s, rad], with `shape` the closed-form mode of [`ExperimentOptions::mode`] at the
+/// experiment's spin and `amplitude` [`ExperimentResult::amplitude`]. The snapshots'
+/// closed-form columns are this function at the stations.
+pub fn reference_motion(
+    shape: &gyrobeam_pde::ModeShape,
+    amplitude: f64,
+    t_s: f64,
+    z_m: f64,
+) -> [f64; 3] {
+    let w = shape.omega_rad_s();
+    let (sn, cs) = (w * t_s).sin_cos();
+    let (f, g) = (shape.bending(z_m), shape.torsion(z_m));
+    [
+        amplitude * f * sn,
+        amplitude * w * f * cs,
+        -amplitude * g * cs,
+    ]
 }
 
 /// Roots in $(0, \Delta t]$ of the cubic Hermite interpolant of $(p_0, d_0), (p_1, d_1)$.
@@ -379,6 +402,7 @@ pub fn run(s: &StructuralModel, options: &ExperimentOptions) -> Result<Experimen
         options: *options,
         closed_form_frequency_hz: w / std::f64::consts::TAU,
         closed_form_period_s: period,
+        amplitude: amp,
         quarter_times_s: QuarterTimes {
             closed_form: (1..=4).map(|q| q as f64 * period / 4.0).collect(),
             bending: quarter_times(options.dt_s, &bend_rel, 4),
@@ -394,4 +418,33 @@ pub fn run(s: &StructuralModel, options: &ExperimentOptions) -> Result<Experimen
         energy_drift: ed,
         momentum_drift: hd,
     })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn reference_motion_is_the_snapshots_closed_form() {
+        let model = gyrobeam_pde::Model::thesis();
+        let s = crate::lumped::lumped_model(&model, 15).unwrap();
+        let r = run(&s, &ExperimentOptions::thesis()).unwrap();
+        let w = gyrobeam_campbell::natural_frequencies(&model, 10.0, 2).unwrap()[1].omega_rad_s;
+        let shape = gyrobeam_pde::ModeShape::new(&model, 10.0, w).unwrap();
+        for snap in &r.snapshots {
+            for (k, &z) in snap.z_m.iter().enumerate() {
+                let [u, _, psi] = reference_motion(&shape, r.amplitude, snap.t_s, z);
+                let scale = snap
+                    .closed_form_bending_m
+                    .iter()
+                    .fold(1e-300_f64, |a, v| a.max(v.abs()));
+                assert!((u - snap.closed_form_bending_m[k]).abs() < 1e-9 * scale.max(1e-12));
+                let scale = snap
+                    .closed_form_torsion_rad
+                    .iter()
+                    .fold(1e-300_f64, |a, v| a.max(v.abs()));
+                assert!((psi - snap.closed_form_torsion_rad[k]).abs() < 1e-9 * scale);
+            }
+        }
+    }
 }
