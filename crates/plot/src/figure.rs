@@ -53,6 +53,9 @@ pub struct Axis {
     pub range: Option<(f64, f64)>,
     /// Draw tick labels and the axis title (false for schematic panels).
     pub visible: bool,
+    /// Logarithmic (base 10) scale: the data stay in their own units (all positive), the
+    /// axis spans whole decades and ticks are labelled 1, 10, 100 or 10⁻ⁿ.
+    pub log10: bool,
 }
 
 impl Axis {
@@ -62,6 +65,15 @@ impl Axis {
             label: label.into(),
             range: None,
             visible: true,
+            log10: false,
+        }
+    }
+
+    /// A visible logarithmic axis fitted to the data (widened to whole decades).
+    pub fn log(label: impl Into<String>) -> Self {
+        Axis {
+            log10: true,
+            ..Axis::auto(label)
         }
     }
 
@@ -71,6 +83,7 @@ impl Axis {
             label: label.into(),
             range: Some((min, max)),
             visible: true,
+            log10: false,
         }
     }
 
@@ -80,6 +93,7 @@ impl Axis {
             label: String::new(),
             range: Some((min, max)),
             visible: false,
+            log10: false,
         }
     }
 }

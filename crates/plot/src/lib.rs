@@ -3,7 +3,9 @@
 //! Figures are described as plain data ([`Figure`], [`Panel`], [`Series`], [`Shape`]) and
 //! drawn by one renderer ([`render`]) into either format; this crate does no numerics of
 //! its own. [`thesis`] turns the data types of `gyrobeam-pde` and `gyrobeam-campbell` into
-//! the thesis' figures and keeps the catalogue of figure names ([`thesis::FigureId`]).
+//! the thesis' figures and keeps the catalogue of figure names ([`thesis::FigureId`]);
+//! [`chapter6`] lays out the finite-element results (computed by the caller with
+//! `gyrobeam-fe`, on which this crate does not depend).
 //!
 //! Text is drawn with DejaVu Sans embedded in the binary (the `dejavu` crate) through
 //! plotters' `ab_glyph` text path, so PNGs render on a machine with no fonts installed.
@@ -20,6 +22,7 @@
 #![warn(missing_docs)]
 #![deny(clippy::float_cmp)]
 
+pub mod chapter6;
 pub mod figure;
 pub mod render;
 pub mod style;

@@ -150,9 +150,27 @@ fn validate(figure: &Figure) -> Result<(), PlotError> {
                 });
             }
         }
+        for (s, axis, values) in panel
+            .series
+            .iter()
+            .flat_map(|s| [(s, &panel.x_axis, &s.x_data), (s, &panel.y_axis, &s.y_data)])
+        {
+            if axis.log10 {
+                if let Some(index) = values.iter().position(|v| *v <= 0.0) {
+                    return Err(PlotError::Layout {
+                        figure: figure.name.clone(),
+                        message: format!(
+                            "series {:?} has a non-positive value at point {index} on the logarithmic axis {:?}",
+                            s.label.clone().unwrap_or_default(),
+                            axis.label
+                        ),
+                    });
+                }
+            }
+        }
         for axis in [&panel.x_axis, &panel.y_axis] {
             if let Some((a, b)) = axis.range {
-                if !(a.is_finite() && b.is_finite() && a < b) {
+                if !(a.is_finite() && b.is_finite() && a < b && (!axis.log10 || a > 0.0)) {
                     return Err(PlotError::Layout {
                         figure: figure.name.clone(),
                         message: format!("axis {:?} has range {a}..{b}", axis.label),
@@ -246,6 +264,62 @@ fn tick_label(v: f64, decimals: usize, span: f64) -> String {
     format!("{v:.decimals$}")
 }
 
+/// Tick label of a logarithmic axis at `v = log10(value)`: 1, 10, 100, 1000, else 10ⁿ;
+/// off-decade ticks as three significant digits.
+fn log_tick_label(v: f64) -> String {
+    let k = v.round();
+    if (v - k).abs() > 1e-6 {
+        return format!("{:.3}", 10f64.powf(v));
+    }
+    let k = k as i32;
+    if (0..=3).contains(&k) {
+        return format!("{}", 10i32.pow(k as u32));
+    }
+    const SUP: [char; 10] = ['⁰', '¹', '²', '³', '⁴', '⁵', '⁶', '⁷', '⁸', '⁹'];
+    let mut s = String::from("10");
+    if k < 0 {
+        s.push('⁻');
+    }
+    for d in k.unsigned_abs().to_string().chars() {
+        s.push(SUP[d.to_digit(10).unwrap_or(0) as usize]);
+    }
+    s
+}
+
+/// The panel with every coordinate on a logarithmic axis replaced by its `log10`.
+fn log_space(panel: &Panel) -> Panel {
+    let (lx, ly) = (panel.x_axis.log10, panel.y_axis.log10);
+    let fx = |v: f64| if lx { v.log10() } else { v };
+    let fy = |v: f64| if ly { v.log10() } else { v };
+    let p = |(x, y): (f64, f64)| (fx(x), fy(y));
+    let mut out = panel.clone();
+    for s in &mut out.series {
+        s.x_data.iter_mut().for_each(|v| *v = fx(*v));
+        s.y_data.iter_mut().for_each(|v| *v = fy(*v));
+    }
+    out.x_axis.range = panel.x_axis.range.map(|(a, b)| (fx(a), fx(b)));
+    out.y_axis.range = panel.y_axis.range.map(|(a, b)| (fy(a), fy(b)));
+    for shape in &mut out.shapes {
+        match shape {
+            Shape::Arrow { from, to, .. } => {
+                *from = p(*from);
+                *to = p(*to);
+            }
+            Shape::Arrowhead { at, .. } | Shape::Text { at, .. } | Shape::Dot { at, .. } => {
+                *at = p(*at)
+            }
+            Shape::Rectangle {
+                corner_a, corner_b, ..
+            } => {
+                *corner_a = p(*corner_a);
+                *corner_b = p(*corner_b);
+            }
+            Shape::Polyline { points, .. } => points.iter_mut().for_each(|q| *q = p(*q)),
+        }
+    }
+    out
+}
+
 fn draw_panel<DB: DrawingBackend>(
     cell: &DrawingArea<DB, Shift>,
     panel: &Panel,
@@ -258,6 +332,13 @@ fn draw_panel<DB: DrawingBackend>(
             .titled(&panel.title, font(style::PANEL_TITLE_PX))
             .map_err(e2s)?
     };
+    let transformed;
+    let panel = if panel.x_axis.log10 || panel.y_axis.log10 {
+        transformed = log_space(panel);
+        &transformed
+    } else {
+        panel
+    };
     let pts = panel_points(panel);
     let mut xr = panel
         .x_axis
@@ -267,6 +348,13 @@ fn draw_panel<DB: DrawingBackend>(
         .y_axis
         .range
         .unwrap_or_else(|| fit(pts.iter().map(|p| p.1)));
+    // Logarithmic axes span whole decades (in log space, after `log_space`).
+    if panel.x_axis.log10 {
+        xr = (xr.0.floor(), xr.1.ceil().max(xr.0.floor() + 1.0));
+    }
+    if panel.y_axis.log10 {
+        yr = (yr.0.floor(), yr.1.ceil().max(yr.0.floor() + 1.0));
+    }
     let x_area = if panel.x_axis.visible { 64 } else { 0 };
     let y_area = if panel.y_axis.visible { 96 } else { 0 };
     let builder = |xr: (f64, f64), yr: (f64, f64)| {
@@ -299,15 +387,37 @@ fn draw_panel<DB: DrawingBackend>(
     if panel.x_axis.visible || panel.y_axis.visible {
         let (xs, ys) = (xr.1 - xr.0, yr.1 - yr.0);
         let (xd, yd) = (decimals(xs), decimals(ys));
-        let xf = move |v: &f64| tick_label(*v, xd, xs);
-        let yf = move |v: &f64| tick_label(*v, yd, ys);
+        let (xlog, ylog) = (panel.x_axis.log10, panel.y_axis.log10);
+        let xf = move |v: &f64| {
+            if xlog {
+                log_tick_label(*v)
+            } else {
+                tick_label(*v, xd, xs)
+            }
+        };
+        let yf = move |v: &f64| {
+            if ylog {
+                log_tick_label(*v)
+            } else {
+                tick_label(*v, yd, ys)
+            }
+        };
+        // One label per decade on logarithmic axes (at most 12).
+        let labels = |log: bool, span: f64| {
+            if log {
+                (span.round() as usize + 1).clamp(2, 12)
+            } else {
+                8
+            }
+        };
+        let (xn, yn) = (labels(xlog, xs), labels(ylog, ys));
         let mut mesh = chart.configure_mesh();
         mesh.x_desc(panel.x_axis.label.as_str())
             .y_desc(panel.y_axis.label.as_str())
             .axis_desc_style(font(style::AXIS_TITLE_PX))
             .label_style(font(style::TICK_PX))
-            .x_labels(8)
-            .y_labels(8)
+            .x_labels(xn)
+            .y_labels(yn)
             .x_label_formatter(&xf)
             .y_label_formatter(&yf)
             .bold_line_style(rgb(style::LIGHT_GREY))
@@ -649,6 +759,15 @@ mod tests {
         assert_eq!(decimals(10.0), 0);
         assert_eq!(decimals(0.02), 3);
         assert_eq!(tick_label(-1e-17, 2, 1.0), "0.00");
+    }
+
+    #[test]
+    fn log_ticks_are_decades() {
+        assert_eq!(log_tick_label(0.0), "1");
+        assert_eq!(log_tick_label(2.0), "100");
+        assert_eq!(log_tick_label(-10.0), "10⁻¹⁰");
+        assert_eq!(log_tick_label(5.0), "10⁵");
+        assert_eq!(log_tick_label(0.5), "3.162");
     }
 
     #[test]

@@ -2,9 +2,10 @@
 //! figure builders, and the catalogue of figure names.
 //!
 //! Each builder takes plain data (`Vec<f64>` series with units in the field names), so the
-//! finite-element results of Chapter 6 can be passed in the same way once they exist: the
-//! `Option` fields (`fe_fifteen_body`, `fe_converged`, `fe_bodies`, `overlay`) are drawn as
-//! markers over the closed form when they are `Some`.
+//! finite-element results of Chapter 6 are passed in the same way: the `Option` fields
+//! (`fe_fifteen_body`, `fe_converged`, `fe_bodies`, `overlay`) are drawn as markers over the
+//! closed form when they are `Some`, and the Chapter 6 figures are laid out by
+//! [`crate::chapter6`] from data the caller computes with `gyrobeam-fe`.
 
 use gyrobeam_campbell::{sweep, CampbellDiagram, SpinSpec, SweepOptions};
 use gyrobeam_pde::{ModeShape, Model, Whirl};
@@ -406,19 +407,26 @@ pub fn campbell_figure(data: &CampbellData) -> BuiltFigure {
         ),
         (
             &data.fe_converged,
-            "converged FE model",
+            "converged FE model (consistent elements)",
             "fe_converged",
             Marker::Triangle,
         ),
     ];
     for (overlay, label, key, marker) in overlays {
         if let Some(branches) = overlay {
+            // Markers in the colour of their closed-form branch; the legend entry in black.
+            series.push(Series {
+                label: Some(label.to_string()),
+                x_data: vec![],
+                y_data: vec![],
+                style: SeriesStyle::markers(BLACK, marker),
+            });
             for (k, b) in branches.iter().enumerate() {
                 series.push(Series {
-                    label: (k == 0).then(|| label.to_string()),
+                    label: None,
                     x_data: b.spin_rad_s.clone(),
                     y_data: b.frequency_hz.clone(),
-                    style: SeriesStyle::markers(if k == 0 { BLACK } else { palette(k) }, marker),
+                    style: SeriesStyle::markers(palette(k), marker),
                 });
                 fmax = b.frequency_hz.iter().copied().fold(fmax, f64::max);
                 push_branch_csv(&mut csv, key, b);
@@ -432,8 +440,13 @@ pub fn campbell_figure(data: &CampbellData) -> BuiltFigure {
         figure: Figure {
             name: "campbell".into(),
             title: format!(
-                "Campbell diagram: the first {} modes against spin (closed form)",
-                data.closed_form.len()
+                "Campbell diagram: the first {} modes against spin ({})",
+                data.closed_form.len(),
+                if data.fe_fifteen_body.is_some() || data.fe_converged.is_some() {
+                    "closed form: lines, finite elements: markers"
+                } else {
+                    "closed form"
+                }
             ),
             width_px: 1200,
             height_px: 860,
@@ -1017,22 +1030,13 @@ impl FigureId {
         v
     }
 
-    /// The figures this build can draw (everything that does not need the FE crate).
-    pub fn available() -> Vec<FigureId> {
-        Self::all()
-            .into_iter()
-            .filter(|f| f.needs().is_none())
-            .collect()
-    }
-
-    /// What a figure needs that this build lacks, if anything.
-    pub fn needs(self) -> Option<&'static str> {
-        match self {
-            FigureId::Fig6(_) | FigureId::Convergence => {
-                Some("the finite-element model (crate gyrobeam-fe)")
-            }
-            _ => None,
-        }
+    /// Whether the figure's data come from the finite-element crate `gyrobeam-fe`, which
+    /// this crate does not depend on: [`build`] refuses these, and the caller computes the
+    /// data and lays them out with the builders of [`crate::chapter6`] (as `gyrobeam
+    /// figures` does). The Campbell figure is not one of them: [`build`] draws its closed
+    /// form, and the caller may add FE overlays through [`campbell_data`].
+    pub fn finite_element(self) -> bool {
+        matches!(self, FigureId::Fig6(_) | FigureId::Convergence)
     }
 
     /// The file stem, e.g. `"fig5_3"`.
@@ -1081,9 +1085,17 @@ impl FigureId {
             FigureId::Fig5_9 => "Fifth mode shape at 1000 rad/s: in-plane bending f(z) and torsion g(z)".into(),
             FigureId::Fig5_10 => "Path of the rotor-shaft tip over one period, modes 1-5 at 1000 rad/s, seen from +b1, with the sense of travel (forward or backward whirl)".into(),
             FigureId::Fig6_1 => "The 15-body lumped model: rigid bodies 2/3 m apart joined by massless beams, the rotor on the last body, body axes".into(),
-            FigureId::Fig6(n) => format!("Thesis Fig. 6.{n} (finite-element results; needs crates/fe)"),
-            FigureId::Campbell => "Campbell diagram: the first 10 closed-form modes against spin 0-1000 rad/s, whirl by line pattern (FE overlays when available)".into(),
-            FigureId::Convergence => "Convergence of the FE frequencies with the number of bodies (needs crates/fe)".into(),
+            FigureId::Fig6(2) => "First three nonzero-frequency in-plane bending modes of the 15-body model, rotor frozen (mass-normalised)".into(),
+            FigureId::Fig6(3) => "First three nonzero-frequency torsion modes of the 15-body model, rotor frozen (mass-normalised)".into(),
+            FigureId::Fig6(4) => "Initial conditions: the closed-form normal mode (mode 2, 1.063 s at 10 rad/s) as bending velocity and twist, sampled on the 15 bodies".into(),
+            FigureId::Fig6(5) => "Quarter-period point: 15-body integration (4 coordinates, RK4) against the closed form, in-plane bending and torsion".into(),
+            FigureId::Fig6(6) => "Half-period point: 15-body integration against the closed form, in-plane bending and torsion".into(),
+            FigureId::Fig6(7) => "Three-quarter-period point: 15-body integration against the closed form, in-plane bending and torsion".into(),
+            FigureId::Fig6(8) => "One-period point: 15-body integration against the closed form, in-plane bending and torsion".into(),
+            FigureId::Fig6(9) => "Motion of the tip of the rotor shaft over one period: 15-body integration against the closed form".into(),
+            FigureId::Fig6(n) => format!("Thesis Fig. 6.{n}"),
+            FigureId::Campbell => "Campbell diagram: the first 10 closed-form modes against spin 0-1000 rad/s, whirl by line pattern, with the 15-body and a converged consistent FE model as markers".into(),
+            FigureId::Convergence => "Convergence of the FE frequencies to the closed form against mesh size, consistent elements and the thesis' lumped chain, log-log with observed orders".into(),
         }
     }
 
@@ -1130,13 +1142,27 @@ fn mode_at(model: &Model, id: FigureId, mode: usize) -> Result<ModeShape, PlotEr
     ModeShape::new(model, MODE_SHAPE_SPIN_RAD_S, f.omega_rad_s).map_err(pde_err(id))
 }
 
+/// The closed-form data of the Campbell figure: [`CAMPBELL_MODES`] modes over
+/// [`CHAPTER5_SPINS`], no FE overlays (fill `fe_fifteen_body`, `fe_converged` to add them).
+pub fn campbell_data(model: &Model) -> Result<CampbellData, PlotError> {
+    let d = chapter5_sweep(model, FigureId::Campbell, CAMPBELL_MODES)?;
+    Ok(CampbellData {
+        closed_form: FrequencyBranch::from_diagram(&d),
+        fe_fifteen_body: None,
+        fe_converged: None,
+    })
+}
+
 /// Computes the data of figure `id` for `model` (through the pde and campbell crates) and
 /// lays it out.
+///
+/// Finite-element figures ([`FigureId::finite_element`]) are [`PlotError::Unavailable`]
+/// here: their data come from `gyrobeam-fe`, see [`crate::chapter6`].
 pub fn build(id: FigureId, model: &Model) -> Result<BuiltFigure, PlotError> {
-    if let Some(needs) = id.needs() {
+    if id.finite_element() {
         return Err(PlotError::Unavailable {
             name: id.name(),
-            needs,
+            needs: "finite-element data from gyrobeam-fe (lay it out with gyrobeam_plot::chapter6; `gyrobeam figures` does)",
         });
     }
     let thesis = id.thesis_figure().unwrap_or_default();
@@ -1196,15 +1222,8 @@ pub fn build(id: FigureId, model: &Model) -> Result<BuiltFigure, PlotError> {
             ),
             &LumpedModelGeometry::equal_bodies(model, 15),
         ),
-        FigureId::Campbell => {
-            let d = chapter5_sweep(model, id, CAMPBELL_MODES)?;
-            campbell_figure(&CampbellData {
-                closed_form: FrequencyBranch::from_diagram(&d),
-                fe_fifteen_body: None,
-                fe_converged: None,
-            })
-        }
-        FigureId::Fig6(_) | FigureId::Convergence => unreachable!("rejected by needs() above"),
+        FigureId::Campbell => campbell_figure(&campbell_data(model)?),
+        FigureId::Fig6(_) | FigureId::Convergence => unreachable!("rejected above"),
     };
     Ok(built)
 }
@@ -1243,9 +1262,12 @@ mod tests {
     }
 
     #[test]
-    fn fe_figures_say_what_they_need() {
+    fn fe_figures_say_where_their_data_come_from() {
         let e = build(FigureId::Fig6(9), &Model::thesis()).unwrap_err();
         assert!(matches!(e, PlotError::Unavailable { .. }), "{e}");
+        assert!(e.to_string().contains("chapter6"), "{e}");
+        assert!(FigureId::Convergence.finite_element());
+        assert!(!FigureId::Campbell.finite_element());
     }
 
     #[test]
