@@ -1,6 +1,7 @@
-//! `gyrobeam figures`: every figure is produced in both formats, SVGs parse and carry their
-//! axis titles, PNGs decode at the figure's size, `--only` and `--data` work, and bad input
-//! is a one-line error with exit status 2. Everything is written to a fresh temp directory.
+//! `gyrobeam figures`: every figure (Chapters 5 and 6, Campbell, convergence) is produced in
+//! both formats, SVGs parse and carry their axis titles, PNGs decode at the figure's size,
+//! `--only` and `--data` work, the FE data match the thesis, and bad input is a one-line
+//! error with exit status 2. Everything is written to a fresh temp directory.
 
 use std::path::{Path, PathBuf};
 use std::process::{Command, Output};
@@ -47,6 +48,22 @@ fn axis_text(id: FigureId) -> &'static [&'static str] {
         }
         FigureId::Fig5_10 => &["b2: ψ(L,t) [rad]", "b3: −u1′(L,t) [rad]"],
         FigureId::Fig6_1 => &["position along the undeformed beam z [m]"],
+        FigureId::Fig6(2) => &["position along the beam z [m]", "u1 [kg^-1/2]", "mode 3"],
+        FigureId::Fig6(3) => &[
+            "position along the beam z [m]",
+            "ψ [kg^-1/2 m^-1]",
+            "mode 3",
+        ],
+        FigureId::Fig6(4) => &["position along the beam z [m]", "∂u1/∂t [mm/s]", "ψ [µrad]"],
+        FigureId::Fig6(5..=8) => &[
+            "position along the beam z [m]",
+            "u1 [mm]",
+            "ψ [µrad]",
+            "closed form",
+            "15-body model",
+        ],
+        FigureId::Fig6(9) => &["b2: ψ(L,t) [µrad]", "b3: −u1′(L,t) [µrad]", "15-body model"],
+        FigureId::Convergence => &["elements N", "rigid bodies n", "relative frequency error"],
         _ => &[
             "position along the beam z [m]",
             "in-plane bending f(z) [m]",
@@ -67,6 +84,19 @@ fn svg_text(path: &Path) -> String {
         .join("\n")
 }
 
+/// The `width` and `height` attributes of an SVG's root element.
+fn svg_size(path: &Path) -> (u32, u32) {
+    let text = std::fs::read_to_string(path).unwrap();
+    let doc = roxmltree::Document::parse(&text).unwrap();
+    let root = doc.root_element();
+    let attr = |name: &str| -> u32 {
+        root.attribute(name)
+            .and_then(|v| v.trim_end_matches("px").parse().ok())
+            .unwrap_or_else(|| panic!("{} lacks {name}", path.display()))
+    };
+    (attr("width"), attr("height"))
+}
+
 fn png_size(path: &Path) -> (u32, u32) {
     let file = std::fs::File::open(path).unwrap();
     let mut reader = png::Decoder::new(file).read_info().unwrap();
@@ -85,34 +115,119 @@ fn csv_rows(path: &Path) -> Vec<Vec<String>> {
 }
 
 #[test]
-fn every_available_figure_is_written_in_both_formats_with_its_data() {
+fn every_figure_is_written_in_both_formats_with_its_data() {
     let dir = temp_dir("all");
+    let start = std::time::Instant::now();
     let out = gyrobeam(&["figures", "--out", dir.to_str().unwrap(), "--data"]);
+    let elapsed = start.elapsed().as_secs_f64();
     assert!(
         out.status.success(),
         "{}",
         String::from_utf8_lossy(&out.stderr)
     );
     let model = Model::thesis();
-    let available = FigureId::available();
-    assert_eq!(available.len(), 10, "fig5_3..fig5_10, fig6_1, campbell");
-    for id in available {
+    let all = FigureId::all();
+    assert_eq!(
+        all.len(),
+        19,
+        "fig5_3..fig5_10, fig6_1..fig6_9, campbell, convergence"
+    );
+    for id in all {
         let name = id.name();
         let svg = dir.join(format!("{name}.svg"));
         let text = svg_text(&svg);
         for want in axis_text(id) {
             assert!(text.contains(want), "{name}.svg lacks {want:?}");
         }
-        let expected = thesis::build(id, &model).unwrap().figure;
-        assert_eq!(
-            png_size(&dir.join(format!("{name}.png"))),
-            (expected.width_px, expected.height_px),
-            "{name}.png"
-        );
+        let png = png_size(&dir.join(format!("{name}.png")));
+        assert_eq!(png, svg_size(&svg), "{name}: PNG and SVG sizes");
+        if !id.finite_element() {
+            let expected = thesis::build(id, &model).unwrap().figure;
+            assert_eq!(png, (expected.width_px, expected.height_px), "{name}.png");
+        }
         let csv = std::fs::read_to_string(dir.join(format!("{name}.csv"))).unwrap();
         assert!(csv.lines().count() > 2, "{name}.csv has no rows");
     }
-    assert_eq!(files_in(&dir).len(), 30);
+    assert_eq!(files_in(&dir).len(), 57);
+    // Seconds, not minutes, even in a debug build of the binary.
+    assert!(elapsed < 60.0, "{elapsed} s");
+    std::fs::remove_dir_all(&dir).ok();
+}
+
+#[test]
+fn the_finite_element_data_follow_the_thesis() {
+    let dir = temp_dir("fe");
+    let out = gyrobeam(&[
+        "figures",
+        "--out",
+        dir.to_str().unwrap(),
+        "--only",
+        "fig6_2,fig6_3,fig6_9,campbell,convergence",
+        "--format",
+        "png",
+        "--data",
+    ]);
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    assert_eq!(files_in(&dir).len(), 10);
+    // Figs. 6.2-6.3: the first three nonzero frequencies of Table 6.1.
+    for (name, want) in [
+        ("fig6_2", [0.964, 2.713, 5.427]),
+        ("fig6_3", [4.880, 9.718, 14.471]),
+    ] {
+        let rows = csv_rows(&dir.join(format!("{name}.csv")));
+        assert_eq!(rows.len(), 45, "{name}: 3 modes x 15 bodies");
+        for (k, hz) in want.iter().enumerate() {
+            let got: f64 = rows[15 * k][1].parse().unwrap();
+            assert!((got - hz).abs() < 5e-4 * hz, "{name} mode {}: {got}", k + 1);
+        }
+    }
+    // Fig. 6.9: the FE tip path starts near the closed form's start (6 % apart in twist:
+    // the rotor sits on body 15 at 9.333 m, not at L, and only one torsion mode is kept),
+    // on the b2 axis (no bending slope at t = 0).
+    let rows = csv_rows(&dir.join("fig6_9.csv"));
+    let v = |r: &Vec<String>, j: usize| r[j].parse::<f64>().unwrap();
+    assert!((v(&rows[0], 1) - v(&rows[0], 3)).abs() < 0.1 * v(&rows[0], 1).abs());
+    assert!(v(&rows[0], 2).abs() < 1e-9 && v(&rows[0], 4).abs() < 1e-9);
+    // Campbell: the converged FE markers sit on the closed-form curves (0.1 %), the
+    // 15-body ones within 15 % (rotor at L - dz, first-order convergence).
+    let rows = csv_rows(&dir.join("campbell.csv"));
+    let closed = |spin: &str, mode: &str| -> f64 {
+        rows.iter()
+            .find(|r| r[0] == "closed_form" && r[1] == spin && r[2] == mode)
+            .map(|r| r[3].parse().unwrap())
+            .unwrap_or_else(|| panic!("closed form at {spin}, mode {mode}"))
+    };
+    let mut checked = 0;
+    for r in rows.iter().filter(|r| r[0] != "closed_form") {
+        let (fe, cf): (f64, f64) = (r[3].parse().unwrap(), closed(&r[1], &r[2]));
+        let tol = if r[0] == "fe_converged" { 1e-3 } else { 0.15 };
+        assert!(
+            (fe - cf).abs() <= tol * cf.max(1e-3),
+            "{}: spin {} mode {}: {fe} vs {cf}",
+            r[0],
+            r[1],
+            r[2]
+        );
+        checked += 1;
+    }
+    assert_eq!(checked, 2 * 21 * 10);
+    // Convergence: consistent elements reach 1e-7 for every mode, the lumped chain does not
+    // reach 1e-3.
+    let rows = csv_rows(&dir.join("convergence.csv"));
+    let best = |family: &str, mode: &str| {
+        rows.iter()
+            .filter(|r| r[0] == family && r[1] == mode)
+            .map(|r| r[3].parse::<f64>().unwrap())
+            .fold(f64::INFINITY, f64::min)
+    };
+    for mode in ["1", "2", "3", "4", "5"] {
+        assert!(best("consistent", mode) < 1e-7, "mode {mode}");
+        assert!(best("lumped", mode) > 1e-3, "mode {mode}");
+    }
     std::fs::remove_dir_all(&dir).ok();
 }
 
@@ -207,8 +322,8 @@ fn bad_names_formats_and_directories_are_exit_2() {
         &["--only", "fig9_9", "fig5_10"],
     );
     assert_usage_error(
-        &gyrobeam(&["figures", "--out", d, "--only", "fig6_9"]),
-        &["--only", "fig6_9", "finite-element"],
+        &gyrobeam(&["figures", "--out", d, "--only", "fig6_10"]),
+        &["--only", "fig6_10", "convergence"],
     );
     assert_usage_error(
         &gyrobeam(&["figures", "--out", d, "--format", "svg,jpg"]),
@@ -234,10 +349,10 @@ fn bad_names_formats_and_directories_are_exit_2() {
 }
 
 #[test]
-fn the_committed_readme_lists_every_available_figure() {
+fn the_committed_readme_lists_every_figure() {
     let readme = Path::new(env!("CARGO_MANIFEST_DIR")).join("figures/README.md");
     let text = std::fs::read_to_string(&readme).expect("figures/README.md exists");
-    for id in FigureId::available() {
+    for id in FigureId::all() {
         assert!(
             text.contains(&format!("{}.png", id.name())),
             "figures/README.md lacks {}",
