@@ -14,6 +14,7 @@ use gyrobeam::{CampbellReport, ModesReport};
 
 mod cli_fe;
 mod cli_frames;
+mod cli_hybrid;
 mod cli_outofplane;
 
 /// Vibration of a free-free beam with a spinning tip rotor (Canavin 1976).
@@ -94,6 +95,8 @@ enum Command {
     Frames(cli_frames::FramesArgs),
     /// Out-of-plane bending under a rotor spin-rate change (thesis section 5.3).
     Outofplane(cli_outofplane::OutofplaneArgs),
+    /// Hub + flexible appendage in hybrid coordinates with assumed modes (appendix D).
+    Hybrid(cli_hybrid::HybridArgs),
 }
 
 fn parse_spin(s: &str) -> Result<SpinSpec, String> {
@@ -320,6 +323,7 @@ fn run(cli: Cli) -> Result<(), Failure> {
         }
         Command::Frames(args) => cli_frames::run(args),
         Command::Outofplane(args) => cli_outofplane::run(args),
+        Command::Hybrid(args) => cli_hybrid::run(args),
     }
 }
 

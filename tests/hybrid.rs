@@ -188,3 +188,73 @@ fn torque_pulse_response_agrees_with_the_integrated_finite_element_model() {
     }
     assert!(errors[2][0] < 2e-5 && errors[2][1] < 1e-4, "{errors:?}");
 }
+
+fn gyrobeam(args: &[&str]) -> std::process::Output {
+    std::process::Command::new(env!("CARGO_BIN_EXE_gyrobeam"))
+        .args(args)
+        .output()
+        .expect("binary runs")
+}
+
+#[test]
+fn cli_json_contract_and_bad_input() {
+    let o = gyrobeam(&[
+        "hybrid",
+        "--modes",
+        "6",
+        "--torque-profile",
+        "bang-bang",
+        "--torque-n-m",
+        "5",
+        "--duration-s",
+        "2",
+        "--t-end-s",
+        "6",
+        "--samples",
+        "7",
+        "--format",
+        "json",
+    ]);
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let v: serde_json::Value = serde_json::from_slice(&o.stdout).unwrap();
+    assert_eq!(v["free_free_frequency_hz"].as_array().unwrap().len(), 6);
+    assert_eq!(v["system"]["hub"]["inertia_kg_m2"], 50.0);
+    let h = &v["histories"];
+    // Impulse of the bang-bang profile: 5 * 1 at t = 1, 10 at t = 2, back to 0 from t = 4.
+    let hm = h["angular_momentum_n_m_s"].as_array().unwrap();
+    for (k, want) in [(1, 5.0), (2, 10.0), (4, 0.0), (6, 0.0)] {
+        assert!(
+            (hm[k].as_f64().unwrap() - want).abs() < 1e-9,
+            "t = {k}: {}",
+            hm[k]
+        );
+    }
+    // A config file with a bad field: exit 2, one line naming the flag and the field.
+    let dir = std::env::temp_dir().join(format!("gyrobeam-hybrid-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let mut sys = serde_json::to_value(HubAppendage::default_system()).unwrap();
+    sys["appendage"]["ei_n_m2"] = serde_json::json!(0.0);
+    let path = dir.join("bad.json");
+    std::fs::write(&path, sys.to_string()).unwrap();
+    let p = path.to_string_lossy().into_owned();
+    for (args, needle) in [
+        (
+            vec!["hybrid", "--torque-profile", "pulse", "--config", &p],
+            "appendage.ei_n_m2",
+        ),
+        (
+            vec!["hybrid", "--torque-profile", "ramp"],
+            "--torque-profile",
+        ),
+        (
+            vec!["hybrid", "--torque-profile", "pulse", "--modes", "0"],
+            "--modes",
+        ),
+    ] {
+        let o = gyrobeam(&args);
+        let err = String::from_utf8_lossy(&o.stderr);
+        assert_eq!(o.status.code(), Some(2), "{args:?}: {err}");
+        assert_eq!(err.trim_end().lines().count(), 1, "{err:?}");
+        assert!(err.contains(needle) && o.stdout.is_empty(), "{err:?}");
+    }
+}
