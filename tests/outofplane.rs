@@ -205,3 +205,56 @@ fn profiles() {
     let s = SpinProfile::sine(5.0, 1.0, 2.0, 1.0, 64).unwrap();
     assert!((s.rate(0.125) - 6.0).abs() < 1e-12);
 }
+
+/// Issue 5: the full model must agree with a time integration of the FE crate's model
+/// under the same tip moment. The FE model (`gyrobeam_fe::out_of_plane`: Hermite elements,
+/// EI_2, M_R on u_2(L), I_S on u_2'(L), moment I_S dOmega/dt) is integrated by implicit
+/// midpoint at dt = 50 us (dt-converged: at N = 16, dt = 200, 100, 50 us give tip-rotation
+/// errors 8.77e-3, 9.11e-3, 9.17e-3, i.e. the spatial error dominates). The reference is
+/// the exact modal solution with 60 modes (40 modes differ from it by 1.5e-8 rad).
+/// Ramp 0 -> 100 rad/s in 2 s, thesis model, t in (0, 3] s. Measured max errors relative
+/// to the peaks (tip deflection, tip rotation, structure rotation):
+/// N = 8: 9.0e-4, 1.8e-2, 1.2e-12; N = 16: 1.7e-4, 9.2e-3, 1.3e-10; N = 32: 2.6e-5,
+/// 2.7e-3, 6.1e-9. The tip rotation converges slowly: the I_S tip moment excites modes
+/// up to beta L ~ 37 (where I_S (beta L)^3 / (m L^3) ~ 1), which few elements resolve.
+/// The structure rotation is the rigid mode, integrated exactly (round-off only).
+#[test]
+fn full_model_agrees_with_the_integrated_fe_model() {
+    use gyrobeam_fe::out_of_plane::OutOfPlaneModel;
+    let model = Model::thesis();
+    let spin = SpinProfile::ramp(0.0, 100.0, 2.0).unwrap();
+    let exact = OutOfPlane::new(&model, ModelKind::Full, 60, None).unwrap();
+    let (dt, steps) = (5e-5, 60_000);
+    let mut errors = vec![];
+    for ne in [8, 16, 32] {
+        let fe = OutOfPlaneModel::new(&model, ne).unwrap();
+        let h = fe
+            .response(&spin.jump_times_s, &spin.jumps_rad_s2, dt, steps)
+            .unwrap();
+        let idx: Vec<usize> = (1..=24).map(|k| k * steps / 24).collect();
+        let t: Vec<f64> = idx.iter().map(|&i| h.t_s[i]).collect();
+        let r = exact.histories(&spin, &t);
+        let e = |a: &[f64], b: &[f64]| {
+            let peak = b.iter().map(|x| x.abs()).fold(0.0, f64::max);
+            idx.iter()
+                .zip(b)
+                .map(|(&i, y)| (a[i] - y).abs())
+                .fold(0.0, f64::max)
+                / peak
+        };
+        errors.push([
+            e(&h.tip_deflection_m, &r.tip_deflection_m),
+            e(&h.tip_rotation_rad, &r.tip_rotation_rad),
+            e(&h.structure_rotation_rad, &r.structure_rotation_rad),
+        ]);
+    }
+    for k in 0..2 {
+        assert!(errors[1][k] < 0.6 * errors[0][k], "{errors:?}");
+        assert!(errors[2][k] < 0.6 * errors[1][k], "{errors:?}");
+    }
+    let last = errors[2];
+    assert!(
+        last[0] < 5e-5 && last[1] < 4e-3 && last[2] < 1e-7,
+        "{errors:?}"
+    );
+}

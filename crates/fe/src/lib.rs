@@ -7,6 +7,8 @@
 //! * [`frozen`]: frozen-rotor real modes, rigid modes, system inertia.
 //! * [`spinning`]: the spinning eigenproblem on the frozen modes (full or truncated),
 //!   complex modes and whirl; [`full`]: the same in physical coordinates, banded.
+//! * [`out_of_plane`]: out-of-plane bending with tip mass and tip inertia under the
+//!   spin-acceleration moment (section 5.3), integrated in time.
 //!
 //! Conventions are those of `gyrobeam_pde`: $u_1$ along the rotor axis $\hat b_1$, spin
 //! $\Omega > 0$ right-handed about $+\hat b_1$, $e^{+i\omega t}$, mode 1 the nutation branch.
@@ -24,6 +26,7 @@ pub mod frozen;
 pub mod full;
 pub mod integrate;
 pub mod lumped;
+pub mod out_of_plane;
 pub mod roots;
 pub mod spinning;
 pub mod structure;
