@@ -24,6 +24,7 @@
 
 pub mod chapter6;
 pub mod figure;
+pub mod frames_figures;
 pub mod render;
 pub mod style;
 pub mod thesis;
@@ -89,6 +90,14 @@ pub enum PlotError {
         path: String,
         /// The operating system's description.
         message: String,
+    },
+    /// The floating-frame computation of a chapter 2-3 figure failed.
+    #[error("figure {figure}: {source}")]
+    Frames {
+        /// Figure name.
+        figure: String,
+        /// The frames crate's error.
+        source: gyrobeam_frames::FramesError,
     },
     /// A figure name that is not in the catalogue.
     #[error("unknown figure {name:?} (known: {known})")]

@@ -977,6 +977,10 @@ pub fn lumped_model_figure(name: &str, title: &str, g: &LumpedModelGeometry) -> 
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
 #[non_exhaustive]
 pub enum FigureId {
+    /// Thesis Fig. 2.1 style: the hinge example with its floating frames.
+    Fig2_1,
+    /// Thesis Fig. 3.2 style: the free-free modes of the section 3.3 example.
+    Fig3_2,
     /// Thesis Fig. 5.3.
     Fig5_3,
     /// Thesis Fig. 5.4.
@@ -1003,6 +1007,8 @@ pub enum FigureId {
     Convergence,
 }
 
+/// Hinge angle of the Fig. 2.1-style drawing [rad].
+pub const HINGE_FIGURE_ALPHA_RAD: f64 = 1.0;
 /// Spin rate of the thesis' mode-shape figures [rad/s].
 pub const MODE_SHAPE_SPIN_RAD_S: f64 = 1000.0;
 /// The Chapter 5 spin range [rad/s] and its sampling.
@@ -1014,6 +1020,8 @@ impl FigureId {
     /// Every figure of the catalogue, in document order.
     pub fn all() -> Vec<FigureId> {
         let mut v = vec![
+            FigureId::Fig2_1,
+            FigureId::Fig3_2,
             FigureId::Fig5_3,
             FigureId::Fig5_4,
             FigureId::Fig5_5,
@@ -1042,6 +1050,8 @@ impl FigureId {
     /// The file stem, e.g. `"fig5_3"`.
     pub fn name(self) -> String {
         match self {
+            FigureId::Fig2_1 => "fig2_1".into(),
+            FigureId::Fig3_2 => "fig3_2".into(),
             FigureId::Fig5_3 => "fig5_3".into(),
             FigureId::Fig5_4 => "fig5_4".into(),
             FigureId::Fig5_5 => "fig5_5".into(),
@@ -1076,6 +1086,8 @@ impl FigureId {
     /// One-line caption.
     pub fn caption(self) -> String {
         match self {
+            FigureId::Fig2_1 => "The hinged two-bar example of section 2.4 at alpha = 1 rad with the axes of the Tisserand, Buckens, principal-axis, rigid-body-mode and locally attached frames".into(),
+            FigureId::Fig3_2 => "The free-free modes of the section 3.3 example: translation, rigid rotation and the deformational mode (Mode Shape Constraint)".into(),
             FigureId::Fig5_3 => "First natural frequency (the nutation branch, forward whirl) against spin 0-1000 rad/s: 0 Hz at rest, 0.174 Hz at 1000 rad/s".into(),
             FigureId::Fig5_4 => "Second natural frequency against spin 0-1000 rad/s: 0.941 Hz at rest rising to 1.071 Hz".into(),
             FigureId::Fig5_5 => "First mode shape at 1000 rad/s: in-plane bending f(z) and torsion g(z) (h = -i g); mostly rigid rotation".into(),
@@ -1166,7 +1178,38 @@ pub fn build(id: FigureId, model: &Model) -> Result<BuiltFigure, PlotError> {
         });
     }
     let thesis = id.thesis_figure().unwrap_or_default();
+    let frames_err = |e: gyrobeam_frames::FramesError| PlotError::Frames {
+        figure: id.name(),
+        source: e,
+    };
     let built = match id {
+        FigureId::Fig2_1 => {
+            let ex = gyrobeam_frames::hinge::HingeExample::unit();
+            let alpha = HINGE_FIGURE_ALPHA_RAD;
+            let h = gyrobeam_frames::frame_history(
+                &ex.body(),
+                &ex.path(alpha),
+                &ex.body_two(),
+                &[alpha],
+            )
+            .map_err(frames_err)?;
+            crate::frames_figures::hinge_frames_figure(
+                &id.name(),
+                &format!(
+                    "{thesis} (style): floating frames of the hinged two-bar body, α = {alpha} rad"
+                ),
+                &ex.figure(&h, 0).map_err(frames_err)?,
+            )
+        }
+        FigureId::Fig3_2 => {
+            let ex = gyrobeam_frames::hinge::HingeExample::unit();
+            let modes = ex.free_free_modes(1.0).map_err(frames_err)?;
+            crate::frames_figures::mode_shape_constraint_figure(
+                &id.name(),
+                &format!("{thesis} (style): free-free modes of the section 3.3 example"),
+                &ex.mode_shape_figure(&modes, 41),
+            )
+        }
         FigureId::Fig5_3 | FigureId::Fig5_4 => {
             let mode = if id == FigureId::Fig5_3 { 1 } else { 2 };
             let d = chapter5_sweep(model, id, mode)?;
