@@ -5,6 +5,9 @@ use gyrobeam::campbell::SpinSpec;
 use gyrobeam::pde::{Model, Whirl};
 use gyrobeam_fe::experiment::{run as run_experiment, ExperimentOptions};
 use gyrobeam_fe::integrate::Integrator;
+use gyrobeam_fe::truncation::{
+    study, Family, ModeRef, Ordering, ResponseOptions, StudyOptions, TruncationStudy,
+};
 use gyrobeam_fe::{
     consistent_model, lumped_model, FrozenModes, GyroscopicModalModel, Keep, StructuralModel,
 };
@@ -55,6 +58,45 @@ pub enum FeCommand {
         /// End time [s].
         #[arg(long, default_value_t = 1.06, allow_hyphen_values = true)]
         t_end: f64,
+        /// Modal damping ratio ZETA of every elastic mode (eq. 4.54's $2\zeta\omega_n$ term).
+        #[arg(long, default_value_t = 0.0, allow_hyphen_values = true)]
+        damping: f64,
+        /// Model file (JSON); the thesis' model if absent.
+        #[arg(long)]
+        config: Option<String>,
+        /// Output format.
+        #[arg(long, value_enum, default_value_t = FeFormat::Table)]
+        format: FeFormat,
+    },
+    /// Truncation guidance: gyroscopic coupling ranking, groups of strongly coupled modes,
+    /// and the error of Campbell frequencies and simulated response vs kept modes.
+    Truncation {
+        #[command(flatten)]
+        mesh: Mesh,
+        /// Spin [rad/s], nonzero.
+        #[arg(long, default_value_t = 10.0, allow_hyphen_values = true)]
+        spin: f64,
+        /// Campbell frequencies compared (modes 1..=N of the full model).
+        #[arg(long, default_value_t = 8, value_parser = clap::value_parser!(u32).range(1..=1000))]
+        modes: u32,
+        /// Grouping tolerance on the predicted relative frequency shift |epsilon|.
+        #[arg(long, default_value_t = 1e-4, allow_hyphen_values = true)]
+        tolerance: f64,
+        /// How the kept set grows: one mode or one group at a time.
+        #[arg(long, value_enum, default_value_t = OrderingArg::Frequency)]
+        ordering: OrderingArg,
+        /// Largest number of kept elastic modes studied.
+        #[arg(long, default_value_t = 40, value_parser = clap::value_parser!(u32).range(1..=2000))]
+        max_kept: u32,
+        /// Skip the simulated-response comparison (frequencies only).
+        #[arg(long)]
+        no_response: bool,
+        /// Implicit-midpoint step of the response comparison [s].
+        #[arg(long, default_value_t = 1e-3, allow_hyphen_values = true)]
+        dt: f64,
+        /// End time of the response comparison [s].
+        #[arg(long, default_value_t = 1.1, allow_hyphen_values = true)]
+        t_end: f64,
         /// Model file (JSON); the thesis' model if absent.
         #[arg(long)]
         config: Option<String>,
@@ -91,6 +133,15 @@ pub struct Mesh {
     /// Rigid bodies of the thesis' lumped model (default 15 if neither is given).
     #[arg(long, value_parser = clap::value_parser!(u32).range(2..=2000))]
     bodies: Option<u32>,
+}
+
+/// `--ordering` values of `fe truncation`.
+#[derive(Clone, Copy, Debug, ValueEnum, PartialEq, Eq)]
+pub enum OrderingArg {
+    /// One mode at a time, ascending frozen frequency.
+    Frequency,
+    /// One group of strongly coupled modes at a time.
+    Groups,
 }
 
 /// `--integrator` values.
@@ -220,9 +271,15 @@ pub fn run_fe(cmd: FeCommand) -> Result<(), Failure> {
             integrator,
             dt,
             t_end,
+            damping,
             config,
             format,
         } => {
+            if !(damping.is_finite() && damping >= 0.0) {
+                return Err(Failure(format!(
+                    "--damping must be finite and >= 0, got {damping}"
+                )));
+            }
             if !spin.is_finite() || spin == 0.0 {
                 return Err(Failure(format!(
                     "--spin must be finite and nonzero, got {spin}"
@@ -247,6 +304,7 @@ pub fn run_fe(cmd: FeCommand) -> Result<(), Failure> {
                 },
                 dt_s: dt,
                 t_end_s: t_end,
+                damping_ratio: damping,
                 ..ExperimentOptions::thesis()
             };
             let r = run_experiment(&s, &opts).map_err(|e| Failure(format!("simulate: {e}")))?;
@@ -272,6 +330,61 @@ pub fn run_fe(cmd: FeCommand) -> Result<(), Failure> {
                         r.momentum_drift
                     )
                 }
+            };
+            emit(&None, &text)
+        }
+        FeCommand::Truncation {
+            mesh,
+            spin,
+            modes,
+            tolerance,
+            ordering,
+            max_kept,
+            no_response,
+            dt,
+            t_end,
+            config,
+            format,
+        } => {
+            if !(spin.is_finite() && spin != 0.0) {
+                return Err(Failure(format!(
+                    "--spin must be finite and nonzero, got {spin}"
+                )));
+            }
+            if !(tolerance.is_finite() && tolerance > 0.0) {
+                return Err(Failure(format!(
+                    "--tolerance must be finite and > 0, got {tolerance}"
+                )));
+            }
+            if !(dt.is_finite() && dt > 0.0) {
+                return Err(Failure(format!("--dt must be finite and > 0, got {dt}")));
+            }
+            if !(t_end.is_finite() && t_end > 0.0 && t_end / dt <= 1e7) {
+                return Err(Failure(format!(
+                    "--t-end must be finite, > 0 and at most 1e7 steps, got {t_end}"
+                )));
+            }
+            let model = load_model(&config)?;
+            let s = structural(&model, &mesh)?;
+            let opts = StudyOptions {
+                spin_rad_s: spin,
+                target_modes: modes as usize,
+                ordering: match ordering {
+                    OrderingArg::Frequency => Ordering::Frequency,
+                    OrderingArg::Groups => Ordering::Groups,
+                },
+                tolerance,
+                max_kept: max_kept as usize,
+                response: (!no_response).then_some(ResponseOptions {
+                    mode: 2,
+                    dt_s: dt,
+                    t_end_s: t_end,
+                }),
+            };
+            let r = study(&s, &opts).map_err(|e| Failure(format!("truncation: {e}")))?;
+            let text = match format {
+                FeFormat::Json => json(&r),
+                FeFormat::Table => truncation_table(&r),
             };
             emit(&None, &text)
         }
@@ -313,6 +426,78 @@ pub fn run_fe(cmd: FeCommand) -> Result<(), Failure> {
             emit(&None, &text)
         }
     }
+}
+
+fn mode_name(m: &ModeRef) -> String {
+    let f = match m.family {
+        Family::Bending => 'B',
+        Family::Torsion => 'T',
+    };
+    format!("{f}{}", m.number)
+}
+
+fn truncation_table(r: &TruncationStudy) -> String {
+    let c = &r.coupling;
+    let mut t = format!(
+        "spin {} rad/s, h = I_S spin = {:.4} kg m^2/s\ncoupling ranking (predicted relative Campbell shift s_i; strongest partner and its epsilon)\n",
+        c.spin_rad_s, c.rotor_momentum_kg_m2_s
+    );
+    for m in c.ranking.iter().take(10) {
+        let partner = m.strongest_partner.map_or(String::from("-"), |(p, e)| {
+            format!("{} {:+.3e}", mode_name(&p), e)
+        });
+        t += &format!(
+            "  {:>4} {:>10.4} Hz  s = {:+.3e}  rigid {:.3e}  partner {}\n",
+            mode_name(&m.mode),
+            m.mode.frequency_hz,
+            m.predicted_shift,
+            m.rigid_frequency_shift,
+            partner
+        );
+    }
+    t += &format!(
+        "groups (|epsilon| >= {:e} or kappa >= 1), more than one mode:\n",
+        r.options.tolerance
+    );
+    for g in r.groups.iter().filter(|g| g.len() > 1) {
+        t += &format!(
+            "  {}\n",
+            g.iter().map(mode_name).collect::<Vec<_>>().join(" ")
+        );
+    }
+    t += &format!(
+        "full-model Campbell frequencies [Hz]: {}\n{:>5} {:>10} {:>12} {:>12} {:>12}\n",
+        r.reference_frequencies_hz
+            .iter()
+            .map(|f| format!("{f:.6}"))
+            .collect::<Vec<_>>()
+            .join(" "),
+        "kept",
+        "added",
+        "max freq err",
+        "u1 err",
+        "psi err"
+    );
+    for row in &r.rows {
+        let (u, p) = row
+            .response_error
+            .map_or((String::from("-"), String::from("-")), |e| {
+                (format!("{:.3e}", e[0]), format!("{:.3e}", e[1]))
+            });
+        t += &format!(
+            "{:>5} {:>10} {:>12.3e} {:>12} {:>12}\n",
+            row.kept,
+            row.added
+                .iter()
+                .map(mode_name)
+                .collect::<Vec<_>>()
+                .join(","),
+            row.max_frequency_error,
+            u,
+            p
+        );
+    }
+    t
 }
 
 /// Arguments of `gyrobeam validate`.

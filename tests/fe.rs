@@ -315,6 +315,167 @@ mod experiment {
     }
 }
 
+mod truncation {
+    use super::*;
+    use gyrobeam_fe::truncation::{
+        frequency_errors, study, CouplingAnalysis, Family, Ordering, ResponseOptions, StudyOptions,
+    };
+
+    /// Table 6.1 lists bending 7 at 27.741 Hz and torsion 6 at 27.727 Hz, 0.05 % apart:
+    /// the only near-coincident bending/torsion pair below 50 Hz, so at the thesis' spin
+    /// it must be the strongest pair (kappa > 1: one complex mode) and the only group.
+    #[test]
+    fn ranking_and_groups_single_out_the_near_coincident_pair() {
+        let s = lumped_model(&Model::thesis(), 15).unwrap();
+        let fm = FrozenModes::new(&s).unwrap();
+        let c = CouplingAnalysis::new(&s, &fm, 10.0);
+        let top = &c.pairs[0];
+        assert_eq!((top.bending.number, top.torsion.number), (7, 6));
+        assert!(top.participation > 1.0, "{}", top.participation);
+        assert!(c.pairs[1].participation < 0.1);
+        let names: Vec<_> = c.ranking[..2]
+            .iter()
+            .map(|m| (m.mode.family, m.mode.number))
+            .collect();
+        assert!(names.contains(&(Family::Bending, 7)) && names.contains(&(Family::Torsion, 6)));
+        let groups = c.groups(1e-4);
+        let big: Vec<_> = groups.iter().filter(|g| g.len() > 1).collect();
+        assert_eq!(big.len(), 1);
+        let mut g: Vec<_> = big[0].iter().map(|m| (m.family, m.number)).collect();
+        g.sort();
+        assert_eq!(g, vec![(Family::Bending, 7), (Family::Torsion, 6)]);
+        // Every elastic mode is in exactly one group.
+        assert_eq!(groups.iter().map(Vec::len).sum::<usize>(), 28);
+    }
+
+    /// The second-order prediction s_i (pairs and rigid rotations) against the exact
+    /// full-model Campbell frequencies at 10 rad/s, for every weakly coupled mode
+    /// (all kappa < 0.1): the neglected terms are O(kappa^2) relative to s_i.
+    #[test]
+    fn predicted_shifts_match_the_exact_campbell_shifts() {
+        let s = lumped_model(&Model::thesis(), 15).unwrap();
+        let fm = FrozenModes::new(&s).unwrap();
+        let spin = 10.0;
+        let c = CouplingAnalysis::new(&s, &fm, spin);
+        let full = GyroscopicModalModel::new(&fm, s.model.rotor.spin_inertia_kg_m2, Keep::ALL);
+        let roots = full.modes(spin, full.frequency_count()).unwrap();
+        let mut checked = 0;
+        for m in &c.ranking {
+            let weak = c
+                .pairs
+                .iter()
+                .filter(|p| p.bending == m.mode || p.torsion == m.mode)
+                .all(|p| p.participation < 0.1);
+            if !weak || m.predicted_shift.abs() < 1e-9 {
+                continue;
+            }
+            let f0 = m.mode.frequency_hz;
+            let f = roots
+                .iter()
+                .map(|r| r.frequency_hz)
+                .min_by(|a, b| (a - f0).abs().total_cmp(&(b - f0).abs()))
+                .unwrap();
+            let actual = (f - f0) / f0;
+            assert!(
+                (actual - m.predicted_shift).abs() < 0.05 * m.predicted_shift.abs(),
+                "{:?} {}: actual {actual:e}, predicted {:e}",
+                m.mode.family,
+                m.mode.number,
+                m.predicted_shift
+            );
+            checked += 1;
+        }
+        assert!(checked >= 20, "{checked}");
+    }
+
+    /// Section 6.3: "partial truncation of strongly coupled modes would introduce
+    /// unnecessary truncation errors". Keep every elastic mode below 30 Hz except T6
+    /// (B7's partner): the two complex modes near 27.73 Hz are off; adding T6 must cut
+    /// their error at least tenfold, adding the non-partner T7 (31.6 Hz) must not.
+    #[test]
+    fn adding_the_strongly_coupled_partner_removes_the_error() {
+        let s = lumped_model(&Model::thesis(), 15).unwrap();
+        let fm = FrozenModes::new(&s).unwrap();
+        let is = s.model.rotor.spin_inertia_kg_m2;
+        let spin = 10.0;
+        let full = GyroscopicModalModel::new(&fm, is, Keep::ALL);
+        let roots = full.modes(spin, 20).unwrap();
+        let target: Vec<f64> = roots
+            .iter()
+            .map(|r| r.omega_rad_s)
+            .filter(|w| (w / std::f64::consts::TAU - 27.73).abs() < 0.2)
+            .collect();
+        assert_eq!(target.len(), 2, "{target:?}");
+        let below = |m: &gyrobeam_fe::RealModes| -> Vec<usize> {
+            (m.rigid..m.eigenvalues.len())
+                .filter(|&j| m.eigenvalues[j].sqrt() / std::f64::consts::TAU < 30.0)
+                .collect()
+        };
+        let kb = below(&fm.bending);
+        let mut kt = below(&fm.torsion);
+        let t6 = fm.torsion.rigid + 5;
+        let t7 = fm.torsion.rigid + 6;
+        kt.retain(|&j| j != t6);
+        let err = |extra: Option<usize>| {
+            let mut t = kt.clone();
+            t.extend(extra);
+            let m = GyroscopicModalModel::with_modes(&fm, is, &kb, &t).unwrap();
+            frequency_errors(&m, spin, &target)
+                .unwrap()
+                .into_iter()
+                .fold(0.0, f64::max)
+        };
+        let (without, partner, other) = (err(None), err(Some(t6)), err(Some(t7)));
+        assert!(without > 1e-4, "{without:e}");
+        assert!(partner < 0.1 * without, "{partner:e} vs {without:e}");
+        assert!(other > 0.5 * without, "{other:e} vs {without:e}");
+    }
+
+    /// With every mode kept the study must reproduce the full model: the response
+    /// against the physical-coordinate integration (no modes involved; the midpoint rule
+    /// commutes with the change of coordinates) to rounding, and the modal frequencies
+    /// against the banded physical-coordinate count (consistent model).
+    #[test]
+    fn keeping_every_mode_reproduces_the_full_model() {
+        let s = lumped_model(&Model::thesis(), 15).unwrap();
+        let o = StudyOptions {
+            spin_rad_s: 1000.0,
+            target_modes: 6,
+            ordering: Ordering::Groups,
+            tolerance: 1e-4,
+            max_kept: 28,
+            response: Some(ResponseOptions {
+                mode: 2,
+                dt_s: 2e-3,
+                t_end_s: 1.1,
+            }),
+        };
+        let r = study(&s, &o).unwrap();
+        let last = r.rows.last().unwrap();
+        assert_eq!(last.kept, 28);
+        let e = last.response_error.unwrap();
+        assert!(e[0] < 1e-9 && e[1] < 1e-9, "{e:?}");
+        // ... and the comparison can fail: at 1000 rad/s the first group holds 27 of the
+        // 28 modes (all but B14, 722 Hz), and dropping B14 alone already costs ~4e-6.
+        assert_eq!(r.rows[0].kept, 27);
+        let first = r.rows[0].response_error.unwrap();
+        assert!(first[0] > 1e-7 && first[1] > 1e-7, "{first:?}");
+
+        let model = Model::thesis();
+        let c = consistent_model(&model, 30).unwrap();
+        let fm = FrozenModes::new(&c).unwrap();
+        let all_b: Vec<usize> = (0..fm.bending.eigenvalues.len()).collect();
+        let all_t: Vec<usize> = (0..fm.torsion.eigenvalues.len()).collect();
+        let m =
+            GyroscopicModalModel::with_modes(&fm, model.rotor.spin_inertia_kg_m2, &all_b, &all_t)
+                .unwrap();
+        let band = BandedGyroscopicModel::new(&model, 30).unwrap();
+        let b = band.frequencies_rad_s(1000.0, 8).unwrap();
+        let e = frequency_errors(&m, 1000.0, &b).unwrap();
+        assert!(e.iter().all(|x| *x < 1e-9), "{e:?}");
+    }
+}
+
 mod cli {
     use std::process::Command;
 
@@ -344,6 +505,46 @@ mod cli {
         assert!((v["system_inertia_kg_m2"][2].as_f64().unwrap() - 25.5818).abs() < 1e-9);
     }
 
+    /// `fe truncation` JSON contract: the full-model reference has the requested count,
+    /// the last row keeps every mode (28 for 15 bodies) and reproduces the physical
+    /// full model's response to rounding.
+    #[test]
+    fn fe_truncation_json() {
+        let (code, out, err) = gyrobeam(&[
+            "fe",
+            "truncation",
+            "--bodies",
+            "15",
+            "--modes",
+            "5",
+            "--dt",
+            "0.005",
+            "--format",
+            "json",
+        ]);
+        assert_eq!(code, 0, "{err}");
+        let v: serde_json::Value = serde_json::from_str(&out).unwrap();
+        assert_eq!(v["reference_frequencies_hz"].as_array().unwrap().len(), 5);
+        let rows = v["rows"].as_array().unwrap();
+        let last = rows.last().unwrap();
+        assert_eq!(last["kept"].as_u64(), Some(28));
+        assert!(last["response_error"][0].as_f64().unwrap() < 1e-9);
+        assert!(v["coupling"]["ranking"].as_array().unwrap().len() == 28);
+    }
+
+    /// `--damping` reaches the integrator: undamped RK4 on the 4-coordinate set keeps
+    /// the energy (test above, < 1e-6); with zeta = 0.01 the first bending mode
+    /// (0.964 Hz) loses about 1 - exp(-2 zeta omega t) = 12 % of its energy in 1.06 s.
+    #[test]
+    fn fe_simulate_damping_dissipates_energy() {
+        let (code, out, _) = gyrobeam(&["fe", "simulate", "--damping", "0.01", "--format", "json"]);
+        assert_eq!(code, 0);
+        let v: serde_json::Value = serde_json::from_str(&out).unwrap();
+        let d = v["energy_drift"].as_f64().unwrap();
+        assert!(d > 0.05 && d < 0.2, "{d}");
+        assert_eq!(v["options"]["damping_ratio"].as_f64(), Some(0.01));
+    }
+
     #[test]
     fn validate_exit_status_follows_the_tolerance() {
         let args = [
@@ -371,6 +572,13 @@ mod cli {
                 "--against",
             ),
             (vec!["fe", "modes", "--bodies", "1"], "--bodies"),
+            (vec!["fe", "simulate", "--damping", "-0.1"], "--damping"),
+            (vec!["fe", "truncation", "--spin", "0"], "--spin"),
+            (
+                vec!["fe", "truncation", "--tolerance", "nan"],
+                "--tolerance",
+            ),
+            (vec!["fe", "truncation", "--elements", "0"], "--elements"),
         ] {
             let (code, _, err) = gyrobeam(&args);
             assert_eq!(code, 2, "{args:?}");

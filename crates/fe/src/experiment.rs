@@ -213,47 +213,64 @@ fn quarter_times(dt: f64, s: &[[f64; 3]], count: usize) -> Vec<f64> {
     events
 }
 
-/// Runs the experiment on `s`.
-pub fn run(s: &StructuralModel, options: &ExperimentOptions) -> Result<ExperimentResult, FeError> {
-    let model = &s.model;
-    let spin = options.spin_rad_s;
-    if !(options.t_end_s.is_finite() && options.t_end_s > 0.0) {
-        return Err(FeError::InvalidArgument {
-            name: "t_end",
-            value: options.t_end_s,
-            requirement: "finite and > 0",
-        });
-    }
-    let cf = gyrobeam_campbell::natural_frequencies(model, spin, options.mode).map_err(|_| {
-        FeError::NoBracket {
-            mode: options.mode,
-            omega_max_rad_s: f64::INFINITY,
+/// The closed-form normal mode used as the initial state, projected on every frozen mode
+/// (eqs. 6.36-6.38) and scaled to the thesis' initial $\theta_3$ (module docs).
+#[derive(Debug, Clone, PartialEq)]
+pub struct ClosedFormInitialState {
+    /// Closed-form natural frequency $\omega$ [rad/s].
+    pub omega_rad_s: f64,
+    /// The closed-form mode (unit amplitude).
+    pub shape: gyrobeam_pde::ModeShape,
+    /// Amplitude $A$ applied to the closed-form mode.
+    pub amplitude: f64,
+    /// $\eta_j = \phi_j^TMq$ for every bending mode $j$ (rigid ones included, unnormalised
+    /// by $\sqrt{I}$: $x$-coordinates of [`TisserandSystem`]).
+    pub bending_coordinate: Vec<f64>,
+    /// $\dot\eta_j$ for every bending mode.
+    pub bending_velocity: Vec<f64>,
+    /// $\zeta_j$ for every torsion mode.
+    pub torsion_coordinate: Vec<f64>,
+    /// $\dot\zeta_j$ for every torsion mode.
+    pub torsion_velocity: Vec<f64>,
+}
+
+impl ClosedFormInitialState {
+    /// The initial state $y_0$ of `sys` (whose modes index into the same [`FrozenModes`]).
+    pub fn state_of(&self, sys: &TisserandSystem) -> DVector<f64> {
+        let n = sys.coordinates();
+        let mut y0 = DVector::zeros(2 * n);
+        for (i, &j) in sys.bending_modes.iter().enumerate() {
+            y0[i] = self.bending_coordinate[j];
+            y0[n + i] = self.bending_velocity[j];
         }
-    })?;
-    let w = cf[options.mode - 1].omega_rad_s;
-    if w <= 0.0 {
-        return Err(FeError::InvalidArgument {
-            name: "spin",
-            value: spin,
-            requirement: "nonzero for a periodic closed-form mode",
-        });
+        let k = sys.twist_index();
+        for (i, &j) in sys.torsion_modes.iter().enumerate() {
+            y0[k + i] = self.torsion_coordinate[j];
+            y0[n + k + i] = self.torsion_velocity[j];
+        }
+        y0
     }
-    let shape = gyrobeam_pde::ModeShape::new(model, spin, w)?;
-    let period = std::f64::consts::TAU / w;
-    let frozen = FrozenModes::new(s)?;
-    // Closed-form state at time t, amplitude 1, sampled at the stations.
-    let sample = |t: f64| {
-        let (sn, cs) = (w * t).sin_cos();
+
+    /// The closed-form physical state at time `t_s` (amplitude included), sampled at the
+    /// stations of `s`: bending $(q, \dot q)$ and torsion $(q, \dot q)$ in the physical
+    /// layout of [`StructuralModel::bending_projection`].
+    pub fn sample(
+        &self,
+        s: &StructuralModel,
+        t_s: f64,
+    ) -> (DVector<f64>, DVector<f64>, DVector<f64>, DVector<f64>) {
+        let (w, shape, amp) = (self.omega_rad_s, &self.shape, self.amplitude);
+        let (sn, cs) = (w * t_s).sin_cos();
         let ns = s.stations_m.len();
         let (mut qb, mut vb) = (DVector::zeros(2 * ns), DVector::zeros(2 * ns));
         let per = if s.torsion_slopes { 2 } else { 1 };
         let (mut qt, mut vt) = (DVector::zeros(per * ns), DVector::zeros(per * ns));
         for (k, &z) in s.stations_m.iter().enumerate() {
             let (f, fp, g, gp) = (
-                shape.bending(z),
-                shape.bending_slope(z),
-                shape.torsion(z),
-                shape.torsion_slope(z),
+                amp * shape.bending(z),
+                amp * shape.bending_slope(z),
+                amp * shape.torsion(z),
+                amp * shape.torsion_slope(z),
             );
             qb[2 * k] = f * sn;
             qb[2 * k + 1] = fp * sn;
@@ -267,37 +284,106 @@ pub fn run(s: &StructuralModel, options: &ExperimentOptions) -> Result<Experimen
             }
         }
         (qb, vb, qt, vt)
+    }
+}
+
+/// Projects closed-form mode `mode` at `spin_rad_s` onto the frozen modes of `s`, a
+/// quarter period on (module docs), with the amplitude of the thesis' $\theta_3$.
+pub fn closed_form_initial_state(
+    s: &StructuralModel,
+    frozen: &FrozenModes,
+    spin_rad_s: f64,
+    mode: usize,
+) -> Result<ClosedFormInitialState, FeError> {
+    let model = &s.model;
+    if mode == 0 {
+        return Err(FeError::InvalidArgument {
+            name: "mode",
+            value: 0.0,
+            requirement: ">= 1",
+        });
+    }
+    let cf = gyrobeam_campbell::natural_frequencies(model, spin_rad_s, mode).map_err(|_| {
+        FeError::NoBracket {
+            mode,
+            omega_max_rad_s: f64::INFINITY,
+        }
+    })?;
+    let w = cf[mode - 1].omega_rad_s;
+    if w <= 0.0 {
+        return Err(FeError::InvalidArgument {
+            name: "spin",
+            value: spin_rad_s,
+            requirement: "nonzero for a periodic closed-form mode",
+        });
+    }
+    let shape = gyrobeam_pde::ModeShape::new(model, spin_rad_s, w)?;
+    let mut st = ClosedFormInitialState {
+        omega_rad_s: w,
+        shape,
+        amplitude: 1.0,
+        bending_coordinate: Vec::new(),
+        bending_velocity: Vec::new(),
+        torsion_coordinate: Vec::new(),
+        torsion_velocity: Vec::new(),
     };
-    let sys = TisserandSystem::new(s, &frozen, spin, options.keep, options.damping_ratio);
-    let n = sys.coordinates();
-    let (qb, vb, qt, vt) = sample(0.0);
+    let (qb, vb, qt, vt) = st.sample(s, 0.0);
     let (pqb, pvb) = (&s.bending_projection * &qb, &s.bending_projection * &vb);
     let (pqt, pvt) = (&s.torsion_projection * &qt, &s.torsion_projection * &vt);
-    let proj_b = |j: usize, p: &DVector<f64>| frozen.bending.shapes.column(j).dot(p);
-    let proj_t = |j: usize, p: &DVector<f64>| frozen.torsion.shapes.column(j).dot(p);
-    let (s2, s3) = (sys.inertia_kg_m2[0].sqrt(), sys.inertia_kg_m2[1].sqrt());
-    // Amplitude from the thesis' theta_3.
-    let theta3_unit = proj_t(0, &pqt) / s3;
+    let proj = |shapes: &nalgebra::DMatrix<f64>, p: &DVector<f64>| -> Vec<f64> {
+        (0..shapes.ncols())
+            .map(|j| shapes.column(j).dot(p))
+            .collect()
+    };
+    // Amplitude from the thesis' theta_3 = x_twist / sqrt(I_3).
+    let i3 = s.system_inertia_kg_m2()[2];
+    let theta3_unit = proj(&frozen.torsion.shapes, &pqt)[0] / i3.sqrt();
     let amp = THESIS_INITIAL_THETA3_RAD / theta3_unit;
-    let mut y0 = DVector::zeros(2 * n);
-    for (i, &j) in sys.bending_modes.iter().enumerate() {
-        y0[i] = amp * proj_b(j, &pqb);
-        y0[n + i] = amp * proj_b(j, &pvb);
+    let scale = |v: Vec<f64>| v.into_iter().map(|x| amp * x).collect::<Vec<f64>>();
+    st.bending_coordinate = scale(proj(&frozen.bending.shapes, &pqb));
+    st.bending_velocity = scale(proj(&frozen.bending.shapes, &pvb));
+    st.torsion_coordinate = scale(proj(&frozen.torsion.shapes, &pqt));
+    st.torsion_velocity = scale(proj(&frozen.torsion.shapes, &pvt));
+    st.amplitude = amp;
+    Ok(st)
+}
+
+/// Runs the experiment on `s`.
+pub fn run(s: &StructuralModel, options: &ExperimentOptions) -> Result<ExperimentResult, FeError> {
+    let spin = options.spin_rad_s;
+    if !(options.t_end_s.is_finite() && options.t_end_s > 0.0) {
+        return Err(FeError::InvalidArgument {
+            name: "t_end",
+            value: options.t_end_s,
+            requirement: "finite and > 0",
+        });
     }
-    let k = sys.twist_index();
-    for (i, &j) in sys.torsion_modes.iter().enumerate() {
-        y0[k + i] = amp * proj_t(j, &pqt);
-        y0[n + k + i] = amp * proj_t(j, &pvt);
+    if !(options.damping_ratio.is_finite() && options.damping_ratio >= 0.0) {
+        return Err(FeError::InvalidArgument {
+            name: "damping",
+            value: options.damping_ratio,
+            requirement: "finite and >= 0",
+        });
     }
+    let frozen = FrozenModes::new(s)?;
+    let init = closed_form_initial_state(s, &frozen, spin, options.mode)?;
+    let (w, shape, amp) = (init.omega_rad_s, init.shape, init.amplitude);
+    let period = std::f64::consts::TAU / w;
+    let sys = TisserandSystem::new(s, &frozen, spin, options.keep, options.damping_ratio);
+    let y0 = init.state_of(&sys);
+    let (s2, s3) = (sys.inertia_kg_m2[0].sqrt(), sys.inertia_kg_m2[1].sqrt());
     let nb = frozen.bending.eigenvalues.len();
     let nt = frozen.torsion.eigenvalues.len();
     let initial = InitialConditions {
-        theta_rad: [amp * proj_b(1, &pqb) / s2, amp * proj_t(0, &pqt) / s3],
-        theta_rate_rad_s: [amp * proj_b(1, &pvb) / s2, amp * proj_t(0, &pvt) / s3],
-        bending_velocity: (2..nb).map(|j| amp * proj_b(j, &pvb)).collect(),
-        bending_coordinate: (2..nb).map(|j| amp * proj_b(j, &pqb)).collect(),
-        torsion_coordinate: (1..nt).map(|j| amp * proj_t(j, &pqt)).collect(),
-        torsion_velocity: (1..nt).map(|j| amp * proj_t(j, &pvt)).collect(),
+        theta_rad: [
+            init.bending_coordinate[1] / s2,
+            init.torsion_coordinate[0] / s3,
+        ],
+        theta_rate_rad_s: [init.bending_velocity[1] / s2, init.torsion_velocity[0] / s3],
+        bending_velocity: init.bending_velocity[2..nb].to_vec(),
+        bending_coordinate: init.bending_coordinate[2..nb].to_vec(),
+        torsion_coordinate: init.torsion_coordinate[1..nt].to_vec(),
+        torsion_velocity: init.torsion_velocity[1..nt].to_vec(),
     };
     let steps = (options.t_end_s / options.dt_s).round() as usize;
     let ys = integrate(
@@ -353,7 +439,7 @@ pub fn run(s: &StructuralModel, options: &ExperimentOptions) -> Result<Experimen
         let idx = ((t_nom / options.dt_s).round() as usize).min(ys.len() - 1);
         let t = idx as f64 * options.dt_s;
         let (qb, qt) = sys.physical(&frozen, &ys[idx], false, true);
-        let (cqb, _, cqt, _) = sample(t);
+        let (cqb, _, cqt, _) = init.sample(s, t);
         let per = if s.torsion_slopes { 2 } else { 1 };
         let ns = s.stations_m.len();
         snapshots.push(Snapshot {
@@ -361,8 +447,8 @@ pub fn run(s: &StructuralModel, options: &ExperimentOptions) -> Result<Experimen
             z_m: s.stations_m.clone(),
             bending_m: (&s.displacement_map * &qb).iter().copied().collect(),
             torsion_rad: (0..ns).map(|k| qt[per * k]).collect(),
-            closed_form_bending_m: (0..ns).map(|k| amp * cqb[2 * k]).collect(),
-            closed_form_torsion_rad: (0..ns).map(|k| amp * cqt[per * k]).collect(),
+            closed_form_bending_m: (0..ns).map(|k| cqb[2 * k]).collect(),
+            closed_form_torsion_rad: (0..ns).map(|k| cqt[per * k]).collect(),
         });
     }
     let bv1 = initial

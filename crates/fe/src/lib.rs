@@ -7,6 +7,7 @@
 //! * [`frozen`]: frozen-rotor real modes, rigid modes, system inertia.
 //! * [`spinning`]: the spinning eigenproblem on the frozen modes (full or truncated),
 //!   complex modes and whirl; [`full`]: the same in physical coordinates, banded.
+//! * [`truncation`]: gyroscopic coupling ranking, grouping, truncation error study.
 //!
 //! Conventions are those of `gyrobeam_pde`: $u_1$ along the rotor axis $\hat b_1$, spin
 //! $\Omega > 0$ right-handed about $+\hat b_1$, $e^{+i\omega t}$, mode 1 the nutation branch.
@@ -28,6 +29,7 @@ pub mod roots;
 pub mod spinning;
 pub mod structure;
 pub mod tisserand;
+pub mod truncation;
 
 pub use consistent::consistent_model;
 pub use error::FeError;

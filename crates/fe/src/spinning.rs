@@ -121,6 +121,57 @@ impl GyroscopicModalModel {
         }
     }
 
+    /// Keeps the rigid modes plus the elastic modes listed (indices into
+    /// [`FrozenModes::bending`] and [`FrozenModes::torsion`], each `>=` the number of rigid
+    /// modes; duplicates and rigid indices are ignored, the order is kept). This is the
+    /// truncated modal model of an arbitrary mode set ([`crate::truncation`]).
+    pub fn with_modes(
+        frozen: &FrozenModes,
+        spin_inertia_kg_m2: f64,
+        bending: &[usize],
+        torsion: &[usize],
+    ) -> Result<Self, FeError> {
+        let pick = |modes: &crate::frozen::RealModes,
+                    tip: &[f64],
+                    list: &[usize],
+                    name: &'static str|
+         -> Result<(Vec<f64>, Vec<f64>), FeError> {
+            let mut idx: Vec<usize> = (0..modes.rigid).collect();
+            for &j in list {
+                if j >= modes.eigenvalues.len() {
+                    return Err(FeError::InvalidArgument {
+                        name,
+                        value: j as f64,
+                        requirement: "an existing frozen mode index",
+                    });
+                }
+                if !idx.contains(&j) {
+                    idx.push(j);
+                }
+            }
+            Ok((
+                idx.iter().map(|&j| modes.eigenvalues[j]).collect(),
+                idx.iter().map(|&j| tip[j]).collect(),
+            ))
+        };
+        let (bl, a) = pick(&frozen.bending, &frozen.tip_slope, bending, "bending mode")?;
+        let (tl, b) = pick(&frozen.torsion, &frozen.tip_twist, torsion, "torsion mode")?;
+        Ok(GyroscopicModalModel {
+            bending_eigenvalues: bl,
+            tip_slope: a,
+            torsion_eigenvalues: tl,
+            tip_twist: b,
+            spin_inertia_kg_m2,
+            rigid: frozen.bending.rigid + frozen.torsion.rigid,
+        })
+    }
+
+    /// Number of natural frequencies of this model at nonzero spin (the nutation branch
+    /// plus one per kept elastic mode): $n_b + n_t - 2$.
+    pub fn frequency_count(&self) -> usize {
+        (self.bending_eigenvalues.len() + self.torsion_eigenvalues.len()).saturating_sub(2)
+    }
+
     fn sums(&self, omega: f64) -> (f64, f64) {
         let w2 = omega * omega;
         let pa = self

@@ -72,8 +72,36 @@ impl TisserandSystem {
     ) -> Self {
         let nb = frozen.bending.eigenvalues.len();
         let nt = frozen.torsion.eigenvalues.len();
-        let bending_modes: Vec<usize> = (1..nb).take(keep.bending.saturating_add(1)).collect();
-        let torsion_modes: Vec<usize> = (0..nt).take(keep.torsion.saturating_add(1)).collect();
+        let bending_modes: Vec<usize> = (2..nb).take(keep.bending).collect();
+        let torsion_modes: Vec<usize> = (1..nt).take(keep.torsion).collect();
+        Self::with_modes(s, frozen, spin_rad_s, &bending_modes, &torsion_modes, zeta)
+    }
+
+    /// Keeps the rigid rotations plus the elastic modes listed (indices into
+    /// [`FrozenModes::bending`], `>= 2`, and [`FrozenModes::torsion`], `>= 1`; rigid
+    /// indices, out-of-range indices and duplicates are skipped, the order is kept).
+    pub fn with_modes(
+        s: &StructuralModel,
+        frozen: &FrozenModes,
+        spin_rad_s: f64,
+        bending: &[usize],
+        torsion: &[usize],
+        zeta: f64,
+    ) -> Self {
+        let nb = frozen.bending.eigenvalues.len();
+        let nt = frozen.torsion.eigenvalues.len();
+        let mut bending_modes = vec![1];
+        for &j in bending {
+            if j >= frozen.bending.rigid && j < nb && !bending_modes.contains(&j) {
+                bending_modes.push(j);
+            }
+        }
+        let mut torsion_modes = vec![0];
+        for &j in torsion {
+            if j >= frozen.torsion.rigid && j < nt && !torsion_modes.contains(&j) {
+                torsion_modes.push(j);
+            }
+        }
         let mut eigenvalues = Vec::new();
         let mut tip_slope = Vec::new();
         let mut tip_twist = Vec::new();
