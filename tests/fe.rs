@@ -40,6 +40,58 @@ fn two_hundred_elements_match_the_closed_form_to_1e_4() {
     }
 }
 
+/// Relative distance of `a` from the line through `b` (least-squares scale).
+fn shape_error(a: &[f64], b: &[f64]) -> f64 {
+    let dot: f64 = a.iter().zip(b).map(|(x, y)| x * y).sum();
+    let bb: f64 = b.iter().map(|y| y * y).sum();
+    let s = dot / bb;
+    let e: f64 = a.iter().zip(b).map(|(x, y)| (x - s * y).powi(2)).sum();
+    let aa: f64 = a.iter().map(|x| x * x).sum();
+    (e / aa).sqrt()
+}
+
+/// Issue: complex modes of the full model. Inverse iteration on the banded H(w) at the
+/// certified roots (100 elements) against (a) the closed-form shapes f, g of
+/// `gyrobeam-pde` at the nodes (an independent method; measured <= 3.2e-7 at 100 elements,
+/// 5e-6 at 50, so discretisation-limited), (b) the modal path's shapes Phi eta (same
+/// discretisation, different algebra: rounding only) and whirl labels of both.
+#[test]
+fn full_model_complex_modes_match_closed_form_and_modal_path() {
+    let model = Model::thesis();
+    let n = 100;
+    let band = BandedGyroscopicModel::new(&model, n).unwrap();
+    let s = consistent_model(&model, n).unwrap();
+    let fm = FrozenModes::new(&s).unwrap();
+    let modal = GyroscopicModalModel::new(&fm, model.rotor.spin_inertia_kg_m2, Keep::ALL);
+    for spin in [10.0, 1000.0, 3000.0] {
+        let full = band.modes(spin, 6).unwrap();
+        let mm = modal.modes(spin, 6).unwrap();
+        let cf = closed_form(&model, spin, 6);
+        for (k, m) in full.iter().enumerate() {
+            assert_eq!(m.whirl, cf[k].1, "spin {spin} mode {}", k + 1);
+            assert_eq!(m.whirl, mm[k].whirl);
+            assert!(m.residual < 1e-12, "residual {:e}", m.residual);
+            assert!(m.quadrature_residue < 1e-12, "{:e}", m.quadrature_residue);
+            let shape = gyrobeam::pde::ModeShape::new(&model, spin, cf[k].0).unwrap();
+            let mut fe = m.bending_m.clone();
+            fe.extend(&m.torsion_rad);
+            let mut c: Vec<f64> = m.z_m.iter().map(|&z| shape.bending(z)).collect();
+            c.extend(m.z_m.iter().map(|&z| shape.torsion(z)));
+            let e = shape_error(&fe, &c);
+            assert!(e < 1e-6, "spin {spin} mode {}: closed form {e:e}", k + 1);
+            // Modal path: u = Phi_b eta (even rows are u_1), psi = Phi_t zeta (even rows psi).
+            let eta = nalgebra::DVector::from_vec(mm[k].bending_coordinates.clone());
+            let zeta = nalgebra::DVector::from_vec(mm[k].torsion_coordinates.clone());
+            let qb = &fm.bending.shapes * eta;
+            let qt = &fm.torsion.shapes * zeta;
+            let mut mp: Vec<f64> = (0..=n).map(|i| qb[2 * i]).collect();
+            mp.extend((0..=n).map(|i| qt[2 * i]));
+            let e = shape_error(&fe, &mp);
+            assert!(e < 1e-8, "spin {spin} mode {}: modal path {e:e}", k + 1);
+        }
+    }
+}
+
 /// Negative spin: frequencies even in the spin, whirl labels flipped (closed-form
 /// convention, `gyrobeam-campbell` docs).
 #[test]
