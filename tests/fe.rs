@@ -178,8 +178,8 @@ const TABLE_6_1_BENDING_HZ: [f64; 14] = [
 ];
 
 /// Issue point 2 acceptance: every Table 6.1 frequency to 0.05 % except at most the
-/// highest bending mode (723.839 Hz printed; that mode is the nearly massless rotation of
-/// the last body, governed by I_T alone and extremely sensitive to it: see the report).
+/// highest bending mode (723.839 Hz printed, 722.33 here: unexplained, see the
+/// `gyrobeam_fe::lumped` docs and the sensitivity test below).
 #[test]
 fn fifteen_bodies_reproduce_table_6_1() {
     let s = lumped_model(&Model::thesis(), 15).unwrap();
@@ -215,6 +215,29 @@ fn fifteen_bodies_reproduce_table_6_1() {
     }
     // The Mode Shape Constraint (eq. 4.52): elastic modes carry no rigid momentum.
     assert!(fm.mode_shape_constraint_residual(&s) < 1e-10);
+}
+
+/// The highest 15-body bending mode is the chain's zig-zag mode, not an I_T mode:
+/// Rayleigh's quotient gives d ln f / d ln I_T = -(kinetic-energy share of the I_T
+/// rotation) / 2; the share is 6.8 % (measured), so 1 % less I_T must raise it by
+/// 0.02-0.05 %, far below the 0.21 % gap to Table 6.1, while mode 13 moves less than
+/// the 0.05 % tolerance of the Table test.
+#[test]
+fn highest_bending_mode_is_insensitive_to_the_rotor_inertia() {
+    let base = Model::thesis();
+    let f = |m: &Model| {
+        FrozenModes::new(&lumped_model(m, 15).unwrap())
+            .unwrap()
+            .bending
+            .elastic_frequencies_hz()
+    };
+    let mut low = base;
+    low.rotor.transverse_inertia_kg_m2 *= 0.99;
+    let (a, b) = (f(&base), f(&low));
+    let top = b[13] / a[13] - 1.0;
+    assert!(top > 2e-4 && top < 5e-4, "{top:e}");
+    assert!((b[12] / a[12] - 1.0).abs() < 5e-4);
+    assert!((723.839 / a[13] - 1.0) > 4.0 * top);
 }
 
 /// System inertia: the consistent model integrates the rigid rotation exactly, so it must

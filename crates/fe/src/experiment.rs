@@ -11,6 +11,29 @@
 //! the Tisserand variables are the momentum-weighted means
 //! $\theta_2 = r_2^TMq/I_2$, $\theta_3 = r_3^TMq/I_3$ (the rigid-mode projections).
 //!
+//! # The initial $\dot\theta_2$ (thesis $-1.7337\times10^{-4}$ rad/s, ours $-4.96\times10^{-4}$)
+//!
+//! The Tisserand rate is the rigid-rotation projection, $\dot\theta_2 = r_2^TM\dot q/I_2$:
+//! the angular momentum of the sampled state over $I_2$. The continuum mode itself carries
+//! (almost) none: on the consistent model, rotor at $L$, the projection is $\sim 3\times10^{-8}$
+//! rad/s (test `consistent_full_set_keeps_the_closed_form_period`), and the exact continuum
+//! integral gives $3.3\times10^{-8}$. On the 15-body chain the closed-form velocities sampled
+//! at body centres $(i-1)\Delta z$ with the rotor's mass at 9.333 m (where the closed form has
+//! it at 10 m) do carry momentum, $-4.96\times10^{-4}$ rad/s; using the thesis' $I_2 = 1263.1$
+//! instead gives $-5.32\times10^{-4}$, so the inertia is not the cause. What the printed value
+//! is close to is an *unweighted mean of the body rotation rates*: the mean of $A\omega f'$
+//! over the 15 midpoints $(i-\tfrac12)\Delta z$ is $-1.7325\times10^{-4}$ (rotor station at the
+//! last body) or $-1.7330\times10^{-4}$ (at 10 m), and the midpoint rule makes this the chord
+//! rate $A\omega(f(L) - f(0))/L = -1.7329\times10^{-4}$; at the model's centres $(i-1)\Delta z$
+//! it is $-5.30\times10^{-4}$, and momentum-weighted means are $\le 4\times10^{-5}$ in size. So
+//! the thesis' "weighted mean value of the initial angular variables" seems to be the mean
+//! chord rotation rate with equal weights (or weights equal to the bodies' solid-block
+//! rotary inertias, as in its system inertias, [`StructuralModel::system_inertia_kg_m2`]):
+//! within 0.04-0.07 % of the print, not to its five digits, and not a momentum projection,
+//! which is what the Modified Tisserand frame (eq. 4.52) requires. We keep the projection.
+//! The amplitude-free ratio $\dot\theta_2/\theta_3$ is 9.898 in the thesis and 9.894 for the
+//! chord reading.
+//!
 //! # Quarter-cycle times
 //!
 //! Measured on the inertial displacement $u_1$ (resp. twist $\psi$) at the rotor station,

@@ -24,6 +24,22 @@
 //! 3d(\theta_1 + \theta_2) + 3d^2\big]$ collapses to $\tfrac12\tfrac{EI}{h}(\theta_2 - \theta_1)^2$: again
 //! $EI/\Delta z$. The same holds for torsion, (6.31) and (6.33): $GJ/\Delta z$.
 //!
+//! ## The highest bending mode (Table 6.1: 723.839 Hz, here 722.33 Hz)
+//!
+//! All other Table 6.1 frequencies agree to 0.05 %, the highest bending mode is 0.21 %
+//! low. It is the zig-zag mode of the chain (alternating body displacements, $\beta$ from
+//! 6.4 at body 1 to 0.34 at the rotor): 93 % of its kinetic energy is body translation
+//! spread along the beam, 6.8 % the rotor's $I_T$ rotation and 2.3 % the rotor's mass, so
+//! by Rayleigh's quotient $\partial\ln f/\partial\ln I_T = -0.034$ and
+//! $\partial\ln f/\partial\ln M_R = -0.012$ (measured: $I_T$ 1 % lower raises it 0.034 %). It
+//! is not governed by $I_T$ alone: matching 723.839 Hz through $I_T$ needs $I_T = 0.5482$
+//! (-5.8 %), which moves mode 13 to 236.93 Hz against the printed 236.365 (ours 236.396),
+//! and through $M_R$ needs about -18 %, which moves the low modes; a global $EI$ or mass
+//! change shifts every mode alike. The exact cylinder value $I_T = m(3r^2 + h^2)/12 =
+//! 0.58178$ ($r = 1/3$ m, $h = 1$ m, also giving $I_S = mr^2/2 = 0.29089$) moves it by
+//! 0.0001 %. We found no parameter reading that explains the difference; it is the mode
+//! most sensitive to how the chain's end is modelled and to rounding in the eigen-solve.
+//!
 //! ## Torsion
 //! $M' = \mathrm{diag}(I_3^k)$ (6.28) with $I_T$ added on body $n$, and
 //! $K' = (GJ/\Delta z)\,\mathrm{tridiag}(-1, 2, -1)$ with 1 in the corners (6.33, corrected).

@@ -105,6 +105,24 @@ impl StructuralModel {
     /// $I_2$ is the bending rigid rotation $u_1 = z - z_c$ through the mass matrix (so the
     /// rotor contributes $I_T$), $I_1$ the same rigid rotation in the other plane, where
     /// the rotor contributes its spin inertia $I_S$ instead, and $I_3$ the rigid twist.
+    ///
+    /// # The thesis' printed values
+    ///
+    /// Section 6.2 prints 1262.8, 1263.1, 25.6 kg m^2 for the 15-body model; this gives
+    /// 1354.92, 1355.21, 25.58. $I_3 = I_PL + I_T = 25.58$ agrees. For $I_{1,2}$ no reading
+    /// of the 15-body model (bodies at $(i-1)\Delta z$, $(i-\tfrac12)\Delta z$ or $i\Delta z$,
+    /// rotor at 9.333 m or 10 m, about the centre of mass, the beam's centre or $z = 0$)
+    /// comes within 0.5 kg m^2 *while keeping the rotor's mass*. The one reading that
+    /// reproduces both printed values to their digits drops the rotor's mass and adds the
+    /// rotary inertia of each body as a solid $1\times1\times\tfrac23$ m block,
+    /// $m_k(a^2 + \Delta z^2)/12 = 1.2037$ kg m^2: $I_2 = 1244.44 + 15(1.2037) + I_T = 1263.08$,
+    /// $I_1 = 1262.50 + I_S = 1262.79$. That is exactly the solid continuum beam about its own
+    /// centre, $m(L^2 + a^2)/12 = 1262.5$, plus the rotor's own inertia; the rotor's offset
+    /// $M_R d^2$ (about 106 kg m^2 with the rotor 4.5 m from the centre of mass) is omitted,
+    /// whatever the position. The thesis' text, however, zeroes the bodies' rotary
+    /// inertia ("in order to eliminate rotary inertia effects") and lumps the rotor's mass on
+    /// body $n$, and its Table 6.1 frequencies (which we reproduce to 0.05 %) need both, so
+    /// the printed inertias describe the solid beam, not the model, and the model is kept.
     pub fn system_inertia_kg_m2(&self) -> [f64; 3] {
         let zc = self.centre_of_mass_m();
         let r = &self.rigid_rotation - &self.rigid_translation * zc;
