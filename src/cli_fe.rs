@@ -466,7 +466,7 @@ fn truncation_table(r: &TruncationStudy) -> String {
         );
     }
     t += &format!(
-        "full-model Campbell frequencies [Hz]: {}\n{:>5} {:>10} {:>12} {:>12} {:>12}\n",
+        "full-model Campbell frequencies [Hz]: {}\n{:>5} {:>10} {:>12} {:>12} {:>12} {:>12}\n",
         r.reference_frequencies_hz
             .iter()
             .map(|f| format!("{f:.6}"))
@@ -475,6 +475,7 @@ fn truncation_table(r: &TruncationStudy) -> String {
         "kept",
         "added",
         "max freq err",
+        "predicted",
         "u1 err",
         "psi err"
     );

@@ -506,6 +506,37 @@ mod truncation {
         assert!(other > 0.5 * without, "{other:e} vs {without:e}");
     }
 
+    /// The formal procedure the thesis asks for: the truncation error predicted from
+    /// phi^T G phi and Delta alone (second order, nutation term included) against the
+    /// exact study, 15 bodies, first 8 Campbell frequencies, once the kept set covers
+    /// them (kept >= 8). Measured: within 0.05 % at 10 rad/s (h = 2.9), within 4.8 % at
+    /// 100 rad/s (O(kappa^2) terms); at 1000 rad/s, where kappa > 1 for many pairs, the
+    /// prediction is up to 2.8 times the actual error (conservative, not asserted).
+    #[test]
+    fn predicted_truncation_error_matches_the_study_at_low_spin() {
+        let s = lumped_model(&Model::thesis(), 15).unwrap();
+        for (spin, tol) in [(10.0, 0.005), (100.0, 0.1)] {
+            let o = StudyOptions {
+                spin_rad_s: spin,
+                target_modes: 8,
+                ordering: Ordering::Frequency,
+                tolerance: 1e-4,
+                max_kept: 27,
+                response: None,
+            };
+            let r = study(&s, &o).unwrap();
+            assert_eq!(r.rows.len(), 27);
+            for row in r.rows.iter().filter(|row| row.kept >= 8) {
+                let (a, p) = (row.max_frequency_error, row.predicted_error);
+                assert!(
+                    (a - p).abs() < tol * a,
+                    "spin {spin} kept {}: actual {a:e} predicted {p:e}",
+                    row.kept
+                );
+            }
+        }
+    }
+
     /// With every mode kept the study must reproduce the full model: the response
     /// against the physical-coordinate integration (no modes involved; the midpoint rule
     /// commutes with the change of coordinates) to rounding, and the modal frequencies

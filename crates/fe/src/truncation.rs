@@ -41,7 +41,26 @@
 //! optionally the error of the simulated response (rotor-station $u_1$ and $\psi$,
 //! inertial, the closed-form mode of [`crate::experiment`] as initial state, implicit
 //! midpoint) against the full model integrated in *physical* coordinates
-//! ([`physical_response`]), which uses no modes at all.
+//! ([`physical_response`]), which uses no modes at all. Each row also carries the error
+//! *predicted* from the coupling measures alone
+//! ([`CouplingAnalysis::predicted_truncation_error`]), which is the formal truncation
+//! procedure: choose the kept set from $\phi^TG\phi$ and $\Delta$ before solving anything.
+//!
+//! # Findings (15-body model, first 8 Campbell frequencies; tests in `tests/fe.rs`)
+//!
+//! * At the thesis' 10 rad/s only one pair is strongly coupled: bending 7 (27.741 Hz) and
+//!   torsion 6 (27.727 Hz), $\kappa = 1.3$; all others have $\kappa < 0.04$. Keeping B7
+//!   without T6 puts the two complex modes near 27.73 Hz off; adding T6 removes that
+//!   error, adding T7 instead does not.
+//! * Once the target range is kept, the error is set by the nutation branch: each dropped
+//!   bending mode $j$ raises it by $\varepsilon_{j,\mathrm{rigid}}$ (the rotor's tip
+//!   compliance), so the error falls slowly with the high bending modes (1.4e-6 with 16
+//!   modes kept, 1.8e-9 with 27 of 28 at 10 rad/s; 5e-3 and 6.5e-6 at 1000 rad/s). The
+//!   prediction matches the exact error to 0.05 % at 10 rad/s and 5 % at 100 rad/s, and
+//!   overestimates it (up to 2.8x) at 1000 rad/s, where most pairs have $\kappa > 1$ and
+//!   every mode falls into one group.
+//! * The response with every mode kept equals the physical-coordinate integration to
+//!   $\sim 10^{-10}$ relative.
 
 use nalgebra::{DMatrix, DVector};
 
@@ -215,6 +234,63 @@ impl CouplingAnalysis {
         }
     }
 
+    /// Second-order prediction of the relative Campbell-frequency error of keeping only
+    /// `kept` (plus the rigid modes), over the kept modes up to `max_frequency_hz` and the
+    /// nutation branch:
+    ///
+    /// $$e = \max\Big(\max_{i\in K,\ f_i \le f_{max}}\Big|\sum_{j\notin K}\varepsilon_{ij}\Big|,\
+    ///   \Big|\sum_{j\notin K}\varepsilon_{j,\mathrm{rigid}}\Big|\Big).$$
+    ///
+    /// The second term is the nutation mode's: with $P_a \approx -a_0^2/\omega^2 + \sum a_j^2/
+    /// \lambda_j$ (and $P_b$ alike) in $P_aP_b = 1/(\omega h)^2$ ([`crate::spinning`]), each elastic
+    /// mode lowers the nutation frequency $\omega_N \approx h/\sqrt{I_2I_3}$ by the relative
+    /// amount $g_{j,\mathrm{rigid}}^2/(2\lambda_j) = \varepsilon_{j,\mathrm{rigid}}$, so dropping it
+    /// raises $\omega_N$ by that much. Valid while every dropped pair is weak ($\kappa \ll 1$).
+    pub fn predicted_truncation_error(&self, kept: &[ModeRef], max_frequency_hz: f64) -> f64 {
+        let is_kept = |m: &ModeRef| {
+            kept.iter()
+                .any(|k| k.family == m.family && k.index == m.index)
+        };
+        let nutation: f64 = self
+            .ranking
+            .iter()
+            .filter(|m| !is_kept(&m.mode))
+            .map(|m| m.rigid_frequency_shift)
+            .sum();
+        let mut worst = nutation.abs();
+        for m in kept.iter().filter(|m| m.frequency_hz <= max_frequency_hz) {
+            let e: f64 = self
+                .pairs
+                .iter()
+                .filter_map(|p| match m.family {
+                    Family::Bending if p.bending.index == m.index && !is_kept(&p.torsion) => {
+                        Some(p.frequency_shift)
+                    }
+                    Family::Torsion if p.torsion.index == m.index && !is_kept(&p.bending) => {
+                        Some(-p.frequency_shift)
+                    }
+                    _ => None,
+                })
+                .sum();
+            worst = worst.max(e.abs());
+        }
+        worst
+    }
+
+    /// The modes to keep for frequencies up to `cutoff_hz`: every elastic mode at or below
+    /// it plus the rest of its group at `tolerance` ([`CouplingAnalysis::groups`]), by
+    /// frequency.
+    pub fn keep_set(&self, cutoff_hz: f64, tolerance: f64) -> Vec<ModeRef> {
+        let mut out: Vec<ModeRef> = self
+            .groups(tolerance)
+            .into_iter()
+            .filter(|g| g.iter().any(|m| m.frequency_hz <= cutoff_hz))
+            .flatten()
+            .collect();
+        out.sort_by(|a, b| a.frequency_hz.total_cmp(&b.frequency_hz));
+        out
+    }
+
     /// Groups of strongly coupled elastic modes (criterion in the module docs: $|\varepsilon|
     /// \ge$ `tolerance` or $\kappa \ge 1$), each sorted by frequency, the groups by their
     /// lowest frequency. Modes coupled to nothing form groups of one.
@@ -308,6 +384,11 @@ pub struct StudyRow {
     pub frequency_error: Vec<f64>,
     /// The largest of `frequency_error`.
     pub max_frequency_error: f64,
+    /// [`CouplingAnalysis::predicted_truncation_error`] of the kept set over the kept modes
+    /// up to 1.01 times the highest target frequency (the margin covers the spin shift of
+    /// the top target; a wider one would admit kept modes that are not targets): the same
+    /// quantity predicted from $\phi^TG\phi$ and $\Delta$ alone.
+    pub predicted_error: f64,
     /// Response error: $\max_t|u - u_{full}|/\max_t|u_{full}|$ for the rotor-station
     /// $u_1$ and $\psi$ (inertial), if requested.
     pub response_error: Option<[f64; 2]>,
@@ -533,6 +614,8 @@ pub fn study(s: &StructuralModel, options: &StudyOptions) -> Result<TruncationSt
         None => None,
     };
     let (mut kb, mut kt) = (Vec::new(), Vec::new());
+    let mut kept_refs: Vec<ModeRef> = Vec::new();
+    let f_top = reference.last().map_or(0.0, |m| m.frequency_hz);
     let mut rows = Vec::new();
     let mut kept = 0;
     for step in steps {
@@ -546,6 +629,8 @@ pub fn study(s: &StructuralModel, options: &StudyOptions) -> Result<TruncationSt
             }
         }
         kept += step.len();
+        kept_refs.extend(step.iter().copied());
+        let predicted_error = coupling.predicted_truncation_error(&kept_refs, 1.01 * f_top);
         let model = GyroscopicModalModel::with_modes(&frozen, is, &kb, &kt)?;
         let frequency_error = frequency_errors(&model, spin, &target)?;
         let response_error = match &resp {
@@ -561,6 +646,7 @@ pub fn study(s: &StructuralModel, options: &StudyOptions) -> Result<TruncationSt
             added: step,
             max_frequency_error: frequency_error.iter().copied().fold(0.0, f64::max),
             frequency_error,
+            predicted_error,
             response_error,
         });
     }
