@@ -421,6 +421,13 @@ mod truncation {
         assert_eq!(g, vec![(Family::Bending, 7), (Family::Torsion, 6)]);
         // Every elastic mode is in exactly one group.
         assert_eq!(groups.iter().map(Vec::len).sum::<usize>(), 28);
+        // A cutoff between T6 (27.727 Hz) and B7 (27.741 Hz) keeps both: groups are kept
+        // whole. Below it there are 6 bending and 6 torsion modes (Table 6.1), plus B7.
+        let keep = c.keep_set(27.735, 1e-4);
+        assert_eq!(keep.len(), 13);
+        assert!(keep
+            .iter()
+            .any(|m| m.family == Family::Bending && m.number == 7));
     }
 
     /// The second-order prediction s_i (pairs and rigid rotations) against the exact
