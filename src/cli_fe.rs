@@ -486,7 +486,7 @@ fn truncation_table(r: &TruncationStudy) -> String {
                 (format!("{:.3e}", e[0]), format!("{:.3e}", e[1]))
             });
         t += &format!(
-            "{:>5} {:>10} {:>12.3e} {:>12} {:>12}\n",
+            "{:>5} {:>10} {:>12.3e} {:>12.3e} {:>12} {:>12}\n",
             row.kept,
             row.added
                 .iter()
@@ -494,6 +494,7 @@ fn truncation_table(r: &TruncationStudy) -> String {
                 .collect::<Vec<_>>()
                 .join(","),
             row.max_frequency_error,
+            row.predicted_error,
             u,
             p
         );

@@ -642,6 +642,7 @@ mod cli {
         let last = rows.last().unwrap();
         assert_eq!(last["kept"].as_u64(), Some(28));
         assert!(last["response_error"][0].as_f64().unwrap() < 1e-9);
+        assert!(rows[0]["predicted_error"].as_f64().unwrap() > 0.0);
         assert!(v["coupling"]["ranking"].as_array().unwrap().len() == 28);
     }
 
