@@ -40,6 +40,58 @@ fn two_hundred_elements_match_the_closed_form_to_1e_4() {
     }
 }
 
+/// Relative distance of `a` from the line through `b` (least-squares scale).
+fn shape_error(a: &[f64], b: &[f64]) -> f64 {
+    let dot: f64 = a.iter().zip(b).map(|(x, y)| x * y).sum();
+    let bb: f64 = b.iter().map(|y| y * y).sum();
+    let s = dot / bb;
+    let e: f64 = a.iter().zip(b).map(|(x, y)| (x - s * y).powi(2)).sum();
+    let aa: f64 = a.iter().map(|x| x * x).sum();
+    (e / aa).sqrt()
+}
+
+/// Issue: complex modes of the full model. Inverse iteration on the banded H(w) at the
+/// certified roots (100 elements) against (a) the closed-form shapes f, g of
+/// `gyrobeam-pde` at the nodes (an independent method; measured <= 3.2e-7 at 100 elements,
+/// 5e-6 at 50, so discretisation-limited), (b) the modal path's shapes Phi eta (same
+/// discretisation, different algebra: rounding only) and whirl labels of both.
+#[test]
+fn full_model_complex_modes_match_closed_form_and_modal_path() {
+    let model = Model::thesis();
+    let n = 100;
+    let band = BandedGyroscopicModel::new(&model, n).unwrap();
+    let s = consistent_model(&model, n).unwrap();
+    let fm = FrozenModes::new(&s).unwrap();
+    let modal = GyroscopicModalModel::new(&fm, model.rotor.spin_inertia_kg_m2, Keep::ALL);
+    for spin in [10.0, 1000.0, 3000.0] {
+        let full = band.modes(spin, 6).unwrap();
+        let mm = modal.modes(spin, 6).unwrap();
+        let cf = closed_form(&model, spin, 6);
+        for (k, m) in full.iter().enumerate() {
+            assert_eq!(m.whirl, cf[k].1, "spin {spin} mode {}", k + 1);
+            assert_eq!(m.whirl, mm[k].whirl);
+            assert!(m.residual < 1e-12, "residual {:e}", m.residual);
+            assert!(m.quadrature_residue < 1e-12, "{:e}", m.quadrature_residue);
+            let shape = gyrobeam::pde::ModeShape::new(&model, spin, cf[k].0).unwrap();
+            let mut fe = m.bending_m.clone();
+            fe.extend(&m.torsion_rad);
+            let mut c: Vec<f64> = m.z_m.iter().map(|&z| shape.bending(z)).collect();
+            c.extend(m.z_m.iter().map(|&z| shape.torsion(z)));
+            let e = shape_error(&fe, &c);
+            assert!(e < 1e-6, "spin {spin} mode {}: closed form {e:e}", k + 1);
+            // Modal path: u = Phi_b eta (even rows are u_1), psi = Phi_t zeta (even rows psi).
+            let eta = nalgebra::DVector::from_vec(mm[k].bending_coordinates.clone());
+            let zeta = nalgebra::DVector::from_vec(mm[k].torsion_coordinates.clone());
+            let qb = &fm.bending.shapes * eta;
+            let qt = &fm.torsion.shapes * zeta;
+            let mut mp: Vec<f64> = (0..=n).map(|i| qb[2 * i]).collect();
+            mp.extend((0..=n).map(|i| qt[2 * i]));
+            let e = shape_error(&fe, &mp);
+            assert!(e < 1e-8, "spin {spin} mode {}: modal path {e:e}", k + 1);
+        }
+    }
+}
+
 /// Negative spin: frequencies even in the spin, whirl labels flipped (closed-form
 /// convention, `gyrobeam-campbell` docs).
 #[test]
@@ -126,8 +178,8 @@ const TABLE_6_1_BENDING_HZ: [f64; 14] = [
 ];
 
 /// Issue point 2 acceptance: every Table 6.1 frequency to 0.05 % except at most the
-/// highest bending mode (723.839 Hz printed; that mode is the nearly massless rotation of
-/// the last body, governed by I_T alone and extremely sensitive to it: see the report).
+/// highest bending mode (723.839 Hz printed, 722.33 here: unexplained, see the
+/// `gyrobeam_fe::lumped` docs and the sensitivity test below).
 #[test]
 fn fifteen_bodies_reproduce_table_6_1() {
     let s = lumped_model(&Model::thesis(), 15).unwrap();
@@ -163,6 +215,29 @@ fn fifteen_bodies_reproduce_table_6_1() {
     }
     // The Mode Shape Constraint (eq. 4.52): elastic modes carry no rigid momentum.
     assert!(fm.mode_shape_constraint_residual(&s) < 1e-10);
+}
+
+/// The highest 15-body bending mode is the chain's zig-zag mode, not an I_T mode:
+/// Rayleigh's quotient gives d ln f / d ln I_T = -(kinetic-energy share of the I_T
+/// rotation) / 2; the share is 6.8 % (measured), so 1 % less I_T must raise it by
+/// 0.02-0.05 %, far below the 0.21 % gap to Table 6.1, while mode 13 moves less than
+/// the 0.05 % tolerance of the Table test.
+#[test]
+fn highest_bending_mode_is_insensitive_to_the_rotor_inertia() {
+    let base = Model::thesis();
+    let f = |m: &Model| {
+        FrozenModes::new(&lumped_model(m, 15).unwrap())
+            .unwrap()
+            .bending
+            .elastic_frequencies_hz()
+    };
+    let mut low = base;
+    low.rotor.transverse_inertia_kg_m2 *= 0.99;
+    let (a, b) = (f(&base), f(&low));
+    let top = b[13] / a[13] - 1.0;
+    assert!(top > 2e-4 && top < 5e-4, "{top:e}");
+    assert!((b[12] / a[12] - 1.0).abs() < 5e-4);
+    assert!((723.839 / a[13] - 1.0) > 4.0 * top);
 }
 
 /// System inertia: the consistent model integrates the rigid rotation exactly, so it must
@@ -315,6 +390,205 @@ mod experiment {
     }
 }
 
+mod truncation {
+    use super::*;
+    use gyrobeam_fe::truncation::{
+        frequency_errors, study, CouplingAnalysis, Family, Ordering, ResponseOptions, StudyOptions,
+    };
+
+    /// Table 6.1 lists bending 7 at 27.741 Hz and torsion 6 at 27.727 Hz, 0.05 % apart:
+    /// the only near-coincident bending/torsion pair below 50 Hz, so at the thesis' spin
+    /// it must be the strongest pair (kappa > 1: one complex mode) and the only group.
+    #[test]
+    fn ranking_and_groups_single_out_the_near_coincident_pair() {
+        let s = lumped_model(&Model::thesis(), 15).unwrap();
+        let fm = FrozenModes::new(&s).unwrap();
+        let c = CouplingAnalysis::new(&s, &fm, 10.0);
+        let top = &c.pairs[0];
+        assert_eq!((top.bending.number, top.torsion.number), (7, 6));
+        assert!(top.participation > 1.0, "{}", top.participation);
+        assert!(c.pairs[1].participation < 0.1);
+        let names: Vec<_> = c.ranking[..2]
+            .iter()
+            .map(|m| (m.mode.family, m.mode.number))
+            .collect();
+        assert!(names.contains(&(Family::Bending, 7)) && names.contains(&(Family::Torsion, 6)));
+        let groups = c.groups(1e-4);
+        let big: Vec<_> = groups.iter().filter(|g| g.len() > 1).collect();
+        assert_eq!(big.len(), 1);
+        let mut g: Vec<_> = big[0].iter().map(|m| (m.family, m.number)).collect();
+        g.sort();
+        assert_eq!(g, vec![(Family::Bending, 7), (Family::Torsion, 6)]);
+        // Every elastic mode is in exactly one group.
+        assert_eq!(groups.iter().map(Vec::len).sum::<usize>(), 28);
+        // A cutoff between T6 (27.727 Hz) and B7 (27.741 Hz) keeps both: groups are kept
+        // whole. Below it there are 6 bending and 6 torsion modes (Table 6.1), plus B7.
+        let keep = c.keep_set(27.735, 1e-4);
+        assert_eq!(keep.len(), 13);
+        assert!(keep
+            .iter()
+            .any(|m| m.family == Family::Bending && m.number == 7));
+    }
+
+    /// The second-order prediction s_i (pairs and rigid rotations) against the exact
+    /// full-model Campbell frequencies at 10 rad/s, for every weakly coupled mode
+    /// (all kappa < 0.1): the neglected terms are O(kappa^2) relative to s_i.
+    #[test]
+    fn predicted_shifts_match_the_exact_campbell_shifts() {
+        let s = lumped_model(&Model::thesis(), 15).unwrap();
+        let fm = FrozenModes::new(&s).unwrap();
+        let spin = 10.0;
+        let c = CouplingAnalysis::new(&s, &fm, spin);
+        let full = GyroscopicModalModel::new(&fm, s.model.rotor.spin_inertia_kg_m2, Keep::ALL);
+        let roots = full.modes(spin, full.frequency_count()).unwrap();
+        let mut checked = 0;
+        for m in &c.ranking {
+            let weak = c
+                .pairs
+                .iter()
+                .filter(|p| p.bending == m.mode || p.torsion == m.mode)
+                .all(|p| p.participation < 0.1);
+            if !weak || m.predicted_shift.abs() < 1e-9 {
+                continue;
+            }
+            let f0 = m.mode.frequency_hz;
+            let f = roots
+                .iter()
+                .map(|r| r.frequency_hz)
+                .min_by(|a, b| (a - f0).abs().total_cmp(&(b - f0).abs()))
+                .unwrap();
+            let actual = (f - f0) / f0;
+            assert!(
+                (actual - m.predicted_shift).abs() < 0.05 * m.predicted_shift.abs(),
+                "{:?} {}: actual {actual:e}, predicted {:e}",
+                m.mode.family,
+                m.mode.number,
+                m.predicted_shift
+            );
+            checked += 1;
+        }
+        assert!(checked >= 20, "{checked}");
+    }
+
+    /// Section 6.3: "partial truncation of strongly coupled modes would introduce
+    /// unnecessary truncation errors". Keep every elastic mode below 30 Hz except T6
+    /// (B7's partner): the two complex modes near 27.73 Hz are off; adding T6 must cut
+    /// their error at least tenfold, adding the non-partner T7 (31.6 Hz) must not.
+    #[test]
+    fn adding_the_strongly_coupled_partner_removes_the_error() {
+        let s = lumped_model(&Model::thesis(), 15).unwrap();
+        let fm = FrozenModes::new(&s).unwrap();
+        let is = s.model.rotor.spin_inertia_kg_m2;
+        let spin = 10.0;
+        let full = GyroscopicModalModel::new(&fm, is, Keep::ALL);
+        let roots = full.modes(spin, 20).unwrap();
+        let target: Vec<f64> = roots
+            .iter()
+            .map(|r| r.omega_rad_s)
+            .filter(|w| (w / std::f64::consts::TAU - 27.73).abs() < 0.2)
+            .collect();
+        assert_eq!(target.len(), 2, "{target:?}");
+        let below = |m: &gyrobeam_fe::RealModes| -> Vec<usize> {
+            (m.rigid..m.eigenvalues.len())
+                .filter(|&j| m.eigenvalues[j].sqrt() / std::f64::consts::TAU < 30.0)
+                .collect()
+        };
+        let kb = below(&fm.bending);
+        let mut kt = below(&fm.torsion);
+        let t6 = fm.torsion.rigid + 5;
+        let t7 = fm.torsion.rigid + 6;
+        kt.retain(|&j| j != t6);
+        let err = |extra: Option<usize>| {
+            let mut t = kt.clone();
+            t.extend(extra);
+            let m = GyroscopicModalModel::with_modes(&fm, is, &kb, &t).unwrap();
+            frequency_errors(&m, spin, &target)
+                .unwrap()
+                .into_iter()
+                .fold(0.0, f64::max)
+        };
+        let (without, partner, other) = (err(None), err(Some(t6)), err(Some(t7)));
+        assert!(without > 1e-4, "{without:e}");
+        assert!(partner < 0.1 * without, "{partner:e} vs {without:e}");
+        assert!(other > 0.5 * without, "{other:e} vs {without:e}");
+    }
+
+    /// The formal procedure the thesis asks for: the truncation error predicted from
+    /// phi^T G phi and Delta alone (second order, nutation term included) against the
+    /// exact study, 15 bodies, first 8 Campbell frequencies, once the kept set covers
+    /// them (kept >= 8). Measured: within 0.05 % at 10 rad/s (h = 2.9), within 4.8 % at
+    /// 100 rad/s (O(kappa^2) terms); at 1000 rad/s, where kappa > 1 for many pairs, the
+    /// prediction is up to 2.8 times the actual error (conservative, not asserted).
+    #[test]
+    fn predicted_truncation_error_matches_the_study_at_low_spin() {
+        let s = lumped_model(&Model::thesis(), 15).unwrap();
+        for (spin, tol) in [(10.0, 0.005), (100.0, 0.1)] {
+            let o = StudyOptions {
+                spin_rad_s: spin,
+                target_modes: 8,
+                ordering: Ordering::Frequency,
+                tolerance: 1e-4,
+                max_kept: 27,
+                response: None,
+            };
+            let r = study(&s, &o).unwrap();
+            assert_eq!(r.rows.len(), 27);
+            for row in r.rows.iter().filter(|row| row.kept >= 8) {
+                let (a, p) = (row.max_frequency_error, row.predicted_error);
+                assert!(
+                    (a - p).abs() < tol * a,
+                    "spin {spin} kept {}: actual {a:e} predicted {p:e}",
+                    row.kept
+                );
+            }
+        }
+    }
+
+    /// With every mode kept the study must reproduce the full model: the response
+    /// against the physical-coordinate integration (no modes involved; the midpoint rule
+    /// commutes with the change of coordinates) to rounding, and the modal frequencies
+    /// against the banded physical-coordinate count (consistent model).
+    #[test]
+    fn keeping_every_mode_reproduces_the_full_model() {
+        let s = lumped_model(&Model::thesis(), 15).unwrap();
+        let o = StudyOptions {
+            spin_rad_s: 1000.0,
+            target_modes: 6,
+            ordering: Ordering::Groups,
+            tolerance: 1e-4,
+            max_kept: 28,
+            response: Some(ResponseOptions {
+                mode: 2,
+                dt_s: 2e-3,
+                t_end_s: 1.1,
+            }),
+        };
+        let r = study(&s, &o).unwrap();
+        let last = r.rows.last().unwrap();
+        assert_eq!(last.kept, 28);
+        let e = last.response_error.unwrap();
+        assert!(e[0] < 1e-9 && e[1] < 1e-9, "{e:?}");
+        // ... and the comparison can fail: at 1000 rad/s the first group holds 27 of the
+        // 28 modes (all but B14, 722 Hz), and dropping B14 alone already costs ~4e-6.
+        assert_eq!(r.rows[0].kept, 27);
+        let first = r.rows[0].response_error.unwrap();
+        assert!(first[0] > 1e-7 && first[1] > 1e-7, "{first:?}");
+
+        let model = Model::thesis();
+        let c = consistent_model(&model, 30).unwrap();
+        let fm = FrozenModes::new(&c).unwrap();
+        let all_b: Vec<usize> = (0..fm.bending.eigenvalues.len()).collect();
+        let all_t: Vec<usize> = (0..fm.torsion.eigenvalues.len()).collect();
+        let m =
+            GyroscopicModalModel::with_modes(&fm, model.rotor.spin_inertia_kg_m2, &all_b, &all_t)
+                .unwrap();
+        let band = BandedGyroscopicModel::new(&model, 30).unwrap();
+        let b = band.frequencies_rad_s(1000.0, 8).unwrap();
+        let e = frequency_errors(&m, 1000.0, &b).unwrap();
+        assert!(e.iter().all(|x| *x < 1e-9), "{e:?}");
+    }
+}
+
 mod cli {
     use std::process::Command;
 
@@ -344,6 +618,47 @@ mod cli {
         assert!((v["system_inertia_kg_m2"][2].as_f64().unwrap() - 25.5818).abs() < 1e-9);
     }
 
+    /// `fe truncation` JSON contract: the full-model reference has the requested count,
+    /// the last row keeps every mode (28 for 15 bodies) and reproduces the physical
+    /// full model's response to rounding.
+    #[test]
+    fn fe_truncation_json() {
+        let (code, out, err) = gyrobeam(&[
+            "fe",
+            "truncation",
+            "--bodies",
+            "15",
+            "--modes",
+            "5",
+            "--dt",
+            "0.005",
+            "--format",
+            "json",
+        ]);
+        assert_eq!(code, 0, "{err}");
+        let v: serde_json::Value = serde_json::from_str(&out).unwrap();
+        assert_eq!(v["reference_frequencies_hz"].as_array().unwrap().len(), 5);
+        let rows = v["rows"].as_array().unwrap();
+        let last = rows.last().unwrap();
+        assert_eq!(last["kept"].as_u64(), Some(28));
+        assert!(last["response_error"][0].as_f64().unwrap() < 1e-9);
+        assert!(rows[0]["predicted_error"].as_f64().unwrap() > 0.0);
+        assert!(v["coupling"]["ranking"].as_array().unwrap().len() == 28);
+    }
+
+    /// `--damping` reaches the integrator: undamped RK4 on the 4-coordinate set keeps
+    /// the energy (test above, < 1e-6); with zeta = 0.01 the first bending mode
+    /// (0.964 Hz) loses about 1 - exp(-2 zeta omega t) = 12 % of its energy in 1.06 s.
+    #[test]
+    fn fe_simulate_damping_dissipates_energy() {
+        let (code, out, _) = gyrobeam(&["fe", "simulate", "--damping", "0.01", "--format", "json"]);
+        assert_eq!(code, 0);
+        let v: serde_json::Value = serde_json::from_str(&out).unwrap();
+        let d = v["energy_drift"].as_f64().unwrap();
+        assert!(d > 0.05 && d < 0.2, "{d}");
+        assert_eq!(v["options"]["damping_ratio"].as_f64(), Some(0.01));
+    }
+
     #[test]
     fn validate_exit_status_follows_the_tolerance() {
         let args = [
@@ -371,6 +686,13 @@ mod cli {
                 "--against",
             ),
             (vec!["fe", "modes", "--bodies", "1"], "--bodies"),
+            (vec!["fe", "simulate", "--damping", "-0.1"], "--damping"),
+            (vec!["fe", "truncation", "--spin", "0"], "--spin"),
+            (
+                vec!["fe", "truncation", "--tolerance", "nan"],
+                "--tolerance",
+            ),
+            (vec!["fe", "truncation", "--elements", "0"], "--elements"),
         ] {
             let (code, _, err) = gyrobeam(&args);
             assert_eq!(code, 2, "{args:?}");

@@ -9,6 +9,7 @@
 //!   complex modes and whirl; [`full`]: the same in physical coordinates, banded.
 //! * [`out_of_plane`]: out-of-plane bending with tip mass and tip inertia under the
 //!   spin-acceleration moment (section 5.3), integrated in time.
+//! * [`truncation`]: gyroscopic coupling ranking, grouping, truncation error study.
 //!
 //! Conventions are those of `gyrobeam_pde`: $u_1$ along the rotor axis $\hat b_1$, spin
 //! $\Omega > 0$ right-handed about $+\hat b_1$, $e^{+i\omega t}$, mode 1 the nutation branch.
@@ -31,6 +32,7 @@ pub mod roots;
 pub mod spinning;
 pub mod structure;
 pub mod tisserand;
+pub mod truncation;
 
 pub use consistent::consistent_model;
 pub use error::FeError;
