@@ -288,9 +288,19 @@ pub fn run_fe(cmd: FeCommand) -> Result<(), Failure> {
             if !(dt.is_finite() && dt > 0.0) {
                 return Err(Failure(format!("--dt must be finite and > 0, got {dt}")));
             }
-            if !(t_end.is_finite() && t_end > 0.0 && t_end / dt <= 1e8) {
+            if !(t_end.is_finite() && t_end > 0.0) {
                 return Err(Failure(format!(
-                    "--t-end must be finite, > 0 and at most 1e8 steps, got {t_end}"
+                    "--t-end must be finite and > 0, got {t_end}"
+                )));
+            }
+            if dt > t_end {
+                return Err(Failure(format!(
+                    "--dt {dt} must not exceed --t-end {t_end} (no step would be taken)"
+                )));
+            }
+            if t_end / dt > 1e8 {
+                return Err(Failure(format!(
+                    "--dt {dt:e} is too small: --t-end {t_end} would take more than 1e8 steps"
                 )));
             }
             let model = load_model(&config)?;
@@ -359,9 +369,19 @@ pub fn run_fe(cmd: FeCommand) -> Result<(), Failure> {
             if !(dt.is_finite() && dt > 0.0) {
                 return Err(Failure(format!("--dt must be finite and > 0, got {dt}")));
             }
-            if !(t_end.is_finite() && t_end > 0.0 && t_end / dt <= 1e7) {
+            if !(t_end.is_finite() && t_end > 0.0) {
                 return Err(Failure(format!(
-                    "--t-end must be finite, > 0 and at most 1e7 steps, got {t_end}"
+                    "--t-end must be finite and > 0, got {t_end}"
+                )));
+            }
+            if dt > t_end {
+                return Err(Failure(format!(
+                    "--dt {dt} must not exceed --t-end {t_end} (no step would be taken)"
+                )));
+            }
+            if t_end / dt > 1e7 {
+                return Err(Failure(format!(
+                    "--dt {dt:e} is too small: --t-end {t_end} would take more than 1e7 steps"
                 )));
             }
             let model = load_model(&config)?;

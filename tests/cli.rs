@@ -247,4 +247,14 @@ fn bad_flags_exit_2_with_one_line() {
         "--out",
     );
     assert_usage_error(&["frobnicate"], "frobnicate");
+    // Review: a step longer than the run used to take zero steps silently, and a tiny step
+    // blamed --t-end.
+    assert_usage_error(
+        &["fe", "simulate", "--dt", "10", "--t-end", "1"],
+        "--dt 10 must not exceed --t-end 1",
+    );
+    assert_usage_error(
+        &["fe", "simulate", "--dt", "1e-300", "--t-end", "1"],
+        "--dt 1e-300 is too small",
+    );
 }
