@@ -5,6 +5,7 @@ use gyrobeam_frames::hinge::{self, HingeExample};
 use gyrobeam_frames::{first_order_rates, frame_history, BodyFile, FirstOrderRates, FrameHistory};
 use serde_json::{json, Value};
 
+use crate::cli_args::{finite, positive};
 use crate::{emit, Failure, Format};
 
 #[derive(Clone, Copy, Debug, ValueEnum, PartialEq, Eq)]
@@ -32,7 +33,7 @@ pub(crate) struct FramesArgs {
     #[arg(long, value_delimiter = ',', allow_hyphen_values = true, value_parser = parse_alpha)]
     alpha: Option<Vec<f64>>,
     /// Hinge torsion stiffness [N m/rad] for the section 3.3 free-free modes.
-    #[arg(long, default_value_t = 1.0, value_parser = parse_positive)]
+    #[arg(long, default_value_t = 1.0, value_parser = positive)]
     hinge_stiffness: f64,
     /// Output format.
     #[arg(long, value_enum, default_value_t = Format::Table)]
@@ -43,26 +44,11 @@ pub(crate) struct FramesArgs {
 }
 
 fn parse_alpha(s: &str) -> Result<f64, String> {
-    let v: f64 = s
-        .trim()
-        .parse()
-        .map_err(|_| format!("{s:?} is not a number"))?;
-    if v.is_finite() && v > 0.0 && v <= 3.0 {
+    let v = finite(s)?;
+    if v > 0.0 && v <= 3.0 {
         Ok(v)
     } else {
         Err(format!("alpha must be in (0, 3] rad, got {v}"))
-    }
-}
-
-fn parse_positive(s: &str) -> Result<f64, String> {
-    let v: f64 = s
-        .trim()
-        .parse()
-        .map_err(|_| format!("{s:?} is not a number"))?;
-    if v.is_finite() && v > 0.0 {
-        Ok(v)
-    } else {
-        Err(format!("must be finite and > 0, got {v}"))
     }
 }
 

@@ -5,6 +5,7 @@ use clap::{Args, ValueEnum};
 use gyrobeam_hybrid::{AssumedModesModel, FeModel, HubAppendage, MassModel, TorqueProfile};
 use serde_json::json;
 
+use crate::cli_args::{finite, positive};
 use crate::{emit, Failure, Format};
 
 #[derive(Clone, Copy, Debug, ValueEnum, PartialEq, Eq)]
@@ -15,27 +16,6 @@ pub(crate) enum ProfileArg {
     Step,
     /// +T0 on [0, duration), -T0 on [duration, 2 duration), then zero (rest-to-rest slew).
     BangBang,
-}
-
-fn finite(s: &str) -> Result<f64, String> {
-    let v: f64 = s
-        .trim()
-        .parse()
-        .map_err(|_| format!("{s:?} is not a number"))?;
-    if v.is_finite() {
-        Ok(v)
-    } else {
-        Err(format!("must be finite, got {v}"))
-    }
-}
-
-fn positive(s: &str) -> Result<f64, String> {
-    let v = finite(s)?;
-    if v > 0.0 {
-        Ok(v)
-    } else {
-        Err(format!("must be > 0, got {v}"))
-    }
 }
 
 /// Hub attitude and appendage tip under a hub torque.

@@ -6,6 +6,7 @@ use gyrobeam_outofplane::profile::SpinProfile;
 use gyrobeam_outofplane::response::{ModelKind, OutOfPlane};
 use serde_json::json;
 
+use crate::cli_args::{finite, positive};
 use crate::{emit, load_model, Failure, Format};
 
 #[derive(Clone, Debug, PartialEq)]
@@ -44,27 +45,6 @@ pub(crate) enum SShape {
     Quadratic,
     /// S'' = smoothstep over [L - eps, L] (eps = L: mode acceleration).
     Smoothstep,
-}
-
-fn finite(s: &str) -> Result<f64, String> {
-    let v: f64 = s
-        .trim()
-        .parse()
-        .map_err(|_| format!("{s:?} is not a number"))?;
-    if v.is_finite() {
-        Ok(v)
-    } else {
-        Err(format!("must be finite, got {v}"))
-    }
-}
-
-fn positive(s: &str) -> Result<f64, String> {
-    let v = finite(s)?;
-    if v > 0.0 {
-        Ok(v)
-    } else {
-        Err(format!("must be > 0, got {v}"))
-    }
 }
 
 /// Out-of-plane bending histories under a rotor spin-rate change.

@@ -1,6 +1,7 @@
 //! The `gyrobeam` command line: a thin layer over the `gyrobeam` library.
 #![deny(clippy::float_cmp)]
 
+mod cli_args;
 mod cli_figures;
 
 use std::io::{IsTerminal, Write};
@@ -62,7 +63,7 @@ enum Command {
     /// Complex mode shapes, whirl and tip amplitudes at one spin rate.
     Modes {
         /// Spin rate [rad/s].
-        #[arg(long, value_parser = parse_one_spin, allow_hyphen_values = true)]
+        #[arg(long, value_parser = cli_args::finite, allow_hyphen_values = true)]
         spin: f64,
         /// Number of modes.
         #[arg(long, value_parser = clap::value_parser!(u32).range(1..=10_000))]
@@ -101,18 +102,6 @@ enum Command {
 
 fn parse_spin(s: &str) -> Result<SpinSpec, String> {
     SpinSpec::parse(s).map_err(|e| e.to_string())
-}
-
-fn parse_one_spin(s: &str) -> Result<f64, String> {
-    let v: f64 = s
-        .trim()
-        .parse()
-        .map_err(|_| format!("{s:?} is not a number"))?;
-    if v.is_finite() {
-        Ok(v)
-    } else {
-        Err(format!("spin must be finite, got {v}"))
-    }
 }
 
 struct Failure(String);

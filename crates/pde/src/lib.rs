@@ -46,6 +46,7 @@ mod error;
 pub mod functions;
 pub mod model;
 pub mod modes;
+pub mod quadrature;
 pub mod residuals;
 
 pub use boundary::{boundary_matrix, dynamic_stiffness};

@@ -141,19 +141,6 @@ pub struct ModeShape {
     torsion: f64,
 }
 
-const GAUSS_X: [f64; 4] = [
-    0.183_434_642_495_649_8,
-    0.525_532_409_916_329,
-    0.796_666_477_413_626_7,
-    0.960_289_856_497_536_3,
-];
-const GAUSS_W: [f64; 4] = [
-    0.362_683_783_378_362,
-    0.313_706_645_877_887_3,
-    0.222_381_034_453_374_5,
-    0.101_228_536_290_376_3,
-];
-
 impl ModeShape {
     /// Computes the mode at the natural frequency `omega_rad_s` of `model` spinning at
     /// `spin_rad_s`. Fails with [`PdeError::NotAnEigenvalue`] if the boundary matrix has no
@@ -373,22 +360,15 @@ impl ModeShape {
         let b = &model.beam;
         let l = self.length;
         let panels = ((self.beta1.max(self.beta2) * l / 2.0).ceil() as usize).max(8);
-        let h = l / panels as f64;
-        let mut integral = 0.0;
-        for p in 0..panels {
-            let mid = (p as f64 + 0.5) * h;
-            for (gx, gw) in GAUSS_X.iter().zip(GAUSS_W) {
-                for z in [mid - 0.5 * h * gx, mid + 0.5 * h * gx] {
-                    let f = self.bending(z);
-                    let g = self.torsion(z);
-                    integral += 0.5
-                        * h
-                        * gw
-                        * (b.mass_per_length_kg_m * f * f
-                            + b.polar_inertia_per_length_kg_m * g * g);
-                }
-            }
-        }
+        let integral = crate::quadrature::integrate(
+            |z| {
+                let (f, g) = (self.bending(z), self.torsion(z));
+                b.mass_per_length_kg_m * f * f + b.polar_inertia_per_length_kg_m * g * g
+            },
+            0.0,
+            l,
+            panels,
+        );
         let r = &model.rotor;
         let (fl, sl, gl) = (self.bending(l), self.bending_slope(l), self.torsion(l));
         let mu = integral + r.mass_kg * fl * fl + r.transverse_inertia_kg_m2 * (sl * sl + gl * gl);
