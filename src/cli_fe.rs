@@ -285,24 +285,7 @@ pub fn run_fe(cmd: FeCommand) -> Result<(), Failure> {
                     "--spin must be finite and nonzero, got {spin}"
                 )));
             }
-            if !(dt.is_finite() && dt > 0.0) {
-                return Err(Failure(format!("--dt must be finite and > 0, got {dt}")));
-            }
-            if !(t_end.is_finite() && t_end > 0.0) {
-                return Err(Failure(format!(
-                    "--t-end must be finite and > 0, got {t_end}"
-                )));
-            }
-            if dt > t_end {
-                return Err(Failure(format!(
-                    "--dt {dt} must not exceed --t-end {t_end} (no step would be taken)"
-                )));
-            }
-            if t_end / dt > 1e8 {
-                return Err(Failure(format!(
-                    "--dt {dt:e} is too small: --t-end {t_end} would take more than 1e8 steps"
-                )));
-            }
+            check_steps(dt, t_end, 1e8)?;
             let model = load_model(&config)?;
             let s = lumped_model(&model, bodies as usize)?;
             let opts = ExperimentOptions {
@@ -366,24 +349,7 @@ pub fn run_fe(cmd: FeCommand) -> Result<(), Failure> {
                     "--tolerance must be finite and > 0, got {tolerance}"
                 )));
             }
-            if !(dt.is_finite() && dt > 0.0) {
-                return Err(Failure(format!("--dt must be finite and > 0, got {dt}")));
-            }
-            if !(t_end.is_finite() && t_end > 0.0) {
-                return Err(Failure(format!(
-                    "--t-end must be finite and > 0, got {t_end}"
-                )));
-            }
-            if dt > t_end {
-                return Err(Failure(format!(
-                    "--dt {dt} must not exceed --t-end {t_end} (no step would be taken)"
-                )));
-            }
-            if t_end / dt > 1e7 {
-                return Err(Failure(format!(
-                    "--dt {dt:e} is too small: --t-end {t_end} would take more than 1e7 steps"
-                )));
-            }
+            check_steps(dt, t_end, 1e7)?;
             let model = load_model(&config)?;
             let s = structural(&model, &mesh)?;
             let opts = StudyOptions {
@@ -701,4 +667,28 @@ pub fn run_validate(a: ValidateArgs) -> Result<bool, Failure> {
     };
     emit(&None, &text)?;
     Ok(pass)
+}
+
+/// Validates a time step against the run length: both finite and positive, at least one
+/// step, at most `max_steps`.
+fn check_steps(dt: f64, t_end: f64, max_steps: f64) -> Result<(), Failure> {
+    if !(dt.is_finite() && dt > 0.0) {
+        return Err(Failure(format!("--dt must be finite and > 0, got {dt}")));
+    }
+    if !(t_end.is_finite() && t_end > 0.0) {
+        return Err(Failure(format!(
+            "--t-end must be finite and > 0, got {t_end}"
+        )));
+    }
+    if dt > t_end {
+        return Err(Failure(format!(
+            "--dt {dt} must not exceed --t-end {t_end} (no step would be taken)"
+        )));
+    }
+    if t_end / dt > max_steps {
+        return Err(Failure(format!(
+            "--dt {dt:e} is too small: --t-end {t_end} would take more than {max_steps:e} steps"
+        )));
+    }
+    Ok(())
 }
