@@ -52,10 +52,10 @@ pub enum FeCommand {
         /// Integrator.
         #[arg(long, value_enum, default_value_t = IntegratorArg::Rk4)]
         integrator: IntegratorArg,
-        /// Step [s].
+        /// Step \[s\].
         #[arg(long, default_value_t = 0.01, allow_hyphen_values = true)]
         dt: f64,
-        /// End time [s].
+        /// End time \[s\].
         #[arg(long, default_value_t = 1.06, allow_hyphen_values = true)]
         t_end: f64,
         /// Modal damping ratio ZETA of every elastic mode (eq. 4.54's $2\zeta\omega_n$ term).
@@ -91,10 +91,10 @@ pub enum FeCommand {
         /// Skip the simulated-response comparison (frequencies only).
         #[arg(long)]
         no_response: bool,
-        /// Implicit-midpoint step of the response comparison [s].
+        /// Implicit-midpoint step of the response comparison \[s\].
         #[arg(long, default_value_t = 1e-3, allow_hyphen_values = true)]
         dt: f64,
-        /// End time of the response comparison [s].
+        /// End time of the response comparison \[s\].
         #[arg(long, default_value_t = 1.1, allow_hyphen_values = true)]
         t_end: f64,
         /// Model file (JSON); the thesis' model if absent.

@@ -29,7 +29,7 @@ pub(crate) struct FramesArgs {
     /// "path":[{"displacements_m":[[dx,dy]...]}...]}.
     #[arg(long)]
     body: Option<String>,
-    /// Hinge angles alpha [rad], comma separated, each in (0, 3] (hinge example only).
+    /// Hinge angles alpha \[rad\], comma separated, each in (0, 3] (hinge example only).
     #[arg(long, value_delimiter = ',', allow_hyphen_values = true, value_parser = parse_alpha)]
     alpha: Option<Vec<f64>>,
     /// Hinge torsion stiffness [N m/rad] for the section 3.3 free-free modes.

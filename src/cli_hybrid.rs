@@ -35,10 +35,10 @@ pub(crate) struct HybridArgs {
     /// Torque amplitude T0 [N m].
     #[arg(long, default_value_t = 10.0, value_parser = finite, allow_hyphen_values = true)]
     torque_n_m: f64,
-    /// Pulse length (bang-bang: each half) [s].
+    /// Pulse length (bang-bang: each half) \[s\].
     #[arg(long, default_value_t = 1.0, value_parser = positive, allow_hyphen_values = true)]
     duration_s: f64,
-    /// End of the histories [s].
+    /// End of the histories \[s\].
     #[arg(long, default_value_t = 10.0, value_parser = positive, allow_hyphen_values = true)]
     t_end_s: f64,
     /// Number of output times, 0 to t_end.

@@ -65,7 +65,7 @@ pub(crate) struct OutofplaneArgs {
     /// Ramp: final spin [rad/s].
     #[arg(long, default_value_t = 100.0, value_parser = finite, allow_hyphen_values = true)]
     to: f64,
-    /// Ramp: spin-up time [s].
+    /// Ramp: spin-up time \[s\].
     #[arg(long, default_value_t = 2.0, value_parser = positive, allow_hyphen_values = true)]
     duration: f64,
     /// Sine: mean spin [rad/s].
@@ -74,10 +74,10 @@ pub(crate) struct OutofplaneArgs {
     /// Sine: amplitude [rad/s].
     #[arg(long, default_value_t = 10.0, value_parser = finite, allow_hyphen_values = true)]
     amplitude: f64,
-    /// Sine: frequency [Hz].
+    /// Sine: frequency \[Hz\].
     #[arg(long, default_value_t = 0.1, value_parser = positive, allow_hyphen_values = true)]
     frequency_hz: f64,
-    /// End of the histories [s].
+    /// End of the histories \[s\].
     #[arg(long, default_value_t = 10.0, value_parser = positive, allow_hyphen_values = true)]
     t_end: f64,
     /// Number of output times, 0 to t_end.
@@ -92,10 +92,10 @@ pub(crate) struct OutofplaneArgs {
     /// The homogenising S of eq. 5.30 (simplified model only).
     #[arg(long, value_enum, default_value_t = SShape::None)]
     s_shape: SShape,
-    /// Width epsilon of S [m] (default: L for smoothstep, L/10 otherwise).
+    /// Width epsilon of S \[m\] (default: L for smoothstep, L/10 otherwise).
     #[arg(long, value_parser = positive, allow_hyphen_values = true)]
     epsilon: Option<f64>,
-    /// Times [s] at which to output shapes, comma separated.
+    /// Times \[s\] at which to output shapes, comma separated.
     #[arg(long, value_delimiter = ',', value_parser = finite)]
     shape_times: Vec<f64>,
     /// Stations per shape.

@@ -54,7 +54,7 @@ pub struct CampbellReport {
     pub model: Model,
     /// Spin rates [rad/s].
     pub spin_rad_s: Vec<f64>,
-    /// `frequency_hz[j][k]`: mode `k + 1` at spin `j` [Hz].
+    /// `frequency_hz[j][k]`: mode `k + 1` at spin `j` \[Hz\].
     pub frequency_hz: Vec<Vec<f64>>,
     /// `whirl[j][k]`: `"forward"`, `"backward"` or `"none"` (zero spin).
     pub whirl: Vec<Vec<Whirl>>,
@@ -97,9 +97,9 @@ pub fn campbell_report_with_progress(
 /// Tip amplitudes of a mode: the semi-axes of the rotor-shaft tip ellipse.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize)]
 pub struct TipAmplitudes {
-    /// $f'(L)$ [rad], the bending slope at the tip (semi-axis along $\hat b_3$).
+    /// $f'(L)$ \[rad\], the bending slope at the tip (semi-axis along $\hat b_3$).
     pub slope: f64,
-    /// $g(L)$ [rad], the twist at the tip (semi-axis along $\hat b_2$).
+    /// $g(L)$ \[rad\], the twist at the tip (semi-axis along $\hat b_2$).
     pub twist: f64,
 }
 
@@ -108,21 +108,21 @@ pub struct TipAmplitudes {
 pub struct ModeReport {
     /// Mode number (1 = nutation branch).
     pub index: usize,
-    /// Frequency [Hz].
+    /// Frequency \[Hz\].
     pub frequency_hz: f64,
     /// Circular frequency [rad/s].
     pub omega_rad_s: f64,
-    /// Period [s] (infinite for the 0 Hz mode at zero spin).
+    /// Period \[s\] (infinite for the 0 Hz mode at zero spin).
     pub period_s: f64,
     /// Whirl direction.
     pub whirl: Whirl,
     /// Tip slope and twist amplitudes.
     pub tip: TipAmplitudes,
-    /// Sample points $z$ [m].
+    /// Sample points $z$ \[m\].
     pub z_m: Vec<f64>,
-    /// $f(z)$ [m]: real motion $u_1 = f\cos\omega t$.
+    /// $f(z)$ \[m\]: real motion $u_1 = f\cos\omega t$.
     pub bending: Vec<f64>,
-    /// $g(z)$ [rad]: real motion $\psi = g\sin\omega t$.
+    /// $g(z)$ \[rad\]: real motion $\psi = g\sin\omega t$.
     pub torsion: Vec<f64>,
 }
 

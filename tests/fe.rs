@@ -167,7 +167,7 @@ fn lumped_chain_converges_slowly() {
     }
 }
 
-/// Thesis Table 6.1: natural frequencies [Hz] of the 15-body model.
+/// Thesis Table 6.1: natural frequencies \[Hz\] of the 15-body model.
 const TABLE_6_1_TORSION_HZ: [f64; 14] = [
     4.880, 9.718, 14.471, 19.091, 23.527, 27.727, 31.641, 35.218, 38.415, 41.190, 43.511, 45.346,
     46.673, 47.477,

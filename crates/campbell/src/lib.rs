@@ -2,7 +2,7 @@
 //!
 //! Solves the characteristic equation of [`gyrobeam_pde`] for any number of modes at any
 //! spin, with a guarantee that no root is missed or counted twice ([`Spectrum`]), and sweeps
-//! spin ranges by continuation ([`sweep`]). Frequencies are even in the spin; whirl labels
+//! spin ranges by continuation ([`sweep()`]). Frequencies are even in the spin; whirl labels
 //! flip with its sign.
 #![warn(missing_docs)]
 #![deny(clippy::float_cmp)]

@@ -34,7 +34,7 @@ pub struct NaturalFrequency {
     pub index: usize,
     /// Circular frequency $\omega$ [rad/s].
     pub omega_rad_s: f64,
-    /// Frequency [Hz].
+    /// Frequency \[Hz\].
     pub frequency_hz: f64,
     /// Whirl direction of the mode.
     pub whirl: Whirl,

@@ -117,7 +117,7 @@ pub struct BranchEvent {
     pub lower: usize,
     /// Spin rate of the closest approach on the sweep grid [rad/s].
     pub spin_rad_s: f64,
-    /// The gap there [Hz].
+    /// The gap there \[Hz\].
     pub gap_hz: f64,
     /// The gap relative to the upper frequency.
     pub relative_gap: f64,
@@ -157,7 +157,7 @@ pub struct CampbellDiagram {
 }
 
 impl CampbellDiagram {
-    /// `frequency_hz()[j][k]`: mode `k + 1` at spin `j` [Hz].
+    /// `frequency_hz()[j][k]`: mode `k + 1` at spin `j` \[Hz\].
     pub fn frequency_hz(&self) -> Vec<Vec<f64>> {
         self.frequencies
             .iter()

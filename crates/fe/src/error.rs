@@ -35,9 +35,9 @@ pub enum FeError {
     /// An integration went non-finite (an unstable step).
     #[error("integration diverged at t = {time_s} s with step {step_s} s")]
     Diverged {
-        /// Time reached [s].
+        /// Time reached \[s\].
         time_s: f64,
-        /// Step used [s].
+        /// Step used \[s\].
         step_s: f64,
     },
 }

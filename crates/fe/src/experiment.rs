@@ -52,7 +52,7 @@ use crate::structure::StructuralModel;
 use crate::tisserand::TisserandSystem;
 use crate::FeError;
 
-/// The thesis' initial Tisserand twist, section 6.3 text after Table 6.1 [rad].
+/// The thesis' initial Tisserand twist, section 6.3 text after Table 6.1 \[rad\].
 pub const THESIS_INITIAL_THETA3_RAD: f64 = -1.7515e-5;
 /// The thesis' initial Tisserand rate $\dot\theta_2$ [rad/s] (same place).
 pub const THESIS_INITIAL_THETA2_RATE_RAD_S: f64 = -1.7337e-4;
@@ -68,9 +68,9 @@ pub struct ExperimentOptions {
     pub keep: Keep,
     /// Integrator.
     pub integrator: Integrator,
-    /// Step [s].
+    /// Step \[s\].
     pub dt_s: f64,
-    /// End time [s].
+    /// End time \[s\].
     pub t_end_s: f64,
     /// Modal damping ratio.
     pub damping_ratio: f64,
@@ -94,7 +94,7 @@ impl ExperimentOptions {
     }
 }
 
-/// Quarter-cycle times [s].
+/// Quarter-cycle times \[s\].
 #[derive(Debug, Clone, PartialEq, serde::Serialize)]
 pub struct QuarterTimes {
     /// Closed form: $kT/4$.
@@ -113,7 +113,7 @@ pub struct QuarterTimes {
 /// Initial state in modal form (Table 6.1's columns).
 #[derive(Debug, Clone, PartialEq, serde::Serialize)]
 pub struct InitialConditions {
-    /// $(\theta_2, \theta_3)$ [rad].
+    /// $(\theta_2, \theta_3)$ \[rad\].
     pub theta_rad: [f64; 2],
     /// $(\dot\theta_2, \dot\theta_3)$ [rad/s].
     pub theta_rate_rad_s: [f64; 2],
@@ -130,13 +130,13 @@ pub struct InitialConditions {
 /// Displacements along the beam at one instant: simulation against closed form.
 #[derive(Debug, Clone, PartialEq, serde::Serialize)]
 pub struct Snapshot {
-    /// Time [s] (the step nearest the nominal instant).
+    /// Time \[s\] (the step nearest the nominal instant).
     pub t_s: f64,
-    /// Stations [m].
+    /// Stations \[m\].
     pub z_m: Vec<f64>,
-    /// Simulated $u_1$ [m] (inertial).
+    /// Simulated $u_1$ \[m\] (inertial).
     pub bending_m: Vec<f64>,
-    /// Simulated $\psi$ [rad].
+    /// Simulated $\psi$ \[rad\].
     pub torsion_rad: Vec<f64>,
     /// Closed-form $u_1$ at the same stations.
     pub closed_form_bending_m: Vec<f64>,
@@ -149,9 +149,9 @@ pub struct Snapshot {
 pub struct ExperimentResult {
     /// Options used.
     pub options: ExperimentOptions,
-    /// Closed-form frequency of the mode [Hz].
+    /// Closed-form frequency of the mode \[Hz\].
     pub closed_form_frequency_hz: f64,
-    /// Closed-form period [s].
+    /// Closed-form period \[s\].
     pub closed_form_period_s: f64,
     /// Amplitude $A$ of the closed-form reference motion (see [`reference_motion`]).
     pub amplitude: f64,
@@ -165,7 +165,7 @@ pub struct ExperimentResult {
     pub ratio_theta2_rate_to_theta3_per_s: f64,
     /// Snapshots at 0, T/4, T/2, 3T/4, T (Figures 6.4-6.8).
     pub snapshots: Vec<Snapshot>,
-    /// Rotor-shaft tip path $(\psi_R, -\theta_R)$ in $(\hat b_2, \hat b_3)$ [rad] per step
+    /// Rotor-shaft tip path $(\psi_R, -\theta_R)$ in $(\hat b_2, \hat b_3)$ \[rad\] per step
     /// (Figure 6.9): `[t, fe_b2, fe_b3, closed_b2, closed_b3]`.
     pub tip_path: Vec<[f64; 5]>,
     /// Largest $|E - E_0|/E_0$ over the run.

@@ -31,7 +31,7 @@ pub struct RealModes {
 }
 
 impl RealModes {
-    /// Elastic natural frequencies [Hz], ascending.
+    /// Elastic natural frequencies \[Hz\], ascending.
     pub fn elastic_frequencies_hz(&self) -> Vec<f64> {
         self.eigenvalues[self.rigid..]
             .iter()

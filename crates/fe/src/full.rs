@@ -125,13 +125,13 @@ pub struct BandedGyroscopicModel {
     theta_tip: usize,
     psi_tip: usize,
     spin_inertia: f64,
-    /// Element length [m].
+    /// Element length \[m\].
     h_m: f64,
 }
 
 /// One complex mode of the full consistent model, in physical coordinates at the nodes:
 /// $u_1 = f(z)\cos\omega t$, $\psi = g(z)\sin\omega t$ as in `gyrobeam_pde`, scaled so that
-/// the largest of the node values $|f|$ [m] and $|g|$ [rad] is positive and the largest
+/// the largest of the node values $|f|$ \[m\] and $|g|$ \[rad\] is positive and the largest
 /// modulus of all coordinates is 1.
 #[derive(Debug, Clone, PartialEq, serde::Serialize)]
 pub struct FullSpinningMode {
@@ -139,17 +139,17 @@ pub struct FullSpinningMode {
     pub index: usize,
     /// Circular frequency [rad/s] (the certified root of [`BandedGyroscopicModel::count`]).
     pub omega_rad_s: f64,
-    /// Frequency [Hz].
+    /// Frequency \[Hz\].
     pub frequency_hz: f64,
     /// Whirl: forward iff $f'(L)g(L) > 0$, the closed form's test.
     pub whirl: Whirl,
-    /// Node positions [m].
+    /// Node positions \[m\].
     pub z_m: Vec<f64>,
-    /// $f$ at the nodes [m].
+    /// $f$ at the nodes \[m\].
     pub bending_m: Vec<f64>,
-    /// $f'$ at the nodes [rad].
+    /// $f'$ at the nodes \[rad\].
     pub bending_slope_rad: Vec<f64>,
-    /// $g$ at the nodes [rad].
+    /// $g$ at the nodes \[rad\].
     pub torsion_rad: Vec<f64>,
     /// $g'$ at the nodes [rad/m].
     pub torsion_slope_rad_m: Vec<f64>,

@@ -36,13 +36,13 @@ pub struct OutOfPlaneModel {
 /// Histories of the out-of-plane response.
 #[derive(Debug, Clone, PartialEq)]
 pub struct OutOfPlaneHistory {
-    /// Times [s].
+    /// Times \[s\].
     pub t_s: Vec<f64>,
-    /// $u_2(L)$ [m].
+    /// $u_2(L)$ \[m\].
     pub tip_deflection_m: Vec<f64>,
-    /// $-u_2'(L)$ [rad].
+    /// $-u_2'(L)$ \[rad\].
     pub tip_rotation_rad: Vec<f64>,
-    /// Rigid-rotation (Tisserand) angle [rad].
+    /// Rigid-rotation (Tisserand) angle \[rad\].
     pub structure_rotation_rad: Vec<f64>,
 }
 

@@ -94,7 +94,7 @@ pub struct SpinningMode {
     pub index: usize,
     /// Circular frequency $\omega$ [rad/s].
     pub omega_rad_s: f64,
-    /// Frequency [Hz].
+    /// Frequency \[Hz\].
     pub frequency_hz: f64,
     /// Whirl direction, as in `gyrobeam_pde`.
     pub whirl: Whirl,

@@ -49,13 +49,13 @@ pub struct StructuralModel {
     pub tip_slope_dof: usize,
     /// Index of the rotor's twist $\psi$ in the torsion coordinates.
     pub tip_twist_dof: usize,
-    /// Axial stations $z_k$ [m] where displacements are reported (nodes or body centres).
+    /// Axial stations $z_k$ \[m\] where displacements are reported (nodes or body centres).
     pub stations_m: Vec<f64>,
-    /// `displacement_map * q` gives $u_1$ [m] at the stations.
+    /// `displacement_map * q` gives $u_1$ \[m\] at the stations.
     pub displacement_map: DMatrix<f64>,
-    /// `slope_map * q` gives $u_1'$ (or the body rotation $\beta_2$) [rad] at the stations.
+    /// `slope_map * q` gives $u_1'$ (or the body rotation $\beta_2$) \[rad\] at the stations.
     pub slope_map: DMatrix<f64>,
-    /// `twist_map * q_t` gives $\psi$ [rad] at the stations.
+    /// `twist_map * q_t` gives $\psi$ \[rad\] at the stations.
     pub twist_map: DMatrix<f64>,
     /// Rigid bending translation ($u_1 = 1$ m everywhere) in bending coordinates.
     pub rigid_translation: DVector<f64>,
@@ -73,7 +73,7 @@ pub struct StructuralModel {
     pub torsion_projection: DMatrix<f64>,
     /// Whether torsion coordinates include $\psi'$ at each station.
     pub torsion_slopes: bool,
-    /// Axial position of the rotor [m] ($L$ for the consistent model, the last body's
+    /// Axial position of the rotor \[m\] ($L$ for the consistent model, the last body's
     /// centre for the lumped one).
     pub rotor_position_m: f64,
 }
@@ -89,12 +89,12 @@ impl StructuralModel {
         self.torsion.mass.nrows()
     }
 
-    /// Total mass $m^T M m$ of the rigid translation [kg].
+    /// Total mass $m^T M m$ of the rigid translation \[kg\].
     pub fn total_mass_kg(&self) -> f64 {
         quad(&self.bending.mass, &self.rigid_translation)
     }
 
-    /// Axial centre of mass [m] from the mass matrix.
+    /// Axial centre of mass \[m\] from the mass matrix.
     pub fn centre_of_mass_m(&self) -> f64 {
         let t = &self.rigid_translation;
         let r = &self.rigid_rotation;

@@ -16,7 +16,7 @@
 //! $$\ddot\eta + 2\zeta\omega_n\dot\eta + \omega_n^2\eta = -h(ab^T - ba^T)\dot\eta + \Delta\dot\theta,
 //!   \qquad \Delta = [\,h\,b\;\; -h\,a\,],$$
 //!
-//! which is eq. (4.54) with $[I]\ddot\theta - (I_R\dot s)^\sim\dot\theta = -\Delta^T\dot\eta$,
+//! which is eq. (4.54) with $\[I\]\ddot\theta - (I_R\dot s)^\sim\dot\theta = -\Delta^T\dot\eta$,
 //! $(I_R\dot s)^\sim\dot\theta = h\hat b_1\times\dot\theta$, $\phi^TG\phi = h(ab^T - ba^T)$ and
 //! $\Delta = \phi^TR$ (4.55). (Out-of-plane bending and $\theta_1$ are not excited at constant
 //! spin and are omitted.) In the mass-normalised coordinates $x = (\sqrt{I_2}\theta_2,
@@ -157,7 +157,7 @@ impl TisserandSystem {
         &self.state_matrix * y
     }
 
-    /// The energy $E$ [J].
+    /// The energy $E$ \[J\].
     pub fn energy_j(&self, y: &DVector<f64>) -> f64 {
         let n = self.coordinates();
         (0..n)
@@ -165,7 +165,7 @@ impl TisserandSystem {
             .sum()
     }
 
-    /// Tip slope $\theta_R$ and tip twist $\psi_R$ [rad] (rigid parts included).
+    /// Tip slope $\theta_R$ and tip twist $\psi_R$ \[rad\] (rigid parts included).
     pub fn tip_rotations_rad(&self, y: &DVector<f64>) -> (f64, f64) {
         let n = self.coordinates();
         let th = (0..n).map(|i| self.tip_slope[i] * y[i]).sum();
@@ -185,7 +185,7 @@ impl TisserandSystem {
         ]
     }
 
-    /// The Tisserand angles $(\theta_2, \theta_3)$ [rad] and rates [rad/s].
+    /// The Tisserand angles $(\theta_2, \theta_3)$ \[rad\] and rates [rad/s].
     pub fn frame(&self, y: &DVector<f64>) -> [f64; 4] {
         let n = self.coordinates();
         let k = self.twist_index();

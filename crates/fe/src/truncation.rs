@@ -91,7 +91,7 @@ pub struct ModeRef {
     pub index: usize,
     /// 1-based elastic mode number within its family (Table 6.1's row).
     pub number: usize,
-    /// Frozen natural frequency [Hz].
+    /// Frozen natural frequency \[Hz\].
     pub frequency_hz: f64,
 }
 
@@ -121,7 +121,7 @@ pub struct ModeCoupling {
     pub delta: [f64; 2],
     /// $\varepsilon$ with the Tisserand rotations (the rigid mode it couples to).
     pub rigid_frequency_shift: f64,
-    /// $s_i = \sum_j\varepsilon_{ij}$, the predicted relative Campbell shift [1].
+    /// $s_i = \sum_j\varepsilon_{ij}$, the predicted relative Campbell shift \[1\].
     pub predicted_shift: f64,
     /// The elastic mode with the largest $|\varepsilon|$ and that value.
     pub strongest_partner: Option<(ModeRef, f64)>,
@@ -366,9 +366,9 @@ pub struct StudyOptions {
 pub struct ResponseOptions {
     /// Closed-form mode used as initial state (2 = the thesis').
     pub mode: usize,
-    /// Implicit-midpoint step [s].
+    /// Implicit-midpoint step \[s\].
     pub dt_s: f64,
-    /// End time [s].
+    /// End time \[s\].
     pub t_end_s: f64,
 }
 
@@ -403,7 +403,7 @@ pub struct TruncationStudy {
     pub coupling: CouplingAnalysis,
     /// The groups at the study's tolerance.
     pub groups: Vec<Vec<ModeRef>>,
-    /// Full-model Campbell frequencies [Hz] (all frozen modes kept).
+    /// Full-model Campbell frequencies \[Hz\] (all frozen modes kept).
     pub reference_frequencies_hz: Vec<f64>,
     /// One row per kept set, growing.
     pub rows: Vec<StudyRow>,

@@ -10,7 +10,7 @@ use crate::buckens::fit_angle;
 use crate::track::tracked;
 use crate::FramesError;
 
-/// Angles [rad] of the frame attached to the elements `subset`, at each of `at`.
+/// Angles \[rad\] of the frame attached to the elements `subset`, at each of `at`.
 pub fn angles(
     body: &PlanarBody,
     path: &dyn DeformationPath,

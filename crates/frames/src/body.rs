@@ -13,11 +13,11 @@ use crate::FramesError;
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct MassElement {
-    /// Undeformed position, first component [m].
+    /// Undeformed position, first component \[m\].
     pub x_m: f64,
-    /// Undeformed position, second component [m].
+    /// Undeformed position, second component \[m\].
     pub y_m: f64,
-    /// Mass [kg].
+    /// Mass \[kg\].
     pub mass_kg: f64,
 }
 
@@ -35,9 +35,9 @@ pub struct PlanarBody {
 /// Mass properties of a configuration about its centre of mass.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct MassProperties {
-    /// Total mass $\mathcal M$ [kg].
+    /// Total mass $\mathcal M$ \[kg\].
     pub mass_kg: f64,
-    /// Centre of mass $\frac1{\mathcal M}\int\rho\,dm$ [m].
+    /// Centre of mass $\frac1{\mathcal M}\int\rho\,dm$ \[m\].
     pub centre_m: [f64; 2],
     /// Second moments $\int \rho_i\rho_j\,dm$ about the centre, `[xx, yy, xy]` [kg m^2].
     pub second_moments_kg_m2: [f64; 3],
@@ -254,7 +254,7 @@ pub struct BodyFile {
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct PathState {
-    /// Displacement of each element, components in $\hat b$ [m].
+    /// Displacement of each element, components in $\hat b$ \[m\].
     pub displacements_m: Vec<[f64; 2]>,
 }
 

@@ -37,7 +37,7 @@ pub fn fit_angle(body: &PlanarBody, path: &dyn DeformationPath, subset: &[usize]
     cross.atan2(dot)
 }
 
-/// Buckens angles $\beta_B(s)$ [rad] at each of `at`, continuous from $\beta_B(0) = 0$.
+/// Buckens angles $\beta_B(s)$ \[rad\] at each of `at`, continuous from $\beta_B(0) = 0$.
 pub fn angles(
     body: &PlanarBody,
     path: &dyn DeformationPath,

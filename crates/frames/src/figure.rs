@@ -12,9 +12,9 @@ use crate::{FrameHistory, FramesError};
 pub struct FrameAxes {
     /// `tisserand`, `buckens`, `principal_axis`, `rigid_body_mode` or `locally_attached`.
     pub name: &'static str,
-    /// Origin in body axes $\hat b$ [m].
+    /// Origin in body axes $\hat b$ \[m\].
     pub origin_m: [f64; 2],
-    /// Angle $\beta$ of $\hat f_1$ from $\hat b_1$ [rad].
+    /// Angle $\beta$ of $\hat f_1$ from $\hat b_1$ \[rad\].
     pub beta_rad: f64,
     /// Unit vector $\hat f_1$ in $\hat b$.
     pub f1: [f64; 2],
@@ -25,13 +25,13 @@ pub struct FrameAxes {
 /// The deformed example at one $\alpha$, in body axes (hinge at the origin).
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct HingeFigure {
-    /// Hinge angle $\alpha$ [rad].
+    /// Hinge angle $\alpha$ \[rad\].
     pub alpha_rad: f64,
-    /// Body one from the hinge to its free end [m].
+    /// Body one from the hinge to its free end \[m\].
     pub body_one_m: [[f64; 2]; 2],
-    /// Body two from the hinge to its free end [m].
+    /// Body two from the hinge to its free end \[m\].
     pub body_two_m: [[f64; 2]; 2],
-    /// Centre of mass [m].
+    /// Centre of mass \[m\].
     pub centre_of_mass_m: [f64; 2],
     /// The frames.
     pub frames: Vec<FrameAxes>,
@@ -40,7 +40,7 @@ pub struct HingeFigure {
 /// Sampled mode shapes $\phi(x)$ over $-l/\sqrt2 \le x \le l$ (Figure 3.2).
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct ModeShapeFigure {
-    /// Stations $x$ [m].
+    /// Stations $x$ \[m\].
     pub x_m: Vec<f64>,
     /// Translation mode.
     pub translation: Vec<f64>,

@@ -47,7 +47,7 @@ pub const KAPPA: f64 = 0.207_106_781_186_547_5;
 /// The example system with physical size: $l$ and the mass per length $m$ of body one.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize)]
 pub struct HingeExample {
-    /// Length $l$ of body one [m] (body two is $l/\sqrt2$).
+    /// Length $l$ of body one \[m\] (body two is $l/\sqrt2$).
     pub length_m: f64,
     /// Mass per length $m$ of body one [kg/m] (body two has $2m$).
     pub mass_per_length_kg_m: f64,
@@ -111,7 +111,7 @@ impl HingeExample {
     }
 
     /// Hinge position relative to the centre of mass, eq. 2.25 re-derived:
-    /// $R = \kappa l\,(1-\cos\alpha,\,-\sin\alpha)$ [m].
+    /// $R = \kappa l\,(1-\cos\alpha,\,-\sin\alpha)$ \[m\].
     pub fn hinge_from_centre_m(&self, alpha: f64) -> [f64; 2] {
         let k = KAPPA * self.length_m;
         [k * (1.0 - alpha.cos()), -k * alpha.sin()]

@@ -25,17 +25,17 @@ pub struct FirstOrderRates {
 /// Frame angles along a path, each relative to $\hat b$ and zero at $s = 0$.
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct FrameHistory {
-    /// Path parameters $s$ (for the hinge example, $\alpha$ [rad]).
+    /// Path parameters $s$ (for the hinge example, $\alpha$ \[rad\]).
     pub parameter: Vec<f64>,
-    /// Tisserand angle [rad] (Pfaffian 2.16 integrated along the path).
+    /// Tisserand angle \[rad\] (Pfaffian 2.16 integrated along the path).
     pub tisserand_beta_rad: Vec<f64>,
-    /// Buckens angle [rad] (2.19, integrated exactly).
+    /// Buckens angle \[rad\] (2.19, integrated exactly).
     pub buckens_beta_rad: Vec<f64>,
-    /// Principal-axis angle [rad] (2.7).
+    /// Principal-axis angle \[rad\] (2.7).
     pub principal_axis_beta_rad: Vec<f64>,
-    /// Locally attached frame angle [rad].
+    /// Locally attached frame angle \[rad\].
     pub locally_attached_beta_rad: Vec<f64>,
-    /// Rigid-body-mode frame angle [rad] (3.23, from the modal projection).
+    /// Rigid-body-mode frame angle \[rad\] (3.23, from the modal projection).
     pub rigid_body_mode_beta_rad: Vec<f64>,
 }
 

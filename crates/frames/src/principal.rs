@@ -25,7 +25,7 @@ pub fn axis_angle(body: &PlanarBody, path: &dyn DeformationPath, s: f64) -> f64 
     0.5 * (2.0 * xy).atan2(xx - yy)
 }
 
-/// Principal-axis angles $\beta_P(s)$ [rad] at each of `at`, relative to the undeformed
+/// Principal-axis angles $\beta_P(s)$ \[rad\] at each of `at`, relative to the undeformed
 /// principal axes. Fails if the undeformed body is isotropic in the plane.
 pub fn angles(
     body: &PlanarBody,

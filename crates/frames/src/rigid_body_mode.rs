@@ -15,7 +15,7 @@
 use crate::body::{mass_properties, DeformationPath, PlanarBody};
 use crate::FramesError;
 
-/// The rotational rigid-body modal coordinate $\eta_0$ [rad] of the deformation at path
+/// The rotational rigid-body modal coordinate $\eta_0$ \[rad\] of the deformation at path
 /// parameter `s` seen from a frame at angle `beta` (eq. 3.25 with $\phi^0$ of eq. 3.8).
 pub fn modal_coordinate(body: &PlanarBody, path: &dyn DeformationPath, s: f64, beta: f64) -> f64 {
     let n = body.len();
@@ -40,7 +40,7 @@ pub fn modal_coordinate(body: &PlanarBody, path: &dyn DeformationPath, s: f64, b
     num / den
 }
 
-/// Rigid-body-mode angles [rad] at each of `at`, by continuation along the path.
+/// Rigid-body-mode angles \[rad\] at each of `at`, by continuation along the path.
 pub fn angles(
     body: &PlanarBody,
     path: &dyn DeformationPath,

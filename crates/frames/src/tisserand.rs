@@ -38,7 +38,7 @@ pub fn rate(body: &PlanarBody, path: &dyn DeformationPath, s: f64) -> Result<f64
     Ok(a / polar)
 }
 
-/// Tisserand angles $\beta_T(s)$ [rad] at each of `at` (any order, inside $[0, s_{end}]$),
+/// Tisserand angles $\beta_T(s)$ \[rad\] at each of `at` (any order, inside $[0, s_{end}]$),
 /// with $\beta_T(0) = 0$.
 ///
 /// Each stretch between consecutive sorted targets and path breakpoints is integrated

@@ -59,20 +59,20 @@ pub struct FeModel {
     pub beam_mass: DMatrix<f64>,
     /// Beam stiffness over all $2(N+1)$ nodal DOFs.
     pub beam_stiffness: DMatrix<f64>,
-    /// Node radii $r_k$ from the root [m].
+    /// Node radii $r_k$ from the root \[m\].
     pub nodes_m: Vec<f64>,
 }
 
 /// A time history from the finite-element model.
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct FeHistory {
-    /// Times [s].
+    /// Times \[s\].
     pub t_s: Vec<f64>,
-    /// Hub attitude $\theta$ [rad].
+    /// Hub attitude $\theta$ \[rad\].
     pub hub_angle_rad: Vec<f64>,
     /// Hub rate [rad/s].
     pub hub_rate_rad_s: Vec<f64>,
-    /// Tip deflection relative to the hub frame $w(l)$ [m].
+    /// Tip deflection relative to the hub frame $w(l)$ \[m\].
     pub tip_deflection_m: Vec<f64>,
 }
 
@@ -238,7 +238,7 @@ impl FeModel {
         (me, ke, tip - 1)
     }
 
-    /// The free-free elastic frequencies [Hz], ascending.
+    /// The free-free elastic frequencies \[Hz\], ascending.
     pub fn free_free_frequencies_hz(&self) -> Result<Vec<f64>, HybridError> {
         let (m, k, _) = self.reduced(false);
         generalized_frequencies_hz(&k, &m, "finite-element free-free")

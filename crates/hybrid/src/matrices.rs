@@ -28,7 +28,7 @@ use crate::HybridError;
 /// projected on the same modes, [`crate::lumped::FeModel::project`]).
 #[derive(Debug, Clone, PartialEq)]
 pub struct HybridMatrices {
-    /// $\mathcal M$ [kg].
+    /// $\mathcal M$ \[kg\].
     pub total_mass_kg: f64,
     /// $I^*$ about the system's centre of mass [kg m^2].
     pub inertia_star_kg_m2: f64,
@@ -44,7 +44,7 @@ pub struct HybridMatrices {
     pub delta: DVector<f64>,
 }
 
-/// Natural frequencies [Hz] of $K x = \omega^2 M x$, $M$ symmetric positive definite,
+/// Natural frequencies \[Hz\] of $K x = \omega^2 M x$, $M$ symmetric positive definite,
 /// $K$ symmetric, ascending.
 pub fn generalized_frequencies_hz(
     k: &DMatrix<f64>,
@@ -147,7 +147,7 @@ impl HybridMatrices {
         (m, k)
     }
 
-    /// The free-free system's elastic frequencies [Hz]: with $T = 0$ the first equation
+    /// The free-free system's elastic frequencies \[Hz\]: with $T = 0$ the first equation
     /// gives $\ddot\theta = \delta^T\ddot\eta/I^*$, so
     /// $\bigl(X_2 - X_1^TX_1/\mathcal M - \delta\delta^T/I^*\bigr)\ddot\eta + X_4\eta = 0$.
     pub fn free_free_frequencies_hz(&self) -> Result<Vec<f64>, HybridError> {
@@ -156,7 +156,7 @@ impl HybridMatrices {
         generalized_frequencies_hz(&self.x4, &m, "free-free modal")
     }
 
-    /// The frequencies [Hz] with the hub held fixed: $X_2\ddot\eta + X_4\eta = 0$ (the
+    /// The frequencies \[Hz\] with the hub held fixed: $X_2\ddot\eta + X_4\eta = 0$ (the
     /// cantilever frequencies when the modes are the cantilever modes).
     pub fn clamped_frequencies_hz(&self) -> Result<Vec<f64>, HybridError> {
         generalized_frequencies_hz(&self.x4, &self.x2, "clamped modal")

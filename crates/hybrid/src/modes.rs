@@ -20,7 +20,7 @@ pub struct CantileverMode {
     pub beta_l: f64,
     /// $\sigma_n$.
     pub sigma: f64,
-    /// $l$ [m].
+    /// $l$ \[m\].
     pub length_m: f64,
     /// $\tfrac12(1-\sigma_n)e^{\beta_n l}$, formed stably.
     p: f64,

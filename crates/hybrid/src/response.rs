@@ -23,7 +23,7 @@ use crate::HybridError;
 /// A piecewise-constant torque on the hub.
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct TorqueProfile {
-    /// Jump times $t_k \ge 0$ [s], increasing.
+    /// Jump times $t_k \ge 0$ \[s\], increasing.
     pub jump_times_s: Vec<f64>,
     /// Jumps $\Delta T_k$ [N m].
     pub jumps_n_m: Vec<f64>,
@@ -115,15 +115,15 @@ pub struct AssumedModesModel {
 /// Response histories of the assumed-modes model.
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct Histories {
-    /// Times [s].
+    /// Times \[s\].
     pub t_s: Vec<f64>,
     /// Torque [N m].
     pub torque_n_m: Vec<f64>,
-    /// Hub attitude $\theta$ [rad].
+    /// Hub attitude $\theta$ \[rad\].
     pub hub_angle_rad: Vec<f64>,
     /// Hub rate $\dot\theta$ [rad/s].
     pub hub_rate_rad_s: Vec<f64>,
-    /// Tip deflection relative to the hub frame, $w(l) = \sum\phi_j(l)\eta_j$ [m].
+    /// Tip deflection relative to the hub frame, $w(l) = \sum\phi_j(l)\eta_j$ \[m\].
     pub tip_deflection_m: Vec<f64>,
     /// Root bending moment $EI\,w''(0)$ [N m].
     pub root_moment_n_m: Vec<f64>,

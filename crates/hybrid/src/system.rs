@@ -24,11 +24,11 @@ use crate::HybridError;
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct Hub {
-    /// Mass $M_{hub}$ [kg].
+    /// Mass $M_{hub}$ \[kg\].
     pub mass_kg: f64,
     /// Moment of inertia about its own centre, about the rotation axis [kg m^2].
     pub inertia_kg_m2: f64,
-    /// Distance from the hub centre to the appendage root [m].
+    /// Distance from the hub centre to the appendage root \[m\].
     pub attachment_radius_m: f64,
 }
 
@@ -36,7 +36,7 @@ pub struct Hub {
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct Appendage {
-    /// Length $l$ [m].
+    /// Length $l$ \[m\].
     pub length_m: f64,
     /// Mass per length $m$ [kg/m].
     pub mass_per_length_kg_m: f64,
@@ -138,25 +138,25 @@ impl HubAppendage {
         Ok(s)
     }
 
-    /// Appendage mass $M = ml$ [kg].
+    /// Appendage mass $M = ml$ \[kg\].
     pub fn appendage_mass_kg(&self) -> f64 {
         self.appendage.mass_per_length_kg_m * self.appendage.length_m
     }
 
-    /// System mass $\mathcal M = M_{hub} + ml$ [kg].
+    /// System mass $\mathcal M = M_{hub} + ml$ \[kg\].
     pub fn total_mass_kg(&self) -> f64 {
         self.hub.mass_kg + self.appendage_mass_kg()
     }
 
     /// Distance $c$ from the hub centre $B$ to the undeformed system's centre of mass $O$
-    /// (appendix D: $-(\mathcal M - M)L + M(R + r_A) = 0$ with $L$ = $c$) [m].
+    /// (appendix D: $-(\mathcal M - M)L + M(R + r_A) = 0$ with $L$ = $c$) \[m\].
     pub fn centre_of_mass_m(&self) -> f64 {
         let a = &self.appendage;
         self.appendage_mass_kg() * (self.hub.attachment_radius_m + 0.5 * a.length_m)
             / self.total_mass_kg()
     }
 
-    /// $R$ of appendix D: the root $Q$ measured from $O$, $R = R_{hub} - c$ [m].
+    /// $R$ of appendix D: the root $Q$ measured from $O$, $R = R_{hub} - c$ \[m\].
     pub fn root_from_centre_m(&self) -> f64 {
         self.hub.attachment_radius_m - self.centre_of_mass_m()
     }

@@ -49,7 +49,7 @@ pub enum ShapeKind {
 pub struct Correction {
     /// The shape.
     pub kind: ShapeKind,
-    /// Width $\varepsilon$ [m], $0 < \varepsilon < L$ ($\le L$ for smoothstep).
+    /// Width $\varepsilon$ \[m\], $0 < \varepsilon < L$ ($\le L$ for smoothstep).
     pub epsilon_m: f64,
 }
 

@@ -15,7 +15,7 @@ use crate::OutOfPlaneError;
 pub struct SpinProfile {
     /// $\Omega(0)$ [rad/s].
     pub initial_rad_s: f64,
-    /// Times $t_k$ of acceleration jumps [s], increasing, $\ge 0$.
+    /// Times $t_k$ of acceleration jumps \[s\], increasing, $\ge 0$.
     pub jump_times_s: Vec<f64>,
     /// Jumps $\Delta a_k$ of $\dot\Omega$ [rad/s^2].
     pub jumps_rad_s2: Vec<f64>,

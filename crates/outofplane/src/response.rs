@@ -56,15 +56,15 @@ pub struct OutOfPlane {
 /// Time histories of the response.
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct Histories {
-    /// Times [s].
+    /// Times \[s\].
     pub t_s: Vec<f64>,
     /// Spin rate relative to the tip $\Omega$ [rad/s].
     pub spin_rad_s: Vec<f64>,
-    /// Tip deflection $u_2(L)$ [m].
+    /// Tip deflection $u_2(L)$ \[m\].
     pub tip_deflection_m: Vec<f64>,
-    /// Tip rotation about the spin axis $-u_2'(L)$ [rad].
+    /// Tip rotation about the spin axis $-u_2'(L)$ \[rad\].
     pub tip_rotation_rad: Vec<f64>,
-    /// Structure rotation: the rigid-body-mode (= Tisserand, eq. 3.23) frame angle [rad].
+    /// Structure rotation: the rigid-body-mode (= Tisserand, eq. 3.23) frame angle \[rad\].
     pub structure_rotation_rad: Vec<f64>,
     /// Its rate [rad/s].
     pub structure_rate_rad_s: Vec<f64>,
@@ -76,13 +76,13 @@ pub struct Histories {
 /// A deflected shape at one time.
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct Shape {
-    /// Time [s].
+    /// Time \[s\].
     pub t_s: f64,
-    /// Stations [m].
+    /// Stations \[m\].
     pub z_m: Vec<f64>,
-    /// $u_2(z, t)$ [m].
+    /// $u_2(z, t)$ \[m\].
     pub deflection_m: Vec<f64>,
-    /// $u_2$ minus its rigid-body part: the deformation seen from the floating frame [m].
+    /// $u_2$ minus its rigid-body part: the deformation seen from the floating frame \[m\].
     pub elastic_m: Vec<f64>,
 }
 

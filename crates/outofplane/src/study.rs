@@ -22,9 +22,9 @@ pub struct StudyRow {
     pub epsilon_over_l: f64,
     /// Number of elastic modes.
     pub modes: usize,
-    /// Tip deflection [m].
+    /// Tip deflection \[m\].
     pub tip_deflection_m: f64,
-    /// Tip rotation [rad].
+    /// Tip rotation \[rad\].
     pub tip_rotation_rad: f64,
     /// Relative error of the tip deflection against the reference.
     pub deflection_error: f64,

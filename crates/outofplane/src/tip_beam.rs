@@ -25,13 +25,13 @@ use crate::OutOfPlaneError;
 /// A beam with tip mass and tip rotary inertia (about the bending axis) at $z = L$.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize)]
 pub struct TipLoadedBeam {
-    /// Length $L$ [m].
+    /// Length $L$ \[m\].
     pub length_m: f64,
     /// Mass per length $m$ [kg/m].
     pub mass_per_length_kg_m: f64,
     /// Flexural rigidity $EI_2$ [N m^2].
     pub ei_n_m2: f64,
-    /// Tip mass $M_R$ [kg].
+    /// Tip mass $M_R$ \[kg\].
     pub tip_mass_kg: f64,
     /// Tip rotary inertia $I_S$ [kg m^2] (the rotor's spin-axis inertia).
     pub tip_inertia_kg_m2: f64,
@@ -63,7 +63,7 @@ pub struct Mode {
 }
 
 impl Mode {
-    /// $(g, g', g'')$ at `z` [m].
+    /// $(g, g', g'')$ at `z` \[m\].
     pub fn eval(&self, z: f64) -> [f64; 3] {
         match self.kind {
             ModeKind::Translation => [self.coef[0], 0.0, 0.0],
@@ -92,12 +92,12 @@ impl TipLoadedBeam {
         self.tip_inertia_kg_m2 / (self.mass_per_length_kg_m * self.length_m.powi(3))
     }
 
-    /// Total mass $mL + M_R$ [kg].
+    /// Total mass $mL + M_R$ \[kg\].
     pub fn mass_kg(&self) -> f64 {
         self.mass_per_length_kg_m * self.length_m + self.tip_mass_kg
     }
 
-    /// Centre of mass $z_c$ [m].
+    /// Centre of mass $z_c$ \[m\].
     pub fn centre_m(&self) -> f64 {
         let ml = self.mass_per_length_kg_m * self.length_m;
         (0.5 * ml * self.length_m + self.tip_mass_kg * self.length_m) / self.mass_kg()

@@ -32,7 +32,7 @@ pub const THESIS_FREE_FREE_COEFFICIENT: f64 = 3.563;
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct Beam {
-    /// Length $L$ [m].
+    /// Length $L$ \[m\].
     pub length_m: f64,
     /// Mass per unit length $m$ [kg/m].
     pub mass_per_length_kg_m: f64,
@@ -52,7 +52,7 @@ pub struct Beam {
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct Rotor {
-    /// Mass $M_R$ [kg].
+    /// Mass $M_R$ \[kg\].
     pub mass_kg: f64,
     /// Moment of inertia about the spin axis $I_S$ [kg m^2].
     pub spin_inertia_kg_m2: f64,
@@ -123,7 +123,7 @@ impl Beam {
         )
     }
 
-    /// Beam mass $mL$ [kg].
+    /// Beam mass $mL$ \[kg\].
     pub fn mass_kg(&self) -> f64 {
         self.mass_per_length_kg_m * self.length_m
     }
@@ -253,12 +253,12 @@ impl Model {
         serde_json::to_string_pretty(self).expect("plain struct of f64 always serialises")
     }
 
-    /// Total mass $mL + M_R$ [kg].
+    /// Total mass $mL + M_R$ \[kg\].
     pub fn total_mass_kg(&self) -> f64 {
         self.beam.mass_kg() + self.rotor.mass_kg
     }
 
-    /// Distance of the system centre of mass from the free end $z = 0$ [m].
+    /// Distance of the system centre of mass from the free end $z = 0$ \[m\].
     pub fn centre_of_mass_m(&self) -> f64 {
         let l = self.beam.length_m;
         (self.beam.mass_kg() * 0.5 * l + self.rotor.mass_kg * l) / self.total_mass_kg()

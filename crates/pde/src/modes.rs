@@ -135,9 +135,9 @@ pub struct ModeShape {
     beta1: f64,
     beta2: f64,
     length: f64,
-    /// Coefficients of the bending basis ($a_1..a_4$, or $A, B, 0, 0$) [m].
+    /// Coefficients of the bending basis ($a_1..a_4$, or $A, B, 0, 0$) \[m\].
     bending: [f64; 4],
-    /// $g(z) = a_5\cos\beta_2 z$ [rad].
+    /// $g(z) = a_5\cos\beta_2 z$ \[rad\].
     torsion: f64,
 }
 
@@ -396,12 +396,12 @@ impl ModeShape {
         self.omega
     }
 
-    /// Natural frequency [Hz].
+    /// Natural frequency \[Hz\].
     pub fn frequency_hz(&self) -> f64 {
         self.omega / (2.0 * std::f64::consts::PI)
     }
 
-    /// Period $2\pi/\omega$ [s].
+    /// Period $2\pi/\omega$ \[s\].
     pub fn period_s(&self) -> f64 {
         2.0 * std::f64::consts::PI / self.omega
     }
@@ -411,7 +411,7 @@ impl ModeShape {
         self.spin
     }
 
-    /// Beam length $L$ [m].
+    /// Beam length $L$ \[m\].
     pub fn length_m(&self) -> f64 {
         self.length
     }
@@ -449,12 +449,12 @@ impl ModeShape {
         }
     }
 
-    /// In-plane bending shape $f(z)$ [m] (eq. 5.64).
+    /// In-plane bending shape $f(z)$ \[m\] (eq. 5.64).
     pub fn bending(&self, z_m: f64) -> f64 {
         self.basis(z_m, 0)
     }
 
-    /// Bending slope $f'(z)$ [rad].
+    /// Bending slope $f'(z)$ \[rad\].
     pub fn bending_slope(&self, z_m: f64) -> f64 {
         self.basis(z_m, 1)
     }
@@ -469,7 +469,7 @@ impl ModeShape {
         self.basis(z_m, 3)
     }
 
-    /// Torsion shape $g(z) = g_0\cos\beta_2 z$ [rad], so $h = -i g$ (eq. 5.64).
+    /// Torsion shape $g(z) = g_0\cos\beta_2 z$ \[rad\], so $h = -i g$ (eq. 5.64).
     pub fn torsion(&self, z_m: f64) -> f64 {
         self.torsion * (self.beta2 * z_m).cos()
     }
@@ -484,12 +484,12 @@ impl ModeShape {
         Complex64::new(0.0, -self.torsion(z_m))
     }
 
-    /// Tip slope $f'(L)$ [rad]: the semi-axis of the tip ellipse along $\hat b_3$.
+    /// Tip slope $f'(L)$ \[rad\]: the semi-axis of the tip ellipse along $\hat b_3$.
     pub fn tip_slope(&self) -> f64 {
         self.bending_slope(self.length)
     }
 
-    /// Tip twist $g(L)$ [rad]: the semi-axis of the tip ellipse along $\hat b_2$.
+    /// Tip twist $g(L)$ \[rad\]: the semi-axis of the tip ellipse along $\hat b_2$.
     pub fn tip_twist(&self) -> f64 {
         self.torsion(self.length)
     }
@@ -515,7 +515,7 @@ impl ModeShape {
     }
 
     /// Position of the rotor-shaft tip (unit distance along $\hat b_1$) at time `t_s` in the
-    /// $(\hat b_2, \hat b_3)$ plane: $(\psi(L,t), -u_1'(L,t))$ [rad].
+    /// $(\hat b_2, \hat b_3)$ plane: $(\psi(L,t), -u_1'(L,t))$ \[rad\].
     pub fn tip_path(&self, t_s: f64) -> (f64, f64) {
         let (s, c) = (self.omega * t_s).sin_cos();
         (self.tip_twist() * s, -self.tip_slope() * c)

@@ -18,9 +18,9 @@ pub const Z_LABEL: &str = "position along the beam z [m]";
 pub struct BodyModeShape {
     /// Mode number among the nonzero-frequency modes (1 = lowest).
     pub number: usize,
-    /// Natural frequency [Hz].
+    /// Natural frequency \[Hz\].
     pub frequency_hz: f64,
-    /// Body positions [m].
+    /// Body positions \[m\].
     pub z_m: Vec<f64>,
     /// Modal displacement (or rotation) of each body, in the units of the axis label.
     pub values: Vec<f64>,
@@ -31,7 +31,7 @@ pub struct BodyModeShape {
 pub struct BodyModesData {
     /// Vertical axis title with unit, e.g. `"u1 [kg^-1/2]"`.
     pub value_label: String,
-    /// Beam length [m] (the horizontal axis runs from 0 to it).
+    /// Beam length \[m\] (the horizontal axis runs from 0 to it).
     pub beam_length_m: f64,
     /// The modes, one panel each, top to bottom.
     pub modes: Vec<BodyModeShape>,
@@ -127,7 +127,7 @@ pub fn body_modes_figure(name: &str, title: &str, data: &BodyModesData) -> Built
 pub struct ProfilePoints {
     /// Legend text.
     pub label: String,
-    /// Positions [m].
+    /// Positions \[m\].
     pub z_m: Vec<f64>,
     /// Values, in the units of the panel's axis label.
     pub values: Vec<f64>,
@@ -142,7 +142,7 @@ pub struct BeamProfile {
     pub value_label: String,
     /// Column name in the CSV, e.g. `"bending_mm"`.
     pub key: String,
-    /// Closed-form positions [m] (dense).
+    /// Closed-form positions \[m\] (dense).
     pub closed_form_z_m: Vec<f64>,
     /// Closed-form values.
     pub closed_form: Vec<f64>,

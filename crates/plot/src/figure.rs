@@ -13,9 +13,9 @@ pub struct Figure {
     pub name: String,
     /// Title drawn across the top.
     pub title: String,
-    /// Width of the image [px] (SVG user units and PNG pixels alike).
+    /// Width of the image \[px\] (SVG user units and PNG pixels alike).
     pub width_px: u32,
-    /// Height of the image [px].
+    /// Height of the image \[px\].
     pub height_px: u32,
     /// Panel grid `(rows, columns)`; panels fill it row by row.
     pub grid: (usize, usize),
@@ -118,7 +118,7 @@ pub struct SeriesStyle {
     pub colour: Colour,
     /// Line pattern; `None` draws markers only.
     pub dash: Option<Dash>,
-    /// Line width [px].
+    /// Line width \[px\].
     pub width_px: u32,
     /// Marker at every point, if any.
     pub marker: Option<Marker>,
@@ -183,7 +183,7 @@ pub enum Shape {
         to: (f64, f64),
         /// Colour.
         colour: Colour,
-        /// Shaft width [px].
+        /// Shaft width \[px\].
         width_px: u32,
     },
     /// An arrowhead only, at `at`, pointing along `direction` (a data-space vector).
@@ -194,7 +194,7 @@ pub enum Shape {
         direction: (f64, f64),
         /// Colour.
         colour: Colour,
-        /// Length of the head [px].
+        /// Length of the head \[px\].
         size_px: u32,
     },
     /// Text at a point, optionally shifted by a pixel offset.
@@ -207,7 +207,7 @@ pub enum Shape {
         offset_px: (i32, i32),
         /// Horizontal anchoring.
         anchor: Anchor,
-        /// Font size [px].
+        /// Font size \[px\].
         size_px: u32,
         /// Colour.
         colour: Colour,
@@ -231,14 +231,14 @@ pub enum Shape {
         colour: Colour,
         /// Pattern.
         dash: Dash,
-        /// Width [px].
+        /// Width \[px\].
         width_px: u32,
     },
     /// A circle of fixed pixel radius (a point marker, a node, "out of the page" symbol).
     Dot {
         /// Centre `(x, y)`.
         at: (f64, f64),
-        /// Radius [px].
+        /// Radius \[px\].
         radius_px: u32,
         /// Colour.
         colour: Colour,

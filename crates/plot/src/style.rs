@@ -60,7 +60,7 @@ pub enum Dash {
 }
 
 impl Dash {
-    /// `(dash, gap)` lengths [px] of the pattern, `None` for a solid line.
+    /// `(dash, gap)` lengths \[px\] of the pattern, `None` for a solid line.
     pub fn pattern_px(self) -> Option<(u32, u32)> {
         match self {
             Dash::Solid => None,
@@ -87,17 +87,17 @@ pub enum Marker {
 
 /// Font family name the embedded DejaVu Sans is registered under.
 pub const FONT_FAMILY: &str = "sans-serif";
-/// Figure title size [px].
+/// Figure title size \[px\].
 pub const TITLE_PX: u32 = 28;
-/// Panel title size [px].
+/// Panel title size \[px\].
 pub const PANEL_TITLE_PX: u32 = 22;
-/// Axis title size [px].
+/// Axis title size \[px\].
 pub const AXIS_TITLE_PX: u32 = 22;
-/// Tick label size [px].
+/// Tick label size \[px\].
 pub const TICK_PX: u32 = 18;
-/// Legend text size [px].
+/// Legend text size \[px\].
 pub const LEGEND_PX: u32 = 18;
-/// Annotation text size [px].
+/// Annotation text size \[px\].
 pub const NOTE_PX: u32 = 18;
-/// Marker radius [px].
+/// Marker radius \[px\].
 pub const MARKER_PX: u32 = 6;

@@ -30,7 +30,7 @@ pub struct FrequencyBranch {
     pub mode: usize,
     /// Spin rates [rad/s].
     pub spin_rad_s: Vec<f64>,
-    /// Natural frequency at each spin [Hz].
+    /// Natural frequency at each spin \[Hz\].
     pub frequency_hz: Vec<f64>,
     /// Whirl at each spin.
     pub whirl: Vec<Whirl>,
@@ -106,15 +106,15 @@ pub struct ModeShapeData {
     pub mode: usize,
     /// Spin rate [rad/s].
     pub spin_rad_s: f64,
-    /// Natural frequency [Hz].
+    /// Natural frequency \[Hz\].
     pub frequency_hz: f64,
     /// Whirl direction.
     pub whirl: Whirl,
-    /// Stations along the beam [m].
+    /// Stations along the beam \[m\].
     pub z_m: Vec<f64>,
-    /// In-plane bending $f(z)$ [m] ($u_1 = f\cos\omega t$).
+    /// In-plane bending $f(z)$ \[m\] ($u_1 = f\cos\omega t$).
     pub bending_m: Vec<f64>,
-    /// Torsion $g(z)$ [rad] ($\psi = g\sin\omega t$, $h = -i g$).
+    /// Torsion $g(z)$ \[rad\] ($\psi = g\sin\omega t$, $h = -i g$).
     pub torsion_rad: Vec<f64>,
     /// Finite-element body values to overlay, when available.
     pub fe_bodies: Option<BodyShape>,
@@ -125,11 +125,11 @@ pub struct ModeShapeData {
 pub struct BodyShape {
     /// Legend text, e.g. `"15-body FE model"`.
     pub label: String,
-    /// Body positions [m].
+    /// Body positions \[m\].
     pub z_m: Vec<f64>,
-    /// Bending at the bodies [m].
+    /// Bending at the bodies \[m\].
     pub bending_m: Vec<f64>,
-    /// Torsion at the bodies [rad].
+    /// Torsion at the bodies \[rad\].
     pub torsion_rad: Vec<f64>,
 }
 
@@ -161,15 +161,15 @@ pub struct TipPathData {
     pub mode: usize,
     /// Spin rate [rad/s].
     pub spin_rad_s: f64,
-    /// Natural frequency [Hz].
+    /// Natural frequency \[Hz\].
     pub frequency_hz: f64,
     /// Whirl direction (forward = the sense of the spin about $+\hat b_1$).
     pub whirl: Whirl,
-    /// Sample times over one period [s], increasing.
+    /// Sample times over one period \[s\], increasing.
     pub t_s: Vec<f64>,
-    /// Tip displacement along $\hat b_2$, $\psi(L,t)$ [rad] (unit shaft length).
+    /// Tip displacement along $\hat b_2$, $\psi(L,t)$ \[rad\] (unit shaft length).
     pub b2_rad: Vec<f64>,
-    /// Tip displacement along $\hat b_3$, $-u_1'(L,t)$ [rad].
+    /// Tip displacement along $\hat b_3$, $-u_1'(L,t)$ \[rad\].
     pub b3_rad: Vec<f64>,
     /// Another path to overlay (e.g. the FE integration of thesis Fig. 6.9).
     pub overlay: Option<TipOverlay>,
@@ -180,9 +180,9 @@ pub struct TipPathData {
 pub struct TipOverlay {
     /// Legend text.
     pub label: String,
-    /// Along $\hat b_2$ [rad].
+    /// Along $\hat b_2$ \[rad\].
     pub b2_rad: Vec<f64>,
-    /// Along $\hat b_3$ [rad].
+    /// Along $\hat b_3$ \[rad\].
     pub b3_rad: Vec<f64>,
 }
 
@@ -211,17 +211,17 @@ impl TipPathData {
 /// The geometry of the lumped (finite-element) model of thesis Fig. 6.1.
 #[derive(Debug, Clone, PartialEq)]
 pub struct LumpedModelGeometry {
-    /// Centre of mass of each rigid body along the beam [m].
+    /// Centre of mass of each rigid body along the beam \[m\].
     pub body_z_m: Vec<f64>,
-    /// Mass of each body [kg].
+    /// Mass of each body \[kg\].
     pub body_mass_kg: f64,
     /// Moment of inertia of each body about axis 3 (the beam) [kg m^2].
     pub body_inertia_3_kg_m2: f64,
     /// Index (0-based) of the body carrying the rotor.
     pub rotor_body: usize,
-    /// Continuum beam length [m], for reference.
+    /// Continuum beam length \[m\], for reference.
     pub beam_length_m: f64,
-    /// Rotor mass [kg].
+    /// Rotor mass \[kg\].
     pub rotor_mass_kg: f64,
     /// Rotor spin inertia $I_S$ [kg m^2].
     pub rotor_spin_inertia_kg_m2: f64,
@@ -1007,7 +1007,7 @@ pub enum FigureId {
     Convergence,
 }
 
-/// Hinge angle of the Fig. 2.1-style drawing [rad].
+/// Hinge angle of the Fig. 2.1-style drawing \[rad\].
 pub const HINGE_FIGURE_ALPHA_RAD: f64 = 1.0;
 /// Spin rate of the thesis' mode-shape figures [rad/s].
 pub const MODE_SHAPE_SPIN_RAD_S: f64 = 1000.0;
