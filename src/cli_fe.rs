@@ -209,6 +209,17 @@ fn fe_campbell(
 ) -> Result<CampbellTables, Failure> {
     let fm = FrozenModes::new(s)?;
     let gm = GyroscopicModalModel::new(&fm, s.model.rotor.spin_inertia_kg_m2, Keep::ALL);
+    // The model's natural frequencies: the nutation branch plus one per elastic frozen
+    // mode (degrees of freedom less the rigid modes); more cannot be bracketed.
+    let available = gm.frequency_count();
+    if modes > available {
+        return Err(Failure(format!(
+            "--modes {modes}: this model has only {available} modes (nutation, {} bending, {} torsion, from its {} degrees of freedom)",
+            fm.bending.eigenvalues.len() - fm.bending.rigid,
+            fm.torsion.eigenvalues.len() - fm.torsion.rigid,
+            s.bending_dofs() + s.torsion_dofs(),
+        )));
+    }
     let (mut f, mut w) = (Vec::new(), Vec::new());
     for &spin in spins {
         let m = gm.modes(spin, modes)?;

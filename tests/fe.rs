@@ -388,6 +388,187 @@ mod experiment {
             assert!((r - 16.0).abs() < 1.5, "ratio {r}, errors {e:?}");
         }
     }
+    /// Section 6.3's inertial drift on the 15-body chain is physics, not bookkeeping.
+    ///
+    /// (1) The Tisserand integration with the frame rotation added back equals an
+    /// independent integration of the physical lumped system $M\ddot q + G\dot q + Kq = 0$
+    /// from the same state (measured 6e-13 m on a 3.2e-3 m tip signal). (2) It equals the
+    /// superposition of the model's own complex modes at 10 rad/s (measured 5e-10 m, the
+    /// midpoint rule's phase error on the top modes). (3) The sampled closed form carries
+    /// angular momentum on the chain, $\dot\theta_2(0) = -4.958\times10^{-4}$ rad/s, which the
+    /// model can only hold in its slow modes: the nutation mode at $h/(2\pi\sqrt{I_2I_3}) =
+    /// 0.00249$ Hz (rigid gyrostat) plus the static tilt; over one period that is a uniform
+    /// rotation $\theta_2 \approx \dot\theta_2(0)\,t$, $-5.27\times10^{-4}$ rad at $T$: the drift.
+    /// (4) The rate is an $O(\Delta z)$ artefact of the chain (rotor at $(n-1)\Delta z$, body
+    /// centres at $(i-1)\Delta z$): it halves when the bodies double, and on the consistent
+    /// mesh it is the continuum mode's own $3.3\times10^{-8}$ rad/s.
+    #[test]
+    fn lumped_inertial_drift_is_the_slow_nutation_mode() {
+        use gyrobeam_fe::experiment::closed_form_initial_state;
+        use nalgebra::{DMatrix, DVector};
+        let model = Model::thesis();
+        let spin = 10.0;
+        let s = lumped_model(&model, 15).unwrap();
+        let fr = FrozenModes::new(&s).unwrap();
+        let init = closed_form_initial_state(&s, &fr, spin, 2).unwrap();
+        let sys = TisserandSystem::new(&s, &fr, spin, Keep::ALL, 0.0);
+        let y0 = init.state_of(&sys);
+        let n = sys.coordinates();
+        let h = sys.rotor_momentum_kg_m2_s;
+        let (dt, steps) = (1e-4, 10_630);
+        let period = 1.063;
+        let ys = integrate(
+            &sys.state_matrix,
+            &y0,
+            dt,
+            steps,
+            Integrator::ImplicitMidpoint,
+        )
+        .unwrap();
+        let tip = s.stations_m.len() - 1;
+        let tip_u = |y: &DVector<f64>| {
+            let (qb, qt) = sys.physical(&fr, y, false, true);
+            (
+                s.displacement_map.row(tip).dot(&qb.transpose()),
+                qt[s.tip_twist_dof],
+            )
+        };
+
+        // (1) Physical coordinates, same initial state (all frozen modes, translation too).
+        let (nb, nt) = (s.bending_dofs(), s.torsion_dofs());
+        let np = nb + nt;
+        let mut m = DMatrix::zeros(np, np);
+        let mut k = DMatrix::zeros(np, np);
+        m.view_mut((0, 0), (nb, nb)).copy_from(&s.bending.mass);
+        m.view_mut((nb, nb), (nt, nt)).copy_from(&s.torsion.mass);
+        k.view_mut((0, 0), (nb, nb)).copy_from(&s.bending.stiffness);
+        k.view_mut((nb, nb), (nt, nt))
+            .copy_from(&s.torsion.stiffness);
+        let mut g = DMatrix::zeros(np, np);
+        let (et, ep) = (s.tip_slope_dof, nb + s.tip_twist_dof);
+        g[(et, ep)] = h;
+        g[(ep, et)] = -h;
+        let mi = m.try_inverse().unwrap();
+        let mut a = DMatrix::zeros(2 * np, 2 * np);
+        a.view_mut((0, np), (np, np))
+            .copy_from(&DMatrix::identity(np, np));
+        a.view_mut((np, 0), (np, np)).copy_from(&(-&mi * &k));
+        a.view_mut((np, np), (np, np)).copy_from(&(-&mi * &g));
+        let mut p0 = DVector::zeros(2 * np);
+        for j in 0..fr.bending.shapes.ncols() {
+            let c = fr.bending.shapes.column(j);
+            p0.rows_mut(0, nb).axpy(init.bending_coordinate[j], &c, 1.0);
+            p0.rows_mut(np, nb).axpy(init.bending_velocity[j], &c, 1.0);
+        }
+        for j in 0..fr.torsion.shapes.ncols() {
+            let c = fr.torsion.shapes.column(j);
+            p0.rows_mut(nb, nt)
+                .axpy(init.torsion_coordinate[j], &c, 1.0);
+            p0.rows_mut(np + nb, nt)
+                .axpy(init.torsion_velocity[j], &c, 1.0);
+        }
+        let ps = integrate(&a, &p0, dt, steps, Integrator::ImplicitMidpoint).unwrap();
+        // The Tisserand equations put the centre of mass at rest: remove the translation.
+        let phi0 = fr.bending.shapes.column(0).into_owned();
+        let mut scale = 0.0_f64;
+        let mut worst = 0.0_f64;
+        for st in 0..=steps {
+            let qb = ps[st].rows(0, nb).into_owned();
+            let qb = &qb - &phi0 * phi0.dot(&(&s.bending.mass * &qb));
+            let up = s.displacement_map.row(tip).dot(&qb.transpose());
+            let psi_p = ps[st][nb + s.tip_twist_dof];
+            let (u, psi) = tip_u(&ys[st]);
+            scale = scale.max(u.abs());
+            worst = worst.max((u - up).abs()).max((psi - psi_p).abs());
+        }
+        assert!(worst < 1e-9 * scale, "{worst:e} of {scale:e}");
+
+        // (2) Modal superposition on the complex modes: per frequency the two real
+        // solutions x = e cos wt + z sin wt and x = e sin wt - z cos wt (bending part e,
+        // torsion part z, `SpinningMode`), plus the two static rotations.
+        let gm = GyroscopicModalModel::new(&fr, model.rotor.spin_inertia_kg_m2, Keep::ALL);
+        let modes = gm.modes(spin, gm.frequency_count()).unwrap();
+        let kt = sys.twist_index();
+        let mut basis = DMatrix::zeros(2 * n, 2 * n);
+        for (c, md) in modes.iter().enumerate() {
+            let w = md.omega_rad_s;
+            for (i, &j) in sys.bending_modes.iter().enumerate() {
+                basis[(i, 2 * c)] = md.bending_coordinates[j];
+                basis[(n + i, 2 * c + 1)] = w * md.bending_coordinates[j];
+            }
+            for (i, &j) in sys.torsion_modes.iter().enumerate() {
+                basis[(n + kt + i, 2 * c)] = w * md.torsion_coordinates[j];
+                basis[(kt + i, 2 * c + 1)] = -md.torsion_coordinates[j];
+            }
+        }
+        basis[(0, 2 * n - 2)] = 1.0;
+        basis[(kt, 2 * n - 1)] = 1.0;
+        let coef = basis.clone().lu().solve(&y0).unwrap();
+        let predict = |t: f64, first: usize| {
+            let mut y = DVector::zeros(2 * n);
+            for (c, md) in modes.iter().enumerate().take(first) {
+                let (sn, cs) = (md.omega_rad_s * t).sin_cos();
+                let (e, z) = (basis.column(2 * c), basis.column(2 * c + 1));
+                y += (e * cs - z * sn) * coef[2 * c] + (z * cs + e * sn) * coef[2 * c + 1];
+            }
+            y + basis.column(2 * n - 2) * coef[2 * n - 2]
+                + basis.column(2 * n - 1) * coef[2 * n - 1]
+        };
+        let mut wp = 0.0_f64;
+        for st in (0..=steps).step_by(10) {
+            let t = st as f64 * dt;
+            wp = wp.max((tip_u(&predict(t, modes.len())).0 - tip_u(&ys[st]).0).abs());
+        }
+        assert!(wp < 2e-9, "{wp:e}");
+
+        // (3) Mode 1 is the rigid gyrostat's nutation; with the static tilt it carries the
+        // frame's uniform rotation, which is the simulated frame rotation.
+        let [i2, i3] = sys.inertia_kg_m2;
+        let nut = h / (i2 * i3).sqrt();
+        assert!(
+            (modes[0].omega_rad_s / nut - 1.0).abs() < 1e-3,
+            "{}",
+            modes[0].omega_rad_s
+        );
+        let rate0 = sys.frame(&y0)[2];
+        assert!((rate0 / -4.958e-4 - 1.0).abs() < 1e-3, "{rate0}");
+        let slow = sys.frame(&predict(period, 1))[0];
+        let sim = sys.frame(&ys[steps])[0];
+        assert!(
+            (slow / (rate0 * period) - 1.0).abs() < 1e-3,
+            "{slow} {rate0}"
+        );
+        assert!((sim / slow - 1.0).abs() < 1e-3, "{sim} {slow}");
+        // Its tip displacement is the drift: the rest (mode 2 and up) nearly returns to
+        // the initial zero after one mode-2 period (1 / 0.9643 Hz), the slow part does not.
+        let t2 = std::f64::consts::TAU / modes[1].omega_rad_s;
+        let st2 = (t2 / dt).round() as usize;
+        let slow_u = tip_u(&predict(st2 as f64 * dt, 1)).0;
+        let total_u = tip_u(&ys[st2]).0;
+        assert!(slow_u.abs() > 2e-3, "{slow_u}");
+        assert!(
+            (total_u - slow_u).abs() < 0.02 * slow_u.abs(),
+            "{total_u} {slow_u}"
+        );
+
+        // (4) The rate converges to zero with the chain and to the continuum's on the mesh.
+        let rate = |s: &gyrobeam_fe::StructuralModel| {
+            let fr = FrozenModes::new(s).unwrap();
+            let init = closed_form_initial_state(s, &fr, spin, 2).unwrap();
+            init.bending_velocity[1] / s.system_inertia_kg_m2()[1].sqrt()
+        };
+        let lumped: Vec<f64> = [15, 30, 60]
+            .iter()
+            .map(|&b| rate(&lumped_model(&model, b).unwrap()))
+            .collect();
+        for w in lumped.windows(2) {
+            assert!((w[0] / w[1] - 2.0).abs() < 0.05, "{lumped:?}");
+        }
+        for e in [15, 30, 60] {
+            let r = rate(&consistent_model(&model, e).unwrap());
+            assert!(r.abs() < 4e-8, "{e}: {r}");
+        }
+    }
 }
 
 mod truncation {
@@ -602,6 +783,25 @@ mod cli {
             String::from_utf8_lossy(&out.stdout).into_owned(),
             String::from_utf8_lossy(&out.stderr).into_owned(),
         )
+    }
+
+    /// More modes than the model has: a one-line usage error (exit 2) naming `--modes` and
+    /// the count, not a failed bracket. 2 bodies: 3 bending + 2 torsion coordinates, 3 rigid
+    /// modes, so nutation + 1 bending + 1 torsion = 3 modes.
+    #[test]
+    fn fe_campbell_too_many_modes_is_a_usage_error() {
+        let (code, out, err) = gyrobeam(&[
+            "fe", "campbell", "--bodies", "2", "--modes", "50", "--spin", "10",
+        ]);
+        assert_eq!(code, 2, "{out}{err}");
+        assert_eq!(err.trim_end().lines().count(), 1, "{err}");
+        assert!(err.contains("--modes 50"), "{err}");
+        assert!(err.contains("only 3 modes"), "{err}");
+        assert!(!err.contains("bracket"), "{err}");
+        let (code, _, err) = gyrobeam(&[
+            "fe", "campbell", "--bodies", "2", "--modes", "3", "--spin", "10",
+        ]);
+        assert_eq!(code, 0, "{err}");
     }
 
     /// `fe modes` JSON contract; values against Table 6.1 (first bending 0.964 Hz, first

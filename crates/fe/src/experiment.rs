@@ -34,6 +34,25 @@
 //! The amplitude-free ratio $\dot\theta_2/\theta_3$ is 9.898 in the thesis and 9.894 for the
 //! chord reading.
 //!
+//! # The inertial drift on the 15-body chain is the slow nutation mode
+//!
+//! Measured inertially (frame rotation added back) the 15-body run leaves the closed form
+//! after the first quarter period: the frame tilts steadily, $\theta_2(T) = -5.27\times10^{-4}$
+//! rad (2.4 mm at the rotor), the twist grows to $-49$ µrad against the closed form's
+//! $-16$, and the rotor-shaft tip path leaves its ellipse. This is the model's physics, not
+//! bookkeeping. The sampled closed form is not a normal mode of the chain: its momentum,
+//! the $\dot\theta_2(0) = -4.958\times10^{-4}$ rad/s above, can only live in the slow modes,
+//! the nutation mode ($h/\sqrt{I_2I_3} = 0.0156$ rad/s, 0.00249 Hz, the rigid gyrostat's)
+//! and the static tilt; over one second they are the uniform rotation
+//! $\theta_2 \approx \dot\theta_2(0)\,t$, and the rotor momentum it tips twists the frame by
+//! $h\dot\theta_2(0)t^2/(2I_3) = -32$ µrad at $T$. The superposition of the chain's own complex
+//! modes at 10 rad/s reproduces the inertial response (to 5e-10 m at the tip), an
+//! independent integration of $M\ddot q + G\dot q + Kq = 0$ in physical coordinates agrees with
+//! the Tisserand run plus frame rotation to 1e-9 relative, and the rate halves each time the
+//! bodies double, while on the consistent mesh it is the continuum's $3.3\times10^{-8}$ rad/s
+//! and the inertial period is kept (tests `lumped_inertial_drift_is_the_slow_nutation_mode`,
+//! `consistent_full_set_keeps_the_closed_form_period`).
+//!
 //! # Quarter-cycle times
 //!
 //! Measured on the inertial displacement $u_1$ (resp. twist $\psi$) at the rotor station,
