@@ -22,13 +22,7 @@ pub fn consistent_model(
     elements: usize,
 ) -> Result<StructuralModel, FeError> {
     model.validate()?;
-    if elements == 0 {
-        return Err(FeError::InvalidArgument {
-            name: "elements",
-            value: 0.0,
-            requirement: ">= 1",
-        });
-    }
+    crate::error::require_elements(elements)?;
     let b = &model.beam;
     let r = &model.rotor;
     let n = elements;

@@ -41,3 +41,16 @@ pub enum FeError {
         step_s: f64,
     },
 }
+
+/// Checks that a mesh has at least one element.
+pub(crate) fn require_elements(elements: usize) -> Result<(), FeError> {
+    if elements == 0 {
+        Err(FeError::InvalidArgument {
+            name: "elements",
+            value: 0.0,
+            requirement: ">= 1",
+        })
+    } else {
+        Ok(())
+    }
+}

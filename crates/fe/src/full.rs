@@ -166,13 +166,7 @@ impl BandedGyroscopicModel {
     /// [`crate::consistent`], interleaved).
     pub fn new(model: &gyrobeam_pde::Model, elements: usize) -> Result<Self, FeError> {
         model.validate()?;
-        if elements == 0 {
-            return Err(FeError::InvalidArgument {
-                name: "elements",
-                value: 0.0,
-                requirement: ">= 1",
-            });
-        }
+        crate::error::require_elements(elements)?;
         let b = &model.beam;
         let r = &model.rotor;
         let n = elements;

@@ -50,13 +50,7 @@ impl OutOfPlaneModel {
     /// Builds the model of `model` with `elements >= 1` elements.
     pub fn new(model: &gyrobeam_pde::Model, elements: usize) -> Result<Self, FeError> {
         model.validate()?;
-        if elements == 0 {
-            return Err(FeError::InvalidArgument {
-                name: "elements",
-                value: 0.0,
-                requirement: ">= 1",
-            });
-        }
+        crate::error::require_elements(elements)?;
         let (b, r) = (&model.beam, &model.rotor);
         let n = elements;
         let h = b.length_m / n as f64;
