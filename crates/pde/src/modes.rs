@@ -24,7 +24,7 @@
 //! the coefficients from the null vector (SVD) of the $5\times5$ boundary matrix.
 //! [`ModeShape::thesis_constants`] gives the thesis' $R_1$, $R_2$ (eq. 5.65, re-derived).
 
-use nalgebra::{Matrix3, Matrix5, Vector5};
+use nalgebra::{Matrix3, Matrix5};
 use num_complex::Complex64;
 
 use crate::{Model, PdeError, Whirl};
@@ -88,6 +88,40 @@ fn real_phase(bending: &[Complex64], torsion: Complex64) -> Complex64 {
         let t = Complex64::new(0.0, 1.0) * torsion;
         t.conj() / t.norm()
     }
+}
+
+/// The null vector of a boundary matrix whose last (torsion) column was multiplied by
+/// `col_scale`: smallest right singular vector, checked to be well separated (ratio to the
+/// next singular value below $10^{-5}$), its subdominant part recomputed
+/// ([`refine_subdominant`]), unscaled, and turned to real bending coefficients
+/// ([`real_phase`]).
+fn scaled_null_vector(
+    a: nalgebra::DMatrix<Complex64>,
+    col_scale: f64,
+    omega_rad_s: f64,
+) -> Result<Vec<Complex64>, PdeError> {
+    let n = a.ncols();
+    let t = n - 1;
+    let svd =
+        a.clone()
+            .try_svd(false, true, f64::EPSILON, 10_000)
+            .ok_or(PdeError::NotAnEigenvalue {
+                omega_rad_s,
+                ratio: f64::NAN,
+            })?;
+    let sv = &svd.singular_values;
+    let mut order: Vec<usize> = (0..n).collect();
+    order.sort_by(|&p, &q| sv[p].total_cmp(&sv[q]));
+    let ratio = sv[order[0]] / sv[order[1]];
+    if ratio.is_nan() || ratio >= 1e-5 {
+        return Err(PdeError::NotAnEigenvalue { omega_rad_s, ratio });
+    }
+    let vt = svd.v_t.expect("requested");
+    let mut v: Vec<Complex64> = vt.row(order[0]).iter().map(|z| z.conj()).collect();
+    refine_subdominant(&a, &mut v, t);
+    v[t] *= col_scale;
+    let phase = real_phase(&v[..t], v[t]);
+    Ok(v.into_iter().map(|z| z * phase).collect())
 }
 
 /// Recomputes the subdominant part of a null vector from the dominant one.
@@ -236,25 +270,11 @@ impl ModeShape {
         for k in 0..5 {
             a[(k, 4)] *= col_scale;
         }
-        let svd =
-            a.try_svd(false, true, f64::EPSILON, 10_000)
-                .ok_or(PdeError::NotAnEigenvalue {
-                    omega_rad_s,
-                    ratio: f64::NAN,
-                })?;
-        let sv = svd.singular_values;
-        let mut order: Vec<usize> = (0..5).collect();
-        order.sort_by(|&p, &q| sv[p].total_cmp(&sv[q]));
-        let ratio = sv[order[0]] / sv[order[1]];
-        if ratio.is_nan() || ratio >= 1e-5 {
-            return Err(PdeError::NotAnEigenvalue { omega_rad_s, ratio });
-        }
-        let vt = svd.v_t.expect("requested");
-        let mut v: Vector5<Complex64> = vt.row(order[0]).transpose().map(|z| z.conj());
-        refine_subdominant(&a, v.as_mut_slice(), 4);
-        v[4] *= col_scale;
-        let phase = real_phase(&v.as_slice()[..4], v[4]);
-        let v = v.map(|z| z * phase);
+        let v = scaled_null_vector(
+            nalgebra::DMatrix::from_iterator(5, 5, a.iter().copied()),
+            col_scale,
+            omega_rad_s,
+        )?;
         Ok(ModeShape {
             basis: Basis::Exponential,
             omega: w,
@@ -322,28 +342,11 @@ impl ModeShape {
         for k in 0..3 {
             a[(k, 2)] *= col;
         }
-        let svd =
-            a.try_svd(false, true, f64::EPSILON, 10_000)
-                .ok_or(PdeError::NotAnEigenvalue {
-                    omega_rad_s: w,
-                    ratio: f64::NAN,
-                })?;
-        let sv = svd.singular_values;
-        let mut order = [0usize, 1, 2];
-        order.sort_by(|&p, &q| sv[p].total_cmp(&sv[q]));
-        let ratio = sv[order[0]] / sv[order[1]];
-        if ratio.is_nan() || ratio >= 1e-5 {
-            return Err(PdeError::NotAnEigenvalue {
-                omega_rad_s: w,
-                ratio,
-            });
-        }
-        let vt = svd.v_t.expect("requested");
-        let mut v = vt.row(order[0]).transpose().map(|z| z.conj());
-        refine_subdominant(&a, v.as_mut_slice(), 2);
-        v[2] *= col;
-        let phase = real_phase(&v.as_slice()[..2], v[2]);
-        let v = v.map(|z| z * phase);
+        let v = scaled_null_vector(
+            nalgebra::DMatrix::from_iterator(3, 3, a.iter().copied()),
+            col,
+            w,
+        )?;
         Ok(ModeShape {
             basis: Basis::FreeEnd,
             omega: w,

@@ -116,17 +116,7 @@ pub fn hinge_frames_figure(name: &str, title: &str, d: &HingeFigure) -> BuiltFig
         equal_aspect: true,
         legend: LegendPosition::UpperLeft,
     };
-    BuiltFigure {
-        figure: Figure {
-            name: name.into(),
-            title: title.into(),
-            width_px: 1100,
-            height_px: 760,
-            grid: (1, 1),
-            panels: vec![panel],
-        },
-        csv,
-    }
+    single_panel(name, title, (1100, 760), panel, csv)
 }
 
 /// The three free-free modes of the hinge example (section 3.3, eqs. 3.24-3.29): rigid
@@ -181,12 +171,22 @@ pub fn mode_shape_constraint_figure(name: &str, title: &str, d: &ModeShapeFigure
         equal_aspect: false,
         legend: LegendPosition::UpperLeft,
     };
+    single_panel(name, title, (1100, 700), panel, csv)
+}
+
+fn single_panel(
+    name: &str,
+    title: &str,
+    (width_px, height_px): (u32, u32),
+    panel: Panel,
+    csv: String,
+) -> BuiltFigure {
     BuiltFigure {
         figure: Figure {
             name: name.into(),
             title: title.into(),
-            width_px: 1100,
-            height_px: 700,
+            width_px,
+            height_px,
             grid: (1, 1),
             panels: vec![panel],
         },
