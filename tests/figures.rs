@@ -1,13 +1,15 @@
-//! `gyrobeam figures`: every figure (Chapters 5 and 6, Campbell, convergence) is produced in
-//! both formats, SVGs parse and carry their axis titles, PNGs decode at the figure's size,
-//! `--only` and `--data` work, the FE data match the thesis, and bad input is a one-line
-//! error with exit status 2. Everything is written to a fresh temp directory.
+//! `gyrobeam figures`: every figure of the catalogue (Chapters 2-6, Campbell, convergence) is
+//! produced in both formats, SVGs parse and carry their axis titles, PNGs decode at the
+//! figure's size, `--only` and `--data` work, the FE data match the thesis, the catalogue,
+//! the files written and the figures/README.md index agree, the README's commands run, and
+//! bad input is a one-line error with exit status 2. Everything is written to a fresh temp
+//! directory.
 
 use std::path::{Path, PathBuf};
 use std::process::{Command, Output};
 
 use gyrobeam::pde::Model;
-use gyrobeam_plot::{thesis, FigureId};
+use gyrobeam_figures::{catalogue, FigureData, FigureId};
 
 fn temp_dir(tag: &str) -> PathBuf {
     use std::sync::atomic::{AtomicUsize, Ordering};
@@ -50,21 +52,21 @@ fn axis_text(id: FigureId) -> &'static [&'static str] {
         FigureId::Fig2_1 => &["x [l]", "y [l]", "Tisserand", "principal axis"],
         FigureId::Fig3_2 => &["transverse mode shape φ(x) [l]", "deformational mode"],
         FigureId::Fig6_1 => &["position along the undeformed beam z [m]"],
-        FigureId::Fig6(2) => &["position along the beam z [m]", "u1 [kg^-1/2]", "mode 3"],
-        FigureId::Fig6(3) => &[
+        FigureId::Fig6_2 => &["position along the beam z [m]", "u1 [kg^-1/2]", "mode 3"],
+        FigureId::Fig6_3 => &[
             "position along the beam z [m]",
             "ψ [kg^-1/2 m^-1]",
             "mode 3",
         ],
-        FigureId::Fig6(4) => &["position along the beam z [m]", "∂u1/∂t [mm/s]", "ψ [µrad]"],
-        FigureId::Fig6(5..=8) => &[
+        FigureId::Fig6_4 => &["position along the beam z [m]", "∂u1/∂t [mm/s]", "ψ [µrad]"],
+        FigureId::Fig6_5 | FigureId::Fig6_6 | FigureId::Fig6_7 | FigureId::Fig6_8 => &[
             "position along the beam z [m]",
             "u1 [mm]",
             "ψ [µrad]",
             "closed form",
             "15-body model",
         ],
-        FigureId::Fig6(9) => &["b2: ψ(L,t) [µrad]", "b3: −u1′(L,t) [µrad]", "15-body model"],
+        FigureId::Fig6_9 => &["b2: ψ(L,t) [µrad]", "b3: −u1′(L,t) [µrad]", "15-body model"],
         FigureId::Convergence => &["elements N", "rigid bodies n", "relative frequency error"],
         _ => &[
             "position along the beam z [m]",
@@ -126,6 +128,7 @@ fn every_figure_is_written_in_both_formats_with_its_data() {
         String::from_utf8_lossy(&out.stderr)
     );
     let model = Model::thesis();
+    let mut data = FigureData::new(&model);
     let all = FigureId::all();
     assert_eq!(
         all.len(),
@@ -141,14 +144,25 @@ fn every_figure_is_written_in_both_formats_with_its_data() {
         }
         let png = png_size(&dir.join(format!("{name}.png")));
         assert_eq!(png, svg_size(&svg), "{name}: PNG and SVG sizes");
-        if !id.finite_element() {
-            let expected = thesis::build(id, &model).unwrap().figure;
-            assert_eq!(png, (expected.width_px, expected.height_px), "{name}.png");
-        }
+        let expected = gyrobeam_figures::build(id, &mut data).unwrap();
+        assert_eq!(expected.figure.name, name);
+        assert_eq!(
+            png,
+            (expected.figure.width_px, expected.figure.height_px),
+            "{name}.png"
+        );
         let csv = std::fs::read_to_string(dir.join(format!("{name}.csv"))).unwrap();
         assert!(csv.lines().count() > 2, "{name}.csv has no rows");
+        assert_eq!(csv, expected.table.to_csv(), "{name}.csv");
     }
-    assert_eq!(files_in(&dir).len(), 63);
+    // The files written are exactly the catalogue's names in the three formats.
+    let mut want: Vec<String> = gyrobeam_figures::names()
+        .iter()
+        .flat_map(|n| ["csv", "png", "svg"].map(|ext| format!("{n}.{ext}")))
+        .collect();
+    want.sort();
+    assert_eq!(files_in(&dir), want);
+    assert_eq!(want.len(), 63);
     std::fs::remove_dir_all(&dir).ok();
 }
 
@@ -346,15 +360,126 @@ fn bad_names_formats_and_directories_are_exit_2() {
     std::fs::remove_dir_all(&dir).ok();
 }
 
+fn readme() -> String {
+    let path = Path::new(env!("CARGO_MANIFEST_DIR")).join("figures/README.md");
+    std::fs::read_to_string(path).expect("figures/README.md exists")
+}
+
+/// The committed index is the generated one: regenerate it with `gyrobeam figures --index`.
 #[test]
-fn the_committed_readme_lists_every_figure() {
-    let readme = Path::new(env!("CARGO_MANIFEST_DIR")).join("figures/README.md");
-    let text = std::fs::read_to_string(&readme).expect("figures/README.md exists");
-    for id in FigureId::all() {
+fn the_committed_readme_index_is_the_catalogue() {
+    let text = readme();
+    let begin = text
+        .find(catalogue::INDEX_BEGIN)
+        .expect("figures/README.md has the index block");
+    let end = text[begin..]
+        .find(catalogue::INDEX_END)
+        .map(|e| begin + e + catalogue::INDEX_END.len() + 1)
+        .expect("the index block ends");
+    assert_eq!(
+        &text[begin..end],
+        gyrobeam_figures::index_markdown(),
+        "figures/README.md: replace the index block with `gyrobeam figures --index`"
+    );
+    let out = gyrobeam(&["figures", "--index"]);
+    assert!(out.status.success());
+    assert_eq!(String::from_utf8_lossy(&out.stdout), &text[begin..end]);
+    // One row per catalogue figure, in catalogue order.
+    let rows: Vec<&str> = text[begin..end]
+        .lines()
+        .filter_map(|l| l.strip_prefix("| ["))
+        .filter_map(|l| l.split(".png]").next())
+        .collect();
+    assert_eq!(rows, gyrobeam_figures::names());
+}
+
+/// `figures --help` lists every figure of the catalogue, and nothing in it is escaped.
+#[test]
+fn help_lists_the_catalogue() {
+    let out = gyrobeam(&["figures", "--help"]);
+    assert!(out.status.success());
+    let help = String::from_utf8_lossy(&out.stdout);
+    for e in gyrobeam_figures::CATALOGUE {
         assert!(
-            text.contains(&format!("{}.png", id.name())),
-            "figures/README.md lacks {}",
-            id.name()
+            help.lines()
+                .any(|l| l.trim_start().starts_with(&format!("{} ", e.name))
+                    && l.contains(e.title)),
+            "--help lacks {}",
+            e.name
         );
+    }
+    assert!(!help.contains('\\'), "{help}");
+}
+
+/// Every `gyrobeam figures` command of figures/README.md runs (its `--out` redirected to a
+/// temp directory) and writes the files it names.
+#[test]
+fn the_readme_commands_run() {
+    let text = readme();
+    let mut commands = Vec::new();
+    let mut in_sh = false;
+    for line in text.lines() {
+        let t = line.trim();
+        if t.starts_with("```") {
+            in_sh = t == "```sh";
+            continue;
+        }
+        if !in_sh {
+            continue;
+        }
+        let t = t.split('#').next().unwrap_or("").trim();
+        let args = t
+            .strip_prefix("cargo run --release -- ")
+            .or_else(|| t.strip_prefix("gyrobeam "));
+        if let Some(args) = args {
+            commands.push(
+                args.split_whitespace()
+                    .map(str::to_string)
+                    .collect::<Vec<_>>(),
+            );
+        }
+    }
+    assert!(commands.len() >= 4, "{commands:?}");
+    for mut args in commands {
+        assert_eq!(args[0], "figures", "{args:?}");
+        let dir = temp_dir("readme");
+        match args.iter().position(|a| a == "--out") {
+            Some(i) => args[i + 1] = dir.display().to_string(),
+            None => args.extend(["--out".to_string(), dir.display().to_string()]),
+        }
+        let argv: Vec<&str> = args.iter().map(String::as_str).collect();
+        let out = gyrobeam(&argv);
+        assert!(
+            out.status.success(),
+            "{args:?}: {}",
+            String::from_utf8_lossy(&out.stderr)
+        );
+        let only = args.iter().position(|a| a == "--only").map(|i| {
+            args[i + 1]
+                .split(',')
+                .map(str::to_string)
+                .collect::<Vec<_>>()
+        });
+        let names: Vec<String> = only.unwrap_or_else(|| {
+            gyrobeam_figures::names()
+                .iter()
+                .map(|n| n.to_string())
+                .collect()
+        });
+        let formats = args
+            .iter()
+            .position(|a| a == "--format")
+            .map_or("svg,png".to_string(), |i| args[i + 1].clone());
+        let mut exts: Vec<&str> = formats.split(',').collect();
+        if args.iter().any(|a| a == "--data") {
+            exts.push("csv");
+        }
+        let mut want: Vec<String> = names
+            .iter()
+            .flat_map(|n| exts.iter().map(move |e| format!("{n}.{e}")))
+            .collect();
+        want.sort();
+        assert_eq!(files_in(&dir), want, "{args:?}");
+        std::fs::remove_dir_all(&dir).ok();
     }
 }

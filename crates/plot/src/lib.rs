@@ -1,11 +1,15 @@
-//! # gyrobeam-plot: every figure of Canavin (1976), as SVG and PNG
+//! # gyrobeam-plot: figures from plain data, as SVG, PNG and CSV
 //!
-//! Figures are described as plain data ([`Figure`], [`Panel`], [`Series`], [`Shape`]) and
-//! drawn by one renderer ([`render`]) into either format; this crate does no numerics of
-//! its own. [`thesis`] turns the data types of `gyrobeam-pde` and `gyrobeam-campbell` into
-//! the thesis' figures and keeps the catalogue of figure names ([`thesis::FigureId`]);
-//! [`chapter6`] lays out the finite-element results (computed by the caller with
-//! `gyrobeam-fe`, on which this crate does not depend).
+//! A figure is plain data: a [`Figure`] is a grid of [`Panel`]s; a panel has two [`Axis`]
+//! (title with unit, fixed or fitted range, linear or logarithmic), [`Series`] (polylines
+//! and markers with a [`SeriesStyle`]: colour, line pattern, width, marker), annotation
+//! [`Shape`]s (arrows, arrowheads, text, rectangles, polylines, dots) and a legend. The
+//! numbers behind a figure are a [`Table`], written as CSV. [`render`] draws a figure into
+//! SVG or PNG with one drawing code for both.
+//!
+//! This crate knows nothing of the physics and depends on no other gyrobeam crate: the
+//! figures of the thesis are computed and laid out by `gyrobeam-figures`, which hands the
+//! result here to be drawn.
 //!
 //! Text is drawn with DejaVu Sans embedded in the binary (the `dejavu` crate) through
 //! plotters' `ab_glyph` text path, so PNGs render on a machine with no fonts installed.
@@ -13,25 +17,42 @@
 //! switches text to fontconfig and silently ignores the registered font.
 //!
 //! ```
-//! use gyrobeam_plot::{render, thesis, FigureId};
-//! let model = gyrobeam_pde::Model::thesis();
-//! let built = thesis::build(FigureId::Fig5_10, &model).unwrap();
-//! let svg = render::to_svg(&built.figure).unwrap();
-//! assert!(svg.contains("b2: ψ(L,t) [rad]"));
+//! use gyrobeam_plot::{render, style, Axis, Figure, LegendPosition, Panel, Series, SeriesStyle};
+//! let figure = Figure {
+//!     name: "line".into(),
+//!     title: "a straight line".into(),
+//!     width_px: 400,
+//!     height_px: 300,
+//!     grid: (1, 1),
+//!     panels: vec![Panel {
+//!         title: String::new(),
+//!         x_axis: Axis::auto("x [m]"),
+//!         y_axis: Axis::auto("y [m]"),
+//!         series: vec![Series {
+//!             label: Some("y = 2x".into()),
+//!             x_data: vec![0.0, 1.0],
+//!             y_data: vec![0.0, 2.0],
+//!             style: SeriesStyle::line(style::palette(0), style::Dash::Solid),
+//!         }],
+//!         shapes: vec![],
+//!         equal_aspect: false,
+//!         legend: LegendPosition::UpperLeft,
+//!     }],
+//! };
+//! let svg = render::to_svg(&figure).unwrap();
+//! assert!(svg.contains("y = 2x") && svg.contains("x [m]"));
 //! ```
 #![warn(missing_docs)]
 #![deny(clippy::float_cmp)]
 
-pub mod chapter6;
 pub mod figure;
-pub mod frames_figures;
 pub mod render;
 pub mod style;
-pub mod thesis;
+mod table;
 
 pub use figure::{Anchor, Axis, Figure, LegendPosition, Panel, Series, SeriesStyle, Shape};
 pub use render::Format;
-pub use thesis::{BuiltFigure, FigureId};
+pub use table::Table;
 
 use std::sync::OnceLock;
 
@@ -91,51 +112,11 @@ pub enum PlotError {
         /// The operating system's description.
         message: String,
     },
-    /// The floating-frame computation of a chapter 2-3 figure failed.
-    #[error("figure {figure}: {source}")]
-    Frames {
-        /// Figure name.
-        figure: String,
-        /// The frames crate's error.
-        source: gyrobeam_frames::FramesError,
-    },
-    /// A figure name that is not in the catalogue.
-    #[error("unknown figure {name:?} (known: {known})")]
-    UnknownFigure {
-        /// The name given.
-        name: String,
-        /// Comma-separated known names.
-        known: String,
-    },
-    /// A figure of the catalogue whose data this build cannot produce yet.
-    #[error("figure {name} needs {needs}, which this build does not have yet")]
-    Unavailable {
-        /// The figure.
-        name: String,
-        /// What it needs.
-        needs: &'static str,
-    },
     /// An output format other than `svg` or `png`.
     #[error("unknown format {name:?} (svg, png)")]
     UnknownFormat {
         /// The name given.
         name: String,
-    },
-    /// From the continuum model.
-    #[error("figure {figure}: {source}")]
-    Pde {
-        /// Figure name.
-        figure: String,
-        /// The model's error.
-        source: gyrobeam_pde::PdeError,
-    },
-    /// From the root finder.
-    #[error("figure {figure}: {source}")]
-    Campbell {
-        /// Figure name.
-        figure: String,
-        /// The root finder's error.
-        source: gyrobeam_campbell::CampbellError,
     },
 }
 

@@ -1,12 +1,42 @@
 //! Chapter 2 and 3 figures: the hinged two-bar example with its floating frames (Fig. 2.1
-//! style) and the free-free modes of section 3.3 (Fig. 3.2 style), laid out from the plain
-//! data types of `gyrobeam-frames`.
+//! style) and the free-free modes of section 3.3 (Fig. 3.2 style), computed with
+//! `gyrobeam-frames` and laid out from its plain data types.
 
 use gyrobeam_frames::figure::{HingeFigure, ModeShapeFigure};
+use gyrobeam_frames::hinge::HingeExample;
+use gyrobeam_plot::style::{Dash, Marker, BLACK, GREY, PALETTE};
+use gyrobeam_plot::{Anchor, Axis, LegendPosition, Panel, Series, SeriesStyle, Shape, Table};
 
-use crate::figure::{Anchor, Axis, Figure, LegendPosition, Panel, Series, SeriesStyle, Shape};
-use crate::style::{Dash, Marker, BLACK, GREY, PALETTE};
-use crate::thesis::BuiltFigure;
+use crate::error::{self, FiguresError};
+use crate::layout::{num, single_panel, BuiltFigure};
+
+/// Hinge angle of the Fig. 2.1-style drawing \[rad\].
+pub const HINGE_FIGURE_ALPHA_RAD: f64 = 1.0;
+
+/// Thesis Fig. 2.1 (style): the unit hinge example at [`HINGE_FIGURE_ALPHA_RAD`] with the
+/// $\hat f_1$ axis of each floating frame; `thesis` names the printed figure.
+pub fn fig2_1(name: &str, thesis: &str) -> Result<BuiltFigure, FiguresError> {
+    let ex = HingeExample::unit();
+    let alpha = HINGE_FIGURE_ALPHA_RAD;
+    let h = gyrobeam_frames::frame_history(&ex.body(), &ex.path(alpha), &ex.body_two(), &[alpha])
+        .map_err(error::frames(name))?;
+    Ok(hinge_frames_figure(
+        name,
+        &format!("{thesis} (style): floating frames of the hinged two-bar body, α = {alpha} rad"),
+        &ex.figure(&h, 0).map_err(error::frames(name))?,
+    ))
+}
+
+/// Thesis Fig. 3.2 (style): the free-free modes of the section 3.3 example.
+pub fn fig3_2(name: &str, thesis: &str) -> Result<BuiltFigure, FiguresError> {
+    let ex = HingeExample::unit();
+    let modes = ex.free_free_modes(1.0).map_err(error::frames(name))?;
+    Ok(mode_shape_constraint_figure(
+        name,
+        &format!("{thesis} (style): free-free modes of the section 3.3 example"),
+        &ex.mode_shape_figure(&modes, 41),
+    ))
+}
 
 fn label(name: &str) -> &'static str {
     match name {
@@ -64,7 +94,14 @@ pub fn hinge_frames_figure(name: &str, title: &str, d: &HingeFigure) -> BuiltFig
         },
     ];
     let mut series = Vec::new();
-    let mut csv = String::from("frame,beta_rad,origin_x_m,origin_y_m,f1_x,f1_y\n");
+    let mut table = Table::new(&[
+        "frame",
+        "beta_rad",
+        "origin_x_m",
+        "origin_y_m",
+        "f1_x",
+        "f1_y",
+    ]);
     let axis_len = 0.55;
     for (k, f) in d.frames.iter().enumerate() {
         let colour = PALETTE[k % PALETTE.len()];
@@ -82,10 +119,14 @@ pub fn hinge_frames_figure(name: &str, title: &str, d: &HingeFigure) -> BuiltFig
             y_data: vec![oy, oy + axis_len * f.f1[1]],
             style: SeriesStyle::line(colour, dash),
         });
-        csv.push_str(&format!(
-            "{},{},{},{},{},{}\n",
-            f.name, f.beta_rad, ox, oy, f.f1[0], f.f1[1]
-        ));
+        table.push(vec![
+            f.name.to_string(),
+            num(f.beta_rad),
+            num(ox),
+            num(oy),
+            num(f.f1[0]),
+            num(f.f1[1]),
+        ]);
     }
     series.push(Series {
         label: Some("centre of mass".into()),
@@ -116,7 +157,7 @@ pub fn hinge_frames_figure(name: &str, title: &str, d: &HingeFigure) -> BuiltFig
         equal_aspect: true,
         legend: LegendPosition::UpperLeft,
     };
-    single_panel(name, title, (1100, 760), panel, csv)
+    single_panel(name, title, (1100, 760), panel, table)
 }
 
 /// The three free-free modes of the hinge example (section 3.3, eqs. 3.24-3.29): rigid
@@ -147,12 +188,14 @@ pub fn mode_shape_constraint_figure(name: &str, title: &str, d: &ModeShapeFigure
             style: SeriesStyle::line(PALETTE[k], *dash),
         })
         .collect();
-    let mut csv = String::from("x_m,translation,rotation,deformational\n");
+    let mut table = Table::new(&["x_m", "translation", "rotation", "deformational"]);
     for i in 0..d.x_m.len() {
-        csv.push_str(&format!(
-            "{},{},{},{}\n",
-            d.x_m[i], d.translation[i], d.rotation[i], d.deformational[i]
-        ));
+        table.push(vec![
+            num(d.x_m[i]),
+            num(d.translation[i]),
+            num(d.rotation[i]),
+            num(d.deformational[i]),
+        ]);
     }
     let panel = Panel {
         title: String::new(),
@@ -171,25 +214,5 @@ pub fn mode_shape_constraint_figure(name: &str, title: &str, d: &ModeShapeFigure
         equal_aspect: false,
         legend: LegendPosition::UpperLeft,
     };
-    single_panel(name, title, (1100, 700), panel, csv)
-}
-
-fn single_panel(
-    name: &str,
-    title: &str,
-    (width_px, height_px): (u32, u32),
-    panel: Panel,
-    csv: String,
-) -> BuiltFigure {
-    BuiltFigure {
-        figure: Figure {
-            name: name.into(),
-            title: title.into(),
-            width_px,
-            height_px,
-            grid: (1, 1),
-            panels: vec![panel],
-        },
-        csv,
-    }
+    single_panel(name, title, (1100, 700), panel, table)
 }

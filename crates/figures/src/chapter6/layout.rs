@@ -1,17 +1,14 @@
-//! Figure builders for the finite-element results of Chapter 6 (thesis Figs. 6.2-6.9), the
-//! FE overlay of the Campbell diagram and the convergence study.
-//!
-//! This crate does not depend on `gyrobeam-fe`: the caller computes the numbers (as
-//! `gyrobeam figures` does) and passes them in as plain data, with values already in the
-//! units the axis labels name. The builders only arrange them: finite-element values are
-//! markers, closed-form values are lines, and the CSV holds every number drawn.
+//! Layout of the finite-element figures of Chapter 6 (thesis Figs. 6.2-6.9) from plain
+//! data: finite-element values are markers, closed-form values are lines, and the table
+//! holds every number drawn.
 
-use crate::figure::{Anchor, Axis, Figure, LegendPosition, Panel, Series, SeriesStyle, Shape};
-use crate::style::{self, palette, Dash, Marker, BLACK, GREY};
-use crate::thesis::{BuiltFigure, TipPathData};
+use gyrobeam_plot::style::{self, palette, Dash, Marker, BLACK, GREY};
+use gyrobeam_plot::{
+    Anchor, Axis, Figure, LegendPosition, Panel, Series, SeriesStyle, Shape, Table,
+};
 
-/// Label of the beam-position axis in every Chapter 6 profile figure.
-pub const Z_LABEL: &str = "position along the beam z [m]";
+use crate::chapter5::TipPathData;
+use crate::layout::{num, sci, symmetric, zero_line, BuiltFigure, Z_LABEL};
 
 /// One frozen-rotor real mode of a lumped model, sampled at its bodies (thesis Figs. 6.2-6.3).
 #[derive(Debug, Clone, PartialEq)]
@@ -37,41 +34,12 @@ pub struct BodyModesData {
     pub modes: Vec<BodyModeShape>,
 }
 
-/// A CSV field: quoted (with inner quotes doubled) when it contains a comma or quote.
-fn csv_field(s: &str) -> String {
-    if s.contains([',', '"']) {
-        format!("\"{}\"", s.replace('"', "\"\""))
-    } else {
-        s.to_string()
-    }
-}
-
-fn zero_line(l: f64) -> Series {
-    Series {
-        label: None,
-        x_data: vec![0.0, l],
-        y_data: vec![0.0, 0.0],
-        style: SeriesStyle {
-            colour: GREY,
-            dash: Some(Dash::Solid),
-            width_px: 1,
-            marker: None,
-        },
-    }
-}
-
-/// Symmetric range `±1.15 max|v|` (at least a tiny span), for values of either sign.
-fn symmetric(values: impl Iterator<Item = f64>) -> (f64, f64) {
-    let m = values.fold(0.0f64, |a, v| a.max(v.abs())).max(1e-300);
-    (-1.15 * m, 1.15 * m)
-}
-
 /// Thesis Figs. 6.2 and 6.3: the first nonzero-frequency real modes of the lumped model,
 /// one panel per mode, the bodies as markers joined by straight lines.
 pub fn body_modes_figure(name: &str, title: &str, data: &BodyModesData) -> BuiltFigure {
     let l = data.beam_length_m;
     let mut panels = Vec::new();
-    let mut csv = String::from("mode,frequency_hz,body,z_m,value\n");
+    let mut table = Table::new(&["mode", "frequency_hz", "body", "z_m", "value"]);
     for (k, m) in data.modes.iter().enumerate() {
         let colour = palette(k);
         panels.push(Panel {
@@ -82,7 +50,7 @@ pub fn body_modes_figure(name: &str, title: &str, data: &BodyModesData) -> Built
                 Axis::fixed(data.value_label.as_str(), a, b)
             },
             series: vec![
-                zero_line(l),
+                zero_line(0.0, l),
                 Series {
                     label: None,
                     x_data: m.z_m.clone(),
@@ -100,12 +68,13 @@ pub fn body_modes_figure(name: &str, title: &str, data: &BodyModesData) -> Built
             legend: LegendPosition::None,
         });
         for (i, (z, v)) in m.z_m.iter().zip(&m.values).enumerate() {
-            csv.push_str(&format!(
-                "{},{:e},{},{z},{v:e}\n",
-                m.number,
-                m.frequency_hz,
-                i + 1
-            ));
+            table.push(vec![
+                m.number.to_string(),
+                sci(m.frequency_hz),
+                (i + 1).to_string(),
+                num(*z),
+                sci(*v),
+            ]);
         }
     }
     let rows = panels.len().max(1);
@@ -118,7 +87,7 @@ pub fn body_modes_figure(name: &str, title: &str, data: &BodyModesData) -> Built
             grid: (rows, 1),
             panels,
         },
-        csv,
+        table,
     }
 }
 
@@ -157,7 +126,7 @@ pub struct BeamProfile {
 pub fn beam_profiles_figure(name: &str, title: &str, profiles: &[BeamProfile]) -> BuiltFigure {
     const MARKERS: [Marker; 3] = [Marker::HollowCircle, Marker::Square, Marker::Triangle];
     let mut panels = Vec::new();
-    let mut csv = String::from("quantity,source,z_m,value\n");
+    let mut table = Table::new(&["quantity", "source", "z_m", "value"]);
     for (i, p) in profiles.iter().enumerate() {
         let l = p.closed_form_z_m.last().copied().unwrap_or(1.0).max(
             p.points
@@ -166,7 +135,7 @@ pub fn beam_profiles_figure(name: &str, title: &str, profiles: &[BeamProfile]) -
                 .fold(0.0, |a, &b| a.max(b)),
         );
         let mut series = vec![
-            zero_line(l),
+            zero_line(0.0, l),
             Series {
                 label: Some("closed form".into()),
                 x_data: p.closed_form_z_m.clone(),
@@ -188,11 +157,11 @@ pub fn beam_profiles_figure(name: &str, title: &str, profiles: &[BeamProfile]) -
                 ),
             });
             for (z, v) in q.z_m.iter().zip(&q.values) {
-                csv.push_str(&format!("{},{},{z},{v:e}\n", p.key, csv_field(&q.label)));
+                table.push(vec![p.key.clone(), q.label.clone(), num(*z), sci(*v)]);
             }
         }
         for (z, v) in p.closed_form_z_m.iter().zip(&p.closed_form) {
-            csv.push_str(&format!("{},closed form,{z},{v:e}\n", p.key));
+            table.push(vec![p.key.clone(), "closed form".into(), num(*z), sci(*v)]);
         }
         let lim = p.limit.abs().max(1e-300);
         panels.push(Panel {
@@ -216,7 +185,7 @@ pub fn beam_profiles_figure(name: &str, title: &str, profiles: &[BeamProfile]) -
             grid: (rows, 1),
             panels,
         },
-        csv,
+        table,
     }
 }
 
@@ -263,7 +232,7 @@ pub fn fe_tip_path_figure(name: &str, title: &str, data: &TipPathData, unit: &st
             colour: BLACK,
         });
     }
-    let mut csv = String::from("t_s,closed_b2,closed_b3,fe_b2,fe_b3\n");
+    let mut table = Table::new(&["t_s", "closed_b2", "closed_b3", "fe_b2", "fe_b3"]);
     let mut b2: Vec<f64> = data.b2_rad.clone();
     let mut b3: Vec<f64> = data.b3_rad.clone();
     if let Some(o) = &data.overlay {
@@ -282,16 +251,17 @@ pub fn fe_tip_path_figure(name: &str, title: &str, data: &TipPathData, unit: &st
     for i in 0..n {
         let (fb2, fb3) = match &data.overlay {
             Some(o) if i < o.b2_rad.len().min(o.b3_rad.len()) => {
-                (format!("{:e}", o.b2_rad[i]), format!("{:e}", o.b3_rad[i]))
+                (sci(o.b2_rad[i]), sci(o.b3_rad[i]))
             }
             _ => (String::new(), String::new()),
         };
-        csv.push_str(&format!(
-            "{},{:e},{:e},{fb2},{fb3}\n",
-            data.t_s.get(i).copied().unwrap_or(f64::NAN),
-            data.b2_rad[i],
-            data.b3_rad[i]
-        ));
+        table.push(vec![
+            num(data.t_s.get(i).copied().unwrap_or(f64::NAN)),
+            sci(data.b2_rad[i]),
+            sci(data.b3_rad[i]),
+            fb2,
+            fb3,
+        ]);
     }
     // Centre of the closed-form path.
     series.push(Series {
@@ -324,129 +294,6 @@ pub fn fe_tip_path_figure(name: &str, title: &str, data: &TipPathData, unit: &st
                 legend: LegendPosition::UpperRight,
             }],
         },
-        csv,
-    }
-}
-
-/// One mode's error against mesh size.
-#[derive(Debug, Clone, PartialEq)]
-pub struct ConvergenceCurve {
-    /// Mode number (1 = nutation branch).
-    pub mode: usize,
-    /// Mesh sizes (elements or bodies).
-    pub sizes: Vec<f64>,
-    /// Relative frequency error at each size (positive; zero errors are left out).
-    pub relative_error: Vec<f64>,
-    /// Observed order on the finest meshes, if measurable.
-    pub observed_order: Option<f64>,
-}
-
-/// One discretisation family of a convergence study, drawn as one panel.
-#[derive(Debug, Clone, PartialEq)]
-pub struct ConvergenceFamily {
-    /// Panel title.
-    pub title: String,
-    /// Horizontal axis title, e.g. `"consistent elements N"`.
-    pub size_label: String,
-    /// CSV key of the family.
-    pub key: String,
-    /// One curve per mode.
-    pub curves: Vec<ConvergenceCurve>,
-}
-
-/// Convergence of the finite-element frequencies to the closed form: relative error
-/// against mesh size, log-log, one panel per family with a shared error axis, the observed
-/// order in each legend entry.
-pub fn convergence_figure(name: &str, title: &str, families: &[ConvergenceFamily]) -> BuiltFigure {
-    const MARKERS: [Marker; 4] = [
-        Marker::Circle,
-        Marker::Square,
-        Marker::Triangle,
-        Marker::Diamond,
-    ];
-    let positive = |c: &ConvergenceCurve| -> (Vec<f64>, Vec<f64>) {
-        c.sizes
-            .iter()
-            .zip(&c.relative_error)
-            .filter(|(n, e)| **n > 0.0 && **e > 0.0 && e.is_finite())
-            .map(|(n, e)| (*n, *e))
-            .unzip()
-    };
-    let (mut emin, mut emax) = (f64::INFINITY, 0.0f64);
-    for c in families.iter().flat_map(|f| &f.curves) {
-        for e in positive(c).1 {
-            emin = emin.min(e);
-            emax = emax.max(e);
-        }
-    }
-    if !(emin.is_finite() && emax > 0.0) {
-        (emin, emax) = (1e-3, 1.0);
-    }
-    // Headroom above the largest error for the legend.
-    let y_range = (
-        emin,
-        emax * 10f64.powf(0.15 * (emax / emin).log10().max(1.0)),
-    );
-    let mut panels = Vec::new();
-    let mut csv = String::from("family,mode,size,relative_error,observed_order\n");
-    for f in families {
-        let mut series = Vec::new();
-        for (k, c) in f.curves.iter().enumerate() {
-            let (x, y) = positive(c);
-            let order = c
-                .observed_order
-                .map_or(String::new(), |p| format!(", order {p:.1}"));
-            series.push(Series {
-                label: Some(format!("mode {}{order}", c.mode)),
-                x_data: x,
-                y_data: y,
-                style: SeriesStyle {
-                    colour: palette(k),
-                    dash: Some(Dash::Solid),
-                    width_px: 2,
-                    marker: Some(MARKERS[k % MARKERS.len()]),
-                },
-            });
-            for (n, e) in c.sizes.iter().zip(&c.relative_error) {
-                csv.push_str(&format!(
-                    "{},{},{n},{e:e},{}\n",
-                    f.key,
-                    c.mode,
-                    c.observed_order.map_or(String::new(), |p| format!("{p}"))
-                ));
-            }
-        }
-        let (nmin, nmax) = f
-            .curves
-            .iter()
-            .flat_map(|c| &c.sizes)
-            .fold((f64::INFINITY, 0.0f64), |(a, b), &n| (a.min(n), b.max(n)));
-        panels.push(Panel {
-            title: f.title.clone(),
-            x_axis: Axis {
-                range: (nmin.is_finite() && nmin > 0.0 && nmax > nmin).then_some((nmin, nmax)),
-                ..Axis::log(f.size_label.as_str())
-            },
-            y_axis: Axis {
-                range: Some(y_range),
-                ..Axis::log("relative frequency error |ω − ω_cf| / ω_cf")
-            },
-            series,
-            shapes: vec![],
-            equal_aspect: false,
-            legend: LegendPosition::UpperRight,
-        });
-    }
-    let cols = panels.len().max(1);
-    BuiltFigure {
-        figure: Figure {
-            name: name.into(),
-            title: title.into(),
-            width_px: 760 * cols as u32,
-            height_px: 820,
-            grid: (1, cols),
-            panels,
-        },
-        csv,
+        table,
     }
 }
