@@ -45,98 +45,13 @@
 #![warn(missing_docs)]
 #![deny(clippy::float_cmp)]
 
+mod error;
 pub mod figure;
 pub mod render;
 pub mod style;
 mod table;
 
+pub use error::PlotError;
 pub use figure::{Anchor, Axis, Figure, LegendPosition, Panel, Series, SeriesStyle, Shape};
-pub use render::Format;
+pub use render::{register_fonts, Format};
 pub use table::Table;
-
-use std::sync::OnceLock;
-
-/// Errors of figure building and drawing; every variant names the figure or file.
-#[derive(Debug, Clone, PartialEq, thiserror::Error)]
-#[non_exhaustive]
-pub enum PlotError {
-    /// A series has different numbers of x and y values.
-    #[error("figure {figure}: series {series:?} has {x_len} x values but {y_len} y values")]
-    SeriesLength {
-        /// Figure name.
-        figure: String,
-        /// Series label (empty if unlabelled).
-        series: String,
-        /// Number of x values.
-        x_len: usize,
-        /// Number of y values.
-        y_len: usize,
-    },
-    /// A series contains NaN or an infinity.
-    #[error("figure {figure}: series {series:?} has a non-finite value at point {index}")]
-    NonFinite {
-        /// Figure name.
-        figure: String,
-        /// Series label (empty if unlabelled).
-        series: String,
-        /// Index of the first bad point.
-        index: usize,
-    },
-    /// The figure's size, grid or an axis range cannot be drawn.
-    #[error("figure {figure}: {message}")]
-    Layout {
-        /// Figure name.
-        figure: String,
-        /// What is wrong.
-        message: String,
-    },
-    /// plotters or the PNG encoder failed.
-    #[error("figure {figure}: drawing failed: {message}")]
-    Draw {
-        /// Figure name.
-        figure: String,
-        /// The backend's description.
-        message: String,
-    },
-    /// The embedded font could not be registered.
-    #[error("embedded font {family} could not be registered")]
-    Font {
-        /// Font family name.
-        family: &'static str,
-    },
-    /// A file could not be written.
-    #[error("{path}: {message}")]
-    Io {
-        /// The file.
-        path: String,
-        /// The operating system's description.
-        message: String,
-    },
-    /// An output format other than `svg` or `png`.
-    #[error("unknown format {name:?} (svg, png)")]
-    UnknownFormat {
-        /// The name given.
-        name: String,
-    },
-}
-
-/// Registers the embedded DejaVu Sans (regular) as [`style::FONT_FAMILY`], once per process.
-/// Called by every renderer; safe to call repeatedly.
-pub fn register_fonts() -> Result<(), PlotError> {
-    static DONE: OnceLock<bool> = OnceLock::new();
-    let ok = *DONE.get_or_init(|| {
-        plotters::style::register_font(
-            style::FONT_FAMILY,
-            plotters::style::FontStyle::Normal,
-            dejavu::sans::regular(),
-        )
-        .is_ok()
-    });
-    if ok {
-        Ok(())
-    } else {
-        Err(PlotError::Font {
-            family: style::FONT_FAMILY,
-        })
-    }
-}

@@ -246,8 +246,8 @@ mod tests {
 
     #[test]
     fn lumped_model_matches_section_6_2() {
-        // Section 6.2: 15 bodies of 10 kg (150 kg / 15), 2/3 m apart, the last at 14 * 2/3 m;
-        // I3 = 25 kg m / 15 per body (polar inertia per length 2.5 kg m times 2/3 m).
+        // Section 6.2: 15 bodies of 10 kg (15 kg/m times dz = 10 m / 15), the last at
+        // 14 dz = 9.333 m; I3 = 2.5 kg m (polar inertia per length) times dz = 1.6667 kg m^2.
         let g = LumpedModelGeometry::equal_bodies(&Model::thesis(), 15);
         assert_eq!(g.body_z_m.len(), 15);
         assert!((g.body_mass_kg - 10.0).abs() < 1e-12);

@@ -2,8 +2,8 @@
 
 use plotters::prelude::*;
 
+use super::chart::{rgb, Chart};
 use super::text::font;
-use super::{rgb, Chart};
 use crate::figure::{Panel, Shape};
 use crate::style;
 

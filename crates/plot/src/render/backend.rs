@@ -4,13 +4,16 @@ use std::path::{Path, PathBuf};
 
 use plotters::prelude::*;
 
-use super::{draw_error, draw_figure, validate, Format};
+use super::format::Format;
+use super::panel::{draw_error, draw_figure};
+use super::text::register_fonts;
+use super::validate::validate;
+use crate::error::PlotError;
 use crate::figure::Figure;
-use crate::PlotError;
 
 /// Renders `figure` as an SVG document.
 pub fn to_svg(figure: &Figure) -> Result<String, PlotError> {
-    crate::register_fonts()?;
+    register_fonts()?;
     validate(figure)?;
     let mut text = String::new();
     {
@@ -24,7 +27,7 @@ pub fn to_svg(figure: &Figure) -> Result<String, PlotError> {
 
 /// Renders `figure` as an encoded PNG image of `width_px` x `height_px` pixels.
 pub fn to_png(figure: &Figure) -> Result<Vec<u8>, PlotError> {
-    crate::register_fonts()?;
+    register_fonts()?;
     validate(figure)?;
     let (w, h) = (figure.width_px, figure.height_px);
     let mut pixels = vec![0u8; w as usize * h as usize * 3];

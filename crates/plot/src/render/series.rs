@@ -2,7 +2,7 @@
 
 use plotters::prelude::*;
 
-use super::{rgb, Chart};
+use super::chart::{rgb, Chart};
 use crate::figure::{Series, SeriesStyle};
 use crate::style::{self, Dash, Marker};
 

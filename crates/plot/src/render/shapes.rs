@@ -2,7 +2,8 @@
 
 use plotters::prelude::*;
 
-use super::{rgb, text, Chart};
+use super::chart::{rgb, Chart};
+use super::text;
 use crate::figure::Shape;
 
 fn arrowhead_vertices(dir_px: (f64, f64), size: f64) -> Vec<(i32, i32)> {

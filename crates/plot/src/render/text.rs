@@ -3,9 +3,33 @@
 use plotters::prelude::*;
 use plotters::style::text_anchor::{HPos, Pos, VPos};
 
-use super::{rgb, Chart};
+use std::sync::OnceLock;
+
+use super::chart::{rgb, Chart};
+use crate::error::PlotError;
 use crate::figure::Anchor;
 use crate::style::{self, Colour};
+
+/// Registers the embedded DejaVu Sans (regular) as [`style::FONT_FAMILY`], once per process.
+/// Called by every renderer; safe to call repeatedly.
+pub fn register_fonts() -> Result<(), PlotError> {
+    static DONE: OnceLock<bool> = OnceLock::new();
+    let ok = *DONE.get_or_init(|| {
+        plotters::style::register_font(
+            style::FONT_FAMILY,
+            plotters::style::FontStyle::Normal,
+            dejavu::sans::regular(),
+        )
+        .is_ok()
+    });
+    if ok {
+        Ok(())
+    } else {
+        Err(PlotError::Font {
+            family: style::FONT_FAMILY,
+        })
+    }
+}
 
 /// The embedded font at `size_px`, black.
 pub(super) fn font(size_px: u32) -> TextStyle<'static> {
