@@ -54,27 +54,27 @@ pub fn convergence(name: &str, model: &Model) -> Result<BuiltFigure, FiguresErro
         })
     };
     Ok(convergence_figure(
-                name,
-                &format!(
-                    "Convergence to the closed form at Ω = {spin:.0} rad/s, first {CONVERGENCE_MODES} modes"
-                ),
-                &[
-                    family(
-                        Family::Consistent,
-                        &CONSISTENT_SIZES,
-                        "consistent Hermite elements (rotor at L)",
-                        "elements N",
-                        "consistent",
-                    )?,
-                    family(
-                        Family::Lumped,
-                        &LUMPED_SIZES,
-                        "thesis' lumped chain (rotor at L − Δz)",
-                        "rigid bodies n",
-                        "lumped",
-                    )?,
-                ],
-            ))
+        name,
+        &format!(
+            "Convergence to the closed form at Ω = {spin:.0} rad/s, first {CONVERGENCE_MODES} modes"
+        ),
+        &[
+            family(
+                Family::Consistent,
+                &CONSISTENT_SIZES,
+                "consistent Hermite elements (rotor at L)",
+                "elements N",
+                "consistent",
+            )?,
+            family(
+                Family::Lumped,
+                &LUMPED_SIZES,
+                "thesis' lumped chain (rotor at L − Δz)",
+                "rigid bodies n",
+                "lumped",
+            )?,
+        ],
+    ))
 }
 
 /// One mode's error against mesh size.

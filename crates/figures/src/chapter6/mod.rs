@@ -56,16 +56,16 @@ pub fn body_modes(
         })
         .collect();
     Ok(body_modes_figure(
-            name,
-            &format!(
-                "{thesis}: {what} mode shapes of the {BODIES}-body model (rotor frozen, mass-normalised)"
-            ),
-            &BodyModesData {
-                value_label: label.into(),
-                beam_length_m: model.beam.length_m,
-                modes: shapes,
-            },
-        ))
+        name,
+        &format!(
+            "{thesis}: {what} mode shapes of the {BODIES}-body model (rotor frozen, mass-normalised)"
+        ),
+        &BodyModesData {
+            value_label: label.into(),
+            beam_length_m: model.beam.length_m,
+            modes: shapes,
+        },
+    ))
 }
 
 /// Thesis Figs. 6.4 (`n` = 4, the initial conditions) to 6.8 (`n` = 8, one period): the
@@ -126,70 +126,70 @@ pub fn profiles(
             }]
         };
         Ok(beam_profiles_figure(
-                name,
-                &format!(
-                    "{thesis}: initial conditions, closed-form mode {} at Ω = {:.0} rad/s (period {:.3} s)",
-                    r.options.mode, r.options.spin_rad_s, r.closed_form_period_s
-                ),
-                &[
-                    BeamProfile {
-                        title: "in-plane bending velocity ∂u1/∂t (z, 0) (displacement u1(z, 0) = 0)"
-                            .into(),
-                        value_label: "∂u1/∂t [mm/s]".into(),
-                        key: "bending_rate_mm_s".into(),
-                        closed_form_z_m: dense.clone(),
-                        closed_form: scaled(&at(0.0, 1), MM),
-                        points: points(sample(1, MM)),
-                        limit: 1.1 * bend_lim * w,
-                    },
-                    BeamProfile {
-                        title: "torsion ψ(z, 0) (at rest)".into(),
-                        value_label: "ψ [µrad]".into(),
-                        key: "torsion_urad".into(),
-                        closed_form_z_m: dense.clone(),
-                        closed_form: scaled(&at(0.0, 2), MICRORAD),
-                        points: points(sample(2, MICRORAD)),
-                        limit: tors_lim,
-                    },
-                ],
-            ))
+            name,
+            &format!(
+                "{thesis}: initial conditions, closed-form mode {} at Ω = {:.0} rad/s (period {:.3} s)",
+                r.options.mode, r.options.spin_rad_s, r.closed_form_period_s
+            ),
+            &[
+                BeamProfile {
+                    title: "in-plane bending velocity ∂u1/∂t (z, 0) (displacement u1(z, 0) = 0)"
+                        .into(),
+                    value_label: "∂u1/∂t [mm/s]".into(),
+                    key: "bending_rate_mm_s".into(),
+                    closed_form_z_m: dense.clone(),
+                    closed_form: scaled(&at(0.0, 1), MM),
+                    points: points(sample(1, MM)),
+                    limit: 1.1 * bend_lim * w,
+                },
+                BeamProfile {
+                    title: "torsion ψ(z, 0) (at rest)".into(),
+                    value_label: "ψ [µrad]".into(),
+                    key: "torsion_urad".into(),
+                    closed_form_z_m: dense.clone(),
+                    closed_form: scaled(&at(0.0, 2), MICRORAD),
+                    points: points(sample(2, MICRORAD)),
+                    limit: tors_lim,
+                },
+            ],
+        ))
     } else {
         let which = ["quarter", "half", "three-quarter", "one"][(n - 5) as usize];
         Ok(beam_profiles_figure(
-                name,
-                &format!(
-                    "{thesis}: numerical results at the {which}-period point, t = {:.2} s (T = {:.3} s)",
-                    snap.t_s, r.closed_form_period_s
-                ),
-                &[
-                    BeamProfile {
-                        title: "in-plane bending u1(z, t)".into(),
-                        value_label: "u1 [mm]".into(),
-                        key: "bending_mm".into(),
-                        closed_form_z_m: dense.clone(),
-                        closed_form: scaled(&at(snap.t_s, 0), MM),
-                        points: vec![ProfilePoints {
-                            label: label.clone(),
-                            z_m: snap.z_m.clone(),
-                            values: scaled(&snap.bending_m, MM),
-                        }],
-                        limit: bend_lim,
-                    },
-                    BeamProfile {
-                        title: "torsion ψ(z, t)".into(),
-                        value_label: "ψ [µrad]".into(),
-                        key: "torsion_urad".into(),
-                        closed_form_z_m: dense.clone(),
-                        closed_form: scaled(&at(snap.t_s, 2), MICRORAD),
-                        points: vec![ProfilePoints {
-                            label,
-                            z_m: snap.z_m.clone(),
-                            values: scaled(&snap.torsion_rad, MICRORAD),
-                        }],
-                        limit: tors_lim,
-                    },
-                ],
-            ))
+            name,
+            &format!(
+                "{thesis}: numerical results at the {which}-period point, t = {:.2} s (T = {:.3} s)",
+                snap.t_s, r.closed_form_period_s
+            ),
+            &[
+                BeamProfile {
+                    title: "in-plane bending u1(z, t)".into(),
+                    value_label: "u1 [mm]".into(),
+                    key: "bending_mm".into(),
+                    closed_form_z_m: dense.clone(),
+                    closed_form: scaled(&at(snap.t_s, 0), MM),
+                    points: vec![ProfilePoints {
+                        label: label.clone(),
+                        z_m: snap.z_m.clone(),
+                        values: scaled(&snap.bending_m, MM),
+                    }],
+                    limit: bend_lim,
+                },
+                BeamProfile {
+                    title: "torsion ψ(z, t)".into(),
+                    value_label: "ψ [µrad]".into(),
+                    key: "torsion_urad".into(),
+                    closed_form_z_m: dense.clone(),
+                    closed_form: scaled(&at(snap.t_s, 2), MICRORAD),
+                    points: vec![ProfilePoints {
+                        label,
+                        z_m: snap.z_m.clone(),
+                        values: scaled(&snap.torsion_rad, MICRORAD),
+                    }],
+                    limit: tors_lim,
+                },
+            ],
+        ))
     }
 }
 
