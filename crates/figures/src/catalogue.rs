@@ -15,47 +15,47 @@ use crate::layout::BuiltFigure;
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
 #[non_exhaustive]
 pub enum FigureId {
-    /// `fig2_1`.
+    /// `fig2_1`: Thesis Figure 2.1 (style): floating frames of the hinged two-bar body.
     Fig2_1,
-    /// `fig3_2`.
+    /// `fig3_2`: Thesis Figure 3.2 (style): free-free modes of the section 3.3 example.
     Fig3_2,
-    /// `fig5_3`.
+    /// `fig5_3`: Thesis Figure 5.3: first natural frequency (nutation branch) against spin.
     Fig5_3,
-    /// `fig5_4`.
+    /// `fig5_4`: Thesis Figure 5.4: second natural frequency against spin.
     Fig5_4,
-    /// `fig5_5`.
+    /// `fig5_5`: Thesis Figure 5.5: first mode shape at 1000 rad/s.
     Fig5_5,
-    /// `fig5_6`.
+    /// `fig5_6`: Thesis Figure 5.6: second mode shape at 1000 rad/s.
     Fig5_6,
-    /// `fig5_7`.
+    /// `fig5_7`: Thesis Figure 5.7: third mode shape at 1000 rad/s.
     Fig5_7,
-    /// `fig5_8`.
+    /// `fig5_8`: Thesis Figure 5.8: fourth mode shape at 1000 rad/s.
     Fig5_8,
-    /// `fig5_9`.
+    /// `fig5_9`: Thesis Figure 5.9: fifth mode shape at 1000 rad/s.
     Fig5_9,
-    /// `fig5_10`.
+    /// `fig5_10`: Thesis Figure 5.10: rotor-shaft tip paths, modes 1-5 at 1000 rad/s.
     Fig5_10,
-    /// `fig6_1`.
+    /// `fig6_1`: Thesis Figure 6.1: the 15-body lumped model.
     Fig6_1,
-    /// `fig6_2`.
+    /// `fig6_2`: Thesis Figure 6.2: bending modes of the 15-body model, rotor frozen.
     Fig6_2,
-    /// `fig6_3`.
+    /// `fig6_3`: Thesis Figure 6.3: torsion modes of the 15-body model, rotor frozen.
     Fig6_3,
-    /// `fig6_4`.
+    /// `fig6_4`: Thesis Figure 6.4: initial conditions of the section 6.3 experiment.
     Fig6_4,
-    /// `fig6_5`.
+    /// `fig6_5`: Thesis Figure 6.5: experiment at the quarter-period point.
     Fig6_5,
-    /// `fig6_6`.
+    /// `fig6_6`: Thesis Figure 6.6: experiment at the half-period point.
     Fig6_6,
-    /// `fig6_7`.
+    /// `fig6_7`: Thesis Figure 6.7: experiment at the three-quarter-period point.
     Fig6_7,
-    /// `fig6_8`.
+    /// `fig6_8`: Thesis Figure 6.8: experiment at the one-period point.
     Fig6_8,
-    /// `fig6_9`.
+    /// `fig6_9`: Thesis Figure 6.9: rotor-shaft tip path of the experiment.
     Fig6_9,
-    /// `campbell`.
+    /// `campbell`: Campbell diagram, closed form and FE (beyond the thesis).
     Campbell,
-    /// `convergence`.
+    /// `convergence`: FE convergence to the closed form (beyond the thesis).
     Convergence,
 }
 
@@ -388,6 +388,8 @@ mod tests {
         v.sort_unstable();
         v.dedup();
         assert_eq!(v.len(), CATALOGUE.len());
+        let ids: std::collections::HashSet<FigureId> = FigureId::all().into_iter().collect();
+        assert_eq!(ids.len(), CATALOGUE.len(), "each figure listed once");
         let e = FigureId::parse("fig9_9").unwrap_err();
         assert!(e.to_string().contains("fig5_10"), "{e}");
     }
