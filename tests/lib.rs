@@ -10,6 +10,7 @@ mod fe;
 mod figures;
 mod frames;
 mod highprec;
+mod hostile;
 mod hybrid;
 mod model;
 mod modes;

@@ -1,0 +1,604 @@
+//! Hostile but accepted input: extreme model values, huge requests, broken outputs.
+//!
+//! Every case runs the built binary and holds it to the command line's promise: it either
+//! exits 0 with finite output, or exits 2 with one line naming the offending flag or field
+//! (write failures: exit 1 naming the destination; a closed pipe: a quiet nonzero exit).
+//! It never panics (101), aborts (134) or dies by a signal, and never runs past
+//! [`HANG_LIMIT`]: a process still running then is killed and the case fails as a hang.
+//! The limit is a hang detector for a debug build on a shared machine, not a performance
+//! assertion; the cases that must be fast are refused before any work starts.
+
+use std::io::Read;
+use std::path::PathBuf;
+use std::process::{Child, Command, ExitStatus, Stdio};
+use std::time::{Duration, Instant};
+
+/// A process still running after this long is a hang.
+const HANG_LIMIT: Duration = Duration::from_secs(60);
+
+/// The thesis model (eq. 5.70) as a model file, with `overrides` spliced in as raw JSON
+/// literals (so that `1e309` or `NaN` reach the parser verbatim).
+fn model_json(overrides: &[(&str, &str)]) -> String {
+    let mut fields = vec![
+        ("beam.length_m", "10.0"),
+        ("beam.mass_per_length_kg_m", "15.0"),
+        ("beam.ei_in_plane_n_m2", "11820.0"),
+        ("beam.ei_out_of_plane_n_m2", "11820.0"),
+        ("beam.gj_n_m2", "25000.0"),
+        ("beam.polar_inertia_per_length_kg_m", "2.5"),
+        ("rotor.mass_kg", "5.236"),
+        ("rotor.spin_inertia_kg_m2", "0.2909"),
+        ("rotor.transverse_inertia_kg_m2", "0.5818"),
+    ];
+    for (k, v) in overrides {
+        let slot = fields
+            .iter_mut()
+            .find(|(name, _)| name == k)
+            .unwrap_or_else(|| panic!("no model field {k}"));
+        slot.1 = v;
+    }
+    let group = |prefix: &str| {
+        fields
+            .iter()
+            .filter_map(|(k, v)| k.strip_prefix(prefix).map(|f| format!("\"{f}\": {v}")))
+            .collect::<Vec<_>>()
+            .join(", ")
+    };
+    format!(
+        "{{\"beam\": {{{}}}, \"rotor\": {{{}}}}}\n",
+        group("beam."),
+        group("rotor.")
+    )
+}
+
+/// A scratch directory private to this test process.
+fn scratch() -> PathBuf {
+    let dir = std::env::temp_dir().join(format!("gyrobeam-hostile-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    dir
+}
+
+fn file(name: &str, text: &str) -> String {
+    let p = scratch().join(name);
+    std::fs::write(&p, text).unwrap();
+    p.to_string_lossy().into_owned()
+}
+
+/// What came out of one run.
+struct Run {
+    status: ExitStatus,
+    stdout: String,
+    stderr: String,
+}
+
+/// Waits for `child`, killing it after [`HANG_LIMIT`]; `None` on a hang. The pipes are
+/// drained on threads so that a large output cannot block the child.
+fn wait(mut child: Child) -> Option<Run> {
+    let drain = |pipe: Option<Box<dyn Read + Send>>| {
+        std::thread::spawn(move || {
+            let mut buf = Vec::new();
+            if let Some(mut p) = pipe {
+                let _ = p.read_to_end(&mut buf);
+            }
+            String::from_utf8_lossy(&buf).into_owned()
+        })
+    };
+    let out = drain(
+        child
+            .stdout
+            .take()
+            .map(|p| Box::new(p) as Box<dyn Read + Send>),
+    );
+    let err = drain(
+        child
+            .stderr
+            .take()
+            .map(|p| Box::new(p) as Box<dyn Read + Send>),
+    );
+    let start = Instant::now();
+    let status = loop {
+        if let Some(s) = child.try_wait().expect("wait") {
+            break s;
+        }
+        if start.elapsed() > HANG_LIMIT {
+            let _ = child.kill();
+            let _ = child.wait();
+            return None;
+        }
+        std::thread::sleep(Duration::from_millis(20));
+    };
+    Some(Run {
+        status,
+        stdout: out.join().unwrap(),
+        stderr: err.join().unwrap(),
+    })
+}
+
+fn spawn(args: &[String], stdout: Stdio, stderr: Stdio) -> Child {
+    Command::new(env!("CARGO_BIN_EXE_gyrobeam"))
+        .args(args)
+        .current_dir(scratch())
+        .stdin(Stdio::null())
+        .stdout(stdout)
+        .stderr(stderr)
+        .spawn()
+        .expect("binary starts")
+}
+
+/// `nan`/`inf` as a token of the output (JSON `null` is how serde writes a NaN).
+fn non_finite_token(text: &str) -> Option<String> {
+    text.split(|c: char| !(c.is_ascii_alphanumeric() || c == '.' || c == '+' || c == '-'))
+        .map(|t| t.trim_start_matches(['+', '-']).to_ascii_lowercase())
+        .find(|t| t == "nan" || t == "inf" || t == "infinity" || t == "null")
+}
+
+/// The promise: exit 0 with non-empty finite output, or exit 2 with one line that names
+/// one of `names`.
+fn holds(args: &[String], names: &[&str]) {
+    let child = spawn(args, Stdio::piped(), Stdio::piped());
+    let Some(r) = wait(child) else {
+        panic!("{args:?}: still running after {HANG_LIMIT:?}");
+    };
+    let err = r.stderr.trim_end();
+    match r.status.code() {
+        Some(0) => {
+            assert!(!r.stdout.trim().is_empty(), "{args:?}: exit 0, no output");
+            if let Some(t) = non_finite_token(&r.stdout) {
+                panic!("{args:?}: exit 0 with {t:?} in the output");
+            }
+        }
+        Some(2) => {
+            assert_eq!(err.lines().count(), 1, "{args:?}: one line, got {err:?}");
+            assert!(
+                names.iter().any(|n| err.contains(n)),
+                "{args:?}: {err:?} should name one of {names:?}"
+            );
+        }
+        other => panic!("{args:?}: exit {other:?} ({:?}), stderr {err:?}", r.status),
+    }
+}
+
+fn strings(args: &[&str]) -> Vec<String> {
+    args.iter().map(|s| s.to_string()).collect()
+}
+
+/// A command run on the thesis model with `overrides`.
+fn with_model(name: &str, overrides: &[(&str, &str)], args: &[&str]) -> Vec<String> {
+    let path = file(&format!("{name}.json"), &model_json(overrides));
+    let mut a = strings(args);
+    a.push("--config".into());
+    a.push(path);
+    a
+}
+
+/// Cases on the thesis model: `name: [args...] => [names a refusal may give]`.
+macro_rules! cli_cases {
+    ($($(#[$m:meta])* $name:ident: [$($a:expr),* $(,)?] => [$($n:expr),* $(,)?];)*) => {$(
+        $(#[$m])*
+        #[test]
+        fn $name() {
+            holds(&strings(&[$($a),*]), &[$($n),*]);
+        }
+    )*};
+}
+
+/// Cases on a modified model: `name: {field: literal, ...} [args...] => [names]`.
+macro_rules! model_cases {
+    ($($(#[$m:meta])* $name:ident: {$($f:literal: $v:literal),* $(,)?} [$($a:expr),* $(,)?] => [$($n:expr),* $(,)?];)*) => {$(
+        $(#[$m])*
+        #[test]
+        fn $name() {
+            let args = with_model(stringify!($name), &[$(($f, $v)),*], &[$($a),*]);
+            holds(&args, &[$($n),*]);
+        }
+    )*};
+}
+
+const L: &str = "beam.length_m";
+const M: &str = "beam.mass_per_length_kg_m";
+const EI: &str = "beam.ei_in_plane_n_m2";
+const GJ: &str = "beam.gj_n_m2";
+const IP: &str = "beam.polar_inertia_per_length_kg_m";
+const IT: &str = "rotor.transverse_inertia_kg_m2";
+
+// Extreme values the validator accepts: a finite answer or a refusal naming the field.
+model_cases! {
+    #[ignore = "fails on main before the hostile-input fixes"]
+    transverse_inertia_1e155_campbell: {"rotor.transverse_inertia_kg_m2": "1e155"}
+        ["campbell", "--spin", "0:1000:3", "--modes", "4"] => [IT];
+    #[ignore = "fails on main before the hostile-input fixes"]
+    length_1e100_campbell: {"beam.length_m": "1e100"}
+        ["campbell", "--spin", "0:1000:3", "--modes", "4"] => [L];
+    #[ignore = "fails on main before the hostile-input fixes"]
+    length_1e50_campbell: {"beam.length_m": "1e50"}
+        ["campbell", "--spin", "0", "--modes", "4"] => [L];
+    #[ignore = "fails on main before the hostile-input fixes"]
+    length_1e300_campbell: {"beam.length_m": "1e300"}
+        ["campbell", "--spin", "0", "--modes", "4"] => [L];
+    #[ignore = "fails on main before the hostile-input fixes"]
+    length_1e50_modes: {"beam.length_m": "1e50"}
+        ["modes", "--spin", "0", "--modes", "3"] => [L];
+    #[ignore = "fails on main before the hostile-input fixes"]
+    length_1e50_validate: {"beam.length_m": "1e50"}
+        ["validate", "--elements", "20", "--modes", "3", "--spin", "0:100:2"] => [L];
+    #[ignore = "fails on main before the hostile-input fixes"]
+    length_1e50_fe_simulate: {"beam.length_m": "1e50"}
+        ["fe", "simulate"] => [L];
+    #[ignore = "fails on main before the hostile-input fixes"]
+    length_1e50_fe_truncation: {"beam.length_m": "1e50"}
+        ["fe", "truncation", "--no-response"] => [L];
+    #[ignore = "fails on main before the hostile-input fixes"]
+    gj_1e_150_campbell: {"beam.gj_n_m2": "1e-150"}
+        ["campbell", "--spin", "0:1000:3", "--modes", "4"] => [GJ];
+    #[ignore = "fails on main before the hostile-input fixes"]
+    gj_1e_150_modes: {"beam.gj_n_m2": "1e-150"}
+        ["modes", "--spin", "100", "--modes", "3"] => [GJ];
+    #[ignore = "fails on main before the hostile-input fixes"]
+    ei_1e_300_campbell: {"beam.ei_in_plane_n_m2": "1e-300"}
+        ["campbell", "--spin", "0:1000:3", "--modes", "4"] => [EI];
+    #[ignore = "fails on main before the hostile-input fixes"]
+    ei_1e_300_validate: {"beam.ei_in_plane_n_m2": "1e-300"}
+        ["validate", "--elements", "20", "--modes", "3", "--spin", "0:100:2"] => [EI];
+    #[ignore = "fails on main before the hostile-input fixes"]
+    mass_1e200_campbell: {"beam.mass_per_length_kg_m": "1e200"}
+        ["campbell", "--spin", "0:1000:3", "--modes", "4"] => [M];
+    #[ignore = "fails on main before the hostile-input fixes"]
+    mass_1e200_fe_truncation: {"beam.mass_per_length_kg_m": "1e200"}
+        ["fe", "truncation", "--no-response"] => [M];
+    #[ignore = "fails on main before the hostile-input fixes"]
+    mass_1e300_tiny_spin: {"beam.mass_per_length_kg_m": "1e300"}
+        ["campbell", "--spin", "1e-10", "--modes", "4"] => [M];
+    #[ignore = "fails on main before the hostile-input fixes"]
+    polar_1e150_campbell: {"beam.polar_inertia_per_length_kg_m": "1e150"}
+        ["campbell", "--spin", "0:1000:3", "--modes", "4"] => [IP];
+    #[ignore = "fails on main before the hostile-input fixes"]
+    polar_1e150_fe_simulate: {"beam.polar_inertia_per_length_kg_m": "1e150"}
+        ["fe", "simulate"] => [IP];
+    #[ignore = "fails on main before the hostile-input fixes"]
+    zero_rotor_modes: {"rotor.mass_kg": "0", "rotor.spin_inertia_kg_m2": "0",
+        "rotor.transverse_inertia_kg_m2": "0"}
+        ["modes", "--spin", "100", "--modes", "3"] => [];
+    #[ignore = "fails on main before the hostile-input fixes"]
+    zero_rotor_fe_modes: {"rotor.mass_kg": "0", "rotor.spin_inertia_kg_m2": "0",
+        "rotor.transverse_inertia_kg_m2": "0"}
+        ["fe", "modes"] => [];
+    #[ignore = "fails on main before the hostile-input fixes"]
+    zero_rotor_fe_simulate: {"rotor.mass_kg": "0", "rotor.spin_inertia_kg_m2": "0",
+        "rotor.transverse_inertia_kg_m2": "0"}
+        ["fe", "simulate"] => [];
+    #[ignore = "fails on main before the hostile-input fixes"]
+    zero_rotor_fe_truncation: {"rotor.mass_kg": "0", "rotor.spin_inertia_kg_m2": "0",
+        "rotor.transverse_inertia_kg_m2": "0"}
+        ["fe", "truncation", "--no-response"] => [];
+    zero_rotor_campbell: {"rotor.mass_kg": "0", "rotor.spin_inertia_kg_m2": "0",
+        "rotor.transverse_inertia_kg_m2": "0"}
+        ["campbell", "--spin", "0:1000:3", "--modes", "4"] => [];
+    #[ignore = "fails on main before the hostile-input fixes"]
+    literal_1e309: {"beam.length_m": "1e309"} ["campbell", "--spin", "0", "--modes", "2"] => [L];
+    #[ignore = "fails on main before the hostile-input fixes"]
+    literal_nan: {"beam.gj_n_m2": "NaN"} ["campbell", "--spin", "0", "--modes", "2"] => [GJ];
+    #[ignore = "fails on main before the hostile-input fixes"]
+    literal_infinity: {"rotor.mass_kg": "Infinity"}
+        ["campbell", "--spin", "0", "--modes", "2"] => ["rotor.mass_kg"];
+}
+
+// Extreme spins and huge requests on the thesis model.
+cli_cases! {
+    #[ignore = "fails on main before the hostile-input fixes"]
+    spin_subnormal_1e_320: ["campbell", "--spin", "1e-320", "--modes", "4"] => ["--spin", "spin"];
+    #[ignore = "fails on main before the hostile-input fixes"]
+    spin_subnormal_1e_318: ["campbell", "--spin", "1e-318", "--modes", "4"] => ["--spin", "spin"];
+    spin_smallest_subnormal: ["campbell", "--spin", "5e-324", "--modes", "2"] => ["--spin", "spin"];
+    #[ignore = "fails on main before the hostile-input fixes"]
+    spin_largest_finite_modes: ["modes", "--spin", "1.7976931348623157e308", "--modes", "3"]
+        => ["--spin", "spin"];
+    #[ignore = "fails on main before the hostile-input fixes"]
+    spin_1e20_modes: ["modes", "--spin", "1e20", "--modes", "3"] => ["--spin", "spin"];
+    spin_range_full_double: ["campbell", "--spin=-1e308:1e308:3", "--modes", "3"]
+        => ["--spin", "spin"];
+    #[ignore = "fails on main before the hostile-input fixes"]
+    spin_count_u64_max: ["campbell", "--spin", "0:1000:18446744073709551615", "--modes", "3"]
+        => ["--spin"];
+    #[ignore = "fails on main before the hostile-input fixes"]
+    spin_count_1e11: ["campbell", "--spin", "0:1000:100000000000", "--modes", "3"] => ["--spin"];
+    #[ignore = "fails on main before the hostile-input fixes"]
+    modes_points_times_modes: ["modes", "--spin", "100", "--points", "1000000", "--modes", "1000"]
+        => ["--points", "--modes"];
+    #[ignore = "fails on main before the hostile-input fixes"]
+    modes_10000: ["modes", "--spin", "100", "--modes", "10000"] => ["--modes"];
+    #[ignore = "fails on main before the hostile-input fixes"]
+    fe_simulate_steps: ["fe", "simulate", "--dt", "1e-5", "--t-end", "1000"] => ["--dt", "--t-end"];
+    #[ignore = "fails on main before the hostile-input fixes"]
+    fe_simulate_t_end_1e6: ["fe", "simulate", "--t-end", "1e6"] => ["--dt", "--t-end"];
+    #[ignore = "fails on main before the hostile-input fixes"]
+    fe_modes_2000_bodies: ["fe", "modes", "--bodies", "2000"] => ["--bodies"];
+    #[ignore = "fails on main before the hostile-input fixes"]
+    fe_modes_4096_elements: ["fe", "modes", "--elements", "4096"] => ["--elements"];
+    #[ignore = "fails on main before the hostile-input fixes"]
+    hybrid_fe_elements_2000: ["hybrid", "--torque-profile", "pulse", "--fe-elements", "2000"]
+        => ["--fe-elements"];
+    #[ignore = "fails on main before the hostile-input fixes"]
+    outofplane_samples_times_modes: ["outofplane", "--profile", "step", "--samples", "1000000",
+        "--modes", "5000"] => ["--samples", "--modes"];
+    #[ignore = "fails on main before the hostile-input fixes"]
+    outofplane_ramp_duration_subnormal: ["outofplane", "--profile", "ramp", "--duration", "1e-320"]
+        => ["--duration"];
+    #[ignore = "fails on main before the hostile-input fixes"]
+    outofplane_ramp_full_double: ["outofplane", "--profile", "ramp", "--from=-1e308", "--to",
+        "1e308"] => ["--from", "--to"];
+    #[ignore = "fails on main before the hostile-input fixes"]
+    outofplane_step_overflow: ["outofplane", "--profile", "step", "--accel", "1e300", "--t-end",
+        "1e10"] => ["--accel", "--t-end"];
+    #[ignore = "fails on main before the hostile-input fixes"]
+    outofplane_t_end_1e300: ["outofplane", "--profile", "step", "--t-end", "1e300"] => ["--t-end"];
+    #[ignore = "fails on main before the hostile-input fixes"]
+    hybrid_torque_1e308: ["hybrid", "--torque-profile", "pulse", "--torque-n-m", "1e308"]
+        => ["--torque-n-m"];
+    #[ignore = "fails on main before the hostile-input fixes"]
+    hybrid_t_end_1e300: ["hybrid", "--torque-profile", "pulse", "--t-end-s", "1e300"]
+        => ["--t-end-s"];
+    #[ignore = "fails on main before the hostile-input fixes"]
+    negative_spin_fe_campbell: ["fe", "campbell", "--spin", "-5", "--modes", "3"] => [];
+    #[ignore = "fails on main before the hostile-input fixes"]
+    negative_spin_validate: ["validate", "--elements", "20", "--modes", "3", "--spin", "-1000"]
+        => [];
+    negative_spin_campbell: ["campbell", "--spin", "-5", "--modes", "3"] => [];
+    #[ignore = "fails on main before the hostile-input fixes"]
+    negative_modes_named: ["campbell", "--spin", "5", "--modes", "-3"] => ["--modes"];
+    fe_truncation_modes_beyond_model: ["fe", "truncation", "--no-response", "--modes", "1000"]
+        => ["--modes"];
+    figures_out_empty: ["figures", "--only", "fig5_3", "--out", ""] => ["--out"];
+}
+
+fn profile_case(name: &str, csv: &str) {
+    let path = file(name, csv);
+    holds(
+        &strings(&["outofplane", "--profile", &path, "--t-end", "1"]),
+        &["--profile"],
+    );
+}
+
+#[test]
+fn outofplane_profile_first_row_nan() {
+    profile_case("nan.csv", "t_s,spin_rad_s\nnan,0\n1,10\n");
+}
+
+#[test]
+#[ignore = "fails on main before the hostile-input fixes"]
+fn outofplane_profile_first_row_inf() {
+    profile_case("inf.csv", "t_s,spin_rad_s\n0,inf\n1,10\n");
+}
+
+#[test]
+#[ignore = "fails on main before the hostile-input fixes"]
+fn outofplane_profile_slope_overflow() {
+    profile_case("slope.csv", "t_s,spin_rad_s\n0,-1e308\n1e-300,1e308\n1,0\n");
+}
+
+#[test]
+#[ignore = "fails on main before the hostile-input fixes"]
+fn hybrid_tiny_appendage() {
+    let path = file(
+        "tiny_appendage.json",
+        r#"{"hub": {"mass_kg": 100.0, "inertia_kg_m2": 50.0, "attachment_radius_m": 1.0},
+            "appendage": {"length_m": 1e-80, "mass_per_length_kg_m": 15.0, "ei_n_m2": 11820.0}}"#,
+    );
+    holds(
+        &strings(&["hybrid", "--torque-profile", "pulse", "--config", &path]),
+        &["appendage.length_m"],
+    );
+}
+
+fn body_case(name: &str, json: &str) {
+    let path = file(name, json);
+    holds(
+        &strings(&["frames", "--body", &path]),
+        &["--body", "elements", "attached"],
+    );
+}
+
+#[test]
+fn frames_collinear_attached() {
+    body_case(
+        "collinear.json",
+        r#"{"elements":[{"x_m":0,"y_m":0,"mass_kg":1},{"x_m":1,"y_m":0,"mass_kg":1},
+            {"x_m":2,"y_m":0,"mass_kg":1},{"x_m":1,"y_m":1,"mass_kg":1}],"attached":[0,1,2],
+            "path":[{"displacements_m":[[0,0],[0,0],[0,0],[0,0]]},
+                    {"displacements_m":[[0,0.1],[0,0],[0,-0.1],[0.1,0]]}]}"#,
+    );
+}
+
+#[test]
+#[ignore = "fails on main before the hostile-input fixes"]
+fn frames_coincident_attached() {
+    body_case(
+        "coincident.json",
+        r#"{"elements":[{"x_m":0,"y_m":0,"mass_kg":1},{"x_m":0,"y_m":0,"mass_kg":1},
+            {"x_m":1,"y_m":1,"mass_kg":1}],"attached":[0,1],
+            "path":[{"displacements_m":[[0,0],[0,0],[0,0]]},
+                    {"displacements_m":[[0,0.1],[0,0],[0.1,0]]}]}"#,
+    );
+}
+
+#[test]
+fn frames_huge_masses() {
+    body_case(
+        "huge_masses.json",
+        r#"{"elements":[{"x_m":0,"y_m":0,"mass_kg":1e300},{"x_m":1,"y_m":0,"mass_kg":1e300},
+            {"x_m":1,"y_m":1,"mass_kg":1e300}],
+            "path":[{"displacements_m":[[0,0],[0,0],[0,0]]},
+                    {"displacements_m":[[0,0.1],[0,0],[0.1,0]]}]}"#,
+    );
+}
+
+const AGAINST_HEADER: &str = "spin_rad_s,mode,frequency_hz\n";
+
+#[test]
+#[ignore = "fails on main before the hostile-input fixes"]
+fn validate_against_large_file() {
+    let mut csv = String::from(AGAINST_HEADER);
+    for i in 0..1_000_000 {
+        csv.push_str(&format!("{},{},{}\n", (i % 1000) as f64, 1 + i % 3, 1.0));
+    }
+    let path = file("large.csv", &csv);
+    holds(&strings(&["validate", "--against", &path]), &["--against"]);
+}
+
+#[test]
+#[ignore = "fails on main before the hostile-input fixes"]
+fn validate_against_header_only_is_refused() {
+    let path = file("header_only.csv", AGAINST_HEADER);
+    let child = spawn(
+        &strings(&["validate", "--against", &path]),
+        Stdio::piped(),
+        Stdio::piped(),
+    );
+    let r = wait(child).expect("finishes");
+    assert_eq!(r.status.code(), Some(2), "{}", r.stderr);
+    assert!(r.stderr.contains("--against"), "{}", r.stderr);
+}
+
+#[test]
+#[ignore = "fails on main before the hostile-input fixes"]
+fn validate_against_comment_before_header() {
+    let path = file(
+        "comment.csv",
+        "# FE results\nspin_rad_s,mode,frequency_hz\n0,2,0.5\n",
+    );
+    holds(&strings(&["validate", "--against", &path]), &[]);
+}
+
+#[test]
+fn validate_against_line_numbers_count_from_the_first_line() {
+    // Line 1 is the header, line 2 good, line 3 bad.
+    let path = file(
+        "bad_line.csv",
+        "spin_rad_s,mode,frequency_hz\n0,2,0.5\n0,x,0.5\n",
+    );
+    let child = spawn(
+        &strings(&["validate", "--against", &path]),
+        Stdio::piped(),
+        Stdio::piped(),
+    );
+    let r = wait(child).expect("finishes");
+    assert_eq!(r.status.code(), Some(2), "{}", r.stderr);
+    assert!(r.stderr.contains("line 3"), "{}", r.stderr);
+}
+
+/// A run whose stdout is `/dev/full`: exit 1 with one line naming stdout.
+fn full_disk(args: &[&str]) {
+    let Ok(full) = std::fs::OpenOptions::new().write(true).open("/dev/full") else {
+        return; // no /dev/full on this system: nothing to test
+    };
+    let r = wait(spawn(&strings(args), Stdio::from(full), Stdio::piped())).expect("finishes");
+    let err = r.stderr.trim_end();
+    assert_eq!(r.status.code(), Some(1), "{args:?}: {err}");
+    assert_eq!(err.lines().count(), 1, "{args:?}: {err:?}");
+    assert!(err.contains("stdout"), "{args:?}: {err:?}");
+}
+
+#[test]
+#[ignore = "fails on main before the hostile-input fixes"]
+fn full_disk_campbell() {
+    full_disk(&["campbell", "--spin", "0:1000:3", "--modes", "3"]);
+}
+
+#[test]
+#[ignore = "fails on main before the hostile-input fixes"]
+fn full_disk_figures() {
+    let out = scratch().join("figures_full");
+    full_disk(&[
+        "figures",
+        "--only",
+        "fig5_3",
+        "--out",
+        out.to_str().unwrap(),
+    ]);
+}
+
+/// A run whose stdout pipe is closed before it writes: a quiet nonzero exit, no panic.
+fn closed_pipe(args: &[&str]) {
+    let mut child = spawn(&strings(args), Stdio::piped(), Stdio::piped());
+    drop(child.stdout.take());
+    let r = wait(child).expect("finishes");
+    let code = r.status.code();
+    assert!(
+        matches!(code, Some(c) if c != 0 && c != 101 && c != 134),
+        "{args:?}: exit {code:?}, stderr {:?}",
+        r.stderr
+    );
+    assert!(!r.stderr.contains("panicked"), "{}", r.stderr);
+}
+
+#[test]
+#[ignore = "fails on main before the hostile-input fixes"]
+fn closed_pipe_campbell() {
+    closed_pipe(&["campbell", "--spin", "0:1000:2000", "--modes", "5"]);
+}
+
+#[test]
+#[ignore = "fails on main before the hostile-input fixes"]
+fn closed_pipe_figures() {
+    let out = scratch().join("figures_pipe");
+    closed_pipe(&[
+        "figures",
+        "--only",
+        "fig5_3",
+        "--out",
+        out.to_str().unwrap(),
+    ]);
+}
+
+#[test]
+#[ignore = "fails on main before the hostile-input fixes"]
+fn unwritable_stderr_keeps_the_exit_status() {
+    let Ok(full) = std::fs::OpenOptions::new().write(true).open("/dev/full") else {
+        return;
+    };
+    let args = strings(&["campbell", "--spin", "5", "--modes", "0"]);
+    let r = wait(spawn(&args, Stdio::piped(), Stdio::from(full))).expect("finishes");
+    assert_eq!(r.status.code(), Some(2));
+}
+
+#[test]
+#[ignore = "fails on main before the hostile-input fixes"]
+fn zero_rotor_figures() {
+    let path = file(
+        "zero_rotor_figures.json",
+        &model_json(&[
+            ("rotor.mass_kg", "0"),
+            ("rotor.spin_inertia_kg_m2", "0"),
+            ("rotor.transverse_inertia_kg_m2", "0"),
+        ]),
+    );
+    let out = scratch().join("zero_rotor_figures");
+    let args = strings(&[
+        "figures",
+        "--only",
+        "fig5_3",
+        "--out",
+        out.to_str().unwrap(),
+        "--config",
+        &path,
+    ]);
+    let r = wait(spawn(&args, Stdio::piped(), Stdio::piped())).expect("finishes");
+    assert_eq!(r.status.code(), Some(0), "{}", r.stderr);
+}
+
+#[test]
+#[ignore = "fails on main before the hostile-input fixes"]
+fn model_literal_cases_name_the_field() {
+    // The model file's own field names (1e309 overflows f64: the reader must say where).
+    for (field, lit) in [
+        (L, "1e309"),
+        (M, "-1e309"),
+        (EI, "NaN"),
+        (GJ, "Infinity"),
+        (IP, "-Infinity"),
+    ] {
+        let args = with_model("literal", &[(field, lit)], &["model"]);
+        let r = wait(spawn(&args, Stdio::piped(), Stdio::piped())).expect("finishes");
+        assert_eq!(r.status.code(), Some(2), "{field}={lit}: {}", r.stderr);
+        assert!(r.stderr.contains(field), "{field}={lit}: {}", r.stderr);
+    }
+}
