@@ -203,55 +203,42 @@ const IT: &str = "rotor.transverse_inertia_kg_m2";
 
 // Extreme values the validator accepts: a finite answer or a refusal naming the field.
 model_cases! {
-    #[ignore = "fails on main before the hostile-input fixes"]
     transverse_inertia_1e155_campbell: {"rotor.transverse_inertia_kg_m2": "1e155"}
         ["campbell", "--spin", "0:1000:3", "--modes", "4"] => [IT];
-    #[ignore = "fails on main before the hostile-input fixes"]
     length_1e100_campbell: {"beam.length_m": "1e100"}
         ["campbell", "--spin", "0:1000:3", "--modes", "4"] => [L];
-    #[ignore = "fails on main before the hostile-input fixes"]
     length_1e50_campbell: {"beam.length_m": "1e50"}
         ["campbell", "--spin", "0", "--modes", "4"] => [L];
-    #[ignore = "fails on main before the hostile-input fixes"]
     length_1e300_campbell: {"beam.length_m": "1e300"}
         ["campbell", "--spin", "0", "--modes", "4"] => [L];
     #[ignore = "fails on main before the hostile-input fixes"]
     length_1e50_modes: {"beam.length_m": "1e50"}
         ["modes", "--spin", "0", "--modes", "3"] => [L];
-    #[ignore = "fails on main before the hostile-input fixes"]
     length_1e50_validate: {"beam.length_m": "1e50"}
         ["validate", "--elements", "20", "--modes", "3", "--spin", "0:100:2"] => [L];
-    #[ignore = "fails on main before the hostile-input fixes"]
     length_1e50_fe_simulate: {"beam.length_m": "1e50"}
         ["fe", "simulate"] => [L];
     #[ignore = "fails on main before the hostile-input fixes"]
     length_1e50_fe_truncation: {"beam.length_m": "1e50"}
         ["fe", "truncation", "--no-response"] => [L];
-    #[ignore = "fails on main before the hostile-input fixes"]
     gj_1e_150_campbell: {"beam.gj_n_m2": "1e-150"}
         ["campbell", "--spin", "0:1000:3", "--modes", "4"] => [GJ];
     #[ignore = "fails on main before the hostile-input fixes"]
     gj_1e_150_modes: {"beam.gj_n_m2": "1e-150"}
         ["modes", "--spin", "100", "--modes", "3"] => [GJ];
-    #[ignore = "fails on main before the hostile-input fixes"]
     ei_1e_300_campbell: {"beam.ei_in_plane_n_m2": "1e-300"}
         ["campbell", "--spin", "0:1000:3", "--modes", "4"] => [EI];
-    #[ignore = "fails on main before the hostile-input fixes"]
     ei_1e_300_validate: {"beam.ei_in_plane_n_m2": "1e-300"}
         ["validate", "--elements", "20", "--modes", "3", "--spin", "0:100:2"] => [EI];
-    #[ignore = "fails on main before the hostile-input fixes"]
     mass_1e200_campbell: {"beam.mass_per_length_kg_m": "1e200"}
         ["campbell", "--spin", "0:1000:3", "--modes", "4"] => [M];
     #[ignore = "fails on main before the hostile-input fixes"]
     mass_1e200_fe_truncation: {"beam.mass_per_length_kg_m": "1e200"}
         ["fe", "truncation", "--no-response"] => [M];
-    #[ignore = "fails on main before the hostile-input fixes"]
     mass_1e300_tiny_spin: {"beam.mass_per_length_kg_m": "1e300"}
         ["campbell", "--spin", "1e-10", "--modes", "4"] => [M];
-    #[ignore = "fails on main before the hostile-input fixes"]
     polar_1e150_campbell: {"beam.polar_inertia_per_length_kg_m": "1e150"}
         ["campbell", "--spin", "0:1000:3", "--modes", "4"] => [IP];
-    #[ignore = "fails on main before the hostile-input fixes"]
     polar_1e150_fe_simulate: {"beam.polar_inertia_per_length_kg_m": "1e150"}
         ["fe", "simulate"] => [IP];
     #[ignore = "fails on main before the hostile-input fixes"]
@@ -284,9 +271,7 @@ model_cases! {
 
 // Extreme spins and huge requests on the thesis model.
 cli_cases! {
-    #[ignore = "fails on main before the hostile-input fixes"]
     spin_subnormal_1e_320: ["campbell", "--spin", "1e-320", "--modes", "4"] => ["--spin", "spin"];
-    #[ignore = "fails on main before the hostile-input fixes"]
     spin_subnormal_1e_318: ["campbell", "--spin", "1e-318", "--modes", "4"] => ["--spin", "spin"];
     spin_smallest_subnormal: ["campbell", "--spin", "5e-324", "--modes", "2"] => ["--spin", "spin"];
     #[ignore = "fails on main before the hostile-input fixes"]

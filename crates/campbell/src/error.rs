@@ -46,4 +46,18 @@ pub enum CampbellError {
         /// Largest frequency tried [rad/s].
         omega_max_rad_s: f64,
     },
+    /// A natural frequency lies below the smallest frequency the search represents with
+    /// full precision (a nonzero spin so small that the nutation root is subnormal).
+    #[error(
+        "mode {index} at spin {spin_rad_s:e} rad/s lies below {bound_rad_s:e} rad/s, outside the \
+         normal f64 range: the spin magnitude is too small for this model (0 is exact)"
+    )]
+    FrequencyUnderflow {
+        /// Mode number, 1-based.
+        index: usize,
+        /// The spin rate [rad/s].
+        spin_rad_s: f64,
+        /// The smallest frequency searched [rad/s].
+        bound_rad_s: f64,
+    },
 }

@@ -24,6 +24,14 @@ use gyrobeam_pde::{Characteristic, Model, Sample, Whirl};
 use crate::zeroin::zeroin;
 use crate::CampbellError;
 
+/// The lowest frequency searched \[rad/s\]: a root below it is reported as
+/// [`CampbellError::FrequencyUnderflow`] (well above the subnormals, so that the geometric
+/// bisection and the polish keep full relative precision).
+pub const FLOOR_RAD_S: f64 = 4.0 * f64::MIN_POSITIVE;
+
+/// The highest frequency searched \[rad/s\].
+pub const CEILING_RAD_S: f64 = 1e300;
+
 /// Relative tolerance of the polished roots (beyond the $4\epsilon$ floor of [`zeroin`]).
 pub const ROOT_RTOL: f64 = 1e-15;
 
@@ -70,7 +78,7 @@ impl Spectrum {
         Ok(Spectrum {
             ch,
             model: *model,
-            zero_mode: model.rotor.spin_inertia_kg_m2 * spin_rad_s == 0.0,
+            zero_mode: ch.is_uncoupled(),
         })
     }
 
@@ -80,23 +88,33 @@ impl Spectrum {
     }
 
     /// A frequency below mode 1 ($N = 0$ there), or `None` when mode 1 is at 0 Hz.
-    fn floor_sample(&self, stats: &mut SearchStats) -> Option<Sample> {
+    fn floor_sample(&self, stats: &mut SearchStats) -> Result<Option<Sample>, CampbellError> {
         if self.zero_mode {
-            return None;
+            return Ok(None);
         }
         // Mode 1 lies below the rigid nutation frequency and below the first elastic one
         // (at huge spin it tends to the tip-constrained limit, not to the rigid estimate).
-        let mut w = 1e-3
-            * self
-                .model
-                .rigid_nutation_rad_s(self.ch.spin_rad_s())
-                .min(self.upper_guess(1));
+        let nutation = self.model.rigid_nutation_rad_s(self.ch.spin_rad_s());
+        let elastic = self.upper_guess(1);
+        let start = if nutation.is_finite() && nutation > 0.0 {
+            nutation.min(elastic)
+        } else {
+            elastic
+        };
+        let mut w = (1e-3 * start).max(FLOOR_RAD_S);
         loop {
             let s = self.eval(w, stats);
-            if s.count == 0 || w < 1e-300 {
-                return Some(s);
+            if s.count == 0 {
+                return Ok(Some(s));
             }
-            w *= 1e-3;
+            if w <= FLOOR_RAD_S {
+                return Err(CampbellError::FrequencyUnderflow {
+                    index: 1,
+                    spin_rad_s: self.ch.spin_rad_s(),
+                    bound_rad_s: FLOOR_RAD_S,
+                });
+            }
+            w = (w * 1e-3).max(FLOOR_RAD_S);
         }
     }
 
@@ -105,16 +123,13 @@ impl Spectrum {
         self.ch.evaluate(w)
     }
 
-    /// A crude upper estimate of the $n$-th frequency, from the uncoupled bare beam and shaft.
+    /// A crude upper estimate of the $n$-th frequency, from the uncoupled bare beam and shaft
+    /// (formed from the wavenumbers, so representable for every accepted model).
     fn upper_guess(&self, n: usize) -> f64 {
-        let b = &self.model.beam;
-        let l = b.length_m;
-        let c_b = (b.ei_in_plane_n_m2 / b.mass_per_length_kg_m).sqrt();
-        let c_t = (b.gj_n_m2 / b.polar_inertia_per_length_kg_m).sqrt();
-        let k = n as f64 + 1.0;
-        let wb = (k * std::f64::consts::PI / l).powi(2) * c_b;
-        let wt = k * std::f64::consts::PI / l * c_t;
-        wb.min(wt).max(1e-12)
+        let k = (n as f64 + 1.0) * std::f64::consts::PI;
+        let wb = self.ch.bending_omega_rad_s(k);
+        let wt = self.ch.torsion_omega_rad_s(k);
+        wb.min(wt).max(FLOOR_RAD_S)
     }
 
     /// The first `n` natural frequencies in ascending order (mode 1 first).
@@ -135,7 +150,7 @@ impl Spectrum {
         let mut hi = self.eval(hi_w, stats);
         while hi.count < n {
             hi_w *= 2.0;
-            if !hi_w.is_finite() || hi_w > 1e200 {
+            if !hi_w.is_finite() || hi_w > CEILING_RAD_S {
                 return Err(CampbellError::TooFewRoots {
                     requested: n,
                     found: hi.count,
@@ -145,7 +160,8 @@ impl Spectrum {
             hi = self.eval(hi_w, stats);
         }
         let mut out = vec![f64::NAN; n];
-        self.isolate_from_floor(hi, 1, n, &mut out, stats);
+        self.isolate_from_floor(hi, 1, n, &mut out, stats)?;
+        self.all_found(&out, 1)?;
         Ok(self.finish(&out))
     }
 
@@ -162,7 +178,8 @@ impl Spectrum {
         let n = hi.count;
         let mut out = vec![f64::NAN; n];
         if n > 0 {
-            self.isolate_from_floor(hi, 1, n, &mut out, &mut stats);
+            self.isolate_from_floor(hi, 1, n, &mut out, &mut stats)?;
+            self.all_found(&out, 1)?;
         }
         Ok(self.finish(&out))
     }
@@ -218,7 +235,7 @@ impl Spectrum {
             let mut hi = self.eval(hi_w, stats);
             while hi.count < kmax {
                 hi_w *= 2.0;
-                if !hi_w.is_finite() || hi_w > 1e200 {
+                if !hi_w.is_finite() || hi_w > CEILING_RAD_S {
                     return Err(CampbellError::TooFewRoots {
                         requested: kmax,
                         found: hi.count,
@@ -229,12 +246,25 @@ impl Spectrum {
             }
             let mut all = vec![f64::NAN; kmax];
             let kmin = pending[0];
-            self.isolate_from_floor(hi, kmin, kmax, &mut all, stats);
+            self.isolate_from_floor(hi, kmin, kmax, &mut all, stats)?;
+            self.all_found(&all[kmin - 1..], kmin)?;
             for k in pending {
                 out[k - 1] = all[k - 1];
             }
         }
         Ok(self.finish(&out))
+    }
+
+    /// Every entry of `out` (mode `first` onwards) was filled.
+    fn all_found(&self, out: &[f64], first: usize) -> Result<(), CampbellError> {
+        match out.iter().position(|w| !w.is_finite()) {
+            None => Ok(()),
+            Some(i) => Err(CampbellError::TooFewRoots {
+                requested: first + out.len() - 1,
+                found: first + i - 1,
+                omega_max_rad_s: CEILING_RAD_S,
+            }),
+        }
     }
 
     fn isolate_from_floor(
@@ -244,26 +274,36 @@ impl Spectrum {
         kmax: usize,
         out: &mut [f64],
         stats: &mut SearchStats,
-    ) {
-        match self.floor_sample(stats) {
+    ) -> Result<(), CampbellError> {
+        match self.floor_sample(stats)? {
             Some(lo) => self.isolate(lo, hi, kmin, kmax, out, stats),
             None => {
                 // Mode 1 at exactly 0 Hz; N(0+) = 1.
                 out[0] = 0.0;
-                let mut w = hi.omega_rad_s * 1e-12;
+                let mut w = (hi.omega_rad_s * 1e-12).max(FLOOR_RAD_S);
                 let lo = loop {
                     let s = self.eval(w, stats);
-                    if s.count <= 1 || w < 1e-300 {
+                    if s.count <= 1 {
                         break s;
                     }
-                    w *= 1e-6;
+                    if w <= FLOOR_RAD_S {
+                        return Err(CampbellError::FrequencyUnderflow {
+                            index: 2,
+                            spin_rad_s: self.ch.spin_rad_s(),
+                            bound_rad_s: FLOOR_RAD_S,
+                        });
+                    }
+                    w = (w * 1e-6).max(FLOOR_RAD_S);
                 };
                 self.isolate(lo, hi, kmin.max(2), kmax, out, stats);
             }
         }
+        Ok(())
     }
 
-    /// Recursive bisection on the count; fills `out[k-1]` for `kmin <= k <= kmax`.
+    /// Bisection on the count, with an explicit stack (its depth is bounded by the number
+    /// of bisection levels, about 64 plus the decades spanned); fills `out[k-1]` for
+    /// `kmin <= k <= kmax`.
     fn isolate(
         &self,
         lo: Sample,
@@ -273,42 +313,47 @@ impl Spectrum {
         out: &mut [f64],
         stats: &mut SearchStats,
     ) {
-        // Roots in [lo, hi) have indices lo.count+1 ..= hi.count.
-        let first = lo.count + 1;
-        let last = hi.count;
-        if last < first || last < kmin || first > kmax {
-            return;
-        }
-        let (a, b) = (lo.omega_rad_s, hi.omega_rad_s);
-        if a >= b {
-            debug_assert!(a < b, "isolate needs lo < hi: {a} {b}");
-            return;
-        }
-        // Polish only brackets within a factor 4: Brent's bisection steps are arithmetic,
-        // so a bracket spanning decades (the nutation root at tiny spin) is first narrowed
-        // geometrically by the count.
-        if last == first && b <= 4.0 * a {
-            if let Some(x) = self.polish(lo, hi, stats) {
-                out[first - 1] = x;
-                return;
+        // Depth-first, lower half first, so the stack holds one pending bracket per level.
+        let mut stack = vec![(lo, hi)];
+        while let Some((lo, hi)) = stack.pop() {
+            // Roots in [lo, hi) have indices lo.count+1 ..= hi.count.
+            let first = lo.count.saturating_add(1);
+            let last = hi.count;
+            if last < first || last < kmin || first > kmax {
+                continue;
             }
-        }
-        if b - a <= 8.0 * f64::EPSILON * b {
-            let mid = 0.5 * (a + b);
-            for k in first.max(kmin)..=last.min(kmax) {
-                out[k - 1] = mid;
+            let (a, b) = (lo.omega_rad_s, hi.omega_rad_s);
+            if !(a < b) {
+                continue;
             }
-            return;
+            // Polish only brackets within a factor 4: Brent's bisection steps are
+            // arithmetic, so a bracket spanning decades (the nutation root at tiny spin) is
+            // first narrowed geometrically by the count.
+            if last == first && b <= 4.0 * a {
+                if let Some(x) = self.polish(lo, hi, stats) {
+                    out[first - 1] = x;
+                    continue;
+                }
+            }
+            // Geometric mean as sqrt(a) sqrt(b): a * b underflows for tiny nutation roots.
+            let mid = if b > 2.0 * a {
+                a.sqrt() * b.sqrt()
+            } else {
+                0.5 * (a + b)
+            };
+            // A bracket of 8 ulps, or one with no representable interior point, holds a
+            // multiple root (a crossing).
+            if b - a <= 8.0 * f64::EPSILON * b || !(a < mid && mid < b) {
+                let mid = 0.5 * a + 0.5 * b;
+                for k in first.max(kmin)..=last.min(kmax) {
+                    out[k - 1] = mid;
+                }
+                continue;
+            }
+            let m = self.eval(mid, stats);
+            stack.push((m, hi));
+            stack.push((lo, m));
         }
-        // Geometric mean as sqrt(a) sqrt(b): a * b underflows for tiny nutation roots.
-        let mid = if b > 2.0 * a {
-            a.sqrt() * b.sqrt()
-        } else {
-            0.5 * (a + b)
-        };
-        let m = self.eval(mid, stats);
-        self.isolate(lo, m, kmin, kmax, out, stats);
-        self.isolate(m, hi, kmin, kmax, out, stats);
     }
 
     fn polish(&self, a: Sample, b: Sample, stats: &mut SearchStats) -> Option<f64> {
