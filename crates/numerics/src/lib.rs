@@ -1,0 +1,56 @@
+//! # gyrobeam-numerics: the numerical building blocks shared by the gyrobeam crates
+//!
+//! One algorithm per module, everything re-exported at the crate root:
+//!
+//! * roots: [`zeroin()`] (Brent's method with a *relative* bracket tolerance, for functions
+//!   whose magnitude spans hundreds of decades); [`isolate_root`] and [`first_roots`]
+//!   (root isolation certified by an exact root count, multiplicity reported);
+//!   [`bisect_sign`];
+//! * quadrature: [`gauss_legendre`] ($n$-point rule), [`composite_rule`],
+//!   [`integrate_gauss`], [`integrate_gauss_n`];
+//! * grids: [`linspace`];
+//! * time integration of $\dot y = Ay$: [`integrate_linear`] with
+//!   [`LinearIntegrator::Rk4`] or [`LinearIntegrator::ImplicitMidpoint`], [`step_matrix`];
+//!   the exact propagator [`expm`] (scaling and squaring with Padé), the integrators'
+//!   independent reference;
+//! * finite elements: the Hermite-cubic beam element ([`shape_functions`],
+//!   [`bending_stiffness`], [`consistent_mass`], [`derivative_gram`]) and its assembly
+//!   ([`assemble_line`], [`scatter_elements`]);
+//! * the whirl rule [`ellipse_sense`] (forward = counter-clockwise about $+\hat b_1$);
+//! * linear algebra: [`BandedHermitian`] and its $LDL^H$ factorisation [`BandedLdlh`],
+//!   whose negative pivots count negative eigenvalues (Sylvester's law of inertia).
+//!
+//! The physics crates use these: the thesis' FE chapter 6 (`gyrobeam-fe`), the
+//! out-of-plane section 5.3 (`gyrobeam-outofplane`), appendix D (`gyrobeam-hybrid`) and the
+//! closed form of chapter 5 (`gyrobeam-pde`, `gyrobeam-campbell`).
+#![warn(missing_docs)]
+#![deny(clippy::float_cmp)]
+// Index loops mirror the matrix formulas (band offsets, element maps).
+#![allow(clippy::needless_range_loop)]
+
+mod banded;
+mod error;
+mod expm;
+mod hermite;
+mod integrate;
+mod isolate;
+mod linspace;
+mod quadrature;
+mod whirl;
+mod zeroin;
+
+pub use banded::{BandedHermitian, BandedLdlh};
+pub use error::NumericsError;
+pub use expm::expm;
+pub use hermite::{
+    assemble_line, bending_stiffness, consistent_mass, derivative_gram, scatter_elements,
+    shape_functions, ElementMatrix,
+};
+pub use integrate::{integrate_linear, step_matrix, LinearIntegrator};
+pub use isolate::{
+    bisect_sign, first_roots, isolate_root, CountedRoot, IsolationParams, Polish,
+};
+pub use linspace::linspace;
+pub use quadrature::{composite_rule, gauss_legendre, integrate_gauss, integrate_gauss_n};
+pub use whirl::{ellipse_sense, EllipseSense};
+pub use zeroin::{zeroin, Bracketed};

@@ -1,0 +1,155 @@
+//! Brent's zeroin on a sign-change bracket, with a relative tolerance.
+//!
+//! The characteristic function's magnitude varies over hundreds of decades between the
+//! nutation root ($\sim10^{-6}$ rad/s at low spin) and high modes, so any test on $|f|$ or an
+//! absolute $|\Delta x|$ is meaningless: convergence here is declared only on the bracket
+//! width relative to the root, $|b - a| \le 2\epsilon|b| + r_{tol}|b|$. This is the classic
+//! Forsythe-Malcolm-Moler `zeroin` (Brent 1973, ch. 4). It takes the already-evaluated
+//! bracket ends, so a root polished after a bracketing search costs no extra evaluations
+//! for the ends.
+
+/// A root found by [`zeroin`].
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Bracketed {
+    /// The root estimate (the bracket end with the smaller |f|).
+    pub x: f64,
+    /// Final bracket, containing a sign change.
+    pub bracket: (f64, f64),
+    /// Function evaluations spent inside [`zeroin`] (the two end values are not counted).
+    pub evaluations: usize,
+    /// Whether the tolerance was met (false: `max_evaluations` ran out first).
+    pub converged: bool,
+}
+
+/// Finds a zero of `f` in $[a, b]$ given $f(a) = f_a$ and $f(b) = f_b$ of opposite sign (or
+/// zero). Stops when the bracket is narrower than $4\epsilon|x| + r_{tol}|x|$ or after
+/// `max_evaluations`. Returns `None` if the end values do not bracket a sign change.
+pub fn zeroin<F: FnMut(f64) -> f64>(
+    mut f: F,
+    a: f64,
+    fa: f64,
+    b: f64,
+    fb: f64,
+    rtol: f64,
+    max_evaluations: usize,
+) -> Option<Bracketed> {
+    if fa == 0.0 {
+        return Some(Bracketed {
+            x: a,
+            bracket: (a, a),
+            evaluations: 0,
+            converged: true,
+        });
+    }
+    if fb == 0.0 {
+        return Some(Bracketed {
+            x: b,
+            bracket: (b, b),
+            evaluations: 0,
+            converged: true,
+        });
+    }
+    if (fa > 0.0) == (fb > 0.0) || !fa.is_finite() || !fb.is_finite() {
+        return None;
+    }
+    let (mut a, mut fa, mut b, mut fb) = (a, fa, b, fb);
+    let (mut c, mut fc) = (a, fa);
+    let mut d = b - a;
+    let mut e = d;
+    let mut evaluations = 0;
+    loop {
+        if (fb > 0.0) == (fc > 0.0) {
+            c = a;
+            fc = fa;
+            d = b - a;
+            e = d;
+        }
+        if fc.abs() < fb.abs() {
+            a = b;
+            b = c;
+            c = a;
+            fa = fb;
+            fb = fc;
+            fc = fa;
+        }
+        let tol = 2.0 * f64::EPSILON * b.abs() + 0.5 * rtol * b.abs();
+        let m = 0.5 * (c - b);
+        let converged = m.abs() <= tol || fb == 0.0;
+        if converged || evaluations >= max_evaluations {
+            let (lo, hi) = if b < c { (b, c) } else { (c, b) };
+            return Some(Bracketed {
+                x: b,
+                bracket: (lo, hi),
+                evaluations,
+                converged,
+            });
+        }
+        if e.abs() < tol || fa.abs() <= fb.abs() {
+            d = m;
+            e = m;
+        } else {
+            let s = fb / fa;
+            let (mut p, mut q);
+            if a.to_bits() == c.to_bits() {
+                p = 2.0 * m * s;
+                q = 1.0 - s;
+            } else {
+                let qq = fa / fc;
+                let r = fb / fc;
+                p = s * (2.0 * m * qq * (qq - r) - (b - a) * (r - 1.0));
+                q = (qq - 1.0) * (r - 1.0) * (s - 1.0);
+            }
+            if p > 0.0 {
+                q = -q;
+            } else {
+                p = -p;
+            }
+            if 2.0 * p < 3.0 * m * q - (tol * q).abs() && p < (0.5 * e * q).abs() {
+                e = d;
+                d = p / q;
+            } else {
+                d = m;
+                e = m;
+            }
+        }
+        a = b;
+        fa = fb;
+        b += if d.abs() > tol { d } else { tol.copysign(m) };
+        fb = f(b);
+        evaluations += 1;
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn finds_tiny_root_of_tiny_function_to_relative_precision() {
+        // f(x) = 1e-300 (x - 3e-7): |f| is below any absolute tolerance everywhere.
+        let r = zeroin(
+            |x| 1e-300 * (x - 3e-7),
+            1e-7,
+            -2e-307,
+            1e-6,
+            7e-307,
+            1e-15,
+            200,
+        )
+        .unwrap();
+        assert!((r.x - 3e-7).abs() <= 1e-15 * 3e-7, "{r:?}");
+    }
+
+    #[test]
+    fn rejects_non_bracket() {
+        assert!(zeroin(|x| x * x + 1.0, -1.0, 2.0, 1.0, 2.0, 1e-15, 100).is_none());
+    }
+
+    #[test]
+    fn cubic_converges_superlinearly() {
+        let f = |x: f64| x * x * x - 2.0;
+        let r = zeroin(f, 1.0, f(1.0), 2.0, f(2.0), 1e-15, 100).unwrap();
+        assert!((r.x - 2f64.cbrt()).abs() < 4e-16 * 2.0);
+        assert!(r.evaluations < 15, "{r:?}");
+    }
+}
