@@ -65,7 +65,7 @@ mod tests {
         eprintln!(
             "roots 0.0.8 find_root_brent: {theirs:?} (error {:e}) after {} evaluations; \
              zeroin: {} (error {:e}) after {} + 2",
-            theirs.map(|t| (t - dottie).abs()).unwrap_or(f64::NAN),
+            theirs.as_ref().map(|t| (t - dottie).abs()).unwrap_or(f64::NAN),
             n_roots.get(),
             ours.x,
             (ours.x - dottie).abs(),
