@@ -40,8 +40,8 @@ mod tests {
     /// is documented, not asserted: in roots 0.0.8 `find_root_brent` re-evaluates f at a
     /// bracket end in every iteration (two evaluations per step) and, when
     /// `is_converged(a, b)` fires, returns `c`, the previous iterate, instead of the
-    /// bracketed estimate, so it returns a stale point about 1e-5 away. A fixed upstream
-    /// keeps this test green.
+    /// bracketed estimate: here it returns 0.7363 (2.8e-3 away) after 98 evaluations. The
+    /// comparison is printed, so a fixed upstream keeps this test green.
     #[test]
     fn zeroin_is_correct_where_roots_crate_brent_is_documented() {
         use std::cell::Cell;

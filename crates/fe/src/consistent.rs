@@ -1,5 +1,5 @@
 //! The consistent discretisation: $N$ Hermite-cubic elements with consistent mass for
-//! bending and for torsion, the rotor exactly at $z = L$ (issue point 7).
+//! bending and for torsion, the rotor exactly at $z = L$.
 //!
 //! Bending coordinates are $(u_1(z_i), u_1'(z_i))_{i=0..N}$, torsion coordinates
 //! $(\psi(z_i), \psi'(z_i))_{i=0..N}$ at the nodes $z_i = iL/N$. The element matrices are
@@ -11,6 +11,8 @@
 //! squared); the convergence study in [`crate::convergence`] measures the rates.
 
 use nalgebra::{DMatrix, DVector};
+
+use gyrobeam_numerics::assemble_line;
 
 use crate::element::{bending_stiffness, consistent_mass, derivative_gram};
 use crate::structure::{Discretisation, MatrixPair, StructuralModel};
@@ -28,17 +30,7 @@ pub fn consistent_model(
     let n = elements;
     let h = b.length_m / n as f64;
     let dofs = 2 * (n + 1);
-    let assemble = |ke: [[f64; 4]; 4]| {
-        let mut k = DMatrix::zeros(dofs, dofs);
-        for e in 0..n {
-            for i in 0..4 {
-                for j in 0..4 {
-                    k[(2 * e + i, 2 * e + j)] += ke[i][j];
-                }
-            }
-        }
-        k
-    };
+    let assemble = |ke: [[f64; 4]; 4]| assemble_line(n, &ke);
     let mut mb = assemble(consistent_mass(b.mass_per_length_kg_m, h));
     let kb = assemble(bending_stiffness(b.ei_in_plane_n_m2, h));
     let mut mt = assemble(consistent_mass(b.polar_inertia_per_length_kg_m, h));

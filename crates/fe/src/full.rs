@@ -1,7 +1,6 @@
-//! The spinning eigenproblem of the consistent model in physical coordinates
-//! (issue point 6, full model): a root count of the Hermitian
-//! $H(\omega) = K - \omega^2M + i\omega G$ by a banded $LDL^H$ factorisation, independent of
-//! the frozen modes.
+//! The spinning eigenproblem of the consistent model in physical coordinates: a root
+//! count of the Hermitian $H(\omega) = K - \omega^2M + i\omega G$ by a banded $LDL^H$
+//! factorisation (`gyrobeam_numerics::BandedLdlh`), independent of the frozen modes.
 //!
 //! # Rigid-body deflation without cancellation
 //!
@@ -22,12 +21,12 @@
 //!
 //! # Complex modes
 //!
-//! [`BandedGyroscopicModel::modes`] adds the complex mode of each certified root by inverse
+//! [`BandedGyroscopicModel::modes`] (module `mode`) adds the complex mode of each certified root by inverse
 //! iteration on the same deflated, banded $H(\omega)$ (solve by $LDL^H$ of $H_{ee}$ and the
 //! $3\times3$ Schur complement), so mode shapes and whirl of the full model no longer depend
 //! on the frozen modal basis.
 
-use gyrobeam_pde::Whirl;
+use gyrobeam_numerics::{scatter_elements, BandedHermitian, BandedLdlh};
 use nalgebra::{DMatrix, Matrix3, SymmetricEigen};
 use num_complex::Complex64;
 
@@ -35,56 +34,25 @@ use crate::element::{bending_stiffness, consistent_mass, derivative_gram};
 use crate::roots::bisect_roots;
 use crate::FeError;
 
+mod mode;
+
+pub use mode::FullSpinningMode;
+
 const BW: usize = 7;
 
 /// A factorisation of $H(\omega)$ in the coordinates $(p, \alpha)$ (module docs).
 struct Factored {
-    /// Unit lower band of $L$ (`l[i][d]` $= L_{i,i-d}$, `d >= 1`).
-    l: Vec<[Complex64; BW + 1]>,
-    /// $D$.
-    d: Vec<f64>,
+    /// $H_{ee} = LDL^H$.
+    ldl: BandedLdlh,
     /// $X = H_{ee}^{-1}H_{er}$.
     x: Vec<[Complex64; 3]>,
     /// $H_{er}$.
     her: Vec<[Complex64; 3]>,
     /// $S_{rr}$.
     s: [[Complex64; 3]; 3],
-    /// Negative entries of $D$.
-    neg: usize,
 }
 
 impl Factored {
-    /// $b \leftarrow H_{ee}^{-1}b$ for `C` right-hand sides: forward (unit lower), diagonal,
-    /// backward with $L^H$.
-    fn solve_ee<const C: usize>(&self, x: &mut [[Complex64; C]]) {
-        let ne = self.d.len();
-        let l = &self.l;
-        for i in 0..ne {
-            let j0 = i.saturating_sub(BW);
-            for j in j0..i {
-                let lij = l[i][i - j];
-                for c in 0..C {
-                    let v = x[j][c];
-                    x[i][c] -= lij * v;
-                }
-            }
-        }
-        for i in 0..ne {
-            for c in 0..C {
-                x[i][c] /= self.d[i];
-            }
-        }
-        for i in (0..ne).rev() {
-            for j in i + 1..(i + BW + 1).min(ne) {
-                let lji = l[j][j - i].conj();
-                for c in 0..C {
-                    let v = x[j][c];
-                    x[i][c] -= lji * v;
-                }
-            }
-        }
-    }
-
     /// Solves $H(p, \alpha) = (b_e, b_r)$ by the Schur complement; `None` if $S_{rr}$ is
     /// exactly singular.
     fn solve(
@@ -93,7 +61,7 @@ impl Factored {
         br: [Complex64; 3],
     ) -> Option<(Vec<Complex64>, [Complex64; 3])> {
         let mut y: Vec<[Complex64; 1]> = be.iter().map(|v| [*v]).collect();
-        self.solve_ee(&mut y);
+        self.ldl.solve_in_place(&mut y);
         let mut rhs = nalgebra::Vector3::from_column_slice(&br);
         for (i, yi) in y.iter().enumerate() {
             for a in 0..3 {
@@ -129,38 +97,6 @@ pub struct BandedGyroscopicModel {
     h_m: f64,
 }
 
-/// One complex mode of the full consistent model, in physical coordinates at the nodes:
-/// $u_1 = f(z)\cos\omega t$, $\psi = g(z)\sin\omega t$ as in `gyrobeam_pde`, scaled so that
-/// the largest of the node values $|f|$ \[m\] and $|g|$ \[rad\] is positive and the largest
-/// modulus of all coordinates is 1.
-#[derive(Debug, Clone, PartialEq, serde::Serialize)]
-pub struct FullSpinningMode {
-    /// Mode number, 1-based (1 = nutation branch).
-    pub index: usize,
-    /// Circular frequency [rad/s] (the certified root of [`BandedGyroscopicModel::count`]).
-    pub omega_rad_s: f64,
-    /// Frequency \[Hz\].
-    pub frequency_hz: f64,
-    /// Whirl: forward iff $f'(L)g(L) > 0$, the closed form's test.
-    pub whirl: Whirl,
-    /// Node positions \[m\].
-    pub z_m: Vec<f64>,
-    /// $f$ at the nodes \[m\].
-    pub bending_m: Vec<f64>,
-    /// $f'$ at the nodes \[rad\].
-    pub bending_slope_rad: Vec<f64>,
-    /// $g$ at the nodes \[rad\].
-    pub torsion_rad: Vec<f64>,
-    /// $g'$ at the nodes [rad/m].
-    pub torsion_slope_rad_m: Vec<f64>,
-    /// $\|H(\omega)q\| / (\max_i |H_{ii}|\,\|q\|)$, the relative residual of the vector.
-    pub residual: f64,
-    /// Largest $|\mathrm{Im}\,f|$, $|\mathrm{Re}\,g|$ left after the phase normalisation,
-    /// relative to the largest entry (zero in exact arithmetic: bending and torsion are in
-    /// quadrature).
-    pub quadrature_residue: f64,
-}
-
 impl BandedGyroscopicModel {
     /// Assembles `elements` Hermite elements of `model` (the matrices of
     /// [`crate::consistent`], interleaved).
@@ -188,38 +124,33 @@ impl BandedGyroscopicModel {
                 _ => [0.0, 0.0, 0.0],
             }
         };
-        let mut add = |kk: f64, mm: f64, p: usize, q: usize| {
+        let mut add_k = |p: usize, q: usize, v: f64| {
             if p >= 3 && q >= 3 && p >= q {
-                k[p - 3][p - q] += kk;
-                m[p - 3][p - q] += mm;
+                k[p - 3][p - q] += v;
+            }
+        };
+        let mut add_m = |p: usize, q: usize, v: f64| {
+            if p >= 3 && q >= 3 && p >= q {
+                m[p - 3][p - q] += v;
             }
             let rq = rigid(q);
             for c in 0..3 {
-                mr[p][c] += mm * rq[c];
+                mr[p][c] += v * rq[c];
             }
         };
-        let (kb, mb) = (
-            bending_stiffness(b.ei_in_plane_n_m2, h),
-            consistent_mass(b.mass_per_length_kg_m, h),
-        );
-        let (kt, mt) = (
-            derivative_gram(b.gj_n_m2, h),
-            consistent_mass(b.polar_inertia_per_length_kg_m, h),
-        );
-        for e in 0..n {
-            let bd = [4 * e, 4 * e + 1, 4 * e + 4, 4 * e + 5];
-            let td = [4 * e + 2, 4 * e + 3, 4 * e + 6, 4 * e + 7];
-            for i in 0..4 {
-                for j in 0..4 {
-                    add(kb[i][j], mb[i][j], bd[i], bd[j]);
-                    add(kt[i][j], mt[i][j], td[i], td[j]);
-                }
-            }
-        }
+        // Bending and torsion interleaved per node: (u_1, u_1', psi, psi').
+        let bending = |e: usize| [4 * e, 4 * e + 1, 4 * e + 4, 4 * e + 5];
+        let torsion = |e: usize| [4 * e + 2, 4 * e + 3, 4 * e + 6, 4 * e + 7];
+        scatter_elements(n, &bending_stiffness(b.ei_in_plane_n_m2, h), bending, &mut add_k);
+        scatter_elements(n, &derivative_gram(b.gj_n_m2, h), torsion, &mut add_k);
+        let mass = consistent_mass(b.mass_per_length_kg_m, h);
+        scatter_elements(n, &mass, bending, &mut add_m);
+        let polar = consistent_mass(b.polar_inertia_per_length_kg_m, h);
+        scatter_elements(n, &polar, torsion, &mut add_m);
         let (wn, tn, pn) = (4 * n, 4 * n + 1, 4 * n + 2);
-        add(0.0, r.mass_kg, wn, wn);
-        add(0.0, r.transverse_inertia_kg_m2, tn, tn);
-        add(0.0, r.transverse_inertia_kg_m2, pn, pn);
+        add_m(wn, wn, r.mass_kg);
+        add_m(tn, tn, r.transverse_inertia_kg_m2);
+        add_m(pn, pn, r.transverse_inertia_kg_m2);
         let mut m_rr = Matrix3::zeros();
         for (p, row) in mr.iter().enumerate() {
             let rp = rigid(p);
@@ -293,153 +224,6 @@ impl BandedGyroscopicModel {
         (re, rr)
     }
 
-    /// The complex mode at the natural frequency `omega_rad_s` (a root from
-    /// [`BandedGyroscopicModel::frequencies_rad_s`]), by inverse iteration on the Hermitian
-    /// $H(\omega)$: $z_{k+1} = H^{-1}z_k/\|\cdot\|$, three steps from a fixed start. At a root
-    /// certified to $4\epsilon$ relative $H$ is singular to rounding, so one step already
-    /// amplifies the null vector by $\sim 1/\epsilon$; the eigenvector error is
-    /// $O(\epsilon\|H\|/\text{gap})$ (Hermitian, so no non-normal growth). The solve reuses the
-    /// rigid-body deflation of the count (module docs).
-    pub fn mode_at(&self, index: usize, spin_rad_s: f64, omega_rad_s: f64) -> FullSpinningMode {
-        let ne = self.k.len();
-        let nodes = self.dofs() / 4;
-        let mut w = omega_rad_s;
-        let mut p: Vec<Complex64> = (0..ne)
-            .map(|i| Complex64::new((0.7 + 1.3 * i as f64).sin(), 0.0))
-            .collect();
-        let mut alpha = [
-            Complex64::new(0.3, 0.0),
-            Complex64::new(0.5, 0.0),
-            Complex64::new(0.7, 0.0),
-        ];
-        if w > 0.0 {
-            let mut f = self.factor(spin_rad_s, w);
-            for _ in 0..3 {
-                let next = match f.solve(&p, alpha) {
-                    Some(v) => v,
-                    None => {
-                        // Exactly singular S_rr: move off the root by a few ulps.
-                        w *= 1.0 + 8.0 * f64::EPSILON;
-                        f = self.factor(spin_rad_s, w);
-                        continue;
-                    }
-                };
-                let norm = next
-                    .0
-                    .iter()
-                    .chain(&next.1)
-                    .map(|v| v.norm_sqr())
-                    .sum::<f64>()
-                    .sqrt();
-                p = next.0.iter().map(|v| v / norm).collect();
-                alpha = [next.1[0] / norm, next.1[1] / norm, next.1[2] / norm];
-            }
-        } else {
-            // The 0 Hz mode at zero spin: the rigid rotation.
-            p.iter_mut().for_each(|v| *v = Complex64::new(0.0, 0.0));
-            alpha = [
-                Complex64::new(0.0, 0.0),
-                Complex64::new(1.0, 0.0),
-                Complex64::new(0.0, 0.0),
-            ];
-        }
-        let (re, rr) = self.apply(spin_rad_s, omega_rad_s, &p, alpha);
-        let scale = (0..ne)
-            .map(|i| (self.k[i][0] + w * w * self.m[i][0]).abs())
-            .fold(0.0, f64::max);
-        let zn = p
-            .iter()
-            .chain(&alpha)
-            .map(|v| v.norm_sqr())
-            .sum::<f64>()
-            .sqrt();
-        let rn = re
-            .iter()
-            .chain(&rr)
-            .map(|v| v.norm_sqr())
-            .sum::<f64>()
-            .sqrt();
-        // Physical coordinates q = E p + R alpha.
-        let q: Vec<Complex64> = (0..4 * nodes)
-            .map(|c| {
-                let r = self.rigid(c);
-                let rigid: Complex64 = (0..3).map(|a| alpha[a] * r[a]).sum();
-                if c >= 3 {
-                    p[c - 3] + rigid
-                } else {
-                    rigid
-                }
-            })
-            .collect();
-        // Phase and sign: the largest of the |f| and |g| node values real and positive
-        // (f = u_1 directly; psi = Re(c e^{iwt}) with c = -i g).
-        let jmax = (0..2 * nodes)
-            .map(|j| 4 * (j / 2) + 2 * (j % 2))
-            .max_by(|&a, &b| q[a].norm().total_cmp(&q[b].norm()))
-            .unwrap_or(0);
-        let c = q[jmax];
-        let unit = c.conj() / c.norm().max(f64::MIN_POSITIVE);
-        let mut phase = if jmax % 4 == 0 {
-            unit
-        } else {
-            Complex64::new(0.0, -1.0) * unit
-        };
-        let big = q.iter().map(|v| v.norm()).fold(0.0, f64::max);
-        phase /= big.max(f64::MIN_POSITIVE);
-        let q: Vec<Complex64> = q.iter().map(|v| v * phase).collect();
-        let (mut f, mut fp, mut g, mut gp) = (vec![], vec![], vec![], vec![]);
-        let mut residue = 0.0_f64;
-        for i in 0..nodes {
-            f.push(q[4 * i].re);
-            fp.push(q[4 * i + 1].re);
-            // psi = Re(c e^{iwt}) with c = -i g: g = Re(i c) = -Im(c).
-            g.push(-q[4 * i + 2].im);
-            gp.push(-q[4 * i + 3].im);
-            residue = residue
-                .max(q[4 * i].im.abs())
-                .max(q[4 * i + 1].im.abs())
-                .max(q[4 * i + 2].re.abs())
-                .max(q[4 * i + 3].re.abs());
-        }
-        let tip = nodes - 1;
-        let prod = fp[tip] * g[tip];
-        let sc = fp[tip].abs().max(g[tip].abs());
-        let whirl = if prod.abs() <= 1e-12 * sc * sc {
-            Whirl::None
-        } else if prod > 0.0 {
-            Whirl::Forward
-        } else {
-            Whirl::Backward
-        };
-        FullSpinningMode {
-            index,
-            omega_rad_s,
-            frequency_hz: omega_rad_s / std::f64::consts::TAU,
-            whirl,
-            z_m: (0..nodes).map(|i| i as f64 * self.h_m).collect(),
-            bending_m: f,
-            bending_slope_rad: fp,
-            torsion_rad: g,
-            torsion_slope_rad_m: gp,
-            residual: if zn > 0.0 && scale > 0.0 {
-                rn / (scale * zn)
-            } else {
-                0.0
-            },
-            quadrature_residue: residue,
-        }
-    }
-
-    /// The first `n` natural frequencies at `spin_rad_s` with their complex modes
-    /// ([`BandedGyroscopicModel::mode_at`]).
-    pub fn modes(&self, spin_rad_s: f64, n: usize) -> Result<Vec<FullSpinningMode>, FeError> {
-        let w = self.frequencies_rad_s(spin_rad_s, n)?;
-        Ok(w.iter()
-            .enumerate()
-            .map(|(k, &w)| self.mode_at(k + 1, spin_rad_s, w))
-            .collect())
-    }
-
     /// Number of physical coordinates ($4(N + 1)$).
     pub fn dofs(&self) -> usize {
         self.k.len() + 3
@@ -452,69 +236,31 @@ impl BandedGyroscopicModel {
         let w2 = w * w;
         let hs = self.spin_inertia * spin_rad_s;
         // Lower band of H_ee, complex.
-        let mut l: Vec<[Complex64; BW + 1]> = (0..ne)
-            .map(|i| {
-                let mut row = [Complex64::new(0.0, 0.0); BW + 1];
-                for d in 0..=BW {
-                    row[d] = Complex64::new(self.k[i][d] - w2 * self.m[i][d], 0.0);
-                }
-                row
-            })
-            .collect();
+        let mut hee = BandedHermitian::zeros(ne, BW);
+        for i in 0..ne {
+            for d in 0..=BW {
+                *hee.lower_mut(i, d) = Complex64::new(self.k[i][d] - w2 * self.m[i][d], 0.0);
+            }
+        }
         // G_ee: G[theta, psi] = hs, G[psi, theta] = -hs; psi = theta + 1, so the lower entry
         // H[psi][theta] = i w G[psi, theta] = -i w hs.
         debug_assert_eq!(self.psi_tip, self.theta_tip + 1);
-        l[self.psi_tip][1] += Complex64::new(0.0, -w * hs);
+        *hee.lower_mut(self.psi_tip, 1) += Complex64::new(0.0, -w * hs);
         let her = self.h_er(spin_rad_s, omega_rad_s);
-        // LDL^H in place: l[i][0] holds d_i (real), l[i][d] holds L_{i,i-d}.
-        let mut neg = 0;
-        let mut dvec = vec![0.0; ne];
-        for i in 0..ne {
-            let j0 = i.saturating_sub(BW);
-            // Row i: L_{i,j} for j < i, then d_i.
-            for j in j0..i {
-                let mut s = l[i][i - j];
-                let k0 = j0.max(j.saturating_sub(BW));
-                for kk in k0..j {
-                    s -= l[i][i - kk] * l[j][j - kk].conj() * dvec[kk];
-                }
-                l[i][i - j] = s / dvec[j];
-            }
-            let mut d = l[i][0].re;
-            for kk in j0..i {
-                d -= l[i][i - kk].norm_sqr() * dvec[kk];
-            }
-            if d == 0.0 {
-                d = f64::MIN_POSITIVE;
-            }
-            dvec[i] = d;
-            if d < 0.0 {
-                neg += 1;
-            }
-        }
-        let mut f = Factored {
-            l,
-            d: dvec,
-            x: Vec::new(),
-            her,
-            s: [[Complex64::new(0.0, 0.0); 3]; 3],
-            neg,
-        };
-        let mut x = f.her.clone();
-        f.solve_ee(&mut x);
+        let ldl = hee.factor();
+        let mut x = her.clone();
+        ldl.solve_in_place(&mut x);
         // S_rr = H_rr - H_er^H X.
         let mut s = self.h_rr(spin_rad_s, omega_rad_s);
         for i in 0..ne {
             for a in 0..3 {
-                let ha = f.her[i][a].conj();
+                let ha = her[i][a].conj();
                 for c in 0..3 {
                     s[a][c] -= ha * x[i][c];
                 }
             }
         }
-        f.x = x;
-        f.s = s;
-        f
+        Factored { ldl, x, her, s }
     }
 
     /// $H_{er} = -\omega^2E^TMR + i\omega E^TGR$; $GR$: rotation column $-h e_\psi$, twist
@@ -555,7 +301,7 @@ impl BandedGyroscopicModel {
     /// $\nu(H(\omega))$, the number of negative eigenvalues of the dynamic stiffness.
     pub fn negative_eigenvalues(&self, spin_rad_s: f64, omega_rad_s: f64) -> usize {
         let f = self.factor(spin_rad_s, omega_rad_s);
-        let (neg, s) = (f.neg, f.s);
+        let (neg, s) = (f.ldl.negative_pivots(), f.s);
         // Inertia of the Hermitian 3x3 via its real 6x6 form [[B, -C], [C, B]].
         let mut big = DMatrix::<f64>::zeros(6, 6);
         for a in 0..3 {

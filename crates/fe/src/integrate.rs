@@ -1,4 +1,6 @@
-//! Time integrators for $\dot y = Ay$ (issue point 3).
+//! Time integrators for $\dot y = Ay$ (the algorithms are `gyrobeam_numerics`'
+//! [`integrate_linear`](gyrobeam_numerics::integrate_linear); this module keeps the
+//! serialisable method name and the crate's error type).
 //!
 //! * [`Integrator::Rk4`]: the thesis' fixed-step classical fourth-order Runge-Kutta
 //!   (section 6.3). Conditionally stable: for an undamped mode of circular frequency
@@ -12,6 +14,8 @@
 
 use nalgebra::{DMatrix, DVector};
 
+use gyrobeam_numerics::{LinearIntegrator, NumericsError};
+
 use crate::FeError;
 
 /// Which integrator.
@@ -24,30 +28,45 @@ pub enum Integrator {
     ImplicitMidpoint,
 }
 
+impl From<Integrator> for LinearIntegrator {
+    fn from(m: Integrator) -> Self {
+        match m {
+            Integrator::Rk4 => LinearIntegrator::Rk4,
+            Integrator::ImplicitMidpoint => LinearIntegrator::ImplicitMidpoint,
+        }
+    }
+}
+
+/// The crate's error for a numerics error (same fields).
+pub(crate) fn from_numerics(e: NumericsError) -> FeError {
+    match e {
+        NumericsError::InvalidArgument {
+            name,
+            value,
+            requirement,
+        } => FeError::InvalidArgument {
+            name,
+            value,
+            requirement,
+        },
+        NumericsError::NoBracket { root, x_max } => FeError::NoBracket {
+            mode: root,
+            omega_max_rad_s: x_max,
+        },
+        NumericsError::Diverged { time_s, step_s } => FeError::Diverged { time_s, step_s },
+        _ => FeError::InvalidArgument {
+            name: "numerics",
+            value: f64::NAN,
+            requirement: "a well-posed numerical problem",
+        },
+    }
+}
+
 /// The propagator of one step: $y_{n+1} = P y_n$ (exact algebra of the method for a linear
 /// system; for RK4 $P = \sum_{k=0}^4 (\Delta tA)^k/k!$).
 pub fn step_matrix(a: &DMatrix<f64>, dt_s: f64, method: Integrator) -> DMatrix<f64> {
-    let n = a.nrows();
-    let id = DMatrix::<f64>::identity(n, n);
-    match method {
-        Integrator::Rk4 => {
-            let ha = a * dt_s;
-            let mut term = id.clone();
-            let mut p = id.clone();
-            for k in 1..=4 {
-                term = &term * &ha / k as f64;
-                p += &term;
-            }
-            p
-        }
-        Integrator::ImplicitMidpoint => {
-            let lhs = &id - a * (0.5 * dt_s);
-            let rhs = &id + a * (0.5 * dt_s);
-            lhs.lu()
-                .solve(&rhs)
-                .expect("I - dt A / 2 is nonsingular for dt > 0")
-        }
-    }
+    gyrobeam_numerics::step_matrix(a, dt_s, method.into())
+        .expect("I - dt A / 2 is nonsingular for dt > 0")
 }
 
 /// Integrates from `y0` over `steps` steps of `dt_s`, returning every state (`steps + 1`).
@@ -60,39 +79,7 @@ pub fn integrate(
     steps: usize,
     method: Integrator,
 ) -> Result<Vec<DVector<f64>>, FeError> {
-    if !(dt_s.is_finite() && dt_s > 0.0) {
-        return Err(FeError::InvalidArgument {
-            name: "dt",
-            value: dt_s,
-            requirement: "finite and > 0",
-        });
-    }
-    let mut out = Vec::with_capacity(steps + 1);
-    out.push(y0.clone());
-    let cayley = matches!(method, Integrator::ImplicitMidpoint)
-        .then(|| step_matrix(a, dt_s, Integrator::ImplicitMidpoint));
-    let scale = y0.amax().max(f64::MIN_POSITIVE);
-    for k in 0..steps {
-        let y = &out[k];
-        let next = match &cayley {
-            Some(p) => p * y,
-            None => {
-                let k1 = a * y;
-                let k2 = a * (y + &k1 * (0.5 * dt_s));
-                let k3 = a * (y + &k2 * (0.5 * dt_s));
-                let k4 = a * (y + &k3 * dt_s);
-                y + (k1 + k2 * 2.0 + k3 * 2.0 + k4) * (dt_s / 6.0)
-            }
-        };
-        if !next.iter().all(|v| v.is_finite()) || next.amax() > 1e12 * scale {
-            return Err(FeError::Diverged {
-                time_s: (k + 1) as f64 * dt_s,
-                step_s: dt_s,
-            });
-        }
-        out.push(next);
-    }
-    Ok(out)
+    gyrobeam_numerics::integrate_linear(a, y0, dt_s, steps, method.into()).map_err(from_numerics)
 }
 
 #[cfg(test)]

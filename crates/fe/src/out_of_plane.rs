@@ -2,7 +2,7 @@
 //! tip mass $M_R$ and tip rotary inertia $I_S$ (about the bending axis, which is the spin
 //! axis), loaded by the reaction moment $I_S\dot\Omega$ of a spin-rate change (thesis
 //! section 5.3, eqs. 5.26-5.27): the finite-element counterpart of
-//! `gyrobeam_outofplane`'s full model, for the cross-check asked in issue 5.
+//! `gyrobeam_outofplane`'s full model, for the cross-check of the two.
 //!
 //! $N$ Hermite-cubic elements ([`crate::element`], plane-agnostic) with consistent mass,
 //! coordinates $(u_2(z_i), u_2'(z_i))$; $M_R$ is added on $u_2(L)$, $I_S$ on $u_2'(L)$,
@@ -13,6 +13,8 @@
 //! rotation $u_2 = z - z_c$ about the centre of mass.
 
 use nalgebra::{DMatrix, DVector};
+
+use gyrobeam_numerics::assemble_line;
 
 use crate::element::{bending_stiffness, consistent_mass};
 use crate::integrate::{integrate, Integrator};
@@ -55,20 +57,8 @@ impl OutOfPlaneModel {
         let n = elements;
         let h = b.length_m / n as f64;
         let dofs = 2 * (n + 1);
-        let mut m = DMatrix::zeros(dofs, dofs);
-        let mut k = DMatrix::zeros(dofs, dofs);
-        let (me, ke) = (
-            consistent_mass(b.mass_per_length_kg_m, h),
-            bending_stiffness(b.ei_out_of_plane_n_m2, h),
-        );
-        for e in 0..n {
-            for i in 0..4 {
-                for j in 0..4 {
-                    m[(2 * e + i, 2 * e + j)] += me[i][j];
-                    k[(2 * e + i, 2 * e + j)] += ke[i][j];
-                }
-            }
-        }
+        let mut m = assemble_line(n, &consistent_mass(b.mass_per_length_kg_m, h));
+        let k = assemble_line(n, &bending_stiffness(b.ei_out_of_plane_n_m2, h));
         m[(2 * n, 2 * n)] += r.mass_kg;
         m[(2 * n + 1, 2 * n + 1)] += r.spin_inertia_kg_m2;
         let (mut t, mut rot) = (DVector::zeros(dofs), DVector::zeros(dofs));

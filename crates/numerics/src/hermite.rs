@@ -163,10 +163,10 @@ mod tests {
         let k = assemble_line(3, &ke);
         assert_eq!(k.nrows(), 8);
         // Interior node: sum of the (2,2) corner of one element and the (0,0) of the next.
-        assert_eq!(k[(2, 2)], ke[2][2] + ke[0][0]);
-        assert_eq!(k[(0, 0)], ke[0][0]);
-        assert_eq!(k[(7, 7)], ke[3][3]);
-        assert_eq!(k[(0, 4)], 0.0);
+        assert_eq!(k[(2, 2)].to_bits(), (ke[2][2] + ke[0][0]).to_bits());
+        assert_eq!(k[(0, 0)].to_bits(), ke[0][0].to_bits());
+        assert_eq!(k[(7, 7)].to_bits(), ke[3][3].to_bits());
+        assert_eq!(k[(0, 4)].to_bits(), 0f64.to_bits());
         // Rigid motions w = 1 and w = z cost no strain energy.
         let z: Vec<f64> = (0..8).map(|i| if i % 2 == 0 { 0.25 * i as f64 } else { 1.0 }).collect();
         let one: Vec<f64> = (0..8).map(|i| if i % 2 == 0 { 1.0 } else { 0.0 }).collect();

@@ -312,7 +312,7 @@ mod tests {
             assert!((x - want).abs() <= 4.0 * f64::EPSILON * want, "{r:?}");
         }
         let z = first_roots(|x: f64| 1 + c(x), 3, true).unwrap();
-        assert_eq!(z[0], 0.0);
+        assert_eq!(z[0].to_bits(), 0f64.to_bits());
         assert!((z[1] - 1.0).abs() < 1e-15 && (z[2] - 4.0).abs() < 1e-14);
         assert!(matches!(
             first_roots(|_| 0, 1, false),

@@ -138,6 +138,18 @@ impl Whirl {
     }
 }
 
+/// The whirl of a tip ellipse's sense (`gyrobeam_numerics::ellipse_sense`, the one whirl
+/// rule): counter-clockwise about $+\hat b_1$ is forward.
+impl From<gyrobeam_numerics::EllipseSense> for Whirl {
+    fn from(s: gyrobeam_numerics::EllipseSense) -> Self {
+        match s {
+            gyrobeam_numerics::EllipseSense::CounterClockwise => Whirl::Forward,
+            gyrobeam_numerics::EllipseSense::Clockwise => Whirl::Backward,
+            gyrobeam_numerics::EllipseSense::Degenerate => Whirl::None,
+        }
+    }
+}
+
 impl std::fmt::Display for Whirl {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
         f.write_str(self.as_str())
