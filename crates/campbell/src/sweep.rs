@@ -74,22 +74,12 @@ impl SpinSpec {
         }
     }
 
-    /// `count >= 1` evenly spaced values from `start` to `stop` inclusive.
+    /// `count >= 1` evenly spaced values from `start` to `stop` inclusive
+    /// (`gyrobeam_numerics::linspace`).
     pub fn linspace(start: f64, stop: f64, count: usize) -> Self {
-        let values = if count <= 1 {
-            vec![start]
-        } else {
-            (0..count)
-                .map(|i| {
-                    if i + 1 == count {
-                        stop
-                    } else {
-                        start + (stop - start) * i as f64 / (count - 1) as f64
-                    }
-                })
-                .collect()
-        };
-        SpinSpec { values }
+        SpinSpec {
+            values: gyrobeam_numerics::linspace(start, stop, count),
+        }
     }
 
     /// The spin rates [rad/s].

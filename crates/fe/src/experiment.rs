@@ -237,18 +237,8 @@ fn hermite_roots(t0: f64, dt: f64, p0: f64, d0: f64, p1: f64, d1: f64) -> Option
                 prev = cur;
                 continue;
             }
-            let (mut a, mut b) = (s0, s1);
-            let fa = prev;
-            for _ in 0..60 {
-                let m = 0.5 * (a + b);
-                let fm = eval(m);
-                if (fm > 0.0) == (fa > 0.0) && fm != 0.0 {
-                    a = m;
-                } else {
-                    b = m;
-                }
-            }
-            return Some(t0 + 0.5 * (a + b) * dt);
+            let s = gyrobeam_numerics::bisect_sign(&eval, s0, prev, s1, 60);
+            return Some(t0 + s * dt);
         }
         prev = cur;
     }

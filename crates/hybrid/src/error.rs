@@ -30,7 +30,7 @@ pub enum HybridError {
         /// Which matrix.
         which: &'static str,
     },
-    /// From the finite-element crate (time integration).
+    /// From the numerics crate (time integration).
     #[error(transparent)]
-    Fe(#[from] gyrobeam_fe::FeError),
+    Numerics(#[from] gyrobeam_numerics::NumericsError),
 }

@@ -2,7 +2,7 @@
 //! hub-centre coordinates, independently of the appendix' matrices.
 //!
 //! The appendage is cut into $N$ Hermite-cubic elements of length $h = l/N$
-//! ([`gyrobeam_fe::element`]), nodal coordinates $(w_k, w_k')$ at $r_k = kh$ relative to
+//! (`gyrobeam_numerics`' Hermite element), nodal coordinates $(w_k, w_k')$ at $r_k = kh$ relative to
 //! the hub frame, the root node clamped ($w_0 = w_0' = 0$). Two mass models:
 //!
 //! * [`MassModel::Lumped`]: the appendix' finite-element model (section V, after the
@@ -27,8 +27,9 @@
 use nalgebra::{DMatrix, DVector};
 use serde::Serialize;
 
-use gyrobeam_fe::element::{bending_stiffness, consistent_mass};
-use gyrobeam_fe::integrate::{integrate, Integrator};
+use gyrobeam_numerics::{
+    assemble_line, bending_stiffness, consistent_mass, integrate_linear, LinearIntegrator,
+};
 
 use crate::matrices::{generalized_frequencies_hz, HybridMatrices};
 use crate::modes::CantileverMode;
@@ -95,24 +96,18 @@ impl FeModel {
         let n = elements;
         let h = a.length_m / n as f64;
         let dofs = 2 * (n + 1);
-        let mut mb = DMatrix::zeros(dofs, dofs);
-        let mut kb = DMatrix::zeros(dofs, dofs);
-        let ke = bending_stiffness(a.ei_n_m2, h);
-        let me = consistent_mass(a.mass_per_length_kg_m, h);
-        for e in 0..n {
-            for i in 0..4 {
-                for j in 0..4 {
-                    kb[(2 * e + i, 2 * e + j)] += ke[i][j];
-                    if mass_model == MassModel::Consistent {
-                        mb[(2 * e + i, 2 * e + j)] += me[i][j];
-                    }
+        let kb = assemble_line(n, &bending_stiffness(a.ei_n_m2, h));
+        let mb = match mass_model {
+            MassModel::Consistent => assemble_line(n, &consistent_mass(a.mass_per_length_kg_m, h)),
+            MassModel::Lumped => {
+                let mut mb = DMatrix::zeros(dofs, dofs);
+                for e in 0..n {
+                    mb[(2 * e, 2 * e)] += 0.5 * a.mass_per_length_kg_m * h;
+                    mb[(2 * e + 2, 2 * e + 2)] += 0.5 * a.mass_per_length_kg_m * h;
                 }
+                mb
             }
-            if mass_model == MassModel::Lumped {
-                mb[(2 * e, 2 * e)] += 0.5 * a.mass_per_length_kg_m * h;
-                mb[(2 * e + 2, 2 * e + 2)] += 0.5 * a.mass_per_length_kg_m * h;
-            }
-        }
+        };
         Ok(FeModel {
             system: *system,
             elements: n,
@@ -245,7 +240,7 @@ impl FeModel {
     }
 
     /// Integrates the response to `torque` over `steps` steps of `dt_s` with the implicit
-    /// midpoint rule ([`gyrobeam_fe::integrate`]). The piecewise-constant torque is carried
+    /// midpoint rule (`gyrobeam_numerics::integrate_linear`). The piecewise-constant torque is carried
     /// as an extra constant state, so within each segment the integration is that of a
     /// homogeneous linear system; torque jumps are moved to the nearest step.
     pub fn integrate_response(
@@ -290,7 +285,7 @@ impl FeModel {
         for &b in &breaks {
             state[2 * n] = torque.torque_n_m(done as f64 * dt_s + 0.5 * dt_s);
             if b > done {
-                let ys = integrate(&a, &state, dt_s, b - done, Integrator::ImplicitMidpoint)?;
+                let ys = integrate_linear(&a, &state, dt_s, b - done, LinearIntegrator::ImplicitMidpoint)?;
                 for (i, y) in ys.iter().enumerate().skip(1) {
                     out.t_s.push((done + i) as f64 * dt_s);
                     out.hub_angle_rad.push(y[0]);

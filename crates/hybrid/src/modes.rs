@@ -11,6 +11,8 @@
 //! orthogonality); these are orthogonal in $\int m\phi_i\phi_j$ and $\int EI\phi_i''\phi_j''$,
 //! but *not* in the system's mass matrix $X_2 - X_1^TX_1/\mathcal M$, which couples them.
 
+use gyrobeam_numerics::{isolate_root, IsolationParams};
+use gyrobeam_pde::functions::clamped_free_count;
 use serde::Serialize;
 
 /// One cantilever mode on $[0, l]$.
@@ -27,28 +29,26 @@ pub struct CantileverMode {
 }
 
 /// The `n`-th root ($n \ge 1$) of $\cos x + 1/\cosh x = 0$ (the cantilever equation
-/// divided by $\cosh x$), bracketed in $[(n-1)\pi, n\pi]$ and bisected to full precision.
+/// divided by $\cosh x$), certified by the exact root count
+/// `gyrobeam_pde::functions::clamped_free_count` (one root in each
+/// $[(n-1)\pi, n\pi]$) and bisected to full precision on the sign.
 pub fn cantilever_root(n: usize) -> f64 {
     let f = |x: f64| x.cos() + 1.0 / x.cosh();
-    let (mut a, mut b) = (
+    let (a, b) = (
         (n as f64 - 1.0) * std::f64::consts::PI,
         n as f64 * std::f64::consts::PI,
     );
-    let mut fa = f(a);
-    for _ in 0..200 {
-        let m = 0.5 * (a + b);
-        if m <= a || m >= b {
-            break;
-        }
-        let fm = f(m);
-        if (fm > 0.0) == (fa > 0.0) {
-            a = m;
-            fa = fm;
-        } else {
-            b = m;
-        }
-    }
-    0.5 * (a + b)
+    isolate_root(
+        clamped_free_count,
+        Some(f),
+        n,
+        a,
+        b,
+        &IsolationParams::default(),
+    )
+    .map(|r| r.x)
+    // The count is exact on [(n-1) pi, n pi] for every n >= 1; n = 0 has no root.
+    .unwrap_or(f64::NAN)
 }
 
 impl CantileverMode {

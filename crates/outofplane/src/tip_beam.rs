@@ -7,15 +7,43 @@
 //! tip rows read $g''/\beta^2 - jx^3\,g'/\beta = 0$ and $g'''/\beta^3 + \mu x\,g = 0$.
 //! The shape is written in the overflow-free basis
 //! $\{\cos\beta z, \sin\beta z, e^{-\beta z}, e^{-\beta(L-z)}\}$, so every entry of the
-//! $4\times4$ boundary matrix is $O(1)$ at any mode number; its determinant is scanned for
-//! sign changes and each root refined by bisection, the shape taken from the SVD null
-//! vector. The eigenfunctions are orthogonal in the inner product that includes the
-//! boundary inertia,
+//! $4\times4$ boundary matrix is $O(1)$ at any mode number. Its roots are isolated by an
+//! exact root count ([`TipLoadedBeam::count`], below) and each refined by bisection on the
+//! sign of the determinant, the shape taken from the SVD null vector. The eigenfunctions
+//! are orthogonal in the inner product that includes the boundary inertia,
 //! $$\langle f, g\rangle = \int_0^L m f g\,dz + M_R f(L)g(L) + I_S f'(L)g'(L),$$
 //! (derived from the self-adjoint form of the problem; tested), and normalised to
 //! $\langle g_n, g_n\rangle = 1$ by quadrature. The two rigid-body modes, $1$ and
 //! $z - z_c$ ($z_c$ the centre of mass), are included.
+//!
+//! # Counting roots (Wittrick-Williams)
+//!
+//! Condense the beam onto its tip coordinates $q = (g(L), L g'(L))$: for a solution of
+//! $EIg'''' = \omega^2mg$ with the free end $g''(0) = g'''(0) = 0$,
+//! $g = A(\sin\beta z + \sinh\beta z) + B(\cos\beta z + \cosh\beta z)$, integration by parts
+//! gives $\int_0^L EIg''^2 - \omega^2\int_0^L mg^2 = EI\,(g''(L)g'(L) - g'''(L)g(L))$, so the
+//! tip forces conjugate to $q$ are $D(\omega)q = EI\,(-g'''(L),\ g''(L)/L)$. Eliminating
+//! $A, B$ (with $c, s, ch, sh$ of $x = \beta L$) gives, in units of $EI/L^3$,
+//! $$D = \frac{1}{1 + c\,ch}\begin{pmatrix} -x^3(s\,ch + c\,sh) & x^2 s\,sh \\
+//!   x^2 s\,sh & -x(s\,ch - c\,sh)\end{pmatrix}
+//!   \;\xrightarrow{x \to 0}\; -x^4\begin{pmatrix}1 & -\tfrac12\\ -\tfrac12 & \tfrac13\end{pmatrix},$$
+//! the limit being $-\omega^2$ times the rigid-body mass of the beam seen from the tip, as
+//! it must. The tip inertia adds $-\omega^2\operatorname{diag}(M_R, I_S/L^2)$, i.e.
+//! $-x^4\operatorname{diag}(\mu, j)$, and $H(\omega)q = 0$ is exactly the pair of tip
+//! conditions above. $H$ is the exact dynamic stiffness of the whole structure on $q$, its
+//! eigenvalues decrease with $\omega$, so by the Wittrick-Williams theorem (the argument of
+//! `gyrobeam_pde`'s characteristic function, here without torsion and spin) the number of
+//! natural frequencies below $\omega$, both rigid modes included, is
+//! $$N(\omega) = J_0(\omega) + s\{H(\omega)\},$$
+//! $J_0$ the number of frequencies of the beam with the tip clamped, the cantilever roots of
+//! $1 + c\,ch = 0$ below $x$ (`gyrobeam_pde::functions::clamped_free_count`), and
+//! $s\{H\}$ the number of negative eigenvalues of the $2\times2$ $H$. As $x \to 0^+$,
+//! $J_0 = 0$ and $H \approx -x^4\times$(a positive definite mass), so $N = 2$: the rigid
+//! modes. The entries are formed from the cancellation-free scaled combinations of
+//! `gyrobeam_pde::functions` (all divided by $x^4\cosh x$), bounded at every mode number.
 
+use gyrobeam_numerics::{isolate_root, IsolationParams};
+use gyrobeam_pde::functions::{clamped_free_count, ScaledBeamFunctions};
 use nalgebra::{Matrix4, SVD};
 use serde::Serialize;
 
@@ -139,6 +167,30 @@ impl TipLoadedBeam {
         self.boundary_matrix(x).determinant()
     }
 
+    /// $N(x)$: the number of natural frequencies with $\beta L < x$, the two rigid modes
+    /// included (module docs, Wittrick-Williams), for $x > 0$.
+    pub fn count(&self, x: f64) -> usize {
+        let f = ScaledBeamFunctions::new(x);
+        // H / (x^4 EI / L^3) times the pole factor (1 + c ch)/ch: no division by it.
+        let den = f.one_plus_cc;
+        let h11 = -f.sc_plus_cs_x - self.mu() * den;
+        let h12 = f.ss / (x * x);
+        let h22 = -f.sc_minus_cs_x3 - self.j() * den;
+        let det = h11 * h22 - h12 * h12;
+        let trace = h11 + h22;
+        // Negative and zero eigenvalues of the symmetric 2x2.
+        let (neg, zero) = if det < 0.0 {
+            (1, 0)
+        } else if det > 0.0 {
+            (if trace < 0.0 { 2 } else { 0 }, 0)
+        } else {
+            (usize::from(trace < 0.0), 1)
+        };
+        // Multiplying by den < 0 swapped negative and positive eigenvalues.
+        let s = if den >= 0.0 { neg } else { 2 - neg - zero };
+        clamped_free_count(x) + s
+    }
+
     /// Inner product $\langle f, g\rangle$ including the boundary inertia, by quadrature
     /// with `panels` panels.
     pub fn inner(&self, f: &Mode, g: &Mode, panels: usize) -> f64 {
@@ -178,45 +230,39 @@ impl TipLoadedBeam {
         // tests use as an independent reference).
         let n2 = self.inner(&out[1], &out[1], 4);
         out[1].coef[0] = 1.0 / n2.sqrt();
+        // Root k + 2 of the count (k = 1..elastic) in (X0, limit): the elastic roots lie
+        // above the cantilever's first root 1.875 (the limit of infinite tip inertia), so
+        // N(X0) = 2 at X0 = 0.01.
+        const X0: f64 = 0.01;
         let limit = (elastic as f64 + 2.0) * std::f64::consts::PI + 10.0;
-        let step = 0.01;
-        let mut x0 = step;
-        let mut f0 = self.characteristic(x0);
-        while out.len() < elastic + 2 {
-            let x1 = x0 + step;
-            if x1 > limit {
-                return Err(OutOfPlaneError::ModesNotFound {
-                    found: out.len() - 2,
-                    requested: elastic,
-                    limit,
-                });
-            }
-            let f1 = self.characteristic(x1);
-            if f0 == 0.0 || f0.signum() != f1.signum() {
-                let root = self.bisect(x0, x1, f0);
-                out.push(self.elastic_mode(root));
-            }
-            x0 = x1;
-            f0 = f1;
+        let found = self.count(limit).saturating_sub(2);
+        if found < elastic {
+            return Err(OutOfPlaneError::ModesNotFound {
+                found,
+                requested: elastic,
+                limit,
+            });
+        }
+        let params = IsolationParams::default();
+        let mut lo = X0;
+        for k in 1..=elastic {
+            let root = isolate_root(
+                |x| self.count(x),
+                Some(|x| self.characteristic(x)),
+                k + 2,
+                lo,
+                limit,
+                &params,
+            )
+            .map_err(|_| OutOfPlaneError::ModesNotFound {
+                found: k - 1,
+                requested: elastic,
+                limit,
+            })?;
+            lo = root.bracket.0;
+            out.push(self.elastic_mode(root.x));
         }
         Ok(out)
-    }
-
-    fn bisect(&self, mut a: f64, mut b: f64, mut fa: f64) -> f64 {
-        for _ in 0..200 {
-            let mid = 0.5 * (a + b);
-            if mid <= a || mid >= b {
-                break;
-            }
-            let fm = self.characteristic(mid);
-            if fm.signum() == fa.signum() && fm != 0.0 {
-                a = mid;
-                fa = fm;
-            } else {
-                b = mid;
-            }
-        }
-        0.5 * (a + b)
     }
 
     fn elastic_mode(&self, x: f64) -> Mode {

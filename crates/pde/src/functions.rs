@@ -114,6 +114,19 @@ fn series(x: f64, coefficient: impl Fn(u32) -> f64, k0: u32) -> f64 {
     sum
 }
 
+/// The number of roots of $1 + \cos x\cosh x = 0$ (the clamped-free beam) in $(0, x)$,
+/// $x \ge 0$: exactly one root lies in each $((j-1)\pi, j\pi)$ (at $x = j\pi$ the function
+/// has the sign $(-1)^j$ and at $0$ the value 2), so with $i = \lfloor x/\pi\rfloor$ the count
+/// is $i$, plus one if the sign at $x$ differs from $(-1)^i$. The sign is taken from the
+/// scaled $(1 + \cos x\cosh x)/\cosh x$, which cannot overflow.
+pub fn clamped_free_count(x: f64) -> usize {
+    let i = (x / std::f64::consts::PI).floor();
+    let parity = if i % 2.0 == 0.0 { 1.0 } else { -1.0 };
+    let d = sech(x) + x.cos();
+    // `as` saturates: no overflow at absurd arguments.
+    (i + f64::from(u8::from(d * parity < 0.0))) as usize
+}
+
 /// $\operatorname{sech} x$ without overflow.
 pub fn sech(x: f64) -> f64 {
     let e = (-x.abs()).exp();
