@@ -13,5 +13,6 @@ mod highprec;
 mod hybrid;
 mod model;
 mod modes;
+mod numerics;
 mod outofplane;
 mod spectrum;

@@ -60,12 +60,18 @@ mod tests {
         let ours = zeroin(g, 0.0, g(0.0), 1.0, g(1.0), 1e-15, 100).unwrap();
         assert!(ours.converged, "{ours:?}");
         assert!((ours.x - dottie).abs() <= 4e-16, "{ours:?}");
-        assert!(ours.bracket.0 <= dottie && dottie <= ours.bracket.1, "{ours:?}");
+        assert!(
+            ours.bracket.0 <= dottie && dottie <= ours.bracket.1,
+            "{ours:?}"
+        );
         assert!(ours.evaluations <= 15, "{ours:?}");
         eprintln!(
             "roots 0.0.8 find_root_brent: {theirs:?} (error {:e}) after {} evaluations; \
              zeroin: {} (error {:e}) after {} + 2",
-            theirs.as_ref().map(|t| (t - dottie).abs()).unwrap_or(f64::NAN),
+            theirs
+                .as_ref()
+                .map(|t| (t - dottie).abs())
+                .unwrap_or(f64::NAN),
             n_roots.get(),
             ours.x,
             (ours.x - dottie).abs(),

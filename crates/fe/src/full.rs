@@ -141,7 +141,12 @@ impl BandedGyroscopicModel {
         // Bending and torsion interleaved per node: (u_1, u_1', psi, psi').
         let bending = |e: usize| [4 * e, 4 * e + 1, 4 * e + 4, 4 * e + 5];
         let torsion = |e: usize| [4 * e + 2, 4 * e + 3, 4 * e + 6, 4 * e + 7];
-        scatter_elements(n, &bending_stiffness(b.ei_in_plane_n_m2, h), bending, &mut add_k);
+        scatter_elements(
+            n,
+            &bending_stiffness(b.ei_in_plane_n_m2, h),
+            bending,
+            &mut add_k,
+        );
         scatter_elements(n, &derivative_gram(b.gj_n_m2, h), torsion, &mut add_k);
         let mass = consistent_mass(b.mass_per_length_kg_m, h);
         scatter_elements(n, &mass, bending, &mut add_m);

@@ -285,7 +285,13 @@ impl FeModel {
         for &b in &breaks {
             state[2 * n] = torque.torque_n_m(done as f64 * dt_s + 0.5 * dt_s);
             if b > done {
-                let ys = integrate_linear(&a, &state, dt_s, b - done, LinearIntegrator::ImplicitMidpoint)?;
+                let ys = integrate_linear(
+                    &a,
+                    &state,
+                    dt_s,
+                    b - done,
+                    LinearIntegrator::ImplicitMidpoint,
+                )?;
                 for (i, y) in ys.iter().enumerate().skip(1) {
                     out.t_s.push((done + i) as f64 * dt_s);
                     out.hub_angle_rad.push(y[0]);

@@ -168,7 +168,9 @@ mod tests {
         assert_eq!(k[(7, 7)].to_bits(), ke[3][3].to_bits());
         assert_eq!(k[(0, 4)].to_bits(), 0f64.to_bits());
         // Rigid motions w = 1 and w = z cost no strain energy.
-        let z: Vec<f64> = (0..8).map(|i| if i % 2 == 0 { 0.25 * i as f64 } else { 1.0 }).collect();
+        let z: Vec<f64> = (0..8)
+            .map(|i| if i % 2 == 0 { 0.25 * i as f64 } else { 1.0 })
+            .collect();
         let one: Vec<f64> = (0..8).map(|i| if i % 2 == 0 { 1.0 } else { 0.0 }).collect();
         for v in [z, one] {
             let kv = &k * nalgebra::DVector::from_vec(v);

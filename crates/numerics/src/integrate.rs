@@ -70,13 +70,13 @@ pub fn integrate_linear(
     let mut out = Vec::with_capacity(steps + 1);
     out.push(y0.clone());
     let cayley = match method {
-        LinearIntegrator::ImplicitMidpoint => Some(
-            step_matrix(a, dt_s, method).ok_or(NumericsError::InvalidArgument {
+        LinearIntegrator::ImplicitMidpoint => Some(step_matrix(a, dt_s, method).ok_or(
+            NumericsError::InvalidArgument {
                 name: "dt",
                 value: dt_s,
                 requirement: "such that I - dt A / 2 is nonsingular",
-            })?,
-        ),
+            },
+        )?),
         LinearIntegrator::Rk4 => None,
     };
     let scale = y0.amax().max(f64::MIN_POSITIVE);
@@ -138,10 +138,16 @@ mod tests {
             (LinearIntegrator::Rk4, 4.0),
             (LinearIntegrator::ImplicitMidpoint, 2.0),
         ] {
-            let e: Vec<f64> = [50, 100, 200].iter().map(|&n| error(&a, method, n)).collect();
+            let e: Vec<f64> = [50, 100, 200]
+                .iter()
+                .map(|&n| error(&a, method, n))
+                .collect();
             for w in e.windows(2) {
                 let p = (w[0] / w[1]).log2();
-                assert!((p - order).abs() < 0.1, "{method:?}: order {p}, errors {e:?}");
+                assert!(
+                    (p - order).abs() < 0.1,
+                    "{method:?}: order {p}, errors {e:?}"
+                );
             }
         }
     }
@@ -165,9 +171,8 @@ mod tests {
     fn rk4_step_matrix_has_fifth_order_local_error() {
         // |P(h) - e^{hA}| = O(h^5): halving h divides it by 32.
         let a = gyroscopic();
-        let local = |h: f64| {
-            (step_matrix(&a, h, LinearIntegrator::Rk4).unwrap() - expm(&(&a * h))).norm()
-        };
+        let local =
+            |h: f64| (step_matrix(&a, h, LinearIntegrator::Rk4).unwrap() - expm(&(&a * h))).norm();
         let r = local(0.02) / local(0.01);
         assert!((r.log2() - 5.0).abs() < 0.1, "ratio {r}");
     }

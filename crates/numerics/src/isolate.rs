@@ -126,8 +126,7 @@ where
         if na + 1 == k && nb == k {
             if let Some(g) = f.as_mut() {
                 let (fa, fb) = (g(a), g(b));
-                if fa.is_finite() && fb.is_finite() && ((fa > 0.0) != (fb > 0.0) || fb == 0.0)
-                {
+                if fa.is_finite() && fb.is_finite() && ((fa > 0.0) != (fb > 0.0) || fb == 0.0) {
                     match params.polish {
                         Polish::Bisection => {
                             let x = bisect_sign(&mut *g, a, fa, b, usize::MAX);
@@ -138,7 +137,8 @@ where
                             });
                         }
                         Polish::Zeroin { rtol } => {
-                            if let Some(r) = zeroin(&mut *g, a, fa, b, fb, rtol, params.max_evaluations)
+                            if let Some(r) =
+                                zeroin(&mut *g, a, fa, b, fb, rtol, params.max_evaluations)
                             {
                                 return Ok(CountedRoot {
                                     x: r.x,

@@ -47,9 +47,7 @@ pub use hermite::{
     shape_functions, ElementMatrix,
 };
 pub use integrate::{integrate_linear, step_matrix, LinearIntegrator};
-pub use isolate::{
-    bisect_sign, first_roots, isolate_root, CountedRoot, IsolationParams, Polish,
-};
+pub use isolate::{bisect_sign, first_roots, isolate_root, CountedRoot, IsolationParams, Polish};
 pub use linspace::linspace;
 pub use quadrature::{composite_rule, gauss_legendre, integrate_gauss, integrate_gauss_n};
 pub use whirl::{ellipse_sense, EllipseSense};

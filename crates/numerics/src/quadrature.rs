@@ -136,8 +136,16 @@ mod tests {
         let (x, w) = gauss_legendre(8);
         for i in 0..8 {
             // gauss_legendre lists nodes descending, the table ascending.
-            assert!((x[7 - i] - X8[i]).abs() <= 2e-16, "node {i}: {}", x[7 - i] - X8[i]);
-            assert!((w[7 - i] - W8[i]).abs() <= 1e-15, "weight {i}: {}", w[7 - i] - W8[i]);
+            assert!(
+                (x[7 - i] - X8[i]).abs() <= 2e-16,
+                "node {i}: {}",
+                x[7 - i] - X8[i]
+            );
+            assert!(
+                (w[7 - i] - W8[i]).abs() <= 1e-15,
+                "weight {i}: {}",
+                w[7 - i] - W8[i]
+            );
         }
     }
 }
