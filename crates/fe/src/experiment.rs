@@ -11,47 +11,9 @@
 //! the Tisserand variables are the momentum-weighted means
 //! $\theta_2 = r_2^TMq/I_2$, $\theta_3 = r_3^TMq/I_3$ (the rigid-mode projections).
 //!
-//! # The initial $\dot\theta_2$ (thesis $-1.7337\times10^{-4}$ rad/s, ours $-4.96\times10^{-4}$)
-//!
-//! The Tisserand rate is the rigid-rotation projection, $\dot\theta_2 = r_2^TM\dot q/I_2$:
-//! the angular momentum of the sampled state over $I_2$. The continuum mode itself carries
-//! (almost) none: on the consistent model, rotor at $L$, the projection is $\sim 3\times10^{-8}$
-//! rad/s (test `consistent_full_set_keeps_the_closed_form_period`), and the exact continuum
-//! integral gives $3.3\times10^{-8}$. On the 15-body chain the closed-form velocities sampled
-//! at body centres $(i-1)\Delta z$ with the rotor's mass at 9.333 m (where the closed form has
-//! it at 10 m) do carry momentum, $-4.96\times10^{-4}$ rad/s; using the thesis' $I_2 = 1263.1$
-//! instead gives $-5.32\times10^{-4}$, so the inertia is not the cause. What the printed value
-//! is close to is an *unweighted mean of the body rotation rates*: the mean of $A\omega f'$
-//! over the 15 midpoints $(i-\tfrac12)\Delta z$ is $-1.7325\times10^{-4}$ (rotor station at the
-//! last body) or $-1.7330\times10^{-4}$ (at 10 m), and the midpoint rule makes this the chord
-//! rate $A\omega(f(L) - f(0))/L = -1.7329\times10^{-4}$; at the model's centres $(i-1)\Delta z$
-//! it is $-5.30\times10^{-4}$, and momentum-weighted means are $\le 4\times10^{-5}$ in size. So
-//! the thesis' "weighted mean value of the initial angular variables" seems to be the mean
-//! chord rotation rate with equal weights (or weights equal to the bodies' solid-block
-//! rotary inertias, as in its system inertias, [`StructuralModel::system_inertia_kg_m2`]):
-//! within 0.04-0.07 % of the print, not to its five digits, and not a momentum projection,
-//! which is what the Modified Tisserand frame (eq. 4.52) requires. We keep the projection.
-//! The amplitude-free ratio $\dot\theta_2/\theta_3$ is 9.898 in the thesis and 9.894 for the
-//! chord reading.
-//!
-//! # The inertial drift on the 15-body chain is the slow nutation mode
-//!
-//! Measured inertially (frame rotation added back) the 15-body run leaves the closed form
-//! after the first quarter period: the frame tilts steadily, $\theta_2(T) = -5.27\times10^{-4}$
-//! rad (2.4 mm at the rotor), the twist grows to $-49$ µrad against the closed form's
-//! $-16$, and the rotor-shaft tip path leaves its ellipse. This is the model's physics, not
-//! bookkeeping. The sampled closed form is not a normal mode of the chain: its momentum,
-//! the $\dot\theta_2(0) = -4.958\times10^{-4}$ rad/s above, can only live in the slow modes,
-//! the nutation mode ($h/\sqrt{I_2I_3} = 0.0156$ rad/s, 0.00249 Hz, the rigid gyrostat's)
-//! and the static tilt; over one second they are the uniform rotation
-//! $\theta_2 \approx \dot\theta_2(0)\,t$, and the rotor momentum it tips twists the frame by
-//! $h\dot\theta_2(0)t^2/(2I_3) = -32$ µrad at $T$. The superposition of the chain's own complex
-//! modes at 10 rad/s reproduces the inertial response (to 5e-10 m at the tip), an
-//! independent integration of $M\ddot q + G\dot q + Kq = 0$ in physical coordinates agrees with
-//! the Tisserand run plus frame rotation to 1e-9 relative, and the rate halves each time the
-//! bodies double, while on the consistent mesh it is the continuum's $3.3\times10^{-8}$ rad/s
-//! and the inertial period is kept (tests `lumped_inertial_drift_is_the_slow_nutation_mode`,
-//! `consistent_full_set_keeps_the_closed_form_period`).
+//! Two findings about the thesis' numbers (its initial $\dot\theta_2$, and the inertial
+//! drift of the 15-body chain, which is the slow nutation mode) are derived in
+//! `docs/fe-experiment.md`, with the tests that check them.
 //!
 //! # Quarter-cycle times
 //!

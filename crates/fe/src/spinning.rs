@@ -282,15 +282,11 @@ impl GyroscopicModalModel {
             let _ = pb;
             let fp: f64 = eta.iter().zip(&self.tip_slope).map(|(e, a)| e * a).sum();
             let g: f64 = zeta.iter().zip(&self.tip_twist).map(|(z, b)| z * b).sum();
-            let p = fp * g;
-            let scale = fp.abs().max(g.abs());
-            whirl = if p.abs() <= 1e-12 * scale * scale {
-                Whirl::None
-            } else if p > 0.0 {
-                Whirl::Forward
-            } else {
-                Whirl::Backward
-            };
+            // The tip moves by (psi(L), -u_1'(L)) = Re((-i g, -f') e^{iwt}) in (b_2, b_3).
+            whirl = Whirl::from(gyrobeam_numerics::ellipse_sense(
+                num_complex::Complex64::new(0.0, -g),
+                num_complex::Complex64::new(-fp, 0.0),
+            ));
         }
         // Unit modal mass, f(L) > 0 convention approximated by tip slope sign below.
         let norm = (eta.iter().chain(&zeta).map(|x| x * x).sum::<f64>()).sqrt();

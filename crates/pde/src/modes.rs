@@ -499,15 +499,14 @@ impl ModeShape {
 
     /// Whirl direction: forward iff $f'(L) g(L) > 0$ (see the module docs).
     pub fn whirl(&self) -> Whirl {
-        let p = self.tip_slope() * self.tip_twist();
-        let scale = self.tip_slope().abs().max(self.tip_twist().abs());
-        if p.abs() <= 1e-12 * scale * scale || self.spin == 0.0 {
-            Whirl::None
-        } else if p > 0.0 {
-            Whirl::Forward
-        } else {
-            Whirl::Backward
+        if self.spin == 0.0 {
+            return Whirl::None;
         }
+        // The tip moves by (psi(L), -u_1'(L)) = Re((-i g, -f') e^{iwt}) in (b_2, b_3).
+        Whirl::from(gyrobeam_numerics::ellipse_sense(
+            Complex64::new(0.0, -self.tip_twist()),
+            Complex64::new(-self.tip_slope(), 0.0),
+        ))
     }
 
     /// The real motion of eq. (5.68) at time `t_s`: $(u_1(z,t), \psi(z,t))$ = $(f\cos\omega t,
