@@ -46,6 +46,8 @@
 
 use nalgebra::{DMatrix, DVector};
 
+use gyrobeam_numerics::scatter_elements;
+
 use crate::element::bending_stiffness;
 use crate::structure::{Discretisation, MatrixPair, StructuralModel};
 use crate::FeError;
@@ -82,11 +84,15 @@ pub fn element_stiffness(bodies: usize, dz_m: f64, ei_n_m2: f64) -> DMatrix<f64>
     for e in 0..ne {
         for i in 0..4 {
             cp[(4 * e + i, 2 * e + i)] = 1.0;
-            for j in 0..4 {
-                k[(4 * e + i, 4 * e + j)] = ke[i][j];
-            }
         }
     }
+    // Unassembled: element e alone in its own 4x4 block (the assembly is C'C).
+    scatter_elements(
+        ne,
+        &ke,
+        |e| [4 * e, 4 * e + 1, 4 * e + 2, 4 * e + 3],
+        |p, q, v| k[(p, q)] += v,
+    );
     let t = cp * c;
     t.transpose() * k * t
 }
