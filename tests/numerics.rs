@@ -227,3 +227,50 @@ fn mode_shape_derivatives_match_central_differences() {
         }
     }
 }
+
+/// The banded, rigid-deflated $LDL^H$ count of the full consistent model against the
+/// inertia of the dense $H(\omega) = K - \omega^2M + i\omega G$ (assembled independently from
+/// `consistent_model`'s matrices, no deflation) by a dense symmetric eigen-decomposition
+/// of its real $2n$ embedding, at the midpoints between successive certified roots, where
+/// the dense eigenvalues are far from zero. $N = \nu(H) - 2$ at nonzero spin.
+#[test]
+fn banded_count_matches_dense_inertia_on_a_small_mesh() {
+    use gyrobeam_fe::{consistent_model, BandedGyroscopicModel};
+    let m = Model::thesis();
+    let ne = 4;
+    let s = consistent_model(&m, ne).unwrap();
+    let banded = BandedGyroscopicModel::new(&m, ne).unwrap();
+    let (nb, nt) = (s.bending_dofs(), s.torsion_dofs());
+    let n = nb + nt;
+    for spin in [10.0, 1000.0] {
+        let hs = m.rotor.spin_inertia_kg_m2 * spin;
+        let roots = banded.frequencies_rad_s(spin, 12).unwrap();
+        for k in 1..roots.len() {
+            let w = 0.5 * (roots[k - 1] + roots[k]);
+            // Real and imaginary parts of H; G couples the tip slope and the tip twist.
+            let mut re = DMatrix::zeros(n, n);
+            re.view_mut((0, 0), (nb, nb))
+                .copy_from(&(&s.bending.stiffness - &s.bending.mass * (w * w)));
+            re.view_mut((nb, nb), (nt, nt))
+                .copy_from(&(&s.torsion.stiffness - &s.torsion.mass * (w * w)));
+            let mut im = DMatrix::zeros(n, n);
+            let (a, b) = (s.tip_slope_dof, nb + s.tip_twist_dof);
+            im[(a, b)] = w * hs;
+            im[(b, a)] = -w * hs;
+            let mut big = DMatrix::zeros(2 * n, 2 * n);
+            big.view_mut((0, 0), (n, n)).copy_from(&re);
+            big.view_mut((n, n), (n, n)).copy_from(&re);
+            big.view_mut((0, n), (n, n)).copy_from(&(-&im));
+            big.view_mut((n, 0), (n, n)).copy_from(&im);
+            let eig = nalgebra::SymmetricEigen::new(big).eigenvalues;
+            let scale = eig.amax();
+            assert!(
+                eig.iter().all(|e| e.abs() > 1e-10 * scale),
+                "spin {spin} w {w}: an eigenvalue at rounding from zero"
+            );
+            let nu = eig.iter().filter(|&&e| e < 0.0).count() / 2;
+            assert_eq!(nu - 2, k, "spin {spin} w {w}");
+            assert_eq!(banded.count(spin, w), k, "spin {spin} w {w}");
+        }
+    }
+}
