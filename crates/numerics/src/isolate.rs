@@ -137,8 +137,10 @@ where
                             });
                         }
                         Polish::Zeroin { rtol } => {
+                            // Out of evaluations: bisect the count further and retry.
                             if let Some(r) =
                                 zeroin(&mut *g, a, fa, b, fb, rtol, params.max_evaluations)
+                                    .filter(|r| r.converged)
                             {
                                 return Ok(CountedRoot {
                                     x: r.x,
