@@ -1,2 +1,3 @@
-//! The shared composite Gauss-Legendre rule of `gyrobeam-pde`.
-pub use gyrobeam_pde::quadrature::rule;
+//! The composite 8-point Gauss-Legendre rule of `gyrobeam_numerics`, under this crate's
+//! historical name.
+pub use gyrobeam_numerics::composite_rule as rule;
