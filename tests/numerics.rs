@@ -274,3 +274,29 @@ fn banded_count_matches_dense_inertia_on_a_small_mesh() {
         }
     }
 }
+
+proptest::proptest! {
+    #![proptest_config(proptest::prelude::ProptestConfig::with_cases(24))]
+    /// For any tip mass and tip inertia the count is non-decreasing and equals two plus the
+    /// sign changes of the boundary determinant (an independent route) below each sample.
+    #[test]
+    fn tip_beam_count_is_monotone_and_agrees_with_the_determinant(
+        mu in 0.0f64..10.0,
+        j in 0.0f64..10.0,
+    ) {
+        let beam = tip_beam(mu, j);
+        let (a, b) = (0.01, 25.0);
+        let roots = scan_roots(|x| beam.characteristic(x), a, b, 50_000);
+        let mut last = 2;
+        for i in 0..500 {
+            let x = a + (b - a) * (i as f64 + 0.5) / 500.0;
+            if roots.iter().any(|r| (r - x).abs() < 1e-9) {
+                continue;
+            }
+            let n = beam.count(x);
+            proptest::prop_assert!(n >= last, "x {}: {} after {}", x, n, last);
+            proptest::prop_assert_eq!(n, 2 + roots.iter().filter(|&&r| r < x).count());
+            last = n;
+        }
+    }
+}
