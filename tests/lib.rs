@@ -14,5 +14,6 @@ mod hostile;
 mod hybrid;
 mod model;
 mod modes;
+mod numerics;
 mod outofplane;
 mod spectrum;
