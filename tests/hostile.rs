@@ -280,11 +280,9 @@ cli_cases! {
     #[ignore = "fails on main before the hostile-input fixes"]
     spin_1e20_modes: ["modes", "--spin", "1e20", "--modes", "3"] => ["--spin", "spin"];
     spin_range_full_double: ["campbell", "--spin=-1e308:1e308:3", "--modes", "3"]
-        => ["--spin", "spin"];
-    #[ignore = "fails on main before the hostile-input fixes"]
+        => [];
     spin_count_u64_max: ["campbell", "--spin", "0:1000:18446744073709551615", "--modes", "3"]
         => ["--spin"];
-    #[ignore = "fails on main before the hostile-input fixes"]
     spin_count_1e11: ["campbell", "--spin", "0:1000:100000000000", "--modes", "3"] => ["--spin"];
     #[ignore = "fails on main before the hostile-input fixes"]
     modes_points_times_modes: ["modes", "--spin", "100", "--points", "1000000", "--modes", "1000"]

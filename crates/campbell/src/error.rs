@@ -60,4 +60,15 @@ pub enum CampbellError {
         /// The smallest frequency searched [rad/s].
         bound_rad_s: f64,
     },
+    /// A sweep would compute more frequencies than
+    /// [`MAX_SWEEP_ENTRIES`](crate::sweep::MAX_SWEEP_ENTRIES).
+    #[error("{spins} spins x {modes} modes exceeds the limit of {limit} frequencies per sweep")]
+    TooLarge {
+        /// Number of spins requested.
+        spins: usize,
+        /// Number of modes requested.
+        modes: usize,
+        /// The limit on their product.
+        limit: usize,
+    },
 }

@@ -19,8 +19,16 @@ use crate::CampbellError;
 /// is reported as a veering.
 pub const VEERING_GAP: f64 = 0.02;
 
+/// The most spins one specification may list (a diagram of this many spins and a few modes
+/// takes minutes and hundreds of megabytes; split larger sweeps).
+pub const MAX_SPIN_COUNT: usize = 1_000_000;
+
+/// The most frequencies (spins times modes) one sweep may compute: its table alone takes
+/// about 40 bytes per entry.
+pub const MAX_SWEEP_ENTRIES: usize = 10_000_000;
+
 /// A spin specification: one value, or COUNT evenly spaced values from START to STOP
-/// inclusive (`START:STOP:COUNT`, descending allowed).
+/// inclusive (`START:STOP:COUNT`, descending allowed, COUNT at most [`MAX_SPIN_COUNT`]).
 #[derive(Debug, Clone, PartialEq)]
 pub struct SpinSpec {
     values: Vec<f64>,
@@ -58,12 +66,18 @@ impl SpinSpec {
             [a, b, n] => {
                 let start = num(a, "START")?;
                 let stop = num(b, "STOP")?;
-                let count: usize = n
-                    .trim()
-                    .parse()
-                    .map_err(|_| err(&format!("COUNT {n:?} is not a whole number")))?;
+                let n = n.trim();
+                let count: usize = match n.parse::<u128>() {
+                    Ok(c) => usize::try_from(c).unwrap_or(usize::MAX),
+                    Err(_) => return Err(err(&format!("COUNT {n:?} is not a whole number"))),
+                };
                 if count == 0 {
                     return Err(err("COUNT must be >= 1"));
+                }
+                if count > MAX_SPIN_COUNT {
+                    return Err(err(&format!(
+                        "COUNT must be at most {MAX_SPIN_COUNT}, got {n}"
+                    )));
                 }
                 if count == 1 && (start - stop).abs() > 0.0 {
                     return Err(err("COUNT must be >= 2 when START != STOP"));
@@ -233,6 +247,14 @@ pub fn sweep_with_progress(
     }
     if let Some(&bad) = spins.iter().find(|s| !s.is_finite()) {
         return Err(CampbellError::InvalidSpin { value: bad });
+    }
+    let entries = spins.len().saturating_mul(modes);
+    if entries > MAX_SWEEP_ENTRIES {
+        return Err(CampbellError::TooLarge {
+            spins: spins.len(),
+            modes,
+            limit: MAX_SWEEP_ENTRIES,
+        });
     }
     model.validate()?;
     let (frequencies, stats) = if spins.len() >= options.parallel_threshold {
