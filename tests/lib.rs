@@ -9,6 +9,7 @@ mod common;
 mod fe;
 mod figures;
 mod frames;
+mod fuzz;
 mod highprec;
 mod hostile;
 mod hybrid;
