@@ -303,12 +303,10 @@ cli_cases! {
     #[ignore = "fails on main before the hostile-input fixes"]
     outofplane_samples_times_modes: ["outofplane", "--profile", "step", "--samples", "1000000",
         "--modes", "5000"] => ["--samples", "--modes"];
-    #[ignore = "fails on main before the hostile-input fixes"]
     outofplane_ramp_duration_subnormal: ["outofplane", "--profile", "ramp", "--duration", "1e-320"]
-        => ["--duration"];
-    #[ignore = "fails on main before the hostile-input fixes"]
+        => ["--duration", "duration_s"];
     outofplane_ramp_full_double: ["outofplane", "--profile", "ramp", "--from=-1e308", "--to",
-        "1e308"] => ["--from", "--to"];
+        "1e308"] => ["--from", "--to", "to_rad_s"];
     #[ignore = "fails on main before the hostile-input fixes"]
     outofplane_step_overflow: ["outofplane", "--profile", "step", "--accel", "1e300", "--t-end",
         "1e10"] => ["--accel", "--t-end"];
@@ -347,13 +345,11 @@ fn outofplane_profile_first_row_nan() {
 }
 
 #[test]
-#[ignore = "fails on main before the hostile-input fixes"]
 fn outofplane_profile_first_row_inf() {
     profile_case("inf.csv", "t_s,spin_rad_s\n0,inf\n1,10\n");
 }
 
 #[test]
-#[ignore = "fails on main before the hostile-input fixes"]
 fn outofplane_profile_slope_overflow() {
     profile_case("slope.csv", "t_s,spin_rad_s\n0,-1e308\n1e-300,1e308\n1,0\n");
 }
@@ -584,4 +580,16 @@ fn model_literal_cases_name_the_field() {
         assert_eq!(r.status.code(), Some(2), "{field}={lit}: {}", r.stderr);
         assert!(r.stderr.contains(field), "{field}={lit}: {}", r.stderr);
     }
+}
+
+#[test]
+fn profile_csv_lines_count_from_the_first_line() {
+    use gyrobeam_outofplane::profile::SpinProfile;
+    // Line 1 a comment, 2 the header, 3 and 4 samples at the same time: line 4 is wrong.
+    let e = SpinProfile::from_csv("# spin-up\nt_s,spin_rad_s\n0,0\n0,5\n").unwrap_err();
+    assert!(e.to_string().starts_with("line 4:"), "{e}");
+    let e = SpinProfile::from_csv("t_s,spin_rad_s\nnan,0\n1,10\n").unwrap_err();
+    assert!(e.to_string().starts_with("line 2:"), "{e}");
+    let e = SpinProfile::from_csv("t_s,spin_rad_s\n0,-1e308\n1e-300,1e308\n").unwrap_err();
+    assert!(e.to_string().starts_with("line 3:"), "{e}");
 }

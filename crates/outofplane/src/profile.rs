@@ -50,7 +50,20 @@ impl SpinProfile {
         check("from_rad_s", from_rad_s, true, "finite")?;
         check("to_rad_s", to_rad_s, true, "finite")?;
         check("duration_s", duration_s, duration_s > 0.0, "finite and > 0")?;
-        let a = (to_rad_s - from_rad_s) / duration_s;
+        let change = to_rad_s - from_rad_s;
+        check(
+            "to_rad_s",
+            to_rad_s,
+            change.is_finite(),
+            "within f64::MAX of from_rad_s",
+        )?;
+        let a = change / duration_s;
+        check(
+            "duration_s",
+            duration_s,
+            a.is_finite(),
+            "long enough for a finite acceleration (to - from)/duration",
+        )?;
         Ok(SpinProfile {
             initial_rad_s: from_rad_s,
             jump_times_s: vec![0.0, duration_s],
@@ -67,10 +80,16 @@ impl SpinProfile {
                 message: "need at least two samples (t_s, spin_rad_s)".into(),
             });
         }
-        if samples[0].0.abs() > 0.0 {
+        if samples[0].0.abs() > 0.0 || samples[0].0.is_nan() {
             return Err(OutOfPlaneError::Csv {
                 line: 1,
                 message: format!("the first time must be 0, got {}", samples[0].0),
+            });
+        }
+        if !samples[0].1.is_finite() {
+            return Err(OutOfPlaneError::Csv {
+                line: 1,
+                message: format!("the spin must be finite, got {}", samples[0].1),
             });
         }
         let mut times = Vec::new();
@@ -85,6 +104,14 @@ impl SpinProfile {
                 });
             }
             let a = (w[1].1 - w[0].1) / dt;
+            if !(a.is_finite() && (a - prev_a).is_finite()) {
+                return Err(OutOfPlaneError::Csv {
+                    line: k + 2,
+                    message: format!(
+                        "the spin acceleration from the previous sample overflows f64 ({a:e} rad/s^2)"
+                    ),
+                });
+            }
             times.push(w[0].0);
             jumps.push(a - prev_a);
             prev_a = a;
@@ -127,9 +154,12 @@ impl SpinProfile {
         Self::from_samples(&samples)
     }
 
-    /// Parses `t_s,spin_rad_s` lines (a header line and `#` comments are skipped).
+    /// Parses `t_s,spin_rad_s` lines (a header line and `#` comments anywhere are skipped);
+    /// error lines are counted from the file's first line.
     pub fn from_csv(text: &str) -> Result<Self, OutOfPlaneError> {
         let mut samples = Vec::new();
+        let mut file_lines = Vec::new();
+        let mut header_seen = false;
         for (i, line) in text.lines().enumerate() {
             let t = line.trim();
             if t.is_empty() || t.starts_with('#') {
@@ -140,8 +170,11 @@ impl SpinProfile {
                 .then(|| Some((parts[0].parse::<f64>().ok()?, parts[1].parse::<f64>().ok()?)))
                 .flatten();
             match parsed {
-                Some(p) => samples.push(p),
-                None if samples.is_empty() && i == 0 => continue, // header
+                Some(p) => {
+                    samples.push(p);
+                    file_lines.push(i + 1);
+                }
+                None if samples.is_empty() && !header_seen => header_seen = true,
                 None => {
                     return Err(OutOfPlaneError::Csv {
                         line: i + 1,
@@ -150,7 +183,14 @@ impl SpinProfile {
                 }
             }
         }
-        Self::from_samples(&samples)
+        let total = text.lines().count();
+        Self::from_samples(&samples).map_err(|e| match e {
+            OutOfPlaneError::Csv { line, message } => OutOfPlaneError::Csv {
+                line: file_lines.get(line - 1).copied().unwrap_or(total + 1),
+                message,
+            },
+            other => other,
+        })
     }
 
     /// $\dot\Omega(t)$ [rad/s^2] (right-continuous).
