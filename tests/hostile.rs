@@ -355,7 +355,6 @@ fn outofplane_profile_slope_overflow() {
 }
 
 #[test]
-#[ignore = "fails on main before the hostile-input fixes"]
 fn hybrid_tiny_appendage() {
     let path = file(
         "tiny_appendage.json",

@@ -54,6 +54,10 @@ pub struct HubAppendage {
     pub appendage: Appendage,
 }
 
+/// The appendage's frequency scale $\sqrt{EI/m}/L^2$ must lie within this many decades of
+/// 1 rad/s.
+pub const MAX_LOG10_FREQUENCY_SCALE: f64 = 100.0;
+
 fn require(name: &str, v: f64, ok: bool, requirement: &'static str) -> Result<(), HybridError> {
     if v.is_finite() && ok {
         Ok(())
@@ -117,7 +121,33 @@ impl HubAppendage {
             a.ei_n_m2,
             a.ei_n_m2 > 0.0,
             "finite and > 0",
-        )
+        )?;
+        // The assumed-mode matrices carry EI/L^3 and m L^3 side by side, and the solvers
+        // square frequencies: keep the frequency scale where omega^2 and both matrices stay
+        // representable. log10 of sqrt(EI/m)/L^2, each field's share named.
+        let parts = [
+            ("appendage.ei_n_m2", 0.5 * a.ei_n_m2.log10(), a.ei_n_m2),
+            (
+                "appendage.mass_per_length_kg_m",
+                -0.5 * a.mass_per_length_kg_m.log10(),
+                a.mass_per_length_kg_m,
+            ),
+            ("appendage.length_m", -2.0 * a.length_m.log10(), a.length_m),
+        ];
+        let log_scale: f64 = parts.iter().map(|p| p.1).sum();
+        if log_scale.abs() > MAX_LOG10_FREQUENCY_SCALE {
+            let sign = log_scale.signum();
+            let worst = parts
+                .iter()
+                .max_by(|x, y| (sign * x.1).total_cmp(&(sign * y.1)))
+                .expect("three parts");
+            return Err(HybridError::InvalidParameter {
+                name: worst.0.to_string(),
+                value: worst.2,
+                requirement: "such that sqrt(EI/m)/L^2 lies in [1e-100, 1e100] rad/s",
+            });
+        }
+        Ok(())
     }
 
     /// Parses and validates a configuration.
