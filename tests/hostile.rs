@@ -387,7 +387,6 @@ fn frames_collinear_attached() {
 }
 
 #[test]
-#[ignore = "fails on main before the hostile-input fixes"]
 fn frames_coincident_attached() {
     body_case(
         "coincident.json",

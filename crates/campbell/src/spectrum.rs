@@ -323,7 +323,7 @@ impl Spectrum {
                 continue;
             }
             let (a, b) = (lo.omega_rad_s, hi.omega_rad_s);
-            if !(a < b) {
+            if a >= b || a.is_nan() || b.is_nan() {
                 continue;
             }
             // Polish only brackets within a factor 4: Brent's bisection steps are

@@ -285,6 +285,20 @@ impl BodyFile {
                 });
             }
         }
+        // A frame fitted to elements that all sit at one station has no direction.
+        let stations = body.stations();
+        let first = stations[attached[0]];
+        let spread = attached
+            .iter()
+            .map(|&i| (stations[i][0] - first[0]).hypot(stations[i][1] - first[1]))
+            .fold(0.0, f64::max);
+        if spread.is_nan() || spread <= 0.0 {
+            return Err(FramesError::InvalidValue {
+                field: "attached".into(),
+                value: spread,
+                requirement: "elements at two or more distinct stations (spread > 0 m)",
+            });
+        }
         Ok((body, path, attached))
     }
 }

@@ -603,13 +603,25 @@ mod tests {
             f64::MAX,
             f64::MIN_POSITIVE,
         ] {
-            assert_eq!(Wide::new(v).to_f64(), v);
+            assert_eq!((Wide::new(v).to_f64()).to_bits(), (v).to_bits());
         }
         let (a, b) = (0.2909_f64, 1e3_f64);
-        assert_eq!(Wide::new(a).mul(Wide::new(b)).to_f64(), a * b);
-        assert_eq!(Wide::new(a).div(Wide::new(b)).to_f64(), a / b);
-        assert_eq!(Wide::new(b).sqrt().to_f64(), b.sqrt());
-        assert_eq!(Wide::new(8.0 * b).sqrt().to_f64(), (8.0 * b).sqrt());
+        assert_eq!(
+            (Wide::new(a).mul(Wide::new(b)).to_f64()).to_bits(),
+            (a * b).to_bits()
+        );
+        assert_eq!(
+            (Wide::new(a).div(Wide::new(b)).to_f64()).to_bits(),
+            (a / b).to_bits()
+        );
+        assert_eq!(
+            (Wide::new(b).sqrt().to_f64()).to_bits(),
+            (b.sqrt()).to_bits()
+        );
+        assert_eq!(
+            (Wide::new(8.0 * b).sqrt().to_f64()).to_bits(),
+            ((8.0 * b).sqrt()).to_bits()
+        );
     }
 
     #[test]
@@ -618,9 +630,9 @@ mod tests {
         let big = Wide::new(1e300);
         let r = big.mul(big).div(big).to_f64();
         assert!((r - 1e300).abs() <= 1e300 * f64::EPSILON);
-        assert_eq!(big.mul(big).to_f64(), f64::INFINITY);
+        assert_eq!((big.mul(big).to_f64()).to_bits(), (f64::INFINITY).to_bits());
         let tiny = Wide::new(1e-300);
-        assert_eq!(tiny.mul(tiny).to_f64(), 0.0);
+        assert_eq!((tiny.mul(tiny).to_f64()).to_bits(), 0f64.to_bits());
         assert!((tiny.mul(tiny).log2() - 2.0 * 1e-300f64.log2()).abs() < 1e-9);
     }
 }
