@@ -3,8 +3,9 @@
 
 mod cli_args;
 mod cli_figures;
+mod cli_io;
 
-use std::io::{IsTerminal, Write};
+use std::io::IsTerminal;
 use std::process::ExitCode;
 use std::sync::atomic::{AtomicUsize, Ordering};
 
@@ -125,12 +126,10 @@ fn load_model(config: &Option<String>) -> Result<Model, Failure> {
 fn emit(out: &Option<String>, text: &str) -> Result<(), Failure> {
     match out {
         None => {
-            let mut stdout = std::io::stdout().lock();
-            // A closed pipe (e.g. `| head`) is not an error worth a message.
-            let _ = stdout.write_all(text.as_bytes());
+            cli_io::stdout(text);
             Ok(())
         }
-        Some(path) => std::fs::write(path, text).map_err(|e| Failure(format!("--out {path}: {e}"))),
+        Some(path) => cli_io::file(path, text).map_err(Failure),
     }
 }
 
@@ -328,7 +327,17 @@ fn run(cli: Cli) -> Result<(), Failure> {
 }
 
 fn main() -> ExitCode {
-    let cli = match Cli::try_parse() {
+    cli_io::guarded(real_main)
+}
+
+fn parse_cli() -> Result<Cli, clap::Error> {
+    use clap::{CommandFactory, FromArgMatches};
+    let matches = cli_io::negative_numbers(Cli::command()).try_get_matches()?;
+    Cli::from_arg_matches(&matches)
+}
+
+fn real_main() -> ExitCode {
+    let cli = match parse_cli() {
         Ok(cli) => cli,
         Err(e) => {
             use clap::error::ErrorKind;
@@ -351,14 +360,14 @@ fn main() -> ExitCode {
                 .find(|l| !l.trim().is_empty())
                 .unwrap_or("invalid arguments")
                 .trim_start_matches("error: ");
-            eprintln!("gyrobeam: {line}");
+            cli_io::report(line);
             return ExitCode::from(2);
         }
     };
     match run(cli) {
         Ok(()) => ExitCode::SUCCESS,
         Err(Failure(msg)) => {
-            eprintln!("gyrobeam: {}", msg.lines().next().unwrap_or(""));
+            cli_io::report(msg.lines().next().unwrap_or(""));
             ExitCode::from(2)
         }
     }

@@ -318,13 +318,10 @@ cli_cases! {
     #[ignore = "fails on main before the hostile-input fixes"]
     hybrid_t_end_1e300: ["hybrid", "--torque-profile", "pulse", "--t-end-s", "1e300"]
         => ["--t-end-s"];
-    #[ignore = "fails on main before the hostile-input fixes"]
     negative_spin_fe_campbell: ["fe", "campbell", "--spin", "-5", "--modes", "3"] => [];
-    #[ignore = "fails on main before the hostile-input fixes"]
     negative_spin_validate: ["validate", "--elements", "20", "--modes", "3", "--spin", "-1000"]
         => [];
     negative_spin_campbell: ["campbell", "--spin", "-5", "--modes", "3"] => [];
-    #[ignore = "fails on main before the hostile-input fixes"]
     negative_modes_named: ["campbell", "--spin", "5", "--modes", "-3"] => ["--modes"];
     fe_truncation_modes_beyond_model: ["fe", "truncation", "--no-response", "--modes", "1000"]
         => ["--modes"];
@@ -475,13 +472,11 @@ fn full_disk(args: &[&str]) {
 }
 
 #[test]
-#[ignore = "fails on main before the hostile-input fixes"]
 fn full_disk_campbell() {
     full_disk(&["campbell", "--spin", "0:1000:3", "--modes", "3"]);
 }
 
 #[test]
-#[ignore = "fails on main before the hostile-input fixes"]
 fn full_disk_figures() {
     let out = scratch().join("figures_full");
     full_disk(&[
@@ -508,13 +503,11 @@ fn closed_pipe(args: &[&str]) {
 }
 
 #[test]
-#[ignore = "fails on main before the hostile-input fixes"]
 fn closed_pipe_campbell() {
     closed_pipe(&["campbell", "--spin", "0:1000:2000", "--modes", "5"]);
 }
 
 #[test]
-#[ignore = "fails on main before the hostile-input fixes"]
 fn closed_pipe_figures() {
     let out = scratch().join("figures_pipe");
     closed_pipe(&[
@@ -527,7 +520,6 @@ fn closed_pipe_figures() {
 }
 
 #[test]
-#[ignore = "fails on main before the hostile-input fixes"]
 fn unwritable_stderr_keeps_the_exit_status() {
     let Ok(full) = std::fs::OpenOptions::new().write(true).open("/dev/full") else {
         return;
