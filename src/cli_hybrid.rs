@@ -73,6 +73,14 @@ pub(crate) fn run(a: HybridArgs) -> Result<(), Failure> {
     }
     .map_err(|e| Failure(format!("--torque-profile: {e}")))?;
     let am = AssumedModesModel::new(&sys, a.modes as usize)?;
+    am.check_horizon(&torque, a.t_end_s).map_err(|e| {
+        let flag = if e.to_string().starts_with("t_end_s") {
+            "--t-end-s"
+        } else {
+            "--torque-n-m"
+        };
+        Failure(format!("{flag}: {e}"))
+    })?;
     let freq = am.matrices.free_free_frequencies_hz()?;
     let fe_freq = match a.fe_elements {
         None => None,

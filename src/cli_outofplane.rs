@@ -151,6 +151,9 @@ pub(crate) fn run(a: OutofplaneArgs) -> Result<(), Failure> {
         }
     };
     let problem = OutOfPlane::new(&model, kind, a.modes as usize, correction)?;
+    problem
+        .check_horizon(&profile, a.t_end)
+        .map_err(|e| Failure(format!("--t-end: {e}")))?;
     let n = a.samples as usize;
     let t: Vec<f64> = (0..n)
         .map(|i| a.t_end * i as f64 / (n - 1) as f64)

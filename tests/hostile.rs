@@ -307,15 +307,11 @@ cli_cases! {
         => ["--duration", "duration_s"];
     outofplane_ramp_full_double: ["outofplane", "--profile", "ramp", "--from=-1e308", "--to",
         "1e308"] => ["--from", "--to", "to_rad_s"];
-    #[ignore = "fails on main before the hostile-input fixes"]
     outofplane_step_overflow: ["outofplane", "--profile", "step", "--accel", "1e300", "--t-end",
         "1e10"] => ["--accel", "--t-end"];
-    #[ignore = "fails on main before the hostile-input fixes"]
     outofplane_t_end_1e300: ["outofplane", "--profile", "step", "--t-end", "1e300"] => ["--t-end"];
-    #[ignore = "fails on main before the hostile-input fixes"]
     hybrid_torque_1e308: ["hybrid", "--torque-profile", "pulse", "--torque-n-m", "1e308"]
         => ["--torque-n-m"];
-    #[ignore = "fails on main before the hostile-input fixes"]
     hybrid_t_end_1e300: ["hybrid", "--torque-profile", "pulse", "--t-end-s", "1e300"]
         => ["--t-end-s"];
     negative_spin_fe_campbell: ["fe", "campbell", "--spin", "-5", "--modes", "3"] => [];

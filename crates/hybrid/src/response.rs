@@ -71,6 +71,18 @@ impl TorqueProfile {
             half_duration_s > 0.0,
             "finite and > 0",
         )?;
+        check(
+            "torque_n_m",
+            torque_n_m,
+            (2.0 * torque_n_m).is_finite(),
+            "at most f64::MAX / 2 in magnitude",
+        )?;
+        check(
+            "duration_s",
+            half_duration_s,
+            (2.0 * half_duration_s).is_finite(),
+            "at most f64::MAX / 2",
+        )?;
         Ok(TorqueProfile {
             jump_times_s: vec![0.0, half_duration_s, 2.0 * half_duration_s],
             jumps_n_m: vec![torque_n_m, -2.0 * torque_n_m, torque_n_m],
@@ -131,7 +143,40 @@ pub struct Histories {
     pub angular_momentum_n_m_s: Vec<f64>,
 }
 
+/// The largest modal phase $\omega_n t$ \[rad\] a history may reach: beyond it `sin` of the
+/// phase has lost more than $10^{-6}$ rad to the rounding of $\omega_n t$ itself.
+pub const MAX_PHASE_RAD: f64 = 1e10;
+
+/// The largest hub angle, rate or momentum bound a history may reach (headroom below
+/// `f64::MAX` for the modal sums).
+pub const MAX_MAGNITUDE: f64 = 1e250;
+
 impl AssumedModesModel {
+    /// Checks that the histories up to `t_end_s` stay computable: the highest mode's phase
+    /// within [`MAX_PHASE_RAD`], and the rigid response bounds $\sum|\Delta T|\,t^2/I^*$ and
+    /// $\sum|\Delta T|\,t$ within [`MAX_MAGNITUDE`].
+    pub fn check_horizon(&self, torque: &TorqueProfile, t_end_s: f64) -> Result<(), HybridError> {
+        check("t_end_s", t_end_s, t_end_s >= 0.0, "finite and >= 0")?;
+        let w_max = self.omega2.last().copied().unwrap_or(0.0).sqrt();
+        check(
+            "t_end_s",
+            t_end_s,
+            w_max * t_end_s <= MAX_PHASE_RAD,
+            "at most 1e10 / (highest modal frequency in rad/s), for phase precision",
+        )?;
+        let jumps: f64 = torque.jumps_n_m.iter().map(|j| j.abs()).sum();
+        let t = t_end_s.max(1.0);
+        let inertia = self.matrices.inertia_star_kg_m2.min(1.0);
+        let bound = (jumps * t / inertia) * t;
+        let largest = torque.jumps_n_m.iter().map(|j| j.abs()).fold(0.0, f64::max);
+        check(
+            "torque_n_m",
+            largest,
+            bound <= MAX_MAGNITUDE && jumps * t <= MAX_MAGNITUDE,
+            "such that |torque| x t_end^2 / I* stays below 1e250",
+        )
+    }
+
     /// The first `modes` cantilever modes of `system`, matrices and diagonalisation.
     pub fn new(system: &HubAppendage, modes: usize) -> Result<Self, HybridError> {
         let modes = CantileverMode::first(modes, system.appendage.length_m);

@@ -86,7 +86,54 @@ pub struct Shape {
     pub elastic_m: Vec<f64>,
 }
 
+/// The largest modal phase $\omega_n t$ \[rad\] a history may reach: beyond it `sin` of the
+/// phase has lost more than $10^{-6}$ rad to the rounding of $\omega_n t$ itself.
+pub const MAX_PHASE_RAD: f64 = 1e10;
+
+/// The largest spin, rotation or response magnitude a history may reach (headroom below
+/// `f64::MAX` for the modal sums and the angular momentum).
+pub const MAX_MAGNITUDE: f64 = 1e250;
+
 impl OutOfPlane {
+    /// Checks that the histories up to `t_end_s` stay computable: the highest mode's phase
+    /// within [`MAX_PHASE_RAD`], and the spin $|\Omega|$ and its integral bounded by
+    /// [`MAX_MAGNITUDE`] (from the profile's initial rate and acceleration jumps).
+    pub fn check_horizon(
+        &self,
+        profile: &SpinProfile,
+        t_end_s: f64,
+    ) -> Result<(), OutOfPlaneError> {
+        let bad = |name: &str, value: f64, requirement: &'static str| {
+            Err(OutOfPlaneError::InvalidArgument {
+                name: name.into(),
+                value,
+                requirement,
+            })
+        };
+        if !(t_end_s.is_finite() && t_end_s >= 0.0) {
+            return bad("t_end_s", t_end_s, "finite and >= 0");
+        }
+        let w_max = self.modes.iter().map(|m| m.omega_rad_s).fold(0.0, f64::max);
+        if w_max * t_end_s > MAX_PHASE_RAD {
+            return bad(
+                "t_end_s",
+                t_end_s,
+                "at most 1e10 / (highest modal frequency in rad/s), for phase precision",
+            );
+        }
+        let accel: f64 = profile.jumps_rad_s2.iter().map(|a| a.abs()).sum();
+        let t = t_end_s.max(1.0);
+        let rate = profile.initial_rad_s.abs() + accel * t;
+        if rate.is_nan() || rate * t > MAX_MAGNITUDE {
+            return bad(
+                "spin_rad_s",
+                rate,
+                "such that |spin| x t_end stays below 1e250 over the history",
+            );
+        }
+        Ok(())
+    }
+
     /// Builds the problem for `model` with `elastic` deformational modes.
     pub fn new(
         model: &Model,
