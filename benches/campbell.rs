@@ -27,10 +27,7 @@ fn benches(c: &mut Criterion) {
         })
     });
     c.bench_function("sweep_1001x10_serial", |b| {
-        let serial = SweepOptions {
-            parallel_threshold: usize::MAX,
-            ..SweepOptions::default()
-        };
+        let serial = SweepOptions::default().parallel_threshold(usize::MAX);
         b.iter(|| sweep(&model, black_box(spins.values()), 10, serial).unwrap())
     });
     c.bench_function("single_root_cold", |b| {

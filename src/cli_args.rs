@@ -1,4 +1,45 @@
-//! Value parsers shared by the subcommands (clap names the flag in its error line).
+//! Arguments shared by the subcommands: the output format, the `--config/--format/--out`
+//! group, and value parsers (clap names the flag in its error line).
+
+use clap::ValueEnum;
+use gyrobeam::campbell::SpinSpec;
+
+/// Output format of every subcommand.
+#[derive(Clone, Copy, Debug, ValueEnum, PartialEq, Eq)]
+pub(crate) enum Format {
+    /// Human-readable table.
+    Table,
+    /// One JSON object.
+    Json,
+    /// Comma-separated values with a header.
+    Csv,
+}
+
+/// The options every computing subcommand shares.
+#[derive(clap::Args, Debug)]
+pub(crate) struct Io {
+    /// Model file (JSON, see `gyrobeam model --default`); the thesis' model if absent.
+    #[arg(long)]
+    pub config: Option<String>,
+    #[command(flatten)]
+    pub output: Output,
+}
+
+/// Where and how a subcommand writes its result.
+#[derive(clap::Args, Debug)]
+pub(crate) struct Output {
+    /// Output format.
+    #[arg(long, value_enum, default_value_t = Format::Table)]
+    pub format: Format,
+    /// Write to this file instead of standard output.
+    #[arg(long)]
+    pub out: Option<String>,
+}
+
+/// A spin specification: W, or START:STOP:COUNT.
+pub(crate) fn parse_spin(s: &str) -> Result<SpinSpec, String> {
+    SpinSpec::parse(s).map_err(|e| e.to_string())
+}
 
 /// A finite number.
 pub(crate) fn finite(s: &str) -> Result<f64, String> {

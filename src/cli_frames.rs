@@ -6,7 +6,7 @@ use gyrobeam_frames::{first_order_rates, frame_history, BodyFile, FirstOrderRate
 use serde_json::{json, Value};
 
 use crate::cli_args::{finite, positive};
-use crate::{emit, Failure, Format};
+use crate::{emit, Failure, Format, Output};
 
 #[derive(Clone, Copy, Debug, ValueEnum, PartialEq, Eq)]
 pub(crate) enum Example {
@@ -29,18 +29,14 @@ pub(crate) struct FramesArgs {
     /// "path":[{"displacements_m":[[dx,dy]...]}...]}.
     #[arg(long)]
     body: Option<String>,
-    /// Hinge angles alpha \[rad\], comma separated, each in (0, 3] (hinge example only).
-    #[arg(long, value_delimiter = ',', allow_hyphen_values = true, value_parser = parse_alpha)]
+    /// Hinge angles alpha [rad], comma separated, each in (0, 3] (hinge example only).
+    #[arg(long = "alpha-rad", alias = "alpha", value_delimiter = ',', allow_hyphen_values = true, value_parser = parse_alpha)]
     alpha: Option<Vec<f64>>,
     /// Hinge torsion stiffness [N m/rad] for the section 3.3 free-free modes.
-    #[arg(long, default_value_t = 1.0, value_parser = positive)]
+    #[arg(long = "hinge-stiffness-n-m-rad", alias = "hinge-stiffness", default_value_t = 1.0, value_parser = positive)]
     hinge_stiffness: f64,
-    /// Output format.
-    #[arg(long, value_enum, default_value_t = Format::Table)]
-    format: Format,
-    /// Write to this file instead of standard output.
-    #[arg(long)]
-    out: Option<String>,
+    #[command(flatten)]
+    output: Output,
 }
 
 fn parse_alpha(s: &str) -> Result<f64, String> {
@@ -134,7 +130,9 @@ fn thesis_comparison(r: &FirstOrderRates, modes_coeff: f64) -> Value {
 pub(crate) fn run(a: FramesArgs) -> Result<(), Failure> {
     let text = if let Some(path) = &a.body {
         if a.alpha.is_some() {
-            return Err(Failure("--alpha applies to --example hinge only".into()));
+            return Err(Failure(
+                "--alpha-rad applies to --example hinge only".into(),
+            ));
         }
         let src =
             std::fs::read_to_string(path).map_err(|e| Failure(format!("--body {path}: {e}")))?;
@@ -145,7 +143,7 @@ pub(crate) fn run(a: FramesArgs) -> Result<(), Failure> {
             .map_err(|e| Failure(format!("--body {path}: {e}")))?;
         let h = frame_history(&body, &path_obj, &attached, &at)
             .map_err(|e| Failure(format!("--body {path}: {e}")))?;
-        match a.format {
+        match a.output.format {
             Format::Json => {
                 let v = json!({"first_order_beta_per_unit_parameter": rates_json(&r),
                                "finite": finite_json(&h, "parameter")});
@@ -165,7 +163,7 @@ pub(crate) fn run(a: FramesArgs) -> Result<(), Failure> {
         let r = first_order_rates(&ex.body(), &path, &ex.body_two())?;
         let h = frame_history(&ex.body(), &path, &ex.body_two(), &alpha)?;
         let modes = ex.free_free_modes(a.hinge_stiffness)?;
-        match a.format {
+        match a.output.format {
             Format::Json => {
                 let last = alpha.len() - 1;
                 let v = json!({
@@ -211,7 +209,7 @@ pub(crate) fn run(a: FramesArgs) -> Result<(), Failure> {
             }
         }
     };
-    emit(&a.out, &text)
+    emit(&a.output.out, &text)
 }
 
 fn path_obj_end(p: &gyrobeam_frames::PiecewiseLinearPath) -> usize {

@@ -6,7 +6,8 @@ use gyrobeam_hybrid::{AssumedModesModel, FeModel, HubAppendage, MassModel, Torqu
 use serde_json::json;
 
 use crate::cli_args::{finite, positive};
-use crate::{emit, Failure, Format};
+use crate::cli_campbell::unsigned_zero as z;
+use crate::{emit, Failure, Format, Output};
 
 #[derive(Clone, Copy, Debug, ValueEnum, PartialEq, Eq)]
 pub(crate) enum ProfileArg {
@@ -35,10 +36,10 @@ pub(crate) struct HybridArgs {
     /// Torque amplitude T0 [N m].
     #[arg(long, default_value_t = 10.0, value_parser = finite, allow_hyphen_values = true)]
     torque_n_m: f64,
-    /// Pulse length (bang-bang: each half) \[s\].
+    /// Pulse length (bang-bang: each half) [s].
     #[arg(long, default_value_t = 1.0, value_parser = positive, allow_hyphen_values = true)]
     duration_s: f64,
-    /// End of the histories \[s\].
+    /// End of the histories [s].
     #[arg(long, default_value_t = 10.0, value_parser = positive, allow_hyphen_values = true)]
     t_end_s: f64,
     /// Number of output times, 0 to t_end.
@@ -48,12 +49,8 @@ pub(crate) struct HybridArgs {
     /// elements.
     #[arg(long, value_parser = clap::value_parser!(u32).range(1..=2000))]
     fe_elements: Option<u32>,
-    /// Output format.
-    #[arg(long, value_enum, default_value_t = Format::Table)]
-    format: Format,
-    /// Write to this file instead of standard output.
-    #[arg(long)]
-    out: Option<String>,
+    #[command(flatten)]
+    output: Output,
 }
 
 pub(crate) fn run(a: HybridArgs) -> Result<(), Failure> {
@@ -86,7 +83,7 @@ pub(crate) fn run(a: HybridArgs) -> Result<(), Failure> {
         .collect();
     let h = am.histories(&torque, &t);
     let x = &am.matrices;
-    let text = match a.format {
+    let text = match a.output.format {
         Format::Json => {
             let v = json!({
                 "system": sys, "modes": a.modes, "torque_profile": torque,
@@ -104,13 +101,13 @@ pub(crate) fn run(a: HybridArgs) -> Result<(), Failure> {
             for k in 0..n {
                 s.push_str(&format!(
                     "{},{},{:e},{:e},{:e},{:e},{:e}\n",
-                    h.t_s[k],
-                    h.torque_n_m[k],
-                    h.hub_angle_rad[k],
-                    h.hub_rate_rad_s[k],
-                    h.tip_deflection_m[k],
-                    h.root_moment_n_m[k],
-                    h.angular_momentum_n_m_s[k]
+                    z(h.t_s[k]),
+                    z(h.torque_n_m[k]),
+                    z(h.hub_angle_rad[k]),
+                    z(h.hub_rate_rad_s[k]),
+                    z(h.tip_deflection_m[k]),
+                    z(h.root_moment_n_m[k]),
+                    z(h.angular_momentum_n_m_s[k])
                 ));
             }
             s
@@ -145,17 +142,17 @@ pub(crate) fn run(a: HybridArgs) -> Result<(), Failure> {
             for k in 0..n {
                 s.push_str(&format!(
                     "{:>9.4} {:>10.4} {:>14.6e} {:>14.6e} {:>14.6e} {:>14.6e} {:>14.6e}\n",
-                    h.t_s[k],
-                    h.torque_n_m[k],
-                    h.hub_angle_rad[k],
-                    h.hub_rate_rad_s[k],
-                    h.tip_deflection_m[k],
-                    h.root_moment_n_m[k],
-                    h.angular_momentum_n_m_s[k]
+                    z(h.t_s[k]),
+                    z(h.torque_n_m[k]),
+                    z(h.hub_angle_rad[k]),
+                    z(h.hub_rate_rad_s[k]),
+                    z(h.tip_deflection_m[k]),
+                    z(h.root_moment_n_m[k]),
+                    z(h.angular_momentum_n_m_s[k])
                 ));
             }
             s
         }
     };
-    emit(&a.out, &text)
+    emit(&a.output.out, &text)
 }

@@ -7,7 +7,8 @@ use gyrobeam_outofplane::response::{ModelKind, OutOfPlane};
 use serde_json::json;
 
 use crate::cli_args::{finite, positive};
-use crate::{emit, load_model, Failure, Format};
+use crate::cli_campbell::unsigned_zero as z;
+use crate::{emit, load_model, Failure, Format, Output};
 
 #[derive(Clone, Debug, PartialEq)]
 pub(crate) enum ProfileArg {
@@ -57,7 +58,7 @@ pub(crate) struct OutofplaneArgs {
     #[arg(long, value_parser = parse_profile)]
     profile: ProfileArg,
     /// Step: spin acceleration [rad/s^2].
-    #[arg(long, default_value_t = 1.0, value_parser = finite, allow_hyphen_values = true)]
+    #[arg(long = "accel-rad-s2", alias = "accel", default_value_t = 1.0, value_parser = finite, allow_hyphen_values = true)]
     accel: f64,
     /// Ramp: initial spin [rad/s].
     #[arg(long, default_value_t = 0.0, value_parser = finite, allow_hyphen_values = true)]
@@ -65,8 +66,8 @@ pub(crate) struct OutofplaneArgs {
     /// Ramp: final spin [rad/s].
     #[arg(long, default_value_t = 100.0, value_parser = finite, allow_hyphen_values = true)]
     to: f64,
-    /// Ramp: spin-up time \[s\].
-    #[arg(long, default_value_t = 2.0, value_parser = positive, allow_hyphen_values = true)]
+    /// Ramp: spin-up time [s].
+    #[arg(long = "duration-s", alias = "duration", default_value_t = 2.0, value_parser = positive, allow_hyphen_values = true)]
     duration: f64,
     /// Sine: mean spin [rad/s].
     #[arg(long, default_value_t = 100.0, value_parser = finite, allow_hyphen_values = true)]
@@ -74,11 +75,11 @@ pub(crate) struct OutofplaneArgs {
     /// Sine: amplitude [rad/s].
     #[arg(long, default_value_t = 10.0, value_parser = finite, allow_hyphen_values = true)]
     amplitude: f64,
-    /// Sine: frequency \[Hz\].
+    /// Sine: frequency [Hz].
     #[arg(long, default_value_t = 0.1, value_parser = positive, allow_hyphen_values = true)]
     frequency_hz: f64,
-    /// End of the histories \[s\].
-    #[arg(long, default_value_t = 10.0, value_parser = positive, allow_hyphen_values = true)]
+    /// End of the histories [s].
+    #[arg(long = "t-end-s", alias = "t-end", default_value_t = 10.0, value_parser = positive, allow_hyphen_values = true)]
     t_end: f64,
     /// Number of output times, 0 to t_end.
     #[arg(long, default_value_t = 101, value_parser = clap::value_parser!(u32).range(2..=1_000_000))]
@@ -92,21 +93,17 @@ pub(crate) struct OutofplaneArgs {
     /// The homogenising S of eq. 5.30 (simplified model only).
     #[arg(long, value_enum, default_value_t = SShape::None)]
     s_shape: SShape,
-    /// Width epsilon of S \[m\] (default: L for smoothstep, L/10 otherwise).
-    #[arg(long, value_parser = positive, allow_hyphen_values = true)]
+    /// Width epsilon of S [m] (default: L for smoothstep, L/10 otherwise).
+    #[arg(long = "epsilon-m", alias = "epsilon", value_parser = positive, allow_hyphen_values = true)]
     epsilon: Option<f64>,
-    /// Times \[s\] at which to output shapes, comma separated.
-    #[arg(long, value_delimiter = ',', value_parser = finite)]
+    /// Times [s] at which to output shapes, comma separated.
+    #[arg(long = "shape-times-s", alias = "shape-times", value_delimiter = ',', value_parser = finite)]
     shape_times: Vec<f64>,
     /// Stations per shape.
     #[arg(long, default_value_t = 21, value_parser = clap::value_parser!(u32).range(2..=100_000))]
     points: u32,
-    /// Output format.
-    #[arg(long, value_enum, default_value_t = Format::Table)]
-    format: Format,
-    /// Write to this file instead of standard output.
-    #[arg(long)]
-    out: Option<String>,
+    #[command(flatten)]
+    output: Output,
 }
 
 pub(crate) fn run(a: OutofplaneArgs) -> Result<(), Failure> {
@@ -147,7 +144,7 @@ pub(crate) fn run(a: OutofplaneArgs) -> Result<(), Failure> {
             } else {
                 0.1 * l
             });
-            Some(Correction::new(k, eps, l).map_err(|e| Failure(format!("--epsilon: {e}")))?)
+            Some(Correction::new(k, eps, l).map_err(|e| Failure(format!("--epsilon-m: {e}")))?)
         }
     };
     let problem = OutOfPlane::new(&model, kind, a.modes as usize, correction)?;
@@ -165,7 +162,7 @@ pub(crate) fn run(a: OutofplaneArgs) -> Result<(), Failure> {
     let j = problem.beam.moment_about_centre_kg_m2() + problem.beam.tip_inertia_kg_m2;
     let d_omega = profile.rate(a.t_end) - profile.initial_rad_s;
     let expected = -is * d_omega / j;
-    let text = match a.format {
+    let text = match a.output.format {
         Format::Json => {
             let v = json!({
                 "model": kind, "profile": profile, "modes": a.modes,
@@ -185,13 +182,13 @@ pub(crate) fn run(a: OutofplaneArgs) -> Result<(), Failure> {
             for k in 0..n {
                 s.push_str(&format!(
                     "{},{},{:e},{:e},{:e},{:e},{:e}\n",
-                    h.t_s[k],
-                    h.spin_rad_s[k],
-                    h.tip_deflection_m[k],
-                    h.tip_rotation_rad[k],
-                    h.structure_rotation_rad[k],
-                    h.structure_rate_rad_s[k],
-                    h.angular_momentum_kg_m2_s[k]
+                    z(h.t_s[k]),
+                    z(h.spin_rad_s[k]),
+                    z(h.tip_deflection_m[k]),
+                    z(h.tip_rotation_rad[k]),
+                    z(h.structure_rotation_rad[k]),
+                    z(h.structure_rate_rad_s[k]),
+                    z(h.angular_momentum_kg_m2_s[k])
                 ));
             }
             s
@@ -202,9 +199,9 @@ pub(crate) fn run(a: OutofplaneArgs) -> Result<(), Failure> {
                 a.modes, h.structure_rate_rad_s[n - 1], expected
             );
             s.push_str(&format!(
-                "{:>9} {:>11} {:>14} {:>14} {:>14} {:>16}\n",
+                "{:>9} {:>12} {:>14} {:>14} {:>14} {:>16}\n",
                 "t [s]",
-                "spin [r/s]",
+                "spin [rad/s]",
                 "tip defl [m]",
                 "tip rot [rad]",
                 "struct [rad]",
@@ -212,13 +209,13 @@ pub(crate) fn run(a: OutofplaneArgs) -> Result<(), Failure> {
             ));
             for k in 0..n {
                 s.push_str(&format!(
-                    "{:>9.4} {:>11.4} {:>14.6e} {:>14.6e} {:>14.6e} {:>16.9e}\n",
-                    h.t_s[k],
-                    h.spin_rad_s[k],
-                    h.tip_deflection_m[k],
-                    h.tip_rotation_rad[k],
-                    h.structure_rotation_rad[k],
-                    h.angular_momentum_kg_m2_s[k]
+                    "{:>9.4} {:>12.4} {:>14.6e} {:>14.6e} {:>14.6e} {:>16.9e}\n",
+                    z(h.t_s[k]),
+                    z(h.spin_rad_s[k]),
+                    z(h.tip_deflection_m[k]),
+                    z(h.tip_rotation_rad[k]),
+                    z(h.structure_rotation_rad[k]),
+                    z(h.angular_momentum_kg_m2_s[k])
                 ));
             }
             for sh in &shapes {
@@ -229,12 +226,14 @@ pub(crate) fn run(a: OutofplaneArgs) -> Result<(), Failure> {
                 for i in 0..sh.z_m.len() {
                     s.push_str(&format!(
                         "{:>9.4} {:>14.6e} {:>14.6e}\n",
-                        sh.z_m[i], sh.deflection_m[i], sh.elastic_m[i]
+                        z(sh.z_m[i]),
+                        sh.deflection_m[i],
+                        sh.elastic_m[i]
                     ));
                 }
             }
             s
         }
     };
-    emit(&a.out, &text)
+    emit(&a.output.out, &text)
 }

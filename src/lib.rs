@@ -2,15 +2,22 @@
 //!
 //! Vibration of a free-free beam carrying a spinning axisymmetric rotor at its tip, after
 //! J. R. Canavin, *Vibration of a Flexible Spacecraft with Momentum Exchange Controllers*
-//! (UCLA-ENG-7631, 1976). This facade re-exports the workspace crates and provides the
-//! report types behind the `gyrobeam` command line, which is a thin layer over them.
+//! (UCLA-ENG-7631, 1976). This facade re-exports every workspace crate as a module and
+//! provides the report types behind the `gyrobeam` command line, which only parses
+//! arguments and prints these reports.
 //!
 //! * [`pde`]: the continuum model, its boundary-value problem, characteristic function,
 //!   root count and complex mode shapes (thesis chapter 5).
 //! * [`campbell`]: natural frequencies at any spin, and sweeps against spin rate.
+//! * [`fe`]: finite-element models (chapters 4 and 6): lumped and consistent meshes,
+//!   frozen and spinning modes, truncation, the section 6.3 experiment.
+//! * [`frames`]: floating reference frames of a deformable body (chapters 2-3).
+//! * [`outofplane`]: out-of-plane bending under a spin-rate change (section 5.3).
+//! * [`hybrid`]: hub and appendage in hybrid coordinates (appendix D).
+//! * [`plot`]: the thesis' figures.
 //!
 //! ```
-//! use gyrobeam::{campbell_report, modes_report, pde::Model};
+//! use gyrobeam::{campbell::campbell_report, modes_report, pde::Model};
 //! let model = Model::thesis();
 //! let report = campbell_report(&model, &[0.0, 500.0, 1000.0], 3).unwrap();
 //! assert_eq!(report.frequency_hz.len(), 3);
@@ -21,10 +28,17 @@
 #![deny(clippy::float_cmp)]
 
 pub use gyrobeam_campbell as campbell;
+pub use gyrobeam_fe as fe;
+pub use gyrobeam_frames as frames;
+pub use gyrobeam_hybrid as hybrid;
+pub use gyrobeam_outofplane as outofplane;
 pub use gyrobeam_pde as pde;
+pub use gyrobeam_plot as plot;
 
-use campbell::{BranchEvent, CampbellError, SweepOptions};
-use pde::{ModeShape, Model, PdeError, Whirl};
+pub use campbell::{campbell_report, campbell_report_with_progress, CampbellReport};
+
+use campbell::{CampbellError, Spectrum};
+use pde::{Model, NaturalMode, PdeError, Whirl};
 use serde::Serialize;
 
 /// Errors of the facade: those of the crates, plus file I/O.
@@ -47,53 +61,6 @@ pub enum Error {
     },
 }
 
-/// A Campbell diagram in the JSON contract of `gyrobeam campbell --format json`.
-#[derive(Debug, Clone, PartialEq, Serialize)]
-pub struct CampbellReport {
-    /// The model the diagram belongs to.
-    pub model: Model,
-    /// Spin rates [rad/s].
-    pub spin_rad_s: Vec<f64>,
-    /// `frequency_hz[j][k]`: mode `k + 1` at spin `j` \[Hz\].
-    pub frequency_hz: Vec<Vec<f64>>,
-    /// `whirl[j][k]`: `"forward"`, `"backward"` or `"none"` (zero spin).
-    pub whirl: Vec<Vec<Whirl>>,
-    /// Veerings and crossings between neighbouring modes.
-    pub events: Vec<BranchEvent>,
-}
-
-/// Solves the first `modes` frequencies of `model` at each of `spins_rad_s`.
-pub fn campbell_report(
-    model: &Model,
-    spins_rad_s: &[f64],
-    modes: usize,
-) -> Result<CampbellReport, Error> {
-    campbell_report_with_progress(model, spins_rad_s, modes, &|_| {})
-}
-
-/// [`campbell_report`] with a progress callback (number of spins just finished).
-pub fn campbell_report_with_progress(
-    model: &Model,
-    spins_rad_s: &[f64],
-    modes: usize,
-    progress: &(dyn Fn(usize) + Sync),
-) -> Result<CampbellReport, Error> {
-    let d = campbell::sweep_with_progress(
-        model,
-        spins_rad_s,
-        modes,
-        SweepOptions::default(),
-        progress,
-    )?;
-    Ok(CampbellReport {
-        model: *model,
-        frequency_hz: d.frequency_hz(),
-        whirl: d.whirl(),
-        spin_rad_s: d.spin_rad_s,
-        events: d.events,
-    })
-}
-
 /// Tip amplitudes of a mode: the semi-axes of the rotor-shaft tip ellipse.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize)]
 pub struct TipAmplitudes {
@@ -110,7 +77,7 @@ pub struct ModeReport {
     pub index: usize,
     /// Frequency \[Hz\].
     pub frequency_hz: f64,
-    /// Circular frequency [rad/s].
+    /// Circular frequency \[rad/s\].
     pub omega_rad_s: f64,
     /// Period \[s\] (infinite for the 0 Hz mode at zero spin).
     pub period_s: f64,
@@ -129,7 +96,7 @@ pub struct ModeReport {
 /// The modes of one spin rate in the JSON contract of `gyrobeam modes --format json`.
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct ModesReport {
-    /// Spin rate [rad/s].
+    /// Spin rate \[rad/s\].
     pub spin_rad_s: f64,
     /// How the shapes are scaled.
     pub normalisation: &'static str,
@@ -151,34 +118,12 @@ pub fn modes_report(
     modes: usize,
     points: usize,
 ) -> Result<ModesReport, Error> {
-    let freqs = campbell::natural_frequencies(model, spin_rad_s, modes)?;
-    let points = points.max(2);
-    let l = model.beam.length_m;
-    let z_m: Vec<f64> = (0..points)
-        .map(|i| l * i as f64 / (points - 1) as f64)
-        .collect();
+    let spectrum = Spectrum::new(model, spin_rad_s)?;
+    let freqs = spectrum.first(modes)?;
     let mut out = Vec::with_capacity(modes);
     for f in &freqs {
-        if f.omega_rad_s <= 0.0 {
-            let zc = model.centre_of_mass_m();
-            let scale = 1.0 / model.bending_rigid_inertia_kg_m2().sqrt();
-            out.push(ModeReport {
-                index: f.index,
-                frequency_hz: 0.0,
-                omega_rad_s: 0.0,
-                period_s: f64::INFINITY,
-                whirl: Whirl::None,
-                tip: TipAmplitudes {
-                    slope: scale,
-                    twist: 0.0,
-                },
-                bending: z_m.iter().map(|z| (z - zc) * scale).collect(),
-                torsion: vec![0.0; points],
-                z_m: z_m.clone(),
-            });
-            continue;
-        }
-        let shape = ModeShape::new(model, spin_rad_s, f.omega_rad_s)?;
+        let shape = spectrum.mode_shape(f)?;
+        let sampled = shape.sampled_shape(points);
         out.push(ModeReport {
             index: f.index,
             frequency_hz: f.frequency_hz,
@@ -189,9 +134,9 @@ pub fn modes_report(
                 slope: shape.tip_slope(),
                 twist: shape.tip_twist(),
             },
-            bending: z_m.iter().map(|&z| shape.bending(z)).collect(),
-            torsion: z_m.iter().map(|&z| shape.torsion(z)).collect(),
-            z_m: z_m.clone(),
+            z_m: sampled.z_m,
+            bending: sampled.bending_m,
+            torsion: sampled.torsion_rad,
         });
     }
     Ok(ModesReport {

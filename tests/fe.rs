@@ -704,14 +704,13 @@ mod truncation {
     fn predicted_truncation_error_matches_the_study_at_low_spin() {
         let s = lumped_model(&Model::thesis(), 15).unwrap();
         for (spin, tol) in [(10.0, 0.005), (100.0, 0.1)] {
-            let o = StudyOptions {
-                spin_rad_s: spin,
-                target_modes: 8,
-                ordering: Ordering::Frequency,
-                tolerance: 1e-4,
-                max_kept: 27,
-                response: None,
-            };
+            let o = StudyOptions::default()
+                .spin_rad_s(spin)
+                .target_modes(8)
+                .ordering(Ordering::Frequency)
+                .tolerance(1e-4)
+                .max_kept(27)
+                .response(None);
             let r = study(&s, &o).unwrap();
             assert_eq!(r.rows.len(), 27);
             for row in r.rows.iter().filter(|row| row.kept >= 8) {
@@ -732,18 +731,15 @@ mod truncation {
     #[test]
     fn keeping_every_mode_reproduces_the_full_model() {
         let s = lumped_model(&Model::thesis(), 15).unwrap();
-        let o = StudyOptions {
-            spin_rad_s: 1000.0,
-            target_modes: 6,
-            ordering: Ordering::Groups,
-            tolerance: 1e-4,
-            max_kept: 28,
-            response: Some(ResponseOptions {
-                mode: 2,
-                dt_s: 2e-3,
-                t_end_s: 1.1,
-            }),
-        };
+        let o = StudyOptions::default()
+            .spin_rad_s(1000.0)
+            .target_modes(6)
+            .ordering(Ordering::Groups)
+            .tolerance(1e-4)
+            .max_kept(28)
+            .response(Some(
+                ResponseOptions::default().mode(2).dt_s(2e-3).t_end_s(1.1),
+            ));
         let r = study(&s, &o).unwrap();
         let last = r.rows.last().unwrap();
         assert_eq!(last.kept, 28);

@@ -90,10 +90,7 @@ fn sweep_matches_cold_starts_and_handles_descending_ranges() {
     }
     // Serial and parallel sweeps continue from different starting spins, so they agree to
     // the root tolerance, not bit for bit.
-    let serial = SweepOptions {
-        parallel_threshold: usize::MAX,
-        ..SweepOptions::default()
-    };
+    let serial = SweepOptions::default().parallel_threshold(usize::MAX);
     let e = sweep(&m, spins.values(), 10, serial).unwrap();
     for (a, b) in d
         .frequency_hz()

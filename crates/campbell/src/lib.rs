@@ -8,14 +8,16 @@
 #![deny(clippy::float_cmp)]
 
 mod error;
+pub mod report;
 pub mod spectrum;
 pub mod sweep;
 pub mod zeroin;
 
 pub use error::CampbellError;
+pub use report::{campbell_report, campbell_report_with_progress, CampbellReport};
 pub use spectrum::{natural_frequencies, NaturalFrequency, SearchStats, Spectrum, ROOT_RTOL};
 pub use sweep::{
-    sweep, sweep_with_progress, BranchEvent, CampbellDiagram, EventKind, SpinSpec, SweepOptions,
-    VEERING_GAP,
+    branch_events, sweep, sweep_with_progress, BranchEvent, CampbellDiagram, EventKind, SpinSpec,
+    SweepOptions, VEERING_GAP,
 };
 pub use zeroin::{zeroin, Bracketed, RelativeConvergency};

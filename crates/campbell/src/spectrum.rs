@@ -19,7 +19,7 @@
 //! evaluations that start [`zeroin`]; a failed certificate widens the bracket and finally
 //! falls back to bisection.
 
-use gyrobeam_pde::{Characteristic, Model, Sample, Whirl};
+use gyrobeam_pde::{Characteristic, ModeShape, Model, Sample, Whirl};
 
 use crate::zeroin::zeroin;
 use crate::CampbellError;
@@ -72,6 +72,28 @@ impl Spectrum {
             model: *model,
             zero_mode: model.rotor.spin_inertia_kg_m2 * spin_rad_s == 0.0,
         })
+    }
+
+    /// The mode shape of a frequency this spectrum listed (from [`Spectrum::first`],
+    /// [`Spectrum::below`] or a sweep at the same spin): the 0 Hz mode 1 of a non-spinning
+    /// rotor ($I_S\Omega = 0$) is the rigid rotation ([`ModeShape::rigid_rotation`]), every
+    /// other the null vector of the boundary matrix ([`ModeShape::new`]).
+    ///
+    /// ```
+    /// use gyrobeam_campbell::Spectrum;
+    /// use gyrobeam_pde::Model;
+    /// let s = Spectrum::new(&Model::thesis(), 0.0).unwrap();
+    /// for f in s.first(3).unwrap() {
+    ///     let shape = s.mode_shape(&f).unwrap();
+    ///     assert_eq!(shape.omega_rad_s(), f.omega_rad_s);
+    /// }
+    /// ```
+    pub fn mode_shape(&self, frequency: &NaturalFrequency) -> Result<ModeShape, CampbellError> {
+        let spin = self.ch.spin_rad_s();
+        if frequency.omega_rad_s == 0.0 && self.zero_mode {
+            return Ok(ModeShape::rigid_rotation(&self.model, spin)?);
+        }
+        Ok(ModeShape::new(&self.model, spin, frequency.omega_rad_s)?)
     }
 
     /// The underlying characteristic function.

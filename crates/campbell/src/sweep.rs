@@ -124,7 +124,14 @@ pub struct BranchEvent {
 }
 
 /// Options of a sweep.
+///
+/// ```
+/// use gyrobeam_campbell::SweepOptions;
+/// let serial = SweepOptions::default().parallel_threshold(usize::MAX);
+/// assert_eq!(serial.block, SweepOptions::default().block);
+/// ```
 #[derive(Debug, Clone, Copy, PartialEq)]
+#[non_exhaustive]
 pub struct SweepOptions {
     /// Run blocks of spins on rayon's thread pool when there are at least this many spins.
     pub parallel_threshold: usize,
@@ -138,6 +145,19 @@ impl Default for SweepOptions {
             parallel_threshold: 64,
             block: 256,
         }
+    }
+}
+
+impl SweepOptions {
+    /// Sets [`SweepOptions::parallel_threshold`] (`usize::MAX`: always serial).
+    pub fn parallel_threshold(mut self, v: usize) -> Self {
+        self.parallel_threshold = v;
+        self
+    }
+    /// Sets [`SweepOptions::block`].
+    pub fn block(mut self, v: usize) -> Self {
+        self.block = v;
+        self
     }
 }
 
@@ -263,7 +283,7 @@ pub fn sweep_with_progress(
     } else {
         block_sweep(model, spins, modes, progress)?
     };
-    let events = find_events(spins, &frequencies);
+    let events = branch_events(spins, &frequencies);
     Ok(CampbellDiagram {
         spin_rad_s: spins.to_vec(),
         frequencies,
@@ -292,8 +312,12 @@ pub fn sweep(
     sweep_with_progress(model, spins, modes, options, &|_| {})
 }
 
+/// The veerings and crossings of a table of branches: `rows[j][k]` is mode `k + 1` at
+/// `spins[j]`, every row the same length (the rule of the module docs). Used by [`sweep()`]
+/// and by any other solver's Campbell diagram (e.g. a finite-element one), so both report
+/// events the same way.
 #[allow(clippy::needless_range_loop)] // k and j index two nested grids
-fn find_events(spins: &[f64], rows: &[Vec<NaturalFrequency>]) -> Vec<BranchEvent> {
+pub fn branch_events(spins: &[f64], rows: &[Vec<NaturalFrequency>]) -> Vec<BranchEvent> {
     let mut events = Vec::new();
     let Some(first) = rows.first() else {
         return events;

@@ -7,6 +7,31 @@ pub enum FeError {
     /// The continuum model failed validation.
     #[error(transparent)]
     Pde(#[from] gyrobeam_pde::PdeError),
+    /// The closed form (a reference or an initial state) failed.
+    #[error(transparent)]
+    Campbell(#[from] gyrobeam_campbell::CampbellError),
+    /// A results file could not be read.
+    #[error("{}{message}", if *line > 0 { format!("line {line}: ") } else { String::new() })]
+    Csv {
+        /// 1-based line number in the file (0 for the file as a whole).
+        line: usize,
+        /// What is wrong.
+        message: String,
+    },
+    /// More modes were requested than the discretisation has.
+    #[error("modes {requested}: this model has only {available} modes (nutation, {bending} bending, {torsion} torsion, from its {dofs} degrees of freedom)")]
+    TooManyModes {
+        /// Modes requested.
+        requested: usize,
+        /// Natural frequencies the model has at nonzero spin.
+        available: usize,
+        /// Elastic bending modes.
+        bending: usize,
+        /// Elastic torsion modes.
+        torsion: usize,
+        /// Degrees of freedom (bending plus torsion).
+        dofs: usize,
+    },
     /// An argument is out of its domain.
     #[error("{name} must be {requirement}, got {value}")]
     InvalidArgument {
@@ -31,6 +56,26 @@ pub enum FeError {
         mode: usize,
         /// The largest frequency tried [rad/s].
         omega_max_rad_s: f64,
+    },
+    /// A time step longer than the run: no step would be taken.
+    #[error("dt_s {dt_s} must not exceed t_end_s {t_end_s} (no step would be taken)")]
+    StepTooLong {
+        /// The step \[s\].
+        dt_s: f64,
+        /// The run length \[s\].
+        t_end_s: f64,
+    },
+    /// A time step so small that the run would take too many steps.
+    #[error(
+        "dt_s {dt_s:e} is too small: t_end_s {t_end_s} would take more than {max_steps:e} steps"
+    )]
+    TooManySteps {
+        /// The step \[s\].
+        dt_s: f64,
+        /// The run length \[s\].
+        t_end_s: f64,
+        /// The limit.
+        max_steps: f64,
     },
     /// An integration went non-finite (an unstable step).
     #[error("integration diverged at t = {time_s} s with step {step_s} s")]

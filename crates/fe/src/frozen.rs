@@ -54,6 +54,12 @@ pub struct FrozenModes {
     pub tip_twist: Vec<f64>,
     /// System moments of inertia $(I_1, I_2, I_3)$ about the centre of mass [kg m^2].
     pub system_inertia_kg_m2: [f64; 3],
+    /// The stations $z_k$ \[m\] of [`StructuralModel::stations_m`].
+    pub stations_m: Vec<f64>,
+    /// `bending_at_stations[(k, j)]`: $u_1$ of bending mode $j$ at station $k$.
+    pub bending_at_stations: DMatrix<f64>,
+    /// `torsion_at_stations[(k, j)]`: $\psi$ of torsion mode $j$ at station $k$.
+    pub torsion_at_stations: DMatrix<f64>,
 }
 
 fn m_orthonormalise(mass: &DMatrix<f64>, vectors: &[DVector<f64>]) -> Vec<DVector<f64>> {
@@ -150,12 +156,17 @@ impl FrozenModes {
             .iter()
             .copied()
             .collect();
+        let bending_at_stations = &s.displacement_map * &bending.shapes;
+        let torsion_at_stations = &s.twist_map * &torsion.shapes;
         Ok(FrozenModes {
             bending,
             torsion,
             tip_slope,
             tip_twist,
             system_inertia_kg_m2: s.system_inertia_kg_m2(),
+            stations_m: s.stations_m.clone(),
+            bending_at_stations,
+            torsion_at_stations,
         })
     }
 

@@ -9,7 +9,11 @@
 //!   complex modes and whirl; [`full`]: the same in physical coordinates, banded.
 //! * [`out_of_plane`]: out-of-plane bending with tip mass and tip inertia under the
 //!   spin-acceleration moment (section 5.3), integrated in time.
-//! * [`truncation`]: gyroscopic coupling ranking, grouping, truncation error study.
+//! * [`coupling`]: gyroscopic coupling ranking and grouping of the frozen modes;
+//!   [`truncation`]: the truncation error study built on it.
+//! * [`campbell()`]: the Campbell diagram of a discretisation, in the closed form's report
+//!   type; [`validation`]: FE frequencies (ours or read from a file) against the closed form.
+//! * Every mode type implements [`gyrobeam_pde::NaturalMode`].
 //!
 //! Conventions are those of `gyrobeam_pde`: $u_1$ along the rotor axis $\hat b_1$, spin
 //! $\Omega > 0$ right-handed about $+\hat b_1$, $e^{+i\omega t}$, mode 1 the nutation branch.
@@ -18,8 +22,10 @@
 // Index loops mirror the matrix formulas (band offsets, element maps).
 #![allow(clippy::needless_range_loop)]
 
+pub mod campbell;
 pub mod consistent;
 pub mod convergence;
+pub mod coupling;
 pub mod element;
 mod error;
 pub mod experiment;
@@ -27,13 +33,16 @@ pub mod frozen;
 pub mod full;
 pub mod integrate;
 pub mod lumped;
+mod mode_trait;
 pub mod out_of_plane;
 pub mod roots;
 pub mod spinning;
 pub mod structure;
 pub mod tisserand;
 pub mod truncation;
+pub mod validation;
 
+pub use campbell::{campbell, full_modal_model};
 pub use consistent::consistent_model;
 pub use error::FeError;
 pub use frozen::{FrozenModes, RealModes};
@@ -41,3 +50,4 @@ pub use full::BandedGyroscopicModel;
 pub use lumped::lumped_model;
 pub use spinning::{GyroscopicModalModel, Keep, SpinningMode};
 pub use structure::{Discretisation, MatrixPair, StructuralModel};
+pub use truncation::check_steps;

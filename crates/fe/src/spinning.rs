@@ -1,5 +1,5 @@
-//! The spinning eigenproblem $M\ddot q + G\dot q + Kq = 0$ on the frozen modes
-//! (issue point 6, modal reduction).
+//! The spinning eigenproblem $M\ddot q + G\dot q + Kq = 0$ on the frozen modes (modal
+//! reduction).
 //!
 //! # The gyroscopic matrix, from the kinetic energy
 //!
@@ -85,6 +85,12 @@ pub struct GyroscopicModalModel {
     /// Rotor spin inertia $I_S$ [kg m^2].
     pub spin_inertia_kg_m2: f64,
     rigid: usize,
+    /// Stations of the structural model \[m\].
+    stations_m: Vec<f64>,
+    /// $u_1$ of each kept bending mode at the stations (one column per mode).
+    bending_shapes: nalgebra::DMatrix<f64>,
+    /// $\psi$ of each kept torsion mode at the stations.
+    torsion_shapes: nalgebra::DMatrix<f64>,
 }
 
 /// One complex mode of the spinning system.
@@ -102,6 +108,16 @@ pub struct SpinningMode {
     pub bending_coordinates: Vec<f64>,
     /// Real modal amplitudes of the torsion modes: $\psi = \sum_j\phi_j\zeta_j\sin\omega t$.
     pub torsion_coordinates: Vec<f64>,
+    /// $f'(L) = \sum_j a_j\eta_j$ \[rad\].
+    pub tip_slope_rad: f64,
+    /// $g(L) = \sum_j b_j\zeta_j$ \[rad\].
+    pub tip_twist_rad: f64,
+    /// The structural model's stations \[m\].
+    pub z_m: Vec<f64>,
+    /// $f$ at the stations \[m\].
+    pub bending_m: Vec<f64>,
+    /// $g$ at the stations \[rad\].
+    pub torsion_rad: Vec<f64>,
 }
 
 impl GyroscopicModalModel {
@@ -118,6 +134,9 @@ impl GyroscopicModalModel {
             tip_twist: frozen.tip_twist[..nt].to_vec(),
             spin_inertia_kg_m2,
             rigid: frozen.bending.rigid + frozen.torsion.rigid,
+            stations_m: frozen.stations_m.clone(),
+            bending_shapes: frozen.bending_at_stations.columns(0, nb).into_owned(),
+            torsion_shapes: frozen.torsion_at_stations.columns(0, nt).into_owned(),
         }
     }
 
@@ -135,7 +154,7 @@ impl GyroscopicModalModel {
                     tip: &[f64],
                     list: &[usize],
                     name: &'static str|
-         -> Result<(Vec<f64>, Vec<f64>), FeError> {
+         -> Result<(Vec<f64>, Vec<f64>, Vec<usize>), FeError> {
             let mut idx: Vec<usize> = (0..modes.rigid).collect();
             for &j in list {
                 if j >= modes.eigenvalues.len() {
@@ -152,10 +171,11 @@ impl GyroscopicModalModel {
             Ok((
                 idx.iter().map(|&j| modes.eigenvalues[j]).collect(),
                 idx.iter().map(|&j| tip[j]).collect(),
+                idx,
             ))
         };
-        let (bl, a) = pick(&frozen.bending, &frozen.tip_slope, bending, "bending mode")?;
-        let (tl, b) = pick(&frozen.torsion, &frozen.tip_twist, torsion, "torsion mode")?;
+        let (bl, a, bi) = pick(&frozen.bending, &frozen.tip_slope, bending, "bending mode")?;
+        let (tl, b, ti) = pick(&frozen.torsion, &frozen.tip_twist, torsion, "torsion mode")?;
         Ok(GyroscopicModalModel {
             bending_eigenvalues: bl,
             tip_slope: a,
@@ -163,6 +183,9 @@ impl GyroscopicModalModel {
             tip_twist: b,
             spin_inertia_kg_m2,
             rigid: frozen.bending.rigid + frozen.torsion.rigid,
+            stations_m: frozen.stations_m.clone(),
+            bending_shapes: frozen.bending_at_stations.select_columns(&bi),
+            torsion_shapes: frozen.torsion_at_stations.select_columns(&ti),
         })
     }
 
@@ -292,14 +315,26 @@ impl GyroscopicModalModel {
                 Whirl::Backward
             };
         }
-        // Unit modal mass, f(L) > 0 convention approximated by tip slope sign below.
+        // Unit modal mass: the frozen modes are mass-normalised, so q^T M q = |eta|^2 + |zeta|^2.
         let norm = (eta.iter().chain(&zeta).map(|x| x * x).sum::<f64>()).sqrt();
         if norm > 0.0 {
             eta.iter_mut()
                 .chain(zeta.iter_mut())
                 .for_each(|x| *x /= norm);
         }
+        let dot = |u: &[f64], v: &[f64]| u.iter().zip(v).map(|(x, y)| x * y).sum::<f64>();
+        let at_stations = |shapes: &nalgebra::DMatrix<f64>, c: &[f64]| -> Vec<f64> {
+            (shapes * nalgebra::DVector::from_column_slice(c))
+                .iter()
+                .copied()
+                .collect()
+        };
         SpinningMode {
+            tip_slope_rad: dot(&eta, &self.tip_slope),
+            tip_twist_rad: dot(&zeta, &self.tip_twist),
+            z_m: self.stations_m.clone(),
+            bending_m: at_stations(&self.bending_shapes, &eta),
+            torsion_rad: at_stations(&self.torsion_shapes, &zeta),
             index,
             omega_rad_s: w,
             frequency_hz: w / std::f64::consts::TAU,

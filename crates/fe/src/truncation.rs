@@ -1,36 +1,7 @@
-//! Truncation guidance (thesis section 6.3 and chapter 7, future work item 4): which
-//! frozen modes the spin couples, which must be kept or dropped together, and what a
-//! truncation costs in Campbell frequencies and in the simulated response.
-//!
-//! # Coupling measures
-//!
-//! In mass-normalised frozen modes the gyroscopic matrix is
-//! $\hat G = \phi^TG\phi = h(ab^T - ba^T)$, $h = I_S\Omega$ (eq. 4.54, [`crate::spinning`]):
-//! bending mode $i$ (tip slope $a_i$) and torsion mode $j$ (tip twist $b_j$) are coupled by
-//! $g_{ij} = h a_i b_j$ [1/s], and two bending (or two torsion) modes not at all. The coupling
-//! to the Tisserand rotations is $\Delta = \phi^TR = [\,hb\;\; -ha\,]$ (4.55); in the
-//! normalised rotations $\sqrt{I_2}\theta_2$, $\sqrt{I_3}\theta_3$ it is $g_{i\theta_3} =
-//! h a_i/\sqrt{I_3}$ for bending mode $i$ and $g_{j\theta_2} = -h b_j/\sqrt{I_2}$ for torsion
-//! mode $j$ (rigid $\lambda = 0$).
-//!
-//! For the pair alone, $H(\omega) = \begin{pmatrix}\lambda_i - \omega^2 & i\omega g\\ -i\omega g &
-//! \lambda_j - \omega^2\end{pmatrix}$; for weak coupling second-order perturbation at
-//! $\omega \approx \omega_i$ gives the relative frequency shift of mode $i$ caused by mode $j$
-//!
-//! $$\varepsilon_{ij} = \frac{\delta\omega_i}{\omega_i} = \frac{g_{ij}^2}{2(\lambda_i - \lambda_j)},$$
-//!
-//! equal and opposite for mode $j$ (the pair repels), and the first-order participation of
-//! mode $j$ in the complex mode $i$, $\kappa_{ij} = \omega_i|g_{ij}|/|\lambda_i - \lambda_j|$.
-//! $|\varepsilon_{ij}|$ is what dropping $j$ costs mode $i$'s Campbell frequency (to second
-//! order), so it is the ranking and grouping measure:
-//!
-//! * **ranking**: each elastic mode's predicted spin shift $s_i = \sum_j \varepsilon_{ij}$
-//!   over all other modes, the rigid rotations included ([`ModeCoupling`]);
-//! * **grouping** (criterion): modes $i$ and $j$ belong to the same group iff
-//!   $|\varepsilon_{ij}| \ge \tau$ or $\kappa_{ij} \ge 1$ (perturbation theory has failed:
-//!   the pair forms one complex mode), closed transitively ([`CouplingAnalysis::groups`]).
-//!   Truncating inside a group costs more than $\tau$ in relative frequency; the thesis'
-//!   "strongly coupled modes must be truncated or incorporated as a unit".
+//! Truncation error study (thesis section 6.3 and chapter 7, future work item 4): what a
+//! truncation of the frozen modes costs in Campbell frequencies and in the simulated
+//! response. The coupling measures that choose the kept set are in [`crate::coupling`]
+//! (re-exported here).
 //!
 //! # Error study
 //!
@@ -46,24 +17,10 @@
 //! ([`CouplingAnalysis::predicted_truncation_error`]), which is the formal truncation
 //! procedure: choose the kept set from $\phi^TG\phi$ and $\Delta$ before solving anything.
 //!
-//! # Findings (15-body model, first 8 Campbell frequencies; tests in `tests/fe.rs`)
-//!
-//! * At the thesis' 10 rad/s only one pair is strongly coupled: bending 7 (27.741 Hz) and
-//!   torsion 6 (27.727 Hz), $\kappa = 1.3$; all others have $\kappa < 0.04$. Keeping B7
-//!   without T6 puts the two complex modes near 27.73 Hz off; adding T6 removes that
-//!   error, adding T7 instead does not.
-//! * Once the target range is kept, the error is set by the nutation branch: each dropped
-//!   bending mode $j$ raises it by $\varepsilon_{j,\mathrm{rigid}}$ (the rotor's tip
-//!   compliance), so the error falls slowly with the high bending modes (1.4e-6 with 16
-//!   modes kept, 1.8e-9 with 27 of 28 at 10 rad/s; 5e-3 and 6.5e-6 at 1000 rad/s). The
-//!   prediction matches the exact error to 0.05 % at 10 rad/s and 5 % at 100 rad/s, and
-//!   overestimates it (up to 2.8x) at 1000 rad/s, where most pairs have $\kappa > 1$ and
-//!   every mode falls into one group.
-//! * The response with every mode kept equals the physical-coordinate integration to
-//!   $\sim 10^{-10}$ relative.
 
 use nalgebra::{DMatrix, DVector};
 
+pub use crate::coupling::{CouplingAnalysis, Family, ModeCoupling, ModeRef, PairCoupling};
 use crate::experiment::{closed_form_initial_state, ClosedFormInitialState};
 use crate::frozen::FrozenModes;
 use crate::integrate::{integrate, Integrator};
@@ -71,268 +28,6 @@ use crate::spinning::GyroscopicModalModel;
 use crate::structure::StructuralModel;
 use crate::tisserand::TisserandSystem;
 use crate::FeError;
-
-/// Which family a frozen mode belongs to.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, PartialOrd, Ord, serde::Serialize)]
-#[serde(rename_all = "snake_case")]
-pub enum Family {
-    /// In-plane bending.
-    Bending,
-    /// Torsion.
-    Torsion,
-}
-
-/// One elastic frozen mode.
-#[derive(Debug, Clone, Copy, PartialEq, serde::Serialize)]
-pub struct ModeRef {
-    /// Bending or torsion.
-    pub family: Family,
-    /// Index into [`FrozenModes::bending`] or [`FrozenModes::torsion`] (rigid modes first).
-    pub index: usize,
-    /// 1-based elastic mode number within its family (Table 6.1's row).
-    pub number: usize,
-    /// Frozen natural frequency \[Hz\].
-    pub frequency_hz: f64,
-}
-
-/// The coupling of one pair of elastic modes.
-#[derive(Debug, Clone, Copy, PartialEq, serde::Serialize)]
-pub struct PairCoupling {
-    /// The bending mode.
-    pub bending: ModeRef,
-    /// The torsion mode.
-    pub torsion: ModeRef,
-    /// $g = (\phi^TG\phi)_{ij} = h a_i b_j$ [1/s].
-    pub gyroscopic_per_s: f64,
-    /// $\varepsilon = g^2/(2(\lambda_i - \lambda_j))$: relative shift of the bending mode's
-    /// frequency caused by the torsion mode (the torsion mode's is $-\varepsilon$ relative to
-    /// its own frequency).
-    pub frequency_shift: f64,
-    /// $\kappa = \max(\omega_i, \omega_j)|g|/|\lambda_i - \lambda_j|$, first-order participation.
-    pub participation: f64,
-}
-
-/// Coupling summary of one elastic mode.
-#[derive(Debug, Clone, PartialEq, serde::Serialize)]
-pub struct ModeCoupling {
-    /// The mode.
-    pub mode: ModeRef,
-    /// Its row of $\Delta = \phi^TR$: coupling to $(\dot\theta_2, \dot\theta_3)$ [kg^{1/2} m/s].
-    pub delta: [f64; 2],
-    /// $\varepsilon$ with the Tisserand rotations (the rigid mode it couples to).
-    pub rigid_frequency_shift: f64,
-    /// $s_i = \sum_j\varepsilon_{ij}$, the predicted relative Campbell shift \[1\].
-    pub predicted_shift: f64,
-    /// The elastic mode with the largest $|\varepsilon|$ and that value.
-    pub strongest_partner: Option<(ModeRef, f64)>,
-}
-
-/// Gyroscopic coupling of the frozen modes at one spin.
-#[derive(Debug, Clone, PartialEq, serde::Serialize)]
-pub struct CouplingAnalysis {
-    /// Spin [rad/s].
-    pub spin_rad_s: f64,
-    /// $h = I_S\Omega$ [kg m^2/s].
-    pub rotor_momentum_kg_m2_s: f64,
-    /// Elastic modes ranked by $|s_i|$, descending.
-    pub ranking: Vec<ModeCoupling>,
-    /// Every bending-torsion pair, by $|\varepsilon|$ descending.
-    pub pairs: Vec<PairCoupling>,
-}
-
-fn elastic_refs(frozen: &FrozenModes) -> (Vec<ModeRef>, Vec<ModeRef>) {
-    let make = |m: &crate::frozen::RealModes, family| {
-        let f = m.elastic_frequencies_hz();
-        (m.rigid..m.eigenvalues.len())
-            .map(|j| ModeRef {
-                family,
-                index: j,
-                number: j - m.rigid + 1,
-                frequency_hz: f[j - m.rigid],
-            })
-            .collect::<Vec<_>>()
-    };
-    (
-        make(&frozen.bending, Family::Bending),
-        make(&frozen.torsion, Family::Torsion),
-    )
-}
-
-impl CouplingAnalysis {
-    /// The coupling measures of the module docs for `frozen` of `s` at `spin_rad_s`.
-    pub fn new(s: &StructuralModel, frozen: &FrozenModes, spin_rad_s: f64) -> Self {
-        let h = s.model.rotor.spin_inertia_kg_m2 * spin_rad_s;
-        // Tip slope / twist of the unit-modal-mass rigid rotation and twist:
-        // 1/sqrt(I_2) and 1/sqrt(I_3).
-        let (a_rot, b_twist) = (frozen.tip_slope[1], frozen.tip_twist[0]);
-        let (bref, tref) = elastic_refs(frozen);
-        let lb = &frozen.bending.eigenvalues;
-        let lt = &frozen.torsion.eigenvalues;
-        let mut pairs = Vec::with_capacity(bref.len() * tref.len());
-        for b in &bref {
-            for t in &tref {
-                let g = h * frozen.tip_slope[b.index] * frozen.tip_twist[t.index];
-                let (li, lj) = (lb[b.index], lt[t.index]);
-                let d = li - lj;
-                let wmax = li.max(lj).max(0.0).sqrt();
-                pairs.push(PairCoupling {
-                    bending: *b,
-                    torsion: *t,
-                    gyroscopic_per_s: g,
-                    frequency_shift: g * g / (2.0 * d),
-                    participation: if d == 0.0 {
-                        f64::INFINITY
-                    } else {
-                        wmax * g.abs() / d.abs()
-                    },
-                });
-            }
-        }
-        let mut ranking = Vec::new();
-        for m in bref.iter().chain(&tref) {
-            let (lam, delta, g_rigid) = match m.family {
-                Family::Bending => {
-                    let a = frozen.tip_slope[m.index];
-                    (lb[m.index], [0.0, -h * a], h * a * b_twist)
-                }
-                Family::Torsion => {
-                    let b = frozen.tip_twist[m.index];
-                    (lt[m.index], [h * b, 0.0], -h * b * a_rot)
-                }
-            };
-            let rigid = g_rigid * g_rigid / (2.0 * lam);
-            let mut shift = rigid;
-            let mut best: Option<(ModeRef, f64)> = None;
-            for p in &pairs {
-                let (other, e) = match m.family {
-                    Family::Bending if p.bending.index == m.index => (p.torsion, p.frequency_shift),
-                    Family::Torsion if p.torsion.index == m.index => {
-                        (p.bending, -p.frequency_shift)
-                    }
-                    _ => continue,
-                };
-                shift += e;
-                if best.is_none_or(|(_, v)| e.abs() > v.abs()) {
-                    best = Some((other, e));
-                }
-            }
-            ranking.push(ModeCoupling {
-                mode: *m,
-                delta,
-                rigid_frequency_shift: rigid,
-                predicted_shift: shift,
-                strongest_partner: best,
-            });
-        }
-        ranking.sort_by(|x, y| y.predicted_shift.abs().total_cmp(&x.predicted_shift.abs()));
-        pairs.sort_by(|x, y| y.frequency_shift.abs().total_cmp(&x.frequency_shift.abs()));
-        CouplingAnalysis {
-            spin_rad_s,
-            rotor_momentum_kg_m2_s: h,
-            ranking,
-            pairs,
-        }
-    }
-
-    /// Second-order prediction of the relative Campbell-frequency error of keeping only
-    /// `kept` (plus the rigid modes), over the kept modes up to `max_frequency_hz` and the
-    /// nutation branch:
-    ///
-    /// $$e = \max\Big(\max_{i\in K,\ f_i \le f_{max}}\Big|\sum_{j\notin K}\varepsilon_{ij}\Big|,\
-    ///   \Big|\sum_{j\notin K}\varepsilon_{j,\mathrm{rigid}}\Big|\Big).$$
-    ///
-    /// The second term is the nutation mode's: with $P_a \approx -a_0^2/\omega^2 + \sum a_j^2/
-    /// \lambda_j$ (and $P_b$ alike) in $P_aP_b = 1/(\omega h)^2$ ([`crate::spinning`]), each elastic
-    /// mode lowers the nutation frequency $\omega_N \approx h/\sqrt{I_2I_3}$ by the relative
-    /// amount $g_{j,\mathrm{rigid}}^2/(2\lambda_j) = \varepsilon_{j,\mathrm{rigid}}$, so dropping it
-    /// raises $\omega_N$ by that much. Valid while every dropped pair is weak ($\kappa \ll 1$).
-    pub fn predicted_truncation_error(&self, kept: &[ModeRef], max_frequency_hz: f64) -> f64 {
-        let is_kept = |m: &ModeRef| {
-            kept.iter()
-                .any(|k| k.family == m.family && k.index == m.index)
-        };
-        let nutation: f64 = self
-            .ranking
-            .iter()
-            .filter(|m| !is_kept(&m.mode))
-            .map(|m| m.rigid_frequency_shift)
-            .sum();
-        let mut worst = nutation.abs();
-        for m in kept.iter().filter(|m| m.frequency_hz <= max_frequency_hz) {
-            let e: f64 = self
-                .pairs
-                .iter()
-                .filter_map(|p| match m.family {
-                    Family::Bending if p.bending.index == m.index && !is_kept(&p.torsion) => {
-                        Some(p.frequency_shift)
-                    }
-                    Family::Torsion if p.torsion.index == m.index && !is_kept(&p.bending) => {
-                        Some(-p.frequency_shift)
-                    }
-                    _ => None,
-                })
-                .sum();
-            worst = worst.max(e.abs());
-        }
-        worst
-    }
-
-    /// The modes to keep for frequencies up to `cutoff_hz`: every elastic mode at or below
-    /// it plus the rest of its group at `tolerance` ([`CouplingAnalysis::groups`]), by
-    /// frequency.
-    pub fn keep_set(&self, cutoff_hz: f64, tolerance: f64) -> Vec<ModeRef> {
-        let mut out: Vec<ModeRef> = self
-            .groups(tolerance)
-            .into_iter()
-            .filter(|g| g.iter().any(|m| m.frequency_hz <= cutoff_hz))
-            .flatten()
-            .collect();
-        out.sort_by(|a, b| a.frequency_hz.total_cmp(&b.frequency_hz));
-        out
-    }
-
-    /// Groups of strongly coupled elastic modes (criterion in the module docs: $|\varepsilon|
-    /// \ge$ `tolerance` or $\kappa \ge 1$), each sorted by frequency, the groups by their
-    /// lowest frequency. Modes coupled to nothing form groups of one.
-    pub fn groups(&self, tolerance: f64) -> Vec<Vec<ModeRef>> {
-        let mut modes: Vec<ModeRef> = self.ranking.iter().map(|m| m.mode).collect();
-        modes.sort_by(|a, b| a.frequency_hz.total_cmp(&b.frequency_hz));
-        let key = |m: &ModeRef| (m.family, m.index);
-        let pos = |m: &ModeRef| modes.iter().position(|x| key(x) == key(m)).unwrap_or(0);
-        let mut parent: Vec<usize> = (0..modes.len()).collect();
-        fn find(p: &mut [usize], mut i: usize) -> usize {
-            while p[i] != i {
-                p[i] = p[p[i]];
-                i = p[i];
-            }
-            i
-        }
-        for p in &self.pairs {
-            if p.frequency_shift.abs() >= tolerance || p.participation >= 1.0 {
-                let (a, b) = (
-                    find(&mut parent, pos(&p.bending)),
-                    find(&mut parent, pos(&p.torsion)),
-                );
-                if a != b {
-                    parent[a.max(b)] = a.min(b);
-                }
-            }
-        }
-        let mut groups: Vec<Vec<ModeRef>> = Vec::new();
-        let mut root_of: Vec<(usize, usize)> = Vec::new();
-        for i in 0..modes.len() {
-            let r = find(&mut parent, i);
-            match root_of.iter().find(|(root, _)| *root == r) {
-                Some(&(_, g)) => groups[g].push(modes[i]),
-                None => {
-                    root_of.push((r, groups.len()));
-                    groups.push(vec![modes[i]]);
-                }
-            }
-        }
-        groups
-    }
-}
 
 /// How [`study`] grows the kept set.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, serde::Serialize)]
@@ -344,10 +39,18 @@ pub enum Ordering {
     Groups,
 }
 
-/// Options of [`study`].
+/// Options of [`study`]; the default is the 15-body study of the README (10 rad/s, first
+/// 8 Campbell frequencies, $\tau = 10^{-4}$, up to 40 kept modes, response of mode 2).
+///
+/// ```
+/// use gyrobeam_fe::truncation::{Ordering, StudyOptions};
+/// let o = StudyOptions::default().spin_rad_s(100.0).ordering(Ordering::Groups).response(None);
+/// assert_eq!(o.target_modes, 8);
+/// ```
 #[derive(Debug, Clone, Copy, PartialEq, serde::Serialize)]
+#[non_exhaustive]
 pub struct StudyOptions {
-    /// Spin [rad/s], nonzero.
+    /// Spin \[rad/s\], nonzero.
     pub spin_rad_s: f64,
     /// Campbell frequencies compared: modes 1..=`target_modes` of the full model.
     pub target_modes: usize,
@@ -361,8 +64,56 @@ pub struct StudyOptions {
     pub response: Option<ResponseOptions>,
 }
 
-/// The simulated-response part of a [`study`].
+impl Default for StudyOptions {
+    fn default() -> Self {
+        StudyOptions {
+            spin_rad_s: 10.0,
+            target_modes: 8,
+            ordering: Ordering::Frequency,
+            tolerance: 1e-4,
+            max_kept: 40,
+            response: Some(ResponseOptions::default()),
+        }
+    }
+}
+
+impl StudyOptions {
+    /// Sets [`StudyOptions::spin_rad_s`].
+    pub fn spin_rad_s(mut self, v: f64) -> Self {
+        self.spin_rad_s = v;
+        self
+    }
+    /// Sets [`StudyOptions::target_modes`].
+    pub fn target_modes(mut self, v: usize) -> Self {
+        self.target_modes = v;
+        self
+    }
+    /// Sets [`StudyOptions::ordering`].
+    pub fn ordering(mut self, v: Ordering) -> Self {
+        self.ordering = v;
+        self
+    }
+    /// Sets [`StudyOptions::tolerance`].
+    pub fn tolerance(mut self, v: f64) -> Self {
+        self.tolerance = v;
+        self
+    }
+    /// Sets [`StudyOptions::max_kept`].
+    pub fn max_kept(mut self, v: usize) -> Self {
+        self.max_kept = v;
+        self
+    }
+    /// Sets [`StudyOptions::response`] (`None`: frequencies only).
+    pub fn response(mut self, v: Option<ResponseOptions>) -> Self {
+        self.response = v;
+        self
+    }
+}
+
+/// The simulated-response part of a [`study`]; the default is mode 2, implicit midpoint at
+/// 1 ms for 1.1 s.
 #[derive(Debug, Clone, Copy, PartialEq, serde::Serialize)]
+#[non_exhaustive]
 pub struct ResponseOptions {
     /// Closed-form mode used as initial state (2 = the thesis').
     pub mode: usize,
@@ -370,6 +121,34 @@ pub struct ResponseOptions {
     pub dt_s: f64,
     /// End time \[s\].
     pub t_end_s: f64,
+}
+
+impl Default for ResponseOptions {
+    fn default() -> Self {
+        ResponseOptions {
+            mode: 2,
+            dt_s: 1e-3,
+            t_end_s: 1.1,
+        }
+    }
+}
+
+impl ResponseOptions {
+    /// Sets [`ResponseOptions::mode`].
+    pub fn mode(mut self, v: usize) -> Self {
+        self.mode = v;
+        self
+    }
+    /// Sets [`ResponseOptions::dt_s`].
+    pub fn dt_s(mut self, v: f64) -> Self {
+        self.dt_s = v;
+        self
+    }
+    /// Sets [`ResponseOptions::t_end_s`].
+    pub fn t_end_s(mut self, v: f64) -> Self {
+        self.t_end_s = v;
+        self
+    }
 }
 
 /// One kept set of a [`study`].
@@ -542,8 +321,18 @@ fn response_error(a: &[[f64; 2]], reference: &[[f64; 2]]) -> [f64; 2] {
     out
 }
 
-/// The truncation error study of the module docs.
-pub fn study(s: &StructuralModel, options: &StudyOptions) -> Result<TruncationStudy, FeError> {
+/// What every row of a study shares: the frozen modes, couplings, reference frequencies
+/// and reference response.
+struct Prepared {
+    frozen: FrozenModes,
+    coupling: CouplingAnalysis,
+    groups: Vec<Vec<ModeRef>>,
+    reference: Vec<crate::SpinningMode>,
+    target: Vec<f64>,
+    response: Option<(ResponseOptions, ClosedFormInitialState, Vec<[f64; 2]>)>,
+}
+
+fn prepare(s: &StructuralModel, options: &StudyOptions) -> Result<Prepared, FeError> {
     let spin = options.spin_rad_s;
     if !(spin.is_finite() && spin != 0.0) {
         return Err(FeError::InvalidArgument {
@@ -567,94 +356,182 @@ pub fn study(s: &StructuralModel, options: &StudyOptions) -> Result<TruncationSt
         });
     }
     if let Some(r) = &options.response {
-        if !(r.dt_s.is_finite() && r.dt_s > 0.0) {
-            return Err(FeError::InvalidArgument {
-                name: "dt",
-                value: r.dt_s,
-                requirement: "finite and > 0",
-            });
-        }
-        if !(r.t_end_s.is_finite() && r.t_end_s > 0.0 && r.t_end_s / r.dt_s <= 1e7) {
-            return Err(FeError::InvalidArgument {
-                name: "t_end",
-                value: r.t_end_s,
-                requirement: "finite, > 0 and at most 1e7 steps",
-            });
-        }
+        check_steps(r.dt_s, r.t_end_s, MAX_RESPONSE_STEPS)?;
     }
     let frozen = FrozenModes::new(s)?;
     let is = s.model.rotor.spin_inertia_kg_m2;
     let coupling = CouplingAnalysis::new(s, &frozen, spin);
     let groups = coupling.groups(options.tolerance);
     let full = GyroscopicModalModel::new(&frozen, is, crate::Keep::ALL);
-    let nmax = options.target_modes.min(full.frequency_count());
-    let reference = full.modes(spin, nmax)?;
-    let target: Vec<f64> = reference.iter().map(|m| m.omega_rad_s).collect();
-    let steps: Vec<Vec<ModeRef>> = match options.ordering {
-        Ordering::Groups => groups.clone(),
-        Ordering::Frequency => groups
-            .iter()
-            .flatten()
-            .copied()
-            .fold(Vec::new(), |mut v, m| {
-                v.push(vec![m]);
-                v
-            }),
-    };
-    let mut steps = steps;
-    if matches!(options.ordering, Ordering::Frequency) {
-        steps.sort_by(|a, b| a[0].frequency_hz.total_cmp(&b[0].frequency_hz));
+    let available = full.frequency_count();
+    if options.target_modes > available {
+        return Err(FeError::TooManyModes {
+            requested: options.target_modes,
+            available,
+            bending: frozen.bending.eigenvalues.len() - frozen.bending.rigid,
+            torsion: frozen.torsion.eigenvalues.len() - frozen.torsion.rigid,
+            dofs: s.bending_dofs() + s.torsion_dofs(),
+        });
     }
-    let resp = match &options.response {
+    let reference = full.modes(spin, options.target_modes)?;
+    let target: Vec<f64> = reference.iter().map(|m| m.omega_rad_s).collect();
+    let response = match &options.response {
         Some(r) => {
             let init = closed_form_initial_state(s, &frozen, spin, r.mode)?;
             let reference = physical_response(s, &frozen, spin, &init, r.dt_s, r.t_end_s)?;
-            Some((r, init, reference))
+            Some((*r, init, reference))
         }
         None => None,
     };
-    let (mut kb, mut kt) = (Vec::new(), Vec::new());
-    let mut kept_refs: Vec<ModeRef> = Vec::new();
-    let f_top = reference.last().map_or(0.0, |m| m.frequency_hz);
-    let mut rows = Vec::new();
-    let mut kept = 0;
-    for step in steps {
-        if kept + step.len() > options.max_kept && kept > 0 {
-            break;
-        }
-        for m in &step {
-            match m.family {
-                Family::Bending => kb.push(m.index),
-                Family::Torsion => kt.push(m.index),
-            }
-        }
-        kept += step.len();
-        kept_refs.extend(step.iter().copied());
-        let predicted_error = coupling.predicted_truncation_error(&kept_refs, 1.01 * f_top);
-        let model = GyroscopicModalModel::with_modes(&frozen, is, &kb, &kt)?;
-        let frequency_error = frequency_errors(&model, spin, &target)?;
-        let response_error = match &resp {
+    Ok(Prepared {
+        frozen,
+        coupling,
+        groups,
+        reference,
+        target,
+        response,
+    })
+}
+
+impl Prepared {
+    /// The row of the kept set `kept` (the last `added` of them new).
+    fn row(
+        &self,
+        s: &StructuralModel,
+        spin: f64,
+        kept: &[ModeRef],
+        added: Vec<ModeRef>,
+    ) -> Result<StudyRow, FeError> {
+        let pick = |family| -> Vec<usize> {
+            kept.iter()
+                .filter(|m| m.family == family)
+                .map(|m| m.index)
+                .collect()
+        };
+        let (kb, kt) = (pick(Family::Bending), pick(Family::Torsion));
+        let f_top = self.reference.last().map_or(0.0, |m| m.frequency_hz);
+        let predicted_error = self.coupling.predicted_truncation_error(kept, 1.01 * f_top);
+        let is = s.model.rotor.spin_inertia_kg_m2;
+        let model = GyroscopicModalModel::with_modes(&self.frozen, is, &kb, &kt)?;
+        let frequency_error = frequency_errors(&model, spin, &self.target)?;
+        let response_error = match &self.response {
             Some((r, init, reference)) => {
-                let sys = TisserandSystem::with_modes(s, &frozen, spin, &kb, &kt, 0.0);
-                let sig = tisserand_signals(s, &frozen, &sys, init, r)?;
+                let sys = TisserandSystem::with_modes(s, &self.frozen, spin, &kb, &kt, 0.0);
+                let sig = tisserand_signals(s, &self.frozen, &sys, init, r)?;
                 Some(response_error(&sig, reference))
             }
             None => None,
         };
-        rows.push(StudyRow {
-            kept,
-            added: step,
+        Ok(StudyRow {
+            kept: kept.len(),
+            added,
             max_frequency_error: frequency_error.iter().copied().fold(0.0, f64::max),
             frequency_error,
             predicted_error,
             response_error,
+        })
+    }
+
+    fn finish(self, options: &StudyOptions, rows: Vec<StudyRow>) -> TruncationStudy {
+        TruncationStudy {
+            options: *options,
+            coupling: self.coupling,
+            groups: self.groups,
+            reference_frequencies_hz: self.reference.iter().map(|m| m.frequency_hz).collect(),
+            rows,
+        }
+    }
+}
+
+/// Largest number of steps of the response comparison.
+pub const MAX_RESPONSE_STEPS: f64 = 1e7;
+
+/// Checks a time step against the run length: both finite and positive, at least one
+/// step, at most `max_steps`.
+pub fn check_steps(dt_s: f64, t_end_s: f64, max_steps: f64) -> Result<(), FeError> {
+    if !(dt_s.is_finite() && dt_s > 0.0) {
+        return Err(FeError::InvalidArgument {
+            name: "dt_s",
+            value: dt_s,
+            requirement: "finite and > 0",
         });
     }
-    Ok(TruncationStudy {
-        options: *options,
-        coupling,
-        groups,
-        reference_frequencies_hz: reference.iter().map(|m| m.frequency_hz).collect(),
-        rows,
-    })
+    if !(t_end_s.is_finite() && t_end_s > 0.0) {
+        return Err(FeError::InvalidArgument {
+            name: "t_end_s",
+            value: t_end_s,
+            requirement: "finite and > 0",
+        });
+    }
+    if dt_s > t_end_s {
+        return Err(FeError::StepTooLong { dt_s, t_end_s });
+    }
+    if t_end_s / dt_s > max_steps {
+        return Err(FeError::TooManySteps {
+            dt_s,
+            t_end_s,
+            max_steps,
+        });
+    }
+    Ok(())
+}
+
+/// The truncation error study of the module docs.
+pub fn study(s: &StructuralModel, options: &StudyOptions) -> Result<TruncationStudy, FeError> {
+    let spin = options.spin_rad_s;
+    let p = prepare(s, options)?;
+    let steps: Vec<Vec<ModeRef>> = match options.ordering {
+        Ordering::Groups => p.groups.clone(),
+        Ordering::Frequency => {
+            let mut steps: Vec<Vec<ModeRef>> =
+                p.groups.iter().flatten().map(|&m| vec![m]).collect();
+            steps.sort_by(|a, b| a[0].frequency_hz.total_cmp(&b[0].frequency_hz));
+            steps
+        }
+    };
+    let mut kept_refs: Vec<ModeRef> = Vec::new();
+    let mut rows = Vec::new();
+    for step in steps {
+        if kept_refs.len() + step.len() > options.max_kept && !kept_refs.is_empty() {
+            break;
+        }
+        kept_refs.extend(step.iter().copied());
+        rows.push(p.row(s, spin, &kept_refs, step)?);
+    }
+    Ok(p.finish(options, rows))
+}
+
+/// The study of one kept set, named by elastic mode numbers within each family (Table
+/// 6.1's rows, 1-based): one row, with every mode in `added`. `options.ordering` and
+/// `options.max_kept` are not used.
+pub fn study_kept_set(
+    s: &StructuralModel,
+    options: &StudyOptions,
+    bending: &[usize],
+    torsion: &[usize],
+) -> Result<TruncationStudy, FeError> {
+    let p = prepare(s, options)?;
+    let all: Vec<ModeRef> = p.groups.iter().flatten().copied().collect();
+    let mut kept = Vec::new();
+    for (family, numbers, name) in [
+        (Family::Bending, bending, "bending mode number"),
+        (Family::Torsion, torsion, "torsion mode number"),
+    ] {
+        for &n in numbers {
+            let m = all
+                .iter()
+                .find(|m| m.family == family && m.number == n)
+                .ok_or(FeError::InvalidArgument {
+                    name,
+                    value: n as f64,
+                    requirement: "an elastic mode of the discretisation",
+                })?;
+            if !kept.contains(m) {
+                kept.push(*m);
+            }
+        }
+    }
+    kept.sort_by(|a, b| a.frequency_hz.total_cmp(&b.frequency_hz));
+    let row = p.row(s, options.spin_rad_s, &kept, kept.clone())?;
+    Ok(p.finish(options, vec![row]))
 }

@@ -46,6 +46,7 @@ mod error;
 pub mod functions;
 pub mod model;
 pub mod modes;
+pub mod natural_mode;
 pub mod quadrature;
 pub mod residuals;
 
@@ -57,4 +58,5 @@ pub use model::{
     Model, Rotor, FREE_FREE_BETA_L_1, THESIS_FREE_FREE_COEFFICIENT,
 };
 pub use modes::ModeShape;
+pub use natural_mode::{NaturalMode, SampledShape};
 pub use residuals::{field_residuals, FieldResiduals};

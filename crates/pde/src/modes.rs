@@ -210,6 +210,44 @@ impl ModeShape {
         Ok(mode)
     }
 
+    /// The 0 Hz mode of the non-spinning system ($I_S\Omega = 0$): the rigid rotation in
+    /// bending about the centre of mass $z_c$, $f = (z - z_c)/\sqrt{I_{rigid}}$, $g = 0$,
+    /// scaled to unit modal mass like every other mode ([`Model::bending_rigid_inertia_kg_m2`]
+    /// is its modal mass at unit slope), $f(L) > 0$. Its period is infinite and it has no
+    /// whirl. It is found from the geometry and mass, not from the boundary matrix (which is
+    /// singular in every direction at $\omega = 0$).
+    ///
+    /// ```
+    /// use gyrobeam_pde::{Model, ModeShape, Whirl};
+    /// let m = Model::thesis();
+    /// let r = ModeShape::rigid_rotation(&m, 0.0).unwrap();
+    /// assert_eq!(r.frequency_hz(), 0.0);
+    /// assert_eq!(r.whirl(), Whirl::None);
+    /// assert!((r.bending(m.centre_of_mass_m())).abs() < 1e-15);
+    /// ```
+    pub fn rigid_rotation(model: &Model, spin_rad_s: f64) -> Result<Self, PdeError> {
+        model.validate()?;
+        if !spin_rad_s.is_finite() {
+            return Err(PdeError::InvalidArgument {
+                name: "spin_rad_s",
+                value: spin_rad_s,
+                requirement: "finite",
+            });
+        }
+        let scale = 1.0 / model.bending_rigid_inertia_kg_m2().sqrt();
+        // In the free-end basis with beta = 0, phi_A = z and phi_B = 1: f = A z + B.
+        Ok(ModeShape {
+            basis: Basis::FreeEnd,
+            omega: 0.0,
+            spin: spin_rad_s,
+            beta1: 0.0,
+            beta2: 0.0,
+            length: model.beam.length_m,
+            bending: [scale, -model.centre_of_mass_m() * scale, 0.0, 0.0],
+            torsion: 0.0,
+        })
+    }
+
     /// The mode in the bounded exponential basis (any $\beta_1 L$ not too small).
     fn exponential_basis(
         model: &Model,
@@ -501,7 +539,7 @@ impl ModeShape {
     pub fn whirl(&self) -> Whirl {
         let p = self.tip_slope() * self.tip_twist();
         let scale = self.tip_slope().abs().max(self.tip_twist().abs());
-        if p.abs() <= 1e-12 * scale * scale || self.spin == 0.0 {
+        if p.abs() <= 1e-12 * scale * scale || self.spin == 0.0 || self.omega == 0.0 {
             Whirl::None
         } else if p > 0.0 {
             Whirl::Forward

@@ -1,0 +1,185 @@
+//! Printing Campbell diagrams (closed form and FE share one report type and one printer)
+//! and mode shapes.
+
+use std::io::IsTerminal;
+use std::sync::atomic::{AtomicUsize, Ordering};
+
+use gyrobeam::campbell::CampbellReport;
+use gyrobeam::pde::{Model, Whirl};
+use gyrobeam::ModesReport;
+
+use crate::{Failure, Format};
+
+/// The closed-form sweep, with a progress line on a terminal for long sweeps.
+pub(crate) fn closed_form(
+    model: &Model,
+    spins: &[f64],
+    modes: usize,
+) -> Result<CampbellReport, Failure> {
+    let show = std::io::stderr().is_terminal() && spins.len() >= 200;
+    let done = AtomicUsize::new(0);
+    let total = spins.len();
+    let progress = |n: usize| {
+        if show {
+            let d = done.fetch_add(n, Ordering::Relaxed) + n;
+            if d % (total / 20).max(1) == 0 || d == total {
+                eprint!("\rcampbell: {d}/{total} spins");
+                if d == total {
+                    eprintln!();
+                }
+            }
+        }
+    };
+    Ok(gyrobeam::campbell::campbell_report_with_progress(
+        model, spins, modes, &progress,
+    )?)
+}
+
+/// `v` without the sign of a negative zero (so no `-0.000000e0` is printed).
+pub(crate) fn unsigned_zero(v: f64) -> f64 {
+    if v == 0.0 {
+        0.0
+    } else {
+        v
+    }
+}
+
+/// A number for a terminal table: fixed point in the ordinary range, exponential outside it
+/// (so 1e-300 does not print as 0.0000 and 1e300 not as 300 digits).
+pub(crate) fn num(v: f64, width: usize, decimals: usize) -> String {
+    let v = unsigned_zero(v);
+    let a = v.abs();
+    if v == 0.0 || (1e-3..1e7).contains(&a) {
+        format!("{v:>width$.decimals$}")
+    } else {
+        format!("{v:>width$.prec$e}", prec = decimals.clamp(3, 6))
+    }
+}
+
+fn json<T: serde::Serialize>(v: &T) -> String {
+    serde_json::to_string(v).expect("report serialises") + "\n"
+}
+
+/// A Campbell report as table, JSON or CSV.
+pub(crate) fn campbell_text(r: &CampbellReport, format: Format) -> String {
+    let modes = r.modes();
+    let mut s = String::new();
+    match format {
+        Format::Json => s = json(r),
+        Format::Csv => {
+            s.push_str("spin_rad_s,mode,frequency_hz,whirl\n");
+            for (j, spin) in r.spin_rad_s.iter().enumerate() {
+                for k in 0..modes {
+                    s.push_str(&format!(
+                        "{},{},{:e},{}\n",
+                        unsigned_zero(*spin),
+                        k + 1,
+                        unsigned_zero(r.frequency_hz[j][k]),
+                        r.whirl[j][k]
+                    ));
+                }
+            }
+        }
+        Format::Table => {
+            s.push_str(&format!("{:>12}", "spin [rad/s]"));
+            for k in 1..=modes {
+                s.push_str(&format!(" {:>13}", format!("mode {k} [Hz]")));
+            }
+            s.push('\n');
+            for (j, spin) in r.spin_rad_s.iter().enumerate() {
+                s.push_str(&num(*spin, 12, 4));
+                for k in 0..modes {
+                    let mark = match r.whirl[j][k] {
+                        Whirl::Forward => 'F',
+                        Whirl::Backward => 'B',
+                        Whirl::None => ' ',
+                    };
+                    s.push_str(&format!(" {} {mark}", num(r.frequency_hz[j][k], 11, 6)));
+                }
+                s.push('\n');
+            }
+            s.push_str("F/B = forward/backward whirl: the shaft tip travels counter-clockwise/clockwise about +b1 (the sense of a positive spin)\n");
+            for e in &r.events {
+                s.push_str(&format!(
+                    "{:?} of modes {} and {} near spin {} rad/s: gap {:.4e} Hz ({:.2e} relative)\n",
+                    e.kind,
+                    e.lower,
+                    e.lower + 1,
+                    e.spin_rad_s,
+                    e.gap_hz,
+                    e.relative_gap
+                ));
+            }
+        }
+    }
+    s
+}
+
+/// A modes report as table, JSON or CSV.
+pub(crate) fn modes_text(r: &ModesReport, format: Format) -> String {
+    let z = unsigned_zero;
+    let mut s = String::new();
+    match format {
+        Format::Json => s = json(r),
+        Format::Csv => {
+            s.push_str("mode,frequency_hz,whirl,z_m,bending_m,torsion_rad\n");
+            for m in &r.modes {
+                for i in 0..m.z_m.len() {
+                    s.push_str(&format!(
+                        "{},{:e},{},{},{:e},{:e}\n",
+                        m.index,
+                        z(m.frequency_hz),
+                        m.whirl,
+                        z(m.z_m[i]),
+                        z(m.bending[i]),
+                        z(m.torsion[i])
+                    ));
+                }
+            }
+        }
+        Format::Table => {
+            s.push_str(&format!(
+                "spin {} rad/s; shapes: {}\n",
+                r.spin_rad_s, r.normalisation
+            ));
+            s.push_str(&format!(
+                "{:>4} {:>14} {:>10} {:>8} {:>14} {:>14}\n",
+                "mode", "frequency [Hz]", "period [s]", "whirl", "tip slope", "tip twist"
+            ));
+            for m in &r.modes {
+                s.push_str(&format!(
+                    "{:>4} {:>14.6} {:>10.4} {:>8} {:>14.6e} {:>14.6e}\n",
+                    m.index,
+                    m.frequency_hz,
+                    m.period_s,
+                    m.whirl,
+                    z(m.tip.slope),
+                    z(m.tip.twist)
+                ));
+            }
+            s.push_str(&format!("\n{:>8}", "z [m]"));
+            for m in &r.modes {
+                s.push_str(&format!(
+                    " {:>12} {:>12}",
+                    format!("f{} [m]", m.index),
+                    format!("g{} [rad]", m.index)
+                ));
+            }
+            s.push('\n');
+            if let Some(first) = r.modes.first() {
+                for i in 0..first.z_m.len() {
+                    s.push_str(&format!("{:>8.4}", first.z_m[i]));
+                    for m in &r.modes {
+                        s.push_str(&format!(
+                            " {:>12.4e} {:>12.4e}",
+                            z(m.bending[i]),
+                            z(m.torsion[i])
+                        ));
+                    }
+                    s.push('\n');
+                }
+            }
+        }
+    }
+    s
+}

@@ -1,0 +1,104 @@
+//! `gyrobeam validate`: FE natural frequencies against the closed form.
+
+use clap::Args;
+use gyrobeam::campbell::SpinSpec;
+use gyrobeam::fe::validation::{
+    read_fe_frequencies_csv, validate_discretisation, validate_frequencies, Validation,
+};
+use gyrobeam::fe::{consistent_model, FeError};
+
+use crate::cli_args::parse_spin;
+use crate::cli_campbell::unsigned_zero;
+use crate::cli_fe::fe_failure;
+use crate::{emit, load_model, Failure, Format, Io};
+
+/// Arguments of `gyrobeam validate`.
+#[derive(Args, Debug)]
+pub struct ValidateArgs {
+    /// Consistent elements of the built-in FE model (ignored with --against).
+    #[arg(long, default_value_t = 200, value_parser = clap::value_parser!(u32).range(1..=4096))]
+    elements: u32,
+    /// Spin rate(s) [rad/s]: W, or START:STOP:COUNT (ignored with --against).
+    #[arg(long, default_value = "10:3000:5", value_parser = parse_spin, allow_hyphen_values = true)]
+    spin: SpinSpec,
+    /// Number of modes (ignored with --against).
+    #[arg(long, default_value_t = 6, value_parser = clap::value_parser!(u32).range(1..=1000))]
+    modes: u32,
+    /// Check these FE results instead: CSV `spin_rad_s,mode,frequency_hz` with header.
+    #[arg(long)]
+    against: Option<String>,
+    /// Exit with status 1 if any relative error exceeds this.
+    #[arg(long)]
+    tol: Option<f64>,
+    #[command(flatten)]
+    io: Io,
+}
+
+fn text(v: &Validation, format: Format) -> String {
+    match format {
+        Format::Json => serde_json::to_string(v).expect("report serialises") + "\n",
+        Format::Csv => {
+            let mut t = String::from("spin_rad_s,mode,fe_hz,closed_form_hz,rel_error\n");
+            for r in &v.rows {
+                t += &format!(
+                    "{},{},{:e},{:e},{:e}\n",
+                    unsigned_zero(r.spin_rad_s),
+                    r.mode,
+                    r.fe_hz,
+                    r.closed_form_hz,
+                    r.rel_error
+                );
+            }
+            t
+        }
+        Format::Table => {
+            let mut t = format!(
+                "{:>12} {:>5} {:>16} {:>16} {:>10}\n",
+                "spin [rad/s]", "mode", "FE [Hz]", "closed [Hz]", "rel error"
+            );
+            for r in &v.rows {
+                t += &format!(
+                    "{:>12.4} {:>5} {:>16.9} {:>16.9} {:>10.2e}\n",
+                    unsigned_zero(r.spin_rad_s),
+                    r.mode,
+                    r.fe_hz,
+                    r.closed_form_hz,
+                    r.rel_error
+                );
+            }
+            t += &format!(
+                "max relative error {:.3e}{}\n",
+                v.max_rel_error,
+                match v.tol {
+                    Some(tol) =>
+                        format!(" (tol {tol:e}: {})", if v.pass { "pass" } else { "FAIL" }),
+                    None => String::new(),
+                }
+            );
+            t
+        }
+    }
+}
+
+/// Runs `gyrobeam validate`; returns whether the tolerance (if any) held.
+pub fn run(a: ValidateArgs) -> Result<bool, Failure> {
+    let model = load_model(&a.io.config)?;
+    let v = match &a.against {
+        Some(path) => {
+            let csv = std::fs::read_to_string(path)
+                .map_err(|e| Failure(format!("--against {path}: {e}")))?;
+            let data = read_fe_frequencies_csv(&csv).map_err(|e| match e {
+                FeError::Csv { line: 0, .. } => Failure(format!("--against {path}: {e}")),
+                other => Failure(format!("--against {path} {other}")),
+            })?;
+            validate_frequencies(&model, &data, a.tol)
+        }
+        None => {
+            let s = consistent_model(&model, a.elements as usize).map_err(fe_failure)?;
+            validate_discretisation(&s, a.spin.values(), a.modes as usize, a.tol)
+        }
+    }
+    .map_err(fe_failure)?;
+    emit(&a.io.output.out, &text(&v, a.io.output.format))?;
+    Ok(v.pass)
+}
