@@ -193,7 +193,7 @@ fn bad_config_files_name_the_field() {
 
 #[test]
 fn negative_spins_need_no_equals_sign() {
-    // Review: clap took "-1000" for a flag.
+    // clap would take "-1000" for a flag without allow_hyphen_values.
     for spin in ["-1000", "-1000:1000:3"] {
         let o = gyrobeam(&[
             "campbell", "--spin", spin, "--modes", "2", "--format", "csv",
@@ -247,14 +247,107 @@ fn bad_flags_exit_2_with_one_line() {
         "--out",
     );
     assert_usage_error(&["frobnicate"], "frobnicate");
-    // Review: a step longer than the run used to take zero steps silently, and a tiny step
-    // blamed --t-end.
-    assert_usage_error(
-        &["fe", "simulate", "--dt", "10", "--t-end", "1"],
-        "--dt 10 must not exceed --t-end 1",
+    // A step longer than the run would take zero steps, and a tiny step is the step's
+    // fault, not the run length's. The old flag names are aliases of the suffixed ones.
+    for (dt, t_end) in [("--dt", "--t-end"), ("--dt-s", "--t-end-s")] {
+        assert_usage_error(
+            &["fe", "simulate", dt, "10", t_end, "1"],
+            "--dt-s 10 must not exceed --t-end-s 1",
+        );
+        assert_usage_error(
+            &["fe", "simulate", dt, "1e-300", t_end, "1"],
+            "--dt-s 1e-300 is too small",
+        );
+    }
+    // A missing required flag is named.
+    assert_usage_error(&["campbell", "--modes", "2"], "--spin");
+    assert_usage_error(&["campbell", "--spin", "2"], "--modes");
+    assert_usage_error(&["fe", "campbell", "--modes", "2"], "--spin");
+}
+
+/// `fe campbell` prints the report of `campbell`: the same JSON keys, table header and
+/// legend, CSV and `--out`; the frequencies are the FE model's own.
+#[test]
+fn fe_campbell_has_the_campbell_contract() {
+    let spin = ["--spin", "0:1000:3", "--modes", "3"];
+    let o = gyrobeam(&[&["fe", "campbell"][..], &spin, &["--format", "json"]].concat());
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let fe: serde_json::Value = serde_json::from_slice(&o.stdout).unwrap();
+    let o = gyrobeam(&[&["campbell"][..], &spin, &["--format", "json"]].concat());
+    let cf: serde_json::Value = serde_json::from_slice(&o.stdout).unwrap();
+    let keys = |v: &serde_json::Value| {
+        let mut k: Vec<String> = v.as_object().unwrap().keys().cloned().collect();
+        k.sort();
+        k
+    };
+    assert_eq!(keys(&fe), keys(&cf));
+    assert_eq!(
+        keys(&fe),
+        ["events", "frequency_hz", "model", "spin_rad_s", "whirl"]
     );
-    assert_usage_error(
-        &["fe", "simulate", "--dt", "1e-300", "--t-end", "1"],
-        "--dt 1e-300 is too small",
+    assert_eq!(fe["model"], cf["model"]);
+    assert_eq!(fe["whirl"], cf["whirl"]);
+    // Same model, different method: the 15-body chain's first bending branch at 0 spin is
+    // Table 6.1's 0.964 Hz, the continuum's 0.9408 Hz.
+    assert!((fe["frequency_hz"][0][1].as_f64().unwrap() - 0.964).abs() < 5e-4);
+    assert!((cf["frequency_hz"][0][1].as_f64().unwrap() - 0.9408).abs() < 1e-4);
+
+    let out = tmp("fe.csv", "");
+    let o = gyrobeam(
+        &[
+            &["fe", "campbell"][..],
+            &spin,
+            &["--format", "csv", "--out", &out],
+        ]
+        .concat(),
     );
+    assert!(o.status.success() && o.stdout.is_empty());
+    let text = std::fs::read_to_string(&out).unwrap();
+    let mut lines = text.lines();
+    assert_eq!(lines.next(), Some("spin_rad_s,mode,frequency_hz,whirl"));
+    assert_eq!(lines.count(), 9);
+
+    let table = |args: &[&str]| String::from_utf8(gyrobeam(args).stdout).unwrap();
+    let fe = table(&[&["fe", "campbell"][..], &spin].concat());
+    let cf = table(&[&["campbell"][..], &spin].concat());
+    assert_eq!(fe.lines().next(), cf.lines().next());
+    assert_eq!(fe.lines().nth(4), cf.lines().nth(4));
+    assert!(fe
+        .lines()
+        .nth(4)
+        .unwrap()
+        .starts_with("F/B = forward/backward whirl"));
+}
+
+/// Help texts are plain: no backslash (escaped rustdoc brackets) and no LaTeX dollar
+/// signs, in every subcommand's help.
+#[test]
+fn help_texts_are_plain() {
+    let subcommands: &[&[&str]] = &[
+        &[],
+        &["campbell"],
+        &["modes"],
+        &["figures"],
+        &["fe"],
+        &["fe", "modes"],
+        &["fe", "simulate"],
+        &["fe", "truncation"],
+        &["fe", "campbell"],
+        &["validate"],
+        &["model"],
+        &["frames"],
+        &["outofplane"],
+        &["hybrid"],
+    ];
+    for sub in subcommands {
+        let o = gyrobeam(&[*sub, &["--help"]].concat());
+        assert!(o.status.success(), "{sub:?}");
+        let help = String::from_utf8(o.stdout).unwrap();
+        assert!(!help.is_empty());
+        assert!(
+            !help.contains('\\'),
+            "{sub:?} --help has a backslash:\n{help}"
+        );
+        assert!(!help.contains('$'), "{sub:?} --help has LaTeX:\n{help}");
+    }
 }

@@ -187,3 +187,98 @@ fn whirl_follows_the_tip_curvature_as_the_thesis_says() {
         }
     }
 }
+
+/// `Spectrum::mode_shape` works for every listed mode, the 0 Hz rigid rotation at zero
+/// spin included. Independent checks of the rigid shape: unit modal mass by quadrature
+/// (the `products` inner product), a straight line through the centre of mass, and mass
+/// orthogonality to every elastic mode (elastic modes carry no angular momentum, the Mode
+/// Shape Constraint of chapter 3).
+#[test]
+fn every_listed_mode_has_a_shape_the_zero_spin_rigid_mode_included() {
+    use gyrobeam::campbell::Spectrum;
+    let thesis = Model::thesis();
+    let mut no_rotor_spin = Model::thesis();
+    no_rotor_spin.rotor.spin_inertia_kg_m2 = 0.0;
+    for (m, spin) in [(thesis, 0.0), (no_rotor_spin, 500.0)] {
+        let spectrum = Spectrum::new(&m, spin).unwrap();
+        let freqs = spectrum.first(6).unwrap();
+        let all: Vec<ModeShape> = freqs
+            .iter()
+            .map(|f| spectrum.mode_shape(f).unwrap())
+            .collect();
+        let rigid = &all[0];
+        assert_eq!(freqs[0].omega_rad_s, 0.0);
+        assert_eq!(rigid.omega_rad_s(), 0.0);
+        assert_eq!(rigid.whirl(), Whirl::None);
+        assert!(rigid.period_s().is_infinite());
+        let (mu, _) = products(&m, rigid, rigid);
+        assert!((mu - 1.0).abs() < 1e-12, "{mu}");
+        let l = m.beam.length_m;
+        let zc = m.centre_of_mass_m();
+        assert!(rigid.bending(zc).abs() < 1e-15);
+        let slope = rigid.tip_slope();
+        for k in 0..=10 {
+            let z = l * k as f64 / 10.0;
+            assert!((rigid.bending(z) - slope * (z - zc)).abs() < 1e-14);
+            assert!((rigid.bending_slope(z) - slope).abs() < 1e-15);
+            assert_eq!(rigid.torsion(z), 0.0);
+        }
+        assert!(rigid.bending(l) > 0.0);
+        for s in &all[1..] {
+            let (mass, _) = products(&m, rigid, s);
+            assert!(
+                mass.abs() < 1e-9,
+                "spin {spin} w {}: {mass}",
+                s.omega_rad_s()
+            );
+        }
+    }
+}
+
+/// The three mode types answer the `NaturalMode` questions alike: closed form, the
+/// modal-coordinate FE model and the physical-coordinate banded FE model (independent
+/// solvers, 120 consistent elements) agree on frequency, whirl and the tip-ellipse aspect
+/// ratio g(L)/f'(L), which does not depend on the normalisation.
+#[test]
+fn every_mode_type_offers_the_same_natural_mode_answers() {
+    use gyrobeam::fe::{
+        consistent_model, BandedGyroscopicModel, FrozenModes, GyroscopicModalModel, Keep,
+    };
+    use gyrobeam::pde::NaturalMode;
+    let m = Model::thesis();
+    let spin = 1000.0;
+    let n = 5;
+    let exact = shapes(&m, spin, n);
+    let s = consistent_model(&m, 120).unwrap();
+    let fm = FrozenModes::new(&s).unwrap();
+    let modal = GyroscopicModalModel::new(&fm, m.rotor.spin_inertia_kg_m2, Keep::ALL)
+        .modes(spin, n)
+        .unwrap();
+    let banded = BandedGyroscopicModel::new(&m, 120)
+        .unwrap()
+        .modes(spin, n)
+        .unwrap();
+    fn answers(x: &dyn NaturalMode) -> (f64, Whirl, f64) {
+        (x.frequency_hz(), x.whirl(), x.tip_twist() / x.tip_slope())
+    }
+    for k in 0..n {
+        let (f0, w0, r0) = answers(&exact[k]);
+        for (name, (f, w, r)) in [
+            ("modal", answers(&modal[k])),
+            ("banded", answers(&banded[k])),
+        ] {
+            assert!(rel(f, f0) < 1e-6, "{name} mode {}: {f} vs {f0}", k + 1);
+            assert_eq!(w, w0, "{name} mode {}", k + 1);
+            assert!(rel(r, r0) < 1e-4, "{name} mode {}: {r} vs {r0}", k + 1);
+        }
+        // The sampled shape of a discretised mode is its own stations, ending at the rotor.
+        let sm = modal[k].sampled_shape(0);
+        assert_eq!(sm.z_m.len(), 121);
+        assert_eq!(*sm.z_m.last().unwrap(), m.beam.length_m);
+        let sb = banded[k].sampled_shape(0);
+        assert_eq!(sb.z_m.len(), 121);
+        // ... and the tip path is that of the tip values.
+        let (b2, b3) = modal[k].tip_path(0.0);
+        assert_eq!((b2, b3), (0.0, -modal[k].tip_slope()));
+    }
+}
