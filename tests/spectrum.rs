@@ -208,8 +208,8 @@ proptest! {
 /// spectrum tends to the union of a free beam whose tip is guided (f'(L) = 0, tip mass M_R)
 /// and a free shaft clamped at the tip (cos(beta2 L) = 0). Reference roots from a sign-change
 /// scan of the 4x4 real determinant of the guided beam (independent of the crate's algebra)
-/// and the closed form y = (k - 1/2) pi. Review found garbage here before the root count was
-/// made overflow-free (thesis model at 1e30 rad/s gave 1.2e23 Hz).
+/// and the closed form y = (k - 1/2) pi. A root count that
+/// overflows gives garbage here (the thesis model at 1e30 rad/s would give 1.2e23 Hz).
 #[test]
 fn huge_spin_tends_to_the_tip_constrained_limit() {
     let m = Model::thesis();
@@ -264,7 +264,7 @@ fn huge_spin_tends_to_the_tip_constrained_limit() {
 
 #[test]
 fn root_count_is_monotone_far_beyond_any_mode() {
-    // Review: the count overflowed i64 at w ~ 1e21 rad/s (panic in debug builds).
+    // An i64 count would overflow at w ~ 1e21 rad/s (a panic in debug builds).
     let ch = Characteristic::new(&Model::thesis(), 0.0).unwrap();
     let mut prev = 0;
     for e in 0..=300 {

@@ -1,4 +1,4 @@
-//! Convergence of the discretisations to the closed form (issue point 7).
+//! Convergence of the discretisations to the closed form.
 //!
 //! For each mesh the first modes at a spin are computed (consistent model: the banded
 //! physical-coordinate count of [`crate::full`]; lumped model: the modal count of

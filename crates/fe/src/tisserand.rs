@@ -1,5 +1,5 @@
 //! The truncated equations of motion in the Modified Tisserand frame (eq. 4.54), constant
-//! spin (issue point 3).
+//! spin.
 //!
 //! # Derivation (signs from the kinetic energy 4.15)
 //!
