@@ -5,9 +5,7 @@ use clap::{Args, Subcommand, ValueEnum};
 use gyrobeam::campbell::SpinSpec;
 use gyrobeam::fe::experiment::{run as run_experiment, ExperimentOptions};
 use gyrobeam::fe::integrate::Integrator;
-use gyrobeam::fe::truncation::{
-    study, study_kept_set, Ordering, ResponseOptions, StudyOptions, MAX_RESPONSE_STEPS,
-};
+use gyrobeam::fe::truncation::{study, study_kept_set, Ordering, ResponseOptions, StudyOptions};
 use gyrobeam::fe::StructuralModel;
 use gyrobeam::fe::{check_steps, consistent_model, lumped_model, FeError, FrozenModes, Keep};
 
@@ -234,6 +232,9 @@ pub(crate) fn structural(
     .map_err(fe_failure)
 }
 
+/// Largest number of steps of `fe simulate`.
+const MAX_SIMULATE_STEPS: f64 = 1e8;
+
 /// Runs `gyrobeam fe ...`.
 pub fn run_fe(cmd: FeCommand) -> Result<(), Failure> {
     match cmd {
@@ -261,26 +262,21 @@ pub fn run_fe(cmd: FeCommand) -> Result<(), Failure> {
             io,
         } => {
             no_csv(io.output.format, "fe simulate")?;
-            if spin == 0.0 {
-                return Err(Failure(format!(
-                    "--spin must be finite and nonzero, got {spin}"
-                )));
-            }
-            check_steps(dt_s, t_end_s, 1e8).map_err(fe_failure)?;
+            // The experiment checks spin, end time and damping; the step is checked here
+            // against the step budget of a simulation.
+            check_steps(dt_s, t_end_s, MAX_SIMULATE_STEPS).map_err(fe_failure)?;
             let model = load_model(&io.config)?;
             let s = lumped_model(&model, bodies as usize).map_err(fe_failure)?;
-            let opts = ExperimentOptions {
-                spin_rad_s: spin,
-                keep,
-                integrator: match integrator {
+            let opts = ExperimentOptions::default()
+                .spin_rad_s(spin)
+                .keep(keep)
+                .integrator(match integrator {
                     IntegratorArg::Rk4 => Integrator::Rk4,
                     IntegratorArg::Midpoint => Integrator::ImplicitMidpoint,
-                },
-                dt_s,
-                t_end_s,
-                damping_ratio: damping,
-                ..ExperimentOptions::thesis()
-            };
+                })
+                .dt_s(dt_s)
+                .t_end_s(t_end_s)
+                .damping_ratio(damping);
             let r = run_experiment(&s, &opts).map_err(|e| match e {
                 e @ FeError::InvalidArgument { .. } => fe_failure(e),
                 other => Failure(format!("simulate: {other}")),
@@ -316,17 +312,15 @@ pub fn run_fe(cmd: FeCommand) -> Result<(), Failure> {
                     (!no_response)
                         .then_some(ResponseOptions::default().dt_s(dt_s).t_end_s(t_end_s)),
                 );
-            if let Some(r) = &opts.response {
-                check_steps(r.dt_s, r.t_end_s, MAX_RESPONSE_STEPS).map_err(fe_failure)?;
-            }
             let r = match &keep {
                 Some(k) => study_kept_set(&s, &opts, &k.bending, &k.torsion),
                 None => study(&s, &opts),
             }
             .map_err(|e| match e {
-                e @ (FeError::InvalidArgument { .. } | FeError::TooManyModes { .. }) => {
-                    fe_failure(e)
-                }
+                e @ (FeError::InvalidArgument { .. }
+                | FeError::TooManyModes { .. }
+                | FeError::StepTooLong { .. }
+                | FeError::TooManySteps { .. }) => fe_failure(e),
                 other => Failure(format!("truncation: {other}")),
             })?;
             emit(

@@ -29,6 +29,7 @@ pub mod coupling;
 pub mod element;
 mod error;
 pub mod experiment;
+mod experiment_options;
 pub mod frozen;
 pub mod full;
 pub mod integrate;

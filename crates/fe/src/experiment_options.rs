@@ -1,0 +1,57 @@
+//! Builder-style construction of [`ExperimentOptions`]: the default is the thesis'
+//! section 6.3 run ([`ExperimentOptions::thesis`]), and each setter changes one field.
+//!
+//! ```
+//! use gyrobeam_fe::experiment::ExperimentOptions;
+//! use gyrobeam_fe::integrate::Integrator;
+//! let o = ExperimentOptions::default().integrator(Integrator::ImplicitMidpoint).dt_s(1e-3);
+//! assert_eq!(o.spin_rad_s, 10.0);
+//! ```
+
+use crate::experiment::ExperimentOptions;
+use crate::integrate::Integrator;
+use crate::Keep;
+
+impl Default for ExperimentOptions {
+    fn default() -> Self {
+        ExperimentOptions::thesis()
+    }
+}
+
+impl ExperimentOptions {
+    /// Sets [`ExperimentOptions::spin_rad_s`].
+    pub fn spin_rad_s(mut self, v: f64) -> Self {
+        self.spin_rad_s = v;
+        self
+    }
+    /// Sets [`ExperimentOptions::mode`].
+    pub fn mode(mut self, v: usize) -> Self {
+        self.mode = v;
+        self
+    }
+    /// Sets [`ExperimentOptions::keep`].
+    pub fn keep(mut self, v: Keep) -> Self {
+        self.keep = v;
+        self
+    }
+    /// Sets [`ExperimentOptions::integrator`].
+    pub fn integrator(mut self, v: Integrator) -> Self {
+        self.integrator = v;
+        self
+    }
+    /// Sets [`ExperimentOptions::dt_s`].
+    pub fn dt_s(mut self, v: f64) -> Self {
+        self.dt_s = v;
+        self
+    }
+    /// Sets [`ExperimentOptions::t_end_s`].
+    pub fn t_end_s(mut self, v: f64) -> Self {
+        self.t_end_s = v;
+        self
+    }
+    /// Sets [`ExperimentOptions::damping_ratio`].
+    pub fn damping_ratio(mut self, v: f64) -> Self {
+        self.damping_ratio = v;
+        self
+    }
+}
