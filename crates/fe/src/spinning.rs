@@ -51,6 +51,9 @@
 use gyrobeam_pde::Whirl;
 
 use crate::frozen::FrozenModes;
+
+/// Eigenvalues, tip couplings and frozen-mode indices of a kept set of one family.
+type Picked = (Vec<f64>, Vec<f64>, Vec<usize>);
 use crate::roots::bisect_roots;
 use crate::FeError;
 
@@ -154,7 +157,7 @@ impl GyroscopicModalModel {
                     tip: &[f64],
                     list: &[usize],
                     name: &'static str|
-         -> Result<(Vec<f64>, Vec<f64>, Vec<usize>), FeError> {
+         -> Result<Picked, FeError> {
             let mut idx: Vec<usize> = (0..modes.rigid).collect();
             for &j in list {
                 if j >= modes.eigenvalues.len() {
