@@ -30,7 +30,7 @@ fn benches(c: &mut Criterion) {
         b.iter(|| {
             let s = consistent_model(&model, 200).unwrap();
             let fm = FrozenModes::new(&s).unwrap();
-            let gm = GyroscopicModalModel::new(&fm, model.rotor.spin_inertia_kg_m2, Keep::ALL);
+            let gm = GyroscopicModalModel::new(&fm, model.rotor().spin_inertia_kg_m2, Keep::ALL);
             spins()
                 .iter()
                 .map(|&s| gm.modes(s, 6).unwrap()[5].omega_rad_s)
@@ -40,7 +40,7 @@ fn benches(c: &mut Criterion) {
     g.bench_function("modal_per_spin_only", |b| {
         let s = consistent_model(&model, 200).unwrap();
         let fm = FrozenModes::new(&s).unwrap();
-        let gm = GyroscopicModalModel::new(&fm, model.rotor.spin_inertia_kg_m2, Keep::ALL);
+        let gm = GyroscopicModalModel::new(&fm, model.rotor().spin_inertia_kg_m2, Keep::ALL);
         b.iter(|| {
             spins()
                 .iter()

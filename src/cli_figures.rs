@@ -198,13 +198,13 @@ fn build(id: FigureId, model: &Model, fe: &mut FeData) -> Result<BuiltFigure, Fa
                 ),
                 &BodyModesData {
                     value_label: label.into(),
-                    beam_length_m: model.beam.length_m,
+                    beam_length_m: model.beam().length_m,
                     modes: shapes,
                 },
             )
         }
         FigureId::Fig6(n @ 4..=8) => {
-            let l = model.beam.length_m;
+            let l = model.beam().length_m;
             let (r, shape) = fe.experiment()?;
             let dense: Vec<f64> = (0..=200).map(|i| l * i as f64 / 200.0).collect();
             let at = |t: f64, q: usize| -> Vec<f64> {
@@ -428,7 +428,7 @@ fn fe_branches(
     modes: usize,
 ) -> Result<Vec<FrequencyBranch>, Failure> {
     let fm = FrozenModes::new(s)?;
-    let gm = GyroscopicModalModel::new(&fm, s.model.rotor.spin_inertia_kg_m2, Keep::ALL);
+    let gm = GyroscopicModalModel::new(&fm, s.model.rotor().spin_inertia_kg_m2, Keep::ALL);
     let mut branches: Vec<FrequencyBranch> = (1..=modes)
         .map(|mode| FrequencyBranch {
             mode,

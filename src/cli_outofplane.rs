@@ -108,7 +108,7 @@ pub(crate) struct OutofplaneArgs {
 
 pub(crate) fn run(a: OutofplaneArgs) -> Result<(), Failure> {
     let model = load_model(&a.config)?;
-    let l = model.beam.length_m;
+    let l = model.beam().length_m;
     let profile = match &a.profile {
         ProfileArg::Step => {
             SpinProfile::step(0.0, a.accel).map_err(|e| Failure(format!("--profile: {e}")))?
@@ -158,7 +158,7 @@ pub(crate) fn run(a: OutofplaneArgs) -> Result<(), Failure> {
         .iter()
         .map(|&ts| problem.shape(&profile, ts, a.points as usize))
         .collect();
-    let is = model.rotor.spin_inertia_kg_m2;
+    let is = model.rotor().spin_inertia_kg_m2;
     let j = problem.beam.moment_about_centre_kg_m2() + problem.beam.tip_inertia_kg_m2;
     let d_omega = profile.rate(a.t_end) - profile.initial_rad_s;
     let expected = -is * d_omega / j;

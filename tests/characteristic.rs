@@ -24,13 +24,13 @@ fn closed_form_equals_direct_complex_determinant() {
                 break;
             }
             let det = boundary_matrix(&m, spin, w).determinant();
-            let beta = x / m.beam.length_m;
+            let beta = x / m.beam().length_m;
             let closed = 2.0 * beta * ch.delta_unscaled(w);
             // The imaginary part vanishes: the determinant is real for real w.
             assert!(det.im.abs() <= 1e-12 * det.norm(), "w {w}: {det}");
             // Rounding bound of the raw determinant: a few eps times the sum of the magnitudes
             // of its expansion terms (which cancel down to Delta by a factor ~cosh x).
-            let (b, r) = (&m.beam, &m.rotor);
+            let (b, r) = (&m.beam(), &m.rotor());
             let ch_x = x.cosh();
             let beta2 = w * (b.polar_inertia_per_length_kg_m / b.gj_n_m2).sqrt();
             let g = w * r.spin_inertia_kg_m2 * spin.abs();
@@ -68,13 +68,13 @@ fn dynamic_stiffness_is_hermitian_and_its_determinant_matches() {
 /// inertia `jt` at z = L: the 4x4 real determinant of the boundary conditions in the basis
 /// (sin, cos, sinh, cosh)(beta z). Independent of the crate's algebra.
 fn tip_mass_beam_det(m: &Model, w: f64) -> f64 {
-    let b = &m.beam;
+    let b = &m.beam();
     let beta = (b.mass_per_length_kg_m * w * w / b.ei_in_plane_n_m2).powf(0.25);
     let l = b.length_m;
     let x = beta * l;
     let (s, c, sh, ch) = (x.sin(), x.cos(), x.sinh(), x.cosh());
     let ei = b.ei_in_plane_n_m2;
-    let (mr, jt) = (m.rotor.mass_kg, m.rotor.transverse_inertia_kg_m2);
+    let (mr, jt) = (m.rotor().mass_kg, m.rotor().transverse_inertia_kg_m2);
     // rows: f''(0), f'''(0), EI f''(L) - w^2 J f'(L), EI f'''(L) + w^2 M f(L)
     let f = [s, c, sh, ch];
     let f1 = [beta * c, -beta * s, beta * ch, beta * sh];
@@ -102,10 +102,10 @@ fn tip_mass_beam_det(m: &Model, w: f64) -> f64 {
 
 /// Textbook torsion with tip inertia: tan(beta2 L) = -I_T w / sqrt(I_P GJ).
 fn tip_inertia_shaft(m: &Model, w: f64) -> f64 {
-    let b = &m.beam;
+    let b = &m.beam();
     let y = w * (b.polar_inertia_per_length_kg_m / b.gj_n_m2).sqrt() * b.length_m;
     y.sin() * (b.polar_inertia_per_length_kg_m * b.gj_n_m2).sqrt()
-        + m.rotor.transverse_inertia_kg_m2 * w * y.cos()
+        + m.rotor().transverse_inertia_kg_m2 * w * y.cos()
 }
 
 #[test]
@@ -144,7 +144,7 @@ fn rotor_removed_gives_free_free_beam_and_shaft() {
         17.278_759_6,
     ];
     let m = bare_beam();
-    let b = &m.beam;
+    let b = &m.beam();
     let mut reference: Vec<f64> = bl
         .iter()
         .map(|x| (x / b.length_m).powi(2) * (b.ei_in_plane_n_m2 / b.mass_per_length_kg_m).sqrt())
@@ -261,13 +261,13 @@ proptest! {
 
 #[test]
 fn zero_rotor_terms_are_allowed() {
-    let mut r = Model::thesis().rotor;
+    let mut r = *Model::thesis().rotor();
     r.transverse_inertia_kg_m2 = 0.0;
-    let m = Model::new(Model::thesis().beam, r).unwrap();
+    let m = Model::new(*Model::thesis().beam(), r).unwrap();
     let f = natural_frequencies(&m, 1000.0, 5).unwrap();
     assert!(f
         .iter()
         .all(|x| x.omega_rad_s.is_finite() && x.omega_rad_s > 0.0));
-    let m = Model::new(Model::thesis().beam, Rotor { mass_kg: 0.0, ..r }).unwrap();
+    let m = Model::new(*Model::thesis().beam(), Rotor { mass_kg: 0.0, ..r }).unwrap();
     assert!(natural_frequencies(&m, 1000.0, 5).is_ok());
 }

@@ -43,7 +43,7 @@ pub fn scan_roots(f: impl Fn(f64) -> f64, a: f64, b: f64, n: usize) -> Vec<f64> 
 
 /// The thesis' beam with no rotor.
 pub fn bare_beam() -> Model {
-    Model::new(Model::thesis().beam, Rotor::none()).unwrap()
+    Model::new(*Model::thesis().beam(), Rotor::none()).unwrap()
 }
 
 /// The thesis model with every parameter scaled by the given factors, in the order
@@ -52,17 +52,17 @@ pub fn scaled([l, m, ei, gj, ip, mr, is, it]: [f64; 8]) -> Model {
     let t = Model::thesis();
     Model::new(
         Beam {
-            length_m: t.beam.length_m * l,
-            mass_per_length_kg_m: t.beam.mass_per_length_kg_m * m,
-            ei_in_plane_n_m2: t.beam.ei_in_plane_n_m2 * ei,
-            ei_out_of_plane_n_m2: t.beam.ei_out_of_plane_n_m2 * ei,
-            gj_n_m2: t.beam.gj_n_m2 * gj,
-            polar_inertia_per_length_kg_m: t.beam.polar_inertia_per_length_kg_m * ip,
+            length_m: t.beam().length_m * l,
+            mass_per_length_kg_m: t.beam().mass_per_length_kg_m * m,
+            ei_in_plane_n_m2: t.beam().ei_in_plane_n_m2 * ei,
+            ei_out_of_plane_n_m2: t.beam().ei_out_of_plane_n_m2 * ei,
+            gj_n_m2: t.beam().gj_n_m2 * gj,
+            polar_inertia_per_length_kg_m: t.beam().polar_inertia_per_length_kg_m * ip,
         },
         Rotor {
-            mass_kg: t.rotor.mass_kg * mr,
-            spin_inertia_kg_m2: t.rotor.spin_inertia_kg_m2 * is,
-            transverse_inertia_kg_m2: t.rotor.transverse_inertia_kg_m2 * it,
+            mass_kg: t.rotor().mass_kg * mr,
+            spin_inertia_kg_m2: t.rotor().spin_inertia_kg_m2 * is,
+            transverse_inertia_kg_m2: t.rotor().transverse_inertia_kg_m2 * it,
         },
     )
     .unwrap()

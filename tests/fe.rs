@@ -23,7 +23,7 @@ fn two_hundred_elements_match_the_closed_form_to_1e_4() {
     let model = Model::thesis();
     let s = consistent_model(&model, 200).unwrap();
     let fm = FrozenModes::new(&s).unwrap();
-    let modal = GyroscopicModalModel::new(&fm, model.rotor.spin_inertia_kg_m2, Keep::ALL);
+    let modal = GyroscopicModalModel::new(&fm, model.rotor().spin_inertia_kg_m2, Keep::ALL);
     let band = BandedGyroscopicModel::new(&model, 200).unwrap();
     for spin in [10.0, 30.0, 100.0, 300.0, 1000.0, 2000.0, 3000.0] {
         let cf = closed_form(&model, spin, 6);
@@ -62,7 +62,7 @@ fn full_model_complex_modes_match_closed_form_and_modal_path() {
     let band = BandedGyroscopicModel::new(&model, n).unwrap();
     let s = consistent_model(&model, n).unwrap();
     let fm = FrozenModes::new(&s).unwrap();
-    let modal = GyroscopicModalModel::new(&fm, model.rotor.spin_inertia_kg_m2, Keep::ALL);
+    let modal = GyroscopicModalModel::new(&fm, model.rotor().spin_inertia_kg_m2, Keep::ALL);
     for spin in [10.0, 1000.0, 3000.0] {
         let full = band.modes(spin, 6).unwrap();
         let mm = modal.modes(spin, 6).unwrap();
@@ -99,7 +99,7 @@ fn negative_spin_flips_whirl_and_keeps_frequencies() {
     let model = Model::thesis();
     let s = consistent_model(&model, 40).unwrap();
     let fm = FrozenModes::new(&s).unwrap();
-    let modal = GyroscopicModalModel::new(&fm, model.rotor.spin_inertia_kg_m2, Keep::ALL);
+    let modal = GyroscopicModalModel::new(&fm, model.rotor().spin_inertia_kg_m2, Keep::ALL);
     let p = modal.modes(500.0, 5).unwrap();
     let n = modal.modes(-500.0, 5).unwrap();
     let cf = closed_form(&model, -500.0, 5);
@@ -231,8 +231,12 @@ fn highest_bending_mode_is_insensitive_to_the_rotor_inertia() {
             .bending
             .elastic_frequencies_hz()
     };
-    let mut low = base;
-    low.rotor.transverse_inertia_kg_m2 *= 0.99;
+    let low = base
+        .with_rotor(gyrobeam::pde::Rotor {
+            transverse_inertia_kg_m2: 0.99 * base.rotor().transverse_inertia_kg_m2,
+            ..*base.rotor()
+        })
+        .unwrap();
     let (a, b) = (f(&base), f(&low));
     let top = b[13] / a[13] - 1.0;
     assert!(top > 2e-4 && top < 5e-4, "{top:e}");
@@ -486,7 +490,7 @@ mod experiment {
         // (2) Modal superposition on the complex modes: per frequency the two real
         // solutions x = e cos wt + z sin wt and x = e sin wt - z cos wt (bending part e,
         // torsion part z, `SpinningMode`), plus the two static rotations.
-        let gm = GyroscopicModalModel::new(&fr, model.rotor.spin_inertia_kg_m2, Keep::ALL);
+        let gm = GyroscopicModalModel::new(&fr, model.rotor().spin_inertia_kg_m2, Keep::ALL);
         let modes = gm.modes(spin, gm.frequency_count()).unwrap();
         let kt = sys.twist_index();
         let mut basis = DMatrix::zeros(2 * n, 2 * n);
@@ -620,7 +624,7 @@ mod truncation {
         let fm = FrozenModes::new(&s).unwrap();
         let spin = 10.0;
         let c = CouplingAnalysis::new(&s, &fm, spin);
-        let full = GyroscopicModalModel::new(&fm, s.model.rotor.spin_inertia_kg_m2, Keep::ALL);
+        let full = GyroscopicModalModel::new(&fm, s.model.rotor().spin_inertia_kg_m2, Keep::ALL);
         let roots = full.modes(spin, full.frequency_count()).unwrap();
         let mut checked = 0;
         for m in &c.ranking {
@@ -659,7 +663,7 @@ mod truncation {
     fn adding_the_strongly_coupled_partner_removes_the_error() {
         let s = lumped_model(&Model::thesis(), 15).unwrap();
         let fm = FrozenModes::new(&s).unwrap();
-        let is = s.model.rotor.spin_inertia_kg_m2;
+        let is = s.model.rotor().spin_inertia_kg_m2;
         let spin = 10.0;
         let full = GyroscopicModalModel::new(&fm, is, Keep::ALL);
         let roots = full.modes(spin, 20).unwrap();
@@ -757,7 +761,7 @@ mod truncation {
         let all_b: Vec<usize> = (0..fm.bending.eigenvalues.len()).collect();
         let all_t: Vec<usize> = (0..fm.torsion.eigenvalues.len()).collect();
         let m =
-            GyroscopicModalModel::with_modes(&fm, model.rotor.spin_inertia_kg_m2, &all_b, &all_t)
+            GyroscopicModalModel::with_modes(&fm, model.rotor().spin_inertia_kg_m2, &all_b, &all_t)
                 .unwrap();
         let band = BandedGyroscopicModel::new(&model, 30).unwrap();
         let b = band.frequencies_rad_s(1000.0, 8).unwrap();

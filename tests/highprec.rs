@@ -616,7 +616,7 @@ fn nutation_at_low_spin_and_first_modes_at_10_rad_s() {
 #[test]
 fn parameters_match_the_thesis_model() {
     let model = Model::thesis();
-    let (b, r) = (&model.beam, &model.rotor);
+    let (b, r) = (&model.beam(), &model.rotor());
     let pairs = [
         (L, b.length_m),
         (MASS_PER_LENGTH, b.mass_per_length_kg_m),

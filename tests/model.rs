@@ -13,10 +13,10 @@ use crate::common::{bisect, rel};
 fn thesis_model_is_section_5_4() {
     // Values from the text after eq. (5.70).
     let m = Model::thesis();
-    assert_relative_eq!(m.beam.mass_kg(), 150.0, max_relative = 1e-15);
-    assert_relative_eq!(m.beam.ei_in_plane_n_m2, 11820.0);
-    assert_relative_eq!(m.beam.gj_n_m2, 25000.0);
-    assert_relative_eq!(m.rotor.spin_inertia_kg_m2, 0.2909);
+    assert_relative_eq!(m.beam().mass_kg(), 150.0, max_relative = 1e-15);
+    assert_relative_eq!(m.beam().ei_in_plane_n_m2, 11820.0);
+    assert_relative_eq!(m.beam().gj_n_m2, 25000.0);
+    assert_relative_eq!(m.rotor().spin_inertia_kg_m2, 0.2909);
     assert_eq!(Model::default(), m);
 }
 
@@ -73,7 +73,7 @@ fn invalid_values_name_their_field() {
 
 #[test]
 fn non_finite_values_are_rejected_when_built_in_code() {
-    let mut beam = Model::thesis().beam;
+    let mut beam = *Model::thesis().beam();
     beam.ei_in_plane_n_m2 = f64::NAN;
     let err = Model::new(beam, Rotor::none()).unwrap_err();
     assert!(err
@@ -111,7 +111,7 @@ fn stiffness_from_frequencies_eq_5_69() {
     let beam = Beam {
         ei_in_plane_n_m2: ei,
         ei_out_of_plane_n_m2: ei,
-        ..Model::thesis().beam
+        ..*Model::thesis().beam()
     };
     let bare = Model::new(beam, Rotor::none()).unwrap();
     let f = natural_frequencies(&bare, 0.0, 4).unwrap();

@@ -36,12 +36,12 @@ fn thesis_constants_r1_r2_reproduce_the_shapes() {
         let (r1, r2) = ModeShape::thesis_constants(&m, 1000.0, w);
         let ch = Characteristic::new(&m, 1000.0).unwrap();
         let (x, _) = ch.wavenumbers(w);
-        let beta = x / m.beam.length_m;
+        let beta = x / m.beam().length_m;
         let thesis_f = |z: f64| {
             let bz = beta * z;
             bz.sin() + bz.sinh() + r1 * (bz.cos() + bz.cosh())
         };
-        let c1 = s.bending(m.beam.length_m) / thesis_f(m.beam.length_m);
+        let c1 = s.bending(m.beam().length_m) / thesis_f(m.beam().length_m);
         for k in 0..=10 {
             let z = k as f64;
             let scale = s.bending(10.0).abs().max(1e-3);
@@ -56,7 +56,7 @@ fn thesis_constants_r1_r2_reproduce_the_shapes() {
             );
         }
         // The moment-condition form of R2 agrees at a root.
-        let (b, r) = (&m.beam, &m.rotor);
+        let (b, r) = (&m.beam(), &m.rotor());
         let (sn, cs, sh, chh) = (x.sin(), x.cos(), x.sinh(), x.cosh());
         let y = w * (b.polar_inertia_per_length_kg_m / b.gj_n_m2).sqrt() * b.length_m;
         let r2_moment = -(b.ei_in_plane_n_m2 * beta * beta * (sh - sn + r1 * (chh - cs))
@@ -115,7 +115,7 @@ fn real_motion_is_bending_then_torsion_a_quarter_period_later() {
 
 /// Kinetic-energy inner product and gyroscopic term of two real-form modes.
 fn products(m: &Model, a: &ModeShape, b: &ModeShape) -> (f64, f64) {
-    let (bm, r) = (&m.beam, &m.rotor);
+    let (bm, r) = (&m.beam(), &m.rotor());
     let l = bm.length_m;
     let panels = 400;
     let mass = integrate(
@@ -140,7 +140,7 @@ fn unit_modal_mass_normalisation() {
     for s in shapes(&m, 1000.0, 12) {
         let (mu, _) = products(&m, &s, &s);
         assert!((mu - 1.0).abs() < 1e-10, "{mu}");
-        assert!(s.bending(m.beam.length_m) > 0.0);
+        assert!(s.bending(m.beam().length_m) > 0.0);
     }
 }
 
@@ -175,10 +175,10 @@ fn whirl_follows_the_tip_curvature_as_the_thesis_says() {
     let m = Model::thesis();
     for &spin in &[10.0, 1000.0] {
         for s in shapes(&m, spin, 20) {
-            let l = m.beam.length_m;
+            let l = m.beam().length_m;
             let w = s.omega_rad_s();
-            let moment_rule = w * w * m.rotor.transverse_inertia_kg_m2 * s.tip_slope().powi(2)
-                > m.beam.ei_in_plane_n_m2 * s.tip_slope() * s.bending_curvature(l);
+            let moment_rule = w * w * m.rotor().transverse_inertia_kg_m2 * s.tip_slope().powi(2)
+                > m.beam().ei_in_plane_n_m2 * s.tip_slope() * s.bending_curvature(l);
             assert_eq!(
                 moment_rule,
                 s.whirl() == Whirl::Forward,
@@ -197,8 +197,12 @@ fn whirl_follows_the_tip_curvature_as_the_thesis_says() {
 fn every_listed_mode_has_a_shape_the_zero_spin_rigid_mode_included() {
     use gyrobeam::campbell::Spectrum;
     let thesis = Model::thesis();
-    let mut no_rotor_spin = Model::thesis();
-    no_rotor_spin.rotor.spin_inertia_kg_m2 = 0.0;
+    let no_rotor_spin = thesis
+        .with_rotor(gyrobeam::pde::Rotor {
+            spin_inertia_kg_m2: 0.0,
+            ..*thesis.rotor()
+        })
+        .unwrap();
     for (m, spin) in [(thesis, 0.0), (no_rotor_spin, 500.0)] {
         let spectrum = Spectrum::new(&m, spin).unwrap();
         let freqs = spectrum.first(6).unwrap();
@@ -213,7 +217,7 @@ fn every_listed_mode_has_a_shape_the_zero_spin_rigid_mode_included() {
         assert!(rigid.period_s().is_infinite());
         let (mu, _) = products(&m, rigid, rigid);
         assert!((mu - 1.0).abs() < 1e-12, "{mu}");
-        let l = m.beam.length_m;
+        let l = m.beam().length_m;
         let zc = m.centre_of_mass_m();
         assert!(rigid.bending(zc).abs() < 1e-15);
         let slope = rigid.tip_slope();
@@ -251,7 +255,7 @@ fn every_mode_type_offers_the_same_natural_mode_answers() {
     let exact = shapes(&m, spin, n);
     let s = consistent_model(&m, 120).unwrap();
     let fm = FrozenModes::new(&s).unwrap();
-    let modal = GyroscopicModalModel::new(&fm, m.rotor.spin_inertia_kg_m2, Keep::ALL)
+    let modal = GyroscopicModalModel::new(&fm, m.rotor().spin_inertia_kg_m2, Keep::ALL)
         .modes(spin, n)
         .unwrap();
     let banded = BandedGyroscopicModel::new(&m, 120)
@@ -274,7 +278,7 @@ fn every_mode_type_offers_the_same_natural_mode_answers() {
         // The sampled shape of a discretised mode is its own stations, ending at the rotor.
         let sm = modal[k].sampled_shape(0);
         assert_eq!(sm.z_m.len(), 121);
-        assert_eq!(*sm.z_m.last().unwrap(), m.beam.length_m);
+        assert_eq!(*sm.z_m.last().unwrap(), m.beam().length_m);
         let sb = banded[k].sampled_shape(0);
         assert_eq!(sb.z_m.len(), 121);
         // ... and the tip path is that of the tip values.

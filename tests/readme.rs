@@ -83,8 +83,8 @@ fn examples(file: &'static str) -> Vec<Example> {
 fn scratch(name: &str) -> PathBuf {
     let dir = std::env::temp_dir().join(format!("gyrobeam-readme-{}-{name}", std::process::id()));
     std::fs::create_dir_all(&dir).unwrap();
-    let mut bad = gyrobeam::pde::Model::thesis();
-    bad.beam.gj_n_m2 = -1.0;
+    let mut bad = serde_json::to_value(gyrobeam::pde::Model::thesis()).unwrap();
+    bad["beam"]["gj_n_m2"] = serde_json::json!(-1.0);
     let json = serde_json::to_string_pretty(&bad).unwrap();
     std::fs::write(dir.join("bad.json"), json).unwrap();
     dir

@@ -141,14 +141,23 @@ fn double_root_at_zero_spin_splits_linearly_with_spin() {
     // No rotor mass or transverse inertia, only spin inertia: at zero spin the problem is
     // the free-free beam and the free-free shaft. Choose GJ so that the first torsion root
     // (y = pi) equals the first bending root (beta L = 4.7300407448627): a double root.
-    let mut m = Model::thesis();
-    m.rotor.mass_kg = 0.0;
-    m.rotor.transverse_inertia_kg_m2 = 0.0;
-    let b = m.beam;
+    let m = Model::thesis()
+        .with_rotor(gyrobeam::pde::Rotor {
+            mass_kg: 0.0,
+            transverse_inertia_kg_m2: 0.0,
+            ..*Model::thesis().rotor()
+        })
+        .unwrap();
+    let b = *m.beam();
     let wb = (gyrobeam::pde::FREE_FREE_BETA_L_1 / b.length_m).powi(2)
         * (b.ei_in_plane_n_m2 / b.mass_per_length_kg_m).sqrt();
-    m.beam.gj_n_m2 =
-        b.polar_inertia_per_length_kg_m * (wb * b.length_m / std::f64::consts::PI).powi(2);
+    let m = m
+        .with_beam(gyrobeam::pde::Beam {
+            gj_n_m2: b.polar_inertia_per_length_kg_m
+                * (wb * b.length_m / std::f64::consts::PI).powi(2),
+            ..b
+        })
+        .unwrap();
     let f = natural_frequencies(&m, 0.0, 4).unwrap();
     assert!(
         rel(f[1].omega_rad_s, wb) < 1e-13 && rel(f[2].omega_rad_s, wb) < 1e-13,
@@ -213,13 +222,13 @@ proptest! {
 #[test]
 fn huge_spin_tends_to_the_tip_constrained_limit() {
     let m = Model::thesis();
-    let b = &m.beam;
+    let b = &m.beam();
     let guided_det = |w: f64| {
         let beta = (b.mass_per_length_kg_m * w * w / b.ei_in_plane_n_m2).powf(0.25);
         let x = beta * b.length_m;
         let (s, c, sh, ch) = (x.sin(), x.cos(), x.sinh(), x.cosh());
         let ei = b.ei_in_plane_n_m2;
-        let mr = m.rotor.mass_kg;
+        let mr = m.rotor().mass_kg;
         // basis (sin, cos, sinh, cosh)(beta z); rows f''(0), f'''(0), f'(L)/beta,
         // (EI f'''(L) + w^2 M_R f(L)) / (EI beta^3)
         let k = w * w * mr / (ei * beta.powi(3));

@@ -70,7 +70,7 @@ impl Spectrum {
         Ok(Spectrum {
             ch,
             model: *model,
-            zero_mode: model.rotor.spin_inertia_kg_m2 * spin_rad_s == 0.0,
+            zero_mode: model.rotor().spin_inertia_kg_m2 * spin_rad_s == 0.0,
         })
     }
 
@@ -129,7 +129,7 @@ impl Spectrum {
 
     /// A crude upper estimate of the $n$-th frequency, from the uncoupled bare beam and shaft.
     fn upper_guess(&self, n: usize) -> f64 {
-        let b = &self.model.beam;
+        let b = &self.model.beam();
         let l = b.length_m;
         let c_b = (b.ei_in_plane_n_m2 / b.mass_per_length_kg_m).sqrt();
         let c_t = (b.gj_n_m2 / b.polar_inertia_per_length_kg_m).sqrt();

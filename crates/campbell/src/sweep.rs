@@ -264,7 +264,6 @@ pub fn sweep_with_progress(
     if let Some(&bad) = spins.iter().find(|s| !s.is_finite()) {
         return Err(CampbellError::InvalidSpin { value: bad });
     }
-    model.validate()?;
     let (frequencies, stats) = if spins.len() >= options.parallel_threshold {
         let threads = rayon::current_num_threads().max(1);
         let block = options.block.min(spins.len().div_ceil(threads)).max(2);

@@ -26,7 +26,7 @@ pub fn full_modal_model(
         });
     }
     let fm = FrozenModes::new(s)?;
-    let gm = GyroscopicModalModel::new(&fm, s.model.rotor.spin_inertia_kg_m2, Keep::ALL);
+    let gm = GyroscopicModalModel::new(&fm, s.model.rotor().spin_inertia_kg_m2, Keep::ALL);
     let available = gm.frequency_count();
     if modes > available {
         return Err(FeError::TooManyModes {

@@ -21,10 +21,9 @@ pub fn consistent_model(
     model: &gyrobeam_pde::Model,
     elements: usize,
 ) -> Result<StructuralModel, FeError> {
-    model.validate()?;
     crate::error::require_elements(elements)?;
-    let b = &model.beam;
-    let r = &model.rotor;
+    let b = &model.beam();
+    let r = &model.rotor();
     let n = elements;
     let h = b.length_m / n as f64;
     let dofs = 2 * (n + 1);

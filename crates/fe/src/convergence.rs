@@ -51,7 +51,7 @@ pub fn frequencies(
         Family::Lumped => {
             let s = lumped_model(model, size)?;
             let fm = FrozenModes::new(&s)?;
-            let gm = GyroscopicModalModel::new(&fm, model.rotor.spin_inertia_kg_m2, Keep::ALL);
+            let gm = GyroscopicModalModel::new(&fm, model.rotor().spin_inertia_kg_m2, Keep::ALL);
             Ok(gm
                 .modes(spin_rad_s, n)?
                 .iter()

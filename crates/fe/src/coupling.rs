@@ -124,7 +124,7 @@ fn elastic_refs(frozen: &FrozenModes) -> (Vec<ModeRef>, Vec<ModeRef>) {
 impl CouplingAnalysis {
     /// The coupling measures of the module docs for `frozen` of `s` at `spin_rad_s`.
     pub fn new(s: &StructuralModel, frozen: &FrozenModes, spin_rad_s: f64) -> Self {
-        let h = s.model.rotor.spin_inertia_kg_m2 * spin_rad_s;
+        let h = s.model.rotor().spin_inertia_kg_m2 * spin_rad_s;
         // Tip slope / twist of the unit-modal-mass rigid rotation and twist:
         // 1/sqrt(I_2) and 1/sqrt(I_3).
         let (a_rot, b_twist) = (frozen.tip_slope[1], frozen.tip_twist[0]);

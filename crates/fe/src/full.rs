@@ -165,10 +165,9 @@ impl BandedGyroscopicModel {
     /// Assembles `elements` Hermite elements of `model` (the matrices of
     /// [`crate::consistent`], interleaved).
     pub fn new(model: &gyrobeam_pde::Model, elements: usize) -> Result<Self, FeError> {
-        model.validate()?;
         crate::error::require_elements(elements)?;
-        let b = &model.beam;
-        let r = &model.rotor;
+        let b = &model.beam();
+        let r = &model.rotor();
         let n = elements;
         let h = b.length_m / n as f64;
         let nf = 4 * (n + 1);

@@ -111,7 +111,6 @@ pub fn lumped_model(
     model: &gyrobeam_pde::Model,
     bodies: usize,
 ) -> Result<StructuralModel, FeError> {
-    model.validate()?;
     if bodies < 2 {
         return Err(FeError::InvalidArgument {
             name: "bodies",
@@ -119,8 +118,8 @@ pub fn lumped_model(
             requirement: ">= 2",
         });
     }
-    let b = &model.beam;
-    let r = &model.rotor;
+    let b = &model.beam();
+    let r = &model.rotor();
     let n = bodies;
     let dz = b.length_m / n as f64;
     let c = compatibility_matrix(n, dz);

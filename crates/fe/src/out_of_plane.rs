@@ -49,9 +49,8 @@ pub struct OutOfPlaneHistory {
 impl OutOfPlaneModel {
     /// Builds the model of `model` with `elements >= 1` elements.
     pub fn new(model: &gyrobeam_pde::Model, elements: usize) -> Result<Self, FeError> {
-        model.validate()?;
         crate::error::require_elements(elements)?;
-        let (b, r) = (&model.beam, &model.rotor);
+        let (b, r) = (&model.beam(), &model.rotor());
         let n = elements;
         let h = b.length_m / n as f64;
         let dofs = 2 * (n + 1);

@@ -127,7 +127,7 @@ impl StructuralModel {
         let zc = self.centre_of_mass_m();
         let r = &self.rigid_rotation - &self.rigid_translation * zc;
         let i2 = quad(&self.bending.mass, &r);
-        let rotor = &self.model.rotor;
+        let rotor = &self.model.rotor();
         let i1 = i2 - rotor.transverse_inertia_kg_m2 + rotor.spin_inertia_kg_m2;
         let i3 = quad(&self.torsion.mass, &self.rigid_twist);
         [i1, i2, i3]

@@ -115,7 +115,7 @@ impl TisserandSystem {
             tip_slope.push(0.0);
             tip_twist.push(frozen.tip_twist[j]);
         }
-        let h = s.model.rotor.spin_inertia_kg_m2 * spin_rad_s;
+        let h = s.model.rotor().spin_inertia_kg_m2 * spin_rad_s;
         let n = eigenvalues.len();
         let mut a = DMatrix::zeros(2 * n, 2 * n);
         for i in 0..n {

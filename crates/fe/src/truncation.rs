@@ -267,7 +267,7 @@ pub fn physical_response(
     k.view_mut((0, 0), (nb, nb)).copy_from(&s.bending.stiffness);
     k.view_mut((nb, nb), (nt, nt))
         .copy_from(&s.torsion.stiffness);
-    let h = s.model.rotor.spin_inertia_kg_m2 * spin_rad_s;
+    let h = s.model.rotor().spin_inertia_kg_m2 * spin_rad_s;
     let (th, ps) = (s.tip_slope_dof, nb + s.tip_twist_dof);
     let mut g = DMatrix::zeros(n, n);
     g[(th, ps)] = h;
@@ -359,7 +359,7 @@ fn prepare(s: &StructuralModel, options: &StudyOptions) -> Result<Prepared, FeEr
         check_steps(r.dt_s, r.t_end_s, MAX_RESPONSE_STEPS)?;
     }
     let frozen = FrozenModes::new(s)?;
-    let is = s.model.rotor.spin_inertia_kg_m2;
+    let is = s.model.rotor().spin_inertia_kg_m2;
     let coupling = CouplingAnalysis::new(s, &frozen, spin);
     let groups = coupling.groups(options.tolerance);
     let full = GyroscopicModalModel::new(&frozen, is, crate::Keep::ALL);
@@ -411,7 +411,7 @@ impl Prepared {
         let (kb, kt) = (pick(Family::Bending), pick(Family::Torsion));
         let f_top = self.reference.last().map_or(0.0, |m| m.frequency_hz);
         let predicted_error = self.coupling.predicted_truncation_error(kept, 1.01 * f_top);
-        let is = s.model.rotor.spin_inertia_kg_m2;
+        let is = s.model.rotor().spin_inertia_kg_m2;
         let model = GyroscopicModalModel::with_modes(&self.frozen, is, &kb, &kt)?;
         let frequency_error = frequency_errors(&model, spin, &self.target)?;
         let response_error = match &self.response {

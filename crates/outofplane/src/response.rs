@@ -94,9 +94,8 @@ impl OutOfPlane {
         elastic: usize,
         correction: Option<Correction>,
     ) -> Result<Self, OutOfPlaneError> {
-        model.validate()?;
-        let b = &model.beam;
-        let r = &model.rotor;
+        let b = &model.beam();
+        let r = &model.rotor();
         let beam = match kind {
             ModelKind::Simplified => TipLoadedBeam {
                 length_m: b.length_m,

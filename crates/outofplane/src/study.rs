@@ -42,7 +42,7 @@ pub fn epsilon_study(
     epsilons_over_l: &[f64],
     reference_modes: usize,
 ) -> Result<(Vec<StudyRow>, [f64; 2]), OutOfPlaneError> {
-    let l = model.beam.length_m;
+    let l = model.beam().length_m;
     let step = SpinProfile::step(0.0, accel_rad_s2)?;
     let tip = |p: &OutOfPlane| p.deflection(&step, l, t_s);
     let reference = tip(&OutOfPlane::new(

@@ -154,7 +154,6 @@ impl Characteristic {
                 requirement: "finite",
             });
         }
-        model.validate()?;
         let b = &model.beam;
         let r = &model.rotor;
         let l = b.length_m;

@@ -62,15 +62,24 @@ pub struct Rotor {
 
 /// The complete continuum model: beam plus tip rotor.
 ///
-/// Construct with [`Model::new`] (validates), [`Model::thesis`] (section 5.4) or
-/// [`Model::from_json_str`] (the model-file contract, with field-named errors).
-#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
-#[serde(deny_unknown_fields)]
+/// A `Model` is valid by construction: its fields are private, and every way to make one
+/// validates every parameter: [`Model::new`], [`Model::with_beam`] and
+/// [`Model::with_rotor`] (from parts), [`Model::thesis`] (section 5.4), and
+/// [`Model::from_json_str`] / deserialisation (the model-file contract, with field-named
+/// errors). Read the parts with [`Model::beam`] and [`Model::rotor`].
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
 pub struct Model {
-    /// The beam.
-    pub beam: Beam,
-    /// The rotor at $z = L$.
-    pub rotor: Rotor,
+    pub(crate) beam: Beam,
+    pub(crate) rotor: Rotor,
+}
+
+impl<'de> Deserialize<'de> for Model {
+    /// Deserialises through [`Model::from_json_value`], so a model file read by any serde
+    /// user is validated with the same field-named errors.
+    fn deserialize<D: serde::Deserializer<'de>>(d: D) -> Result<Self, D::Error> {
+        let value = Value::deserialize(d)?;
+        Model::from_json_value(&value).map_err(serde::de::Error::custom)
+    }
 }
 
 const BEAM_FIELDS: [&str; 6] = [
@@ -155,7 +164,7 @@ impl Model {
     ///
     /// ```
     /// use gyrobeam_pde::{Beam, Model, Rotor};
-    /// let mut beam = Model::thesis().beam;
+    /// let mut beam = *Model::thesis().beam();
     /// beam.gj_n_m2 = -1.0;
     /// let err = Model::new(beam, Rotor::none()).unwrap_err();
     /// assert_eq!(err.to_string(), "beam.gj_n_m2 must be > 0, got -1");
@@ -166,10 +175,37 @@ impl Model {
         Ok(Model { beam, rotor })
     }
 
-    /// Validates an existing value (e.g. one built field by field).
+    /// The beam.
+    pub fn beam(&self) -> &Beam {
+        &self.beam
+    }
+
+    /// The rotor at $z = L$.
+    pub fn rotor(&self) -> &Rotor {
+        &self.rotor
+    }
+
+    /// The same rotor on another beam, validated.
+    ///
+    /// ```
+    /// use gyrobeam_pde::Model;
+    /// let m = Model::thesis();
+    /// let short = m.with_beam(gyrobeam_pde::Beam { length_m: 5.0, ..*m.beam() }).unwrap();
+    /// assert_eq!(short.beam().length_m, 5.0);
+    /// ```
+    pub fn with_beam(self, beam: Beam) -> Result<Self, PdeError> {
+        Model::new(beam, self.rotor)
+    }
+
+    /// The same beam with another rotor, validated.
+    pub fn with_rotor(self, rotor: Rotor) -> Result<Self, PdeError> {
+        Model::new(self.beam, rotor)
+    }
+
+    /// Always `Ok`: a `Model` is validated when it is made (see the type's docs). Kept for
+    /// callers written before the fields became private.
     pub fn validate(&self) -> Result<(), PdeError> {
-        self.beam.validate()?;
-        self.rotor.validate()
+        Ok(())
     }
 
     /// The thesis' section 5.4 example: $L = 10$ m, 150 kg beam, $EI = 11820$ N m^2 in both

@@ -180,7 +180,6 @@ impl ModeShape {
     /// `spin_rad_s`. Fails with [`PdeError::NotAnEigenvalue`] if the boundary matrix has no
     /// clear one-dimensional null space there (not a root, or a double root).
     pub fn new(model: &Model, spin_rad_s: f64, omega_rad_s: f64) -> Result<Self, PdeError> {
-        model.validate()?;
         if !(omega_rad_s.is_finite() && omega_rad_s > 0.0) {
             return Err(PdeError::InvalidArgument {
                 name: "omega_rad_s",
@@ -226,7 +225,6 @@ impl ModeShape {
     /// assert!((r.bending(m.centre_of_mass_m())).abs() < 1e-15);
     /// ```
     pub fn rigid_rotation(model: &Model, spin_rad_s: f64) -> Result<Self, PdeError> {
-        model.validate()?;
         if !spin_rad_s.is_finite() {
             return Err(PdeError::InvalidArgument {
                 name: "spin_rad_s",

@@ -235,17 +235,17 @@ impl LumpedModelGeometry {
     /// bodies of 10 kg, 2/3 m apart, rotor at 9.333 m).
     pub fn equal_bodies(model: &Model, bodies: usize) -> Self {
         let n = bodies.max(1);
-        let l = model.beam.length_m;
+        let l = model.beam().length_m;
         let dz = l / n as f64;
         LumpedModelGeometry {
             body_z_m: (0..n).map(|i| dz * i as f64).collect(),
-            body_mass_kg: model.beam.mass_per_length_kg_m * dz,
-            body_inertia_3_kg_m2: model.beam.polar_inertia_per_length_kg_m * dz,
+            body_mass_kg: model.beam().mass_per_length_kg_m * dz,
+            body_inertia_3_kg_m2: model.beam().polar_inertia_per_length_kg_m * dz,
             rotor_body: n - 1,
             beam_length_m: l,
-            rotor_mass_kg: model.rotor.mass_kg,
-            rotor_spin_inertia_kg_m2: model.rotor.spin_inertia_kg_m2,
-            rotor_transverse_inertia_kg_m2: model.rotor.transverse_inertia_kg_m2,
+            rotor_mass_kg: model.rotor().mass_kg,
+            rotor_spin_inertia_kg_m2: model.rotor().spin_inertia_kg_m2,
+            rotor_transverse_inertia_kg_m2: model.rotor().transverse_inertia_kg_m2,
         }
     }
 }
