@@ -317,6 +317,11 @@ pub fn run_fe(cmd: FeCommand) -> Result<(), Failure> {
                 None => study(&s, &opts),
             }
             .map_err(|e| match e {
+                FeError::InvalidArgument { name, value, .. } if name.ends_with("mode number") => {
+                    Failure(format!(
+                        "--keep: {name} {value} is not an elastic mode of this discretisation (see `gyrobeam fe modes`)"
+                    ))
+                }
                 e @ (FeError::InvalidArgument { .. }
                 | FeError::TooManyModes { .. }
                 | FeError::StepTooLong { .. }

@@ -351,3 +351,59 @@ fn help_texts_are_plain() {
         assert!(!help.contains('$'), "{sub:?} --help has LaTeX:\n{help}");
     }
 }
+
+/// `validate --against` reads FE results from a CSV (columns in any order, blank lines
+/// skipped) and compares them with the closed form; the reference values are the
+/// library's own closed-form frequencies, so a perfect file has zero error and a 1 %
+/// error shows as 1e-2. Bad rows name the file line, counted from the first line.
+#[test]
+fn validate_against_a_results_file() {
+    let m = gyrobeam::pde::Model::thesis();
+    let f = gyrobeam::campbell::natural_frequencies(&m, 100.0, 2).unwrap();
+    let csv = format!(
+        "mode,frequency_hz,spin_rad_s\n\n1,{},100\n2,{},100\n",
+        f[0].frequency_hz,
+        1.01 * f[1].frequency_hz
+    );
+    let path = tmp("fe.csv", &csv);
+    let o = gyrobeam(&["validate", "--against", &path, "--format", "json"]);
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let v: serde_json::Value = serde_json::from_slice(&o.stdout).unwrap();
+    assert_eq!(v["rows"][0]["rel_error"].as_f64(), Some(0.0));
+    let e = v["max_rel_error"].as_f64().unwrap();
+    assert!((e - 0.01).abs() < 1e-12, "{e}");
+    let o = gyrobeam(&["validate", "--against", &path, "--tol", "1e-3"]);
+    assert_eq!(o.status.code(), Some(1));
+    let bad = tmp(
+        "bad.csv",
+        "spin_rad_s,mode,frequency_hz\n10,1,0.1\n10,zero,0.2\n",
+    );
+    assert_usage_error(&["validate", "--against", &bad], "line 3: bad mode");
+    let nohead = tmp("nohead.csv", "spin_rad_s,frequency_hz\n");
+    assert_usage_error(
+        &["validate", "--against", &nohead],
+        "header lacks column mode",
+    );
+}
+
+/// `fe truncation --keep` names modes as `fe modes` numbers them; a bad set or a mode the
+/// mesh does not have is a usage error naming the flag or the mode.
+#[test]
+fn truncation_keep_set_errors() {
+    assert_usage_error(&["fe", "truncation", "--keep", "B1..T3"], "--keep");
+    assert_usage_error(&["fe", "truncation", "--keep", "X1"], "--keep");
+    assert_usage_error(
+        &[
+            "fe",
+            "truncation",
+            "--bodies",
+            "3",
+            "--modes",
+            "2",
+            "--keep",
+            "B9",
+            "--no-response",
+        ],
+        "--keep: bending mode number 9",
+    );
+}
