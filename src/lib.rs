@@ -14,7 +14,8 @@
 //! * [`frames`]: floating reference frames of a deformable body (chapters 2-3).
 //! * [`outofplane`]: out-of-plane bending under a spin-rate change (section 5.3).
 //! * [`hybrid`]: hub and appendage in hybrid coordinates (appendix D).
-//! * [`plot`]: the thesis' figures.
+//! * [`figures`]: the figure catalogue, computing every figure's data;
+//!   [`plot`]: draws them (SVG, PNG).
 //!
 //! ```
 //! use gyrobeam::{campbell::campbell_report, modes_report, pde::Model};
@@ -29,6 +30,7 @@
 
 pub use gyrobeam_campbell as campbell;
 pub use gyrobeam_fe as fe;
+pub use gyrobeam_figures as figures;
 pub use gyrobeam_frames as frames;
 pub use gyrobeam_hybrid as hybrid;
 pub use gyrobeam_outofplane as outofplane;

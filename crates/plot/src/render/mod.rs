@@ -1,0 +1,176 @@
+//! Draws a [`Figure`](crate::Figure) with plotters: the same drawing code for SVG and PNG.
+//!
+//! One private module per concern: the output formats and backends (SVG, PNG, files), the
+//! checks, the panel layout, axes and ticks, series and markers, shapes, text.
+
+mod axes;
+mod backend;
+mod chart;
+mod format;
+mod panel;
+mod series;
+mod shapes;
+mod text;
+mod validate;
+
+pub use backend::{to_png, to_svg, write_figure};
+pub use format::Format;
+pub use text::register_fonts;
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::error::PlotError;
+    use crate::figure::{Anchor, Axis, Series, SeriesStyle, Shape};
+    use crate::figure::{Figure, LegendPosition, Panel};
+    use crate::style;
+    use crate::style::{Dash, Marker, BLACK};
+
+    /// A synthetic two-panel figure using every kind of series and shape.
+    fn synthetic() -> Figure {
+        let x: Vec<f64> = (1..=20).map(f64::from).collect();
+        let line = Panel {
+            title: "linear".into(),
+            x_axis: Axis::auto("x [m]"),
+            y_axis: Axis::fixed("y [m]", -1.5, 1.5),
+            series: vec![
+                Series {
+                    label: Some("sine".into()),
+                    x_data: x.clone(),
+                    y_data: x.iter().map(|v| (0.3 * v).sin()).collect(),
+                    style: SeriesStyle::line(style::palette(0), Dash::Solid),
+                },
+                Series {
+                    label: Some("cosine, dashed".into()),
+                    x_data: x.clone(),
+                    y_data: x.iter().map(|v| (0.3 * v).cos()).collect(),
+                    style: SeriesStyle::line(style::palette(1), Dash::Dashed),
+                },
+                Series {
+                    label: Some("samples".into()),
+                    x_data: vec![2.0, 4.0],
+                    y_data: vec![0.5, -0.5],
+                    style: SeriesStyle::markers(BLACK, Marker::HollowCircle),
+                },
+            ],
+            shapes: vec![
+                Shape::Arrow {
+                    from: (2.0, 1.0),
+                    to: (6.0, 1.2),
+                    colour: BLACK,
+                    width_px: 2,
+                },
+                Shape::Text {
+                    text: "a note".into(),
+                    at: (10.0, 0.0),
+                    offset_px: (4, -4),
+                    anchor: Anchor::Centre,
+                    size_px: 14,
+                    colour: BLACK,
+                },
+                Shape::Rectangle {
+                    corner_a: (12.0, -1.0),
+                    corner_b: (14.0, -0.5),
+                    fill: Some(style::palette(2)),
+                    outline: BLACK,
+                },
+                Shape::Dot {
+                    at: (16.0, 0.0),
+                    radius_px: 5,
+                    colour: BLACK,
+                    filled: false,
+                },
+            ],
+            equal_aspect: false,
+            legend: LegendPosition::LowerLeft,
+        };
+        let log = Panel {
+            title: "log-log".into(),
+            x_axis: Axis::log("n"),
+            y_axis: Axis::log("error"),
+            series: vec![Series {
+                label: Some("n^-2".into()),
+                x_data: x.clone(),
+                y_data: x.iter().map(|v| v.powi(-2)).collect(),
+                style: SeriesStyle::markers(style::palette(3), Marker::Triangle),
+            }],
+            shapes: vec![],
+            equal_aspect: false,
+            legend: LegendPosition::UpperRight,
+        };
+        Figure {
+            name: "synthetic".into(),
+            title: "a synthetic figure".into(),
+            width_px: 900,
+            height_px: 500,
+            grid: (1, 2),
+            panels: vec![line, log],
+        }
+    }
+
+    #[test]
+    fn svg_and_png_carry_the_figure() {
+        let f = synthetic();
+        let svg = to_svg(&f).unwrap();
+        let doc = roxmltree::Document::parse(&svg).unwrap();
+        let root = doc.root_element();
+        assert_eq!(root.attribute("width"), Some("900"));
+        assert_eq!(root.attribute("height"), Some("500"));
+        let texts: Vec<&str> = doc
+            .descendants()
+            .filter_map(|n| n.text())
+            .map(str::trim)
+            .collect();
+        for want in [
+            "a synthetic figure",
+            "x [m]",
+            "y [m]",
+            "sine",
+            "cosine, dashed",
+            "samples",
+            "a note",
+            "n^-2",
+            "error",
+        ] {
+            assert!(texts.iter().any(|t| t.contains(want)), "SVG lacks {want:?}");
+        }
+        // Log ticks are labelled by decade: the data span 1..20 and 1/400..1.
+        assert!(
+            texts.contains(&"10") && texts.contains(&"10⁻³"),
+            "{texts:?}"
+        );
+        let png = to_png(&f).unwrap();
+        let mut reader = png::Decoder::new(png.as_slice()).read_info().unwrap();
+        let mut buf = vec![0; reader.output_buffer_size()];
+        let info = reader.next_frame(&mut buf).unwrap();
+        assert_eq!((info.width, info.height), (900, 500));
+        // Not blank: the curves and text leave dark pixels on the white background.
+        let dark = buf.chunks(3).filter(|p| p.iter().all(|&c| c < 100)).count();
+        assert!(dark > 1000, "{dark} dark pixels");
+    }
+
+    #[test]
+    fn invalid_data_is_refused_with_its_series() {
+        let mut f = synthetic();
+        f.panels[0].series[0].y_data.pop();
+        assert!(matches!(
+            to_svg(&f),
+            Err(PlotError::SeriesLength { x_len: 20, y_len: 19, ref series, .. }) if series == "sine"
+        ));
+        let mut f = synthetic();
+        f.panels[0].series[1].y_data[3] = f64::NAN;
+        assert!(matches!(
+            to_png(&f),
+            Err(PlotError::NonFinite { index: 3, .. })
+        ));
+        let mut f = synthetic();
+        f.panels[1].series[0].y_data[0] = 0.0;
+        assert!(matches!(to_svg(&f), Err(PlotError::Layout { .. })));
+        let mut f = synthetic();
+        f.panels[0].y_axis.range = Some((1.0, -1.0));
+        assert!(matches!(to_svg(&f), Err(PlotError::Layout { .. })));
+        let mut f = synthetic();
+        f.grid = (1, 1);
+        assert!(matches!(to_svg(&f), Err(PlotError::Layout { .. })));
+    }
+}
