@@ -282,3 +282,18 @@ fn root_count_is_monotone_far_beyond_any_mode() {
         prev = n;
     }
 }
+
+/// Errors keep their cause: a closed-form failure inside the FE crate arrives as
+/// `FeError::Campbell` holding the root finder's own error, not a generic bracket failure.
+#[test]
+fn fe_errors_keep_the_closed_form_cause() {
+    use gyrobeam::campbell::CampbellError;
+    use gyrobeam::fe::{experiment::closed_form_initial_state, lumped_model, FeError, FrozenModes};
+    let s = lumped_model(&Model::thesis(), 5).unwrap();
+    let fm = FrozenModes::new(&s).unwrap();
+    let e = closed_form_initial_state(&s, &fm, f64::NAN, 2).unwrap_err();
+    match e {
+        FeError::Campbell(CampbellError::InvalidSpin { value }) => assert!(value.is_nan()),
+        other => panic!("cause lost: {other:?}"),
+    }
+}

@@ -368,12 +368,7 @@ pub fn closed_form_initial_state(
             requirement: ">= 1",
         });
     }
-    let cf = gyrobeam_campbell::natural_frequencies(model, spin_rad_s, mode).map_err(|_| {
-        FeError::NoBracket {
-            mode,
-            omega_max_rad_s: f64::INFINITY,
-        }
-    })?;
+    let cf = gyrobeam_campbell::natural_frequencies(model, spin_rad_s, mode)?;
     let w = cf[mode - 1].omega_rad_s;
     if w <= 0.0 {
         return Err(FeError::InvalidArgument {
