@@ -7,7 +7,7 @@ use gyrobeam::fe::experiment::{run as run_experiment, ExperimentOptions};
 use gyrobeam::fe::integrate::Integrator;
 use gyrobeam::fe::truncation::{study, study_kept_set, Ordering, ResponseOptions, StudyOptions};
 use gyrobeam::fe::StructuralModel;
-use gyrobeam::fe::{check_steps, consistent_model, lumped_model, FeError, FrozenModes, Keep};
+use gyrobeam::fe::{consistent_model, lumped_model, FeError, FrozenModes, Keep};
 
 use crate::cli_args::{finite, parse_spin};
 use crate::cli_fe_text::{self, ModesOut};
@@ -232,9 +232,6 @@ pub(crate) fn structural(
     .map_err(fe_failure)
 }
 
-/// Largest number of steps of `fe simulate`.
-const MAX_SIMULATE_STEPS: f64 = 1e8;
-
 /// Runs `gyrobeam fe ...`.
 pub fn run_fe(cmd: FeCommand) -> Result<(), Failure> {
     match cmd {
@@ -262,11 +259,6 @@ pub fn run_fe(cmd: FeCommand) -> Result<(), Failure> {
             io,
         } => {
             no_csv(io.output.format, "fe simulate")?;
-            // The experiment checks spin, end time and damping; the step is checked here
-            // against the step budget of a simulation.
-            check_steps(dt_s, t_end_s, MAX_SIMULATE_STEPS).map_err(fe_failure)?;
-            let model = load_model(&io.config)?;
-            let s = lumped_model(&model, bodies as usize).map_err(fe_failure)?;
             let opts = ExperimentOptions::default()
                 .spin_rad_s(spin)
                 .keep(keep)
@@ -277,6 +269,9 @@ pub fn run_fe(cmd: FeCommand) -> Result<(), Failure> {
                 .dt_s(dt_s)
                 .t_end_s(t_end_s)
                 .damping_ratio(damping);
+            opts.check().map_err(fe_failure)?;
+            let model = load_model(&io.config)?;
+            let s = lumped_model(&model, bodies as usize).map_err(fe_failure)?;
             let r = run_experiment(&s, &opts).map_err(|e| match e {
                 e @ FeError::InvalidArgument { .. } => fe_failure(e),
                 other => Failure(format!("simulate: {other}")),

@@ -259,6 +259,11 @@ fn bad_flags_exit_2_with_one_line() {
             "--dt-s 1e-300 is too small",
         );
     }
+    // The experiment follows a whirling mode: zero spin is refused before any work.
+    assert_usage_error(
+        &["fe", "simulate", "--spin", "0"],
+        "--spin must be finite and nonzero, got 0",
+    );
     // A missing required flag is named.
     assert_usage_error(&["campbell", "--modes", "2"], "--spin");
     assert_usage_error(&["campbell", "--spin", "2"], "--modes");

@@ -10,7 +10,10 @@
 
 use crate::experiment::ExperimentOptions;
 use crate::integrate::Integrator;
-use crate::Keep;
+use crate::{FeError, Keep};
+
+/// Largest number of steps of one experiment run.
+pub const MAX_EXPERIMENT_STEPS: f64 = 1e8;
 
 impl Default for ExperimentOptions {
     fn default() -> Self {
@@ -19,6 +22,34 @@ impl Default for ExperimentOptions {
 }
 
 impl ExperimentOptions {
+    /// Checks the options before a run: the spin finite and nonzero (the experiment
+    /// follows a whirling closed-form mode; at zero spin the Tisserand system is singular),
+    /// the damping ratio finite and $\ge 0$, the step and end time by
+    /// [`crate::check_steps`] with at most [`crate::MAX_EXPERIMENT_STEPS`] steps.
+    ///
+    /// ```
+    /// use gyrobeam_fe::experiment::ExperimentOptions;
+    /// assert!(ExperimentOptions::default().check().is_ok());
+    /// assert!(ExperimentOptions::default().spin_rad_s(0.0).check().is_err());
+    /// ```
+    pub fn check(&self) -> Result<(), FeError> {
+        if !(self.spin_rad_s.is_finite() && self.spin_rad_s != 0.0) {
+            return Err(FeError::InvalidArgument {
+                name: "spin",
+                value: self.spin_rad_s,
+                requirement: "finite and nonzero",
+            });
+        }
+        if !(self.damping_ratio.is_finite() && self.damping_ratio >= 0.0) {
+            return Err(FeError::InvalidArgument {
+                name: "damping",
+                value: self.damping_ratio,
+                requirement: "finite and >= 0",
+            });
+        }
+        crate::check_steps(self.dt_s, self.t_end_s, MAX_EXPERIMENT_STEPS)
+    }
+
     /// Sets [`ExperimentOptions::spin_rad_s`].
     pub fn spin_rad_s(mut self, v: f64) -> Self {
         self.spin_rad_s = v;

@@ -135,6 +135,24 @@ fn solve(
     })
 }
 
+/// `map * shapes` over the nonzero entries of `map` only: the station maps are selections
+/// (consistent model) or banded (lumped model), so this costs O(stations x modes) instead
+/// of a dense O(stations x dofs x modes) product.
+fn sparse_product(map: &DMatrix<f64>, shapes: &DMatrix<f64>) -> DMatrix<f64> {
+    let mut out = DMatrix::zeros(map.nrows(), shapes.ncols());
+    for r in 0..map.nrows() {
+        for c in 0..map.ncols() {
+            let v = map[(r, c)];
+            if v != 0.0 {
+                for j in 0..shapes.ncols() {
+                    out[(r, j)] += v * shapes[(c, j)];
+                }
+            }
+        }
+    }
+    out
+}
+
 impl FrozenModes {
     /// Solves both frozen problems of `s`.
     pub fn new(s: &StructuralModel) -> Result<Self, FeError> {
@@ -156,8 +174,8 @@ impl FrozenModes {
             .iter()
             .copied()
             .collect();
-        let bending_at_stations = &s.displacement_map * &bending.shapes;
-        let torsion_at_stations = &s.twist_map * &torsion.shapes;
+        let bending_at_stations = sparse_product(&s.displacement_map, &bending.shapes);
+        let torsion_at_stations = sparse_product(&s.twist_map, &torsion.shapes);
         Ok(FrozenModes {
             bending,
             torsion,

@@ -46,6 +46,7 @@ pub mod validation;
 pub use campbell::{campbell, full_modal_model};
 pub use consistent::consistent_model;
 pub use error::FeError;
+pub use experiment_options::MAX_EXPERIMENT_STEPS;
 pub use frozen::{FrozenModes, RealModes};
 pub use full::BandedGyroscopicModel;
 pub use lumped::lumped_model;
