@@ -14,6 +14,8 @@
 //! * [`frames`]: floating reference frames of a deformable body (chapters 2-3).
 //! * [`outofplane`]: out-of-plane bending under a spin-rate change (section 5.3).
 //! * [`hybrid`]: hub and appendage in hybrid coordinates (appendix D).
+//! * [`numerics`]: what several crates share: count-certified zeroin, Gauss-Legendre,
+//!   time integrators, Hermite assembly, the whirl rule, banded LDL^H.
 //! * [`figures`]: the figure catalogue, computing every figure's data;
 //!   [`plot`]: draws them (SVG, PNG).
 //!
@@ -33,6 +35,7 @@ pub use gyrobeam_fe as fe;
 pub use gyrobeam_figures as figures;
 pub use gyrobeam_frames as frames;
 pub use gyrobeam_hybrid as hybrid;
+pub use gyrobeam_numerics as numerics;
 pub use gyrobeam_outofplane as outofplane;
 pub use gyrobeam_pde as pde;
 pub use gyrobeam_plot as plot;

@@ -13,6 +13,7 @@ mod highprec;
 mod hybrid;
 mod model;
 mod modes;
+mod numerics;
 mod outofplane;
 mod readme;
 mod spectrum;
