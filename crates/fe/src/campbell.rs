@@ -18,6 +18,15 @@ pub fn full_modal_model(
     s: &StructuralModel,
     modes: usize,
 ) -> Result<GyroscopicModalModel, FeError> {
+    full_modal_model_of(s, &FrozenModes::new(s)?, modes)
+}
+
+/// [`full_modal_model`] from frozen modes already computed for `s`.
+pub fn full_modal_model_of(
+    s: &StructuralModel,
+    fm: &FrozenModes,
+    modes: usize,
+) -> Result<GyroscopicModalModel, FeError> {
     if modes == 0 {
         return Err(FeError::InvalidArgument {
             name: "modes",
@@ -25,8 +34,7 @@ pub fn full_modal_model(
             requirement: ">= 1",
         });
     }
-    let fm = FrozenModes::new(s)?;
-    let gm = GyroscopicModalModel::new(&fm, s.model.rotor().spin_inertia_kg_m2, Keep::ALL);
+    let gm = GyroscopicModalModel::new(fm, s.model.rotor().spin_inertia_kg_m2, Keep::ALL);
     let available = gm.frequency_count();
     if modes > available {
         return Err(FeError::TooManyModes {
@@ -56,7 +64,18 @@ pub fn campbell(
     spins_rad_s: &[f64],
     modes: usize,
 ) -> Result<CampbellReport, FeError> {
-    let gm = full_modal_model(s, modes)?;
+    campbell_of(s, &FrozenModes::new(s)?, spins_rad_s, modes)
+}
+
+/// [`campbell()`] from frozen modes already computed for `s` (e.g. shared by several
+/// figures).
+pub fn campbell_of(
+    s: &StructuralModel,
+    frozen: &FrozenModes,
+    spins_rad_s: &[f64],
+    modes: usize,
+) -> Result<CampbellReport, FeError> {
+    let gm = full_modal_model_of(s, frozen, modes)?;
     let rows = spins_rad_s
         .iter()
         .map(|&spin| {

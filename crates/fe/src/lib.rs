@@ -43,7 +43,7 @@ pub mod tisserand;
 pub mod truncation;
 pub mod validation;
 
-pub use campbell::{campbell, full_modal_model};
+pub use campbell::{campbell, campbell_of, full_modal_model, full_modal_model_of};
 pub use consistent::consistent_model;
 pub use error::FeError;
 pub use experiment_options::MAX_EXPERIMENT_STEPS;
