@@ -77,7 +77,9 @@ impl Spectrum {
     /// The mode shape of a frequency this spectrum listed (from [`Spectrum::first`],
     /// [`Spectrum::below`] or a sweep at the same spin): the 0 Hz mode 1 of a non-spinning
     /// rotor ($I_S\Omega = 0$) is the rigid rotation ([`ModeShape::rigid_rotation`]), every
-    /// other the null vector of the boundary matrix ([`ModeShape::new`]).
+    /// other the null vector of the boundary matrix ([`ModeShape::new`]). At an exact
+    /// crossing (`multiplicity > 1`) the shape is not unique and this fails with
+    /// [`gyrobeam_pde::PdeError::NotAnEigenvalue`].
     ///
     /// ```
     /// use gyrobeam_campbell::Spectrum;

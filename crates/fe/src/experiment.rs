@@ -38,8 +38,10 @@ pub const THESIS_INITIAL_THETA3_RAD: f64 = -1.7515e-5;
 /// The thesis' initial Tisserand rate $\dot\theta_2$ [rad/s] (same place).
 pub const THESIS_INITIAL_THETA2_RATE_RAD_S: f64 = -1.7337e-4;
 
-/// Options of the experiment; [`ExperimentOptions::thesis`] is section 6.3.
+/// Options of the experiment; [`ExperimentOptions::thesis`] (= `Default`) is section 6.3;
+/// change fields with the setters, e.g. `ExperimentOptions::default().dt_s(1e-3)`.
 #[derive(Debug, Clone, Copy, PartialEq, serde::Serialize)]
+#[non_exhaustive]
 pub struct ExperimentOptions {
     /// Spin [rad/s].
     pub spin_rad_s: f64,
