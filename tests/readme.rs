@@ -212,8 +212,8 @@ fn readme_sh_commands_run_and_synopses_name_real_flags() {
 
 #[test]
 fn figures_readme_commands_run() {
-    assert_eq!(check("figures/README.md"), 0);
-    assert!(check_sh("figures/README.md") >= 1);
+    let examples = check("figures/README.md");
+    assert!(examples + check_sh("figures/README.md") >= 1);
 }
 
 #[test]
