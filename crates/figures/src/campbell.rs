@@ -2,7 +2,7 @@
 //! range with the finite-element models as markers, and the finite-element Campbell sweep.
 
 use gyrobeam_campbell::{sweep, CampbellDiagram, SpinSpec, SweepOptions};
-use gyrobeam_fe::{consistent_model, FrozenModes, GyroscopicModalModel, Keep, StructuralModel};
+use gyrobeam_fe::{consistent_model, FrozenModes, StructuralModel};
 use gyrobeam_pde::{Model, Whirl};
 use gyrobeam_plot::style::{self, palette, Colour, Marker, BLACK};
 use gyrobeam_plot::{
@@ -264,9 +264,9 @@ pub fn campbell(name: &str, data: &mut FigureData) -> Result<BuiltFigure, Figure
     Ok(built)
 }
 
-/// The finite-element Campbell sweep, written once for the whole workspace's figures: the
-/// frozen-rotor modes `frozen` of `s` (computed once), every one of them kept in the
-/// spinning modal model, its first `modes` modes at each spin of `spins`, as branches in
+/// The finite-element Campbell sweep of the figures: [`gyrobeam_fe::campbell_of`] (the
+/// frozen-rotor modes `frozen` of `s`, computed once, every one of them kept in the
+/// spinning modal model) at each spin of `spins`, its first `modes` modes as branches in
 /// mode order.
 pub fn fe_branches(
     s: &StructuralModel,
@@ -274,23 +274,15 @@ pub fn fe_branches(
     spins: &[f64],
     modes: usize,
 ) -> Result<Vec<FrequencyBranch>, gyrobeam_fe::FeError> {
-    let gm = GyroscopicModalModel::new(frozen, s.model.rotor().spin_inertia_kg_m2, Keep::ALL);
-    let mut branches: Vec<FrequencyBranch> = (1..=modes)
-        .map(|mode| FrequencyBranch {
-            mode,
+    let r = gyrobeam_fe::campbell_of(s, frozen, spins, modes)?;
+    Ok((0..modes)
+        .map(|k| FrequencyBranch {
+            mode: k + 1,
             spin_rad_s: spins.to_vec(),
-            frequency_hz: Vec::with_capacity(spins.len()),
-            whirl: Vec::with_capacity(spins.len()),
+            frequency_hz: r.frequency_hz.iter().map(|row| row[k]).collect(),
+            whirl: r.whirl.iter().map(|row| row[k]).collect(),
         })
-        .collect();
-    for &spin in spins {
-        let m = gm.modes(spin, modes)?;
-        for (b, x) in branches.iter_mut().zip(&m) {
-            b.frequency_hz.push(x.frequency_hz);
-            b.whirl.push(x.whirl);
-        }
-    }
-    Ok(branches)
+        .collect())
 }
 
 #[cfg(test)]
