@@ -15,7 +15,7 @@ fn closed_form(model: &Model, spin: f64, n: usize) -> Vec<(f64, Whirl)> {
         .collect()
 }
 
-/// Issue point 7 acceptance: 200 elements, first 6 modes, spins 10..3000 rad/s, 1e-4
+/// 200 elements, first 6 modes, spins 10..3000 rad/s, 1e-4
 /// relative against the closed form; whirl labels equal. Both FE solvers (modal with all
 /// modes, banded physical) are checked, and they must agree with each other to 1e-6.
 #[test]
@@ -110,7 +110,7 @@ fn negative_spin_flips_whirl_and_keeps_frequencies() {
     }
 }
 
-/// Issue point 7: observed orders. Hermite cubic bending converges at O(h^4) in the
+/// Observed orders. Hermite cubic bending converges at O(h^4) in the
 /// eigenvalues (energy error O(h^2), squared), torsion at O(h^6); the closed form is the
 /// reference. The lumped chain is at best O(h) here because it moves the rotor to
 /// L - dz, and at 512 it is still far worse than 16 consistent elements.
@@ -177,7 +177,7 @@ const TABLE_6_1_BENDING_HZ: [f64; 14] = [
     236.365, 723.839,
 ];
 
-/// Issue point 2 acceptance: every Table 6.1 frequency to 0.05 % except at most the
+/// Every Table 6.1 frequency to 0.05 % except at most the
 /// highest bending mode (723.839 Hz printed, 722.33 here: unexplained, see the
 /// `gyrobeam_fe::lumped` docs and the sensitivity test below).
 #[test]
@@ -275,7 +275,7 @@ mod experiment {
     use gyrobeam_fe::tisserand::TisserandSystem;
     use gyrobeam_fe::FeError;
 
-    /// Issue point 4 acceptance, Table 6.2: closed form 0.27 0.53 0.80 1.06 s; numerical
+    /// Table 6.2: closed form 0.27 0.53 0.80 1.06 s; numerical
     /// integration (u_1) 0.26 0.52 0.78 1.04 s. Ours: 15 bodies, theta + first bending +
     /// first torsion, RK4 at 0.01 s over 1.06 s, tip bending relative to the floating frame.
     #[test]
