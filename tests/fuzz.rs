@@ -100,7 +100,7 @@ proptest! {
 /// $y$, $M_R/mL$, $I_T/mL^3$, $I_PL/I_T$ and $(I_S\Omega)^2/(m I_P L^4\omega^2)$ unchanged at
 /// the same $\omega$), so the natural frequencies are the same.
 fn similar(m: &Model, s: f64, c: f64) -> Model {
-    let (b, r) = (&m.beam, &m.rotor);
+    let (b, r) = (m.beam(), m.rotor());
     Model::new(
         Beam {
             length_m: b.length_m * s,

@@ -17,4 +17,5 @@ mod model;
 mod modes;
 mod numerics;
 mod outofplane;
+mod readme;
 mod spectrum;

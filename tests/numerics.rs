@@ -186,7 +186,7 @@ fn integrators_converge_to_the_matrix_exponential_at_their_orders() {
 #[test]
 fn mode_shape_derivatives_match_central_differences() {
     let m = Model::thesis();
-    let l = m.beam.length_m;
+    let l = m.beam().length_m;
     let h = 1e-4 * l;
     for spin in [10.0, 1000.0, -3000.0] {
         let ch = Characteristic::new(&m, spin).unwrap();
@@ -243,7 +243,7 @@ fn banded_count_matches_dense_inertia_on_a_small_mesh() {
     let (nb, nt) = (s.bending_dofs(), s.torsion_dofs());
     let n = nb + nt;
     for spin in [10.0, 1000.0] {
-        let hs = m.rotor.spin_inertia_kg_m2 * spin;
+        let hs = m.rotor().spin_inertia_kg_m2 * spin;
         let roots = banded.frequencies_rad_s(spin, 12).unwrap();
         for k in 1..roots.len() {
             let w = 0.5 * (roots[k - 1] + roots[k]);

@@ -195,7 +195,6 @@ impl Characteristic {
                 requirement: "finite",
             });
         }
-        model.validate()?;
         let b = &model.beam;
         let r = &model.rotor;
         let l = Wide::new(b.length_m);

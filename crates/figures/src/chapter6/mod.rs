@@ -62,7 +62,7 @@ pub fn body_modes(
         ),
         &BodyModesData {
             value_label: label.into(),
-            beam_length_m: model.beam.length_m,
+            beam_length_m: model.beam().length_m,
             modes: shapes,
         },
     ))
@@ -78,7 +78,7 @@ pub fn profiles(
     n: u8,
 ) -> Result<BuiltFigure, FiguresError> {
     let model = fd.model();
-    let l = model.beam.length_m;
+    let l = model.beam().length_m;
     let (r, shape) = fd.experiment(name)?;
     let dense: Vec<f64> = (0..=200).map(|i| l * i as f64 / 200.0).collect();
     let at = |t: f64, q: usize| -> Vec<f64> {
