@@ -148,10 +148,15 @@ pub(crate) fn modes_text(r: &ModesReport, format: Format) -> String {
             ));
             for m in &r.modes {
                 s.push_str(&format!(
-                    "{:>4} {:>14.6} {:>10.4} {:>8} {:>14.6e} {:>14.6e}\n",
+                    "{:>4} {:>14.6} {:>10} {:>8} {:>14.6e} {:>14.6e}\n",
                     m.index,
                     m.frequency_hz,
-                    m.period_s,
+                    // The 0 Hz rigid mode has no period: a dash, not "inf".
+                    if m.period_s.is_finite() {
+                        format!("{:.4}", m.period_s)
+                    } else {
+                        "-".to_string()
+                    },
                     m.whirl,
                     z(m.tip.slope),
                     z(m.tip.twist)

@@ -25,8 +25,8 @@ pub enum FeCommand {
     },
     /// The thesis' section 6.3 experiment (defaults), or a variant of it.
     Simulate {
-        /// Number of rigid bodies of the lumped model.
-        #[arg(long, default_value_t = 15, value_parser = clap::value_parser!(u32).range(2..=2000))]
+        /// Number of rigid bodies of the lumped model (at most 100).
+        #[arg(long, default_value_t = 15, value_parser = clap::value_parser!(u32).range(2..=100))]
         bodies: u32,
         /// Spin [rad/s], nonzero.
         #[arg(long, default_value_t = 10.0, value_parser = finite, allow_hyphen_values = true)]
@@ -105,11 +105,12 @@ pub enum FeCommand {
 #[derive(Args, Debug)]
 #[group(required = false, multiple = false)]
 pub struct Mesh {
-    /// Consistent Hermite elements.
-    #[arg(long, value_parser = clap::value_parser!(u32).range(1..=4096))]
+    /// Consistent Hermite elements (at most 256: dense eigensolves of the whole mesh).
+    #[arg(long, value_parser = clap::value_parser!(u32).range(1..=256))]
     elements: Option<u32>,
-    /// Rigid bodies of the thesis' lumped model (default 15 if neither is given).
-    #[arg(long, value_parser = clap::value_parser!(u32).range(2..=2000))]
+    /// Rigid bodies of the thesis' lumped model (default 15 if neither is given; at most
+    /// 100).
+    #[arg(long, value_parser = clap::value_parser!(u32).range(2..=100))]
     bodies: Option<u32>,
 }
 

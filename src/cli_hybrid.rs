@@ -47,7 +47,7 @@ pub(crate) struct HybridArgs {
     samples: u32,
     /// Also report the free-free frequencies of the consistent FE model with this many
     /// elements.
-    #[arg(long, value_parser = clap::value_parser!(u32).range(1..=2000))]
+    #[arg(long, value_parser = clap::value_parser!(u32).range(1..=500))]
     fe_elements: Option<u32>,
     #[command(flatten)]
     output: Output,

@@ -147,6 +147,14 @@ pub(crate) fn run(a: OutofplaneArgs) -> Result<(), Failure> {
             Some(Correction::new(k, eps, l).map_err(|e| Failure(format!("--epsilon-m: {e}")))?)
         }
     };
+    // Each output time sums every mode: refuse a product that would run for minutes.
+    const MAX_SAMPLE_MODES: usize = 10_000_000;
+    if a.samples as usize * a.modes as usize > MAX_SAMPLE_MODES {
+        return Err(Failure(format!(
+            "--samples {} x --modes {} exceeds the limit of {MAX_SAMPLE_MODES} modal evaluations",
+            a.samples, a.modes
+        )));
+    }
     let problem = OutOfPlane::new(&model, kind, a.modes as usize, correction)?;
     problem
         .check_horizon(&profile, a.t_end)

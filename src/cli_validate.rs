@@ -16,7 +16,7 @@ use crate::{emit, load_model, Failure, Format, Io};
 #[derive(Args, Debug)]
 pub struct ValidateArgs {
     /// Consistent elements of the built-in FE model (ignored with --against).
-    #[arg(long, default_value_t = 200, value_parser = clap::value_parser!(u32).range(1..=4096))]
+    #[arg(long, default_value_t = 200, value_parser = clap::value_parser!(u32).range(1..=256))]
     elements: u32,
     /// Spin rate(s) [rad/s]: W, or START:STOP:COUNT (ignored with --against).
     #[arg(long, default_value = "10:3000:5", value_parser = parse_spin, allow_hyphen_values = true)]

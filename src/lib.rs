@@ -64,6 +64,16 @@ pub enum Error {
         /// The operating system's description.
         message: String,
     },
+    /// A request whose work or memory exceeds a documented limit.
+    #[error("{what} = {requested} exceeds the limit of {limit}")]
+    TooLarge {
+        /// What was counted, e.g. `modes x points`.
+        what: &'static str,
+        /// The requested amount.
+        requested: usize,
+        /// The limit.
+        limit: usize,
+    },
 }
 
 /// Tip amplitudes of a mode: the semi-axes of the rotor-shaft tip ellipse.
@@ -109,6 +119,10 @@ pub struct ModesReport {
     pub modes: Vec<ModeReport>,
 }
 
+/// The most shape samples (modes times points) one [`modes_report`] computes: each costs
+/// three `f64` plus the shape evaluation.
+pub const MAX_MODE_SAMPLES: usize = 1_000_000;
+
 /// Normalisation statement used in [`ModesReport`].
 pub const NORMALISATION: &str = "int_0^L (m f^2 + I_P g^2) dz + M_R f(L)^2 + I_T (f'(L)^2 + g(L)^2) = 1 kg m^2; f(L) > 0; u1 = f cos(wt), psi = g sin(wt)";
 
@@ -123,6 +137,14 @@ pub fn modes_report(
     modes: usize,
     points: usize,
 ) -> Result<ModesReport, Error> {
+    let samples = modes.saturating_mul(points);
+    if samples > MAX_MODE_SAMPLES {
+        return Err(Error::TooLarge {
+            what: "modes x points",
+            requested: samples,
+            limit: MAX_MODE_SAMPLES,
+        });
+    }
     let spectrum = Spectrum::new(model, spin_rad_s)?;
     let freqs = spectrum.first(modes)?;
     let mut out = Vec::with_capacity(modes);

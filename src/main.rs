@@ -47,8 +47,8 @@ enum Command {
         /// Spin rate [rad/s].
         #[arg(long, value_parser = cli_args::finite, allow_hyphen_values = true)]
         spin: f64,
-        /// Number of modes.
-        #[arg(long, value_parser = clap::value_parser!(u32).range(1..=10_000))]
+        /// Number of modes (at most 2000: each needs its own root search and null vector).
+        #[arg(long, value_parser = clap::value_parser!(u32).range(1..=2000))]
         modes: u32,
         /// Sample points along the beam, z = 0 to L.
         #[arg(long, default_value_t = 21, value_parser = clap::value_parser!(u32).range(2..=1_000_000))]
@@ -147,6 +147,13 @@ fn run(cli: Cli) -> Result<(), Failure> {
             io,
         } => {
             let model = load_model(&io.config)?;
+            let samples = modes as usize * points as usize;
+            if samples > gyrobeam::MAX_MODE_SAMPLES {
+                return Err(Failure(format!(
+                    "--modes {modes} x --points {points} = {samples} shape samples exceeds the limit of {}",
+                    gyrobeam::MAX_MODE_SAMPLES
+                )));
+            }
             let report = gyrobeam::modes_report(&model, spin, modes as usize, points as usize)?;
             emit(
                 &io.output.out,

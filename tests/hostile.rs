@@ -211,7 +211,6 @@ model_cases! {
         ["campbell", "--spin", "0", "--modes", "4"] => [L];
     length_1e300_campbell: {"beam.length_m": "1e300"}
         ["campbell", "--spin", "0", "--modes", "4"] => [L];
-    #[ignore = "fails on main before the hostile-input fixes"]
     length_1e50_modes: {"beam.length_m": "1e50"}
         ["modes", "--spin", "0", "--modes", "3"] => [L];
     length_1e50_validate: {"beam.length_m": "1e50"}
@@ -241,7 +240,6 @@ model_cases! {
         ["campbell", "--spin", "0:1000:3", "--modes", "4"] => [IP];
     polar_1e150_fe_simulate: {"beam.polar_inertia_per_length_kg_m": "1e150"}
         ["fe", "simulate"] => [IP];
-    #[ignore = "fails on main before the hostile-input fixes"]
     zero_rotor_modes: {"rotor.mass_kg": "0", "rotor.spin_inertia_kg_m2": "0",
         "rotor.transverse_inertia_kg_m2": "0"}
         ["modes", "--spin", "100", "--modes", "3"] => [];
@@ -260,11 +258,8 @@ model_cases! {
     zero_rotor_campbell: {"rotor.mass_kg": "0", "rotor.spin_inertia_kg_m2": "0",
         "rotor.transverse_inertia_kg_m2": "0"}
         ["campbell", "--spin", "0:1000:3", "--modes", "4"] => [];
-    #[ignore = "fails on main before the hostile-input fixes"]
     literal_1e309: {"beam.length_m": "1e309"} ["campbell", "--spin", "0", "--modes", "2"] => [L];
-    #[ignore = "fails on main before the hostile-input fixes"]
     literal_nan: {"beam.gj_n_m2": "NaN"} ["campbell", "--spin", "0", "--modes", "2"] => [GJ];
-    #[ignore = "fails on main before the hostile-input fixes"]
     literal_infinity: {"rotor.mass_kg": "Infinity"}
         ["campbell", "--spin", "0", "--modes", "2"] => ["rotor.mass_kg"];
 }
@@ -284,23 +279,15 @@ cli_cases! {
     spin_count_u64_max: ["campbell", "--spin", "0:1000:18446744073709551615", "--modes", "3"]
         => ["--spin"];
     spin_count_1e11: ["campbell", "--spin", "0:1000:100000000000", "--modes", "3"] => ["--spin"];
-    #[ignore = "fails on main before the hostile-input fixes"]
     modes_points_times_modes: ["modes", "--spin", "100", "--points", "1000000", "--modes", "1000"]
         => ["--points", "--modes"];
-    #[ignore = "fails on main before the hostile-input fixes"]
     modes_10000: ["modes", "--spin", "100", "--modes", "10000"] => ["--modes"];
-    #[ignore = "fails on main before the hostile-input fixes"]
     fe_simulate_steps: ["fe", "simulate", "--dt", "1e-5", "--t-end", "1000"] => ["--dt", "--t-end"];
-    #[ignore = "fails on main before the hostile-input fixes"]
     fe_simulate_t_end_1e6: ["fe", "simulate", "--t-end", "1e6"] => ["--dt", "--t-end"];
-    #[ignore = "fails on main before the hostile-input fixes"]
     fe_modes_2000_bodies: ["fe", "modes", "--bodies", "2000"] => ["--bodies"];
-    #[ignore = "fails on main before the hostile-input fixes"]
     fe_modes_4096_elements: ["fe", "modes", "--elements", "4096"] => ["--elements"];
-    #[ignore = "fails on main before the hostile-input fixes"]
     hybrid_fe_elements_2000: ["hybrid", "--torque-profile", "pulse", "--fe-elements", "2000"]
         => ["--fe-elements"];
-    #[ignore = "fails on main before the hostile-input fixes"]
     outofplane_samples_times_modes: ["outofplane", "--profile", "step", "--samples", "1000000",
         "--modes", "5000"] => ["--samples", "--modes"];
     outofplane_ramp_duration_subnormal: ["outofplane", "--profile", "ramp", "--duration", "1e-320"]
@@ -404,7 +391,6 @@ fn frames_huge_masses() {
 const AGAINST_HEADER: &str = "spin_rad_s,mode,frequency_hz\n";
 
 #[test]
-#[ignore = "fails on main before the hostile-input fixes"]
 fn validate_against_large_file() {
     let mut csv = String::from(AGAINST_HEADER);
     for i in 0..1_000_000 {
@@ -415,7 +401,6 @@ fn validate_against_large_file() {
 }
 
 #[test]
-#[ignore = "fails on main before the hostile-input fixes"]
 fn validate_against_header_only_is_refused() {
     let path = file("header_only.csv", AGAINST_HEADER);
     let child = spawn(
@@ -429,7 +414,6 @@ fn validate_against_header_only_is_refused() {
 }
 
 #[test]
-#[ignore = "fails on main before the hostile-input fixes"]
 fn validate_against_comment_before_header() {
     let path = file(
         "comment.csv",
@@ -551,7 +535,6 @@ fn zero_rotor_figures() {
 }
 
 #[test]
-#[ignore = "fails on main before the hostile-input fixes"]
 fn model_literal_cases_name_the_field() {
     // The model file's own field names (1e309 overflows f64: the reader must say where).
     for (field, lit) in [

@@ -12,8 +12,9 @@ use crate::experiment::ExperimentOptions;
 use crate::integrate::Integrator;
 use crate::{FeError, Keep};
 
-/// Largest number of steps of one experiment run.
-pub const MAX_EXPERIMENT_STEPS: f64 = 1e8;
+/// Largest number of steps of one experiment run (a million steps of the reduced model take
+/// seconds; more is refused before the run starts rather than left running for minutes).
+pub const MAX_EXPERIMENT_STEPS: f64 = 1e6;
 
 impl Default for ExperimentOptions {
     fn default() -> Self {

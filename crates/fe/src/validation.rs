@@ -49,22 +49,23 @@ pub struct Validation {
 pub const MAX_MODE: usize = 100_000;
 
 /// Reads FE results: a header naming `spin_rad_s`, `mode` and `frequency_hz` (any order,
-/// other columns ignored), then one frequency per line; blank lines are skipped. Errors
-/// name the line, counted from the first line of the text.
+/// other columns ignored), then one frequency per line; blank lines and `#` comments
+/// (anywhere) are skipped, and a file with no data line is refused. Errors name the line,
+/// counted from the first line of the text.
 pub fn read_fe_frequencies_csv(text: &str) -> Result<Vec<FeFrequency>, FeError> {
     let err = |line: usize, message: String| FeError::Csv { line, message };
     let mut lines = text
         .lines()
         .enumerate()
-        .filter(|(_, l)| !l.trim().is_empty());
-    let (_, header) = lines
+        .filter(|(_, l)| !l.trim().is_empty() && !l.trim_start().starts_with('#'));
+    let (header_index, header) = lines
         .next()
         .ok_or_else(|| err(0, "empty file".to_string()))?;
     let cols: Vec<&str> = header.split(',').map(str::trim).collect();
     let find = |name: &str| {
         cols.iter()
             .position(|c| *c == name)
-            .ok_or_else(|| err(1, format!("header lacks column {name}")))
+            .ok_or_else(|| err(header_index + 1, format!("header lacks column {name}")))
     };
     let (cs, cm, cf) = (find("spin_rad_s")?, find("mode")?, find("frequency_hz")?);
     let mut out = Vec::new();
@@ -96,6 +97,9 @@ pub fn read_fe_frequencies_csv(text: &str) -> Result<Vec<FeFrequency>, FeError> 
             mode,
             frequency_hz,
         });
+    }
+    if out.is_empty() {
+        return Err(err(0, "no data lines after the header".to_string()));
     }
     Ok(out)
 }

@@ -240,10 +240,16 @@ impl Model {
     /// assert_eq!(err.to_string(), "beam.mass_per_length_kg_m is missing");
     /// ```
     pub fn from_json_str(text: &str) -> Result<Self, PdeError> {
-        let value: Value = serde_json::from_str(text).map_err(|e| PdeError::Json {
-            line: e.line(),
-            column: e.column(),
-            message: strip_position(&e.to_string()),
+        let value: Value = serde_json::from_str(text).map_err(|e| {
+            // A literal JSON cannot hold (1e309, NaN, Infinity) is named by its field.
+            match literal_at(text, e.line(), e.column()) {
+                Some((field, found)) => PdeError::NotANumber { field, found },
+                None => PdeError::Json {
+                    line: e.line(),
+                    column: e.column(),
+                    message: strip_position(&e.to_string()),
+                },
+            }
         })?;
         Self::from_json_value(&value)
     }
@@ -325,6 +331,64 @@ impl Model {
         self.rotor.spin_inertia_kg_m2 * spin_rad_s.abs()
             / (self.bending_rigid_inertia_kg_m2() * self.torsion_rigid_inertia_kg_m2()).sqrt()
     }
+}
+
+/// The dotted key path and the literal of the value in which a JSON parse error at
+/// (`line`, `column`) (1-based) lies, when it lies in the value of a key.
+fn literal_at(text: &str, line: usize, column: usize) -> Option<(String, String)> {
+    let line_start: usize = text
+        .split_inclusive('\n')
+        .take(line.saturating_sub(1))
+        .map(str::len)
+        .sum();
+    let offset = (line_start + column.saturating_sub(1)).min(text.len());
+    let bytes = text.as_bytes();
+    // Keys of the enclosing objects; the last is the key whose value is being read.
+    let mut path: Vec<Option<String>> = Vec::new();
+    let mut last_string = String::new();
+    let mut value_start = None;
+    let mut i = 0;
+    while i < offset {
+        match bytes[i] {
+            b'"' => {
+                let start = i + 1;
+                i += 1;
+                while i < bytes.len() && bytes[i] != b'"' {
+                    i += if bytes[i] == b'\\' { 2 } else { 1 };
+                }
+                last_string = text.get(start..i.min(text.len()))?.to_string();
+            }
+            b'{' | b'[' => path.push(None),
+            b'}' | b']' => {
+                path.pop();
+            }
+            b':' => {
+                if let Some(top) = path.last_mut() {
+                    *top = Some(std::mem::take(&mut last_string));
+                }
+                value_start = Some(i + 1);
+            }
+            b',' => {
+                if let Some(top) = path.last_mut() {
+                    *top = None;
+                }
+            }
+            _ => {}
+        }
+        i += 1;
+    }
+    let keys: Vec<&str> = path.iter().map(|k| k.as_deref()).collect::<Option<_>>()?;
+    if keys.is_empty() {
+        return None;
+    }
+    let start = value_start?;
+    let rest = text.get(start..)?.trim_start();
+    let found: String = rest
+        .chars()
+        .take_while(|c| !matches!(c, ',' | '}' | ']' | '\n') && !c.is_whitespace())
+        .take(40)
+        .collect();
+    Some((keys.join("."), found))
 }
 
 impl Default for Model {
