@@ -102,6 +102,13 @@ fn scaled_null_vector(
 ) -> Result<Vec<Complex64>, PdeError> {
     let n = a.ncols();
     let t = n - 1;
+    // An overflowed entry (a spin near f64::MAX) would reach the SVD as NaN and panic there.
+    if a.iter().any(|z| !(z.re.is_finite() && z.im.is_finite())) {
+        return Err(PdeError::NotAnEigenvalue {
+            omega_rad_s,
+            ratio: f64::NAN,
+        });
+    }
     let svd =
         a.clone()
             .try_svd(false, true, f64::EPSILON, 10_000)
