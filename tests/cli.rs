@@ -166,11 +166,12 @@ fn bad_config_files_name_the_field() {
         &["campbell", "--spin", "1", "--modes", "1", "--config", &p],
         "beam.ei_in_plane_n_m2 is missing",
     );
-    // A non-finite number is not representable in JSON; 1e999 overflows the parser.
+    // A non-finite number is not representable in JSON; 1e999 overflows the parser, and
+    // the message names the field it was given for.
     let p = tmp("inf.json", &good.to_string().replace("25000.0", "1e999"));
     assert_usage_error(
         &["campbell", "--spin", "1", "--modes", "1", "--config", &p],
-        "line 1",
+        "beam.gj_n_m2 must be a number, got 1e999",
     );
     let p = tmp("bad.json", "{\n \"beam\": {\n  \"length_m\": 10,,\n");
     assert_usage_error(
