@@ -102,3 +102,15 @@ fn print_failure(message: &str) -> Option<&str> {
         .strip_prefix("failed printing to stdout: ")
         .or_else(|| message.strip_prefix("failed printing to stderr: "))
 }
+
+/// The first `NaN` or infinity written as a word of `text` (`NaN`, `inf`, `-inf`,
+/// `Infinity`), if any. JSON output cannot contain one (serde writes `null`).
+pub(crate) fn non_finite_token(text: &str) -> Option<&str> {
+    text.split(|c: char| c.is_whitespace() || matches!(c, ',' | ';' | '(' | ')' | '[' | ']'))
+        .find(|t| {
+            let w = t.trim_start_matches(['+', '-']);
+            w.eq_ignore_ascii_case("nan")
+                || w.eq_ignore_ascii_case("inf")
+                || w.eq_ignore_ascii_case("infinity")
+        })
+}

@@ -102,6 +102,13 @@ pub(crate) fn load_model(config: &Option<String>) -> Result<Model, Failure> {
 }
 
 pub(crate) fn emit(out: &Option<String>, text: &str) -> Result<(), Failure> {
+    // The last guard: no NaN or infinity leaves the program as a success.
+    if let Some(token) = cli_io::non_finite_token(text) {
+        return Err(Failure(format!(
+            "the result is not finite ({token} in the output): an input lies outside the range \
+             this command computes (README: Input domain)"
+        )));
+    }
     match out {
         None => {
             cli_io::stdout(text);

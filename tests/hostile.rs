@@ -217,7 +217,7 @@ model_cases! {
         ["validate", "--elements", "20", "--modes", "3", "--spin", "0:100:2"] => [L];
     length_1e50_fe_simulate: {"beam.length_m": "1e50"}
         ["fe", "simulate"] => [L];
-    #[ignore = "not yet met: the FE truncation study prints NaN at this length"]
+    #[ignore = "not yet met: the FE truncation study reaches NaN at this length; the output guard refuses it without naming the field"]
     length_1e50_fe_truncation: {"beam.length_m": "1e50"}
         ["fe", "truncation", "--no-response"] => [L];
     gj_1e_150_campbell: {"beam.gj_n_m2": "1e-150"}
