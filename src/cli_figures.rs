@@ -72,6 +72,9 @@ pub fn run(args: FiguresArgs) -> Result<(), Failure> {
         Some(list) => parse_list("--only", list, FigureId::parse)?,
     };
     let model = load_model(&args.config)?;
+    if args.out.trim().is_empty() {
+        return Err(Failure("--out: the directory path is empty".into()));
+    }
     let dir = Path::new(&args.out);
     std::fs::create_dir_all(dir).map_err(|e| Failure(format!("--out {}: {e}", args.out)))?;
     let out_err = |e: PlotError| match e {

@@ -308,7 +308,19 @@ cli_cases! {
     negative_modes_named: ["campbell", "--spin", "5", "--modes", "-3"] => ["--modes"];
     fe_truncation_modes_beyond_model: ["fe", "truncation", "--no-response", "--modes", "1000"]
         => ["--modes"];
-    figures_out_empty: ["figures", "--only", "fig5_3", "--out", ""] => ["--out"];
+}
+
+#[test]
+fn figures_out_empty_is_refused() {
+    // Refused, not written into the current directory.
+    let r = wait(spawn(
+        &strings(&["figures", "--only", "fig5_3", "--out", ""]),
+        Stdio::piped(),
+        Stdio::piped(),
+    ))
+    .expect("finishes");
+    assert_eq!(r.status.code(), Some(2), "{}", r.stderr);
+    assert!(r.stderr.contains("--out"), "{}", r.stderr);
 }
 
 fn profile_case(name: &str, csv: &str) {
@@ -398,6 +410,7 @@ fn validate_against_large_file() {
     }
     let path = file("large.csv", &csv);
     holds(&strings(&["validate", "--against", &path]), &["--against"]);
+    let _ = std::fs::remove_file(&path); // 25 MB: not left in the temporary directory
 }
 
 #[test]
