@@ -15,3 +15,4 @@ mod model;
 mod modes;
 mod outofplane;
 mod spectrum;
+mod structure;

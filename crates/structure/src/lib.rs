@@ -1,0 +1,29 @@
+//! # gyrobeam-structure
+//!
+//! General spacecraft structures after Canavin (1976), chapter 4: 3-D frames of uniform
+//! Euler-Bernoulli beams, rigid bodies with offset centres of mass, any number of rotors
+//! and single-gimbal CMGs on any node and axis, supports. The model file contract is the
+//! JSON of [`StructureSpec`]; [`StructureModel`] is its validated form (it cannot exist
+//! unvalidated), and [`examples`] holds ready models.
+//!
+//! Data flow: model -> assembly (sparse $M$, $K$, $G_r$ per unit speed) -> frozen-rotor
+//! modes and exact rigid-body modes -> the spinning problem with the rigid motions deflated
+//! exactly -> Campbell diagrams and complex modes.
+#![warn(missing_docs)]
+#![deny(clippy::float_cmp)]
+
+mod assembly;
+mod error;
+pub mod examples;
+mod model;
+mod parse;
+mod spec;
+
+pub use assembly::*;
+pub use error::StructureError;
+pub use model::{Beam, Cmg, Node, RigidBody, Rotor, StructureModel, Support};
+pub use parse::{detect_kind, parse_spec, spec_from_value, ModelKind};
+pub use spec::{
+    BeamSpec, CmgSpec, Dof, ImportedSpec, NodeSpec, RigidBodySpec, RotorSpec, StructureSpec,
+    SupportSpec,
+};

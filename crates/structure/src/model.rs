@@ -1,0 +1,604 @@
+//! The validated structure model: names resolved to indices, axes normalised, local beam
+//! axes built, every property checked. A [`StructureModel`] cannot exist unvalidated.
+
+use std::collections::HashMap;
+
+use crate::parse::parse_spec;
+use crate::spec::{Dof, StructureSpec};
+use crate::StructureError;
+
+/// A node of the model.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Node {
+    /// Its name.
+    pub name: String,
+    /// Position \[m\].
+    pub position_m: [f64; 3],
+}
+
+/// A validated beam member.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Beam {
+    /// Member name.
+    pub name: String,
+    /// Index of the start node in [`StructureModel::nodes`].
+    pub from: usize,
+    /// Index of the end node.
+    pub to: usize,
+    /// Length \[m\] (> 0).
+    pub length_m: f64,
+    /// Local axes as rows in global components: `axes[0]` = x (from -> to), `axes[1]` = y
+    /// (`section_y` made orthogonal to x), `axes[2]` = z = x cross y.
+    pub axes: [[f64; 3]; 3],
+    /// Mass per unit length [kg/m].
+    pub mass_per_length_kg_m: f64,
+    /// Axial stiffness \[N\].
+    pub ea_n: f64,
+    /// Rigidity for deflection along local y [N m^2].
+    pub ei_y_n_m2: f64,
+    /// Rigidity for deflection along local z [N m^2].
+    pub ei_z_n_m2: f64,
+    /// Torsional stiffness [N m^2].
+    pub gj_n_m2: f64,
+    /// Polar mass inertia per length [kg m].
+    pub polar_inertia_per_length_kg_m: f64,
+    /// Number of finite elements.
+    pub elements: usize,
+}
+
+/// A validated rigid body.
+#[derive(Debug, Clone, PartialEq)]
+pub struct RigidBody {
+    /// Body name.
+    pub name: String,
+    /// Index of its node.
+    pub node: usize,
+    /// Mass \[kg\].
+    pub mass_kg: f64,
+    /// Inertia about its own centre of mass, global axes (symmetric) [kg m^2].
+    pub inertia_kg_m2: [[f64; 3]; 3],
+    /// Centre of mass relative to the node \[m\].
+    pub offset_m: [f64; 3],
+}
+
+/// A validated rotor.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Rotor {
+    /// Rotor name.
+    pub name: String,
+    /// Index of its node.
+    pub node: usize,
+    /// Unit spin axis $a$.
+    pub axis: [f64; 3],
+    /// Mass \[kg\].
+    pub mass_kg: f64,
+    /// Spin inertia $I_S$ [kg m^2].
+    pub spin_inertia_kg_m2: f64,
+    /// Transverse inertia $I_T$ [kg m^2].
+    pub transverse_inertia_kg_m2: f64,
+    /// File spin [rad/s].
+    pub spin_rad_s: f64,
+}
+
+/// A validated single-gimbal CMG.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Cmg {
+    /// CMG name.
+    pub name: String,
+    /// Index of its node.
+    pub node: usize,
+    /// Unit gimbal axis $g$.
+    pub gimbal_axis: [f64; 3],
+    /// Unit spin axis $s_0$, exactly orthogonal to $g$.
+    pub spin_axis: [f64; 3],
+    /// Mass \[kg\].
+    pub mass_kg: f64,
+    /// Spin inertia $I_S$ [kg m^2].
+    pub spin_inertia_kg_m2: f64,
+    /// Transverse inertia $I_T$ [kg m^2].
+    pub transverse_inertia_kg_m2: f64,
+    /// Gimbal frame inertia $J_g$ [kg m^2].
+    pub gimbal_inertia_kg_m2: f64,
+    /// Servo stiffness $k_g$ [N m/rad].
+    pub gimbal_stiffness_n_m_rad: f64,
+    /// Servo damping $c_g$ [N m s/rad].
+    pub gimbal_damping_n_m_s_rad: f64,
+    /// File spin [rad/s].
+    pub spin_rad_s: f64,
+}
+
+/// A validated support: which of the node's six global dofs are fixed.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Support {
+    /// Index of the node.
+    pub node: usize,
+    /// `fixed[d.index()]` for each [`Dof`].
+    pub fixed: [bool; 6],
+}
+
+/// A structure model that has passed every check of the model-file contract.
+#[derive(Debug, Clone, PartialEq)]
+pub struct StructureModel {
+    spec: StructureSpec,
+    nodes: Vec<Node>,
+    beams: Vec<Beam>,
+    rigid_bodies: Vec<RigidBody>,
+    rotors: Vec<Rotor>,
+    cmgs: Vec<Cmg>,
+    supports: Vec<Support>,
+}
+
+pub(crate) fn dot(a: [f64; 3], b: [f64; 3]) -> f64 {
+    a[0] * b[0] + a[1] * b[1] + a[2] * b[2]
+}
+
+pub(crate) fn cross(a: [f64; 3], b: [f64; 3]) -> [f64; 3] {
+    [
+        a[1] * b[2] - a[2] * b[1],
+        a[2] * b[0] - a[0] * b[2],
+        a[0] * b[1] - a[1] * b[0],
+    ]
+}
+
+pub(crate) fn norm(a: [f64; 3]) -> f64 {
+    dot(a, a).sqrt()
+}
+
+fn scale(a: [f64; 3], s: f64) -> [f64; 3] {
+    [a[0] * s, a[1] * s, a[2] * s]
+}
+
+fn unit(v: [f64; 3], field: &str) -> Result<[f64; 3], StructureError> {
+    let n = norm(v);
+    if !(n.is_finite() && n > 0.0) {
+        return Err(StructureError::invalid(
+            field,
+            "zero vector (an axis needs a direction)",
+        ));
+    }
+    Ok(scale(v, 1.0 / n))
+}
+
+fn positive(v: f64, field: String) -> Result<f64, StructureError> {
+    if v.is_finite() && v > 0.0 {
+        Ok(v)
+    } else {
+        Err(StructureError::invalid(
+            field,
+            format!("must be > 0, got {v}"),
+        ))
+    }
+}
+
+fn non_negative(v: f64, field: String) -> Result<f64, StructureError> {
+    if v.is_finite() && v >= 0.0 {
+        Ok(v)
+    } else {
+        Err(StructureError::invalid(
+            field,
+            format!("must be >= 0, got {v}"),
+        ))
+    }
+}
+
+fn finite(v: f64, field: String) -> Result<f64, StructureError> {
+    if v.is_finite() {
+        Ok(v)
+    } else {
+        Err(StructureError::invalid(
+            field,
+            format!("must be finite, got {v}"),
+        ))
+    }
+}
+
+/// Checks that `names` are unique; `what` is the list key.
+fn unique<'a>(names: impl Iterator<Item = (String, &'a str)>) -> Result<(), StructureError> {
+    let mut seen: HashMap<&str, String> = HashMap::new();
+    for (path, name) in names {
+        if name.is_empty() {
+            return Err(StructureError::invalid(path, "empty name"));
+        }
+        if let Some(first) = seen.get(name) {
+            return Err(StructureError::invalid(
+                path,
+                format!("duplicate name \"{name}\" (first used at {first})"),
+            ));
+        }
+        seen.insert(name, path.trim_end_matches(".name").to_string());
+    }
+    Ok(())
+}
+
+fn inertia_tensor(j: [[f64; 3]; 3], field: &str) -> Result<[[f64; 3]; 3], StructureError> {
+    let size = j.iter().flatten().fold(0.0f64, |a, v| a.max(v.abs()));
+    for (r, c) in [(0, 1), (0, 2), (1, 2)] {
+        if (j[r][c] - j[c][r]).abs() > 1e-9 * size {
+            return Err(StructureError::invalid(
+                format!("{field}[{r}][{c}]"),
+                format!("inertia tensor not symmetric ({} vs {})", j[r][c], j[c][r]),
+            ));
+        }
+    }
+    let mut s = j;
+    for (r, c) in [(0, 1), (0, 2), (1, 2)] {
+        let m = 0.5 * (j[r][c] + j[c][r]);
+        s[r][c] = m;
+        s[c][r] = m;
+    }
+    let e = nalgebra::Matrix3::from_fn(|r, c| s[r][c]).symmetric_eigenvalues();
+    let tol = 1e-12 * size;
+    let (a, b, c) = (e[0], e[1], e[2]);
+    if a < -tol || b < -tol || c < -tol {
+        return Err(StructureError::invalid(
+            field,
+            format!("not positive semidefinite (principal moments {a:e}, {b:e}, {c:e})"),
+        ));
+    }
+    if a > b + c + tol || b > a + c + tol || c > a + b + tol {
+        return Err(StructureError::invalid(
+            field,
+            format!("principal moments {a:e}, {b:e}, {c:e} violate the triangle inequality of a physical body"),
+        ));
+    }
+    Ok(s)
+}
+
+impl StructureModel {
+    /// Validates a model file's content.
+    ///
+    /// ```
+    /// use gyrobeam_structure::StructureModel;
+    /// let bad = gyrobeam_structure::examples::l_frame().replace("[0.0, 1.0, 0.0]", "[3.0, 0.0, 0.0]");
+    /// let err = StructureModel::from_json_str(&bad).unwrap_err();
+    /// assert_eq!(err.to_string(), "beams[0].section_y: parallel to the beam axis");
+    /// ```
+    pub fn new(spec: StructureSpec) -> Result<Self, StructureError> {
+        if spec.imported.is_some() {
+            return Err(StructureError::invalid(
+                "imported",
+                "imported matrices are not supported by this version",
+            ));
+        }
+        if spec.nodes.is_empty() {
+            return Err(StructureError::invalid(
+                "nodes",
+                "empty: a structure needs at least one node",
+            ));
+        }
+        unique(
+            spec.nodes
+                .iter()
+                .enumerate()
+                .map(|(i, n)| (format!("nodes[{i}].name"), n.name.as_str())),
+        )?;
+        unique(
+            spec.beams
+                .iter()
+                .enumerate()
+                .map(|(i, n)| (format!("beams[{i}].name"), n.name.as_str())),
+        )?;
+        unique(
+            spec.rigid_bodies
+                .iter()
+                .enumerate()
+                .map(|(i, n)| (format!("rigid_bodies[{i}].name"), n.name.as_str())),
+        )?;
+        unique(
+            spec.rotors
+                .iter()
+                .enumerate()
+                .map(|(i, n)| (format!("rotors[{i}].name"), n.name.as_str()))
+                .chain(
+                    spec.cmgs
+                        .iter()
+                        .enumerate()
+                        .map(|(i, n)| (format!("cmgs[{i}].name"), n.name.as_str())),
+                ),
+        )?;
+        let mut index: HashMap<&str, usize> = HashMap::new();
+        let mut nodes = Vec::with_capacity(spec.nodes.len());
+        for (i, n) in spec.nodes.iter().enumerate() {
+            for (k, x) in n.position_m.iter().enumerate() {
+                finite(*x, format!("nodes[{i}].position_m[{k}]"))?;
+            }
+            index.insert(n.name.as_str(), i);
+            nodes.push(Node {
+                name: n.name.clone(),
+                position_m: n.position_m,
+            });
+        }
+        let node = |name: &str, field: String| -> Result<usize, StructureError> {
+            index
+                .get(name)
+                .copied()
+                .ok_or_else(|| StructureError::invalid(field, format!("unknown node \"{name}\"")))
+        };
+        let extent = nodes
+            .iter()
+            .flat_map(|n| n.position_m)
+            .fold(0.0f64, |a, x| a.max(x.abs()));
+        let mut beams = Vec::with_capacity(spec.beams.len());
+        for (i, b) in spec.beams.iter().enumerate() {
+            let p = format!("beams[{i}]");
+            let from = node(&b.from, format!("{p}.from"))?;
+            let to = node(&b.to, format!("{p}.to"))?;
+            let (a, c) = (nodes[from].position_m, nodes[to].position_m);
+            let d = [c[0] - a[0], c[1] - a[1], c[2] - a[2]];
+            let length_m = norm(d);
+            if !(length_m > 1e-12 * extent.max(f64::MIN_POSITIVE)) {
+                return Err(StructureError::invalid(
+                    format!("{p}.to"),
+                    format!(
+                        "zero length: nodes \"{}\" and \"{}\" coincide",
+                        b.from, b.to
+                    ),
+                ));
+            }
+            let x = scale(d, 1.0 / length_m);
+            let ys = b.section_y;
+            let ny = norm(ys);
+            if !(ny.is_finite() && ny > 0.0) {
+                return Err(StructureError::invalid(
+                    format!("{p}.section_y"),
+                    "zero vector (an axis needs a direction)",
+                ));
+            }
+            let along = dot(ys, x);
+            let yp = [
+                ys[0] - along * x[0],
+                ys[1] - along * x[1],
+                ys[2] - along * x[2],
+            ];
+            if norm(yp) <= 1e-9 * ny {
+                return Err(StructureError::invalid(
+                    format!("{p}.section_y"),
+                    "parallel to the beam axis",
+                ));
+            }
+            let y = scale(yp, 1.0 / norm(yp));
+            let z = cross(x, y);
+            beams.push(Beam {
+                name: b.name.clone(),
+                from,
+                to,
+                length_m,
+                axes: [x, y, z],
+                mass_per_length_kg_m: positive(
+                    b.mass_per_length_kg_m,
+                    format!("{p}.mass_per_length_kg_m"),
+                )?,
+                ea_n: positive(b.ea_n, format!("{p}.ea_n"))?,
+                ei_y_n_m2: positive(b.ei_y_n_m2, format!("{p}.ei_y_n_m2"))?,
+                ei_z_n_m2: positive(b.ei_z_n_m2, format!("{p}.ei_z_n_m2"))?,
+                gj_n_m2: positive(b.gj_n_m2, format!("{p}.gj_n_m2"))?,
+                polar_inertia_per_length_kg_m: positive(
+                    b.polar_inertia_per_length_kg_m,
+                    format!("{p}.polar_inertia_per_length_kg_m"),
+                )?,
+                elements: b.elements,
+            });
+            if b.elements == 0 {
+                return Err(StructureError::invalid(
+                    format!("{p}.elements"),
+                    "must be >= 1",
+                ));
+            }
+        }
+        let mut rigid_bodies = Vec::new();
+        for (i, r) in spec.rigid_bodies.iter().enumerate() {
+            let p = format!("rigid_bodies[{i}]");
+            for (k, x) in r.offset_m.iter().enumerate() {
+                finite(*x, format!("{p}.offset_m[{k}]"))?;
+            }
+            rigid_bodies.push(RigidBody {
+                name: r.name.clone(),
+                node: node(&r.node, format!("{p}.node"))?,
+                mass_kg: positive(r.mass_kg, format!("{p}.mass_kg"))?,
+                inertia_kg_m2: inertia_tensor(r.inertia_kg_m2, &format!("{p}.inertia_kg_m2"))?,
+                offset_m: r.offset_m,
+            });
+        }
+        let mut rotors = Vec::new();
+        for (i, r) in spec.rotors.iter().enumerate() {
+            let p = format!("rotors[{i}]");
+            rotors.push(Rotor {
+                name: r.name.clone(),
+                node: node(&r.node, format!("{p}.node"))?,
+                axis: unit(r.axis, &format!("{p}.axis"))?,
+                mass_kg: positive(r.mass_kg, format!("{p}.mass_kg"))?,
+                spin_inertia_kg_m2: positive(
+                    r.spin_inertia_kg_m2,
+                    format!("{p}.spin_inertia_kg_m2"),
+                )?,
+                transverse_inertia_kg_m2: positive(
+                    r.transverse_inertia_kg_m2,
+                    format!("{p}.transverse_inertia_kg_m2"),
+                )?,
+                spin_rad_s: finite(r.spin_rad_s, format!("{p}.spin_rad_s"))?,
+            });
+        }
+        let mut cmgs = Vec::new();
+        for (i, c) in spec.cmgs.iter().enumerate() {
+            let p = format!("cmgs[{i}]");
+            let g = unit(c.gimbal_axis, &format!("{p}.gimbal_axis"))?;
+            let s = unit(c.spin_axis, &format!("{p}.spin_axis"))?;
+            let gs = dot(g, s);
+            if gs.abs() > 1e-6 {
+                return Err(StructureError::invalid(
+                    format!("{p}.spin_axis"),
+                    format!("not normal to the gimbal axis (cosine {gs:.3e})"),
+                ));
+            }
+            let sp = [s[0] - gs * g[0], s[1] - gs * g[1], s[2] - gs * g[2]];
+            cmgs.push(Cmg {
+                name: c.name.clone(),
+                node: node(&c.node, format!("{p}.node"))?,
+                gimbal_axis: g,
+                spin_axis: scale(sp, 1.0 / norm(sp)),
+                mass_kg: positive(c.mass_kg, format!("{p}.mass_kg"))?,
+                spin_inertia_kg_m2: positive(
+                    c.spin_inertia_kg_m2,
+                    format!("{p}.spin_inertia_kg_m2"),
+                )?,
+                transverse_inertia_kg_m2: positive(
+                    c.transverse_inertia_kg_m2,
+                    format!("{p}.transverse_inertia_kg_m2"),
+                )?,
+                gimbal_inertia_kg_m2: non_negative(
+                    c.gimbal_inertia_kg_m2,
+                    format!("{p}.gimbal_inertia_kg_m2"),
+                )?,
+                gimbal_stiffness_n_m_rad: non_negative(
+                    c.gimbal_stiffness_n_m_rad,
+                    format!("{p}.gimbal_stiffness_n_m_rad"),
+                )?,
+                gimbal_damping_n_m_s_rad: non_negative(
+                    c.gimbal_damping_n_m_s_rad,
+                    format!("{p}.gimbal_damping_n_m_s_rad"),
+                )?,
+                spin_rad_s: finite(c.spin_rad_s, format!("{p}.spin_rad_s"))?,
+            });
+        }
+        let mut supports = Vec::new();
+        for (i, s) in spec.supports.iter().enumerate() {
+            let p = format!("supports[{i}]");
+            let mut fixed = [false; 6];
+            if s.dofs.is_empty() {
+                return Err(StructureError::invalid(
+                    format!("{p}.dofs"),
+                    "empty: name at least one of ux uy uz rx ry rz",
+                ));
+            }
+            for d in &s.dofs {
+                fixed[Dof::index(*d)] = true;
+            }
+            supports.push(Support {
+                node: node(&s.node, format!("{p}.node"))?,
+                fixed,
+            });
+        }
+        let model = StructureModel {
+            spec,
+            nodes,
+            beams,
+            rigid_bodies,
+            rotors,
+            cmgs,
+            supports,
+        };
+        model.check_connected()?;
+        model.check_lone_node_mass()?;
+        Ok(model)
+    }
+
+    /// Parses and validates a model file's text; errors name the field.
+    pub fn from_json_str(text: &str) -> Result<Self, StructureError> {
+        Self::new(parse_spec(text)?)
+    }
+
+    fn check_connected(&self) -> Result<(), StructureError> {
+        let n = self.nodes.len();
+        let mut parent: Vec<usize> = (0..n).collect();
+        fn find(p: &mut [usize], mut i: usize) -> usize {
+            while p[i] != i {
+                p[i] = p[p[i]];
+                i = p[i];
+            }
+            i
+        }
+        for b in &self.beams {
+            let (x, y) = (find(&mut parent, b.from), find(&mut parent, b.to));
+            parent[x] = y;
+        }
+        let root = find(&mut parent, 0);
+        for i in 1..n {
+            if find(&mut parent, i) != root {
+                return Err(StructureError::invalid(
+                    format!("nodes[{i}]"),
+                    format!(
+                        "node \"{}\" is not connected to node \"{}\" by beams (the structure is in several pieces)",
+                        self.nodes[i].name, self.nodes[0].name
+                    ),
+                ));
+            }
+        }
+        Ok(())
+    }
+
+    /// A structure of one node and no beams must carry its own mass and inertia.
+    fn check_lone_node_mass(&self) -> Result<(), StructureError> {
+        if !self.beams.is_empty() {
+            return Ok(());
+        }
+        let m = crate::assembly::node_lumped_mass(self, 0);
+        let translation = m[(0, 0)];
+        let rot = m.fixed_view::<3, 3>(3, 3).into_owned();
+        let pd = translation > 0.0 && rot.cholesky().is_some();
+        if pd {
+            Ok(())
+        } else {
+            Err(StructureError::invalid(
+                "rigid_bodies",
+                "a structure without beams needs a rigid body (or rotor) giving its node positive mass and inertia",
+            ))
+        }
+    }
+
+    /// The model file content it was built from.
+    pub fn spec(&self) -> &StructureSpec {
+        &self.spec
+    }
+    /// Nodes, in file order.
+    pub fn nodes(&self) -> &[Node] {
+        &self.nodes
+    }
+    /// Beam members, in file order.
+    pub fn beams(&self) -> &[Beam] {
+        &self.beams
+    }
+    /// Rigid bodies, in file order.
+    pub fn rigid_bodies(&self) -> &[RigidBody] {
+        &self.rigid_bodies
+    }
+    /// Rotors, in file order.
+    pub fn rotors(&self) -> &[Rotor] {
+        &self.rotors
+    }
+    /// CMGs, in file order.
+    pub fn cmgs(&self) -> &[Cmg] {
+        &self.cmgs
+    }
+    /// Supports, in file order.
+    pub fn supports(&self) -> &[Support] {
+        &self.supports
+    }
+    /// True if no degree of freedom is fixed.
+    pub fn is_free_free(&self) -> bool {
+        self.supports.is_empty()
+    }
+    /// Names of the spinning parts: rotors (file order), then CMGs (file order).
+    pub fn spinner_names(&self) -> Vec<&str> {
+        self.rotors
+            .iter()
+            .map(|r| r.name.as_str())
+            .chain(self.cmgs.iter().map(|c| c.name.as_str()))
+            .collect()
+    }
+    /// File spins of the spinning parts, in the order of [`StructureModel::spinner_names`].
+    pub fn file_spins_rad_s(&self) -> Vec<f64> {
+        self.rotors
+            .iter()
+            .map(|r| r.spin_rad_s)
+            .chain(self.cmgs.iter().map(|c| c.spin_rad_s))
+            .collect()
+    }
+    /// Index of a node by name.
+    pub fn node_index(&self, name: &str) -> Option<usize> {
+        self.nodes.iter().position(|n| n.name == name)
+    }
+    /// The model as pretty JSON in the model-file contract.
+    pub fn to_json_pretty(&self) -> String {
+        serde_json::to_string_pretty(&self.spec).expect("plain data serialises")
+    }
+}
