@@ -134,3 +134,125 @@ fn thesis_beam_example_is_the_thesis_model() {
     assert_eq!(r.spin_inertia_kg_m2, t.rotor.spin_inertia_kg_m2);
     assert_eq!(r.transverse_inertia_kg_m2, t.rotor.transverse_inertia_kg_m2);
 }
+
+mod reference {
+    //! Closed-form references written for these tests (textbook frequency equations).
+    use gyrobeam_campbell::zeroin;
+
+    /// Roots of `f` on (0, hi], bracketed by a fine scan and polished by zeroin.
+    pub fn roots(f: impl Fn(f64) -> f64, hi: f64, scan: usize) -> Vec<f64> {
+        let mut out = Vec::new();
+        let mut a = hi / scan as f64 * 1e-3;
+        let mut fa = f(a);
+        for i in 1..=scan {
+            let b = hi * i as f64 / scan as f64;
+            let fb = f(b);
+            if fa.signum() != fb.signum() {
+                let r = zeroin(&f, a, fa, b, fb, 1e-15, 200).unwrap();
+                out.push(r.x);
+            }
+            a = b;
+            fa = fb;
+        }
+        out
+    }
+
+    /// Free-free beam $EI w'''' = m\omega^2 w$ on $[0, L]$, free at 0, tip mass $M$ and
+    /// rotary inertia $J$ at $L$. With $w = A(\cosh+\cos) + B(\sinh+\sin)$ (the free-end
+    /// conditions $w''(0) = w'''(0) = 0$ taken) the tip conditions
+    /// $EI w''(L) = J\omega^2 w'(L)$, $EI w'''(L) = -M\omega^2 w(L)$ (variational boundary
+    /// terms) give a 2x2 determinant in $u = \beta L$, scaled by $e^{-2u}$. Returns the
+    /// elastic circular frequencies [rad/s] below `w_max`.
+    pub fn tip_mass_beam(l: f64, m: f64, ei: f64, mass: f64, j: f64, w_max: f64) -> Vec<f64> {
+        let det = |u: f64| {
+            let b = u / l;
+            let (ch, sh, c, s) = (u.cosh(), u.sinh(), u.cos(), u.sin());
+            let jb = j * b.powi(3) / m;
+            let mb = mass * b / m;
+            let a11 = (ch - c) - jb * (sh - s);
+            let a12 = (sh - s) - jb * (ch + c);
+            let a21 = (sh + s) + mb * (ch + c);
+            let a22 = (ch - c) + mb * (sh + s);
+            (a11 * a22 - a12 * a21) * (-2.0 * u).exp()
+        };
+        let u_max = (w_max * w_max * m / ei).sqrt().sqrt() * l;
+        roots(det, u_max, 20_000)
+            .into_iter()
+            .map(|u| (u / l).powi(2) * (ei / m).sqrt())
+            .collect()
+    }
+
+    /// Free-free rod $EA u'' + m\omega^2 u = 0$, $u'(0) = 0$, $EA u'(L) = M\omega^2 u(L)$:
+    /// $\sin x + (M/mL) x\cos x = 0$ with $x = \omega L\sqrt{m/EA}$. Frequencies [rad/s].
+    pub fn tip_mass_rod(l: f64, m: f64, ea: f64, mass: f64, w_max: f64) -> Vec<f64> {
+        let r = mass / (m * l);
+        let c = (ea / m).sqrt();
+        let x_max = w_max * l / c;
+        roots(|x| x.sin() + r * x * x.cos(), x_max, 20_000)
+            .into_iter()
+            .map(|x| x * c / l)
+            .collect()
+    }
+}
+
+use gyrobeam_structure::{FeOptions, StructureAnalysis};
+
+fn analysis(text: &str, modes: usize) -> StructureAnalysis {
+    let m = StructureModel::from_json_str(text).unwrap();
+    StructureAnalysis::new(&m, modes, &FeOptions::default()).unwrap()
+}
+
+/// The union of the closed-form in-plane/torsion roots (gyrobeam_campbell on the thesis
+/// model), the out-of-plane roots (tip mass 5.236 kg, tip inertia I_S about the rotor axis)
+/// and the axial roots (tip mass) at spin 10 rad/s.
+fn thesis_union(spin: f64, n: usize, ea: f64) -> Vec<f64> {
+    let t = gyrobeam_pde::Model::thesis();
+    let b = t.beam;
+    let r = t.rotor;
+    let mut all: Vec<f64> = gyrobeam_campbell::natural_frequencies(&t, spin, n)
+        .unwrap()
+        .iter()
+        .map(|f| f.omega_rad_s)
+        .collect();
+    let top = all[n - 1] * 1.5;
+    all.extend(reference::tip_mass_beam(
+        b.length_m,
+        b.mass_per_length_kg_m,
+        b.ei_out_of_plane_n_m2,
+        r.mass_kg,
+        r.spin_inertia_kg_m2,
+        top,
+    ));
+    all.extend(reference::tip_mass_rod(
+        b.length_m,
+        b.mass_per_length_kg_m,
+        ea,
+        r.mass_kg,
+        top,
+    ));
+    all.sort_by(f64::total_cmp);
+    all.truncate(n);
+    all
+}
+
+#[test]
+fn thesis_beam_equals_the_union_of_closed_forms() {
+    let a = analysis(examples::thesis_beam(), 20);
+    let s = a.spectrum(&[10.0]);
+    let want = thesis_union(10.0, 20, 1.5e6);
+    for k in 0..20 {
+        let got = s.omega_rad_s[k];
+        let rel = (got - want[k]).abs() / want[k];
+        println!("{k:>3} fe {got:.9} ref {:.9} rel {rel:.2e}", want[k]);
+    }
+    for k in 0..20 {
+        let rel = (s.omega_rad_s[k] - want[k]).abs() / want[k];
+        assert!(
+            rel < 1e-3,
+            "mode {}: {} vs {}",
+            k + 1,
+            s.omega_rad_s[k],
+            want[k]
+        );
+    }
+}

@@ -12,18 +12,29 @@
 #![warn(missing_docs)]
 #![deny(clippy::float_cmp)]
 
+mod analysis;
 mod assembly;
+mod element;
 mod error;
 pub mod examples;
+mod frozen;
 mod model;
 mod parse;
+mod rigid;
+mod sparse;
 mod spec;
+mod spinning;
 
-pub use assembly::*;
+pub use analysis::{FeOptions, ShaftEllipse, StructureAnalysis};
+pub use assembly::{node_lumped_mass, AssembledSystem, Coordinate, MeshElement, MeshPoint};
 pub use error::StructureError;
+pub use frozen::{FrozenModes, DENSE_LIMIT};
 pub use model::{Beam, Cmg, Node, RigidBody, Rotor, StructureModel, Support};
 pub use parse::{detect_kind, parse_spec, spec_from_value, ModelKind};
+pub use rigid::RigidModes;
+pub use sparse::{reverse_cuthill_mckee, BandCholesky, CsrMatrix};
 pub use spec::{
     BeamSpec, CmgSpec, Dof, ImportedSpec, NodeSpec, RigidBodySpec, RotorSpec, StructureSpec,
     SupportSpec,
 };
+pub use spinning::{ReducedSystem, SpinSpectrum};

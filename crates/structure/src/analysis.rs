@@ -1,0 +1,162 @@
+//! One structure ready for spectra: assembled, rigid motions, frozen modes, reduced.
+
+use nalgebra::{DVector, Vector3};
+use num_complex::Complex64;
+
+use gyrobeam_pde::Whirl;
+
+use crate::assembly::AssembledSystem;
+use crate::frozen::FrozenModes;
+use crate::model::StructureModel;
+use crate::rigid::RigidModes;
+use crate::spinning::{ReducedSystem, SpinSpectrum};
+use crate::StructureError;
+
+/// Options of the finite-element analysis.
+#[derive(Debug, Clone, PartialEq, Eq)]
+#[non_exhaustive]
+pub struct FeOptions {
+    /// Frozen modes kept in the reduced problem; `None`: three times the modes requested,
+    /// at least 60 (or all there are).
+    pub keep: Option<usize>,
+}
+
+impl Default for FeOptions {
+    fn default() -> Self {
+        FeOptions { keep: None }
+    }
+}
+
+impl FeOptions {
+    /// Sets the number of frozen modes kept.
+    pub fn keep(mut self, keep: usize) -> Self {
+        self.keep = Some(keep);
+        self
+    }
+}
+
+/// A structure reduced for spinning analyses.
+#[derive(Debug, Clone)]
+pub struct StructureAnalysis {
+    /// The model.
+    pub model: StructureModel,
+    /// Its finite-element system.
+    pub system: AssembledSystem,
+    /// Its rigid motions.
+    pub rigid: RigidModes,
+    /// Its frozen-rotor elastic modes.
+    pub frozen: FrozenModes,
+    /// The reduced gyroscopic system.
+    pub reduced: ReducedSystem,
+}
+
+impl StructureAnalysis {
+    /// Assembles and reduces `model` for the first `modes` natural frequencies.
+    pub fn new(
+        model: &StructureModel,
+        modes: usize,
+        options: &FeOptions,
+    ) -> Result<Self, StructureError> {
+        let system = AssembledSystem::new(model);
+        let rigid = RigidModes::new(model, &system);
+        let keep = options.keep.unwrap_or((3 * modes).max(60));
+        if keep == 0 {
+            return Err(StructureError::Request {
+                option: "keep".into(),
+                reason: "must be >= 1".into(),
+            });
+        }
+        let frozen = FrozenModes::new(&system.mass, &system.stiffness, &rigid, keep)?;
+        let reduced = ReducedSystem::new(&system, &rigid, &frozen);
+        Ok(StructureAnalysis {
+            model: model.clone(),
+            system,
+            rigid,
+            frozen,
+            reduced,
+        })
+    }
+
+    /// Number of frequencies listed at these spins: $n + \mathrm{rank}(G_{RR})/2$ (plus the
+    /// 0 Hz entries at zero total angular momentum).
+    pub fn spectrum(&self, spins_rad_s: &[f64]) -> SpinSpectrum {
+        self.reduced.spectrum(spins_rad_s)
+    }
+
+    /// The full-coordinate complex amplitude of a reduced shape.
+    pub fn full_shape(&self, x: &DVector<Complex64>) -> DVector<Complex64> {
+        self.reduced.basis.map(|v| Complex64::new(v, 0.0)) * x
+    }
+
+    /// Complex rotation amplitude of model node `node` in a full shape.
+    pub fn node_rotation(&self, full: &DVector<Complex64>, node: usize) -> [Complex64; 3] {
+        let idx = &self.system.index[node];
+        [3, 4, 5].map(|k| idx[k].map_or(Complex64::new(0.0, 0.0), |i| full[i]))
+    }
+
+    /// Complex displacement amplitude of mesh point `point` in a full shape.
+    pub fn point_displacement(&self, full: &DVector<Complex64>, point: usize) -> [Complex64; 3] {
+        let idx = &self.system.index[point];
+        [0, 1, 2].map(|k| idx[k].map_or(Complex64::new(0.0, 0.0), |i| full[i]))
+    }
+
+    /// The spin axis and node of each spinning part (rotors, then CMGs at zero gimbal).
+    pub fn spinner_axes(&self) -> Vec<(usize, [f64; 3])> {
+        self.model
+            .rotors()
+            .iter()
+            .map(|r| (r.node, r.axis))
+            .chain(self.model.cmgs().iter().map(|c| (c.node, c.spin_axis)))
+            .collect()
+    }
+
+    /// The shaft-tip ellipse of each spinning part in a full shape.
+    pub fn ellipses(&self, full: &DVector<Complex64>) -> Vec<ShaftEllipse> {
+        self.spinner_axes()
+            .into_iter()
+            .map(|(node, axis)| ShaftEllipse::new(self.node_rotation(full, node), axis))
+            .collect()
+    }
+}
+
+/// The ellipse the unit shaft tip of a spinning part travels: tilt $d = \theta \times a$.
+#[derive(Debug, Clone, Copy, PartialEq, serde::Serialize)]
+pub struct ShaftEllipse {
+    /// Semi-major axis \[rad\] (tilt amplitude).
+    pub semi_major_rad: f64,
+    /// Semi-minor axis \[rad\].
+    pub semi_minor_rad: f64,
+    /// Sense about the part's own $+a$: forward = counter-clockwise seen from $+a$.
+    pub whirl: Whirl,
+}
+
+impl ShaftEllipse {
+    /// From the complex node rotation $\hat\theta$ and the unit axis $a$: the tip moves as
+    /// $\mathrm{Re}(\hat d e^{iwt})$, $\hat d = \hat\theta \times a$; its angular momentum
+    /// about $a$ is $-w\, a\cdot(\mathrm{Re}\,\hat d \times \mathrm{Im}\,\hat d)$, so the
+    /// whirl is forward when $a\cdot(\mathrm{Re}\,\hat d\times\mathrm{Im}\,\hat d) < 0$.
+    pub fn new(theta: [Complex64; 3], axis: [f64; 3]) -> Self {
+        let a = Vector3::from(axis);
+        let re = Vector3::new(theta[0].re, theta[1].re, theta[2].re).cross(&a);
+        let im = Vector3::new(theta[0].im, theta[1].im, theta[2].im).cross(&a);
+        // Semi-axes of t -> re cos - im sin: singular values of [re, im].
+        let (p, q, r) = (re.dot(&re), im.dot(&im), re.dot(&im));
+        let mean = 0.5 * (p + q);
+        let dev = (0.25 * (p - q) * (p - q) + r * r).sqrt();
+        let major = (mean + dev).max(0.0).sqrt();
+        let minor = (mean - dev).max(0.0).sqrt();
+        let sigma = a.dot(&re.cross(&im));
+        let whirl = if major == 0.0 || minor <= 1e-9 * major {
+            Whirl::None
+        } else if sigma < 0.0 {
+            Whirl::Forward
+        } else {
+            Whirl::Backward
+        };
+        ShaftEllipse {
+            semi_major_rad: major,
+            semi_minor_rad: minor,
+            whirl,
+        }
+    }
+}

@@ -1,0 +1,274 @@
+//! Frozen-rotor elastic modes: $K\phi = \lambda M\phi$ on the M-orthogonal complement of
+//! the rigid motions $R$, so that no rigid motion is ever mistaken for (or mixed into) an
+//! elastic one.
+//!
+//! * Small systems (up to [`DENSE_LIMIT`] coordinates): dense. With $M = LL^T$ the problem
+//!   is $C z = \lambda z$, $C = L^{-1}KL^{-T}$, $\phi = L^{-T}z$; the complement of the
+//!   rigid space is $z \perp L^T R$, spanned by the last columns of the Householder
+//!   reflector that maps $L^T R$ to the leading unit vectors.
+//! * Larger systems: shift-invert Lanczos in the $M$ inner product with the operator
+//!   $(K + \mu M)^{-1} M$ (banded Cholesky after reverse Cuthill-McKee), full
+//!   reorthogonalisation against the rigid motions and the Lanczos basis, and Ritz vectors
+//!   accepted on their true residual $\|K\phi - \lambda M\phi\|$.
+
+use nalgebra::{DMatrix, DVector};
+
+use crate::rigid::{m_orthonormalise, RigidModes};
+use crate::sparse::{BandCholesky, CsrMatrix};
+use crate::StructureError;
+
+/// Systems up to this many coordinates are solved densely.
+pub const DENSE_LIMIT: usize = 400;
+
+/// Frozen-rotor elastic modes, ascending.
+#[derive(Debug, Clone)]
+pub struct FrozenModes {
+    /// Eigenvalues $\lambda = \omega^2$ [rad^2/s^2], ascending, all > 0.
+    pub eigenvalues: Vec<f64>,
+    /// Unit modal mass columns, M-orthogonal to each other and to the rigid motions.
+    pub vectors: DMatrix<f64>,
+}
+
+/// Householder vectors mapping the columns of `z` (n x m, independent) to the first m
+/// unit vectors: returns the reflectors so that $H = H_m \cdots H_1$ and $H^T$'s last
+/// `n - m` columns span the orthogonal complement of the columns.
+pub(crate) fn householder_complement(z: &DMatrix<f64>) -> DMatrix<f64> {
+    let (n, m) = z.shape();
+    let mut a = z.clone();
+    let mut q = DMatrix::<f64>::identity(n, n);
+    for j in 0..m {
+        let x = a.view((j, j), (n - j, 1)).clone_owned();
+        let alpha = -x[0].signum() * x.norm();
+        let mut v = x;
+        v[0] -= alpha;
+        let vn = v.norm();
+        if vn == 0.0 {
+            continue;
+        }
+        v /= vn;
+        // a <- H a, q <- q H (H symmetric).
+        let mut sub = a.view_mut((j, 0), (n - j, m));
+        let w = v.transpose() * &sub;
+        sub -= &v * w * 2.0;
+        let mut qs = q.view_mut((0, j), (n, n - j));
+        let w = &qs * &v;
+        qs -= w * v.transpose() * 2.0;
+    }
+    q.columns(m, n - m).into_owned()
+}
+
+fn dense(
+    m: &CsrMatrix,
+    k: &CsrMatrix,
+    rigid: &RigidModes,
+    keep: usize,
+) -> Result<FrozenModes, StructureError> {
+    let n = m.dim();
+    let md = DMatrix::from_fn(n, n, |r, c| m.get(r, c));
+    let kd = DMatrix::from_fn(n, n, |r, c| k.get(r, c));
+    let chol = md.cholesky().ok_or_else(|| StructureError::Numerical {
+        what: "mass matrix".into(),
+        reason: "not positive definite".into(),
+    })?;
+    let l = chol.l();
+    let linv_k = l.solve_lower_triangular(&kd).expect("nonsingular");
+    let c = l
+        .solve_lower_triangular(&linv_k.transpose())
+        .expect("nonsingular");
+    let c = (&c + c.transpose()) * 0.5;
+    let ltr = l.transpose() * &rigid.vectors;
+    let q = householder_complement(&ltr);
+    let cd = q.transpose() * &c * &q;
+    let eig = cd.symmetric_eigen();
+    let mut idx: Vec<usize> = (0..eig.eigenvalues.len()).collect();
+    idx.sort_by(|&a, &b| eig.eigenvalues[a].total_cmp(&eig.eigenvalues[b]));
+    idx.truncate(keep);
+    let z = DMatrix::from_fn(q.nrows(), idx.len(), |r, j| eig.eigenvectors[(r, idx[j])]);
+    let phi = l
+        .transpose()
+        .solve_upper_triangular(&(q * z))
+        .expect("nonsingular");
+    finish(m, k, rigid, phi)
+}
+
+/// Rayleigh quotients, ordering and a final M-orthonormalisation of accepted vectors.
+fn finish(
+    m: &CsrMatrix,
+    k: &CsrMatrix,
+    rigid: &RigidModes,
+    mut phi: DMatrix<f64>,
+) -> Result<FrozenModes, StructureError> {
+    let n = m.dim();
+    let kr = rigid.count();
+    let mut all = DMatrix::zeros(n, kr + phi.ncols());
+    all.columns_mut(0, kr).copy_from(&rigid.vectors);
+    all.columns_mut(kr, phi.ncols()).copy_from(&phi);
+    m_orthonormalise(m, &mut all);
+    phi = all.columns(kr, phi.ncols()).into_owned();
+    // Rayleigh-Ritz on the final basis (exact energies, ascending).
+    let nk = phi.ncols();
+    let mut kphi = DMatrix::zeros(n, nk);
+    for j in 0..nk {
+        let mut out = vec![0.0; n];
+        k.mul_vec(phi.column(j).as_slice(), &mut out);
+        kphi.set_column(j, &DVector::from_vec(out));
+    }
+    let kred = phi.transpose() * &kphi;
+    let kred = (&kred + kred.transpose()) * 0.5;
+    let eig = kred.symmetric_eigen();
+    let mut idx: Vec<usize> = (0..nk).collect();
+    idx.sort_by(|&a, &b| eig.eigenvalues[a].total_cmp(&eig.eigenvalues[b]));
+    let rot = DMatrix::from_fn(nk, nk, |r, c| eig.eigenvectors[(r, idx[c])]);
+    let vectors = phi * rot;
+    let eigenvalues: Vec<f64> = idx.iter().map(|&i| eig.eigenvalues[i]).collect();
+    if let Some(bad) = eigenvalues.iter().find(|&&l| !(l > 0.0)) {
+        return Err(StructureError::Numerical {
+            what: "frozen modes".into(),
+            reason: format!("an elastic eigenvalue {bad:e} is not positive (a mechanism: the structure is not connected stiffly)"),
+        });
+    }
+    Ok(FrozenModes {
+        eigenvalues,
+        vectors,
+    })
+}
+
+fn lanczos(
+    m: &CsrMatrix,
+    k: &CsrMatrix,
+    rigid: &RigidModes,
+    keep: usize,
+) -> Result<FrozenModes, StructureError> {
+    let n = m.dim();
+    let ratio = (0..n)
+        .map(|i| k.get(i, i) / m.get(i, i))
+        .filter(|x| x.is_finite())
+        .fold(0.0f64, f64::max);
+    let mut mu = (1e-8 * ratio).max(f64::MIN_POSITIVE);
+    let factor = loop {
+        if let Some(f) = BandCholesky::factor(&k.combine(1.0, m, mu)) {
+            break f;
+        }
+        mu *= 10.0;
+        if mu > ratio {
+            return Err(StructureError::Numerical {
+                what: "K + mu M".into(),
+                reason: "not positive definite".into(),
+            });
+        }
+    };
+    let r = &rigid.vectors;
+    let mr: Vec<DVector<f64>> = (0..r.ncols())
+        .map(|j| {
+            let mut out = vec![0.0; n];
+            m.mul_vec(r.column(j).as_slice(), &mut out);
+            DVector::from_vec(out)
+        })
+        .collect();
+    let avail = n - r.ncols();
+    let mut steps = (2 * keep + 40).min(avail);
+    loop {
+        let mut q: Vec<DVector<f64>> = Vec::with_capacity(steps);
+        let mut mq: Vec<DVector<f64>> = Vec::with_capacity(steps);
+        let mut alpha = Vec::with_capacity(steps);
+        let mut beta: Vec<f64> = Vec::with_capacity(steps);
+        // A deterministic start vector with every component nonzero.
+        let mut v = DVector::from_fn(n, |i, _| 1.0 + ((i as f64) * 0.618_033_988_749_895).fract());
+        let project = |v: &mut DVector<f64>, q: &[DVector<f64>], mq: &[DVector<f64>]| {
+            for _ in 0..2 {
+                for (j, mrj) in mr.iter().enumerate() {
+                    let c = mrj.dot(v);
+                    v.axpy(-c, &r.column(j).clone_owned(), 1.0);
+                }
+                for (qj, mqj) in q.iter().zip(mq) {
+                    let c = mqj.dot(v);
+                    v.axpy(-c, qj, 1.0);
+                }
+            }
+        };
+        project(&mut v, &q, &mq);
+        for step in 0..steps {
+            let mut mv = vec![0.0; n];
+            m.mul_vec(v.as_slice(), &mut mv);
+            let mv = DVector::from_vec(mv);
+            let nrm = mv.dot(&v).sqrt();
+            if !(nrm > 0.0) {
+                break;
+            }
+            let qj = &v / nrm;
+            let mqj = mv / nrm;
+            let mut w = mqj.clone();
+            factor.solve_in_place(w.as_mut_slice());
+            alpha.push(mqj.dot(&w));
+            q.push(qj);
+            mq.push(mqj);
+            project(&mut w, &q, &mq);
+            if step + 1 < steps {
+                let mut mw = vec![0.0; n];
+                m.mul_vec(w.as_slice(), &mut mw);
+                beta.push(DVector::from_vec(mw).dot(&w).max(0.0).sqrt());
+            }
+            v = w;
+        }
+        let s = q.len();
+        let t = DMatrix::from_fn(s, s, |i, j| {
+            if i == j {
+                alpha[i]
+            } else if i.abs_diff(j) == 1 {
+                beta[i.min(j)]
+            } else {
+                0.0
+            }
+        });
+        let eig = t.symmetric_eigen();
+        let mut idx: Vec<usize> = (0..s).collect();
+        idx.sort_by(|&a, &b| eig.eigenvalues[b].total_cmp(&eig.eigenvalues[a]));
+        let want = keep.min(s);
+        idx.truncate(want);
+        let qm = DMatrix::from_fn(n, s, |i, j| q[j][i]);
+        let ritz = DMatrix::from_fn(s, want, |i, j| eig.eigenvectors[(i, idx[j])]);
+        let phi = &qm * ritz;
+        // True residuals of the wanted Ritz pairs.
+        let mut ok = true;
+        for j in 0..want {
+            let lam = 1.0 / eig.eigenvalues[idx[j]] - mu;
+            let x = phi.column(j).clone_owned();
+            let (mut kx, mut mx) = (vec![0.0; n], vec![0.0; n]);
+            k.mul_vec(x.as_slice(), &mut kx);
+            m.mul_vec(x.as_slice(), &mut mx);
+            let (kx, mx) = (DVector::from_vec(kx), DVector::from_vec(mx));
+            let res = (&kx - &mx * lam).norm() / (kx.norm() + lam.abs() * mx.norm());
+            if !(res < 1e-9) {
+                ok = false;
+                break;
+            }
+        }
+        if ok || steps >= avail {
+            return finish(m, k, rigid, phi);
+        }
+        steps = (steps * 2).min(avail);
+    }
+}
+
+impl FrozenModes {
+    /// The lowest `keep` elastic modes of $K\phi = \lambda M\phi$ outside the rigid space.
+    pub fn new(
+        m: &CsrMatrix,
+        k: &CsrMatrix,
+        rigid: &RigidModes,
+        keep: usize,
+    ) -> Result<Self, StructureError> {
+        let avail = m.dim() - rigid.count();
+        let keep = keep.min(avail);
+        if m.dim() <= DENSE_LIMIT {
+            dense(m, k, rigid, keep)
+        } else {
+            lanczos(m, k, rigid, keep)
+        }
+    }
+
+    /// Number of modes.
+    pub fn count(&self) -> usize {
+        self.eigenvalues.len()
+    }
+}
