@@ -17,6 +17,7 @@ mod cli_fe;
 mod cli_frames;
 mod cli_hybrid;
 mod cli_outofplane;
+mod cli_structure;
 
 /// Vibration of a free-free beam with a spinning tip rotor (Canavin 1976).
 #[derive(Parser, Debug)]
@@ -59,6 +60,8 @@ enum Command {
         modes: u32,
         #[command(flatten)]
         io: Io,
+        #[command(flatten)]
+        structure: cli_structure::StructureFlags,
     },
     /// Complex mode shapes, whirl and tip amplitudes at one spin rate.
     Modes {
@@ -73,6 +76,8 @@ enum Command {
         points: u32,
         #[command(flatten)]
         io: Io,
+        #[command(flatten)]
+        structure: cli_structure::StructureFlags,
     },
     /// Regenerate the thesis' figures as SVG and PNG.
     Figures(cli_figures::FiguresArgs),
@@ -91,6 +96,9 @@ enum Command {
         /// Validate and print this model file instead.
         #[arg(long, conflicts_with = "default")]
         config: Option<String>,
+        /// Print a ready structure model: thesis-beam, l-frame, tripod, cantilever-rotor.
+        #[arg(long, conflicts_with_all = ["default", "config"])]
+        example: Option<String>,
     },
     /// Floating reference frames of a deformable body (thesis ch. 2-3).
     Frames(cli_frames::FramesArgs),
@@ -276,7 +284,14 @@ fn run(cli: Cli) -> Result<(), Failure> {
                     format,
                     out,
                 },
+            structure,
         } => {
+            if let Some(m) = cli_structure::structure_config(&config)? {
+                let text =
+                    cli_structure::campbell(&m, &structure, spin.values(), modes as usize, format)?;
+                return emit(&out, &text);
+            }
+            structure.check_beam()?;
             let model = load_model(&config)?;
             let spins = spin.values();
             let show = std::io::stderr().is_terminal() && spins.len() >= 200;
@@ -307,13 +322,31 @@ fn run(cli: Cli) -> Result<(), Failure> {
                     format,
                     out,
                 },
+            structure,
         } => {
+            if let Some(m) = cli_structure::structure_config(&config)? {
+                return emit(
+                    &out,
+                    &cli_structure::modes(&m, &structure, spin, modes as usize, format)?,
+                );
+            }
+            structure.check_beam()?;
             let model = load_model(&config)?;
             let report = gyrobeam::modes_report(&model, spin, modes as usize, points as usize)?;
             emit(&out, &modes_text(&report, format))
         }
         Command::Figures(args) => cli_figures::run(args),
-        Command::Model { default, config } => {
+        Command::Model {
+            default,
+            config,
+            example,
+        } => {
+            if let Some(name) = example {
+                return emit(&None, &cli_structure::example(&name)?);
+            }
+            if let Some(m) = cli_structure::structure_config(&config)? {
+                return emit(&None, &(m.to_json_pretty() + "\n"));
+            }
             let model = if default || config.is_none() {
                 Model::thesis()
             } else {

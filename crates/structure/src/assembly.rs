@@ -76,7 +76,7 @@ pub fn node_lumped_mass(model: &StructureModel, node: usize) -> Matrix6<f64> {
     m
 }
 
-fn rigid_body_mass(b: &crate::RigidBody) -> Matrix6<f64> {
+pub(crate) fn rigid_body_mass(b: &crate::RigidBody) -> Matrix6<f64> {
     let mut m = Matrix6::zeros();
     let d = skew(b.offset_m);
     let j = Matrix3::from_fn(|r, c| b.inertia_kg_m2[r][c]);
@@ -90,7 +90,7 @@ fn rigid_body_mass(b: &crate::RigidBody) -> Matrix6<f64> {
     m
 }
 
-fn spinner_mass(axis: [f64; 3], mass: f64, is: f64, it: f64) -> Matrix6<f64> {
+pub(crate) fn spinner_mass(axis: [f64; 3], mass: f64, is: f64, it: f64) -> Matrix6<f64> {
     let mut m = Matrix6::zeros();
     let eye = Matrix3::identity();
     let a = Vector3::from(axis);

@@ -83,7 +83,7 @@ fn dense(
     let mut idx: Vec<usize> = (0..eig.eigenvalues.len()).collect();
     idx.sort_by(|&a, &b| eig.eigenvalues[a].total_cmp(&eig.eigenvalues[b]));
     idx.truncate(keep);
-    let z = DMatrix::from_fn(q.nrows(), idx.len(), |r, j| eig.eigenvectors[(r, idx[j])]);
+    let z = DMatrix::from_fn(q.ncols(), idx.len(), |r, j| eig.eigenvectors[(r, idx[j])]);
     let phi = l
         .transpose()
         .solve_upper_triangular(&(q * z))
@@ -165,6 +165,12 @@ fn lanczos(
             DVector::from_vec(out)
         })
         .collect();
+    let row_sum = |a: &CsrMatrix| {
+        (0..n)
+            .map(|i| a.row(i).map(|(_, v)| v.abs()).sum::<f64>())
+            .fold(0.0, f64::max)
+    };
+    let (k_norm, m_norm) = (row_sum(k), row_sum(m));
     let avail = n - r.ncols();
     let mut steps = (2 * keep + 40).min(avail);
     loop {
@@ -237,8 +243,16 @@ fn lanczos(
             k.mul_vec(x.as_slice(), &mut kx);
             m.mul_vec(x.as_slice(), &mut mx);
             let (kx, mx) = (DVector::from_vec(kx), DVector::from_vec(mx));
-            let res = (&kx - &mx * lam).norm() / (kx.norm() + lam.abs() * mx.norm());
-            if !(res < 1e-9) {
+            // Backward-error form: relative to the matrices' norms, not to |K x| (which
+            // cancels for smooth shapes).
+            let res = (&kx - &mx * lam).norm() / ((k_norm + lam.abs() * m_norm) * x.norm());
+            // The low half must be converged to working accuracy; the rest only spans the
+            // reduction basis (Rayleigh-Ritz on it is exact whatever its quality).
+            let tol = if 2 * j < want { 1e-11 } else { 1e-7 };
+            if std::env::var_os("GYROBEAM_LANCZOS_DEBUG").is_some() {
+                eprintln!("lanczos steps {steps} mode {j} lambda {lam:e} residual {res:e}");
+            }
+            if !(res < tol) {
                 ok = false;
                 break;
             }
@@ -246,7 +260,7 @@ fn lanczos(
         if ok || steps >= avail {
             return finish(m, k, rigid, phi);
         }
-        steps = (steps * 2).min(avail);
+        steps = (steps + steps / 2).min(avail);
     }
 }
 

@@ -14,11 +14,13 @@
 
 mod analysis;
 mod assembly;
+mod campbell;
 mod element;
 mod error;
 pub mod examples;
 mod frozen;
 mod model;
+mod modes;
 mod parse;
 mod rigid;
 mod sparse;
@@ -27,9 +29,12 @@ mod spinning;
 
 pub use analysis::{FeOptions, ShaftEllipse, StructureAnalysis};
 pub use assembly::{node_lumped_mass, AssembledSystem, Coordinate, MeshElement, MeshPoint};
+pub use campbell::{campbell, SpinSelection, StructureCampbell};
 pub use error::StructureError;
 pub use frozen::{FrozenModes, DENSE_LIMIT};
 pub use model::{Beam, Cmg, Node, RigidBody, Rotor, StructureModel, Support};
+pub use modes::{modes, EnergyShares, NodeMotion, StructureMode, StructureModes, NORMALISATION};
+pub use num_complex::Complex64;
 pub use parse::{detect_kind, parse_spec, spec_from_value, ModelKind};
 pub use rigid::RigidModes;
 pub use sparse::{reverse_cuthill_mckee, BandCholesky, CsrMatrix};

@@ -109,6 +109,9 @@ impl RigidModes {
         // Translations first: split the surviving space into pure translations (null space of
         // its rotation rows) and the rest.
         let k6 = combos.ncols();
+        if k6 == 0 {
+            return Self::finish(model, sys, Vec::new(), 0);
+        }
         let rot = DMatrix::from_fn(3, k6, |r, c| combos[(3 + r, c)]);
         let eig = (rot.transpose() * &rot).symmetric_eigen();
         let top = eig.eigenvalues.iter().fold(0.0f64, |a, &x| a.max(x));
@@ -134,6 +137,16 @@ impl RigidModes {
             }
             cols.push(v);
         }
+        Self::finish(model, sys, cols, trans_cols)
+    }
+
+    fn finish(
+        model: &StructureModel,
+        sys: &AssembledSystem,
+        mut cols: Vec<DVector<f64>>,
+        trans_cols: usize,
+    ) -> Self {
+        let n = sys.dim();
         for (ci, c) in model.cmgs().iter().enumerate() {
             if c.gimbal_stiffness_n_m_rad == 0.0 {
                 let mut v = DVector::zeros(n);

@@ -138,11 +138,12 @@ impl ReducedSystem {
             .map(|(gr, &w)| w.abs() * gr.view((0, 0), (k, k)).norm())
             .sum();
         let tol = 1e-10 * scale;
-        let eig = (grr.transpose() * &grr).symmetric_eigen();
-        let keep: Vec<usize> = (0..k)
-            .filter(|&i| eig.eigenvalues[i].max(0.0).sqrt() <= tol)
-            .collect();
-        DMatrix::from_fn(k, keep.len(), |r, c| eig.eigenvectors[(r, keep[c])])
+        // Singular values (accurate to eps |G_RR|), not eigenvalues of G^T G (which would
+        // square the rounding).
+        let svd = grr.svd(false, true);
+        let vt = svd.v_t.expect("requested");
+        let keep: Vec<usize> = (0..k).filter(|&i| svd.singular_values[i] <= tol).collect();
+        DMatrix::from_fn(k, keep.len(), |r, c| vt[(keep[c], r)])
     }
 
     /// The skew state matrix $A$ (module docs) at these spins.
@@ -273,7 +274,7 @@ impl ReducedSystem {
             d + iw * g[(k + r, k + cc)]
         });
         let e = (&e + e.adjoint()) * c(0.5);
-        let neg_e = if e.clone().cholesky().is_some() {
+        let neg_e = if hermitian_positive_definite(&e) {
             0
         } else {
             e.symmetric_eigenvalues()
@@ -332,4 +333,30 @@ impl ReducedSystem {
         }
         0.5 * (lo + hi)
     }
+}
+
+/// Whether a Hermitian matrix is positive definite: Cholesky with real positive pivots
+/// (nalgebra's complex Cholesky takes complex square roots and never refuses).
+fn hermitian_positive_definite(a: &DMatrix<Complex64>) -> bool {
+    let n = a.nrows();
+    let mut l = a.clone();
+    for j in 0..n {
+        let mut d = l[(j, j)].re;
+        for k in 0..j {
+            d -= l[(j, k)].norm_sqr();
+        }
+        if !(d > 0.0) {
+            return false;
+        }
+        let d = d.sqrt();
+        l[(j, j)] = Complex64::new(d, 0.0);
+        for i in (j + 1)..n {
+            let mut s = l[(i, j)];
+            for k in 0..j {
+                s -= l[(i, k)] * l[(j, k)].conj();
+            }
+            l[(i, j)] = s / d;
+        }
+    }
+    true
 }

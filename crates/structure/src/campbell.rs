@@ -1,0 +1,278 @@
+//! Campbell diagrams of a structure: natural frequencies against the spin of chosen
+//! rotors, each speed certified by the root count, modes tracked across speeds by shape
+//! correlation (MAC) of their state vectors.
+
+use std::collections::BTreeMap;
+
+use gyrobeam_campbell::{BranchEvent, EventKind};
+use gyrobeam_pde::Whirl;
+use num_complex::Complex64;
+use serde::Serialize;
+
+use crate::analysis::StructureAnalysis;
+use crate::spec::StructureSpec;
+use crate::spinning::SpinSpectrum;
+use crate::StructureError;
+
+/// Which spinning parts a sweep drives; the others keep their file speed.
+#[derive(Debug, Clone, PartialEq)]
+pub struct SpinSelection {
+    /// Indices into [`crate::StructureModel::spinner_names`].
+    pub driven: Vec<usize>,
+}
+
+impl SpinSelection {
+    /// The parts named (all if `names` is empty); errors name the unknown one.
+    pub fn new(analysis: &StructureAnalysis, names: &[String]) -> Result<Self, StructureError> {
+        let all = analysis.model.spinner_names();
+        if names.is_empty() {
+            return Ok(SpinSelection {
+                driven: (0..all.len()).collect(),
+            });
+        }
+        let mut driven = Vec::new();
+        for n in names {
+            let i = all
+                .iter()
+                .position(|a| a == n)
+                .ok_or_else(|| StructureError::Request {
+                    option: "--rotor".into(),
+                    reason: format!(
+                        "no rotor or CMG named \"{n}\" (the model has: {})",
+                        if all.is_empty() {
+                            "none".to_string()
+                        } else {
+                            all.join(", ")
+                        }
+                    ),
+                })?;
+            if !driven.contains(&i) {
+                driven.push(i);
+            }
+        }
+        Ok(SpinSelection { driven })
+    }
+
+    /// The spins of all parts when the driven ones run at `spin_rad_s`.
+    pub fn spins(&self, analysis: &StructureAnalysis, spin_rad_s: f64) -> Vec<f64> {
+        let mut s = analysis.model.file_spins_rad_s();
+        for &i in &self.driven {
+            s[i] = spin_rad_s;
+        }
+        s
+    }
+}
+
+/// A structure's Campbell diagram in the JSON contract of `gyrobeam campbell`.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct StructureCampbell {
+    /// Which kind of model file was read: `"structure"`.
+    pub model_kind: &'static str,
+    /// The model.
+    pub model: StructureSpec,
+    /// The solver: `"fe"`.
+    pub method: &'static str,
+    /// The spinning parts driven by the sweep (the others keep their file speed).
+    pub driven: Vec<String>,
+    /// Spin rates of the driven parts [rad/s].
+    pub spin_rad_s: Vec<f64>,
+    /// `frequency_hz[j][k]`: mode `k + 1` (ascending) at spin `j` \[Hz\].
+    pub frequency_hz: Vec<Vec<f64>>,
+    /// Whirl about the first driven part's axis (or the first part's).
+    pub whirl: Vec<Vec<Whirl>>,
+    /// `whirl_by_rotor[name][j][k]`: whirl about that part's own axis.
+    pub whirl_by_rotor: BTreeMap<String, Vec<Vec<Whirl>>>,
+    /// `branch[j][k]`: identity of mode `k + 1` at spin `j`, carried across speeds by
+    /// shape correlation (equal numbers = the same mode).
+    pub branch: Vec<Vec<usize>>,
+    /// Veerings and crossings between neighbouring modes.
+    pub events: Vec<BranchEvent>,
+    /// Frozen elastic modes kept in the reduced problem.
+    pub frozen_modes: usize,
+}
+
+fn mac(a: &nalgebra::DVector<Complex64>, b: &nalgebra::DVector<Complex64>) -> f64 {
+    let ab = a.dotc(b).norm_sqr();
+    let d = a.norm_squared() * b.norm_squared();
+    if d > 0.0 {
+        ab / d
+    } else {
+        0.0
+    }
+}
+
+/// Checks the listed count against the inertia count at the gap above mode `modes`.
+fn certify(
+    analysis: &StructureAnalysis,
+    spins: &[f64],
+    s: &SpinSpectrum,
+    modes: usize,
+) -> Result<(), StructureError> {
+    let w = &s.omega_rad_s;
+    let positive_listed = modes - s.zero_listed.min(modes);
+    if positive_listed == 0 {
+        return Ok(());
+    }
+    let top = w[modes - 1];
+    // The first clear gap at or above the last listed mode.
+    let mut probe = None;
+    for j in modes..w.len() {
+        if w[j] - w[j - 1] > 1e-9 * w[j] {
+            probe = Some((0.5 * (w[j] + w[j - 1]), j - s.zero_listed));
+            break;
+        }
+    }
+    let (at, expected) = probe.unwrap_or((top * (1.0 + 1e-6), w.len() - s.zero_listed));
+    let n = analysis.reduced.count_below(spins, at);
+    if n == expected {
+        Ok(())
+    } else {
+        Err(StructureError::Numerical {
+            what: "root count".into(),
+            reason: format!(
+                "{expected} frequencies listed below {at:e} rad/s but the inertia count gives {n}"
+            ),
+        })
+    }
+}
+
+/// The first `modes` natural frequencies at each of `spins_rad_s` of the driven parts.
+pub fn campbell(
+    analysis: &StructureAnalysis,
+    selection: &SpinSelection,
+    spins_rad_s: &[f64],
+    modes: usize,
+) -> Result<StructureCampbell, StructureError> {
+    let names: Vec<String> = analysis
+        .model
+        .spinner_names()
+        .iter()
+        .map(|s| s.to_string())
+        .collect();
+    let axes = analysis.spinner_axes();
+    let main = selection.driven.first().copied().unwrap_or(0);
+    let mut freq = Vec::new();
+    let mut whirl = Vec::new();
+    let mut by_rotor: Vec<Vec<Vec<Whirl>>> = vec![Vec::new(); names.len()];
+    let mut branch: Vec<Vec<usize>> = Vec::new();
+    let mut prev_states: Option<Vec<nalgebra::DVector<Complex64>>> = None;
+    let mut next_id = 0;
+    let mut events = Vec::new();
+    for &spin in spins_rad_s {
+        let spins = selection.spins(analysis, spin);
+        let s = analysis.spectrum(&spins);
+        if s.omega_rad_s.len() < modes {
+            return Err(StructureError::Request {
+                option: "--modes".into(),
+                reason: format!(
+                    "the reduced model has {} natural frequencies at spin {spin} rad/s; ask for fewer or keep more frozen modes",
+                    s.omega_rad_s.len()
+                ),
+            });
+        }
+        certify(analysis, &spins, &s, modes)?;
+        // Identity: greedy assignment on the shape correlation with the previous speed.
+        let ids = match &prev_states {
+            None => {
+                next_id = modes;
+                (0..modes).collect::<Vec<_>>()
+            }
+            Some(prev) => {
+                let prev_ids = branch.last().expect("previous speed");
+                let mut pairs = Vec::new();
+                for (a, sa) in s.states.iter().take(modes).enumerate() {
+                    for (b, sb) in prev.iter().enumerate().take(modes) {
+                        pairs.push((mac(sa, sb), a, b));
+                    }
+                }
+                pairs.sort_by(|x, y| y.0.total_cmp(&x.0));
+                let mut ids = vec![usize::MAX; modes];
+                let mut used = vec![false; modes];
+                for (m, a, b) in pairs {
+                    if m < 0.5 || ids[a] != usize::MAX || used[b] {
+                        continue;
+                    }
+                    ids[a] = prev_ids[b];
+                    used[b] = true;
+                }
+                for id in ids.iter_mut().filter(|i| **i == usize::MAX) {
+                    *id = next_id;
+                    next_id += 1;
+                }
+                ids
+            }
+        };
+        let mut fw = Vec::with_capacity(modes);
+        let mut main_whirl = Vec::with_capacity(modes);
+        let mut rotor_whirl = vec![Vec::with_capacity(modes); names.len()];
+        for k in 0..modes {
+            fw.push(s.omega_rad_s[k] / (2.0 * std::f64::consts::PI));
+            let zero = k < s.zero_listed;
+            let full = analysis.full_shape(&s.shapes[k]);
+            for (r, (node, axis)) in axes.iter().enumerate() {
+                let wh = if zero {
+                    Whirl::None
+                } else {
+                    crate::ShaftEllipse::new(analysis.node_rotation(&full, *node), *axis).whirl
+                };
+                rotor_whirl[r].push(wh);
+            }
+            main_whirl.push(rotor_whirl.get(main).map_or(Whirl::None, |v| v[k]));
+        }
+        if let (Some(last_f), Some(last_ids)) = (freq.last(), branch.last()) {
+            let last_f: &Vec<f64> = last_f;
+            for k in 0..modes.saturating_sub(1) {
+                if ids[k] == last_ids[k + 1] && ids[k + 1] == last_ids[k] {
+                    events.push(BranchEvent {
+                        kind: EventKind::Crossing,
+                        lower: k + 1,
+                        spin_rad_s: spin,
+                        gap_hz: (fw[k + 1] - fw[k]).min(last_f[k + 1] - last_f[k]).abs(),
+                        relative_gap: ((fw[k + 1] - fw[k]) / fw[k + 1]).abs(),
+                    });
+                }
+            }
+        }
+        freq.push(fw);
+        whirl.push(main_whirl);
+        for (r, v) in rotor_whirl.into_iter().enumerate() {
+            by_rotor[r].push(v);
+        }
+        branch.push(ids);
+        prev_states = Some(s.states.into_iter().take(modes).collect());
+    }
+    // Veerings: a local minimum of a neighbour gap below 2 % with no exchange of identity.
+    for k in 0..modes.saturating_sub(1) {
+        for j in 1..freq.len().saturating_sub(1) {
+            let gap = |j: usize| freq[j][k + 1] - freq[j][k];
+            let rel = gap(j) / freq[j][k + 1];
+            if gap(j) < gap(j - 1) && gap(j) < gap(j + 1) && rel < 0.02 && rel > 0.0 {
+                events.push(BranchEvent {
+                    kind: EventKind::Veering,
+                    lower: k + 1,
+                    spin_rad_s: spins_rad_s[j],
+                    gap_hz: gap(j),
+                    relative_gap: rel,
+                });
+            }
+        }
+    }
+    events.sort_by(|a, b| {
+        a.spin_rad_s
+            .total_cmp(&b.spin_rad_s)
+            .then(a.lower.cmp(&b.lower))
+    });
+    Ok(StructureCampbell {
+        model_kind: "structure",
+        model: analysis.model.spec().clone(),
+        method: "fe",
+        driven: selection.driven.iter().map(|&i| names[i].clone()).collect(),
+        spin_rad_s: spins_rad_s.to_vec(),
+        frequency_hz: freq,
+        whirl,
+        whirl_by_rotor: names.into_iter().zip(by_rotor).collect(),
+        branch,
+        events,
+        frozen_modes: analysis.frozen.count(),
+    })
+}
