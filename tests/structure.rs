@@ -256,3 +256,130 @@ fn thesis_beam_equals_the_union_of_closed_forms() {
         );
     }
 }
+
+/// The same union at high spin: the gyroscopic coupling is strong (mode 1 far above its
+/// rigid value) and the FE model must still agree root for root.
+#[test]
+fn thesis_beam_union_holds_at_high_spin() {
+    let a = analysis(examples::thesis_beam(), 20);
+    for spin in [1000.0, 1e6] {
+        let s = a.spectrum(&[spin]);
+        let want = thesis_union(spin, 20, 1.5e6);
+        for k in 0..20 {
+            let rel = (s.omega_rad_s[k] - want[k]).abs() / want[k];
+            println!("spin {spin} mode {} fe {} ref {} rel {rel:.2e}", k + 1, s.omega_rad_s[k], want[k]);
+            assert!(rel < 1e-3, "spin {spin} mode {}: {} vs {}", k + 1, s.omega_rad_s[k], want[k]);
+        }
+    }
+}
+
+fn with_elements(text: &str, factor: usize) -> String {
+    let mut out = String::new();
+    let mut rest = text;
+    while let Some(i) = rest.find("\"elements\": ") {
+        let start = i + "\"elements\": ".len();
+        out.push_str(&rest[..start]);
+        let end = rest[start..].find(|c: char| !c.is_ascii_digit()).unwrap() + start;
+        let n: usize = rest[start..end].parse().unwrap();
+        out.push_str(&(n * factor).to_string());
+        rest = &rest[end..];
+    }
+    out.push_str(rest);
+    out
+}
+
+/// Convergence of the thesis beam against the closed-form union at spin 10 rad/s: errors
+/// at 25, 50, 100 elements; the observed order log2(e(h)/e(h/2)) is about 4 for the
+/// out-of-plane (pure Hermite bending) family and 2 for the axial (linear elements) family.
+#[test]
+fn thesis_beam_converges_at_the_element_orders() {
+    let t = gyrobeam_pde::Model::thesis();
+    let (b, r) = (t.beam, t.rotor);
+    let base = examples::thesis_beam().replace("\"elements\": 200", "\"elements\": 25");
+    let spin = 10.0;
+    let out_of_plane = reference::tip_mass_beam(b.length_m, b.mass_per_length_kg_m, b.ei_out_of_plane_n_m2, r.mass_kg, r.spin_inertia_kg_m2, 300.0);
+    let axial = reference::tip_mass_rod(b.length_m, b.mass_per_length_kg_m, 1.5e6, r.mass_kg, 300.0);
+    let in_plane: Vec<f64> = gyrobeam_campbell::natural_frequencies(&t, spin, 12).unwrap().iter().map(|f| f.omega_rad_s).collect();
+    let mut errors: Vec<Vec<(char, f64)>> = Vec::new();
+    for factor in [1, 2, 4] {
+        let a = analysis(&with_elements(&base, factor), 20);
+        let s = a.spectrum(&[spin]);
+        // Match every reference root to the nearest FE root.
+        let nearest = |w: f64| s.omega_rad_s.iter().map(|f| (f - w).abs() / w).fold(f64::INFINITY, f64::min);
+        let mut e = Vec::new();
+        for &w in out_of_plane.iter().take(5) {
+            e.push(('b', nearest(w)));
+        }
+        for &w in axial.iter().take(2) {
+            e.push(('a', nearest(w)));
+        }
+        for &w in in_plane.iter().skip(1).take(8) {
+            e.push(('t', nearest(w)));
+        }
+        errors.push(e);
+    }
+    for i in 0..errors[0].len() {
+        let (kind, e1) = errors[0][i];
+        let (e2, e3) = (errors[1][i].1, errors[2][i].1);
+        let p1 = (e1 / e2).log2();
+        let p2 = (e2 / e3).log2();
+        println!("{kind} errors {e1:.3e} {e2:.3e} {e3:.3e} orders {p1:.2} {p2:.2}");
+        assert!(e3 < e2 && e2 < e1, "{kind} #{i} does not converge");
+        match kind {
+            'b' => assert!((3.6..4.4).contains(&p2), "bending order {p2}"),
+            'a' => assert!((1.8..2.2).contains(&p2), "axial order {p2}"),
+            _ => assert!(p2 > 1.8, "in-plane/torsion order {p2}"),
+        }
+    }
+}
+
+fn gyrostat(spin: f64, extra: &str) -> String {
+    serde_json::json!({
+        "nodes": [{"name": "body", "position_m": [1.0, 2.0, 3.0]}],
+        "rigid_bodies": [{"name": "hub", "node": "body", "mass_kg": 100.0,
+            "inertia_kg_m2": [[30.0, 0.0, 0.0], [0.0, 40.0, 0.0], [0.0, 0.0, 55.0]]}],
+        "rotors": [{"name": "wheel", "node": "body", "axis": [1.0, 0.0, 0.0], "mass_kg": 5.0,
+            "spin_inertia_kg_m2": 0.3, "transverse_inertia_kg_m2": 0.2, "spin_rad_s": spin}]
+    })
+    .to_string()
+    .replace("]}]}", &format!("]}}]{extra}}}"))
+}
+
+/// Rigid gyrostat (one node, no beams): nutation $h/\sqrt{I_a I_b}$ with $h = I_S\Omega$
+/// and $I_a$, $I_b$ the system inertias about the two axes normal to the wheel (hub plus
+/// the wheel's transverse inertia). At zero spin the branch is listed once at 0 Hz.
+#[test]
+fn rigid_gyrostat_nutation_is_the_closed_form() {
+    for spin in [1e-9, 1.0, 1e3, 1e6] {
+        let a = analysis(&gyrostat(spin, ""), 1);
+        let s = a.spectrum(&[spin]);
+        assert_eq!(s.omega_rad_s.len(), 1);
+        let want = 0.3 * spin / ((40.0 + 0.2) * (55.0 + 0.2f64)).sqrt();
+        let rel = (s.omega_rad_s[0] - want).abs() / want;
+        assert!(rel < 1e-12, "spin {spin}: {} vs {want} ({rel:e})", s.omega_rad_s[0]);
+    }
+    let s = analysis(&gyrostat(0.0, ""), 1).spectrum(&[0.0]);
+    assert_eq!(s.omega_rad_s, vec![0.0]);
+}
+
+/// At tiny spin the thesis beam's mode 1 is the rigid nutation of the whole beam,
+/// `Model::rigid_nutation_rad_s` (closed-form rigid inertias; elastic corrections are
+/// $O(\omega^2/\omega_1^2) \sim 10^{-26}$), though the state matrix's norm is $10^{3}$.
+#[test]
+fn tiny_spin_nutation_is_resolved_and_no_spurious_roots_appear() {
+    let t = gyrobeam_pde::Model::thesis();
+    let a = analysis(examples::thesis_beam(), 20);
+    let s = a.spectrum(&[1e-9]);
+    let want = t.rigid_nutation_rad_s(1e-9);
+    let rel = (s.omega_rad_s[0] - want).abs() / want;
+    assert!(rel < 1e-9, "{} vs {want}", s.omega_rad_s[0]);
+    // The second listed root is the first elastic one: nothing spurious in between.
+    assert!(s.omega_rad_s[1] > 5.9, "{}", s.omega_rad_s[1]);
+    let zero = a.spectrum(&[0.0]);
+    assert_eq!(zero.zero_listed, 1);
+    assert_eq!(zero.omega_rad_s[0], 0.0);
+    assert!(zero.omega_rad_s[1] > 5.9);
+    // Listed count n + rank(G_RR)/2 at every speed.
+    assert_eq!(s.omega_rad_s.len(), a.frozen.count() + 1);
+    assert_eq!(a.spectrum(&[1e6]).omega_rad_s.len(), a.frozen.count() + 1);
+}

@@ -19,11 +19,16 @@ pub struct FeOptions {
     /// Frozen modes kept in the reduced problem; `None`: three times the modes requested,
     /// at least 60 (or all there are).
     pub keep: Option<usize>,
+    /// Enrich the frozen modes with attachment vectors at the rotor nodes (default true).
+    pub attachments: bool,
 }
 
 impl Default for FeOptions {
     fn default() -> Self {
-        FeOptions { keep: None }
+        FeOptions {
+            keep: None,
+            attachments: true,
+        }
     }
 }
 
@@ -31,6 +36,12 @@ impl FeOptions {
     /// Sets the number of frozen modes kept.
     pub fn keep(mut self, keep: usize) -> Self {
         self.keep = Some(keep);
+        self
+    }
+
+    /// Sets whether attachment vectors enrich the basis.
+    pub fn attachments(mut self, on: bool) -> Self {
+        self.attachments = on;
         self
     }
 }
@@ -66,7 +77,16 @@ impl StructureAnalysis {
                 reason: "must be >= 1".into(),
             });
         }
-        let frozen = FrozenModes::new(&system.mass, &system.stiffness, &rigid, keep)?;
+        let mut attach: Vec<usize> = Vec::new();
+        if options.attachments {
+            for node in model.rotors().iter().map(|r| r.node).chain(model.cmgs().iter().map(|c| c.node)) {
+                attach.extend(system.index[node][3..].iter().flatten());
+            }
+            attach.extend(&system.gimbal_index);
+            attach.sort_unstable();
+            attach.dedup();
+        }
+        let frozen = FrozenModes::with_attachments(&system.mass, &system.stiffness, &rigid, keep, &attach)?;
         let reduced = ReducedSystem::new(&system, &rigid, &frozen);
         Ok(StructureAnalysis {
             model: model.clone(),
@@ -110,11 +130,26 @@ impl StructureAnalysis {
             .collect()
     }
 
-    /// The shaft-tip ellipse of each spinning part in a full shape.
-    pub fn ellipses(&self, full: &DVector<Complex64>) -> Vec<ShaftEllipse> {
+    /// The shaft-tip ellipse of each spinning part in a full shape. An ellipse whose
+    /// minor axis is below $10^{-8}$ of the shape's largest rotation is a line (no whirl),
+    /// as is every ellipse when no part spins (`spinning` false).
+    pub fn ellipses(&self, full: &DVector<Complex64>, spinning: bool) -> Vec<ShaftEllipse> {
+        let scale = self
+            .system
+            .coordinates
+            .iter()
+            .zip(full.iter())
+            .filter(|(c, _)| matches!(c, crate::Coordinate::Node { dof, .. } if dof.index() >= 3))
+            .fold(0.0f64, |a, (_, v)| a.max(v.norm()));
         self.spinner_axes()
             .into_iter()
-            .map(|(node, axis)| ShaftEllipse::new(self.node_rotation(full, node), axis))
+            .map(|(node, axis)| {
+                let mut e = ShaftEllipse::new(self.node_rotation(full, node), axis);
+                if !spinning || e.semi_minor_rad <= 1e-8 * scale {
+                    e.whirl = Whirl::None;
+                }
+                e
+            })
             .collect()
     }
 }

@@ -149,7 +149,6 @@ pub fn campbell(
         .iter()
         .map(|s| s.to_string())
         .collect();
-    let axes = analysis.spinner_axes();
     let main = selection.driven.first().copied().unwrap_or(0);
     let mut freq = Vec::new();
     let mut whirl = Vec::new();
@@ -209,13 +208,9 @@ pub fn campbell(
             fw.push(s.omega_rad_s[k] / (2.0 * std::f64::consts::PI));
             let zero = k < s.zero_listed;
             let full = analysis.full_shape(&s.shapes[k]);
-            for (r, (node, axis)) in axes.iter().enumerate() {
-                let wh = if zero {
-                    Whirl::None
-                } else {
-                    crate::ShaftEllipse::new(analysis.node_rotation(&full, *node), *axis).whirl
-                };
-                rotor_whirl[r].push(wh);
+            let spinning = spins.iter().any(|&w| w != 0.0);
+            for (r, e) in analysis.ellipses(&full, spinning).iter().enumerate() {
+                rotor_whirl[r].push(if zero { Whirl::None } else { e.whirl });
             }
             main_whirl.push(rotor_whirl.get(main).map_or(Whirl::None, |v| v[k]));
         }

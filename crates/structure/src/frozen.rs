@@ -62,7 +62,7 @@ fn dense(
     k: &CsrMatrix,
     rigid: &RigidModes,
     keep: usize,
-) -> Result<FrozenModes, StructureError> {
+) -> Result<DMatrix<f64>, StructureError> {
     let n = m.dim();
     let md = DMatrix::from_fn(n, n, |r, c| m.get(r, c));
     let kd = DMatrix::from_fn(n, n, |r, c| k.get(r, c));
@@ -88,7 +88,7 @@ fn dense(
         .transpose()
         .solve_upper_triangular(&(q * z))
         .expect("nonsingular");
-    finish(m, k, rigid, phi)
+    Ok(phi)
 }
 
 /// Rayleigh quotients, ordering and a final M-orthonormalisation of accepted vectors.
@@ -96,7 +96,8 @@ fn finish(
     m: &CsrMatrix,
     k: &CsrMatrix,
     rigid: &RigidModes,
-    mut phi: DMatrix<f64>,
+    phi: DMatrix<f64>,
+    extra: &[DVector<f64>],
 ) -> Result<FrozenModes, StructureError> {
     let n = m.dim();
     let kr = rigid.count();
@@ -104,7 +105,29 @@ fn finish(
     all.columns_mut(0, kr).copy_from(&rigid.vectors);
     all.columns_mut(kr, phi.ncols()).copy_from(&phi);
     m_orthonormalise(m, &mut all);
-    phi = all.columns(kr, phi.ncols()).into_owned();
+    // Attachment vectors: kept if they add a direction (M-norm after orthogonalisation
+    // above 1e-8 of before), M-orthonormalised against everything before them.
+    let mut cols: Vec<DVector<f64>> = (0..all.ncols()).map(|j| all.column(j).clone_owned()).collect();
+    let mdot = |a: &DVector<f64>, b: &DVector<f64>| {
+        let mut mb = vec![0.0; n];
+        m.mul_vec(b.as_slice(), &mut mb);
+        a.iter().zip(&mb).map(|(x, y)| x * y).sum::<f64>()
+    };
+    for x in extra {
+        let before = mdot(x, x).sqrt();
+        let mut v = x.clone();
+        for _ in 0..2 {
+            for c in &cols {
+                let p = mdot(c, &v);
+                v.axpy(-p, c, 1.0);
+            }
+        }
+        let after = mdot(&v, &v).sqrt();
+        if after > 1e-8 * before {
+            cols.push(v / after);
+        }
+    }
+    let phi = DMatrix::from_fn(n, cols.len() - kr, |r, c| cols[kr + c][r]);
     // Rayleigh-Ritz on the final basis (exact energies, ascending).
     let nk = phi.ncols();
     let mut kphi = DMatrix::zeros(n, nk);
@@ -133,30 +156,38 @@ fn finish(
     })
 }
 
-fn lanczos(
-    m: &CsrMatrix,
-    k: &CsrMatrix,
-    rigid: &RigidModes,
-    keep: usize,
-) -> Result<FrozenModes, StructureError> {
+/// The banded Cholesky factor of $K + \mu M$ with $\mu = 10^{-8}\max_i K_{ii}/M_{ii}$
+/// (raised tenfold until positive definite).
+fn shifted_factor(m: &CsrMatrix, k: &CsrMatrix) -> Result<(BandCholesky, f64), StructureError> {
     let n = m.dim();
     let ratio = (0..n)
         .map(|i| k.get(i, i) / m.get(i, i))
         .filter(|x| x.is_finite())
         .fold(0.0f64, f64::max);
     let mut mu = (1e-8 * ratio).max(f64::MIN_POSITIVE);
-    let factor = loop {
+    loop {
         if let Some(f) = BandCholesky::factor(&k.combine(1.0, m, mu)) {
-            break f;
+            return Ok((f, mu));
         }
         mu *= 10.0;
-        if mu > ratio {
+        if mu > ratio.max(1.0) * 1e3 {
             return Err(StructureError::Numerical {
                 what: "K + mu M".into(),
                 reason: "not positive definite".into(),
             });
         }
-    };
+    }
+}
+
+fn lanczos(
+    m: &CsrMatrix,
+    k: &CsrMatrix,
+    rigid: &RigidModes,
+    keep: usize,
+    factor: &BandCholesky,
+    mu: f64,
+) -> Result<DMatrix<f64>, StructureError> {
+    let n = m.dim();
     let r = &rigid.vectors;
     let mr: Vec<DVector<f64>> = (0..r.ncols())
         .map(|j| {
@@ -258,7 +289,7 @@ fn lanczos(
             }
         }
         if ok || steps >= avail {
-            return finish(m, k, rigid, phi);
+            return Ok(phi);
         }
         steps = (steps + steps / 2).min(avail);
     }
@@ -272,13 +303,46 @@ impl FrozenModes {
         rigid: &RigidModes,
         keep: usize,
     ) -> Result<Self, StructureError> {
+        Self::with_attachments(m, k, rigid, keep, &[])
+    }
+
+    /// [`FrozenModes::new`] with the basis enriched by attachment vectors
+    /// $(K + \mu M)^{-1} e_i$ for the coordinates `attach` (the rotor node rotations and
+    /// gimbal angles, where the gyroscopic forces act), followed by Rayleigh-Ritz on the
+    /// whole basis: the low eigenpairs are unchanged, the high-spin response (where the
+    /// rotors stiffen their nodes) converges with far fewer modes. The extra Ritz pairs
+    /// are kept with the modes.
+    pub fn with_attachments(
+        m: &CsrMatrix,
+        k: &CsrMatrix,
+        rigid: &RigidModes,
+        keep: usize,
+        attach: &[usize],
+    ) -> Result<Self, StructureError> {
         let avail = m.dim() - rigid.count();
         let keep = keep.min(avail);
-        if m.dim() <= DENSE_LIMIT {
-            dense(m, k, rigid, keep)
-        } else {
-            lanczos(m, k, rigid, keep)
+        if keep == 0 {
+            return Ok(FrozenModes {
+                eigenvalues: Vec::new(),
+                vectors: DMatrix::zeros(m.dim(), 0),
+            });
         }
+        let (factor, mu) = shifted_factor(m, k)?;
+        let phi = if m.dim() <= DENSE_LIMIT {
+            dense(m, k, rigid, keep)?
+        } else {
+            lanczos(m, k, rigid, keep, &factor, mu)?
+        };
+        let extra: Vec<DVector<f64>> = attach
+            .iter()
+            .map(|&i| {
+                let mut x = DVector::zeros(m.dim());
+                x[i] = 1.0;
+                factor.solve_in_place(x.as_mut_slice());
+                x
+            })
+            .collect();
+        finish(m, k, rigid, phi, &extra)
     }
 
     /// Number of modes.

@@ -152,7 +152,7 @@ pub fn modes(
                 rotation_rad: analysis.node_rotation(&x, i),
             })
             .collect();
-        let ellipses_v = analysis.ellipses(&x);
+        let ellipses_v = analysis.ellipses(&x, spins.iter().any(|&w| w != 0.0));
         let mut whirl_by_rotor = BTreeMap::new();
         let mut ellipses = BTreeMap::new();
         for (i, e) in ellipses_v.iter().enumerate() {

@@ -191,8 +191,15 @@ impl ReducedSystem {
         let ad = q.transpose() * &a * &q;
         let h = ad.map(|x| Complex64::new(0.0, -x));
         let h = (&h + h.adjoint()) * Complex64::new(0.5, 0.0);
-        let eig = h.symmetric_eigen();
         let nd = ad.nrows();
+        let eig = if nd > 0 {
+            h.symmetric_eigen()
+        } else {
+            nalgebra::SymmetricEigen {
+                eigenvectors: DMatrix::zeros(0, 0),
+                eigenvalues: DVector::zeros(0),
+            }
+        };
         let mut idx: Vec<usize> = (0..nd).collect();
         idx.sort_by(|&x, &y| eig.eigenvalues[x].total_cmp(&eig.eigenvalues[y]));
         let upper = &idx[nd - nd / 2..];
