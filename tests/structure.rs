@@ -267,8 +267,19 @@ fn thesis_beam_union_holds_at_high_spin() {
         let want = thesis_union(spin, 20, 1.5e6);
         for k in 0..20 {
             let rel = (s.omega_rad_s[k] - want[k]).abs() / want[k];
-            println!("spin {spin} mode {} fe {} ref {} rel {rel:.2e}", k + 1, s.omega_rad_s[k], want[k]);
-            assert!(rel < 1e-3, "spin {spin} mode {}: {} vs {}", k + 1, s.omega_rad_s[k], want[k]);
+            println!(
+                "spin {spin} mode {} fe {} ref {} rel {rel:.2e}",
+                k + 1,
+                s.omega_rad_s[k],
+                want[k]
+            );
+            assert!(
+                rel < 1e-3,
+                "spin {spin} mode {}: {} vs {}",
+                k + 1,
+                s.omega_rad_s[k],
+                want[k]
+            );
         }
     }
 }
@@ -297,15 +308,32 @@ fn thesis_beam_converges_at_the_element_orders() {
     let (b, r) = (t.beam, t.rotor);
     let base = examples::thesis_beam().replace("\"elements\": 200", "\"elements\": 25");
     let spin = 10.0;
-    let out_of_plane = reference::tip_mass_beam(b.length_m, b.mass_per_length_kg_m, b.ei_out_of_plane_n_m2, r.mass_kg, r.spin_inertia_kg_m2, 300.0);
-    let axial = reference::tip_mass_rod(b.length_m, b.mass_per_length_kg_m, 1.5e6, r.mass_kg, 300.0);
-    let in_plane: Vec<f64> = gyrobeam_campbell::natural_frequencies(&t, spin, 12).unwrap().iter().map(|f| f.omega_rad_s).collect();
+    let out_of_plane = reference::tip_mass_beam(
+        b.length_m,
+        b.mass_per_length_kg_m,
+        b.ei_out_of_plane_n_m2,
+        r.mass_kg,
+        r.spin_inertia_kg_m2,
+        300.0,
+    );
+    let axial =
+        reference::tip_mass_rod(b.length_m, b.mass_per_length_kg_m, 1.5e6, r.mass_kg, 300.0);
+    let in_plane: Vec<f64> = gyrobeam_campbell::natural_frequencies(&t, spin, 12)
+        .unwrap()
+        .iter()
+        .map(|f| f.omega_rad_s)
+        .collect();
     let mut errors: Vec<Vec<(char, f64)>> = Vec::new();
     for factor in [1, 2, 4] {
         let a = analysis(&with_elements(&base, factor), 20);
         let s = a.spectrum(&[spin]);
         // Match every reference root to the nearest FE root.
-        let nearest = |w: f64| s.omega_rad_s.iter().map(|f| (f - w).abs() / w).fold(f64::INFINITY, f64::min);
+        let nearest = |w: f64| {
+            s.omega_rad_s
+                .iter()
+                .map(|f| (f - w).abs() / w)
+                .fold(f64::INFINITY, f64::min)
+        };
         let mut e = Vec::new();
         for &w in out_of_plane.iter().take(5) {
             e.push(('b', nearest(w)));
@@ -356,7 +384,11 @@ fn rigid_gyrostat_nutation_is_the_closed_form() {
         assert_eq!(s.omega_rad_s.len(), 1);
         let want = 0.3 * spin / ((40.0 + 0.2) * (55.0 + 0.2f64)).sqrt();
         let rel = (s.omega_rad_s[0] - want).abs() / want;
-        assert!(rel < 1e-12, "spin {spin}: {} vs {want} ({rel:e})", s.omega_rad_s[0]);
+        assert!(
+            rel < 1e-12,
+            "spin {spin}: {} vs {want} ({rel:e})",
+            s.omega_rad_s[0]
+        );
     }
     let s = analysis(&gyrostat(0.0, ""), 1).spectrum(&[0.0]);
     assert_eq!(s.omega_rad_s, vec![0.0]);
@@ -382,4 +414,139 @@ fn tiny_spin_nutation_is_resolved_and_no_spurious_roots_appear() {
     // Listed count n + rank(G_RR)/2 at every speed.
     assert_eq!(s.omega_rad_s.len(), a.frozen.count() + 1);
     assert_eq!(a.spectrum(&[1e6]).omega_rad_s.len(), a.frozen.count() + 1);
+}
+
+/// The thesis beam with a tip cage (1 kg, inertia `cage`) carrying either a CMG (gimbal y,
+/// spin x, servo `kg`) or a plain rotor.
+fn tip_cmg_or_rotor(cmg: Option<f64>, cage: [f64; 3]) -> String {
+    let mut v: serde_json::Value = serde_json::from_str(
+        &examples::thesis_beam().replace("\"elements\": 200", "\"elements\": 20"),
+    )
+    .unwrap();
+    v["rigid_bodies"] = serde_json::json!([{"name": "cage", "node": "tip", "mass_kg": 1.0,
+        "inertia_kg_m2": [[cage[0], 0.0, 0.0], [0.0, cage[1], 0.0], [0.0, 0.0, cage[2]]]}]);
+    if let Some(kg) = cmg {
+        v.as_object_mut().unwrap().remove("rotors");
+        v["cmgs"] = serde_json::json!([{"name": "cmg", "node": "tip", "gimbal_axis": [0.0, 1.0, 0.0],
+            "spin_axis": [1.0, 0.0, 0.0], "mass_kg": 5.236, "spin_inertia_kg_m2": 0.2909,
+            "transverse_inertia_kg_m2": 0.5818, "gimbal_inertia_kg_m2": 0.03,
+            "gimbal_stiffness_n_m_rad": kg, "spin_rad_s": 0.0}]);
+    }
+    v.to_string()
+}
+
+/// Locked-gimbal limit: a CMG with servo stiffness $k_g \to \infty$ is its rotor plus the
+/// gimbal frame's rigid inertia $J_g g g^T$ (module docs of the assembly). The difference
+/// falls as $1/k_g$ (the gimbal mode at $\sqrt{k_g/(I_T + J_g)}$ leaves the band).
+#[test]
+fn locked_gimbal_is_a_rotor_plus_the_frame_inertia() {
+    // Every frozen mode kept (dense path): the comparison is FE model against FE model,
+    // free of truncation.
+    let all = |text: &str| {
+        let m = StructureModel::from_json_str(text).unwrap();
+        StructureAnalysis::new(&m, 12, &FeOptions::default().keep(100_000)).unwrap()
+    };
+    let rotor = all(&tip_cmg_or_rotor(None, [0.05, 0.05 + 0.03, 0.05]));
+    let mut worst = Vec::new();
+    for kg in [1e6, 1e7, 1e8] {
+        let cmg = all(&tip_cmg_or_rotor(Some(kg), [0.05, 0.05, 0.05]));
+        for spin in [10.0, 1000.0] {
+            let a = rotor.spectrum(&[spin]);
+            let b = cmg.spectrum(&[spin]);
+            let d = (0..12)
+                .map(|k| ((a.omega_rad_s[k] - b.omega_rad_s[k]) / a.omega_rad_s[k]).abs())
+                .fold(0.0, f64::max);
+            println!("k_g {kg:e} spin {spin}: max relative difference {d:.3e}");
+            worst.push(d);
+        }
+    }
+    // Each decade of k_g divides the difference by ten (first order in 1/k_g); far
+    // stiffer servos only add rounding (eps k_g / J in the eigenvalues).
+    for (d, e) in [
+        (worst[0], worst[2]),
+        (worst[2], worst[4]),
+        (worst[1], worst[3]),
+        (worst[3], worst[5]),
+    ] {
+        assert!(
+            (8.0..12.5).contains(&(d / e)),
+            "difference should fall as 1/k_g: {worst:?}"
+        );
+    }
+}
+
+/// Free gimbal ($k_g = 0$) on a rigid body of principal inertias (A, B, C), spin axis
+/// $s_0 = x$, gimbal $g = z$ ($c = g\times s_0 = y$). From the mass and gyroscopic blocks
+/// of the assembly docs: $C\,\omega_z' = 0$, and with $\nu = \omega_z + \delta'$,
+/// $(B + I_T)\omega_y' = -h\nu$, $(I_T + J_g)\nu' = h\omega_y$, so the one nonzero frequency is
+/// $h/\sqrt{(B + I_T)(I_T + J_g)}$; the gimbal angle is a rigid coordinate (at zero spin
+/// $\lfloor 4/2\rfloor = 2$ entries at 0 Hz).
+#[test]
+fn free_gimbal_rigid_body_matches_its_closed_form() {
+    let text = |spin: f64| {
+        serde_json::json!({
+            "nodes": [{"name": "body", "position_m": [0.0, 0.0, 0.0]}],
+            "rigid_bodies": [{"name": "hub", "node": "body", "mass_kg": 100.0,
+                "inertia_kg_m2": [[30.0, 0.0, 0.0], [0.0, 40.0, 0.0], [0.0, 0.0, 55.0]]}],
+            "cmgs": [{"name": "cmg", "node": "body", "gimbal_axis": [0.0, 0.0, 1.0], "spin_axis": [1.0, 0.0, 0.0],
+                "mass_kg": 5.0, "spin_inertia_kg_m2": 0.3, "transverse_inertia_kg_m2": 0.2,
+                "gimbal_inertia_kg_m2": 0.05, "gimbal_stiffness_n_m_rad": 0.0, "spin_rad_s": spin}]
+        })
+        .to_string()
+    };
+    for spin in [1e-6, 10.0, 3000.0] {
+        let a = analysis(&text(spin), 1);
+        assert_eq!(a.rigid.count(), 7);
+        let s = a.spectrum(&[spin]);
+        assert_eq!(s.omega_rad_s.len(), 1);
+        let want = 0.3 * spin / ((40.0 + 0.2) * (0.2 + 0.05f64)).sqrt();
+        let rel = (s.omega_rad_s[0] - want).abs() / want;
+        assert!(rel < 1e-12, "spin {spin}: {} vs {want}", s.omega_rad_s[0]);
+    }
+    let s = analysis(&text(0.0), 1).spectrum(&[0.0]);
+    assert_eq!(s.omega_rad_s, vec![0.0, 0.0]);
+}
+
+/// Every example converges under mesh refinement (elements x1, x2, x4): the first ten
+/// frequencies at the file spins approach a limit at an observed order of at least 2 (the
+/// linear axial/torsion elements; Hermite bending converges at 4), and the inertia count
+/// below a fixed frequency between coarse modes never falls with refinement (modes only
+/// arrive from above).
+#[test]
+fn every_example_converges_under_refinement() {
+    for name in ["l-frame", "tripod", "cantilever-rotor"] {
+        let base = examples::example(name).unwrap();
+        let m = StructureModel::from_json_str(base).unwrap();
+        let spins = m.file_spins_rad_s();
+        let mut f = Vec::new();
+        let mut counts = Vec::new();
+        let mut probe = 0.0;
+        for factor in [1, 2, 4] {
+            let a = analysis(&with_elements(base, factor), 10);
+            let s = a.spectrum(&spins);
+            if factor == 1 {
+                probe = 0.5 * (s.omega_rad_s[8] + s.omega_rad_s[9]);
+            }
+            counts.push(a.reduced.count_below(&spins, probe));
+            f.push(s.omega_rad_s[..10].to_vec());
+        }
+        for k in 0..10 {
+            let (d1, d2) = ((f[0][k] - f[1][k]).abs(), (f[1][k] - f[2][k]).abs());
+            let order = (d1 / d2).log2();
+            println!(
+                "{name} mode {}: {:.9} {:.9} {:.9} rad/s, order {order:.2}",
+                k + 1,
+                f[0][k],
+                f[1][k],
+                f[2][k]
+            );
+            if d1 > 1e-10 * f[0][k] {
+                assert!(order > 1.8, "{name} mode {}: order {order}", k + 1);
+            }
+        }
+        assert!(
+            counts[1] >= counts[0] && counts[2] >= counts[1],
+            "{name}: counts {counts:?}"
+        );
+    }
 }

@@ -79,14 +79,20 @@ impl StructureAnalysis {
         }
         let mut attach: Vec<usize> = Vec::new();
         if options.attachments {
-            for node in model.rotors().iter().map(|r| r.node).chain(model.cmgs().iter().map(|c| c.node)) {
+            for node in model
+                .rotors()
+                .iter()
+                .map(|r| r.node)
+                .chain(model.cmgs().iter().map(|c| c.node))
+            {
                 attach.extend(system.index[node][3..].iter().flatten());
             }
             attach.extend(&system.gimbal_index);
             attach.sort_unstable();
             attach.dedup();
         }
-        let frozen = FrozenModes::with_attachments(&system.mass, &system.stiffness, &rigid, keep, &attach)?;
+        let frozen =
+            FrozenModes::with_attachments(&system.mass, &system.stiffness, &rigid, keep, &attach)?;
         let reduced = ReducedSystem::new(&system, &rigid, &frozen);
         Ok(StructureAnalysis {
             model: model.clone(),

@@ -107,7 +107,9 @@ fn finish(
     m_orthonormalise(m, &mut all);
     // Attachment vectors: kept if they add a direction (M-norm after orthogonalisation
     // above 1e-8 of before), M-orthonormalised against everything before them.
-    let mut cols: Vec<DVector<f64>> = (0..all.ncols()).map(|j| all.column(j).clone_owned()).collect();
+    let mut cols: Vec<DVector<f64>> = (0..all.ncols())
+        .map(|j| all.column(j).clone_owned())
+        .collect();
     let mdot = |a: &DVector<f64>, b: &DVector<f64>| {
         let mut mb = vec![0.0; n];
         m.mul_vec(b.as_slice(), &mut mb);
