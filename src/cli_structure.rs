@@ -54,15 +54,20 @@ pub(crate) fn structure_config(
     }
     let model = st::StructureModel::from_json_str(&text)
         .map_err(|e| Failure(format!("--config {path}: {e}")))?;
+    Ok(Some(model))
+}
+
+/// Says on stderr which kind of file was read (after success, so that a failure stays a
+/// single line).
+pub(crate) fn say_read(model: &st::StructureModel) {
     eprintln!(
-        "gyrobeam: --config {path}: structure model ({} nodes, {} beams, {} rigid bodies, {} rotors, {} CMGs)",
+        "gyrobeam: read a structure model ({} nodes, {} beams, {} rigid bodies, {} rotors, {} CMGs)",
         model.nodes().len(),
         model.beams().len(),
         model.rigid_bodies().len(),
         model.rotors().len(),
         model.cmgs().len()
     );
-    Ok(Some(model))
 }
 
 impl StructureFlags {
@@ -113,6 +118,7 @@ pub(crate) fn campbell(
 ) -> Result<String, Failure> {
     let (a, sel) = flags.analysis(model, modes)?;
     let r = st::campbell(&a, &sel, spins, modes)?;
+    say_read(model);
     let mut s = String::new();
     match format {
         Format::Json => {
@@ -189,6 +195,7 @@ pub(crate) fn modes(
 ) -> Result<String, Failure> {
     let (a, sel) = flags.analysis(model, modes)?;
     let r = st::modes(&a, &sel, spin, modes)?;
+    say_read(model);
     let mut s = String::new();
     let c = |z: &st::Complex64| format!("{:e},{:e}", z.re, z.im);
     match format {

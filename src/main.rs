@@ -345,6 +345,7 @@ fn run(cli: Cli) -> Result<(), Failure> {
                 return emit(&None, &cli_structure::example(&name)?);
             }
             if let Some(m) = cli_structure::structure_config(&config)? {
+                cli_structure::say_read(&m);
                 return emit(&None, &(m.to_json_pretty() + "\n"));
             }
             let model = if default || config.is_none() {
