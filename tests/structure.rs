@@ -1,4 +1,6 @@
 //! General structures (gyrobeam-structure): model validation, assembly, spectra.
+// Reference tables and FE results are compared index by index.
+#![allow(clippy::needless_range_loop)]
 
 use gyrobeam_structure::{examples, StructureModel};
 

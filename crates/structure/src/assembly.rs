@@ -8,7 +8,7 @@
 //!
 //! **Rotor** (axis $a$, spin $\Omega$ relative to its node, held by its motor): node mass
 //! $m$ on the translations, $I_T(1 - aa^T) + I_S aa^T$ on the rotations, and
-//! $G_r = -I_S [a]_\times$ on the node rotations (the schema's sign: $G q'$ appears on the
+//! $G_r = -I_S \[a\]_\times$ on the node rotations (the schema's sign: $G q'$ appears on the
 //! left).
 //!
 //! **CMG** (gimbal axis $g$, spin axis $s = s_0 + \delta c$, $c = g \times s_0$). With the
@@ -19,8 +19,8 @@
 //! $J_r = I_T(1 - s s^T) + I_S s s^T$. To second order in $(\theta, \delta)$:
 //! * $\tfrac12\omega_g^T J_r\omega_g$ with $J_r$ at $s_0$ (the $\delta$ dependence of
 //!   $J_r$ is third order) and $g^T J_r g = I_T$, $J_r g = I_T g$ (as $g \perp s_0$);
-//! * $I_S\Omega\, s_0\cdot\omega_b = I_S\Omega(s_0\cdot\theta' - \tfrac12 \theta'^T[s_0]_\times\theta)$:
-//!   a total derivative plus the rotor's gyroscopic term $-I_S\Omega[s_0]_\times$ on $\theta$;
+//! * $I_S\Omega\, s_0\cdot\omega_b = I_S\Omega(s_0\cdot\theta' - \tfrac12 \theta'^T\[s_0\]_\times\theta)$:
+//!   a total derivative plus the rotor's gyroscopic term $-I_S\Omega\[s_0\]_\times$ on $\theta$;
 //! * $I_S\Omega\,\delta\, c\cdot\omega_g = I_S\Omega\,\delta\, c\cdot\theta'$ (since $c\cdot g = 0$):
 //!   Lagrange's equations give $G_{\theta\delta} = I_S\Omega c$, $G_{\delta\theta} = -I_S\Omega c^T$;
 //! * $s_0\cdot g = 0$ removes the $\delta'$ term of $I_S\Omega\, s_0\cdot\omega_g$.
@@ -47,7 +47,7 @@ pub(crate) fn skew(v: [f64; 3]) -> Matrix3<f64> {
 /// their gimbal frames), on the node's (ux, uy, uz, rx, ry, rz), global axes.
 ///
 /// A rigid body of mass $m$ and inertia $J$ with centre of mass at offset $d$ contributes
-/// $\begin{pmatrix} m 1 & -m[d]_\times \\ m[d]_\times & J + m[d]_\times^T[d]_\times\end{pmatrix}$;
+/// $\begin{pmatrix} m 1 & -m\[d\]_\times \\ m\[d\]_\times & J + m\[d\]_\times^T\[d\]_\times\end{pmatrix}$;
 /// a rotor $m 1$ and $I_T(1 - aa^T) + I_S aa^T$; a CMG in addition $J_g g g^T$.
 pub fn node_lumped_mass(model: &StructureModel, node: usize) -> Matrix6<f64> {
     let mut m = Matrix6::zeros();

@@ -146,7 +146,7 @@ fn finish(
     let rot = DMatrix::from_fn(nk, nk, |r, c| eig.eigenvectors[(r, idx[c])]);
     let vectors = phi * rot;
     let eigenvalues: Vec<f64> = idx.iter().map(|&i| eig.eigenvalues[i]).collect();
-    if let Some(bad) = eigenvalues.iter().find(|&&l| !(l > 0.0)) {
+    if let Some(bad) = eigenvalues.iter().find(|&&l| l.is_nan() || l <= 0.0) {
         return Err(StructureError::Numerical {
             what: "frozen modes".into(),
             reason: format!("an elastic eigenvalue {bad:e} is not positive (a mechanism: the structure is not connected stiffly)"),
@@ -231,7 +231,7 @@ fn lanczos(
             m.mul_vec(v.as_slice(), &mut mv);
             let mv = DVector::from_vec(mv);
             let nrm = mv.dot(&v).sqrt();
-            if !(nrm > 0.0) {
+            if nrm.is_nan() || nrm <= 0.0 {
                 break;
             }
             let qj = &v / nrm;
@@ -285,7 +285,7 @@ fn lanczos(
             if std::env::var_os("GYROBEAM_LANCZOS_DEBUG").is_some() {
                 eprintln!("lanczos steps {steps} mode {j} lambda {lam:e} residual {res:e}");
             }
-            if !(res < tol) {
+            if res.is_nan() || res >= tol {
                 ok = false;
                 break;
             }

@@ -11,6 +11,8 @@
 //! exactly -> Campbell diagrams and complex modes.
 #![warn(missing_docs)]
 #![deny(clippy::float_cmp)]
+// Dense and banded matrix kernels index several arrays with one loop variable.
+#![allow(clippy::needless_range_loop)]
 
 mod analysis;
 mod assembly;

@@ -326,7 +326,7 @@ impl StructureModel {
             let (a, c) = (nodes[from].position_m, nodes[to].position_m);
             let d = [c[0] - a[0], c[1] - a[1], c[2] - a[2]];
             let length_m = norm(d);
-            if !(length_m > 1e-12 * extent.max(f64::MIN_POSITIVE)) {
+            if length_m.is_nan() || length_m <= 1e-12 * extent.max(f64::MIN_POSITIVE) {
                 return Err(StructureError::invalid(
                     format!("{p}.to"),
                     format!(

@@ -127,7 +127,7 @@ impl BandCholesky {
                     s -= band[i * stride + (k + w - i)] * band[j * stride + (k + w - j)];
                 }
                 if j == i {
-                    if !(s > 0.0) || !s.is_finite() {
+                    if s.is_nan() || s <= 0.0 || !s.is_finite() {
                         return None;
                     }
                     band[i * stride + w] = s.sqrt();

@@ -19,7 +19,7 @@
 //!
 //! Whether $G_{RR}$ vanishes is decided geometrically: its null space is taken from the
 //! small matrix $G_{RR}$ itself with the tolerance $10^{-10}\sum_r|\Omega_r|\,\|G_{RR,r}\|$
-//! (for the three rotations $G_{RR} = -[h]_\times$ in the M-orthonormal basis, with
+//! (for the three rotations $G_{RR} = -\[h\]_\times$ in the M-orthonormal basis, with
 //! $h = \sum I_S\Omega a$: zero total rigid-body angular momentum means cancelling
 //! wheels). Translations give zero rows ($G t = 0$) and drop out. At $G_{RR} = 0$ the
 //! listing rule adds $\lfloor k_{rot}/2\rfloor$ modes at 0 Hz (the zero-momentum limit of
@@ -352,7 +352,7 @@ fn hermitian_positive_definite(a: &DMatrix<Complex64>) -> bool {
         for k in 0..j {
             d -= l[(j, k)].norm_sqr();
         }
-        if !(d > 0.0) {
+        if d.is_nan() || d <= 0.0 {
             return false;
         }
         let d = d.sqrt();
