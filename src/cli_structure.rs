@@ -266,3 +266,30 @@ pub(crate) fn modes(
     }
     Ok(s)
 }
+
+/// `gyrobeam matrices`: write the assembled matrices of a structure model.
+#[derive(clap::Args, Debug)]
+pub(crate) struct MatricesArgs {
+    /// Structure model file.
+    #[arg(long)]
+    config: String,
+    /// Output directory (created if absent).
+    #[arg(long)]
+    out: String,
+}
+
+/// Writes M.mtx, K.mtx, G_<part>.mtx, dofs.csv into `--out`.
+pub(crate) fn matrices(args: MatricesArgs) -> Result<(), Failure> {
+    let config = Some(args.config.clone());
+    let model = structure_config(&config)?
+        .ok_or_else(|| Failure(format!("--config {}: not a structure model (a beam model has no matrices to export; see `gyrobeam model --example`)", args.config)))?;
+    let sys = st::AssembledSystem::new(&model);
+    std::fs::create_dir_all(&args.out).map_err(|e| Failure(format!("--out {}: {e}", args.out)))?;
+    for (name, text) in st::export_files(&model, &sys) {
+        let p = std::path::Path::new(&args.out).join(&name);
+        std::fs::write(&p, text).map_err(|e| Failure(format!("--out {}: {e}", p.display())))?;
+    }
+    say_read(&model);
+    eprintln!("gyrobeam: wrote {} coordinates to {}", sys.dim(), args.out);
+    Ok(())
+}

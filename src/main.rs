@@ -106,6 +106,8 @@ enum Command {
     Outofplane(cli_outofplane::OutofplaneArgs),
     /// Hub + flexible appendage in hybrid coordinates with assumed modes (appendix D).
     Hybrid(cli_hybrid::HybridArgs),
+    /// Write a structure's assembled M, K, G per rotor (Matrix Market) and dofs.csv.
+    Matrices(cli_structure::MatricesArgs),
 }
 
 fn parse_spin(s: &str) -> Result<SpinSpec, String> {
@@ -358,6 +360,7 @@ fn run(cli: Cli) -> Result<(), Failure> {
         Command::Frames(args) => cli_frames::run(args),
         Command::Outofplane(args) => cli_outofplane::run(args),
         Command::Hybrid(args) => cli_hybrid::run(args),
+        Command::Matrices(args) => cli_structure::matrices(args),
     }
 }
 

@@ -683,3 +683,58 @@ mod cli {
             .contains("beams[0].section_y: parallel to the beam axis"));
     }
 }
+
+/// `gyrobeam matrices`: the Matrix Market files hold the assembled matrices entry for
+/// entry (symmetric lower triangle for M and K, general for G per unit speed), and
+/// dofs.csv has one row per matrix row.
+#[test]
+fn matrices_export_round_trips_entry_for_entry() {
+    use gyrobeam_structure::AssembledSystem;
+    let m = StructureModel::from_json_str(examples::l_frame()).unwrap();
+    let sys = AssembledSystem::new(&m);
+    let files: std::collections::HashMap<String, String> =
+        gyrobeam_structure::export_files(&m, &sys)
+            .into_iter()
+            .collect();
+    let read = |text: &str| {
+        let mut lines = text.lines();
+        let header = lines.next().unwrap().to_string();
+        let size: Vec<usize> = lines
+            .next()
+            .unwrap()
+            .split_whitespace()
+            .map(|x| x.parse().unwrap())
+            .collect();
+        let mut e = Vec::new();
+        for l in lines {
+            let f: Vec<&str> = l.split_whitespace().collect();
+            e.push((
+                f[0].parse::<usize>().unwrap() - 1,
+                f[1].parse::<usize>().unwrap() - 1,
+                f[2].parse::<f64>().unwrap(),
+            ));
+        }
+        assert_eq!(size[2], e.len());
+        (header, size[0], e)
+    };
+    for (name, a, symmetric) in [
+        ("M.mtx", &sys.mass, true),
+        ("K.mtx", &sys.stiffness, true),
+        ("G_wheel_tip.mtx", &sys.gyroscopic[1], false),
+    ] {
+        let (header, n, entries) = read(&files[name]);
+        assert!(header.ends_with(if symmetric { "symmetric" } else { "general" }));
+        assert_eq!(n, sys.dim());
+        let mut seen = 0;
+        for (r, c, v) in entries {
+            // Shortest round-trip formatting: the parsed value is the stored one.
+            assert_eq!(v, a.get(r, c), "{name} ({r}, {c})");
+            seen += if symmetric && r != c { 2 } else { 1 };
+        }
+        let nonzero = a.triplets().filter(|t| t.2 != 0.0).count();
+        assert_eq!(seen, nonzero, "{name}");
+    }
+    let dofs = &files["dofs.csv"];
+    assert_eq!(dofs.lines().count(), sys.dim() + 1);
+    assert!(dofs.starts_with("node,dof,x_m,y_m,z_m\n"));
+}

@@ -1,0 +1,74 @@
+//! Matrix Market export of an assembled structure: `M.mtx`, `K.mtx`, `G_<part>.mtx` (per
+//! unit speed of each rotor / CMG) and `dofs.csv` (`node,dof,x_m,y_m,z_m`, one row per
+//! matrix row). Points inside beam members are named `<member>#<k>` (k = 1.. from the
+//! member's `from` end); a CMG's gimbal angle is the row `<cmg>,gimbal,...` at its node.
+
+use std::fmt::Write as _;
+
+use crate::assembly::{AssembledSystem, Coordinate};
+use crate::model::StructureModel;
+use crate::sparse::CsrMatrix;
+
+/// A matrix in Matrix Market coordinate form: `symmetric` writes the lower triangle of a
+/// symmetric matrix, otherwise every stored entry (`general`).
+pub fn matrix_market(a: &CsrMatrix, symmetric: bool) -> String {
+    let entries: Vec<(usize, usize, f64)> = a
+        .triplets()
+        .filter(|&(r, c, v)| v != 0.0 && (!symmetric || c <= r))
+        .collect();
+    let mut s = format!(
+        "%%MatrixMarket matrix coordinate real {}\n{} {} {}\n",
+        if symmetric { "symmetric" } else { "general" },
+        a.dim(),
+        a.dim(),
+        entries.len()
+    );
+    for (r, c, v) in entries {
+        let _ = writeln!(s, "{} {} {:e}", r + 1, c + 1, v);
+    }
+    s
+}
+
+/// The `dofs.csv` table of the coordinates of `sys`.
+pub fn dof_table(model: &StructureModel, sys: &AssembledSystem) -> String {
+    // Names of the mesh points: model nodes, then `<member>#<k>`.
+    let mut names: Vec<String> = model.nodes().iter().map(|n| n.name.clone()).collect();
+    let mut counter = vec![0usize; model.beams().len()];
+    for p in &sys.points[names.len()..] {
+        let b = p.beam.expect("interior points lie in a member");
+        counter[b] += 1;
+        names.push(format!("{}#{}", model.beams()[b].name, counter[b]));
+    }
+    let mut s = String::from("node,dof,x_m,y_m,z_m\n");
+    for c in &sys.coordinates {
+        let (name, dof, x) = match *c {
+            Coordinate::Node { point, dof } => (
+                names[point].clone(),
+                dof.name(),
+                sys.points[point].position_m,
+            ),
+            Coordinate::Gimbal { cmg } => {
+                let cm = &model.cmgs()[cmg];
+                (cm.name.clone(), "gimbal", model.nodes()[cm.node].position_m)
+            }
+        };
+        let _ = writeln!(s, "{name},{dof},{},{},{}", x[0], x[1], x[2]);
+    }
+    s
+}
+
+/// Every file of the export as `(file name, content)`.
+pub fn export_files(model: &StructureModel, sys: &AssembledSystem) -> Vec<(String, String)> {
+    let mut out = vec![
+        ("M.mtx".to_string(), matrix_market(&sys.mass, true)),
+        ("K.mtx".to_string(), matrix_market(&sys.stiffness, true)),
+    ];
+    for (name, g) in model.spinner_names().iter().zip(&sys.gyroscopic) {
+        out.push((format!("G_{name}.mtx"), matrix_market(g, false)));
+    }
+    if sys.damping.triplets().any(|(_, _, v)| v != 0.0) {
+        out.push(("D.mtx".to_string(), matrix_market(&sys.damping, true)));
+    }
+    out.push(("dofs.csv".to_string(), dof_table(model, sys)));
+    out
+}
