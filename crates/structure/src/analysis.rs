@@ -59,6 +59,8 @@ pub struct StructureAnalysis {
     pub frozen: FrozenModes,
     /// The reduced gyroscopic system.
     pub reduced: ReducedSystem,
+    /// Rows of the reduced basis at the node rotations of each spinning part (3 x (k+n)).
+    pub spinner_rows: Vec<nalgebra::DMatrix<f64>>,
 }
 
 impl StructureAnalysis {
@@ -94,7 +96,20 @@ impl StructureAnalysis {
         let frozen =
             FrozenModes::with_attachments(&system.mass, &system.stiffness, &rigid, keep, &attach)?;
         let reduced = ReducedSystem::new(&system, &rigid, &frozen);
+        let dim = reduced.basis.ncols();
+        let spinner_rows = model
+            .rotors()
+            .iter()
+            .map(|r| r.node)
+            .chain(model.cmgs().iter().map(|c| c.node))
+            .map(|node| {
+                nalgebra::DMatrix::from_fn(3, dim, |r, c| {
+                    system.index[node][3 + r].map_or(0.0, |i| reduced.basis[(i, c)])
+                })
+            })
+            .collect();
         Ok(StructureAnalysis {
+            spinner_rows,
             model: model.clone(),
             system,
             rigid,
@@ -133,6 +148,24 @@ impl StructureAnalysis {
             .iter()
             .map(|r| (r.node, r.axis))
             .chain(self.model.cmgs().iter().map(|c| (c.node, c.spin_axis)))
+            .collect()
+    }
+
+    /// The shaft-tip ellipse of each spinning part for a reduced shape `x` (cheap: only
+    /// the rows at the parts' nodes); see [`StructureAnalysis::ellipses`] for the rules.
+    pub fn ellipses_reduced(&self, x: &DVector<Complex64>, spinning: bool) -> Vec<ShaftEllipse> {
+        let scale = x.iter().fold(0.0f64, |a, v| a.max(v.norm()));
+        self.spinner_axes()
+            .into_iter()
+            .zip(&self.spinner_rows)
+            .map(|((_, axis), rows)| {
+                let th = rows.map(|v| Complex64::new(v, 0.0)) * x;
+                let mut e = ShaftEllipse::new([th[0], th[1], th[2]], axis);
+                if !spinning || e.semi_minor_rad <= 1e-8 * scale {
+                    e.whirl = Whirl::None;
+                }
+                e
+            })
             .collect()
     }
 

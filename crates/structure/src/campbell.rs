@@ -157,20 +157,28 @@ pub fn campbell(
     let mut prev_states: Option<Vec<nalgebra::DVector<Complex64>>> = None;
     let mut next_id = 0;
     let mut events = Vec::new();
-    for &spin in spins_rad_s {
-        let spins = selection.spins(analysis, spin);
-        let s = analysis.spectrum(&spins);
-        if s.omega_rad_s.len() < modes {
-            return Err(StructureError::Request {
-                option: "--modes".into(),
-                reason: format!(
-                    "the reduced model has {} natural frequencies at spin {spin} rad/s; ask for fewer or keep more frozen modes",
-                    s.omega_rad_s.len()
-                ),
-            });
-        }
-        certify(analysis, &spins, &s, modes)?;
-        // Identity: greedy assignment on the shape correlation with the previous speed.
+    // Spectra and their certification in parallel; identity tracking in order after.
+    use rayon::prelude::*;
+    let solved: Vec<Result<(Vec<f64>, SpinSpectrum), StructureError>> = spins_rad_s
+        .par_iter()
+        .map(|&spin| {
+            let spins = selection.spins(analysis, spin);
+            let s = analysis.reduced.spectrum_first(&spins, modes + 1);
+            if s.omega_rad_s.len() < modes {
+                return Err(StructureError::Request {
+                    option: "--modes".into(),
+                    reason: format!(
+                        "the reduced model has {} natural frequencies at spin {spin} rad/s; ask for fewer or keep more frozen modes",
+                        s.omega_rad_s.len()
+                    ),
+                });
+            }
+            certify(analysis, &spins, &s, modes)?;
+            Ok((spins, s))
+        })
+        .collect();
+    for (&spin, item) in spins_rad_s.iter().zip(solved) {
+        let (spins, s) = item?;
         let ids = match &prev_states {
             None => {
                 next_id = modes;
@@ -207,9 +215,12 @@ pub fn campbell(
         for k in 0..modes {
             fw.push(s.omega_rad_s[k] / (2.0 * std::f64::consts::PI));
             let zero = k < s.zero_listed;
-            let full = analysis.full_shape(&s.shapes[k]);
             let spinning = spins.iter().any(|&w| w != 0.0);
-            for (r, e) in analysis.ellipses(&full, spinning).iter().enumerate() {
+            for (r, e) in analysis
+                .ellipses_reduced(&s.shapes[k], spinning)
+                .iter()
+                .enumerate()
+            {
                 rotor_whirl[r].push(if zero { Whirl::None } else { e.whirl });
             }
             main_whirl.push(rotor_whirl.get(main).map_or(Whirl::None, |v| v[k]));

@@ -26,6 +26,7 @@ mod model;
 mod modes;
 mod parse;
 mod rigid;
+mod skew;
 mod sparse;
 mod spec;
 mod spinning;

@@ -99,7 +99,7 @@ pub fn modes(
     let model = &analysis.model;
     let sys = &analysis.system;
     let spins = selection.spins(analysis, spin_rad_s);
-    let s = analysis.spectrum(&spins);
+    let s = analysis.reduced.spectrum_first(&spins, modes);
     if s.omega_rad_s.len() < modes {
         return Err(StructureError::Request {
             option: "--modes".into(),

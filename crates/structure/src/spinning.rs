@@ -42,7 +42,7 @@
 use nalgebra::{DMatrix, DVector};
 use num_complex::Complex64;
 
-use crate::frozen::{householder_complement, FrozenModes};
+use crate::frozen::FrozenModes;
 use crate::rigid::RigidModes;
 use crate::AssembledSystem;
 
@@ -171,6 +171,12 @@ impl ReducedSystem {
     /// All listed natural frequencies and their shapes at these spins (one per spinning
     /// part, in the order of [`crate::StructureModel::spinner_names`]).
     pub fn spectrum(&self, spins_rad_s: &[f64]) -> SpinSpectrum {
+        self.spectrum_first(spins_rad_s, usize::MAX)
+    }
+
+    /// [`ReducedSystem::spectrum`] limited to the lowest `count` positive frequencies (the
+    /// 0 Hz entries of the listing rule come in addition).
+    pub fn spectrum_first(&self, spins_rad_s: &[f64], count: usize) -> SpinSpectrum {
         let (k, n) = (self.rigid, self.elastic());
         let u0 = self.rigid_null_space(spins_rad_s);
         let m0 = u0.ncols();
@@ -187,23 +193,8 @@ impl ReducedSystem {
                 z[(k + i, c)] = -ger_u[(i, c)] / s;
             }
         }
-        let q = householder_complement(&z);
-        let ad = q.transpose() * &a * &q;
-        let h = ad.map(|x| Complex64::new(0.0, -x));
-        let h = (&h + h.adjoint()) * Complex64::new(0.5, 0.0);
-        let nd = ad.nrows();
-        let eig = if nd > 0 {
-            h.symmetric_eigen()
-        } else {
-            nalgebra::SymmetricEigen {
-                eigenvectors: DMatrix::zeros(0, 0),
-                eigenvalues: DVector::zeros(0),
-            }
-        };
-        let mut idx: Vec<usize> = (0..nd).collect();
-        idx.sort_by(|&x, &y| eig.eigenvalues[x].total_cmp(&eig.eigenvalues[y]));
-        let upper = &idx[nd - nd / 2..];
-        let qc = q.map(|x| Complex64::new(x, 0.0));
+        let (refl, ad) = crate::skew::deflate(&a, &z);
+        let (values, vectors) = crate::skew::lowest_positive(&ad, count);
         let norm_a = a.norm();
         let mut omega = Vec::new();
         let mut shapes = Vec::new();
@@ -227,9 +218,10 @@ impl ReducedSystem {
                 .copy_from(&col.map(|v| Complex64::new(v, 0.0)));
             states.push(s);
         }
-        for &i in upper {
-            let mut w = eig.eigenvalues[i];
-            let s = &qc * eig.eigenvectors.column(i);
+        for (mut w, sd) in values.into_iter().zip(vectors) {
+            let mut s = DVector::zeros(dim);
+            s.rows_mut(m0, dim - m0).copy_from(&sd);
+            refl.apply(&mut s);
             if w < 1e-8 * norm_a {
                 w = self.polish(spins_rad_s, w, omega.len() - zero_listed + 1, norm_a);
             }
