@@ -13,6 +13,8 @@ mod highprec;
 mod hybrid;
 mod model;
 mod modes;
+mod numerics;
 mod outofplane;
+mod readme;
 mod spectrum;
 mod structure;

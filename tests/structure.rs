@@ -118,23 +118,26 @@ fn thesis_beam_example_is_the_thesis_model() {
     let t = gyrobeam_pde::Model::thesis();
     let m = StructureModel::from_json_str(examples::thesis_beam()).unwrap();
     let b = &m.beams()[0];
-    assert_eq!(b.length_m, t.beam.length_m);
-    assert_eq!(b.mass_per_length_kg_m, t.beam.mass_per_length_kg_m);
+    assert_eq!(b.length_m, t.beam().length_m);
+    assert_eq!(b.mass_per_length_kg_m, t.beam().mass_per_length_kg_m);
     // Rotor axis x: in-plane bending (deflection along x = local y) uses ei_y.
     assert_eq!(b.axes[1], [1.0, 0.0, 0.0]);
-    assert_eq!(b.ei_y_n_m2, t.beam.ei_in_plane_n_m2);
-    assert_eq!(b.ei_z_n_m2, t.beam.ei_out_of_plane_n_m2);
-    assert_eq!(b.gj_n_m2, t.beam.gj_n_m2);
+    assert_eq!(b.ei_y_n_m2, t.beam().ei_in_plane_n_m2);
+    assert_eq!(b.ei_z_n_m2, t.beam().ei_out_of_plane_n_m2);
+    assert_eq!(b.gj_n_m2, t.beam().gj_n_m2);
     assert_eq!(
         b.polar_inertia_per_length_kg_m,
-        t.beam.polar_inertia_per_length_kg_m
+        t.beam().polar_inertia_per_length_kg_m
     );
     let r = &m.rotors()[0];
     assert_eq!(r.node, m.node_index("tip").unwrap());
     assert_eq!(r.axis, [1.0, 0.0, 0.0]);
-    assert_eq!(r.mass_kg, t.rotor.mass_kg);
-    assert_eq!(r.spin_inertia_kg_m2, t.rotor.spin_inertia_kg_m2);
-    assert_eq!(r.transverse_inertia_kg_m2, t.rotor.transverse_inertia_kg_m2);
+    assert_eq!(r.mass_kg, t.rotor().mass_kg);
+    assert_eq!(r.spin_inertia_kg_m2, t.rotor().spin_inertia_kg_m2);
+    assert_eq!(
+        r.transverse_inertia_kg_m2,
+        t.rotor().transverse_inertia_kg_m2
+    );
 }
 
 mod reference {
@@ -209,8 +212,8 @@ fn analysis(text: &str, modes: usize) -> StructureAnalysis {
 /// and the axial roots (tip mass) at spin 10 rad/s.
 fn thesis_union(spin: f64, n: usize, ea: f64) -> Vec<f64> {
     let t = gyrobeam_pde::Model::thesis();
-    let b = t.beam;
-    let r = t.rotor;
+    let b = t.beam();
+    let r = t.rotor();
     let mut all: Vec<f64> = gyrobeam_campbell::natural_frequencies(&t, spin, n)
         .unwrap()
         .iter()
@@ -307,7 +310,7 @@ fn with_elements(text: &str, factor: usize) -> String {
 #[test]
 fn thesis_beam_converges_at_the_element_orders() {
     let t = gyrobeam_pde::Model::thesis();
-    let (b, r) = (t.beam, t.rotor);
+    let (b, r) = (t.beam(), t.rotor());
     let base = examples::thesis_beam().replace("\"elements\": 200", "\"elements\": 25");
     let spin = 10.0;
     let out_of_plane = reference::tip_mass_beam(

@@ -19,7 +19,7 @@
 //! evaluations that start [`zeroin`]; a failed certificate widens the bracket and finally
 //! falls back to bisection.
 
-use gyrobeam_pde::{Characteristic, Model, Sample, Whirl};
+use gyrobeam_pde::{Characteristic, ModeShape, Model, Sample, Whirl};
 
 use crate::zeroin::zeroin;
 use crate::CampbellError;
@@ -70,8 +70,32 @@ impl Spectrum {
         Ok(Spectrum {
             ch,
             model: *model,
-            zero_mode: model.rotor.spin_inertia_kg_m2 * spin_rad_s == 0.0,
+            zero_mode: model.rotor().spin_inertia_kg_m2 * spin_rad_s == 0.0,
         })
+    }
+
+    /// The mode shape of a frequency this spectrum listed (from [`Spectrum::first`],
+    /// [`Spectrum::below`] or a sweep at the same spin): the 0 Hz mode 1 of a non-spinning
+    /// rotor ($I_S\Omega = 0$) is the rigid rotation ([`ModeShape::rigid_rotation`]), every
+    /// other the null vector of the boundary matrix ([`ModeShape::new`]). At an exact
+    /// crossing (`multiplicity > 1`) the shape is not unique and this fails with
+    /// [`gyrobeam_pde::PdeError::NotAnEigenvalue`].
+    ///
+    /// ```
+    /// use gyrobeam_campbell::Spectrum;
+    /// use gyrobeam_pde::Model;
+    /// let s = Spectrum::new(&Model::thesis(), 0.0).unwrap();
+    /// for f in s.first(3).unwrap() {
+    ///     let shape = s.mode_shape(&f).unwrap();
+    ///     assert_eq!(shape.omega_rad_s(), f.omega_rad_s);
+    /// }
+    /// ```
+    pub fn mode_shape(&self, frequency: &NaturalFrequency) -> Result<ModeShape, CampbellError> {
+        let spin = self.ch.spin_rad_s();
+        if frequency.omega_rad_s == 0.0 && self.zero_mode {
+            return Ok(ModeShape::rigid_rotation(&self.model, spin)?);
+        }
+        Ok(ModeShape::new(&self.model, spin, frequency.omega_rad_s)?)
     }
 
     /// The underlying characteristic function.
@@ -107,7 +131,7 @@ impl Spectrum {
 
     /// A crude upper estimate of the $n$-th frequency, from the uncoupled bare beam and shaft.
     fn upper_guess(&self, n: usize) -> f64 {
-        let b = &self.model.beam;
+        let b = &self.model.beam();
         let l = b.length_m;
         let c_b = (b.ei_in_plane_n_m2 / b.mass_per_length_kg_m).sqrt();
         let c_t = (b.gj_n_m2 / b.polar_inertia_per_length_kg_m).sqrt();
