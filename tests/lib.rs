@@ -18,3 +18,4 @@ mod outofplane;
 mod readme;
 mod spectrum;
 mod structure;
+mod structure_cli;

@@ -1,0 +1,127 @@
+//! The command line on structure files (gyrobeam-structure behind `gyrobeam`).
+use std::process::{Command, Output};
+
+fn gyrobeam(args: &[&str]) -> Output {
+    Command::new(env!("CARGO_BIN_EXE_gyrobeam"))
+        .args(args)
+        .output()
+        .expect("binary runs")
+}
+
+fn example_file(name: &str) -> String {
+    let o = gyrobeam(&["model", "--example", name]);
+    assert!(o.status.success());
+    let dir = std::env::temp_dir().join(format!("gyrobeam-structure-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let p = dir.join(format!("{name}.json"));
+    std::fs::write(&p, &o.stdout).unwrap();
+    p.to_string_lossy().into_owned()
+}
+
+#[test]
+fn campbell_of_a_structure_file_has_the_beam_keys_plus_whirl_by_rotor() {
+    let f = example_file("l-frame");
+    let o = gyrobeam(&[
+        "campbell",
+        "--config",
+        &f,
+        "--spin",
+        "0:600:3",
+        "--modes",
+        "4",
+        "--rotor",
+        "wheel_tip",
+        "--format",
+        "json",
+    ]);
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    assert!(String::from_utf8_lossy(&o.stderr).contains("structure model"));
+    let v: serde_json::Value = serde_json::from_slice(&o.stdout).unwrap();
+    assert_eq!(v["model_kind"], "structure");
+    assert_eq!(v["spin_rad_s"].as_array().unwrap().len(), 3);
+    assert_eq!(v["frequency_hz"][2].as_array().unwrap().len(), 4);
+    assert_eq!(
+        v["whirl_by_rotor"]["wheel_tip"][2]
+            .as_array()
+            .unwrap()
+            .len(),
+        4
+    );
+    assert_eq!(v["driven"][0], "wheel_tip");
+    assert!(v["events"].is_array() && v["whirl"].is_array() && v["branch"].is_array());
+    // The same numbers as the library.
+    let m =
+        gyrobeam_structure::StructureModel::from_json_str(gyrobeam_structure::examples::l_frame())
+            .unwrap();
+    let a = gyrobeam_structure::StructureAnalysis::new(&m, 4, &Default::default()).unwrap();
+    let mut spins = m.file_spins_rad_s();
+    spins[1] = 600.0;
+    let s = a.spectrum(&spins);
+    let hz = s.omega_rad_s[1] / (2.0 * std::f64::consts::PI);
+    assert_eq!(v["frequency_hz"][2][1].as_f64().unwrap(), hz);
+}
+
+#[test]
+fn modes_of_a_structure_file_report_nodes_ellipses_and_energy() {
+    let f = example_file("cantilever-rotor");
+    let o = gyrobeam(&[
+        "modes", "--config", &f, "--spin", "800", "--modes", "2", "--format", "json",
+    ]);
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let v: serde_json::Value = serde_json::from_slice(&o.stdout).unwrap();
+    let m0 = &v["modes"][0];
+    assert_eq!(m0["nodes"].as_array().unwrap().len(), 3);
+    assert_eq!(
+        m0["nodes"][2]["rotation_rad"][0].as_array().unwrap().len(),
+        2
+    );
+    assert!(
+        m0["ellipses"]["overhung"]["semi_major_rad"]
+            .as_f64()
+            .unwrap()
+            > 0.0
+    );
+    let ke = &m0["kinetic_energy_share"];
+    let total: f64 = ["by_member", "by_rigid_body", "by_rotor"]
+        .iter()
+        .flat_map(|k| {
+            ke[k]
+                .as_object()
+                .unwrap()
+                .values()
+                .map(|x| x.as_f64().unwrap())
+                .collect::<Vec<_>>()
+        })
+        .sum();
+    // Shares of x^H M x = 1, from the parts' own mass matrices.
+    assert!((total - 1.0).abs() < 1e-9, "{total}");
+}
+
+#[test]
+fn bad_structure_input_is_one_line_exit_2() {
+    let f = example_file("tripod");
+    let bad = std::fs::read_to_string(&f).unwrap().replacen(
+        "\"section_y\": [0.0, 0.0, 1.0]",
+        "\"section_y\": [2.0, 0.0, -3.0]",
+        1,
+    );
+    let p = f.replace("tripod.json", "bad.json");
+    std::fs::write(&p, bad).unwrap();
+    for args in [
+        vec!["campbell", "--config", &p, "--spin", "1", "--modes", "2"],
+        vec![
+            "campbell", "--config", &f, "--spin", "1", "--modes", "2", "--rotor", "nope",
+        ],
+        vec!["model", "--example", "nope"],
+        vec!["campbell", "--spin", "1", "--modes", "2", "--rotor", "x"],
+    ] {
+        let o = gyrobeam(&args);
+        let err = String::from_utf8_lossy(&o.stderr);
+        assert_eq!(o.status.code(), Some(2), "{args:?}: {err}");
+        assert_eq!(err.trim_end().lines().count(), 1, "{args:?}: {err}");
+        assert!(o.stdout.is_empty());
+    }
+    let o = gyrobeam(&["campbell", "--config", &p, "--spin", "1", "--modes", "2"]);
+    assert!(String::from_utf8_lossy(&o.stderr)
+        .contains("beams[0].section_y: parallel to the beam axis"));
+}
