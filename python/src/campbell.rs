@@ -1,0 +1,265 @@
+//! `CampbellResult` and `Event`: Campbell diagrams as NumPy arrays.
+
+use gyrobeam::campbell::BranchEvent;
+use gyrobeam::pde::{Model as RustModel, Whirl};
+use gyrobeam::CampbellReport;
+use numpy::ndarray::Array2;
+use numpy::{IntoPyArray, PyArray1, PyArray2, PyUntypedArrayMethods};
+use pyo3::prelude::*;
+use pyo3::types::PyList;
+use serde::Serialize;
+
+use crate::model::Model;
+use crate::value_error;
+use crate::{interrupt, pool};
+
+/// Sweeps at least this long run on a worker thread that Ctrl-C can stop; shorter ones
+/// (well under a millisecond) run in the calling thread, still without the interpreter lock.
+const INTERRUPTIBLE_SPINS: usize = 64;
+
+/// The integer code of a whirl direction in the `whirl` arrays.
+pub fn whirl_code(w: Whirl) -> i8 {
+    match w.as_str() {
+        "forward" => 1,
+        "backward" => -1,
+        _ => 0,
+    }
+}
+
+/// A veering or crossing of modes `lower` and `lower + 1` along a sweep.
+#[pyclass(frozen, get_all, module = "gyrobeam")]
+#[derive(Clone)]
+pub struct Event {
+    /// `"veering"` (the gap has a local minimum below 2 %) or `"crossing"` (a double root).
+    kind: String,
+    /// The lower mode number (1-based); the other is `lower + 1`.
+    lower: usize,
+    /// Spin rate of the closest approach on the sweep grid [rad/s].
+    spin_rad_s: f64,
+    /// The gap there [Hz].
+    gap_hz: f64,
+    /// The gap relative to the upper frequency.
+    relative_gap: f64,
+}
+
+impl Event {
+    fn from_rust(e: &BranchEvent) -> Self {
+        let kind = serde_json::to_value(e.kind)
+            .ok()
+            .and_then(|v| v.as_str().map(str::to_string))
+            .unwrap_or_default();
+        Event {
+            kind,
+            lower: e.lower,
+            spin_rad_s: e.spin_rad_s,
+            gap_hz: e.gap_hz,
+            relative_gap: e.relative_gap,
+        }
+    }
+}
+
+#[pymethods]
+impl Event {
+    /// The upper mode number, `lower + 1`.
+    #[getter]
+    fn upper(&self) -> usize {
+        self.lower + 1
+    }
+
+    fn __repr__(&self) -> String {
+        format!(
+            "Event(kind={:?}, lower={}, spin_rad_s={}, gap_hz={:e}, relative_gap={:e})",
+            self.kind, self.lower, self.spin_rad_s, self.gap_hz, self.relative_gap
+        )
+    }
+}
+
+/// The JSON contract of `gyrobeam fe campbell --format json`.
+#[derive(Serialize)]
+pub struct FeCampbellJson {
+    /// Which mesh.
+    pub discretisation: gyrobeam_fe::Discretisation,
+    /// Spin rates [rad/s].
+    pub spin_rad_s: Vec<f64>,
+    /// `frequency_hz[j][k]` \[Hz\].
+    pub frequency_hz: Vec<Vec<f64>>,
+    /// `whirl[j][k]`.
+    pub whirl: Vec<Vec<Whirl>>,
+}
+
+enum Source {
+    ClosedForm(CampbellReport),
+    Fe(FeCampbellJson),
+}
+
+/// A Campbell diagram: the first `modes` natural frequencies at each spin rate.
+///
+/// Arrays (NumPy, owned by the result): `spin_rad_s` (n,) float64, `frequency_hz` (n, modes)
+/// float64 with `frequency_hz[j, k]` mode k + 1 at spin j, `whirl` (n, modes) int8 with
+/// +1 forward, -1 backward, 0 none (`whirl_names()` gives the strings). `events`: veerings
+/// and crossings (closed form only; `None` for FE results).
+#[pyclass(frozen, module = "gyrobeam")]
+pub struct CampbellResult {
+    /// Spin rates [rad/s], shape (n,).
+    #[pyo3(get)]
+    spin_rad_s: Py<PyArray1<f64>>,
+    /// Natural frequencies [Hz], shape (n, modes).
+    #[pyo3(get)]
+    frequency_hz: Py<PyArray2<f64>>,
+    /// Whirl codes, shape (n, modes): +1 forward, -1 backward, 0 none.
+    #[pyo3(get)]
+    whirl: Py<PyArray2<i8>>,
+    /// Veerings and crossings (list of `Event`), or `None` for FE results.
+    #[pyo3(get)]
+    events: Py<PyAny>,
+    /// The model the diagram belongs to.
+    #[pyo3(get)]
+    model: Model,
+    /// `None` for the closed form; `{"consistent": {"elements": N}}` or
+    /// `{"lumped": {"bodies": N}}` for FE results.
+    #[pyo3(get)]
+    discretisation: Py<PyAny>,
+    source: Source,
+}
+
+/// Flattens `rows[j][k]` (every row `modes` long) into an (n, modes) array.
+fn table<T: Copy, U: numpy::Element>(
+    py: Python<'_>,
+    rows: &[Vec<T>],
+    modes: usize,
+    f: impl Fn(T) -> U,
+) -> PyResult<Py<PyArray2<U>>> {
+    let flat: Vec<U> = rows.iter().flat_map(|r| r.iter().map(|&x| f(x))).collect();
+    let a = Array2::from_shape_vec((rows.len(), modes), flat).map_err(value_error)?;
+    Ok(a.into_pyarray(py).unbind())
+}
+
+impl CampbellResult {
+    /// The arrays and lists of a diagram; `source` is kept for `to_json`.
+    fn build(py: Python<'_>, model: RustModel, source: Source, modes: usize) -> PyResult<Self> {
+        let (spins, f, w, events, disc) = match &source {
+            Source::ClosedForm(r) => (
+                &r.spin_rad_s,
+                &r.frequency_hz,
+                &r.whirl,
+                Some(&r.events[..]),
+                None,
+            ),
+            Source::Fe(o) => (
+                &o.spin_rad_s,
+                &o.frequency_hz,
+                &o.whirl,
+                None,
+                Some(o.discretisation),
+            ),
+        };
+        let events: Py<PyAny> = match events {
+            Some(ev) => {
+                let items: Vec<Event> = ev.iter().map(Event::from_rust).collect();
+                PyList::new(py, items)?.into_any().unbind()
+            }
+            None => py.None(),
+        };
+        let discretisation = match disc {
+            Some(d) => {
+                let text = serde_json::to_string(&d).map_err(value_error)?;
+                py.import("json")?.call_method1("loads", (text,))?.unbind()
+            }
+            None => py.None(),
+        };
+        let spin_rad_s = spins.clone().into_pyarray(py).unbind();
+        let frequency_hz = table(py, f, modes, |x| x)?;
+        let whirl = table(py, w, modes, whirl_code)?;
+        Ok(CampbellResult {
+            spin_rad_s,
+            frequency_hz,
+            whirl,
+            events,
+            model: Model { inner: model },
+            discretisation,
+            source,
+        })
+    }
+
+    /// A finite-element diagram (no events).
+    pub fn from_fe(
+        py: Python<'_>,
+        model: RustModel,
+        out: FeCampbellJson,
+        modes: usize,
+    ) -> PyResult<Self> {
+        Self::build(py, model, Source::Fe(out), modes)
+    }
+}
+
+/// The closed-form sweep of `gyrobeam campbell`, interruptible when long.
+pub fn closed_form(
+    py: Python<'_>,
+    model: RustModel,
+    spins: Vec<f64>,
+    modes: usize,
+) -> PyResult<CampbellResult> {
+    let report = if spins.len() >= INTERRUPTIBLE_SPINS {
+        interrupt::run(py, |cancel| {
+            pool::install(|| {
+                gyrobeam::campbell_report_with_progress(&model, &spins, modes, &|_| cancel.check())
+            })
+        })?
+    } else {
+        py.detach(|| gyrobeam::campbell_report(&model, &spins, modes))
+    }
+    .map_err(value_error)?;
+    CampbellResult::build(py, model, Source::ClosedForm(report), modes)
+}
+
+#[pymethods]
+impl CampbellResult {
+    /// The whirl labels as strings: `"forward"`, `"backward"` or `"none"`, shape (n, modes).
+    fn whirl_names<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyAny>> {
+        let np = py.import("numpy")?;
+        let names = np.call_method1("array", (["none", "forward", "backward"],))?;
+        // code 0 -> 0, +1 -> 1, -1 -> 2 (negative index -1 would pick the last entry).
+        let codes = self.whirl.bind(py);
+        let idx = np.call_method1("where", (codes.call_method1("__lt__", (0,))?, 2, codes))?;
+        names.call_method1("__getitem__", (idx,))
+    }
+
+    /// The JSON the command line prints for the same diagram (`gyrobeam campbell --format
+    /// json`, or `gyrobeam fe campbell --format json` for FE results).
+    fn to_json(&self) -> PyResult<String> {
+        match &self.source {
+            Source::ClosedForm(r) => serde_json::to_string(r),
+            Source::Fe(o) => serde_json::to_string(o),
+        }
+        .map_err(value_error)
+    }
+
+    /// Draws the diagram with matplotlib (frequency against spin, one line per mode, forward
+    /// whirl solid, backward dashed) on `ax`, or a new figure; returns the axes.
+    #[pyo3(signature = (ax=None, **kwargs))]
+    fn plot<'py>(
+        slf: &Bound<'py, Self>,
+        ax: Option<Bound<'py, PyAny>>,
+        kwargs: Option<&Bound<'py, pyo3::types::PyDict>>,
+    ) -> PyResult<Bound<'py, PyAny>> {
+        let plot = slf.py().import("gyrobeam._plot")?;
+        plot.getattr("campbell")?.call((slf, ax), kwargs)
+    }
+
+    fn __len__(&self, py: Python<'_>) -> usize {
+        self.spin_rad_s.bind(py).len()
+    }
+
+    fn __repr__(&self, py: Python<'_>) -> PyResult<String> {
+        let shape: Vec<usize> = self.frequency_hz.bind(py).getattr("shape")?.extract()?;
+        Ok(format!(
+            "CampbellResult({} spins x {} modes{})",
+            shape.first().copied().unwrap_or(0),
+            shape.get(1).copied().unwrap_or(0),
+            match &self.source {
+                Source::ClosedForm(_) => ", closed form".to_string(),
+                Source::Fe(o) => format!(", {:?}", o.discretisation),
+            }
+        ))
+    }
+}
