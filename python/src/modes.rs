@@ -199,7 +199,7 @@ impl ModesResult {
 
     fn __repr__(&self) -> String {
         format!(
-            "ModesResult({} modes at {} rad/s, {} points)",
+            "ModesResult({} modes at {:?} rad/s, {} points)",
             self.report.modes.len(),
             self.report.spin_rad_s,
             self.report.modes.first().map_or(0, |m| m.z_m.len())
