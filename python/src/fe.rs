@@ -93,12 +93,7 @@ impl FeModel {
     }
 
     /// `frequency_hz[j][k]`, `whirl[j][k]` at each spin, in chunks between looks for Ctrl-C.
-    fn sweep(
-        &self,
-        py: Python<'_>,
-        spins: &[f64],
-        modes: usize,
-    ) -> PyResult<(Vec<Vec<f64>>, Vec<Vec<Whirl>>)> {
+    fn sweep(&self, py: Python<'_>, spins: &[f64], modes: usize) -> PyResult<Tables> {
         self.check_modes(modes)?;
         let (mut f, mut w) = (
             Vec::with_capacity(spins.len()),
@@ -180,6 +175,9 @@ impl FeModel {
         )
     }
 }
+
+/// `frequency_hz[j][k]` and `whirl[j][k]` of an FE Campbell diagram.
+type Tables = (Vec<Vec<f64>>, Vec<Vec<Whirl>>);
 
 enum Mesh {
     Elements(usize),

@@ -19,7 +19,7 @@ use crate::value_error;
 /// `gyrobeam.Beam` / `gyrobeam.Rotor`). Invalid input raises `ValueError` naming the field,
 /// e.g. `beam.gj_n_m2 must be > 0, got -1`.
 #[pyclass(frozen, eq, module = "gyrobeam")]
-#[derive(Clone, Copy, PartialEq)]
+#[derive(Clone, PartialEq)]
 pub struct Model {
     pub(crate) inner: RustModel,
 }

@@ -84,6 +84,9 @@ fn grid(
     Ok(a.into_pyarray(py).unbind())
 }
 
+/// A complex (modes, points) array.
+type ComplexShape<'py> = Bound<'py, PyArray2<Complex64>>;
+
 /// `gyrobeam modes`: the library's modes report, computed without the interpreter lock.
 pub fn compute(
     py: Python<'_>,
@@ -125,10 +128,7 @@ impl ModesResult {
     fn complex_shapes<'py>(
         &self,
         py: Python<'py>,
-    ) -> PyResult<(
-        Bound<'py, PyArray2<Complex64>>,
-        Bound<'py, PyArray2<Complex64>>,
-    )> {
+    ) -> PyResult<(ComplexShape<'py>, ComplexShape<'py>)> {
         let n = self.report.modes.len();
         let p = self.report.modes.first().map_or(0, |m| m.z_m.len());
         let b: Vec<Complex64> = self
