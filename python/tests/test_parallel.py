@@ -4,7 +4,6 @@ from __future__ import annotations
 
 import os
 import pickle
-import signal
 import subprocess
 import sys
 import textwrap
@@ -51,39 +50,39 @@ def test_process_pool_equals_serial():
 
 
 def test_ctrl_c_stops_a_long_sweep_and_leaves_the_module_usable():
-    # A sweep of several seconds in a child process; SIGINT once it has started. The
-    # child must raise KeyboardInterrupt out of the call (not crash or hang: the cancel
-    # path unwinds through the parallel sweep), then compute correctly again.
+    # A sweep of several seconds (a million spins on two threads) in a child process, and
+    # a timer thread in that child that sends SIGINT 0.2 s into it. The timer can only run
+    # if the sweep released the interpreter; the KeyboardInterrupt must come out of the
+    # call (the cancel path unwinds through the parallel sweep without crashing or
+    # hanging), and the module must compute correctly afterwards.
     code = textwrap.dedent(
         """
-        import sys, time
+        import os, signal, threading, time
         import numpy as np
         import gyrobeam
         m = gyrobeam.Model.thesis()
         spins = np.linspace(0.0, 1000.0, 1_000_000)
-        print("ready", flush=True)
-        t0 = time.perf_counter()
+        sent = []
+        def interrupt():
+            sent.append(time.perf_counter())
+            os.kill(os.getpid(), signal.SIGINT)
+        threading.Timer(0.2, interrupt).start()
         try:
             m.campbell(spins, modes=10)
             print("finished", flush=True)
         except KeyboardInterrupt:
-            print(f"interrupted after {time.perf_counter() - t0:.3f} s", flush=True)
+            print(f"interrupted {time.perf_counter() - sent[0]:.3f} s after SIGINT", flush=True)
         r = m.campbell([0.0, 1000.0], modes=2)
         print("after", repr(float(r.frequency_hz[0, 1])), repr(float(r.frequency_hz[1, 0])), flush=True)
         """
     )
-    child = subprocess.Popen(
-        [sys.executable, "-c", code], stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True
+    env = dict(os.environ, RAYON_NUM_THREADS="2")
+    child = subprocess.run(
+        [sys.executable, "-c", code], capture_output=True, text=True, timeout=300, env=env
     )
-    assert child.stdout.readline().strip() == "ready"
-    import time
-
-    time.sleep(0.3)
-    os.kill(child.pid, signal.SIGINT)
-    out, err = child.communicate(timeout=120)
-    assert child.returncode == 0, err
-    lines = out.splitlines()
-    assert lines[0].startswith("interrupted after"), out
+    assert child.returncode == 0, child.stderr
+    lines = child.stdout.splitlines()
+    assert lines[0].startswith("interrupted"), child.stdout
     print(lines[0])
     # Mode 2 at rest and the nutation mode at 1000 rad/s, as in test_thesis.
     ref = gyrobeam.Model.thesis().campbell([0.0, 1000.0], modes=2).frequency_hz
