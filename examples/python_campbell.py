@@ -48,7 +48,8 @@ def main() -> None:
     spins = np.linspace(0.0, 3000.0, 301)
     cc = custom.campbell(spins, modes=6)
     fe = custom.fe(elements=100).campbell(spins[::30], modes=6)
-    err = np.abs(fe.frequency_hz / cc.frequency_hz[::30] - 1.0)[1:].max()
+    # Relative error away from zero spin (mode 1 is 0 Hz there).
+    err = np.abs(fe.frequency_hz[1:] / cc.frequency_hz[::30][1:] - 1.0).max()
     print(f"custom model: mode 2 from {cc.frequency_hz[0, 1]:.4f} Hz at rest to "
           f"{cc.frequency_hz[-1, 1]:.4f} Hz at 3000 rad/s; FE (100 elements) agrees to {err:.1e}")
     m = custom.modes(3000.0, modes=3, points=11)
