@@ -1,6 +1,6 @@
 //! Argument conversion and the command line's bounds, with its messages.
 
-use numpy::{PyArray1, PyArrayMethods, PyUntypedArrayMethods};
+use numpy::{PyArray1, PyArrayMethods, PyUntypedArray, PyUntypedArrayMethods};
 use pyo3::exceptions::PyValueError;
 use pyo3::prelude::*;
 
@@ -14,8 +14,12 @@ pub fn spins(obj: &Bound<'_, PyAny>) -> PyResult<Vec<f64>> {
         }
         return Ok(r.as_array().iter().copied().collect());
     }
-    if let Ok(x) = obj.extract::<f64>() {
-        return Ok(vec![x]);
+    // A number (Python or NumPy scalar); arrays of other dtypes go through `asarray`, not
+    // `float()` (which NumPy deprecates for one-element arrays).
+    if obj.cast::<PyUntypedArray>().is_err() {
+        if let Ok(x) = obj.extract::<f64>() {
+            return Ok(vec![x]);
+        }
     }
     let np = obj.py().import("numpy")?;
     let arr = np
