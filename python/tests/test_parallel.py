@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import multiprocessing
 import os
 import pickle
 import subprocess
@@ -10,6 +11,7 @@ import textwrap
 from concurrent.futures import ProcessPoolExecutor, ThreadPoolExecutor
 
 import numpy as np
+import pytest
 
 import gyrobeam
 
@@ -39,12 +41,27 @@ def test_thread_pool_equals_serial():
         np.testing.assert_array_equal(s, t)
 
 
-def test_process_pool_equals_serial():
+# Fork after the extension's threads exist (Python >= 3.12 warns about it; the extension
+# builds a new thread pool in the child), and spawn (models travel by pickle).
+@pytest.mark.filterwarnings("ignore:This process .* is multi-threaded:DeprecationWarning")
+@pytest.mark.parametrize(
+    "start", [m for m in ("fork", "spawn") if m in multiprocessing.get_all_start_methods()]
+)
+def test_process_pool_equals_serial(start):
     models = _models()[:4]
     assert pickle.loads(pickle.dumps(models[0])) == models[0]
     serial = [_frequencies(m) for m in models]
-    with ProcessPoolExecutor(max_workers=2) as pool:
-        parallel = list(pool.map(_frequencies, models))
+    ctx = multiprocessing.get_context(start)
+    pool = ProcessPoolExecutor(max_workers=2, mp_context=ctx)
+    try:
+        parallel = list(pool.map(_frequencies, models, timeout=300))
+    except BaseException:
+        # A worker stuck in a dead thread pool must fail the test, not hang the suite.
+        for proc in list(pool._processes.values()):
+            proc.kill()
+        raise
+    finally:
+        pool.shutdown(wait=True)
     for s, p in zip(serial, parallel):
         np.testing.assert_array_equal(s, p)
 
