@@ -155,6 +155,18 @@ class CampbellResult:
         ``{"lumped": {"bodies": N}}`` for FE results."""
     def whirl_names(self) -> npt.NDArray[np.str_]:
         """The whirl labels, ``"forward"``, ``"backward"`` or ``"none"``, shape (n, modes)."""
+    def critical_speeds(
+        self, orders: Sequence[float] = (1.0,)
+    ) -> Dict[str, npt.NDArray[Any]]:
+        """Critical speeds: spins [rad/s] where mode k's frequency equals ``order`` times
+        the spin rate, omega_k(spin) = order |spin| (1 for unbalance). Found as sign
+        changes on this diagram's spin grid (two crossings within one grid step can be
+        missed; spin 0 is skipped), solved by zeroin on the closed form to 1e-13.
+
+        Returns 1-D arrays ``{"order": float64, "mode": int64, "spin_rad_s": float64,
+        "frequency_hz": float64, "whirl": int8}``, one entry per crossing, by order,
+        mode and spin. ``ValueError`` for FE results or an order not finite and > 0.
+        """
     def to_json(self) -> str:
         """The JSON the command line prints for the same input (``gyrobeam campbell
         --format json``, or ``gyrobeam fe campbell --format json`` for FE results)."""

@@ -11,7 +11,8 @@ use serde::Serialize;
 
 use crate::model::Model;
 use crate::value_error;
-use crate::{interrupt, pool};
+use crate::{critical, interrupt, pool};
+use pyo3::exceptions::PyValueError;
 
 /// Sweeps at least this long run on a worker thread that Ctrl-C can stop; shorter ones
 /// (well under a millisecond) run in the calling thread, still without the interpreter lock.
@@ -244,6 +245,77 @@ impl CampbellResult {
     ) -> PyResult<Bound<'py, PyAny>> {
         let plot = slf.py().import("gyrobeam._plot")?;
         plot.getattr("campbell")?.call((slf, ax), kwargs)
+    }
+
+    /// Critical speeds: spins where mode k's frequency equals `order` times the spin rate,
+    /// omega_k(spin) = order |spin| (an excitation `order` times per revolution, 1 for
+    /// unbalance). Crossings are found as sign changes on this diagram's spin grid (two
+    /// within one grid step can be missed; spin 0 is skipped) and solved by Brent's zeroin
+    /// on the closed form. Returns `{"order", "mode", "spin_rad_s", "frequency_hz",
+    /// "whirl"}`, 1-D arrays, one entry per crossing, ordered by order, mode, spin.
+    /// Closed-form diagrams only.
+    #[pyo3(signature = (orders=vec![1.0]))]
+    fn critical_speeds<'py>(
+        &self,
+        py: Python<'py>,
+        orders: Vec<f64>,
+    ) -> PyResult<Bound<'py, pyo3::types::PyDict>> {
+        let Source::ClosedForm(r) = &self.source else {
+            return Err(PyValueError::new_err(
+                "critical speeds need a closed-form diagram (Model.campbell)",
+            ));
+        };
+        if let Some(&bad) = orders.iter().find(|o| !(o.is_finite() && **o > 0.0)) {
+            return Err(PyValueError::new_err(format!(
+                "orders must be finite and > 0, got {bad}"
+            )));
+        }
+        let model = self.model.inner;
+        let found = py
+            .detach(|| critical::speeds(&model, r, &orders))
+            .map_err(value_error)?;
+        let d = pyo3::types::PyDict::new(py);
+        d.set_item(
+            "order",
+            found
+                .iter()
+                .map(|c| c.order)
+                .collect::<Vec<f64>>()
+                .into_pyarray(py),
+        )?;
+        d.set_item(
+            "mode",
+            found
+                .iter()
+                .map(|c| c.mode as i64)
+                .collect::<Vec<i64>>()
+                .into_pyarray(py),
+        )?;
+        d.set_item(
+            "spin_rad_s",
+            found
+                .iter()
+                .map(|c| c.spin_rad_s)
+                .collect::<Vec<f64>>()
+                .into_pyarray(py),
+        )?;
+        d.set_item(
+            "frequency_hz",
+            found
+                .iter()
+                .map(|c| c.frequency_hz)
+                .collect::<Vec<f64>>()
+                .into_pyarray(py),
+        )?;
+        d.set_item(
+            "whirl",
+            found
+                .iter()
+                .map(|c| whirl_code(c.whirl))
+                .collect::<Vec<i8>>()
+                .into_pyarray(py),
+        )?;
+        Ok(d)
     }
 
     fn __len__(&self, py: Python<'_>) -> usize {

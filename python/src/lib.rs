@@ -8,6 +8,7 @@
 
 mod args;
 mod campbell;
+mod critical;
 mod fe;
 mod interrupt;
 mod model;

@@ -80,3 +80,30 @@ def test_nutation_rises_from_zero_with_spin(thesis):
     assert 0.0 < f10 < rigid_hz
     assert abs(f10 - rigid_hz) / rigid_hz < 0.01
     assert thesis.whirl[1, 0] == gyrobeam.WHIRL_FORWARD
+
+
+def test_critical_speeds():
+    # Definition: omega_k(spin*) = n spin*, to the 1e-13 relative tolerance of the solve.
+    # Independence of the grid: a 3x finer sweep finds the same crossings to 1e-12.
+    m = gyrobeam.Model.thesis()
+    coarse = m.campbell(np.linspace(0.0, 200.0, 101), modes=6).critical_speeds(orders=[1.0, 2.0])
+    fine = m.campbell(np.linspace(0.0, 200.0, 301), modes=6).critical_speeds(orders=[1.0, 2.0])
+    assert coarse["mode"].tolist() == fine["mode"].tolist()
+    assert coarse["order"].tolist() == fine["order"].tolist()
+    np.testing.assert_allclose(coarse["spin_rad_s"], fine["spin_rad_s"], rtol=1e-12)
+    omega = 2 * np.pi * coarse["frequency_hz"]
+    np.testing.assert_allclose(omega, coarse["order"] * coarse["spin_rad_s"], rtol=1e-12)
+    # Below 200 rad/s the frequencies change little with spin (README table), so each mode
+    # 2-6 meets the 1x line near its zero-spin frequency: once, within 2 %.
+    one = coarse["order"] == 1.0
+    assert coarse["mode"][one].tolist() == [2, 3, 4, 5, 6]
+    f0 = m.campbell(0.0, modes=6).frequency_hz[0, 1:]
+    np.testing.assert_allclose(coarse["spin_rad_s"][one], 2 * np.pi * f0, rtol=0.02)
+    # The whirl reported is the mode's at that spin.
+    for k, s, w in zip(coarse["mode"], coarse["spin_rad_s"], coarse["whirl"]):
+        assert m.campbell(s, modes=k).whirl[0, k - 1] == w
+    fe = m.fe(bodies=6).campbell([10.0], modes=2)
+    with pytest.raises(ValueError, match="closed-form"):
+        fe.critical_speeds()
+    with pytest.raises(ValueError, match="orders must be finite and > 0, got 0"):
+        m.campbell([1.0, 2.0], modes=2).critical_speeds(orders=[0.0])
