@@ -15,4 +15,5 @@ mod model;
 mod modes;
 mod numerics;
 mod outofplane;
+mod readme;
 mod spectrum;
