@@ -143,9 +143,9 @@ class CampbellResult:
         """Whirl codes, shape (n, modes): +1 forward, -1 backward, 0 none
         (``gyrobeam.WHIRL_NAMES``)."""
     @property
-    def events(self) -> Optional[List[Event]]:
-        """Veerings and crossings between neighbouring modes (closed form); ``None`` for
-        FE results, which do not look for them."""
+    def events(self) -> List[Event]:
+        """Veerings and crossings between neighbouring modes (the same rule for the
+        closed form and FE results)."""
     @property
     def model(self) -> Model:
         """The model the diagram belongs to."""
@@ -247,7 +247,7 @@ class FeModel:
 
     def campbell(self, spins: Spins, modes: int = 10) -> CampbellResult:
         """The first ``modes`` natural frequencies at each spin [rad/s] (``gyrobeam fe
-        campbell``); ``events`` is ``None``. Stops on Ctrl-C between chunks of spins.
+        campbell``), with branch events. Stops on Ctrl-C between chunks of spins.
         ``ValueError`` if the discretisation has fewer modes."""
     def validate(
         self,

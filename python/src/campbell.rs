@@ -7,7 +7,6 @@ use numpy::ndarray::Array2;
 use numpy::{IntoPyArray, PyArray1, PyArray2, PyUntypedArrayMethods};
 use pyo3::prelude::*;
 use pyo3::types::PyList;
-use serde::Serialize;
 
 use crate::model::Model;
 use crate::value_error;
@@ -75,30 +74,12 @@ impl Event {
     }
 }
 
-/// The JSON contract of `gyrobeam fe campbell --format json`.
-#[derive(Serialize)]
-pub struct FeCampbellJson {
-    /// Which mesh.
-    pub discretisation: gyrobeam_fe::Discretisation,
-    /// Spin rates [rad/s].
-    pub spin_rad_s: Vec<f64>,
-    /// `frequency_hz[j][k]` \[Hz\].
-    pub frequency_hz: Vec<Vec<f64>>,
-    /// `whirl[j][k]`.
-    pub whirl: Vec<Vec<Whirl>>,
-}
-
-enum Source {
-    ClosedForm(CampbellReport),
-    Fe(FeCampbellJson),
-}
-
 /// A Campbell diagram: the first `modes` natural frequencies at each spin rate.
 ///
 /// Arrays (NumPy, owned by the result): `spin_rad_s` (n,) float64, `frequency_hz` (n, modes)
 /// float64 with `frequency_hz[j, k]` mode k + 1 at spin j, `whirl` (n, modes) int8 with
 /// +1 forward, -1 backward, 0 none (`whirl_names()` gives the strings). `events`: veerings
-/// and crossings (closed form only; `None` for FE results).
+/// and crossings.
 #[pyclass(frozen, module = "gyrobeam")]
 pub struct CampbellResult {
     /// Spin rates [rad/s], shape (n,).
@@ -110,7 +91,7 @@ pub struct CampbellResult {
     /// Whirl codes, shape (n, modes): +1 forward, -1 backward, 0 none.
     #[pyo3(get)]
     whirl: Py<PyArray2<i8>>,
-    /// Veerings and crossings (list of `Event`), or `None` for FE results.
+    /// Veerings and crossings (list of `Event`).
     #[pyo3(get)]
     events: Py<PyAny>,
     /// The model the diagram belongs to.
@@ -120,7 +101,8 @@ pub struct CampbellResult {
     /// `{"lumped": {"bodies": N}}` for FE results.
     #[pyo3(get)]
     discretisation: Py<PyAny>,
-    source: Source,
+    report: CampbellReport,
+    fe: bool,
 }
 
 /// Flattens `rows[j][k]` (every row `modes` long) into an (n, modes) array.
@@ -136,60 +118,34 @@ fn table<T: Copy, U: numpy::Element>(
 }
 
 impl CampbellResult {
-    /// The arrays and lists of a diagram; `source` is kept for `to_json`.
-    fn build(py: Python<'_>, model: RustModel, source: Source, modes: usize) -> PyResult<Self> {
-        let (spins, f, w, events, disc) = match &source {
-            Source::ClosedForm(r) => (
-                &r.spin_rad_s,
-                &r.frequency_hz,
-                &r.whirl,
-                Some(&r.events[..]),
-                None,
-            ),
-            Source::Fe(o) => (
-                &o.spin_rad_s,
-                &o.frequency_hz,
-                &o.whirl,
-                None,
-                Some(o.discretisation),
-            ),
-        };
-        let events: Py<PyAny> = match events {
-            Some(ev) => {
-                let items: Vec<Event> = ev.iter().map(Event::from_rust).collect();
-                PyList::new(py, items)?.into_any().unbind()
-            }
-            None => py.None(),
-        };
-        let discretisation = match disc {
+    /// The arrays and lists of a report; the report is kept for `to_json`.
+    pub fn build(
+        py: Python<'_>,
+        report: CampbellReport,
+        discretisation: Option<gyrobeam_fe::Discretisation>,
+    ) -> PyResult<Self> {
+        let modes = report.frequency_hz.first().map_or(0, Vec::len);
+        let items: Vec<Event> = report.events.iter().map(Event::from_rust).collect();
+        let events = PyList::new(py, items)?.into_any().unbind();
+        let disc = match discretisation {
             Some(d) => {
                 let text = serde_json::to_string(&d).map_err(value_error)?;
                 py.import("json")?.call_method1("loads", (text,))?.unbind()
             }
             None => py.None(),
         };
-        let spin_rad_s = spins.clone().into_pyarray(py).unbind();
-        let frequency_hz = table(py, f, modes, |x| x)?;
-        let whirl = table(py, w, modes, whirl_code)?;
         Ok(CampbellResult {
-            spin_rad_s,
-            frequency_hz,
-            whirl,
+            spin_rad_s: report.spin_rad_s.clone().into_pyarray(py).unbind(),
+            frequency_hz: table(py, &report.frequency_hz, modes, |x| x)?,
+            whirl: table(py, &report.whirl, modes, whirl_code)?,
             events,
-            model: Model { inner: model },
-            discretisation,
-            source,
+            model: Model {
+                inner: report.model,
+            },
+            discretisation: disc,
+            fe: discretisation.is_some(),
+            report,
         })
-    }
-
-    /// A finite-element diagram (no events).
-    pub fn from_fe(
-        py: Python<'_>,
-        model: RustModel,
-        out: FeCampbellJson,
-        modes: usize,
-    ) -> PyResult<Self> {
-        Self::build(py, model, Source::Fe(out), modes)
     }
 }
 
@@ -210,7 +166,7 @@ pub fn closed_form(
         py.detach(|| gyrobeam::campbell_report(&model, &spins, modes))
     }
     .map_err(value_error)?;
-    CampbellResult::build(py, model, Source::ClosedForm(report), modes)
+    CampbellResult::build(py, report, None)
 }
 
 #[pymethods]
@@ -228,11 +184,7 @@ impl CampbellResult {
     /// The JSON the command line prints for the same diagram (`gyrobeam campbell --format
     /// json`, or `gyrobeam fe campbell --format json` for FE results).
     fn to_json(&self) -> PyResult<String> {
-        match &self.source {
-            Source::ClosedForm(r) => serde_json::to_string(r),
-            Source::Fe(o) => serde_json::to_string(o),
-        }
-        .map_err(value_error)
+        serde_json::to_string(&self.report).map_err(value_error)
     }
 
     /// Draws the diagram with matplotlib (frequency against spin, one line per mode, forward
@@ -260,11 +212,12 @@ impl CampbellResult {
         py: Python<'py>,
         orders: Vec<f64>,
     ) -> PyResult<Bound<'py, pyo3::types::PyDict>> {
-        let Source::ClosedForm(r) = &self.source else {
+        if self.fe {
             return Err(PyValueError::new_err(
                 "critical speeds need a closed-form diagram (Model.campbell)",
             ));
-        };
+        }
+        let r = &self.report;
         if let Some(&bad) = orders.iter().find(|o| !(o.is_finite() && **o > 0.0)) {
             return Err(PyValueError::new_err(format!(
                 "orders must be finite and > 0, got {bad}"
@@ -328,9 +281,10 @@ impl CampbellResult {
             "CampbellResult({} spins x {} modes{})",
             shape.first().copied().unwrap_or(0),
             shape.get(1).copied().unwrap_or(0),
-            match &self.source {
-                Source::ClosedForm(_) => ", closed form".to_string(),
-                Source::Fe(o) => format!(", {:?}", o.discretisation),
+            if self.fe {
+                ", finite elements"
+            } else {
+                ", closed form"
             }
         ))
     }

@@ -1,7 +1,8 @@
 //! `FeModel` and `ValidationResult`: the finite-element models of thesis chapters 4 and 6.
 
 use gyrobeam::campbell::SpinSpec;
-use gyrobeam::pde::{Model as RustModel, Whirl};
+use gyrobeam::campbell::{CampbellReport, NaturalFrequency};
+use gyrobeam::pde::Model as RustModel;
 use gyrobeam_fe::{
     consistent_model, lumped_model, FrozenModes, GyroscopicModalModel, Keep, StructuralModel,
 };
@@ -13,7 +14,7 @@ use pyo3::types::PyDict;
 use serde::Serialize;
 
 use crate::args::{self, bounds};
-use crate::campbell::{CampbellResult, FeCampbellJson};
+use crate::campbell::CampbellResult;
 use crate::model::Model;
 use crate::value_error;
 
@@ -64,7 +65,7 @@ impl FeModel {
             let frozen = FrozenModes::new(&structure)?;
             let modal = GyroscopicModalModel::new(
                 &frozen,
-                structure.model.rotor.spin_inertia_kg_m2,
+                structure.model.rotor().spin_inertia_kg_m2,
                 Keep::ALL,
             );
             Ok::<_, gyrobeam_fe::FeError>(FeModel {
@@ -77,41 +78,35 @@ impl FeModel {
         .map_err(value_error)
     }
 
-    /// The command line's check that `modes` frequencies exist in this discretisation.
-    fn check_modes(&self, modes: usize) -> PyResult<()> {
-        let available = self.modal.frequency_count();
-        if modes > available {
-            let fm = &self.frozen;
-            return Err(PyValueError::new_err(format!(
-                "modes {modes}: this model has only {available} modes (nutation, {} bending, {} torsion, from its {} degrees of freedom)",
-                fm.bending.eigenvalues.len() - fm.bending.rigid,
-                fm.torsion.eigenvalues.len() - fm.torsion.rigid,
-                self.structure.bending_dofs() + self.structure.torsion_dofs(),
-            )));
-        }
-        Ok(())
-    }
-
-    /// `frequency_hz[j][k]`, `whirl[j][k]` at each spin, in chunks between looks for Ctrl-C.
-    fn sweep(&self, py: Python<'_>, spins: &[f64], modes: usize) -> PyResult<Tables> {
-        self.check_modes(modes)?;
-        let (mut f, mut w) = (
-            Vec::with_capacity(spins.len()),
-            Vec::with_capacity(spins.len()),
-        );
+    /// `gyrobeam fe campbell`: the library's FE Campbell sweep (`gyrobeam_fe::campbell_of`:
+    /// its mode-count check, the full modal model, one root count per spin, branch events),
+    /// run in chunks of spins between looks for Ctrl-C.
+    fn sweep(&self, py: Python<'_>, spins: &[f64], modes: usize) -> PyResult<CampbellReport> {
+        let gm = gyrobeam_fe::full_modal_model_of(&self.structure, &self.frozen, modes)
+            .map_err(value_error)?;
+        let mut rows: Vec<Vec<NaturalFrequency>> = Vec::with_capacity(spins.len());
         for chunk in spins.chunks(SPINS_PER_CHUNK) {
             py.detach(|| {
                 for &spin in chunk {
-                    let m = self.modal.modes(spin, modes)?;
-                    f.push(m.iter().map(|x| x.frequency_hz).collect());
-                    w.push(m.iter().map(|x| x.whirl).collect());
+                    rows.push(
+                        gm.modes(spin, modes)?
+                            .iter()
+                            .map(|m| NaturalFrequency {
+                                index: m.index,
+                                omega_rad_s: m.omega_rad_s,
+                                frequency_hz: m.frequency_hz,
+                                whirl: m.whirl,
+                                multiplicity: 1,
+                            })
+                            .collect(),
+                    );
                 }
                 Ok::<_, gyrobeam_fe::FeError>(())
             })
             .map_err(value_error)?;
             py.check_signals()?;
         }
-        Ok((f, w))
+        Ok(CampbellReport::from_rows(&self.model, spins, &rows))
     }
 
     /// [`FeModel::validate`] for `Model.validate` too.
@@ -135,7 +130,7 @@ impl FeModel {
             // `gyrobeam validate`'s default, --spin 10:3000:5.
             None => SpinSpec::linspace(10.0, 3000.0, 5).values().to_vec(),
         };
-        let (f, _) = self.sweep(py, &spins, modes)?;
+        let f = self.sweep(py, &spins, modes)?.frequency_hz;
         let model = self.model;
         let closed = py
             .detach(|| {
@@ -176,9 +171,6 @@ impl FeModel {
     }
 }
 
-/// `frequency_hz[j][k]` and `whirl[j][k]` of an FE Campbell diagram.
-type Tables = (Vec<Vec<f64>>, Vec<Vec<Whirl>>);
-
 enum Mesh {
     Elements(usize),
     Bodies(usize),
@@ -187,7 +179,7 @@ enum Mesh {
 #[pymethods]
 impl FeModel {
     /// The first `modes` natural frequencies at each spin rate; the command line's
-    /// `gyrobeam fe campbell`. The result has no `events` (`None`).
+    /// `gyrobeam fe campbell`, with branch events found by the closed form's rule.
     #[pyo3(signature = (spins, modes=10))]
     fn campbell(
         &self,
@@ -197,14 +189,8 @@ impl FeModel {
     ) -> PyResult<CampbellResult> {
         let spins = args::spins(spins)?;
         let modes = args::count("modes", modes, 1, bounds::FE_MODES)?;
-        let (frequency_hz, whirl) = self.sweep(py, &spins, modes)?;
-        let out = FeCampbellJson {
-            discretisation: self.structure.discretisation,
-            spin_rad_s: spins,
-            frequency_hz,
-            whirl,
-        };
-        CampbellResult::from_fe(py, self.model, out, modes)
+        let report = self.sweep(py, &spins, modes)?;
+        CampbellResult::build(py, report, Some(self.structure.discretisation))
     }
 
     /// FE frequencies against the closed form at `spins` (default 5 spins from 10 to

@@ -72,7 +72,7 @@ fn section(d: &Bound<'_, PyDict>, what: &str) -> PyResult<(Value, Vec<(String, f
 }
 
 fn with_patches(model: RustModel, patches: &[(String, f64)]) -> PyResult<RustModel> {
-    let (mut b, mut r) = (model.beam, model.rotor);
+    let (mut b, mut r) = (*model.beam(), *model.rotor());
     for (field, x) in patches {
         let slot = match field.as_str() {
             "beam.length_m" => &mut b.length_m,
@@ -180,8 +180,8 @@ impl Model {
     }
 
     fn __repr__(&self) -> String {
-        let b = &self.inner.beam;
-        let r = &self.inner.rotor;
+        let b = self.inner.beam();
+        let r = self.inner.rotor();
         format!(
             "Model(beam={{length_m: {}, mass_per_length_kg_m: {}, ei_in_plane_n_m2: {}, ei_out_of_plane_n_m2: {}, gj_n_m2: {}, polar_inertia_per_length_kg_m: {}}}, rotor={{mass_kg: {}, spin_inertia_kg_m2: {}, transverse_inertia_kg_m2: {}}})",
             b.length_m,

@@ -123,7 +123,8 @@ def test_fe_model_arrays():
         np.testing.assert_allclose(m, m.T, atol=1e-12 * np.abs(m).max())
         np.testing.assert_allclose(k, k.T, atol=1e-12 * np.abs(k).max())
     r = fe.campbell(np.array([10.0, 20.0]), modes=5)
-    assert r.frequency_hz.shape == (2, 5) and r.whirl.dtype == np.int8 and r.events is None
+    assert r.frequency_hz.shape == (2, 5) and r.whirl.dtype == np.int8
+    assert isinstance(r.events, list)
 
 
 def test_plot_needs_matplotlib_or_draws(monkeypatch):

@@ -111,8 +111,8 @@ def test_fe_campbell(cli):
         ref = cli.json("fe", "campbell", *mesh, "--spin", "10:3000:4", "--modes", "6")
         kw = {mesh[0][2:]: int(mesh[1])}
         got = gyrobeam.Model.thesis().fe(**kw).campbell(gyrobeam.spin_spec("10:3000:4"), modes=6)
-        assert got.events is None
-        assert got.discretisation == ref["discretisation"]
+        assert [e.kind for e in got.events] == [e["kind"] for e in ref["events"]]
+        assert got.discretisation == {"elements": {"consistent": kw}, "bodies": {"lumped": kw}}[mesh[0][2:]]
         assert_close(json.loads(got.to_json()), ref, 1e-12)
 
 
