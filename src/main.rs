@@ -11,6 +11,7 @@ mod cli_frames;
 mod cli_hybrid;
 mod cli_io;
 mod cli_outofplane;
+mod cli_structure;
 mod cli_validate;
 
 use std::process::ExitCode;
@@ -41,6 +42,8 @@ enum Command {
         modes: u32,
         #[command(flatten)]
         io: Io,
+        #[command(flatten)]
+        structure: cli_structure::StructureFlags,
     },
     /// Complex mode shapes, whirl and tip amplitudes at one spin rate.
     Modes {
@@ -55,6 +58,8 @@ enum Command {
         points: u32,
         #[command(flatten)]
         io: Io,
+        #[command(flatten)]
+        structure: cli_structure::StructureFlags,
     },
     /// Regenerate the thesis' figures as SVG and PNG.
     Figures(cli_figures::FiguresArgs),
@@ -73,6 +78,9 @@ enum Command {
         /// Validate and print this model file instead.
         #[arg(long, conflicts_with = "default")]
         config: Option<String>,
+        /// Print a ready structure model: thesis-beam, l-frame, tripod, cantilever-rotor.
+        #[arg(long, conflicts_with_all = ["default", "config"])]
+        example: Option<String>,
     },
     /// Floating reference frames of a deformable body (thesis ch. 2-3).
     Frames(cli_frames::FramesArgs),
@@ -80,6 +88,8 @@ enum Command {
     Outofplane(cli_outofplane::OutofplaneArgs),
     /// Hub + flexible appendage in hybrid coordinates with assumed modes (appendix D).
     Hybrid(cli_hybrid::HybridArgs),
+    /// Write a structure's assembled M, K, G per rotor (Matrix Market) and dofs.csv.
+    Matrices(cli_structure::MatricesArgs),
 }
 
 /// A failure reported as one line on standard error, exit status 2.
@@ -139,7 +149,19 @@ fn run(cli: Cli) -> Result<(), Failure> {
                 std::process::exit(1)
             }
         }
-        Command::Campbell { spin, modes, io } => {
+        Command::Campbell {
+            spin,
+            modes,
+            io,
+            structure,
+        } => {
+            if let Some(m) = cli_structure::structure_config(&io.config)? {
+                let f = io.output.format;
+                let text =
+                    cli_structure::campbell(&m, &structure, spin.values(), modes as usize, f)?;
+                return emit(&io.output.out, &text);
+            }
+            structure.check_beam()?;
             let model = load_model(&io.config)?;
             let report = cli_campbell::closed_form(&model, spin.values(), modes as usize)?;
             emit(
@@ -152,7 +174,14 @@ fn run(cli: Cli) -> Result<(), Failure> {
             modes,
             points,
             io,
+            structure,
         } => {
+            if let Some(m) = cli_structure::structure_config(&io.config)? {
+                let f = io.output.format;
+                let text = cli_structure::modes(&m, &structure, spin, modes as usize, f)?;
+                return emit(&io.output.out, &text);
+            }
+            structure.check_beam()?;
             let model = load_model(&io.config)?;
             let samples = modes as usize * points as usize;
             if samples > gyrobeam::MAX_MODE_SAMPLES {
@@ -168,7 +197,18 @@ fn run(cli: Cli) -> Result<(), Failure> {
             )
         }
         Command::Figures(args) => cli_figures::run(args),
-        Command::Model { default, config } => {
+        Command::Model {
+            default,
+            config,
+            example,
+        } => {
+            if let Some(name) = example {
+                return emit(&None, &cli_structure::example(&name)?);
+            }
+            if let Some(m) = cli_structure::structure_config(&config)? {
+                cli_structure::say_read(&m);
+                return emit(&None, &(m.to_json_pretty() + "\n"));
+            }
             let model = if default || config.is_none() {
                 Model::thesis()
             } else {
@@ -179,6 +219,7 @@ fn run(cli: Cli) -> Result<(), Failure> {
         Command::Frames(args) => cli_frames::run(args),
         Command::Outofplane(args) => cli_outofplane::run(args),
         Command::Hybrid(args) => cli_hybrid::run(args),
+        Command::Matrices(args) => cli_structure::matrices(args),
     }
 }
 
