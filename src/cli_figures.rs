@@ -78,20 +78,56 @@ pub fn run(args: FiguresArgs) -> Result<(), Failure> {
         PlotError::Io { path, message } => Failure(format!("--out {path}: {message}")),
         other => Failure(other.to_string()),
     };
-    let mut files = 0;
+    // Build in catalogue order (the figures share computed data), then draw and write in
+    // parallel: rasterising the PNGs is most of the time.
     let mut data = FigureData::new(&model);
+    let mut built = Vec::with_capacity(figures.len());
     for id in &figures {
-        let built = gyrobeam_figures::build(*id, &mut data)?;
-        let mut written = render::write_figure(&built.figure, dir, &formats).map_err(out_err)?;
+        built.push((*id, gyrobeam_figures::build(*id, &mut data)?));
+    }
+    let write = |(id, b): &(FigureId, gyrobeam_figures::BuiltFigure)| {
+        let mut written = render::write_figure(&b.figure, dir, &formats).map_err(out_err)?;
         if args.data {
-            let path = dir.join(format!("{}.csv", built.figure.name));
-            std::fs::write(&path, built.table.to_csv())
+            let path = dir.join(format!("{}.csv", b.figure.name));
+            std::fs::write(&path, b.table.to_csv())
                 .map_err(|e| Failure(format!("--out {}: {e}", path.display())))?;
             written.push(path);
         }
-        files += written.len();
         let names: Vec<String> = written.iter().map(|p| p.display().to_string()).collect();
-        println!("{}: {}", id.name(), names.join(" "));
+        Ok::<_, Failure>((format!("{}: {}", id.name(), names.join(" ")), written.len()))
+    };
+    let threads = std::thread::available_parallelism()
+        .map_or(1, |n| n.get())
+        .clamp(1, 8);
+    // Interleaved, so the heavy figures at the end of the catalogue spread over threads.
+    let mut results: Vec<(usize, Result<(String, usize), Failure>)> = std::thread::scope(|scope| {
+        let handles: Vec<_> = (0..threads)
+            .map(|t| {
+                let built = &built;
+                let write = &write;
+                scope.spawn(move || {
+                    (t..built.len())
+                        .step_by(threads)
+                        .map(|i| (i, write(&built[i])))
+                        .collect::<Vec<_>>()
+                })
+            })
+            .collect();
+        handles
+            .into_iter()
+            .flat_map(|h| {
+                h.join().unwrap_or_else(|_| {
+                    vec![(usize::MAX, Err(Failure("a figure writer panicked".into())))]
+                })
+            })
+            .collect()
+    });
+    results.sort_by_key(|r| r.0);
+    let mut files = 0;
+    for (_, r) in results {
+        let (line, n) = r?;
+        println!("{line}");
+        files += n;
     }
     println!(
         "{} figures, {files} files in {:.2} s",

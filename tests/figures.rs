@@ -81,9 +81,10 @@ fn svg_text(path: &Path) -> String {
     let doc = roxmltree::Document::parse(&text)
         .unwrap_or_else(|e| panic!("{} is not XML: {e}", path.display()));
     assert_eq!(doc.root_element().tag_name().name(), "svg");
+    // Text is drawn as glyph outlines; each line of text carries its plain text as the
+    // group's aria-label.
     doc.descendants()
-        .filter(|n| n.is_text())
-        .filter_map(|n| n.text())
+        .filter_map(|n| n.attribute("aria-label"))
         .collect::<Vec<_>>()
         .join("\n")
 }

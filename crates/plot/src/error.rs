@@ -34,7 +34,7 @@ pub enum PlotError {
         /// What is wrong.
         message: String,
     },
-    /// plotters or the PNG encoder failed.
+    /// The layout, the rasterisation or the PNG encoder failed.
     #[error("figure {figure}: drawing failed: {message}")]
     Draw {
         /// Figure name.
@@ -42,8 +42,8 @@ pub enum PlotError {
         /// The backend's description.
         message: String,
     },
-    /// The embedded font could not be registered.
-    #[error("embedded font {family} could not be registered")]
+    /// The embedded font could not be parsed.
+    #[error("embedded font {family} could not be parsed")]
     Font {
         /// Font family name.
         family: &'static str,

@@ -11,10 +11,13 @@
 //! figures of the thesis are computed and laid out by `gyrobeam-figures`, which hands the
 //! result here to be drawn.
 //!
-//! Text is drawn with DejaVu Sans embedded in the binary (the `dejavu` crate) through
-//! plotters' `ab_glyph` text path, so PNGs render on a machine with no fonts installed.
-//! plotters' default features must stay off everywhere in the workspace: its `ttf` feature
-//! switches text to fontconfig and silently ignores the registered font.
+//! plotters only lays a figure out (ranges, ticks, label areas), at ten times the nominal
+//! size; the crate's own SVG backend writes each primitive in nominal units with its
+//! fraction kept and each line of text as outlines of DejaVu Sans embedded in the binary
+//! (the `dejavu` crate, read with `ttf-parser`), so the SVG needs no font. Text may mark
+//! superscripts `^{...}` and subscripts `_{...}`. The PNG is rasterised from the SVG by
+//! resvg (anti-aliased), so both formats show one picture. plotters' default features must
+//! stay off everywhere in the workspace (its `ttf` feature needs fontconfig).
 //!
 //! ```
 //! use gyrobeam_plot::{render, style, Axis, Figure, LegendPosition, Panel, Series, SeriesStyle};
@@ -53,5 +56,5 @@ mod table;
 
 pub use error::PlotError;
 pub use figure::{Anchor, Axis, Figure, LegendPosition, Panel, Series, SeriesStyle, Shape};
-pub use render::{register_fonts, Format};
+pub use render::Format;
 pub use table::Table;

@@ -1,9 +1,10 @@
 //! The one visual style of every figure: palette, line patterns, markers, font sizes.
 //!
 //! Colours are the Okabe-Ito colour-blind-safe palette (Okabe & Ito, *Color Universal
-//! Design*, 2008), without its yellow, which is unreadable on white. Anything that carries
-//! meaning (forward against backward whirl, closed form against finite elements) is also
-//! told apart by line pattern or marker, so the figures read in grey-scale too.
+//! Design*, 2008), without its yellow, which is unreadable on white, followed by three
+//! colours of Paul Tol's muted scheme (indigo, wine, olive), so that ten series of a figure
+//! never share a colour. The meaning of line patterns and markers (whirl, source of the
+//! data) is fixed by `gyrobeam-figures` and stated once in figures/README.md.
 
 /// An sRGB colour.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -32,8 +33,9 @@ pub const LIGHT_GREY: Colour = Colour::rgb(225, 225, 225);
 /// White.
 pub const WHITE: Colour = Colour::rgb(255, 255, 255);
 
-/// The Okabe-Ito palette less yellow, in the order series use it.
-pub const PALETTE: [Colour; 7] = [
+/// The Okabe-Ito palette less yellow, then Tol's indigo, wine and olive: ten colours in the
+/// order series use them.
+pub const PALETTE: [Colour; 10] = [
     Colour::rgb(0, 114, 178),   // blue
     Colour::rgb(213, 94, 0),    // vermillion
     Colour::rgb(0, 158, 115),   // bluish green
@@ -41,9 +43,12 @@ pub const PALETTE: [Colour; 7] = [
     Colour::rgb(230, 159, 0),   // orange
     Colour::rgb(86, 180, 233),  // sky blue
     Colour::rgb(0, 0, 0),       // black
+    Colour::rgb(51, 34, 136),   // indigo
+    Colour::rgb(136, 34, 85),   // wine
+    Colour::rgb(153, 153, 51),  // olive
 ];
 
-/// The `i`-th palette colour (cycling).
+/// The `i`-th palette colour (cycling after [`PALETTE`]'s ten).
 pub fn palette(i: usize) -> Colour {
     PALETTE[i % PALETTE.len()]
 }
@@ -53,7 +58,7 @@ pub fn palette(i: usize) -> Colour {
 pub enum Dash {
     /// Continuous.
     Solid,
-    /// Long dashes (backward whirl in every figure).
+    /// Long dashes.
     Dashed,
     /// Dots.
     Dotted,

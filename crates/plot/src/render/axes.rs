@@ -2,6 +2,7 @@
 
 use plotters::prelude::*;
 
+use super::canvas::px;
 use super::chart::{rgb, Chart};
 use super::text::font;
 use crate::figure::{Panel, Shape};
@@ -178,9 +179,10 @@ pub(super) fn draw_mesh<'a, DB: DrawingBackend + 'a>(
             .y_labels(yn)
             .x_label_formatter(&xf)
             .y_label_formatter(&yf)
-            .bold_line_style(rgb(style::LIGHT_GREY))
+            .bold_line_style(rgb(style::LIGHT_GREY).stroke_width(px(1)))
             .light_line_style(TRANSPARENT)
-            .axis_style(BLACK.stroke_width(1));
+            .axis_style(BLACK.stroke_width(px(1)))
+            .set_all_tick_mark_size(px(5));
         if !panel.x_axis.visible {
             mesh.disable_x_axis().disable_x_mesh();
         }

@@ -1,21 +1,25 @@
-//! Draws a [`Figure`](crate::Figure) with plotters: the same drawing code for SVG and PNG.
+//! Draws a [`Figure`](crate::Figure): plotters lays it out at ten times the nominal size,
+//! the crate's own SVG backend writes it with sub-pixel coordinates and text as glyph
+//! outlines, and the PNG is rasterised from that SVG.
 //!
 //! One private module per concern: the output formats and backends (SVG, PNG, files), the
 //! checks, the panel layout, axes and ticks, series and markers, shapes, text.
 
 mod axes;
 mod backend;
+mod canvas;
 mod chart;
 mod format;
+mod glyphs;
+mod legend;
 mod panel;
 mod series;
 mod shapes;
 mod text;
 mod validate;
 
-pub use backend::{to_png, to_svg, write_figure};
+pub use backend::{svg_to_png, to_png, to_svg, write_figure};
 pub use format::Format;
-pub use text::register_fonts;
 
 #[cfg(test)]
 mod tests {
@@ -116,10 +120,11 @@ mod tests {
         let root = doc.root_element();
         assert_eq!(root.attribute("width"), Some("900"));
         assert_eq!(root.attribute("height"), Some("500"));
+        assert_eq!(root.attribute("viewBox"), Some("0 0 900 500"));
+        // Text is glyph outlines; each line carries its plain text as its aria-label.
         let texts: Vec<&str> = doc
             .descendants()
-            .filter_map(|n| n.text())
-            .map(str::trim)
+            .filter_map(|n| n.attribute("aria-label"))
             .collect();
         for want in [
             "a synthetic figure",
@@ -145,8 +150,17 @@ mod tests {
         let info = reader.next_frame(&mut buf).unwrap();
         assert_eq!((info.width, info.height), (900, 500));
         // Not blank: the curves and text leave dark pixels on the white background.
-        let dark = buf.chunks(3).filter(|p| p.iter().all(|&c| c < 100)).count();
+        let dark = buf
+            .chunks(4)
+            .filter(|p| p[..3].iter().all(|&c| c < 100))
+            .count();
         assert!(dark > 1000, "{dark} dark pixels");
+        // Anti-aliased: edges leave intermediate greys, not only the palette's colours.
+        let mut levels = std::collections::BTreeSet::new();
+        for p in buf.chunks(4) {
+            levels.insert((p[0], p[1], p[2]));
+        }
+        assert!(levels.len() > 200, "{} distinct colours", levels.len());
     }
 
     #[test]

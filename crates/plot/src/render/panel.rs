@@ -4,10 +4,12 @@
 use plotters::coord::Shift;
 use plotters::prelude::*;
 
+use super::canvas::px;
+use super::glyphs::{self, Font};
 use super::text::font;
-use super::{axes, series, shapes};
+use super::{axes, legend, series, shapes};
 use crate::error::PlotError;
-use crate::figure::{Figure, LegendPosition, Panel};
+use crate::figure::{Figure, Panel};
 use crate::style;
 
 /// A drawing error of `figure`.
@@ -24,17 +26,19 @@ pub(super) fn draw_figure<DB: DrawingBackend>(
     figure: &Figure,
 ) -> Result<(), PlotError> {
     let err = |e: DrawingAreaErrorKind<DB::ErrorType>| draw_error(figure, e);
+    let metrics = glyphs::font()?;
     root.fill(&WHITE).map_err(err)?;
     let body = if figure.title.is_empty() {
         root.clone()
     } else {
-        let top = root.margin(8, 0, 0, 0);
-        top.titled(&figure.title, font(style::TITLE_PX))
-            .map_err(err)?
+        let top = root.margin(px(8), 0, 0, 0);
+        let size = fitted_size(metrics, &figure.title, style::TITLE_PX, figure.width_px);
+        top.titled(&figure.title, font(size)).map_err(err)?
     };
     let cells = body.split_evenly(figure.grid);
+    let cell_w = figure.width_px / figure.grid.1.max(1) as u32;
     for (panel, cell) in figure.panels.iter().zip(cells) {
-        draw_panel(&cell, panel).map_err(|message| PlotError::Draw {
+        draw_panel(&cell, panel, metrics, cell_w).map_err(|message| PlotError::Draw {
             figure: figure.name.clone(),
             message,
         })?;
@@ -46,13 +50,16 @@ pub(super) fn draw_figure<DB: DrawingBackend>(
 fn draw_panel<DB: DrawingBackend>(
     cell: &DrawingArea<DB, Shift>,
     panel: &Panel,
+    metrics: &Font,
+    cell_w: u32,
 ) -> Result<(), String> {
     let e2s = |e: DrawingAreaErrorKind<DB::ErrorType>| e.to_string();
     let area = if panel.title.is_empty() {
-        cell.margin(4, 4, 4, 4)
+        cell.margin(px(4), px(4), px(4), px(4))
     } else {
-        cell.margin(4, 4, 4, 4)
-            .titled(&panel.title, font(style::PANEL_TITLE_PX))
+        let size = fitted_size(metrics, &panel.title, style::PANEL_TITLE_PX, cell_w);
+        cell.margin(px(4), px(4), px(4), px(4))
+            .titled(&panel.title, font(size))
             .map_err(e2s)?
     };
     let transformed;
@@ -63,14 +70,14 @@ fn draw_panel<DB: DrawingBackend>(
         panel
     };
     let (mut xr, mut yr) = axes::data_ranges(panel);
-    let x_area = if panel.x_axis.visible { 64 } else { 0 };
-    let y_area = if panel.y_axis.visible { 96 } else { 0 };
+    let x_area = if panel.x_axis.visible { px(64) } else { 0 };
+    let y_area = if panel.y_axis.visible { px(96) } else { 0 };
     let builder = |xr: (f64, f64), yr: (f64, f64)| {
         ChartBuilder::on(&area)
-            .margin_top(8)
-            .margin_bottom(8)
-            .margin_left(8)
-            .margin_right(24)
+            .margin_top(px(8))
+            .margin_bottom(px(8))
+            .margin_left(px(8))
+            .margin_right(px(24))
             .x_label_area_size(x_area)
             .y_label_area_size(y_area)
             .build_cartesian_2d(xr.0..xr.1, yr.0..yr.1)
@@ -94,31 +101,21 @@ fn draw_panel<DB: DrawingBackend>(
 
     axes::draw_mesh(&mut chart, panel, xr, yr).map_err(e2s)?;
 
-    let mut labelled = false;
     for s in &panel.series {
-        labelled |= series::draw_series(&mut chart, s).map_err(e2s)?;
+        series::draw_series(&mut chart, s).map_err(e2s)?;
     }
     for shape in &panel.shapes {
         shapes::draw_shape(&mut chart, shape, px_per_unit).map_err(e2s)?;
     }
-    let position = match panel.legend {
-        LegendPosition::None => None,
-        LegendPosition::UpperLeft => Some(SeriesLabelPosition::UpperLeft),
-        LegendPosition::UpperRight => Some(SeriesLabelPosition::UpperRight),
-        LegendPosition::LowerLeft => Some(SeriesLabelPosition::LowerLeft),
-        LegendPosition::LowerRight => Some(SeriesLabelPosition::LowerRight),
-    };
-    if let (true, Some(position)) = (labelled, position) {
-        chart
-            .configure_series_labels()
-            .position(position)
-            .legend_area_size(48)
-            .margin(12)
-            .label_font(font(style::LEGEND_PX))
-            .background_style(WHITE.mix(0.92))
-            .border_style(BLACK.stroke_width(1))
-            .draw()
-            .map_err(e2s)?;
-    }
+    let plot = chart.plotting_area().strip_coord_spec();
+    legend::draw_legend(&plot, &panel.series, panel.legend, metrics).map_err(e2s)?;
     Ok(())
+}
+
+/// The largest size up to `size_px` at which `text` fits `width_px` less a margin of
+/// 12 px each side (titles shrink rather than run off the image).
+fn fitted_size(metrics: &Font, text: &str, size_px: u32, width_px: u32) -> u32 {
+    let room = f64::from(width_px.saturating_sub(24));
+    let width_em = metrics.layout(text).1.max(1e-9);
+    ((room / width_em).floor() as u32).clamp(8, size_px)
 }

@@ -2,6 +2,7 @@
 
 use plotters::prelude::*;
 
+use super::canvas::{px, px_i};
 use super::chart::{rgb, Chart};
 use super::text;
 use crate::figure::Shape;
@@ -46,10 +47,10 @@ pub(super) fn draw_shape<'a, DB: DrawingBackend + 'a>(
             let c = rgb(*colour);
             chart.draw_series(std::iter::once(PathElement::new(
                 vec![*from, *to],
-                c.stroke_width(*width_px),
+                c.stroke_width(px(*width_px)),
             )))?;
             let dir = to_px((to.0 - from.0, to.1 - from.1));
-            let size = 10.0 + 2.0 * *width_px as f64;
+            let size = f64::from(px(10 + 2 * *width_px));
             chart.draw_series(std::iter::once(
                 EmptyElement::at(*to) + Polygon::new(arrowhead_vertices(dir, size), c.filled()),
             ))?;
@@ -64,7 +65,7 @@ pub(super) fn draw_shape<'a, DB: DrawingBackend + 'a>(
             chart.draw_series(std::iter::once(
                 EmptyElement::at(*at)
                     + Polygon::new(
-                        arrowhead_vertices(dir, *size_px as f64),
+                        arrowhead_vertices(dir, f64::from(px(*size_px))),
                         rgb(*colour).filled(),
                     ),
             ))?;
@@ -91,7 +92,7 @@ pub(super) fn draw_shape<'a, DB: DrawingBackend + 'a>(
             }
             chart.draw_series(std::iter::once(Rectangle::new(
                 [*corner_a, *corner_b],
-                rgb(*outline).stroke_width(2),
+                rgb(*outline).stroke_width(px(2)),
             )))?;
         }
         Shape::Polyline {
@@ -100,7 +101,7 @@ pub(super) fn draw_shape<'a, DB: DrawingBackend + 'a>(
             dash,
             width_px,
         } => {
-            let line = rgb(*colour).stroke_width(*width_px);
+            let line = rgb(*colour).stroke_width(px(*width_px));
             match dash.pattern_px() {
                 None => {
                     chart.draw_series(LineSeries::new(points.clone(), line))?;
@@ -108,8 +109,8 @@ pub(super) fn draw_shape<'a, DB: DrawingBackend + 'a>(
                 Some((on, off)) => {
                     chart.draw_series(DashedLineSeries::new(
                         points.clone(),
-                        on as i32,
-                        off as i32,
+                        px_i(on as i32),
+                        px_i(off as i32),
                         line,
                     ))?;
                 }
@@ -125,9 +126,13 @@ pub(super) fn draw_shape<'a, DB: DrawingBackend + 'a>(
             let st = if *filled {
                 c.filled()
             } else {
-                c.stroke_width(2)
+                c.stroke_width(px(2))
             };
-            chart.draw_series(std::iter::once(Circle::new(*at, *radius_px as i32, st)))?;
+            chart.draw_series(std::iter::once(Circle::new(
+                *at,
+                px_i(*radius_px as i32),
+                st,
+            )))?;
         }
     }
     Ok(())

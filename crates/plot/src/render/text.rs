@@ -3,37 +3,15 @@
 use plotters::prelude::*;
 use plotters::style::text_anchor::{HPos, Pos, VPos};
 
-use std::sync::OnceLock;
-
+use super::canvas::{px, px_i};
 use super::chart::{rgb, Chart};
-use crate::error::PlotError;
 use crate::figure::Anchor;
 use crate::style::{self, Colour};
 
-/// Registers the embedded DejaVu Sans (regular) as [`style::FONT_FAMILY`], once per process.
-/// Called by every renderer; safe to call repeatedly.
-pub fn register_fonts() -> Result<(), PlotError> {
-    static DONE: OnceLock<bool> = OnceLock::new();
-    let ok = *DONE.get_or_init(|| {
-        plotters::style::register_font(
-            style::FONT_FAMILY,
-            plotters::style::FontStyle::Normal,
-            dejavu::sans::regular(),
-        )
-        .is_ok()
-    });
-    if ok {
-        Ok(())
-    } else {
-        Err(PlotError::Font {
-            family: style::FONT_FAMILY,
-        })
-    }
-}
-
-/// The embedded font at `size_px`, black.
+/// The embedded font at `size_px` nominal pixels, black (the SVG backend draws every text
+/// in DejaVu Sans whatever the family name).
 pub(super) fn font(size_px: u32) -> TextStyle<'static> {
-    (style::FONT_FAMILY, size_px as f64)
+    (style::FONT_FAMILY, f64::from(px(size_px)))
         .into_font()
         .color(&BLACK)
 }
@@ -58,7 +36,8 @@ pub(super) fn draw_text<'a, DB: DrawingBackend + 'a>(
     let c = rgb(colour);
     let st = font(size_px).color(&c).pos(Pos::new(h, VPos::Center));
     chart.draw_series(std::iter::once(
-        EmptyElement::at(at) + Text::new(text.to_string(), offset_px, st),
+        EmptyElement::at(at)
+            + Text::new(text.to_string(), (px_i(offset_px.0), px_i(offset_px.1)), st),
     ))?;
     Ok(())
 }
