@@ -36,6 +36,16 @@ pub struct FiguresArgs {
     /// Print the figure index of figures/README.md (generated from the catalogue) and exit.
     #[arg(long)]
     index: bool,
+    /// Comma-separated excitation orders drawn on the Campbell diagram (1 = 1X).
+    #[arg(long, default_value = "1,2")]
+    orders: String,
+}
+
+fn parse_order(text: &str) -> Result<f64, String> {
+    match text.parse::<f64>() {
+        Ok(h) if h.is_finite() && h > 0.0 && h <= 100.0 => Ok(h),
+        _ => Err(format!("{text:?} is not an order in (0, 100]")),
+    }
 }
 
 fn parse_list<T, E: std::fmt::Display>(
@@ -80,7 +90,8 @@ pub fn run(args: FiguresArgs) -> Result<(), Failure> {
     };
     // Build in catalogue order (the figures share computed data), then draw and write in
     // parallel: rasterising the PNGs is most of the time.
-    let mut data = FigureData::new(&model);
+    let orders = parse_list("--orders", &args.orders, parse_order)?;
+    let mut data = FigureData::new(&model).with_orders(&orders);
     let mut built = Vec::with_capacity(figures.len());
     for id in &figures {
         built.push((*id, gyrobeam_figures::build(*id, &mut data)?));

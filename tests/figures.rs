@@ -52,12 +52,8 @@ fn axis_text(id: FigureId) -> &'static [&'static str] {
         FigureId::Fig2_1 => &["x [l]", "y [l]", "Tisserand", "principal axis"],
         FigureId::Fig3_2 => &["transverse mode shape φ(x) [l]", "deformational mode"],
         FigureId::Fig6_1 => &["position along the undeformed beam z [m]"],
-        FigureId::Fig6_2 => &["position along the beam z [m]", "u1 [kg^-1/2]", "mode 3"],
-        FigureId::Fig6_3 => &[
-            "position along the beam z [m]",
-            "ψ [kg^-1/2 m^-1]",
-            "mode 3",
-        ],
+        FigureId::Fig6_2 => &["position along the beam z [m]", "u1 [kg−1/2]", "mode 3"],
+        FigureId::Fig6_3 => &["position along the beam z [m]", "ψ [kg−1/2 m−1]", "mode 3"],
         FigureId::Fig6_4 => &["position along the beam z [m]", "∂u1/∂t [mm/s]", "ψ [µrad]"],
         FigureId::Fig6_5 | FigureId::Fig6_6 | FigureId::Fig6_7 | FigureId::Fig6_8 => &[
             "position along the beam z [m]",
@@ -215,7 +211,7 @@ fn the_finite_element_data_follow_the_thesis() {
             .unwrap_or_else(|| panic!("closed form at {spin}, mode {mode}"))
     };
     let mut checked = 0;
-    for r in rows.iter().filter(|r| r[0] != "closed_form") {
+    for r in rows.iter().filter(|r| r[0].starts_with("fe_")) {
         let (fe, cf): (f64, f64) = (r[3].parse().unwrap(), closed(&r[1], &r[2]));
         let tol = if r[0] == "fe_converged" { 1e-3 } else { 0.15 };
         assert!(
@@ -228,6 +224,42 @@ fn the_finite_element_data_follow_the_thesis() {
         checked += 1;
     }
     assert_eq!(checked, 2 * 21 * 10);
+    // Matching by shape and whirl: the converged model (1e-7 in frequency, convergence
+    // figure) matches its own branch at every spin; the 15-body model's modes 7, 9 and 10
+    // whirl forward at 1000 rad/s where the closed form's whirl backward, and match none.
+    for r in rows.iter().filter(|r| r[0] == "fe_converged") {
+        assert_eq!(
+            r[5], r[2],
+            "converged mode {} at {} matched {}",
+            r[2], r[1], r[5]
+        );
+        assert!(r[6].parse::<f64>().unwrap() > 0.99, "{r:?}");
+    }
+    for mode in ["7", "9", "10"] {
+        let r = rows
+            .iter()
+            .find(|r| r[0] == "fe_15_body" && r[1] == "1000" && r[2] == mode)
+            .unwrap();
+        assert_eq!((r[4].as_str(), r[5].as_str()), ("forward", ""), "{r:?}");
+    }
+    // Critical speeds: the crossing rows satisfy f = h Ω / 2π.
+    let crit: Vec<&Vec<String>> = rows
+        .iter()
+        .filter(|r| r[0].starts_with("critical_"))
+        .collect();
+    assert_eq!(crit.len(), 18, "1X and 2X each cross modes 2-10");
+    for r in crit {
+        let h: f64 = r[0]
+            .trim_start_matches("critical_")
+            .trim_end_matches('X')
+            .parse()
+            .unwrap();
+        let (s, f): (f64, f64) = (r[1].parse().unwrap(), r[3].parse().unwrap());
+        assert!(
+            (f - h * s / std::f64::consts::TAU).abs() < 1e-12 * f,
+            "{r:?}"
+        );
+    }
     // Convergence: consistent elements reach 1e-7 for every mode, the lumped chain does not
     // reach 1e-3.
     let rows = csv_rows(&dir.join("convergence.csv"));

@@ -8,6 +8,7 @@ mod cli;
 mod common;
 mod fe;
 mod figures;
+mod figures_look;
 mod frames;
 mod highprec;
 mod hybrid;

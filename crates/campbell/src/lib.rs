@@ -7,11 +7,13 @@
 #![warn(missing_docs)]
 #![deny(clippy::float_cmp)]
 
+pub mod critical;
 mod error;
 pub mod spectrum;
 pub mod sweep;
 pub mod zeroin;
 
+pub use critical::{critical_speeds, CriticalSpeed};
 pub use error::CampbellError;
 pub use spectrum::{natural_frequencies, NaturalFrequency, SearchStats, Spectrum, ROOT_RTOL};
 pub use sweep::{

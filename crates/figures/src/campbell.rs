@@ -1,17 +1,17 @@
 //! The Campbell diagram beyond the thesis: the closed-form branches over the Chapter 5 spin
 //! range with the finite-element models as markers, and the finite-element Campbell sweep.
 
-use gyrobeam_campbell::{sweep, CampbellDiagram, SpinSpec, SweepOptions};
-use gyrobeam_fe::{consistent_model, FrozenModes, GyroscopicModalModel, Keep, StructuralModel};
+use gyrobeam_campbell::{critical_speeds, sweep, CampbellDiagram, SpinSpec, SweepOptions};
+use gyrobeam_fe::{consistent_model, FrozenModes};
 use gyrobeam_pde::{Model, Whirl};
-use gyrobeam_plot::style::{self, palette, Colour, Marker, BLACK};
-use gyrobeam_plot::{
-    Anchor, Axis, Figure, LegendPosition, Panel, Series, SeriesStyle, Shape, Table,
-};
+use gyrobeam_plot::style::Colour;
+use gyrobeam_plot::{Series, SeriesStyle, Table};
 
+pub use crate::campbell_layout::{campbell_figure, CampbellData};
 use crate::data::{FigureData, BODIES, CHAPTER5_SPINS};
 use crate::error::{self, FiguresError};
-use crate::layout::{num, sci, whirl_dash, whirl_legend, BuiltFigure, FREQ_LABEL, SPIN_LABEL};
+use crate::layout::{num, sci, whirl_dash, BuiltFigure};
+use crate::matching::matched_fe_modes;
 
 /// Number of modes in the Campbell figure.
 pub const CAMPBELL_MODES: usize = 10;
@@ -85,17 +85,6 @@ impl FrequencyBranch {
     }
 }
 
-/// The data of the Campbell figure: the closed form and, later, the finite-element models.
-#[derive(Debug, Clone, PartialEq)]
-pub struct CampbellData {
-    /// Closed-form (continuum) branches.
-    pub closed_form: Vec<FrequencyBranch>,
-    /// The thesis' 15-body finite-element model, when available (drawn as hollow circles).
-    pub fe_fifteen_body: Option<Vec<FrequencyBranch>>,
-    /// A converged finite-element model, when available (drawn as triangles).
-    pub fe_converged: Option<Vec<FrequencyBranch>>,
-}
-
 /// The branch as line series of one colour, the pattern following its whirl.
 pub(crate) fn branch_series(b: &FrequencyBranch, colour: Colour) -> Vec<Series> {
     b.whirl_runs()
@@ -109,103 +98,7 @@ pub(crate) fn branch_series(b: &FrequencyBranch, colour: Colour) -> Vec<Series> 
         .collect()
 }
 
-/// The Campbell diagram: every closed-form branch, whirl by line pattern, FE overlays by
-/// marker; mode numbers at the right-hand end of each branch.
-pub fn campbell_figure(data: &CampbellData) -> BuiltFigure {
-    let mut series = Vec::new();
-    let mut shapes = Vec::new();
-    let mut table = Table::new(&["model", "spin_rad_s", "mode", "frequency_hz", "whirl"]);
-    let mut fmax: f64 = 0.0;
-    let mut smax: f64 = 0.0;
-    for (k, b) in data.closed_form.iter().enumerate() {
-        series.extend(branch_series(b, palette(k)));
-        fmax = b.frequency_hz.iter().copied().fold(fmax, f64::max);
-        smax = b.spin_rad_s.iter().copied().fold(smax, f64::max);
-        if let (Some(&x), Some(&y)) = (b.spin_rad_s.last(), b.frequency_hz.last()) {
-            shapes.push(Shape::Text {
-                text: b.mode.to_string(),
-                at: (x, y),
-                offset_px: (10, 0),
-                anchor: Anchor::Left,
-                size_px: style::NOTE_PX,
-                colour: palette(k),
-            });
-        }
-        push_branch_rows(&mut table, "closed_form", b);
-    }
-    let any_backward = data
-        .closed_form
-        .iter()
-        .any(|b| b.whirl.contains(&Whirl::Backward));
-    series.extend(whirl_legend(any_backward));
-    let overlays = [
-        (
-            &data.fe_fifteen_body,
-            "15-body FE model",
-            "fe_15_body",
-            Marker::HollowCircle,
-        ),
-        (
-            &data.fe_converged,
-            "converged FE model (consistent elements)",
-            "fe_converged",
-            Marker::Triangle,
-        ),
-    ];
-    for (overlay, label, key, marker) in overlays {
-        if let Some(branches) = overlay {
-            // Markers in the colour of their closed-form branch; the legend entry in black.
-            series.push(Series {
-                label: Some(label.to_string()),
-                x_data: vec![],
-                y_data: vec![],
-                style: SeriesStyle::markers(BLACK, marker),
-            });
-            for (k, b) in branches.iter().enumerate() {
-                series.push(Series {
-                    label: None,
-                    x_data: b.spin_rad_s.clone(),
-                    y_data: b.frequency_hz.clone(),
-                    style: SeriesStyle::markers(palette(k), marker),
-                });
-                fmax = b.frequency_hz.iter().copied().fold(fmax, f64::max);
-                push_branch_rows(&mut table, key, b);
-            }
-        }
-    }
-    let entries = series.iter().filter(|s| s.label.is_some()).count() as f64;
-    let top = (fmax * (1.08 + 0.055 * entries)).max(1e-3);
-    let smax = if smax > 0.0 { smax } else { 1.0 };
-    BuiltFigure {
-        figure: Figure {
-            name: "campbell".into(),
-            title: format!(
-                "Campbell diagram: the first {} modes against spin ({})",
-                data.closed_form.len(),
-                if data.fe_fifteen_body.is_some() || data.fe_converged.is_some() {
-                    "closed form: lines, finite elements: markers"
-                } else {
-                    "closed form"
-                }
-            ),
-            width_px: 1200,
-            height_px: 860,
-            grid: (1, 1),
-            panels: vec![Panel {
-                title: String::new(),
-                x_axis: Axis::fixed(SPIN_LABEL, 0.0, smax * 1.07),
-                y_axis: Axis::fixed(FREQ_LABEL, 0.0, top),
-                series,
-                shapes,
-                equal_aspect: false,
-                legend: LegendPosition::UpperLeft,
-            }],
-        },
-        table,
-    }
-}
-
-fn push_branch_rows(table: &mut Table, key: &str, b: &FrequencyBranch) {
+pub(crate) fn push_branch_rows(table: &mut Table, key: &str, b: &FrequencyBranch) {
     for j in 0..b.spin_rad_s.len().min(b.frequency_hz.len()) {
         let w = b.whirl.get(j).copied().unwrap_or(Whirl::None);
         table.push(vec![
@@ -214,6 +107,8 @@ fn push_branch_rows(table: &mut Table, key: &str, b: &FrequencyBranch) {
             b.mode.to_string(),
             sci(b.frequency_hz[j]),
             w.to_string(),
+            String::new(),
+            String::new(),
         ]);
     }
 }
@@ -230,67 +125,82 @@ pub(crate) fn closed_form_sweep(
 }
 
 /// The closed-form data of the Campbell figure: [`CAMPBELL_MODES`] modes over
-/// [`CHAPTER5_SPINS`], no FE overlays (fill `fe_fifteen_body`, `fe_converged` to add them).
-pub fn campbell_data(model: &Model) -> Result<CampbellData, FiguresError> {
-    let d = closed_form_sweep(model, "campbell", CAMPBELL_MODES)?;
+/// [`CHAPTER5_SPINS`], the critical speeds of `orders`, the mode families named from the
+/// frozen-rotor frequencies `frozen` of a converged model, no FE overlays (fill
+/// `fe_fifteen_body`, `fe_converged` to add them).
+pub fn campbell_data(
+    model: &Model,
+    orders: &[f64],
+    frozen: &FrozenModes,
+) -> Result<CampbellData, FiguresError> {
+    let name = "campbell";
+    let d = closed_form_sweep(model, name, CAMPBELL_MODES)?;
+    let closed_form = FrequencyBranch::from_diagram(&d);
+    let (a, b, _) = CHAPTER5_SPINS;
+    let critical =
+        critical_speeds(model, orders, CAMPBELL_MODES, (a, b)).map_err(error::campbell(name))?;
+    let families = mode_families(&closed_form, frozen);
     Ok(CampbellData {
-        closed_form: FrequencyBranch::from_diagram(&d),
+        closed_form,
+        families,
+        orders: orders.to_vec(),
+        critical,
         fe_fifteen_body: None,
         fe_converged: None,
     })
 }
 
+/// The family of each closed-form branch at rest, where bending and torsion decouple:
+/// "nutation" for the branch at 0 Hz, else `B`n or `T`n for the nearest frozen-rotor
+/// bending or torsion frequency of `frozen`.
+pub fn mode_families(branches: &[FrequencyBranch], frozen: &FrozenModes) -> Vec<String> {
+    let bend = frozen.bending.elastic_frequencies_hz();
+    let tors = frozen.torsion.elastic_frequencies_hz();
+    branches
+        .iter()
+        .map(|b| {
+            let f0 = b.frequency_hz.first().copied().unwrap_or(0.0);
+            let near = |v: &[f64]| {
+                v.iter()
+                    .enumerate()
+                    .map(|(i, &f)| (i + 1, (f - f0).abs()))
+                    .min_by(|x, y| x.1.total_cmp(&y.1))
+            };
+            match (near(&bend), near(&tors)) {
+                _ if f0 < 1e-3 => "nutation".to_string(),
+                (Some((i, db)), Some((_, dt))) if db <= dt => format!("B{i}"),
+                (_, Some((j, _))) => format!("T{j}"),
+                (Some((i, _)), None) => format!("B{i}"),
+                (None, None) => String::new(),
+            }
+        })
+        .collect()
+}
+
 /// The Campbell figure: the closed form with the [`BODIES`]-body model and a
 /// [`CONVERGED_ELEMENTS`]-element consistent model as markers at [`FE_CAMPBELL_SPINS`]
-/// spins.
+/// spins, matched to the branches by shape and whirl, and the excitation orders of `data`.
 pub fn campbell(name: &str, data: &mut FigureData) -> Result<BuiltFigure, FiguresError> {
     let model = data.model();
-    let mut cd = campbell_data(model)?;
+    let orders = data.orders().to_vec();
+    let converged = consistent_model(model, CONVERGED_ELEMENTS).map_err(error::fe(name))?;
+    let frozen = FrozenModes::new(&converged).map_err(error::fe(name))?;
+    let mut cd = campbell_data(model, &orders, &frozen)?;
     let (a, b, _) = CHAPTER5_SPINS;
     let spins: Vec<f64> = (0..FE_CAMPBELL_SPINS)
         .map(|j| a + (b - a) * j as f64 / (FE_CAMPBELL_SPINS - 1) as f64)
         .collect();
     let modes = CAMPBELL_MODES;
     let (s, fm) = data.lumped(name)?;
-    cd.fe_fifteen_body = Some(fe_branches(s, fm, &spins, modes).map_err(error::fe(name))?);
-    let converged = consistent_model(model, CONVERGED_ELEMENTS).map_err(error::fe(name))?;
-    let frozen = FrozenModes::new(&converged).map_err(error::fe(name))?;
-    cd.fe_converged =
-        Some(fe_branches(&converged, &frozen, &spins, modes).map_err(error::fe(name))?);
+    cd.fe_fifteen_body = Some(matched_fe_modes(name, model, s, fm, &spins, modes)?);
+    cd.fe_converged = Some(matched_fe_modes(
+        name, model, &converged, &frozen, &spins, modes,
+    )?);
     let mut built = campbell_figure(&cd);
     built.figure.title = format!(
         "Campbell diagram, first {modes} modes: closed form (lines), {BODIES}-body and {CONVERGED_ELEMENTS}-element FE (markers)"
     );
     Ok(built)
-}
-
-/// The finite-element Campbell sweep, written once for the whole workspace's figures: the
-/// frozen-rotor modes `frozen` of `s` (computed once), every one of them kept in the
-/// spinning modal model, its first `modes` modes at each spin of `spins`, as branches in
-/// mode order.
-pub fn fe_branches(
-    s: &StructuralModel,
-    frozen: &FrozenModes,
-    spins: &[f64],
-    modes: usize,
-) -> Result<Vec<FrequencyBranch>, gyrobeam_fe::FeError> {
-    let gm = GyroscopicModalModel::new(frozen, s.model.rotor.spin_inertia_kg_m2, Keep::ALL);
-    let mut branches: Vec<FrequencyBranch> = (1..=modes)
-        .map(|mode| FrequencyBranch {
-            mode,
-            spin_rad_s: spins.to_vec(),
-            frequency_hz: Vec::with_capacity(spins.len()),
-            whirl: Vec::with_capacity(spins.len()),
-        })
-        .collect();
-    for &spin in spins {
-        let m = gm.modes(spin, modes)?;
-        for (b, x) in branches.iter_mut().zip(&m) {
-            b.frequency_hz.push(x.frequency_hz);
-            b.whirl.push(x.whirl);
-        }
-    }
-    Ok(branches)
 }
 
 #[cfg(test)]

@@ -178,7 +178,7 @@ pub const CATALOGUE: &[Entry] = &[
         thesis_figure: Some("Figure 6.1"),
         in_style: false,
         description: "The 15-body lumped model: 10 kg rigid bodies 2/3 m apart joined by massless beams, rotor on body 15 at z = 9.333 m, body axes b1 (spin), b2, b3 (beam)",
-        build: |e, fd| Ok(chapter6::lumped_model::fig6_1(e.name, e.thesis(), fd.model())),
+        build: |e, fd| chapter6::lumped_model::fig6_1(e.name, e.thesis(), fd),
     },
     Entry {
         id: FigureId::Fig6_2,
@@ -213,7 +213,7 @@ pub const CATALOGUE: &[Entry] = &[
         title: "experiment at the quarter-period point",
         thesis_figure: Some("Figure 6.5"),
         in_style: false,
-        description: "Quarter-period point (t = 0.27 s): 15-body integration (markers) against the closed form (lines), in-plane bending u1 and torsion ψ along the beam, inertial; the FE bodies' growing rigid tilt is the 15-body state's slow nutation mode, not an integration error (see below)",
+        description: "Quarter-period point (t = 0.27 s): 15-body integration (markers) against the closed form (lines), in-plane bending u1 and torsion ψ along the beam, inertial (left, with the bodies' rigid part as its own green line) and as deformation with the rigid part removed, the thesis' floating-frame measure (right), where they agree; the growing rigid tilt is the 15-body state's slow nutation mode, not an integration error (see below); quarter times against Table 6.2 on the figure",
         build: |e, fd| chapter6::profiles(e.name, e.thesis(), fd, 5),
     },
     Entry {
@@ -258,7 +258,7 @@ pub const CATALOGUE: &[Entry] = &[
         title: "Campbell diagram, closed form and FE",
         thesis_figure: None,
         in_style: false,
-        description: "Campbell diagram: the first 10 closed-form modes against spin 0-1000 rad/s (lines, whirl by pattern), with the 15-body model (hollow circles) and a 100-element consistent model (triangles) at every 50 rad/s",
+        description: "Campbell diagram: the first 10 closed-form modes against spin 0-1000 rad/s with their families (nutation, B1, T1, ...), the 1X and 2X excitation lines (`--orders`) and the critical speeds where they cross (root-found), the 15-body model (hollow circles) and a 100-element consistent model (triangles) every 50 rad/s coloured by the branch they match in shape and whirl (grey: none), modes 1-2 magnified, spin also in rpm",
         build: |e, fd| campbell::campbell(e.name, fd),
     },
     Entry {

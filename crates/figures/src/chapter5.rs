@@ -3,7 +3,7 @@
 //! (Fig. 5.10), computed with `gyrobeam-pde` and `gyrobeam-campbell`.
 
 use gyrobeam_pde::{ModeShape, Model, Whirl};
-use gyrobeam_plot::style::{palette, Colour, Dash, Marker, BLACK, GREY};
+use gyrobeam_plot::style::{Colour, Dash, BLACK, GREY};
 use gyrobeam_plot::{
     Anchor, Axis, Figure, LegendPosition, Panel, Series, SeriesStyle, Shape, Table,
 };
@@ -12,9 +12,18 @@ use crate::campbell::{branch_series, closed_form_sweep, FrequencyBranch};
 use crate::data::MODE_SHAPE_SPIN_RAD_S;
 use crate::error::{self, FiguresError};
 use crate::layout::{
-    num, sci, text, whirl_dash, whirl_legend, zero_line, BuiltFigure, FREQ_LABEL, SPIN_LABEL,
-    Z_LABEL,
+    mode_colour, num, sci, text, whirl_dash, whirl_legend, zero_line, BuiltFigure, BENDING,
+    FREQ_LABEL, LUMPED_MARKER, SPIN_LABEL, TORSION, Z_LABEL,
 };
+
+/// "solid" or "dashed", for legends that state the line code.
+pub(crate) fn dash_word(dash: Dash) -> &'static str {
+    match dash {
+        Dash::Solid => "solid",
+        Dash::Dashed => "dashed",
+        Dash::Dotted => "dotted",
+    }
+}
 
 /// Thesis Figs. 5.3 (`mode` 1) and 5.4 (`mode` 2): one closed-form branch over the Chapter
 /// 5 spin range; `thesis` names the printed figure.
@@ -191,7 +200,7 @@ impl TipPathData {
 
 /// Thesis Figs. 5.3 and 5.4: one mode's frequency against spin.
 pub fn frequency_figure(name: &str, title: &str, branch: &FrequencyBranch) -> BuiltFigure {
-    let mut series = branch_series(branch, palette(0));
+    let mut series = branch_series(branch, mode_colour(branch.mode));
     let backward = branch.whirl.contains(&Whirl::Backward);
     series.extend(whirl_legend(backward));
     let fmax = branch.frequency_hz.iter().copied().fold(0.0, f64::max);
@@ -209,7 +218,7 @@ pub fn frequency_figure(name: &str, title: &str, branch: &FrequencyBranch) -> Bu
             shapes.push(Shape::Dot {
                 at: (x, y),
                 radius_px: 6,
-                colour: palette(0),
+                colour: mode_colour(branch.mode),
                 filled: true,
             });
             // Both branches rise with spin: the start label goes below right of the curve,
@@ -272,27 +281,29 @@ pub fn mode_shape_figure(name: &str, thesis_figure: &str, data: &ModeShapeData) 
         Whirl::None => "no whirl",
     };
     let mut panels = Vec::new();
+    // Colour tells the quantity, the line pattern the mode's whirl (both panels alike).
+    let dash = whirl_dash(data.whirl);
     let parts: [(&str, &str, &Vec<f64>, Colour, Dash); 2] = [
         (
             "in-plane bending f(z) [m]",
-            "bending: u1(z, t) = f(z) cos ωt",
+            "bending: u_{1}(z, t) = f(z) cos ωt",
             &data.bending_m,
-            palette(0),
-            Dash::Solid,
+            BENDING,
+            dash,
         ),
         (
             "torsion g(z) [rad]",
             "torsion: ψ(z, t) = g(z) sin ωt  (h = −i g)",
             &data.torsion_rad,
-            palette(1),
-            Dash::Dashed,
+            TORSION,
+            dash,
         ),
     ];
     for (i, (ylabel, title, values, colour, dash)) in parts.into_iter().enumerate() {
         let mut series = vec![
             zero_line(data.z_m.first().copied().unwrap_or(0.0), l),
             Series {
-                label: Some("closed form".into()),
+                label: Some(format!("closed form ({whirl_note}: {})", dash_word(dash))),
                 x_data: data.z_m.clone(),
                 y_data: values.clone(),
                 style: SeriesStyle::line(colour, dash),
@@ -307,7 +318,7 @@ pub fn mode_shape_figure(name: &str, thesis_figure: &str, data: &ModeShapeData) 
                 } else {
                     fe.torsion_rad.clone()
                 },
-                style: SeriesStyle::markers(BLACK, Marker::HollowCircle),
+                style: SeriesStyle::markers(colour, LUMPED_MARKER),
             });
         }
         let (lo, hi) = values
@@ -337,11 +348,7 @@ pub fn mode_shape_figure(name: &str, thesis_figure: &str, data: &ModeShapeData) 
                 text("rotor", (l, tip), (-14, label_dy), Anchor::Right),
             ],
             equal_aspect: false,
-            legend: if data.fe_bodies.is_some() {
-                LegendPosition::UpperLeft
-            } else {
-                LegendPosition::None
-            },
+            legend: LegendPosition::UpperLeft,
         });
     }
     let mut table = Table::new(&["z_m", "bending_m", "torsion_rad"]);
@@ -377,11 +384,7 @@ pub fn tip_path_figure(name: &str, title: &str, paths: &[TipPathData]) -> BuiltF
     let mut panels = Vec::new();
     let mut table = Table::new(&["mode", "frequency_hz", "whirl", "t_s", "b2_rad", "b3_rad"]);
     for p in paths {
-        let colour = if p.whirl == Whirl::Backward {
-            palette(1)
-        } else {
-            palette(0)
-        };
+        let colour = mode_colour(p.mode);
         let mut series = vec![Series {
             label: None,
             x_data: p.b2_rad.clone(),
@@ -392,8 +395,17 @@ pub fn tip_path_figure(name: &str, title: &str, paths: &[TipPathData]) -> BuiltF
         // Arrowheads along the sampled path, pointing from one sample to the next: the
         // sense of travel comes from the data's time order.
         let n = p.b2_rad.len().min(p.b3_rad.len());
+        // A thin ellipse gets two smaller arrowheads, so they do not overlap.
+        let span = |v: &[f64]| v.iter().fold(0.0f64, |a, x| a.max(x.abs()));
+        let thin =
+            span(&p.b2_rad).min(span(&p.b3_rad)) < 0.25 * span(&p.b2_rad).max(span(&p.b3_rad));
+        let (quarters, head_px): (&[usize], u32) = if thin {
+            (&[0, 2], 14)
+        } else {
+            (&[0, 1, 2, 3], 20)
+        };
         if n >= 4 {
-            for q in 0..4 {
+            for &q in quarters {
                 let i = (q * (n - 1)) / 4 + (n - 1) / 8;
                 let j = (i + 1).min(n - 1);
                 let dir = (p.b2_rad[j] - p.b2_rad[i], p.b3_rad[j] - p.b3_rad[i]);
@@ -401,7 +413,7 @@ pub fn tip_path_figure(name: &str, title: &str, paths: &[TipPathData]) -> BuiltF
                     at: (p.b2_rad[j], p.b3_rad[j]),
                     direction: dir,
                     colour,
-                    size_px: 20,
+                    size_px: head_px,
                 });
             }
             shapes.push(Shape::Dot {
@@ -422,16 +434,11 @@ pub fn tip_path_figure(name: &str, title: &str, paths: &[TipPathData]) -> BuiltF
                 label: Some(o.label.clone()),
                 x_data: o.b2_rad.clone(),
                 y_data: o.b3_rad.clone(),
-                style: SeriesStyle::markers(BLACK, Marker::HollowCircle),
+                style: SeriesStyle::markers(BLACK, LUMPED_MARKER),
             });
         }
-        // Centre cross.
-        series.push(Series {
-            label: None,
-            x_data: vec![0.0],
-            y_data: vec![0.0],
-            style: SeriesStyle::markers(GREY, Marker::Diamond),
-        });
+        // The undeformed shaft (explained in the key panel).
+        shapes.push(centre_cross(GREY));
         let whirl = match p.whirl {
             Whirl::Forward => "forward",
             Whirl::Backward => "backward",
@@ -447,7 +454,7 @@ pub fn tip_path_figure(name: &str, title: &str, paths: &[TipPathData]) -> BuiltF
         panels.push(Panel {
             title: format!("mode {}: {:.3} Hz, {whirl}", p.mode, p.frequency_hz),
             x_axis: Axis::fixed("b2: ψ(L,t) [rad]", -r, r),
-            y_axis: Axis::fixed("b3: −u1′(L,t) [rad]", -r, r),
+            y_axis: Axis::fixed("b3: −u_{1}′(L,t) [rad]", -r, r),
             series,
             shapes,
             equal_aspect: true,
@@ -548,6 +555,7 @@ fn tip_key_panel(spin_rad_s: f64) -> Panel {
         "solid: forward whirl (with the spin)",
         "dashed: backward whirl (against it)",
         "arrows: sense of travel of the tip",
+        "grey cross: the undeformed shaft",
     ]
     .into_iter()
     .enumerate()
@@ -563,5 +571,17 @@ fn tip_key_panel(spin_rad_s: f64) -> Panel {
         shapes,
         equal_aspect: false,
         legend: LegendPosition::None,
+    }
+}
+
+/// A small cross at the origin: the undeformed shaft in the tip-path figures.
+pub(crate) fn centre_cross(colour: Colour) -> Shape {
+    Shape::Text {
+        text: "+".into(),
+        at: (0.0, 0.0),
+        offset_px: (0, 0),
+        anchor: Anchor::Centre,
+        size_px: 26,
+        colour,
     }
 }

@@ -4,11 +4,13 @@
 
 use gyrobeam_fe::convergence::{study, Family};
 use gyrobeam_pde::Model;
-use gyrobeam_plot::style::{palette, Dash, Marker};
-use gyrobeam_plot::{Axis, Figure, LegendPosition, Panel, Series, SeriesStyle, Table};
+use gyrobeam_plot::style::{self, Dash, BLACK};
+use gyrobeam_plot::{
+    Anchor, Axis, Figure, LegendPosition, Panel, Series, SeriesStyle, Shape, Table,
+};
 
 use crate::error::{self, FiguresError};
-use crate::layout::{num, sci, BuiltFigure};
+use crate::layout::{mode_colour, num, sci, BuiltFigure, CONSISTENT_MARKER, LUMPED_MARKER};
 
 /// Modes of the convergence figure.
 pub const CONVERGENCE_MODES: usize = 5;
@@ -107,12 +109,6 @@ pub struct ConvergenceFamily {
 /// against mesh size, log-log, one panel per family with a shared error axis, the observed
 /// order in each legend entry.
 pub fn convergence_figure(name: &str, title: &str, families: &[ConvergenceFamily]) -> BuiltFigure {
-    const MARKERS: [Marker; 4] = [
-        Marker::Circle,
-        Marker::Square,
-        Marker::Triangle,
-        Marker::Diamond,
-    ];
     let positive = |c: &ConvergenceCurve| -> (Vec<f64>, Vec<f64>) {
         c.sizes
             .iter()
@@ -140,7 +136,12 @@ pub fn convergence_figure(name: &str, title: &str, families: &[ConvergenceFamily
     let mut table = Table::new(&["family", "mode", "size", "relative_error", "observed_order"]);
     for f in families {
         let mut series = Vec::new();
-        for (k, c) in f.curves.iter().enumerate() {
+        let marker = if f.key.contains("lumped") {
+            LUMPED_MARKER
+        } else {
+            CONSISTENT_MARKER
+        };
+        for c in &f.curves {
             let (x, y) = positive(c);
             let order = c
                 .observed_order
@@ -149,11 +150,12 @@ pub fn convergence_figure(name: &str, title: &str, families: &[ConvergenceFamily
                 label: Some(format!("mode {}{order}", c.mode)),
                 x_data: x,
                 y_data: y,
+                // Colour is the mode, the marker the source (as on the Campbell diagram).
                 style: SeriesStyle {
-                    colour: palette(k),
+                    colour: mode_colour(c.mode),
                     dash: Some(Dash::Solid),
                     width_px: 2,
-                    marker: Some(MARKERS[k % MARKERS.len()]),
+                    marker: Some(marker),
                 },
             });
             for (n, e) in c.sizes.iter().zip(&c.relative_error) {
@@ -171,6 +173,47 @@ pub fn convergence_figure(name: &str, title: &str, families: &[ConvergenceFamily
             .iter()
             .flat_map(|c| &c.sizes)
             .fold((f64::INFINITY, 0.0f64), |(a, b), &n| (a.min(n), b.max(n)));
+        // This family's own error range (its panel is fitted to it).
+        let (mut fmin, mut fmax) = (f64::INFINITY, 0.0f64);
+        for c in &f.curves {
+            for e in positive(c).1 {
+                fmin = fmin.min(e);
+                fmax = fmax.max(e);
+            }
+        }
+        let y_range = if fmin.is_finite() && fmax > fmin {
+            (
+                fmin / 2.0,
+                fmax * 10f64.powf(0.3 * (fmax / fmin).log10().max(1.0)),
+            )
+        } else {
+            y_range
+        };
+        // Slope triangle of the family's typical observed order, at the lower left.
+        let orders: Vec<f64> = f.curves.iter().filter_map(|c| c.observed_order).collect();
+        let mut shapes = Vec::new();
+        if !orders.is_empty() && nmin.is_finite() && nmin > 0.0 && fmin.is_finite() {
+            let p = (orders.iter().sum::<f64>() / orders.len() as f64)
+                .round()
+                .max(1.0);
+            let (xa, ya) = (nmin * 1.3, fmin);
+            let xb = xa * 2.0;
+            let yc = ya * 2f64.powf(p);
+            shapes.push(Shape::Polyline {
+                points: vec![(xa, yc), (xa, ya), (xb, ya), (xa, yc)],
+                colour: BLACK,
+                dash: Dash::Solid,
+                width_px: 1,
+            });
+            shapes.push(Shape::Text {
+                text: format!("slope −{p:.0}: error ∝ size^{{−{p:.0}}}"),
+                at: (xb, ya),
+                offset_px: (8, -12),
+                anchor: Anchor::Left,
+                size_px: style::NOTE_PX,
+                colour: BLACK,
+            });
+        }
         panels.push(Panel {
             title: f.title.clone(),
             x_axis: Axis {
@@ -179,10 +222,10 @@ pub fn convergence_figure(name: &str, title: &str, families: &[ConvergenceFamily
             },
             y_axis: Axis {
                 range: Some(y_range),
-                ..Axis::log("relative frequency error |ω − ω_cf| / ω_cf")
+                ..Axis::log("relative frequency error |ω − ω_{cf}| / ω_{cf}")
             },
             series,
-            shapes: vec![],
+            shapes,
             equal_aspect: false,
             legend: LegendPosition::UpperRight,
         });

@@ -11,6 +11,8 @@ use crate::error::{self, FiguresError};
 pub const MODE_SHAPE_SPIN_RAD_S: f64 = 1000.0;
 /// The Chapter 5 spin range \[rad/s\] and its number of samples.
 pub const CHAPTER5_SPINS: (f64, f64, usize) = (0.0, 1000.0, 201);
+/// Excitation orders drawn on the Campbell diagram by default (1X, 2X).
+pub const DEFAULT_ORDERS: [f64; 2] = [1.0, 2.0];
 /// Bodies of the thesis' lumped model (section 6.2).
 pub const BODIES: usize = 15;
 
@@ -21,6 +23,7 @@ pub struct FigureData<'m> {
     model: &'m Model,
     lumped: Option<(StructuralModel, FrozenModes)>,
     experiment: Option<(ExperimentResult, ModeShape)>,
+    orders: Vec<f64>,
 }
 
 impl<'m> FigureData<'m> {
@@ -30,7 +33,19 @@ impl<'m> FigureData<'m> {
             model,
             lumped: None,
             experiment: None,
+            orders: DEFAULT_ORDERS.to_vec(),
         }
+    }
+
+    /// The excitation orders of the Campbell diagram (default [`DEFAULT_ORDERS`]).
+    pub fn with_orders(mut self, orders: &[f64]) -> Self {
+        self.orders = orders.to_vec();
+        self
+    }
+
+    /// The excitation orders of the Campbell diagram.
+    pub fn orders(&self) -> &[f64] {
+        &self.orders
     }
 
     /// The model every figure is computed for.

@@ -10,6 +10,15 @@ use gyrobeam_plot::{Anchor, Axis, LegendPosition, Panel, Series, SeriesStyle, Sh
 use crate::error::{self, FiguresError};
 use crate::layout::{num, single_panel, BuiltFigure};
 
+/// Markers at the tips of the frame axes of Fig. 2.1, one per frame.
+const FRAME_MARKERS: [Marker; 5] = [
+    Marker::Circle,
+    Marker::Square,
+    Marker::Triangle,
+    Marker::Diamond,
+    Marker::HollowCircle,
+];
+
 /// Hinge angle of the Fig. 2.1-style drawing \[rad\].
 pub const HINGE_FIGURE_ALPHA_RAD: f64 = 1.0;
 
@@ -20,23 +29,53 @@ pub fn fig2_1(name: &str, thesis: &str) -> Result<BuiltFigure, FiguresError> {
     let alpha = HINGE_FIGURE_ALPHA_RAD;
     let h = gyrobeam_frames::frame_history(&ex.body(), &ex.path(alpha), &ex.body_two(), &[alpha])
         .map_err(error::frames(name))?;
-    Ok(hinge_frames_figure(
+    let mut built = hinge_frames_figure(
         name,
         &format!("{thesis} (style): floating frames of the hinged two-bar body, α = {alpha} rad"),
         &ex.figure(&h, 0).map_err(error::frames(name))?,
-    ))
+    );
+    note_hinge_offset(&mut built);
+    Ok(built)
 }
 
 /// Thesis Fig. 3.2 (style): the free-free modes of the section 3.3 example.
 pub fn fig3_2(name: &str, thesis: &str) -> Result<BuiltFigure, FiguresError> {
     let ex = HingeExample::unit();
     let modes = ex.free_free_modes(1.0).map_err(error::frames(name))?;
-    Ok(mode_shape_constraint_figure(
+    let mut built = mode_shape_constraint_figure(
         name,
         &format!("{thesis} (style): free-free modes of the section 3.3 example"),
         &ex.mode_shape_figure(&modes, 41),
-    ))
+    );
+    note_hinge_offset(&mut built);
+    Ok(built)
 }
+
+/// The note on the hinge examples' departure from the printed value.
+fn note_hinge_offset(built: &mut BuiltFigure) {
+    if let Some(panel) = built.figure.panels.first_mut() {
+        panel.series.push(Series {
+            label: Some("hinge offset from the centre of mass κ = 0.2071 l".into()),
+            x_data: vec![],
+            y_data: vec![],
+            style: NOTE_STYLE,
+        });
+        panel.series.push(Series {
+            label: Some("(corrected: the thesis' eq. 2.25 prints l/4)".into()),
+            x_data: vec![],
+            y_data: vec![],
+            style: NOTE_STYLE,
+        });
+    }
+}
+
+/// A legend line of note text (no line, no marker).
+const NOTE_STYLE: SeriesStyle = SeriesStyle {
+    colour: BLACK,
+    dash: None,
+    width_px: 1,
+    marker: None,
+};
 
 fn label(name: &str) -> &'static str {
     match name {
@@ -67,12 +106,9 @@ pub fn hinge_frames_figure(name: &str, title: &str, d: &HingeFigure) -> BuiltFig
         },
         Shape::Text {
             text: "body 1 (m per length, length l)".into(),
-            at: (
-                0.5 * (d.body_one_m[0][0] + d.body_one_m[1][0]),
-                0.5 * (d.body_one_m[0][1] + d.body_one_m[1][1]),
-            ),
-            offset_px: (14, 0),
-            anchor: Anchor::Left,
+            at: (d.body_one_m[1][0], d.body_one_m[1][1]),
+            offset_px: (-16, 0),
+            anchor: Anchor::Right,
             size_px: 15,
             colour: BLACK,
         },
@@ -105,19 +141,17 @@ pub fn hinge_frames_figure(name: &str, title: &str, d: &HingeFigure) -> BuiltFig
     let axis_len = 0.55;
     for (k, f) in d.frames.iter().enumerate() {
         let colour = PALETTE[k % PALETTE.len()];
-        let dash = if f.name == "locally_attached" {
-            Dash::Dotted
-        } else if k % 2 == 0 {
-            Dash::Solid
-        } else {
-            Dash::Dashed
-        };
         let (ox, oy) = (f.origin_m[0], f.origin_m[1]);
+        // Solid lines (dashes mean backward whirl elsewhere); a marker at the tip of each
+        // axis tells the frames apart where their lines nearly coincide.
         series.push(Series {
             label: Some(format!("{}: β = {:.4} rad", label(f.name), f.beta_rad)),
             x_data: vec![ox, ox + axis_len * f.f1[0]],
             y_data: vec![oy, oy + axis_len * f.f1[1]],
-            style: SeriesStyle::line(colour, dash),
+            style: SeriesStyle {
+                marker: Some(FRAME_MARKERS[k % FRAME_MARKERS.len()]),
+                ..SeriesStyle::line(colour, Dash::Solid)
+            },
         });
         table.push(vec![
             f.name.to_string(),
@@ -148,6 +182,48 @@ pub fn hinge_frames_figure(name: &str, title: &str, d: &HingeFigure) -> BuiltFig
         size_px: 14,
         colour: GREY,
     });
+    // The four nearly coincident axes magnified near their tips (the outer 15 %).
+    let mut zoom = Vec::new();
+    let (mut x0, mut x1, mut y0, mut y1) = (f64::MAX, f64::MIN, f64::MAX, f64::MIN);
+    for (k, f) in d.frames.iter().enumerate() {
+        if f.name == "locally_attached" {
+            continue;
+        }
+        let (ox, oy) = (f.origin_m[0], f.origin_m[1]);
+        let at = |t: f64| (ox + t * axis_len * f.f1[0], oy + t * axis_len * f.f1[1]);
+        let (a, b) = (at(0.85), at(1.0));
+        for p in [a, b] {
+            x0 = x0.min(p.0);
+            x1 = x1.max(p.0);
+            y0 = y0.min(p.1);
+            y1 = y1.max(p.1);
+        }
+        zoom.push(Series {
+            label: None,
+            x_data: vec![a.0, b.0],
+            y_data: vec![a.1, b.1],
+            style: SeriesStyle {
+                marker: Some(FRAME_MARKERS[k % FRAME_MARKERS.len()]),
+                ..SeriesStyle::line(PALETTE[k % PALETTE.len()], Dash::Solid)
+            },
+        });
+    }
+    if !zoom.is_empty() {
+        let pad = 0.15 * (x1 - x0).max(y1 - y0);
+        shapes.push(Shape::Inset {
+            panel: Box::new(Panel {
+                title: "near the tips, magnified".into(),
+                x_axis: Axis::fixed("x [l]", x0 - pad, x1 + pad),
+                y_axis: Axis::fixed("y [l]", y0 - pad, y1 + pad),
+                series: zoom,
+                shapes: vec![],
+                equal_aspect: true,
+                legend: LegendPosition::None,
+            }),
+            corner_a: (-1.02, 0.05),
+            corner_b: (-0.28, 0.56),
+        });
+    }
     let panel = Panel {
         title: String::new(),
         x_axis: Axis::auto("x [l]"),
@@ -157,37 +233,44 @@ pub fn hinge_frames_figure(name: &str, title: &str, d: &HingeFigure) -> BuiltFig
         equal_aspect: true,
         legend: LegendPosition::UpperLeft,
     };
-    single_panel(name, title, (1100, 760), panel, table)
+    single_panel(name, title, (1100, 900), panel, table)
 }
 
 /// The three free-free modes of the hinge example (section 3.3, eqs. 3.24-3.29): rigid
 /// translation, rigid rotation $\phi^0 = x/l$ and the deformational mode $\phi^1$.
 pub fn mode_shape_constraint_figure(name: &str, title: &str, d: &ModeShapeFigure) -> BuiltFigure {
     let rows = [
-        ("translation", &d.translation, Dash::Dotted, Marker::Square),
-        (
-            "rigid rotation φ⁰ = x/l",
-            &d.rotation,
-            Dash::Dashed,
-            Marker::Triangle,
-        ),
+        ("translation", &d.translation, Marker::Square),
+        ("rigid rotation φ⁰ = x/l", &d.rotation, Marker::Triangle),
         (
             "deformational mode φ¹ (α = 1)",
             &d.deformational,
-            Dash::Solid,
             Marker::Circle,
         ),
     ];
-    let series = rows
+    // Solid lines told apart by colour and by a marker at every tenth station.
+    let mut series: Vec<Series> = rows
         .iter()
         .enumerate()
-        .map(|(k, (lab, y, dash, _))| Series {
-            label: Some((*lab).into()),
+        .map(|(k, (_, y, _))| Series {
+            label: None,
             x_data: d.x_m.clone(),
             y_data: (*y).clone(),
-            style: SeriesStyle::line(PALETTE[k], *dash),
+            style: SeriesStyle::line(PALETTE[k], Dash::Solid),
         })
         .collect();
+    let stride = (d.x_m.len() / 10).max(1);
+    for (k, (lab, y, marker)) in rows.iter().enumerate() {
+        series.push(Series {
+            label: Some((*lab).into()),
+            x_data: d.x_m.iter().step_by(stride).copied().collect(),
+            y_data: y.iter().step_by(stride).copied().collect(),
+            style: SeriesStyle {
+                marker: Some(*marker),
+                ..SeriesStyle::line(PALETTE[k], Dash::Solid)
+            },
+        });
+    }
     let mut table = Table::new(&["x_m", "translation", "rotation", "deformational"]);
     for i in 0..d.x_m.len() {
         table.push(vec![

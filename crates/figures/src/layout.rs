@@ -2,7 +2,7 @@
 //! line code, guide lines, number formats of the tables.
 
 use gyrobeam_pde::Whirl;
-use gyrobeam_plot::style::{self, Dash, BLACK, GREY};
+use gyrobeam_plot::style::{self, Colour, Dash, Marker, BLACK, GREY};
 use gyrobeam_plot::{Anchor, Figure, Panel, Series, SeriesStyle, Shape, Table};
 
 /// A figure with the numbers behind it.
@@ -48,13 +48,30 @@ pub(crate) fn text(
     }
 }
 
-/// Line pattern that marks the whirl direction in every figure: solid forward, dashed
-/// backward (so whirl reads without colour).
+/// Line pattern that marks the whirl direction in every figure: solid forward (or no
+/// whirl), dashed backward. No line of any figure is dashed for another reason.
 pub fn whirl_dash(whirl: Whirl) -> Dash {
     match whirl {
         Whirl::Backward => Dash::Dashed,
         _ => Dash::Solid,
     }
+}
+
+/// Colour of in-plane bending ($u_1$, $f(z)$) in every profile figure.
+pub const BENDING: Colour = style::PALETTE[0];
+/// Colour of torsion ($\psi$, $g(z)$) in every profile figure.
+pub const TORSION: Colour = style::PALETTE[1];
+/// Colour of the rigid part of a motion (the tilt of the bodies as one piece).
+pub const RIGID: Colour = style::PALETTE[2];
+/// Marker of the thesis' lumped chain of rigid bodies (the 15-body model).
+pub const LUMPED_MARKER: Marker = Marker::HollowCircle;
+/// Marker of the consistent (Hermite) finite-element model.
+pub const CONSISTENT_MARKER: Marker = Marker::Triangle;
+
+/// Colour of closed-form mode `mode` (1-based) wherever modes are told apart by colour
+/// (Campbell diagram, tip paths): the same mode has the same colour in every figure.
+pub fn mode_colour(mode: usize) -> Colour {
+    style::palette(mode.saturating_sub(1))
 }
 
 /// Legend entries (no data) explaining the whirl line code.

@@ -24,6 +24,7 @@
 #![deny(clippy::float_cmp)]
 
 pub mod campbell;
+mod campbell_layout;
 pub mod catalogue;
 pub mod chapter5;
 pub mod chapter6;
@@ -32,8 +33,13 @@ mod data;
 mod error;
 pub mod frames;
 mod layout;
+mod matching;
 
 pub use catalogue::{build, index_markdown, names, Entry, FigureId, CATALOGUE};
-pub use data::{FigureData, BODIES, CHAPTER5_SPINS, MODE_SHAPE_SPIN_RAD_S};
+pub use data::{FigureData, BODIES, CHAPTER5_SPINS, DEFAULT_ORDERS, MODE_SHAPE_SPIN_RAD_S};
 pub use error::FiguresError;
-pub use layout::{whirl_dash, BuiltFigure, Z_LABEL};
+pub use layout::{
+    mode_colour, whirl_dash, BuiltFigure, BENDING, CONSISTENT_MARKER, LUMPED_MARKER, RIGID,
+    TORSION, Z_LABEL,
+};
+pub use matching::{matched_fe_modes, shape_correlation, MatchedFeModes, MIN_CORRELATION};

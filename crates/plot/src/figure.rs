@@ -40,7 +40,7 @@ pub struct Panel {
     /// of whichever axis has room to spare. Needed for ellipses and drawings.
     pub equal_aspect: bool,
     /// Where the legend goes; [`LegendPosition::None`] hides it. Only series with a label
-    /// appear in it.
+    /// appear in it; a labelled series with neither line nor marker is a line of note text.
     pub legend: LegendPosition,
 }
 
@@ -56,6 +56,18 @@ pub struct Axis {
     /// Logarithmic (base 10) scale: the data stay in their own units (all positive), the
     /// axis spans whole decades and ticks are labelled 1, 10, 100 or 10⁻ⁿ.
     pub log10: bool,
+    /// A second scale on the opposite side (top for x), in other units: value =
+    /// `factor` x the axis value (linear axes only).
+    pub secondary: Option<SecondaryScale>,
+}
+
+/// The second scale of an axis, drawn on the opposite side of the plot.
+#[derive(Debug, Clone, PartialEq)]
+pub struct SecondaryScale {
+    /// Title with unit, e.g. `"spin rate [rpm]"`.
+    pub label: String,
+    /// Secondary value per primary unit, e.g. `60 / 2π` from rad/s to rpm.
+    pub factor: f64,
 }
 
 impl Axis {
@@ -66,6 +78,19 @@ impl Axis {
             range: None,
             visible: true,
             log10: false,
+            secondary: None,
+        }
+    }
+
+    /// The same axis with a second scale `factor` x value, titled `label`, on the
+    /// opposite side.
+    pub fn with_secondary(self, label: impl Into<String>, factor: f64) -> Self {
+        Axis {
+            secondary: Some(SecondaryScale {
+                label: label.into(),
+                factor,
+            }),
+            ..self
         }
     }
 
@@ -84,6 +109,7 @@ impl Axis {
             range: Some((min, max)),
             visible: true,
             log10: false,
+            secondary: None,
         }
     }
 
@@ -94,6 +120,7 @@ impl Axis {
             range: Some((min, max)),
             visible: false,
             log10: false,
+            secondary: None,
         }
     }
 }
@@ -233,6 +260,16 @@ pub enum Shape {
         dash: Dash,
         /// Width \[px\].
         width_px: u32,
+    },
+    /// A panel drawn inside this one over the rectangle between two corners (in this
+    /// panel's data coordinates), on a white ground: a magnified view.
+    Inset {
+        /// The inset's own panel (axes, series, shapes, legend).
+        panel: Box<Panel>,
+        /// One corner `(x, y)` of the inset's frame.
+        corner_a: (f64, f64),
+        /// The opposite corner `(x, y)`.
+        corner_b: (f64, f64),
     },
     /// A circle of fixed pixel radius (a point marker, a node, "out of the page" symbol).
     Dot {

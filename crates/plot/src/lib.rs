@@ -55,6 +55,8 @@ pub mod style;
 mod table;
 
 pub use error::PlotError;
-pub use figure::{Anchor, Axis, Figure, LegendPosition, Panel, Series, SeriesStyle, Shape};
+pub use figure::{
+    Anchor, Axis, Figure, LegendPosition, Panel, SecondaryScale, Series, SeriesStyle, Shape,
+};
 pub use render::Format;
 pub use table::Table;

@@ -2,13 +2,17 @@
 //! data: finite-element values are markers, closed-form values are lines, and the table
 //! holds every number drawn.
 
-use gyrobeam_plot::style::{self, palette, Dash, Marker, BLACK, GREY};
+use gyrobeam_plot::style::{self, palette, Colour, Dash, Marker, BLACK, GREY};
 use gyrobeam_plot::{
     Anchor, Axis, Figure, LegendPosition, Panel, Series, SeriesStyle, Shape, Table,
 };
 
-use crate::chapter5::TipPathData;
-use crate::layout::{num, sci, symmetric, zero_line, BuiltFigure, Z_LABEL};
+use gyrobeam_pde::Whirl;
+
+use crate::chapter5::{centre_cross, TipPathData};
+use crate::layout::{
+    mode_colour, num, sci, symmetric, whirl_dash, zero_line, BuiltFigure, LUMPED_MARKER, Z_LABEL,
+};
 
 /// One frozen-rotor real mode of a lumped model, sampled at its bodies (thesis Figs. 6.2-6.3).
 #[derive(Debug, Clone, PartialEq)]
@@ -26,7 +30,7 @@ pub struct BodyModeShape {
 /// The data of thesis Fig. 6.2 (bending) or 6.3 (torsion).
 #[derive(Debug, Clone, PartialEq)]
 pub struct BodyModesData {
-    /// Vertical axis title with unit, e.g. `"u1 [kg^-1/2]"`.
+    /// Vertical axis title with unit, e.g. `"u_{1} [kg^{−1/2}]"` (markup for scripts).
     pub value_label: String,
     /// Beam length \[m\] (the horizontal axis runs from 0 to it).
     pub beam_length_m: f64,
@@ -100,6 +104,10 @@ pub struct ProfilePoints {
     pub z_m: Vec<f64>,
     /// Values, in the units of the panel's axis label.
     pub values: Vec<f64>,
+    /// Colour (the quantity drawn).
+    pub colour: Colour,
+    /// Marker (the source: [`crate::LUMPED_MARKER`] for the thesis' chain).
+    pub marker: Marker,
 }
 
 /// One quantity along the beam at one instant: a closed-form curve and discrete points.
@@ -119,15 +127,28 @@ pub struct BeamProfile {
     pub points: Vec<ProfilePoints>,
     /// Half-range of the vertical axis (the same for a series of figures, so they compare).
     pub limit: f64,
+    /// Colour of the closed-form line (the quantity: [`crate::BENDING`], [`crate::TORSION`]).
+    pub colour: Colour,
+    /// Whirl of the closed-form mode (its line pattern).
+    pub whirl: Whirl,
+    /// The rigid part of the discrete values, drawn as a line in [`crate::RIGID`].
+    pub rigid: Option<ProfilePoints>,
+    /// Notes written in the legend box, one per line, below its entries.
+    pub notes: Vec<String>,
 }
 
 /// Thesis Figs. 6.4-6.8: profiles along the beam, closed form as lines, the bodies of the
 /// finite-element model as markers, one panel per quantity.
-pub fn beam_profiles_figure(name: &str, title: &str, profiles: &[BeamProfile]) -> BuiltFigure {
-    const MARKERS: [Marker; 3] = [Marker::HollowCircle, Marker::Square, Marker::Triangle];
+/// The panels fill `columns` columns row by row.
+pub fn beam_profiles_figure(
+    name: &str,
+    title: &str,
+    profiles: &[BeamProfile],
+    columns: usize,
+) -> BuiltFigure {
     let mut panels = Vec::new();
     let mut table = Table::new(&["quantity", "source", "z_m", "value"]);
-    for (i, p) in profiles.iter().enumerate() {
+    for p in profiles {
         let l = p.closed_form_z_m.last().copied().unwrap_or(1.0).max(
             p.points
                 .iter()
@@ -140,49 +161,71 @@ pub fn beam_profiles_figure(name: &str, title: &str, profiles: &[BeamProfile]) -
                 label: Some("closed form".into()),
                 x_data: p.closed_form_z_m.clone(),
                 y_data: p.closed_form.clone(),
-                style: SeriesStyle::line(
-                    palette(i),
-                    if i == 0 { Dash::Solid } else { Dash::Dashed },
-                ),
+                style: SeriesStyle::line(p.colour, whirl_dash(p.whirl)),
             },
         ];
-        for (k, q) in p.points.iter().enumerate() {
+        for q in &p.points {
             series.push(Series {
                 label: Some(q.label.clone()),
                 x_data: q.z_m.clone(),
                 y_data: q.values.clone(),
-                style: SeriesStyle::markers(
-                    if k == 0 { BLACK } else { palette(k + 2) },
-                    MARKERS[k % MARKERS.len()],
-                ),
+                style: SeriesStyle::markers(q.colour, q.marker),
             });
             for (z, v) in q.z_m.iter().zip(&q.values) {
                 table.push(vec![p.key.clone(), q.label.clone(), num(*z), sci(*v)]);
+            }
+        }
+        if let Some(r) = &p.rigid {
+            series.push(Series {
+                label: Some(r.label.clone()),
+                x_data: r.z_m.clone(),
+                y_data: r.values.clone(),
+                style: SeriesStyle::line(r.colour, Dash::Solid),
+            });
+            for (z, v) in r.z_m.iter().zip(&r.values) {
+                table.push(vec![p.key.clone(), r.label.clone(), num(*z), sci(*v)]);
             }
         }
         for (z, v) in p.closed_form_z_m.iter().zip(&p.closed_form) {
             table.push(vec![p.key.clone(), "closed form".into(), num(*z), sci(*v)]);
         }
         let lim = p.limit.abs().max(1e-300);
+        let entries = 1 + p.points.len() + usize::from(p.rigid.is_some()) + p.notes.len();
+        for line in &p.notes {
+            series.push(Series {
+                label: Some(line.clone()),
+                x_data: vec![],
+                y_data: vec![],
+                style: SeriesStyle {
+                    dash: None,
+                    marker: None,
+                    ..SeriesStyle::line(BLACK, Dash::Solid)
+                },
+            });
+        }
+        // Room above the curves for the legend box (about 0.16 of the range per row).
+        let top = 1.0 + (0.55 * entries as f64).max(0.55);
+        let shapes: Vec<Shape> = Vec::new();
         panels.push(Panel {
             title: p.title.clone(),
             x_axis: Axis::fixed(Z_LABEL, 0.0, l),
-            // Room above the curves for the legend.
-            y_axis: Axis::fixed(p.value_label.as_str(), -lim, 1.55 * lim),
+            // Room above the curves for the legend and the notes.
+            y_axis: Axis::fixed(p.value_label.as_str(), -lim, top * lim),
             series,
-            shapes: vec![],
+            shapes,
             equal_aspect: false,
             legend: LegendPosition::UpperLeft,
         });
     }
-    let rows = panels.len().max(1);
+    let cols = columns.max(1);
+    let rows = panels.len().div_ceil(cols).max(1);
     BuiltFigure {
         figure: Figure {
             name: name.into(),
             title: title.into(),
-            width_px: 1100,
-            height_px: 420 * rows as u32 + 70,
-            grid: (rows, 1),
+            width_px: 1100 + 700 * (cols as u32 - 1),
+            height_px: 540 * rows as u32 + 70,
+            grid: (rows, cols),
             panels,
         },
         table,
@@ -194,12 +237,12 @@ pub fn beam_profiles_figure(name: &str, title: &str, profiles: &[BeamProfile]) -
 /// markers at most 40 of its samples (the CSV has them all). `unit` names the unit of the
 /// values, e.g. `"µrad"`.
 pub fn fe_tip_path_figure(name: &str, title: &str, data: &TipPathData, unit: &str) -> BuiltFigure {
-    let colour = palette(0);
+    let colour = mode_colour(data.mode);
     let mut series = vec![Series {
         label: Some("closed form".into()),
         x_data: data.b2_rad.clone(),
         y_data: data.b3_rad.clone(),
-        style: SeriesStyle::line(colour, Dash::Solid),
+        style: SeriesStyle::line(colour, whirl_dash(data.whirl)),
     }];
     let mut shapes = Vec::new();
     let n = data.b2_rad.len().min(data.b3_rad.len());
@@ -243,7 +286,7 @@ pub fn fe_tip_path_figure(name: &str, title: &str, data: &TipPathData, unit: &st
             label: Some(o.label.clone()),
             x_data: pick(&o.b2_rad[..m]),
             y_data: pick(&o.b3_rad[..m]),
-            style: SeriesStyle::markers(BLACK, Marker::HollowCircle),
+            style: SeriesStyle::markers(BLACK, LUMPED_MARKER),
         });
         b2.extend(&o.b2_rad);
         b3.extend(&o.b3_rad);
@@ -263,12 +306,15 @@ pub fn fe_tip_path_figure(name: &str, title: &str, data: &TipPathData, unit: &st
             fb3,
         ]);
     }
-    // Centre of the closed-form path.
-    series.push(Series {
-        label: None,
-        x_data: vec![0.0],
-        y_data: vec![0.0],
-        style: SeriesStyle::markers(GREY, Marker::Diamond),
+    // The undeformed shaft.
+    shapes.push(centre_cross(GREY));
+    shapes.push(Shape::Text {
+        text: "+ undeformed shaft".into(),
+        at: (0.0, 0.0),
+        offset_px: (8, 18),
+        anchor: Anchor::Left,
+        size_px: style::NOTE_PX,
+        colour: GREY,
     });
     // Each axis fitted on its own: the path is a narrow ellipse (twist amplitudes are far
     // smaller than slopes), so the scales differ, as in the thesis' figure.
@@ -287,7 +333,11 @@ pub fn fe_tip_path_figure(name: &str, title: &str, data: &TipPathData, unit: &st
                     data.spin_rad_s, data.mode, data.frequency_hz
                 ),
                 x_axis: Axis::fixed(format!("b2: ψ(L,t) [{unit}]  (scales differ)"), x0, x1),
-                y_axis: Axis::fixed(format!("b3: −u1′(L,t) [{unit}]"), y0, y1 + 0.25 * (y1 - y0)),
+                y_axis: Axis::fixed(
+                    format!("b3: −u_{{1}}′(L,t) [{unit}]"),
+                    y0,
+                    y1 + 0.25 * (y1 - y0),
+                ),
                 series,
                 shapes,
                 equal_aspect: false,

@@ -4,17 +4,41 @@ use gyrobeam_pde::Model;
 use gyrobeam_plot::style::{self, Dash, BLACK, GREY};
 use gyrobeam_plot::{Anchor, Axis, Figure, LegendPosition, Panel, Shape, Table};
 
-use crate::data::BODIES;
+use crate::data::{FigureData, BODIES};
+use crate::error::FiguresError;
 use crate::layout::{num, text, BuiltFigure};
 
 /// Thesis Fig. 6.1 for `model` divided into [`BODIES`] equal bodies; `thesis` names the
 /// printed figure.
-pub fn fig6_1(name: &str, thesis: &str, model: &Model) -> BuiltFigure {
-    lumped_model_figure(
+/// The model's system inertias are noted on the figure beside the thesis' printed ones.
+pub fn fig6_1(name: &str, thesis: &str, fd: &mut FigureData) -> Result<BuiltFigure, FiguresError> {
+    let model = fd.model();
+    let (_, frozen) = fd.lumped(name)?;
+    let [i1, i2, i3] = frozen.system_inertia_kg_m2;
+    let mut built = lumped_model_figure(
         name,
         &format!("{thesis}: the finite-element model (15 rigid bodies, massless beams, tip rotor)"),
         &LumpedModelGeometry::equal_bodies(model, BODIES),
-    )
+    );
+    if let Some(panel) = built.figure.panels.first_mut() {
+        panel.shapes.push(text(
+            format!(
+                "system inertias of this model I1, I2, I3 = {i1:.2}, {i2:.2}, {i3:.2} kg m²; section 6.2 prints 1262.8, 1263.1, 25.6"
+            ),
+            (0.0, -1.25),
+            (0, 30),
+            Anchor::Left,
+        ));
+        panel.shapes.push(text(
+            "(those are the solid beam's, without the rotor's offset M_{R}d²: gyrobeam-fe, StructuralModel docs)",
+            (0.0, -1.25),
+            (0, 56),
+            Anchor::Left,
+        ));
+        panel.y_axis = Axis::hidden(-1.85, 1.95);
+    }
+    built.figure.height_px += 60;
+    Ok(built)
 }
 
 /// The geometry of the lumped (finite-element) model of thesis Fig. 6.1.

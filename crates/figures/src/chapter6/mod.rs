@@ -11,7 +11,7 @@ use gyrobeam_fe::experiment;
 use crate::chapter5::{TipOverlay, TipPathData};
 use crate::data::{FigureData, BODIES};
 use crate::error::FiguresError;
-use crate::layout::BuiltFigure;
+use crate::layout::{BuiltFigure, BENDING, LUMPED_MARKER, RIGID, TORSION};
 use layout::{
     beam_profiles_figure, body_modes_figure, fe_tip_path_figure, BeamProfile, BodyModeShape,
     BodyModesData, ProfilePoints,
@@ -36,11 +36,11 @@ pub fn body_modes(
         (
             &f.bending,
             &s.displacement_map,
-            "u1 [kg^-1/2]",
+            "u_{1} [kg^{−1/2}]",
             "in-plane bending",
         )
     } else {
-        (&f.torsion, &s.twist_map, "ψ [kg^-1/2 m^-1]", "torsion")
+        (&f.torsion, &s.twist_map, "ψ [kg^{−1/2} m^{−1}]", "torsion")
     };
     let hz = modes.elastic_frequencies_hz();
     let shapes = (0..3)
@@ -110,6 +110,7 @@ pub fn profiles(
         r.options.keep.bending, r.options.keep.torsion
     );
     let snap = &r.snapshots[(n - 4) as usize];
+    let whirl = shape.whirl();
     if n == 4 {
         let z = &snap.z_m;
         let sample = |q: usize, k: f64| -> Vec<f64> {
@@ -118,11 +119,13 @@ pub fn profiles(
                 .collect()
         };
         let w = shape.omega_rad_s();
-        let points = |v: Vec<f64>| {
+        let points = |v: Vec<f64>, colour| {
             vec![ProfilePoints {
                 label: format!("sampled on the {BODIES} bodies"),
                 z_m: z.clone(),
                 values: v,
+                colour,
+                marker: LUMPED_MARKER,
             }]
         };
         Ok(beam_profiles_figure(
@@ -133,13 +136,23 @@ pub fn profiles(
             ),
             &[
                 BeamProfile {
-                    title: "in-plane bending velocity ∂u1/∂t (z, 0) (displacement u1(z, 0) = 0)"
+                    title: "in-plane bending velocity ∂u_{1}/∂t (z, 0) (displacement u_{1}(z, 0) = 0)"
                         .into(),
-                    value_label: "∂u1/∂t [mm/s]".into(),
+                    value_label: "∂u_{1}/∂t [mm/s]".into(),
                     key: "bending_rate_mm_s".into(),
                     closed_form_z_m: dense.clone(),
                     closed_form: scaled(&at(0.0, 1), MM),
-                    points: points(sample(1, MM)),
+                    points: points(sample(1, MM), BENDING),
+                    colour: BENDING,
+                    whirl,
+                    rigid: None,
+                    notes: vec![
+                        format!(
+                            "initial frame rate θ̇_{{2}} = {:.4e} rad/s (the thesis, with",
+                            r.initial.theta_rate_rad_s[0]
+                        ),
+                        "Table 6.1: -1.7337e-4 rad/s; see figures/README.md)".into(),
+                    ],
                     limit: 1.1 * bend_lim * w,
                 },
                 BeamProfile {
@@ -148,47 +161,179 @@ pub fn profiles(
                     key: "torsion_urad".into(),
                     closed_form_z_m: dense.clone(),
                     closed_form: scaled(&at(0.0, 2), MICRORAD),
-                    points: points(sample(2, MICRORAD)),
+                    points: points(sample(2, MICRORAD), TORSION),
+                    colour: TORSION,
+                    whirl,
+                    rigid: None,
+                    notes: vec![format!(
+                        "initial θ_{{3}} = {:.5e} rad (thesis: -1.7515e-5)",
+                        r.initial.theta_rad[1]
+                    )],
                     limit: tors_lim,
                 },
             ],
+            1,
         ))
     } else {
-        let which = ["quarter", "half", "three-quarter", "one"][(n - 5) as usize];
+        let k = (n - 5) as usize;
+        let which = ["quarter", "half", "three-quarter", "one"][k];
+        // Table 6.2 of the thesis: times of the quarter-cycle points [s], closed form, u1
+        // and β3 of its integration (the last β3 entry is printed as "> 1.06").
+        const TABLE_6_2_CLOSED: [f64; 4] = [0.27, 0.53, 0.80, 1.06];
+        const TABLE_6_2_U1: [f64; 4] = [0.26, 0.52, 0.78, 1.04];
+        const TABLE_6_2_BETA3: [&str; 4] = ["0.27", "0.50", "0.72", "> 1.06"];
+        let qt = &r.quarter_times_s;
+        let q = |v: &Vec<f64>| v.get(k).copied().unwrap_or(f64::NAN);
+        let z = &snap.z_m;
+        // Rigid part of the discrete values: the least-squares line through the (equal)
+        // bodies for u1, their mean for ψ; what remains is the deformation, the thesis'
+        // own measure in its floating frame (to first order the Tisserand frame).
+        let line_fit = |v: &[f64]| -> (f64, f64) {
+            let n = v.len().max(1) as f64;
+            let zm = z.iter().sum::<f64>() / n;
+            let vm = v.iter().sum::<f64>() / n;
+            let szz: f64 = z.iter().map(|x| (x - zm) * (x - zm)).sum();
+            let szv: f64 = z.iter().zip(v).map(|(x, y)| (x - zm) * (y - vm)).sum();
+            let b = if szz > 0.0 { szv / szz } else { 0.0 };
+            (vm - b * zm, b)
+        };
+        let mean = |v: &[f64]| v.iter().sum::<f64>() / v.len().max(1) as f64;
+        let fe_u = scaled(&snap.bending_m, MM);
+        let fe_psi = scaled(&snap.torsion_rad, MICRORAD);
+        let cf_u_at = scaled(&snap.closed_form_bending_m, MM);
+        let cf_psi_at = scaled(&snap.closed_form_torsion_rad, MICRORAD);
+        let (a, b) = line_fit(&fe_u);
+        let (ca, cb) = line_fit(&cf_u_at);
+        let (pm, cpm) = (mean(&fe_psi), mean(&cf_psi_at));
+        let cf_u = scaled(&at(snap.t_s, 0), MM);
+        let cf_psi = scaled(&at(snap.t_s, 2), MICRORAD);
+        let fe_points = |values: Vec<f64>, colour| {
+            vec![ProfilePoints {
+                label: label.clone(),
+                z_m: z.clone(),
+                values,
+                colour,
+                marker: LUMPED_MARKER,
+            }]
+        };
+        let ends = vec![0.0, l];
+        let profile = |title: &str,
+                       value_label: &str,
+                       key: &str,
+                       closed_form: Vec<f64>,
+                       points,
+                       limit,
+                       colour,
+                       rigid,
+                       notes| BeamProfile {
+            title: title.into(),
+            value_label: value_label.into(),
+            key: key.into(),
+            closed_form_z_m: dense.clone(),
+            closed_form,
+            points,
+            limit,
+            colour,
+            whirl,
+            rigid,
+            notes,
+        };
+        let tilt_note = vec![
+            format!(
+                "rigid tilt {:.2e} rad ({:.2} mm at the rotor): the chain's slow",
+                b * 1e-3,
+                a + b * l
+            ),
+            "nutation mode (0.0025 Hz) holds the momentum the sampled mode".into(),
+            "carries; physics, not integration error (figures/README.md)".into(),
+        ];
+        let u_note = vec![
+            format!(
+                "rotor quarter point {:.2} s (floating frame), {:.2} s (inertial)",
+                q(&qt.bending),
+                q(&qt.bending_inertial)
+            ),
+            format!(
+                "Table 6.2: {:.2} s (u_{{1}}); closed form {:.2} s",
+                TABLE_6_2_U1[k], TABLE_6_2_CLOSED[k]
+            ),
+        ];
+        let psi_note = vec![format!(
+            "rotor quarter point {:.2} s (floating frame); Table 6.2: {} s (β_{{3}})",
+            q(&qt.torsion),
+            TABLE_6_2_BETA3[k]
+        )];
+        let rigid_u = ProfilePoints {
+            label: "rigid part of the 15 bodies (least squares)".into(),
+            z_m: ends.clone(),
+            values: vec![a, a + b * l],
+            colour: RIGID,
+            marker: LUMPED_MARKER,
+        };
+        let rigid_psi = ProfilePoints {
+            label: "rigid part (mean twist of the bodies)".into(),
+            z_m: ends.clone(),
+            values: vec![pm, pm],
+            colour: RIGID,
+            marker: LUMPED_MARKER,
+        };
+        let minus_line = |v: &[f64], a: f64, b: f64, zs: &[f64]| -> Vec<f64> {
+            v.iter().zip(zs).map(|(y, x)| y - a - b * x).collect()
+        };
+        let minus = |v: &[f64], m: f64| -> Vec<f64> { v.iter().map(|y| y - m).collect() };
         Ok(beam_profiles_figure(
             name,
             &format!(
-                "{thesis}: numerical results at the {which}-period point, t = {:.2} s (T = {:.3} s)",
+                "{thesis}: numerical results at the {which}-period point, t = {:.2} s (T = {:.3} s): inertial (left), deformation in the floating frame (right)",
                 snap.t_s, r.closed_form_period_s
             ),
             &[
-                BeamProfile {
-                    title: "in-plane bending u1(z, t)".into(),
-                    value_label: "u1 [mm]".into(),
-                    key: "bending_mm".into(),
-                    closed_form_z_m: dense.clone(),
-                    closed_form: scaled(&at(snap.t_s, 0), MM),
-                    points: vec![ProfilePoints {
-                        label: label.clone(),
-                        z_m: snap.z_m.clone(),
-                        values: scaled(&snap.bending_m, MM),
-                    }],
-                    limit: bend_lim,
-                },
-                BeamProfile {
-                    title: "torsion ψ(z, t)".into(),
-                    value_label: "ψ [µrad]".into(),
-                    key: "torsion_urad".into(),
-                    closed_form_z_m: dense.clone(),
-                    closed_form: scaled(&at(snap.t_s, 2), MICRORAD),
-                    points: vec![ProfilePoints {
-                        label,
-                        z_m: snap.z_m.clone(),
-                        values: scaled(&snap.torsion_rad, MICRORAD),
-                    }],
-                    limit: tors_lim,
-                },
+                profile(
+                    "in-plane bending u_{1}(z, t), inertial",
+                    "u_{1} [mm]",
+                    "bending_mm",
+                    cf_u.clone(),
+                    fe_points(fe_u.clone(), BENDING),
+                    bend_lim,
+                    BENDING,
+                    Some(rigid_u),
+                    tilt_note,
+                ),
+                profile(
+                    "in-plane bending deformation (rigid part removed from each)",
+                    "u_{1} − rigid part [mm]",
+                    "bending_deformation_mm",
+                    minus_line(&cf_u, ca, cb, &dense),
+                    fe_points(minus_line(&fe_u, a, b, z), BENDING),
+                    bend_lim,
+                    BENDING,
+                    None,
+                    u_note,
+                ),
+                profile(
+                    "torsion ψ(z, t), inertial",
+                    "ψ [µrad]",
+                    "torsion_urad",
+                    cf_psi.clone(),
+                    fe_points(fe_psi.clone(), TORSION),
+                    tors_lim,
+                    TORSION,
+                    Some(rigid_psi),
+                    vec![],
+                ),
+                profile(
+                    "torsion deformation (mean twist removed from each)",
+                    "ψ − mean [µrad]",
+                    "torsion_deformation_urad",
+                    minus(&cf_psi, cpm),
+                    fe_points(minus(&fe_psi, pm), TORSION),
+                    tors_lim,
+                    TORSION,
+                    None,
+                    psi_note,
+                ),
             ],
+            2,
         ))
     }
 }

@@ -5,7 +5,9 @@ use plotters::prelude::*;
 use super::canvas::px;
 use super::chart::{rgb, Chart};
 use super::text::font;
-use crate::figure::{Panel, Shape};
+use plotters::style::text_anchor::{HPos, Pos, VPos};
+
+use crate::figure::{Panel, SecondaryScale, Shape};
 use crate::style;
 
 /// The panel's axis ranges: fixed ones as given, free ones fitted to its series and
@@ -43,6 +45,9 @@ pub(super) fn panel_points(panel: &Panel) -> Vec<(f64, f64)> {
                 pts.push(*at)
             }
             Shape::Rectangle {
+                corner_a, corner_b, ..
+            }
+            | Shape::Inset {
                 corner_a, corner_b, ..
             } => pts.extend([*corner_a, *corner_b]),
             Shape::Polyline { points, .. } => pts.extend(points.iter().copied()),
@@ -125,6 +130,9 @@ pub(super) fn log_space(panel: &Panel) -> Panel {
             }
             Shape::Rectangle {
                 corner_a, corner_b, ..
+            }
+            | Shape::Inset {
+                corner_a, corner_b, ..
             } => {
                 *corner_a = p(*corner_a);
                 *corner_b = p(*corner_b);
@@ -192,6 +200,73 @@ pub(super) fn draw_mesh<'a, DB: DrawingBackend + 'a>(
         mesh.draw()?;
     }
 
+    Ok(())
+}
+
+/// A tick step of about `span / 6` from the series 1, 2, 5 x 10ⁿ.
+pub(super) fn nice_step(span: f64) -> f64 {
+    let raw = (span / 6.0).max(1e-300);
+    let p = 10f64.powf(raw.log10().floor());
+    let m = raw / p;
+    let k = if m < 1.5 {
+        1.0
+    } else if m < 3.5 {
+        2.0
+    } else if m < 7.5 {
+        5.0
+    } else {
+        10.0
+    };
+    k * p
+}
+
+/// Draws the secondary scale of the x axis along the top of the plot: spine, ticks,
+/// labels (value x `factor`) and title, in the label area above the plot.
+pub(super) fn draw_secondary_x<'a, DB: DrawingBackend + 'a>(
+    area: &DrawingArea<DB, plotters::coord::Shift>,
+    chart: &Chart<'a, DB>,
+    sec: &SecondaryScale,
+    xr: (f64, f64),
+) -> Result<(), DrawingAreaErrorKind<DB::ErrorType>> {
+    let base = area.get_base_pixel();
+    let plot = chart.plotting_area();
+    let (pb, (pw, _)) = (plot.get_base_pixel(), plot.dim_in_pixel());
+    let (left, top) = (pb.0 - base.0, pb.1 - base.1);
+    let width = pw as i32;
+    let to_x = |v: f64| left + ((v - xr.0) / (xr.1 - xr.0) * f64::from(width)).round() as i32;
+    let black = BLACK.stroke_width(px(1));
+    area.draw(&PathElement::new(
+        vec![(left, top), (left + width, top)],
+        black,
+    ))?;
+    let (s0, s1) = (xr.0 * sec.factor, xr.1 * sec.factor);
+    let (s0, s1) = (s0.min(s1), s0.max(s1));
+    let step = nice_step(s1 - s0);
+    let d = decimals(6.0 * step);
+    let tick_len = px(5) as i32;
+    let label_style = font(style::TICK_PX).pos(Pos::new(HPos::Center, VPos::Bottom));
+    let mut k = (s0 / step).ceil();
+    while k * step <= s1 + 1e-9 * step {
+        let v = k * step;
+        let x = to_x(v / sec.factor);
+        area.draw(&PathElement::new(
+            vec![(x, top), (x, top - tick_len)],
+            black,
+        ))?;
+        area.draw(&Text::new(
+            tick_label(v, d, s1 - s0),
+            (x, top - tick_len - px(3) as i32),
+            label_style.clone(),
+        ))?;
+        k += 1.0;
+    }
+    let title_style = font(style::AXIS_TITLE_PX).pos(Pos::new(HPos::Center, VPos::Bottom));
+    let title_y = top - tick_len - px(3 + style::TICK_PX + 8) as i32;
+    area.draw(&Text::new(
+        sec.label.clone(),
+        (left + width / 2, title_y),
+        title_style,
+    ))?;
     Ok(())
 }
 

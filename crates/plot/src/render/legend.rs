@@ -1,5 +1,6 @@
 //! The legend of a panel: one row per labelled series (its line pattern over 36 px with
-//! its marker in the middle, then the label), in a white box at a corner of the plot,
+//! its marker in the middle, then the label; a labelled series with neither line nor
+//! marker is a line of note text across the box), in a white box at a corner of the plot,
 //! measured with the embedded font's advance widths so the box holds its text.
 
 use plotters::coord::Shift;
@@ -31,21 +32,27 @@ pub(super) fn draw_legend<DB: DrawingBackend>(
 ) -> Result<(), DrawingAreaErrorKind<DB::ErrorType>> {
     let rows: Vec<(&str, &Series)> = series
         .iter()
-        .filter(|s| s.style.dash.is_some() || s.style.marker.is_some())
         .filter_map(|s| s.label.as_deref().map(|l| (l, s)))
         .collect();
+    let is_note = |s: &Series| s.style.dash.is_none() && s.style.marker.is_none();
     if rows.is_empty() || position == LegendPosition::None {
         return Ok(());
     }
     let size = f64::from(px(style::LEGEND_PX));
     let row_h = (1.35 * size).round() as i32;
-    let text_w = rows
+    let (pad, glyph) = (px_i(PAD_PX), px_i(GLYPH_PX));
+    let w = rows
         .iter()
-        .map(|(l, _)| (font_metrics.layout(l).1 * size).ceil() as i32)
+        .map(|(l, s)| {
+            let text = (font_metrics.layout(l).1 * size).ceil() as i32;
+            if is_note(s) {
+                pad + text + pad
+            } else {
+                pad + glyph + pad + text + pad
+            }
+        })
         .max()
         .unwrap_or(0);
-    let (pad, glyph) = (px_i(PAD_PX), px_i(GLYPH_PX));
-    let w = pad + glyph + pad + text_w + pad;
     let h = pad + row_h * rows.len() as i32 + pad;
     let (aw, ah) = area.dim_in_pixel();
     let (aw, ah) = (aw as i32, ah as i32);
@@ -103,11 +110,8 @@ pub(super) fn draw_legend<DB: DrawingBackend>(
             )?;
         }
         let text_style = font(style::LEGEND_PX).pos(Pos::new(HPos::Left, VPos::Center));
-        area.draw(&Text::new(
-            label.to_string(),
-            (gx + glyph + pad, yc),
-            text_style,
-        ))?;
+        let tx = if is_note(s) { gx } else { gx + glyph + pad };
+        area.draw(&Text::new(label.to_string(), (tx, yc), text_style))?;
     }
     Ok(())
 }

@@ -4,12 +4,13 @@
 use plotters::coord::Shift;
 use plotters::prelude::*;
 
-use super::canvas::px;
+use super::canvas::{px, SCALE};
+use super::chart::rgb;
 use super::glyphs::{self, Font};
 use super::text::font;
 use super::{axes, legend, series, shapes};
 use crate::error::PlotError;
-use crate::figure::{Figure, Panel};
+use crate::figure::{Figure, Panel, Shape};
 use crate::style;
 
 /// A drawing error of `figure`.
@@ -72,9 +73,16 @@ fn draw_panel<DB: DrawingBackend>(
     let (mut xr, mut yr) = axes::data_ranges(panel);
     let x_area = if panel.x_axis.visible { px(64) } else { 0 };
     let y_area = if panel.y_axis.visible { px(96) } else { 0 };
+    let top_area = if panel.x_axis.visible && panel.x_axis.secondary.is_some() {
+        px(64)
+    } else {
+        0
+    };
     let builder = |xr: (f64, f64), yr: (f64, f64)| {
+        // The secondary scale is drawn in the top margin (a plotters top label area would
+        // repeat the primary labels there).
         ChartBuilder::on(&area)
-            .margin_top(px(8))
+            .margin_top(px(8) + top_area)
             .margin_bottom(px(8))
             .margin_left(px(8))
             .margin_right(px(24))
@@ -106,6 +114,31 @@ fn draw_panel<DB: DrawingBackend>(
     }
     for shape in &panel.shapes {
         shapes::draw_shape(&mut chart, shape, px_per_unit).map_err(e2s)?;
+    }
+    if let (true, Some(sec)) = (panel.x_axis.visible, &panel.x_axis.secondary) {
+        axes::draw_secondary_x(&area, &chart, sec, xr).map_err(e2s)?;
+    }
+    for shape in &panel.shapes {
+        if let Shape::Inset {
+            panel: inset,
+            corner_a,
+            corner_b,
+        } = shape
+        {
+            let a = chart.backend_coord(corner_a);
+            let b = chart.backend_coord(corner_b);
+            let base = cell.get_base_pixel();
+            let (x0, y0) = (a.0.min(b.0) - base.0, a.1.min(b.1) - base.1);
+            let (w, h) = ((a.0 - b.0).unsigned_abs(), (a.1 - b.1).unsigned_abs());
+            let sub = cell.clone().shrink((x0, y0), (w, h));
+            sub.fill(&WHITE).map_err(e2s)?;
+            sub.draw(&Rectangle::new(
+                [(0, 0), (w as i32 - 1, h as i32 - 1)],
+                rgb(style::GREY).stroke_width(px(1)),
+            ))
+            .map_err(e2s)?;
+            draw_panel(&sub, inset, metrics, w / SCALE)?;
+        }
     }
     let plot = chart.plotting_area().strip_coord_spec();
     legend::draw_legend(&plot, &panel.series, panel.legend, metrics).map_err(e2s)?;

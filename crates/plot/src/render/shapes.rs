@@ -116,6 +116,8 @@ pub(super) fn draw_shape<'a, DB: DrawingBackend + 'a>(
                 }
             }
         }
+        // Drawn by the panel, which owns the layout.
+        Shape::Inset { .. } => {}
         Shape::Dot {
             at,
             radius_px,

@@ -1,0 +1,167 @@
+//! Critical speeds: the spins at which a natural frequency equals an excitation order
+//! times the spin, $\omega_k(\Omega) = h\,\Omega$ (a crossing of branch $k$ with the
+//! excitation line $h$X of the Campbell diagram).
+//!
+//! Each root is bracketed on a grid of [`GRID_INTERVALS`] spins and polished with
+//! [`zeroin`](crate::zeroin()) on $g(\Omega) = \omega_k(\Omega) - h\Omega$, every evaluation a
+//! guaranteed-count root search ([`natural_frequencies`](crate::natural_frequencies)). A branch varies much
+//! more slowly with spin than $h\Omega$ does for the example's orders (the whole spectrum
+//! moves by less than 15 % over 0-1000 rad/s), so $g$ falls monotonically through at most one
+//! zero per branch and order. The nutation branch's zero at rest ($\omega_1(0) = 0$) is not
+//! a crossing and is not reported.
+
+use gyrobeam_pde::{Model, Whirl};
+
+use crate::error::CampbellError;
+use crate::spectrum::natural_frequencies;
+use crate::zeroin::zeroin;
+
+/// Grid intervals over the spin range on which crossings are bracketed.
+pub const GRID_INTERVALS: usize = 64;
+
+/// A critical speed: branch `mode` meets the excitation line `order` X.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct CriticalSpeed {
+    /// Excitation order $h$ (1 for 1X, synchronous).
+    pub order: f64,
+    /// Mode number of the branch, 1-based (1 = nutation).
+    pub mode: usize,
+    /// Spin at the crossing \[rad/s\].
+    pub spin_rad_s: f64,
+    /// Natural frequency at the crossing, $h\Omega/2\pi$ \[Hz\].
+    pub frequency_hz: f64,
+    /// Whirl of the mode at the crossing.
+    pub whirl: Whirl,
+}
+
+/// The crossings of the first `modes` closed-form branches with the excitation lines
+/// `orders` over `spin_range` = (lowest, highest) spin \[rad/s\], ordered by order, then
+/// spin.
+pub fn critical_speeds(
+    model: &Model,
+    orders: &[f64],
+    modes: usize,
+    spin_range: (f64, f64),
+) -> Result<Vec<CriticalSpeed>, CampbellError> {
+    let (lo, hi) = spin_range;
+    for v in [lo, hi] {
+        if !v.is_finite() {
+            return Err(CampbellError::InvalidSpin { value: v });
+        }
+    }
+    if modes == 0 {
+        return Err(CampbellError::InvalidModeCount { value: 0 });
+    }
+    let (lo, hi) = (lo.min(hi), lo.max(hi));
+    let grid: Vec<f64> = (0..=GRID_INTERVALS)
+        .map(|i| lo + (hi - lo) * i as f64 / GRID_INTERVALS as f64)
+        .collect();
+    let omegas: Vec<Vec<f64>> = grid
+        .iter()
+        .map(|&s| {
+            natural_frequencies(model, s, modes)
+                .map(|v| v.iter().map(|f| f.omega_rad_s).collect::<Vec<f64>>())
+        })
+        .collect::<Result<_, _>>()?;
+    let mut out = Vec::new();
+    for &h in orders {
+        for k in 0..modes {
+            let g = |i: usize| omegas[i][k] - h * grid[i];
+            for i in 0..GRID_INTERVALS {
+                let (ga, gb) = (g(i), g(i + 1));
+                // A sign change, or a zero at the interval's right end (not at rest).
+                let crosses = (ga > 0.0 && gb < 0.0) || (ga < 0.0 && gb > 0.0);
+                let zero_end = gb == 0.0 && grid[i + 1] != 0.0;
+                if !(crosses || zero_end) {
+                    continue;
+                }
+                let mut failure = None;
+                let root = zeroin(
+                    |s| match natural_frequencies(model, s, k + 1) {
+                        Ok(v) => v[k].omega_rad_s - h * s,
+                        Err(e) => {
+                            failure = Some(e);
+                            f64::NAN
+                        }
+                    },
+                    grid[i],
+                    ga,
+                    grid[i + 1],
+                    gb,
+                    1e-13,
+                    200,
+                );
+                if let Some(e) = failure {
+                    return Err(e);
+                }
+                if let Some(r) = root {
+                    let f = natural_frequencies(model, r.x, k + 1)?;
+                    out.push(CriticalSpeed {
+                        order: h,
+                        mode: k + 1,
+                        spin_rad_s: r.x,
+                        frequency_hz: h * r.x / std::f64::consts::TAU,
+                        whirl: f[k].whirl,
+                    });
+                }
+            }
+        }
+    }
+    out.sort_by(|a, b| {
+        a.order
+            .total_cmp(&b.order)
+            .then(a.spin_rad_s.total_cmp(&b.spin_rad_s))
+    });
+    Ok(out)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn crossings_solve_the_crossing_equation() {
+        let model = Model::thesis();
+        let c = critical_speeds(&model, &[1.0, 2.0], 10, (0.0, 1000.0)).unwrap();
+        // Modes 2..10 lie between 0.94 and 17.4 Hz at rest and move little with spin
+        // (thesis Table 5.1 region; the Campbell sweep), so 1X (6.28 rad/s per Hz) crosses
+        // each of them once below 1000 rad/s, and so does 2X; the nutation branch
+        // (0.174 Hz at 1000 rad/s) never meets either.
+        for h in [1.0, 2.0] {
+            let modes: Vec<usize> = c
+                .iter()
+                .filter(|x| (x.order - h).abs() < 1e-12)
+                .map(|x| x.mode)
+                .collect();
+            let mut sorted = modes.clone();
+            sorted.sort_unstable();
+            assert_eq!(sorted, (2..=10).collect::<Vec<_>>(), "order {h}");
+        }
+        for x in &c {
+            // Independent evaluation of the residual at the reported root.
+            let w = natural_frequencies(&model, x.spin_rad_s, x.mode).unwrap()[x.mode - 1];
+            let rel = (w.omega_rad_s - x.order * x.spin_rad_s).abs() / w.omega_rad_s;
+            assert!(rel < 1e-9, "{x:?}: residual {rel:e}");
+            assert_eq!(w.whirl, x.whirl);
+            assert!((x.frequency_hz - w.frequency_hz).abs() < 1e-9 * w.frequency_hz);
+        }
+        // 1X below about 110 rad/s for every branch: mode 10 is 17.4 Hz = 109 rad/s.
+        assert!(c
+            .iter()
+            .filter(|x| x.order < 1.5)
+            .all(|x| x.spin_rad_s < 115.0));
+    }
+
+    #[test]
+    fn bad_arguments_are_errors() {
+        let model = Model::thesis();
+        assert!(matches!(
+            critical_speeds(&model, &[1.0], 0, (0.0, 10.0)),
+            Err(CampbellError::InvalidModeCount { value: 0 })
+        ));
+        assert!(matches!(
+            critical_speeds(&model, &[1.0], 2, (0.0, f64::NAN)),
+            Err(CampbellError::InvalidSpin { .. })
+        ));
+    }
+}
