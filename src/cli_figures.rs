@@ -41,6 +41,9 @@ pub struct FiguresArgs {
     orders: String,
 }
 
+/// What writing one figure printed (its line) and how many files, or why it failed.
+type Written = Result<(String, usize), Failure>;
+
 fn parse_order(text: &str) -> Result<f64, String> {
     match text.parse::<f64>() {
         Ok(h) if h.is_finite() && h > 0.0 && h <= 100.0 => Ok(h),
@@ -111,7 +114,7 @@ pub fn run(args: FiguresArgs) -> Result<(), Failure> {
         .map_or(1, |n| n.get())
         .clamp(1, 8);
     // Interleaved, so the heavy figures at the end of the catalogue spread over threads.
-    let mut results: Vec<(usize, Result<(String, usize), Failure>)> = std::thread::scope(|scope| {
+    let mut results: Vec<(usize, Written)> = std::thread::scope(|scope| {
         let handles: Vec<_> = (0..threads)
             .map(|t| {
                 let built = &built;

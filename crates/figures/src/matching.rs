@@ -137,6 +137,6 @@ mod tests {
         let a = [1.0, 2.0, -1.0];
         assert!((shape_correlation(&a, &[-2.0, -4.0, 2.0]) - 1.0).abs() < 1e-15);
         assert!(shape_correlation(&[1.0, 0.0], &[0.0, 1.0]).abs() < 1e-15);
-        assert_eq!(shape_correlation(&[0.0, 0.0], &[1.0, 0.0]), 0.0);
+        assert!(shape_correlation(&[0.0, 0.0], &[1.0, 0.0]).abs() < 1e-300);
     }
 }

@@ -2,7 +2,7 @@
 //! data: finite-element values are markers, closed-form values are lines, and the table
 //! holds every number drawn.
 
-use gyrobeam_plot::style::{self, palette, Colour, Dash, Marker, BLACK, GREY};
+use gyrobeam_plot::style::{self, Colour, Dash, Marker, BLACK, GREY};
 use gyrobeam_plot::{
     Anchor, Axis, Figure, LegendPosition, Panel, Series, SeriesStyle, Shape, Table,
 };
@@ -36,6 +36,8 @@ pub struct BodyModesData {
     pub beam_length_m: f64,
     /// The modes, one panel each, top to bottom.
     pub modes: Vec<BodyModeShape>,
+    /// Colour of the quantity ([`crate::BENDING`] or [`crate::TORSION`]).
+    pub colour: Colour,
 }
 
 /// Thesis Figs. 6.2 and 6.3: the first nonzero-frequency real modes of the lumped model,
@@ -44,8 +46,8 @@ pub fn body_modes_figure(name: &str, title: &str, data: &BodyModesData) -> Built
     let l = data.beam_length_m;
     let mut panels = Vec::new();
     let mut table = Table::new(&["mode", "frequency_hz", "body", "z_m", "value"]);
-    for (k, m) in data.modes.iter().enumerate() {
-        let colour = palette(k);
+    for m in &data.modes {
+        let colour = data.colour;
         panels.push(Panel {
             title: format!("mode {}: {:.3} Hz", m.number, m.frequency_hz),
             x_axis: Axis::fixed(Z_LABEL, 0.0, l),
@@ -63,7 +65,7 @@ pub fn body_modes_figure(name: &str, title: &str, data: &BodyModesData) -> Built
                         colour,
                         dash: Some(Dash::Solid),
                         width_px: 2,
-                        marker: Some(Marker::Circle),
+                        marker: Some(LUMPED_MARKER),
                     },
                 },
             ],

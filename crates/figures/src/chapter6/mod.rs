@@ -64,6 +64,7 @@ pub fn body_modes(
             value_label: label.into(),
             beam_length_m: model.beam.length_m,
             modes: shapes,
+            colour: if bending { BENDING } else { TORSION },
         },
     ))
 }
@@ -148,7 +149,7 @@ pub fn profiles(
                     rigid: None,
                     notes: vec![
                         format!(
-                            "initial frame rate θ̇_{{2}} = {:.4e} rad/s (the thesis, with",
+                            "initial frame rate dθ_{{2}}/dt = {:.4e} rad/s (the thesis, with",
                             r.initial.theta_rate_rad_s[0]
                         ),
                         "Table 6.1: -1.7337e-4 rad/s; see figures/README.md)".into(),
@@ -364,10 +365,32 @@ pub fn tip_path(
             b3_rad: col(2, MICRORAD),
         }),
     };
-    Ok(fe_tip_path_figure(
+    let mut built = fe_tip_path_figure(
         name,
         &format!("{thesis}: motion of the tip of the rotor shaft (unit shaft length)"),
         &data,
         "µrad",
-    ))
+    );
+    if let Some(panel) = built.figure.panels.first_mut() {
+        for line in [
+            "the 15-body path leaves the ellipse: the chain's slow nutation mode",
+            "(0.0025 Hz) tilts it as a whole (figures/README.md); the thesis says",
+            "the path follows the ellipse \"with only a small imprecision\"",
+        ] {
+            panel.series.push(gyrobeam_plot::Series {
+                label: Some(line.into()),
+                x_data: vec![],
+                y_data: vec![],
+                style: gyrobeam_plot::SeriesStyle {
+                    dash: None,
+                    marker: None,
+                    ..gyrobeam_plot::SeriesStyle::line(
+                        gyrobeam_plot::style::BLACK,
+                        gyrobeam_plot::style::Dash::Solid,
+                    )
+                },
+            });
+        }
+    }
+    Ok(built)
 }

@@ -90,7 +90,7 @@ fn c(v: i32) -> String {
     let q = f64::from(v) / f64::from(SCALE);
     let s = format!("{q:.1}");
     match s.strip_suffix(".0") {
-        Some(int) if int == "-0" => "0".to_string(),
+        Some("-0") => "0".to_string(),
         Some(int) => int.to_string(),
         None => s,
     }
