@@ -90,10 +90,7 @@ fn sweep_matches_cold_starts_and_handles_descending_ranges() {
     }
     // Serial and parallel sweeps continue from different starting spins, so they agree to
     // the root tolerance, not bit for bit.
-    let serial = SweepOptions {
-        parallel_threshold: usize::MAX,
-        ..SweepOptions::default()
-    };
+    let serial = SweepOptions::default().parallel_threshold(usize::MAX);
     let e = sweep(&m, spins.values(), 10, serial).unwrap();
     for (a, b) in d
         .frequency_hz()
@@ -144,14 +141,23 @@ fn double_root_at_zero_spin_splits_linearly_with_spin() {
     // No rotor mass or transverse inertia, only spin inertia: at zero spin the problem is
     // the free-free beam and the free-free shaft. Choose GJ so that the first torsion root
     // (y = pi) equals the first bending root (beta L = 4.7300407448627): a double root.
-    let mut m = Model::thesis();
-    m.rotor.mass_kg = 0.0;
-    m.rotor.transverse_inertia_kg_m2 = 0.0;
-    let b = m.beam;
+    let m = Model::thesis()
+        .with_rotor(gyrobeam::pde::Rotor {
+            mass_kg: 0.0,
+            transverse_inertia_kg_m2: 0.0,
+            ..*Model::thesis().rotor()
+        })
+        .unwrap();
+    let b = *m.beam();
     let wb = (gyrobeam::pde::FREE_FREE_BETA_L_1 / b.length_m).powi(2)
         * (b.ei_in_plane_n_m2 / b.mass_per_length_kg_m).sqrt();
-    m.beam.gj_n_m2 =
-        b.polar_inertia_per_length_kg_m * (wb * b.length_m / std::f64::consts::PI).powi(2);
+    let m = m
+        .with_beam(gyrobeam::pde::Beam {
+            gj_n_m2: b.polar_inertia_per_length_kg_m
+                * (wb * b.length_m / std::f64::consts::PI).powi(2),
+            ..b
+        })
+        .unwrap();
     let f = natural_frequencies(&m, 0.0, 4).unwrap();
     assert!(
         rel(f[1].omega_rad_s, wb) < 1e-13 && rel(f[2].omega_rad_s, wb) < 1e-13,
@@ -211,18 +217,18 @@ proptest! {
 /// spectrum tends to the union of a free beam whose tip is guided (f'(L) = 0, tip mass M_R)
 /// and a free shaft clamped at the tip (cos(beta2 L) = 0). Reference roots from a sign-change
 /// scan of the 4x4 real determinant of the guided beam (independent of the crate's algebra)
-/// and the closed form y = (k - 1/2) pi. Review found garbage here before the root count was
-/// made overflow-free (thesis model at 1e30 rad/s gave 1.2e23 Hz).
+/// and the closed form y = (k - 1/2) pi. A root count that
+/// overflows gives garbage here (the thesis model at 1e30 rad/s would give 1.2e23 Hz).
 #[test]
 fn huge_spin_tends_to_the_tip_constrained_limit() {
     let m = Model::thesis();
-    let b = &m.beam;
+    let b = &m.beam();
     let guided_det = |w: f64| {
         let beta = (b.mass_per_length_kg_m * w * w / b.ei_in_plane_n_m2).powf(0.25);
         let x = beta * b.length_m;
         let (s, c, sh, ch) = (x.sin(), x.cos(), x.sinh(), x.cosh());
         let ei = b.ei_in_plane_n_m2;
-        let mr = m.rotor.mass_kg;
+        let mr = m.rotor().mass_kg;
         // basis (sin, cos, sinh, cosh)(beta z); rows f''(0), f'''(0), f'(L)/beta,
         // (EI f'''(L) + w^2 M_R f(L)) / (EI beta^3)
         let k = w * w * mr / (ei * beta.powi(3));
@@ -267,12 +273,27 @@ fn huge_spin_tends_to_the_tip_constrained_limit() {
 
 #[test]
 fn root_count_is_monotone_far_beyond_any_mode() {
-    // Review: the count overflowed i64 at w ~ 1e21 rad/s (panic in debug builds).
+    // An i64 count would overflow at w ~ 1e21 rad/s (a panic in debug builds).
     let ch = Characteristic::new(&Model::thesis(), 0.0).unwrap();
     let mut prev = 0;
     for e in 0..=300 {
         let n = ch.evaluate(10f64.powi(e)).count;
         assert!(n >= prev, "N(1e{e}) = {n} < {prev}");
         prev = n;
+    }
+}
+
+/// Errors keep their cause: a closed-form failure inside the FE crate arrives as
+/// `FeError::Campbell` holding the root finder's own error, not a generic bracket failure.
+#[test]
+fn fe_errors_keep_the_closed_form_cause() {
+    use gyrobeam::campbell::CampbellError;
+    use gyrobeam::fe::{experiment::closed_form_initial_state, lumped_model, FeError, FrozenModes};
+    let s = lumped_model(&Model::thesis(), 5).unwrap();
+    let fm = FrozenModes::new(&s).unwrap();
+    let e = closed_form_initial_state(&s, &fm, f64::NAN, 2).unwrap_err();
+    match e {
+        FeError::Campbell(CampbellError::InvalidSpin { value }) => assert!(value.is_nan()),
+        other => panic!("cause lost: {other:?}"),
     }
 }

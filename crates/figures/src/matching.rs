@@ -6,7 +6,7 @@
 //! decreasing correlation, one to one. A pair with $c <$ [`MIN_CORRELATION`] is left
 //! unmatched.
 
-use gyrobeam_fe::{FrozenModes, GyroscopicModalModel, Keep, StructuralModel};
+use gyrobeam_fe::{FrozenModes, StructuralModel};
 use gyrobeam_pde::{ModeShape, Model, Whirl};
 
 use crate::campbell::FrequencyBranch;
@@ -51,7 +51,9 @@ pub fn matched_fe_modes(
     spins: &[f64],
     modes: usize,
 ) -> Result<MatchedFeModes, FiguresError> {
-    let gm = GyroscopicModalModel::new(frozen, s.model.rotor.spin_inertia_kg_m2, Keep::ALL);
+    // The workspace's one full modal model (every frozen mode kept), as behind
+    // `gyrobeam_fe::campbell_of`, here for its mode shapes too.
+    let gm = gyrobeam_fe::full_modal_model_of(s, frozen, modes).map_err(error::fe(name))?;
     let nb = frozen.bending.shapes.ncols();
     let nt = frozen.torsion.shapes.ncols();
     let u_basis = &s.displacement_map * &frozen.bending.shapes;
