@@ -226,7 +226,8 @@ fn the_finite_element_data_follow_the_thesis() {
     assert_eq!(checked, 2 * 21 * 10);
     // Matching by shape and whirl: the converged model (1e-7 in frequency, convergence
     // figure) matches its own branch at every spin; the 15-body model's modes 7, 9 and 10
-    // whirl forward at 1000 rad/s where the closed form's whirl backward, and match none.
+    // whirl the other way than the closed form's modes of the same number at 1000 rad/s,
+    // and match none.
     for r in rows.iter().filter(|r| r[0] == "fe_converged") {
         assert_eq!(
             r[5], r[2],
@@ -240,7 +241,12 @@ fn the_finite_element_data_follow_the_thesis() {
             .iter()
             .find(|r| r[0] == "fe_15_body" && r[1] == "1000" && r[2] == mode)
             .unwrap();
-        assert_eq!((r[4].as_str(), r[5].as_str()), ("forward", ""), "{r:?}");
+        let cf = rows
+            .iter()
+            .find(|c| c[0] == "closed_form" && c[1] == "1000" && c[2] == mode)
+            .unwrap();
+        assert_ne!(r[4], cf[4], "{r:?} against {cf:?}");
+        assert_eq!(r[5], "", "{r:?}");
     }
     // Critical speeds: the crossing rows satisfy f = h Ω / 2π.
     let crit: Vec<&Vec<String>> = rows

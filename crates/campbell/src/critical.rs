@@ -3,11 +3,12 @@
 //! excitation line $h$X of the Campbell diagram).
 //!
 //! Each root is bracketed on a grid of [`GRID_INTERVALS`] spins and polished with
-//! [`zeroin`](crate::zeroin()) on $g(\Omega) = \omega_k(\Omega) - h\Omega$, every evaluation a
-//! guaranteed-count root search ([`natural_frequencies`](crate::natural_frequencies)). A branch varies much
-//! more slowly with spin than $h\Omega$ does for the example's orders (the whole spectrum
-//! moves by less than 15 % over 0-1000 rad/s), so $g$ falls monotonically through at most one
-//! zero per branch and order. The nutation branch's zero at rest ($\omega_1(0) = 0$) is not
+//! [`zeroin`](crate::zeroin()) on $g(\Omega) = \omega_k(\Omega) - h\Omega$, every
+//! evaluation a guaranteed-count root search ([`crate::natural_frequencies`]). A branch
+//! varies much more slowly with spin than $h\Omega$ does for the example's orders
+//! ($|d\omega_k/d\Omega| < 0.01$ over 0-1000 rad/s: the steepest of the first ten, mode 4,
+//! falls by 1 Hz = 6.3 rad/s), so $g$ falls monotonically through at most one zero per
+//! branch and order. The nutation branch's zero at rest ($\omega_1(0) = 0$) is not
 //! a crossing and is not reported.
 
 use gyrobeam_pde::{Model, Whirl};
@@ -123,8 +124,8 @@ mod tests {
     fn crossings_solve_the_crossing_equation() {
         let model = Model::thesis();
         let c = critical_speeds(&model, &[1.0, 2.0], 10, (0.0, 1000.0)).unwrap();
-        // Modes 2..10 lie between 0.94 and 17.4 Hz at rest and move little with spin
-        // (thesis Table 5.1 region; the Campbell sweep), so 1X (6.28 rad/s per Hz) crosses
+        // Modes 2..10 lie between 0.94 and 17.4 Hz at rest and move little with spin (the
+        // closed-form sweep of this crate), so 1X (6.28 rad/s per Hz) crosses
         // each of them once below 1000 rad/s, and so does 2X; the nutation branch
         // (0.174 Hz at 1000 rad/s) never meets either.
         for h in [1.0, 2.0] {

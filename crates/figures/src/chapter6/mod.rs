@@ -184,7 +184,11 @@ pub fn profiles(
         const TABLE_6_2_U1: [f64; 4] = [0.26, 0.52, 0.78, 1.04];
         const TABLE_6_2_BETA3: [&str; 4] = ["0.27", "0.50", "0.72", "> 1.06"];
         let qt = &r.quarter_times_s;
-        let q = |v: &Vec<f64>| v.get(k).copied().unwrap_or(f64::NAN);
+        // A quarter time, or "not reached" when the signal does not pass it within the run.
+        let q = |v: &Vec<f64>| match v.get(k) {
+            Some(t) if t.is_finite() => format!("{t:.2} s"),
+            _ => "not reached".to_string(),
+        };
         let z = &snap.z_m;
         // Rigid part of the discrete values: the least-squares line through the (equal)
         // bodies for u1, their mean for ψ; what remains is the deformation, the thesis'
@@ -250,7 +254,7 @@ pub fn profiles(
         ];
         let u_note = vec![
             format!(
-                "rotor quarter point {:.2} s (floating frame), {:.2} s (inertial)",
+                "rotor quarter point {} (floating frame), {} (inertial)",
                 q(&qt.bending),
                 q(&qt.bending_inertial)
             ),
@@ -260,7 +264,7 @@ pub fn profiles(
             ),
         ];
         let psi_note = vec![format!(
-            "rotor quarter point {:.2} s (floating frame); Table 6.2: {} s (β_{{3}})",
+            "rotor quarter point {} (floating frame); Table 6.2: {} s (β_{{3}})",
             q(&qt.torsion),
             TABLE_6_2_BETA3[k]
         )];
