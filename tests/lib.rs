@@ -18,3 +18,5 @@ mod numerics;
 mod outofplane;
 mod readme;
 mod spectrum;
+mod structure;
+mod structure_cli;
