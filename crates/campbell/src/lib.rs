@@ -7,12 +7,14 @@
 #![warn(missing_docs)]
 #![deny(clippy::float_cmp)]
 
+pub mod critical;
 mod error;
 pub mod report;
 pub mod spectrum;
 pub mod sweep;
 pub mod zeroin;
 
+pub use critical::{critical_speeds, CriticalSpeed};
 pub use error::CampbellError;
 pub use report::{campbell_report, campbell_report_with_progress, CampbellReport};
 pub use spectrum::{natural_frequencies, NaturalFrequency, SearchStats, Spectrum, ROOT_RTOL};
