@@ -1,0 +1,201 @@
+//! Harmonic order lines and critical wheel speeds.
+//!
+//! A critical speed of order $h$ is a speed $\Omega^*$ where a Campbell branch meets the order
+//! line, $\omega_k(\Omega^*) = h\,\Omega^*$ (both \[rad/s\]; on a Hz diagram the line is
+//! $h\Omega/2\pi$). Branch $k$ is the $k$-th listed natural frequency (ascending, mode 1 the
+//! nutation branch), continuous in $\Omega$ because sorted eigenvalues of a continuous
+//! family are; so $g(\Omega) = \omega_k(\Omega) - h\Omega$ is continuous and its sign changes
+//! on a speed grid bracket every transversal crossing, which
+//! [`gyrobeam_campbell::zeroin`] polishes to a relative tolerance. Only $|h\Omega|$ is used
+//! for the order line (frequencies are positive); a speed of zero is never reported (the
+//! nutation branch meets every line there trivially).
+//!
+//! A rotating disturbance of order $h > 0$ turns forward with the wheel, so it excites
+//! forward-whirl modes; at $h = 1$ (imbalance) such a crossing is flagged
+//! [`CriticalSpeed::excited_by_imbalance`].
+
+use gyrobeam_campbell::{zeroin, Spectrum};
+use gyrobeam_pde::{Model, Whirl};
+
+use crate::modal::ModalModel;
+use crate::state::StateModel;
+use crate::ResponseError;
+
+/// One critical speed.
+#[derive(Debug, Clone, PartialEq, serde::Serialize)]
+pub struct CriticalSpeed {
+    /// Rotor whose speed is swept.
+    pub rotor: String,
+    /// Order $h$.
+    pub order: f64,
+    /// Mode (branch) number, 1-based.
+    pub mode: usize,
+    /// Speed \[rad/s\].
+    pub speed_rad_s: f64,
+    /// Frequency $h\Omega/2\pi$ \[Hz\].
+    pub frequency_hz: f64,
+    /// Whirl of the mode there (about the rotor's axis).
+    pub whirl: Whirl,
+    /// A forward-whirl mode met by the synchronous ($h = 1$) line.
+    pub excited_by_imbalance: bool,
+}
+
+/// Relative tolerance of the critical speeds.
+pub const SPEED_RTOL: f64 = 1e-12;
+
+/// Checks the orders: finite and $> 0$ (`field` names the flag).
+pub fn check_orders(field: &str, orders: &[f64]) -> Result<(), ResponseError> {
+    for (k, &h) in orders.iter().enumerate() {
+        crate::error::check_range(&format!("{field}[{k}]"), h, f64::MIN_POSITIVE, f64::INFINITY, "> 0")?;
+    }
+    Ok(())
+}
+
+/// The generic search: `branches(Ω)` returns the first `modes` listed frequencies \[rad/s\]
+/// with their whirl; `speeds` the ascending scan grid.
+pub fn find_critical_speeds<F>(
+    mut branches: F,
+    rotor: &str,
+    orders: &[f64],
+    speeds_rad_s: &[f64],
+    modes: usize,
+) -> Result<Vec<CriticalSpeed>, ResponseError>
+where
+    F: FnMut(f64) -> Result<Vec<(f64, Whirl)>, ResponseError>,
+{
+    check_orders("orders", orders)?;
+    let samples: Vec<Vec<(f64, Whirl)>> = speeds_rad_s
+        .iter()
+        .map(|&s| branches(s))
+        .collect::<Result<_, _>>()?;
+    let mut out = Vec::new();
+    for &h in orders {
+        for k in 0..modes {
+            let g = |i: usize| samples[i].get(k).map(|x| x.0 - h * speeds_rad_s[i].abs());
+            for i in 0..speeds_rad_s.len().saturating_sub(1) {
+                let (Some(ga), Some(gb)) = (g(i), g(i + 1)) else { continue };
+                let (a, b) = (speeds_rad_s[i], speeds_rad_s[i + 1]);
+                // A zero at a grid point belongs to the interval on its right (the last
+                // point to the interval on its left); zero speed is never a critical speed.
+                let last = i + 2 == speeds_rad_s.len();
+                let change = (ga > 0.0) != (gb > 0.0) && ga != 0.0 && gb != 0.0;
+                let at_a = ga == 0.0 && a != 0.0;
+                let at_b = gb == 0.0 && last && b != 0.0;
+                if !(change || at_a || at_b) {
+                    continue;
+                }
+                let mut err = None;
+                let r = zeroin(
+                    |s| match branches(s) {
+                        Ok(v) => v.get(k).map(|x| x.0 - h * s.abs()).unwrap_or(f64::NAN),
+                        Err(e) => {
+                            err = Some(e);
+                            f64::NAN
+                        }
+                    },
+                    a,
+                    ga,
+                    b,
+                    gb,
+                    SPEED_RTOL,
+                    200,
+                );
+                if let Some(e) = err {
+                    return Err(e);
+                }
+                let r = r.filter(|r| r.converged).ok_or(ResponseError::NoConvergence {
+                    mode: k + 1,
+                    speed_rad_s: 0.5 * (a + b),
+                })?;
+                let whirl = branches(r.x)?.get(k).map(|x| x.1).unwrap_or(Whirl::None);
+                let fwd = whirl == (if r.x >= 0.0 { Whirl::Forward } else { Whirl::Backward });
+                out.push(CriticalSpeed {
+                    rotor: rotor.to_string(),
+                    order: h,
+                    mode: k + 1,
+                    speed_rad_s: r.x,
+                    frequency_hz: h * r.x.abs() / std::f64::consts::TAU,
+                    whirl,
+                    excited_by_imbalance: fwd && (h - 1.0).abs() <= f64::EPSILON,
+                });
+            }
+        }
+    }
+    out.sort_by(|a, b| {
+        a.order
+            .total_cmp(&b.order)
+            .then(a.speed_rad_s.total_cmp(&b.speed_rad_s))
+    });
+    Ok(out)
+}
+
+/// Critical speeds of the closed-form thesis beam (branches from
+/// [`gyrobeam_campbell::Spectrum`]).
+pub fn closed_form_critical_speeds(
+    model: &Model,
+    orders: &[f64],
+    speeds_rad_s: &[f64],
+    modes: usize,
+) -> Result<Vec<CriticalSpeed>, ResponseError> {
+    find_critical_speeds(
+        |s| {
+            let f = Spectrum::new(model, s)?.first(modes)?;
+            Ok(f.iter().map(|x| (x.omega_rad_s, x.whirl)).collect())
+        },
+        "wheel",
+        orders,
+        speeds_rad_s,
+        modes,
+    )
+}
+
+/// The undamped listed frequencies \[rad/s\] and whirl (about `rotor`'s axis) of a modal
+/// model with rotor `rotor` at `speed_rad_s` (others at their file speeds). At zero total
+/// rigid gyroscopic coupling the listing rule puts the nutation branch at 0 Hz (as many
+/// zero modes as the coupling pairs at unit speed, half its rank).
+pub fn modal_branches(
+    modal: &ModalModel,
+    rotor: usize,
+    speed_rad_s: f64,
+) -> Result<Vec<(f64, Whirl)>, ResponseError> {
+    let reference = StateModel::undamped(modal, &vec![1.0; modal.system.rotors().len()])?.zeros();
+    branches_with_reference(modal, rotor, speed_rad_s, reference)
+}
+
+fn branches_with_reference(
+    modal: &ModalModel,
+    rotor: usize,
+    speed_rad_s: f64,
+    reference: usize,
+) -> Result<Vec<(f64, Whirl)>, ResponseError> {
+    let spins = modal.system.spins_with(Some(rotor), speed_rad_s);
+    let st = StateModel::undamped(modal, &spins)?;
+    let cm = st.complex_modes(modal);
+    let extra = st.zeros().saturating_sub(reference) / 2;
+    let mut out: Vec<(f64, Whirl)> = vec![(0.0, Whirl::None); extra];
+    out.extend(
+        cm.modes
+            .iter()
+            .map(|m| (m.imag_rad_s, m.whirl_by_rotor.get(rotor).copied().unwrap_or(Whirl::None))),
+    );
+    Ok(out)
+}
+
+/// Critical speeds of a modal model for its rotor `rotor`.
+pub fn modal_critical_speeds(
+    modal: &ModalModel,
+    rotor: usize,
+    orders: &[f64],
+    speeds_rad_s: &[f64],
+    modes: usize,
+) -> Result<Vec<CriticalSpeed>, ResponseError> {
+    let name = modal.system.rotors()[rotor].name.clone();
+    let reference = StateModel::undamped(modal, &vec![1.0; modal.system.rotors().len()])?.zeros();
+    find_critical_speeds(
+        |s| branches_with_reference(modal, rotor, s, reference),
+        &name,
+        orders,
+        speeds_rad_s,
+        modes,
+    )
+}

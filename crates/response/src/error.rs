@@ -1,0 +1,106 @@
+//! The crate's error type.
+
+/// Everything that can go wrong in `gyrobeam-response`.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+#[non_exhaustive]
+pub enum ResponseError {
+    /// The closed-form beam model failed validation.
+    #[error(transparent)]
+    Pde(#[from] gyrobeam_pde::PdeError),
+    /// The finite-element model could not be built.
+    #[error(transparent)]
+    Fe(#[from] gyrobeam_fe::FeError),
+    /// The closed-form spectrum could not be computed.
+    #[error(transparent)]
+    Campbell(#[from] gyrobeam_campbell::CampbellError),
+    /// A numeric argument is out of its domain.
+    #[error("{name}: must be {requirement}, got {value}")]
+    InvalidArgument {
+        /// The argument's name (a CLI flag or a field).
+        name: String,
+        /// The offending value.
+        value: f64,
+        /// What it must satisfy.
+        requirement: &'static str,
+    },
+    /// A named input, output, rotor or node does not exist.
+    #[error("{field}: unknown {what} `{name}` (known: {known})")]
+    UnknownName {
+        /// The field or flag that named it.
+        field: String,
+        /// What kind of thing (`output`, `rotor`, `node`, ...).
+        what: &'static str,
+        /// The name given.
+        name: String,
+        /// The names that exist, comma separated.
+        known: String,
+    },
+    /// A line of sight has no terms.
+    #[error("{field}: a line of sight needs at least one term")]
+    EmptyLineOfSight {
+        /// The field naming it.
+        field: String,
+    },
+    /// Matrix dimensions do not agree.
+    #[error("{what}: expected {expected} rows/columns, got {got}")]
+    DimensionMismatch {
+        /// Which matrix or vector.
+        what: String,
+        /// The size it must have.
+        expected: usize,
+        /// The size it has.
+        got: usize,
+    },
+    /// The mass matrix is not positive definite.
+    #[error("the mass matrix is not positive definite")]
+    SingularMass,
+    /// A supplied rigid-body motion is not a null vector of the stiffness.
+    #[error("rigid motion {index}: K r / (|K| |r|) = {residual:e}, not a rigid motion")]
+    NotRigid {
+        /// Its column.
+        index: usize,
+        /// The relative residual.
+        residual: f64,
+    },
+    /// A linear solve met a singular matrix (a frequency at an undamped resonance).
+    #[error("singular dynamic stiffness at {omega_rad_s} rad/s (an undamped resonance)")]
+    Singular {
+        /// The frequency \[rad/s\].
+        omega_rad_s: f64,
+    },
+    /// A root search did not converge.
+    #[error("critical-speed search for mode {mode} did not converge near {speed_rad_s} rad/s")]
+    NoConvergence {
+        /// The mode number (1-based).
+        mode: usize,
+        /// Where \[rad/s\].
+        speed_rad_s: f64,
+    },
+    /// Writing an export failed.
+    #[error("{path}: {message}")]
+    Io {
+        /// The file.
+        path: String,
+        /// What went wrong.
+        message: String,
+    },
+}
+
+/// Checks a number is finite and inside `[lo, hi)` (`hi` exclusive when `open_hi`).
+pub(crate) fn check_range(
+    name: &str,
+    value: f64,
+    lo: f64,
+    hi: f64,
+    requirement: &'static str,
+) -> Result<(), ResponseError> {
+    if value.is_finite() && value >= lo && value < hi {
+        Ok(())
+    } else {
+        Err(ResponseError::InvalidArgument {
+            name: name.to_string(),
+            value,
+            requirement,
+        })
+    }
+}

@@ -1,0 +1,304 @@
+//! Frequency response functions by modal superposition with static correction, and the
+//! direct solve of the full damped system that checks them.
+//!
+//! Modal: $y(\omega) = c^T[R\ \Phi]\,x_m + c^T r(f)$ where the modal state follows from the
+//! exact resolvent of [`crate::state`] (rigid positions $\rho = u/(i\omega)$, so the rigid
+//! part of a free-free structure gives the finite mass line $-1/\omega^2$ exactly) and
+//! $r(f)$ is the static residual of the elastic modes not kept
+//! ([`crate::ModalModel::residual_response`]). Direct: $(-\omega^2M + i\omega(D + G) + K)x = f$
+//! with the physical $D$ of the same modal form, one complex LU per frequency.
+//!
+//! Inputs are named `ROTOR.radial_force`, `ROTOR.radial_torque` (unit loads rotating
+//! forward with the wheel in its plane, [`LinearGyroscopicSystem::rotating_load`]),
+//! `ROTOR.axial_force`, `ROTOR.motor_torque` (the motor's reaction on the node, $-a$) and
+//! `NODE.fx` ... `NODE.tz` (unit force or torque along a global axis).
+
+use nalgebra::{DMatrix, DVector};
+use num_complex::Complex64;
+
+use crate::modal::ModalModel;
+use crate::state::StateModel;
+use crate::system::LinearGyroscopicSystem;
+use crate::ResponseError;
+
+/// Resolves an input name to its (complex) load vector at the rotor speeds `spins`.
+pub fn input_load(
+    sys: &LinearGyroscopicSystem,
+    field: &str,
+    name: &str,
+    spins_rad_s: &[f64],
+) -> Result<DVector<Complex64>, ResponseError> {
+    let unknown = || ResponseError::UnknownName {
+        field: field.to_string(),
+        what: "input",
+        name: name.to_string(),
+        known: "ROTOR.radial_force, ROTOR.radial_torque, ROTOR.axial_force, ROTOR.motor_torque, NODE.fx|fy|fz|tx|ty|tz".into(),
+    };
+    let (head, kind) = name.rsplit_once('.').ok_or_else(unknown)?;
+    if let Some(r) = sys.rotors().iter().position(|r| r.name == head) {
+        let rotor = &sys.rotors()[r];
+        let sense = if spins_rad_s.get(r).copied().unwrap_or(0.0) < 0.0 {
+            -1.0
+        } else {
+            1.0
+        };
+        let a = rotor.axis;
+        return match kind {
+            "radial_force" => sys.rotating_load(field, &rotor.node, a, sense, false),
+            "radial_torque" => sys.rotating_load(field, &rotor.node, a, sense, true),
+            "axial_force" => sys.node_load(field, &rotor.node, a, false),
+            "motor_torque" => sys.node_load(field, &rotor.node, [-a[0], -a[1], -a[2]], true),
+            _ => Err(unknown()),
+        };
+    }
+    let (torque, axis) = match kind {
+        "fx" => (false, 0),
+        "fy" => (false, 1),
+        "fz" => (false, 2),
+        "tx" => (true, 0),
+        "ty" => (true, 1),
+        "tz" => (true, 2),
+        _ => return Err(unknown()),
+    };
+    let mut d = [0.0; 3];
+    d[axis] = 1.0;
+    sys.node_load(field, head, d, torque)
+}
+
+/// A log-spaced frequency grid `START:STOP:COUNT` \[Hz\] (or one value), validated.
+pub fn log_grid(field: &str, text: &str) -> Result<Vec<f64>, ResponseError> {
+    let bad = |value: f64, requirement: &'static str| ResponseError::InvalidArgument {
+        name: field.to_string(),
+        value,
+        requirement,
+    };
+    let parts: Vec<&str> = text.split(':').collect();
+    let num = |s: &str| s.trim().parse::<f64>().map_err(|_| bad(f64::NAN, "a number"));
+    match parts.as_slice() {
+        [one] => {
+            let f = num(one)?;
+            crate::error::check_range(field, f, f64::MIN_POSITIVE, f64::INFINITY, "> 0")?;
+            Ok(vec![f])
+        }
+        [a, b, n] => {
+            let (a, b) = (num(a)?, num(b)?);
+            let n: usize = n.trim().parse().map_err(|_| bad(f64::NAN, "START:STOP:COUNT with an integer COUNT"))?;
+            crate::error::check_range(field, a, f64::MIN_POSITIVE, f64::INFINITY, "START > 0")?;
+            if !(b > a) || !b.is_finite() {
+                return Err(bad(b, "STOP > START (an ascending grid)"));
+            }
+            if n < 2 {
+                return Err(bad(n as f64, "COUNT >= 2"));
+            }
+            let (la, lb) = (a.ln(), b.ln());
+            Ok((0..n)
+                .map(|k| {
+                    if k == n - 1 {
+                        b
+                    } else {
+                        (la + (lb - la) * k as f64 / (n - 1) as f64).exp()
+                    }
+                })
+                .collect())
+        }
+        _ => Err(bad(f64::NAN, "F or START:STOP:COUNT")),
+    }
+}
+
+/// Checks a frequency list is positive, finite and strictly ascending.
+pub fn check_ascending(field: &str, f_hz: &[f64]) -> Result<(), ResponseError> {
+    for (k, &f) in f_hz.iter().enumerate() {
+        let ok = f.is_finite() && f > 0.0 && (k == 0 || f > f_hz[k - 1]);
+        if !ok {
+            return Err(ResponseError::InvalidArgument {
+                name: format!("{field}[{k}]"),
+                value: f,
+                requirement: "positive and strictly ascending",
+            });
+        }
+    }
+    Ok(())
+}
+
+/// Transfer functions $y_i/f_j$ on a frequency grid.
+#[derive(Debug, Clone, PartialEq, serde::Serialize)]
+pub struct FrequencyResponse {
+    /// Frequencies \[Hz\].
+    pub frequency_hz: Vec<f64>,
+    /// Rotor speeds \[rad/s\].
+    pub spins_rad_s: Vec<f64>,
+    /// Input names.
+    pub inputs: Vec<String>,
+    /// Output names.
+    pub outputs: Vec<String>,
+    /// `values[i][j][k]`: output `i`, input `j`, frequency `k` (\[m/N\], \[rad/N m\], ...).
+    #[serde(skip)]
+    pub values: Vec<Vec<Vec<Complex64>>>,
+}
+
+impl FrequencyResponse {
+    /// $|H|$ for output `i`, input `j`.
+    pub fn magnitude(&self, i: usize, j: usize) -> Vec<f64> {
+        self.values[i][j].iter().map(|z| z.norm()).collect()
+    }
+    /// Phase \[deg\] for output `i`, input `j`.
+    pub fn phase_deg(&self, i: usize, j: usize) -> Vec<f64> {
+        self.values[i][j].iter().map(|z| z.arg().to_degrees()).collect()
+    }
+}
+
+/// What the FRF is computed from.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+#[non_exhaustive]
+pub enum FrfMethod {
+    /// Modal superposition, with the static correction of the truncated modes.
+    Modal,
+    /// Modal superposition without the static correction.
+    ModalUncorrected,
+    /// Direct solve of the full damped physical system.
+    Direct,
+}
+
+/// The FRF of `modal` at rotor speeds `spins_rad_s` from inputs to outputs (names).
+pub fn frequency_response(
+    modal: &ModalModel,
+    spins_rad_s: &[f64],
+    inputs: &[String],
+    outputs: &[String],
+    frequency_hz: &[f64],
+    method: FrfMethod,
+) -> Result<FrequencyResponse, ResponseError> {
+    check_ascending("frequency_hz", frequency_hz)?;
+    let sys = &modal.system;
+    let loads: Vec<DVector<Complex64>> = inputs
+        .iter()
+        .map(|n| input_load(sys, "input", n, spins_rad_s))
+        .collect::<Result<_, _>>()?;
+    let rows: Vec<DVector<f64>> = outputs
+        .iter()
+        .map(|n| sys.output("output", n).map(|o| o.row.clone()))
+        .collect::<Result<_, _>>()?;
+    let mut values = vec![vec![vec![Complex64::new(0.0, 0.0); frequency_hz.len()]; loads.len()]; rows.len()];
+    match method {
+        FrfMethod::Direct => {
+            let d = modal
+                .physical_damping()
+                .ok_or(ResponseError::DimensionMismatch {
+                    what: "physical damping (needs a dense modal model)".into(),
+                    expected: sys.dim(),
+                    got: 0,
+                })?;
+            let g = sys.gyroscopic_at(spins_rad_s);
+            let dg = &d + &g;
+            let fmat = DMatrix::from_columns(&loads);
+            for (k, &f) in frequency_hz.iter().enumerate() {
+                let x = direct_solve(sys, &dg, f * std::f64::consts::TAU, &fmat)?;
+                for (i, c) in rows.iter().enumerate() {
+                    for j in 0..loads.len() {
+                        values[i][j][k] = c
+                            .iter()
+                            .zip(x.column(j).iter())
+                            .map(|(a, b)| *b * *a)
+                            .sum();
+                    }
+                }
+            }
+        }
+        FrfMethod::Modal | FrfMethod::ModalUncorrected => {
+            let st = StateModel::new(modal, spins_rad_s)?;
+            let (nr, ne) = (modal.rigid(), modal.elastic());
+            let n = nr + 2 * ne;
+            let wc = st.w.map(|x| Complex64::new(x, 0.0));
+            let wv = &wc * &st.eigen.right;
+            let p0 = st.p0.map(|x| Complex64::new(x, 0.0));
+            let lam = &st.eigen.values;
+            for (j, f) in loads.iter().enumerate() {
+                let bm = modal.project_load(f);
+                let mut b = DVector::zeros(n);
+                b.rows_mut(0, nr).copy_from(&bm.rows(0, nr));
+                b.rows_mut(nr + ne, ne).copy_from(&bm.rows(nr, ne));
+                let z0 = &p0 * &b;
+                let beta = &st.eigen.left * (wc.transpose() * (&b - &z0));
+                let res = if method == FrfMethod::Modal {
+                    modal.residual_response(f)
+                } else {
+                    None
+                };
+                for (i, c) in rows.iter().enumerate() {
+                    let cm = modal.project_output(c);
+                    let mut c1 = DVector::zeros(n);
+                    let mut c2 = DVector::zeros(n);
+                    for q in 0..nr {
+                        c1[q] = Complex64::new(cm[q], 0.0);
+                    }
+                    for q in 0..ne {
+                        c2[nr + q] = Complex64::new(cm[nr + q], 0.0);
+                    }
+                    let g1 = (wv.transpose() * &c1).component_mul(&beta);
+                    let g2 = (wv.transpose() * &c2).component_mul(&beta);
+                    let h1 = c1.dot(&z0);
+                    let h2 = c2.dot(&z0);
+                    let rstat: Complex64 = res
+                        .as_ref()
+                        .map(|r| c.iter().zip(r.iter()).map(|(a, b)| *b * *a).sum())
+                        .unwrap_or_default();
+                    for (k, &fz) in frequency_hz.iter().enumerate() {
+                        let s = Complex64::new(0.0, fz * std::f64::consts::TAU);
+                        let mut y = h1 / (s * s) + h2 / s + rstat;
+                        for q in 0..lam.len() {
+                            y += (g1[q] / s + g2[q]) / (s - lam[q]);
+                        }
+                        values[i][j][k] = y;
+                    }
+                }
+            }
+        }
+    }
+    Ok(FrequencyResponse {
+        frequency_hz: frequency_hz.to_vec(),
+        spins_rad_s: spins_rad_s.to_vec(),
+        inputs: inputs.to_vec(),
+        outputs: outputs.to_vec(),
+        values,
+    })
+}
+
+/// $x = (-\omega^2M + i\omega(D + G) + K)^{-1}F$ (columns of `f`).
+pub fn direct_solve(
+    sys: &LinearGyroscopicSystem,
+    damping_plus_gyro: &DMatrix<f64>,
+    omega_rad_s: f64,
+    f: &DMatrix<Complex64>,
+) -> Result<DMatrix<Complex64>, ResponseError> {
+    let w = omega_rad_s;
+    let n = sys.dim();
+    let mut z = DMatrix::<Complex64>::zeros(n, n);
+    for c in 0..n {
+        for r in 0..n {
+            z[(r, c)] = Complex64::new(
+                sys.stiffness()[(r, c)] - w * w * sys.mass()[(r, c)],
+                w * damping_plus_gyro[(r, c)],
+            );
+        }
+    }
+    z.lu()
+        .solve(f)
+        .ok_or(ResponseError::Singular { omega_rad_s: w })
+}
+
+/// Steady-state power balance of the direct solution $x$ to load $f$ at $\omega$:
+/// (input power $\tfrac12\mathrm{Re}[(i\omega x)^Hf]$, dissipated power
+/// $\tfrac12\omega^2x^HDx$) \[W per unit load squared\]; the gyroscopic forces do no work.
+pub fn power_balance(
+    damping: &DMatrix<f64>,
+    omega_rad_s: f64,
+    x: &DVector<Complex64>,
+    f: &DVector<Complex64>,
+) -> (f64, f64) {
+    let w = omega_rad_s;
+    let v = x * Complex64::new(0.0, w);
+    let input = 0.5 * v.dotc(f).re;
+    let dc = damping.map(|a| Complex64::new(a, 0.0));
+    let dissipated = 0.5 * v.dotc(&(dc * &v)).re;
+    (input, dissipated)
+}

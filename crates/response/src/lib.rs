@@ -1,0 +1,49 @@
+//! # gyrobeam-response: what the wheels do to pointing
+//!
+//! Forced response of any linear gyroscopic model
+//! $M\ddot q + (D + \sum_r\Omega_rG_r)\dot q + Kq = f$ ([`LinearGyroscopicSystem`]):
+//!
+//! * [`damping`]: modal ratios and Rayleigh damping; [`state`]: damped complex modes,
+//!   whirl and the stability check, with the exact zero eigenvalues of free rigid motion
+//!   deflated from geometry.
+//! * [`critical`]: harmonic order lines and critical wheel speeds by root finding, for the
+//!   closed-form thesis beam and for any modal model.
+//! * [`disturbance`]: the Masterson-Miller wheel model; [`frf`]: transfer functions by
+//!   modal superposition with static correction, and the direct solve that checks them;
+//!   [`jitter`]: response against wheel speed, RMS, worst case, waterfall.
+//! * [`statespace`]: $A, B, C, D$ with the rigid frame coordinates as states, JSON and `.npz`.
+//! * [`thesis`]: the thesis beam's consistent FE model as a system.
+//!
+//! Data flow: system -> [`ModalModel`] -> [`StateModel`] -> analyses.
+#![warn(missing_docs)]
+#![deny(clippy::float_cmp)]
+#![allow(clippy::needless_range_loop)]
+
+pub mod critical;
+pub mod damping;
+pub mod disturbance;
+pub mod eigen;
+mod error;
+pub mod frf;
+pub mod jitter;
+pub mod modal;
+pub mod npz;
+pub mod state;
+pub mod statespace;
+pub mod system;
+pub mod thesis;
+
+pub use critical::{
+    closed_form_critical_speeds, find_critical_speeds, modal_branches, modal_critical_speeds,
+    CriticalSpeed,
+};
+pub use damping::{Damping, ModalDamping};
+pub use disturbance::{WheelDisturbance, WheelHarmonic};
+pub use error::ResponseError;
+pub use frf::{frequency_response, FrequencyResponse, FrfMethod};
+pub use jitter::{jitter_sweep, JitterSummary, JitterSweep};
+pub use modal::ModalModel;
+pub use state::{ComplexModes, DampedMode, StateModel};
+pub use statespace::{state_space, StateSpace};
+pub use system::{DofLabel, LinearGyroscopicSystem, Output, RotorPort};
+pub use thesis::thesis_beam_system;

@@ -1,0 +1,315 @@
+//! The frozen-rotor modal model with the rigid-body motions deflated exactly.
+//!
+//! $q = R\rho + \Phi\eta$: $R$ holds the rigid motions of the system (from geometry),
+//! M-orthonormalised by Gram-Schmidt, $R = R_gT$ with $R_g$ the given motions and $T$ upper
+//! triangular (so the physical rigid amplitudes are $a = T\rho$: metres and radians, the
+//! Tisserand frame coordinates of eq. 4.54 when $R_g$ are unit translations and rotations
+//! about the centre of mass); $\Phi$ the unit-modal-mass elastic modes, $\Phi^TMR = 0$ (the
+//! mode-shape constraint, eq. 4.52), $\Phi^TK\Phi = \Lambda$. The elastic modes come from a
+//! dense Cholesky-reduced symmetric eigen-solve of which the $n_r$ lowest vectors are
+//! replaced by $R$ (their number is known from geometry, never from a cutoff) and the rest
+//! have their rigid components projected out.
+//!
+//! In these coordinates, with $B(\Omega) = C + \sum_r\Omega_r\hat G_r$ ($C$ the diagonal of
+//! [`crate::damping`], $\hat G_r = [R\ \Phi]^TG_r[R\ \Phi]$), the equations are
+//! $\ddot\rho + B_{RR}\dot\rho + B_{Re}\dot\eta = R^Tf$,
+//! $\ddot\eta + B_{eR}\dot\rho + B_{ee}\dot\eta + \Lambda\eta = \Phi^Tf$.
+//!
+//! # Static correction of the truncated modes
+//!
+//! The elastic flexibility $F_e = \sum_{all\ j}\phi_j\phi_j^T/\lambda_j$ applied to a load is
+//! $x = (K + MRR^TM)^{-1}(f - MRR^Tf)$ (the shifted matrix is positive definite, and the
+//! inertia-relief load has no rigid part, so $x$ has none either). The residual of the
+//! modes not kept is $F_ef - \Phi\Lambda^{-1}\Phi^Tf$ ([`ModalModel::residual_response`]).
+
+use nalgebra::{Cholesky, DMatrix, DVector, SymmetricEigen};
+use num_complex::Complex64;
+
+use crate::system::LinearGyroscopicSystem;
+use crate::ResponseError;
+
+/// The reduced model.
+#[derive(Debug, Clone)]
+pub struct ModalModel {
+    /// The system it reduces.
+    pub system: LinearGyroscopicSystem,
+    /// $R$, M-orthonormal rigid motions ($n\times n_r$).
+    pub rigid_basis: DMatrix<f64>,
+    /// $T$ with $a = T\rho$ the physical rigid amplitudes.
+    pub rigid_scale: DMatrix<f64>,
+    /// Kept elastic modes $\Phi$ ($n\times n_e$), ascending.
+    pub shapes: DMatrix<f64>,
+    /// Their $\lambda_j = \omega_j^2$ \[rad^2/s^2\].
+    pub eigenvalues: Vec<f64>,
+    /// Per rotor, $\hat G_r$ ($m\times m$, $m = n_r + n_e$), rigid coordinates first.
+    pub gyroscopic: Vec<DMatrix<f64>>,
+    /// Diagonal modal damping $c$ ($m$).
+    pub damping: Vec<f64>,
+    all_modes: Option<(DMatrix<f64>, Vec<f64>)>,
+    flexibility: Option<Cholesky<f64, nalgebra::Dyn>>,
+}
+
+fn m_dot(m: &DMatrix<f64>, a: &DVector<f64>, b: &DVector<f64>) -> f64 {
+    (a.transpose() * m * b)[(0, 0)]
+}
+
+/// Gram-Schmidt in the $M$ inner product (twice): returns $R$ and $T$ with $R = R_gT$.
+fn m_orthonormalise(
+    mass: &DMatrix<f64>,
+    given: &DMatrix<f64>,
+) -> Result<(DMatrix<f64>, DMatrix<f64>), ResponseError> {
+    let (n, k) = given.shape();
+    let mut r = DMatrix::zeros(n, k);
+    // coefficients: r_j = sum_i given_i * tinv... track T directly: r_j = given * t_j.
+    let mut t = DMatrix::<f64>::zeros(k, k);
+    for j in 0..k {
+        let mut w = given.column(j).into_owned();
+        let mut tj = DVector::zeros(k);
+        tj[j] = 1.0;
+        for _ in 0..2 {
+            for i in 0..j {
+                let ri = r.column(i).into_owned();
+                let c = m_dot(mass, &ri, &w);
+                w -= &ri * c;
+                tj -= t.column(i) * c;
+            }
+        }
+        let nrm = m_dot(mass, &w, &w).sqrt();
+        if !(nrm > 0.0) {
+            return Err(ResponseError::NotRigid {
+                index: j,
+                residual: f64::NAN,
+            });
+        }
+        r.set_column(j, &(w / nrm));
+        t.set_column(j, &(tj / nrm));
+    }
+    // r = given * t: physical amplitudes a = t * rho.
+    Ok((r, t))
+}
+
+impl ModalModel {
+    /// Dense frozen-mode reduction keeping the lowest `keep` elastic modes (all if `None`).
+    pub fn new(system: &LinearGyroscopicSystem, keep: Option<usize>) -> Result<Self, ResponseError> {
+        system.damping.validate("damping")?;
+        let mass = system.mass();
+        let n = system.dim();
+        let (r, t) = m_orthonormalise(mass, system.rigid_motions())?;
+        let nr = r.ncols();
+        let chol = Cholesky::new(mass.clone()).ok_or(ResponseError::SingularMass)?;
+        let l = chol.l();
+        let lk = l
+            .solve_lower_triangular(system.stiffness())
+            .ok_or(ResponseError::SingularMass)?;
+        let a = l
+            .solve_lower_triangular(&lk.transpose())
+            .ok_or(ResponseError::SingularMass)?;
+        let a = (&a + a.transpose()) * 0.5;
+        let eig = SymmetricEigen::new(a);
+        let mut order: Vec<usize> = (0..n).collect();
+        order.sort_by(|&i, &j| eig.eigenvalues[i].total_cmp(&eig.eigenvalues[j]));
+        let lt = l.transpose();
+        let ne = n - nr;
+        let mut shapes = DMatrix::zeros(n, ne);
+        let mut eigenvalues = Vec::with_capacity(ne);
+        // Rigid motions are the nr lowest (K >= 0 on a structure): drop that many.
+        let skip = if nr > 0 { nr } else { 0 };
+        for (j, &k) in order.iter().skip(skip).enumerate() {
+            let y = eig.eigenvectors.column(k).into_owned();
+            let mut phi = lt
+                .solve_upper_triangular(&y)
+                .ok_or(ResponseError::SingularMass)?;
+            for i in 0..nr {
+                let ri = r.column(i).into_owned();
+                let c = m_dot(mass, &ri, &phi);
+                phi -= ri * c;
+            }
+            let nm = m_dot(mass, &phi, &phi).sqrt();
+            phi /= nm;
+            let imax = phi.iamax();
+            if phi[imax] < 0.0 {
+                phi = -phi;
+            }
+            shapes.set_column(j, &phi);
+            eigenvalues.push(eig.eigenvalues[k]);
+        }
+        let all = (shapes.clone(), eigenvalues.clone());
+        let keep = keep.unwrap_or(ne).min(ne);
+        let mut model = Self::from_parts(
+            system,
+            r,
+            t,
+            shapes.columns(0, keep).into_owned(),
+            eigenvalues[..keep].to_vec(),
+        )?;
+        model.all_modes = Some(all);
+        Ok(model)
+    }
+
+    /// A modal model from modes computed elsewhere (e.g. a sparse eigen-solver): `rigid`
+    /// M-orthonormal with `rigid_scale` $T$, `shapes` unit modal mass and M-orthogonal to
+    /// `rigid`, `eigenvalues` their $\omega_j^2$. The static correction is available when the
+    /// system is small enough for a dense factorisation (always attempted).
+    pub fn from_parts(
+        system: &LinearGyroscopicSystem,
+        rigid: DMatrix<f64>,
+        rigid_scale: DMatrix<f64>,
+        shapes: DMatrix<f64>,
+        eigenvalues: Vec<f64>,
+    ) -> Result<Self, ResponseError> {
+        system.damping.validate("damping")?;
+        let n = system.dim();
+        if shapes.nrows() != n || rigid.nrows() != n {
+            return Err(ResponseError::DimensionMismatch {
+                what: "mode shapes".into(),
+                expected: n,
+                got: shapes.nrows(),
+            });
+        }
+        let nr = rigid.ncols();
+        let basis = {
+            let mut b = DMatrix::zeros(n, nr + shapes.ncols());
+            b.columns_mut(0, nr).copy_from(&rigid);
+            b.columns_mut(nr, shapes.ncols()).copy_from(&shapes);
+            b
+        };
+        let gyroscopic = system
+            .rotors()
+            .iter()
+            .map(|r| {
+                let g = basis.transpose() * &r.gyroscopic_per_unit_speed * &basis;
+                (&g - g.transpose()) * 0.5
+            })
+            .collect();
+        let d = &system.damping;
+        let mut damping = vec![d.rayleigh_alpha_per_s; nr];
+        damping.extend(
+            eigenvalues
+                .iter()
+                .enumerate()
+                .map(|(j, &l)| d.elastic_coefficient(j, l)),
+        );
+        let shifted = system.stiffness()
+            + system.mass() * &rigid * rigid.transpose() * system.mass();
+        let flexibility = Cholesky::new(shifted);
+        Ok(ModalModel {
+            system: system.clone(),
+            rigid_basis: rigid,
+            rigid_scale,
+            shapes,
+            eigenvalues,
+            gyroscopic,
+            damping,
+            all_modes: None,
+            flexibility,
+        })
+    }
+
+    /// Number of rigid coordinates $n_r$.
+    pub fn rigid(&self) -> usize {
+        self.rigid_basis.ncols()
+    }
+    /// Number of kept elastic modes $n_e$.
+    pub fn elastic(&self) -> usize {
+        self.shapes.ncols()
+    }
+    /// $m = n_r + n_e$.
+    pub fn size(&self) -> usize {
+        self.rigid() + self.elastic()
+    }
+
+    /// $[R\ \Phi]$ ($n\times m$).
+    pub fn basis(&self) -> DMatrix<f64> {
+        let (n, nr, ne) = (self.system.dim(), self.rigid(), self.elastic());
+        let mut b = DMatrix::zeros(n, nr + ne);
+        b.columns_mut(0, nr).copy_from(&self.rigid_basis);
+        b.columns_mut(nr, ne).copy_from(&self.shapes);
+        b
+    }
+
+    /// Modal load $[R\ \Phi]^Tf$.
+    pub fn project_load(&self, f: &DVector<Complex64>) -> DVector<Complex64> {
+        let b = self.basis().map(|x| Complex64::new(x, 0.0));
+        b.transpose() * f
+    }
+
+    /// Modal output row $c^T[R\ \Phi]$ (as a column).
+    pub fn project_output(&self, row: &DVector<f64>) -> DVector<f64> {
+        self.basis().transpose() * row
+    }
+
+    /// $B(\Omega) = C + \sum_r\Omega_r\hat G_r$.
+    pub fn velocity_matrix(&self, spins_rad_s: &[f64]) -> DMatrix<f64> {
+        let m = self.size();
+        let mut b = DMatrix::from_diagonal(&DVector::from_vec(self.damping.clone()));
+        for (g, &w) in self.gyroscopic.iter().zip(spins_rad_s) {
+            b += g * w;
+        }
+        debug_assert_eq!(b.nrows(), m);
+        b
+    }
+
+    /// $Z(\omega) = -\omega^2E + i\omega B(\Omega) + \mathrm{diag}(0, \Lambda)$.
+    pub fn dynamic_stiffness(&self, omega_rad_s: f64, spins_rad_s: &[f64]) -> DMatrix<Complex64> {
+        let b = self.velocity_matrix(spins_rad_s);
+        let w = omega_rad_s;
+        let nr = self.rigid();
+        let mut z = b.map(|x| Complex64::new(0.0, w * x));
+        for i in 0..self.size() {
+            let lam = if i < nr { 0.0 } else { self.eigenvalues[i - nr] };
+            z[(i, i)] += Complex64::new(lam - w * w, 0.0);
+        }
+        z
+    }
+
+    /// The static response of the elastic modes not kept to the load `f`, or `None` when
+    /// the dense factorisation of the shifted stiffness is not available.
+    pub fn residual_response(&self, f: &DVector<Complex64>) -> Option<DVector<Complex64>> {
+        let chol = self.flexibility.as_ref()?;
+        let m = self.system.mass().map(|x| Complex64::new(x, 0.0));
+        let r = self.rigid_basis.map(|x| Complex64::new(x, 0.0));
+        let relief = f - &m * (&r * (r.transpose() * f));
+        let re = chol.solve(&relief.map(|z| z.re));
+        let im = chol.solve(&relief.map(|z| z.im));
+        let mut x = DVector::from_iterator(
+            re.len(),
+            re.iter().zip(im.iter()).map(|(a, b)| Complex64::new(*a, *b)),
+        );
+        let phi = self.shapes.map(|v| Complex64::new(v, 0.0));
+        let coef = phi.transpose() * f;
+        let scaled = DVector::from_iterator(
+            coef.len(),
+            coef.iter()
+                .zip(&self.eigenvalues)
+                .map(|(c, l)| *c / *l),
+        );
+        x -= phi * scaled;
+        Some(x)
+    }
+
+    /// The physical damping matrix with this model's modal form (all elastic modes of a
+    /// dense reduction), for a direct solve of the full system; `None` for a model built
+    /// with [`ModalModel::from_parts`].
+    pub fn physical_damping(&self) -> Option<DMatrix<f64>> {
+        let (phi, lam) = self.all_modes.as_ref()?;
+        let sys = &self.system;
+        let d = &sys.damping;
+        let mut out =
+            sys.mass() * d.rayleigh_alpha_per_s + sys.stiffness() * d.rayleigh_beta_s;
+        let mphi = sys.mass() * phi;
+        let c = DVector::from_iterator(
+            lam.len(),
+            lam.iter()
+                .enumerate()
+                .map(|(j, &l)| 2.0 * d.ratio(j) * l.max(0.0).sqrt()),
+        );
+        out += &mphi * DMatrix::from_diagonal(&c) * mphi.transpose();
+        Some(out)
+    }
+
+    /// Largest $|\phi_j^TMr|$ over kept modes and rigid motions (eq. 4.52; zero exactly).
+    pub fn mode_shape_constraint_residual(&self) -> f64 {
+        let x = self.rigid_basis.transpose() * self.system.mass() * &self.shapes;
+        x.amax()
+    }
+}

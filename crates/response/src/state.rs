@@ -1,0 +1,279 @@
+//! The first-order form of the modal model with its exact zero eigenvalues deflated, and
+//! the damped complex modes.
+//!
+//! # State and deflation
+//!
+//! With rigid rates $u = \dot\rho$ the state $s = (u, \eta, \dot\eta)$ obeys $\dot s = As + b$,
+//!
+//! $$A = \begin{pmatrix}-B_{RR} & 0 & -B_{Re}\\ 0 & 0 & E\\ -B_{eR} & -\Lambda & -B_{ee}\end{pmatrix},
+//!   \qquad b = (R^Tf, 0, \Phi^Tf).$$
+//!
+//! The rigid positions $\rho$ do not enter (no stiffness acts on them), which removes the
+//! defective double zero of each free rigid motion. The remaining exact zeros are known in
+//! closed form: $As = 0$ iff $\dot\eta = 0$, $B_{RR}u = 0$, $\eta = -\Lambda^{-1}B_{eR}u$ (right
+//! null vectors $X_0$), and $y^TA = 0$ iff $y = (y_1, B_{Re}^Ty_1, 0)$ with $y_1^TB_{RR} = 0$
+//! (left, $Y_0$: the conserved momenta). The null space of the small $n_r\times n_r$ matrix
+//! $B_{RR}$ is taken with the scale-relative tolerance $10^{-10}(\|C_{RR}\| +
+//! \sum_r|\Omega_r|\|\hat G_{r,RR}\|)$, so it is exact at zero speed and at $10^{-9}$ rad/s
+//! alike. $\mathrm{range}(A) = Y_0^\perp$ is invariant; with $W$ an orthonormal basis of it,
+//! $A_c = W^TAW$ carries every nonzero eigenvalue, and
+//!
+//! $$(i\omega - A)^{-1} = \frac{P_0}{i\omega} + W(i\omega - A_c)^{-1}W^T(1 - P_0),\qquad
+//!   P_0 = X_0(Y_0^TX_0)^{-1}Y_0^T,$$
+//!
+//! the exact resolvent used by [`crate::frf`].
+//!
+//! # Complex modes
+//!
+//! Eigenvalues $\lambda = -\zeta\omega_n + i\omega_n\sqrt{1 - \zeta^2}$: listed are those with
+//! $\mathrm{Im}\,\lambda > 10^{-9}|\lambda|$, ascending in $|\lambda|$; real eigenvalues are
+//! overdamped (or rigid decay under $\alpha M$) and counted apart. Whirl about each rotor's
+//! axis $a$: with the node rotation amplitude $\Theta = X + iY$, the shaft tip $\theta\times a$
+//! travels forward (counter-clockwise about $+a$, the sense of a positive spin, as
+//! `gyrobeam_pde::Whirl`) iff $(X\times Y)\cdot a < 0$. Unstable: $\mathrm{Re}\,\lambda >
+//! 10^{-9}\max|\lambda|$.
+
+use nalgebra::{DMatrix, DVector};
+use num_complex::Complex64;
+
+use crate::eigen::{complement, decompose, null_space, EigenDecomposition};
+use crate::modal::ModalModel;
+use crate::ResponseError;
+use gyrobeam_pde::Whirl;
+
+/// The deflated first-order model at one set of rotor speeds.
+#[derive(Debug, Clone)]
+pub struct StateModel {
+    /// Rotor speeds \[rad/s\].
+    pub spins_rad_s: Vec<f64>,
+    /// $A$ ($N\times N$, $N = n_r + 2n_e$).
+    pub a: DMatrix<f64>,
+    /// $W$ (orthonormal basis of the range of $A$).
+    pub w: DMatrix<f64>,
+    /// $X_0$ (right null vectors).
+    pub x0: DMatrix<f64>,
+    /// $P_0$.
+    pub p0: DMatrix<f64>,
+    /// Eigen-decomposition of $A_c = W^TAW$.
+    pub eigen: EigenDecomposition,
+}
+
+/// One complex mode.
+#[derive(Debug, Clone, PartialEq, serde::Serialize)]
+pub struct DampedMode {
+    /// 1-based, ascending in $|\lambda|$.
+    pub index: usize,
+    /// $\mathrm{Re}\,\lambda$ \[1/s\].
+    pub real_per_s: f64,
+    /// $\mathrm{Im}\,\lambda$ \[rad/s\].
+    pub imag_rad_s: f64,
+    /// Damped frequency $\mathrm{Im}\,\lambda/2\pi$ \[Hz\].
+    pub frequency_hz: f64,
+    /// $|\lambda|/2\pi$ \[Hz\].
+    pub natural_frequency_hz: f64,
+    /// $\zeta = -\mathrm{Re}\,\lambda/|\lambda|$.
+    pub damping_ratio: f64,
+    /// Whirl about each rotor's axis (rotor order).
+    pub whirl_by_rotor: Vec<Whirl>,
+}
+
+/// The complex modes at one speed and the stability verdict.
+#[derive(Debug, Clone, PartialEq, serde::Serialize)]
+pub struct ComplexModes {
+    /// Rotor speeds \[rad/s\].
+    pub spins_rad_s: Vec<f64>,
+    /// Oscillatory modes.
+    pub modes: Vec<DampedMode>,
+    /// Real (non-oscillatory) nonzero eigenvalues \[1/s\].
+    pub real_eigenvalues_per_s: Vec<f64>,
+    /// Exact zero eigenvalues deflated (free rigid motions and conserved momenta).
+    pub zero_eigenvalues: usize,
+    /// Largest real part \[1/s\].
+    pub max_real_per_s: f64,
+    /// Whether some eigenvalue has a positive real part beyond rounding.
+    pub unstable: bool,
+}
+
+impl StateModel {
+    /// Builds and decomposes the state model of `modal` at `spins_rad_s`.
+    pub fn new(modal: &ModalModel, spins_rad_s: &[f64]) -> Result<Self, ResponseError> {
+        Self::with_velocity(modal, spins_rad_s, modal.velocity_matrix(spins_rad_s))
+    }
+
+    /// The same without damping (the Campbell branches).
+    pub fn undamped(modal: &ModalModel, spins_rad_s: &[f64]) -> Result<Self, ResponseError> {
+        let mut b = DMatrix::zeros(modal.size(), modal.size());
+        for (g, &w) in modal.gyroscopic.iter().zip(spins_rad_s) {
+            b += g * w;
+        }
+        Self::with_velocity(modal, spins_rad_s, b)
+    }
+
+    fn with_velocity(
+        modal: &ModalModel,
+        spins_rad_s: &[f64],
+        b: DMatrix<f64>,
+    ) -> Result<Self, ResponseError> {
+        let (nr, ne) = (modal.rigid(), modal.elastic());
+        let n = nr + 2 * ne;
+        let mut a = DMatrix::zeros(n, n);
+        let brr = b.view((0, 0), (nr, nr)).into_owned();
+        let bre = b.view((0, nr), (nr, ne)).into_owned();
+        let ber = b.view((nr, 0), (ne, nr)).into_owned();
+        a.view_mut((0, 0), (nr, nr)).copy_from(&(-&brr));
+        a.view_mut((0, nr + ne), (nr, ne)).copy_from(&(-&bre));
+        a.view_mut((nr, nr + ne), (ne, ne)).fill_with_identity();
+        a.view_mut((nr + ne, 0), (ne, nr)).copy_from(&(-&ber));
+        for j in 0..ne {
+            a[(nr + ne + j, nr + j)] = -modal.eigenvalues[j];
+        }
+        a.view_mut((nr + ne, nr + ne), (ne, ne))
+            .copy_from(&(-b.view((nr, nr), (ne, ne))));
+        // Scale of B_RR for the null-space decision.
+        let mut scale = 0.0;
+        for i in 0..nr {
+            scale += modal.damping[i].abs();
+        }
+        for (g, &w) in modal.gyroscopic.iter().zip(spins_rad_s) {
+            scale += w.abs() * g.view((0, 0), (nr, nr)).norm();
+        }
+        let tol = 1e-10 * scale;
+        let right = null_space(&brr, tol);
+        let left = null_space(&brr.transpose(), tol);
+        let nz = right.ncols().min(left.ncols());
+        let mut x0 = DMatrix::zeros(n, nz);
+        let mut y0 = DMatrix::zeros(n, nz);
+        for k in 0..nz {
+            let u = right.column(k);
+            x0.view_mut((0, k), (nr, 1)).copy_from(&u);
+            let bu = &ber * u;
+            for j in 0..ne {
+                x0[(nr + j, k)] = -bu[j] / modal.eigenvalues[j];
+            }
+            let y1 = left.column(k);
+            y0.view_mut((0, k), (nr, 1)).copy_from(&y1);
+            let y2 = bre.transpose() * y1;
+            y0.view_mut((nr, k), (ne, 1)).copy_from(&y2);
+        }
+        let w = complement(&y0);
+        let p0 = if nz > 0 {
+            let m = y0.transpose() * &x0;
+            let inv = m.try_inverse().ok_or(ResponseError::Singular { omega_rad_s: 0.0 })?;
+            &x0 * inv * y0.transpose()
+        } else {
+            DMatrix::zeros(n, n)
+        };
+        let ac = w.transpose() * &a * &w;
+        let eigen = decompose(&ac.map(|x| Complex64::new(x, 0.0)))
+            .ok_or(ResponseError::Singular { omega_rad_s: f64::NAN })?;
+        Ok(StateModel {
+            spins_rad_s: spins_rad_s.to_vec(),
+            a,
+            w,
+            x0,
+            p0,
+            eigen,
+        })
+    }
+
+    /// Number of exact zero eigenvalues deflated.
+    pub fn zeros(&self) -> usize {
+        self.x0.ncols()
+    }
+
+    /// Right eigenvector $k$ in the full state $(u, \eta, \dot\eta)$.
+    pub fn right_vector(&self, k: usize) -> DVector<Complex64> {
+        self.w.map(|x| Complex64::new(x, 0.0)) * self.eigen.right.column(k)
+    }
+
+    /// The complex modes of `modal` at these speeds.
+    pub fn complex_modes(&self, modal: &ModalModel) -> ComplexModes {
+        let vals = &self.eigen.values;
+        let top = vals.iter().map(|z| z.norm()).fold(0.0, f64::max);
+        let mut listed: Vec<usize> = Vec::new();
+        let mut real = Vec::new();
+        for (k, z) in vals.iter().enumerate() {
+            if z.im > 1e-9 * z.norm() {
+                listed.push(k);
+            } else if z.im.abs() <= 1e-9 * z.norm() {
+                real.push(z.re);
+            }
+        }
+        listed.sort_by(|&i, &j| vals[i].norm().total_cmp(&vals[j].norm()));
+        real.sort_by(f64::total_cmp);
+        let modes = listed
+            .iter()
+            .enumerate()
+            .map(|(i, &k)| {
+                let z = vals[k];
+                DampedMode {
+                    index: i + 1,
+                    real_per_s: z.re,
+                    imag_rad_s: z.im,
+                    frequency_hz: z.im / std::f64::consts::TAU,
+                    natural_frequency_hz: z.norm() / std::f64::consts::TAU,
+                    damping_ratio: -z.re / z.norm(),
+                    whirl_by_rotor: self.whirl(modal, k),
+                }
+            })
+            .collect();
+        let max_real = vals.iter().map(|z| z.re).fold(f64::NEG_INFINITY, f64::max);
+        ComplexModes {
+            spins_rad_s: self.spins_rad_s.clone(),
+            modes,
+            real_eigenvalues_per_s: real,
+            zero_eigenvalues: self.zeros(),
+            max_real_per_s: if vals.is_empty() { 0.0 } else { max_real },
+            unstable: max_real > 1e-9 * top,
+        }
+    }
+
+    /// Whirl of eigenvector `k` about each rotor's axis.
+    pub fn whirl(&self, modal: &ModalModel, k: usize) -> Vec<Whirl> {
+        let v = self.right_vector(k);
+        let lambda = self.eigen.values[k];
+        let (nr, ne) = (modal.rigid(), modal.elastic());
+        let sys = &modal.system;
+        sys.rotors()
+            .iter()
+            .map(|r| {
+                let Ok(d) = sys.node_dofs("rotor", &r.node) else {
+                    return Whirl::None;
+                };
+                let mut theta = [Complex64::new(0.0, 0.0); 3];
+                for (c, idx) in d.rotation.iter().enumerate() {
+                    let Some(i) = *idx else { continue };
+                    let mut s = Complex64::new(0.0, 0.0);
+                    for j in 0..nr {
+                        s += modal.rigid_basis[(i, j)] * v[j] / lambda;
+                    }
+                    for j in 0..ne {
+                        s += modal.shapes[(i, j)] * v[nr + j];
+                    }
+                    theta[c] = s;
+                }
+                whirl_of(&theta, r.axis, lambda.im)
+            })
+            .collect()
+    }
+}
+
+/// Whirl of a rotation amplitude $\Theta$ about axis $a$ at frequency sign `omega`.
+pub(crate) fn whirl_of(theta: &[Complex64; 3], a: [f64; 3], omega: f64) -> Whirl {
+    let x: Vec<f64> = theta.iter().map(|z| z.re).collect();
+    let y: Vec<f64> = theta.iter().map(|z| z.im).collect();
+    let cross = [
+        x[1] * y[2] - x[2] * y[1],
+        x[2] * y[0] - x[0] * y[2],
+        x[0] * y[1] - x[1] * y[0],
+    ];
+    let s = (cross[0] * a[0] + cross[1] * a[1] + cross[2] * a[2]) * omega.signum();
+    let size: f64 = theta.iter().map(|z| z.norm_sqr()).sum();
+    if !(s.abs() > 1e-9 * size) {
+        Whirl::None
+    } else if s < 0.0 {
+        Whirl::Forward
+    } else {
+        Whirl::Backward
+    }
+}
