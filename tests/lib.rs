@@ -14,4 +14,5 @@ mod hybrid;
 mod model;
 mod modes;
 mod outofplane;
+mod response;
 mod spectrum;
