@@ -37,6 +37,13 @@ fn undamped_complex_modes_equal_the_sturm_count_of_the_same_discretisation() {
             assert!((r.omega_rad_s - o.0).abs() < tol, "spin {spin}: {} vs {}", r.omega_rad_s, o.0);
             assert_eq!(r.whirl, o.1, "spin {spin} mode {}", r.index);
         }
+        if spin != 0.0 {
+            let (hw, zeros) = gyrobeam_response::hermitian::undamped_frequencies(&modal, &[spin]).unwrap();
+            assert_eq!(zeros, 1); // the rigid translation
+            for (r, w) in reference.iter().zip(&hw) {
+                assert!((r.omega_rad_s - w).abs() < 1e-9 * r.omega_rad_s, "{} vs {w}", r.omega_rad_s);
+            }
+        }
     }
 }
 

@@ -51,27 +51,29 @@ pub fn check_orders(field: &str, orders: &[f64]) -> Result<(), ResponseError> {
     Ok(())
 }
 
-/// The generic search: `branches(Ω)` returns the first `modes` listed frequencies \[rad/s\]
-/// with their whirl; `speeds` the ascending scan grid.
-pub fn find_critical_speeds<F>(
+/// The generic search: `branches(Ω)` returns the first `modes` listed frequencies \[rad/s\],
+/// `whirl(Ω, k)` the whirl of mode `k` (0-based) there; `speeds` the ascending scan grid.
+pub fn find_critical_speeds<F, W>(
     mut branches: F,
+    mut whirl_of: W,
     rotor: &str,
     orders: &[f64],
     speeds_rad_s: &[f64],
     modes: usize,
 ) -> Result<Vec<CriticalSpeed>, ResponseError>
 where
-    F: FnMut(f64) -> Result<Vec<(f64, Whirl)>, ResponseError>,
+    F: FnMut(f64) -> Result<Vec<f64>, ResponseError>,
+    W: FnMut(f64, usize) -> Result<Whirl, ResponseError>,
 {
     check_orders("orders", orders)?;
-    let samples: Vec<Vec<(f64, Whirl)>> = speeds_rad_s
+    let samples: Vec<Vec<f64>> = speeds_rad_s
         .iter()
         .map(|&s| branches(s))
         .collect::<Result<_, _>>()?;
     let mut out = Vec::new();
     for &h in orders {
         for k in 0..modes {
-            let g = |i: usize| samples[i].get(k).map(|x| x.0 - h * speeds_rad_s[i].abs());
+            let g = |i: usize| samples[i].get(k).map(|x| x - h * speeds_rad_s[i].abs());
             for i in 0..speeds_rad_s.len().saturating_sub(1) {
                 let (Some(ga), Some(gb)) = (g(i), g(i + 1)) else { continue };
                 let (a, b) = (speeds_rad_s[i], speeds_rad_s[i + 1]);
@@ -87,7 +89,7 @@ where
                 let mut err = None;
                 let r = zeroin(
                     |s| match branches(s) {
-                        Ok(v) => v.get(k).map(|x| x.0 - h * s.abs()).unwrap_or(f64::NAN),
+                        Ok(v) => v.get(k).map(|x| x - h * s.abs()).unwrap_or(f64::NAN),
                         Err(e) => {
                             err = Some(e);
                             f64::NAN
@@ -107,7 +109,7 @@ where
                     mode: k + 1,
                     speed_rad_s: 0.5 * (a + b),
                 })?;
-                let whirl = branches(r.x)?.get(k).map(|x| x.1).unwrap_or(Whirl::None);
+                let whirl = whirl_of(r.x, k)?;
                 let fwd = whirl == (if r.x >= 0.0 { Whirl::Forward } else { Whirl::Backward });
                 out.push(CriticalSpeed {
                     rotor: rotor.to_string(),
@@ -140,8 +142,9 @@ pub fn closed_form_critical_speeds(
     find_critical_speeds(
         |s| {
             let f = Spectrum::new(model, s)?.first(modes)?;
-            Ok(f.iter().map(|x| (x.omega_rad_s, x.whirl)).collect())
+            Ok(f.iter().map(|x| x.omega_rad_s).collect())
         },
+        |s, k| Ok(Spectrum::new(model, s)?.first(k + 1)?[k].whirl),
         "wheel",
         orders,
         speeds_rad_s,
@@ -150,38 +153,37 @@ pub fn closed_form_critical_speeds(
 }
 
 /// The undamped listed frequencies \[rad/s\] and whirl (about `rotor`'s axis) of a modal
-/// model with rotor `rotor` at `speed_rad_s` (others at their file speeds). At zero total
-/// rigid gyroscopic coupling the listing rule puts the nutation branch at 0 Hz (as many
-/// zero modes as the coupling pairs at unit speed, half its rank).
+/// model with rotor `rotor` at `speed_rad_s` (others at their file speeds), from the complex
+/// modes of [`StateModel::undamped`]. At zero rigid gyroscopic coupling the listing rule
+/// puts the nutation branch at 0 Hz (as many zero modes as the coupling pairs at unit
+/// speed: half the extra zero eigenvalues).
 pub fn modal_branches(
     modal: &ModalModel,
     rotor: usize,
     speed_rad_s: f64,
 ) -> Result<Vec<(f64, Whirl)>, ResponseError> {
-    let reference = StateModel::undamped(modal, &vec![1.0; modal.system.rotors().len()])?.zeros();
-    branches_with_reference(modal, rotor, speed_rad_s, reference)
-}
-
-fn branches_with_reference(
-    modal: &ModalModel,
-    rotor: usize,
-    speed_rad_s: f64,
-    reference: usize,
-) -> Result<Vec<(f64, Whirl)>, ResponseError> {
+    let reference = reference_zeros(modal)?;
     let spins = modal.system.spins_with(Some(rotor), speed_rad_s);
     let st = StateModel::undamped(modal, &spins)?;
     let cm = st.complex_modes(modal);
     let extra = st.zeros().saturating_sub(reference) / 2;
     let mut out: Vec<(f64, Whirl)> = vec![(0.0, Whirl::None); extra];
-    out.extend(
-        cm.modes
-            .iter()
-            .map(|m| (m.imag_rad_s, m.whirl_by_rotor.get(rotor).copied().unwrap_or(Whirl::None))),
-    );
+    out.extend(cm.modes.iter().map(|m| {
+        (
+            m.imag_rad_s,
+            m.whirl_by_rotor.get(rotor).copied().unwrap_or(Whirl::None),
+        )
+    }));
     Ok(out)
 }
 
-/// Critical speeds of a modal model for its rotor `rotor`.
+fn reference_zeros(modal: &ModalModel) -> Result<usize, ResponseError> {
+    let ones = vec![1.0; modal.system.rotors().len()];
+    Ok(crate::hermitian::undamped_frequencies(modal, &ones)?.1)
+}
+
+/// Critical speeds of a modal model for its rotor `rotor` (branches from the Hermitian
+/// eigenvalues of [`crate::hermitian::undamped_frequencies`], whirl from the complex modes).
 pub fn modal_critical_speeds(
     modal: &ModalModel,
     rotor: usize,
@@ -190,9 +192,21 @@ pub fn modal_critical_speeds(
     modes: usize,
 ) -> Result<Vec<CriticalSpeed>, ResponseError> {
     let name = modal.system.rotors()[rotor].name.clone();
-    let reference = StateModel::undamped(modal, &vec![1.0; modal.system.rotors().len()])?.zeros();
+    let reference = reference_zeros(modal)?;
     find_critical_speeds(
-        |s| branches_with_reference(modal, rotor, s, reference),
+        |s| {
+            let spins = modal.system.spins_with(Some(rotor), s);
+            let (w, zeros) = crate::hermitian::undamped_frequencies(modal, &spins)?;
+            let mut out = vec![0.0; zeros.saturating_sub(reference) / 2];
+            out.extend(w);
+            Ok(out)
+        },
+        |s, k| {
+            Ok(modal_branches(modal, rotor, s)?
+                .get(k)
+                .map(|x| x.1)
+                .unwrap_or(Whirl::None))
+        },
         &name,
         orders,
         speeds_rad_s,

@@ -25,6 +25,7 @@ pub mod disturbance;
 pub mod eigen;
 mod error;
 pub mod frf;
+pub mod hermitian;
 pub mod jitter;
 pub mod modal;
 pub mod npz;
