@@ -17,6 +17,7 @@ mod cli_fe;
 mod cli_frames;
 mod cli_hybrid;
 mod cli_outofplane;
+mod cli_response;
 
 /// Vibration of a free-free beam with a spinning tip rotor (Canavin 1976).
 #[derive(Parser, Debug)]
@@ -98,6 +99,8 @@ enum Command {
     Outofplane(cli_outofplane::OutofplaneArgs),
     /// Hub + flexible appendage in hybrid coordinates with assumed modes (appendix D).
     Hybrid(cli_hybrid::HybridArgs),
+    #[command(flatten)]
+    Response(cli_response::ResponseCommand),
 }
 
 fn parse_spin(s: &str) -> Result<SpinSpec, String> {
@@ -324,6 +327,7 @@ fn run(cli: Cli) -> Result<(), Failure> {
         Command::Frames(args) => cli_frames::run(args),
         Command::Outofplane(args) => cli_outofplane::run(args),
         Command::Hybrid(args) => cli_hybrid::run(args),
+        Command::Response(cmd) => cli_response::run(cmd).map_err(Failure),
     }
 }
 

@@ -391,3 +391,50 @@ fn bad_input_names_the_field() {
     assert!((v(0) - (v(1) - v(2))).norm() < 1e-12 * v(1).norm());
     let _ = DVector::<f64>::zeros(1);
 }
+
+fn cli(args: &[&str]) -> (i32, String, String) {
+    let o = std::process::Command::new(env!("CARGO_BIN_EXE_gyrobeam"))
+        .args(args)
+        .output()
+        .unwrap();
+    (
+        o.status.code().unwrap_or(-1),
+        String::from_utf8_lossy(&o.stdout).into_owned(),
+        String::from_utf8_lossy(&o.stderr).into_owned(),
+    )
+}
+
+#[test]
+fn cli_rejects_bad_input_with_one_line_naming_the_flag() {
+    let cases: [(&[&str], &str); 6] = [
+        (&["frf", "--spin", "1", "--input", "wheel.spin", "--output", "tip.ux"], "gyrobeam: --input: unknown input"),
+        (&["frf", "--spin", "1", "--input", "tip.fx", "--output", "tip.uy"], "gyrobeam: --output: unknown output"),
+        (&["frf", "--spin", "1", "--input", "tip.fx", "--output", "tip.ux", "--freq", "5:1:10"], "gyrobeam: --freq:"),
+        (&["frf", "--spin", "1", "--input", "tip.fx", "--output", "tip.ux", "--damping", "-0.1"], "gyrobeam: --damping:"),
+        (&["critical-speeds", "--spin", "0:10:11", "--orders", "1,-2"], "gyrobeam: --orders[1]:"),
+        (&["frf", "--spin", "1", "--input", "tip.fx", "--output", "los", "--los", "los="], "gyrobeam: --los[0]:"),
+    ];
+    for (args, start) in cases {
+        let (code, _, err) = cli(args);
+        assert_eq!(code, 2, "{args:?}");
+        assert!(err.starts_with(start) && err.trim_end().lines().count() == 1, "{args:?}: {err}");
+    }
+}
+
+#[test]
+fn cli_frf_modal_and_direct_agree() {
+    let base = ["frf", "--spin", "700", "--elements", "6", "--damping", "0.02", "--input", "wheel.radial_torque", "--output", "tip.rz", "--freq", "0.1:10:7", "--format", "json"];
+    let (c1, modal, _) = cli(&base);
+    let mut d = base.to_vec();
+    d.push("--direct");
+    let (c2, direct, _) = cli(&d);
+    assert_eq!((c1, c2), (0, 0));
+    let a: serde_json::Value = serde_json::from_str(&modal).unwrap();
+    let b: serde_json::Value = serde_json::from_str(&direct).unwrap();
+    let (ra, rb) = (a["rows"].as_array().unwrap(), b["rows"].as_array().unwrap());
+    assert_eq!(ra.len(), 7);
+    for (x, y) in ra.iter().zip(rb) {
+        let (mx, my) = (x["magnitude"].as_f64().unwrap(), y["magnitude"].as_f64().unwrap());
+        assert!((mx - my).abs() < 1e-6 * my, "{mx} {my}");
+    }
+}

@@ -1,0 +1,397 @@
+//! `gyrobeam frf | jitter | statespace | critical-speeds | complex-modes`: forced response of
+//! the thesis beam's FE model (`gyrobeam_response`). Parses and prints only.
+
+use clap::{Args, Subcommand, ValueEnum};
+use gyrobeam::campbell::SpinSpec;
+use gyrobeam_response::critical::check_orders;
+use gyrobeam_response::frf::{check_ascending, input_load, log_grid};
+use gyrobeam_response::{
+    closed_form_critical_speeds, frequency_response, jitter_sweep, modal_critical_speeds,
+    state_space, Damping, FrfMethod, LinearGyroscopicSystem, ModalModel, StateModel,
+    WheelDisturbance, WheelHarmonic,
+};
+
+/// Output format.
+#[derive(Clone, Copy, Debug, ValueEnum, PartialEq, Eq)]
+pub enum Format {
+    /// Aligned text.
+    Table,
+    /// JSON.
+    Json,
+    /// Comma-separated values.
+    Csv,
+}
+
+/// The model and damping every response command takes.
+#[derive(Args, Debug)]
+pub struct ModelArgs {
+    /// Beam model file (JSON, see `gyrobeam model --default`); the thesis' model if absent.
+    #[arg(long)]
+    config: Option<String>,
+    /// Consistent Hermite elements of the FE model.
+    #[arg(long, default_value_t = 20)]
+    elements: usize,
+    /// Elastic modes kept (all if absent); the rest enter as a static correction.
+    #[arg(long)]
+    modes: Option<usize>,
+    /// Modal damping ratio of every elastic mode, in [0, 1).
+    #[arg(long, default_value_t = 0.0, allow_hyphen_values = true)]
+    damping: f64,
+    /// Rayleigh mass coefficient alpha [1/s] (D = alpha M + beta K).
+    #[arg(long, default_value_t = 0.0, allow_hyphen_values = true)]
+    rayleigh_alpha: f64,
+    /// Rayleigh stiffness coefficient beta [s].
+    #[arg(long, default_value_t = 0.0, allow_hyphen_values = true)]
+    rayleigh_beta: f64,
+    /// A line of sight NAME=OUTPUT:WEIGHT,OUTPUT:WEIGHT (outputs `node.kind`, e.g. tip.ry).
+    #[arg(long = "los")]
+    los: Vec<String>,
+    /// Output format.
+    #[arg(long, value_enum, default_value_t = Format::Table)]
+    format: Format,
+    /// Write to this file instead of standard output.
+    #[arg(long)]
+    out: Option<String>,
+}
+
+/// The wheel disturbance (Masterson-Miller).
+#[derive(Args, Debug)]
+pub struct DisturbanceArgs {
+    /// Static imbalance [kg m] (order-1 radial force U_s Omega^2).
+    #[arg(long, default_value_t = 0.0, allow_hyphen_values = true)]
+    static_imbalance: f64,
+    /// Dynamic imbalance [kg m^2] (order-1 radial torque U_d Omega^2).
+    #[arg(long, default_value_t = 0.0, allow_hyphen_values = true)]
+    dynamic_imbalance: f64,
+    /// A harmonic ORDER:RADIAL_FORCE:RADIAL_TORQUE:AXIAL_FORCE (coefficients per (rad/s)^2).
+    #[arg(long = "harmonic", allow_hyphen_values = true)]
+    harmonics: Vec<String>,
+}
+
+/// The response commands.
+#[derive(Subcommand, Debug)]
+pub enum ResponseCommand {
+    /// Frequency response (transfer functions) at one wheel speed.
+    Frf {
+        #[command(flatten)]
+        model: ModelArgs,
+        /// Wheel speed [rad/s].
+        #[arg(long, allow_hyphen_values = true)]
+        spin: f64,
+        /// Inputs: ROTOR.radial_force|radial_torque|axial_force|motor_torque, NODE.fx..tz.
+        #[arg(long, value_delimiter = ',', required = true)]
+        input: Vec<String>,
+        /// Outputs: NODE.ux|ry|rz (the model's dofs) or a --los name.
+        #[arg(long, value_delimiter = ',', required = true)]
+        output: Vec<String>,
+        /// Frequencies [Hz]: START:STOP:COUNT (log spacing) or one value.
+        #[arg(long, default_value = "0.01:100:2000")]
+        freq: String,
+        /// Direct solve of the full damped system instead of modal superposition.
+        #[arg(long)]
+        direct: bool,
+    },
+    /// Steady-state harmonic response against wheel speed.
+    Jitter {
+        #[command(flatten)]
+        model: ModelArgs,
+        #[command(flatten)]
+        disturbance: DisturbanceArgs,
+        /// Wheel speeds [rad/s]: W or START:STOP:COUNT.
+        #[arg(long, allow_hyphen_values = true)]
+        spin: String,
+        /// Outputs (as for frf).
+        #[arg(long, value_delimiter = ',', required = true)]
+        output: Vec<String>,
+    },
+    /// State-space model A, B, C, D (modal coordinates plus rigid frame coordinates).
+    Statespace {
+        #[command(flatten)]
+        model: ModelArgs,
+        /// Wheel speed [rad/s].
+        #[arg(long, allow_hyphen_values = true)]
+        spin: f64,
+        /// Inputs (as for frf).
+        #[arg(long, value_delimiter = ',', required = true)]
+        inputs: Vec<String>,
+        /// Outputs (as for frf).
+        #[arg(long, value_delimiter = ',', required = true)]
+        outputs: Vec<String>,
+        /// Also write a NumPy .npz archive here.
+        #[arg(long)]
+        npz: Option<String>,
+    },
+    /// Critical wheel speeds: crossings of the Campbell branches with order lines.
+    CriticalSpeeds {
+        #[command(flatten)]
+        model: ModelArgs,
+        /// Scan grid [rad/s]: START:STOP:COUNT (roots polished between grid points).
+        #[arg(long, allow_hyphen_values = true)]
+        spin: String,
+        /// Orders h (fractional allowed), comma separated.
+        #[arg(long, value_delimiter = ',', allow_hyphen_values = true, default_value = "1")]
+        orders: Vec<f64>,
+        /// Branches searched.
+        #[arg(long, default_value_t = 6)]
+        branches: usize,
+        /// Branches from the FE model instead of the closed form.
+        #[arg(long)]
+        fe: bool,
+    },
+    /// Damped complex modes and the stability check at one wheel speed.
+    ComplexModes {
+        #[command(flatten)]
+        model: ModelArgs,
+        /// Wheel speed [rad/s].
+        #[arg(long, allow_hyphen_values = true)]
+        spin: f64,
+    },
+}
+
+fn check(name: &str, v: f64, ok: bool, req: &str) -> Result<(), String> {
+    if ok && v.is_finite() {
+        Ok(())
+    } else {
+        Err(format!("{name}: must be {req}, got {v}"))
+    }
+}
+
+fn build(m: &ModelArgs, spin: f64) -> Result<(ModalModel, gyrobeam::pde::Model), String> {
+    check("--damping", m.damping, (0.0..1.0).contains(&m.damping), "in [0, 1)")?;
+    check("--rayleigh-alpha", m.rayleigh_alpha, m.rayleigh_alpha >= 0.0, ">= 0")?;
+    check("--rayleigh-beta", m.rayleigh_beta, m.rayleigh_beta >= 0.0, ">= 0")?;
+    check("--spin", spin, true, "finite")?;
+    if m.elements == 0 {
+        return Err("--elements: must be >= 1".into());
+    }
+    let model = match &m.config {
+        None => gyrobeam::pde::Model::thesis(),
+        Some(p) => gyrobeam::read_model_file(p).map_err(|e| format!("--config {p}: {e}"))?,
+    };
+    let mut sys = gyrobeam_response::thesis_beam_system(&model, m.elements, spin)
+        .map_err(|e| format!("--config: {e}"))?;
+    sys.damping = Damping::modal(m.damping).with_rayleigh(m.rayleigh_alpha, m.rayleigh_beta);
+    for (k, text) in m.los.iter().enumerate() {
+        let field = format!("--los[{k}]");
+        let (name, terms) = text
+            .split_once('=')
+            .ok_or_else(|| format!("{field}: expected NAME=OUTPUT:WEIGHT,..."))?;
+        let mut parsed = Vec::new();
+        for t in terms.split(',').filter(|t| !t.trim().is_empty()) {
+            let (o, w) = t.rsplit_once(':').unwrap_or((t, "1"));
+            let w: f64 = w
+                .trim()
+                .parse()
+                .map_err(|_| format!("{field}: weight {w:?} is not a number"))?;
+            parsed.push((o.trim().to_string(), w));
+        }
+        sys.add_line_of_sight(&field, name.trim(), &parsed)
+            .map_err(|e| e.to_string())?;
+    }
+    let modal = ModalModel::new(&sys, m.modes).map_err(|e| e.to_string())?;
+    Ok((modal, model))
+}
+
+fn check_names(sys: &LinearGyroscopicSystem, inputs: &[String], outputs: &[String], fi: &str, fo: &str) -> Result<(), String> {
+    for i in inputs {
+        input_load(sys, fi, i, &[1.0]).map_err(|e| e.to_string())?;
+    }
+    for o in outputs {
+        sys.output(fo, o).map_err(|e| e.to_string())?;
+    }
+    Ok(())
+}
+
+fn emit(out: &Option<String>, text: &str) -> Result<(), String> {
+    match out {
+        None => {
+            use std::io::Write;
+            let _ = std::io::stdout().lock().write_all(text.as_bytes());
+            Ok(())
+        }
+        Some(p) => std::fs::write(p, text).map_err(|e| format!("--out {p}: {e}")),
+    }
+}
+
+fn json<T: serde::Serialize>(v: &T) -> String {
+    serde_json::to_string_pretty(v).unwrap_or_default() + "\n"
+}
+
+fn speeds(text: &str) -> Result<Vec<f64>, String> {
+    SpinSpec::parse(text)
+        .map(|s| s.values().to_vec())
+        .map_err(|e| format!("--spin: {e}"))
+}
+
+/// Runs one response command.
+pub fn run(cmd: ResponseCommand) -> Result<(), String> {
+    match cmd {
+        ResponseCommand::Frf { model, spin, input, output, freq, direct } => {
+            let (modal, _) = build(&model, spin)?;
+            check_names(&modal.system, &input, &output, "--input", "--output")?;
+            let f = log_grid("--freq", &freq).map_err(|e| e.to_string())?;
+            check_ascending("--freq", &f).map_err(|e| e.to_string())?;
+            let method = if direct { FrfMethod::Direct } else { FrfMethod::Modal };
+            let r = frequency_response(&modal, &[spin], &input, &output, &f, method)
+                .map_err(|e| e.to_string())?;
+            let mut rows = Vec::new();
+            for (i, o) in output.iter().enumerate() {
+                for (j, n) in input.iter().enumerate() {
+                    for (k, hz) in f.iter().enumerate() {
+                        let z = r.values[i][j][k];
+                        rows.push((o.clone(), n.clone(), *hz, z.norm(), z.arg().to_degrees(), z.re, z.im));
+                    }
+                }
+            }
+            let text = match model.format {
+                Format::Json => json(&serde_json::json!({
+                    "spin_rad_s": spin,
+                    "method": if direct { "direct" } else { "modal" },
+                    "rows": rows.iter().map(|r| serde_json::json!({
+                        "output": r.0, "input": r.1, "frequency_hz": r.2,
+                        "magnitude": r.3, "phase_deg": r.4, "re": r.5, "im": r.6})).collect::<Vec<_>>(),
+                })),
+                Format::Csv => {
+                    let mut s = String::from("output,input,frequency_hz,magnitude,phase_deg,re,im\n");
+                    for r in &rows {
+                        s += &format!("{},{},{:e},{:e},{:.6},{:e},{:e}\n", r.0, r.1, r.2, r.3, r.4, r.5, r.6);
+                    }
+                    s
+                }
+                Format::Table => {
+                    let mut s = format!("{:<14} {:<22} {:>12} {:>13} {:>10}\n", "output", "input", "f [Hz]", "|H|", "phase [deg]");
+                    for r in &rows {
+                        s += &format!("{:<14} {:<22} {:>12.6} {:>13.6e} {:>10.3}\n", r.0, r.1, r.2, r.3, r.4);
+                    }
+                    s
+                }
+            };
+            emit(&model.out, &text)
+        }
+        ResponseCommand::Jitter { model, disturbance, spin, output } => {
+            let sp = speeds(&spin)?;
+            let (modal, _) = build(&model, sp.first().copied().unwrap_or(0.0))?;
+            check_names(&modal.system, &[], &output, "--output", "--output")?;
+            let mut harmonics = Vec::new();
+            for (k, h) in disturbance.harmonics.iter().enumerate() {
+                let v: Vec<f64> = h
+                    .split(':')
+                    .map(|x| x.trim().parse::<f64>())
+                    .collect::<Result<_, _>>()
+                    .map_err(|_| format!("--harmonic[{k}]: expected ORDER:RADIAL_FORCE:RADIAL_TORQUE:AXIAL_FORCE"))?;
+                if v.len() != 4 {
+                    return Err(format!("--harmonic[{k}]: expected 4 numbers, got {}", v.len()));
+                }
+                check(&format!("--harmonic[{k}] order"), v[0], v[0] > 0.0, "> 0")?;
+                harmonics.push(WheelHarmonic { order: v[0], radial_force_n_s2: v[1], radial_torque_n_m_s2: v[2], axial_force_n_s2: v[3] });
+            }
+            let dist = WheelDisturbance { harmonics, static_imbalance_kg_m: disturbance.static_imbalance, dynamic_imbalance_kg_m2: disturbance.dynamic_imbalance };
+            dist.validate("--disturbance").map_err(|e| e.to_string())?;
+            let r = jitter_sweep(&modal, 0, &dist, &output, &sp).map_err(|e| e.to_string())?;
+            let summary = r.summary(None);
+            let text = match model.format {
+                Format::Json => json(&serde_json::json!({"sweep": r, "summary": summary})),
+                Format::Csv | Format::Table => {
+                    let sep = if model.format == Format::Csv { "," } else { " " };
+                    let mut s = String::from("speed_rad_s");
+                    for o in &r.outputs {
+                        for h in &r.orders {
+                            s += &format!("{sep}{o}@h{h}");
+                        }
+                        s += &format!("{sep}{o}_rms");
+                    }
+                    s.push('\n');
+                    for (k, w) in r.speed_rad_s.iter().enumerate() {
+                        s += &format!("{w}");
+                        for o in 0..r.outputs.len() {
+                            for i in 0..r.orders.len() {
+                                s += &format!("{sep}{:e}", r.amplitude[o][i][k]);
+                            }
+                            s += &format!("{sep}{:e}", r.rms[o][k]);
+                        }
+                        s.push('\n');
+                    }
+                    if model.format == Format::Table {
+                        for m in &summary {
+                            s += &format!("# {}: worst RMS {:e} at {} rad/s; RMS over uniform speeds {:e}\n", m.output, m.worst_rms, m.worst_speed_rad_s, m.rms_over_speeds);
+                        }
+                    }
+                    s
+                }
+            };
+            emit(&model.out, &text)
+        }
+        ResponseCommand::Statespace { model, spin, inputs, outputs, npz } => {
+            let (modal, _) = build(&model, spin)?;
+            check_names(&modal.system, &inputs, &outputs, "--inputs", "--outputs")?;
+            let ss = state_space(&modal, &[spin], &inputs, &outputs, true).map_err(|e| e.to_string())?;
+            if let Some(p) = &npz {
+                ss.write_npz(p).map_err(|e| format!("--npz {e}"))?;
+            }
+            let text = match model.format {
+                Format::Json => json(&ss),
+                _ => {
+                    let mut s = format!("# {} states, {} inputs, {} outputs at {spin} rad/s\n", ss.states.len(), ss.inputs.len(), ss.outputs.len());
+                    s += &format!("{:>6} {:>12} {:>14}", "mode", "f [Hz]", "gyro coupling");
+                    for i in &ss.inputs { s += &format!(" ctrl:{i}"); }
+                    for o in &ss.outputs { s += &format!(" obs:{o}"); }
+                    s.push('\n');
+                    for m in &ss.modes {
+                        s += &format!("{:>6} {:>12.6} {:>14.6e}", m.mode, m.frequency_hz, m.gyroscopic_coupling);
+                        for c in m.controllability.iter().chain(&m.observability) { s += &format!(" {c:.6e}"); }
+                        s.push('\n');
+                    }
+                    s
+                }
+            };
+            emit(&model.out, &text)
+        }
+        ResponseCommand::CriticalSpeeds { model, spin, orders, branches, fe } => {
+            check_orders("--orders", &orders).map_err(|e| e.to_string())?;
+            let sp = speeds(&spin)?;
+            if sp.windows(2).any(|w| !(w[1] > w[0])) {
+                return Err("--spin: the scan grid must ascend".into());
+            }
+            let (modal, beam) = build(&model, 0.0)?;
+            let rows = if fe {
+                modal_critical_speeds(&modal, 0, &orders, &sp, branches)
+            } else {
+                closed_form_critical_speeds(&beam, &orders, &sp, branches)
+            }
+            .map_err(|e| e.to_string())?;
+            let text = match model.format {
+                Format::Json => json(&serde_json::json!({"method": if fe {"fe"} else {"closed_form"}, "critical_speeds": rows})),
+                _ => {
+                    let sep = if model.format == Format::Csv { "," } else { " " };
+                    let mut s = ["rotor", "order", "mode", "speed_rad_s", "frequency_hz", "whirl", "excited_by_imbalance"].join(sep) + "\n";
+                    for r in &rows {
+                        s += &[r.rotor.clone(), r.order.to_string(), r.mode.to_string(), format!("{:.12e}", r.speed_rad_s), format!("{:.12e}", r.frequency_hz), r.whirl.to_string(), r.excited_by_imbalance.to_string()].join(sep);
+                        s.push('\n');
+                    }
+                    s
+                }
+            };
+            emit(&model.out, &text)
+        }
+        ResponseCommand::ComplexModes { model, spin } => {
+            let (modal, _) = build(&model, spin)?;
+            let cm = StateModel::new(&modal, &[spin]).map_err(|e| e.to_string())?.complex_modes(&modal);
+            let text = match model.format {
+                Format::Json => json(&cm),
+                _ => {
+                    let sep = if model.format == Format::Csv { "," } else { " " };
+                    let mut s = ["mode", "frequency_hz", "natural_frequency_hz", "damping_ratio", "whirl"].join(sep) + "\n";
+                    for m in &cm.modes {
+                        s += &[m.index.to_string(), format!("{:.9e}", m.frequency_hz), format!("{:.9e}", m.natural_frequency_hz), format!("{:.6e}", m.damping_ratio), m.whirl_by_rotor[0].to_string()].join(sep);
+                        s.push('\n');
+                    }
+                    if model.format == Format::Table {
+                        s += &format!("# {}: max real part {:e} 1/s at {spin} rad/s\n", if cm.unstable { "UNSTABLE" } else { "stable" }, cm.max_real_per_s);
+                    }
+                    s
+                }
+            };
+            emit(&model.out, &text)
+        }
+    }
+}
