@@ -438,3 +438,40 @@ fn cli_frf_modal_and_direct_agree() {
         assert!((mx - my).abs() < 1e-6 * my, "{mx} {my}");
     }
 }
+
+#[test]
+fn fe_unbalance_response_converges_to_the_exact_forced_continuum() {
+    // Synchronous imbalance (omega = |spin|): the dynamic-imbalance torque rotating with the
+    // wheel in its plane (T_y = 1, T_z = -i sign(spin): the `wheel.radial_torque` input) plus an
+    // axial tip force, undamped, FE direct solve against the closed-form forced solution of
+    // the continuum (gyrobeam_response::continuum). Measured: every case converges at order
+    // 4.0 (worst, 26 rad/s: 3.8e-2, 2.4e-3, 1.5e-4, 9.5e-6 at 12..96 elements); the slow case
+    // (2.5 rad/s) reaches 1.8e-9 at 96 elements.
+    use gyrobeam_response::continuum::ContinuumResponse;
+    let model = Model::thesis();
+    let spins: [f64; 4] = [2.5, 12.0, 26.0, -37.0];
+    let elements = [12, 24, 48, 96];
+    let mut errs = vec![vec![0.0f64; elements.len()]; spins.len()];
+    for (e, &n) in elements.iter().enumerate() {
+        let sys = thesis(n, 0.0, Damping::default());
+        for (c, &spin) in spins.iter().enumerate() {
+            let w = spin.abs();
+            let sense = spin.signum();
+            let exact = ContinuumResponse::new(&model, spin, w, Complex64::new(0.3, 0.0), Complex64::new(1.0, 0.0), Complex64::new(0.0, -sense)).unwrap();
+            let tip = exact.at(model.beam.length_m);
+            let load = |name: &str| gyrobeam_response::frf::input_load(&sys, "input", name, &[spin]).unwrap();
+            let f = load("wheel.radial_torque") + load("tip.fx") * Complex64::new(0.3, 0.0);
+            let x = direct_solve(&sys, &sys.gyroscopic_at(&[spin]), w, &DMatrix::from_columns(&[f])).unwrap();
+            for (k, name) in ["tip.ux", "tip.ry", "tip.rz"].iter().enumerate() {
+                let row = &sys.output("o", name).unwrap().row;
+                let y: Complex64 = row.iter().zip(x.column(0).iter()).map(|(a, b)| *b * *a).sum();
+                errs[c][e] = errs[c][e].max((y - tip[k]).norm() / tip[k].norm());
+            }
+        }
+    }
+    eprintln!("continuum forced response, relative error per case and mesh: {errs:?}");
+    let worst: Vec<f64> = (0..elements.len()).map(|e| errs.iter().map(|r| r[e]).fold(0.0, f64::max)).collect();
+    let orders: Vec<f64> = worst.windows(2).map(|e| (e[0] / e[1]).log2()).collect();
+    assert!(orders.iter().skip(1).all(|&p| p > 3.7), "{worst:?} {orders:?}");
+    assert!(errs[0][elements.len() - 1] < 1e-8, "{:?}", errs[0]);
+}

@@ -12,13 +12,15 @@
 //!   modal superposition with static correction, and the direct solve that checks them;
 //!   [`jitter`]: response against wheel speed, RMS, worst case, waterfall.
 //! * [`statespace`]: $A, B, C, D$ with the rigid frame coordinates as states, JSON and `.npz`.
-//! * [`thesis`]: the thesis beam's consistent FE model as a system.
+//! * [`thesis`]: the thesis beam's consistent FE model as a system; [`continuum`]: the
+//!   exact forced response of the continuum beam, the independent reference.
 //!
 //! Data flow: system -> [`ModalModel`] -> [`StateModel`] -> analyses.
 #![warn(missing_docs)]
 #![deny(clippy::float_cmp)]
 #![allow(clippy::needless_range_loop)]
 
+pub mod continuum;
 pub mod critical;
 pub mod damping;
 pub mod disturbance;
