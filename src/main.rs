@@ -18,6 +18,7 @@ mod cli_frames;
 mod cli_hybrid;
 mod cli_outofplane;
 mod cli_response;
+mod cli_structure;
 
 /// Vibration of a free-free beam with a spinning tip rotor (Canavin 1976).
 #[derive(Parser, Debug)]
@@ -60,6 +61,8 @@ enum Command {
         modes: u32,
         #[command(flatten)]
         io: Io,
+        #[command(flatten)]
+        structure: cli_structure::StructureFlags,
     },
     /// Complex mode shapes, whirl and tip amplitudes at one spin rate.
     Modes {
@@ -74,6 +77,8 @@ enum Command {
         points: u32,
         #[command(flatten)]
         io: Io,
+        #[command(flatten)]
+        structure: cli_structure::StructureFlags,
     },
     /// Regenerate the thesis' figures as SVG and PNG.
     Figures(cli_figures::FiguresArgs),
@@ -92,6 +97,9 @@ enum Command {
         /// Validate and print this model file instead.
         #[arg(long, conflicts_with = "default")]
         config: Option<String>,
+        /// Print a ready structure model: thesis-beam, l-frame, tripod, cantilever-rotor.
+        #[arg(long, conflicts_with_all = ["default", "config"])]
+        example: Option<String>,
     },
     /// Floating reference frames of a deformable body (thesis ch. 2-3).
     Frames(cli_frames::FramesArgs),
@@ -101,6 +109,8 @@ enum Command {
     Hybrid(cli_hybrid::HybridArgs),
     #[command(flatten)]
     Response(cli_response::ResponseCommand),
+    /// Write a structure's assembled M, K, G per rotor (Matrix Market) and dofs.csv.
+    Matrices(cli_structure::MatricesArgs),
 }
 
 fn parse_spin(s: &str) -> Result<SpinSpec, String> {
@@ -279,7 +289,14 @@ fn run(cli: Cli) -> Result<(), Failure> {
                     format,
                     out,
                 },
+            structure,
         } => {
+            if let Some(m) = cli_structure::structure_config(&config)? {
+                let text =
+                    cli_structure::campbell(&m, &structure, spin.values(), modes as usize, format)?;
+                return emit(&out, &text);
+            }
+            structure.check_beam()?;
             let model = load_model(&config)?;
             let spins = spin.values();
             let show = std::io::stderr().is_terminal() && spins.len() >= 200;
@@ -310,13 +327,32 @@ fn run(cli: Cli) -> Result<(), Failure> {
                     format,
                     out,
                 },
+            structure,
         } => {
+            if let Some(m) = cli_structure::structure_config(&config)? {
+                return emit(
+                    &out,
+                    &cli_structure::modes(&m, &structure, spin, modes as usize, format)?,
+                );
+            }
+            structure.check_beam()?;
             let model = load_model(&config)?;
             let report = gyrobeam::modes_report(&model, spin, modes as usize, points as usize)?;
             emit(&out, &modes_text(&report, format))
         }
         Command::Figures(args) => cli_figures::run(args),
-        Command::Model { default, config } => {
+        Command::Model {
+            default,
+            config,
+            example,
+        } => {
+            if let Some(name) = example {
+                return emit(&None, &cli_structure::example(&name)?);
+            }
+            if let Some(m) = cli_structure::structure_config(&config)? {
+                cli_structure::say_read(&m);
+                return emit(&None, &(m.to_json_pretty() + "\n"));
+            }
             let model = if default || config.is_none() {
                 Model::thesis()
             } else {
@@ -328,6 +364,7 @@ fn run(cli: Cli) -> Result<(), Failure> {
         Command::Outofplane(args) => cli_outofplane::run(args),
         Command::Hybrid(args) => cli_hybrid::run(args),
         Command::Response(cmd) => cli_response::run(cmd).map_err(Failure),
+        Command::Matrices(args) => cli_structure::matrices(args),
     }
 }
 

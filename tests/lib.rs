@@ -16,3 +16,4 @@ mod modes;
 mod outofplane;
 mod response;
 mod spectrum;
+mod structure;

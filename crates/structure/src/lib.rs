@@ -1,0 +1,49 @@
+//! # gyrobeam-structure
+//!
+//! General spacecraft structures after Canavin (1976), chapter 4: 3-D frames of uniform
+//! Euler-Bernoulli beams, rigid bodies with offset centres of mass, any number of rotors
+//! and single-gimbal CMGs on any node and axis, supports. The model file contract is the
+//! JSON of [`StructureSpec`]; [`StructureModel`] is its validated form (it cannot exist
+//! unvalidated), and [`examples`] holds ready models.
+//!
+//! Data flow: model -> assembly (sparse $M$, $K$, $G_r$ per unit speed) -> frozen-rotor
+//! modes and exact rigid-body modes -> the spinning problem with the rigid motions deflated
+//! exactly -> Campbell diagrams and complex modes.
+#![warn(missing_docs)]
+#![deny(clippy::float_cmp)]
+// Dense and banded matrix kernels index several arrays with one loop variable.
+#![allow(clippy::needless_range_loop)]
+
+mod analysis;
+mod assembly;
+mod campbell;
+mod element;
+mod error;
+pub mod examples;
+mod export;
+mod frozen;
+mod model;
+mod modes;
+mod parse;
+mod rigid;
+mod sparse;
+mod spec;
+mod spinning;
+
+pub use analysis::{FeOptions, ShaftEllipse, StructureAnalysis};
+pub use assembly::{node_lumped_mass, AssembledSystem, Coordinate, MeshElement, MeshPoint};
+pub use campbell::{campbell, SpinSelection, StructureCampbell};
+pub use error::StructureError;
+pub use export::{dof_table, export_files, matrix_market};
+pub use frozen::{FrozenModes, DENSE_LIMIT};
+pub use model::{Beam, Cmg, Node, RigidBody, Rotor, StructureModel, Support};
+pub use modes::{modes, EnergyShares, NodeMotion, StructureMode, StructureModes, NORMALISATION};
+pub use num_complex::Complex64;
+pub use parse::{detect_kind, parse_spec, spec_from_value, ModelKind};
+pub use rigid::RigidModes;
+pub use sparse::{reverse_cuthill_mckee, BandCholesky, CsrMatrix};
+pub use spec::{
+    BeamSpec, CmgSpec, Dof, ImportedSpec, NodeSpec, RigidBodySpec, RotorSpec, StructureSpec,
+    SupportSpec,
+};
+pub use spinning::{ReducedSystem, SpinSpectrum};
