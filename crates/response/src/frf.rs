@@ -1,11 +1,14 @@
 //! Frequency response functions by modal superposition with static correction, and the
 //! direct solve of the full damped system that checks them.
 //!
-//! Modal: $y(\omega) = c^T[R\ \Phi]\,x_m + c^T r(f)$ where the modal state follows from the
-//! exact resolvent of [`crate::state`] (rigid positions $\rho = u/(i\omega)$, so the rigid
-//! part of a free-free structure gives the finite mass line $-1/\omega^2$ exactly) and
-//! $r(f)$ is the static residual of the elastic modes not kept
-//! ([`crate::ModalModel::residual_response`]). Direct: $(-\omega^2M + i\omega(D + G) + K)x = f$
+//! Modal: $y(\omega) = c^T[R\ \Phi]\,x_m + c^T r(f)$ with $Z(\omega)x_m = [R\ \Phi]^Tf$ solved on
+//! the modal model (rigid coordinates with no stiffness, so the rigid part of a free-free
+//! structure gives its finite mass line $-1/\omega^2$ exactly; one $m\times m$ complex LU per
+//! frequency) and $r(f)$ the static residual of the elastic modes not kept
+//! ([`crate::ModalModel::residual_response`]). (A superposition of the complex modes of
+//! [`crate::state`] is cheaper per frequency, but its eigenvectors lose
+//! $\mathrm{cond}(V)\epsilon$ on 3-D frames with close modes: $3\times10^{-5}$ on the l-frame
+//! example, so it is not used.) Direct: $(-\omega^2M + i\omega(D + G) + K)x = f$
 //! with the physical $D$ of the same modal form, one complex LU per frequency.
 //!
 //! Inputs are named `ROTOR.radial_force`, `ROTOR.radial_torque` (unit loads rotating
@@ -17,7 +20,6 @@ use nalgebra::{DMatrix, DVector};
 use num_complex::Complex64;
 
 use crate::modal::ModalModel;
-use crate::state::StateModel;
 use crate::system::LinearGyroscopicSystem;
 use crate::ResponseError;
 
@@ -205,50 +207,32 @@ pub fn frequency_response(
             }
         }
         FrfMethod::Modal | FrfMethod::ModalUncorrected => {
-            let st = StateModel::new(modal, spins_rad_s)?;
-            let (nr, ne) = (modal.rigid(), modal.elastic());
-            let n = nr + 2 * ne;
-            let wc = st.w.map(|x| Complex64::new(x, 0.0));
-            let wv = &wc * &st.eigen.right;
-            let p0 = st.p0.map(|x| Complex64::new(x, 0.0));
-            let lam = &st.eigen.values;
-            for (j, f) in loads.iter().enumerate() {
-                let bm = modal.project_load(f);
-                let mut b = DVector::zeros(n);
-                b.rows_mut(0, nr).copy_from(&bm.rows(0, nr));
-                b.rows_mut(nr + ne, ne).copy_from(&bm.rows(nr, ne));
-                let z0 = &p0 * &b;
-                let beta = &st.eigen.left * (wc.transpose() * (&b - &z0));
-                let res = if method == FrfMethod::Modal {
-                    modal.residual_response(f)
-                } else {
-                    None
-                };
-                for (i, c) in rows.iter().enumerate() {
-                    let cm = modal.project_output(c);
-                    let mut c1 = DVector::zeros(n);
-                    let mut c2 = DVector::zeros(n);
-                    for q in 0..nr {
-                        c1[q] = Complex64::new(cm[q], 0.0);
-                    }
-                    for q in 0..ne {
-                        c2[nr + q] = Complex64::new(cm[nr + q], 0.0);
-                    }
-                    let g1 = (wv.transpose() * &c1).component_mul(&beta);
-                    let g2 = (wv.transpose() * &c2).component_mul(&beta);
-                    let h1 = c1.dot(&z0);
-                    let h2 = c2.dot(&z0);
-                    let rstat: Complex64 = res
-                        .as_ref()
-                        .map(|r| c.iter().zip(r.iter()).map(|(a, b)| *b * *a).sum())
-                        .unwrap_or_default();
-                    for (k, &fz) in frequency_hz.iter().enumerate() {
-                        let s = Complex64::new(0.0, fz * std::f64::consts::TAU);
-                        let mut y = h1 / (s * s) + h2 / s + rstat;
-                        for q in 0..lam.len() {
-                            y += (g1[q] / s + g2[q]) / (s - lam[q]);
+            let cms: Vec<DVector<Complex64>> = rows
+                .iter()
+                .map(|c| modal.project_output(c).map(|x| Complex64::new(x, 0.0)))
+                .collect();
+            let bms: Vec<DVector<Complex64>> = loads.iter().map(|f| modal.project_load(f)).collect();
+            let bmat = DMatrix::from_columns(&bms);
+            let mut rstat = vec![vec![Complex64::default(); loads.len()]; rows.len()];
+            if method == FrfMethod::Modal {
+                for (j, f) in loads.iter().enumerate() {
+                    if let Some(r) = modal.residual_response(f) {
+                        for (i, c) in rows.iter().enumerate() {
+                            rstat[i][j] = c.iter().zip(r.iter()).map(|(a, b)| *b * *a).sum();
                         }
-                        values[i][j][k] = y;
+                    }
+                }
+            }
+            for (k, &fz) in frequency_hz.iter().enumerate() {
+                let w = fz * std::f64::consts::TAU;
+                let x = modal
+                    .dynamic_stiffness(w, spins_rad_s)
+                    .lu()
+                    .solve(&bmat)
+                    .ok_or(ResponseError::Singular { omega_rad_s: w })?;
+                for (i, cm) in cms.iter().enumerate() {
+                    for j in 0..loads.len() {
+                        values[i][j][k] = cm.dot(&x.column(j)) + rstat[i][j];
                     }
                 }
             }

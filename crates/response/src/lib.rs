@@ -12,7 +12,8 @@
 //!   modal superposition with static correction, and the direct solve that checks them;
 //!   [`jitter`]: response against wheel speed, RMS, worst case, waterfall.
 //! * [`statespace`]: $A, B, C, D$ with the rigid frame coordinates as states, JSON and `.npz`.
-//! * [`thesis`]: the thesis beam's consistent FE model as a system; [`continuum`]: the
+//! * [`thesis`] and [`structure`]: the thesis beam's consistent FE model and any structure
+//!   model file as a system; [`continuum`]: the
 //!   exact forced response of the continuum beam, the independent reference.
 //!
 //! Data flow: system -> [`ModalModel`] -> [`StateModel`] -> analyses.
@@ -34,6 +35,7 @@ pub mod npz;
 pub mod state;
 pub mod statespace;
 pub mod system;
+pub mod structure;
 pub mod thesis;
 
 pub use critical::{
@@ -49,4 +51,5 @@ pub use modal::ModalModel;
 pub use state::{ComplexModes, DampedMode, StateModel};
 pub use statespace::{state_space, StateSpace};
 pub use system::{DofLabel, LinearGyroscopicSystem, Output, RotorPort};
+pub use structure::structure_system;
 pub use thesis::thesis_beam_system;

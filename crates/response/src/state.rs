@@ -3,15 +3,19 @@
 //!
 //! # State and deflation
 //!
-//! With rigid rates $u = \dot\rho$ the state $s = (u, \eta, \dot\eta)$ obeys $\dot s = As + b$,
+//! With rigid rates $u = \dot\rho$ the state $s = (u, S\eta, \dot\eta)$, $S = \Lambda^{1/2}$
+//! (entries 1 where $\lambda_j \le 0$), obeys $\dot s = As + b$,
 //!
-//! $$A = \begin{pmatrix}-B_{RR} & 0 & -B_{Re}\\ 0 & 0 & E\\ -B_{eR} & -\Lambda & -B_{ee}\end{pmatrix},
+//! $$A = \begin{pmatrix}-B_{RR} & 0 & -B_{Re}\\ 0 & 0 & S\\ -B_{eR} & -\Lambda S^{-1} & -B_{ee}\end{pmatrix},
 //!   \qquad b = (R^Tf, 0, \Phi^Tf).$$
+//!
+//! The scaling balances $A$ (entries of order $\omega$ rather than $\omega^2$), which keeps the
+//! eigenvectors of stiff models (axial modes at $10^4$ rad/s) accurate.
 //!
 //! The rigid positions $\rho$ do not enter (no stiffness acts on them), which removes the
 //! defective double zero of each free rigid motion. The remaining exact zeros are known in
-//! closed form: $As = 0$ iff $\dot\eta = 0$, $B_{RR}u = 0$, $\eta = -\Lambda^{-1}B_{eR}u$ (right
-//! null vectors $X_0$), and $y^TA = 0$ iff $y = (y_1, B_{Re}^Ty_1, 0)$ with $y_1^TB_{RR} = 0$
+//! closed form: $As = 0$ iff $\dot\eta = 0$, $B_{RR}u = 0$, $S\eta = -S\Lambda^{-1}B_{eR}u$ (right
+//! null vectors $X_0$), and $y^TA = 0$ iff $y = (y_1, S^{-1}B_{Re}^Ty_1, 0)$ with $y_1^TB_{RR} = 0$
 //! (left, $Y_0$: the conserved momenta). The null space of the small $n_r\times n_r$ matrix
 //! $B_{RR}$ is taken with the scale-relative tolerance $10^{-10}(\|C_{RR}\| +
 //! \sum_r|\Omega_r|\|\hat G_{r,RR}\|)$, so it is exact at zero speed and at $10^{-9}$ rad/s
@@ -56,6 +60,8 @@ pub struct StateModel {
     pub p0: DMatrix<f64>,
     /// Eigen-decomposition of $A_c = W^TAW$.
     pub eigen: EigenDecomposition,
+    /// The diagonal of $S$.
+    pub scale: Vec<f64>,
 }
 
 /// One complex mode.
@@ -122,10 +128,15 @@ impl StateModel {
         let ber = b.view((nr, 0), (ne, nr)).into_owned();
         a.view_mut((0, 0), (nr, nr)).copy_from(&(-&brr));
         a.view_mut((0, nr + ne), (nr, ne)).copy_from(&(-&bre));
-        a.view_mut((nr, nr + ne), (ne, ne)).fill_with_identity();
         a.view_mut((nr + ne, 0), (ne, nr)).copy_from(&(-&ber));
+        let sv: Vec<f64> = modal
+            .eigenvalues
+            .iter()
+            .map(|&l| if l > 0.0 { l.sqrt() } else { 1.0 })
+            .collect();
         for j in 0..ne {
-            a[(nr + ne + j, nr + j)] = -modal.eigenvalues[j];
+            a[(nr + j, nr + ne + j)] = sv[j];
+            a[(nr + ne + j, nr + j)] = -modal.eigenvalues[j] / sv[j];
         }
         a.view_mut((nr + ne, nr + ne), (ne, ne))
             .copy_from(&(-b.view((nr, nr), (ne, ne))));
@@ -148,12 +159,14 @@ impl StateModel {
             x0.view_mut((0, k), (nr, 1)).copy_from(&u);
             let bu = &ber * u;
             for j in 0..ne {
-                x0[(nr + j, k)] = -bu[j] / modal.eigenvalues[j];
+                x0[(nr + j, k)] = -sv[j] * bu[j] / modal.eigenvalues[j];
             }
             let y1 = left.column(k);
             y0.view_mut((0, k), (nr, 1)).copy_from(&y1);
             let y2 = bre.transpose() * y1;
-            y0.view_mut((nr, k), (ne, 1)).copy_from(&y2);
+            for j in 0..ne {
+                y0[(nr + j, k)] = y2[j] / sv[j];
+            }
         }
         let w = complement(&y0);
         let p0 = if nz > 0 {
@@ -173,6 +186,7 @@ impl StateModel {
             x0,
             p0,
             eigen,
+            scale: sv,
         })
     }
 
@@ -181,7 +195,7 @@ impl StateModel {
         self.x0.ncols()
     }
 
-    /// Right eigenvector $k$ in the full state $(u, \eta, \dot\eta)$.
+    /// Right eigenvector $k$ in the full state $(u, S\eta, \dot\eta)$.
     pub fn right_vector(&self, k: usize) -> DVector<Complex64> {
         self.w.map(|x| Complex64::new(x, 0.0)) * self.eigen.right.column(k)
     }
@@ -248,7 +262,7 @@ impl StateModel {
                         s += modal.rigid_basis[(i, j)] * v[j] / lambda;
                     }
                     for j in 0..ne {
-                        s += modal.shapes[(i, j)] * v[nr + j];
+                        s += modal.shapes[(i, j)] * v[nr + j] / self.scale[j];
                     }
                     theta[c] = s;
                 }
