@@ -129,7 +129,12 @@ pub enum ResponseCommand {
         #[arg(long, allow_hyphen_values = true)]
         spin: String,
         /// Orders h (fractional allowed), comma separated.
-        #[arg(long, value_delimiter = ',', allow_hyphen_values = true, default_value = "1")]
+        #[arg(
+            long,
+            value_delimiter = ',',
+            allow_hyphen_values = true,
+            default_value = "1"
+        )]
         orders: Vec<f64>,
         /// Branches searched.
         #[arg(long, default_value_t = 6)]
@@ -157,9 +162,24 @@ fn check(name: &str, v: f64, ok: bool, req: &str) -> Result<(), String> {
 }
 
 fn build(m: &ModelArgs, spin: f64) -> Result<(ModalModel, gyrobeam::pde::Model), String> {
-    check("--damping", m.damping, (0.0..1.0).contains(&m.damping), "in [0, 1)")?;
-    check("--rayleigh-alpha", m.rayleigh_alpha, m.rayleigh_alpha >= 0.0, ">= 0")?;
-    check("--rayleigh-beta", m.rayleigh_beta, m.rayleigh_beta >= 0.0, ">= 0")?;
+    check(
+        "--damping",
+        m.damping,
+        (0.0..1.0).contains(&m.damping),
+        "in [0, 1)",
+    )?;
+    check(
+        "--rayleigh-alpha",
+        m.rayleigh_alpha,
+        m.rayleigh_alpha >= 0.0,
+        ">= 0",
+    )?;
+    check(
+        "--rayleigh-beta",
+        m.rayleigh_beta,
+        m.rayleigh_beta >= 0.0,
+        ">= 0",
+    )?;
     check("--spin", spin, true, "finite")?;
     if m.elements == 0 {
         return Err("--elements: must be >= 1".into());
@@ -192,7 +212,13 @@ fn build(m: &ModelArgs, spin: f64) -> Result<(ModalModel, gyrobeam::pde::Model),
     Ok((modal, model))
 }
 
-fn check_names(sys: &LinearGyroscopicSystem, inputs: &[String], outputs: &[String], fi: &str, fo: &str) -> Result<(), String> {
+fn check_names(
+    sys: &LinearGyroscopicSystem,
+    inputs: &[String],
+    outputs: &[String],
+    fi: &str,
+    fo: &str,
+) -> Result<(), String> {
     for i in inputs {
         input_load(sys, fi, i, &[1.0]).map_err(|e| e.to_string())?;
     }
@@ -226,12 +252,23 @@ fn speeds(text: &str) -> Result<Vec<f64>, String> {
 /// Runs one response command.
 pub fn run(cmd: ResponseCommand) -> Result<(), String> {
     match cmd {
-        ResponseCommand::Frf { model, spin, input, output, freq, direct } => {
+        ResponseCommand::Frf {
+            model,
+            spin,
+            input,
+            output,
+            freq,
+            direct,
+        } => {
             let (modal, _) = build(&model, spin)?;
             check_names(&modal.system, &input, &output, "--input", "--output")?;
             let f = log_grid("--freq", &freq).map_err(|e| e.to_string())?;
             check_ascending("--freq", &f).map_err(|e| e.to_string())?;
-            let method = if direct { FrfMethod::Direct } else { FrfMethod::Modal };
+            let method = if direct {
+                FrfMethod::Direct
+            } else {
+                FrfMethod::Modal
+            };
             let r = frequency_response(&modal, &[spin], &input, &output, &f, method)
                 .map_err(|e| e.to_string())?;
             let mut rows = Vec::new();
@@ -239,7 +276,15 @@ pub fn run(cmd: ResponseCommand) -> Result<(), String> {
                 for (j, n) in input.iter().enumerate() {
                     for (k, hz) in f.iter().enumerate() {
                         let z = r.values[i][j][k];
-                        rows.push((o.clone(), n.clone(), *hz, z.norm(), z.arg().to_degrees(), z.re, z.im));
+                        rows.push((
+                            o.clone(),
+                            n.clone(),
+                            *hz,
+                            z.norm(),
+                            z.arg().to_degrees(),
+                            z.re,
+                            z.im,
+                        ));
                     }
                 }
             }
@@ -252,23 +297,38 @@ pub fn run(cmd: ResponseCommand) -> Result<(), String> {
                         "magnitude": r.3, "phase_deg": r.4, "re": r.5, "im": r.6})).collect::<Vec<_>>(),
                 })),
                 Format::Csv => {
-                    let mut s = String::from("output,input,frequency_hz,magnitude,phase_deg,re,im\n");
+                    let mut s =
+                        String::from("output,input,frequency_hz,magnitude,phase_deg,re,im\n");
                     for r in &rows {
-                        s += &format!("{},{},{:e},{:e},{:.6},{:e},{:e}\n", r.0, r.1, r.2, r.3, r.4, r.5, r.6);
+                        s += &format!(
+                            "{},{},{:e},{:e},{:.6},{:e},{:e}\n",
+                            r.0, r.1, r.2, r.3, r.4, r.5, r.6
+                        );
                     }
                     s
                 }
                 Format::Table => {
-                    let mut s = format!("{:<14} {:<22} {:>12} {:>13} {:>10}\n", "output", "input", "f [Hz]", "|H|", "phase [deg]");
+                    let mut s = format!(
+                        "{:<14} {:<22} {:>12} {:>13} {:>10}\n",
+                        "output", "input", "f [Hz]", "|H|", "phase [deg]"
+                    );
                     for r in &rows {
-                        s += &format!("{:<14} {:<22} {:>12.6} {:>13.6e} {:>10.3}\n", r.0, r.1, r.2, r.3, r.4);
+                        s += &format!(
+                            "{:<14} {:<22} {:>12.6} {:>13.6e} {:>10.3}\n",
+                            r.0, r.1, r.2, r.3, r.4
+                        );
                     }
                     s
                 }
             };
             emit(&model.out, &text)
         }
-        ResponseCommand::Jitter { model, disturbance, spin, output } => {
+        ResponseCommand::Jitter {
+            model,
+            disturbance,
+            spin,
+            output,
+        } => {
             let sp = speeds(&spin)?;
             let (modal, _) = build(&model, sp.first().copied().unwrap_or(0.0))?;
             check_names(&modal.system, &[], &output, "--output", "--output")?;
@@ -280,19 +340,35 @@ pub fn run(cmd: ResponseCommand) -> Result<(), String> {
                     .collect::<Result<_, _>>()
                     .map_err(|_| format!("--harmonic[{k}]: expected ORDER:RADIAL_FORCE:RADIAL_TORQUE:AXIAL_FORCE"))?;
                 if v.len() != 4 {
-                    return Err(format!("--harmonic[{k}]: expected 4 numbers, got {}", v.len()));
+                    return Err(format!(
+                        "--harmonic[{k}]: expected 4 numbers, got {}",
+                        v.len()
+                    ));
                 }
                 check(&format!("--harmonic[{k}] order"), v[0], v[0] > 0.0, "> 0")?;
-                harmonics.push(WheelHarmonic { order: v[0], radial_force_n_s2: v[1], radial_torque_n_m_s2: v[2], axial_force_n_s2: v[3] });
+                harmonics.push(WheelHarmonic {
+                    order: v[0],
+                    radial_force_n_s2: v[1],
+                    radial_torque_n_m_s2: v[2],
+                    axial_force_n_s2: v[3],
+                });
             }
-            let dist = WheelDisturbance { harmonics, static_imbalance_kg_m: disturbance.static_imbalance, dynamic_imbalance_kg_m2: disturbance.dynamic_imbalance };
+            let dist = WheelDisturbance {
+                harmonics,
+                static_imbalance_kg_m: disturbance.static_imbalance,
+                dynamic_imbalance_kg_m2: disturbance.dynamic_imbalance,
+            };
             dist.validate("--disturbance").map_err(|e| e.to_string())?;
             let r = jitter_sweep(&modal, 0, &dist, &output, &sp).map_err(|e| e.to_string())?;
             let summary = r.summary(None);
             let text = match model.format {
                 Format::Json => json(&serde_json::json!({"sweep": r, "summary": summary})),
                 Format::Csv | Format::Table => {
-                    let sep = if model.format == Format::Csv { "," } else { " " };
+                    let sep = if model.format == Format::Csv {
+                        ","
+                    } else {
+                        " "
+                    };
                     let mut s = String::from("speed_rad_s");
                     for o in &r.outputs {
                         for h in &r.orders {
@@ -313,7 +389,10 @@ pub fn run(cmd: ResponseCommand) -> Result<(), String> {
                     }
                     if model.format == Format::Table {
                         for m in &summary {
-                            s += &format!("# {}: worst RMS {:e} at {} rad/s; RMS over uniform speeds {:e}\n", m.output, m.worst_rms, m.worst_speed_rad_s, m.rms_over_speeds);
+                            s += &format!(
+                                "# {}: worst RMS {:e} at {} rad/s; RMS over uniform speeds {:e}\n",
+                                m.output, m.worst_rms, m.worst_speed_rad_s, m.rms_over_speeds
+                            );
                         }
                     }
                     s
@@ -321,24 +400,45 @@ pub fn run(cmd: ResponseCommand) -> Result<(), String> {
             };
             emit(&model.out, &text)
         }
-        ResponseCommand::Statespace { model, spin, inputs, outputs, npz } => {
+        ResponseCommand::Statespace {
+            model,
+            spin,
+            inputs,
+            outputs,
+            npz,
+        } => {
             let (modal, _) = build(&model, spin)?;
             check_names(&modal.system, &inputs, &outputs, "--inputs", "--outputs")?;
-            let ss = state_space(&modal, &[spin], &inputs, &outputs, true).map_err(|e| e.to_string())?;
+            let ss =
+                state_space(&modal, &[spin], &inputs, &outputs, true).map_err(|e| e.to_string())?;
             if let Some(p) = &npz {
                 ss.write_npz(p).map_err(|e| format!("--npz {e}"))?;
             }
             let text = match model.format {
                 Format::Json => json(&ss),
                 _ => {
-                    let mut s = format!("# {} states, {} inputs, {} outputs at {spin} rad/s\n", ss.states.len(), ss.inputs.len(), ss.outputs.len());
+                    let mut s = format!(
+                        "# {} states, {} inputs, {} outputs at {spin} rad/s\n",
+                        ss.states.len(),
+                        ss.inputs.len(),
+                        ss.outputs.len()
+                    );
                     s += &format!("{:>6} {:>12} {:>14}", "mode", "f [Hz]", "gyro coupling");
-                    for i in &ss.inputs { s += &format!(" ctrl:{i}"); }
-                    for o in &ss.outputs { s += &format!(" obs:{o}"); }
+                    for i in &ss.inputs {
+                        s += &format!(" ctrl:{i}");
+                    }
+                    for o in &ss.outputs {
+                        s += &format!(" obs:{o}");
+                    }
                     s.push('\n');
                     for m in &ss.modes {
-                        s += &format!("{:>6} {:>12.6} {:>14.6e}", m.mode, m.frequency_hz, m.gyroscopic_coupling);
-                        for c in m.controllability.iter().chain(&m.observability) { s += &format!(" {c:.6e}"); }
+                        s += &format!(
+                            "{:>6} {:>12.6} {:>14.6e}",
+                            m.mode, m.frequency_hz, m.gyroscopic_coupling
+                        );
+                        for c in m.controllability.iter().chain(&m.observability) {
+                            s += &format!(" {c:.6e}");
+                        }
                         s.push('\n');
                     }
                     s
@@ -346,7 +446,13 @@ pub fn run(cmd: ResponseCommand) -> Result<(), String> {
             };
             emit(&model.out, &text)
         }
-        ResponseCommand::CriticalSpeeds { model, spin, orders, branches, fe } => {
+        ResponseCommand::CriticalSpeeds {
+            model,
+            spin,
+            orders,
+            branches,
+            fe,
+        } => {
             check_orders("--orders", &orders).map_err(|e| e.to_string())?;
             let sp = speeds(&spin)?;
             if sp.windows(2).any(|w| !(w[1] > w[0])) {
@@ -360,12 +466,37 @@ pub fn run(cmd: ResponseCommand) -> Result<(), String> {
             }
             .map_err(|e| e.to_string())?;
             let text = match model.format {
-                Format::Json => json(&serde_json::json!({"method": if fe {"fe"} else {"closed_form"}, "critical_speeds": rows})),
+                Format::Json => json(
+                    &serde_json::json!({"method": if fe {"fe"} else {"closed_form"}, "critical_speeds": rows}),
+                ),
                 _ => {
-                    let sep = if model.format == Format::Csv { "," } else { " " };
-                    let mut s = ["rotor", "order", "mode", "speed_rad_s", "frequency_hz", "whirl", "excited_by_imbalance"].join(sep) + "\n";
+                    let sep = if model.format == Format::Csv {
+                        ","
+                    } else {
+                        " "
+                    };
+                    let mut s = [
+                        "rotor",
+                        "order",
+                        "mode",
+                        "speed_rad_s",
+                        "frequency_hz",
+                        "whirl",
+                        "excited_by_imbalance",
+                    ]
+                    .join(sep)
+                        + "\n";
                     for r in &rows {
-                        s += &[r.rotor.clone(), r.order.to_string(), r.mode.to_string(), format!("{:.12e}", r.speed_rad_s), format!("{:.12e}", r.frequency_hz), r.whirl.to_string(), r.excited_by_imbalance.to_string()].join(sep);
+                        s += &[
+                            r.rotor.clone(),
+                            r.order.to_string(),
+                            r.mode.to_string(),
+                            format!("{:.12e}", r.speed_rad_s),
+                            format!("{:.12e}", r.frequency_hz),
+                            r.whirl.to_string(),
+                            r.excited_by_imbalance.to_string(),
+                        ]
+                        .join(sep);
                         s.push('\n');
                     }
                     s
@@ -375,18 +506,43 @@ pub fn run(cmd: ResponseCommand) -> Result<(), String> {
         }
         ResponseCommand::ComplexModes { model, spin } => {
             let (modal, _) = build(&model, spin)?;
-            let cm = StateModel::new(&modal, &[spin]).map_err(|e| e.to_string())?.complex_modes(&modal);
+            let cm = StateModel::new(&modal, &[spin])
+                .map_err(|e| e.to_string())?
+                .complex_modes(&modal);
             let text = match model.format {
                 Format::Json => json(&cm),
                 _ => {
-                    let sep = if model.format == Format::Csv { "," } else { " " };
-                    let mut s = ["mode", "frequency_hz", "natural_frequency_hz", "damping_ratio", "whirl"].join(sep) + "\n";
+                    let sep = if model.format == Format::Csv {
+                        ","
+                    } else {
+                        " "
+                    };
+                    let mut s = [
+                        "mode",
+                        "frequency_hz",
+                        "natural_frequency_hz",
+                        "damping_ratio",
+                        "whirl",
+                    ]
+                    .join(sep)
+                        + "\n";
                     for m in &cm.modes {
-                        s += &[m.index.to_string(), format!("{:.9e}", m.frequency_hz), format!("{:.9e}", m.natural_frequency_hz), format!("{:.6e}", m.damping_ratio), m.whirl_by_rotor[0].to_string()].join(sep);
+                        s += &[
+                            m.index.to_string(),
+                            format!("{:.9e}", m.frequency_hz),
+                            format!("{:.9e}", m.natural_frequency_hz),
+                            format!("{:.6e}", m.damping_ratio),
+                            m.whirl_by_rotor[0].to_string(),
+                        ]
+                        .join(sep);
                         s.push('\n');
                     }
                     if model.format == Format::Table {
-                        s += &format!("# {}: max real part {:e} 1/s at {spin} rad/s\n", if cm.unstable { "UNSTABLE" } else { "stable" }, cm.max_real_per_s);
+                        s += &format!(
+                            "# {}: max real part {:e} 1/s at {spin} rad/s\n",
+                            if cm.unstable { "UNSTABLE" } else { "stable" },
+                            cm.max_real_per_s
+                        );
                     }
                     s
                 }

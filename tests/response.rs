@@ -34,14 +34,24 @@ fn undamped_complex_modes_equal_the_sturm_count_of_the_same_discretisation() {
         let ours = modal_branches(&modal, 0, spin).unwrap();
         for (r, o) in reference.iter().zip(&ours) {
             let tol = 1e-9 * r.omega_rad_s.max(1e-3);
-            assert!((r.omega_rad_s - o.0).abs() < tol, "spin {spin}: {} vs {}", r.omega_rad_s, o.0);
+            assert!(
+                (r.omega_rad_s - o.0).abs() < tol,
+                "spin {spin}: {} vs {}",
+                r.omega_rad_s,
+                o.0
+            );
             assert_eq!(r.whirl, o.1, "spin {spin} mode {}", r.index);
         }
         if spin != 0.0 {
-            let (hw, zeros) = gyrobeam_response::hermitian::undamped_frequencies(&modal, &[spin]).unwrap();
+            let (hw, zeros) =
+                gyrobeam_response::hermitian::undamped_frequencies(&modal, &[spin]).unwrap();
             assert_eq!(zeros, 1); // the rigid translation
             for (r, w) in reference.iter().zip(&hw) {
-                assert!((r.omega_rad_s - w).abs() < 1e-9 * r.omega_rad_s, "{} vs {w}", r.omega_rad_s);
+                assert!(
+                    (r.omega_rad_s - w).abs() < 1e-9 * r.omega_rad_s,
+                    "{} vs {w}",
+                    r.omega_rad_s
+                );
             }
         }
     }
@@ -54,7 +64,9 @@ fn modal_and_rayleigh_damping_give_their_closed_form_ratios_at_rest() {
     let (zm, alpha, beta) = (0.02, 0.01, 1e-4);
     let sys = thesis(8, 0.0, Damping::modal(zm).with_rayleigh(alpha, beta));
     let modal = ModalModel::new(&sys, None).unwrap();
-    let cm = StateModel::new(&modal, &[0.0]).unwrap().complex_modes(&modal);
+    let cm = StateModel::new(&modal, &[0.0])
+        .unwrap()
+        .complex_modes(&modal);
     assert_eq!(cm.zero_eigenvalues, 0);
     assert_eq!(cm.real_eigenvalues_per_s.len(), 3);
     for r in &cm.real_eigenvalues_per_s {
@@ -68,7 +80,12 @@ fn modal_and_rayleigh_damping_give_their_closed_form_ratios_at_rest() {
         if zeta >= 1.0 {
             break;
         }
-        assert!((m.damping_ratio - zeta).abs() < 1e-9 * zeta.max(1.0), "{} {}", m.damping_ratio, zeta);
+        assert!(
+            (m.damping_ratio - zeta).abs() < 1e-9 * zeta.max(1.0),
+            "{} {}",
+            m.damping_ratio,
+            zeta
+        );
         assert!((m.natural_frequency_hz * std::f64::consts::TAU - w).abs() < 1e-9 * w);
     }
     assert!(!cm.unstable);
@@ -86,8 +103,14 @@ fn negative_spring(k: f64, g: f64) -> LinearGyroscopicSystem {
         DMatrix::zeros(2, 0),
         vec![],
         vec![
-            DofLabel { node: "a".into(), kind: "rx".into() },
-            DofLabel { node: "a".into(), kind: "ry".into() },
+            DofLabel {
+                node: "a".into(),
+                kind: "rx".into(),
+            },
+            DofLabel {
+                node: "a".into(),
+                kind: "ry".into(),
+            },
         ],
         vec![RotorPort {
             name: "w".into(),
@@ -104,11 +127,19 @@ fn negative_spring(k: f64, g: f64) -> LinearGyroscopicSystem {
 #[test]
 fn stability_check_finds_the_gyroscopic_stabilisation_speed() {
     let modal = ModalModel::new(&negative_spring(1.0, 1.0), None).unwrap();
-    let slow = StateModel::new(&modal, &[1.9]).unwrap().complex_modes(&modal);
+    let slow = StateModel::new(&modal, &[1.9])
+        .unwrap()
+        .complex_modes(&modal);
     assert!(slow.unstable);
     let expected = (4.0f64 - 1.9 * 1.9).sqrt() / 2.0;
-    assert!((slow.max_real_per_s - expected).abs() < 1e-10, "{}", slow.max_real_per_s);
-    let fast = StateModel::new(&modal, &[2.1]).unwrap().complex_modes(&modal);
+    assert!(
+        (slow.max_real_per_s - expected).abs() < 1e-10,
+        "{}",
+        slow.max_real_per_s
+    );
+    let fast = StateModel::new(&modal, &[2.1])
+        .unwrap()
+        .complex_modes(&modal);
     assert!(!fast.unstable, "{}", fast.max_real_per_s);
     // Frequencies (g W +- sqrt(g^2 W^2 - 4k))/2.
     let d = (2.1f64 * 2.1 - 4.0).sqrt();
@@ -139,7 +170,10 @@ fn closed_form_critical_speeds_match_a_ten_times_finer_brute_force_scan() {
     for &h in &orders {
         for k in 0..modes {
             for i in 1..fine.len() - 1 {
-                let (a, b) = (branches[i][k] - h * fine[i], branches[i + 1][k] - h * fine[i + 1]);
+                let (a, b) = (
+                    branches[i][k] - h * fine[i],
+                    branches[i + 1][k] - h * fine[i + 1],
+                );
                 if (a > 0.0) != (b > 0.0) {
                     brute.push((h, k + 1, fine[i], fine[i + 1]));
                 }
@@ -149,13 +183,21 @@ fn closed_form_critical_speeds_match_a_ten_times_finer_brute_force_scan() {
     assert_eq!(brute.len(), found.len());
     for c in &found {
         assert!(
-            brute.iter().any(|&(h, k, a, b)| h == c.order && k == c.mode && c.speed_rad_s >= a && c.speed_rad_s <= b),
+            brute.iter().any(|&(h, k, a, b)| h == c.order
+                && k == c.mode
+                && c.speed_rad_s >= a
+                && c.speed_rad_s <= b),
             "{c:?}"
         );
         // On the order line and on the branch.
-        let w = gyrobeam::campbell::natural_frequencies(&model, c.speed_rad_s, modes).unwrap()[c.mode - 1].omega_rad_s;
+        let w = gyrobeam::campbell::natural_frequencies(&model, c.speed_rad_s, modes).unwrap()
+            [c.mode - 1]
+            .omega_rad_s;
         assert!((w - c.order * c.speed_rad_s).abs() < 1e-10 * w);
-        assert_eq!(c.excited_by_imbalance, c.order == 1.0 && c.whirl == Whirl::Forward);
+        assert_eq!(
+            c.excited_by_imbalance,
+            c.order == 1.0 && c.whirl == Whirl::Forward
+        );
     }
     assert!(found.iter().any(|c| c.excited_by_imbalance));
 }
@@ -200,7 +242,12 @@ fn modal_frf_with_all_modes_equals_the_direct_solve_and_power_balances() {
     let sys = thesis(10, spin, Damping::modal(0.01).with_rayleigh(1e-3, 1e-5));
     let modal = ModalModel::new(&sys, None).unwrap();
     let f = log_grid("freq", "0.02:60:300").unwrap();
-    let inputs = names(&["wheel.radial_torque", "wheel.axial_force", "tip.ty", "n5.fx"]);
+    let inputs = names(&[
+        "wheel.radial_torque",
+        "wheel.axial_force",
+        "tip.ty",
+        "n5.fx",
+    ]);
     let outputs = names(&["tip.ux", "tip.ry", "tip.rz", "root.ux", "n3.rz"]);
     let m = frequency_response(&modal, &[spin], &inputs, &outputs, &f, FrfMethod::Modal).unwrap();
     let d = frequency_response(&modal, &[spin], &inputs, &outputs, &f, FrfMethod::Direct).unwrap();
@@ -208,7 +255,11 @@ fn modal_frf_with_all_modes_equals_the_direct_solve_and_power_balances() {
     for i in 0..outputs.len() {
         for j in 0..inputs.len() {
             let peak = d.values[i][j].iter().map(|z| z.norm()).fold(0.0, f64::max);
-            let e = m.values[i][j].iter().zip(&d.values[i][j]).map(|(a, b)| (a - b).norm() / peak).fold(0.0, f64::max);
+            let e = m.values[i][j]
+                .iter()
+                .zip(&d.values[i][j])
+                .map(|(a, b)| (a - b).norm() / peak)
+                .fold(0.0, f64::max);
             worst = worst.max(e);
         }
     }
@@ -216,13 +267,17 @@ fn modal_frf_with_all_modes_equals_the_direct_solve_and_power_balances() {
     // Power: the damping does all the work the load does; the gyroscopic forces none.
     let dmat = modal.physical_damping().unwrap();
     let dg = &dmat + sys.gyroscopic_at(&[spin]);
-    let load = gyrobeam_response::frf::input_load(&sys, "input", "wheel.radial_torque", &[spin]).unwrap();
+    let load =
+        gyrobeam_response::frf::input_load(&sys, "input", "wheel.radial_torque", &[spin]).unwrap();
     for hz in [0.05, 1.07, 3.0, 20.0] {
         let w = hz * std::f64::consts::TAU;
         let x = direct_solve(&sys, &dg, w, &DMatrix::from_columns(&[load.clone()])).unwrap();
         let x = x.column(0).into_owned();
         let (pin, pd) = power_balance(&dmat, w, &x, &load);
-        assert!(pin > 0.0 && (pin - pd).abs() < 1e-10 * pin, "{hz}: {pin} {pd}");
+        assert!(
+            pin > 0.0 && (pin - pd).abs() < 1e-10 * pin,
+            "{hz}: {pin} {pd}"
+        );
     }
 }
 
@@ -239,10 +294,21 @@ fn rigid_body_mass_line_is_exact_below_the_first_mode() {
     let d = model.beam.length_m - fe.centre_of_mass_m();
     let i2 = fe.system_inertia_kg_m2()[1];
     let w = 1e-3;
-    let r = frequency_response(&modal, &[0.0], &names(&["tip.fx"]), &names(&["tip.ux"]), &[w / std::f64::consts::TAU], FrfMethod::Modal).unwrap();
+    let r = frequency_response(
+        &modal,
+        &[0.0],
+        &names(&["tip.fx"]),
+        &names(&["tip.ux"]),
+        &[w / std::f64::consts::TAU],
+        FrfMethod::Modal,
+    )
+    .unwrap();
     let h = r.values[0][0][0];
     let rigid = -(1.0 / m + d * d / i2) / (w * w);
-    assert!(((h.re - rigid) / rigid).abs() < 1e-7 && h.im.abs() < 1e-12 * rigid.abs(), "{h} vs {rigid}");
+    assert!(
+        ((h.re - rigid) / rigid).abs() < 1e-7 && h.im.abs() < 1e-12 * rigid.abs(),
+        "{h} vs {rigid}"
+    );
 }
 
 #[test]
@@ -256,8 +322,14 @@ fn static_correction_reduces_the_truncation_error_of_the_frf() {
     let d = frequency_response(&full, &[spin], &i, &o, &f, FrfMethod::Direct).unwrap();
     let c = frequency_response(&cut, &[spin], &i, &o, &f, FrfMethod::Modal).unwrap();
     let u = frequency_response(&cut, &[spin], &i, &o, &f, FrfMethod::ModalUncorrected).unwrap();
-    let (ec, eu) = (max_rel(&c.values[0][0], &d.values[0][0]), max_rel(&u.values[0][0], &d.values[0][0]));
-    assert!(ec > 0.0 && ec < 0.1 * eu, "corrected {ec:e}, uncorrected {eu:e}");
+    let (ec, eu) = (
+        max_rel(&c.values[0][0], &d.values[0][0]),
+        max_rel(&u.values[0][0], &d.values[0][0]),
+    );
+    assert!(
+        ec > 0.0 && ec < 0.1 * eu,
+        "corrected {ec:e}, uncorrected {eu:e}"
+    );
 }
 
 #[test]
@@ -268,8 +340,18 @@ fn state_space_export_reproduces_the_modal_frf() {
     let inputs = names(&["wheel.radial_torque", "tip.fx"]);
     let outputs = names(&["tip.rz", "tip.ux"]);
     let ss = state_space(&modal, &[spin], &inputs, &outputs, true).unwrap();
-    assert_eq!(ss.inputs, names(&["wheel.radial_torque.u", "wheel.radial_torque.v", "tip.fx"]));
-    assert_eq!(&ss.states[..3], &names(&["rigid.translation_x", "rigid.rotation_y", "rigid.rotation_z"])[..]);
+    assert_eq!(
+        ss.inputs,
+        names(&["wheel.radial_torque.u", "wheel.radial_torque.v", "tip.fx"])
+    );
+    assert_eq!(
+        &ss.states[..3],
+        &names(&[
+            "rigid.translation_x",
+            "rigid.rotation_y",
+            "rigid.rotation_z"
+        ])[..]
+    );
     let f = [0.03, 0.9, 2.5, 11.0];
     let r = frequency_response(&modal, &[spin], &inputs, &outputs, &f, FrfMethod::Modal).unwrap();
     for (k, &hz) in f.iter().enumerate() {
@@ -279,7 +361,10 @@ fn state_space_export_reproduces_the_modal_frf() {
             let rot = t[(o, 0)] - Complex64::new(0.0, 1.0) * t[(o, 1)];
             let pairs = [(rot, r.values[o][0][k]), (t[(o, 2)], r.values[o][1][k])];
             for (a, b) in pairs {
-                assert!((a - b).norm() < 1e-8 * b.norm(), "{hz} Hz out {o}: {a} vs {b}");
+                assert!(
+                    (a - b).norm() < 1e-8 * b.norm(),
+                    "{hz} Hz out {o}: {a} vs {b}"
+                );
             }
         }
     }
@@ -293,7 +378,14 @@ fn state_space_export_reproduces_the_modal_frf() {
 fn npz_archive_is_a_valid_stored_zip_of_npy_arrays() {
     let sys = thesis(4, 100.0, Damping::modal(0.01));
     let modal = ModalModel::new(&sys, Some(2)).unwrap();
-    let ss = state_space(&modal, &[100.0], &names(&["tip.fx"]), &names(&["tip.ux"]), false).unwrap();
+    let ss = state_space(
+        &modal,
+        &[100.0],
+        &names(&["tip.fx"]),
+        &names(&["tip.ux"]),
+        false,
+    )
+    .unwrap();
     let path = std::env::temp_dir().join(format!("gyrobeam-ss-{}.npz", std::process::id()));
     ss.write_npz(path.to_str().unwrap()).unwrap();
     let bytes = std::fs::read(&path).unwrap();
@@ -315,13 +407,28 @@ fn npz_archive_is_a_valid_stored_zip_of_npy_arrays() {
         if name == "A.npy" {
             let n = ss.states.len();
             assert!(header.contains(&format!("'shape': ({n}, {n})")), "{header}");
-            let a01 = f64::from_le_bytes(data[10 + hlen + 8 * 3..10 + hlen + 8 * 4].try_into().unwrap());
+            let a01 = f64::from_le_bytes(
+                data[10 + hlen + 8 * 3..10 + hlen + 8 * 4]
+                    .try_into()
+                    .unwrap(),
+            );
             assert_eq!(a01, ss.a[0][3]);
         }
         seen.push(name);
         p += 30 + nlen + size;
     }
-    assert_eq!(seen, names(&["A.npy", "B.npy", "C.npy", "D.npy", "states.npy", "inputs.npy", "outputs.npy"]));
+    assert_eq!(
+        seen,
+        names(&[
+            "A.npy",
+            "B.npy",
+            "C.npy",
+            "D.npy",
+            "states.npy",
+            "inputs.npy",
+            "outputs.npy"
+        ])
+    );
 }
 
 #[test]
@@ -329,7 +436,12 @@ fn jitter_amplitude_is_the_frf_times_the_harmonic_coefficient() {
     let sys = thesis(8, 0.0, Damping::modal(0.01));
     let modal = ModalModel::new(&sys, None).unwrap();
     let dist = WheelDisturbance {
-        harmonics: vec![WheelHarmonic { order: 2.0, radial_force_n_s2: 0.0, radial_torque_n_m_s2: 3e-7, axial_force_n_s2: 1e-7 }],
+        harmonics: vec![WheelHarmonic {
+            order: 2.0,
+            radial_force_n_s2: 0.0,
+            radial_torque_n_m_s2: 3e-7,
+            axial_force_n_s2: 1e-7,
+        }],
         static_imbalance_kg_m: 0.0,
         dynamic_imbalance_kg_m2: 2e-6,
     };
@@ -340,11 +452,17 @@ fn jitter_amplitude_is_the_frf_times_the_harmonic_coefficient() {
     for (s, &w) in speeds.iter().enumerate() {
         let f = |h: f64| [h * w / std::f64::consts::TAU];
         let inputs = names(&["wheel.radial_torque", "wheel.axial_force"]);
-        let h1 = frequency_response(&modal, &[w], &inputs, &out, &f(1.0), FrfMethod::Modal).unwrap();
-        let h2 = frequency_response(&modal, &[w], &inputs, &out, &f(2.0), FrfMethod::Modal).unwrap();
+        let h1 =
+            frequency_response(&modal, &[w], &inputs, &out, &f(1.0), FrfMethod::Modal).unwrap();
+        let h2 =
+            frequency_response(&modal, &[w], &inputs, &out, &f(2.0), FrfMethod::Modal).unwrap();
         for o in 0..2 {
             let a1 = 2e-6 * w * w * h1.values[o][0][0].norm();
-            let a2 = w * w * ((3e-7 * h2.values[o][0][0].norm()).powi(2) + (1e-7 * h2.values[o][1][0].norm()).powi(2)).sqrt();
+            let a2 = w
+                * w
+                * ((3e-7 * h2.values[o][0][0].norm()).powi(2)
+                    + (1e-7 * h2.values[o][1][0].norm()).powi(2))
+                .sqrt();
             assert!((sweep.amplitude[o][0][s] - a1).abs() < 1e-8 * a1, "{w}");
             assert!((sweep.amplitude[o][1][s] - a2).abs() < 1e-8 * a2, "{w}");
             let (b1, b2) = (sweep.amplitude[o][0][s], sweep.amplitude[o][1][s]);
@@ -358,7 +476,8 @@ fn jitter_amplitude_is_the_frf_times_the_harmonic_coefficient() {
     assert_eq!(summary[0].worst_rms, worst);
     // Uniform distribution on an evenly spaced grid: trapezoidal mean square.
     let n = r.len() - 1;
-    let ms = (0.5 * r[0] * r[0] + 0.5 * r[n] * r[n] + r[1..n].iter().map(|v| v * v).sum::<f64>()) / n as f64;
+    let ms = (0.5 * r[0] * r[0] + 0.5 * r[n] * r[n] + r[1..n].iter().map(|v| v * v).sum::<f64>())
+        / n as f64;
     assert!((summary[0].rms_over_speeds - ms.sqrt()).abs() < 1e-12 * ms.sqrt());
     // The waterfall puts each harmonic's power A^2/2 in its bin.
     let wf = sweep.waterfall(0, 20.0, 200);
@@ -369,13 +488,24 @@ fn jitter_amplitude_is_the_frf_times_the_harmonic_coefficient() {
 #[test]
 fn bad_input_names_the_field() {
     let mut sys = thesis(4, 0.0, Damping::modal(0.01));
-    let e = sys.add_line_of_sight("lines_of_sight[0]", "los", &[]).unwrap_err();
+    let e = sys
+        .add_line_of_sight("lines_of_sight[0]", "los", &[])
+        .unwrap_err();
     assert!(e.to_string().starts_with("lines_of_sight[0]:"), "{e}");
     let e = sys
         .add_line_of_sight("lines_of_sight[1]", "los", &[("tip.uy".into(), 1.0)])
         .unwrap_err();
-    assert!(e.to_string().starts_with("lines_of_sight[1].terms[0]: unknown output `tip.uy`"), "{e}");
-    sys.add_line_of_sight("los", "los", &[("tip.ry".into(), 1.0), ("root.ry".into(), -1.0)]).unwrap();
+    assert!(
+        e.to_string()
+            .starts_with("lines_of_sight[1].terms[0]: unknown output `tip.uy`"),
+        "{e}"
+    );
+    sys.add_line_of_sight(
+        "los",
+        "los",
+        &[("tip.ry".into(), 1.0), ("root.ry".into(), -1.0)],
+    )
+    .unwrap();
     let e = log_grid("--freq", "10:1:100").unwrap_err();
     assert!(e.to_string().starts_with("--freq:"), "{e}");
     let e = critical::check_orders("--orders", &[1.0, -2.0]).unwrap_err();
@@ -385,10 +515,30 @@ fn bad_input_names_the_field() {
     assert!(e.to_string().starts_with("damping.modal:"), "{e}");
     sys.damping = Damping::modal(0.01);
     let modal = ModalModel::new(&sys, None).unwrap();
-    let e = frequency_response(&modal, &[0.0], &names(&["wheel.spin"]), &names(&["los"]), &[1.0], FrfMethod::Modal).unwrap_err();
-    assert!(e.to_string().starts_with("input: unknown input `wheel.spin`"), "{e}");
+    let e = frequency_response(
+        &modal,
+        &[0.0],
+        &names(&["wheel.spin"]),
+        &names(&["los"]),
+        &[1.0],
+        FrfMethod::Modal,
+    )
+    .unwrap_err();
+    assert!(
+        e.to_string()
+            .starts_with("input: unknown input `wheel.spin`"),
+        "{e}"
+    );
     // The line of sight is the difference of the two slopes.
-    let r = frequency_response(&modal, &[0.0], &names(&["tip.ty"]), &names(&["los", "tip.ry", "root.ry"]), &[1.0], FrfMethod::Modal).unwrap();
+    let r = frequency_response(
+        &modal,
+        &[0.0],
+        &names(&["tip.ty"]),
+        &names(&["los", "tip.ry", "root.ry"]),
+        &[1.0],
+        FrfMethod::Modal,
+    )
+    .unwrap();
     let v = |o: usize| r.values[o][0][0];
     assert!((v(0) - (v(1) - v(2))).norm() < 1e-12 * v(1).norm());
     let _ = DVector::<f64>::zeros(1);
@@ -409,23 +559,84 @@ fn cli(args: &[&str]) -> (i32, String, String) {
 #[test]
 fn cli_rejects_bad_input_with_one_line_naming_the_flag() {
     let cases: [(&[&str], &str); 6] = [
-        (&["frf", "--spin", "1", "--input", "wheel.spin", "--output", "tip.ux"], "gyrobeam: --input: unknown input"),
-        (&["frf", "--spin", "1", "--input", "tip.fx", "--output", "tip.uy"], "gyrobeam: --output: unknown output"),
-        (&["frf", "--spin", "1", "--input", "tip.fx", "--output", "tip.ux", "--freq", "5:1:10"], "gyrobeam: --freq:"),
-        (&["frf", "--spin", "1", "--input", "tip.fx", "--output", "tip.ux", "--damping", "-0.1"], "gyrobeam: --damping:"),
-        (&["critical-speeds", "--spin", "0:10:11", "--orders", "1,-2"], "gyrobeam: --orders[1]:"),
-        (&["frf", "--spin", "1", "--input", "tip.fx", "--output", "los", "--los", "los="], "gyrobeam: --los[0]:"),
+        (
+            &[
+                "frf",
+                "--spin",
+                "1",
+                "--input",
+                "wheel.spin",
+                "--output",
+                "tip.ux",
+            ],
+            "gyrobeam: --input: unknown input",
+        ),
+        (
+            &[
+                "frf", "--spin", "1", "--input", "tip.fx", "--output", "tip.uy",
+            ],
+            "gyrobeam: --output: unknown output",
+        ),
+        (
+            &[
+                "frf", "--spin", "1", "--input", "tip.fx", "--output", "tip.ux", "--freq", "5:1:10",
+            ],
+            "gyrobeam: --freq:",
+        ),
+        (
+            &[
+                "frf",
+                "--spin",
+                "1",
+                "--input",
+                "tip.fx",
+                "--output",
+                "tip.ux",
+                "--damping",
+                "-0.1",
+            ],
+            "gyrobeam: --damping:",
+        ),
+        (
+            &["critical-speeds", "--spin", "0:10:11", "--orders", "1,-2"],
+            "gyrobeam: --orders[1]:",
+        ),
+        (
+            &[
+                "frf", "--spin", "1", "--input", "tip.fx", "--output", "los", "--los", "los=",
+            ],
+            "gyrobeam: --los[0]:",
+        ),
     ];
     for (args, start) in cases {
         let (code, _, err) = cli(args);
         assert_eq!(code, 2, "{args:?}");
-        assert!(err.starts_with(start) && err.trim_end().lines().count() == 1, "{args:?}: {err}");
+        assert!(
+            err.starts_with(start) && err.trim_end().lines().count() == 1,
+            "{args:?}: {err}"
+        );
     }
 }
 
 #[test]
 fn cli_frf_modal_and_direct_agree() {
-    let base = ["frf", "--spin", "700", "--elements", "6", "--damping", "0.02", "--input", "wheel.radial_torque", "--output", "tip.rz", "--freq", "0.1:10:7", "--format", "json"];
+    let base = [
+        "frf",
+        "--spin",
+        "700",
+        "--elements",
+        "6",
+        "--damping",
+        "0.02",
+        "--input",
+        "wheel.radial_torque",
+        "--output",
+        "tip.rz",
+        "--freq",
+        "0.1:10:7",
+        "--format",
+        "json",
+    ];
     let (c1, modal, _) = cli(&base);
     let mut d = base.to_vec();
     d.push("--direct");
@@ -436,7 +647,10 @@ fn cli_frf_modal_and_direct_agree() {
     let (ra, rb) = (a["rows"].as_array().unwrap(), b["rows"].as_array().unwrap());
     assert_eq!(ra.len(), 7);
     for (x, y) in ra.iter().zip(rb) {
-        let (mx, my) = (x["magnitude"].as_f64().unwrap(), y["magnitude"].as_f64().unwrap());
+        let (mx, my) = (
+            x["magnitude"].as_f64().unwrap(),
+            y["magnitude"].as_f64().unwrap(),
+        );
         assert!((mx - my).abs() < 1e-6 * my, "{mx} {my}");
     }
 }
@@ -459,22 +673,47 @@ fn fe_unbalance_response_converges_to_the_exact_forced_continuum() {
         for (c, &spin) in spins.iter().enumerate() {
             let w = spin.abs();
             let sense = spin.signum();
-            let exact = ContinuumResponse::new(&model, spin, w, Complex64::new(0.3, 0.0), Complex64::new(1.0, 0.0), Complex64::new(0.0, -sense)).unwrap();
+            let exact = ContinuumResponse::new(
+                &model,
+                spin,
+                w,
+                Complex64::new(0.3, 0.0),
+                Complex64::new(1.0, 0.0),
+                Complex64::new(0.0, -sense),
+            )
+            .unwrap();
             let tip = exact.at(model.beam.length_m);
-            let load = |name: &str| gyrobeam_response::frf::input_load(&sys, "input", name, &[spin]).unwrap();
+            let load = |name: &str| {
+                gyrobeam_response::frf::input_load(&sys, "input", name, &[spin]).unwrap()
+            };
             let f = load("wheel.radial_torque") + load("tip.fx") * Complex64::new(0.3, 0.0);
-            let x = direct_solve(&sys, &sys.gyroscopic_at(&[spin]), w, &DMatrix::from_columns(&[f])).unwrap();
+            let x = direct_solve(
+                &sys,
+                &sys.gyroscopic_at(&[spin]),
+                w,
+                &DMatrix::from_columns(&[f]),
+            )
+            .unwrap();
             for (k, name) in ["tip.ux", "tip.ry", "tip.rz"].iter().enumerate() {
                 let row = &sys.output("o", name).unwrap().row;
-                let y: Complex64 = row.iter().zip(x.column(0).iter()).map(|(a, b)| *b * *a).sum();
+                let y: Complex64 = row
+                    .iter()
+                    .zip(x.column(0).iter())
+                    .map(|(a, b)| *b * *a)
+                    .sum();
                 errs[c][e] = errs[c][e].max((y - tip[k]).norm() / tip[k].norm());
             }
         }
     }
     eprintln!("continuum forced response, relative error per case and mesh: {errs:?}");
-    let worst: Vec<f64> = (0..elements.len()).map(|e| errs.iter().map(|r| r[e]).fold(0.0, f64::max)).collect();
+    let worst: Vec<f64> = (0..elements.len())
+        .map(|e| errs.iter().map(|r| r[e]).fold(0.0, f64::max))
+        .collect();
     let orders: Vec<f64> = worst.windows(2).map(|e| (e[0] / e[1]).log2()).collect();
-    assert!(orders.iter().skip(1).all(|&p| p > 3.7), "{worst:?} {orders:?}");
+    assert!(
+        orders.iter().skip(1).all(|&p| p > 3.7),
+        "{worst:?} {orders:?}"
+    );
     assert!(errs[0][elements.len() - 1] < 1e-8, "{:?}", errs[0]);
 }
 
@@ -486,7 +725,16 @@ fn structure_model_frf_equals_the_direct_solve_and_its_critical_speeds_the_fine_
     let mut sys = structure_system(&model).unwrap();
     assert_eq!(sys.rigid_motions().ncols(), 6);
     sys.damping = Damping::modal(0.005).with_rayleigh(0.0, 1e-5);
-    sys.add_line_of_sight("los", "los", &[("tip.rz".into(), 1.0), ("bus.rz".into(), -0.5), ("tip.uy".into(), 0.1)]).unwrap();
+    sys.add_line_of_sight(
+        "los",
+        "los",
+        &[
+            ("tip.rz".into(), 1.0),
+            ("bus.rz".into(), -0.5),
+            ("tip.uy".into(), 0.1),
+        ],
+    )
+    .unwrap();
     let modal = ModalModel::new(&sys, None).unwrap();
     assert!(modal.mode_shape_constraint_residual() < 1e-10);
     let spins: Vec<f64> = sys.rotors().iter().map(|r| r.spin_rad_s).collect();
@@ -494,7 +742,12 @@ fn structure_model_frf_equals_the_direct_solve_and_its_critical_speeds_the_fine_
     // 1e4 rad/s) loses digits to its conditioning, about lambda_max / w^2 eps (2.7e-7 at
     // 0.05 Hz against the reduced modal solve), and stops being a 1e-6 reference.
     let f = log_grid("freq", "0.5:80:60").unwrap();
-    let inputs = names(&["wheel_tip.radial_force", "wheel_elbow.radial_torque", "wheel_tip.motor_torque", "bus.fz"]);
+    let inputs = names(&[
+        "wheel_tip.radial_force",
+        "wheel_elbow.radial_torque",
+        "wheel_tip.motor_torque",
+        "bus.fz",
+    ]);
     let outputs = names(&["los", "tip.ux", "elbow.ry", "cmg_bus.gimbal"]);
     let m = frequency_response(&modal, &spins, &inputs, &outputs, &f, FrfMethod::Modal).unwrap();
     let d = frequency_response(&modal, &spins, &inputs, &outputs, &f, FrfMethod::Direct).unwrap();
@@ -502,7 +755,11 @@ fn structure_model_frf_equals_the_direct_solve_and_its_critical_speeds_the_fine_
     for i in 0..outputs.len() {
         for j in 0..inputs.len() {
             let peak = d.values[i][j].iter().map(|z| z.norm()).fold(0.0, f64::max);
-            let e = m.values[i][j].iter().zip(&d.values[i][j]).map(|(a, b)| (a - b).norm() / peak).fold(0.0, f64::max);
+            let e = m.values[i][j]
+                .iter()
+                .zip(&d.values[i][j])
+                .map(|(a, b)| (a - b).norm() / peak)
+                .fold(0.0, f64::max);
             worst = worst.max(e);
         }
     }
@@ -519,7 +776,9 @@ fn structure_model_frf_equals_the_direct_solve_and_its_critical_speeds_the_fine_
         .iter()
         .map(|&s| {
             let sp = sys.spins_with(Some(rotor), s);
-            gyrobeam_response::hermitian::undamped_frequencies(&modal, &sp).unwrap().0
+            gyrobeam_response::hermitian::undamped_frequencies(&modal, &sp)
+                .unwrap()
+                .0
         })
         .collect();
     let mut brute = 0;
@@ -534,8 +793,14 @@ fn structure_model_frf_equals_the_direct_solve_and_its_critical_speeds_the_fine_
                 if (g[i][k] > 0.0) != (g[i + 1][k] > 0.0) {
                     brute += 1;
                     assert!(
-                        found.iter().any(|c| c.order == h && c.mode == k + 1 && c.speed_rad_s >= fine[i] && c.speed_rad_s <= fine[i + 1]),
-                        "h {h} mode {} in [{}, {}]: {found:?}", k + 1, fine[i], fine[i + 1]
+                        found.iter().any(|c| c.order == h
+                            && c.mode == k + 1
+                            && c.speed_rad_s >= fine[i]
+                            && c.speed_rad_s <= fine[i + 1]),
+                        "h {h} mode {} in [{}, {}]: {found:?}",
+                        k + 1,
+                        fine[i],
+                        fine[i + 1]
                     );
                 }
             }

@@ -46,7 +46,13 @@ pub const SPEED_RTOL: f64 = 1e-12;
 /// Checks the orders: finite and $> 0$ (`field` names the flag).
 pub fn check_orders(field: &str, orders: &[f64]) -> Result<(), ResponseError> {
     for (k, &h) in orders.iter().enumerate() {
-        crate::error::check_range(&format!("{field}[{k}]"), h, f64::MIN_POSITIVE, f64::INFINITY, "> 0")?;
+        crate::error::check_range(
+            &format!("{field}[{k}]"),
+            h,
+            f64::MIN_POSITIVE,
+            f64::INFINITY,
+            "> 0",
+        )?;
     }
     Ok(())
 }
@@ -75,7 +81,9 @@ where
         for k in 0..modes {
             let g = |i: usize| samples[i].get(k).map(|x| x - h * speeds_rad_s[i].abs());
             for i in 0..speeds_rad_s.len().saturating_sub(1) {
-                let (Some(ga), Some(gb)) = (g(i), g(i + 1)) else { continue };
+                let (Some(ga), Some(gb)) = (g(i), g(i + 1)) else {
+                    continue;
+                };
                 let (a, b) = (speeds_rad_s[i], speeds_rad_s[i + 1]);
                 // A zero at a grid point belongs to the interval on its right (the last
                 // point to the interval on its left); zero speed is never a critical speed.
@@ -105,12 +113,19 @@ where
                 if let Some(e) = err {
                     return Err(e);
                 }
-                let r = r.filter(|r| r.converged).ok_or(ResponseError::NoConvergence {
-                    mode: k + 1,
-                    speed_rad_s: 0.5 * (a + b),
-                })?;
+                let r = r
+                    .filter(|r| r.converged)
+                    .ok_or(ResponseError::NoConvergence {
+                        mode: k + 1,
+                        speed_rad_s: 0.5 * (a + b),
+                    })?;
                 let whirl = whirl_of(r.x, k)?;
-                let fwd = whirl == (if r.x >= 0.0 { Whirl::Forward } else { Whirl::Backward });
+                let fwd = whirl
+                    == (if r.x >= 0.0 {
+                        Whirl::Forward
+                    } else {
+                        Whirl::Backward
+                    });
                 out.push(CriticalSpeed {
                     rotor: rotor.to_string(),
                     order: h,

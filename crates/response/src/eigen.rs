@@ -30,7 +30,11 @@ pub fn decompose(a: &DMatrix<Complex64>) -> Option<EigenDecomposition> {
     }
     let schur = nalgebra::linalg::Schur::try_new(a.clone(), f64::EPSILON, 10_000)?;
     let (q, t) = schur.unpack();
-    let scale = t.iter().map(|z| z.norm()).fold(0.0, f64::max).max(f64::MIN_POSITIVE);
+    let scale = t
+        .iter()
+        .map(|z| z.norm())
+        .fold(0.0, f64::max)
+        .max(f64::MIN_POSITIVE);
     let tiny = f64::EPSILON * scale;
     let mut x = DMatrix::<Complex64>::zeros(n, n);
     for k in 0..n {

@@ -30,11 +30,13 @@ pub fn input_load(
     name: &str,
     spins_rad_s: &[f64],
 ) -> Result<DVector<Complex64>, ResponseError> {
-    let unknown = || ResponseError::UnknownName {
+    let unknown = || {
+        ResponseError::UnknownName {
         field: field.to_string(),
         what: "input",
         name: name.to_string(),
         known: "ROTOR.radial_force, ROTOR.radial_torque, ROTOR.axial_force, ROTOR.motor_torque, NODE.fx|fy|fz|tx|ty|tz".into(),
+    }
     };
     let (head, kind) = name.rsplit_once('.').ok_or_else(unknown)?;
     if let Some(r) = sys.rotors().iter().position(|r| r.name == head) {
@@ -75,7 +77,11 @@ pub fn log_grid(field: &str, text: &str) -> Result<Vec<f64>, ResponseError> {
         requirement,
     };
     let parts: Vec<&str> = text.split(':').collect();
-    let num = |s: &str| s.trim().parse::<f64>().map_err(|_| bad(f64::NAN, "a number"));
+    let num = |s: &str| {
+        s.trim()
+            .parse::<f64>()
+            .map_err(|_| bad(f64::NAN, "a number"))
+    };
     match parts.as_slice() {
         [one] => {
             let f = num(one)?;
@@ -84,7 +90,10 @@ pub fn log_grid(field: &str, text: &str) -> Result<Vec<f64>, ResponseError> {
         }
         [a, b, n] => {
             let (a, b) = (num(a)?, num(b)?);
-            let n: usize = n.trim().parse().map_err(|_| bad(f64::NAN, "START:STOP:COUNT with an integer COUNT"))?;
+            let n: usize = n
+                .trim()
+                .parse()
+                .map_err(|_| bad(f64::NAN, "START:STOP:COUNT with an integer COUNT"))?;
             crate::error::check_range(field, a, f64::MIN_POSITIVE, f64::INFINITY, "START > 0")?;
             if !(b > a) || !b.is_finite() {
                 return Err(bad(b, "STOP > START (an ascending grid)"));
@@ -145,7 +154,10 @@ impl FrequencyResponse {
     }
     /// Phase \[deg\] for output `i`, input `j`.
     pub fn phase_deg(&self, i: usize, j: usize) -> Vec<f64> {
-        self.values[i][j].iter().map(|z| z.arg().to_degrees()).collect()
+        self.values[i][j]
+            .iter()
+            .map(|z| z.arg().to_degrees())
+            .collect()
     }
 }
 
@@ -180,7 +192,8 @@ pub fn frequency_response(
         .iter()
         .map(|n| sys.output("output", n).map(|o| o.row.clone()))
         .collect::<Result<_, _>>()?;
-    let mut values = vec![vec![vec![Complex64::new(0.0, 0.0); frequency_hz.len()]; loads.len()]; rows.len()];
+    let mut values =
+        vec![vec![vec![Complex64::new(0.0, 0.0); frequency_hz.len()]; loads.len()]; rows.len()];
     match method {
         FrfMethod::Direct => {
             let d = modal
@@ -197,11 +210,8 @@ pub fn frequency_response(
                 let x = direct_solve(sys, &dg, f * std::f64::consts::TAU, &fmat)?;
                 for (i, c) in rows.iter().enumerate() {
                     for j in 0..loads.len() {
-                        values[i][j][k] = c
-                            .iter()
-                            .zip(x.column(j).iter())
-                            .map(|(a, b)| *b * *a)
-                            .sum();
+                        values[i][j][k] =
+                            c.iter().zip(x.column(j).iter()).map(|(a, b)| *b * *a).sum();
                     }
                 }
             }
@@ -211,7 +221,8 @@ pub fn frequency_response(
                 .iter()
                 .map(|c| modal.project_output(c).map(|x| Complex64::new(x, 0.0)))
                 .collect();
-            let bms: Vec<DVector<Complex64>> = loads.iter().map(|f| modal.project_load(f)).collect();
+            let bms: Vec<DVector<Complex64>> =
+                loads.iter().map(|f| modal.project_load(f)).collect();
             let bmat = DMatrix::from_columns(&bms);
             let mut rstat = vec![vec![Complex64::default(); loads.len()]; rows.len()];
             if method == FrfMethod::Modal {

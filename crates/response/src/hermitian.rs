@@ -24,7 +24,12 @@ pub fn undamped_frequencies(
     spins_rad_s: &[f64],
 ) -> Result<(Vec<f64>, usize), ResponseError> {
     let (nr, ne) = (modal.rigid(), modal.elastic());
-    if let Some((j, &l)) = modal.eigenvalues.iter().enumerate().find(|(_, &l)| !(l > 0.0)) {
+    if let Some((j, &l)) = modal
+        .eigenvalues
+        .iter()
+        .enumerate()
+        .find(|(_, &l)| !(l > 0.0))
+    {
         return Err(ResponseError::InvalidArgument {
             name: format!("elastic eigenvalue {j}"),
             value: l,
@@ -41,10 +46,14 @@ pub fn undamped_frequencies(
     let n = nr + 2 * ne;
     let sq: Vec<f64> = modal.eigenvalues.iter().map(|l| l.sqrt()).collect();
     let mut a = DMatrix::zeros(n, n);
-    a.view_mut((0, 0), (nr, nr)).copy_from(&(-g.view((0, 0), (nr, nr))));
-    a.view_mut((0, nr + ne), (nr, ne)).copy_from(&(-g.view((0, nr), (nr, ne))));
-    a.view_mut((nr + ne, 0), (ne, nr)).copy_from(&(-g.view((nr, 0), (ne, nr))));
-    a.view_mut((nr + ne, nr + ne), (ne, ne)).copy_from(&(-g.view((nr, nr), (ne, ne))));
+    a.view_mut((0, 0), (nr, nr))
+        .copy_from(&(-g.view((0, 0), (nr, nr))));
+    a.view_mut((0, nr + ne), (nr, ne))
+        .copy_from(&(-g.view((0, nr), (nr, ne))));
+    a.view_mut((nr + ne, 0), (ne, nr))
+        .copy_from(&(-g.view((nr, 0), (ne, nr))));
+    a.view_mut((nr + ne, nr + ne), (ne, ne))
+        .copy_from(&(-g.view((nr, nr), (ne, ne))));
     for j in 0..ne {
         a[(nr + j, nr + ne + j)] = sq[j];
         a[(nr + ne + j, nr + j)] = -sq[j];

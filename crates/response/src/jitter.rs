@@ -79,7 +79,10 @@ pub fn jitter_sweep(
             let f = input_load(sys, "rotor", &format!("{name}.{k}"), &spins)?;
             let bm = modal.project_load(&f);
             let res: Vec<Complex64> = match modal.residual_response(&f) {
-                Some(r) => rows.iter().map(|c| c.iter().zip(r.iter()).map(|(a, b)| *b * *a).sum()).collect(),
+                Some(r) => rows
+                    .iter()
+                    .map(|c| c.iter().zip(r.iter()).map(|(a, b)| *b * *a).sum())
+                    .collect(),
                 None => vec![Complex64::default(); rows.len()],
             };
             per_kind.push((bm, res));
@@ -101,7 +104,11 @@ pub fn jitter_sweep(
         for (i, h) in harmonics.iter().enumerate() {
             let w = h.order * speed.abs();
             let lu = modal.dynamic_stiffness(w, &spins).lu();
-            let coef = [h.radial_force_n_s2, h.radial_torque_n_m_s2, h.axial_force_n_s2];
+            let coef = [
+                h.radial_force_n_s2,
+                h.radial_torque_n_m_s2,
+                h.axial_force_n_s2,
+            ];
             let mut ms = vec![0.0; no];
             for (kind, (bm, res)) in loads.iter().enumerate() {
                 if coef[kind] == 0.0 {
@@ -147,7 +154,11 @@ impl JitterSweep {
             None => (0..s.len())
                 .map(|k| {
                     let lo = if k > 0 { s[k] - s[k - 1] } else { 0.0 };
-                    let hi = if k + 1 < s.len() { s[k + 1] - s[k] } else { 0.0 };
+                    let hi = if k + 1 < s.len() {
+                        s[k + 1] - s[k]
+                    } else {
+                        0.0
+                    };
                     0.5 * (lo + hi)
                 })
                 .collect(),
@@ -158,10 +169,13 @@ impl JitterSweep {
             .enumerate()
             .map(|(o, name)| {
                 let r = &self.rms[o];
-                let (kw, worst) = r
-                    .iter()
-                    .enumerate()
-                    .fold((0, f64::NEG_INFINITY), |a, (k, &v)| if v > a.1 { (k, v) } else { a });
+                let (kw, worst) =
+                    r.iter()
+                        .enumerate()
+                        .fold(
+                            (0, f64::NEG_INFINITY),
+                            |a, (k, &v)| if v > a.1 { (k, v) } else { a },
+                        );
                 let ms: f64 = r.iter().zip(&w).map(|(v, w)| v * v * w).sum::<f64>()
                     / if total > 0.0 { total } else { 1.0 };
                 JitterSummary {

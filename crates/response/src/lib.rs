@@ -34,8 +34,8 @@ pub mod modal;
 pub mod npz;
 pub mod state;
 pub mod statespace;
-pub mod system;
 pub mod structure;
+pub mod system;
 pub mod thesis;
 
 pub use critical::{
@@ -50,6 +50,6 @@ pub use jitter::{jitter_sweep, JitterSummary, JitterSweep};
 pub use modal::ModalModel;
 pub use state::{ComplexModes, DampedMode, StateModel};
 pub use statespace::{state_space, StateSpace};
-pub use system::{DofLabel, LinearGyroscopicSystem, Output, RotorPort};
 pub use structure::structure_system;
+pub use system::{DofLabel, LinearGyroscopicSystem, Output, RotorPort};
 pub use thesis::thesis_beam_system;

@@ -90,7 +90,10 @@ fn m_orthonormalise(
 
 impl ModalModel {
     /// Dense frozen-mode reduction keeping the lowest `keep` elastic modes (all if `None`).
-    pub fn new(system: &LinearGyroscopicSystem, keep: Option<usize>) -> Result<Self, ResponseError> {
+    pub fn new(
+        system: &LinearGyroscopicSystem,
+        keep: Option<usize>,
+    ) -> Result<Self, ResponseError> {
         system.damping.validate("damping")?;
         let mass = system.mass();
         let n = system.dim();
@@ -189,8 +192,8 @@ impl ModalModel {
                 .enumerate()
                 .map(|(j, &l)| d.elastic_coefficient(j, l)),
         );
-        let shifted = system.stiffness()
-            + system.mass() * &rigid * rigid.transpose() * system.mass();
+        let shifted =
+            system.stiffness() + system.mass() * &rigid * rigid.transpose() * system.mass();
         let flexibility = Cholesky::new(shifted);
         Ok(ModalModel {
             system: system.clone(),
@@ -256,7 +259,11 @@ impl ModalModel {
         let nr = self.rigid();
         let mut z = b.map(|x| Complex64::new(0.0, w * x));
         for i in 0..self.size() {
-            let lam = if i < nr { 0.0 } else { self.eigenvalues[i - nr] };
+            let lam = if i < nr {
+                0.0
+            } else {
+                self.eigenvalues[i - nr]
+            };
             z[(i, i)] += Complex64::new(lam - w * w, 0.0);
         }
         z
@@ -273,15 +280,15 @@ impl ModalModel {
         let im = chol.solve(&relief.map(|z| z.im));
         let mut x = DVector::from_iterator(
             re.len(),
-            re.iter().zip(im.iter()).map(|(a, b)| Complex64::new(*a, *b)),
+            re.iter()
+                .zip(im.iter())
+                .map(|(a, b)| Complex64::new(*a, *b)),
         );
         let phi = self.shapes.map(|v| Complex64::new(v, 0.0));
         let coef = phi.transpose() * f;
         let scaled = DVector::from_iterator(
             coef.len(),
-            coef.iter()
-                .zip(&self.eigenvalues)
-                .map(|(c, l)| *c / *l),
+            coef.iter().zip(&self.eigenvalues).map(|(c, l)| *c / *l),
         );
         x -= phi * scaled;
         Some(x)
@@ -294,8 +301,7 @@ impl ModalModel {
         let (phi, lam) = self.all_modes.as_ref()?;
         let sys = &self.system;
         let d = &sys.damping;
-        let mut out =
-            sys.mass() * d.rayleigh_alpha_per_s + sys.stiffness() * d.rayleigh_beta_s;
+        let mut out = sys.mass() * d.rayleigh_alpha_per_s + sys.stiffness() * d.rayleigh_beta_s;
         let mphi = sys.mass() * phi;
         let c = DVector::from_iterator(
             lam.len(),

@@ -17,9 +17,8 @@ fn npy(descr: &str, shape: &[usize], data: &[u8]) -> Vec<u8> {
     } else {
         format!("({})", dims.join(", "))
     };
-    let mut header = format!(
-        "{{'descr': '{descr}', 'fortran_order': False, 'shape': {shape_txt}, }}"
-    );
+    let mut header =
+        format!("{{'descr': '{descr}', 'fortran_order': False, 'shape': {shape_txt}, }}");
     while (10 + header.len() + 1) % 64 != 0 {
         header.push(' ');
     }
@@ -53,13 +52,20 @@ impl NpzWriter {
                 data.extend_from_slice(&m[(i, j)].to_le_bytes());
             }
         }
-        self.entries
-            .push((format!("{name}.npy"), npy("<f8", &[m.nrows(), m.ncols()], &data)));
+        self.entries.push((
+            format!("{name}.npy"),
+            npy("<f8", &[m.nrows(), m.ncols()], &data),
+        ));
     }
 
     /// Adds a 1-D array of unicode strings (`<U` dtype, UTF-32 little endian).
     pub fn add_strings(&mut self, name: &str, items: &[String]) {
-        let width = items.iter().map(|s| s.chars().count()).max().unwrap_or(1).max(1);
+        let width = items
+            .iter()
+            .map(|s| s.chars().count())
+            .max()
+            .unwrap_or(1)
+            .max(1);
         let mut data = Vec::with_capacity(4 * width * items.len());
         for s in items {
             let mut k = 0;

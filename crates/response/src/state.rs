@@ -171,14 +171,18 @@ impl StateModel {
         let w = complement(&y0);
         let p0 = if nz > 0 {
             let m = y0.transpose() * &x0;
-            let inv = m.try_inverse().ok_or(ResponseError::Singular { omega_rad_s: 0.0 })?;
+            let inv = m
+                .try_inverse()
+                .ok_or(ResponseError::Singular { omega_rad_s: 0.0 })?;
             &x0 * inv * y0.transpose()
         } else {
             DMatrix::zeros(n, n)
         };
         let ac = w.transpose() * &a * &w;
-        let eigen = decompose(&ac.map(|x| Complex64::new(x, 0.0)))
-            .ok_or(ResponseError::Singular { omega_rad_s: f64::NAN })?;
+        let eigen =
+            decompose(&ac.map(|x| Complex64::new(x, 0.0))).ok_or(ResponseError::Singular {
+                omega_rad_s: f64::NAN,
+            })?;
         Ok(StateModel {
             spins_rad_s: spins_rad_s.to_vec(),
             a,

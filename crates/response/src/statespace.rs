@@ -59,7 +59,9 @@ pub struct ModeRanking {
 }
 
 fn rows(m: &DMatrix<f64>) -> Vec<Vec<f64>> {
-    (0..m.nrows()).map(|i| m.row(i).iter().copied().collect()).collect()
+    (0..m.nrows())
+        .map(|i| m.row(i).iter().copied().collect())
+        .collect()
 }
 
 /// Builds the state-space model of `modal` at `spins_rad_s` for named inputs and outputs;
@@ -75,10 +77,7 @@ pub fn state_space(
     let (nr, ne) = (modal.rigid(), modal.elastic());
     let n = 2 * nr + 2 * ne;
     let t = &modal.rigid_scale;
-    let tinv = t
-        .clone()
-        .try_inverse()
-        .ok_or(ResponseError::SingularMass)?;
+    let tinv = t.clone().try_inverse().ok_or(ResponseError::SingularMass)?;
     let bv = modal.velocity_matrix(spins_rad_s);
     let brr = bv.view((0, 0), (nr, nr)).into_owned();
     let bre = bv.view((0, nr), (nr, ne)).into_owned();
@@ -86,14 +85,19 @@ pub fn state_space(
     let bee = bv.view((nr, nr), (ne, ne)).into_owned();
     let mut a = DMatrix::zeros(n, n);
     a.view_mut((0, nr), (nr, nr)).fill_with_identity();
-    a.view_mut((nr, nr), (nr, nr)).copy_from(&(-(t * &brr * &tinv)));
-    a.view_mut((nr, 2 * nr + ne), (nr, ne)).copy_from(&(-(t * &bre)));
-    a.view_mut((2 * nr, 2 * nr + ne), (ne, ne)).fill_with_identity();
-    a.view_mut((2 * nr + ne, nr), (ne, nr)).copy_from(&(-(&ber * &tinv)));
+    a.view_mut((nr, nr), (nr, nr))
+        .copy_from(&(-(t * &brr * &tinv)));
+    a.view_mut((nr, 2 * nr + ne), (nr, ne))
+        .copy_from(&(-(t * &bre)));
+    a.view_mut((2 * nr, 2 * nr + ne), (ne, ne))
+        .fill_with_identity();
+    a.view_mut((2 * nr + ne, nr), (ne, nr))
+        .copy_from(&(-(&ber * &tinv)));
     for j in 0..ne {
         a[(2 * nr + ne + j, 2 * nr + j)] = -modal.eigenvalues[j];
     }
-    a.view_mut((2 * nr + ne, 2 * nr + ne), (ne, ne)).copy_from(&(-bee));
+    a.view_mut((2 * nr + ne, 2 * nr + ne), (ne, ne))
+        .copy_from(&(-bee));
     // Inputs: real patterns.
     let mut labels = Vec::new();
     let mut loads: Vec<DVector<f64>> = Vec::new();
@@ -105,7 +109,11 @@ pub fn state_space(
             loads.push(f.map(|z| z.re));
             labels.push(format!("{name}.v"));
             // f = u - i s v: the v pattern is -im / s; export +v.
-            let s = if spins_rad_s.iter().any(|w| *w < 0.0) { -1.0 } else { 1.0 };
+            let s = if spins_rad_s.iter().any(|w| *w < 0.0) {
+                -1.0
+            } else {
+                1.0
+            };
             loads.push(-im / s);
         } else {
             labels.push(name.clone());
@@ -118,7 +126,8 @@ pub fn state_space(
         let m = basis.transpose() * f;
         let br = t * m.rows(0, nr);
         b.view_mut((nr, j), (nr, 1)).copy_from(&br);
-        b.view_mut((2 * nr + ne, j), (ne, 1)).copy_from(&m.rows(nr, ne));
+        b.view_mut((2 * nr + ne, j), (ne, 1))
+            .copy_from(&m.rows(nr, ne));
     }
     let out_rows: Vec<DVector<f64>> = outputs
         .iter()
@@ -130,7 +139,8 @@ pub fn state_space(
         let cm = basis.transpose() * row;
         let cr = tinv.transpose() * cm.rows(0, nr);
         c.view_mut((i, 0), (1, nr)).copy_from(&cr.transpose());
-        c.view_mut((i, 2 * nr), (1, ne)).copy_from(&cm.rows(nr, ne).transpose());
+        c.view_mut((i, 2 * nr), (1, ne))
+            .copy_from(&cm.rows(nr, ne).transpose());
         if static_correction {
             for (j, f) in loads.iter().enumerate() {
                 if let Some(r) = modal.residual_response(&f.map(|x| Complex64::new(x, 0.0))) {
@@ -180,9 +190,7 @@ pub fn state_space(
 impl StateSpace {
     /// The four matrices as nalgebra matrices.
     pub fn matrices(&self) -> [DMatrix<f64>; 4] {
-        let to = |v: &Vec<Vec<f64>>, cols: usize| {
-            DMatrix::from_fn(v.len(), cols, |i, j| v[i][j])
-        };
+        let to = |v: &Vec<Vec<f64>>, cols: usize| DMatrix::from_fn(v.len(), cols, |i, j| v[i][j]);
         let (n, m, p) = (self.states.len(), self.inputs.len(), self.outputs.len());
         let _ = p;
         [
