@@ -455,7 +455,7 @@ pub fn run(cmd: ResponseCommand) -> Result<(), String> {
         } => {
             check_orders("--orders", &orders).map_err(|e| e.to_string())?;
             let sp = speeds(&spin)?;
-            if sp.windows(2).any(|w| !(w[1] > w[0])) {
+            if sp.windows(2).any(|w| w[1] <= w[0]) {
                 return Err("--spin: the scan grid must ascend".into());
             }
             let (modal, beam) = build(&model, 0.0)?;

@@ -95,7 +95,7 @@ pub fn log_grid(field: &str, text: &str) -> Result<Vec<f64>, ResponseError> {
                 .parse()
                 .map_err(|_| bad(f64::NAN, "START:STOP:COUNT with an integer COUNT"))?;
             crate::error::check_range(field, a, f64::MIN_POSITIVE, f64::INFINITY, "START > 0")?;
-            if !(b > a) || !b.is_finite() {
+            if b.is_nan() || b <= a || !b.is_finite() {
                 return Err(bad(b, "STOP > START (an ascending grid)"));
             }
             if n < 2 {

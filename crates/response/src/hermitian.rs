@@ -28,7 +28,7 @@ pub fn undamped_frequencies(
         .eigenvalues
         .iter()
         .enumerate()
-        .find(|(_, &l)| !(l > 0.0))
+        .find(|(_, &l)| l.is_nan() || l <= 0.0)
     {
         return Err(ResponseError::InvalidArgument {
             name: format!("elastic eigenvalue {j}"),

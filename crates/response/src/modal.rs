@@ -75,7 +75,7 @@ fn m_orthonormalise(
             }
         }
         let nrm = m_dot(mass, &w, &w).sqrt();
-        if !(nrm > 0.0) {
+        if nrm.is_nan() || nrm <= 0.0 {
             return Err(ResponseError::NotRigid {
                 index: j,
                 residual: f64::NAN,

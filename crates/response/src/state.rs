@@ -287,7 +287,7 @@ pub(crate) fn whirl_of(theta: &[Complex64; 3], a: [f64; 3], omega: f64) -> Whirl
     ];
     let s = (cross[0] * a[0] + cross[1] * a[1] + cross[2] * a[2]) * omega.signum();
     let size: f64 = theta.iter().map(|z| z.norm_sqr()).sum();
-    if !(s.abs() > 1e-9 * size) {
+    if s.is_nan() || s.abs() <= 1e-9 * size {
         Whirl::None
     } else if s < 0.0 {
         Whirl::Forward

@@ -132,7 +132,7 @@ impl LinearGyroscopicSystem {
         let knorm = stiffness.norm().max(f64::MIN_POSITIVE);
         for (index, col) in rigid.column_iter().enumerate() {
             let residual = (&stiffness * col).norm() / (knorm * col.norm());
-            if !(residual <= 1e-9) {
+            if residual.is_nan() || residual > 1e-9 {
                 return Err(ResponseError::NotRigid { index, residual });
             }
         }
