@@ -273,7 +273,13 @@ fn modal_frf_with_all_modes_equals_the_direct_solve_and_power_balances() {
         gyrobeam_response::frf::input_load(&sys, "input", "wheel.radial_torque", &[spin]).unwrap();
     for hz in [0.05, 1.07, 3.0, 20.0] {
         let w = hz * std::f64::consts::TAU;
-        let x = direct_solve(&sys, &dg, w, &DMatrix::from_columns(std::slice::from_ref(&load))).unwrap();
+        let x = direct_solve(
+            &sys,
+            &dg,
+            w,
+            &DMatrix::from_columns(std::slice::from_ref(&load)),
+        )
+        .unwrap();
         let x = x.column(0).into_owned();
         let (pin, pd) = power_balance(&dmat, w, &x, &load);
         assert!(
