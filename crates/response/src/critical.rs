@@ -6,7 +6,7 @@
 //! nutation branch), continuous in $\Omega$ because sorted eigenvalues of a continuous
 //! family are; so $g(\Omega) = \omega_k(\Omega) - h\Omega$ is continuous and its sign changes
 //! on a speed grid bracket every transversal crossing, which
-//! [`gyrobeam_campbell::zeroin`] polishes to a relative tolerance. Only $|h\Omega|$ is used
+//! [`gyrobeam_campbell::zeroin()`] polishes to a relative tolerance. Only $|h\Omega|$ is used
 //! for the order line (frequencies are positive); a speed of zero is never reported (the
 //! nutation branch meets every line there trivially).
 //!

@@ -7,7 +7,7 @@
 //!   (e.g. the twist rate $\psi'$ of a Hermite torsion element) carry no load or output by
 //!   direction.
 //! * $G_r$ is the gyroscopic matrix of rotor $r$ per unit speed, skew-symmetric; on the
-//!   rotations of the rotor's node it is $G_r = -I_S[a]_\times$ (the structure schema), so the
+//!   rotations of the rotor's node it is $G_r = -I_S\[a\]_\times$ (the structure schema), so the
 //!   gyroscopic force in the equation above is $+\Omega_rG_r\dot q$ on the left-hand side.
 //! * Harmonic quantities are complex amplitudes with $e^{+i\omega t}$, $\omega > 0$: the real
 //!   signal is $\mathrm{Re}[X e^{i\omega t}]$.

@@ -7,7 +7,7 @@
 //! $\psi'(z_i)$ as `dpsi` (no load or output direction). Rigid motions from geometry:
 //! translation along $x$, rotation about $y$ through the centre of mass
 //! ($u_1 = z - z_c$, slope 1), rigid twist. The rotor (`wheel`, axis $+\hat x$, at `tip`)
-//! has $G = I_S(e_\theta e_\psi^T - e_\psi e_\theta^T)$, i.e. $-I_S[a]_\times$ on
+//! has $G = I_S(e_\theta e_\psi^T - e_\psi e_\theta^T)$, i.e. $-I_S\[a\]_\times$ on
 //! $(r_x, r_y, r_z)$ ([`gyrobeam_fe::spinning`]). Out-of-plane bending and axial motion are
 //! not in this model, so radial forces of the wheel (in the $y$-$z$ plane) find no
 //! degree of freedom and are dropped; radial torques and the axial force act.
