@@ -11,6 +11,7 @@ mod cli_frames;
 mod cli_hybrid;
 mod cli_io;
 mod cli_outofplane;
+mod cli_response;
 mod cli_structure;
 mod cli_validate;
 
@@ -88,6 +89,8 @@ enum Command {
     Outofplane(cli_outofplane::OutofplaneArgs),
     /// Hub + flexible appendage in hybrid coordinates with assumed modes (appendix D).
     Hybrid(cli_hybrid::HybridArgs),
+    #[command(flatten)]
+    Response(cli_response::ResponseCommand),
     /// Write a structure's assembled M, K, G per rotor (Matrix Market) and dofs.csv.
     Matrices(cli_structure::MatricesArgs),
 }
@@ -219,6 +222,7 @@ fn run(cli: Cli) -> Result<(), Failure> {
         Command::Frames(args) => cli_frames::run(args),
         Command::Outofplane(args) => cli_outofplane::run(args),
         Command::Hybrid(args) => cli_hybrid::run(args),
+        Command::Response(cmd) => cli_response::run(cmd).map_err(Failure),
         Command::Matrices(args) => cli_structure::matrices(args),
     }
 }

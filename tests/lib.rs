@@ -19,6 +19,7 @@ mod modes;
 mod numerics;
 mod outofplane;
 mod readme;
+mod response;
 mod spectrum;
 mod structure;
 mod structure_cli;
