@@ -1,0 +1,384 @@
+//! The assembled Hermitian dynamic matrix and the Wittrick-Williams count.
+//!
+//! # Sign convention
+//!
+//! The joint equations are $M\ddot q + G\dot q + Kq = 0$ (model-file convention, rotor
+//! $G = -I_S\Omega[a]_\times$ on the joint rotations); with $q = x e^{i\omega t}$,
+//! $\omega > 0$, they become $D(\omega)x = 0$ with
+//! $$D(\omega) = K_{dyn}(\omega) - \omega^2 M_J + i\omega G_J,$$
+//! $K_{dyn}$ the exact member dynamic stiffness ([`crate::member`]). $iG_J$ is Hermitian
+//! ($G_J$ real skew), so $D$ is Hermitian.
+//!
+//! # Every eigenvalue crosses zero downward
+//!
+//! Let $\mu(\omega)$ be an eigenvalue of $D(\omega)$ with unit eigenvector $v$. For a member,
+//! $v^H K_{dyn} v = 2U - \omega^2\,2T_m$ with $U \ge 0$ the strain energy and $T_m$ the
+//! kinetic-energy integral ($\int m|w|^2/2$ and the like) of the exact member solution with
+//! end values $v$, and $dK_{dyn}/d\omega$ gives $v^H K_{dyn}' v = -2\omega\,2T_m$ (the
+//! end-value variation of the exact solution drops out by stationarity). With
+//! $T = T_m + v^H M_J v/2$,
+//! $$\mu' = v^H D' v = -4\omega T + i\,v^H G_J v.$$
+//! At a crossing $\mu = 0$: $2U - 2\omega^2T + i\omega\,v^HG_Jv = 0$, so
+//! $i\,v^H G_J v = -2(U - \omega^2 T)/\omega$ and
+//! $$\mu' = -\frac{2(U + \omega^2T)}{\omega} < 0.$$
+//! So the count of negative eigenvalues rises by one at each natural frequency (by $m$ at
+//! an $m$-fold one) and changes otherwise only where a member pole passes, which $J_0$
+//! compensates: $N(\omega) = J_0(\omega) + s\{D(\omega)\} - s\{D(0^+)\} + z_0$ counts the
+//! listed natural frequencies in $[0, \omega)$ (rule at $0^+$ in [`crate::rigid`]).
+//!
+//! # Rigid motions deflated exactly
+//!
+//! $D$ is not factorised in joint coordinates, where the rigid-body block would be the
+//! difference of stiffness terms $\sim EI/L^3$ that cancel to leave $-\omega^2 M$: at a
+//! nutation of $10^{-13}$ rad/s every digit would be lost. Instead, with the rigid basis $R$
+//! and the other coordinates $E$, $q = R\eta + E\xi$ (invertible: $R$ is square and
+//! nonsingular on the reference coordinates), and since $K_sR = 0$ exactly,
+//! $$T^HDT = \begin{pmatrix} E^TK_sE + E^T\hat D E & E^T\hat D R\\ R^T\hat D E & R^T\hat DR
+//! \end{pmatrix},\qquad \hat D = \omega^2\textstyle\sum\Delta_m - \omega^2M_J + i\omega G_J,$$
+//! every block formed without cancellation; it has the inertia of $D$ (Sylvester).
+
+use num_complex::Complex64 as C64;
+
+use crate::error::{invalid, ExactError};
+use crate::frame::{norm, Frame};
+use crate::ldlh::{HermitianLdl, HermitianMatrix, Inertia};
+use crate::member::MemberStiffness;
+use crate::rigid::{skew_rows, RigidBasis, ZeroFrequencyRule};
+
+#[derive(Debug, Clone)]
+struct PreparedMember {
+    dofs: [Option<usize>; 12],
+    stiffness: MemberStiffness,
+}
+
+/// A frame prepared for the exact method: static stiffness, joint mass, gyroscopic matrix
+/// and rigid basis over the free degrees of freedom.
+#[derive(Debug, Clone)]
+pub struct ExactModel {
+    frame: Frame,
+    members: Vec<PreparedMember>,
+    dof: Vec<Option<usize>>,
+    n_free: usize,
+    ks: Vec<f64>,
+    mj: Vec<f64>,
+    g: Vec<f64>,
+    rigid: RigidBasis,
+    rule: ZeroFrequencyRule,
+}
+
+/// One evaluation of the dynamic matrix at one frequency.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Evaluation {
+    /// Frequency $\omega$ [rad/s].
+    pub omega_rad_s: f64,
+    /// $N(\omega)$: listed natural frequencies in $[0, \omega)$ with multiplicity.
+    pub count: usize,
+    /// $\sum_m J_0$ of the members.
+    pub clamped_count: usize,
+    /// Inertia of $D(\omega)$.
+    pub inertia: Inertia,
+    /// $\ln|\det D \prod_m d_m|$ (member pole factors $d_m$ removed): smooth through the
+    /// member poles, zero only at natural frequencies.
+    pub ln_abs_scaled_det: f64,
+}
+
+impl Evaluation {
+    /// A continuous function with a simple zero at each simple natural frequency:
+    /// $(-1)^{N}\exp(\ln|\det D\prod d_m| - \text{ref})$.
+    pub fn signed_value(&self, reference: f64) -> f64 {
+        let mag = (self.ln_abs_scaled_det - reference)
+            .clamp(-700.0, 700.0)
+            .exp();
+        let mag = if self.ln_abs_scaled_det == f64::NEG_INFINITY {
+            0.0
+        } else {
+            mag
+        };
+        if self.count % 2 == 0 {
+            mag
+        } else {
+            -mag
+        }
+    }
+}
+
+impl ExactModel {
+    /// Validates `frame` and prepares it.
+    pub fn new(frame: &Frame) -> Result<Self, ExactError> {
+        frame.validate()?;
+        let nj = frame.joints.len();
+        let mut dof = vec![Some(0); 6 * nj];
+        for s in &frame.supports {
+            for d in 0..6 {
+                if s.fixed[d] {
+                    dof[6 * s.joint + d] = None;
+                }
+            }
+        }
+        let mut n_free = 0;
+        for d in dof.iter_mut() {
+            if d.is_some() {
+                *d = Some(n_free);
+                n_free += 1;
+            }
+        }
+        let mut members = Vec::with_capacity(frame.members.len());
+        let mut ks = vec![0.0; n_free * n_free];
+        for (i, m) in frame.members.iter().enumerate() {
+            let (axes, l) = frame.member_axes(i)?;
+            let stiffness = MemberStiffness::new(l, axes, m.section);
+            let mut dofs = [None; 12];
+            for d in 0..6 {
+                dofs[d] = dof[6 * m.from + d];
+                dofs[6 + d] = dof[6 * m.to + d];
+            }
+            scatter(&mut ks, n_free, &dofs, &stiffness.static_global, 1.0);
+            members.push(PreparedMember { dofs, stiffness });
+        }
+        let mj = joint_mass(frame, &dof, n_free);
+        let rigid = RigidBasis::new(frame, &dof, n_free);
+        let mut model = ExactModel {
+            frame: frame.clone(),
+            members,
+            dof,
+            n_free,
+            ks,
+            mj,
+            g: Vec::new(),
+            rigid,
+            rule: ZeroFrequencyRule {
+                rigid_motions: 0,
+                negative_at_zero: 0,
+                listed_zeros: 0,
+            },
+        };
+        model.update_gyroscopic();
+        Ok(model)
+    }
+
+    fn update_gyroscopic(&mut self) {
+        let n = self.n_free;
+        let mut g = vec![0.0; n * n];
+        for r in &self.frame.rotors {
+            let a = unit(&r.axis);
+            let s = skew_rows(&a);
+            let h = r.spin_inertia_kg_m2 * r.spin_rad_s;
+            for p in 0..3 {
+                for q in 0..3 {
+                    if let (Some(i), Some(j)) =
+                        (self.dof[6 * r.joint + 3 + p], self.dof[6 * r.joint + 3 + q])
+                    {
+                        g[i + j * n] -= h * s[p][q];
+                    }
+                }
+            }
+        }
+        self.g = g;
+        self.rule = self.rigid.rule(&self.frame.rotor_momentum_kg_m2_s());
+    }
+
+    /// Sets the spin of rotor `index` [rad/s].
+    pub fn set_spin(&mut self, index: usize, spin_rad_s: f64) -> Result<(), ExactError> {
+        if index >= self.frame.rotors.len() {
+            return Err(invalid(format!("rotors[{index}]"), "no such rotor"));
+        }
+        if !spin_rad_s.is_finite() {
+            return Err(invalid(format!("rotors[{index}].spin_rad_s"), "not finite"));
+        }
+        self.frame.rotors[index].spin_rad_s = spin_rad_s;
+        self.update_gyroscopic();
+        Ok(())
+    }
+
+    /// The frame this model was built from (with the current spins).
+    pub fn frame(&self) -> &Frame {
+        &self.frame
+    }
+
+    /// Number of free joint degrees of freedom.
+    pub fn free_dofs(&self) -> usize {
+        self.n_free
+    }
+
+    /// Free-dof index of joint `joint`, dof `d` (`ux uy uz rx ry rz`), or `None` if fixed.
+    pub fn dof_index(&self, joint: usize, d: usize) -> Option<usize> {
+        self.dof[6 * joint + d]
+    }
+
+    /// The rule at $\omega \to 0^+$ at the current spins.
+    pub fn zero_frequency_rule(&self) -> ZeroFrequencyRule {
+        self.rule
+    }
+
+    /// $\hat D(\omega)$ (the dynamic part, without the static stiffness), column-major,
+    /// and the member sums of $J_0$ and $\ln|d_m|$.
+    fn dynamic_part(&self, w: f64) -> (Vec<C64>, usize, f64) {
+        let n = self.n_free;
+        let w2 = w * w;
+        let mut d = vec![C64::new(0.0, 0.0); n * n];
+        let mut j0 = 0;
+        let mut ln_pole = 0.0;
+        let mut real = vec![0.0; n * n];
+        for m in &self.members {
+            let s = m.stiffness.sample(w);
+            j0 += s.j0;
+            ln_pole += s.ln_pole;
+            scatter(&mut real, n, &m.dofs, &s.delta_global, w2);
+        }
+        for i in 0..n * n {
+            d[i] = C64::new(real[i] - w2 * self.mj[i], w * self.g[i]);
+        }
+        (d, j0, ln_pole)
+    }
+
+    /// $T^H D(\omega) T$ in the order (other coordinates, rigid coordinates).
+    pub fn transformed_matrix(&self, omega_rad_s: f64) -> (HermitianMatrix, usize, f64) {
+        let w = omega_rad_s;
+        let n = self.n_free;
+        let (dh, j0, ln_pole) = self.dynamic_part(w);
+        let rb = &self.rigid;
+        let no = rb.others.len();
+        let nr = rb.n_r;
+        let mut a = HermitianMatrix::zeros(no + nr);
+        for (jj, &j) in rb.others.iter().enumerate() {
+            for (ii, &i) in rb.others.iter().enumerate().skip(jj) {
+                a.set(ii, jj, dh[i + j * n] + self.ks[i + j * n]);
+            }
+        }
+        // R^T Dhat (nr x n).
+        let mut rtd = vec![C64::new(0.0, 0.0); nr * n];
+        for c in 0..nr {
+            for j in 0..n {
+                let mut acc = C64::new(0.0, 0.0);
+                for i in 0..n {
+                    let rv = rb.r[i + c * n];
+                    if rv != 0.0 {
+                        acc += dh[i + j * n] * rv;
+                    }
+                }
+                rtd[c + j * nr] = acc;
+            }
+        }
+        for c in 0..nr {
+            for (jj, &j) in rb.others.iter().enumerate() {
+                a.set(no + c, jj, rtd[c + j * nr]);
+            }
+            for c2 in 0..=c {
+                let mut acc = C64::new(0.0, 0.0);
+                for j in 0..n {
+                    acc += rtd[c + j * nr] * rb.r[j + c2 * n];
+                }
+                a.set(no + c, no + c2, acc);
+            }
+        }
+        (a, j0, ln_pole)
+    }
+
+    /// Maps coordinates of [`ExactModel::transformed_matrix`] back to free joint dofs.
+    pub(crate) fn to_joint_coordinates(&self, y: &[C64]) -> Vec<C64> {
+        let n = self.n_free;
+        let rb = &self.rigid;
+        let no = rb.others.len();
+        let mut q = vec![C64::new(0.0, 0.0); n];
+        for (ii, &i) in rb.others.iter().enumerate() {
+            q[i] = y[ii];
+        }
+        for c in 0..rb.n_r {
+            for i in 0..n {
+                q[i] += y[no + c] * rb.r[i + c * n];
+            }
+        }
+        q
+    }
+
+    /// Prepared members (for mode recovery).
+    pub(crate) fn member(&self, i: usize) -> (&MemberStiffness, &[Option<usize>; 12]) {
+        (&self.members[i].stiffness, &self.members[i].dofs)
+    }
+
+    /// Factorises $D(\omega)$ and counts: one evaluation.
+    pub fn evaluate(&self, omega_rad_s: f64) -> Evaluation {
+        self.evaluate_with_factor(omega_rad_s).0
+    }
+
+    /// [`ExactModel::evaluate`] and the factorisation itself.
+    pub fn evaluate_with_factor(&self, omega_rad_s: f64) -> (Evaluation, HermitianLdl) {
+        let (a, j0, ln_pole) = self.transformed_matrix(omega_rad_s);
+        let f = HermitianLdl::factor(a);
+        let inertia = f.inertia();
+        let neg = j0 + inertia.negative + self.rule.listed_zeros;
+        let count = neg.saturating_sub(self.rule.negative_at_zero);
+        (
+            Evaluation {
+                omega_rad_s,
+                count,
+                clamped_count: j0,
+                inertia,
+                ln_abs_scaled_det: f.ln_abs_det() + ln_pole,
+            },
+            f,
+        )
+    }
+}
+
+fn unit(a: &[f64; 3]) -> [f64; 3] {
+    let n = norm(a);
+    [a[0] / n, a[1] / n, a[2] / n]
+}
+
+fn scatter(out: &mut [f64], n: usize, dofs: &[Option<usize>; 12], k: &[[f64; 12]; 12], s: f64) {
+    for a in 0..12 {
+        let Some(i) = dofs[a] else { continue };
+        for b in 0..12 {
+            if let Some(j) = dofs[b] {
+                out[i + j * n] += s * k[a][b];
+            }
+        }
+    }
+}
+
+/// Joint mass matrix: rigid bodies with offsets, rotor masses and inertias.
+fn joint_mass(frame: &Frame, dof: &[Option<usize>], n: usize) -> Vec<f64> {
+    let mut m = vec![0.0; n * n];
+    let mut add = |joint: usize, blk: &[[f64; 6]; 6]| {
+        for p in 0..6 {
+            for q in 0..6 {
+                if let (Some(i), Some(j)) = (dof[6 * joint + p], dof[6 * joint + q]) {
+                    m[i + j * n] += blk[p][q];
+                }
+            }
+        }
+    };
+    for b in &frame.rigid_bodies {
+        let c = skew_rows(&b.offset_m);
+        let mut blk = [[0.0; 6]; 6];
+        for p in 0..3 {
+            blk[p][p] = b.mass_kg;
+            for q in 0..3 {
+                blk[p][3 + q] = -b.mass_kg * c[p][q];
+                blk[3 + p][q] = b.mass_kg * c[p][q];
+                // I - m [c]x [c]x
+                let mut cc = 0.0;
+                for k in 0..3 {
+                    cc += c[p][k] * c[k][q];
+                }
+                blk[3 + p][3 + q] = b.inertia_kg_m2[p][q] - b.mass_kg * cc;
+            }
+        }
+        add(b.joint, &blk);
+    }
+    for r in &frame.rotors {
+        let a = unit(&r.axis);
+        let mut blk = [[0.0; 6]; 6];
+        for p in 0..3 {
+            blk[p][p] = r.mass_kg;
+            for q in 0..3 {
+                let delta = if p == q { 1.0 } else { 0.0 };
+                blk[3 + p][3 + q] = r.transverse_inertia_kg_m2 * (delta - a[p] * a[q])
+                    + r.spin_inertia_kg_m2 * a[p] * a[q];
+            }
+        }
+        add(r.joint, &blk);
+    }
+    m
+}

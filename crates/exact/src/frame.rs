@@ -1,0 +1,283 @@
+//! The frame description the exact method solves: joints, uniform members, rigid bodies,
+//! rotors and supports, in global axes and SI units (the model-file conventions).
+
+use crate::error::{invalid, ExactError};
+use crate::member::Section;
+
+/// A joint (node) of the frame.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Joint {
+    /// Position in global axes \[m\].
+    pub position_m: [f64; 3],
+}
+
+/// A uniform straight member between two joints.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Member {
+    /// Index of the joint at local $x = 0$.
+    pub from: usize,
+    /// Index of the joint at local $x = L$.
+    pub to: usize,
+    /// Section direction; local $y$ is this made orthogonal to the member.
+    pub section_y: [f64; 3],
+    /// Section properties.
+    pub section: Section,
+}
+
+/// A rigid body attached to a joint, its centre of mass offset from the joint.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct RigidBody {
+    /// Joint index.
+    pub joint: usize,
+    /// Mass \[kg\].
+    pub mass_kg: f64,
+    /// Inertia tensor about the centre of mass, global axes [kg m^2].
+    pub inertia_kg_m2: [[f64; 3]; 3],
+    /// Centre of mass minus joint position \[m\].
+    pub offset_m: [f64; 3],
+}
+
+/// An axisymmetric balanced rotor at a joint, spin held relative to the joint.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Rotor {
+    /// Joint index.
+    pub joint: usize,
+    /// Spin axis (normalised on validation).
+    pub axis: [f64; 3],
+    /// Mass \[kg\].
+    pub mass_kg: f64,
+    /// Spin inertia $I_S$ [kg m^2].
+    pub spin_inertia_kg_m2: f64,
+    /// Transverse inertia $I_T$ [kg m^2].
+    pub transverse_inertia_kg_m2: f64,
+    /// Spin rate $\Omega$ about `axis` [rad/s].
+    pub spin_rad_s: f64,
+}
+
+/// Fixed degrees of freedom of one joint, in the order `ux uy uz rx ry rz` (global axes).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct Support {
+    /// Joint index.
+    pub joint: usize,
+    /// Which of the six global dofs are fixed.
+    pub fixed: [bool; 6],
+}
+
+/// A frame of uniform members with lumped joint bodies and rotors.
+#[derive(Debug, Clone, Default, PartialEq)]
+pub struct Frame {
+    /// Joints.
+    pub joints: Vec<Joint>,
+    /// Members.
+    pub members: Vec<Member>,
+    /// Rigid bodies.
+    pub rigid_bodies: Vec<RigidBody>,
+    /// Rotors.
+    pub rotors: Vec<Rotor>,
+    /// Supports.
+    pub supports: Vec<Support>,
+}
+
+pub(crate) fn norm(a: &[f64; 3]) -> f64 {
+    (a[0] * a[0] + a[1] * a[1] + a[2] * a[2]).sqrt()
+}
+
+pub(crate) fn sub(a: &[f64; 3], b: &[f64; 3]) -> [f64; 3] {
+    [a[0] - b[0], a[1] - b[1], a[2] - b[2]]
+}
+
+pub(crate) fn cross(a: &[f64; 3], b: &[f64; 3]) -> [f64; 3] {
+    [
+        a[1] * b[2] - a[2] * b[1],
+        a[2] * b[0] - a[0] * b[2],
+        a[0] * b[1] - a[1] * b[0],
+    ]
+}
+
+pub(crate) fn dot(a: &[f64; 3], b: &[f64; 3]) -> f64 {
+    a[0] * b[0] + a[1] * b[1] + a[2] * b[2]
+}
+
+fn finite3(field: &str, v: &[f64; 3]) -> Result<(), ExactError> {
+    if v.iter().all(|x| x.is_finite()) {
+        Ok(())
+    } else {
+        Err(invalid(field, "not finite"))
+    }
+}
+
+fn positive(field: String, v: f64) -> Result<(), ExactError> {
+    if v.is_finite() && v > 0.0 {
+        Ok(())
+    } else {
+        Err(invalid(field, format!("must be > 0, got {v}")))
+    }
+}
+
+fn non_negative(field: String, v: f64) -> Result<(), ExactError> {
+    if v.is_finite() && v >= 0.0 {
+        Ok(())
+    } else {
+        Err(invalid(field, format!("must be >= 0, got {v}")))
+    }
+}
+
+impl Frame {
+    /// Local axes (rows $x$, $y$, $z$) and length of member `i`.
+    pub fn member_axes(&self, i: usize) -> Result<([[f64; 3]; 3], f64), ExactError> {
+        let m = &self.members[i];
+        let a = self.joints[m.from].position_m;
+        let b = self.joints[m.to].position_m;
+        let d = sub(&b, &a);
+        let l = norm(&d);
+        if !(l.is_finite() && l > 0.0) {
+            return Err(invalid(format!("members[{i}]"), "zero length"));
+        }
+        let ex = [d[0] / l, d[1] / l, d[2] / l];
+        let sy = m.section_y;
+        let ny = norm(&sy);
+        if !(ny.is_finite() && ny > 0.0) {
+            return Err(invalid(format!("members[{i}].section_y"), "zero vector"));
+        }
+        let p = dot(&sy, &ex);
+        let y = [sy[0] - p * ex[0], sy[1] - p * ex[1], sy[2] - p * ex[2]];
+        let n = norm(&y);
+        if n <= 1e-9 * ny {
+            return Err(invalid(
+                format!("members[{i}].section_y"),
+                "parallel to the member axis",
+            ));
+        }
+        let ey = [y[0] / n, y[1] / n, y[2] / n];
+        let ez = cross(&ex, &ey);
+        Ok(([ex, ey, ez], l))
+    }
+
+    /// Checks every field; errors name it (`members[2].section_y: parallel to the member axis`).
+    pub fn validate(&self) -> Result<(), ExactError> {
+        if self.joints.is_empty() {
+            return Err(invalid("joints", "at least one joint is needed"));
+        }
+        let nj = self.joints.len();
+        for (i, j) in self.joints.iter().enumerate() {
+            finite3(&format!("joints[{i}].position_m"), &j.position_m)?;
+        }
+        let joint = |field: String, k: usize| {
+            if k < nj {
+                Ok(())
+            } else {
+                Err(invalid(field, format!("no joint {k}")))
+            }
+        };
+        for (i, m) in self.members.iter().enumerate() {
+            joint(format!("members[{i}].from"), m.from)?;
+            joint(format!("members[{i}].to"), m.to)?;
+            finite3(&format!("members[{i}].section_y"), &m.section_y)?;
+            let s = &m.section;
+            positive(format!("members[{i}].ea_n"), s.ea_n)?;
+            positive(format!("members[{i}].ei_y_n_m2"), s.ei_y_n_m2)?;
+            positive(format!("members[{i}].ei_z_n_m2"), s.ei_z_n_m2)?;
+            positive(format!("members[{i}].gj_n_m2"), s.gj_n_m2)?;
+            positive(
+                format!("members[{i}].mass_per_length_kg_m"),
+                s.mass_per_length_kg_m,
+            )?;
+            non_negative(
+                format!("members[{i}].polar_inertia_per_length_kg_m"),
+                s.polar_inertia_per_length_kg_m,
+            )?;
+            self.member_axes(i)?;
+        }
+        for (i, b) in self.rigid_bodies.iter().enumerate() {
+            joint(format!("rigid_bodies[{i}].joint"), b.joint)?;
+            non_negative(format!("rigid_bodies[{i}].mass_kg"), b.mass_kg)?;
+            finite3(&format!("rigid_bodies[{i}].offset_m"), &b.offset_m)?;
+            let t = &b.inertia_kg_m2;
+            let field = format!("rigid_bodies[{i}].inertia_kg_m2");
+            for r in 0..3 {
+                finite3(&field, &t[r])?;
+                for c in 0..3 {
+                    if (t[r][c] - t[c][r]).abs() > 1e-12 * (t[r][c].abs() + t[c][r].abs()) {
+                        return Err(invalid(field, "not symmetric"));
+                    }
+                }
+            }
+            // Positive semidefinite: principal minors of a 3x3 (Sylvester on the closure).
+            let m1 = t[0][0];
+            let m2 = t[0][0] * t[1][1] - t[0][1] * t[1][0];
+            let m3 = t[0][0] * (t[1][1] * t[2][2] - t[1][2] * t[2][1])
+                - t[0][1] * (t[1][0] * t[2][2] - t[1][2] * t[2][0])
+                + t[0][2] * (t[1][0] * t[2][1] - t[1][1] * t[2][0]);
+            let scale = t[0][0].abs() + t[1][1].abs() + t[2][2].abs();
+            if m1 < 0.0
+                || t[1][1] < 0.0
+                || t[2][2] < 0.0
+                || m2 < -1e-12 * scale * scale
+                || m3 < -1e-12 * scale.powi(3)
+            {
+                return Err(invalid(field, "not positive semidefinite"));
+            }
+        }
+        for (i, r) in self.rotors.iter().enumerate() {
+            joint(format!("rotors[{i}].joint"), r.joint)?;
+            finite3(&format!("rotors[{i}].axis"), &r.axis)?;
+            if norm(&r.axis) == 0.0 {
+                return Err(invalid(format!("rotors[{i}].axis"), "zero vector"));
+            }
+            non_negative(format!("rotors[{i}].mass_kg"), r.mass_kg)?;
+            non_negative(
+                format!("rotors[{i}].spin_inertia_kg_m2"),
+                r.spin_inertia_kg_m2,
+            )?;
+            non_negative(
+                format!("rotors[{i}].transverse_inertia_kg_m2"),
+                r.transverse_inertia_kg_m2,
+            )?;
+            if !r.spin_rad_s.is_finite() {
+                return Err(invalid(format!("rotors[{i}].spin_rad_s"), "not finite"));
+            }
+        }
+        for (i, s) in self.supports.iter().enumerate() {
+            joint(format!("supports[{i}].joint"), s.joint)?;
+        }
+        self.check_connected()
+    }
+
+    fn check_connected(&self) -> Result<(), ExactError> {
+        let n = self.joints.len();
+        let mut parent: Vec<usize> = (0..n).collect();
+        fn find(p: &mut [usize], mut i: usize) -> usize {
+            while p[i] != i {
+                p[i] = p[p[i]];
+                i = p[i];
+            }
+            i
+        }
+        for m in &self.members {
+            let (a, b) = (find(&mut parent, m.from), find(&mut parent, m.to));
+            parent[a] = b;
+        }
+        let root = find(&mut parent, 0);
+        for i in 1..n {
+            if find(&mut parent, i) != root {
+                return Err(invalid(
+                    format!("joints[{i}]"),
+                    "not connected to joint 0 by members (the frame is in several pieces)",
+                ));
+            }
+        }
+        Ok(())
+    }
+
+    /// Total angular momentum of the rotors' relative spin, $h = \sum I_S\Omega\,a$ [kg m^2/s].
+    pub fn rotor_momentum_kg_m2_s(&self) -> [f64; 3] {
+        let mut h = [0.0; 3];
+        for r in &self.rotors {
+            let n = norm(&r.axis);
+            for k in 0..3 {
+                h[k] += r.spin_inertia_kg_m2 * r.spin_rad_s * r.axis[k] / n;
+            }
+        }
+        h
+    }
+}

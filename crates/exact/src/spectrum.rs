@@ -1,0 +1,269 @@
+//! Natural frequencies by bisection on the count and zeroin on the scaled determinant.
+//!
+//! The $k$-th listed frequency is $\omega_k = \inf\{\omega : N(\omega) \ge k\}$ with $N$ the
+//! count of [`crate::dynamic`]. Bisection on $N$ (geometric while the bracket spans more
+//! than a factor 2) splits $(\omega_{lo}, \omega_{hi})$ until each piece holds one
+//! frequency; there $(-1)^N|\det D\prod_m d_m|$ ([`Evaluation::signed_value`]) is continuous
+//! through the member poles and changes sign at the root, and
+//! [`gyrobeam_campbell::zeroin`] polishes it with a purely relative tolerance. Every
+//! reported root carries its certificate: counts $N(a) = k - 1$ and $N(b) = k + m - 1$ at the
+//! ends of its final bracket (for a simple root any sign-change sub-bracket of a certified
+//! bracket is certified, the count being monotone). Pieces narrower than
+//! [`CLUSTER_RTOL`] that still hold $m \ge 2$ frequencies are one root of multiplicity $m$
+//! (a symmetric structure, a crossing).
+
+use gyrobeam_campbell::zeroin;
+
+use crate::dynamic::{Evaluation, ExactModel};
+use crate::error::ExactError;
+
+/// Relative tolerance of polished roots (beyond zeroin's $4\epsilon$ floor).
+pub const ROOT_RTOL: f64 = 1e-15;
+
+/// Relative width below which a bracket still holding several roots is a multiple root.
+pub const CLUSTER_RTOL: f64 = 64.0 * f64::EPSILON;
+
+/// One listed natural frequency.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct NaturalFrequency {
+    /// Position in the listing, 1-based.
+    pub index: usize,
+    /// Circular frequency [rad/s] (0 for the nutation branch at zero coupling).
+    pub omega_rad_s: f64,
+    /// Frequency \[Hz\].
+    pub frequency_hz: f64,
+    /// How many listed frequencies coincide here.
+    pub multiplicity: usize,
+    /// Final bracket $(a, b)$, $a \le \omega \le b$.
+    pub bracket: (f64, f64),
+    /// Certificate: $(N(a), N(b))$, equal to $(k - 1, k + m - 1)$ for the first index $k$
+    /// of the cluster (both $(0, z_0)$ by the rule at $0^+$ for listed zeros).
+    pub counts: (usize, usize),
+}
+
+/// Evaluation counts of one search.
+#[derive(Debug, Clone, Copy, Default, PartialEq, Eq)]
+pub struct SearchStats {
+    /// Factorisations of $D(\omega)$.
+    pub evaluations: usize,
+    /// Roots found (with multiplicity).
+    pub roots: usize,
+}
+
+struct Search<'a> {
+    model: &'a ExactModel,
+    stats: SearchStats,
+}
+
+impl Search<'_> {
+    fn eval(&mut self, w: f64) -> Evaluation {
+        self.stats.evaluations += 1;
+        self.model.evaluate(w)
+    }
+
+    /// All roots with index in `(lo.count, min(hi.count, want)]` between the two samples.
+    fn isolate(
+        &mut self,
+        lo: Evaluation,
+        hi: Evaluation,
+        want: usize,
+        out: &mut Vec<NaturalFrequency>,
+    ) {
+        let mut stack = vec![(lo, hi)];
+        while let Some((a, b)) = stack.pop() {
+            let k = b.count.saturating_sub(a.count);
+            if k == 0 || a.count >= want {
+                continue;
+            }
+            let (wa, wb) = (a.omega_rad_s, b.omega_rad_s);
+            if k == 1 {
+                out.push(self.polish(a, b));
+                continue;
+            }
+            if wb - wa <= CLUSTER_RTOL * wb {
+                let w = 0.5 * (wa + wb);
+                for i in 0..k {
+                    out.push(NaturalFrequency {
+                        index: a.count + i + 1,
+                        omega_rad_s: w,
+                        frequency_hz: w / (2.0 * std::f64::consts::PI),
+                        multiplicity: k,
+                        bracket: (wa, wb),
+                        counts: (a.count, b.count),
+                    });
+                }
+                continue;
+            }
+            let mid = if wb > 2.0 * wa {
+                (wa * wb).sqrt()
+            } else {
+                0.5 * (wa + wb)
+            };
+            let m = self.eval(mid);
+            // Upper half first on the stack so the lower half is done first.
+            stack.push((m, b));
+            stack.push((a, m));
+        }
+    }
+
+    fn polish(&mut self, a: Evaluation, b: Evaluation) -> NaturalFrequency {
+        let reference = a.ln_abs_scaled_det.max(b.ln_abs_scaled_det);
+        let (fa, fb) = (a.signed_value(reference), b.signed_value(reference));
+        let model = self.model;
+        let mut n = 0;
+        let r = zeroin(
+            |w| {
+                n += 1;
+                model.evaluate(w).signed_value(reference)
+            },
+            a.omega_rad_s,
+            fa,
+            b.omega_rad_s,
+            fb,
+            ROOT_RTOL,
+            200,
+        );
+        self.stats.evaluations += n;
+        let (w, bracket) = match r {
+            Some(r) => (r.x, r.bracket),
+            None => {
+                let w = 0.5 * (a.omega_rad_s + b.omega_rad_s);
+                (w, (a.omega_rad_s, b.omega_rad_s))
+            }
+        };
+        NaturalFrequency {
+            index: b.count,
+            omega_rad_s: w,
+            frequency_hz: w / (2.0 * std::f64::consts::PI),
+            multiplicity: 1,
+            bracket,
+            counts: (a.count, b.count),
+        }
+    }
+
+    /// A frequency below every positive root ($N = z_0$).
+    fn floor(&mut self) -> Result<Evaluation, ExactError> {
+        let z0 = self.model.zero_frequency_rule().listed_zeros;
+        let mut w = self.model.frequency_scale_rad_s();
+        loop {
+            let e = self.eval(w);
+            if e.count <= z0 {
+                return Ok(e);
+            }
+            if w < 1e-290 {
+                return Err(ExactError::TooFewRoots {
+                    requested: 0,
+                    found: e.count,
+                    omega_max_rad_s: w,
+                });
+            }
+            w *= 1e-4;
+        }
+    }
+
+    fn zeros(&self, out: &mut Vec<NaturalFrequency>) {
+        let z0 = self.model.zero_frequency_rule().listed_zeros;
+        for i in 0..z0 {
+            out.push(NaturalFrequency {
+                index: i + 1,
+                omega_rad_s: 0.0,
+                frequency_hz: 0.0,
+                multiplicity: z0,
+                bracket: (0.0, 0.0),
+                counts: (0, z0),
+            });
+        }
+    }
+}
+
+impl ExactModel {
+    /// A frequency of the order of the lowest member resonances (a starting point).
+    pub fn frequency_scale_rad_s(&self) -> f64 {
+        let mut w = f64::INFINITY;
+        for i in 0..self.frame().members.len() {
+            let (m, _) = self.member(i);
+            // First clamped bending root x = 4.73 in the softer plane, and the first rod pole.
+            let [ya, yt, xy, xz] = m.wavenumbers(1.0);
+            let xb = xy.max(xz);
+            w = w
+                .min((4.73 / xb).powi(2))
+                .min(std::f64::consts::PI / ya.max(yt));
+        }
+        if w.is_finite() && w > 0.0 {
+            w
+        } else {
+            1.0
+        }
+    }
+
+    /// The first `n` listed natural frequencies, ascending (listing rule of
+    /// [`crate::rigid`]), with search statistics.
+    pub fn natural_frequencies_with_stats(
+        &self,
+        n: usize,
+    ) -> Result<(Vec<NaturalFrequency>, SearchStats), ExactError> {
+        let mut s = Search {
+            model: self,
+            stats: SearchStats::default(),
+        };
+        let mut out = Vec::with_capacity(n);
+        s.zeros(&mut out);
+        if out.len() >= n {
+            out.truncate(n);
+            return Ok((out, s.stats));
+        }
+        let lo = s.floor()?;
+        let mut w = 4.0 * lo.omega_rad_s.max(self.frequency_scale_rad_s());
+        let hi = loop {
+            let e = s.eval(w);
+            if e.count >= n {
+                break e;
+            }
+            if !w.is_finite() || w > 1e300 {
+                return Err(ExactError::TooFewRoots {
+                    requested: n,
+                    found: e.count,
+                    omega_max_rad_s: w,
+                });
+            }
+            w *= 4.0;
+        };
+        s.isolate(lo, hi, n, &mut out);
+        out.sort_by(|a, b| a.index.cmp(&b.index));
+        out.truncate(n);
+        s.stats.roots = out.len();
+        Ok((out, s.stats))
+    }
+
+    /// The first `n` listed natural frequencies, ascending.
+    pub fn natural_frequencies(&self, n: usize) -> Result<Vec<NaturalFrequency>, ExactError> {
+        Ok(self.natural_frequencies_with_stats(n)?.0)
+    }
+
+    /// Every listed natural frequency below `omega_max_rad_s`.
+    pub fn below(&self, omega_max_rad_s: f64) -> Result<Vec<NaturalFrequency>, ExactError> {
+        if !(omega_max_rad_s.is_finite() && omega_max_rad_s > 0.0) {
+            return Err(ExactError::InvalidArgument {
+                name: "omega_max_rad_s",
+                value: omega_max_rad_s,
+                requirement: "finite and > 0",
+            });
+        }
+        let mut s = Search {
+            model: self,
+            stats: SearchStats::default(),
+        };
+        let mut out = Vec::new();
+        s.zeros(&mut out);
+        let hi = s.eval(omega_max_rad_s);
+        if hi.count > out.len() {
+            let mut lo = s.floor()?;
+            if lo.omega_rad_s >= omega_max_rad_s {
+                lo = s.eval(omega_max_rad_s * 1e-300_f64.max(f64::MIN_POSITIVE));
+            }
+            s.isolate(lo, hi, hi.count, &mut out);
+        }
+        out.sort_by(|a, b| a.index.cmp(&b.index));
+        Ok(out)
+    }
+}
