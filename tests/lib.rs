@@ -6,6 +6,7 @@
 mod characteristic;
 mod cli;
 mod common;
+mod exact;
 mod fe;
 mod figures;
 mod frames;

@@ -1,0 +1,289 @@
+//! The exact dynamic-stiffness method (gyrobeam-exact) against closed forms, the beam
+//! solver and textbook frequency equations.
+
+use std::f64::consts::PI;
+
+use gyrobeam_exact::{ExactModel, Frame, Joint, Member, Rotor, Section, Support};
+
+/// Free-free roots of cos x cosh x = 1 (Blevins, Formulas for Natural Frequency and Mode
+/// Shape, table 8-1; 13 digits).
+const FREE_FREE: [f64; 3] = [4.730_040_744_862_7, 7.853_204_624_095_8, 10.995_607_838_066_8];
+/// Cantilever roots of cos x cosh x = -1 (same table).
+const CANTILEVER: [f64; 3] = [1.875_104_068_712_0, 4.694_091_132_974_2, 7.854_757_438_237_6];
+
+fn section(ei_y: f64, ei_z: f64) -> Section {
+    Section {
+        ea_n: 4.0e6,
+        ei_y_n_m2: ei_y,
+        ei_z_n_m2: ei_z,
+        gj_n_m2: 2.5e4,
+        mass_per_length_kg_m: 15.0,
+        polar_inertia_per_length_kg_m: 2.5,
+    }
+}
+
+/// One member of length `l` along a skew direction (so every rotation is exercised).
+fn single_beam(l: f64, s: Section, clamped: bool) -> Frame {
+    let d = [3.0 / 13.0, 4.0 / 13.0, 12.0 / 13.0];
+    Frame {
+        joints: vec![
+            Joint { position_m: [1.0, -2.0, 0.5] },
+            Joint {
+                position_m: [1.0 + l * d[0], -2.0 + l * d[1], 0.5 + l * d[2]],
+            },
+        ],
+        members: vec![Member {
+            from: 0,
+            to: 1,
+            section_y: [1.0, 0.0, 0.0],
+            section: s,
+        }],
+        supports: if clamped {
+            vec![Support { joint: 0, fixed: [true; 6] }]
+        } else {
+            Vec::new()
+        },
+        ..Frame::default()
+    }
+}
+
+/// Union of the classical single-beam families, ascending.
+fn classical(l: f64, s: &Section, bending: &[f64], rod: impl Fn(usize) -> f64, n: usize) -> Vec<f64> {
+    let mut w = Vec::new();
+    for ei in [s.ei_y_n_m2, s.ei_z_n_m2] {
+        for x in bending {
+            w.push(x * x * (ei / (s.mass_per_length_kg_m * l.powi(4))).sqrt());
+        }
+    }
+    for k in 1..=n {
+        w.push(rod(k) / l * (s.ea_n / s.mass_per_length_kg_m).sqrt());
+        w.push(rod(k) / l * (s.gj_n_m2 / s.polar_inertia_per_length_kg_m).sqrt());
+    }
+    w.sort_by(f64::total_cmp);
+    w
+}
+
+fn max_rel(found: &[f64], expect: &[f64]) -> f64 {
+    found
+        .iter()
+        .zip(expect)
+        .map(|(a, b)| ((a - b) / b).abs())
+        .fold(0.0, f64::max)
+}
+
+#[test]
+fn free_free_beam_matches_the_classical_tables() {
+    let l = 10.0;
+    let s = section(11820.0, 30000.0);
+    let model = ExactModel::new(&single_beam(l, s, false)).unwrap();
+    // Listing: the nutation branch at 0 Hz (zero spin), then the elastic frequencies.
+    let expect = classical(l, &s, &FREE_FREE, |k| k as f64 * PI, 3);
+    let cut = expect[5];
+    let roots = model.below(cut * 1.0001).unwrap();
+    assert_eq!(roots[0].omega_rad_s, 0.0);
+    let w: Vec<f64> = roots[1..].iter().map(|r| r.omega_rad_s).collect();
+    let err = max_rel(&w, &expect[..6]);
+    eprintln!("free-free single beam: max rel error {err:.2e}");
+    assert_eq!(w.len(), 6, "{w:?} vs {expect:?}");
+    assert!(err < 1e-12, "{err}");
+    for (i, r) in roots.iter().enumerate() {
+        assert_eq!(r.index, i + 1);
+        if r.omega_rad_s > 0.0 {
+            assert_eq!(r.counts, (i, i + 1), "{r:?}");
+        }
+    }
+}
+
+#[test]
+fn cantilever_matches_the_classical_tables() {
+    let l = 7.0;
+    let s = section(11820.0, 30000.0);
+    let model = ExactModel::new(&single_beam(l, s, true)).unwrap();
+    let expect = classical(l, &s, &CANTILEVER, |k| (2 * k - 1) as f64 * PI / 2.0, 3);
+    let roots = model.natural_frequencies(6).unwrap();
+    let w: Vec<f64> = roots.iter().map(|r| r.omega_rad_s).collect();
+    let err = max_rel(&w, &expect[..6]);
+    eprintln!("cantilever single beam: max rel error {err:.2e}");
+    assert!(err < 1e-12, "{w:?} vs {expect:?}");
+}
+
+#[test]
+fn equal_bending_planes_give_double_roots_with_multiplicity() {
+    let l = 10.0;
+    let s = section(11820.0, 11820.0);
+    let model = ExactModel::new(&single_beam(l, s, false)).unwrap();
+    let roots = model.natural_frequencies(5).unwrap();
+    let w1 = FREE_FREE[0].powi(2) * (11820.0 / (15.0 * l.powi(4))).sqrt();
+    assert_eq!(roots[0].omega_rad_s, 0.0);
+    for r in &roots[1..3] {
+        assert_eq!(r.multiplicity, 2, "{r:?}");
+        assert!(((r.omega_rad_s - w1) / w1).abs() < 1e-12, "{r:?}");
+        assert_eq!(r.counts, (1, 3));
+    }
+}
+
+/// The thesis' section 5.4 beam as a frame: beam along z from the free end (joint 0) to the
+/// rotor (joint 1), local y = global x = the spin axis, so `ei_y` is the in-plane stiffness.
+fn thesis_frame(spin_rad_s: f64, ea_n: f64) -> (Frame, gyrobeam_pde::Model) {
+    let m = gyrobeam_pde::Model::thesis();
+    let b = &m.beam;
+    let r = &m.rotor;
+    let frame = Frame {
+        joints: vec![
+            Joint { position_m: [0.0, 0.0, 0.0] },
+            Joint { position_m: [0.0, 0.0, b.length_m] },
+        ],
+        members: vec![Member {
+            from: 0,
+            to: 1,
+            section_y: [1.0, 0.0, 0.0],
+            section: Section {
+                ea_n,
+                ei_y_n_m2: b.ei_in_plane_n_m2,
+                ei_z_n_m2: b.ei_out_of_plane_n_m2,
+                gj_n_m2: b.gj_n_m2,
+                mass_per_length_kg_m: b.mass_per_length_kg_m,
+                polar_inertia_per_length_kg_m: b.polar_inertia_per_length_kg_m,
+            },
+        }],
+        rotors: vec![Rotor {
+            joint: 1,
+            axis: [1.0, 0.0, 0.0],
+            mass_kg: r.mass_kg,
+            spin_inertia_kg_m2: r.spin_inertia_kg_m2,
+            transverse_inertia_kg_m2: r.transverse_inertia_kg_m2,
+            spin_rad_s,
+        }],
+        ..Frame::default()
+    };
+    (frame, m)
+}
+
+/// Roots of `f` in `(a, b)` by a fine scan and zeroin (for the textbook frequency equations).
+fn scan_roots(f: impl Fn(f64) -> f64, a: f64, b: f64, steps: usize) -> Vec<f64> {
+    let mut out = Vec::new();
+    let h = (b - a) / steps as f64;
+    let mut x0 = a;
+    let mut f0 = f(x0);
+    for i in 1..=steps {
+        let x1 = a + h * i as f64;
+        let f1 = f(x1);
+        if (f0 > 0.0) != (f1 > 0.0) {
+            let r = gyrobeam_campbell::zeroin(&f, x0, f0, x1, f1, 1e-15, 200).unwrap();
+            out.push(r.x);
+        }
+        x0 = x1;
+        f0 = f1;
+    }
+    out
+}
+
+/// Out-of-plane family: free beam with tip mass $M_R$ and tip rotary inertia $I_S$ (the
+/// spin axis is the out-of-plane bending rotation axis). $f = A\sin + B\cos + C\sinh +
+/// D\cosh$ of $\beta z$; rows $f''(0) = 0$, $f'''(0) = 0$, $EI f''(L) - \omega^2 I_S f'(L) = 0$,
+/// $EI f'''(L) + \omega^2 M_R f(L) = 0$ (gyrobeam_pde's $u_2$ tip conditions); the 4x4
+/// determinant divided by $\cosh x$, as a function of $x = \beta L$.
+fn out_of_plane_det(m: &gyrobeam_pde::Model, x: f64) -> f64 {
+    let b = &m.beam;
+    let l = b.length_m;
+    let beta = x / l;
+    let w2 = b.ei_out_of_plane_n_m2 * beta.powi(4) / b.mass_per_length_kg_m;
+    let (ei, j, mr) = (b.ei_out_of_plane_n_m2, m.rotor.spin_inertia_kg_m2, m.rotor.mass_kg);
+    let (s, c, sh, ch) = (x.sin(), x.cos(), x.sinh(), x.cosh());
+    let d0 = [s, c, sh, ch];
+    let d1 = [c, -s, ch, sh];
+    let d2 = [-s, -c, sh, ch];
+    let d3 = [-c, s, ch, sh];
+    let rows = [
+        [0.0, -1.0, 0.0, 1.0],
+        [-1.0, 0.0, 1.0, 0.0],
+        std::array::from_fn(|k| ei * beta * beta * d2[k] - w2 * j * beta * d1[k]),
+        std::array::from_fn::<f64, 4, _>(|k| ei * beta.powi(3) * d3[k] + w2 * mr * d0[k]),
+    ];
+    let a = nalgebra::Matrix4::from_fn(|i, k| rows[i][k]);
+    a.determinant() / ch
+}
+
+/// The same determinant expanded along its columns, divided by $EI\,\omega^2 x^4 \cosh x$
+/// (cf. gyrobeam_pde::characteristic, $\hat{\mathcal B}$ with $I_S$ for the tip inertia):
+/// $m S_1 + (I_S/L^3) S_3 + (M_R/L) S_2 + M_R I_S/(mL^4) S_d$ from the cancellation-free
+/// scaled functions, usable at every mode.
+fn out_of_plane_expanded(m: &gyrobeam_pde::Model, x: f64) -> f64 {
+    let b = &m.beam;
+    let l = b.length_m;
+    let (mu, j, mr) = (b.mass_per_length_kg_m, m.rotor.spin_inertia_kg_m2, m.rotor.mass_kg);
+    let f = gyrobeam_pde::functions::ScaledBeamFunctions::new(x);
+    mu * f.one_minus_cc_x4
+        + j / l.powi(3) * f.sc_plus_cs_x
+        + mr / l * f.sc_minus_cs_x3
+        + mr * j / (mu * l.powi(4)) * f.one_plus_cc
+}
+
+/// Axial family: free rod with tip mass, $\tan y = -(M_R/mL)\,y$.
+fn axial_fn(m: &gyrobeam_pde::Model, y: f64) -> f64 {
+    let ratio = m.rotor.mass_kg / m.beam.mass_kg();
+    y.sin() + ratio * y * y.cos()
+}
+
+/// Union of the three independent families below `w_max`: the beam solver's closed-form
+/// in-plane/torsion roots (its mode 1 included), the out-of-plane and the axial roots.
+fn thesis_union(spin: f64, ea: f64, w_max: f64) -> Vec<f64> {
+    let (_, m) = thesis_frame(spin, ea);
+    let b = m.beam;
+    let l = b.length_m;
+    let mut w: Vec<f64> = gyrobeam_campbell::Spectrum::new(&m, spin)
+        .unwrap()
+        .below(w_max)
+        .unwrap()
+        .iter()
+        .map(|r| r.omega_rad_s)
+        .collect();
+    let c = (b.ei_out_of_plane_n_m2 / b.mass_per_length_kg_m).sqrt();
+    let x_max = l * (w_max / c).sqrt();
+    let oop = scan_roots(|x| out_of_plane_expanded(&m, x), 0.5, x_max * 1.01, 4000);
+    // The expansion is the 4x4 determinant (checked where the 4x4 is still accurate).
+    let direct = scan_roots(|x| out_of_plane_det(&m, x), 0.5, 12.0, 4000);
+    assert!(direct.len() >= 3);
+    for (a, b) in direct.iter().zip(&oop) {
+        assert!(((a - b) / b).abs() < 1e-12, "{a} vs {b}");
+    }
+    for x in oop {
+        w.push((x / l).powi(2) * c);
+    }
+    let ka = (b.mass_per_length_kg_m / ea).sqrt() * l;
+    for y in scan_roots(|y| axial_fn(&m, y), 0.5, ka * w_max * 1.01, 2000) {
+        w.push(y / ka);
+    }
+    w.retain(|&v| v < w_max);
+    w.sort_by(f64::total_cmp);
+    w
+}
+
+fn thesis_agreement(spin: f64) -> f64 {
+    let ea = 4.0e6;
+    let w_max = 150.0;
+    let (frame, _) = thesis_frame(spin, ea);
+    let model = ExactModel::new(&frame).unwrap();
+    let exact = model.below(w_max).unwrap();
+    let expect = thesis_union(spin, ea, w_max);
+    let w: Vec<f64> = exact.iter().map(|r| r.omega_rad_s).collect();
+    assert_eq!(w.len(), expect.len(), "spin {spin}: {w:?}\nvs {expect:?}");
+    let mut worst: f64 = 0.0;
+    for (i, (a, b)) in w.iter().zip(&expect).enumerate() {
+        let err = if *b == 0.0 { a.abs() } else { ((a - b) / b).abs() };
+        assert!(err < 1e-12, "spin {spin}, root {}: {a} vs {b} ({err:.1e})", i + 1);
+        worst = worst.max(err);
+        if exact[i].omega_rad_s > 0.0 {
+            assert_eq!(exact[i].counts, (i, i + exact[i].multiplicity), "{:?}", exact[i]);
+        }
+    }
+    worst
+}
+
+#[test]
+fn thesis_beam_equals_the_union_of_three_independent_families() {
+    for spin in [0.0, 1e-9, 10.0, -250.0, 1e6] {
+        let err = thesis_agreement(spin);
+        eprintln!("thesis beam at spin {spin} rad/s: max rel error {err:.2e}");
+    }
+}
