@@ -6,10 +6,19 @@ use std::f64::consts::PI;
 use gyrobeam_exact::{ExactModel, Frame, Joint, Member, Rotor, Section, Support};
 
 /// Free-free roots of cos x cosh x = 1 (Blevins, Formulas for Natural Frequency and Mode
-/// Shape, table 8-1; 13 digits).
-const FREE_FREE: [f64; 3] = [4.730_040_744_862_7, 7.853_204_624_095_8, 10.995_607_838_066_8];
-/// Cantilever roots of cos x cosh x = -1 (same table).
-const CANTILEVER: [f64; 3] = [1.875_104_068_712_0, 4.694_091_132_974_2, 7.854_757_438_237_6];
+/// Shape, table 8-1, checked by a 30-digit mpmath root: 10.99560783800167 is the third
+/// root, not the often-quoted 10.9956078380668).
+const FREE_FREE: [f64; 3] = [
+    4.730_040_744_862_704,
+    7.853_204_624_095_838,
+    10.995_607_838_001_671,
+];
+/// Cantilever roots of cos x cosh x = -1 (same table, same 30-digit check).
+const CANTILEVER: [f64; 3] = [
+    1.875_104_068_711_961,
+    4.694_091_132_974_175,
+    7.854_757_438_237_613,
+];
 
 fn section(ei_y: f64, ei_z: f64) -> Section {
     Section {
@@ -27,7 +36,9 @@ fn single_beam(l: f64, s: Section, clamped: bool) -> Frame {
     let d = [3.0 / 13.0, 4.0 / 13.0, 12.0 / 13.0];
     Frame {
         joints: vec![
-            Joint { position_m: [1.0, -2.0, 0.5] },
+            Joint {
+                position_m: [1.0, -2.0, 0.5],
+            },
             Joint {
                 position_m: [1.0 + l * d[0], -2.0 + l * d[1], 0.5 + l * d[2]],
             },
@@ -39,7 +50,10 @@ fn single_beam(l: f64, s: Section, clamped: bool) -> Frame {
             section: s,
         }],
         supports: if clamped {
-            vec![Support { joint: 0, fixed: [true; 6] }]
+            vec![Support {
+                joint: 0,
+                fixed: [true; 6],
+            }]
         } else {
             Vec::new()
         },
@@ -48,7 +62,13 @@ fn single_beam(l: f64, s: Section, clamped: bool) -> Frame {
 }
 
 /// Union of the classical single-beam families, ascending.
-fn classical(l: f64, s: &Section, bending: &[f64], rod: impl Fn(usize) -> f64, n: usize) -> Vec<f64> {
+fn classical(
+    l: f64,
+    s: &Section,
+    bending: &[f64],
+    rod: impl Fn(usize) -> f64,
+    n: usize,
+) -> Vec<f64> {
     let mut w = Vec::new();
     for ei in [s.ei_y_n_m2, s.ei_z_n_m2] {
         for x in bending {
@@ -130,8 +150,12 @@ fn thesis_frame(spin_rad_s: f64, ea_n: f64) -> (Frame, gyrobeam_pde::Model) {
     let r = &m.rotor;
     let frame = Frame {
         joints: vec![
-            Joint { position_m: [0.0, 0.0, 0.0] },
-            Joint { position_m: [0.0, 0.0, b.length_m] },
+            Joint {
+                position_m: [0.0, 0.0, 0.0],
+            },
+            Joint {
+                position_m: [0.0, 0.0, b.length_m],
+            },
         ],
         members: vec![Member {
             from: 0,
@@ -188,7 +212,11 @@ fn out_of_plane_det(m: &gyrobeam_pde::Model, x: f64) -> f64 {
     let l = b.length_m;
     let beta = x / l;
     let w2 = b.ei_out_of_plane_n_m2 * beta.powi(4) / b.mass_per_length_kg_m;
-    let (ei, j, mr) = (b.ei_out_of_plane_n_m2, m.rotor.spin_inertia_kg_m2, m.rotor.mass_kg);
+    let (ei, j, mr) = (
+        b.ei_out_of_plane_n_m2,
+        m.rotor.spin_inertia_kg_m2,
+        m.rotor.mass_kg,
+    );
     let (s, c, sh, ch) = (x.sin(), x.cos(), x.sinh(), x.cosh());
     let d0 = [s, c, sh, ch];
     let d1 = [c, -s, ch, sh];
@@ -211,7 +239,11 @@ fn out_of_plane_det(m: &gyrobeam_pde::Model, x: f64) -> f64 {
 fn out_of_plane_expanded(m: &gyrobeam_pde::Model, x: f64) -> f64 {
     let b = &m.beam;
     let l = b.length_m;
-    let (mu, j, mr) = (b.mass_per_length_kg_m, m.rotor.spin_inertia_kg_m2, m.rotor.mass_kg);
+    let (mu, j, mr) = (
+        b.mass_per_length_kg_m,
+        m.rotor.spin_inertia_kg_m2,
+        m.rotor.mass_kg,
+    );
     let f = gyrobeam_pde::functions::ScaledBeamFunctions::new(x);
     mu * f.one_minus_cc_x4
         + j / l.powi(3) * f.sc_plus_cs_x
@@ -270,11 +302,24 @@ fn thesis_agreement(spin: f64) -> f64 {
     assert_eq!(w.len(), expect.len(), "spin {spin}: {w:?}\nvs {expect:?}");
     let mut worst: f64 = 0.0;
     for (i, (a, b)) in w.iter().zip(&expect).enumerate() {
-        let err = if *b == 0.0 { a.abs() } else { ((a - b) / b).abs() };
-        assert!(err < 1e-12, "spin {spin}, root {}: {a} vs {b} ({err:.1e})", i + 1);
+        let err = if *b == 0.0 {
+            a.abs()
+        } else {
+            ((a - b) / b).abs()
+        };
+        assert!(
+            err < 1e-12,
+            "spin {spin}, root {}: {a} vs {b} ({err:.1e})",
+            i + 1
+        );
         worst = worst.max(err);
         if exact[i].omega_rad_s > 0.0 {
-            assert_eq!(exact[i].counts, (i, i + exact[i].multiplicity), "{:?}", exact[i]);
+            assert_eq!(
+                exact[i].counts,
+                (i, i + exact[i].multiplicity),
+                "{:?}",
+                exact[i]
+            );
         }
     }
     worst

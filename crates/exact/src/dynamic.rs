@@ -66,6 +66,28 @@ pub struct ExactModel {
     rule: ZeroFrequencyRule,
 }
 
+struct DynamicPart {
+    d: Vec<C64>,
+    j0: usize,
+    ln_pole: f64,
+    aug: Vec<(Vec<f64>, f64)>,
+}
+
+/// $T^HD(\omega)T$ with the member poles moved to extra coordinates (last).
+#[derive(Debug, Clone)]
+pub struct TransformedMatrix {
+    /// The matrix, order (other coordinates, rigid coordinates, extra coordinates).
+    pub matrix: HermitianMatrix,
+    /// $\sum_m J_0$.
+    pub clamped_count: usize,
+    /// $\sum\ln|d_m| - \sum\ln|e_k|$.
+    pub ln_pole: f64,
+    /// Extra coordinates with a negative diagonal.
+    pub negative_extra: usize,
+    /// Number of extra coordinates.
+    pub extra: usize,
+}
+
 /// One evaluation of the dynamic matrix at one frequency.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Evaluation {
@@ -75,7 +97,7 @@ pub struct Evaluation {
     pub count: usize,
     /// $\sum_m J_0$ of the members.
     pub clamped_count: usize,
-    /// Inertia of $D(\omega)$.
+    /// Inertia of $D(\omega)$ (that of the augmented matrix less the extra coordinates').
     pub inertia: Inertia,
     /// $\ln|\det D \prod_m d_m|$ (member pole factors $d_m$ removed): smooth through the
     /// member poles, zero only at natural frequencies.
@@ -212,34 +234,54 @@ impl ExactModel {
 
     /// $\hat D(\omega)$ (the dynamic part, without the static stiffness), column-major,
     /// and the member sums of $J_0$ and $\ln|d_m|$.
-    fn dynamic_part(&self, w: f64) -> (Vec<C64>, usize, f64) {
+    fn dynamic_part(&self, w: f64) -> DynamicPart {
         let n = self.n_free;
         let w2 = w * w;
         let mut d = vec![C64::new(0.0, 0.0); n * n];
         let mut j0 = 0;
         let mut ln_pole = 0.0;
         let mut real = vec![0.0; n * n];
+        let mut aug = Vec::new();
         for m in &self.members {
             let s = m.stiffness.sample(w);
             j0 += s.j0;
             ln_pole += s.ln_pole;
             scatter(&mut real, n, &m.dofs, &s.delta_global, w2);
+            if let Some(x) = &s.extra_global {
+                scatter(&mut real, n, &m.dofs, x, 1.0);
+            }
+            for (c, e) in &s.aug_global {
+                let mut col = vec![0.0; n];
+                for (a, dof) in m.dofs.iter().enumerate() {
+                    if let Some(i) = dof {
+                        col[*i] += c[a];
+                    }
+                }
+                aug.push((col, *e));
+            }
         }
         for i in 0..n * n {
             d[i] = C64::new(real[i] - w2 * self.mj[i], w * self.g[i]);
         }
-        (d, j0, ln_pole)
+        DynamicPart {
+            d,
+            j0,
+            ln_pole,
+            aug,
+        }
     }
 
     /// $T^H D(\omega) T$ in the order (other coordinates, rigid coordinates).
-    pub fn transformed_matrix(&self, omega_rad_s: f64) -> (HermitianMatrix, usize, f64) {
+    pub fn transformed_matrix(&self, omega_rad_s: f64) -> TransformedMatrix {
         let w = omega_rad_s;
         let n = self.n_free;
-        let (dh, j0, ln_pole) = self.dynamic_part(w);
+        let part = self.dynamic_part(w);
+        let dh = &part.d;
         let rb = &self.rigid;
         let no = rb.others.len();
         let nr = rb.n_r;
-        let mut a = HermitianMatrix::zeros(no + nr);
+        let na = part.aug.len();
+        let mut a = HermitianMatrix::zeros(no + nr + na);
         for (jj, &j) in rb.others.iter().enumerate() {
             for (ii, &i) in rb.others.iter().enumerate().skip(jj) {
                 a.set(ii, jj, dh[i + j * n] + self.ks[i + j * n]);
@@ -271,7 +313,33 @@ impl ExactModel {
                 a.set(no + c, no + c2, acc);
             }
         }
-        (a, j0, ln_pole)
+        let mut negative_extra = 0;
+        let mut ln_extra = 0.0;
+        for (k, (col, e)) in part.aug.iter().enumerate() {
+            let row = no + nr + k;
+            for (ii, &i) in rb.others.iter().enumerate() {
+                if col[i] != 0.0 {
+                    a.set(row, ii, C64::new(col[i], 0.0));
+                }
+            }
+            for c in 0..nr {
+                let mut acc = 0.0;
+                for i in 0..n {
+                    acc += rb.r[i + c * n] * col[i];
+                }
+                a.set(row, no + c, C64::new(acc, 0.0));
+            }
+            a.set(row, row, C64::new(*e, 0.0));
+            negative_extra += usize::from(*e < 0.0);
+            ln_extra += e.abs().ln();
+        }
+        TransformedMatrix {
+            matrix: a,
+            clamped_count: part.j0,
+            ln_pole: part.ln_pole - ln_extra,
+            negative_extra,
+            extra: part.aug.len(),
+        }
     }
 
     /// Maps coordinates of [`ExactModel::transformed_matrix`] back to free joint dofs.
@@ -303,9 +371,12 @@ impl ExactModel {
 
     /// [`ExactModel::evaluate`] and the factorisation itself.
     pub fn evaluate_with_factor(&self, omega_rad_s: f64) -> (Evaluation, HermitianLdl) {
-        let (a, j0, ln_pole) = self.transformed_matrix(omega_rad_s);
-        let f = HermitianLdl::factor(a);
-        let inertia = f.inertia();
+        let t = self.transformed_matrix(omega_rad_s);
+        let (j0, ln_pole) = (t.clamped_count, t.ln_pole);
+        let f = HermitianLdl::factor(t.matrix);
+        let mut inertia = f.inertia();
+        inertia.negative = inertia.negative.saturating_sub(t.negative_extra);
+        inertia.positive = inertia.positive.saturating_sub(t.extra - t.negative_extra);
         let neg = j0 + inertia.negative + self.rule.listed_zeros;
         let count = neg.saturating_sub(self.rule.negative_at_zero);
         (

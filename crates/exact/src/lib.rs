@@ -10,6 +10,7 @@
 #![deny(clippy::float_cmp)]
 #![allow(clippy::needless_range_loop)]
 
+mod blocks;
 pub mod dynamic;
 mod error;
 pub mod frame;

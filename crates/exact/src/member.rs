@@ -45,6 +45,7 @@
 use std::f64::consts::PI;
 use std::sync::OnceLock;
 
+use crate::blocks::{bend_basis, multiples_of_pi_below, BendBlocks, RodBlocks, AUGMENT_BELOW};
 use crate::series::{factorial, SeriesRatio};
 
 /// Below this wavenumber ($x = \beta L$ or $y$) the coefficients are summed from series.
@@ -107,18 +108,6 @@ pub(crate) struct Family<const N: usize> {
     pub ln_pole: f64,
 }
 
-/// Number of multiples of $\pi$ below `y`, consistent with the sign of `sin_y`.
-fn count_multiples_of_pi(y: f64, sin_y: f64) -> usize {
-    let q = y / PI;
-    let mut n = q.floor();
-    let parity = if n % 2.0 == 0.0 { 1.0 } else { -1.0 };
-    if sin_y * parity < 0.0 {
-        // The division rounded across a multiple of pi: trust the sign of sin y.
-        n += if q - n > 0.5 { 1.0 } else { -1.0 };
-    }
-    n.max(0.0) as usize
-}
-
 /// Axial or torsion coefficients $(y\cot y, -y\csc y)$ at wavenumber $y \ge 0$.
 pub(crate) fn rod(y: f64) -> Family<2> {
     let r = ratios();
@@ -140,7 +129,7 @@ pub(crate) fn rod(y: f64) -> Family<2> {
     Family {
         f0: [1.0, -1.0],
         g: [(f11 - 1.0) / (y * y), (f12 + 1.0) / (y * y)],
-        j0: count_multiples_of_pi(y, s),
+        j0: multiples_of_pi_below(y, s),
         ln_pole: (s / y).abs().ln(),
     }
 }
@@ -240,11 +229,31 @@ pub struct MemberStiffness {
     pub(crate) static_global: Mat12,
 }
 
+/// The dynamic parts of one member at one frequency, local axes.
+#[derive(Debug, Clone)]
+pub(crate) struct LocalParts {
+    /// $\Delta$ of the blocks kept in end coordinates.
+    pub dl: Mat12,
+    /// Static parts of the blocks moved to extra coordinates (removed) and their regular
+    /// parts $\alpha$ (added).
+    pub extra: Mat12,
+    /// Extra coordinates: column $c$ and diagonal $e$.
+    pub aug: Vec<([f64; 12], f64)>,
+    /// Clamped-member count.
+    pub j0: usize,
+    /// Smooth pole factor.
+    pub ln_pole: f64,
+}
+
 /// Everything one frequency yields for one member.
 #[derive(Debug, Clone)]
 pub(crate) struct MemberSample {
-    /// $\Delta(\omega)$ in global axes ($k = K_s + \omega^2\Delta$).
+    /// $\Delta(\omega)$ in global axes ($k = K_s + \omega^2\Delta + X - \dots$).
     pub delta_global: Mat12,
+    /// $X$ in global axes, if any block is in an extra coordinate.
+    pub extra_global: Option<Mat12>,
+    /// Extra coordinates in global axes.
+    pub aug_global: Vec<([f64; 12], f64)>,
     /// Clamped-member count $J_0$.
     pub j0: usize,
     /// $\sum \ln|d|$ over the four families.
@@ -260,8 +269,7 @@ impl MemberStiffness {
             section,
             static_global: [[0.0; 12]; 12],
         };
-        let (k_static, _) = m.local(0.0);
-        m.static_global = m.to_global(&k_static);
+        m.static_global = m.to_global(&m.static_local());
         m
     }
 
@@ -279,17 +287,53 @@ impl MemberStiffness {
         ]
     }
 
-    /// Local static stiffness and local $\Delta$ at $\omega$; also returns $J_0$ and the
-    /// pole factor through [`MemberStiffness::sample`].
-    fn local_full(&self, omega_rad_s: f64) -> (Mat12, Mat12, usize, f64) {
+    /// Static stiffness (local axes), from the static limits of every family.
+    fn static_local(&self) -> Mat12 {
+        let s = &self.section;
+        let l = self.length_m;
+        let mut ks = [[0.0; 12]; 12];
+        for (dofs, stiff) in [([0usize, 6usize], s.ea_n / l), ([3, 9], s.gj_n_m2 / l)] {
+            ks[dofs[0]][dofs[0]] = stiff;
+            ks[dofs[1]][dofs[1]] = stiff;
+            ks[dofs[0]][dofs[1]] = -stiff;
+            ks[dofs[1]][dofs[0]] = -stiff;
+        }
+        let p0 = bending_pattern(&[12.0, 6.0, -12.0, 6.0, 4.0, 2.0], l);
+        for ((dofs, sign), ei) in [(BEND_Y, s.ei_y_n_m2), (BEND_Z, s.ei_z_n_m2)] {
+            let stiff = ei / (l * l * l);
+            for a in 0..4 {
+                for b in 0..4 {
+                    ks[dofs[a]][dofs[b]] = sign[a] * sign[b] * stiff * p0[a][b];
+                }
+            }
+        }
+        ks
+    }
+
+    /// The dynamic parts at $\omega$ in local axes: $k = K_s + \omega^2\Delta + X -
+    /// \sum_k c_kc_k^T/e_k$ with the extra coordinates $(c_k, e_k)$ of [`crate::blocks`].
+    pub(crate) fn local_parts(&self, omega_rad_s: f64) -> LocalParts {
         let s = &self.section;
         let l = self.length_m;
         let m = s.mass_per_length_kg_m;
         let [ya, yt, xy, xz] = self.wavenumbers(omega_rad_s);
-        let mut ks = [[0.0; 12]; 12];
-        let mut dl = [[0.0; 12]; 12];
-        let mut j0 = 0;
-        let mut ln_pole = 0.0;
+        let mut out = LocalParts {
+            dl: [[0.0; 12]; 12],
+            extra: [[0.0; 12]; 12],
+            aug: Vec::new(),
+            j0: 0,
+            ln_pole: 0.0,
+        };
+        let add = |mat: &mut Mat12, scale: f64, a: &[f64; 12], b: &[f64; 12]| {
+            for i in 0..12 {
+                if a[i] == 0.0 {
+                    continue;
+                }
+                for j in 0..12 {
+                    mat[i][j] += scale * a[i] * b[j];
+                }
+            }
+        };
         for (dofs, y, stiff, inertia) in [
             ([0usize, 6usize], ya, s.ea_n / l, m * l),
             (
@@ -299,49 +343,106 @@ impl MemberStiffness {
                 s.polar_inertia_per_length_kg_m * l,
             ),
         ] {
-            let fam = rod(y);
-            j0 += fam.j0;
-            ln_pole += fam.ln_pole;
-            for a in 0..2 {
-                for b in 0..2 {
-                    let idx = usize::from(a != b);
-                    ks[dofs[a]][dofs[b]] = stiff * fam.f0[idx];
-                    dl[dofs[a]][dofs[b]] = inertia * fam.g[idx];
+            if y < SERIES_LIMIT {
+                let fam = rod(y);
+                out.ln_pole += fam.ln_pole;
+                for a in 0..2 {
+                    for b in 0..2 {
+                        out.dl[dofs[a]][dofs[b]] = inertia * fam.g[usize::from(a != b)];
+                    }
+                }
+                continue;
+            }
+            let rb = RodBlocks::new(y);
+            out.j0 += rb.j0;
+            out.ln_pole += rb.ln_pole;
+            for b in 0..2 {
+                let e2 = RodBlocks::basis(b);
+                let mut e = [0.0; 12];
+                e[dofs[0]] = e2[0];
+                e[dofs[1]] = e2[1];
+                if rb.sigma[b].abs() < AUGMENT_BELOW {
+                    add(&mut out.extra, -stiff * rb.p0[b], &e, &e);
+                    let col = e.map(|v| stiff * v);
+                    out.aug.push((col, stiff * rb.pole_diagonal(b, y)));
+                } else {
+                    add(
+                        &mut out.dl,
+                        inertia * (rb.p[b] - rb.p0[b]) / (y * y),
+                        &e,
+                        &e,
+                    );
                 }
             }
         }
         for ((dofs, sign), x, ei) in [(BEND_Y, xy, s.ei_y_n_m2), (BEND_Z, xz, s.ei_z_n_m2)] {
-            let fam = bending(x);
-            j0 += fam.j0;
-            ln_pole += fam.ln_pole;
-            let p0 = bending_pattern(&fam.f0, l);
-            let pg = bending_pattern(&fam.g, l);
+            if x < SERIES_LIMIT {
+                let fam = bending(x);
+                out.ln_pole += fam.ln_pole;
+                let pg = bending_pattern(&fam.g, l);
+                for a in 0..4 {
+                    for b in 0..4 {
+                        out.dl[dofs[a]][dofs[b]] = sign[a] * sign[b] * m * l * pg[a][b];
+                    }
+                }
+                continue;
+            }
+            let bb = BendBlocks::new(x);
+            out.j0 += bb.j0;
+            out.ln_pole += bb.ln_pole;
             let stiff = ei / (l * l * l);
-            for a in 0..4 {
-                for b in 0..4 {
-                    let sg = sign[a] * sign[b];
-                    ks[dofs[a]][dofs[b]] = sg * stiff * p0[a][b];
-                    dl[dofs[a]][dofs[b]] = sg * m * l * pg[a][b];
+            let scale = [1.0, l, 1.0, l];
+            for blk in 0..2 {
+                let basis = bend_basis(blk);
+                let p: [[f64; 12]; 2] = std::array::from_fn(|i| {
+                    let mut v = [0.0; 12];
+                    for a in 0..4 {
+                        v[dofs[a]] = sign[a] * scale[a] * basis[i][a];
+                    }
+                    v
+                });
+                let [fa, fb, fc] = bb.f[blk];
+                let [a0, b0, c0] = bb.f0[blk];
+                if bb.sigma[blk].abs() < AUGMENT_BELOW {
+                    add(&mut out.extra, -stiff * a0, &p[0], &p[0]);
+                    add(&mut out.extra, -stiff * b0, &p[0], &p[1]);
+                    add(&mut out.extra, -stiff * b0, &p[1], &p[0]);
+                    add(&mut out.extra, -stiff * c0, &p[1], &p[1]);
+                    let (gamma, alpha, dinv) = bb.pole_split(blk, x);
+                    add(&mut out.extra, stiff * alpha, &p[0], &p[0]);
+                    let col: [f64; 12] =
+                        std::array::from_fn(|i| stiff * (p[1][i] + gamma * p[0][i]));
+                    out.aug.push((col, stiff * dinv));
+                } else {
+                    let x4 = x.powi(4);
+                    let ml = m * l;
+                    add(&mut out.dl, ml * (fa - a0) / x4, &p[0], &p[0]);
+                    add(&mut out.dl, ml * (fb - b0) / x4, &p[0], &p[1]);
+                    add(&mut out.dl, ml * (fb - b0) / x4, &p[1], &p[0]);
+                    add(&mut out.dl, ml * (fc - c0) / x4, &p[1], &p[1]);
                 }
             }
         }
-        (ks, dl, j0, ln_pole)
+        out
     }
 
-    /// Local static stiffness and local $\Delta$ at $\omega$.
-    pub(crate) fn local(&self, omega_rad_s: f64) -> (Mat12, Mat12) {
-        let (ks, dl, _, _) = self.local_full(omega_rad_s);
-        (ks, dl)
-    }
-
-    /// The full local dynamic stiffness $k(\omega) = K_s + \omega^2\Delta$ (local axes).
+    /// The full local dynamic stiffness $k(\omega)$ (local axes), formed directly (for
+    /// checks; the assembly never forms it near a pole).
     pub fn local_dynamic_stiffness(&self, omega_rad_s: f64) -> [[f64; 12]; 12] {
-        let (ks, dl) = self.local(omega_rad_s);
+        let parts = self.local_parts(omega_rad_s);
+        let ks = self.static_local();
         let w2 = omega_rad_s * omega_rad_s;
         let mut k = ks;
         for i in 0..12 {
             for j in 0..12 {
-                k[i][j] += w2 * dl[i][j];
+                k[i][j] += w2 * parts.dl[i][j] + parts.extra[i][j];
+            }
+        }
+        for (c, e) in &parts.aug {
+            for i in 0..12 {
+                for j in 0..12 {
+                    k[i][j] -= c[i] * c[j] / e;
+                }
             }
         }
         k
@@ -349,17 +450,44 @@ impl MemberStiffness {
 
     /// Clamped-clamped count $J_0(\omega)$ of this member.
     pub fn clamped_count(&self, omega_rad_s: f64) -> usize {
-        self.local_full(omega_rad_s).2
+        self.local_parts(omega_rad_s).j0
     }
 
-    /// $\Delta$ in global axes, $J_0$ and the pole factor at $\omega$.
+    /// The dynamic parts in global axes.
     pub(crate) fn sample(&self, omega_rad_s: f64) -> MemberSample {
-        let (_, dl, j0, ln_pole) = self.local_full(omega_rad_s);
+        let parts = self.local_parts(omega_rad_s);
+        let has_extra = !parts.aug.is_empty();
         MemberSample {
-            delta_global: self.to_global(&dl),
-            j0,
-            ln_pole,
+            delta_global: self.to_global(&parts.dl),
+            extra_global: if has_extra {
+                Some(self.to_global(&parts.extra))
+            } else {
+                None
+            },
+            aug_global: parts
+                .aug
+                .iter()
+                .map(|(c, e)| (self.vector_to_global(c), *e))
+                .collect(),
+            j0: parts.j0,
+            ln_pole: parts.ln_pole,
         }
+    }
+
+    /// $T^T c$ for a local 12-vector.
+    pub(crate) fn vector_to_global(&self, c: &[f64; 12]) -> [f64; 12] {
+        let lam = &self.axes;
+        let mut out = [0.0; 12];
+        for blk in 0..4 {
+            for r in 0..3 {
+                let mut acc = 0.0;
+                for k2 in 0..3 {
+                    acc += lam[k2][r] * c[3 * blk + k2];
+                }
+                out[3 * blk + r] = acc;
+            }
+        }
+        out
     }
 
     /// $T^T k T$ with $T = \mathrm{diag}(\Lambda, \Lambda, \Lambda, \Lambda)$, $\Lambda$ the axes.
@@ -473,6 +601,44 @@ mod tests {
     }
 
     #[test]
+    fn block_form_with_extra_coordinates_matches_the_general_solution() {
+        let section = Section {
+            ea_n: 1.0,
+            ei_y_n_m2: 1.0,
+            ei_z_n_m2: 1.0,
+            gj_n_m2: 1.0,
+            mass_per_length_kg_m: 1.0,
+            polar_inertia_per_length_kg_m: 1.0,
+        };
+        let axes = [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]];
+        let member = MemberStiffness::new(1.0, axes, section);
+        // x = sqrt(w) for L = EI = m = 1; includes x near both kinds of pole (extra
+        // coordinates in use) but not on them.
+        for x in [1.5, 2.5, 4.6, 4.9, 7.7, 8.0, 30.0, 200.0] {
+            let k = member.local_dynamic_stiffness(x * x);
+            let r = bvp_bending(x);
+            let scale = r.abs().max();
+            let dofs = [1, 5, 7, 11];
+            for i in 0..4 {
+                for j in 0..4 {
+                    let err = (k[dofs[i]][dofs[j]] - r[(i, j)]).abs() / scale;
+                    assert!(
+                        err < 1e-11,
+                        "x = {x} ({i},{j}): {} vs {}",
+                        k[dofs[i]][dofs[j]],
+                        r[(i, j)]
+                    );
+                }
+            }
+            // Torsion/axial: y = x^2 here; the rod in closed form.
+            let y = x * x;
+            let k11 = y / y.tan();
+            let err = (k[0][0] - k11).abs() / (1.0 + k11.abs() + (y / y.sin()).abs());
+            assert!(err < 1e-12, "rod at y = {y}: {} vs {k11}", k[0][0]);
+        }
+    }
+
+    #[test]
     fn dynamic_parts_tend_to_minus_the_consistent_mass() {
         // Consistent mass of the Hermite element mL/420 [156, 22L, 54, -13L; ., 4L^2, 13L,
         // -3L^2; ...] and of the linear rod mL/6 [2, 1; 1, 2] (Przemieniecki 1968).
@@ -506,11 +672,11 @@ mod tests {
 
     #[test]
     fn clamped_bending_count_steps_at_cos_cosh_equal_one() {
-        // Roots of cos x cosh x = 1: 4.7300407448627, 7.8532046240958, 10.9956078380668.
+        // Roots of cos x cosh x = 1: 4.7300407448627, 7.8532046240958, 10.99560783800167 (30-digit mpmath root; the often-quoted 10.99560783800167 is wrong past the 10th digit).
         for (n, x) in [
             (1usize, 4.730_040_744_862_7),
             (2, 7.853_204_624_095_8),
-            (3, 10.995_607_838_066_8),
+            (3, 10.995_607_838_001_67),
         ] {
             assert_eq!(bending(x * (1.0 - 1e-9)).j0, n - 1);
             assert_eq!(bending(x * (1.0 + 1e-9)).j0, n);
