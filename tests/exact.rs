@@ -3,7 +3,7 @@
 
 use std::f64::consts::PI;
 
-use gyrobeam_exact::{ExactModel, Frame, Joint, Member, Rotor, Section, Support};
+use gyrobeam_exact::{ExactModel, Frame, Joint, Member, RigidBody, Rotor, Section, Support};
 
 /// Free-free roots of cos x cosh x = 1 (Blevins, Formulas for Natural Frequency and Mode
 /// Shape, table 8-1, checked by a 30-digit mpmath root: 10.99560783800167 is the third
@@ -330,5 +330,202 @@ fn thesis_beam_equals_the_union_of_three_independent_families() {
     for spin in [0.0, 1e-9, 10.0, -250.0, 1e6] {
         let err = thesis_agreement(spin);
         eprintln!("thesis beam at spin {spin} rad/s: max rel error {err:.2e}");
+    }
+}
+
+/// A rigid gyrostat: one joint, a rigid body with its centre of mass offset from the joint,
+/// a massless rotor along z. Nutation $\omega = h/\sqrt{I_aI_b}$ with $I_a$, $I_b$ the
+/// transverse principal inertias about the centre of mass (Euler's equations linearised
+/// about the spin; e.g. Hughes, Spacecraft Attitude Dynamics, sec. 5.3).
+fn gyrostat(spin: f64) -> (Frame, f64, f64) {
+    let (ia, ib, ic) = (50.0, 60.0, 40.0);
+    let (is, it) = (0.3, 0.2);
+    let frame = Frame {
+        joints: vec![Joint {
+            position_m: [1.0, 2.0, 3.0],
+        }],
+        rigid_bodies: vec![RigidBody {
+            joint: 0,
+            mass_kg: 100.0,
+            inertia_kg_m2: [[ia, 0.0, 0.0], [0.0, ib, 0.0], [0.0, 0.0, ic]],
+            offset_m: [0.3, -0.2, 0.5],
+        }],
+        rotors: vec![Rotor {
+            joint: 0,
+            axis: [0.0, 0.0, 2.0],
+            mass_kg: 0.0,
+            spin_inertia_kg_m2: is,
+            transverse_inertia_kg_m2: it,
+            spin_rad_s: spin,
+        }],
+        ..Frame::default()
+    };
+    let nutation = is * spin.abs() / ((ia + it) * (ib + it)).sqrt();
+    (frame, nutation, is * spin)
+}
+
+#[test]
+fn rigid_gyrostat_nutation_is_h_over_root_ia_ib_at_every_spin() {
+    for spin in [1e-9, 1.0, 300.0, -300.0, 1e9] {
+        let (frame, nutation, _) = gyrostat(spin);
+        let model = ExactModel::new(&frame).unwrap();
+        let rule = model.zero_frequency_rule();
+        assert_eq!(
+            (rule.rigid_motions, rule.negative_at_zero, rule.listed_zeros),
+            (6, 5, 0)
+        );
+        let roots = model.below(1e12).unwrap();
+        assert_eq!(roots.len(), 1, "spin {spin}: {roots:?}");
+        let err = ((roots[0].omega_rad_s - nutation) / nutation).abs();
+        eprintln!("gyrostat at {spin} rad/s: nutation rel error {err:.1e}");
+        assert!(
+            err < 1e-14,
+            "spin {spin}: {} vs {nutation}",
+            roots[0].omega_rad_s
+        );
+        assert_eq!(roots[0].counts, (0, 1));
+    }
+    // Zero spin: the nutation branch is listed at 0 Hz and nothing else exists.
+    let (frame, _, _) = gyrostat(0.0);
+    let model = ExactModel::new(&frame).unwrap();
+    let rule = model.zero_frequency_rule();
+    assert_eq!((rule.negative_at_zero, rule.listed_zeros), (6, 1));
+    let roots = model.below(1e12).unwrap();
+    assert_eq!(roots.len(), 1);
+    assert_eq!(roots[0].omega_rad_s, 0.0);
+}
+
+#[test]
+fn count_at_zero_plus_comes_from_geometry_not_from_pivots() {
+    // Thesis beam at 1e-9 rad/s: the nutation root is ~1.5e-12 rad/s; the count must be 0
+    // below it, 1 above it and below the first elastic mode, at any tiny frequency.
+    let (frame, m) = thesis_frame(1e-9, 4.0e6);
+    let model = ExactModel::new(&frame).unwrap();
+    let nut = gyrobeam_campbell::Spectrum::new(&m, 1e-9)
+        .unwrap()
+        .first(1)
+        .unwrap()[0]
+        .omega_rad_s;
+    for w in [1e-300, 1e-100, 1e-30, nut * 0.999_999] {
+        assert_eq!(model.evaluate(w).count, 0, "w = {w}");
+    }
+    for w in [nut * 1.000_001, 1e-6, 1e-2, 1.0] {
+        assert_eq!(model.evaluate(w).count, 1, "w = {w}");
+    }
+    // Zero spin: mode 1 at 0 Hz counted at every positive frequency below the first elastic.
+    let (frame, _) = thesis_frame(0.0, 4.0e6);
+    let model = ExactModel::new(&frame).unwrap();
+    for w in [1e-300, 1e-30, 1.0] {
+        assert_eq!(model.evaluate(w).count, 1, "w = {w}");
+    }
+}
+
+mod random_frames {
+    use super::*;
+    use proptest::prelude::*;
+
+    fn arb_frame() -> impl Strategy<Value = Frame> {
+        (
+            2usize..5,
+            prop::collection::vec(-3.0f64..3.0, 12),
+            prop::collection::vec(0.5f64..2.0, 24),
+            prop::collection::vec(-1.0f64..1.0, 12),
+            prop::collection::vec(-500.0f64..500.0, 2),
+            0usize..3,
+        )
+            .prop_map(|(nj, pos, props, axes, spins, support)| {
+                let joints: Vec<Joint> = (0..nj)
+                    .map(|j| Joint {
+                        position_m: [pos[3 * j], pos[3 * j + 1], pos[3 * j + 2] + 4.0 * j as f64],
+                    })
+                    .collect();
+                // A chain plus, with 4 joints, a closing member (a loop).
+                let mut pairs: Vec<(usize, usize)> = (1..nj).map(|j| (j - 1, j)).collect();
+                if nj == 4 {
+                    pairs.push((0, 3));
+                }
+                let members = pairs
+                    .iter()
+                    .enumerate()
+                    .map(|(i, &(a, b))| Member {
+                        from: a,
+                        to: b,
+                        section_y: [props[i] - 1.0, 1.0, props[i + 6] - 0.7],
+                        section: Section {
+                            ea_n: 1e6 * props[i],
+                            ei_y_n_m2: 1e4 * props[i + 1],
+                            ei_z_n_m2: 1e4 * props[i + 2],
+                            gj_n_m2: 1e4 * props[i + 3],
+                            mass_per_length_kg_m: 10.0 * props[i + 4],
+                            polar_inertia_per_length_kg_m: props[i + 5],
+                        },
+                    })
+                    .collect();
+                let rotors = (0..2)
+                    .map(|k| Rotor {
+                        joint: k % nj,
+                        axis: [axes[3 * k] + 0.1, axes[3 * k + 1], axes[3 * k + 2]],
+                        mass_kg: 3.0 * props[10 + k],
+                        spin_inertia_kg_m2: 0.3 * props[12 + k],
+                        transverse_inertia_kg_m2: 0.2 * props[14 + k],
+                        spin_rad_s: spins[k],
+                    })
+                    .collect();
+                let rigid_bodies = vec![RigidBody {
+                    joint: nj - 1,
+                    mass_kg: 20.0 * props[16],
+                    inertia_kg_m2: [[5.0, 0.5, 0.0], [0.5, 4.0, 0.2], [0.0, 0.2, 6.0]],
+                    offset_m: [axes[6], axes[7], axes[8]],
+                }];
+                let supports = match support {
+                    0 => Vec::new(),
+                    1 => vec![Support {
+                        joint: 0,
+                        fixed: [true; 6],
+                    }],
+                    _ => vec![Support {
+                        joint: 0,
+                        fixed: [true, true, true, false, false, false],
+                    }],
+                };
+                Frame {
+                    joints,
+                    members,
+                    rigid_bodies,
+                    rotors,
+                    supports,
+                }
+            })
+    }
+
+    proptest! {
+        #![proptest_config(ProptestConfig { cases: 24, ..ProptestConfig::default() })]
+        #[test]
+        fn count_is_monotone_and_every_root_is_certified(frame in arb_frame()) {
+            let model = ExactModel::new(&frame).unwrap();
+            let roots = model.natural_frequencies(12).unwrap();
+            prop_assert_eq!(roots.len(), 12);
+            let mut k = 0;
+            while k < roots.len() {
+                let r = roots[k];
+                prop_assert_eq!(r.index, k + 1);
+                if r.omega_rad_s > 0.0 {
+                    prop_assert_eq!(r.counts, (k, k + r.multiplicity));
+                    // Re-evaluate the certificate at the bracket ends.
+                    let (a, b) = r.bracket;
+                    prop_assert_eq!(model.evaluate(a).count, k);
+                    prop_assert_eq!(model.evaluate(b).count, k + r.multiplicity, "{:?} {:?}", r, model.evaluate(b));
+                }
+                k += r.multiplicity.max(1);
+            }
+            let top = roots[11].omega_rad_s * 1.5;
+            let mut last = 0;
+            for i in 1..=200 {
+                let w = top * (i as f64 / 200.0).powi(2);
+                let c = model.evaluate(w).count;
+                prop_assert!(c >= last, "count fell from {} to {} at {}", last, c, w);
+                last = c;
+            }
+        }
     }
 }

@@ -67,7 +67,8 @@ pub struct ExactModel {
 }
 
 struct DynamicPart {
-    d: Vec<C64>,
+    y: Vec<f64>,
+    extra: Vec<f64>,
     j0: usize,
     ln_pole: f64,
     aug: Vec<(Vec<f64>, f64)>,
@@ -236,19 +237,18 @@ impl ExactModel {
     /// and the member sums of $J_0$ and $\ln|d_m|$.
     fn dynamic_part(&self, w: f64) -> DynamicPart {
         let n = self.n_free;
-        let w2 = w * w;
-        let mut d = vec![C64::new(0.0, 0.0); n * n];
         let mut j0 = 0;
         let mut ln_pole = 0.0;
-        let mut real = vec![0.0; n * n];
+        let mut y = vec![0.0; n * n];
+        let mut extra = vec![0.0; n * n];
         let mut aug = Vec::new();
         for m in &self.members {
             let s = m.stiffness.sample(w);
             j0 += s.j0;
             ln_pole += s.ln_pole;
-            scatter(&mut real, n, &m.dofs, &s.delta_global, w2);
+            scatter(&mut y, n, &m.dofs, &s.delta_global, 1.0);
             if let Some(x) = &s.extra_global {
-                scatter(&mut real, n, &m.dofs, x, 1.0);
+                scatter(&mut extra, n, &m.dofs, x, 1.0);
             }
             for (c, e) in &s.aug_global {
                 let mut col = vec![0.0; n];
@@ -261,22 +261,29 @@ impl ExactModel {
             }
         }
         for i in 0..n * n {
-            d[i] = C64::new(real[i] - w2 * self.mj[i], w * self.g[i]);
+            y[i] -= self.mj[i];
         }
         DynamicPart {
-            d,
+            y,
+            extra,
             j0,
             ln_pole,
             aug,
         }
     }
 
-    /// $T^H D(\omega) T$ in the order (other coordinates, rigid coordinates).
+    /// $T^H D(\omega) T$, rigid coordinates scaled by $1/\omega$, in the order (other
+    /// coordinates, rigid coordinates, extra coordinates).
+    ///
+    /// With $\hat D = \omega^2 Y + X + i\omega G$ ($Y = \sum\Delta_m - M_J$, $X$ the
+    /// pole-block corrections), the rigid blocks are $R^TYR + R^TXR/\omega^2 +
+    /// iR^TGR/\omega$ and $\omega R^TYE + R^TXE/\omega + iR^TGE$: no power of $\omega$ that
+    /// could underflow multiplies the rigid-body inertia.
     pub fn transformed_matrix(&self, omega_rad_s: f64) -> TransformedMatrix {
         let w = omega_rad_s;
+        let w2 = w * w;
         let n = self.n_free;
         let part = self.dynamic_part(w);
-        let dh = &part.d;
         let rb = &self.rigid;
         let no = rb.others.len();
         let nr = rb.n_r;
@@ -284,33 +291,46 @@ impl ExactModel {
         let mut a = HermitianMatrix::zeros(no + nr + na);
         for (jj, &j) in rb.others.iter().enumerate() {
             for (ii, &i) in rb.others.iter().enumerate().skip(jj) {
-                a.set(ii, jj, dh[i + j * n] + self.ks[i + j * n]);
+                let k = i + j * n;
+                a.set(
+                    ii,
+                    jj,
+                    C64::new(self.ks[k] + w2 * part.y[k] + part.extra[k], w * self.g[k]),
+                );
             }
         }
-        // R^T Dhat (nr x n).
-        let mut rtd = vec![C64::new(0.0, 0.0); nr * n];
-        for c in 0..nr {
-            for j in 0..n {
-                let mut acc = C64::new(0.0, 0.0);
-                for i in 0..n {
-                    let rv = rb.r[i + c * n];
-                    if rv != 0.0 {
-                        acc += dh[i + j * n] * rv;
+        // R^T Y, R^T X, R^T G (nr x n).
+        let project = |m: &[f64]| -> Vec<f64> {
+            let mut out = vec![0.0; nr * n];
+            for c in 0..nr {
+                for j in 0..n {
+                    let mut acc = 0.0;
+                    for i in 0..n {
+                        let rv = rb.r[i + c * n];
+                        if rv != 0.0 {
+                            acc += m[i + j * n] * rv;
+                        }
                     }
+                    out[c + j * nr] = acc;
                 }
-                rtd[c + j * nr] = acc;
             }
-        }
+            out
+        };
+        let (ry, rx, rg) = (project(&part.y), project(&part.extra), project(&self.g));
         for c in 0..nr {
             for (jj, &j) in rb.others.iter().enumerate() {
-                a.set(no + c, jj, rtd[c + j * nr]);
+                let k = c + j * nr;
+                a.set(no + c, jj, C64::new(w * ry[k] + rx[k] / w, rg[k]));
             }
             for c2 in 0..=c {
-                let mut acc = C64::new(0.0, 0.0);
+                let (mut re, mut im) = (0.0, 0.0);
                 for j in 0..n {
-                    acc += rtd[c + j * nr] * rb.r[j + c2 * n];
+                    let k = c + j * nr;
+                    let r = rb.r[j + c2 * n];
+                    re += (ry[k] + rx[k] / w / w) * r;
+                    im += rg[k] * r;
                 }
-                a.set(no + c, no + c2, acc);
+                a.set(no + c, no + c2, C64::new(re, im / w));
             }
         }
         let mut negative_extra = 0;
@@ -327,7 +347,7 @@ impl ExactModel {
                 for i in 0..n {
                     acc += rb.r[i + c * n] * col[i];
                 }
-                a.set(row, no + c, C64::new(acc, 0.0));
+                a.set(row, no + c, C64::new(acc / w, 0.0));
             }
             a.set(row, row, C64::new(*e, 0.0));
             negative_extra += usize::from(*e < 0.0);
@@ -336,14 +356,15 @@ impl ExactModel {
         TransformedMatrix {
             matrix: a,
             clamped_count: part.j0,
-            ln_pole: part.ln_pole - ln_extra,
+            ln_pole: part.ln_pole - ln_extra + 2.0 * nr as f64 * w.ln(),
             negative_extra,
             extra: part.aug.len(),
         }
     }
 
     /// Maps coordinates of [`ExactModel::transformed_matrix`] back to free joint dofs.
-    pub(crate) fn to_joint_coordinates(&self, y: &[C64]) -> Vec<C64> {
+    /// (The rigid coordinates of that matrix are $\omega\eta$.)
+    pub(crate) fn to_joint_coordinates(&self, y: &[C64], omega_rad_s: f64) -> Vec<C64> {
         let n = self.n_free;
         let rb = &self.rigid;
         let no = rb.others.len();
@@ -353,7 +374,7 @@ impl ExactModel {
         }
         for c in 0..rb.n_r {
             for i in 0..n {
-                q[i] += y[no + c] * rb.r[i + c * n];
+                q[i] += y[no + c] * (rb.r[i + c * n] / omega_rad_s);
             }
         }
         q

@@ -11,6 +11,15 @@
 //! bracket is certified, the count being monotone). Pieces narrower than
 //! [`CLUSTER_RTOL`] that still hold $m \ge 2$ frequencies are one root of multiplicity $m$
 //! (a symmetric structure, a crossing).
+//!
+//! # Accuracy
+//!
+//! The matrix is assembled in global axes, where a member's stiff axial terms ($EA/L$) and
+//! soft bending terms ($EI/L^3$) share entries; rounding of the former perturbs the latter by
+//! $\sim\epsilon\,EAL^2/EI$ relative, and that is the floor of a root's relative accuracy
+//! (e.g. $4\cdot10^{-12}$ for $EAL^2/EI = 2\cdot10^4$; the thesis beam's roots agree with the
+//! beam solver to $10^{-15}$). Inside that band the computed count may flicker; the
+//! certificate is therefore the isolating bracket, whose two counts were evaluated.
 
 use gyrobeam_campbell::zeroin;
 
@@ -34,7 +43,8 @@ pub struct NaturalFrequency {
     pub frequency_hz: f64,
     /// How many listed frequencies coincide here.
     pub multiplicity: usize,
-    /// Final bracket $(a, b)$, $a \le \omega \le b$.
+    /// The certified bracket $(a, b)$, $a \le \omega \le b$: the counts below were
+    /// evaluated at exactly these two frequencies.
     pub bracket: (f64, f64),
     /// Certificate: $(N(a), N(b))$, equal to $(k - 1, k + m - 1)$ for the first index $k$
     /// of the cluster (both $(0, z_0)$ by the rule at $0^+$ for listed zeros).
@@ -124,12 +134,12 @@ impl Search<'_> {
             200,
         );
         self.stats.evaluations += n;
-        let (w, bracket) = match r {
-            Some(r) => (r.x, r.bracket),
-            None => {
-                let w = 0.5 * (a.omega_rad_s + b.omega_rad_s);
-                (w, (a.omega_rad_s, b.omega_rad_s))
-            }
+        // The certificate is the isolating bracket, whose counts were evaluated; zeroin's
+        // own final bracket is certified by sign only.
+        let bracket = (a.omega_rad_s, b.omega_rad_s);
+        let w = match r {
+            Some(r) => r.x,
+            None => 0.5 * (a.omega_rad_s + b.omega_rad_s),
         };
         NaturalFrequency {
             index: b.count,
