@@ -3,7 +3,7 @@
 
 use std::f64::consts::PI;
 
-use gyrobeam_exact::{ExactModel, Frame, Joint, Member, RigidBody, Rotor, Section, Support};
+use gyrobeam_exact::{Cmg, ExactModel, Frame, Joint, Member, RigidBody, Rotor, Section, Support};
 
 /// Free-free roots of cos x cosh x = 1 (Blevins, Formulas for Natural Frequency and Mode
 /// Shape, table 8-1, checked by a 30-digit mpmath root: 10.99560783800167 is the third
@@ -488,11 +488,25 @@ mod random_frames {
                         fixed: [true, true, true, false, false, false],
                     }],
                 };
+                // A CMG on the last joint, gimbal normal to its spin axis.
+                let g = [axes[9], axes[10] + 0.2, axes[11]];
+                let cmgs = vec![Cmg {
+                    joint: nj - 1,
+                    gimbal_axis: g,
+                    spin_axis: [g[1], -g[0], 0.0],
+                    mass_kg: 2.0,
+                    spin_inertia_kg_m2: 0.1 * props[17],
+                    transverse_inertia_kg_m2: 0.06,
+                    gimbal_inertia_kg_m2: 0.02,
+                    gimbal_stiffness_n_m_rad: 300.0 * props[18],
+                    spin_rad_s: 400.0 * axes[0],
+                }];
                 Frame {
                     joints,
                     members,
                     rigid_bodies,
                     rotors,
+                    cmgs,
                     supports,
                 }
             })
@@ -527,5 +541,51 @@ mod random_frames {
                 last = c;
             }
         }
+    }
+}
+
+#[test]
+fn a_stiffly_locked_gimbal_is_a_rotor_plus_the_gimbal_inertia() {
+    // Thesis beam with its rotor replaced by a CMG (gimbal along y, spin along x); with a
+    // servo of 1e13 N m/rad the gimbal is locked, i.e. a rotor plus J_g g g^T (locked-gimbal
+    // limit of the CMG equations), up to O(coupling / k_g).
+    let spin = 80.0;
+    let (mut frame, _) = thesis_frame(spin, 4.0e6);
+    let r = frame.rotors.pop().unwrap();
+    let jg = 0.05;
+    frame.cmgs.push(Cmg {
+        joint: 1,
+        gimbal_axis: [0.0, 1.0, 0.0],
+        spin_axis: r.axis,
+        mass_kg: r.mass_kg,
+        spin_inertia_kg_m2: r.spin_inertia_kg_m2,
+        transverse_inertia_kg_m2: r.transverse_inertia_kg_m2,
+        gimbal_inertia_kg_m2: jg,
+        gimbal_stiffness_n_m_rad: 1e13,
+        spin_rad_s: spin,
+    });
+    let cmg = ExactModel::new(&frame)
+        .unwrap()
+        .natural_frequencies(12)
+        .unwrap();
+    let (mut locked, _) = thesis_frame(spin, 4.0e6);
+    locked.rigid_bodies.push(RigidBody {
+        joint: 1,
+        mass_kg: 0.0,
+        inertia_kg_m2: [[0.0; 3], [0.0, jg, 0.0], [0.0; 3]],
+        offset_m: [0.0; 3],
+    });
+    let rotor = ExactModel::new(&locked)
+        .unwrap()
+        .natural_frequencies(12)
+        .unwrap();
+    for (a, b) in cmg.iter().zip(&rotor) {
+        let err = ((a.omega_rad_s - b.omega_rad_s) / b.omega_rad_s).abs();
+        assert!(
+            err < 1e-9,
+            "{} vs {} ({err:.1e})",
+            a.omega_rad_s,
+            b.omega_rad_s
+        );
     }
 }

@@ -138,6 +138,8 @@ impl ExactModel {
                 }
             }
         }
+        // One gimbal angle per CMG after the joint dofs.
+        dof.extend(std::iter::repeat_n(Some(0), frame.cmgs.len()));
         let mut n_free = 0;
         for d in dof.iter_mut() {
             if d.is_some() {
@@ -157,6 +159,11 @@ impl ExactModel {
             }
             scatter(&mut ks, n_free, &dofs, &stiffness.static_global, 1.0);
             members.push(PreparedMember { dofs, stiffness });
+        }
+        for (ci, c) in frame.cmgs.iter().enumerate() {
+            if let Some(i) = dof[6 * nj + ci] {
+                ks[i + i * n_free] += c.gimbal_stiffness_n_m_rad;
+            }
         }
         let mj = joint_mass(frame, &dof, n_free);
         let rigid = RigidBasis::new(frame, &dof, n_free);
@@ -196,6 +203,27 @@ impl ExactModel {
                 }
             }
         }
+        let nj = self.frame.joints.len();
+        for (ci, c) in self.frame.cmgs.iter().enumerate() {
+            let (_, s0, cv) = c.axes();
+            let h = c.spin_inertia_kg_m2 * c.spin_rad_s;
+            let sk = skew_rows(&s0);
+            let d = self.dof[6 * nj + ci];
+            for p in 0..3 {
+                let Some(i) = self.dof[6 * c.joint + 3 + p] else {
+                    continue;
+                };
+                for q in 0..3 {
+                    if let Some(j) = self.dof[6 * c.joint + 3 + q] {
+                        g[i + j * n] -= h * sk[p][q];
+                    }
+                }
+                if let Some(dd) = d {
+                    g[i + dd * n] += h * cv[p];
+                    g[dd + i * n] -= h * cv[p];
+                }
+            }
+        }
         self.g = g;
         self.rule = self.rigid.rule(&self.frame.rotor_momentum_kg_m2_s());
     }
@@ -209,6 +237,19 @@ impl ExactModel {
             return Err(invalid(format!("rotors[{index}].spin_rad_s"), "not finite"));
         }
         self.frame.rotors[index].spin_rad_s = spin_rad_s;
+        self.update_gyroscopic();
+        Ok(())
+    }
+
+    /// Sets the spin of CMG `index` [rad/s].
+    pub fn set_cmg_spin(&mut self, index: usize, spin_rad_s: f64) -> Result<(), ExactError> {
+        if index >= self.frame.cmgs.len() {
+            return Err(invalid(format!("cmgs[{index}]"), "no such CMG"));
+        }
+        if !spin_rad_s.is_finite() {
+            return Err(invalid(format!("cmgs[{index}].spin_rad_s"), "not finite"));
+        }
+        self.frame.cmgs[index].spin_rad_s = spin_rad_s;
         self.update_gyroscopic();
         Ok(())
     }
@@ -432,7 +473,7 @@ fn scatter(out: &mut [f64], n: usize, dofs: &[Option<usize>; 12], k: &[[f64; 12]
 /// Joint mass matrix: rigid bodies with offsets, rotor masses and inertias.
 fn joint_mass(frame: &Frame, dof: &[Option<usize>], n: usize) -> Vec<f64> {
     let mut m = vec![0.0; n * n];
-    let mut add = |joint: usize, blk: &[[f64; 6]; 6]| {
+    let add = |m: &mut Vec<f64>, joint: usize, blk: &[[f64; 6]; 6]| {
         for p in 0..6 {
             for q in 0..6 {
                 if let (Some(i), Some(j)) = (dof[6 * joint + p], dof[6 * joint + q]) {
@@ -457,7 +498,7 @@ fn joint_mass(frame: &Frame, dof: &[Option<usize>], n: usize) -> Vec<f64> {
                 blk[3 + p][3 + q] = b.inertia_kg_m2[p][q] - b.mass_kg * cc;
             }
         }
-        add(b.joint, &blk);
+        add(&mut m, b.joint, &blk);
     }
     for r in &frame.rotors {
         let a = unit(&r.axis);
@@ -470,7 +511,32 @@ fn joint_mass(frame: &Frame, dof: &[Option<usize>], n: usize) -> Vec<f64> {
                     + r.spin_inertia_kg_m2 * a[p] * a[q];
             }
         }
-        add(r.joint, &blk);
+        add(&mut m, r.joint, &blk);
+    }
+    let nj = frame.joints.len();
+    for (ci, c) in frame.cmgs.iter().enumerate() {
+        let (gax, s0, _) = c.axes();
+        let mut blk = [[0.0; 6]; 6];
+        for p in 0..3 {
+            blk[p][p] = c.mass_kg;
+            for q in 0..3 {
+                let delta = if p == q { 1.0 } else { 0.0 };
+                blk[3 + p][3 + q] = c.transverse_inertia_kg_m2 * (delta - s0[p] * s0[q])
+                    + c.spin_inertia_kg_m2 * s0[p] * s0[q]
+                    + c.gimbal_inertia_kg_m2 * gax[p] * gax[q];
+            }
+        }
+        add(&mut m, c.joint, &blk);
+        let coupling = c.transverse_inertia_kg_m2 + c.gimbal_inertia_kg_m2;
+        if let Some(d) = dof[6 * nj + ci] {
+            m[d + d * n] += coupling;
+            for p in 0..3 {
+                if let Some(i) = dof[6 * c.joint + 3 + p] {
+                    m[i + d * n] += coupling * gax[p];
+                    m[d + i * n] += coupling * gax[p];
+                }
+            }
+        }
     }
     m
 }

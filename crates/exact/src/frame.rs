@@ -54,6 +54,54 @@ pub struct Rotor {
     pub spin_rad_s: f64,
 }
 
+/// A single-gimbal control moment gyro at a joint: its gimbal angle $\delta$ about the
+/// gimbal axis $g$ (fixed in the joint) is an extra coordinate held by a servo of stiffness
+/// $k_g$; the rotor spins at $\Omega$ about $s_0 \perp g$. Linearised equations as in the
+/// finite-element assembly of the structures crate: mass $M_{\theta\theta} \mathrel{+}=
+/// I_T(1 - s_0s_0^T) + I_Ss_0s_0^T + J_g gg^T$, $M_{\theta\delta} = (I_T + J_g)g$,
+/// $M_{\delta\delta} = I_T + J_g$, $K_{\delta\delta} = k_g$, gyroscopic
+/// $-I_S\Omega[s_0]_\times$ on $\theta$, $G_{\theta\delta} = I_S\Omega\,c$,
+/// $G_{\delta\theta} = -I_S\Omega\,c^T$ with $c = g\times s_0$. The exact method takes an
+/// undamped servo with $k_g > 0$ (damping would make $D(\omega)$ non-Hermitian).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Cmg {
+    /// Joint index.
+    pub joint: usize,
+    /// Gimbal axis $g$ (normalised on use).
+    pub gimbal_axis: [f64; 3],
+    /// Spin axis $s_0$ at zero gimbal angle (made orthogonal to $g$ and normalised on use).
+    pub spin_axis: [f64; 3],
+    /// Mass \[kg\].
+    pub mass_kg: f64,
+    /// Rotor spin inertia $I_S$ [kg m^2].
+    pub spin_inertia_kg_m2: f64,
+    /// Rotor transverse inertia $I_T$ [kg m^2].
+    pub transverse_inertia_kg_m2: f64,
+    /// Gimbal frame inertia about $g$, $J_g$ [kg m^2].
+    pub gimbal_inertia_kg_m2: f64,
+    /// Servo stiffness $k_g$ [N m/rad] (> 0).
+    pub gimbal_stiffness_n_m_rad: f64,
+    /// Rotor spin $\Omega$ [rad/s].
+    pub spin_rad_s: f64,
+}
+
+impl Cmg {
+    /// Unit $g$, unit $s_0 \perp g$ and $c = g \times s_0$.
+    pub fn axes(&self) -> ([f64; 3], [f64; 3], [f64; 3]) {
+        let gn = norm(&self.gimbal_axis);
+        let g = self.gimbal_axis.map(|v| v / gn);
+        let p = dot(&self.spin_axis, &g);
+        let s = [
+            self.spin_axis[0] - p * g[0],
+            self.spin_axis[1] - p * g[1],
+            self.spin_axis[2] - p * g[2],
+        ];
+        let sn = norm(&s);
+        let s = s.map(|v| v / sn);
+        (g, s, cross(&g, &s))
+    }
+}
+
 /// Fixed degrees of freedom of one joint, in the order `ux uy uz rx ry rz` (global axes).
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub struct Support {
@@ -74,6 +122,8 @@ pub struct Frame {
     pub rigid_bodies: Vec<RigidBody>,
     /// Rotors.
     pub rotors: Vec<Rotor>,
+    /// Control moment gyros.
+    pub cmgs: Vec<Cmg>,
     /// Supports.
     pub supports: Vec<Support>,
 }
@@ -237,6 +287,51 @@ impl Frame {
                 return Err(invalid(format!("rotors[{i}].spin_rad_s"), "not finite"));
             }
         }
+        for (i, c) in self.cmgs.iter().enumerate() {
+            joint(format!("cmgs[{i}].joint"), c.joint)?;
+            finite3(&format!("cmgs[{i}].gimbal_axis"), &c.gimbal_axis)?;
+            finite3(&format!("cmgs[{i}].spin_axis"), &c.spin_axis)?;
+            let gn = norm(&c.gimbal_axis);
+            if gn == 0.0 {
+                return Err(invalid(format!("cmgs[{i}].gimbal_axis"), "zero vector"));
+            }
+            let sn = norm(&c.spin_axis);
+            if sn == 0.0 {
+                return Err(invalid(format!("cmgs[{i}].spin_axis"), "zero vector"));
+            }
+            if dot(&c.gimbal_axis, &c.spin_axis).abs() > 1e-6 * gn * sn {
+                return Err(invalid(
+                    format!("cmgs[{i}].spin_axis"),
+                    "not normal to the gimbal axis",
+                ));
+            }
+            non_negative(format!("cmgs[{i}].mass_kg"), c.mass_kg)?;
+            non_negative(
+                format!("cmgs[{i}].spin_inertia_kg_m2"),
+                c.spin_inertia_kg_m2,
+            )?;
+            non_negative(
+                format!("cmgs[{i}].transverse_inertia_kg_m2"),
+                c.transverse_inertia_kg_m2,
+            )?;
+            non_negative(
+                format!("cmgs[{i}].gimbal_inertia_kg_m2"),
+                c.gimbal_inertia_kg_m2,
+            )?;
+            positive(
+                format!("cmgs[{i}].gimbal_stiffness_n_m_rad"),
+                c.gimbal_stiffness_n_m_rad,
+            )?;
+            if c.transverse_inertia_kg_m2 + c.gimbal_inertia_kg_m2 <= 0.0 {
+                return Err(invalid(
+                    format!("cmgs[{i}].gimbal_inertia_kg_m2"),
+                    "the gimbal coordinate needs inertia (I_T + J_g > 0)",
+                ));
+            }
+            if !c.spin_rad_s.is_finite() {
+                return Err(invalid(format!("cmgs[{i}].spin_rad_s"), "not finite"));
+            }
+        }
         for (i, s) in self.supports.iter().enumerate() {
             joint(format!("supports[{i}].joint"), s.joint)?;
         }
@@ -269,9 +364,16 @@ impl Frame {
         Ok(())
     }
 
-    /// Total angular momentum of the rotors' relative spin, $h = \sum I_S\Omega\,a$ [kg m^2/s].
+    /// Total angular momentum of the rotors' and CMGs' relative spin,
+    /// $h = \sum I_S\Omega\,a$ [kg m^2/s].
     pub fn rotor_momentum_kg_m2_s(&self) -> [f64; 3] {
         let mut h = [0.0; 3];
+        for c in &self.cmgs {
+            let (_, s, _) = c.axes();
+            for k in 0..3 {
+                h[k] += c.spin_inertia_kg_m2 * c.spin_rad_s * s[k];
+            }
+        }
         for r in &self.rotors {
             let n = norm(&r.axis);
             for k in 0..3 {

@@ -22,7 +22,7 @@ pub mod spectrum;
 
 pub use dynamic::{Evaluation, ExactModel};
 pub use error::ExactError;
-pub use frame::{Frame, Joint, Member, RigidBody, Rotor, Support};
+pub use frame::{Cmg, Frame, Joint, Member, RigidBody, Rotor, Support};
 pub use ldlh::{HermitianLdl, HermitianMatrix, Inertia};
 pub use member::{MemberStiffness, Section};
 pub use rigid::ZeroFrequencyRule;
