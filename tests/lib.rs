@@ -16,3 +16,4 @@ mod model;
 mod modes;
 mod outofplane;
 mod spectrum;
+mod structure;
