@@ -16,6 +16,7 @@ mod error;
 pub mod frame;
 pub mod ldlh;
 pub mod member;
+mod model;
 pub mod rigid;
 mod series;
 pub mod spectrum;

@@ -1,6 +1,8 @@
 //! The exact dynamic-stiffness method (gyrobeam-exact) against closed forms, the beam
 //! solver and textbook frequency equations.
 
+mod examples;
+
 use std::f64::consts::PI;
 
 use gyrobeam_exact::{Cmg, ExactModel, Frame, Joint, Member, RigidBody, Rotor, Section, Support};
@@ -259,7 +261,7 @@ fn axial_fn(m: &gyrobeam_pde::Model, y: f64) -> f64 {
 
 /// Union of the three independent families below `w_max`: the beam solver's closed-form
 /// in-plane/torsion roots (its mode 1 included), the out-of-plane and the axial roots.
-fn thesis_union(spin: f64, ea: f64, w_max: f64) -> Vec<f64> {
+pub(crate) fn thesis_union(spin: f64, ea: f64, w_max: f64) -> Vec<f64> {
     let (_, m) = thesis_frame(spin, ea);
     let b = m.beam;
     let l = b.length_m;
