@@ -591,3 +591,83 @@ fn a_stiffly_locked_gimbal_is_a_rotor_plus_the_gimbal_inertia() {
         );
     }
 }
+
+/// Classical Euler-Bernoulli mode shapes (Blevins table 8-1): cantilever
+/// $\cosh\beta\xi - \cos\beta\xi - \sigma(\sinh\beta\xi - \sin\beta\xi)$,
+/// $\sigma = (\cosh x + \cos x)/(\sinh x + \sin x)$; free-free
+/// $\cosh\beta\xi + \cos\beta\xi - \sigma(\sinh\beta\xi + \sin\beta\xi)$,
+/// $\sigma = (\cosh x - \cos x)/(\sinh x - \sin x)$.
+fn classical_shape(x: f64, s: f64, clamped: bool) -> f64 {
+    let b = x * s;
+    if clamped {
+        let sigma = (x.cosh() + x.cos()) / (x.sinh() + x.sin());
+        b.cosh() - b.cos() - sigma * (b.sinh() - b.sin())
+    } else {
+        let sigma = (x.cosh() - x.cos()) / (x.sinh() - x.sin());
+        b.cosh() + b.cos() - sigma * (b.sinh() + b.sin())
+    }
+}
+
+#[test]
+fn member_interior_shapes_are_the_classical_beam_modes() {
+    let l = 10.0;
+    let s = section(11820.0, 30000.0);
+    for (clamped, x, index) in [(true, CANTILEVER[0], 0usize), (false, FREE_FREE[0], 1)] {
+        let frame = single_beam(l, s, clamped);
+        let model = ExactModel::new(&frame).unwrap();
+        let roots = model.natural_frequencies(index + 1).unwrap();
+        let mode = model.mode(roots[index].omega_rad_s).unwrap();
+        let (axes, _) = frame.member_axes(0).unwrap();
+        // Deflection along local y (the softer plane) at 21 stations, normalised at s = 1.
+        let along_y = |s: f64| {
+            let p = model.member_point(&mode, 0, s).unwrap();
+            p[0] * axes[1][0] + p[1] * axes[1][1] + p[2] * axes[1][2]
+        };
+        let tip = along_y(1.0);
+        let mut worst: f64 = 0.0;
+        for i in 0..=20 {
+            let t = i as f64 / 20.0;
+            let got = along_y(t) / tip;
+            let expect = classical_shape(x, t, clamped) / classical_shape(x, 1.0, clamped);
+            worst = worst.max((got.re - expect).abs()).max(got.im.abs());
+        }
+        eprintln!(
+            "mode shape ({}) vs classical: max deviation {worst:.1e}",
+            if clamped { "cantilever" } else { "free-free" }
+        );
+        assert!(worst < 1e-9, "clamped = {clamped}: {worst}");
+    }
+}
+
+#[test]
+fn rotor_whirl_matches_the_beam_solver() {
+    // Thesis beam at 10 rad/s: the in-plane/torsion modes whirl as the beam solver says
+    // (both about +x = +b1, forward = counter-clockwise seen from +b1); out-of-plane and
+    // axial modes do not tilt the shaft.
+    let spin = 10.0;
+    let (frame, m) = thesis_frame(spin, 4.0e6);
+    let model = ExactModel::new(&frame).unwrap();
+    let ch = gyrobeam_pde::Characteristic::new(&m, spin).unwrap();
+    let inplane: Vec<f64> = gyrobeam_campbell::Spectrum::new(&m, spin)
+        .unwrap()
+        .below(100.0)
+        .unwrap()
+        .iter()
+        .map(|r| r.omega_rad_s)
+        .collect();
+    let mut checked = 0;
+    for r in model.below(100.0).unwrap() {
+        let mode = model.mode(r.omega_rad_s).unwrap();
+        let e = mode.ellipses[0];
+        let is_inplane = inplane
+            .iter()
+            .any(|w| ((w - r.omega_rad_s) / w).abs() < 1e-12);
+        if is_inplane {
+            assert_eq!(e.whirl, ch.whirl(r.omega_rad_s), "{} rad/s", r.omega_rad_s);
+            checked += 1;
+        } else {
+            assert!(e.semi_major_rad < 1e-9, "{} rad/s: {e:?}", r.omega_rad_s);
+        }
+    }
+    assert!(checked >= 5);
+}

@@ -269,6 +269,14 @@ impl ExactModel {
         self.dof[6 * joint + d]
     }
 
+    /// Free-dof index of the gimbal angle of CMG `cmg`.
+    pub fn gimbal_index(&self, cmg: usize) -> Option<usize> {
+        self.dof
+            .get(6 * self.frame.joints.len() + cmg)
+            .copied()
+            .flatten()
+    }
+
     /// The rule at $\omega \to 0^+$ at the current spins.
     pub fn zero_frequency_rule(&self) -> ZeroFrequencyRule {
         self.rule

@@ -287,6 +287,11 @@ impl MemberStiffness {
         ]
     }
 
+    /// Static stiffness (local axes).
+    pub(crate) fn static_local_matrix(&self) -> Mat12 {
+        self.static_local()
+    }
+
     /// Static stiffness (local axes), from the static limits of every family.
     fn static_local(&self) -> Mat12 {
         let s = &self.section;

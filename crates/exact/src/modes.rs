@@ -1,0 +1,345 @@
+//! Complex mode shapes from the null vector of the dynamic matrix, recovered inside every
+//! member from its exact solution.
+//!
+//! At a natural frequency $\omega$ the null vector of the (rigid-scaled, pole-augmented)
+//! matrix of [`crate::dynamic`] is found by two steps of inverse iteration on its
+//! $LDL^H$ factors. It gives the joint amplitudes and, for every member block moved to an
+//! extra coordinate, the block's end force $z$ directly (so a member vibrating in its own
+//! clamped mode, whose end displacements vanish, is still recovered). Inside a member the
+//! exact solution is fitted to both ends' displacements and forces (rods: $\cos ky$,
+//! $\sin ky$; bending: $\cos\beta\xi$, $\sin\beta\xi$, $e^{-\beta\xi}$,
+//! $e^{-\beta(L-\xi)}$, well conditioned at any $\beta L$), a consistent overdetermined
+//! system solved by least squares. The real motion is $\mathrm{Re}(\hat q e^{i\omega t})$.
+
+use gyrobeam_structure::ShaftEllipse;
+use nalgebra::{DMatrix, DVector};
+use num_complex::Complex64 as C64;
+
+use crate::dynamic::ExactModel;
+use crate::error::ExactError;
+
+/// One complex mode.
+#[derive(Debug, Clone)]
+pub struct ExactMode {
+    /// Natural frequency [rad/s].
+    pub omega_rad_s: f64,
+    /// Per joint: $(u_x, u_y, u_z, r_x, r_y, r_z)$ in global axes (fixed dofs zero),
+    /// normalised so the largest entry of the joint amplitudes has modulus 1.
+    pub joints: Vec<[C64; 6]>,
+    /// Gimbal angle of each CMG \[rad\].
+    pub gimbals: Vec<C64>,
+    /// Shaft-tip ellipse of each rotor (then each CMG), whirl about its own axis.
+    pub ellipses: Vec<ShaftEllipse>,
+    /// Member end forces (local axes, the joints' action on the member, both ends).
+    member_forces: Vec<[C64; 12]>,
+}
+
+impl ExactModel {
+    /// The complex mode at natural frequency `omega_rad_s` (> 0, a root from
+    /// [`ExactModel::natural_frequencies`]).
+    pub fn mode(&self, omega_rad_s: f64) -> Result<ExactMode, ExactError> {
+        if !(omega_rad_s.is_finite() && omega_rad_s > 0.0) {
+            return Err(ExactError::InvalidArgument {
+                name: "omega_rad_s",
+                value: omega_rad_s,
+                requirement: "finite and > 0",
+            });
+        }
+        let (_, f) = self.evaluate_with_factor(omega_rad_s);
+        let t = self.transformed_matrix(omega_rad_s);
+        let n = t.matrix.order();
+        let mut x: Vec<C64> = (0..n)
+            .map(|i| C64::new(1.0 + 0.37 * (i as f64).sin(), 0.21 * (i as f64).cos()))
+            .collect();
+        for _ in 0..3 {
+            f.solve(&mut x);
+            let s = x.iter().map(|v| v.norm()).fold(0.0, f64::max);
+            if s.is_finite() && s > 0.0 {
+                x.iter_mut().for_each(|v| *v /= s);
+            }
+        }
+        let no_nr = n - t.extra;
+        let q = self.to_joint_coordinates(&x[..no_nr], omega_rad_s);
+        let z = &x[no_nr..];
+        let frame = self.frame();
+        let nj = frame.joints.len();
+        let mut joints = vec![[C64::new(0.0, 0.0); 6]; nj];
+        for j in 0..nj {
+            for d in 0..6 {
+                if let Some(i) = self.dof_index(j, d) {
+                    joints[j][d] = q[i];
+                }
+            }
+        }
+        let gimbals: Vec<C64> = (0..frame.cmgs.len())
+            .map(|c| self.gimbal_index(c).map_or(C64::new(0.0, 0.0), |i| q[i]))
+            .collect();
+        // Normalise on the joint amplitudes.
+        let scale = joints
+            .iter()
+            .flatten()
+            .chain(gimbals.iter())
+            .map(|v| v.norm())
+            .fold(0.0, f64::max);
+        let inv = if scale > 0.0 { 1.0 / scale } else { 1.0 };
+        let joints: Vec<[C64; 6]> = joints.iter().map(|j| j.map(|v| v * inv)).collect();
+        let gimbals: Vec<C64> = gimbals.iter().map(|v| v * inv).collect();
+        let z: Vec<C64> = z.iter().map(|v| v * inv).collect();
+        let mut ellipses = Vec::new();
+        for r in &frame.rotors {
+            let th = joints[r.joint];
+            let n = crate::frame::norm(&r.axis);
+            ellipses.push(ShaftEllipse::new(
+                [th[3], th[4], th[5]],
+                r.axis.map(|v| v / n),
+            ));
+        }
+        for c in &frame.cmgs {
+            let th = joints[c.joint];
+            ellipses.push(ShaftEllipse::new([th[3], th[4], th[5]], c.axes().1));
+        }
+        let member_forces = self.member_end_forces(omega_rad_s, &joints, &z);
+        Ok(ExactMode {
+            omega_rad_s,
+            joints,
+            gimbals,
+            ellipses,
+            member_forces,
+        })
+    }
+
+    /// Local end forces of every member: $(K_s + \omega^2\Delta + X)d + \sum_k c_k z_k$.
+    fn member_end_forces(&self, w: f64, joints: &[[C64; 6]], z: &[C64]) -> Vec<[C64; 12]> {
+        let mut out = Vec::new();
+        let mut k_aug = 0;
+        for i in 0..self.frame().members.len() {
+            let (m, _) = self.member(i);
+            let mem = &self.frame().members[i];
+            let d = self.local_end_values(i, joints);
+            let parts = m.local_parts(w);
+            let ks = m.static_local_matrix();
+            let mut f = [C64::new(0.0, 0.0); 12];
+            for a in 0..12 {
+                for b in 0..12 {
+                    let k = ks[a][b] + w * w * parts.dl[a][b] + parts.extra[a][b];
+                    f[a] += d[b] * k;
+                }
+            }
+            for (c, _) in &parts.aug {
+                let zk = z.get(k_aug).copied().unwrap_or_default();
+                for a in 0..12 {
+                    f[a] += zk * c[a];
+                }
+                k_aug += 1;
+            }
+            let _ = mem;
+            out.push(f);
+        }
+        out
+    }
+
+    /// End values of member `i` in its local axes.
+    fn local_end_values(&self, i: usize, joints: &[[C64; 6]]) -> [C64; 12] {
+        let mem = &self.frame().members[i];
+        let (m, _) = self.member(i);
+        let lam = m.axes;
+        let mut d = [C64::new(0.0, 0.0); 12];
+        for (e, j) in [mem.from, mem.to].into_iter().enumerate() {
+            for blk in 0..2 {
+                for r in 0..3 {
+                    let mut acc = C64::new(0.0, 0.0);
+                    for k in 0..3 {
+                        acc += joints[j][3 * blk + k] * lam[r][k];
+                    }
+                    d[6 * e + 3 * blk + r] = acc;
+                }
+            }
+        }
+        d
+    }
+
+    /// Displacement and rotation $(u, v, w, \theta_x, \theta_y, \theta_z)$ in global axes at
+    /// fraction `s` $\in [0, 1]$ along member `member` of `mode`, from the exact member
+    /// solution.
+    pub fn member_point(
+        &self,
+        mode: &ExactMode,
+        member: usize,
+        s: f64,
+    ) -> Result<[C64; 6], ExactError> {
+        if member >= self.frame().members.len() {
+            return Err(ExactError::InvalidArgument {
+                name: "member",
+                value: member as f64,
+                requirement: "an index of the frame's members",
+            });
+        }
+        if !(0.0..=1.0).contains(&s) {
+            return Err(ExactError::InvalidArgument {
+                name: "s",
+                value: s,
+                requirement: "in [0, 1]",
+            });
+        }
+        let (m, _) = self.member(member);
+        let d = self.local_end_values(member, &mode.joints);
+        let f = &mode.member_forces[member];
+        let sec = m.section;
+        let l = m.length_m;
+        let [ya, yt, xy, xz] = m.wavenumbers(mode.omega_rad_s);
+        let mut local = [C64::new(0.0, 0.0); 6];
+        local[0] = rod_point(ya, sec.ea_n / l, [d[0], d[6]], [f[0], f[6]], s);
+        local[3] = rod_point(yt, sec.gj_n_m2 / l, [d[3], d[9]], [f[3], f[9]], s);
+        let (v, vp) = bend_point(
+            xy,
+            sec.ei_y_n_m2,
+            l,
+            [d[1], d[5], d[7], d[11]],
+            [f[1], f[5], f[7], f[11]],
+            s,
+        );
+        local[1] = v;
+        local[5] = vp;
+        // xz plane: theta_y = -w', moments likewise of opposite sign in the pattern.
+        let (wv, wp) = bend_point(
+            xz,
+            sec.ei_z_n_m2,
+            l,
+            [d[2], -d[4], d[8], -d[10]],
+            [f[2], -f[4], f[8], -f[10]],
+            s,
+        );
+        local[2] = wv;
+        local[4] = -wp;
+        let lam = m.axes;
+        let mut out = [C64::new(0.0, 0.0); 6];
+        for blk in 0..2 {
+            for k in 0..3 {
+                let mut acc = C64::new(0.0, 0.0);
+                for r in 0..3 {
+                    acc += local[3 * blk + r] * lam[r][k];
+                }
+                out[3 * blk + k] = acc;
+            }
+        }
+        Ok(out)
+    }
+}
+
+/// Least-squares fit of a real basis to complex data.
+fn fit(rows: DMatrix<f64>, data: &[C64]) -> (DVector<f64>, DVector<f64>) {
+    let re = DVector::from_iterator(data.len(), data.iter().map(|c| c.re));
+    let im = DVector::from_iterator(data.len(), data.iter().map(|c| c.im));
+    let svd = rows.svd(true, true);
+    (
+        svd.solve(&re, 1e-14).unwrap_or_else(|_| DVector::zeros(0)),
+        svd.solve(&im, 1e-14).unwrap_or_else(|_| DVector::zeros(0)),
+    )
+}
+
+/// Rod (axial or torsion) at fraction `s`: $u = a\cos ys + b\,\sin(ys)/y$ (well conditioned
+/// as $y \to 0$), data $u_1$, $u_2$ and the end forces $N_1 = -k\,du/ds(0)$,
+/// $N_2 = k\,du/ds(1)$ ($k = EA/L$ or $GJ/L$).
+fn rod_point(y: f64, k: f64, u: [C64; 2], n: [C64; 2], s: f64) -> C64 {
+    let sinc = |t: f64| {
+        if t.abs() < 1e-8 {
+            1.0 - t * t / 6.0
+        } else {
+            t.sin() / t
+        }
+    };
+    let (sy, cy) = y.sin_cos();
+    let rows = DMatrix::from_row_slice(4, 2, &[1.0, 0.0, cy, sinc(y), 0.0, -1.0, -y * sy, cy]);
+    let data = [u[0], u[1], n[0] / k, n[1] / k];
+    let (a, b) = fit(rows, &data);
+    if a.len() < 2 {
+        return u[0] * (1.0 - s) + u[1] * s;
+    }
+    let (cs, sn) = ((y * s).cos(), s * sinc(y * s));
+    C64::new(a[0] * cs + a[1] * sn, b[0] * cs + b[1] * sn)
+}
+
+/// Four solutions of $\phi^{(4)} = x^4\phi$ on $t \in [0, 1]$ and their first three
+/// $t$-derivatives: for $x \ge 2$ $\cos xt$, $\sin xt$, $e^{-xt}$, $e^{-x(1-t)}$; below, the
+/// Krylov functions $\sum_k (xt)^{4k} t^j/(4k+j)!$, $j = 0..3$ (no cancellation at small $x$).
+fn bend_basis(x: f64, t: f64) -> [[f64; 4]; 4] {
+    if x >= 2.0 {
+        let (sn, cs) = (x * t).sin_cos();
+        let e0 = (-x * t).exp();
+        let e1 = (-x * (1.0 - t)).exp();
+        let raw = [
+            [cs, sn, e0, e1],
+            [-sn, cs, -e0, e1],
+            [-cs, -sn, e0, e1],
+            [sn, -cs, -e0, e1],
+        ];
+        let mut out = raw;
+        for k in 0..4 {
+            for j in 0..4 {
+                out[k][j] = raw[k][j] * x.powi(k as i32);
+            }
+        }
+        return out;
+    }
+    // K_j(t) = t^j sum_k (x t)^{4k} / (4k + j)!; K_j' = K_{j-1}, K_0' = x^4 K_3.
+    let z = (x * t).powi(4);
+    let mut k = [0.0; 4];
+    for (j, kj) in k.iter_mut().enumerate() {
+        let mut term = 1.0 / crate::series::factorial(j);
+        let mut sum = 0.0;
+        for m in 0..20 {
+            sum += term;
+            let n = 4 * m + j;
+            term *= z / (((n + 1) * (n + 2) * (n + 3) * (n + 4)) as f64);
+        }
+        *kj = t.powi(j as i32) * sum;
+    }
+    let x4 = x.powi(4);
+    let deriv = |v: [f64; 4]| [x4 * v[3], v[0], v[1], v[2]];
+    let d1 = deriv(k);
+    let d2 = deriv(d1);
+    let d3 = deriv(d2);
+    [k, d1, d2, d3]
+}
+
+/// Bending at fraction `s`: value and slope $(v, v')$ from $(v_1, \theta_1, v_2, \theta_2)$
+/// and $(F_1, M_1, F_2, M_2)$ ($F_1 = EIv'''(0)$, $M_1 = -EIv''(0)$, $F_2 = -EIv'''(L)$,
+/// $M_2 = EIv''(L)$).
+fn bend_point(x: f64, ei: f64, l: f64, d: [C64; 4], f: [C64; 4], s: f64) -> (C64, C64) {
+    let (p0, p1) = (bend_basis(x, 0.0), bend_basis(x, 1.0));
+    let mut rows = DMatrix::zeros(8, 4);
+    for j in 0..4 {
+        rows[(0, j)] = p0[0][j];
+        rows[(1, j)] = p0[1][j];
+        rows[(2, j)] = p1[0][j];
+        rows[(3, j)] = p1[1][j];
+        rows[(4, j)] = p0[3][j];
+        rows[(5, j)] = -p0[2][j];
+        rows[(6, j)] = -p1[3][j];
+        rows[(7, j)] = p1[2][j];
+    }
+    let (fs, ms) = (l * l * l / ei, l * l / ei);
+    let data = [
+        d[0],
+        d[1] * l,
+        d[2],
+        d[3] * l,
+        f[0] * fs,
+        f[1] * ms,
+        f[2] * fs,
+        f[3] * ms,
+    ];
+    let (cr, ci) = fit(rows, &data);
+    if cr.len() < 4 {
+        return (d[0] * (1.0 - s) + d[2] * s, (d[2] - d[0]) / l);
+    }
+    let p = bend_basis(x, s);
+    let mut v = C64::new(0.0, 0.0);
+    let mut vp = C64::new(0.0, 0.0);
+    for j in 0..4 {
+        let c = C64::new(cr[j], ci[j]);
+        v += c * p[0][j];
+        vp += c * p[1][j] / l;
+    }
+    (v, vp)
+}
