@@ -3,7 +3,7 @@
 //! # Sign convention
 //!
 //! The joint equations are $M\ddot q + G\dot q + Kq = 0$ (model-file convention, rotor
-//! $G = -I_S\Omega[a]_\times$ on the joint rotations); with $q = x e^{i\omega t}$,
+//! $G = -I_S\Omega\[a\]_\times$ on the joint rotations); with $q = x e^{i\omega t}$,
 //! $\omega > 0$, they become $D(\omega)x = 0$ with
 //! $$D(\omega) = K_{dyn}(\omega) - \omega^2 M_J + i\omega G_J,$$
 //! $K_{dyn}$ the exact member dynamic stiffness ([`crate::member`]). $iG_J$ is Hermitian

@@ -60,7 +60,7 @@ pub struct Rotor {
 /// finite-element assembly of the structures crate: mass $M_{\theta\theta} \mathrel{+}=
 /// I_T(1 - s_0s_0^T) + I_Ss_0s_0^T + J_g gg^T$, $M_{\theta\delta} = (I_T + J_g)g$,
 /// $M_{\delta\delta} = I_T + J_g$, $K_{\delta\delta} = k_g$, gyroscopic
-/// $-I_S\Omega[s_0]_\times$ on $\theta$, $G_{\theta\delta} = I_S\Omega\,c$,
+/// $-I_S\Omega\[s_0\]_\times$ on $\theta$, $G_{\theta\delta} = I_S\Omega\,c$,
 /// $G_{\delta\theta} = -I_S\Omega\,c^T$ with $c = g\times s_0$. The exact method takes an
 /// undamped servo with $k_g > 0$ (damping would make $D(\omega)$ non-Hermitian).
 #[derive(Debug, Clone, Copy, PartialEq)]

@@ -115,10 +115,7 @@ impl HermitianLdl {
                 }
             }
             let (size, kp);
-            if absakk.max(colmax) == 0.0 {
-                size = 1;
-                kp = k;
-            } else if absakk >= ALPHA * colmax {
+            if absakk.max(colmax) == 0.0 || absakk >= ALPHA * colmax {
                 size = 1;
                 kp = k;
             } else {

@@ -42,10 +42,9 @@
 //! $(n\pi, (n+1)\pi)$, $n \ge 1$). Each count is read from the sign of the same computed
 //! denominator that enters $k$, so the count and the matrix can never disagree.
 
-use std::f64::consts::PI;
 use std::sync::OnceLock;
 
-use crate::blocks::{bend_basis, multiples_of_pi_below, BendBlocks, RodBlocks, AUGMENT_BELOW};
+use crate::blocks::{bend_basis, BendBlocks, RodBlocks, AUGMENT_BELOW};
 use crate::series::{factorial, SeriesRatio};
 
 /// Below this wavenumber ($x = \beta L$ or $y$) the coefficients are summed from series.
@@ -96,104 +95,48 @@ fn ratios() -> &'static Ratios {
     })
 }
 
-/// Coefficients of one wave family at one frequency: static values $f_0$, dynamic parts
-/// $g = (f - f_0)/z$, the clamped count and the smooth pole factor $d$ (zero at the
-/// clamped frequencies, positive at 0).
+/// Series-region coefficients of one wave family: dynamic parts $g = (f - f_0)/z$ and the
+/// smooth positive pole factor $d$ ($\sin y/y$ or $(1 - c\,ch)/(x^4 ch)$; no clamped
+/// frequency lies below the series limit).
 #[derive(Debug, Clone, Copy)]
 pub(crate) struct Family<const N: usize> {
-    pub f0: [f64; N],
     pub g: [f64; N],
-    pub j0: usize,
-    /// $\ln|d|$ with $d = \sin y/y$ or $(1 - c\,ch)/(x^4 ch)$.
+    /// $\ln d$.
     pub ln_pole: f64,
 }
 
-/// Axial or torsion coefficients $(y\cot y, -y\csc y)$ at wavenumber $y \ge 0$.
+/// Axial or torsion coefficients $(y\cot y, -y\csc y)$ at $0 \le y < 2$, from their series.
 pub(crate) fn rod(y: f64) -> Family<2> {
+    debug_assert!(y < SERIES_LIMIT);
     let r = ratios();
-    if y < SERIES_LIMIT {
-        let z = y * y;
-        let (_, g11) = r.rod_cot.eval(z);
-        let (_, g12) = r.rod_csc.eval(z);
-        let sinc = if y > 0.0 { y.sin() / y } else { 1.0 };
-        return Family {
-            f0: [1.0, -1.0],
-            g: [g11, g12],
-            j0: 0,
-            ln_pole: sinc.ln(),
-        };
-    }
-    let (s, c) = y.sin_cos();
-    let f11 = y * c / s;
-    let f12 = -y / s;
+    let z = y * y;
+    let (_, g11) = r.rod_cot.eval(z);
+    let (_, g12) = r.rod_csc.eval(z);
+    let sinc = if y > 0.0 { y.sin() / y } else { 1.0 };
     Family {
-        f0: [1.0, -1.0],
-        g: [(f11 - 1.0) / (y * y), (f12 + 1.0) / (y * y)],
-        j0: multiples_of_pi_below(y, s),
-        ln_pole: (s / y).abs().ln(),
+        g: [g11, g12],
+        ln_pole: sinc.ln(),
     }
 }
 
-/// Bending coefficients $(f_{11}, f_{12}, f_{13}, f_{14}, f_{22}, f_{24})$ at $x \ge 0$.
+/// Bending coefficients $(f_{11}, f_{12}, f_{13}, f_{14}, f_{22}, f_{24})$ at $0 \le x < 2$,
+/// from their series (static parts $f_0 = (12, 6, -12, 6, 4, 2)$, [`BENDING_STATIC`]).
 pub(crate) fn bending(x: f64) -> Family<6> {
+    debug_assert!(x < SERIES_LIMIT);
     let r = ratios();
-    let f0 = [12.0, 6.0, -12.0, 6.0, 4.0, 2.0];
-    if x < SERIES_LIMIT {
-        let z = x.powi(4);
-        let mut g = [0.0; 6];
-        for (gi, ri) in g.iter_mut().zip(r.bend.iter()) {
-            *gi = ri.eval(z).1;
-        }
-        // (1 - c ch)/x^4 from its series, times sech x.
-        let d = r.bend[0].den_at(z) * sech(x);
-        return Family {
-            f0,
-            g,
-            j0: 0,
-            ln_pole: d.ln(),
-        };
-    }
-    let (s, c) = x.sin_cos();
-    let e = (-x).exp();
-    let e2 = e * e;
-    let sech = 2.0 * e / (1.0 + e2);
-    let t = (1.0 - e2) / (1.0 + e2);
-    let delta = sech - c;
-    let (x2, x3) = (x * x, x * x * x);
-    let f = [
-        x3 * (s + c * t) / delta,
-        x2 * (s * t) / delta,
-        -x3 * (s * sech + t) / delta,
-        x2 * (1.0 - c * sech) / delta,
-        x * (s - c * t) / delta,
-        x * (t - s * sech) / delta,
-    ];
-    let x4 = x2 * x2;
+    let z = x.powi(4);
     let mut g = [0.0; 6];
-    for i in 0..6 {
-        g[i] = (f[i] - f0[i]) / x4;
+    for (gi, ri) in g.iter_mut().zip(r.bend.iter()) {
+        *gi = ri.eval(z).1;
     }
-    // Clamped-clamped roots: one in each (n pi, (n+1) pi), n >= 1; past it iff
-    // delta (-1)^n > 0.
-    let n = (x / PI).floor();
-    let j0 = if n < 1.0 {
-        0.0
-    } else {
-        let parity = if n % 2.0 == 0.0 { 1.0 } else { -1.0 };
-        n - 1.0 + f64::from(u8::from(delta * parity > 0.0))
-    };
-    Family {
-        f0,
-        g,
-        j0: j0 as usize,
-        ln_pole: (delta / x4).abs().ln(),
-    }
+    // (1 - c ch)/x^4 from its series, times sech x.
+    let e = (-x).exp();
+    let d = r.bend[0].den_at(z) * 2.0 * e / (1.0 + e * e);
+    Family { g, ln_pole: d.ln() }
 }
 
-fn sech(x: f64) -> f64 {
-    let e = (-x).exp();
-    2.0 * e / (1.0 + e * e)
-}
+/// Static limits $f_0$ of the six bending coefficients.
+pub(crate) const BENDING_STATIC: [f64; 6] = [12.0, 6.0, -12.0, 6.0, 4.0, 2.0];
 
 /// The 4x4 bending pattern on $(v_1, \theta_1, v_2, \theta_2)$ from six coefficients, with the
 /// length powers of the module docs (multiply by $EI/L^3$ or $mL$).
@@ -303,7 +246,7 @@ impl MemberStiffness {
             ks[dofs[0]][dofs[1]] = -stiff;
             ks[dofs[1]][dofs[0]] = -stiff;
         }
-        let p0 = bending_pattern(&[12.0, 6.0, -12.0, 6.0, 4.0, 2.0], l);
+        let p0 = bending_pattern(&BENDING_STATIC, l);
         for ((dofs, sign), ei) in [(BEND_Y, s.ei_y_n_m2), (BEND_Z, s.ei_z_n_m2)] {
             let stiff = ei / (l * l * l);
             for a in 0..4 {
@@ -530,14 +473,13 @@ impl MemberStiffness {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use nalgebra::{Matrix4, Vector4};
+    use nalgebra::Matrix4;
 
     /// Bending stiffness of a unit member ($L = EI = 1$) at $x = \beta$ from the general
     /// solution in the well-conditioned basis $\cos\beta\xi$, $\sin\beta\xi$,
     /// $e^{-\beta\xi}$, $e^{-\beta(1-\xi)}$ (an independent second method).
     fn bvp_bending(x: f64) -> Matrix4<f64> {
         let b = x;
-        let e = (-b).exp();
         // value, slope, 2nd, 3rd derivative of each basis function at 0 and 1.
         let at = |xi: f64| -> [[f64; 4]; 4] {
             let (s, c) = (b * xi).sin_cos();
@@ -555,7 +497,6 @@ mod tests {
                 ],
             ]
         };
-        let _ = e;
         let (p0, p1) = (at(0.0), at(1.0));
         let cmat = Matrix4::from_fn(|i, j| match i {
             0 => p0[0][j],
@@ -577,14 +518,14 @@ mod tests {
         let z = x.powi(4);
         let mut f = [0.0; 6];
         for i in 0..6 {
-            f[i] = fam.f0[i] + z * fam.g[i];
+            f[i] = BENDING_STATIC[i] + z * fam.g[i];
         }
         bending_pattern(&f, 1.0)
     }
 
     #[test]
-    fn bending_matches_the_general_solution_across_the_series_switch_and_at_high_x() {
-        for x in [0.7, 1.3, 1.999, 2.001, 3.7, 6.0, 25.0, 120.0, 300.0, 600.0] {
+    fn series_bending_matches_the_general_solution() {
+        for x in [0.3, 0.7, 1.3, 1.7, 1.999] {
             let k = pattern_at(x);
             let r = bvp_bending(x);
             let scale = r.abs().max();
@@ -601,8 +542,6 @@ mod tests {
                 }
             }
         }
-        // And it solves the equations: a mode of the check basis is reproduced.
-        let _ = Vector4::<f64>::zeros();
     }
 
     #[test]
@@ -619,7 +558,9 @@ mod tests {
         let member = MemberStiffness::new(1.0, axes, section);
         // x = sqrt(w) for L = EI = m = 1; includes x near both kinds of pole (extra
         // coordinates in use) but not on them.
-        for x in [1.5, 2.5, 4.6, 4.9, 7.7, 8.0, 30.0, 200.0] {
+        for x in [
+            1.5, 1.999, 2.001, 2.5, 4.6, 4.9, 7.7, 8.0, 30.0, 200.0, 600.0,
+        ] {
             let k = member.local_dynamic_stiffness(x * x);
             let r = bvp_bending(x);
             let scale = r.abs().max();
@@ -656,36 +597,5 @@ mod tests {
 
         assert!((rod_f.g[0] + 1.0 / 3.0).abs() < 1e-12);
         assert!((rod_f.g[1] + 1.0 / 6.0).abs() < 1e-12);
-    }
-
-    #[test]
-    fn rod_matches_closed_form_and_counts_multiples_of_pi() {
-        for y in [0.5_f64, 1.9, 2.1, 4.0, 100.0] {
-            let f = rod(y);
-            let z = y * y;
-            assert!(
-                ((f.f0[0] + z * f.g[0]) - y / y.tan()).abs() < 1e-13 * (1.0 + (y / y.tan()).abs())
-            );
-            assert!(
-                ((f.f0[1] + z * f.g[1]) + y / y.sin()).abs() < 1e-13 * (1.0 + (y / y.sin()).abs())
-            );
-        }
-        assert_eq!(rod(PI * 0.999).j0, 0);
-        assert_eq!(rod(PI * 1.001).j0, 1);
-        assert_eq!(rod(7.0 * PI * 1.0001).j0, 7);
-    }
-
-    #[test]
-    fn clamped_bending_count_steps_at_cos_cosh_equal_one() {
-        // Roots of cos x cosh x = 1: 4.7300407448627, 7.8532046240958, 10.99560783800167 (30-digit mpmath root; the often-quoted 10.99560783800167 is wrong past the 10th digit).
-        for (n, x) in [
-            (1usize, 4.730_040_744_862_7),
-            (2, 7.853_204_624_095_8),
-            (3, 10.995_607_838_001_67),
-        ] {
-            assert_eq!(bending(x * (1.0 - 1e-9)).j0, n - 1);
-            assert_eq!(bending(x * (1.0 + 1e-9)).j0, n);
-        }
-        assert_eq!(bending(500.0).j0, (500.0 / PI - 0.5).floor() as usize);
     }
 }

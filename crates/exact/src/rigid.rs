@@ -11,9 +11,9 @@
 //! rigid block is, as $\omega \to 0^+$ (with $K_{PP}$ positive definite and
 //! $iG$ Hermitian),
 //! $$S(\omega) = -\omega^2\left(M_{RR} + G_{RP}K_{PP}^{-1}G_{RP}^T\right) + i\omega\,G_{RR}
-//!   + O(\omega^3),$$
+//!   \;+\; O(\omega^3),$$
 //! where $M_{RR}$ is the rigid-body mass matrix of the whole frame (members included) and
-//! $G_{RR} = \Theta^T(-[h]_\times)\Theta$ with $h = \sum I_S\Omega\,a$ the rotors' total
+//! $G_{RR} = \Theta^T(-\[h\]_\times)\Theta$ with $h = \sum I_S\Omega\,a$ the rotors' total
 //! relative angular momentum and $\Theta$ the rotation part of $R$. $S/\omega$ tends to the
 //! Hermitian $iG_{RR}$, whose nonzero eigenvalues come in $\pm$ pairs ($2r$ of them); on its
 //! null space the positive definite mass term makes the remaining $n_R - 2r$ eigenvalues
@@ -39,12 +39,9 @@ pub(crate) struct RigidBasis {
     pub r: Vec<f64>,
     /// Number of rigid motions.
     pub n_r: usize,
-    /// Free-dof indices at which $R$ is inverted (the reference coordinates).
-    pub pivots: Vec<usize>,
-    /// All other free-dof indices, ascending.
+    /// Free-dof indices other than the reference coordinates (where $R$ is inverted),
+    /// ascending.
     pub others: Vec<usize>,
-    /// Rotation part $\Theta$ (3 x n_R, column-major, per unit rigid coordinate).
-    pub theta: Vec<[f64; 3]>,
     /// Dimension of the allowed rigid rotations, and the normal of their plane if 2.
     pub rot_dim: usize,
     pub rot_normal: [f64; 3],
@@ -153,10 +150,6 @@ impl RigidBasis {
                 }
             }
         }
-        let theta: Vec<[f64; 3]> = null
-            .iter()
-            .map(|v| [v[3] / ell, v[4] / ell, v[5] / ell])
-            .collect();
         // Dimension of the rotation space (rows of Theta * ell are O(1)).
         let (rot_dim, rot_normal) = if n_r == 0 {
             (0, [0.0; 3])
@@ -203,9 +196,7 @@ impl RigidBasis {
         RigidBasis {
             r,
             n_r,
-            pivots,
             others,
-            theta,
             rot_dim,
             rot_normal,
         }
@@ -229,7 +220,7 @@ impl RigidBasis {
     }
 }
 
-/// $[c]_\times$ as rows: $[c]_\times v = c \times v$.
+/// $\[c\]_\times$ as rows: $\[c\]_\times v = c \times v$.
 pub(crate) fn skew_rows(c: &[f64; 3]) -> [[f64; 3]; 3] {
     [[0.0, -c[2], c[1]], [c[2], 0.0, -c[0]], [-c[1], c[0], 0.0]]
 }

@@ -15,8 +15,6 @@ pub(crate) const TERMS: usize = 18;
 pub(crate) struct SeriesRatio {
     num: [f64; TERMS],
     den: [f64; TERMS],
-    /// $f(0) = N_0/D_0$.
-    pub f0: f64,
     /// Coefficients of $(N - f_0 D)/z$.
     reduced: [f64; TERMS],
 }
@@ -42,7 +40,6 @@ impl SeriesRatio {
         SeriesRatio {
             num: n,
             den: d,
-            f0,
             reduced,
         }
     }

@@ -5,7 +5,7 @@
 //! than a factor 2) splits $(\omega_{lo}, \omega_{hi})$ until each piece holds one
 //! frequency; there $(-1)^N|\det D\prod_m d_m|$ ([`Evaluation::signed_value`]) is continuous
 //! through the member poles and changes sign at the root, and
-//! [`gyrobeam_campbell::zeroin`] polishes it with a purely relative tolerance. Every
+//! [`gyrobeam_campbell::zeroin()`] polishes it with a purely relative tolerance. Every
 //! reported root carries its certificate: counts $N(a) = k - 1$ and $N(b) = k + m - 1$ at the
 //! ends of its final bracket (for a simple root any sign-change sub-bracket of a certified
 //! bracket is certified, the count being monotone). Pieces narrower than
@@ -239,7 +239,7 @@ impl ExactModel {
             w *= 4.0;
         };
         s.isolate(lo, hi, n, &mut out);
-        out.sort_by(|a, b| a.index.cmp(&b.index));
+        out.sort_by_key(|r| r.index);
         out.truncate(n);
         s.stats.roots = out.len();
         Ok((out, s.stats))
@@ -273,7 +273,7 @@ impl ExactModel {
             }
             s.isolate(lo, hi, hi.count, &mut out);
         }
-        out.sort_by(|a, b| a.index.cmp(&b.index));
+        out.sort_by_key(|r| r.index);
         Ok(out)
     }
 }
