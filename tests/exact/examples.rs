@@ -110,3 +110,27 @@ fn models_the_exact_method_cannot_take_are_refused_naming_the_field() {
         "{err}"
     );
 }
+
+#[test]
+fn continuation_gives_the_cold_search_result() {
+    let (_, mut ex) = exact("l-frame");
+    let mut prev = ex.natural_frequencies(20).unwrap();
+    for w in [3.0, 6.0, 900.0] {
+        for i in 0..ex.frame().rotors.len() {
+            ex.set_spin(i, w).unwrap();
+        }
+        ex.set_cmg_spin(0, w).unwrap();
+        let (cont, _) = ex.natural_frequencies_continued(20, &prev).unwrap();
+        let cold = ex.natural_frequencies(20).unwrap();
+        for (a, b) in cont.iter().zip(&cold) {
+            assert_eq!(a.index, b.index);
+            let err = if b.omega_rad_s == 0.0 {
+                a.omega_rad_s
+            } else {
+                ((a.omega_rad_s - b.omega_rad_s) / b.omega_rad_s).abs()
+            };
+            assert!(err < 1e-13, "{w} rad/s: {a:?} vs {b:?}");
+        }
+        prev = cont;
+    }
+}

@@ -30,4 +30,4 @@ pub use ldlh::{HermitianLdl, HermitianMatrix, Inertia};
 pub use member::{MemberStiffness, Section};
 pub use modes::ExactMode;
 pub use rigid::ZeroFrequencyRule;
-pub use spectrum::{NaturalFrequency, SearchStats, CLUSTER_RTOL, ROOT_RTOL};
+pub use spectrum::{NaturalFrequency, SearchStats, CLUSTER_RTOL, CONTINUATION_WIDTH, ROOT_RTOL};

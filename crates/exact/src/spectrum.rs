@@ -277,3 +277,61 @@ impl ExactModel {
         Ok(out)
     }
 }
+
+/// Relative half-width of the guessed bracket of [`ExactModel::natural_frequencies_continued`].
+pub const CONTINUATION_WIDTH: f64 = 2e-3;
+
+impl ExactModel {
+    /// The first `n` listed natural frequencies given those at a nearby speed (Campbell
+    /// continuation): each guess $\omega_k$ gets the bracket $\omega_k(1 \pm \delta)$,
+    /// $\delta$ = [`CONTINUATION_WIDTH`], certified by $N(a) = k - 1$, $N(b) = k$ from the two
+    /// evaluations that start zeroin. If any bracket fails its certificate (a crossing, a
+    /// fast branch, a change of the zero listing), the whole search is redone from scratch,
+    /// so the result is always that of [`ExactModel::natural_frequencies`].
+    pub fn natural_frequencies_continued(
+        &self,
+        n: usize,
+        previous: &[NaturalFrequency],
+    ) -> Result<(Vec<NaturalFrequency>, SearchStats), ExactError> {
+        let z0 = self.zero_frequency_rule().listed_zeros;
+        let usable = previous.len() >= n
+            && previous
+                .iter()
+                .take(n)
+                .all(|r| r.multiplicity == 1 || r.omega_rad_s == 0.0)
+            && previous
+                .iter()
+                .take(n)
+                .filter(|r| r.omega_rad_s == 0.0)
+                .count()
+                == z0;
+        if !usable {
+            return self.natural_frequencies_with_stats(n);
+        }
+        let mut s = Search {
+            model: self,
+            stats: SearchStats::default(),
+        };
+        let mut out = Vec::with_capacity(n);
+        s.zeros(&mut out);
+        for prev in previous.iter().take(n).skip(z0) {
+            let k = prev.index;
+            let w = prev.omega_rad_s;
+            let a = s.eval(w * (1.0 - CONTINUATION_WIDTH));
+            let b = s.eval(w * (1.0 + CONTINUATION_WIDTH));
+            if a.count != k - 1 || b.count != k {
+                let (cold, stats) = self.natural_frequencies_with_stats(n)?;
+                return Ok((
+                    cold,
+                    SearchStats {
+                        evaluations: stats.evaluations + s.stats.evaluations,
+                        roots: stats.roots,
+                    },
+                ));
+            }
+            out.push(s.polish(a, b));
+        }
+        s.stats.roots = out.len();
+        Ok((out, s.stats))
+    }
+}
