@@ -54,15 +54,20 @@ pub(crate) fn structure_config(
     }
     let model = st::StructureModel::from_json_str(&text)
         .map_err(|e| Failure(format!("--config {path}: {e}")))?;
+    Ok(Some(model))
+}
+
+/// Says on stderr which kind of file was read (after success, so that a failure stays a
+/// single line).
+pub(crate) fn say_read(model: &st::StructureModel) {
     eprintln!(
-        "gyrobeam: --config {path}: structure model ({} nodes, {} beams, {} rigid bodies, {} rotors, {} CMGs)",
+        "gyrobeam: read a structure model ({} nodes, {} beams, {} rigid bodies, {} rotors, {} CMGs)",
         model.nodes().len(),
         model.beams().len(),
         model.rigid_bodies().len(),
         model.rotors().len(),
         model.cmgs().len()
     );
-    Ok(Some(model))
 }
 
 impl StructureFlags {
@@ -113,6 +118,7 @@ pub(crate) fn campbell(
 ) -> Result<String, Failure> {
     let (a, sel) = flags.analysis(model, modes)?;
     let r = st::campbell(&a, &sel, spins, modes)?;
+    say_read(model);
     let mut s = String::new();
     match format {
         Format::Json => {
@@ -189,6 +195,7 @@ pub(crate) fn modes(
 ) -> Result<String, Failure> {
     let (a, sel) = flags.analysis(model, modes)?;
     let r = st::modes(&a, &sel, spin, modes)?;
+    say_read(model);
     let mut s = String::new();
     let c = |z: &st::Complex64| format!("{:e},{:e}", z.re, z.im);
     match format {
@@ -258,4 +265,31 @@ pub(crate) fn modes(
         }
     }
     Ok(s)
+}
+
+/// `gyrobeam matrices`: write the assembled matrices of a structure model.
+#[derive(clap::Args, Debug)]
+pub(crate) struct MatricesArgs {
+    /// Structure model file.
+    #[arg(long)]
+    config: String,
+    /// Output directory (created if absent).
+    #[arg(long)]
+    out: String,
+}
+
+/// Writes M.mtx, K.mtx, G_<part>.mtx, dofs.csv into `--out`.
+pub(crate) fn matrices(args: MatricesArgs) -> Result<(), Failure> {
+    let config = Some(args.config.clone());
+    let model = structure_config(&config)?
+        .ok_or_else(|| Failure(format!("--config {}: not a structure model (a beam model has no matrices to export; see `gyrobeam model --example`)", args.config)))?;
+    let sys = st::AssembledSystem::new(&model);
+    std::fs::create_dir_all(&args.out).map_err(|e| Failure(format!("--out {}: {e}", args.out)))?;
+    for (name, text) in st::export_files(&model, &sys) {
+        let p = std::path::Path::new(&args.out).join(&name);
+        std::fs::write(&p, text).map_err(|e| Failure(format!("--out {}: {e}", p.display())))?;
+    }
+    say_read(&model);
+    eprintln!("gyrobeam: wrote {} coordinates to {}", sys.dim(), args.out);
+    Ok(())
 }

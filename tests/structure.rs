@@ -1,4 +1,6 @@
 //! General structures (gyrobeam-structure): model validation, assembly, spectra.
+// Reference tables and FE results are compared index by index.
+#![allow(clippy::needless_range_loop)]
 
 use gyrobeam_structure::{examples, StructureModel};
 
@@ -255,4 +257,484 @@ fn thesis_beam_equals_the_union_of_closed_forms() {
             want[k]
         );
     }
+}
+
+/// The same union at high spin: the gyroscopic coupling is strong (mode 1 far above its
+/// rigid value) and the FE model must still agree root for root.
+#[test]
+fn thesis_beam_union_holds_at_high_spin() {
+    let a = analysis(examples::thesis_beam(), 20);
+    for spin in [1000.0, 1e6] {
+        let s = a.spectrum(&[spin]);
+        let want = thesis_union(spin, 20, 1.5e6);
+        for k in 0..20 {
+            let rel = (s.omega_rad_s[k] - want[k]).abs() / want[k];
+            println!(
+                "spin {spin} mode {} fe {} ref {} rel {rel:.2e}",
+                k + 1,
+                s.omega_rad_s[k],
+                want[k]
+            );
+            assert!(
+                rel < 1e-3,
+                "spin {spin} mode {}: {} vs {}",
+                k + 1,
+                s.omega_rad_s[k],
+                want[k]
+            );
+        }
+    }
+}
+
+fn with_elements(text: &str, factor: usize) -> String {
+    let mut out = String::new();
+    let mut rest = text;
+    while let Some(i) = rest.find("\"elements\": ") {
+        let start = i + "\"elements\": ".len();
+        out.push_str(&rest[..start]);
+        let end = rest[start..].find(|c: char| !c.is_ascii_digit()).unwrap() + start;
+        let n: usize = rest[start..end].parse().unwrap();
+        out.push_str(&(n * factor).to_string());
+        rest = &rest[end..];
+    }
+    out.push_str(rest);
+    out
+}
+
+/// Convergence of the thesis beam against the closed-form union at spin 10 rad/s: errors
+/// at 25, 50, 100 elements; the observed order log2(e(h)/e(h/2)) is about 4 for the
+/// out-of-plane (pure Hermite bending) family and 2 for the axial (linear elements) family.
+#[test]
+fn thesis_beam_converges_at_the_element_orders() {
+    let t = gyrobeam_pde::Model::thesis();
+    let (b, r) = (t.beam, t.rotor);
+    let base = examples::thesis_beam().replace("\"elements\": 200", "\"elements\": 25");
+    let spin = 10.0;
+    let out_of_plane = reference::tip_mass_beam(
+        b.length_m,
+        b.mass_per_length_kg_m,
+        b.ei_out_of_plane_n_m2,
+        r.mass_kg,
+        r.spin_inertia_kg_m2,
+        300.0,
+    );
+    let axial =
+        reference::tip_mass_rod(b.length_m, b.mass_per_length_kg_m, 1.5e6, r.mass_kg, 300.0);
+    let in_plane: Vec<f64> = gyrobeam_campbell::natural_frequencies(&t, spin, 12)
+        .unwrap()
+        .iter()
+        .map(|f| f.omega_rad_s)
+        .collect();
+    let mut errors: Vec<Vec<(char, f64)>> = Vec::new();
+    for factor in [1, 2, 4] {
+        let a = analysis(&with_elements(&base, factor), 20);
+        let s = a.spectrum(&[spin]);
+        // Match every reference root to the nearest FE root.
+        let nearest = |w: f64| {
+            s.omega_rad_s
+                .iter()
+                .map(|f| (f - w).abs() / w)
+                .fold(f64::INFINITY, f64::min)
+        };
+        let mut e = Vec::new();
+        for &w in out_of_plane.iter().take(5) {
+            e.push(('b', nearest(w)));
+        }
+        for &w in axial.iter().take(2) {
+            e.push(('a', nearest(w)));
+        }
+        for &w in in_plane.iter().skip(1).take(8) {
+            e.push(('t', nearest(w)));
+        }
+        errors.push(e);
+    }
+    for i in 0..errors[0].len() {
+        let (kind, e1) = errors[0][i];
+        let (e2, e3) = (errors[1][i].1, errors[2][i].1);
+        let p1 = (e1 / e2).log2();
+        let p2 = (e2 / e3).log2();
+        println!("{kind} errors {e1:.3e} {e2:.3e} {e3:.3e} orders {p1:.2} {p2:.2}");
+        assert!(e3 < e2 && e2 < e1, "{kind} #{i} does not converge");
+        match kind {
+            'b' => assert!((3.6..4.4).contains(&p2), "bending order {p2}"),
+            'a' => assert!((1.8..2.2).contains(&p2), "axial order {p2}"),
+            _ => assert!(p2 > 1.8, "in-plane/torsion order {p2}"),
+        }
+    }
+}
+
+fn gyrostat(spin: f64, extra: &str) -> String {
+    serde_json::json!({
+        "nodes": [{"name": "body", "position_m": [1.0, 2.0, 3.0]}],
+        "rigid_bodies": [{"name": "hub", "node": "body", "mass_kg": 100.0,
+            "inertia_kg_m2": [[30.0, 0.0, 0.0], [0.0, 40.0, 0.0], [0.0, 0.0, 55.0]]}],
+        "rotors": [{"name": "wheel", "node": "body", "axis": [1.0, 0.0, 0.0], "mass_kg": 5.0,
+            "spin_inertia_kg_m2": 0.3, "transverse_inertia_kg_m2": 0.2, "spin_rad_s": spin}]
+    })
+    .to_string()
+    .replace("]}]}", &format!("]}}]{extra}}}"))
+}
+
+/// Rigid gyrostat (one node, no beams): nutation $h/\sqrt{I_a I_b}$ with $h = I_S\Omega$
+/// and $I_a$, $I_b$ the system inertias about the two axes normal to the wheel (hub plus
+/// the wheel's transverse inertia). At zero spin the branch is listed once at 0 Hz.
+#[test]
+fn rigid_gyrostat_nutation_is_the_closed_form() {
+    for spin in [1e-9, 1.0, 1e3, 1e6] {
+        let a = analysis(&gyrostat(spin, ""), 1);
+        let s = a.spectrum(&[spin]);
+        assert_eq!(s.omega_rad_s.len(), 1);
+        let want = 0.3 * spin / ((40.0 + 0.2) * (55.0 + 0.2f64)).sqrt();
+        let rel = (s.omega_rad_s[0] - want).abs() / want;
+        assert!(
+            rel < 1e-12,
+            "spin {spin}: {} vs {want} ({rel:e})",
+            s.omega_rad_s[0]
+        );
+    }
+    let s = analysis(&gyrostat(0.0, ""), 1).spectrum(&[0.0]);
+    assert_eq!(s.omega_rad_s, vec![0.0]);
+}
+
+/// At tiny spin the thesis beam's mode 1 is the rigid nutation of the whole beam,
+/// `Model::rigid_nutation_rad_s` (closed-form rigid inertias; elastic corrections are
+/// $O(\omega^2/\omega_1^2) \sim 10^{-26}$), though the state matrix's norm is $10^{3}$.
+#[test]
+fn tiny_spin_nutation_is_resolved_and_no_spurious_roots_appear() {
+    let t = gyrobeam_pde::Model::thesis();
+    let a = analysis(examples::thesis_beam(), 20);
+    let s = a.spectrum(&[1e-9]);
+    let want = t.rigid_nutation_rad_s(1e-9);
+    let rel = (s.omega_rad_s[0] - want).abs() / want;
+    assert!(rel < 1e-9, "{} vs {want}", s.omega_rad_s[0]);
+    // The second listed root is the first elastic one: nothing spurious in between.
+    assert!(s.omega_rad_s[1] > 5.9, "{}", s.omega_rad_s[1]);
+    let zero = a.spectrum(&[0.0]);
+    assert_eq!(zero.zero_listed, 1);
+    assert_eq!(zero.omega_rad_s[0], 0.0);
+    assert!(zero.omega_rad_s[1] > 5.9);
+    // Listed count n + rank(G_RR)/2 at every speed.
+    assert_eq!(s.omega_rad_s.len(), a.frozen.count() + 1);
+    assert_eq!(a.spectrum(&[1e6]).omega_rad_s.len(), a.frozen.count() + 1);
+}
+
+/// The thesis beam with a tip cage (1 kg, inertia `cage`) carrying either a CMG (gimbal y,
+/// spin x, servo `kg`) or a plain rotor.
+fn tip_cmg_or_rotor(cmg: Option<f64>, cage: [f64; 3]) -> String {
+    let mut v: serde_json::Value = serde_json::from_str(
+        &examples::thesis_beam().replace("\"elements\": 200", "\"elements\": 20"),
+    )
+    .unwrap();
+    v["rigid_bodies"] = serde_json::json!([{"name": "cage", "node": "tip", "mass_kg": 1.0,
+        "inertia_kg_m2": [[cage[0], 0.0, 0.0], [0.0, cage[1], 0.0], [0.0, 0.0, cage[2]]]}]);
+    if let Some(kg) = cmg {
+        v.as_object_mut().unwrap().remove("rotors");
+        v["cmgs"] = serde_json::json!([{"name": "cmg", "node": "tip", "gimbal_axis": [0.0, 1.0, 0.0],
+            "spin_axis": [1.0, 0.0, 0.0], "mass_kg": 5.236, "spin_inertia_kg_m2": 0.2909,
+            "transverse_inertia_kg_m2": 0.5818, "gimbal_inertia_kg_m2": 0.03,
+            "gimbal_stiffness_n_m_rad": kg, "spin_rad_s": 0.0}]);
+    }
+    v.to_string()
+}
+
+/// Locked-gimbal limit: a CMG with servo stiffness $k_g \to \infty$ is its rotor plus the
+/// gimbal frame's rigid inertia $J_g g g^T$ (module docs of the assembly). The difference
+/// falls as $1/k_g$ (the gimbal mode at $\sqrt{k_g/(I_T + J_g)}$ leaves the band).
+#[test]
+fn locked_gimbal_is_a_rotor_plus_the_frame_inertia() {
+    // Every frozen mode kept (dense path): the comparison is FE model against FE model,
+    // free of truncation.
+    let all = |text: &str| {
+        let m = StructureModel::from_json_str(text).unwrap();
+        StructureAnalysis::new(&m, 12, &FeOptions::default().keep(100_000)).unwrap()
+    };
+    let rotor = all(&tip_cmg_or_rotor(None, [0.05, 0.05 + 0.03, 0.05]));
+    let mut worst = Vec::new();
+    for kg in [1e6, 1e7, 1e8] {
+        let cmg = all(&tip_cmg_or_rotor(Some(kg), [0.05, 0.05, 0.05]));
+        for spin in [10.0, 1000.0] {
+            let a = rotor.spectrum(&[spin]);
+            let b = cmg.spectrum(&[spin]);
+            let d = (0..12)
+                .map(|k| ((a.omega_rad_s[k] - b.omega_rad_s[k]) / a.omega_rad_s[k]).abs())
+                .fold(0.0, f64::max);
+            println!("k_g {kg:e} spin {spin}: max relative difference {d:.3e}");
+            worst.push(d);
+        }
+    }
+    // Each decade of k_g divides the difference by ten (first order in 1/k_g); far
+    // stiffer servos only add rounding (eps k_g / J in the eigenvalues).
+    for (d, e) in [
+        (worst[0], worst[2]),
+        (worst[2], worst[4]),
+        (worst[1], worst[3]),
+        (worst[3], worst[5]),
+    ] {
+        assert!(
+            (8.0..12.5).contains(&(d / e)),
+            "difference should fall as 1/k_g: {worst:?}"
+        );
+    }
+}
+
+/// Free gimbal ($k_g = 0$) on a rigid body of principal inertias (A, B, C), spin axis
+/// $s_0 = x$, gimbal $g = z$ ($c = g\times s_0 = y$). From the mass and gyroscopic blocks
+/// of the assembly docs: $C\,\omega_z' = 0$, and with $\nu = \omega_z + \delta'$,
+/// $(B + I_T)\omega_y' = -h\nu$, $(I_T + J_g)\nu' = h\omega_y$, so the one nonzero frequency is
+/// $h/\sqrt{(B + I_T)(I_T + J_g)}$; the gimbal angle is a rigid coordinate (at zero spin
+/// $\lfloor 4/2\rfloor = 2$ entries at 0 Hz).
+#[test]
+fn free_gimbal_rigid_body_matches_its_closed_form() {
+    let text = |spin: f64| {
+        serde_json::json!({
+            "nodes": [{"name": "body", "position_m": [0.0, 0.0, 0.0]}],
+            "rigid_bodies": [{"name": "hub", "node": "body", "mass_kg": 100.0,
+                "inertia_kg_m2": [[30.0, 0.0, 0.0], [0.0, 40.0, 0.0], [0.0, 0.0, 55.0]]}],
+            "cmgs": [{"name": "cmg", "node": "body", "gimbal_axis": [0.0, 0.0, 1.0], "spin_axis": [1.0, 0.0, 0.0],
+                "mass_kg": 5.0, "spin_inertia_kg_m2": 0.3, "transverse_inertia_kg_m2": 0.2,
+                "gimbal_inertia_kg_m2": 0.05, "gimbal_stiffness_n_m_rad": 0.0, "spin_rad_s": spin}]
+        })
+        .to_string()
+    };
+    for spin in [1e-6, 10.0, 3000.0] {
+        let a = analysis(&text(spin), 1);
+        assert_eq!(a.rigid.count(), 7);
+        let s = a.spectrum(&[spin]);
+        assert_eq!(s.omega_rad_s.len(), 1);
+        let want = 0.3 * spin / ((40.0 + 0.2) * (0.2 + 0.05f64)).sqrt();
+        let rel = (s.omega_rad_s[0] - want).abs() / want;
+        assert!(rel < 1e-12, "spin {spin}: {} vs {want}", s.omega_rad_s[0]);
+    }
+    let s = analysis(&text(0.0), 1).spectrum(&[0.0]);
+    assert_eq!(s.omega_rad_s, vec![0.0, 0.0]);
+}
+
+/// Every example converges under mesh refinement (elements x1, x2, x4): the first ten
+/// frequencies at the file spins approach a limit at an observed order of at least 2 (the
+/// linear axial/torsion elements; Hermite bending converges at 4), and the inertia count
+/// below a fixed frequency between coarse modes never falls with refinement (modes only
+/// arrive from above).
+#[test]
+fn every_example_converges_under_refinement() {
+    for name in ["l-frame", "tripod", "cantilever-rotor"] {
+        let base = examples::example(name).unwrap();
+        let m = StructureModel::from_json_str(base).unwrap();
+        let spins = m.file_spins_rad_s();
+        let mut f = Vec::new();
+        let mut counts = Vec::new();
+        let mut probe = 0.0;
+        for factor in [1, 2, 4] {
+            let a = analysis(&with_elements(base, factor), 10);
+            let s = a.spectrum(&spins);
+            if factor == 1 {
+                probe = 0.5 * (s.omega_rad_s[8] + s.omega_rad_s[9]);
+            }
+            counts.push(a.reduced.count_below(&spins, probe));
+            f.push(s.omega_rad_s[..10].to_vec());
+        }
+        for k in 0..10 {
+            let (d1, d2) = ((f[0][k] - f[1][k]).abs(), (f[1][k] - f[2][k]).abs());
+            let order = (d1 / d2).log2();
+            println!(
+                "{name} mode {}: {:.9} {:.9} {:.9} rad/s, order {order:.2}",
+                k + 1,
+                f[0][k],
+                f[1][k],
+                f[2][k]
+            );
+            if d1 > 1e-10 * f[0][k] {
+                assert!(order > 1.8, "{name} mode {}: order {order}", k + 1);
+            }
+        }
+        assert!(
+            counts[1] >= counts[0] && counts[2] >= counts[1],
+            "{name}: counts {counts:?}"
+        );
+    }
+}
+
+mod cli {
+    //! The command line on structure files.
+    use std::process::{Command, Output};
+
+    fn gyrobeam(args: &[&str]) -> Output {
+        Command::new(env!("CARGO_BIN_EXE_gyrobeam"))
+            .args(args)
+            .output()
+            .expect("binary runs")
+    }
+
+    fn example_file(name: &str) -> String {
+        let o = gyrobeam(&["model", "--example", name]);
+        assert!(o.status.success());
+        let dir = std::env::temp_dir().join(format!("gyrobeam-structure-{}", std::process::id()));
+        std::fs::create_dir_all(&dir).unwrap();
+        let p = dir.join(format!("{name}.json"));
+        std::fs::write(&p, &o.stdout).unwrap();
+        p.to_string_lossy().into_owned()
+    }
+
+    #[test]
+    fn campbell_of_a_structure_file_has_the_beam_keys_plus_whirl_by_rotor() {
+        let f = example_file("l-frame");
+        let o = gyrobeam(&[
+            "campbell",
+            "--config",
+            &f,
+            "--spin",
+            "0:600:3",
+            "--modes",
+            "4",
+            "--rotor",
+            "wheel_tip",
+            "--format",
+            "json",
+        ]);
+        assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+        assert!(String::from_utf8_lossy(&o.stderr).contains("structure model"));
+        let v: serde_json::Value = serde_json::from_slice(&o.stdout).unwrap();
+        assert_eq!(v["model_kind"], "structure");
+        assert_eq!(v["spin_rad_s"].as_array().unwrap().len(), 3);
+        assert_eq!(v["frequency_hz"][2].as_array().unwrap().len(), 4);
+        assert_eq!(
+            v["whirl_by_rotor"]["wheel_tip"][2]
+                .as_array()
+                .unwrap()
+                .len(),
+            4
+        );
+        assert_eq!(v["driven"][0], "wheel_tip");
+        assert!(v["events"].is_array() && v["whirl"].is_array() && v["branch"].is_array());
+        // The same numbers as the library.
+        let m = gyrobeam_structure::StructureModel::from_json_str(
+            gyrobeam_structure::examples::l_frame(),
+        )
+        .unwrap();
+        let a = gyrobeam_structure::StructureAnalysis::new(&m, 4, &Default::default()).unwrap();
+        let mut spins = m.file_spins_rad_s();
+        spins[1] = 600.0;
+        let s = a.spectrum(&spins);
+        let hz = s.omega_rad_s[1] / (2.0 * std::f64::consts::PI);
+        assert_eq!(v["frequency_hz"][2][1].as_f64().unwrap(), hz);
+    }
+
+    #[test]
+    fn modes_of_a_structure_file_report_nodes_ellipses_and_energy() {
+        let f = example_file("cantilever-rotor");
+        let o = gyrobeam(&[
+            "modes", "--config", &f, "--spin", "800", "--modes", "2", "--format", "json",
+        ]);
+        assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+        let v: serde_json::Value = serde_json::from_slice(&o.stdout).unwrap();
+        let m0 = &v["modes"][0];
+        assert_eq!(m0["nodes"].as_array().unwrap().len(), 3);
+        assert_eq!(
+            m0["nodes"][2]["rotation_rad"][0].as_array().unwrap().len(),
+            2
+        );
+        assert!(
+            m0["ellipses"]["overhung"]["semi_major_rad"]
+                .as_f64()
+                .unwrap()
+                > 0.0
+        );
+        let ke = &m0["kinetic_energy_share"];
+        let total: f64 = ["by_member", "by_rigid_body", "by_rotor"]
+            .iter()
+            .flat_map(|k| {
+                ke[k]
+                    .as_object()
+                    .unwrap()
+                    .values()
+                    .map(|x| x.as_f64().unwrap())
+                    .collect::<Vec<_>>()
+            })
+            .sum();
+        // Shares of x^H M x = 1, from the parts' own mass matrices.
+        assert!((total - 1.0).abs() < 1e-9, "{total}");
+    }
+
+    #[test]
+    fn bad_structure_input_is_one_line_exit_2() {
+        let f = example_file("tripod");
+        let bad = std::fs::read_to_string(&f).unwrap().replacen(
+            "\"section_y\": [0.0, 0.0, 1.0]",
+            "\"section_y\": [2.0, 0.0, -3.0]",
+            1,
+        );
+        let p = f.replace("tripod.json", "bad.json");
+        std::fs::write(&p, bad).unwrap();
+        for args in [
+            vec!["campbell", "--config", &p, "--spin", "1", "--modes", "2"],
+            vec![
+                "campbell", "--config", &f, "--spin", "1", "--modes", "2", "--rotor", "nope",
+            ],
+            vec!["model", "--example", "nope"],
+            vec!["campbell", "--spin", "1", "--modes", "2", "--rotor", "x"],
+        ] {
+            let o = gyrobeam(&args);
+            let err = String::from_utf8_lossy(&o.stderr);
+            assert_eq!(o.status.code(), Some(2), "{args:?}: {err}");
+            assert_eq!(err.trim_end().lines().count(), 1, "{args:?}: {err}");
+            assert!(o.stdout.is_empty());
+        }
+        let o = gyrobeam(&["campbell", "--config", &p, "--spin", "1", "--modes", "2"]);
+        assert!(String::from_utf8_lossy(&o.stderr)
+            .contains("beams[0].section_y: parallel to the beam axis"));
+    }
+}
+
+/// `gyrobeam matrices`: the Matrix Market files hold the assembled matrices entry for
+/// entry (symmetric lower triangle for M and K, general for G per unit speed), and
+/// dofs.csv has one row per matrix row.
+#[test]
+fn matrices_export_round_trips_entry_for_entry() {
+    use gyrobeam_structure::AssembledSystem;
+    let m = StructureModel::from_json_str(examples::l_frame()).unwrap();
+    let sys = AssembledSystem::new(&m);
+    let files: std::collections::HashMap<String, String> =
+        gyrobeam_structure::export_files(&m, &sys)
+            .into_iter()
+            .collect();
+    let read = |text: &str| {
+        let mut lines = text.lines();
+        let header = lines.next().unwrap().to_string();
+        let size: Vec<usize> = lines
+            .next()
+            .unwrap()
+            .split_whitespace()
+            .map(|x| x.parse().unwrap())
+            .collect();
+        let mut e = Vec::new();
+        for l in lines {
+            let f: Vec<&str> = l.split_whitespace().collect();
+            e.push((
+                f[0].parse::<usize>().unwrap() - 1,
+                f[1].parse::<usize>().unwrap() - 1,
+                f[2].parse::<f64>().unwrap(),
+            ));
+        }
+        assert_eq!(size[2], e.len());
+        (header, size[0], e)
+    };
+    for (name, a, symmetric) in [
+        ("M.mtx", &sys.mass, true),
+        ("K.mtx", &sys.stiffness, true),
+        ("G_wheel_tip.mtx", &sys.gyroscopic[1], false),
+    ] {
+        let (header, n, entries) = read(&files[name]);
+        assert!(header.ends_with(if symmetric { "symmetric" } else { "general" }));
+        assert_eq!(n, sys.dim());
+        let mut seen = 0;
+        for (r, c, v) in entries {
+            // Shortest round-trip formatting: the parsed value is the stored one.
+            assert_eq!(v, a.get(r, c), "{name} ({r}, {c})");
+            seen += if symmetric && r != c { 2 } else { 1 };
+        }
+        let nonzero = a.triplets().filter(|t| t.2 != 0.0).count();
+        assert_eq!(seen, nonzero, "{name}");
+    }
+    let dofs = &files["dofs.csv"];
+    assert_eq!(dofs.lines().count(), sys.dim() + 1);
+    assert!(dofs.starts_with("node,dof,x_m,y_m,z_m\n"));
 }

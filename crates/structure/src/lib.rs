@@ -11,6 +11,8 @@
 //! exactly -> Campbell diagrams and complex modes.
 #![warn(missing_docs)]
 #![deny(clippy::float_cmp)]
+// Dense and banded matrix kernels index several arrays with one loop variable.
+#![allow(clippy::needless_range_loop)]
 
 mod analysis;
 mod assembly;
@@ -18,6 +20,7 @@ mod campbell;
 mod element;
 mod error;
 pub mod examples;
+mod export;
 mod frozen;
 mod model;
 mod modes;
@@ -31,6 +34,7 @@ pub use analysis::{FeOptions, ShaftEllipse, StructureAnalysis};
 pub use assembly::{node_lumped_mass, AssembledSystem, Coordinate, MeshElement, MeshPoint};
 pub use campbell::{campbell, SpinSelection, StructureCampbell};
 pub use error::StructureError;
+pub use export::{dof_table, export_files, matrix_market};
 pub use frozen::{FrozenModes, DENSE_LIMIT};
 pub use model::{Beam, Cmg, Node, RigidBody, Rotor, StructureModel, Support};
 pub use modes::{modes, EnergyShares, NodeMotion, StructureMode, StructureModes, NORMALISATION};
