@@ -14,6 +14,7 @@ mod highprec;
 mod hybrid;
 mod model;
 mod modes;
+mod numerics;
 mod outofplane;
 mod spectrum;
 mod structure;
