@@ -349,16 +349,26 @@ impl ExactModel {
             }
         }
         // R^T Y, R^T X, R^T G (nr x n).
+        // Nonzeros of each column of R (the same terms, in the same order, as a dense sum
+        // skipping zeros).
+        let r_nz: Vec<Vec<(usize, f64)>> = (0..nr)
+            .map(|c| {
+                (0..n)
+                    .filter_map(|i| {
+                        let rv = rb.r[i + c * n];
+                        (rv != 0.0).then_some((i, rv))
+                    })
+                    .collect()
+            })
+            .collect();
         let project = |m: &[f64]| -> Vec<f64> {
             let mut out = vec![0.0; nr * n];
             for c in 0..nr {
                 for j in 0..n {
+                    let col = &m[j * n..(j + 1) * n];
                     let mut acc = 0.0;
-                    for i in 0..n {
-                        let rv = rb.r[i + c * n];
-                        if rv != 0.0 {
-                            acc += m[i + j * n] * rv;
-                        }
+                    for &(i, rv) in &r_nz[c] {
+                        acc += col[i] * rv;
                     }
                     out[c + j * nr] = acc;
                 }
