@@ -2,14 +2,16 @@
 //!
 //! * `exact/l_frame_campbell_1001x20`: the `l-frame` example, every rotor and the CMG at
 //!   the same speed, 0..3000 rad/s in 1001 speeds, 20 modes each, by continuation
-//!   (each speed certified by the count).
+//!   from roots extrapolated from the previous speeds (each speed certified by the count).
 //! * `exact/chain20_200_modes`: 200 modes of a free-free 20-member frame (a bent chain
 //!   with rotors) at one speed, every root certified.
 //!
 //! Evaluations per root (factorisations of $D(\omega)$) are printed once per benchmark.
 #![allow(missing_docs)] // criterion's macros generate undocumented items
 use criterion::{black_box, criterion_main, Criterion};
-use gyrobeam_exact::{ExactModel, Frame, Joint, Member, NaturalFrequency, Rotor, Section};
+use gyrobeam_exact::{
+    extrapolate_roots, ExactModel, Frame, Joint, Member, NaturalFrequency, Rotor, Section,
+};
 use gyrobeam_structure::{examples, StructureModel};
 
 fn set_all_spins(model: &mut ExactModel, w: f64) {
@@ -30,8 +32,12 @@ fn campbell(
     let mut evaluations = 0;
     for &w in speeds {
         set_all_spins(model, w);
-        let (roots, stats) = match out.last() {
-            Some(prev) => model.natural_frequencies_continued(n, prev).unwrap(),
+        let start = out.len().saturating_sub(3);
+        let history: Vec<(f64, &[NaturalFrequency])> = (start..out.len())
+            .map(|i| (speeds[i], out[i].as_slice()))
+            .collect();
+        let (roots, stats) = match extrapolate_roots(&history, w, n) {
+            Some(guesses) => model.natural_frequencies_near(n, &guesses).unwrap(),
             None => model.natural_frequencies_with_stats(n).unwrap(),
         };
         evaluations += stats.evaluations;

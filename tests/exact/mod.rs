@@ -1,6 +1,7 @@
 //! The exact dynamic-stiffness method (gyrobeam-exact) against closed forms, the beam
 //! solver and textbook frequency equations.
 
+mod continuation;
 mod examples;
 
 use std::f64::consts::PI;

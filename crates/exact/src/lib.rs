@@ -11,6 +11,7 @@
 #![allow(clippy::needless_range_loop)]
 
 mod blocks;
+pub mod continuation;
 pub mod dynamic;
 mod error;
 pub mod frame;
@@ -22,6 +23,7 @@ pub mod rigid;
 mod series;
 pub mod spectrum;
 
+pub use continuation::{extrapolate_roots, RootGuess};
 pub use dynamic::{Evaluation, ExactModel};
 pub use error::ExactError;
 pub use frame::{Cmg, Frame, Joint, Member, RigidBody, Rotor, Support};

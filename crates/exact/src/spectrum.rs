@@ -60,13 +60,13 @@ pub struct SearchStats {
     pub roots: usize,
 }
 
-struct Search<'a> {
-    model: &'a ExactModel,
-    stats: SearchStats,
+pub(crate) struct Search<'a> {
+    pub(crate) model: &'a ExactModel,
+    pub(crate) stats: SearchStats,
 }
 
 impl Search<'_> {
-    fn eval(&mut self, w: f64) -> Evaluation {
+    pub(crate) fn eval(&mut self, w: f64) -> Evaluation {
         self.stats.evaluations += 1;
         self.model.evaluate(w)
     }
@@ -116,7 +116,7 @@ impl Search<'_> {
         }
     }
 
-    fn polish(&mut self, a: Evaluation, b: Evaluation) -> NaturalFrequency {
+    pub(crate) fn polish(&mut self, a: Evaluation, b: Evaluation) -> NaturalFrequency {
         let reference = a.ln_abs_scaled_det.max(b.ln_abs_scaled_det);
         let (fa, fb) = (a.signed_value(reference), b.signed_value(reference));
         let model = self.model;
@@ -171,7 +171,7 @@ impl Search<'_> {
         }
     }
 
-    fn zeros(&self, out: &mut Vec<NaturalFrequency>) {
+    pub(crate) fn zeros(&self, out: &mut Vec<NaturalFrequency>) {
         let z0 = self.model.zero_frequency_rule().listed_zeros;
         for i in 0..z0 {
             out.push(NaturalFrequency {
