@@ -3,6 +3,8 @@
 //! * `exact/l_frame_campbell_1001x20`: the `l-frame` example, every rotor and the CMG at
 //!   the same speed, 0..3000 rad/s in 1001 speeds, 20 modes each, by continuation
 //!   from roots extrapolated from the previous speeds (each speed certified by the count).
+//! * `exact/l_frame_campbell_1001x20_parallel`: the same in one chunk of speeds per core
+//!   (each chunk a cold search then continuation).
 //! * `exact/chain20_200_modes`: 200 modes of a free-free 20-member frame (a bent chain
 //!   with rotors) at one speed, every root certified.
 //!
@@ -14,15 +16,6 @@ use gyrobeam_exact::{
 };
 use gyrobeam_structure::{examples, StructureModel};
 
-fn set_all_spins(model: &mut ExactModel, w: f64) {
-    for i in 0..model.frame().rotors.len() {
-        model.set_spin(i, w).unwrap();
-    }
-    for i in 0..model.frame().cmgs.len() {
-        model.set_cmg_spin(i, w).unwrap();
-    }
-}
-
 fn campbell(
     model: &mut ExactModel,
     speeds: &[f64],
@@ -31,7 +24,7 @@ fn campbell(
     let mut out: Vec<Vec<NaturalFrequency>> = Vec::with_capacity(speeds.len());
     let mut evaluations = 0;
     for &w in speeds {
-        set_all_spins(model, w);
+        model.set_all_spins(w).unwrap();
         let start = out.len().saturating_sub(3);
         let history: Vec<(f64, &[NaturalFrequency])> = (start..out.len())
             .map(|i| (speeds[i], out[i].as_slice()))
@@ -106,6 +99,15 @@ fn benches(c: &mut Criterion) {
     group.bench_function("l_frame_campbell_1001x20", |b| {
         b.iter(|| campbell(&mut lframe, black_box(&speeds), 20))
     });
+    let threads = rayon_threads();
+    let chunk = speeds.len().div_ceil(threads);
+    group.bench_function("l_frame_campbell_1001x20_parallel", |b| {
+        b.iter(|| {
+            lframe
+                .campbell_sweep(black_box(&speeds), 20, chunk)
+                .unwrap()
+        })
+    });
     let chain = ExactModel::new(&chain20()).unwrap();
     let (roots, stats) = chain.natural_frequencies_with_stats(200).unwrap();
     eprintln!(
@@ -117,6 +119,10 @@ fn benches(c: &mut Criterion) {
         b.iter(|| black_box(&chain).natural_frequencies(200).unwrap())
     });
     group.finish();
+}
+
+fn rayon_threads() -> usize {
+    std::thread::available_parallelism().map_or(1, |n| n.get())
 }
 
 fn all() {

@@ -48,3 +48,32 @@ fn extrapolated_continuation_gives_the_cold_search_result() {
     // Continuation is meant to save work: fewer evaluations than the cold searches.
     assert!(near_evals < cold_evals, "{near_evals} vs {cold_evals}");
 }
+
+#[test]
+fn a_chunked_sweep_gives_the_sequential_result() {
+    let model = StructureModel::from_json_str(examples::l_frame()).unwrap();
+    let frame = gyrobeam_exact::Frame::from_structure(&model).unwrap();
+    let ex = ExactModel::new(&frame).unwrap();
+    let speeds: Vec<f64> = (0..12).map(|i| 250.0 * i as f64).collect();
+    let (one, _) = ex.campbell_sweep(&speeds, 10, speeds.len()).unwrap();
+    let (four, _) = ex.campbell_sweep(&speeds, 10, 3).unwrap();
+    assert_eq!(one.len(), speeds.len());
+    for (j, (a, b)) in one.iter().zip(&four).enumerate() {
+        let mut m = ex.clone();
+        m.set_all_spins(speeds[j]).unwrap();
+        let cold = m.natural_frequencies(10).unwrap();
+        for ((x, y), c) in a.iter().zip(b).zip(&cold) {
+            assert_eq!((x.index, x.counts), (c.index, c.counts));
+            assert_eq!((y.index, y.counts), (c.index, c.counts));
+            for r in [x, y] {
+                let err = if c.omega_rad_s == 0.0 {
+                    r.omega_rad_s
+                } else {
+                    ((r.omega_rad_s - c.omega_rad_s) / c.omega_rad_s).abs()
+                };
+                // Polishing floor of the l-frame (see the continuation test above).
+                assert!(err < 2e-11, "{} rad/s: {r:?} vs {c:?}", speeds[j]);
+            }
+        }
+    }
+}

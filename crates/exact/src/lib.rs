@@ -22,6 +22,7 @@ pub mod modes;
 pub mod rigid;
 mod series;
 pub mod spectrum;
+mod sweep;
 
 pub use continuation::{extrapolate_roots, RootGuess};
 pub use dynamic::{Evaluation, ExactModel};

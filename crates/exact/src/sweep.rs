@@ -1,0 +1,66 @@
+//! Campbell sweeps: one common spin of every rotor and CMG, speeds in parallel chunks.
+
+use rayon::prelude::*;
+
+use crate::continuation::extrapolate_roots;
+use crate::dynamic::ExactModel;
+use crate::error::ExactError;
+use crate::spectrum::{NaturalFrequency, SearchStats};
+
+impl ExactModel {
+    /// Sets the spin of every rotor and CMG to `spin_rad_s`.
+    pub fn set_all_spins(&mut self, spin_rad_s: f64) -> Result<(), ExactError> {
+        for i in 0..self.frame().rotors.len() {
+            self.set_spin(i, spin_rad_s)?;
+        }
+        for i in 0..self.frame().cmgs.len() {
+            self.set_cmg_spin(i, spin_rad_s)?;
+        }
+        Ok(())
+    }
+
+    /// The first `n` listed natural frequencies at each of `speeds` (every rotor and CMG
+    /// at that spin \[rad/s\]): the speeds are split into chunks of `chunk_len` solved in
+    /// parallel, each chunk by a cold search at its first speed and continuation from
+    /// extrapolated roots ([`crate::continuation`]) along the rest, so every speed is
+    /// certified by the count and the result does not depend on `chunk_len` beyond the
+    /// polishing tolerance.
+    pub fn campbell_sweep(
+        &self,
+        speeds: &[f64],
+        n: usize,
+        chunk_len: usize,
+    ) -> Result<(Vec<Vec<NaturalFrequency>>, SearchStats), ExactError> {
+        let chunks: Vec<Result<(Vec<Vec<NaturalFrequency>>, SearchStats), ExactError>> = speeds
+            .par_chunks(chunk_len.max(1))
+            .map(|chunk| {
+                let mut model = self.clone();
+                let mut out: Vec<Vec<NaturalFrequency>> = Vec::with_capacity(chunk.len());
+                let mut stats = SearchStats::default();
+                for (j, &w) in chunk.iter().enumerate() {
+                    model.set_all_spins(w)?;
+                    let start = j.saturating_sub(3);
+                    let history: Vec<(f64, &[NaturalFrequency])> =
+                        (start..j).map(|i| (chunk[i], out[i].as_slice())).collect();
+                    let (roots, s) = match extrapolate_roots(&history, w, n) {
+                        Some(g) => model.natural_frequencies_near(n, &g)?,
+                        None => model.natural_frequencies_with_stats(n)?,
+                    };
+                    stats.evaluations += s.evaluations;
+                    stats.roots += s.roots;
+                    out.push(roots);
+                }
+                Ok((out, stats))
+            })
+            .collect();
+        let mut all = Vec::with_capacity(speeds.len());
+        let mut stats = SearchStats::default();
+        for c in chunks {
+            let (r, s) = c?;
+            all.extend(r);
+            stats.evaluations += s.evaluations;
+            stats.roots += s.roots;
+        }
+        Ok((all, stats))
+    }
+}
