@@ -10,7 +10,8 @@
 //! ends of its final bracket (for a simple root any sign-change sub-bracket of a certified
 //! bracket is certified, the count being monotone). Pieces narrower than
 //! [`CLUSTER_RTOL`] that still hold $m \ge 2$ frequencies are one root of multiplicity $m$
-//! (a symmetric structure, a crossing).
+//! (a symmetric structure, a crossing). The isolated roots are polished in parallel
+//! (rayon); each polish is independent, so the result does not depend on the threads.
 //!
 //! # Accuracy
 //!
@@ -22,6 +23,7 @@
 //! certificate is therefore the isolating bracket, whose two counts were evaluated.
 
 use gyrobeam_campbell::zeroin;
+use rayon::prelude::*;
 
 use crate::dynamic::{Evaluation, ExactModel};
 use crate::error::ExactError;
@@ -79,6 +81,7 @@ impl Search<'_> {
         want: usize,
         out: &mut Vec<NaturalFrequency>,
     ) {
+        let mut isolated = Vec::new();
         let mut stack = vec![(lo, hi)];
         while let Some((a, b)) = stack.pop() {
             let k = b.count.saturating_sub(a.count);
@@ -87,7 +90,7 @@ impl Search<'_> {
             }
             let (wa, wb) = (a.omega_rad_s, b.omega_rad_s);
             if k == 1 {
-                out.push(self.polish(a, b));
+                isolated.push((a, b));
                 continue;
             }
             if wb - wa <= CLUSTER_RTOL * wb {
@@ -113,6 +116,23 @@ impl Search<'_> {
             // Upper half first on the stack so the lower half is done first.
             stack.push((m, b));
             stack.push((a, m));
+        }
+        // Isolated simple roots are independent: polish them in parallel.
+        let model = self.model;
+        let polished: Vec<(NaturalFrequency, usize)> = isolated
+            .par_iter()
+            .map(|&(a, b)| {
+                let mut s = Search {
+                    model,
+                    stats: SearchStats::default(),
+                };
+                let r = s.polish(a, b);
+                (r, s.stats.evaluations)
+            })
+            .collect();
+        for (r, e) in polished {
+            self.stats.evaluations += e;
+            out.push(r);
         }
     }
 
