@@ -6,6 +6,27 @@
 //! Bunch-Kaufman $LDL^H$ ([`ldlh`]) plus the clamped-member counts gives the exact number
 //! of natural frequencies below any $\omega$ (Wittrick-Williams, with the gyroscopic proof
 //! in [`dynamic`] and the rule at $\omega \to 0^+$ in [`rigid`]), so none is missed.
+//!
+//! # Performance
+//!
+//! `cargo bench --bench exact` (criterion, 10 samples, release; 2 cores shared with other
+//! jobs at load average 7-9, so times are upper bounds):
+//!
+//! | benchmark | before | now | evaluations per root |
+//! |---|---|---|---|
+//! | `l-frame`, 1001 speeds x 20 modes, sequential continuation | 7.85 s | 1.7-2.6 s | 11.6 -> 7.0 |
+//! | the same, one chunk of speeds per core ([`ExactModel::campbell_sweep`]) | | 1.1-1.8 s | 7.0 |
+//! | 20-member chain (126 dofs), 200 modes at one speed | 4.46 s | 1.2-1.3 s | 11.0 |
+//!
+//! The gains: the projection on the rigid basis runs over the nonzeros of $R$ only
+//! (assembly of the chain 1.17 -> 0.35 ms), continuation brackets each root around its
+//! extrapolated position ([`continuation`]), and independent speeds and isolated roots are
+//! solved in parallel. The factorisation is the dense Bunch-Kaufman $LDL^H$ (about 0.55 ms
+//! at the chain's order); an unpivoted banded $LDL^H$ in reverse Cuthill-McKee order was
+//! tried and rejected: on the chain its growth test (backward error within $\tau$ of a
+//! pivoted factorisation) fails at 96 % of the evaluations for $\tau = 4$, 80 % for
+//! $\tau = 64$ and 12 % for $\tau = 10^3$, and with $\tau = 10^3$ the thesis beam at
+//! $10^6$ rad/s loses digits ($4\cdot10^{-11}$ against $10^{-12}$).
 #![warn(missing_docs)]
 #![deny(clippy::float_cmp)]
 #![allow(clippy::needless_range_loop)]
