@@ -154,11 +154,11 @@ pub(crate) fn campbell(
             }
             s.push('\n');
             for (j, spin) in r.spin_rad_s.iter().enumerate() {
-                s.push_str(&crate::num(*spin, 12, 4));
+                s.push_str(&crate::cli_campbell::num(*spin, 12, 4));
                 for k in 0..modes {
                     s.push_str(&format!(
                         " {} {}",
-                        crate::num(r.frequency_hz[j][k], 11, 6),
+                        crate::cli_campbell::num(r.frequency_hz[j][k], 11, 6),
                         mark(r.whirl[j][k])
                     ));
                 }

@@ -15,7 +15,7 @@ fn closed_form(model: &Model, spin: f64, n: usize) -> Vec<(f64, Whirl)> {
         .collect()
 }
 
-/// Issue point 7 acceptance: 200 elements, first 6 modes, spins 10..3000 rad/s, 1e-4
+/// 200 elements, first 6 modes, spins 10..3000 rad/s, 1e-4
 /// relative against the closed form; whirl labels equal. Both FE solvers (modal with all
 /// modes, banded physical) are checked, and they must agree with each other to 1e-6.
 #[test]
@@ -23,7 +23,7 @@ fn two_hundred_elements_match_the_closed_form_to_1e_4() {
     let model = Model::thesis();
     let s = consistent_model(&model, 200).unwrap();
     let fm = FrozenModes::new(&s).unwrap();
-    let modal = GyroscopicModalModel::new(&fm, model.rotor.spin_inertia_kg_m2, Keep::ALL);
+    let modal = GyroscopicModalModel::new(&fm, model.rotor().spin_inertia_kg_m2, Keep::ALL);
     let band = BandedGyroscopicModel::new(&model, 200).unwrap();
     for spin in [10.0, 30.0, 100.0, 300.0, 1000.0, 2000.0, 3000.0] {
         let cf = closed_form(&model, spin, 6);
@@ -62,7 +62,7 @@ fn full_model_complex_modes_match_closed_form_and_modal_path() {
     let band = BandedGyroscopicModel::new(&model, n).unwrap();
     let s = consistent_model(&model, n).unwrap();
     let fm = FrozenModes::new(&s).unwrap();
-    let modal = GyroscopicModalModel::new(&fm, model.rotor.spin_inertia_kg_m2, Keep::ALL);
+    let modal = GyroscopicModalModel::new(&fm, model.rotor().spin_inertia_kg_m2, Keep::ALL);
     for spin in [10.0, 1000.0, 3000.0] {
         let full = band.modes(spin, 6).unwrap();
         let mm = modal.modes(spin, 6).unwrap();
@@ -99,7 +99,7 @@ fn negative_spin_flips_whirl_and_keeps_frequencies() {
     let model = Model::thesis();
     let s = consistent_model(&model, 40).unwrap();
     let fm = FrozenModes::new(&s).unwrap();
-    let modal = GyroscopicModalModel::new(&fm, model.rotor.spin_inertia_kg_m2, Keep::ALL);
+    let modal = GyroscopicModalModel::new(&fm, model.rotor().spin_inertia_kg_m2, Keep::ALL);
     let p = modal.modes(500.0, 5).unwrap();
     let n = modal.modes(-500.0, 5).unwrap();
     let cf = closed_form(&model, -500.0, 5);
@@ -110,7 +110,7 @@ fn negative_spin_flips_whirl_and_keeps_frequencies() {
     }
 }
 
-/// Issue point 7: observed orders. Hermite cubic bending converges at O(h^4) in the
+/// Observed orders. Hermite cubic bending converges at O(h^4) in the
 /// eigenvalues (energy error O(h^2), squared), torsion at O(h^6); the closed form is the
 /// reference. The lumped chain is at best O(h) here because it moves the rotor to
 /// L - dz, and at 512 it is still far worse than 16 consistent elements.
@@ -177,7 +177,7 @@ const TABLE_6_1_BENDING_HZ: [f64; 14] = [
     236.365, 723.839,
 ];
 
-/// Issue point 2 acceptance: every Table 6.1 frequency to 0.05 % except at most the
+/// Every Table 6.1 frequency to 0.05 % except at most the
 /// highest bending mode (723.839 Hz printed, 722.33 here: unexplained, see the
 /// `gyrobeam_fe::lumped` docs and the sensitivity test below).
 #[test]
@@ -231,8 +231,12 @@ fn highest_bending_mode_is_insensitive_to_the_rotor_inertia() {
             .bending
             .elastic_frequencies_hz()
     };
-    let mut low = base;
-    low.rotor.transverse_inertia_kg_m2 *= 0.99;
+    let low = base
+        .with_rotor(gyrobeam::pde::Rotor {
+            transverse_inertia_kg_m2: 0.99 * base.rotor().transverse_inertia_kg_m2,
+            ..*base.rotor()
+        })
+        .unwrap();
     let (a, b) = (f(&base), f(&low));
     let top = b[13] / a[13] - 1.0;
     assert!(top > 2e-4 && top < 5e-4, "{top:e}");
@@ -271,7 +275,7 @@ mod experiment {
     use gyrobeam_fe::tisserand::TisserandSystem;
     use gyrobeam_fe::FeError;
 
-    /// Issue point 4 acceptance, Table 6.2: closed form 0.27 0.53 0.80 1.06 s; numerical
+    /// Table 6.2: closed form 0.27 0.53 0.80 1.06 s; numerical
     /// integration (u_1) 0.26 0.52 0.78 1.04 s. Ours: 15 bodies, theta + first bending +
     /// first torsion, RK4 at 0.01 s over 1.06 s, tip bending relative to the floating frame.
     #[test]
@@ -486,7 +490,7 @@ mod experiment {
         // (2) Modal superposition on the complex modes: per frequency the two real
         // solutions x = e cos wt + z sin wt and x = e sin wt - z cos wt (bending part e,
         // torsion part z, `SpinningMode`), plus the two static rotations.
-        let gm = GyroscopicModalModel::new(&fr, model.rotor.spin_inertia_kg_m2, Keep::ALL);
+        let gm = GyroscopicModalModel::new(&fr, model.rotor().spin_inertia_kg_m2, Keep::ALL);
         let modes = gm.modes(spin, gm.frequency_count()).unwrap();
         let kt = sys.twist_index();
         let mut basis = DMatrix::zeros(2 * n, 2 * n);
@@ -620,7 +624,7 @@ mod truncation {
         let fm = FrozenModes::new(&s).unwrap();
         let spin = 10.0;
         let c = CouplingAnalysis::new(&s, &fm, spin);
-        let full = GyroscopicModalModel::new(&fm, s.model.rotor.spin_inertia_kg_m2, Keep::ALL);
+        let full = GyroscopicModalModel::new(&fm, s.model.rotor().spin_inertia_kg_m2, Keep::ALL);
         let roots = full.modes(spin, full.frequency_count()).unwrap();
         let mut checked = 0;
         for m in &c.ranking {
@@ -659,7 +663,7 @@ mod truncation {
     fn adding_the_strongly_coupled_partner_removes_the_error() {
         let s = lumped_model(&Model::thesis(), 15).unwrap();
         let fm = FrozenModes::new(&s).unwrap();
-        let is = s.model.rotor.spin_inertia_kg_m2;
+        let is = s.model.rotor().spin_inertia_kg_m2;
         let spin = 10.0;
         let full = GyroscopicModalModel::new(&fm, is, Keep::ALL);
         let roots = full.modes(spin, 20).unwrap();
@@ -704,14 +708,13 @@ mod truncation {
     fn predicted_truncation_error_matches_the_study_at_low_spin() {
         let s = lumped_model(&Model::thesis(), 15).unwrap();
         for (spin, tol) in [(10.0, 0.005), (100.0, 0.1)] {
-            let o = StudyOptions {
-                spin_rad_s: spin,
-                target_modes: 8,
-                ordering: Ordering::Frequency,
-                tolerance: 1e-4,
-                max_kept: 27,
-                response: None,
-            };
+            let o = StudyOptions::default()
+                .spin_rad_s(spin)
+                .target_modes(8)
+                .ordering(Ordering::Frequency)
+                .tolerance(1e-4)
+                .max_kept(27)
+                .response(None);
             let r = study(&s, &o).unwrap();
             assert_eq!(r.rows.len(), 27);
             for row in r.rows.iter().filter(|row| row.kept >= 8) {
@@ -732,18 +735,15 @@ mod truncation {
     #[test]
     fn keeping_every_mode_reproduces_the_full_model() {
         let s = lumped_model(&Model::thesis(), 15).unwrap();
-        let o = StudyOptions {
-            spin_rad_s: 1000.0,
-            target_modes: 6,
-            ordering: Ordering::Groups,
-            tolerance: 1e-4,
-            max_kept: 28,
-            response: Some(ResponseOptions {
-                mode: 2,
-                dt_s: 2e-3,
-                t_end_s: 1.1,
-            }),
-        };
+        let o = StudyOptions::default()
+            .spin_rad_s(1000.0)
+            .target_modes(6)
+            .ordering(Ordering::Groups)
+            .tolerance(1e-4)
+            .max_kept(28)
+            .response(Some(
+                ResponseOptions::default().mode(2).dt_s(2e-3).t_end_s(1.1),
+            ));
         let r = study(&s, &o).unwrap();
         let last = r.rows.last().unwrap();
         assert_eq!(last.kept, 28);
@@ -761,7 +761,7 @@ mod truncation {
         let all_b: Vec<usize> = (0..fm.bending.eigenvalues.len()).collect();
         let all_t: Vec<usize> = (0..fm.torsion.eigenvalues.len()).collect();
         let m =
-            GyroscopicModalModel::with_modes(&fm, model.rotor.spin_inertia_kg_m2, &all_b, &all_t)
+            GyroscopicModalModel::with_modes(&fm, model.rotor().spin_inertia_kg_m2, &all_b, &all_t)
                 .unwrap();
         let band = BandedGyroscopicModel::new(&model, 30).unwrap();
         let b = band.frequencies_rad_s(1000.0, 8).unwrap();

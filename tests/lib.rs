@@ -16,5 +16,7 @@ mod model;
 mod modes;
 mod numerics;
 mod outofplane;
+mod readme;
 mod spectrum;
 mod structure;
+mod structure_cli;

@@ -1,0 +1,106 @@
+"""Parallel maps over models give the serial results; Ctrl-C stops a long sweep."""
+
+from __future__ import annotations
+
+import multiprocessing
+import os
+import pickle
+import subprocess
+import sys
+import textwrap
+from concurrent.futures import ProcessPoolExecutor, ThreadPoolExecutor
+
+import numpy as np
+import pytest
+
+import gyrobeam
+
+SPINS = np.linspace(0.0, 1500.0, 151)
+
+
+def _models():
+    base = gyrobeam.Model.thesis().to_dict()
+    out = []
+    for gj in (15000.0, 20000.0, 25000.0, 30000.0):
+        for i_s in (0.1, 0.2909):
+            d = {"beam": dict(base["beam"], gj_n_m2=gj), "rotor": dict(base["rotor"], spin_inertia_kg_m2=i_s)}
+            out.append(gyrobeam.Model(**d))
+    return out
+
+
+def _frequencies(model: gyrobeam.Model) -> np.ndarray:
+    return model.campbell(SPINS, modes=6).frequency_hz
+
+
+def test_thread_pool_equals_serial():
+    models = _models()
+    serial = [_frequencies(m) for m in models]
+    with ThreadPoolExecutor(max_workers=4) as pool:
+        threaded = list(pool.map(_frequencies, models))
+    for s, t in zip(serial, threaded):
+        np.testing.assert_array_equal(s, t)
+
+
+# Fork after the extension's threads exist (Python >= 3.12 warns about it; the extension
+# builds a new thread pool in the child), and spawn (models travel by pickle).
+@pytest.mark.filterwarnings("ignore:This process .* is multi-threaded:DeprecationWarning")
+@pytest.mark.parametrize(
+    "start", [m for m in ("fork", "spawn") if m in multiprocessing.get_all_start_methods()]
+)
+def test_process_pool_equals_serial(start):
+    models = _models()[:4]
+    assert pickle.loads(pickle.dumps(models[0])) == models[0]
+    serial = [_frequencies(m) for m in models]
+    ctx = multiprocessing.get_context(start)
+    pool = ProcessPoolExecutor(max_workers=2, mp_context=ctx)
+    try:
+        parallel = list(pool.map(_frequencies, models, timeout=300))
+    except BaseException:
+        # A worker stuck in a dead thread pool must fail the test, not hang the suite.
+        for proc in list(pool._processes.values()):
+            proc.kill()
+        raise
+    finally:
+        pool.shutdown(wait=True)
+    for s, p in zip(serial, parallel):
+        np.testing.assert_array_equal(s, p)
+
+
+def test_ctrl_c_stops_a_long_sweep_and_leaves_the_module_usable():
+    # A sweep of several seconds (a million spins on two threads) in a child process, and
+    # a timer thread in that child that sends SIGINT 0.2 s into it. The timer can only run
+    # if the sweep released the interpreter; the KeyboardInterrupt must come out of the
+    # call (the cancel path unwinds through the parallel sweep without crashing or
+    # hanging), and the module must compute correctly afterwards.
+    code = textwrap.dedent(
+        """
+        import os, signal, threading, time
+        import numpy as np
+        import gyrobeam
+        m = gyrobeam.Model.thesis()
+        spins = np.linspace(0.0, 1000.0, 1_000_000)
+        sent = []
+        def interrupt():
+            sent.append(time.perf_counter())
+            os.kill(os.getpid(), signal.SIGINT)
+        threading.Timer(0.2, interrupt).start()
+        try:
+            m.campbell(spins, modes=10)
+            print("finished", flush=True)
+        except KeyboardInterrupt:
+            print(f"interrupted {time.perf_counter() - sent[0]:.3f} s after SIGINT", flush=True)
+        r = m.campbell([0.0, 1000.0], modes=2)
+        print("after", repr(float(r.frequency_hz[0, 1])), repr(float(r.frequency_hz[1, 0])), flush=True)
+        """
+    )
+    env = dict(os.environ, RAYON_NUM_THREADS="2")
+    child = subprocess.run(
+        [sys.executable, "-c", code], capture_output=True, text=True, timeout=300, env=env
+    )
+    assert child.returncode == 0, child.stderr
+    lines = child.stdout.splitlines()
+    assert lines[0].startswith("interrupted"), child.stdout
+    print(lines[0])
+    # Mode 2 at rest and the nutation mode at 1000 rad/s, as in test_thesis.
+    ref = gyrobeam.Model.thesis().campbell([0.0, 1000.0], modes=2).frequency_hz
+    assert lines[1] == f"after {float(ref[0, 1])!r} {float(ref[1, 0])!r}"
