@@ -149,8 +149,8 @@ fn equal_bending_planes_give_double_roots_with_multiplicity() {
 /// rotor (joint 1), local y = global x = the spin axis, so `ei_y` is the in-plane stiffness.
 fn thesis_frame(spin_rad_s: f64, ea_n: f64) -> (Frame, gyrobeam_pde::Model) {
     let m = gyrobeam_pde::Model::thesis();
-    let b = &m.beam;
-    let r = &m.rotor;
+    let b = &m.beam();
+    let r = &m.rotor();
     let frame = Frame {
         joints: vec![
             Joint {
@@ -211,14 +211,14 @@ fn scan_roots(f: impl Fn(f64) -> f64, a: f64, b: f64, steps: usize) -> Vec<f64> 
 /// $EI f'''(L) + \omega^2 M_R f(L) = 0$ (gyrobeam_pde's $u_2$ tip conditions); the 4x4
 /// determinant divided by $\cosh x$, as a function of $x = \beta L$.
 fn out_of_plane_det(m: &gyrobeam_pde::Model, x: f64) -> f64 {
-    let b = &m.beam;
+    let b = &m.beam();
     let l = b.length_m;
     let beta = x / l;
     let w2 = b.ei_out_of_plane_n_m2 * beta.powi(4) / b.mass_per_length_kg_m;
     let (ei, j, mr) = (
         b.ei_out_of_plane_n_m2,
-        m.rotor.spin_inertia_kg_m2,
-        m.rotor.mass_kg,
+        m.rotor().spin_inertia_kg_m2,
+        m.rotor().mass_kg,
     );
     let (s, c, sh, ch) = (x.sin(), x.cos(), x.sinh(), x.cosh());
     let d0 = [s, c, sh, ch];
@@ -240,12 +240,12 @@ fn out_of_plane_det(m: &gyrobeam_pde::Model, x: f64) -> f64 {
 /// $m S_1 + (I_S/L^3) S_3 + (M_R/L) S_2 + M_R I_S/(mL^4) S_d$ from the cancellation-free
 /// scaled functions, usable at every mode.
 fn out_of_plane_expanded(m: &gyrobeam_pde::Model, x: f64) -> f64 {
-    let b = &m.beam;
+    let b = &m.beam();
     let l = b.length_m;
     let (mu, j, mr) = (
         b.mass_per_length_kg_m,
-        m.rotor.spin_inertia_kg_m2,
-        m.rotor.mass_kg,
+        m.rotor().spin_inertia_kg_m2,
+        m.rotor().mass_kg,
     );
     let f = gyrobeam_pde::functions::ScaledBeamFunctions::new(x);
     mu * f.one_minus_cc_x4
@@ -256,7 +256,7 @@ fn out_of_plane_expanded(m: &gyrobeam_pde::Model, x: f64) -> f64 {
 
 /// Axial family: free rod with tip mass, $\tan y = -(M_R/mL)\,y$.
 fn axial_fn(m: &gyrobeam_pde::Model, y: f64) -> f64 {
-    let ratio = m.rotor.mass_kg / m.beam.mass_kg();
+    let ratio = m.rotor().mass_kg / m.beam().mass_kg();
     y.sin() + ratio * y * y.cos()
 }
 
@@ -264,7 +264,7 @@ fn axial_fn(m: &gyrobeam_pde::Model, y: f64) -> f64 {
 /// in-plane/torsion roots (its mode 1 included), the out-of-plane and the axial roots.
 pub(crate) fn thesis_union(spin: f64, ea: f64, w_max: f64) -> Vec<f64> {
     let (_, m) = thesis_frame(spin, ea);
-    let b = m.beam;
+    let b = m.beam();
     let l = b.length_m;
     let mut w: Vec<f64> = gyrobeam_campbell::Spectrum::new(&m, spin)
         .unwrap()

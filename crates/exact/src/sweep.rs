@@ -7,6 +7,9 @@ use crate::dynamic::ExactModel;
 use crate::error::ExactError;
 use crate::spectrum::{NaturalFrequency, SearchStats};
 
+/// The roots at each speed of a sweep and the evaluation counts.
+type Sweep = (Vec<Vec<NaturalFrequency>>, SearchStats);
+
 impl ExactModel {
     /// Sets the spin of every rotor and CMG to `spin_rad_s`.
     pub fn set_all_spins(&mut self, spin_rad_s: f64) -> Result<(), ExactError> {
@@ -30,8 +33,8 @@ impl ExactModel {
         speeds: &[f64],
         n: usize,
         chunk_len: usize,
-    ) -> Result<(Vec<Vec<NaturalFrequency>>, SearchStats), ExactError> {
-        let chunks: Vec<Result<(Vec<Vec<NaturalFrequency>>, SearchStats), ExactError>> = speeds
+    ) -> Result<Sweep, ExactError> {
+        let chunks: Vec<Result<Sweep, ExactError>> = speeds
             .par_chunks(chunk_len.max(1))
             .map(|chunk| {
                 let mut model = self.clone();
