@@ -9,11 +9,11 @@ mod cli_fe_text;
 mod cli_figures;
 mod cli_frames;
 mod cli_hybrid;
+mod cli_io;
 mod cli_outofplane;
 mod cli_structure;
 mod cli_validate;
 
-use std::io::Write;
 use std::process::ExitCode;
 
 use clap::{Parser, Subcommand};
@@ -50,8 +50,8 @@ enum Command {
         /// Spin rate [rad/s].
         #[arg(long, value_parser = cli_args::finite, allow_hyphen_values = true)]
         spin: f64,
-        /// Number of modes.
-        #[arg(long, value_parser = clap::value_parser!(u32).range(1..=10_000))]
+        /// Number of modes (at most 2000: each needs its own root search and null vector).
+        #[arg(long, value_parser = clap::value_parser!(u32).range(1..=2000))]
         modes: u32,
         /// Sample points along the beam, z = 0 to L.
         #[arg(long, default_value_t = 21, value_parser = clap::value_parser!(u32).range(2..=1_000_000))]
@@ -112,14 +112,19 @@ pub(crate) fn load_model(config: &Option<String>) -> Result<Model, Failure> {
 }
 
 pub(crate) fn emit(out: &Option<String>, text: &str) -> Result<(), Failure> {
+    // The last guard: no NaN or infinity leaves the program as a success.
+    if let Some(token) = cli_io::non_finite_token(text) {
+        return Err(Failure(format!(
+            "the result is not finite ({token} in the output): an input lies outside the range \
+             this command computes (README: Input domain)"
+        )));
+    }
     match out {
         None => {
-            let mut stdout = std::io::stdout().lock();
-            // A closed pipe (e.g. `| head`) is not an error worth a message.
-            let _ = stdout.write_all(text.as_bytes());
+            cli_io::stdout(text);
             Ok(())
         }
-        Some(path) => std::fs::write(path, text).map_err(|e| Failure(format!("--out {path}: {e}"))),
+        Some(path) => cli_io::file(path, text).map_err(Failure),
     }
 }
 
@@ -178,6 +183,13 @@ fn run(cli: Cli) -> Result<(), Failure> {
             }
             structure.check_beam()?;
             let model = load_model(&io.config)?;
+            let samples = modes as usize * points as usize;
+            if samples > gyrobeam::MAX_MODE_SAMPLES {
+                return Err(Failure(format!(
+                    "--modes {modes} x --points {points} = {samples} shape samples exceeds the limit of {}",
+                    gyrobeam::MAX_MODE_SAMPLES
+                )));
+            }
             let report = gyrobeam::modes_report(&model, spin, modes as usize, points as usize)?;
             emit(
                 &io.output.out,
@@ -229,7 +241,17 @@ fn usage_line(e: &clap::Error) -> String {
 }
 
 fn main() -> ExitCode {
-    let cli = match Cli::try_parse() {
+    cli_io::guarded(real_main)
+}
+
+fn parse_cli() -> Result<Cli, clap::Error> {
+    use clap::{CommandFactory, FromArgMatches};
+    let matches = cli_io::negative_numbers(Cli::command()).try_get_matches()?;
+    Cli::from_arg_matches(&matches)
+}
+
+fn real_main() -> ExitCode {
+    let cli = match parse_cli() {
         Ok(cli) => cli,
         Err(e) => {
             use clap::error::ErrorKind;
@@ -246,14 +268,14 @@ fn main() -> ExitCode {
                     ExitCode::SUCCESS
                 };
             }
-            eprintln!("gyrobeam: {}", usage_line(&e));
+            cli_io::report(&usage_line(&e));
             return ExitCode::from(2);
         }
     };
     match run(cli) {
         Ok(()) => ExitCode::SUCCESS,
         Err(Failure(msg)) => {
-            eprintln!("gyrobeam: {}", msg.lines().next().unwrap_or(""));
+            cli_io::report(msg.lines().next().unwrap_or(""));
             ExitCode::from(2)
         }
     }
