@@ -6,7 +6,8 @@
 //!   `gyrobeam:`, an error line) must equal it line by line, trailing blanks ignored, with
 //!   one normalisation: an expected line that is just `...` stands for one or more output
 //!   lines (elision of long tables). Commands run in a scratch directory that holds
-//!   `bad.json`, the thesis' model with `beam.gj_n_m2 = -1`.
+//!   `bad.json`, the thesis' model with `beam.gj_n_m2 = -1`, and `<name>.json` for each
+//!   structure example of `gyrobeam model --example <name>`.
 //! * In `sh` blocks, a line `gyrobeam ARGS` with no output shown is run with `--out`
 //!   pointed at a scratch directory and must succeed; a synopsis (a line with `[`
 //!   options) must name only flags that the subcommand's `--help` lists.
@@ -87,6 +88,10 @@ fn scratch(name: &str) -> PathBuf {
     bad["beam"]["gj_n_m2"] = serde_json::json!(-1.0);
     let json = serde_json::to_string_pretty(&bad).unwrap();
     std::fs::write(dir.join("bad.json"), json).unwrap();
+    for name in gyrobeam_structure::examples::NAMES {
+        let text = gyrobeam_structure::examples::example(name).expect("listed example");
+        std::fs::write(dir.join(format!("{name}.json")), text).unwrap();
+    }
     dir
 }
 
