@@ -419,4 +419,28 @@ mod tests {
             "imported.dofs: dofs.csv line 2: y_m \"nan\" is not a finite number"
         );
     }
+
+    #[test]
+    fn the_export_reads_back_exactly() {
+        // `{:e}` prints the shortest decimal that parses back to the same f64, so the
+        // export is lossless and the reader must return the assembled matrices bit for bit.
+        let text = crate::examples::example("thesis-beam").unwrap();
+        let model = crate::StructureModel::from_json_str(text).unwrap();
+        let sys = crate::AssembledSystem::new(&model);
+        let files = crate::export_files(&model, &sys);
+        // Bit for bit, except that a stored zero of either sign is not written.
+        let same =
+            |x: f64, y: f64| x.to_bits() == y.to_bits() || (x.abs() + y.abs()).to_bits() == 0;
+        let get = |name: &str| &files.iter().find(|f| f.0 == name).unwrap().1;
+        for (name, a) in [("M.mtx", &sys.mass), ("K.mtx", &sys.stiffness)] {
+            let b = read_matrix_market(get(name), "m", name).unwrap();
+            assert_eq!(b.dim(), a.dim());
+            for (r, c, v) in a.triplets() {
+                assert!(same(b.get(r, c), v), "{name} ({r}, {c})");
+            }
+            assert!(b.triplets().all(|(r, c, v)| same(a.get(r, c), v)));
+        }
+        let rows = read_dof_table(get("dofs.csv"), "d", "dofs.csv").unwrap();
+        assert_eq!(rows.len(), sys.coordinates.len());
+    }
 }
