@@ -310,7 +310,7 @@ pub fn read_dof_table(text: &str, field: &str, file: &str) -> Result<Vec<DofRow>
             ));
         }
         match where_.get(w[0]) {
-            Some(&(q, first)) if q != p => {
+            Some(&(q, first)) if q.iter().zip(&p).any(|(a, b)| (a - b).abs() > 0.0) => {
                 return Err(bad(
                     field,
                     file,
