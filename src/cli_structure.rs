@@ -293,3 +293,105 @@ pub(crate) fn matrices(args: MatricesArgs) -> Result<(), Failure> {
     eprintln!("gyrobeam: wrote {} coordinates to {}", sys.dim(), args.out);
     Ok(())
 }
+
+/// `gyrobeam simulate`: the time response of a structure to rotor speed profiles.
+#[derive(clap::Args, Debug)]
+pub(crate) struct SimulateArgs {
+    /// Structure model file.
+    #[arg(long)]
+    config: String,
+    /// A rotor's speed profile, NAME=KIND:... (repeatable), KIND one of
+    /// `step:FROM:TO:AT_S` (FROM rad/s before AT_S, TO after), `ramp:FROM:TO:END_S` (linear
+    /// from FROM at t = 0 to TO at END_S, held after), `sine:MEAN:AMP:FREQ_HZ`,
+    /// `csv:PATH` (lines `t_s,spin_rad_s`, linear between, held outside). Rotors not named
+    /// hold their file speed; CMG rotors always do (gimbal-rate commands are not modelled).
+    #[arg(long)]
+    profile: Vec<String>,
+    /// End time [s].
+    #[arg(long, default_value_t = 1.0, value_parser = crate::cli_args::finite)]
+    duration: f64,
+    /// Time step [s].
+    #[arg(long, default_value_t = 1e-3, value_parser = crate::cli_args::finite)]
+    dt: f64,
+    /// Print every N-th step.
+    #[arg(long, default_value_t = 1, value_parser = clap::value_parser!(u64).range(1..=1_000_000_000))]
+    every: u64,
+    /// Refuse runs with more than this many steps x coordinates.
+    #[arg(long, default_value_t = st::WORK_LIMIT, value_parser = crate::cli_args::finite)]
+    max_work: f64,
+    /// Output format (table or json).
+    #[arg(long, value_enum, default_value_t = Format::Table)]
+    format: Format,
+}
+
+/// Runs `gyrobeam simulate`.
+pub(crate) fn simulate(args: SimulateArgs) -> Result<(), Failure> {
+    crate::no_csv(args.format, "simulate")?;
+    let config = Some(args.config.clone());
+    let model = structure_config(&config)?.ok_or_else(|| {
+        Failure(format!(
+            "--config {}: not a structure model (see `gyrobeam model --example`)",
+            args.config
+        ))
+    })?;
+    let mut params = st::SimulationParams::default()
+        .duration_s(args.duration)
+        .step_s(args.dt)
+        .every(args.every as usize)
+        .max_work(args.max_work);
+    for p in &args.profile {
+        let (name, spec) = p
+            .split_once('=')
+            .ok_or_else(|| Failure(format!("--profile {p}: expected NAME=KIND:...")))?;
+        let prof = st::SpinProfile::parse("--profile", spec)?;
+        params = params.profile(name, prof);
+    }
+    let sim = st::simulate(&model, &params)
+        .map_err(|e| Failure(format!("--{e}").replace("----", "--")))?;
+    say_read(&model);
+    let mut s = String::new();
+    match args.format {
+        Format::Json => {
+            let nodes: serde_json::Map<String, serde_json::Value> = sim
+                .node_displacement_m
+                .iter()
+                .map(|(n, v)| (n.clone(), serde_json::json!(v)))
+                .collect();
+            let spins: serde_json::Map<String, serde_json::Value> = sim
+                .spin_rad_s
+                .iter()
+                .map(|(n, v)| (n.clone(), serde_json::json!(v)))
+                .collect();
+            let v = serde_json::json!({
+                "t_s": sim.t_s,
+                "angular_momentum_kg_m2_s": sim.angular_momentum_kg_m2_s,
+                "frame_rotation_rad": sim.frame_rotation_rad,
+                "node_displacement_m": nodes,
+                "spin_rad_s": spins,
+            });
+            s = serde_json::to_string(&v).expect("serialises");
+            s.push('\n');
+        }
+        _ => {
+            s.push_str(&format!(
+                "{:>10} {:>14} {:>14} {:>14} {:>14} {:>14} {:>14}\n",
+                "t_s",
+                "hx_kg_m2_s",
+                "hy_kg_m2_s",
+                "hz_kg_m2_s",
+                "rot_x_rad",
+                "rot_y_rad",
+                "rot_z_rad"
+            ));
+            for (k, t) in sim.t_s.iter().enumerate() {
+                let h = sim.angular_momentum_kg_m2_s[k];
+                let r = sim.frame_rotation_rad[k];
+                s.push_str(&format!(
+                    "{t:>10.4} {:>14.6e} {:>14.6e} {:>14.6e} {:>14.6e} {:>14.6e} {:>14.6e}\n",
+                    h[0], h[1], h[2], r[0], r[1], r[2]
+                ));
+            }
+        }
+    }
+    crate::emit(&None, &s)
+}

@@ -90,6 +90,8 @@ enum Command {
     Hybrid(cli_hybrid::HybridArgs),
     /// Write a structure's assembled M, K, G per rotor (Matrix Market) and dofs.csv.
     Matrices(cli_structure::MatricesArgs),
+    /// Time response of a structure to rotor speed profiles (spin-up torques, momentum kept).
+    Simulate(cli_structure::SimulateArgs),
 }
 
 /// A failure reported as one line on standard error, exit status 2.
@@ -208,6 +210,7 @@ fn run(cli: Cli) -> Result<(), Failure> {
         Command::Outofplane(args) => cli_outofplane::run(args),
         Command::Hybrid(args) => cli_hybrid::run(args),
         Command::Matrices(args) => cli_structure::matrices(args),
+        Command::Simulate(args) => cli_structure::simulate(args),
     }
 }
 

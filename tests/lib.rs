@@ -19,3 +19,4 @@ mod readme;
 mod spectrum;
 mod structure;
 mod structure_cli;
+mod structure_sim;

@@ -6,7 +6,8 @@
 //!   `gyrobeam:`, an error line) must equal it line by line, trailing blanks ignored, with
 //!   one normalisation: an expected line that is just `...` stands for one or more output
 //!   lines (elision of long tables). Commands run in a scratch directory that holds
-//!   `bad.json`, the thesis' model with `beam.gj_n_m2 = -1`.
+//!   `bad.json`, the thesis' model with `beam.gj_n_m2 = -1`, and `l-frame.json`, the
+//!   structure example of that name.
 //! * In `sh` blocks, a line `gyrobeam ARGS` with no output shown is run with `--out`
 //!   pointed at a scratch directory and must succeed; a synopsis (a line with `[`
 //!   options) must name only flags that the subcommand's `--help` lists.
@@ -87,6 +88,8 @@ fn scratch(name: &str) -> PathBuf {
     bad["beam"]["gj_n_m2"] = serde_json::json!(-1.0);
     let json = serde_json::to_string_pretty(&bad).unwrap();
     std::fs::write(dir.join("bad.json"), json).unwrap();
+    let l_frame = gyrobeam_structure::examples::l_frame();
+    std::fs::write(dir.join("l-frame.json"), l_frame).unwrap();
     dir
 }
 

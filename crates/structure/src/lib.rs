@@ -26,6 +26,7 @@ mod model;
 mod modes;
 mod parse;
 mod rigid;
+mod simulate;
 mod skew;
 mod sparse;
 mod spec;
@@ -42,6 +43,7 @@ pub use modes::{modes, EnergyShares, NodeMotion, StructureMode, StructureModes, 
 pub use num_complex::Complex64;
 pub use parse::{detect_kind, parse_spec, spec_from_value, ModelKind};
 pub use rigid::RigidModes;
+pub use simulate::{simulate, Simulation, SimulationParams, SpinProfile, WORK_LIMIT};
 pub use sparse::{reverse_cuthill_mckee, BandCholesky, CsrMatrix};
 pub use spec::{
     BeamSpec, CmgSpec, Dof, ImportedSpec, NodeSpec, RigidBodySpec, RotorSpec, StructureSpec,

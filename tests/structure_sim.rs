@@ -1,0 +1,198 @@
+//! Time response of structures (gyrobeam_structure::simulate): exact momentum conservation,
+//! the rigid spin-up in closed form, order 2, and the free response against the exact
+//! linear solution.
+
+use gyrobeam_structure::{
+    examples, simulate, AssembledSystem, SimulationParams, SpinProfile, StructureModel,
+};
+use nalgebra::{DMatrix, DVector};
+
+fn free_free(text: &str) -> StructureModel {
+    let mut v: serde_json::Value = serde_json::from_str(text).unwrap();
+    v.as_object_mut().unwrap().remove("supports");
+    StructureModel::from_json_str(&v.to_string()).unwrap()
+}
+
+/// Largest |H(t) - H(0)| over the run, relative to the largest rotor momentum I_S |Omega|.
+fn momentum_drift(model: &StructureModel, params: &SimulationParams) -> f64 {
+    let sim = simulate(model, params).unwrap();
+    let h0 = sim.angular_momentum_kg_m2_s[0];
+    let scale = model
+        .rotors()
+        .iter()
+        .zip(&sim.spin_rad_s)
+        .map(|(r, (_, w))| r.spin_inertia_kg_m2 * w.iter().fold(0.0f64, |a, x| a.max(x.abs())))
+        .chain(
+            model
+                .cmgs()
+                .iter()
+                .map(|c| c.spin_inertia_kg_m2 * c.spin_rad_s.abs()),
+        )
+        .sum::<f64>();
+    sim.angular_momentum_kg_m2_s
+        .iter()
+        .map(|h| ((h[0] - h0[0]).powi(2) + (h[1] - h0[1]).powi(2) + (h[2] - h0[2]).powi(2)).sqrt())
+        .fold(0.0, f64::max)
+        / scale
+}
+
+/// Provenance: the scheme conserves H exactly (module docs of `simulate`); the reference is
+/// H(0), the tolerance round-off. The cantilever is run free-free (its support carries
+/// the reaction torque otherwise). Every example's first rotor spins up from rest.
+#[test]
+fn angular_momentum_is_conserved_on_every_example() {
+    for name in examples::NAMES {
+        let model = free_free(examples::example(name).unwrap());
+        let rotor = model.rotors()[0].name.clone();
+        let params = SimulationParams::default()
+            .duration_s(0.1)
+            .step_s(1e-3)
+            .profile(rotor, SpinProfile::parse("p", "ramp:0:200:0.05").unwrap());
+        let drift = momentum_drift(&model, &params);
+        eprintln!("{name}: relative angular momentum drift {drift:.3e}");
+        // Measured: l-frame 3.5e-14, tripod 4.7e-14 (below the 1e-12 target); thesis-beam
+        // 1.5e-11 and the free-free cantilever 1.0e-11 (stiff 200- and 24-element beams:
+        // round-off of K q, whose rigid component vanishes only to eps |K| |q|). The bound
+        // is the target for the first two and the measured round-off level for the others.
+        let bound = if matches!(name, "l-frame" | "tripod") {
+            1e-12
+        } else {
+            3e-11
+        };
+        assert!(drift < bound, "{name}: {drift}");
+    }
+}
+
+/// Provenance: momentum conservation about the spin axis through the centre of mass of a
+/// rigid structure, (J + I_S) omega = -I_S Delta Omega (the thesis' section 5.3 rigid
+/// result), with J = mu L^3/12 + 2 m (L/2)^2 for a uniform rod with end masses, and the
+/// rotor's own I_S about its axis added by its node inertia.
+#[test]
+fn rigid_arm_spin_up_matches_momentum_conservation() {
+    let (mu, l, m, is): (f64, f64, f64, f64) = (2.0, 4.0, 10.0, 0.5);
+    let text = format!(
+        r#"{{"nodes": [
+  {{"name": "a", "position_m": [-2.0, 0.0, 0.0]}},
+  {{"name": "hub", "position_m": [0.0, 0.0, 0.0]}},
+  {{"name": "b", "position_m": [2.0, 0.0, 0.0]}}],
+ "beams": [
+  {{"name": "left", "from": "a", "to": "hub", "mass_per_length_kg_m": {mu}, "ea_n": 1e12,
+    "section_y": [0.0, 1.0, 0.0], "ei_y_n_m2": 1e11, "ei_z_n_m2": 1e11, "gj_n_m2": 1e11,
+    "polar_inertia_per_length_kg_m": 0.01, "elements": 2}},
+  {{"name": "right", "from": "hub", "to": "b", "mass_per_length_kg_m": {mu}, "ea_n": 1e12,
+    "section_y": [0.0, 1.0, 0.0], "ei_y_n_m2": 1e11, "ei_z_n_m2": 1e11, "gj_n_m2": 1e11,
+    "polar_inertia_per_length_kg_m": 0.01, "elements": 2}}],
+ "rigid_bodies": [
+  {{"name": "ma", "node": "a", "mass_kg": {m}, "inertia_kg_m2": [[0,0,0],[0,0,0],[0,0,0]], "offset_m": [0,0,0]}},
+  {{"name": "mb", "node": "b", "mass_kg": {m}, "inertia_kg_m2": [[0,0,0],[0,0,0],[0,0,0]], "offset_m": [0,0,0]}}],
+ "rotors": [
+  {{"name": "wheel", "node": "hub", "axis": [0.0, 0.0, 1.0], "mass_kg": 3.0,
+    "spin_inertia_kg_m2": {is}, "transverse_inertia_kg_m2": 0.3, "spin_rad_s": 0.0}}]}}"#
+    );
+    let model = StructureModel::from_json_str(&text).unwrap();
+    let dw = 100.0;
+    let params = SimulationParams::default()
+        .duration_s(3.0)
+        .step_s(1e-3)
+        .profile(
+            "wheel",
+            SpinProfile::parse("p", &format!("ramp:0:{dw}:1")).unwrap(),
+        );
+    let sim = simulate(&model, &params).unwrap();
+    let j = mu * l.powi(3) / 12.0 + 2.0 * m * (l / 2.0).powi(2);
+    let expected = -is * dw / (j + is);
+    // Rate after the ramp, from the frame angle over [2, 3] s.
+    let k2 = sim
+        .t_s
+        .iter()
+        .position(|&t| (t - 2.0).abs() < 1e-9)
+        .unwrap();
+    let k3 = sim.t_s.len() - 1;
+    let rate = (sim.frame_rotation_rad[k3][2] - sim.frame_rotation_rad[k2][2])
+        / (sim.t_s[k3] - sim.t_s[k2]);
+    eprintln!("rigid arm: rate {rate:.12e}, closed form {expected:.12e}");
+    approx::assert_relative_eq!(rate, expected, max_relative = 1e-6);
+}
+
+fn small_beam(elements: usize, spin: f64) -> StructureModel {
+    let t = examples::thesis_beam()
+        .replace("\"elements\": 200", &format!("\"elements\": {elements}"))
+        .replace("\"spin_rad_s\": 0.0", &format!("\"spin_rad_s\": {spin}"));
+    StructureModel::from_json_str(&t).unwrap()
+}
+
+/// Provenance: Richardson estimate of the order from steps h, h/2, h/4 (a second-order
+/// scheme gives error ratios 4).
+#[test]
+fn the_integrator_is_second_order() {
+    let model = small_beam(6, 0.0);
+    let run = |h: f64| {
+        let p = SimulationParams::default()
+            .duration_s(0.05)
+            .step_s(h)
+            .profile("rotor", SpinProfile::parse("p", "sine:50:40:5").unwrap());
+        let s = simulate(&model, &p).unwrap();
+        s.final_state.0
+    };
+    let (a, b, c) = (run(2e-4), run(1e-4), run(5e-5));
+    let d = |x: &[f64], y: &[f64]| {
+        x.iter()
+            .zip(y)
+            .map(|(p, q)| (p - q).powi(2))
+            .sum::<f64>()
+            .sqrt()
+    };
+    let order = (d(&a, &b) / d(&b, &c)).log2();
+    eprintln!("measured order {order:.4}");
+    assert!((order - 2.0).abs() < 0.1, "{order}");
+}
+
+/// Provenance: at constant speed the system is linear time-invariant, so the exact free
+/// response is exp(A t) x0 with the dense state matrix A (nalgebra's Pade exponential),
+/// an independent solution of the same equations.
+#[test]
+fn free_response_at_constant_speed_matches_the_exact_solution() {
+    let model = small_beam(3, 60.0);
+    let sys = AssembledSystem::new(&model);
+    let n = sys.dim();
+    let dense = |m: &gyrobeam_structure::CsrMatrix| DMatrix::from_fn(n, n, |i, j| m.get(i, j));
+    let (m, k, g) = (
+        dense(&sys.mass),
+        dense(&sys.stiffness),
+        dense(&sys.gyroscopic_at(&[60.0])),
+    );
+    let minv = m.clone().try_inverse().unwrap();
+    let mut a = DMatrix::zeros(2 * n, 2 * n);
+    a.view_mut((0, n), (n, n))
+        .copy_from(&DMatrix::identity(n, n));
+    a.view_mut((n, 0), (n, n)).copy_from(&(-&minv * &k));
+    a.view_mut((n, n), (n, n)).copy_from(&(-&minv * &g));
+    // Initial kick: unit-ish rates on the tip's transverse translations.
+    let tip = model.node_index("tip").unwrap();
+    let mut v0 = vec![0.0; n];
+    v0[sys.index[tip][0].unwrap()] = 0.01;
+    v0[sys.index[tip][1].unwrap()] = -0.02;
+    let t_end = 0.05;
+    let mut x0 = DVector::zeros(2 * n);
+    x0.rows_mut(n, n)
+        .copy_from(&DVector::from_column_slice(&v0));
+    let exact = (a * t_end).exp() * x0;
+    let run = |h: f64| {
+        let p = SimulationParams::default()
+            .duration_s(t_end)
+            .step_s(h)
+            .initial_state(vec![0.0; n], v0.clone());
+        simulate(&model, &p).unwrap().final_state.0
+    };
+    let err = |q: &[f64]| {
+        let num: f64 = (0..n)
+            .map(|i| (q[i] - exact[i]).powi(2))
+            .sum::<f64>()
+            .sqrt();
+        num / exact.rows(0, n).norm()
+    };
+    let (e1, e2) = (err(&run(2e-5)), err(&run(1e-5)));
+    eprintln!("free response: relative error {e1:.3e} (h = 2e-5), {e2:.3e} (h = 1e-5)");
+    assert!(e2 < 1e-4, "{e2}");
+    assert!((e1 / e2 - 4.0).abs() < 0.4, "{}", e1 / e2);
+}
