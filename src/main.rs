@@ -93,6 +93,8 @@ enum Command {
     Response(cli_response::ResponseCommand),
     /// Write a structure's assembled M, K, G per rotor (Matrix Market) and dofs.csv.
     Matrices(cli_structure::MatricesArgs),
+    /// Time response of a structure to rotor speed profiles (spin-up torques, momentum kept).
+    Simulate(cli_structure::SimulateArgs),
 }
 
 /// A failure reported as one line on standard error, exit status 2.
@@ -224,6 +226,7 @@ fn run(cli: Cli) -> Result<(), Failure> {
         Command::Hybrid(args) => cli_hybrid::run(args),
         Command::Response(cmd) => cli_response::run(cmd).map_err(Failure),
         Command::Matrices(args) => cli_structure::matrices(args),
+        Command::Simulate(args) => cli_structure::simulate(args),
     }
 }
 

@@ -24,3 +24,4 @@ mod response;
 mod spectrum;
 mod structure;
 mod structure_cli;
+mod structure_sim;
