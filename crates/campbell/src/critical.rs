@@ -2,6 +2,9 @@
 //! times the spin, $\omega_k(\Omega) = h\,\Omega$ (a crossing of branch $k$ with the
 //! excitation line $h$X of the Campbell diagram).
 //!
+//! The search itself, [`crossings`], is generic over where the branches come from (this
+//! crate's closed form, a finite-element model, a tabulated diagram).
+//!
 //! Each root is bracketed on a grid of [`GRID_INTERVALS`] spins and polished with
 //! [`zeroin`](crate::zeroin()) on $g(\Omega) = \omega_k(\Omega) - h\Omega$, every
 //! evaluation a guaranteed-count root search ([`crate::natural_frequencies`]). A branch
@@ -64,22 +67,122 @@ pub fn critical_speeds(
                 .map(|v| v.iter().map(|f| f.omega_rad_s).collect::<Vec<f64>>())
         })
         .collect::<Result<_, _>>()?;
+    let found = crossings(
+        &grid,
+        &omegas,
+        orders,
+        modes,
+        ExcitationLine::Signed,
+        1e-13,
+        |s, k| natural_frequencies(model, s, k + 1).map(|v| Some(v[k].omega_rad_s)),
+    )?;
+    let mut out = found
+        .into_iter()
+        .map(|c| {
+            let f = natural_frequencies(model, c.spin_rad_s, c.mode)?;
+            Ok(CriticalSpeed {
+                order: c.order,
+                mode: c.mode,
+                spin_rad_s: c.spin_rad_s,
+                frequency_hz: c.order * c.spin_rad_s / std::f64::consts::TAU,
+                whirl: f[c.mode - 1].whirl,
+            })
+        })
+        .collect::<Result<Vec<_>, CampbellError>>()?;
+    out.sort_by(|a, b| {
+        a.order
+            .total_cmp(&b.order)
+            .then(a.spin_rad_s.total_cmp(&b.spin_rad_s))
+    });
+    Ok(out)
+}
+
+/// How the excitation line of order $h$ depends on the spin.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+#[non_exhaustive]
+pub enum ExcitationLine {
+    /// $\omega = h\,\Omega$ (signed spin: a negative spin meets no positive frequency).
+    Signed,
+    /// $\omega = h\,|\Omega|$ (the line mirrored to negative spins).
+    Magnitude,
+}
+
+impl ExcitationLine {
+    /// The line's frequency at `spin_rad_s` for order `order` \[rad/s\].
+    pub fn omega_rad_s(self, order: f64, spin_rad_s: f64) -> f64 {
+        match self {
+            Self::Signed => order * spin_rad_s,
+            Self::Magnitude => order * spin_rad_s.abs(),
+        }
+    }
+}
+
+/// A crossing of branch `mode` with the excitation line `order` found by [`crossings`].
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Crossing {
+    /// Excitation order $h$.
+    pub order: f64,
+    /// Mode number of the branch, 1-based.
+    pub mode: usize,
+    /// Spin at the crossing \[rad/s\].
+    pub spin_rad_s: f64,
+    /// Whether [`zeroin`](crate::zeroin()) met the tolerance (a grid zero always has).
+    pub converged: bool,
+}
+
+/// The crossings of branches with excitation lines, bracketed on a spin grid and polished
+/// with [`zeroin`](crate::zeroin()) on $g(\Omega) = \omega_k(\Omega) - h\Omega$ (or
+/// $h|\Omega|$, per `line`).
+///
+/// `grid` holds the ascending spins \[rad/s\] and `samples[i]` the listed branch frequencies
+/// \[rad/s\] at `grid[i]` (a row may be shorter than `modes`: a missing branch is skipped
+/// there). `branch(Ω, k)` evaluates branch `k` (0-based) at any spin while polishing
+/// (`None`: not available). A bracket is a strict sign change of $g$ between neighbours;
+/// a grid point where $g = 0$ exactly is a crossing in itself, except at zero spin (the
+/// nutation branch meets every line there trivially). The result runs order by order,
+/// mode by mode, then along the grid; a bracket the polish cannot close (non-finite
+/// values) is dropped.
+pub fn crossings<E, F>(
+    grid: &[f64],
+    samples: &[Vec<f64>],
+    orders: &[f64],
+    modes: usize,
+    line: ExcitationLine,
+    rtol: f64,
+    mut branch: F,
+) -> Result<Vec<Crossing>, E>
+where
+    F: FnMut(f64, usize) -> Result<Option<f64>, E>,
+{
     let mut out = Vec::new();
     for &h in orders {
         for k in 0..modes {
-            let g = |i: usize| omegas[i][k] - h * grid[i];
-            for i in 0..GRID_INTERVALS {
-                let (ga, gb) = (g(i), g(i + 1));
-                // A sign change, or a zero at the interval's right end (not at rest).
-                let crosses = (ga > 0.0 && gb < 0.0) || (ga < 0.0 && gb > 0.0);
-                let zero_end = gb == 0.0 && grid[i + 1] != 0.0;
-                if !(crosses || zero_end) {
+            let g = |i: usize| {
+                samples
+                    .get(i)
+                    .and_then(|row| row.get(k))
+                    .map(|w| w - line.omega_rad_s(h, grid[i]))
+            };
+            for i in 0..grid.len() {
+                let Some(ga) = g(i) else { continue };
+                if ga == 0.0 && grid[i] != 0.0 {
+                    out.push(Crossing {
+                        order: h,
+                        mode: k + 1,
+                        spin_rad_s: grid[i],
+                        converged: true,
+                    });
+                }
+                let Some(gb) = (i + 1 < grid.len()).then(|| g(i + 1)).flatten() else {
+                    continue;
+                };
+                if !((ga > 0.0 && gb < 0.0) || (ga < 0.0 && gb > 0.0)) {
                     continue;
                 }
                 let mut failure = None;
                 let root = zeroin(
-                    |s| match natural_frequencies(model, s, k + 1) {
-                        Ok(v) => v[k].omega_rad_s - h * s,
+                    |s| match branch(s, k) {
+                        Ok(w) => w.map_or(f64::NAN, |w| w - line.omega_rad_s(h, s)),
                         Err(e) => {
                             failure = Some(e);
                             f64::NAN
@@ -89,30 +192,23 @@ pub fn critical_speeds(
                     ga,
                     grid[i + 1],
                     gb,
-                    1e-13,
+                    rtol,
                     200,
                 );
                 if let Some(e) = failure {
                     return Err(e);
                 }
                 if let Some(r) = root {
-                    let f = natural_frequencies(model, r.x, k + 1)?;
-                    out.push(CriticalSpeed {
+                    out.push(Crossing {
                         order: h,
                         mode: k + 1,
                         spin_rad_s: r.x,
-                        frequency_hz: h * r.x / std::f64::consts::TAU,
-                        whirl: f[k].whirl,
+                        converged: r.converged,
                     });
                 }
             }
         }
     }
-    out.sort_by(|a, b| {
-        a.order
-            .total_cmp(&b.order)
-            .then(a.spin_rad_s.total_cmp(&b.spin_rad_s))
-    });
     Ok(out)
 }
 

@@ -14,7 +14,7 @@ pub mod spectrum;
 pub mod sweep;
 pub mod zeroin;
 
-pub use critical::{critical_speeds, CriticalSpeed};
+pub use critical::{critical_speeds, crossings, CriticalSpeed, Crossing, ExcitationLine};
 pub use error::CampbellError;
 pub use report::{campbell_report, campbell_report_with_progress, CampbellReport};
 pub use spectrum::{natural_frequencies, NaturalFrequency, SearchStats, Spectrum, ROOT_RTOL};

@@ -14,7 +14,7 @@
 //! forward-whirl modes; at $h = 1$ (imbalance) such a crossing is flagged
 //! [`CriticalSpeed::excited_by_imbalance`].
 
-use gyrobeam_campbell::{zeroin, Spectrum};
+use gyrobeam_campbell::{crossings, ExcitationLine, Spectrum};
 use gyrobeam_pde::{Model, Whirl};
 
 use crate::modal::ModalModel;
@@ -59,6 +59,7 @@ pub fn check_orders(field: &str, orders: &[f64]) -> Result<(), ResponseError> {
 
 /// The generic search: `branches(Ω)` returns the first `modes` listed frequencies \[rad/s\],
 /// `whirl(Ω, k)` the whirl of mode `k` (0-based) there; `speeds` the ascending scan grid.
+/// The bracketing and polish are [`gyrobeam_campbell::crossings`] on the line $h|\Omega|$.
 pub fn find_critical_speeds<F, W>(
     mut branches: F,
     mut whirl_of: W,
@@ -76,67 +77,40 @@ where
         .iter()
         .map(|&s| branches(s))
         .collect::<Result<_, _>>()?;
-    let mut out = Vec::new();
-    for &h in orders {
-        for k in 0..modes {
-            let g = |i: usize| samples[i].get(k).map(|x| x - h * speeds_rad_s[i].abs());
-            for i in 0..speeds_rad_s.len().saturating_sub(1) {
-                let (Some(ga), Some(gb)) = (g(i), g(i + 1)) else {
-                    continue;
-                };
-                let (a, b) = (speeds_rad_s[i], speeds_rad_s[i + 1]);
-                // A zero at a grid point belongs to the interval on its right (the last
-                // point to the interval on its left); zero speed is never a critical speed.
-                let last = i + 2 == speeds_rad_s.len();
-                let change = (ga > 0.0) != (gb > 0.0) && ga != 0.0 && gb != 0.0;
-                let at_a = ga == 0.0 && a != 0.0;
-                let at_b = gb == 0.0 && last && b != 0.0;
-                if !(change || at_a || at_b) {
-                    continue;
-                }
-                let mut err = None;
-                let r = zeroin(
-                    |s| match branches(s) {
-                        Ok(v) => v.get(k).map(|x| x - h * s.abs()).unwrap_or(f64::NAN),
-                        Err(e) => {
-                            err = Some(e);
-                            f64::NAN
-                        }
-                    },
-                    a,
-                    ga,
-                    b,
-                    gb,
-                    SPEED_RTOL,
-                    200,
-                );
-                if let Some(e) = err {
-                    return Err(e);
-                }
-                let r = r
-                    .filter(|r| r.converged)
-                    .ok_or(ResponseError::NoConvergence {
-                        mode: k + 1,
-                        speed_rad_s: 0.5 * (a + b),
-                    })?;
-                let whirl = whirl_of(r.x, k)?;
-                let fwd = whirl
-                    == (if r.x >= 0.0 {
-                        Whirl::Forward
-                    } else {
-                        Whirl::Backward
-                    });
-                out.push(CriticalSpeed {
-                    rotor: rotor.to_string(),
-                    order: h,
-                    mode: k + 1,
-                    speed_rad_s: r.x,
-                    frequency_hz: h * r.x.abs() / std::f64::consts::TAU,
-                    whirl,
-                    excited_by_imbalance: fwd && (h - 1.0).abs() <= f64::EPSILON,
-                });
-            }
+    let found = crossings(
+        speeds_rad_s,
+        &samples,
+        orders,
+        modes,
+        ExcitationLine::Magnitude,
+        SPEED_RTOL,
+        |s, k| branches(s).map(|v| v.get(k).copied()),
+    )?;
+    let mut out = Vec::with_capacity(found.len());
+    for c in found {
+        if !c.converged {
+            return Err(ResponseError::NoConvergence {
+                mode: c.mode,
+                speed_rad_s: c.spin_rad_s,
+            });
         }
+        let (h, x) = (c.order, c.spin_rad_s);
+        let whirl = whirl_of(x, c.mode - 1)?;
+        let fwd = whirl
+            == (if x >= 0.0 {
+                Whirl::Forward
+            } else {
+                Whirl::Backward
+            });
+        out.push(CriticalSpeed {
+            rotor: rotor.to_string(),
+            order: h,
+            mode: c.mode,
+            speed_rad_s: x,
+            frequency_hz: h * x.abs() / std::f64::consts::TAU,
+            whirl,
+            excited_by_imbalance: fwd && (h - 1.0).abs() <= f64::EPSILON,
+        });
     }
     out.sort_by(|a, b| {
         a.order
