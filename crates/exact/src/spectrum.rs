@@ -1,0 +1,357 @@
+//! Natural frequencies by bisection on the count and zeroin on the scaled determinant.
+//!
+//! The $k$-th listed frequency is $\omega_k = \inf\{\omega : N(\omega) \ge k\}$ with $N$ the
+//! count of [`crate::dynamic`]. Bisection on $N$ (geometric while the bracket spans more
+//! than a factor 2) splits $(\omega_{lo}, \omega_{hi})$ until each piece holds one
+//! frequency; there $(-1)^N|\det D\prod_m d_m|$ ([`Evaluation::signed_value`]) is continuous
+//! through the member poles and changes sign at the root, and
+//! [`gyrobeam_campbell::zeroin()`] polishes it with a purely relative tolerance. Every
+//! reported root carries its certificate: counts $N(a) = k - 1$ and $N(b) = k + m - 1$ at the
+//! ends of its final bracket (for a simple root any sign-change sub-bracket of a certified
+//! bracket is certified, the count being monotone). Pieces narrower than
+//! [`CLUSTER_RTOL`] that still hold $m \ge 2$ frequencies are one root of multiplicity $m$
+//! (a symmetric structure, a crossing). The isolated roots are polished in parallel
+//! (rayon); each polish is independent, so the result does not depend on the threads.
+//!
+//! # Accuracy
+//!
+//! The matrix is assembled in global axes, where a member's stiff axial terms ($EA/L$) and
+//! soft bending terms ($EI/L^3$) share entries; rounding of the former perturbs the latter by
+//! $\sim\epsilon\,EAL^2/EI$ relative, and that is the floor of a root's relative accuracy
+//! (e.g. $4\cdot10^{-12}$ for $EAL^2/EI = 2\cdot10^4$; the thesis beam's roots agree with the
+//! beam solver to $10^{-15}$). Inside that band the computed count may flicker; the
+//! certificate is therefore the isolating bracket, whose two counts were evaluated.
+
+use gyrobeam_campbell::zeroin;
+use rayon::prelude::*;
+
+use crate::dynamic::{Evaluation, ExactModel};
+use crate::error::ExactError;
+
+/// Relative tolerance of polished roots (beyond zeroin's $4\epsilon$ floor).
+pub const ROOT_RTOL: f64 = 1e-15;
+
+/// Relative width below which a bracket still holding several roots is a multiple root.
+pub const CLUSTER_RTOL: f64 = 64.0 * f64::EPSILON;
+
+/// One listed natural frequency.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct NaturalFrequency {
+    /// Position in the listing, 1-based.
+    pub index: usize,
+    /// Circular frequency [rad/s] (0 for the nutation branch at zero coupling).
+    pub omega_rad_s: f64,
+    /// Frequency \[Hz\].
+    pub frequency_hz: f64,
+    /// How many listed frequencies coincide here.
+    pub multiplicity: usize,
+    /// The certified bracket $(a, b)$, $a \le \omega \le b$: the counts below were
+    /// evaluated at exactly these two frequencies.
+    pub bracket: (f64, f64),
+    /// Certificate: $(N(a), N(b))$, equal to $(k - 1, k + m - 1)$ for the first index $k$
+    /// of the cluster (both $(0, z_0)$ by the rule at $0^+$ for listed zeros).
+    pub counts: (usize, usize),
+}
+
+/// Evaluation counts of one search.
+#[derive(Debug, Clone, Copy, Default, PartialEq, Eq)]
+pub struct SearchStats {
+    /// Factorisations of $D(\omega)$.
+    pub evaluations: usize,
+    /// Roots found (with multiplicity).
+    pub roots: usize,
+}
+
+pub(crate) struct Search<'a> {
+    pub(crate) model: &'a ExactModel,
+    pub(crate) stats: SearchStats,
+}
+
+impl Search<'_> {
+    pub(crate) fn eval(&mut self, w: f64) -> Evaluation {
+        self.stats.evaluations += 1;
+        self.model.evaluate(w)
+    }
+
+    /// All roots with index in `(lo.count, min(hi.count, want)]` between the two samples.
+    fn isolate(
+        &mut self,
+        lo: Evaluation,
+        hi: Evaluation,
+        want: usize,
+        out: &mut Vec<NaturalFrequency>,
+    ) {
+        let mut isolated = Vec::new();
+        let mut stack = vec![(lo, hi)];
+        while let Some((a, b)) = stack.pop() {
+            let k = b.count.saturating_sub(a.count);
+            if k == 0 || a.count >= want {
+                continue;
+            }
+            let (wa, wb) = (a.omega_rad_s, b.omega_rad_s);
+            if k == 1 {
+                isolated.push((a, b));
+                continue;
+            }
+            if wb - wa <= CLUSTER_RTOL * wb {
+                let w = 0.5 * (wa + wb);
+                for i in 0..k {
+                    out.push(NaturalFrequency {
+                        index: a.count + i + 1,
+                        omega_rad_s: w,
+                        frequency_hz: w / (2.0 * std::f64::consts::PI),
+                        multiplicity: k,
+                        bracket: (wa, wb),
+                        counts: (a.count, b.count),
+                    });
+                }
+                continue;
+            }
+            let mid = if wb > 2.0 * wa {
+                (wa * wb).sqrt()
+            } else {
+                0.5 * (wa + wb)
+            };
+            let m = self.eval(mid);
+            // Upper half first on the stack so the lower half is done first.
+            stack.push((m, b));
+            stack.push((a, m));
+        }
+        // Isolated simple roots are independent: polish them in parallel.
+        let model = self.model;
+        let polished: Vec<(NaturalFrequency, usize)> = isolated
+            .par_iter()
+            .map(|&(a, b)| {
+                let mut s = Search {
+                    model,
+                    stats: SearchStats::default(),
+                };
+                let r = s.polish(a, b);
+                (r, s.stats.evaluations)
+            })
+            .collect();
+        for (r, e) in polished {
+            self.stats.evaluations += e;
+            out.push(r);
+        }
+    }
+
+    pub(crate) fn polish(&mut self, a: Evaluation, b: Evaluation) -> NaturalFrequency {
+        let reference = a.ln_abs_scaled_det.max(b.ln_abs_scaled_det);
+        let (fa, fb) = (a.signed_value(reference), b.signed_value(reference));
+        let model = self.model;
+        let mut n = 0;
+        let r = zeroin(
+            |w| {
+                n += 1;
+                model.evaluate(w).signed_value(reference)
+            },
+            a.omega_rad_s,
+            fa,
+            b.omega_rad_s,
+            fb,
+            ROOT_RTOL,
+            200,
+        );
+        self.stats.evaluations += n;
+        // The certificate is the isolating bracket, whose counts were evaluated; zeroin's
+        // own final bracket is certified by sign only.
+        let bracket = (a.omega_rad_s, b.omega_rad_s);
+        let w = match r {
+            Some(r) => r.x,
+            None => 0.5 * (a.omega_rad_s + b.omega_rad_s),
+        };
+        NaturalFrequency {
+            index: b.count,
+            omega_rad_s: w,
+            frequency_hz: w / (2.0 * std::f64::consts::PI),
+            multiplicity: 1,
+            bracket,
+            counts: (a.count, b.count),
+        }
+    }
+
+    /// A frequency below every positive root ($N = z_0$).
+    fn floor(&mut self) -> Result<Evaluation, ExactError> {
+        let z0 = self.model.zero_frequency_rule().listed_zeros;
+        let mut w = self.model.frequency_scale_rad_s();
+        loop {
+            let e = self.eval(w);
+            if e.count <= z0 {
+                return Ok(e);
+            }
+            if w < 1e-290 {
+                return Err(ExactError::TooFewRoots {
+                    requested: 0,
+                    found: e.count,
+                    omega_max_rad_s: w,
+                });
+            }
+            w *= 1e-4;
+        }
+    }
+
+    pub(crate) fn zeros(&self, out: &mut Vec<NaturalFrequency>) {
+        let z0 = self.model.zero_frequency_rule().listed_zeros;
+        for i in 0..z0 {
+            out.push(NaturalFrequency {
+                index: i + 1,
+                omega_rad_s: 0.0,
+                frequency_hz: 0.0,
+                multiplicity: z0,
+                bracket: (0.0, 0.0),
+                counts: (0, z0),
+            });
+        }
+    }
+}
+
+impl ExactModel {
+    /// A frequency of the order of the lowest member resonances (a starting point).
+    pub fn frequency_scale_rad_s(&self) -> f64 {
+        let mut w = f64::INFINITY;
+        for i in 0..self.frame().members.len() {
+            let (m, _) = self.member(i);
+            // First clamped bending root x = 4.73 in the softer plane, and the first rod pole.
+            let [ya, yt, xy, xz] = m.wavenumbers(1.0);
+            let xb = xy.max(xz);
+            w = w
+                .min((4.73 / xb).powi(2))
+                .min(std::f64::consts::PI / ya.max(yt));
+        }
+        if w.is_finite() && w > 0.0 {
+            w
+        } else {
+            1.0
+        }
+    }
+
+    /// The first `n` listed natural frequencies, ascending (listing rule of
+    /// [`crate::rigid`]), with search statistics.
+    pub fn natural_frequencies_with_stats(
+        &self,
+        n: usize,
+    ) -> Result<(Vec<NaturalFrequency>, SearchStats), ExactError> {
+        let mut s = Search {
+            model: self,
+            stats: SearchStats::default(),
+        };
+        let mut out = Vec::with_capacity(n);
+        s.zeros(&mut out);
+        if out.len() >= n {
+            out.truncate(n);
+            return Ok((out, s.stats));
+        }
+        let lo = s.floor()?;
+        let mut w = 4.0 * lo.omega_rad_s.max(self.frequency_scale_rad_s());
+        let hi = loop {
+            let e = s.eval(w);
+            if e.count >= n {
+                break e;
+            }
+            if !w.is_finite() || w > 1e300 {
+                return Err(ExactError::TooFewRoots {
+                    requested: n,
+                    found: e.count,
+                    omega_max_rad_s: w,
+                });
+            }
+            w *= 4.0;
+        };
+        s.isolate(lo, hi, n, &mut out);
+        out.sort_by_key(|r| r.index);
+        out.truncate(n);
+        s.stats.roots = out.len();
+        Ok((out, s.stats))
+    }
+
+    /// The first `n` listed natural frequencies, ascending.
+    pub fn natural_frequencies(&self, n: usize) -> Result<Vec<NaturalFrequency>, ExactError> {
+        Ok(self.natural_frequencies_with_stats(n)?.0)
+    }
+
+    /// Every listed natural frequency below `omega_max_rad_s`.
+    pub fn below(&self, omega_max_rad_s: f64) -> Result<Vec<NaturalFrequency>, ExactError> {
+        if !(omega_max_rad_s.is_finite() && omega_max_rad_s > 0.0) {
+            return Err(ExactError::InvalidArgument {
+                name: "omega_max_rad_s",
+                value: omega_max_rad_s,
+                requirement: "finite and > 0",
+            });
+        }
+        let mut s = Search {
+            model: self,
+            stats: SearchStats::default(),
+        };
+        let mut out = Vec::new();
+        s.zeros(&mut out);
+        let hi = s.eval(omega_max_rad_s);
+        if hi.count > out.len() {
+            let mut lo = s.floor()?;
+            if lo.omega_rad_s >= omega_max_rad_s {
+                lo = s.eval(omega_max_rad_s * 1e-300_f64.max(f64::MIN_POSITIVE));
+            }
+            s.isolate(lo, hi, hi.count, &mut out);
+        }
+        out.sort_by_key(|r| r.index);
+        Ok(out)
+    }
+}
+
+/// Relative half-width of the guessed bracket of [`ExactModel::natural_frequencies_continued`].
+pub const CONTINUATION_WIDTH: f64 = 2e-3;
+
+impl ExactModel {
+    /// The first `n` listed natural frequencies given those at a nearby speed (Campbell
+    /// continuation): each guess $\omega_k$ gets the bracket $\omega_k(1 \pm \delta)$,
+    /// $\delta$ = [`CONTINUATION_WIDTH`], certified by $N(a) = k - 1$, $N(b) = k$ from the two
+    /// evaluations that start zeroin. If any bracket fails its certificate (a crossing, a
+    /// fast branch, a change of the zero listing), the whole search is redone from scratch,
+    /// so the result is always that of [`ExactModel::natural_frequencies`].
+    pub fn natural_frequencies_continued(
+        &self,
+        n: usize,
+        previous: &[NaturalFrequency],
+    ) -> Result<(Vec<NaturalFrequency>, SearchStats), ExactError> {
+        let z0 = self.zero_frequency_rule().listed_zeros;
+        let usable = previous.len() >= n
+            && previous
+                .iter()
+                .take(n)
+                .all(|r| r.multiplicity == 1 || r.omega_rad_s == 0.0)
+            && previous
+                .iter()
+                .take(n)
+                .filter(|r| r.omega_rad_s == 0.0)
+                .count()
+                == z0;
+        if !usable {
+            return self.natural_frequencies_with_stats(n);
+        }
+        let mut s = Search {
+            model: self,
+            stats: SearchStats::default(),
+        };
+        let mut out = Vec::with_capacity(n);
+        s.zeros(&mut out);
+        for prev in previous.iter().take(n).skip(z0) {
+            let k = prev.index;
+            let w = prev.omega_rad_s;
+            let a = s.eval(w * (1.0 - CONTINUATION_WIDTH));
+            let b = s.eval(w * (1.0 + CONTINUATION_WIDTH));
+            if a.count != k - 1 || b.count != k {
+                let (cold, stats) = self.natural_frequencies_with_stats(n)?;
+                return Ok((
+                    cold,
+                    SearchStats {
+                        evaluations: stats.evaluations + s.stats.evaluations,
+                        roots: stats.roots,
+                    },
+                ));
+            }
+            out.push(s.polish(a, b));
+        }
+        s.stats.roots = out.len();
+        Ok((out, s.stats))
+    }
+}
