@@ -88,8 +88,8 @@ class Model:
         """The first ``modes`` complex modes at ``spin`` [rad/s], shapes sampled at
         ``points`` evenly spaced stations z = 0..L (``gyrobeam modes``)."""
     def fe(self, elements: Optional[int] = None, bodies: Optional[int] = None) -> "FeModel":
-        """A finite-element model: ``elements`` consistent Hermite elements (1..=4096) or
-        ``bodies`` rigid bodies of the thesis' chain (2..=2000); the 15-body chain if
+        """A finite-element model: ``elements`` consistent Hermite elements (1..=256) or
+        ``bodies`` rigid bodies of the thesis' chain (2..=100); the 15-body chain if
         neither. The frozen-rotor modes are computed here, once."""
     def validate(
         self,

@@ -55,13 +55,13 @@ pub mod bounds {
     /// `gyrobeam campbell --modes`.
     pub const CAMPBELL_MODES: usize = 100_000;
     /// `gyrobeam modes --modes`.
-    pub const MODES_MODES: usize = 10_000;
+    pub const MODES_MODES: usize = 2000;
     /// `gyrobeam modes --points`.
     pub const POINTS: usize = 1_000_000;
     /// `gyrobeam fe --elements`.
-    pub const ELEMENTS: usize = 4096;
+    pub const ELEMENTS: usize = 256;
     /// `gyrobeam fe --bodies`.
-    pub const BODIES: usize = 2000;
+    pub const BODIES: usize = 100;
     /// `gyrobeam fe campbell --modes`.
     pub const FE_MODES: usize = 10_000;
 }
