@@ -339,29 +339,14 @@ impl Frame {
     }
 
     fn check_connected(&self) -> Result<(), ExactError> {
-        let n = self.joints.len();
-        let mut parent: Vec<usize> = (0..n).collect();
-        fn find(p: &mut [usize], mut i: usize) -> usize {
-            while p[i] != i {
-                p[i] = p[p[i]];
-                i = p[i];
-            }
-            i
+        let edges = self.members.iter().map(|m| (m.from, m.to));
+        match gyrobeam_numerics::first_unconnected(self.joints.len(), edges) {
+            Some(i) => Err(invalid(
+                format!("joints[{i}]"),
+                "not connected to joint 0 by members (the frame is in several pieces)",
+            )),
+            None => Ok(()),
         }
-        for m in &self.members {
-            let (a, b) = (find(&mut parent, m.from), find(&mut parent, m.to));
-            parent[a] = b;
-        }
-        let root = find(&mut parent, 0);
-        for i in 1..n {
-            if find(&mut parent, i) != root {
-                return Err(invalid(
-                    format!("joints[{i}]"),
-                    "not connected to joint 0 by members (the frame is in several pieces)",
-                ));
-            }
-        }
-        Ok(())
     }
 
     /// Total angular momentum of the rotors' and CMGs' relative spin,

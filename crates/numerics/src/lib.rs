@@ -16,7 +16,8 @@
 //! * finite elements: the Hermite-cubic beam element ([`shape_functions`],
 //!   [`bending_stiffness`], [`consistent_mass`], [`derivative_gram`]) and its assembly
 //!   ([`assemble_line`], [`scatter_elements`]);
-//! * the whirl rule [`ellipse_sense`] (forward = counter-clockwise about $+\hat b_1$);
+//! * the whirl rule [`ellipse_sense`] (forward = counter-clockwise about $+\hat b_1$), and
+//!   [`orbit_sense`], the same rule for a point moving in space seen from an axis;
 //! * linear algebra: [`BandedHermitian`] and its $LDL^H$ factorisation [`BandedLdlh`],
 //!   whose negative pivots count negative eigenvalues (Sylvester's law of inertia).
 //!
@@ -31,6 +32,7 @@
 mod banded;
 mod error;
 mod expm;
+mod graph;
 mod hermite;
 mod integrate;
 mod isolate;
@@ -42,6 +44,7 @@ mod zeroin;
 pub use banded::{BandedHermitian, BandedLdlh};
 pub use error::NumericsError;
 pub use expm::expm;
+pub use graph::first_unconnected;
 pub use hermite::{
     assemble_line, bending_stiffness, consistent_mass, derivative_gram, scatter_elements,
     shape_functions, ElementMatrix,
@@ -50,5 +53,5 @@ pub use integrate::{integrate_linear, step_matrix, LinearIntegrator};
 pub use isolate::{bisect_sign, first_roots, isolate_root, CountedRoot, IsolationParams, Polish};
 pub use linspace::linspace;
 pub use quadrature::{composite_rule, gauss_legendre, integrate_gauss, integrate_gauss_n};
-pub use whirl::{ellipse_sense, EllipseSense};
+pub use whirl::{ellipse_sense, orbit_sense, EllipseSense};
 pub use zeroin::{zeroin, Bracketed};

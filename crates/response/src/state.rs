@@ -276,22 +276,15 @@ impl StateModel {
     }
 }
 
-/// Whirl of a rotation amplitude $\Theta$ about axis $a$ at frequency sign `omega`.
+/// Whirl of a rotation amplitude $\Theta$ about axis $a$ at frequency sign `omega`: the
+/// shaft tip $\Theta\times a$ moves in the sense of $\Theta$ about $a$
+/// (`gyrobeam_numerics::orbit_sense`, the project's one whirl rule); a negative frequency
+/// runs the orbit backwards.
 pub(crate) fn whirl_of(theta: &[Complex64; 3], a: [f64; 3], omega: f64) -> Whirl {
-    let x: Vec<f64> = theta.iter().map(|z| z.re).collect();
-    let y: Vec<f64> = theta.iter().map(|z| z.im).collect();
-    let cross = [
-        x[1] * y[2] - x[2] * y[1],
-        x[2] * y[0] - x[0] * y[2],
-        x[0] * y[1] - x[1] * y[0],
-    ];
-    let s = (cross[0] * a[0] + cross[1] * a[1] + cross[2] * a[2]) * omega.signum();
-    let size: f64 = theta.iter().map(|z| z.norm_sqr()).sum();
-    if s.is_nan() || s.abs() <= 1e-9 * size {
-        Whirl::None
-    } else if s < 0.0 {
-        Whirl::Forward
-    } else {
-        Whirl::Backward
+    let w = Whirl::from(gyrobeam_numerics::orbit_sense(*theta, a));
+    match (w, omega < 0.0) {
+        (Whirl::Forward, true) => Whirl::Backward,
+        (Whirl::Backward, true) => Whirl::Forward,
+        (w, _) => w,
     }
 }

@@ -208,7 +208,8 @@ impl ShaftEllipse {
     /// From the complex node rotation $\hat\theta$ and the unit axis $a$: the tip moves as
     /// $\mathrm{Re}(\hat d e^{iwt})$, $\hat d = \hat\theta \times a$; its angular momentum
     /// about $a$ is $-w\, a\cdot(\mathrm{Re}\,\hat d \times \mathrm{Im}\,\hat d)$, so the
-    /// whirl is forward when $a\cdot(\mathrm{Re}\,\hat d\times\mathrm{Im}\,\hat d) < 0$.
+    /// whirl is forward when $a\cdot(\mathrm{Re}\,\hat d\times\mathrm{Im}\,\hat d) < 0$
+    /// (`gyrobeam_numerics::orbit_sense`, the project's one whirl rule).
     pub fn new(theta: [Complex64; 3], axis: [f64; 3]) -> Self {
         let a = Vector3::from(axis);
         let re = Vector3::new(theta[0].re, theta[1].re, theta[2].re).cross(&a);
@@ -219,13 +220,11 @@ impl ShaftEllipse {
         let dev = (0.25 * (p - q) * (p - q) + r * r).sqrt();
         let major = (mean + dev).max(0.0).sqrt();
         let minor = (mean - dev).max(0.0).sqrt();
-        let sigma = a.dot(&re.cross(&im));
-        let whirl = if major == 0.0 || minor <= 1e-9 * major {
+        let d = |v: &Vector3<f64>, w: &Vector3<f64>| [0, 1, 2].map(|k| Complex64::new(v[k], w[k]));
+        let whirl = if major == 0.0 {
             Whirl::None
-        } else if sigma < 0.0 {
-            Whirl::Forward
         } else {
-            Whirl::Backward
+            Whirl::from(gyrobeam_numerics::orbit_sense(d(&re, &im), axis))
         };
         ShaftEllipse {
             semi_major_rad: major,

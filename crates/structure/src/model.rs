@@ -498,32 +498,17 @@ impl StructureModel {
     }
 
     fn check_connected(&self) -> Result<(), StructureError> {
-        let n = self.nodes.len();
-        let mut parent: Vec<usize> = (0..n).collect();
-        fn find(p: &mut [usize], mut i: usize) -> usize {
-            while p[i] != i {
-                p[i] = p[p[i]];
-                i = p[i];
-            }
-            i
+        let edges = self.beams.iter().map(|b| (b.from, b.to));
+        match gyrobeam_numerics::first_unconnected(self.nodes.len(), edges) {
+            Some(i) => Err(StructureError::invalid(
+                format!("nodes[{i}]"),
+                format!(
+                    "node \"{}\" is not connected to node \"{}\" by beams (the structure is in several pieces)",
+                    self.nodes[i].name, self.nodes[0].name
+                ),
+            )),
+            None => Ok(()),
         }
-        for b in &self.beams {
-            let (x, y) = (find(&mut parent, b.from), find(&mut parent, b.to));
-            parent[x] = y;
-        }
-        let root = find(&mut parent, 0);
-        for i in 1..n {
-            if find(&mut parent, i) != root {
-                return Err(StructureError::invalid(
-                    format!("nodes[{i}]"),
-                    format!(
-                        "node \"{}\" is not connected to node \"{}\" by beams (the structure is in several pieces)",
-                        self.nodes[i].name, self.nodes[0].name
-                    ),
-                ));
-            }
-        }
-        Ok(())
     }
 
     /// A structure of one node and no beams must carry its own mass and inertia.
