@@ -1,31 +1,52 @@
-//! Forced response of the thesis beam's consistent FE model (100 elements, 404 degrees of
-//! freedom, 100 elastic modes kept): FRF at 2000 log-spaced frequencies (one input, one
-//! output, static correction) and a jitter sweep of 301 wheel speeds x 5 harmonics x 3
-//! outputs. Setup (frozen modes) is outside the timed loop. Baseline for the FRF:
-//! `benches/response_baseline_numpy.py` (a numpy direct solve per frequency on the
-//! exported matrices).
+//! Forced response of a 3,000-degree-of-freedom structure: the l-frame example with 250
+//! elements per member (3,007 coordinates), 100 frozen modes kept (plus the rotor-node
+//! attachment vectors and the 6 rigid motions), 0.5 % modal damping.
+//!
+//! * `frf_2000_frequencies`: one input (the tip wheel's radial torque), one output (the
+//!   tip's `rz`), 2000 log-spaced frequencies, static correction, at 400 rad/s: the Schur
+//!   form of the modal state matrix and the sweep (the modal reduction is outside the loop,
+//!   timed on its own as `modal_reduction`).
+//! * `jitter_3001speeds_5harmonics_3outputs`: the tip wheel swept over 3001 speeds, five
+//!   harmonics with all three components, three outputs.
+//!
+//! Baseline: `benches/response_baseline_numpy.py` (a numpy direct solve per frequency on
+//! the exported state-space matrices of the same model).
 #![allow(missing_docs)] // criterion's macros generate undocumented items
 use criterion::{criterion_group, criterion_main, Criterion};
-use gyrobeam::pde::Model;
 use gyrobeam_response::frf::log_grid;
 use gyrobeam_response::{
-    frequency_response, jitter_sweep, thesis_beam_system, Damping, FrfMethod, ModalModel,
-    WheelDisturbance, WheelHarmonic,
+    frequency_response, jitter_sweep, structure_modal_model, FrfMethod, WheelDisturbance,
+    WheelHarmonic,
 };
+use gyrobeam_structure::StructureModel;
+
+/// The l-frame with `elements` per member and 0.5 % modal damping.
+fn l_frame(elements: usize) -> StructureModel {
+    let mut v: serde_json::Value =
+        serde_json::from_str(gyrobeam_structure::examples::l_frame()).unwrap();
+    for b in v["beams"].as_array_mut().unwrap() {
+        b["elements"] = elements.into();
+    }
+    v["damping"] = serde_json::json!({"modal_ratio": 0.005});
+    StructureModel::from_json_str(&v.to_string()).unwrap()
+}
 
 fn benches(c: &mut Criterion) {
-    let mut sys = thesis_beam_system(&Model::thesis(), 100, 1000.0).unwrap();
-    sys.damping = Damping::modal(0.005);
-    let modal = ModalModel::new(&sys, Some(100)).unwrap();
-    let f = log_grid("freq", "0.01:100:2000").unwrap();
-    let mut g = c.benchmark_group("response_404dof_100modes");
+    let model = l_frame(250);
+    let mut g = c.benchmark_group("response_lframe_3007dof_100modes");
     g.sample_size(10);
+    g.bench_function("modal_reduction", |b| {
+        b.iter(|| structure_modal_model(&model, 100).unwrap())
+    });
+    let modal = structure_modal_model(&model, 100).unwrap();
+    let spins = modal.system.spins_with(Some(1), 400.0);
+    let f = log_grid("freq", "0.01:100:2000").unwrap();
     g.bench_function("frf_2000_frequencies", |b| {
         b.iter(|| {
             frequency_response(
                 &modal,
-                &[1000.0],
-                &["wheel.radial_torque".to_string()],
+                &spins,
+                &["wheel_tip.radial_torque".to_string()],
                 &["tip.rz".to_string()],
                 &f,
                 FrfMethod::Modal,
@@ -46,13 +67,13 @@ fn benches(c: &mut Criterion) {
         static_imbalance_kg_m: 0.0,
         dynamic_imbalance_kg_m2: 0.0,
     };
-    let speeds: Vec<f64> = (0..301).map(|k| 1.0 + 20.0 * k as f64).collect();
+    let speeds: Vec<f64> = (0..3001).map(|k| 1.0 + 0.2 * k as f64).collect();
     let outputs: Vec<String> = ["tip.rz", "tip.ry", "tip.ux"]
         .iter()
         .map(|s| s.to_string())
         .collect();
-    g.bench_function("jitter_301speeds_5harmonics_3outputs", |b| {
-        b.iter(|| jitter_sweep(&modal, 0, &dist, &outputs, &speeds).unwrap())
+    g.bench_function("jitter_3001speeds_5harmonics_3outputs", |b| {
+        b.iter(|| jitter_sweep(&modal, 1, &dist, &outputs, &speeds).unwrap())
     });
     g.finish();
 }

@@ -1,5 +1,6 @@
 //! `gyrobeam frf | jitter | statespace | critical-speeds | complex-modes`: forced response of
-//! the thesis beam's FE model (`gyrobeam_response`). Parses and prints only.
+//! the thesis beam's FE model or of a structure model file (`gyrobeam_response`). Parses and
+//! prints only.
 
 use clap::{Args, Subcommand, ValueEnum};
 use gyrobeam::campbell::SpinSpec;
@@ -25,24 +26,31 @@ pub enum Format {
 /// The model and damping every response command takes.
 #[derive(Args, Debug)]
 pub struct ModelArgs {
-    /// Beam model file (JSON, see `gyrobeam model --default`); the thesis' model if absent.
+    /// Model file: a beam model (see `gyrobeam model --default`) or a structure model (see
+    /// `gyrobeam model --example l-frame`); the thesis' beam if absent.
     #[arg(long)]
     config: Option<String>,
-    /// Consistent Hermite elements of the FE model.
+    /// Beam models: consistent Hermite elements of the FE model.
     #[arg(long, default_value_t = 20)]
     elements: usize,
-    /// Elastic modes kept (all if absent); the rest enter as a static correction.
+    /// Elastic modes kept (beam: all if absent; structure: 60 if absent); the rest enter as
+    /// a static correction.
     #[arg(long)]
     modes: Option<usize>,
-    /// Modal damping ratio of every elastic mode, in [0, 1).
-    #[arg(long, default_value_t = 0.0, allow_hyphen_values = true)]
-    damping: f64,
+    /// Structure models: the rotor whose speed --spin sets (default the first); the others
+    /// keep their file speeds.
+    #[arg(long)]
+    rotor: Option<String>,
+    /// Modal damping ratio of every elastic mode, in [0, 1) (default 0, or the model
+    /// file's `damping`; any damping flag replaces the file's damping).
+    #[arg(long, allow_hyphen_values = true)]
+    damping: Option<f64>,
     /// Rayleigh mass coefficient alpha [1/s] (D = alpha M + beta K).
-    #[arg(long, default_value_t = 0.0, allow_hyphen_values = true)]
-    rayleigh_alpha: f64,
+    #[arg(long, allow_hyphen_values = true)]
+    rayleigh_alpha: Option<f64>,
     /// Rayleigh stiffness coefficient beta [s].
-    #[arg(long, default_value_t = 0.0, allow_hyphen_values = true)]
-    rayleigh_beta: f64,
+    #[arg(long, allow_hyphen_values = true)]
+    rayleigh_beta: Option<f64>,
     /// A line of sight NAME=OUTPUT:WEIGHT,OUTPUT:WEIGHT (outputs `node.kind`, e.g. tip.ry).
     #[arg(long = "los")]
     los: Vec<String>,
@@ -161,36 +169,103 @@ fn check(name: &str, v: f64, ok: bool, req: &str) -> Result<(), String> {
     }
 }
 
-fn build(m: &ModelArgs, spin: f64) -> Result<(ModalModel, gyrobeam::pde::Model), String> {
-    check(
-        "--damping",
-        m.damping,
-        (0.0..1.0).contains(&m.damping),
-        "in [0, 1)",
-    )?;
-    check(
-        "--rayleigh-alpha",
-        m.rayleigh_alpha,
-        m.rayleigh_alpha >= 0.0,
-        ">= 0",
-    )?;
-    check(
-        "--rayleigh-beta",
-        m.rayleigh_beta,
-        m.rayleigh_beta >= 0.0,
-        ">= 0",
-    )?;
+/// The model a response command works on.
+struct Built {
+    modal: ModalModel,
+    /// The closed-form beam (`None` for a structure model).
+    beam: Option<gyrobeam::pde::Model>,
+    /// Index of the rotor `--spin` drives.
+    rotor: usize,
+}
+
+impl Built {
+    /// The rotor speeds with the driven rotor at `spin`.
+    fn spins(&self, spin: f64) -> Vec<f64> {
+        self.modal.system.spins_with(Some(self.rotor), spin)
+    }
+}
+
+/// Largest structure model solved densely for `--direct`.
+const DIRECT_LIMIT: usize = 1500;
+
+fn build(m: &ModelArgs, spin: f64, dense: bool) -> Result<Built, String> {
+    let flags = [
+        ("--damping", m.damping, "in [0, 1)"),
+        ("--rayleigh-alpha", m.rayleigh_alpha, ">= 0"),
+        ("--rayleigh-beta", m.rayleigh_beta, ">= 0"),
+    ];
+    for (name, v, req) in flags {
+        if let Some(v) = v {
+            let ok = v >= 0.0 && (name != "--damping" || v < 1.0);
+            check(name, v, ok, req)?;
+        }
+    }
     check("--spin", spin, true, "finite")?;
     if m.elements == 0 {
         return Err("--elements: must be >= 1".into());
     }
-    let model = match &m.config {
-        None => gyrobeam::pde::Model::thesis(),
-        Some(p) => gyrobeam::read_model_file(p).map_err(|e| format!("--config {p}: {e}"))?,
+    if m.modes == Some(0) {
+        return Err("--modes: must be >= 1".into());
+    }
+    let damping_given =
+        m.damping.is_some() || m.rayleigh_alpha.is_some() || m.rayleigh_beta.is_some();
+    let damping = Damping::modal(m.damping.unwrap_or(0.0)).with_rayleigh(
+        m.rayleigh_alpha.unwrap_or(0.0),
+        m.rayleigh_beta.unwrap_or(0.0),
+    );
+    let structure = match &m.config {
+        Some(p) => match std::fs::read_to_string(p) {
+            Ok(text)
+                if gyrobeam_structure::detect_kind(&text).ok()
+                    == Some(gyrobeam_structure::ModelKind::Structure) =>
+            {
+                Some(
+                    gyrobeam_structure::StructureModel::from_json_str(&text)
+                        .map_err(|e| format!("--config {p}: {e}"))?,
+                )
+            }
+            _ => None,
+        },
+        None => None,
     };
-    let mut sys = gyrobeam_response::thesis_beam_system(&model, m.elements, spin)
-        .map_err(|e| format!("--config: {e}"))?;
-    sys.damping = Damping::modal(m.damping).with_rayleigh(m.rayleigh_alpha, m.rayleigh_beta);
+    let (mut sys, beam, sm) = match structure {
+        Some(sm) => {
+            if sm.rotors().is_empty() && sm.cmgs().is_empty() {
+                return Err("--config: the structure has no rotor or CMG to drive".into());
+            }
+            let sys =
+                gyrobeam_response::structure_system(&sm).map_err(|e| format!("--config: {e}"))?;
+            (sys, None, Some(sm))
+        }
+        None => {
+            if m.rotor.is_some() {
+                return Err(
+                    "--rotor: only for structure models (the beam model has one rotor)".into(),
+                );
+            }
+            let model = match &m.config {
+                None => gyrobeam::pde::Model::thesis(),
+                Some(p) => {
+                    gyrobeam::read_model_file(p).map_err(|e| format!("--config {p}: {e}"))?
+                }
+            };
+            let sys = gyrobeam_response::thesis_beam_system(&model, m.elements, spin)
+                .map_err(|e| format!("--config: {e}"))?;
+            (sys, Some(model), None)
+        }
+    };
+    let rotor = match &m.rotor {
+        Some(name) => sys
+            .rotor_index("--rotor", name)
+            .map_err(|e| e.to_string())?,
+        None => 0,
+    };
+    if damping_given || beam.is_some() {
+        sys.damping = damping;
+    }
+    sys.damping
+        .validate("--config: damping")
+        .map_err(|e| e.to_string())?;
     for (k, text) in m.los.iter().enumerate() {
         let field = format!("--los[{k}]");
         let (name, terms) = text
@@ -208,8 +283,29 @@ fn build(m: &ModelArgs, spin: f64) -> Result<(ModalModel, gyrobeam::pde::Model),
         sys.add_line_of_sight(&field, name.trim(), &parsed)
             .map_err(|e| e.to_string())?;
     }
-    let modal = ModalModel::new(&sys, m.modes).map_err(|e| e.to_string())?;
-    Ok((modal, model))
+    let modal = match &sm {
+        Some(_) if dense => {
+            if sys.dim() > DIRECT_LIMIT {
+                return Err(format!(
+                    "--direct: the direct solve is dense; this model has {} degrees of freedom (at most {DIRECT_LIMIT})",
+                    sys.dim()
+                ));
+            }
+            ModalModel::new(&sys, Some(m.modes.unwrap_or(60))).map_err(|e| e.to_string())?
+        }
+        Some(model) => {
+            let mut modal = gyrobeam_response::structure_modal_model(model, m.modes.unwrap_or(60))
+                .map_err(|e| format!("--config: {e}"))?;
+            // The reduction copies the file's system: carry the flags' damping and lines of
+            // sight over by rebuilding from the same reduction.
+            if damping_given || !m.los.is_empty() {
+                modal = modal.with_system(&sys).map_err(|e| e.to_string())?;
+            }
+            modal
+        }
+        None => ModalModel::new(&sys, m.modes).map_err(|e| e.to_string())?,
+    };
+    Ok(Built { modal, beam, rotor })
 }
 
 fn check_names(
@@ -260,7 +356,8 @@ pub fn run(cmd: ResponseCommand) -> Result<(), String> {
             freq,
             direct,
         } => {
-            let (modal, _) = build(&model, spin)?;
+            let built = build(&model, spin, direct)?;
+            let modal = &built.modal;
             check_names(&modal.system, &input, &output, "--input", "--output")?;
             let f = log_grid("--freq", &freq).map_err(|e| e.to_string())?;
             check_ascending("--freq", &f).map_err(|e| e.to_string())?;
@@ -269,7 +366,7 @@ pub fn run(cmd: ResponseCommand) -> Result<(), String> {
             } else {
                 FrfMethod::Modal
             };
-            let r = frequency_response(&modal, &[spin], &input, &output, &f, method)
+            let r = frequency_response(modal, &built.spins(spin), &input, &output, &f, method)
                 .map_err(|e| e.to_string())?;
             let mut rows = Vec::new();
             for (i, o) in output.iter().enumerate() {
@@ -330,7 +427,8 @@ pub fn run(cmd: ResponseCommand) -> Result<(), String> {
             output,
         } => {
             let sp = speeds(&spin)?;
-            let (modal, _) = build(&model, sp.first().copied().unwrap_or(0.0))?;
+            let built = build(&model, sp.first().copied().unwrap_or(0.0), false)?;
+            let modal = &built.modal;
             check_names(&modal.system, &[], &output, "--output", "--output")?;
             let mut harmonics = Vec::new();
             for (k, h) in disturbance.harmonics.iter().enumerate() {
@@ -359,7 +457,8 @@ pub fn run(cmd: ResponseCommand) -> Result<(), String> {
                 dynamic_imbalance_kg_m2: disturbance.dynamic_imbalance,
             };
             dist.validate("--disturbance").map_err(|e| e.to_string())?;
-            let r = jitter_sweep(&modal, 0, &dist, &output, &sp).map_err(|e| e.to_string())?;
+            let r =
+                jitter_sweep(modal, built.rotor, &dist, &output, &sp).map_err(|e| e.to_string())?;
             let summary = r.summary(None);
             let text = match model.format {
                 Format::Json => json(&serde_json::json!({"sweep": r, "summary": summary})),
@@ -407,10 +506,11 @@ pub fn run(cmd: ResponseCommand) -> Result<(), String> {
             outputs,
             npz,
         } => {
-            let (modal, _) = build(&model, spin)?;
+            let built = build(&model, spin, false)?;
+            let modal = &built.modal;
             check_names(&modal.system, &inputs, &outputs, "--inputs", "--outputs")?;
-            let ss =
-                state_space(&modal, &[spin], &inputs, &outputs, true).map_err(|e| e.to_string())?;
+            let ss = state_space(modal, &built.spins(spin), &inputs, &outputs, true)
+                .map_err(|e| e.to_string())?;
             if let Some(p) = &npz {
                 ss.write_npz(p).map_err(|e| format!("--npz {e}"))?;
             }
@@ -458,11 +558,11 @@ pub fn run(cmd: ResponseCommand) -> Result<(), String> {
             if sp.windows(2).any(|w| w[1] <= w[0]) {
                 return Err("--spin: the scan grid must ascend".into());
             }
-            let (modal, beam) = build(&model, 0.0)?;
-            let rows = if fe {
-                modal_critical_speeds(&modal, 0, &orders, &sp, branches)
-            } else {
-                closed_form_critical_speeds(&beam, &orders, &sp, branches)
+            let built = build(&model, 0.0, false)?;
+            let fe = fe || built.beam.is_none();
+            let rows = match &built.beam {
+                Some(beam) if !fe => closed_form_critical_speeds(beam, &orders, &sp, branches),
+                _ => modal_critical_speeds(&built.modal, built.rotor, &orders, &sp, branches),
             }
             .map_err(|e| e.to_string())?;
             let text = match model.format {
@@ -505,10 +605,11 @@ pub fn run(cmd: ResponseCommand) -> Result<(), String> {
             emit(&model.out, &text)
         }
         ResponseCommand::ComplexModes { model, spin } => {
-            let (modal, _) = build(&model, spin)?;
-            let cm = StateModel::new(&modal, &[spin])
+            let built = build(&model, spin, false)?;
+            let modal = &built.modal;
+            let cm = StateModel::new(modal, &built.spins(spin))
                 .map_err(|e| e.to_string())?
-                .complex_modes(&modal);
+                .complex_modes(modal);
             let text = match model.format {
                 Format::Json => json(&cm),
                 _ => {
@@ -532,7 +633,9 @@ pub fn run(cmd: ResponseCommand) -> Result<(), String> {
                             format!("{:.9e}", m.frequency_hz),
                             format!("{:.9e}", m.natural_frequency_hz),
                             format!("{:.6e}", m.damping_ratio),
-                            m.whirl_by_rotor[0].to_string(),
+                            m.whirl_by_rotor
+                                .get(built.rotor)
+                                .map_or("none".into(), |w| w.to_string()),
                         ]
                         .join(sep);
                         s.push('\n');

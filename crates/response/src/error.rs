@@ -13,6 +13,9 @@ pub enum ResponseError {
     /// The closed-form spectrum could not be computed.
     #[error(transparent)]
     Campbell(#[from] gyrobeam_campbell::CampbellError),
+    /// The structure model could not be reduced.
+    #[error(transparent)]
+    Structure(#[from] gyrobeam_structure::StructureError),
     /// A numeric argument is out of its domain.
     #[error("{name}: must be {requirement}, got {value}")]
     InvalidArgument {

@@ -217,13 +217,6 @@ pub fn frequency_response(
             }
         }
         FrfMethod::Modal | FrfMethod::ModalUncorrected => {
-            let cms: Vec<DVector<Complex64>> = rows
-                .iter()
-                .map(|c| modal.project_output(c).map(|x| Complex64::new(x, 0.0)))
-                .collect();
-            let bms: Vec<DVector<Complex64>> =
-                loads.iter().map(|f| modal.project_load(f)).collect();
-            let bmat = DMatrix::from_columns(&bms);
             let mut rstat = vec![vec![Complex64::default(); loads.len()]; rows.len()];
             if method == FrfMethod::Modal {
                 for (j, f) in loads.iter().enumerate() {
@@ -234,16 +227,14 @@ pub fn frequency_response(
                     }
                 }
             }
+            let sweep = ModalSweep::new(modal, spins_rad_s, &loads, &rows)?;
+            let mut work = vec![Complex64::default(); sweep.schur.eigenvalues().len()];
             for (k, &fz) in frequency_hz.iter().enumerate() {
                 let w = fz * std::f64::consts::TAU;
-                let x = modal
-                    .dynamic_stiffness(w, spins_rad_s)
-                    .lu()
-                    .solve(&bmat)
-                    .ok_or(ResponseError::Singular { omega_rad_s: w })?;
-                for (i, cm) in cms.iter().enumerate() {
-                    for j in 0..loads.len() {
-                        values[i][j][k] = cm.dot(&x.column(j)) + rstat[i][j];
+                for j in 0..loads.len() {
+                    sweep.solve(w, j, &mut work);
+                    for i in 0..rows.len() {
+                        values[i][j][k] = sweep.output(w, i, &work) + rstat[i][j];
                     }
                 }
             }
@@ -256,6 +247,103 @@ pub fn frequency_response(
         outputs: outputs.to_vec(),
         values,
     })
+}
+
+/// The modal transfer functions on the balanced first-order form of the modal model.
+///
+/// State $s = (u, S\eta, \dot\eta)$ with rigid rates $u = \dot\rho$ and $S = \Lambda^{1/2}$:
+/// $\dot s = As + b$, $A = \begin{pmatrix}-B_{RR} & 0 & -B_{Re}\\ 0 & 0 & S\\ -B_{eR} &
+/// -\Lambda S^{-1} & -B_{ee}\end{pmatrix}$, $b = (R^Tf, 0, \Phi^Tf)$ (entries of order $\omega$,
+/// not $\omega^2$). With $A = UTU^H$ ([`crate::schur::ShiftedSchur`], once per speed) each
+/// frequency is one triangular solve; the output is
+/// $y = c_R^Tu/(i\omega) + (S^{-1}c_e)^T(S\eta)$, the rigid part being the exact mass line.
+#[derive(Debug, Clone)]
+pub struct ModalSweep {
+    /// The Schur form of $A$.
+    pub schur: crate::schur::ShiftedSchur,
+    inputs: Vec<Vec<Complex64>>,
+    rigid_outputs: Vec<Vec<Complex64>>,
+    elastic_outputs: Vec<Vec<Complex64>>,
+}
+
+impl ModalSweep {
+    /// Prepares the sweep of `modal` at `spins_rad_s` for physical loads and output rows.
+    pub fn new(
+        modal: &ModalModel,
+        spins_rad_s: &[f64],
+        loads: &[DVector<Complex64>],
+        rows: &[DVector<f64>],
+    ) -> Result<Self, ResponseError> {
+        let (nr, ne) = (modal.rigid(), modal.elastic());
+        let n = nr + 2 * ne;
+        let b = modal.velocity_matrix(spins_rad_s);
+        let scale: Vec<f64> = modal
+            .eigenvalues
+            .iter()
+            .map(|&l| if l > 0.0 { l.sqrt() } else { 1.0 })
+            .collect();
+        let mut a = DMatrix::<Complex64>::zeros(n, n);
+        let re = |x: f64| Complex64::new(x, 0.0);
+        // Rows/columns: u = 0..nr, S eta = nr..nr+ne, eta' = nr+ne..n.
+        let vel = |i: usize| if i < nr { i } else { i + ne };
+        for i in 0..nr + ne {
+            for j in 0..nr + ne {
+                a[(vel(i), vel(j))] = re(-b[(i, j)]);
+            }
+        }
+        for j in 0..ne {
+            a[(nr + j, nr + ne + j)] = re(scale[j]);
+            a[(nr + ne + j, nr + j)] = re(-modal.eigenvalues[j] / scale[j]);
+        }
+        let schur = crate::schur::ShiftedSchur::new(a)?;
+        let inputs = loads
+            .iter()
+            .map(|f| {
+                let m = modal.project_load(f);
+                let mut s = DVector::zeros(n);
+                for i in 0..nr + ne {
+                    s[vel(i)] = m[i];
+                }
+                schur.input(&s)
+            })
+            .collect();
+        let mut rigid_outputs = Vec::new();
+        let mut elastic_outputs = Vec::new();
+        for c in rows {
+            let cm = modal.project_output(c);
+            let mut cr = DVector::zeros(n);
+            let mut ce = DVector::zeros(n);
+            for i in 0..nr {
+                cr[i] = re(cm[i]);
+            }
+            for j in 0..ne {
+                ce[nr + j] = re(cm[nr + j] / scale[j]);
+            }
+            rigid_outputs.push(schur.output(&cr));
+            elastic_outputs.push(schur.output(&ce));
+        }
+        Ok(ModalSweep {
+            schur,
+            inputs,
+            rigid_outputs,
+            elastic_outputs,
+        })
+    }
+
+    /// Solves for input `j` at $\omega$ \[rad/s\] into `work` (length $N$).
+    pub fn solve(&self, omega_rad_s: f64, j: usize, work: &mut [Complex64]) {
+        self.schur
+            .solve(Complex64::new(0.0, omega_rad_s), &self.inputs[j], work);
+    }
+
+    /// Output `i` (modal part) of the state `work` solved at $\omega$ by [`ModalSweep::solve`].
+    pub fn output(&self, omega_rad_s: f64, i: usize, work: &[Complex64]) -> Complex64 {
+        let dot = |c: &[Complex64]| -> Complex64 {
+            c.iter().zip(work.iter()).map(|(a, b)| *a * *b).sum()
+        };
+        dot(&self.rigid_outputs[i]) / Complex64::new(0.0, omega_rad_s)
+            + dot(&self.elastic_outputs[i])
+    }
 }
 
 /// $x = (-\omega^2M + i\omega(D + G) + K)^{-1}F$ (columns of `f`).

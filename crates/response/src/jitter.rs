@@ -3,9 +3,10 @@
 //!
 //! At wheel speed $\Omega$ (the swept rotor; the others at their file speeds, the
 //! gyroscopic matrix following $\Omega$), harmonic $i$ drives at $\omega_i = h_i|\Omega|$; the
-//! modal equations $Z(\omega_i)x = [R\ \Phi]^Tf$ ([`crate::ModalModel::dynamic_stiffness`]) are
-//! solved directly (one $m\times m$ complex LU per harmonic and speed), plus the static
-//! residual of the modes not kept. Amplitude of output $y$ for harmonic $i$:
+//! modal equations $Z(\omega_i)x = [R\ \Phi]^Tf$ ([`crate::ModalModel::dynamic_stiffness`]),
+//! quadratic in the speed, are linearised in it and put in Schur form once per harmonic
+//! (`SpeedOperator`), so that each speed costs one triangular solve; the static residual of
+//! the modes not kept is added. Amplitude of output $y$ for harmonic $i$:
 //! $A_i = \Omega^2\sqrt{|y_F|^2C_i^2 + |y_T|^2T_i^2 + |y_A|^2A_i^2}$ (unit-load responses of the
 //! three independent-phase components); the RMS over time of the sum of harmonics at
 //! distinct frequencies is $\sqrt{\sum_iA_i^2/2}$. An undamped resonance exactly on the
@@ -92,36 +93,71 @@ pub fn jitter_sweep(
     let no = rows.len();
     let nh = harmonics.len();
     let ns = speeds_rad_s.len();
+    for &speed in speeds_rad_s {
+        crate::error::check_range("speed_rad_s", speed, f64::MIN, f64::MAX, "finite")?;
+    }
     let mut amplitude = vec![vec![vec![0.0; ns]; nh]; no];
     let mut rms = vec![vec![0.0; ns]; no];
+    // One operator per harmonic and sense present, built on first use.
+    let mut ops: Vec<[Option<Option<SpeedOperator>>; 2]> = vec![[None, None]; nh];
+    let mut work = vec![Complex64::default(); 2 * modal.size()];
     for (s, &speed) in speeds_rad_s.iter().enumerate() {
-        crate::error::check_range("speed_rad_s", speed, f64::MIN, f64::MAX, "finite")?;
         if speed == 0.0 {
             continue;
         }
-        let spins = sys.spins_with(Some(rotor), speed);
-        let loads = &unit[usize::from(speed < 0.0)];
+        let back = usize::from(speed < 0.0);
+        let loads = &unit[back];
         for (i, h) in harmonics.iter().enumerate() {
             let w = h.order * speed.abs();
-            let lu = modal.dynamic_stiffness(w, &spins).lu();
             let coef = [
                 h.radial_force_n_s2,
                 h.radial_torque_n_m_s2,
                 h.axial_force_n_s2,
             ];
+            let op = ops[i][back].get_or_insert_with(|| {
+                let bms: Vec<&DVector<Complex64>> = loads.iter().map(|l| &l.0).collect();
+                SpeedOperator::new(modal, rotor, h.order, [1.0, -1.0][back], &bms, &cm).ok()
+            });
             let mut ms = vec![0.0; no];
-            for (kind, (bm, res)) in loads.iter().enumerate() {
-                if coef[kind] == 0.0 {
-                    continue;
-                }
-                match lu.solve(bm) {
-                    Some(x) => {
+            match op {
+                Some(op) => {
+                    for (kind, (_, res)) in loads.iter().enumerate() {
+                        if coef[kind] == 0.0 {
+                            continue;
+                        }
+                        op.schur.solve(
+                            Complex64::new(speed.abs(), 0.0),
+                            &op.inputs[kind],
+                            &mut work,
+                        );
                         for o in 0..no {
-                            let y = cm[o].dot(&x) + res[o];
+                            let y: Complex64 = op.outputs[o]
+                                .iter()
+                                .zip(work.iter())
+                                .map(|(a, b)| *a * *b)
+                                .sum::<Complex64>()
+                                + res[o];
                             ms[o] += (y.norm() * coef[kind]).powi(2);
                         }
                     }
-                    None => ms.iter_mut().for_each(|v| *v = f64::INFINITY),
+                }
+                None => {
+                    let spins = sys.spins_with(Some(rotor), speed);
+                    let lu = modal.dynamic_stiffness(w, &spins).lu();
+                    for (kind, (bm, res)) in loads.iter().enumerate() {
+                        if coef[kind] == 0.0 {
+                            continue;
+                        }
+                        match lu.solve(bm) {
+                            Some(x) => {
+                                for o in 0..no {
+                                    let y = cm[o].dot(&x) + res[o];
+                                    ms[o] += (y.norm() * coef[kind]).powi(2);
+                                }
+                            }
+                            None => ms.iter_mut().for_each(|v| *v = f64::INFINITY),
+                        }
+                    }
                 }
             }
             for o in 0..no {
@@ -142,6 +178,101 @@ pub fn jitter_sweep(
         amplitude,
         rms,
     })
+}
+
+/// The response to harmonic $h$ as a function of the wheel speed $w = |\Omega|$ with sense
+/// $\sigma$: $Z(hw) = \Lambda + wP + w^2Q$, $P = ih(C + G_o)$ ($G_o$ the other rotors at their
+/// file speeds), $Q = ih\sigma\hat G_s - h^2$. With $p = S x$, $v = wx$ ($S = \Lambda^{1/2}$, 1 on
+/// the rigid coordinates) $Z x = b$ is $(wI - N)(p, v) = (0, Q^{-1}b)$,
+/// $N = \begin{pmatrix}0 & S\\ -Q^{-1}\Lambda S^{-1} & -Q^{-1}P\end{pmatrix}$: one Schur form
+/// per harmonic and sense, then one triangular solve per speed. Built only when
+/// $\mathrm{cond}_1(Q) \le 10^8$ (else each speed is solved directly).
+#[derive(Debug, Clone)]
+struct SpeedOperator {
+    schur: crate::schur::ShiftedSchur,
+    inputs: Vec<Vec<Complex64>>,
+    outputs: Vec<Vec<Complex64>>,
+}
+
+impl SpeedOperator {
+    fn new(
+        modal: &ModalModel,
+        rotor: usize,
+        order: f64,
+        sense: f64,
+        loads: &[&DVector<Complex64>],
+        outputs: &[DVector<Complex64>],
+    ) -> Result<Self, ResponseError> {
+        let m = modal.size();
+        let nr = modal.rigid();
+        let ih = Complex64::new(0.0, order);
+        let spins = modal.system.spins_with(Some(rotor), 0.0);
+        let p = modal.velocity_matrix(&spins).map(|x| ih * x);
+        let mut q = modal.gyroscopic[rotor].map(|x| ih * (sense * x));
+        for k in 0..m {
+            q[(k, k)] -= order * order;
+        }
+        let qinv = q
+            .clone()
+            .try_inverse()
+            .ok_or(ResponseError::Singular { omega_rad_s: 0.0 })?;
+        let norm1 = |a: &nalgebra::DMatrix<Complex64>| {
+            a.column_iter()
+                .map(|c| c.iter().map(|z| z.norm()).sum::<f64>())
+                .fold(0.0f64, f64::max)
+        };
+        let cond = norm1(&q) * norm1(&qinv);
+        if cond.is_nan() || cond > 1e8 {
+            return Err(ResponseError::Singular { omega_rad_s: 0.0 });
+        }
+        let lam: Vec<f64> = (0..m)
+            .map(|k| {
+                if k < nr {
+                    0.0
+                } else {
+                    modal.eigenvalues[k - nr]
+                }
+            })
+            .collect();
+        let scale: Vec<f64> = lam
+            .iter()
+            .map(|&l| if l > 0.0 { l.sqrt() } else { 1.0 })
+            .collect();
+        let mut n = nalgebra::DMatrix::<Complex64>::zeros(2 * m, 2 * m);
+        let qp = &qinv * &p;
+        for r in 0..m {
+            n[(r, m + r)] = Complex64::new(scale[r], 0.0);
+            for c in 0..m {
+                n[(m + r, c)] = -qinv[(r, c)] * (lam[c] / scale[c]);
+                n[(m + r, m + c)] = -qp[(r, c)];
+            }
+        }
+        let schur = crate::schur::ShiftedSchur::new(n)?;
+        let inputs = loads
+            .iter()
+            .map(|b| {
+                let qb = &qinv * *b;
+                let mut z = DVector::zeros(2 * m);
+                z.rows_mut(m, m).copy_from(&qb);
+                schur.input(&z)
+            })
+            .collect();
+        let outputs = outputs
+            .iter()
+            .map(|c| {
+                let mut z = DVector::zeros(2 * m);
+                for k in 0..m {
+                    z[k] = c[k] / scale[k];
+                }
+                schur.output(&z)
+            })
+            .collect();
+        Ok(SpeedOperator {
+            schur,
+            inputs,
+            outputs,
+        })
+    }
 }
 
 impl JitterSweep {

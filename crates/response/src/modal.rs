@@ -46,7 +46,27 @@ pub struct ModalModel {
     /// Diagonal modal damping $c$ ($m$).
     pub damping: Vec<f64>,
     all_modes: Option<(DMatrix<f64>, Vec<f64>)>,
-    flexibility: Option<Cholesky<f64, nalgebra::Dyn>>,
+    flexibility: Option<Flexibility>,
+}
+
+/// How the elastic flexibility $F_e$ is applied to a load.
+#[derive(Debug, Clone)]
+pub enum Flexibility {
+    /// Dense Cholesky factor of $K + MRR^TM$.
+    Dense(Cholesky<f64, nalgebra::Dyn>),
+    /// Inertia relief on a sparse model: $K$ with the coordinates `fixed` held (a
+    /// statically determinate set, one per rigid motion, chosen so that the rigid motions
+    /// restricted to them are independent) is positive definite; for a load $g$ with
+    /// $R^Tg = 0$ its solution solves $Kx = g$ (the reactions vanish by equilibrium) and
+    /// $x - RR^TMx$ is $F_eg$.
+    InertiaRelief {
+        /// Band Cholesky factor of $K$ with the held coordinates replaced by unit rows.
+        factor: gyrobeam_structure::BandCholesky,
+        /// The sparse mass matrix.
+        mass: gyrobeam_structure::CsrMatrix,
+        /// The held coordinates.
+        fixed: Vec<usize>,
+    },
 }
 
 fn m_dot(m: &DMatrix<f64>, a: &DVector<f64>, b: &DVector<f64>) -> f64 {
@@ -149,6 +169,59 @@ impl ModalModel {
         Ok(model)
     }
 
+    /// A modal model from a reduction done elsewhere: reduced gyroscopic matrices per rotor
+    /// `gyroscopic` ($[R\ \Phi]^TG_r[R\ \Phi]$, skew) and the flexibility of the truncated
+    /// modes (`None`: no static correction). No $n\times n$ dense product is formed.
+    pub fn from_reduction(
+        system: &LinearGyroscopicSystem,
+        rigid: DMatrix<f64>,
+        rigid_scale: DMatrix<f64>,
+        shapes: DMatrix<f64>,
+        eigenvalues: Vec<f64>,
+        gyroscopic: Vec<DMatrix<f64>>,
+        flexibility: Option<Flexibility>,
+    ) -> Result<Self, ResponseError> {
+        system.damping.validate("damping")?;
+        let n = system.dim();
+        let m = rigid.ncols() + shapes.ncols();
+        if shapes.nrows() != n || rigid.nrows() != n || eigenvalues.len() != shapes.ncols() {
+            return Err(ResponseError::DimensionMismatch {
+                what: "mode shapes".into(),
+                expected: n,
+                got: shapes.nrows(),
+            });
+        }
+        if gyroscopic.len() != system.rotors().len()
+            || gyroscopic.iter().any(|g| g.shape() != (m, m))
+        {
+            return Err(ResponseError::DimensionMismatch {
+                what: "reduced gyroscopic matrices".into(),
+                expected: m,
+                got: gyroscopic.first().map_or(0, |g| g.nrows()),
+            });
+        }
+        let nr = rigid.ncols();
+        let d = &system.damping;
+        let mut damping = vec![d.rayleigh_alpha_per_s; nr];
+        damping.extend(
+            eigenvalues
+                .iter()
+                .enumerate()
+                .map(|(j, &l)| d.elastic_coefficient(j, l)),
+        );
+        Ok(ModalModel {
+            system: system.clone(),
+            rigid_basis: rigid,
+            rigid_scale,
+            shapes,
+            eigenvalues,
+            gyroscopic,
+            damping,
+            all_modes: None,
+            flexibility,
+        })
+    }
+
     /// A modal model from modes computed elsewhere (e.g. a sparse eigen-solver): `rigid`
     /// M-orthonormal with `rigid_scale` $T$, `shapes` unit modal mass and M-orthogonal to
     /// `rigid`, `eigenvalues` their $\omega_j^2$. The static correction is available when the
@@ -194,7 +267,7 @@ impl ModalModel {
         );
         let shifted =
             system.stiffness() + system.mass() * &rigid * rigid.transpose() * system.mass();
-        let flexibility = Cholesky::new(shifted);
+        let flexibility = Cholesky::new(shifted).map(Flexibility::Dense);
         Ok(ModalModel {
             system: system.clone(),
             rigid_basis: rigid,
@@ -206,6 +279,30 @@ impl ModalModel {
             all_modes: None,
             flexibility,
         })
+    }
+
+    /// The same reduction on `system` (the same matrices, with other damping or more
+    /// outputs): the modal damping is recomputed from its [`crate::Damping`].
+    pub fn with_system(mut self, system: &LinearGyroscopicSystem) -> Result<Self, ResponseError> {
+        system.damping.validate("damping")?;
+        if system.dim() != self.system.dim() {
+            return Err(ResponseError::DimensionMismatch {
+                what: "system".into(),
+                expected: self.system.dim(),
+                got: system.dim(),
+            });
+        }
+        let d = &system.damping;
+        let mut damping = vec![d.rayleigh_alpha_per_s; self.rigid()];
+        damping.extend(
+            self.eigenvalues
+                .iter()
+                .enumerate()
+                .map(|(j, &l)| d.elastic_coefficient(j, l)),
+        );
+        self.damping = damping;
+        self.system = system.clone();
+        Ok(self)
     }
 
     /// Number of rigid coordinates $n_r$.
@@ -272,16 +369,44 @@ impl ModalModel {
     /// The static response of the elastic modes not kept to the load `f`, or `None` when
     /// the dense factorisation of the shifted stiffness is not available.
     pub fn residual_response(&self, f: &DVector<Complex64>) -> Option<DVector<Complex64>> {
-        let chol = self.flexibility.as_ref()?;
-        let m = self.system.mass().map(|x| Complex64::new(x, 0.0));
-        let r = self.rigid_basis.map(|x| Complex64::new(x, 0.0));
-        let relief = f - &m * (&r * (r.transpose() * f));
-        let re = chol.solve(&relief.map(|z| z.re));
-        let im = chol.solve(&relief.map(|z| z.im));
+        let flex = self.flexibility.as_ref()?;
+        let r = &self.rigid_basis;
+        // Relief load g = f - M R R^T f, by real and imaginary parts.
+        let parts = [f.map(|z| z.re), f.map(|z| z.im)];
+        let mut solved = Vec::with_capacity(2);
+        for p in &parts {
+            let x = match flex {
+                Flexibility::Dense(chol) => {
+                    let g = p - self.system.mass() * (r * (r.transpose() * p));
+                    chol.solve(&g)
+                }
+                Flexibility::InertiaRelief {
+                    factor,
+                    mass,
+                    fixed,
+                } => {
+                    let n = p.len();
+                    let mut mr = DVector::zeros(n);
+                    let rc = r * (r.transpose() * p);
+                    mass.mul_vec(rc.as_slice(), mr.as_mut_slice());
+                    let mut g = p - mr;
+                    for &i in fixed {
+                        g[i] = 0.0;
+                    }
+                    factor.solve_in_place(g.as_mut_slice());
+                    let mut mx = DVector::zeros(n);
+                    mass.mul_vec(g.as_slice(), mx.as_mut_slice());
+                    let c = r.transpose() * mx;
+                    g - r * c
+                }
+            };
+            solved.push(x);
+        }
         let mut x = DVector::from_iterator(
-            re.len(),
-            re.iter()
-                .zip(im.iter())
+            solved[0].len(),
+            solved[0]
+                .iter()
+                .zip(solved[1].iter())
                 .map(|(a, b)| Complex64::new(*a, *b)),
         );
         let phi = self.shapes.map(|v| Complex64::new(v, 0.0));

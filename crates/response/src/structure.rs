@@ -12,8 +12,13 @@
 
 use nalgebra::DMatrix;
 
-use gyrobeam_structure::{AssembledSystem, Coordinate, CsrMatrix, RigidModes, StructureModel};
+use gyrobeam_structure::{
+    AssembledSystem, BandCholesky, Coordinate, CsrMatrix, FeOptions, RigidModes, StructureAnalysis,
+    StructureModel,
+};
 
+use crate::damping::{Damping, ModalDamping};
+use crate::modal::{Flexibility, ModalModel};
 use crate::system::{DofLabel, LinearGyroscopicSystem, RotorPort};
 use crate::ResponseError;
 
@@ -27,9 +32,19 @@ fn dense(a: &CsrMatrix) -> DMatrix<f64> {
 }
 
 /// The structure `model` as a system (rotor and CMG speeds from the file).
+/// The damping and lines of sight of the model file are applied
+/// ([`gyrobeam_structure::DampingSpec`], [`gyrobeam_structure::LineOfSightSpec`]).
 pub fn structure_system(model: &StructureModel) -> Result<LinearGyroscopicSystem, ResponseError> {
     let sys = AssembledSystem::new(model);
     let rigid = RigidModes::new(model, &sys);
+    system_of(model, &sys, &rigid)
+}
+
+fn system_of(
+    model: &StructureModel,
+    sys: &AssembledSystem,
+    rigid: &RigidModes,
+) -> Result<LinearGyroscopicSystem, ResponseError> {
     const KINDS: [&str; 6] = ["ux", "uy", "uz", "rx", "ry", "rz"];
     let dofs = sys
         .coordinates
@@ -76,12 +91,119 @@ pub fn structure_system(model: &StructureModel) -> Result<LinearGyroscopicSystem
         });
     }
     let labels = (1..=rigid.count()).map(|k| format!("rigid{k}")).collect();
-    LinearGyroscopicSystem::new(
+    let mut out = LinearGyroscopicSystem::new(
         dense(&sys.mass),
         dense(&sys.stiffness),
         rigid.vectors.clone(),
         labels,
         dofs,
         rotors,
+    )?;
+    let spec = model.spec();
+    if let Some(d) = &spec.damping {
+        let modal = match (d.modal_ratio, d.modal_ratios.is_empty()) {
+            (Some(z), _) => ModalDamping::Uniform(z),
+            (None, false) => ModalDamping::PerMode(d.modal_ratios.clone()),
+            (None, true) => ModalDamping::None,
+        };
+        out.damping = Damping {
+            modal,
+            ..Damping::default()
+        }
+        .with_rayleigh(d.rayleigh_alpha_per_s, d.rayleigh_beta_s);
+    }
+    for (i, l) in spec.lines_of_sight.iter().enumerate() {
+        let terms: Vec<(String, f64)> = l
+            .terms
+            .iter()
+            .map(|t| (format!("{}.{}", t.node, t.dof.name()), t.weight))
+            .collect();
+        out.add_line_of_sight(&format!("lines_of_sight[{i}]"), &l.name, &terms)?;
+    }
+    Ok(out)
+}
+
+/// One coordinate per rigid motion to hold for inertia relief: greedy pivoting on the
+/// rows of the rigid motions (each pick the row of largest norm after the directions of
+/// the rows already picked are removed), so that the held rows are independent.
+fn relief_coordinates(rigid: &DMatrix<f64>) -> Vec<usize> {
+    let (n, k) = rigid.shape();
+    let mut rows = rigid.clone();
+    let mut picked = Vec::with_capacity(k);
+    for _ in 0..k {
+        let Some(best) = (0..n)
+            .filter(|i| !picked.contains(i))
+            .max_by(|&a, &b| rows.row(a).norm().total_cmp(&rows.row(b).norm()))
+        else {
+            break;
+        };
+        let d = rows.row(best).transpose();
+        let nd = d.norm();
+        if nd == 0.0 {
+            break;
+        }
+        let d = d / nd;
+        for i in 0..n {
+            let c = rows.row(i).dot(&d.transpose());
+            let mut row = rows.row_mut(i);
+            row -= d.transpose() * c;
+        }
+        picked.push(best);
+    }
+    picked
+}
+
+/// The inertia-relief flexibility of a sparse structure ([`Flexibility::InertiaRelief`]).
+pub fn inertia_relief(
+    sys: &AssembledSystem,
+    rigid: &RigidModes,
+) -> Result<Flexibility, ResponseError> {
+    let fixed = relief_coordinates(&rigid.vectors);
+    let n = sys.dim();
+    let mut held = vec![false; n];
+    for &i in &fixed {
+        held[i] = true;
+    }
+    let mut t: Vec<(usize, usize, f64)> = sys
+        .stiffness
+        .triplets()
+        .filter(|&(r, c, _)| !held[r] && !held[c])
+        .collect();
+    t.extend(fixed.iter().map(|&i| (i, i, 1.0)));
+    let factor = BandCholesky::factor(&CsrMatrix::from_triplets(n, t)).ok_or(
+        ResponseError::DimensionMismatch {
+            what: "stiffness with the rigid motions held (not positive definite)".into(),
+            expected: n,
+            got: fixed.len(),
+        },
+    )?;
+    Ok(Flexibility::InertiaRelief {
+        factor,
+        mass: sys.mass.clone(),
+        fixed,
+    })
+}
+
+/// The modal model of a structure from its sparse reduction: rigid motions from geometry,
+/// the lowest `modes` frozen-rotor modes (with the attachment vectors at the rotor nodes of
+/// [`gyrobeam_structure::FrozenModes::with_attachments`]), the reduced gyroscopic matrices
+/// of the deflated spinning problem, and the inertia-relief static correction. No dense
+/// eigen-solve or $n\times n$ product: this is the path for large models.
+pub fn structure_modal_model(
+    model: &StructureModel,
+    modes: usize,
+) -> Result<ModalModel, ResponseError> {
+    let a = StructureAnalysis::new(model, modes, &FeOptions::default().keep(modes.max(1)))?;
+    let system = system_of(model, &a.system, &a.rigid)?;
+    let flex = inertia_relief(&a.system, &a.rigid)?;
+    let k = a.rigid.count();
+    ModalModel::from_reduction(
+        &system,
+        a.rigid.vectors.clone(),
+        DMatrix::identity(k, k),
+        a.frozen.vectors.clone(),
+        a.frozen.eigenvalues.clone(),
+        a.reduced.gyroscopic.clone(),
+        Some(flex),
     )
 }

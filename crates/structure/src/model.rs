@@ -478,6 +478,7 @@ impl StructureModel {
                 fixed,
             });
         }
+        crate::response_keys::check(&spec)?;
         let model = StructureModel {
             spec,
             nodes,

@@ -30,7 +30,16 @@ const TOP: Table = &[
     ("cmgs", Kind::List, false),
     ("supports", Kind::List, false),
     ("imported", Kind::Object, false),
+    ("damping", Kind::Object, false),
+    ("lines_of_sight", Kind::List, false),
 ];
+const DAMPING: Table = &[
+    ("modal_ratio", Kind::Number, false),
+    ("modal_ratios", Kind::List, false),
+    ("rayleigh_alpha_per_s", Kind::Number, false),
+    ("rayleigh_beta_s", Kind::Number, false),
+];
+const LINE_OF_SIGHT: Table = &[("name", Kind::Text, true), ("terms", Kind::List, true)];
 const NODE: Table = &[("name", Kind::Text, true), ("position_m", Kind::Vec3, true)];
 const BEAM: Table = &[
     ("name", Kind::Text, true),
@@ -232,6 +241,10 @@ pub fn spec_from_value(value: &Value) -> Result<StructureSpec, StructureError> {
     if let Some(obj) = top.get("imported").and_then(Value::as_object) {
         check_object(obj, IMPORTED, "imported")?;
     }
+    if let Some(obj) = top.get("damping").and_then(Value::as_object) {
+        check_object(obj, DAMPING, "damping")?;
+    }
+    check_list(top, "lines_of_sight", LINE_OF_SIGHT)?;
     serde_json::from_value(value.clone())
         .map_err(|e| StructureError::invalid("model", e.to_string()))
 }

@@ -195,4 +195,10 @@ pub struct StructureSpec {
     /// Imported matrices.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub imported: Option<ImportedSpec>,
+    /// Damping for forced response (optional; [`crate::DampingSpec`]).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub damping: Option<crate::DampingSpec>,
+    /// Lines of sight, outputs of forced response (optional; [`crate::LineOfSightSpec`]).
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub lines_of_sight: Vec<crate::LineOfSightSpec>,
 }

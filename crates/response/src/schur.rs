@@ -1,0 +1,98 @@
+//! Many shifted solves with one matrix: $(sI - A)^{-1}b$ for many $s$ by a Schur form.
+//!
+//! $A = UTU^H$ (complex Schur: $U$ unitary, $T$ upper triangular, backward stable) once;
+//! then each shift costs one triangular back substitution, $(sI - T)z = U^Hb$, $N^2/2$
+//! complex multiply-adds, and an output $c^TUz$ is a dot product with the precomputed
+//! $U^Tc$. Unlike a sum over eigenvectors, no ill-conditioned eigenvector basis enters, so
+//! close or crossing modes cost no accuracy: the result is as accurate as a direct solve.
+
+use nalgebra::{DMatrix, DVector};
+use num_complex::Complex64;
+
+use crate::ResponseError;
+
+/// The Schur form of a square complex matrix, ready for shifted solves.
+#[derive(Debug, Clone)]
+pub struct ShiftedSchur {
+    n: usize,
+    /// Strict upper triangle of $T$ by rows (row `i` holds columns `i+1..n`).
+    upper: Vec<Complex64>,
+    /// Row starts in `upper`.
+    start: Vec<usize>,
+    /// Diagonal of $T$ (the eigenvalues of $A$).
+    diagonal: Vec<Complex64>,
+    /// $U$.
+    unitary: DMatrix<Complex64>,
+}
+
+impl ShiftedSchur {
+    /// Schur form of `a`.
+    pub fn new(a: DMatrix<Complex64>) -> Result<Self, ResponseError> {
+        let n = a.nrows();
+        let schur = nalgebra::linalg::Schur::try_new(a, f64::EPSILON, 100 * n.max(10)).ok_or(
+            ResponseError::DimensionMismatch {
+                what: "Schur form (QR iteration did not converge)".into(),
+                expected: n,
+                got: 0,
+            },
+        )?;
+        let (u, t) = schur.unpack();
+        let mut upper = Vec::with_capacity(n * n.saturating_sub(1) / 2);
+        let mut start = Vec::with_capacity(n + 1);
+        for i in 0..n {
+            start.push(upper.len());
+            for j in i + 1..n {
+                upper.push(t[(i, j)]);
+            }
+        }
+        start.push(upper.len());
+        let diagonal = (0..n).map(|i| t[(i, i)]).collect();
+        Ok(ShiftedSchur {
+            n,
+            upper,
+            start,
+            diagonal,
+            unitary: u,
+        })
+    }
+
+    /// The eigenvalues of $A$ (diagonal of $T$).
+    pub fn eigenvalues(&self) -> &[Complex64] {
+        &self.diagonal
+    }
+
+    /// $U^Hb$.
+    pub fn input(&self, b: &DVector<Complex64>) -> Vec<Complex64> {
+        (self.unitary.adjoint() * b).as_slice().to_vec()
+    }
+
+    /// $U^Tc$, so that $c^Tx = (U^Tc)\cdot z$ for $x = Uz$.
+    pub fn output(&self, c: &DVector<Complex64>) -> Vec<Complex64> {
+        (self.unitary.transpose() * c).as_slice().to_vec()
+    }
+
+    /// $z = (sI - T)^{-1}r$ into `z` (length $N$); an exact singularity gives infinities.
+    pub fn solve(&self, s: Complex64, r: &[Complex64], z: &mut [Complex64]) {
+        let n = self.n;
+        for i in (0..n).rev() {
+            let row = &self.upper[self.start[i]..self.start[i + 1]];
+            let mut acc = r[i];
+            for (t, x) in row.iter().zip(&z[i + 1..n]) {
+                acc += *t * *x;
+            }
+            z[i] = acc / (s - self.diagonal[i]);
+        }
+    }
+
+    /// $c'\cdot(sI - T)^{-1}r$ for the projected output `c_proj` and input `r`, using `work`.
+    pub fn transfer(
+        &self,
+        s: Complex64,
+        c_proj: &[Complex64],
+        r: &[Complex64],
+        work: &mut [Complex64],
+    ) -> Complex64 {
+        self.solve(s, r, work);
+        c_proj.iter().zip(work.iter()).map(|(a, b)| *a * *b).sum()
+    }
+}
