@@ -217,12 +217,10 @@ model_cases! {
         ["validate", "--elements", "20", "--modes", "3", "--spin", "0:100:2"] => [L];
     length_1e50_fe_simulate: {"beam.length_m": "1e50"}
         ["fe", "simulate"] => [L];
-    #[ignore = "not yet met: the FE truncation study reaches NaN at this length; the output guard refuses it without naming the field"]
     length_1e50_fe_truncation: {"beam.length_m": "1e50"}
         ["fe", "truncation", "--no-response"] => [L];
     gj_1e_150_campbell: {"beam.gj_n_m2": "1e-150"}
         ["campbell", "--spin", "0:1000:3", "--modes", "4"] => [GJ];
-    #[ignore = "not yet met: the mode-shape null vector is not unique to the SVD ratio at this torsion scale"]
     gj_1e_150_modes: {"beam.gj_n_m2": "1e-150"}
         ["modes", "--spin", "100", "--modes", "3"] => [GJ];
     ei_1e_300_campbell: {"beam.ei_in_plane_n_m2": "1e-300"}
@@ -231,7 +229,6 @@ model_cases! {
         ["validate", "--elements", "20", "--modes", "3", "--spin", "0:100:2"] => [EI];
     mass_1e200_campbell: {"beam.mass_per_length_kg_m": "1e200"}
         ["campbell", "--spin", "0:1000:3", "--modes", "4"] => [M];
-    #[ignore = "not yet met: the FE mass matrix at this mass is reported singular without naming the field"]
     mass_1e200_fe_truncation: {"beam.mass_per_length_kg_m": "1e200"}
         ["fe", "truncation", "--no-response"] => [M];
     mass_1e300_tiny_spin: {"beam.mass_per_length_kg_m": "1e300"}
@@ -243,15 +240,12 @@ model_cases! {
     zero_rotor_modes: {"rotor.mass_kg": "0", "rotor.spin_inertia_kg_m2": "0",
         "rotor.transverse_inertia_kg_m2": "0"}
         ["modes", "--spin", "100", "--modes", "3"] => [];
-    #[ignore = "not yet met: the zero rotor leaves massless FE degrees of freedom (singular mass matrix)"]
     zero_rotor_fe_modes: {"rotor.mass_kg": "0", "rotor.spin_inertia_kg_m2": "0",
         "rotor.transverse_inertia_kg_m2": "0"}
         ["fe", "modes"] => [];
-    #[ignore = "not yet met: the zero rotor leaves massless FE degrees of freedom (singular mass matrix)"]
     zero_rotor_fe_simulate: {"rotor.mass_kg": "0", "rotor.spin_inertia_kg_m2": "0",
         "rotor.transverse_inertia_kg_m2": "0"}
         ["fe", "simulate"] => [];
-    #[ignore = "not yet met: the zero rotor leaves massless FE degrees of freedom (singular mass matrix)"]
     zero_rotor_fe_truncation: {"rotor.mass_kg": "0", "rotor.spin_inertia_kg_m2": "0",
         "rotor.transverse_inertia_kg_m2": "0"}
         ["fe", "truncation", "--no-response"] => [];
@@ -269,10 +263,8 @@ cli_cases! {
     spin_subnormal_1e_320: ["campbell", "--spin", "1e-320", "--modes", "4"] => ["--spin", "spin"];
     spin_subnormal_1e_318: ["campbell", "--spin", "1e-318", "--modes", "4"] => ["--spin", "spin"];
     spin_smallest_subnormal: ["campbell", "--spin", "5e-324", "--modes", "2"] => ["--spin", "spin"];
-    #[ignore = "not yet met: the boundary matrix overflows; refused without naming --spin"]
     spin_largest_finite_modes: ["modes", "--spin", "1.7976931348623157e308", "--modes", "3"]
         => ["--spin", "spin"];
-    #[ignore = "not yet met: no unique mode shape at huge spin (the tip-constrained limit)"]
     spin_1e20_modes: ["modes", "--spin", "1e20", "--modes", "3"] => ["--spin", "spin"];
     spin_range_full_double: ["campbell", "--spin=-1e308:1e308:3", "--modes", "3"]
         => [];
@@ -523,7 +515,6 @@ fn unwritable_stderr_keeps_the_exit_status() {
 }
 
 #[test]
-#[ignore = "not yet met: the nutation figure of a zero rotor has an empty axis range"]
 fn zero_rotor_figures() {
     let path = file(
         "zero_rotor_figures.json",

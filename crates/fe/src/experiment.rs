@@ -6,7 +6,8 @@
 //! *velocities* and torsion *coordinates*), so the reference motion is the mode a quarter
 //! period on: $u_1 = A f(z)\sin\omega t$, $\psi = -A g(z)\cos\omega t$, with the amplitude $A$
 //! chosen so that the initial Tisserand twist equals the thesis' $\theta_3 = -1.7515\times10^{-5}$
-//! rad (sign included). The closed-form values are sampled at the stations of the
+//! rad (sign included); without spin momentum ($I_S\Omega = 0$, e.g. no rotor) a bending
+//! mode carries no twist and is scaled so that its tip slope $Af'(L)$ has that value. The closed-form values are sampled at the stations of the
 //! discretisation, projected with $\eta = \phi^TMq$, $\dot\eta = \phi^TM\dot q$ (6.36-6.38), and
 //! the Tisserand variables are the momentum-weighted means
 //! $\theta_2 = r_2^TMq/I_2$, $\theta_3 = r_3^TMq/I_3$ (the rigid-mode projections).
@@ -352,7 +353,22 @@ pub fn closed_form_initial_state(
     // Amplitude from the thesis' theta_3 = x_twist / sqrt(I_3).
     let i3 = s.system_inertia_kg_m2()[2];
     let theta3_unit = proj(&frozen.torsion.shapes, &pqt)[0] / i3.sqrt();
-    let amp = THESIS_INITIAL_THETA3_RAD / theta3_unit;
+    // Without spin momentum (I_S Omega = 0, e.g. no rotor) bending and torsion decouple
+    // and a bending mode carries no twist: it is scaled instead so that its tip slope
+    // A f'(L) equals the thesis' theta_3.
+    let decoupled = model.rotor().spin_inertia_kg_m2 * spin_rad_s == 0.0;
+    let amp = if decoupled && st.shape.tip_twist().abs() < st.shape.tip_slope().abs() {
+        THESIS_INITIAL_THETA3_RAD / st.shape.tip_slope()
+    } else {
+        THESIS_INITIAL_THETA3_RAD / theta3_unit
+    };
+    if !amp.is_finite() {
+        return Err(FeError::InvalidArgument {
+            name: "mode",
+            value: mode as f64,
+            requirement: "a closed-form mode with tip motion (this one has none to scale)",
+        });
+    }
     let scale = |v: Vec<f64>| v.into_iter().map(|x| amp * x).collect::<Vec<f64>>();
     st.bending_coordinate = scale(proj(&frozen.bending.shapes, &pqb));
     st.bending_velocity = scale(proj(&frozen.bending.shapes, &pvb));

@@ -10,6 +10,11 @@
 //! Mode Shape Constraint of chapter 3 (eq. 4.52, $L^T\phi = 0$: elastic modes carry no
 //! linear or angular momentum) holds to rounding; [`FrozenModes::mode_shape_constraint_residual`]
 //! measures it.
+//!
+//! A massless bending direction (the lumped chain without rotor transverse inertia,
+//! [`StructuralModel::massless_bending`]) has no finite frequency: it is eliminated exactly
+//! by static condensation before the solve, and the modes are returned in the full
+//! coordinates, one fewer than the coordinates.
 
 use nalgebra::{Cholesky, DMatrix, DVector, SymmetricEigen};
 
@@ -76,6 +81,47 @@ fn m_orthonormalise(mass: &DMatrix<f64>, vectors: &[DVector<f64>]) -> Vec<DVecto
         out.push(w / n);
     }
     out
+}
+
+/// Coordinates of `q` in the condensed `basis` of [`StructuralModel::bending_basis`]:
+/// $p_i = q_i - z_i q_j / z_j$ ($i \ne j$), exact for any $q$ in the basis' span.
+fn reduced_coordinates(q: &DVector<f64>, z: &DVector<f64>) -> DVector<f64> {
+    let j = z.iamax();
+    let s = q[j] / z[j];
+    DVector::from_iterator(
+        q.len() - 1,
+        (0..q.len()).filter(|&i| i != j).map(|i| q[i] - z[i] * s),
+    )
+}
+
+/// Solves the frozen problem of `pair`, first condensing the massless direction `massless`
+/// (see [`StructuralModel::bending_basis`]) when there is one; the shapes are returned in
+/// the full coordinates, one fewer than the coordinates then.
+fn solve_condensed(
+    pair: &MatrixPair,
+    rigid: &[DVector<f64>],
+    which: &'static str,
+    massless: Option<(&DVector<f64>, &DMatrix<f64>)>,
+) -> Result<RealModes, FeError> {
+    let Some((z, basis)) = massless else {
+        return solve(pair, rigid, which);
+    };
+    let reduced = MatrixPair {
+        mass: basis.transpose() * &pair.mass * basis,
+        stiffness: basis.transpose() * &pair.stiffness * basis,
+    };
+    let rigid: Vec<DVector<f64>> = rigid.iter().map(|r| reduced_coordinates(r, z)).collect();
+    let mut modes = solve(&reduced, &rigid, which)?;
+    let mut shapes = basis * &modes.shapes;
+    for j in modes.rigid..shapes.ncols() {
+        // The sign rule on the full shape.
+        let imax = shapes.column(j).iamax();
+        if shapes[(imax, j)] < 0.0 {
+            shapes.column_mut(j).neg_mut();
+        }
+    }
+    modes.shapes = shapes;
+    Ok(modes)
 }
 
 fn solve(
@@ -156,10 +202,13 @@ fn sparse_product(map: &DMatrix<f64>, shapes: &DMatrix<f64>) -> DMatrix<f64> {
 impl FrozenModes {
     /// Solves both frozen problems of `s`.
     pub fn new(s: &StructuralModel) -> Result<Self, FeError> {
-        let bending = solve(
+        let massless = s.massless_bending();
+        let basis = massless.as_ref().map(|_| s.bending_basis());
+        let bending = solve_condensed(
             &s.bending,
             &[s.rigid_translation.clone(), s.rigid_rotation.clone()],
             "bending",
+            massless.as_ref().zip(basis.as_ref()),
         )?;
         let torsion = solve(&s.torsion, std::slice::from_ref(&s.rigid_twist), "torsion")?;
         let tip_slope = bending

@@ -112,6 +112,41 @@ pub fn finite_difference_stiffness(bodies: usize, dz_m: f64, ei_n_m2: f64) -> DM
     k
 }
 
+/// The smallest rotor transverse inertia, relative to $mL^3$, that the lumped chain
+/// resolves: its tip rotation carries $I_T$ alone, and the Cholesky pivot of that direction
+/// is $I_T$ plus rounding of order $\epsilon\, mL^3$. Measured on the thesis model with 15
+/// bodies against the exactly condensed $I_T = 0$ chain, where the elastic frequencies move
+/// by $O(I_T)$: at $I_T/(mL^3) = 6.7\times10^{-9}$ they follow that first-order law to
+/// $10^{-9}$, at $6.7\times10^{-11}$ mode 1 is off by $1.4\times10^{-7}$ and at
+/// $6.7\times10^{-13}$ by 0.3 %.
+pub const MIN_ROTOR_TILT_RATIO: f64 = 1e-9;
+
+/// The rotor's tilt inertia in the domain of the lumped chain: zero (condensed exactly,
+/// [`StructuralModel::massless_bending`]) or at least [`MIN_ROTOR_TILT_RATIO`] $mL^3$; zero
+/// only with no spin inertia either (an axisymmetric rotor has $I_T \ge I_S/2$, and a
+/// gyroscopic moment on a massless rotation has no static condensation).
+fn check_rotor_tilt(model: &gyrobeam_pde::Model) -> Result<(), FeError> {
+    let b = model.beam();
+    let r = model.rotor();
+    let it = r.transverse_inertia_kg_m2;
+    let scale = b.mass_per_length_kg_m * b.length_m.powi(3);
+    if it == 0.0 && r.spin_inertia_kg_m2 > 0.0 {
+        return Err(FeError::InvalidArgument {
+            name: "rotor.transverse_inertia_kg_m2 (0 with rotor.spin_inertia_kg_m2 > 0)",
+            value: it,
+            requirement: "> 0 in the lumped model (an axisymmetric rotor has I_T >= I_S/2)",
+        });
+    }
+    if it > 0.0 && !(it >= MIN_ROTOR_TILT_RATIO * scale) {
+        return Err(FeError::RotorTiltUnresolved {
+            transverse_inertia_kg_m2: it,
+            ratio: it / scale,
+            limit: MIN_ROTOR_TILT_RATIO,
+        });
+    }
+    Ok(())
+}
+
 /// Builds the lumped model with `bodies >= 2` bodies.
 pub fn lumped_model(
     model: &gyrobeam_pde::Model,
@@ -126,6 +161,7 @@ pub fn lumped_model(
     }
     let b = &model.beam();
     let r = &model.rotor();
+    check_rotor_tilt(model)?;
     let n = bodies;
     let dz = b.length_m / n as f64;
     let c = compatibility_matrix(n, dz);
@@ -213,6 +249,79 @@ mod tests {
             let rhs = q[2 * k + 2] - 0.5 * dz * q[2 * k + 3];
             assert!((lhs - rhs).abs() < 1e-15);
         }
+    }
+
+    fn with_tilt(it: f64) -> gyrobeam_pde::Model {
+        gyrobeam_pde::Model::thesis()
+            .with_rotor(gyrobeam_pde::Rotor {
+                mass_kg: 5.236,
+                spin_inertia_kg_m2: 0.0,
+                transverse_inertia_kg_m2: it,
+            })
+            .unwrap()
+    }
+
+    #[test]
+    fn the_condensed_chain_without_tilt_inertia_is_the_limit_of_small_tilt_inertia() {
+        // Second method: the regular (uncondensed) chain with I_T = eps and 2 eps. Its
+        // elastic frequencies approach the condensed I_T = 0 chain at first order in eps
+        // (Rayleigh: d omega^2 / d I_T is finite), so f(2 eps) - f0 = 2 (f(eps) - f0) to
+        // O(eps^2); the extra tilt mode of the regular chain runs off to infinity.
+        let f = |it: f64| {
+            let s = lumped_model(&with_tilt(it), 15).unwrap();
+            crate::FrozenModes::new(&s)
+                .unwrap()
+                .bending
+                .elastic_frequencies_hz()
+        };
+        let f0 = f(0.0);
+        assert_eq!(
+            f0.len(),
+            13,
+            "15 bodies: 16 coordinates, 2 rigid, 1 massless"
+        );
+        let (f1, f2) = (f(1e-4), f(2e-4));
+        assert_eq!(f1.len(), 14);
+        for j in 0..13 {
+            let (d1, d2) = (f1[j] - f0[j], f2[j] - f0[j]);
+            assert!(
+                d2 < 0.0 && (d2 - 2.0 * d1).abs() < 0.02 * d2.abs(),
+                "mode {j}"
+            );
+        }
+        assert!(f1[13] > 40.0 * f0[12], "the tilt mode leaves the spectrum");
+    }
+
+    #[test]
+    fn the_condensed_modes_are_mass_orthonormal_and_momentum_free() {
+        let s = lumped_model(&with_tilt(0.0), 15).unwrap();
+        let fm = crate::FrozenModes::new(&s).unwrap();
+        let phi = &fm.bending.shapes;
+        assert_eq!(phi.shape(), (16, 15));
+        let gram = phi.transpose() * &s.bending.mass * phi;
+        assert!((gram - DMatrix::identity(15, 15)).amax() < 1e-9);
+        assert!(fm.mode_shape_constraint_residual(&s) < 1e-9);
+        // The massless coordinate is in static equilibrium in every mode: z^T K phi = 0.
+        let z = s.massless_bending().unwrap();
+        let kz = &s.bending.stiffness * &z;
+        let scale = s.bending.stiffness.amax() * phi.amax();
+        assert!((kz.transpose() * phi).amax() < 1e-10 * scale);
+    }
+
+    #[test]
+    fn an_unresolvable_tilt_inertia_is_refused_naming_both_fields() {
+        let e = lumped_model(&with_tilt(1e-12), 15).unwrap_err().to_string();
+        assert!(e.contains("rotor.transverse_inertia_kg_m2"), "{e}");
+        assert!(e.contains("beam.mass_per_length_kg_m"), "{e}");
+        let spinning = gyrobeam_pde::Model::thesis()
+            .with_rotor(gyrobeam_pde::Rotor {
+                mass_kg: 0.0,
+                spin_inertia_kg_m2: 0.3,
+                transverse_inertia_kg_m2: 0.0,
+            })
+            .unwrap();
+        let e = lumped_model(&spinning, 15).unwrap_err().to_string();
+        assert!(e.contains("rotor.transverse_inertia_kg_m2"), "{e}");
     }
 
     #[test]

@@ -89,6 +89,57 @@ impl StructuralModel {
         self.torsion.mass.nrows()
     }
 
+    /// The bending coordinates that carry no mass, found from the model (never from the
+    /// eigenvalues of $M$): the lumped chain's bodies have translational mass only, so
+    /// without rotor transverse inertia ($I_T = 0$) its zig-zag rotation
+    /// $\beta^k = (-1)^{k-1}$, $u^1 = 0$ (every body displacement zero by the hinge
+    /// constraint 6.4) has no kinetic energy. `None` when $M$ is positive definite (the
+    /// consistent model always, the lumped one with $I_T > 0$). [`crate::FrozenModes`]
+    /// eliminates this direction exactly by static condensation.
+    pub fn massless_bending(&self) -> Option<DVector<f64>> {
+        match self.discretisation {
+            Discretisation::Lumped { bodies }
+                if self.model.rotor().transverse_inertia_kg_m2 == 0.0 =>
+            {
+                let mut z = DVector::zeros(bodies + 1);
+                for k in 1..=bodies {
+                    z[k] = if k % 2 == 1 { 1.0 } else { -1.0 };
+                }
+                Some(z)
+            }
+            _ => None,
+        }
+    }
+
+    /// The bending coordinates with the massless direction condensed out: the columns
+    /// span the motions $q = Tp + z\,s(p)$, $s(p) = -z^TKTp / z^TKz$, where $z$ is
+    /// [`StructuralModel::massless_bending`] and $T$ the identity without the column of
+    /// $z$'s largest entry; the identity when there is no massless direction. In this
+    /// basis the mass matrix is positive definite and the condensed stiffness is exact for
+    /// every motion in which the massless coordinate is in static equilibrium.
+    pub fn bending_basis(&self) -> DMatrix<f64> {
+        let n = self.bending_dofs();
+        let Some(z) = self.massless_bending() else {
+            return DMatrix::identity(n, n);
+        };
+        let j = z.iamax();
+        let k = &self.bending.stiffness;
+        let kz = k * &z;
+        let kzz = z.dot(&kz);
+        let mut b = DMatrix::zeros(n, n - 1);
+        let mut c = 0;
+        for i in (0..n).filter(|&i| i != j) {
+            // Column of T (unit vector e_i) plus z s(e_i), s(e_i) = -(z^T K e_i) / z^T K z.
+            b[(i, c)] = 1.0;
+            let s = -kz[i] / kzz;
+            for r in 0..n {
+                b[(r, c)] += z[r] * s;
+            }
+            c += 1;
+        }
+        b
+    }
+
     /// Total mass $m^T M m$ of the rigid translation \[kg\].
     pub fn total_mass_kg(&self) -> f64 {
         quad(&self.bending.mass, &self.rigid_translation)

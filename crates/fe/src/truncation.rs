@@ -188,7 +188,8 @@ pub struct TruncationStudy {
     pub rows: Vec<StudyRow>,
 }
 
-/// Relative errors of the first `target.len()` roots against the nearest roots of `m`.
+/// Relative errors of the first `target.len()` roots against the nearest roots of `m`
+/// (a zero target, the rigid mode 1 without spin momentum, relative to the largest target).
 pub fn frequency_errors(
     m: &GyroscopicModalModel,
     spin_rad_s: f64,
@@ -204,7 +205,7 @@ pub fn frequency_errors(
         .map(|&w| {
             roots
                 .iter()
-                .map(|r| (r.omega_rad_s - w).abs() / w)
+                .map(|r| (r.omega_rad_s - w).abs() / if w > 0.0 { w } else { top })
                 .fold(f64::INFINITY, f64::min)
         })
         .collect())
@@ -257,21 +258,52 @@ pub fn physical_response(
     dt_s: f64,
     t_end_s: f64,
 ) -> Result<Vec<[f64; 2]>, FeError> {
-    let nb = s.bending_dofs();
+    // Bending in the condensed basis B (the identity unless a massless direction is
+    // eliminated, StructuralModel::bending_basis): q_b = B p.
+    let basis = s.bending_basis();
+    let nbf = s.bending_dofs();
+    let nb = basis.ncols();
     let nt = s.torsion_dofs();
     let n = nb + nt;
     let mut m = DMatrix::zeros(n, n);
     let mut k = DMatrix::zeros(n, n);
-    m.view_mut((0, 0), (nb, nb)).copy_from(&s.bending.mass);
+    m.view_mut((0, 0), (nb, nb))
+        .copy_from(&(basis.transpose() * &s.bending.mass * &basis));
     m.view_mut((nb, nb), (nt, nt)).copy_from(&s.torsion.mass);
-    k.view_mut((0, 0), (nb, nb)).copy_from(&s.bending.stiffness);
+    k.view_mut((0, 0), (nb, nb))
+        .copy_from(&(basis.transpose() * &s.bending.stiffness * &basis));
     k.view_mut((nb, nb), (nt, nt))
         .copy_from(&s.torsion.stiffness);
     let h = s.model.rotor().spin_inertia_kg_m2 * spin_rad_s;
-    let (th, ps) = (s.tip_slope_dof, nb + s.tip_twist_dof);
+    let ps = nb + s.tip_twist_dof;
     let mut g = DMatrix::zeros(n, n);
-    g[(th, ps)] = h;
-    g[(ps, th)] = -h;
+    for c in 0..nb {
+        let v = h * basis[(s.tip_slope_dof, c)];
+        g[(c, ps)] = v;
+        g[(ps, c)] = -v;
+    }
+    // Bending shapes in the basis' coordinates (B has full column rank: least squares is
+    // exact on its span, where every frozen shape lies).
+    let sb_full = &frozen.bending.shapes;
+    let sb = if nb == nbf {
+        sb_full.clone()
+    } else {
+        basis
+            .clone()
+            .svd(true, true)
+            .solve(sb_full, 0.0)
+            .map_err(|_| FeError::SingularMass { which: "full" })?
+    };
+    let disp_row: Vec<f64> = {
+        let tip = s.stations_m.len() - 1;
+        (0..nb)
+            .map(|c| {
+                (0..nbf)
+                    .map(|r| s.displacement_map[(tip, r)] * basis[(r, c)])
+                    .sum()
+            })
+            .collect()
+    };
     let chol = nalgebra::Cholesky::new(m).ok_or(FeError::SingularMass { which: "full" })?;
     let mk = chol.solve(&k);
     let mg = chol.solve(&g);
@@ -280,7 +312,6 @@ pub fn physical_response(
     a.view_mut((n, 0), (n, n)).copy_from(&(-mk));
     a.view_mut((n, n), (n, n)).copy_from(&(-mg));
     let mut y0 = DVector::zeros(2 * n);
-    let sb = &frozen.bending.shapes;
     let st = &frozen.torsion.shapes;
     for j in 1..sb.ncols() {
         for r in 0..nb {
@@ -301,7 +332,7 @@ pub fn physical_response(
     Ok(ys
         .iter()
         .map(|y| {
-            let u: f64 = (0..nb).map(|c| s.displacement_map[(tip, c)] * y[c]).sum();
+            let u: f64 = (0..nb).map(|c| disp_row[c] * y[c]).sum();
             [u, y[twist_row]]
         })
         .collect())

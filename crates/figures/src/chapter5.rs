@@ -206,10 +206,13 @@ pub fn frequency_figure(name: &str, title: &str, branch: &FrequencyBranch) -> Bu
     let fmax = branch.frequency_hz.iter().copied().fold(0.0, f64::max);
     let fmin = branch.frequency_hz.iter().copied().fold(fmax, f64::min);
     // Fig. 5.3 starts at 0 Hz: keep 0 on the axis for any branch that reaches it.
+    // A branch at 0 Hz throughout (no rotor: mode 1 is the rigid rotation at every spin)
+    // gets a 1 Hz axis, a constant one a span of a tenth of its value.
     let y_axis = if fmin <= 0.0 {
-        Axis::fixed(FREQ_LABEL, -0.08 * fmax, fmax * 1.12)
+        let top = if fmax > 0.0 { fmax } else { 1.0 };
+        Axis::fixed(FREQ_LABEL, -0.08 * top, top * 1.12)
     } else {
-        let span = fmax - fmin;
+        let span = (fmax - fmin).max(0.1 * fmax);
         Axis::fixed(FREQ_LABEL, fmin - 0.08 * span, fmax + 0.2 * span)
     };
     let mut shapes = Vec::new();

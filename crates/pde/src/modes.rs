@@ -98,6 +98,7 @@ fn real_phase(bending: &[Complex64], torsion: Complex64) -> Complex64 {
 fn scaled_null_vector(
     a: nalgebra::DMatrix<Complex64>,
     col_scale: f64,
+    noise: &[f64],
     omega_rad_s: f64,
 ) -> Result<Vec<Complex64>, PdeError> {
     let n = a.ncols();
@@ -125,7 +126,7 @@ fn scaled_null_vector(
     }
     let vt = svd.v_t.expect("requested");
     let mut v: Vec<Complex64> = vt.row(order[0]).iter().map(|z| z.conj()).collect();
-    refine_subdominant(&a, &mut v, t);
+    refine_subdominant(&a, &mut v, t, noise);
     v[t] *= col_scale;
     let phase = real_phase(&v[..t], v[t]);
     Ok(v.into_iter().map(|z| z * phase).collect())
@@ -135,31 +136,56 @@ fn scaled_null_vector(
 ///
 /// The SVD null vector is accurate to $\epsilon\|v\|$ in every component, so a part that is
 /// many orders smaller than the other (the torsion of a bending mode at low spin, where the
-/// coupling is $\propto I_S\Omega$) has no correct digits. With the torsion unknown last
-/// (index `n - 1 = t`) and the torque condition the last row: if bending dominates, the
-/// torsion coefficient follows from the torque row; otherwise the bending coefficients follow
-/// from the other rows, a square system with the torsion as forcing.
-fn refine_subdominant<M>(a: &M, v: &mut [Complex64], t: usize)
+/// coupling is $\propto I_S\Omega$; the bending of a tip-constrained torsion mode at huge
+/// spin, $\propto 1/I_S\Omega$) has no correct digits. The torsion unknown is last (index
+/// `t`); rows with a zero torsion entry are bending-only conditions, and of the two coupled
+/// rows (tip moment and tip torque) the better determined one is used: `noise[r]` is the
+/// rounding uncertainty of the torsion entry of row `r` (its trigonometric factor evaluated
+/// at a rounded frequency). If bending dominates, the torsion coefficient follows from the
+/// coupled row with the smallest error bound; otherwise the bending coefficients follow
+/// from the bending-only rows and the coupled row whose torsion entry is the least
+/// uncertain relative to its size, a square system with the torsion as forcing.
+fn refine_subdominant<M>(a: &M, v: &mut [Complex64], t: usize, noise: &[f64])
 where
     M: std::ops::Index<(usize, usize), Output = Complex64>,
 {
+    let rows = noise.len();
+    let coupled: Vec<usize> = (0..rows).filter(|&r| a[(r, t)].norm() > 0.0).collect();
     let bending = v[..t].iter().map(|z| z.norm()).fold(0.0, f64::max);
     if bending >= v[t].norm() {
+        let bound = |r: usize| {
+            let terms: f64 = (0..t).map(|k| (a[(r, k)] * v[k]).norm()).sum();
+            f64::EPSILON * terms / (a[(r, t)].norm() - noise[r]).max(f64::MIN_POSITIVE)
+        };
+        let Some(&r) = coupled
+            .iter()
+            .min_by(|&&p, &&q| bound(p).total_cmp(&bound(q)))
+        else {
+            return;
+        };
         let mut sum = Complex64::new(0.0, 0.0);
         for (k, vk) in v[..t].iter().enumerate() {
-            sum += a[(t, k)] * vk;
+            sum += a[(r, k)] * vk;
         }
-        if a[(t, t)].norm() > 0.0 {
-            v[t] = -sum / a[(t, t)];
-        }
+        v[t] = -sum / a[(r, t)];
     } else {
+        let rel = |r: usize| noise[r] / a[(r, t)].norm();
+        let Some(&chosen) = coupled.iter().min_by(|&&p, &&q| rel(p).total_cmp(&rel(q))) else {
+            return;
+        };
+        let use_rows: Vec<usize> = (0..rows)
+            .filter(|&r| r == chosen || !coupled.contains(&r))
+            .collect();
+        if use_rows.len() != t {
+            return;
+        }
         let mut m = nalgebra::DMatrix::<Complex64>::zeros(t, t);
         let mut rhs = nalgebra::DVector::<Complex64>::zeros(t);
-        for r in 0..t {
+        for (i, &r) in use_rows.iter().enumerate() {
             for c in 0..t {
-                m[(r, c)] = a[(r, c)];
+                m[(i, c)] = a[(r, c)];
             }
-            rhs[r] = -a[(r, t)] * v[t];
+            rhs[i] = -a[(r, t)] * v[t];
         }
         if let Some(sol) = m.lu().solve(&rhs) {
             v[..t].copy_from_slice(sol.as_slice());
@@ -271,7 +297,15 @@ impl ModeShape {
         let gj = b.gj_n_m2;
         let mr = model.rotor.mass_kg;
         let it = model.rotor.transverse_inertia_kg_m2;
-        let g = w * model.rotor.spin_inertia_kg_m2 * spin_rad_s;
+        // The moment and torque rows are divided by q = max(|w I_S|, 1) max(|spin|, 1)
+        // before they are formed (`div`), so that g = w I_S spin near or beyond f64::MAX
+        // does not overflow; `g` below is g / q.
+        let ga = (w * model.rotor.spin_inertia_kg_m2).abs();
+        let div = |v: f64| v / ga.max(1.0) / spin_rad_s.abs().max(1.0);
+        let g = spin_rad_s.signum()
+            * (ga / ga.max(1.0))
+            * (spin_rad_s.abs() / spin_rad_s.abs().max(1.0));
+        let (ei, gj, mr, it) = (div(ei), div(gj), mr, div(it));
         let w2 = w * w;
         let (sy, cy) = y.sin_cos();
         let r = |v: f64| Complex64::new(v, 0.0);
@@ -282,7 +316,8 @@ impl ModeShape {
         let f2_l = [-c, -s, e, 1.0];
         let f3_l = [s, -c, -e, 1.0];
         let s3 = ei * beta * beta + w2 * it * beta + g.abs();
-        let s4 = ei * beta.powi(3) + w2 * mr;
+        let ei4 = b.ei_in_plane_n_m2;
+        let s4 = ei4 * beta.powi(3) + w2 * mr;
         let s5 = gj * beta2 + w2 * it + g.abs() * beta;
         let mut a = Matrix5::<Complex64>::zeros();
         // f''(0) = 0 and f'''(0) = 0.
@@ -294,16 +329,18 @@ impl ModeShape {
         a[(1, 3)] = r(e);
         for k in 0..4 {
             a[(2, k)] = r((ei * beta * beta * f2_l[k] - w2 * it * beta * f1_l[k]) / s3);
-            a[(3, k)] = r((ei * beta.powi(3) * f3_l[k] + w2 * mr * f_l[k]) / s4);
+            a[(3, k)] = r((ei4 * beta.powi(3) * f3_l[k] + w2 * mr * f_l[k]) / s4);
             a[(4, k)] = i(-g * beta * f1_l[k] / s5);
         }
         a[(2, 4)] = i(g * cy / s3);
         a[(4, 4)] = r(-(gj * beta2 * sy + w2 * it * cy) / s5);
         // Scale the torsion column by the size of its terms (not of their sum, which
-        // vanishes at a pure-torsion root).
+        // vanishes at a pure-torsion root), with the trigonometric factors at their bound 1:
+        // at a tip-constrained torsion root ($\cos\beta_2L = 0$, huge spin) the computed
+        // $\cos\beta_2L$ is rounding noise, and scaling by it would blow that noise up to
+        // an O(1) entry; bounded, the column is small there and the mode pure torsion.
         let col_scale = {
-            let n =
-                (g.abs() * cy.abs() / s3).max((gj * beta2 * sy.abs() + w2 * it * cy.abs()) / s5);
+            let n = (g.abs() / s3).max((gj * beta2 + w2 * it) / s5);
             if n > 0.0 {
                 1.0 / n
             } else {
@@ -313,9 +350,16 @@ impl ModeShape {
         for k in 0..5 {
             a[(k, 4)] *= col_scale;
         }
+        // Rounding uncertainty of the torsion entries: cos, sin of y = beta_2 L evaluated
+        // at a rounded frequency, |d cos y| <= eps y.
+        let dy = f64::EPSILON * y.max(1.0);
+        let mut noise = [0.0; 5];
+        noise[2] = dy * g.abs() / s3 * col_scale;
+        noise[4] = dy * (gj * beta2 + w2 * it) / s5 * col_scale;
         let v = scaled_null_vector(
             nalgebra::DMatrix::from_iterator(5, 5, a.iter().copied()),
             col_scale,
+            &noise,
             omega_rad_s,
         )?;
         Ok(ModeShape {
@@ -357,6 +401,10 @@ impl ModeShape {
         let it = r.transverse_inertia_kg_m2;
         let re = |v: f64| Complex64::new(v, 0.0);
         let im = |v: f64| Complex64::new(0.0, v);
+        // The torque row is divided by q = max(|hw|, 1) before it is formed, so that a spin
+        // near f64::MAX (hw x^4 beyond the largest double) does not overflow.
+        let q = hw.abs().max(1.0);
+        let hq = hw / q;
         let mut a = Matrix3::new(
             re(sa / (2.0 * l) - it * cc / ml4),
             re(sb / (2.0 * l * l) - it * x4 * sa / (2.0 * ml4 * l)),
@@ -364,30 +412,38 @@ impl ModeShape {
             re(sb / (2.0 * l * l) + r.mass_kg * l * sc / (2.0 * ml4)),
             re(sc / (2.0 * l.powi(3)) + r.mass_kg * cc / ml4),
             re(0.0),
-            im(-hw * cc),
-            im(-hw * x4 * sa / (2.0 * l)),
-            re(-t),
+            im(-hq * cc),
+            im(-hq * x4 * sa / (2.0 * l)),
+            re(-t / q),
         );
         // Equilibrate rows by the size of their terms, and the torsion column likewise.
+        // (Trigonometric factors at their bound 1, as in the exponential basis.)
         let row_scale = [
-            sa / (2.0 * l) + it * cc / ml4 + hw.abs() * cy.abs() / ml4,
+            sa / (2.0 * l) + it * cc / ml4 + hw.abs() / ml4,
             sb / (2.0 * l * l) + r.mass_kg * l * sc / (2.0 * ml4) + sc / (2.0 * l.powi(3)),
-            hw.abs() * cc + b.polar_inertia_per_length_kg_m * l * sinc.abs() + it * cy.abs(),
+            hq.abs() * cc + (b.polar_inertia_per_length_kg_m * l + it) / q,
         ];
         for (k, s) in row_scale.iter().enumerate() {
             for c in 0..3 {
                 a[(k, c)] /= *s;
             }
         }
-        let col = (hw.abs() * cy.abs() / ml4 / row_scale[0])
-            .max((b.polar_inertia_per_length_kg_m * l * sinc.abs() + it * cy.abs()) / row_scale[2]);
+        let col = (hw.abs() / ml4 / row_scale[0])
+            .max((b.polar_inertia_per_length_kg_m * l + it) / q / row_scale[2]);
         let col = if col > 0.0 { 1.0 / col } else { 1.0 };
         for k in 0..3 {
             a[(k, 2)] *= col;
         }
+        let dy = f64::EPSILON * y.max(1.0);
+        let noise = [
+            dy * hw.abs() / ml4 / row_scale[0] * col,
+            0.0,
+            dy * (b.polar_inertia_per_length_kg_m * l + it) / q / row_scale[2] * col,
+        ];
         let v = scaled_null_vector(
             nalgebra::DMatrix::from_iterator(3, 3, a.iter().copied()),
             col,
+            &noise,
             w,
         )?;
         Ok(ModeShape {
