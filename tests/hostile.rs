@@ -566,3 +566,140 @@ fn profile_csv_lines_count_from_the_first_line() {
     let e = SpinProfile::from_csv("t_s,spin_rad_s\n0,-1e308\n1e-300,1e308\n").unwrap_err();
     assert!(e.to_string().starts_with("line 3:"), "{e}");
 }
+
+/// A structure example (`model --example NAME`) as JSON, edited by `edit`, in a file.
+fn structure_file(name: &str, example: &str, edit: impl Fn(&mut serde_json::Value)) -> String {
+    let out = Command::new(env!("CARGO_BIN_EXE_gyrobeam"))
+        .args(["model", "--example", example])
+        .output()
+        .expect("binary starts");
+    assert!(out.status.success(), "model --example {example}");
+    let mut v: serde_json::Value = serde_json::from_slice(&out.stdout).expect("example is JSON");
+    edit(&mut v);
+    file(&format!("{name}.json"), &v.to_string())
+}
+
+/// The structure commands on a model file, each held to the promise.
+fn structure_commands(path: &str, names: &[&str]) {
+    for args in [
+        vec!["campbell", "--spin", "0:1000:3", "--modes", "4"],
+        vec!["modes", "--spin", "100", "--modes", "3"],
+        vec!["simulate", "--duration", "0.01"],
+    ] {
+        let mut a = strings(&args);
+        a.extend(["--config".to_string(), path.to_string()]);
+        holds(&a, names);
+    }
+}
+
+#[test]
+fn structure_beam_mass_1e300_is_refused_by_field() {
+    let path = structure_file("tripod_heavy", "tripod", |v| {
+        v["beams"][0]["mass_per_length_kg_m"] = 1e300.into();
+    });
+    structure_commands(&path, &["beams[0].mass_per_length_kg_m"]);
+}
+
+#[test]
+fn structure_beam_mass_1e_300_is_refused_by_field() {
+    let path = structure_file("tripod_light", "tripod", |v| {
+        v["beams"][0]["mass_per_length_kg_m"] = 1e-300.into();
+    });
+    structure_commands(&path, &["beams[0].mass_per_length_kg_m"]);
+}
+
+#[test]
+fn structure_torsion_stiffness_1e_300_is_refused_by_field() {
+    let path = structure_file("tripod_soft", "tripod", |v| {
+        v["beams"][1]["gj_n_m2"] = 1e-300.into();
+    });
+    structure_commands(
+        &path,
+        &["beams[1].polar_inertia_per_length_kg_m", "beams[1].gj_n_m2"],
+    );
+}
+
+#[test]
+fn structure_zero_length_beam_is_refused_by_field() {
+    let path = structure_file("tripod_zero_length", "tripod", |v| {
+        let apex = v["nodes"][0]["position_m"].clone();
+        v["nodes"][1]["position_m"] = apex;
+    });
+    structure_commands(&path, &["beams[0].to"]);
+}
+
+#[test]
+fn structure_in_pieces_is_refused_by_field() {
+    let path = structure_file("tripod_pieces", "tripod", |v| {
+        let nodes = v["nodes"].as_array_mut().unwrap();
+        nodes.push(serde_json::json!({"name": "x1", "position_m": [100.0, 0.0, 0.0]}));
+        nodes.push(serde_json::json!({"name": "x2", "position_m": [101.0, 0.0, 0.0]}));
+        let mut far = v["beams"][0].clone();
+        far["name"] = "far".into();
+        far["from"] = "x1".into();
+        far["to"] = "x2".into();
+        v["beams"].as_array_mut().unwrap().push(far);
+    });
+    structure_commands(&path, &["nodes[4]"]);
+}
+
+#[test]
+fn structure_commands_refuse_empty_and_binary_files_naming_config() {
+    let empty = file("empty.json", "");
+    let garbage = scratch().join("garbage.json");
+    std::fs::write(&garbage, [0xff, 0xfe, 0x00, 0x9c, 0x01, 0x80]).unwrap();
+    for path in [empty, garbage.to_string_lossy().into_owned()] {
+        structure_commands(&path, &["--config"]);
+        let out = scratch().join("matrices_out");
+        holds(
+            &strings(&[
+                "matrices",
+                "--config",
+                &path,
+                "--out",
+                out.to_str().unwrap(),
+            ]),
+            &["--config"],
+        );
+    }
+}
+
+#[test]
+fn structure_huge_mode_counts_are_refused_naming_modes() {
+    let path = structure_file("tripod_modes", "tripod", |_| {});
+    for cmd in ["campbell", "modes"] {
+        holds(
+            &strings(&[
+                cmd,
+                "--spin",
+                "100",
+                "--modes",
+                "1000000000",
+                "--config",
+                &path,
+            ]),
+            &["--modes"],
+        );
+    }
+}
+
+#[test]
+fn model_example_into_a_closed_pipe() {
+    closed_pipe(&["model", "--example", "tripod"]);
+}
+
+#[test]
+fn frf_unknown_input_is_refused_naming_input() {
+    holds(
+        &strings(&[
+            "frf",
+            "--spin",
+            "100",
+            "--input",
+            "x.radial_force",
+            "--output",
+            "tip.ux",
+        ]),
+        &["--input"],
+    );
+}

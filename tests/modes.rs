@@ -286,3 +286,24 @@ fn every_mode_type_offers_the_same_natural_mode_answers() {
         assert_eq!((b2, b3), (0.0, -modal[k].tip_slope()));
     }
 }
+
+#[test]
+fn huge_spin_gives_the_tip_constrained_limit() {
+    // As I_S Omega -> infinity the rotor holds the tip slope and twist, u_1'(L) = psi(L) = 0.
+    // The torsion branch with cos(beta_2 L) = 0 is then the free-clamped shaft,
+    // omega = (pi/2) sqrt(GJ/I_P) / L = 5 pi rad/s for the thesis model (textbook closed
+    // form), pure torsion g = A cos(beta_2 z) with unit modal mass: I_P A^2 L/2 = 1.
+    let m = Model::thesis();
+    for spin in [1e20, 1e300, f64::MAX] {
+        let w = natural_frequencies(&m, spin, 3).unwrap()[2].omega_rad_s;
+        let w_limit = 5.0 * std::f64::consts::PI;
+        assert!((w - w_limit).abs() < 1e-12 * w_limit, "{spin}: {w}");
+        let s = ModeShape::new(&m, spin, w).unwrap();
+        let a = (2.0 / 25.0_f64).sqrt();
+        assert!((s.torsion(0.0).abs() - a).abs() < 1e-9, "{spin}");
+        for k in 0..=10 {
+            assert!(s.bending(k as f64).abs() < 1e-12, "{spin}: z = {k}");
+        }
+        assert!(s.tip_slope().abs() < 1e-12 && s.tip_twist().abs() < 1e-12);
+    }
+}

@@ -40,7 +40,9 @@ pub use error::StructureError;
 pub use export::{dof_table, export_files, matrix_market};
 pub use frozen::{FrozenModes, DENSE_LIMIT};
 pub use import::{read_dof_table, read_matrix_market, DofRow, SYMMETRY_TOLERANCE};
-pub use model::{Beam, Cmg, Node, RigidBody, Rotor, StructureModel, Support};
+pub use model::{
+    Beam, Cmg, Node, RigidBody, Rotor, StructureModel, Support, BEAM_FREQUENCY_SCALE_RANGE_RAD_S,
+};
 pub use modes::{modes, EnergyShares, NodeMotion, StructureMode, StructureModes, NORMALISATION};
 pub use num_complex::Complex64;
 pub use parse::{detect_kind, parse_spec, spec_from_value, ModelKind};

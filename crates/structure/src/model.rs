@@ -159,6 +159,45 @@ fn unit(v: [f64; 3], field: &str) -> Result<[f64; 3], StructureError> {
     Ok(scale(v, 1.0 / n))
 }
 
+/// The range of a beam's natural frequency scales, $\sqrt{EI/m}/L^2$ (both planes),
+/// $\sqrt{EA/m}/L$ and $\sqrt{GJ/I_P}/L$, in which the structure solvers (shifted sparse
+/// Cholesky, Lanczos, speed sweeps, time steps) are used \[rad/s\]: it spans every
+/// spacecraft member from a 1 mm wire to a 1 km boom. A mass or stiffness 1e300 or 1e-300
+/// away from it is refused by field here rather than left to a singular shift or a search
+/// that never ends.
+pub const BEAM_FREQUENCY_SCALE_RANGE_RAD_S: (f64, f64) = (1e-8, 1e10);
+
+fn check_frequency_scales(b: &Beam, p: &str) -> Result<(), StructureError> {
+    let l = b.length_m;
+    let m = b.mass_per_length_kg_m;
+    let (lo, hi) = BEAM_FREQUENCY_SCALE_RANGE_RAD_S;
+    for (stiffness, name, inertia, inertia_name, power) in [
+        (b.ei_y_n_m2, "ei_y_n_m2", m, "mass_per_length_kg_m", 2),
+        (b.ei_z_n_m2, "ei_z_n_m2", m, "mass_per_length_kg_m", 2),
+        (b.ea_n, "ea_n", m, "mass_per_length_kg_m", 1),
+        (
+            b.gj_n_m2,
+            "gj_n_m2",
+            b.polar_inertia_per_length_kg_m,
+            "polar_inertia_per_length_kg_m",
+            1,
+        ),
+    ] {
+        // sqrt(k / i) / l^power without overflow: in logarithms.
+        let log_scale = 0.5 * (stiffness.ln() - inertia.ln()) - f64::from(power) * l.ln();
+        if !(log_scale >= lo.ln() && log_scale <= hi.ln()) {
+            return Err(StructureError::invalid(
+                format!("{p}.{inertia_name}"),
+                format!(
+                    "with {p}.{name} and the length gives a frequency scale of {:.3e} rad/s, outside [{lo:e}, {hi:e}] rad/s",
+                    log_scale.exp()
+                ),
+            ));
+        }
+    }
+    Ok(())
+}
+
 fn positive(v: f64, field: String) -> Result<f64, StructureError> {
     if v.is_finite() && v > 0.0 {
         Ok(v)
@@ -384,6 +423,7 @@ impl StructureModel {
                     "must be >= 1",
                 ));
             }
+            check_frequency_scales(beams.last().expect("pushed"), &p)?;
         }
         let mut rigid_bodies = Vec::new();
         for (i, r) in spec.rigid_bodies.iter().enumerate() {
