@@ -685,7 +685,23 @@ fn structure_huge_mode_counts_are_refused_naming_modes() {
 
 #[test]
 fn model_example_into_a_closed_pipe() {
-    closed_pipe(&["model", "--example", "tripod"]);
+    // A 3 kB output fits a pipe buffer: while another test's child still holds a copy of
+    // the read end (between its fork and exec) the write succeeds, so exit 0 is allowed;
+    // a panic or an abort is not.
+    let mut child = spawn(
+        &strings(&["model", "--example", "tripod"]),
+        Stdio::piped(),
+        Stdio::piped(),
+    );
+    drop(child.stdout.take());
+    let r = wait(child).expect("finishes");
+    let code = r.status.code();
+    assert!(
+        matches!(code, Some(0 | 1 | 141)),
+        "exit {code:?}, stderr {:?}",
+        r.stderr
+    );
+    assert!(!r.stderr.contains("panicked"), "{}", r.stderr);
 }
 
 #[test]

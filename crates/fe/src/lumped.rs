@@ -137,7 +137,7 @@ fn check_rotor_tilt(model: &gyrobeam_pde::Model) -> Result<(), FeError> {
             requirement: "> 0 in the lumped model (an axisymmetric rotor has I_T >= I_S/2)",
         });
     }
-    if it > 0.0 && !(it >= MIN_ROTOR_TILT_RATIO * scale) {
+    if it > 0.0 && it < MIN_ROTOR_TILT_RATIO * scale {
         return Err(FeError::RotorTiltUnresolved {
             transverse_inertia_kg_m2: it,
             ratio: it / scale,

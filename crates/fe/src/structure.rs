@@ -127,15 +127,13 @@ impl StructuralModel {
         let kz = k * &z;
         let kzz = z.dot(&kz);
         let mut b = DMatrix::zeros(n, n - 1);
-        let mut c = 0;
-        for i in (0..n).filter(|&i| i != j) {
+        for (c, i) in (0..n).filter(|&i| i != j).enumerate() {
             // Column of T (unit vector e_i) plus z s(e_i), s(e_i) = -(z^T K e_i) / z^T K z.
             b[(i, c)] = 1.0;
             let s = -kz[i] / kzz;
             for r in 0..n {
                 b[(r, c)] += z[r] * s;
             }
-            c += 1;
         }
         b
     }
