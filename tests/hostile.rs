@@ -217,12 +217,10 @@ model_cases! {
         ["validate", "--elements", "20", "--modes", "3", "--spin", "0:100:2"] => [L];
     length_1e50_fe_simulate: {"beam.length_m": "1e50"}
         ["fe", "simulate"] => [L];
-    #[ignore = "not yet met: the FE truncation study reaches NaN at this length; the output guard refuses it without naming the field"]
     length_1e50_fe_truncation: {"beam.length_m": "1e50"}
         ["fe", "truncation", "--no-response"] => [L];
     gj_1e_150_campbell: {"beam.gj_n_m2": "1e-150"}
         ["campbell", "--spin", "0:1000:3", "--modes", "4"] => [GJ];
-    #[ignore = "not yet met: the mode-shape null vector is not unique to the SVD ratio at this torsion scale"]
     gj_1e_150_modes: {"beam.gj_n_m2": "1e-150"}
         ["modes", "--spin", "100", "--modes", "3"] => [GJ];
     ei_1e_300_campbell: {"beam.ei_in_plane_n_m2": "1e-300"}
@@ -231,7 +229,6 @@ model_cases! {
         ["validate", "--elements", "20", "--modes", "3", "--spin", "0:100:2"] => [EI];
     mass_1e200_campbell: {"beam.mass_per_length_kg_m": "1e200"}
         ["campbell", "--spin", "0:1000:3", "--modes", "4"] => [M];
-    #[ignore = "not yet met: the FE mass matrix at this mass is reported singular without naming the field"]
     mass_1e200_fe_truncation: {"beam.mass_per_length_kg_m": "1e200"}
         ["fe", "truncation", "--no-response"] => [M];
     mass_1e300_tiny_spin: {"beam.mass_per_length_kg_m": "1e300"}
@@ -243,15 +240,12 @@ model_cases! {
     zero_rotor_modes: {"rotor.mass_kg": "0", "rotor.spin_inertia_kg_m2": "0",
         "rotor.transverse_inertia_kg_m2": "0"}
         ["modes", "--spin", "100", "--modes", "3"] => [];
-    #[ignore = "not yet met: the zero rotor leaves massless FE degrees of freedom (singular mass matrix)"]
     zero_rotor_fe_modes: {"rotor.mass_kg": "0", "rotor.spin_inertia_kg_m2": "0",
         "rotor.transverse_inertia_kg_m2": "0"}
         ["fe", "modes"] => [];
-    #[ignore = "not yet met: the zero rotor leaves massless FE degrees of freedom (singular mass matrix)"]
     zero_rotor_fe_simulate: {"rotor.mass_kg": "0", "rotor.spin_inertia_kg_m2": "0",
         "rotor.transverse_inertia_kg_m2": "0"}
         ["fe", "simulate"] => [];
-    #[ignore = "not yet met: the zero rotor leaves massless FE degrees of freedom (singular mass matrix)"]
     zero_rotor_fe_truncation: {"rotor.mass_kg": "0", "rotor.spin_inertia_kg_m2": "0",
         "rotor.transverse_inertia_kg_m2": "0"}
         ["fe", "truncation", "--no-response"] => [];
@@ -269,10 +263,8 @@ cli_cases! {
     spin_subnormal_1e_320: ["campbell", "--spin", "1e-320", "--modes", "4"] => ["--spin", "spin"];
     spin_subnormal_1e_318: ["campbell", "--spin", "1e-318", "--modes", "4"] => ["--spin", "spin"];
     spin_smallest_subnormal: ["campbell", "--spin", "5e-324", "--modes", "2"] => ["--spin", "spin"];
-    #[ignore = "not yet met: the boundary matrix overflows; refused without naming --spin"]
     spin_largest_finite_modes: ["modes", "--spin", "1.7976931348623157e308", "--modes", "3"]
         => ["--spin", "spin"];
-    #[ignore = "not yet met: no unique mode shape at huge spin (the tip-constrained limit)"]
     spin_1e20_modes: ["modes", "--spin", "1e20", "--modes", "3"] => ["--spin", "spin"];
     spin_range_full_double: ["campbell", "--spin=-1e308:1e308:3", "--modes", "3"]
         => [];
@@ -523,7 +515,6 @@ fn unwritable_stderr_keeps_the_exit_status() {
 }
 
 #[test]
-#[ignore = "not yet met: the nutation figure of a zero rotor has an empty axis range"]
 fn zero_rotor_figures() {
     let path = file(
         "zero_rotor_figures.json",
@@ -574,4 +565,157 @@ fn profile_csv_lines_count_from_the_first_line() {
     assert!(e.to_string().starts_with("line 2:"), "{e}");
     let e = SpinProfile::from_csv("t_s,spin_rad_s\n0,-1e308\n1e-300,1e308\n").unwrap_err();
     assert!(e.to_string().starts_with("line 3:"), "{e}");
+}
+
+/// A structure example (`model --example NAME`) as JSON, edited by `edit`, in a file.
+fn structure_file(name: &str, example: &str, edit: impl Fn(&mut serde_json::Value)) -> String {
+    let out = Command::new(env!("CARGO_BIN_EXE_gyrobeam"))
+        .args(["model", "--example", example])
+        .output()
+        .expect("binary starts");
+    assert!(out.status.success(), "model --example {example}");
+    let mut v: serde_json::Value = serde_json::from_slice(&out.stdout).expect("example is JSON");
+    edit(&mut v);
+    file(&format!("{name}.json"), &v.to_string())
+}
+
+/// The structure commands on a model file, each held to the promise.
+fn structure_commands(path: &str, names: &[&str]) {
+    for args in [
+        vec!["campbell", "--spin", "0:1000:3", "--modes", "4"],
+        vec!["modes", "--spin", "100", "--modes", "3"],
+        vec!["simulate", "--duration", "0.01"],
+    ] {
+        let mut a = strings(&args);
+        a.extend(["--config".to_string(), path.to_string()]);
+        holds(&a, names);
+    }
+}
+
+#[test]
+fn structure_beam_mass_1e300_is_refused_by_field() {
+    let path = structure_file("tripod_heavy", "tripod", |v| {
+        v["beams"][0]["mass_per_length_kg_m"] = 1e300.into();
+    });
+    structure_commands(&path, &["beams[0].mass_per_length_kg_m"]);
+}
+
+#[test]
+fn structure_beam_mass_1e_300_is_refused_by_field() {
+    let path = structure_file("tripod_light", "tripod", |v| {
+        v["beams"][0]["mass_per_length_kg_m"] = 1e-300.into();
+    });
+    structure_commands(&path, &["beams[0].mass_per_length_kg_m"]);
+}
+
+#[test]
+fn structure_torsion_stiffness_1e_300_is_refused_by_field() {
+    let path = structure_file("tripod_soft", "tripod", |v| {
+        v["beams"][1]["gj_n_m2"] = 1e-300.into();
+    });
+    structure_commands(
+        &path,
+        &["beams[1].polar_inertia_per_length_kg_m", "beams[1].gj_n_m2"],
+    );
+}
+
+#[test]
+fn structure_zero_length_beam_is_refused_by_field() {
+    let path = structure_file("tripod_zero_length", "tripod", |v| {
+        let apex = v["nodes"][0]["position_m"].clone();
+        v["nodes"][1]["position_m"] = apex;
+    });
+    structure_commands(&path, &["beams[0].to"]);
+}
+
+#[test]
+fn structure_in_pieces_is_refused_by_field() {
+    let path = structure_file("tripod_pieces", "tripod", |v| {
+        let nodes = v["nodes"].as_array_mut().unwrap();
+        nodes.push(serde_json::json!({"name": "x1", "position_m": [100.0, 0.0, 0.0]}));
+        nodes.push(serde_json::json!({"name": "x2", "position_m": [101.0, 0.0, 0.0]}));
+        let mut far = v["beams"][0].clone();
+        far["name"] = "far".into();
+        far["from"] = "x1".into();
+        far["to"] = "x2".into();
+        v["beams"].as_array_mut().unwrap().push(far);
+    });
+    structure_commands(&path, &["nodes[4]"]);
+}
+
+#[test]
+fn structure_commands_refuse_empty_and_binary_files_naming_config() {
+    let empty = file("empty.json", "");
+    let garbage = scratch().join("garbage.json");
+    std::fs::write(&garbage, [0xff, 0xfe, 0x00, 0x9c, 0x01, 0x80]).unwrap();
+    for path in [empty, garbage.to_string_lossy().into_owned()] {
+        structure_commands(&path, &["--config"]);
+        let out = scratch().join("matrices_out");
+        holds(
+            &strings(&[
+                "matrices",
+                "--config",
+                &path,
+                "--out",
+                out.to_str().unwrap(),
+            ]),
+            &["--config"],
+        );
+    }
+}
+
+#[test]
+fn structure_huge_mode_counts_are_refused_naming_modes() {
+    let path = structure_file("tripod_modes", "tripod", |_| {});
+    for cmd in ["campbell", "modes"] {
+        holds(
+            &strings(&[
+                cmd,
+                "--spin",
+                "100",
+                "--modes",
+                "1000000000",
+                "--config",
+                &path,
+            ]),
+            &["--modes"],
+        );
+    }
+}
+
+#[test]
+fn model_example_into_a_closed_pipe() {
+    // A 3 kB output fits a pipe buffer: while another test's child still holds a copy of
+    // the read end (between its fork and exec) the write succeeds, so exit 0 is allowed;
+    // a panic or an abort is not.
+    let mut child = spawn(
+        &strings(&["model", "--example", "tripod"]),
+        Stdio::piped(),
+        Stdio::piped(),
+    );
+    drop(child.stdout.take());
+    let r = wait(child).expect("finishes");
+    let code = r.status.code();
+    assert!(
+        matches!(code, Some(0 | 1 | 141)),
+        "exit {code:?}, stderr {:?}",
+        r.stderr
+    );
+    assert!(!r.stderr.contains("panicked"), "{}", r.stderr);
+}
+
+#[test]
+fn frf_unknown_input_is_refused_naming_input() {
+    holds(
+        &strings(&[
+            "frf",
+            "--spin",
+            "100",
+            "--input",
+            "x.radial_force",
+            "--output",
+            "tip.ux",
+        ]),
+        &["--input"],
+    );
 }

@@ -29,6 +29,10 @@ use num_complex::Complex64;
 
 use crate::{Model, PdeError, Whirl};
 
+mod null_vector;
+
+use null_vector::scaled_null_vector;
+
 /// Below this $\beta_1 L$ the bounded exponential basis degenerates (its four functions
 /// tend to one another) and the free-end basis of eq. (5.64), in reduced form, is used.
 const SMALL_X: f64 = 3.0;
@@ -65,105 +69,6 @@ fn reduced_hyperbolic(u: f64) -> (f64, f64, f64) {
         let (s, c) = u.sin_cos();
         let (sh, ch) = (u.sinh(), u.cosh());
         ((sh - s) / u.powi(3), (ch - c) / (u * u), (sh + s) / u)
-    }
-}
-
-/// The unit phase that makes the bending coefficients of a null vector real (then the
-/// torsion coefficient is imaginary and $g = i a_t$ real); for a pure-torsion mode, the one
-/// that makes $g$ real.
-fn real_phase(bending: &[Complex64], torsion: Complex64) -> Complex64 {
-    let big = bending
-        .iter()
-        .copied()
-        .fold(Complex64::new(0.0, 0.0), |a, z| {
-            if z.norm() > a.norm() {
-                z
-            } else {
-                a
-            }
-        });
-    if big.norm() > 1e-12 * torsion.norm() {
-        big.conj() / big.norm()
-    } else {
-        let t = Complex64::new(0.0, 1.0) * torsion;
-        t.conj() / t.norm()
-    }
-}
-
-/// The null vector of a boundary matrix whose last (torsion) column was multiplied by
-/// `col_scale`: smallest right singular vector, checked to be well separated (ratio to the
-/// next singular value below $10^{-5}$), its subdominant part recomputed
-/// ([`refine_subdominant`]), unscaled, and turned to real bending coefficients
-/// ([`real_phase`]).
-fn scaled_null_vector(
-    a: nalgebra::DMatrix<Complex64>,
-    col_scale: f64,
-    omega_rad_s: f64,
-) -> Result<Vec<Complex64>, PdeError> {
-    let n = a.ncols();
-    let t = n - 1;
-    // An overflowed entry (a spin near f64::MAX) would reach the SVD as NaN and panic there.
-    if a.iter().any(|z| !(z.re.is_finite() && z.im.is_finite())) {
-        return Err(PdeError::NotAnEigenvalue {
-            omega_rad_s,
-            ratio: f64::NAN,
-        });
-    }
-    let svd =
-        a.clone()
-            .try_svd(false, true, f64::EPSILON, 10_000)
-            .ok_or(PdeError::NotAnEigenvalue {
-                omega_rad_s,
-                ratio: f64::NAN,
-            })?;
-    let sv = &svd.singular_values;
-    let mut order: Vec<usize> = (0..n).collect();
-    order.sort_by(|&p, &q| sv[p].total_cmp(&sv[q]));
-    let ratio = sv[order[0]] / sv[order[1]];
-    if ratio.is_nan() || ratio >= 1e-5 {
-        return Err(PdeError::NotAnEigenvalue { omega_rad_s, ratio });
-    }
-    let vt = svd.v_t.expect("requested");
-    let mut v: Vec<Complex64> = vt.row(order[0]).iter().map(|z| z.conj()).collect();
-    refine_subdominant(&a, &mut v, t);
-    v[t] *= col_scale;
-    let phase = real_phase(&v[..t], v[t]);
-    Ok(v.into_iter().map(|z| z * phase).collect())
-}
-
-/// Recomputes the subdominant part of a null vector from the dominant one.
-///
-/// The SVD null vector is accurate to $\epsilon\|v\|$ in every component, so a part that is
-/// many orders smaller than the other (the torsion of a bending mode at low spin, where the
-/// coupling is $\propto I_S\Omega$) has no correct digits. With the torsion unknown last
-/// (index `n - 1 = t`) and the torque condition the last row: if bending dominates, the
-/// torsion coefficient follows from the torque row; otherwise the bending coefficients follow
-/// from the other rows, a square system with the torsion as forcing.
-fn refine_subdominant<M>(a: &M, v: &mut [Complex64], t: usize)
-where
-    M: std::ops::Index<(usize, usize), Output = Complex64>,
-{
-    let bending = v[..t].iter().map(|z| z.norm()).fold(0.0, f64::max);
-    if bending >= v[t].norm() {
-        let mut sum = Complex64::new(0.0, 0.0);
-        for (k, vk) in v[..t].iter().enumerate() {
-            sum += a[(t, k)] * vk;
-        }
-        if a[(t, t)].norm() > 0.0 {
-            v[t] = -sum / a[(t, t)];
-        }
-    } else {
-        let mut m = nalgebra::DMatrix::<Complex64>::zeros(t, t);
-        let mut rhs = nalgebra::DVector::<Complex64>::zeros(t);
-        for r in 0..t {
-            for c in 0..t {
-                m[(r, c)] = a[(r, c)];
-            }
-            rhs[r] = -a[(r, t)] * v[t];
-        }
-        if let Some(sol) = m.lu().solve(&rhs) {
-            v[..t].copy_from_slice(sol.as_slice());
-        }
     }
 }
 
@@ -271,7 +176,15 @@ impl ModeShape {
         let gj = b.gj_n_m2;
         let mr = model.rotor.mass_kg;
         let it = model.rotor.transverse_inertia_kg_m2;
-        let g = w * model.rotor.spin_inertia_kg_m2 * spin_rad_s;
+        // The moment and torque rows are divided by q = max(|w I_S|, 1) max(|spin|, 1)
+        // before they are formed (`div`), so that g = w I_S spin near or beyond f64::MAX
+        // does not overflow; `g` below is g / q.
+        let ga = (w * model.rotor.spin_inertia_kg_m2).abs();
+        let div = |v: f64| v / ga.max(1.0) / spin_rad_s.abs().max(1.0);
+        let g = spin_rad_s.signum()
+            * (ga / ga.max(1.0))
+            * (spin_rad_s.abs() / spin_rad_s.abs().max(1.0));
+        let (ei, gj, mr, it) = (div(ei), div(gj), mr, div(it));
         let w2 = w * w;
         let (sy, cy) = y.sin_cos();
         let r = |v: f64| Complex64::new(v, 0.0);
@@ -282,7 +195,8 @@ impl ModeShape {
         let f2_l = [-c, -s, e, 1.0];
         let f3_l = [s, -c, -e, 1.0];
         let s3 = ei * beta * beta + w2 * it * beta + g.abs();
-        let s4 = ei * beta.powi(3) + w2 * mr;
+        let ei4 = b.ei_in_plane_n_m2;
+        let s4 = ei4 * beta.powi(3) + w2 * mr;
         let s5 = gj * beta2 + w2 * it + g.abs() * beta;
         let mut a = Matrix5::<Complex64>::zeros();
         // f''(0) = 0 and f'''(0) = 0.
@@ -294,16 +208,18 @@ impl ModeShape {
         a[(1, 3)] = r(e);
         for k in 0..4 {
             a[(2, k)] = r((ei * beta * beta * f2_l[k] - w2 * it * beta * f1_l[k]) / s3);
-            a[(3, k)] = r((ei * beta.powi(3) * f3_l[k] + w2 * mr * f_l[k]) / s4);
+            a[(3, k)] = r((ei4 * beta.powi(3) * f3_l[k] + w2 * mr * f_l[k]) / s4);
             a[(4, k)] = i(-g * beta * f1_l[k] / s5);
         }
         a[(2, 4)] = i(g * cy / s3);
         a[(4, 4)] = r(-(gj * beta2 * sy + w2 * it * cy) / s5);
         // Scale the torsion column by the size of its terms (not of their sum, which
-        // vanishes at a pure-torsion root).
+        // vanishes at a pure-torsion root), with the trigonometric factors at their bound 1:
+        // at a tip-constrained torsion root ($\cos\beta_2L = 0$, huge spin) the computed
+        // $\cos\beta_2L$ is rounding noise, and scaling by it would blow that noise up to
+        // an O(1) entry; bounded, the column is small there and the mode pure torsion.
         let col_scale = {
-            let n =
-                (g.abs() * cy.abs() / s3).max((gj * beta2 * sy.abs() + w2 * it * cy.abs()) / s5);
+            let n = (g.abs() / s3).max((gj * beta2 + w2 * it) / s5);
             if n > 0.0 {
                 1.0 / n
             } else {
@@ -313,9 +229,16 @@ impl ModeShape {
         for k in 0..5 {
             a[(k, 4)] *= col_scale;
         }
+        // Rounding uncertainty of the torsion entries: cos, sin of y = beta_2 L evaluated
+        // at a rounded frequency, |d cos y| <= eps y.
+        let dy = f64::EPSILON * y.max(1.0);
+        let mut noise = [0.0; 5];
+        noise[2] = dy * g.abs() / s3 * col_scale;
+        noise[4] = dy * (gj * beta2 + w2 * it) / s5 * col_scale;
         let v = scaled_null_vector(
             nalgebra::DMatrix::from_iterator(5, 5, a.iter().copied()),
             col_scale,
+            &noise,
             omega_rad_s,
         )?;
         Ok(ModeShape {
@@ -357,6 +280,10 @@ impl ModeShape {
         let it = r.transverse_inertia_kg_m2;
         let re = |v: f64| Complex64::new(v, 0.0);
         let im = |v: f64| Complex64::new(0.0, v);
+        // The torque row is divided by q = max(|hw|, 1) before it is formed, so that a spin
+        // near f64::MAX (hw x^4 beyond the largest double) does not overflow.
+        let q = hw.abs().max(1.0);
+        let hq = hw / q;
         let mut a = Matrix3::new(
             re(sa / (2.0 * l) - it * cc / ml4),
             re(sb / (2.0 * l * l) - it * x4 * sa / (2.0 * ml4 * l)),
@@ -364,30 +291,38 @@ impl ModeShape {
             re(sb / (2.0 * l * l) + r.mass_kg * l * sc / (2.0 * ml4)),
             re(sc / (2.0 * l.powi(3)) + r.mass_kg * cc / ml4),
             re(0.0),
-            im(-hw * cc),
-            im(-hw * x4 * sa / (2.0 * l)),
-            re(-t),
+            im(-hq * cc),
+            im(-hq * x4 * sa / (2.0 * l)),
+            re(-t / q),
         );
         // Equilibrate rows by the size of their terms, and the torsion column likewise.
+        // (Trigonometric factors at their bound 1, as in the exponential basis.)
         let row_scale = [
-            sa / (2.0 * l) + it * cc / ml4 + hw.abs() * cy.abs() / ml4,
+            sa / (2.0 * l) + it * cc / ml4 + hw.abs() / ml4,
             sb / (2.0 * l * l) + r.mass_kg * l * sc / (2.0 * ml4) + sc / (2.0 * l.powi(3)),
-            hw.abs() * cc + b.polar_inertia_per_length_kg_m * l * sinc.abs() + it * cy.abs(),
+            hq.abs() * cc + (b.polar_inertia_per_length_kg_m * l + it) / q,
         ];
         for (k, s) in row_scale.iter().enumerate() {
             for c in 0..3 {
                 a[(k, c)] /= *s;
             }
         }
-        let col = (hw.abs() * cy.abs() / ml4 / row_scale[0])
-            .max((b.polar_inertia_per_length_kg_m * l * sinc.abs() + it * cy.abs()) / row_scale[2]);
+        let col = (hw.abs() / ml4 / row_scale[0])
+            .max((b.polar_inertia_per_length_kg_m * l + it) / q / row_scale[2]);
         let col = if col > 0.0 { 1.0 / col } else { 1.0 };
         for k in 0..3 {
             a[(k, 2)] *= col;
         }
+        let dy = f64::EPSILON * y.max(1.0);
+        let noise = [
+            dy * hw.abs() / ml4 / row_scale[0] * col,
+            0.0,
+            dy * (b.polar_inertia_per_length_kg_m * l + it) / q / row_scale[2] * col,
+        ];
         let v = scaled_null_vector(
             nalgebra::DMatrix::from_iterator(3, 3, a.iter().copied()),
             col,
+            &noise,
             w,
         )?;
         Ok(ModeShape {
