@@ -26,7 +26,7 @@ pub enum FeCommand {
     /// The thesis' section 6.3 experiment (defaults), or a variant of it.
     Simulate {
         /// Number of rigid bodies of the lumped model (at most 100).
-        #[arg(long, default_value_t = 15, value_parser = clap::value_parser!(u32).range(2..=100))]
+        #[arg(long, default_value_t = 15, value_parser = clap::value_parser!(u32).range(gyrobeam::fe::MIN_BODIES as i64..=gyrobeam::fe::MAX_BODIES as i64))]
         bodies: u32,
         /// Spin [rad/s], nonzero.
         #[arg(long, default_value_t = 10.0, value_parser = finite, allow_hyphen_values = true)]
@@ -94,7 +94,7 @@ pub enum FeCommand {
         #[arg(long, value_parser = parse_spin, allow_hyphen_values = true)]
         spin: SpinSpec,
         /// Number of modes (mode 1 is the nutation branch).
-        #[arg(long, value_parser = clap::value_parser!(u32).range(1..=10_000))]
+        #[arg(long, value_parser = clap::value_parser!(u32).range(1..=gyrobeam::fe::MAX_CAMPBELL_MODES as i64))]
         modes: u32,
         #[command(flatten)]
         io: Io,
@@ -106,11 +106,11 @@ pub enum FeCommand {
 #[group(required = false, multiple = false)]
 pub struct Mesh {
     /// Consistent Hermite elements (at most 256: dense eigensolves of the whole mesh).
-    #[arg(long, value_parser = clap::value_parser!(u32).range(1..=256))]
+    #[arg(long, value_parser = clap::value_parser!(u32).range(1..=gyrobeam::fe::MAX_ELEMENTS as i64))]
     elements: Option<u32>,
     /// Rigid bodies of the thesis' lumped model (default 15 if neither is given; at most
     /// 100).
-    #[arg(long, value_parser = clap::value_parser!(u32).range(2..=100))]
+    #[arg(long, value_parser = clap::value_parser!(u32).range(gyrobeam::fe::MIN_BODIES as i64..=gyrobeam::fe::MAX_BODIES as i64))]
     bodies: Option<u32>,
 }
 

@@ -18,7 +18,7 @@ pub(crate) struct StructureFlags {
     method: Option<Method>,
     /// Structure models: frozen modes kept in the reduced problem (default 3x --modes, at
     /// least 60).
-    #[arg(long, value_parser = clap::value_parser!(u32).range(1..=100_000))]
+    #[arg(long, value_parser = clap::value_parser!(u32).range(1..=st::MAX_KEEP as i64))]
     keep: Option<u32>,
 }
 

@@ -16,13 +16,13 @@ use crate::{emit, load_model, Failure, Format, Io};
 #[derive(Args, Debug)]
 pub struct ValidateArgs {
     /// Consistent elements of the built-in FE model (ignored with --against).
-    #[arg(long, default_value_t = 200, value_parser = clap::value_parser!(u32).range(1..=256))]
+    #[arg(long, default_value_t = 200, value_parser = clap::value_parser!(u32).range(1..=gyrobeam::fe::MAX_ELEMENTS as i64))]
     elements: u32,
     /// Spin rate(s) [rad/s]: W, or START:STOP:COUNT (ignored with --against).
     #[arg(long, default_value = "10:3000:5", value_parser = parse_spin, allow_hyphen_values = true)]
     spin: SpinSpec,
     /// Number of modes (ignored with --against).
-    #[arg(long, default_value_t = 6, value_parser = clap::value_parser!(u32).range(1..=1000))]
+    #[arg(long, default_value_t = 6, value_parser = clap::value_parser!(u32).range(1..=gyrobeam::fe::validation::MAX_VALIDATE_MODES as i64))]
     modes: u32,
     /// Check these FE results instead: CSV `spin_rad_s,mode,frequency_hz` with header.
     #[arg(long)]

@@ -119,6 +119,14 @@ pub struct ModesReport {
     pub modes: Vec<ModeReport>,
 }
 
+/// The most modes one [`modes_report`] is asked for (`gyrobeam modes --modes`, also for
+/// structure models, and `modes=` in Python): each needs its own root search and null
+/// vector.
+pub const MAX_SHAPE_MODES: usize = 2000;
+
+/// The most sample points along the beam of one [`modes_report`] (`--points`).
+pub const MAX_SHAPE_POINTS: usize = 1_000_000;
+
 /// The most shape samples (modes times points) one [`modes_report`] computes: each costs
 /// three `f64` plus the shape evaluation.
 pub const MAX_MODE_SAMPLES: usize = 1_000_000;

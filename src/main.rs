@@ -39,7 +39,7 @@ enum Command {
         #[arg(long, value_parser = cli_args::parse_spin, allow_hyphen_values = true)]
         spin: SpinSpec,
         /// Number of modes (mode 1 is the nutation branch).
-        #[arg(long, value_parser = clap::value_parser!(u32).range(1..=100_000))]
+        #[arg(long, value_parser = clap::value_parser!(u32).range(1..=gyrobeam::campbell::MAX_MODES as i64))]
         modes: u32,
         #[command(flatten)]
         io: Io,
@@ -52,10 +52,10 @@ enum Command {
         #[arg(long, value_parser = cli_args::finite, allow_hyphen_values = true)]
         spin: f64,
         /// Number of modes (at most 2000: each needs its own root search and null vector).
-        #[arg(long, value_parser = clap::value_parser!(u32).range(1..=2000))]
+        #[arg(long, value_parser = clap::value_parser!(u32).range(1..=gyrobeam::MAX_SHAPE_MODES as i64))]
         modes: u32,
         /// Sample points along the beam, z = 0 to L.
-        #[arg(long, default_value_t = 21, value_parser = clap::value_parser!(u32).range(2..=1_000_000))]
+        #[arg(long, default_value_t = 21, value_parser = clap::value_parser!(u32).range(2..=gyrobeam::MAX_SHAPE_POINTS as i64))]
         points: u32,
         #[command(flatten)]
         io: Io,

@@ -50,18 +50,25 @@ pub fn count(name: &str, value: i64, lo: usize, hi: usize) -> PyResult<usize> {
     }
 }
 
-/// Bounds of the command line's flags, mirrored so that Python accepts what it accepts.
+/// Bounds of the command line's flags: the library's constants, which the command line's
+/// argument parser uses too, so that Python accepts exactly what it accepts.
 pub mod bounds {
-    /// `gyrobeam campbell --modes`.
-    pub const CAMPBELL_MODES: usize = 100_000;
-    /// `gyrobeam modes --modes`.
-    pub const MODES_MODES: usize = 2000;
+    /// `gyrobeam campbell --modes` (beam and structure models).
+    pub const CAMPBELL_MODES: usize = gyrobeam::campbell::MAX_MODES;
+    /// `gyrobeam modes --modes` (beam and structure models).
+    pub const MODES_MODES: usize = gyrobeam::MAX_SHAPE_MODES;
     /// `gyrobeam modes --points`.
-    pub const POINTS: usize = 1_000_000;
+    pub const POINTS: usize = gyrobeam::MAX_SHAPE_POINTS;
     /// `gyrobeam fe --elements`.
-    pub const ELEMENTS: usize = 256;
+    pub const ELEMENTS: usize = gyrobeam::fe::MAX_ELEMENTS;
+    /// `gyrobeam fe --bodies`, lower bound.
+    pub const MIN_BODIES: usize = gyrobeam::fe::MIN_BODIES;
     /// `gyrobeam fe --bodies`.
-    pub const BODIES: usize = 100;
+    pub const BODIES: usize = gyrobeam::fe::MAX_BODIES;
     /// `gyrobeam fe campbell --modes`.
-    pub const FE_MODES: usize = 10_000;
+    pub const FE_MODES: usize = gyrobeam::fe::MAX_CAMPBELL_MODES;
+    /// `gyrobeam validate --modes`.
+    pub const VALIDATE_MODES: usize = gyrobeam::fe::validation::MAX_VALIDATE_MODES;
+    /// `gyrobeam campbell|modes --keep` (structure models).
+    pub const KEEP: usize = gyrobeam_structure::MAX_KEEP;
 }

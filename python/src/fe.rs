@@ -55,7 +55,12 @@ impl FeModel {
                 ))
             }
             (Some(e), None) => Mesh::Elements(args::count("elements", e, 1, bounds::ELEMENTS)?),
-            (None, b) => Mesh::Bodies(args::count("bodies", b.unwrap_or(15), 2, bounds::BODIES)?),
+            (None, b) => Mesh::Bodies(args::count(
+                "bodies",
+                b.unwrap_or(15),
+                bounds::MIN_BODIES,
+                bounds::BODIES,
+            )?),
         };
         py.detach(|| {
             let structure = match mesh {
@@ -124,7 +129,7 @@ impl FeModel {
                 )));
             }
         }
-        let modes = args::count("modes", modes, 1, 1000)?;
+        let modes = args::count("modes", modes, 1, bounds::VALIDATE_MODES)?;
         let spins = match spins {
             Some(s) => args::spins(s)?,
             // `gyrobeam validate`'s default, --spin 10:3000:5.

@@ -20,6 +20,6 @@ pub use report::{campbell_report, campbell_report_with_progress, CampbellReport}
 pub use spectrum::{natural_frequencies, NaturalFrequency, SearchStats, Spectrum, ROOT_RTOL};
 pub use sweep::{
     branch_events, sweep, sweep_with_progress, BranchEvent, CampbellDiagram, EventKind, SpinSpec,
-    SweepOptions, VEERING_GAP,
+    SweepOptions, MAX_MODES, VEERING_GAP,
 };
 pub use zeroin::{zeroin, Bracketed, RelativeConvergency};

@@ -23,6 +23,11 @@ pub const VEERING_GAP: f64 = 0.02;
 /// takes minutes and hundreds of megabytes; split larger sweeps).
 pub const MAX_SPIN_COUNT: usize = 1_000_000;
 
+/// The most modes one Campbell diagram lists (`gyrobeam campbell --modes`, also for
+/// structure models, and `Model.campbell` in Python): each mode at each spin is its own
+/// certified root search.
+pub const MAX_MODES: usize = 100_000;
+
 /// The most frequencies (spins times modes) one sweep may compute: its table alone takes
 /// about 40 bytes per entry.
 pub const MAX_SWEEP_ENTRIES: usize = 10_000_000;

@@ -67,6 +67,10 @@ pub fn campbell(
     campbell_of(s, &FrozenModes::new(s)?, spins_rad_s, modes)
 }
 
+/// The most modes one FE Campbell diagram lists (`gyrobeam fe campbell --modes`,
+/// `FeModel.campbell` in Python).
+pub const MAX_CAMPBELL_MODES: usize = 10_000;
+
 /// [`campbell()`] from frozen modes already computed for `s` (e.g. shared by several
 /// figures).
 pub fn campbell_of(

@@ -18,6 +18,10 @@ use crate::element::{bending_stiffness, consistent_mass, derivative_gram};
 use crate::structure::{Discretisation, MatrixPair, StructuralModel};
 use crate::FeError;
 
+/// The most consistent elements the command line (`--elements`) and the Python package
+/// accept: every analysis of the mesh makes dense eigensolves of its whole order.
+pub const MAX_ELEMENTS: usize = 256;
+
 /// Builds the consistent model with `elements >= 1` elements.
 pub fn consistent_model(
     model: &gyrobeam_pde::Model,

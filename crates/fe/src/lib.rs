@@ -43,13 +43,15 @@ pub mod tisserand;
 pub mod truncation;
 pub mod validation;
 
-pub use campbell::{campbell, campbell_of, full_modal_model, full_modal_model_of};
-pub use consistent::consistent_model;
+pub use campbell::{
+    campbell, campbell_of, full_modal_model, full_modal_model_of, MAX_CAMPBELL_MODES,
+};
+pub use consistent::{consistent_model, MAX_ELEMENTS};
 pub use error::FeError;
 pub use experiment_options::MAX_EXPERIMENT_STEPS;
 pub use frozen::{FrozenModes, RealModes};
 pub use full::BandedGyroscopicModel;
-pub use lumped::lumped_model;
+pub use lumped::{lumped_model, MAX_BODIES, MIN_BODIES};
 pub use spinning::{GyroscopicModalModel, Keep, SpinningMode};
 pub use structure::{Discretisation, MatrixPair, StructuralModel};
 pub use truncation::check_steps;

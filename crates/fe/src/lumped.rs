@@ -112,6 +112,12 @@ pub fn finite_difference_stiffness(bodies: usize, dz_m: f64, ei_n_m2: f64) -> DM
     k
 }
 
+/// The fewest rigid bodies of a lumped model: one pair of bodies and its hinge spring.
+pub const MIN_BODIES: usize = 2;
+
+/// The most rigid bodies the command line (`--bodies`) and the Python package accept.
+pub const MAX_BODIES: usize = 100;
+
 /// Builds the lumped model with `bodies >= 2` bodies.
 pub fn lumped_model(
     model: &gyrobeam_pde::Model,

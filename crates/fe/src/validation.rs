@@ -45,6 +45,10 @@ pub struct Validation {
     pub pass: bool,
 }
 
+/// The most modes one validation against the closed form compares (`gyrobeam validate
+/// --modes`, `Model.validate` in Python).
+pub const MAX_VALIDATE_MODES: usize = 1000;
+
 /// Largest mode number accepted in a results file.
 pub const MAX_MODE: usize = 100_000;
 

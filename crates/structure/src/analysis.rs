@@ -12,6 +12,10 @@ use crate::rigid::RigidModes;
 use crate::spinning::{ReducedSystem, SpinSpectrum};
 use crate::StructureError;
 
+/// The most frozen modes kept in the reduced problem that the command line (`--keep`) and
+/// the Python package accept.
+pub const MAX_KEEP: usize = 100_000;
+
 /// Options of the finite-element analysis.
 #[derive(Debug, Clone, PartialEq, Eq)]
 #[non_exhaustive]

@@ -33,7 +33,7 @@ mod sparse;
 mod spec;
 mod spinning;
 
-pub use analysis::{FeOptions, ShaftEllipse, StructureAnalysis};
+pub use analysis::{FeOptions, ShaftEllipse, StructureAnalysis, MAX_KEEP};
 pub use assembly::{node_lumped_mass, AssembledSystem, Coordinate, MeshElement, MeshPoint};
 pub use campbell::{campbell, SpinSelection, StructureCampbell};
 pub use error::StructureError;
