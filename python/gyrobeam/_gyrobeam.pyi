@@ -101,6 +101,29 @@ class Model:
         """FE frequencies (``elements`` consistent elements) against the closed form at
         ``spins`` [rad/s] (default 5 spins from 10 to 3000), modes 1..=``modes``
         (``gyrobeam validate``)."""
+    def statespace(
+        self,
+        spin: float,
+        inputs: Sequence[str],
+        outputs: Sequence[str],
+        elements: int = 20,
+        modes: Optional[int] = None,
+        damping: float = 0.0,
+        rayleigh_alpha: float = 0.0,
+        rayleigh_beta: float = 0.0,
+        static_correction: bool = True,
+    ) -> "StateSpaceResult":
+        """A state-space model of this beam's consistent FE model (``elements``
+        elements, 1..=256) at wheel speed ``spin`` [rad/s] (``gyrobeam statespace``).
+
+        ``inputs``: ``wheel.radial_force``, ``wheel.radial_torque``, ``wheel.axial_force``,
+        ``wheel.motor_torque`` or ``NODE.fx|fy|fz|tx|ty|tz`` [N, N m]; ``outputs``:
+        ``NODE.ux|ry|rz`` [m, rad] (nodes ``root`` (z = 0), ``n1`` ..., ``tip``). ``modes``:
+        elastic modes kept (all if None), the rest as a static correction in D when
+        ``static_correction``. ``damping``: modal ratio in [0, 1); Rayleigh
+        ``rayleigh_alpha`` [1/s], ``rayleigh_beta`` [s]. ``ValueError`` with the command
+        line's message for an unknown name or a bad value.
+        """
 
 class Event:
     """A veering or crossing of modes ``lower`` and ``lower + 1`` along a sweep."""
@@ -309,3 +332,259 @@ class ValidationResult:
         """``max_rel_error <= tol`` (true without a tolerance)."""
     def to_json(self) -> str:
         """The JSON ``gyrobeam validate --format json`` prints for the same input."""
+
+class Structure:
+    """A structure model file, validated: 3-D frames of uniform beams, rigid bodies with
+    offset centres of mass, rotors and single-gimbal CMGs on any node and axis, supports
+    (the schema of ``gyrobeam model --example NAME``). Global right-handed axes; SI units.
+
+    Analyses use the command line's finite-element method (``--method fe``): assembly,
+    rigid motions from geometry and mass (deflated exactly), frozen-rotor modes, the
+    reduced gyroscopic problem; it is built once per (modes, keep) and reused. Calls run
+    without the interpreter lock (threads run in parallel). Structures compare equal by
+    their model file and pickle as it.
+    """
+
+    @staticmethod
+    def from_json(path: Union[str, "PathLike[str]"]) -> "Structure":
+        """Reads a structure model file. ``FileNotFoundError`` / ``OSError`` if it cannot
+        be read; ``ValueError("PATH: FIELD: ...")`` naming the field if it is invalid,
+        where the command line prints ``gyrobeam: --config PATH: FIELD: ...``."""
+    @staticmethod
+    def from_json_str(text: str) -> "Structure":
+        """Parses the text of a structure model file; ``ValueError`` naming the field."""
+    @staticmethod
+    def example(name: str) -> "Structure":
+        """A ready model (``gyrobeam model --example NAME``): ``"thesis-beam"``,
+        ``"l-frame"``, ``"tripod"`` or ``"cantilever-rotor"``."""
+    @staticmethod
+    def example_names() -> List[str]:
+        """The names ``example`` accepts."""
+    def to_json(self) -> str:
+        """The model file, pretty JSON."""
+    def to_dict(self) -> Dict[str, Any]:
+        """The model file as a dict."""
+    @property
+    def nodes(self) -> List[str]:
+        """Node names, in file order."""
+    @property
+    def beams(self) -> List[str]:
+        """Beam member names, in file order."""
+    @property
+    def rotors(self) -> List[str]:
+        """The spinning parts, rotors then CMGs (file order): the names ``rotor=`` takes."""
+    @property
+    def file_spins_rad_s(self) -> List[float]:
+        """The file spin of each spinning part [rad/s], in the order of ``rotors``."""
+    @property
+    def free_free(self) -> bool:
+        """True if no degree of freedom is supported."""
+    def campbell(
+        self,
+        spins: Spins,
+        modes: int = 10,
+        rotor: Union[None, str, Sequence[str]] = None,
+        keep: Optional[int] = None,
+        method: str = "fe",
+    ) -> "StructureCampbellResult":
+        """The first ``modes`` natural frequencies at each spin [rad/s] of the driven
+        parts (``rotor``: a name, several, or all if None; the others keep their file
+        speed), each speed certified by an inertia count; ``gyrobeam campbell --config
+        FILE [--rotor ...] [--keep N]``. ``keep``: frozen modes in the reduced problem
+        (default 3 x modes, at least 60; 1..=100000). ``modes`` in 1..=100000.
+        ``method``: ``"fe"`` (the only solver for structures here)."""
+    def modes(
+        self,
+        spin: float,
+        modes: int = 5,
+        rotor: Union[None, str, Sequence[str]] = None,
+        keep: Optional[int] = None,
+        method: str = "fe",
+    ) -> "StructureModesResult":
+        """The first ``modes`` complex modes (1..=2000) with the driven parts at ``spin``
+        [rad/s]; ``gyrobeam modes --config FILE``."""
+    def matrices(self) -> Dict[str, Any]:
+        """The assembled system M q'' + (D + sum_r Omega_r G_r) q' + K q = 0 as SciPy
+        sparse CSR matrices, what ``gyrobeam matrices`` writes: ``"M"`` [kg, kg m,
+        kg m^2], ``"K"`` [N/m, N, N m], ``"G"``: ``{part: G_r per unit speed [kg m^2]}``
+        (skew), ``"D"``: the CMG servo damping or None, and ``"dofs"``: ``{"node":
+        [str], "dof": [str] ("ux" ... "rz", "gimbal"), "position_m": (n, 3) float64}``,
+        one row per matrix row (points inside a member named ``<member>#<k>``).
+        ``ImportError`` if SciPy is not installed."""
+    def statespace(
+        self,
+        spin: float,
+        inputs: Sequence[str],
+        outputs: Sequence[str],
+        modes: Optional[int] = None,
+        damping: float = 0.0,
+        rayleigh_alpha: float = 0.0,
+        rayleigh_beta: float = 0.0,
+        rotor: Union[None, str, Sequence[str]] = None,
+        static_correction: bool = True,
+    ) -> "StateSpaceResult":
+        """A state-space model at ``spin`` [rad/s] of the driven parts (``rotor``; all if
+        None), from the assembled structure (its rigid motions ``rigid1`` ... in
+        M-normalised units). ``inputs``: ``PART.radial_force|radial_torque|axial_force|
+        motor_torque`` or ``NODE.fx|fy|fz|tx|ty|tz`` [N, N m]; ``outputs``:
+        ``NODE.ux`` ... ``NODE.rz`` [m, rad]. Other arguments as ``Model.statespace``."""
+
+class StructureCampbellResult:
+    """A structure's Campbell diagram: the first ``modes`` frequencies at ``n`` spins."""
+
+    @property
+    def spin_rad_s(self) -> npt.NDArray[np.float64]:
+        """Spin rates of the driven parts [rad/s], shape (n,)."""
+    @property
+    def frequency_hz(self) -> npt.NDArray[np.float64]:
+        """Natural frequencies [Hz], shape (n, modes), ascending in each row (0 Hz
+        entries first where the rigid motions give them)."""
+    @property
+    def whirl(self) -> npt.NDArray[np.int8]:
+        """Whirl codes about the first driven part's axis, shape (n, modes): +1 forward
+        (the shaft tip counter-clockwise seen from +axis), -1 backward, 0 none."""
+    @property
+    def whirl_by_rotor(self) -> Dict[str, npt.NDArray[np.int8]]:
+        """``{part: whirl codes (n, modes)}`` about each part's own axis."""
+    @property
+    def branch(self) -> npt.NDArray[np.int64]:
+        """Mode identity carried across spins by shape correlation (MAC), shape
+        (n, modes): equal numbers are the same mode."""
+    @property
+    def events(self) -> List[Event]:
+        """Veerings and crossings between neighbouring modes."""
+    @property
+    def driven(self) -> List[str]:
+        """The spinning parts the sweep drives."""
+    @property
+    def frozen_modes(self) -> int:
+        """Frozen elastic modes kept in the reduced problem."""
+    @property
+    def method(self) -> str:
+        """The solver, ``"fe"``."""
+    @property
+    def structure(self) -> Structure:
+        """The structure."""
+    def whirl_names(self) -> npt.NDArray[np.str_]:
+        """The whirl labels as strings, shape (n, modes)."""
+    def critical_speeds(
+        self, orders: Sequence[float] = (1.0,)
+    ) -> Dict[str, npt.NDArray[Any]]:
+        """Critical speeds: spins [rad/s] of the driven parts where mode k's frequency
+        (k by ascending frequency) equals ``order`` times the spin, omega_k = order
+        |spin|. Bracketed by sign changes on this diagram's grid (two within one step can
+        be missed; spin 0 is skipped), solved by zeroin to 1e-12, every evaluation a
+        certified spectrum of the same reduced model. Returns 1-D arrays ``{"order",
+        "mode", "spin_rad_s", "frequency_hz", "whirl"}``, one entry per crossing."""
+    def to_json(self) -> str:
+        """The JSON ``gyrobeam campbell --config FILE --format json`` prints."""
+    def plot(self, ax: Any = None, **kwargs: Any) -> Any:
+        """Frequency [Hz] against spin [rad/s] with matplotlib; returns the axes."""
+    def __len__(self) -> int: ...
+
+class StructureModesResult:
+    """A structure's complex modes at one spin (``gyrobeam modes --config FILE``).
+
+    Motion of mode k: Re(x e^{i omega t}); shapes scaled to x^H M x = 1 with the largest
+    coordinate real and positive (``normalisation``).
+    """
+
+    @property
+    def spin_rad_s(self) -> float:
+        """Spin of the driven parts [rad/s]."""
+    @property
+    def spins_rad_s(self) -> Dict[str, float]:
+        """Spin of every spinning part [rad/s]."""
+    @property
+    def index(self) -> npt.NDArray[np.int64]:
+        """Mode numbers (1-based, ascending frequency), shape (modes,)."""
+    @property
+    def frequency_hz(self) -> npt.NDArray[np.float64]:
+        """Natural frequencies [Hz], shape (modes,)."""
+    @property
+    def omega_rad_s(self) -> npt.NDArray[np.float64]:
+        """Circular frequencies [rad/s], shape (modes,)."""
+    @property
+    def period_s(self) -> npt.NDArray[np.float64]:
+        """Periods [s] (inf for a 0 Hz entry), shape (modes,)."""
+    @property
+    def whirl(self) -> npt.NDArray[np.int8]:
+        """Whirl codes about the first driven part's axis, shape (modes,)."""
+    @property
+    def whirl_by_rotor(self) -> Dict[str, npt.NDArray[np.int8]]:
+        """``{part: whirl codes (modes,)}`` about each part's own axis."""
+    @property
+    def ellipse_major_rad(self) -> Dict[str, npt.NDArray[np.float64]]:
+        """``{part: semi-major axis [rad] (modes,)}`` of each shaft-tip ellipse."""
+    @property
+    def ellipse_minor_rad(self) -> Dict[str, npt.NDArray[np.float64]]:
+        """``{part: semi-minor axis [rad] (modes,)}`` of each shaft-tip ellipse."""
+    @property
+    def gimbal_rad(self) -> Dict[str, npt.NDArray[np.complex128]]:
+        """``{cmg: complex gimbal angle amplitude [rad] (modes,)}``."""
+    @property
+    def nodes(self) -> List[str]:
+        """Model node names: the second axis of ``displacement_m`` and ``rotation_rad``."""
+    @property
+    def displacement_m(self) -> npt.NDArray[np.complex128]:
+        """Complex node displacements [m], shape (modes, nodes, 3), global x, y, z."""
+    @property
+    def rotation_rad(self) -> npt.NDArray[np.complex128]:
+        """Complex small node rotations [rad], shape (modes, nodes, 3), global x, y, z."""
+    @property
+    def kinetic_energy_share(self) -> Dict[str, Dict[str, npt.NDArray[np.float64]]]:
+        """``{"by_member" | "by_rigid_body" | "by_rotor": {name: share (modes,)}}``:
+        fractions of each mode's kinetic energy x^H M x (they sum to 1)."""
+    @property
+    def normalisation(self) -> str:
+        """How the shapes are scaled."""
+    def whirl_names(self) -> List[str]:
+        """The whirl labels, one per mode."""
+    def to_json(self) -> str:
+        """The JSON ``gyrobeam modes --config FILE --format json`` prints."""
+    def __len__(self) -> int: ...
+
+class StateSpaceResult:
+    """A labelled state-space model x' = A x + B u, y = C x + D u.
+
+    States: the rigid frame coordinates and their rates (``rigid.<label>``,
+    ``rigid.<label>.rate``), then the kept elastic modal coordinates (``mode<j>.q``,
+    ``mode<j>.v``, unit modal mass). Inputs are real load patterns [N, N m]; a rotating
+    load gives two (``NAME.u``, ``NAME.v``). Outputs [m, rad] as named.
+    """
+
+    @property
+    def A(self) -> npt.NDArray[np.float64]:
+        """A, shape (states, states) [1/s, 1/s^2 blocks]."""
+    @property
+    def B(self) -> npt.NDArray[np.float64]:
+        """B, shape (states, inputs)."""
+    @property
+    def C(self) -> npt.NDArray[np.float64]:
+        """C, shape (outputs, states)."""
+    @property
+    def D(self) -> npt.NDArray[np.float64]:
+        """D, shape (outputs, inputs): the static residual of the modes not kept."""
+    @property
+    def states(self) -> List[str]:
+        """State labels."""
+    @property
+    def inputs(self) -> List[str]:
+        """Input labels."""
+    @property
+    def outputs(self) -> List[str]:
+        """Output labels."""
+    @property
+    def spins_rad_s(self) -> npt.NDArray[np.float64]:
+        """Rotor speeds [rad/s], one per rotor / CMG."""
+    @property
+    def mode_frequency_hz(self) -> npt.NDArray[np.float64]:
+        """Frozen frequencies of the kept elastic modes [Hz], shape (modes,)."""
+    def mode_ranking(self) -> Dict[str, npt.NDArray[Any]]:
+        """Per elastic mode: ``{"mode", "frequency_hz", "controllability" (modes,
+        inputs), "observability" (modes, outputs), "gyroscopic_coupling"}``."""
+    def to_json(self) -> str:
+        """The JSON ``gyrobeam statespace --format json`` prints for the same input."""
+    def to_control(self) -> Any:
+        """A python-control ``StateSpace`` of the same matrices, the labels as signal
+        names with ``.`` written ``_``; ``ImportError`` if python-control is missing."""

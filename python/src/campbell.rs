@@ -43,7 +43,8 @@ pub struct Event {
 }
 
 impl Event {
-    fn from_rust(e: &BranchEvent) -> Self {
+    /// The Python event of a library event.
+    pub(crate) fn from_rust(e: &BranchEvent) -> Self {
         let kind = serde_json::to_value(e.kind)
             .ok()
             .and_then(|v| v.as_str().map(str::to_string))

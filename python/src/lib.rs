@@ -11,9 +11,13 @@ mod campbell;
 mod critical;
 mod fe;
 mod interrupt;
+mod matrices;
 mod model;
 mod modes;
 mod pool;
+mod statespace;
+mod structure;
+mod structure_results;
 
 use pyo3::prelude::*;
 
@@ -30,6 +34,12 @@ mod _gyrobeam {
     use crate::modes::ModesResult;
     #[pymodule_export]
     use crate::spin_spec;
+    #[pymodule_export]
+    use crate::statespace::StateSpaceResult;
+    #[pymodule_export]
+    use crate::structure::Structure;
+    #[pymodule_export]
+    use crate::structure_results::{StructureCampbellResult, StructureModesResult};
 
     /// Whirl codes of the `whirl` arrays: +1 forward, -1 backward, 0 none.
     #[pymodule_export]

@@ -250,4 +250,33 @@ impl Model {
         let fe = FeModel::build(py, self.inner, Some(elements), None)?;
         fe.validate_impl(py, spins, modes, tol)
     }
+
+    /// A state-space model A, B, C, D of this beam's consistent FE model (`elements`
+    /// elements) at wheel speed `spin` [rad/s]; the command line's `gyrobeam statespace`.
+    /// See the stubs for inputs, outputs and states.
+    #[pyo3(signature = (spin, inputs, outputs, elements=20, modes=None, damping=0.0, rayleigh_alpha=0.0, rayleigh_beta=0.0, static_correction=true))]
+    #[allow(clippy::too_many_arguments)]
+    fn statespace(
+        &self,
+        py: Python<'_>,
+        spin: f64,
+        inputs: Vec<String>,
+        outputs: Vec<String>,
+        elements: i64,
+        modes: Option<i64>,
+        damping: f64,
+        rayleigh_alpha: f64,
+        rayleigh_beta: f64,
+        static_correction: bool,
+    ) -> PyResult<crate::statespace::StateSpaceResult> {
+        let opts = crate::statespace::Options {
+            spin,
+            modes,
+            damping,
+            rayleigh_alpha,
+            rayleigh_beta,
+            static_correction,
+        };
+        crate::statespace::beam(py, &self.inner, elements, &inputs, &outputs, &opts)
+    }
 }

@@ -1,0 +1,357 @@
+//! `gyrobeam.Structure`: a structure model file (3-D frames, rigid bodies, rotors, CMGs),
+//! validated, with its finite-element analyses cached per request size.
+
+use std::sync::{Arc, Mutex};
+
+use gyrobeam_structure::{self as st, StructureAnalysis, StructureModel};
+use pyo3::exceptions::{PyFileNotFoundError, PyOSError, PyTypeError, PyValueError};
+use pyo3::prelude::*;
+use pyo3::types::PyTuple;
+
+use crate::args::{self, bounds};
+use crate::pool;
+use crate::structure_results::{StructureCampbellResult, StructureModesResult};
+
+/// The `ValueError` of a structure or response error: its one-line message with the
+/// command line's `--flag` written as the Python argument (`--rotor: ...` -> `rotor: ...`).
+pub fn structure_error(e: impl std::fmt::Display) -> PyErr {
+    let text = e.to_string();
+    PyValueError::new_err(text.strip_prefix("--").unwrap_or(&text).to_string())
+}
+
+/// A structure model file, validated (the schema of `gyrobeam model --example NAME`).
+///
+/// Build with `Structure.from_json(path)`, `Structure.from_json_str(text)` or
+/// `Structure.example(name)`. Analyses (`campbell`, `modes`) use the finite-element
+/// method of the command line (`--method fe`); the assembled, reduced model is computed
+/// once per (modes, keep) and reused.
+#[pyclass(frozen, module = "gyrobeam")]
+pub struct Structure {
+    pub(crate) model: StructureModel,
+    cache: Mutex<Vec<(Key, Arc<StructureAnalysis>)>>,
+}
+
+/// What a cached analysis was built for: the modes requested and the frozen modes kept.
+type Key = (usize, Option<usize>);
+
+/// How many analyses one structure keeps.
+const CACHE: usize = 4;
+
+impl Structure {
+    fn new(model: StructureModel) -> Self {
+        Structure {
+            model,
+            cache: Mutex::new(Vec::new()),
+        }
+    }
+
+    /// The analysis for `modes` frequencies and `keep` frozen modes (the command line's
+    /// `--keep`; `None` is its default), built without the interpreter lock.
+    pub(crate) fn analysis(
+        &self,
+        py: Python<'_>,
+        modes: usize,
+        keep: Option<usize>,
+    ) -> PyResult<Arc<StructureAnalysis>> {
+        let key = (modes, keep);
+        let cached = {
+            let c = self.cache.lock().unwrap_or_else(|p| p.into_inner());
+            c.iter().find(|(k, _)| *k == key).map(|(_, a)| a.clone())
+        };
+        if let Some(a) = cached {
+            return Ok(a);
+        }
+        let model = &self.model;
+        let a = py
+            .detach(|| {
+                pool::install(|| {
+                    let mut opts = st::FeOptions::default();
+                    if let Some(k) = keep {
+                        opts = opts.keep(k);
+                    }
+                    StructureAnalysis::new(model, modes, &opts)
+                })
+            })
+            .map_err(structure_error)?;
+        let a = Arc::new(a);
+        let mut c = self.cache.lock().unwrap_or_else(|p| p.into_inner());
+        if c.len() >= CACHE {
+            c.remove(0);
+        }
+        c.push((key, a.clone()));
+        Ok(a)
+    }
+
+    fn from_text(text: &str) -> Result<StructureModel, String> {
+        if st::detect_kind(text).ok() == Some(st::ModelKind::Beam) {
+            return Err("a beam model file (read it with gyrobeam.Model)".into());
+        }
+        StructureModel::from_json_str(text).map_err(|e| e.to_string())
+    }
+}
+
+/// The driven parts: `None` (all), one name, or a sequence of names.
+pub fn rotor_names(rotor: Option<&Bound<'_, PyAny>>) -> PyResult<Vec<String>> {
+    let Some(r) = rotor else {
+        return Ok(Vec::new());
+    };
+    if let Ok(s) = r.extract::<String>() {
+        return Ok(vec![s]);
+    }
+    r.extract::<Vec<String>>()
+        .map_err(|_| PyTypeError::new_err("rotor must be None, a name or a sequence of names"))
+}
+
+/// `keep` with the command line's bounds.
+pub fn keep_count(keep: Option<i64>) -> PyResult<Option<usize>> {
+    keep.map(|k| args::count("keep", k, 1, bounds::KEEP))
+        .transpose()
+}
+
+/// Spins for a structure sweep: finite, at most the command line's spin count.
+fn structure_spins(obj: &Bound<'_, PyAny>) -> PyResult<Vec<f64>> {
+    let spins = args::spins(obj)?;
+    if let Some(bad) = spins.iter().find(|s| !s.is_finite()) {
+        return Err(PyValueError::new_err(format!(
+            "spin must be finite, got {}",
+            bad
+        )));
+    }
+    let max = gyrobeam::campbell::sweep::MAX_SPIN_COUNT;
+    if spins.len() > max {
+        return Err(PyValueError::new_err(format!(
+            "spins: {} spin rates exceed the limit of {max}",
+            spins.len()
+        )));
+    }
+    Ok(spins)
+}
+
+fn method_fe(method: &str) -> PyResult<()> {
+    if method == "fe" {
+        Ok(())
+    } else {
+        Err(PyValueError::new_err(format!(
+            "method: \"{method}\" is not available for structures here (one of: fe)"
+        )))
+    }
+}
+
+#[pymethods]
+impl Structure {
+    /// Reads a structure model file. `OSError` if it cannot be read; `ValueError("PATH:
+    /// FIELD: ...")` naming the field if it is invalid (the command line's message after
+    /// `--config `).
+    #[staticmethod]
+    fn from_json(path: std::path::PathBuf) -> PyResult<Self> {
+        let shown = path.display().to_string();
+        let text = std::fs::read_to_string(&path).map_err(|e| {
+            let msg = format!("{shown}: {e}");
+            if e.kind() == std::io::ErrorKind::NotFound {
+                PyFileNotFoundError::new_err(msg)
+            } else {
+                PyOSError::new_err(msg)
+            }
+        })?;
+        Self::from_text(&text)
+            .map(Self::new)
+            .map_err(|e| PyValueError::new_err(format!("{shown}: {e}")))
+    }
+
+    /// Parses the text of a structure model file.
+    #[staticmethod]
+    fn from_json_str(text: &str) -> PyResult<Self> {
+        Self::from_text(text)
+            .map(Self::new)
+            .map_err(PyValueError::new_err)
+    }
+
+    /// A ready model (`gyrobeam model --example NAME`): one of `example_names()`.
+    #[staticmethod]
+    fn example(name: &str) -> PyResult<Self> {
+        let text = st::examples::example(name).ok_or_else(|| {
+            PyValueError::new_err(format!(
+                "example: unknown example \"{name}\" (one of: {})",
+                st::examples::NAMES.join(", ")
+            ))
+        })?;
+        Self::from_json_str(text)
+    }
+
+    /// The names `example` accepts.
+    #[staticmethod]
+    fn example_names() -> Vec<&'static str> {
+        st::examples::NAMES.to_vec()
+    }
+
+    /// The model file (pretty JSON, as `gyrobeam model --config` prints it).
+    fn to_json(&self) -> String {
+        self.model.to_json_pretty()
+    }
+
+    /// The model file as a dict.
+    fn to_dict<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyAny>> {
+        py.import("json")?
+            .call_method1("loads", (self.model.to_json_pretty(),))
+    }
+
+    /// Node names, in file order.
+    #[getter]
+    fn nodes(&self) -> Vec<String> {
+        self.model.nodes().iter().map(|n| n.name.clone()).collect()
+    }
+
+    /// Beam member names, in file order.
+    #[getter]
+    fn beams(&self) -> Vec<String> {
+        self.model.beams().iter().map(|b| b.name.clone()).collect()
+    }
+
+    /// The spinning parts: rotors (file order), then CMGs; the names `rotor=` takes.
+    #[getter]
+    fn rotors(&self) -> Vec<String> {
+        self.model
+            .spinner_names()
+            .iter()
+            .map(|s| s.to_string())
+            .collect()
+    }
+
+    /// The file spin of each spinning part [rad/s], in the order of `rotors`.
+    #[getter]
+    fn file_spins_rad_s(&self) -> Vec<f64> {
+        self.model.file_spins_rad_s()
+    }
+
+    /// True if no degree of freedom is supported (fixed).
+    #[getter]
+    fn free_free(&self) -> bool {
+        self.model.is_free_free()
+    }
+
+    /// The first `modes` natural frequencies at each spin of the driven parts (`rotor`:
+    /// one name, several, or all if None; the others keep their file speed); the command
+    /// line's `gyrobeam campbell --config FILE`. `keep`: frozen modes kept in the reduced
+    /// problem (default 3 x modes, at least 60).
+    #[pyo3(signature = (spins, modes=10, rotor=None, keep=None, method="fe"))]
+    fn campbell(
+        slf: &Bound<'_, Self>,
+        spins: &Bound<'_, PyAny>,
+        modes: i64,
+        rotor: Option<&Bound<'_, PyAny>>,
+        keep: Option<i64>,
+        method: &str,
+    ) -> PyResult<StructureCampbellResult> {
+        let py = slf.py();
+        let me = slf.get();
+        let spins = structure_spins(spins)?;
+        let modes = args::count("modes", modes, 1, bounds::CAMPBELL_MODES)?;
+        let keep = keep_count(keep)?;
+        method_fe(method)?;
+        let names = rotor_names(rotor)?;
+        let a = me.analysis(py, modes, keep)?;
+        let sel = st::SpinSelection::new(&a, &names).map_err(structure_error)?;
+        let report = py
+            .detach(|| pool::install(|| st::campbell(&a, &sel, &spins, modes)))
+            .map_err(structure_error)?;
+        StructureCampbellResult::build(py, slf.clone().unbind(), a, sel, report)
+    }
+
+    /// The first `modes` complex modes with the driven parts at `spin` [rad/s]; the
+    /// command line's `gyrobeam modes --config FILE`.
+    #[pyo3(signature = (spin, modes=5, rotor=None, keep=None, method="fe"))]
+    fn modes(
+        slf: &Bound<'_, Self>,
+        spin: f64,
+        modes: i64,
+        rotor: Option<&Bound<'_, PyAny>>,
+        keep: Option<i64>,
+        method: &str,
+    ) -> PyResult<StructureModesResult> {
+        let py = slf.py();
+        let me = slf.get();
+        if !spin.is_finite() {
+            return Err(PyValueError::new_err(format!(
+                "spin must be finite, got {}",
+                spin
+            )));
+        }
+        let modes = args::count("modes", modes, 1, bounds::MODES_MODES)?;
+        let keep = keep_count(keep)?;
+        method_fe(method)?;
+        let names = rotor_names(rotor)?;
+        let a = me.analysis(py, modes, keep)?;
+        let sel = st::SpinSelection::new(&a, &names).map_err(structure_error)?;
+        let report = py
+            .detach(|| pool::install(|| st::modes(&a, &sel, spin, modes)))
+            .map_err(structure_error)?;
+        StructureModesResult::build(py, &me.model, report)
+    }
+
+    /// The assembled matrices, as `gyrobeam matrices` writes them: `{"M": ..., "K": ...,
+    /// "G": {part: ...}, "D": ... or None, "dofs": {...}}`; see the stubs.
+    fn matrices<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, pyo3::types::PyDict>> {
+        crate::matrices::matrices(py, &self.model)
+    }
+
+    /// A state-space model A, B, C, D at `spin` of the driven parts; see the stubs.
+    #[pyo3(signature = (spin, inputs, outputs, modes=None, damping=0.0, rayleigh_alpha=0.0, rayleigh_beta=0.0, rotor=None, static_correction=true))]
+    #[allow(clippy::too_many_arguments)]
+    fn statespace(
+        &self,
+        py: Python<'_>,
+        spin: f64,
+        inputs: Vec<String>,
+        outputs: Vec<String>,
+        modes: Option<i64>,
+        damping: f64,
+        rayleigh_alpha: f64,
+        rayleigh_beta: f64,
+        rotor: Option<&Bound<'_, PyAny>>,
+        static_correction: bool,
+    ) -> PyResult<crate::statespace::StateSpaceResult> {
+        let opts = crate::statespace::Options {
+            spin,
+            modes,
+            damping,
+            rayleigh_alpha,
+            rayleigh_beta,
+            static_correction,
+        };
+        crate::statespace::structure(
+            py,
+            &self.model,
+            &rotor_names(rotor)?,
+            &inputs,
+            &outputs,
+            &opts,
+        )
+    }
+
+    fn __repr__(&self) -> String {
+        let m = &self.model;
+        format!(
+            "Structure({} nodes, {} beams, {} rigid bodies, {} rotors, {} CMGs)",
+            m.nodes().len(),
+            m.beams().len(),
+            m.rigid_bodies().len(),
+            m.rotors().len(),
+            m.cmgs().len()
+        )
+    }
+
+    fn __eq__(&self, other: &Bound<'_, PyAny>) -> bool {
+        other
+            .cast::<Structure>()
+            .is_ok_and(|o| o.get().model.spec() == self.model.spec())
+    }
+
+    /// Pickles as its model file (for process pools).
+    fn __reduce__<'py>(
+        slf: &Bound<'py, Self>,
+    ) -> PyResult<(Bound<'py, PyAny>, Bound<'py, PyTuple>)> {
+        let py = slf.py();
+        let ctor = py.get_type::<Structure>().getattr("from_json_str")?;
+        Ok((ctor, PyTuple::new(py, [slf.get().model.to_json_pretty()])?))
+    }
+}
