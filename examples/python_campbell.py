@@ -4,13 +4,16 @@
     .venv/bin/python examples/python_campbell.py [--out campbell.png]
 
 Prints the thesis' first five modes at a few spin rates (the README's table), the veerings
-of the sweep, a custom model's diagram checked against its finite-element model, and, with
-matplotlib installed and --out given, draws both diagrams.
+of the sweep, a custom model's diagram checked against its finite-element model, a
+structure file's diagram (the L-frame example written to a file and read back), and, with
+matplotlib installed and --out given, draws the diagrams.
 """
 
 from __future__ import annotations
 
 import argparse
+import tempfile
+from pathlib import Path
 
 import numpy as np
 
@@ -57,6 +60,19 @@ def main() -> None:
         print(f"  mode {m.index[k]}: {m.frequency_hz[k]:.4f} Hz, {m.whirl_names()[k]}, "
               f"tip ellipse {abs(m.tip_twist_rad[k]):.3e} x {abs(m.tip_slope_rad[k]):.3e} rad")
 
+    # A structure model file: the L-frame example (bus, two arms, two wheels, a CMG).
+    with tempfile.TemporaryDirectory() as tmp:
+        path = Path(tmp) / "l-frame.json"
+        path.write_text(gyrobeam.Structure.example("l-frame").to_json())
+        frame = gyrobeam.Structure.from_json(path)
+    sc = frame.campbell(np.linspace(0.0, 600.0, 61), modes=6, rotor="wheel_tip")
+    print("l-frame, wheel_tip from 0 to 600 rad/s (the other parts at their file speeds):")
+    for k in range(6):
+        print(f"  mode {k + 1}: {sc.frequency_hz[0, k]:.4f} -> {sc.frequency_hz[-1, k]:.4f} Hz")
+    cs = sc.critical_speeds(orders=[1.0])
+    for k, w in zip(cs["mode"], cs["spin_rad_s"]):
+        print(f"  1X critical speed of mode {k}: {w:.3f} rad/s")
+
     if args.out:
         try:
             import matplotlib
@@ -65,11 +81,13 @@ def main() -> None:
             import matplotlib.pyplot as plt
         except ImportError:
             raise SystemExit("--out needs matplotlib: pip install matplotlib")
-        fig, (a, b) = plt.subplots(1, 2, figsize=(12, 5))
+        fig, (a, b, d) = plt.subplots(1, 3, figsize=(18, 5))
         c.plot(ax=a)
         a.set_title("thesis model")
         cc.plot(ax=b)
         b.set_title("custom model")
+        sc.plot(ax=d)
+        d.set_title("l-frame structure (wheel_tip driven)")
         fig.tight_layout()
         fig.savefig(args.out, dpi=100)
         print(f"wrote {args.out}")

@@ -3,11 +3,13 @@
 from __future__ import annotations
 
 import multiprocessing
+import json
 import os
 import pickle
 import subprocess
 import sys
 import textwrap
+import threading
 from concurrent.futures import ProcessPoolExecutor, ThreadPoolExecutor
 
 import numpy as np
@@ -104,3 +106,45 @@ def test_ctrl_c_stops_a_long_sweep_and_leaves_the_module_usable():
     # Mode 2 at rest and the nutation mode at 1000 rad/s, as in test_thesis.
     ref = gyrobeam.Model.thesis().campbell([0.0, 1000.0], modes=2).frequency_hz
     assert lines[1] == f"after {float(ref[0, 1])!r} {float(ref[1, 0])!r}"
+
+
+def _cantilevers():
+    base = gyrobeam.Structure.example("cantilever-rotor").to_dict()
+    out = []
+    for ei in (3.0e4, 5.0e4, 7.0e4):
+        d = json.loads(json.dumps(base))
+        for b in d["beams"]:
+            b["ei_y_n_m2"] = ei
+        out.append(gyrobeam.Structure.from_json_str(json.dumps(d)))
+    return out
+
+
+def _structure_frequencies(s: gyrobeam.Structure) -> np.ndarray:
+    return s.campbell(np.linspace(0.0, 800.0, 9), modes=6).frequency_hz
+
+
+def test_structure_thread_pool_equals_serial():
+    serial = [_structure_frequencies(s) for s in _cantilevers()]
+    # Fresh structures: the threads also build their analyses concurrently.
+    with ThreadPoolExecutor(max_workers=3) as pool:
+        threaded = list(pool.map(_structure_frequencies, _cantilevers()))
+    for s, t in zip(serial, threaded):
+        np.testing.assert_array_equal(s, t)
+    # Stiffer beams, higher frequencies: the three results are distinct.
+    assert serial[0][0, -1] < serial[1][0, -1] < serial[2][0, -1]
+
+
+def test_structure_calls_release_the_interpreter():
+    # While a fresh structure is assembled and solved on a worker thread, this thread
+    # keeps running Python; an extension holding the interpreter lock would let it run
+    # only between the call's start and end (a handful of loop iterations at most).
+    s = _cantilevers()[0]
+    done = []
+    worker = threading.Thread(target=lambda: done.append(s.campbell([0.0, 400.0], modes=20)))
+    ticks = 0
+    worker.start()
+    while worker.is_alive():
+        ticks += 1
+    worker.join()
+    assert done and done[0].frequency_hz.shape == (2, 20)
+    assert ticks > 1000
