@@ -294,7 +294,8 @@ pub(crate) fn matrices(args: MatricesArgs) -> Result<(), Failure> {
     Ok(())
 }
 
-/// `gyrobeam simulate`: the time response of a structure to rotor speed profiles.
+/// `gyrobeam simulate`: the time response of a structure to rotor speed profiles and CMG
+/// gimbal-rate commands.
 #[derive(clap::Args, Debug)]
 pub(crate) struct SimulateArgs {
     /// Structure model file.
@@ -304,9 +305,14 @@ pub(crate) struct SimulateArgs {
     /// `step:FROM:TO:AT_S` (FROM rad/s before AT_S, TO after), `ramp:FROM:TO:END_S` (linear
     /// from FROM at t = 0 to TO at END_S, held after), `sine:MEAN:AMP:FREQ_HZ`,
     /// `csv:PATH` (lines `t_s,spin_rad_s`, linear between, held outside). Rotors not named
-    /// hold their file speed; CMG rotors always do (gimbal-rate commands are not modelled).
+    /// hold their file speed; CMG rotors always do.
     #[arg(long)]
     profile: Vec<String>,
+    /// A CMG's gimbal-rate command [rad/s], NAME=KIND:... (repeatable), the kinds of
+    /// --profile; the servo tracks the commanded angle (the rate's integral from t = 0).
+    /// CMGs not named hold their gimbal at zero.
+    #[arg(long)]
+    gimbal_rate: Vec<String>,
     /// End time [s].
     #[arg(long, default_value_t = 1.0, value_parser = crate::cli_args::finite)]
     duration: f64,
@@ -346,6 +352,13 @@ pub(crate) fn simulate(args: SimulateArgs) -> Result<(), Failure> {
         let prof = st::SpinProfile::parse("--profile", spec)?;
         params = params.profile(name, prof);
     }
+    for p in &args.gimbal_rate {
+        let (name, spec) = p
+            .split_once('=')
+            .ok_or_else(|| Failure(format!("--gimbal-rate {p}: expected NAME=KIND:...")))?;
+        let prof = st::SpinProfile::parse("--gimbal-rate", spec)?;
+        params = params.gimbal_rate(name, prof);
+    }
     let sim = st::simulate(&model, &params)
         .map_err(|e| Failure(format!("--{e}").replace("----", "--")))?;
     say_read(&model);
@@ -362,12 +375,18 @@ pub(crate) fn simulate(args: SimulateArgs) -> Result<(), Failure> {
                 .iter()
                 .map(|(n, v)| (n.clone(), serde_json::json!(v)))
                 .collect();
+            let gimbals: serde_json::Map<String, serde_json::Value> = sim
+                .gimbal_angle_rad
+                .iter()
+                .map(|(n, v)| (n.clone(), serde_json::json!(v)))
+                .collect();
             let v = serde_json::json!({
                 "t_s": sim.t_s,
                 "angular_momentum_kg_m2_s": sim.angular_momentum_kg_m2_s,
                 "frame_rotation_rad": sim.frame_rotation_rad,
                 "node_displacement_m": nodes,
                 "spin_rad_s": spins,
+                "gimbal_angle_rad": gimbals,
             });
             s = serde_json::to_string(&v).expect("serialises");
             s.push('\n');

@@ -93,7 +93,7 @@ enum Command {
     Response(cli_response::ResponseCommand),
     /// Write a structure's assembled M, K, G per rotor (Matrix Market) and dofs.csv.
     Matrices(cli_structure::MatricesArgs),
-    /// Time response of a structure to rotor speed profiles (spin-up torques, momentum kept).
+    /// Time response of a structure to rotor speed profiles and CMG gimbal-rate commands (momentum kept).
     Simulate(cli_structure::SimulateArgs),
 }
 

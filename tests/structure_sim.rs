@@ -50,17 +50,190 @@ fn angular_momentum_is_conserved_on_every_example() {
             .profile(rotor, SpinProfile::parse("p", "ramp:0:200:0.05").unwrap());
         let drift = momentum_drift(&model, &params);
         eprintln!("{name}: relative angular momentum drift {drift:.3e}");
-        // Measured: l-frame 3.5e-14, tripod 4.7e-14 (below the 1e-12 target); thesis-beam
-        // 1.5e-11 and the free-free cantilever 1.0e-11 (stiff 200- and 24-element beams:
-        // round-off of K q, whose rigid component vanishes only to eps |K| |q|). The bound
-        // is the target for the first two and the measured round-off level for the others.
-        let bound = if matches!(name, "l-frame" | "tripod") {
-            1e-12
-        } else {
-            3e-11
-        };
-        assert!(drift < bound, "{name}: {drift}");
+        // Measured: thesis-beam 7.2e-15, l-frame 2.3e-15, tripod 7.3e-16, free-free
+        // cantilever 1.7e-14 (the stiffness products exclude the rigid motion; see the
+        // `simulate` docs, "Round-off").
+        assert!(drift < 1e-12, "{name}: {drift}");
     }
+}
+
+/// Provenance: as above, over a longer run (2000 steps, the structure turning through a
+/// rigid angle 20 times larger), so that a drift that grows with the rigid displacement
+/// would show.
+#[test]
+fn angular_momentum_stays_conserved_over_a_long_spin_up() {
+    let model = free_free(examples::thesis_beam());
+    let params = SimulationParams::default()
+        .duration_s(2.0)
+        .step_s(1e-3)
+        .every(20)
+        .profile("rotor", SpinProfile::parse("p", "ramp:0:200:1").unwrap());
+    let drift = momentum_drift(&model, &params);
+    eprintln!("thesis-beam, 2000 steps: relative angular momentum drift {drift:.3e}");
+    assert!(drift < 1e-12, "{drift}");
+}
+
+/// Provenance: the CMG's servo torque is internal (it acts on the gimbal angle only), so
+/// the scheme conserves H exactly through a gimbal slew; the reference is H(0), the
+/// tolerance round-off. Every example with a CMG slews it (gimbal rate 0.5 sin(2 pi 10 t)
+/// rad/s, a gimbal angle of at most 0.016 rad) while its first rotor spins up.
+#[test]
+fn angular_momentum_is_conserved_through_a_gimbal_slew() {
+    let mut tested = 0;
+    for name in examples::NAMES {
+        let model = free_free(examples::example(name).unwrap());
+        let Some(cmg) = model.cmgs().first().map(|c| c.name.clone()) else {
+            continue;
+        };
+        let rotor = model.rotors()[0].name.clone();
+        let params = SimulationParams::default()
+            .duration_s(0.1)
+            .step_s(1e-3)
+            .gimbal_rate(&cmg, SpinProfile::parse("g", "sine:0:0.5:10").unwrap())
+            .profile(rotor, SpinProfile::parse("p", "ramp:0:200:0.05").unwrap());
+        let sim = simulate(&model, &params).unwrap();
+        let delta = &sim.gimbal_angle_rad[0].1;
+        let peak = delta.iter().fold(0.0f64, |a, d| a.max(d.abs()));
+        let drift = momentum_drift(&model, &params);
+        eprintln!("{name}: gimbal slew to {peak:.3e} rad, relative drift {drift:.3e}");
+        assert!(peak > 1e-3, "{name}: the command moved the gimbal by {peak}");
+        assert!(drift < 1e-12, "{name}: {drift}");
+        tested += 1;
+    }
+    assert!(tested >= 2);
+}
+
+/// The rigid gyrostat with a servo-held gimbal, from first principles (independent of the
+/// finite-element assembly): total angular momentum
+/// $H = J\omega + (I_T + J_g) g\,\delta' + h(s_0 + \theta\times s_0 + \delta c)$ is constant,
+/// and the gimbal's Lagrange equation is
+/// $(I_T + J_g)(g\cdot\omega' + \delta'') - h\, c\cdot\omega = -k_g(\delta - \delta_{ref}) - c_g(\delta' - \delta_{ref}')$.
+/// Integrated by classical RK4; returns the mean-axis rotation
+/// $\theta + J^{-1}(I_T + J_g) g\,\delta$ at the times `t`.
+#[allow(clippy::too_many_arguments)]
+fn rigid_gyrostat(
+    j: nalgebra::Matrix3<f64>,
+    g: nalgebra::Vector3<f64>,
+    s0: nalgebra::Vector3<f64>,
+    h: f64,
+    ig: f64,
+    kg: f64,
+    cg: f64,
+    command: &SpinProfile,
+    t: &[f64],
+    dt: f64,
+) -> Vec<nalgebra::Vector3<f64>> {
+    use nalgebra::{Matrix4, Vector3, Vector4};
+    let c = g.cross(&s0);
+    let mut a = Matrix4::zeros();
+    a.fixed_view_mut::<3, 3>(0, 0).copy_from(&j);
+    a.fixed_view_mut::<3, 1>(0, 3).copy_from(&(g * ig));
+    a.fixed_view_mut::<1, 3>(3, 0).copy_from(&(g.transpose() * ig));
+    a[(3, 3)] = ig;
+    let a_inv = a.try_inverse().unwrap();
+    // State: theta (3), omega (3), delta, delta'.
+    let rhs = |time: f64, x: &[f64; 8]| -> [f64; 8] {
+        let om = Vector3::new(x[3], x[4], x[5]);
+        let (d, dd) = (x[6], x[7]);
+        let b = Vector4::new(0.0, 0.0, 0.0, 0.0);
+        let top = -h * (om.cross(&s0) + dd * c);
+        let servo =
+            h * c.dot(&om) - kg * (d - command.integral(time)) - cg * (dd - command.at(time));
+        let acc = a_inv * (b + Vector4::new(top.x, top.y, top.z, servo));
+        [x[3], x[4], x[5], acc[0], acc[1], acc[2], dd, acc[3]]
+    };
+    let mut x = [0.0; 8];
+    let mut time = 0.0;
+    let mut out = Vec::new();
+    let j_inv = j.try_inverse().unwrap();
+    for &target in t {
+        while time < target - 1e-12 {
+            let step = dt.min(target - time);
+            let add = |x: &[f64; 8], k: &[f64; 8], f: f64| -> [f64; 8] {
+                std::array::from_fn(|i| x[i] + f * k[i])
+            };
+            let k1 = rhs(time, &x);
+            let k2 = rhs(time + step / 2.0, &add(&x, &k1, step / 2.0));
+            let k3 = rhs(time + step / 2.0, &add(&x, &k2, step / 2.0));
+            let k4 = rhs(time + step, &add(&x, &k3, step));
+            x = std::array::from_fn(|i| x[i] + step / 6.0 * (k1[i] + 2.0 * k2[i] + 2.0 * k3[i] + k4[i]));
+            time += step;
+        }
+        out.push(Vector3::new(x[0], x[1], x[2]) + j_inv * g * (ig * x[6]));
+    }
+    out
+}
+
+/// Provenance: the CMG's output torque on a stiff free-free arm against the rigid
+/// gyrostat above (an independent model: momentum balance and the gimbal equation, RK4 at
+/// 1e-5 s), with the arm's inertia in closed form (uniform rod mu L^3/12 and polar
+/// inertia, end masses 2 m (L/2)^2, the CMG's rotor and gimbal inertias at the hub).
+#[test]
+fn gimbal_slew_output_torque_matches_the_rigid_gyrostat() {
+    let (mu, l, m, polar): (f64, f64, f64, f64) = (2.0, 4.0, 10.0, 0.01);
+    let (is, it, jg, kg, cg, omega) = (0.1, 0.05, 0.02, 50.0, 5.0, 600.0);
+    let beam = |name: &str, from: &str, to: &str| {
+        format!(
+            r#"{{"name": "{name}", "from": "{from}", "to": "{to}", "mass_per_length_kg_m": {mu},
+    "ea_n": 1e12, "section_y": [0.0, 1.0, 0.0], "ei_y_n_m2": 1e11, "ei_z_n_m2": 1e11,
+    "gj_n_m2": 1e11, "polar_inertia_per_length_kg_m": {polar}, "elements": 2}}"#
+        )
+    };
+    let text = format!(
+        r#"{{"nodes": [
+  {{"name": "a", "position_m": [-2.0, 0.0, 0.0]}},
+  {{"name": "hub", "position_m": [0.0, 0.0, 0.0]}},
+  {{"name": "b", "position_m": [2.0, 0.0, 0.0]}}],
+ "beams": [{}, {}],
+ "rigid_bodies": [
+  {{"name": "ma", "node": "a", "mass_kg": {m}, "inertia_kg_m2": [[0,0,0],[0,0,0],[0,0,0]]}},
+  {{"name": "mb", "node": "b", "mass_kg": {m}, "inertia_kg_m2": [[0,0,0],[0,0,0],[0,0,0]]}}],
+ "cmgs": [
+  {{"name": "cmg", "node": "hub", "gimbal_axis": [0.0, 0.0, 1.0], "spin_axis": [1.0, 0.0, 0.0],
+    "mass_kg": 8.0, "spin_inertia_kg_m2": {is}, "transverse_inertia_kg_m2": {it},
+    "gimbal_inertia_kg_m2": {jg}, "gimbal_stiffness_n_m_rad": {kg},
+    "gimbal_damping_n_m_s_rad": {cg}, "spin_rad_s": {omega}}}]}}"#,
+        beam("left", "a", "hub"),
+        beam("right", "hub", "b")
+    );
+    let model = StructureModel::from_json_str(&text).unwrap();
+    let command = SpinProfile::parse("g", "sine:0:0.2:1").unwrap();
+    let params = SimulationParams::default()
+        .duration_s(2.0)
+        .step_s(2e-4)
+        .every(50)
+        .gimbal_rate("cmg", command.clone());
+    let sim = simulate(&model, &params).unwrap();
+    let bend = mu * l.powi(3) / 12.0 + 2.0 * m * (l / 2.0).powi(2);
+    let j = nalgebra::Matrix3::from_diagonal(&nalgebra::Vector3::new(
+        polar * l + is,
+        bend + it,
+        bend + it + jg,
+    ));
+    let reference = rigid_gyrostat(
+        j,
+        nalgebra::Vector3::z(),
+        nalgebra::Vector3::x(),
+        is * omega,
+        it + jg,
+        kg,
+        cg,
+        &command,
+        &sim.t_s,
+        1e-5,
+    );
+    let peak = reference.iter().fold(0.0f64, |a, r| a.max(r.norm()));
+    let err = sim
+        .frame_rotation_rad
+        .iter()
+        .zip(&reference)
+        .map(|(f, r)| (nalgebra::Vector3::from(*f) - r).norm())
+        .fold(0.0, f64::max);
+    eprintln!("gimbal slew: frame rotation peak {peak:.4e} rad, largest difference {err:.3e} rad");
+    assert!(peak > 1e-4, "{peak}");
+    // Measured: 2.6e-10 rad against a peak of 2.5e-2 rad (the arm's flexibility and the
+    // midpoint rule's O(h^2) phase error).
+    assert!(err < 1e-6 * peak, "{err} vs {peak}");
 }
 
 /// Provenance: momentum conservation about the spin axis through the centre of mass of a

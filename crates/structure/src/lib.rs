@@ -16,6 +16,7 @@
 
 mod analysis;
 mod assembly;
+mod band_lu;
 mod campbell;
 mod element;
 mod error;
@@ -26,6 +27,7 @@ mod import;
 mod model;
 mod modes;
 mod parse;
+mod profile;
 mod rigid;
 mod simulate;
 mod skew;
@@ -45,7 +47,8 @@ pub use modes::{modes, EnergyShares, NodeMotion, StructureMode, StructureModes, 
 pub use num_complex::Complex64;
 pub use parse::{detect_kind, parse_spec, spec_from_value, ModelKind};
 pub use rigid::RigidModes;
-pub use simulate::{simulate, Simulation, SimulationParams, SpinProfile, WORK_LIMIT};
+pub use profile::SpinProfile;
+pub use simulate::{simulate, Simulation, SimulationParams, WORK_LIMIT};
 pub use sparse::{reverse_cuthill_mckee, BandCholesky, CsrMatrix};
 pub use spec::{
     BeamSpec, CmgSpec, Dof, ImportedSpec, NodeSpec, RigidBodySpec, RotorSpec, StructureSpec,

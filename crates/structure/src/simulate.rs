@@ -1,5 +1,6 @@
-//! Time response of a structure to rotor speed profiles: the spin-up torques drive it
-//! (the thesis' section 5.3, generalised to any structure and any number of rotors).
+//! Time response of a structure to rotor speed profiles and CMG gimbal-rate commands: the
+//! spin-up torques and the CMG output torques drive it (the thesis' section 5.3,
+//! generalised to any structure and any number of rotors and CMGs).
 //!
 //! # Equations
 //! On the physical finite-element coordinates $q$ (see [`crate::AssembledSystem`]),
@@ -7,8 +8,18 @@
 //! $G_r = -I_S\[a_r\]_\times$ on rotor $r$'s node rotations. The motor that changes the
 //! relative spin puts the reaction torque $f_r = -I_S\Omega_r'\,(a_r + \theta_r\times a_r)$
 //! on the node ($a_r + \theta_r\times a_r$ is the spin axis carried by the node's small
-//! rotation $\theta_r$). CMG rotors run at their file speed; gimbal-rate commands are not
-//! modelled (a profile that names a CMG is refused).
+//! rotation $\theta_r$). CMG rotors run at their file speed.
+//!
+//! **Gimbal-rate commands.** A CMG's servo holds its gimbal angle $\delta$ (relative to
+//! its node) about a reference: the servo torque $-k_g(\delta - \delta_{ref}) - c_g(\delta' - \delta_{ref}')$
+//! acts between node and gimbal frame, so it is a generalised force on $\delta$ alone; a
+//! gimbal-rate command $\delta_{ref}'(t)$ (a [`SpinProfile`], $\delta_{ref}(0) = 0$) adds
+//! $f_\delta = k_g\delta_{ref} + c_g\delta_{ref}'$ to the right side. The output torque on
+//! the structure is not an input: it follows from the coupling of $\delta$ with the node
+//! rotations, the gyroscopic $G_{\theta\delta} = I_S\Omega c$ ($-I_S\Omega\,\delta' c$ on
+//! the node: the CMG's output torque $-\delta' g\times h$, $h = I_S\Omega s_0$) and the inertia
+//! $M_{\theta\delta} = (I_T + J_g) g$ (the reaction to the gimbal's acceleration). The
+//! equations are linear in $\delta$: a command must keep the gimbal angle small.
 //!
 //! # Integrator
 //! Implicit midpoint on the first-order form, with the rotor speeds averaged over the
@@ -39,7 +50,27 @@
 //!   $\Omega_{n+1}\theta_{n+1} - \Omega_n\theta_n = \bar\Omega\,\Delta\theta + \Delta\Omega\,\theta_m$,
 //!   the right side is $-\Delta\sum_r I_S\Omega_r(a_r + \theta_r\times a_r)$: $H_{n+1} = H_n$
 //!   exactly. (A CMG at constant speed adds $I_S\Omega(\Delta\theta\times s_0 + \Delta\delta\, c)$
-//!   on both sides.) The centre-of-mass correction $x_c\times P$ is constant with $P$.
+//!   on both sides; a gimbal command's $f_\delta$ lies on the gimbal angle, where $R$ and
+//!   $T$ vanish.) The centre-of-mass correction $x_c\times P$ is constant with $P$.
+//!
+//! # Round-off: the stiffness never sees the rigid motion
+//! The balance above needs $R^T K = 0$, and the assembled floating-point $K$ only has
+//! $\|R^T K\| \approx \varepsilon\|K\|\|R\|$ (rounded element matrices and their rotation to
+//! global axes). In a spin-up the rigid displacement in $q$ grows without bound, so the
+//! plain product $K q$ carries a spurious net moment of order $\varepsilon\|K\|\,|q_{rigid}|\,L$
+//! every step, largest for stiff fine meshes (the 200-element thesis beam: $\|K\| \approx 10^9$):
+//! the measured drift was $1.5\times10^{-11}$ (thesis beam) and $1.0\times10^{-11}$ (free-free
+//! cantilever) of the rotor momentum over 100 steps. The products with $K$ (the right side
+//! and the residual of the iterative refinement) therefore use the identical operator
+//! $P^T K P$, $P = 1 - V V^T M$ ($V$ the $M$-orthonormal rigid motions of [`crate::RigidModes`]):
+//! $P$ removes the rigid part before the product, so the rounded $K$ multiplies only the
+//! elastic deformation, and $P^T$ removes the net force and moment that the rounding of
+//! the product leaves (the net moment of the elastic forces is otherwise
+//! $\varepsilon\|K\|\,|q_{elastic}|$, where $\|K\|$ is $(L/l_e)^4$ times the force level).
+//! Mathematically $KV = 0$, so the scheme is unchanged; the band LU still factors the plain
+//! $K$ (it only preconditions the refinement). Measured with $P$ only: $6.6\times10^{-12}$
+//! (thesis beam), $1.2\times10^{-13}$ (cantilever); with $P^T K P$: below $2\times10^{-14}$ on
+//! every example.
 //!
 //! # Outputs
 //! The mean-axis (Tisserand) frame rotation is the rotational part of
@@ -51,181 +82,13 @@ use nalgebra::{DMatrix, DVector, Vector3};
 use crate::assembly::{AssembledSystem, Coordinate};
 use crate::error::StructureError;
 use crate::model::StructureModel;
+use crate::band_lu::BandLu;
+use crate::profile::SpinProfile;
+use crate::rigid::RigidModes;
 use crate::sparse::CsrMatrix;
 
 /// Default limit on steps x coordinates (see [`SimulationParams::max_work`]).
 pub const WORK_LIMIT: f64 = 2.0e8;
-
-/// A rotor's relative spin as a function of time \[rad/s\].
-#[derive(Debug, Clone, PartialEq)]
-#[non_exhaustive]
-pub enum SpinProfile {
-    /// `from_rad_s` before `at_s`, `to_rad_s` from `at_s` on.
-    Step {
-        /// Speed before.
-        from_rad_s: f64,
-        /// Speed after.
-        to_rad_s: f64,
-        /// Time of the step \[s\].
-        at_s: f64,
-    },
-    /// Linear from `from_rad_s` at $t = 0$ to `to_rad_s` at `end_s`, held after.
-    Ramp {
-        /// Start speed.
-        from_rad_s: f64,
-        /// End speed.
-        to_rad_s: f64,
-        /// End of the ramp \[s\] (positive).
-        end_s: f64,
-    },
-    /// $\Omega = \bar\Omega + A\sin(2\pi f t)$.
-    Sine {
-        /// Mean speed.
-        mean_rad_s: f64,
-        /// Amplitude.
-        amplitude_rad_s: f64,
-        /// Frequency \[Hz\].
-        frequency_hz: f64,
-    },
-    /// Piecewise linear through `(t_s, spin_rad_s)` points (increasing times), held
-    /// constant outside.
-    Table(Vec<(f64, f64)>),
-}
-
-fn num(field: &str, s: &str) -> Result<f64, StructureError> {
-    s.trim()
-        .parse::<f64>()
-        .ok()
-        .filter(|v| v.is_finite())
-        .ok_or_else(|| StructureError::Request {
-            option: field.into(),
-            reason: format!("\"{s}\" is not a finite number"),
-        })
-}
-
-impl SpinProfile {
-    /// Parses `step:FROM:TO:AT_S`, `ramp:FROM:TO:END_S`, `sine:MEAN:AMP:FREQ_HZ` or
-    /// `csv:PATH` (a file of `t_s,spin_rad_s` lines; a first line that is not numeric is a
-    /// header). `field` names the option in errors.
-    pub fn parse(field: &str, text: &str) -> Result<Self, StructureError> {
-        let bad = |reason: String| StructureError::Request {
-            option: field.into(),
-            reason,
-        };
-        if let Some(path) = text.strip_prefix("csv:") {
-            let body = std::fs::read_to_string(path).map_err(|e| StructureError::Io {
-                field: field.into(),
-                path: path.into(),
-                message: e.to_string(),
-            })?;
-            let mut pts: Vec<(f64, f64)> = Vec::new();
-            for (i, line) in body.lines().enumerate() {
-                let line = line.trim();
-                if line.is_empty() {
-                    continue;
-                }
-                let cols: Vec<&str> = line.split(',').collect();
-                let parsed = (cols.len() == 2)
-                    .then(|| (num(field, cols[0]), num(field, cols[1])))
-                    .and_then(|(a, b)| a.ok().zip(b.ok()));
-                match parsed {
-                    Some(p) => pts.push(p),
-                    None if i == 0 => continue,
-                    None => {
-                        return Err(bad(format!(
-                            "{path} line {}: expected t_s,spin_rad_s",
-                            i + 1
-                        )))
-                    }
-                }
-            }
-            if pts.is_empty() {
-                return Err(bad(format!("{path}: no data lines")));
-            }
-            if pts.windows(2).any(|w| w[1].0 <= w[0].0) {
-                return Err(bad(format!("{path}: times must increase")));
-            }
-            return Ok(SpinProfile::Table(pts));
-        }
-        let parts: Vec<&str> = text.split(':').collect();
-        if parts.len() != 4 {
-            return Err(bad(format!(
-                "\"{text}\": expected step:FROM:TO:AT_S, ramp:FROM:TO:END_S, sine:MEAN:AMP:FREQ_HZ or csv:PATH"
-            )));
-        }
-        let (a, b, c) = (
-            num(field, parts[1])?,
-            num(field, parts[2])?,
-            num(field, parts[3])?,
-        );
-        match parts[0] {
-            "step" => Ok(SpinProfile::Step {
-                from_rad_s: a,
-                to_rad_s: b,
-                at_s: c,
-            }),
-            "ramp" if c > 0.0 => Ok(SpinProfile::Ramp {
-                from_rad_s: a,
-                to_rad_s: b,
-                end_s: c,
-            }),
-            "ramp" => Err(bad("ramp end time must be positive".into())),
-            "sine" => Ok(SpinProfile::Sine {
-                mean_rad_s: a,
-                amplitude_rad_s: b,
-                frequency_hz: c,
-            }),
-            other => Err(bad(format!(
-                "unknown profile kind \"{other}\" (step, ramp, sine, csv)"
-            ))),
-        }
-    }
-
-    /// The speed at time `t_s`.
-    pub fn at(&self, t_s: f64) -> f64 {
-        match self {
-            SpinProfile::Step {
-                from_rad_s,
-                to_rad_s,
-                at_s,
-            } => {
-                if t_s < *at_s {
-                    *from_rad_s
-                } else {
-                    *to_rad_s
-                }
-            }
-            SpinProfile::Ramp {
-                from_rad_s,
-                to_rad_s,
-                end_s,
-            } => {
-                let s = (t_s / end_s).clamp(0.0, 1.0);
-                from_rad_s + (to_rad_s - from_rad_s) * s
-            }
-            SpinProfile::Sine {
-                mean_rad_s,
-                amplitude_rad_s,
-                frequency_hz,
-            } => {
-                mean_rad_s
-                    + amplitude_rad_s * (2.0 * std::f64::consts::PI * frequency_hz * t_s).sin()
-            }
-            SpinProfile::Table(p) => {
-                let (first, last) = (p[0], p[p.len() - 1]);
-                if t_s <= first.0 {
-                    return first.1;
-                }
-                if t_s >= last.0 {
-                    return last.1;
-                }
-                let k = p.partition_point(|x| x.0 <= t_s);
-                let (a, b) = (p[k - 1], p[k]);
-                a.1 + (b.1 - a.1) * (t_s - a.0) / (b.0 - a.0)
-            }
-        }
-    }
-}
 
 /// Options of [`simulate`].
 #[derive(Debug, Clone)]
@@ -239,6 +102,9 @@ pub struct SimulationParams {
     pub every: usize,
     /// Speed profiles by rotor name; rotors not named hold their file speed.
     pub profiles: Vec<(String, SpinProfile)>,
+    /// Gimbal-rate commands by CMG name \[rad/s\]; CMGs not named hold their gimbal
+    /// reference at zero.
+    pub gimbal_rates: Vec<(String, SpinProfile)>,
     /// Initial coordinates $q(0)$ (default zero), in [`AssembledSystem`] order.
     pub initial_displacement: Option<Vec<f64>>,
     /// Initial rates $q'(0)$ (default zero).
@@ -254,6 +120,7 @@ impl Default for SimulationParams {
             step_s: 1e-3,
             every: 1,
             profiles: Vec::new(),
+            gimbal_rates: Vec::new(),
             initial_displacement: None,
             initial_velocity: None,
             max_work: WORK_LIMIT,
@@ -280,6 +147,11 @@ impl SimulationParams {
     /// Adds a rotor's profile.
     pub fn profile(mut self, rotor: impl Into<String>, p: SpinProfile) -> Self {
         self.profiles.push((rotor.into(), p));
+        self
+    }
+    /// Adds a CMG's gimbal-rate command.
+    pub fn gimbal_rate(mut self, cmg: impl Into<String>, p: SpinProfile) -> Self {
+        self.gimbal_rates.push((cmg.into(), p));
         self
     }
     /// Sets the initial state.
@@ -310,60 +182,10 @@ pub struct Simulation {
     pub node_displacement_m: Vec<(String, Vec<[f64; 3]>)>,
     /// Rotor speeds \[rad/s\], by rotor name.
     pub spin_rad_s: Vec<(String, Vec<f64>)>,
+    /// CMG gimbal angles $\delta$ \[rad\], by CMG name.
+    pub gimbal_angle_rad: Vec<(String, Vec<f64>)>,
     /// The final coordinates $q$ and rates $q'$.
     pub final_state: (Vec<f64>, Vec<f64>),
-}
-
-/// Band LU without pivoting of a matrix whose symmetric part is positive definite.
-struct BandLu {
-    n: usize,
-    w: usize,
-    a: Vec<f64>, // row i, column j at i * (2w+1) + (j + w - i)
-}
-
-impl BandLu {
-    fn factor(m: &CsrMatrix) -> Option<Self> {
-        let n = m.dim();
-        let w = m.half_bandwidth();
-        let s = 2 * w + 1;
-        let mut a = vec![0.0; n * s];
-        for (r, c, v) in m.triplets() {
-            a[r * s + (c + w - r)] += v;
-        }
-        for k in 0..n {
-            let p = a[k * s + w];
-            if !p.is_normal() {
-                return None;
-            }
-            for i in (k + 1)..n.min(k + w + 1) {
-                let l = a[i * s + (k + w - i)] / p;
-                a[i * s + (k + w - i)] = l;
-                if l != 0.0 {
-                    for j in (k + 1)..n.min(k + w + 1) {
-                        a[i * s + (j + w - i)] -= l * a[k * s + (j + w - k)];
-                    }
-                }
-            }
-        }
-        Some(BandLu { n, w, a })
-    }
-    fn solve(&self, b: &mut [f64]) {
-        let (n, w, s) = (self.n, self.w, 2 * self.w + 1);
-        for i in 0..n {
-            let mut x = b[i];
-            for k in i.saturating_sub(w)..i {
-                x -= self.a[i * s + (k + w - i)] * b[k];
-            }
-            b[i] = x;
-        }
-        for i in (0..n).rev() {
-            let mut x = b[i];
-            for j in (i + 1)..n.min(i + w + 1) {
-                x -= self.a[i * s + (j + w - i)] * b[j];
-            }
-            b[i] = x / self.a[i * s + w];
-        }
-    }
 }
 
 fn cross(a: Vector3<f64>, b: Vector3<f64>) -> Vector3<f64> {
@@ -426,8 +248,67 @@ fn rot_of(sys: &AssembledSystem, q: &[f64], point: usize) -> Vector3<f64> {
     )
 }
 
-/// Integrates the structure's response to the rotor speed profiles of `params` (see the
-/// module docs for the scheme and its exact momentum conservation).
+/// $y = K(x - V V^T M x)$: the stiffness applied to the elastic part of `x` only (`V` the
+/// M-orthonormal rigid motions, `mv` = $MV$). Mathematically $KV = 0$ and this is $Kx$; in
+/// floating point it keeps the rigid displacement, which grows without bound in a
+/// spin-up, out of the product (see the module docs, "Round-off").
+struct ElasticStiffness<'a> {
+    k: &'a CsrMatrix,
+    v: DMatrix<f64>,
+    mv: DMatrix<f64>,
+}
+
+impl ElasticStiffness<'_> {
+    fn apply(&self, x: &[f64], y: &mut [f64]) {
+        if self.v.ncols() == 0 {
+            self.k.mul_vec(x, y);
+            return;
+        }
+        let xv = DVector::from_column_slice(x);
+        let c = self.mv.transpose() * &xv;
+        let d = xv - &self.v * c;
+        self.k.mul_vec(d.as_slice(), y);
+        let yv = DVector::from_column_slice(y);
+        let r = self.v.transpose() * &yv;
+        let f = yv - &self.mv * r;
+        y.copy_from_slice(f.as_slice());
+    }
+}
+
+/// Profiles by part name: `None` where the part keeps its default.
+fn by_name<'a>(
+    list: &'a [(String, SpinProfile)],
+    names: &[&str],
+    option: &str,
+    other: &[&str],
+    other_hint: &str,
+) -> Result<Vec<Option<&'a SpinProfile>>, StructureError> {
+    let req = |reason: String| StructureError::Request {
+        option: option.into(),
+        reason,
+    };
+    let mut out: Vec<Option<&SpinProfile>> = vec![None; names.len()];
+    for (name, p) in list {
+        if let Some(i) = names.iter().position(|r| r == name) {
+            if out[i].is_some() {
+                return Err(req(format!("\"{name}\" given twice")));
+            }
+            out[i] = Some(p);
+        } else if other.contains(&name.as_str()) {
+            return Err(req(format!("\"{name}\" {other_hint}")));
+        } else {
+            return Err(req(format!(
+                "no {} named \"{name}\"",
+                if option == "profile" { "rotor" } else { "CMG" }
+            )));
+        }
+    }
+    Ok(out)
+}
+
+/// Integrates the structure's response to the rotor speed profiles and CMG gimbal-rate
+/// commands of `params` (see the module docs for the scheme and its exact momentum
+/// conservation).
 pub fn simulate(
     model: &StructureModel,
     params: &SimulationParams,
@@ -447,6 +328,35 @@ pub fn simulate(
         return Err(req("every", "must be at least 1".into()));
     }
     let steps_f = (params.duration_s / h).round();
+    let rotors = model.rotors();
+    let cmgs = model.cmgs();
+    let rotor_names: Vec<&str> = rotors.iter().map(|r| r.name.as_str()).collect();
+    let cmg_names: Vec<&str> = cmgs.iter().map(|c| c.name.as_str()).collect();
+    let prof = by_name(
+        &params.profiles,
+        &rotor_names,
+        "profile",
+        &cmg_names,
+        "is a CMG: its rotor runs at its file speed; command its gimbal with a gimbal-rate profile",
+    )?;
+    let gimbal = by_name(
+        &params.gimbal_rates,
+        &cmg_names,
+        "gimbal-rate",
+        &rotor_names,
+        "is a rotor, not a CMG: give it a speed profile",
+    )?;
+    for (c, g) in cmgs.iter().zip(&gimbal) {
+        if g.is_some() && c.gimbal_stiffness_n_m_rad == 0.0 && c.gimbal_damping_n_m_s_rad == 0.0 {
+            return Err(req(
+                "gimbal-rate",
+                format!(
+                    "CMG \"{}\" has no servo (gimbal stiffness and damping zero): a command cannot act on its gimbal",
+                    c.name
+                ),
+            ));
+        }
+    }
     let sys = AssembledSystem::new(model);
     let n = sys.dim();
     let work = steps_f * n as f64;
@@ -460,30 +370,19 @@ pub fn simulate(
         ));
     }
     let steps = steps_f.max(1.0) as usize;
-    let rotors = model.rotors();
-    let cmgs = model.cmgs();
-    let mut prof: Vec<Option<&SpinProfile>> = vec![None; rotors.len()];
-    for (name, p) in &params.profiles {
-        if let Some(i) = rotors.iter().position(|r| &r.name == name) {
-            if prof[i].is_some() {
-                return Err(req("profile", format!("rotor \"{name}\" given twice")));
-            }
-            prof[i] = Some(p);
-        } else if cmgs.iter().any(|c| &c.name == name) {
-            return Err(req(
-                "profile",
-                format!("\"{name}\" is a CMG: CMG rotors run at their file speed and gimbal-rate commands are not modelled"),
-            ));
-        } else {
-            return Err(req("profile", format!("no rotor named \"{name}\"")));
-        }
-    }
     let spins = |t: f64| -> Vec<f64> {
         rotors
             .iter()
             .zip(&prof)
             .map(|(r, p)| p.map_or(r.spin_rad_s, |p| p.at(t)))
             .chain(cmgs.iter().map(|c| c.spin_rad_s))
+            .collect()
+    };
+    // Commanded gimbal angles delta_ref(t) (zero without a command).
+    let reference = |t: f64| -> Vec<f64> {
+        gimbal
+            .iter()
+            .map(|p| p.map_or(0.0, |p| p.integral(t)))
             .collect()
     };
     let mut q = params
@@ -501,6 +400,12 @@ pub fn simulate(
     let mb = mul_cols(&sys.mass, &basis);
     let gram = basis.transpose() * &mb;
     let gram_inv = gram.clone().try_inverse();
+    let rigid = RigidModes::new(model, &sys);
+    let stiffness = ElasticStiffness {
+        k: &sys.stiffness,
+        mv: mul_cols(&sys.mass, &rigid.vectors),
+        v: rigid.vectors,
+    };
     let node_of_rotor: Vec<usize> = rotors.iter().map(|r| r.node).collect();
     let node_of_cmg: Vec<usize> = cmgs.iter().map(|c| c.node).collect();
 
@@ -518,6 +423,7 @@ pub fn simulate(
             .iter()
             .map(|r| (r.name.clone(), Vec::new()))
             .collect(),
+        gimbal_angle_rad: cmgs.iter().map(|c| (c.name.clone(), Vec::new())).collect(),
         final_state: (Vec::new(), Vec::new()),
     };
     let record = |out: &mut Simulation, t: f64, q: &[f64], v: &[f64], w: &[f64]| {
@@ -552,14 +458,22 @@ pub fn simulate(
         for (r, (_, series)) in out.spin_rad_s.iter_mut().enumerate() {
             series.push(w[r]);
         }
+        for (c, (_, series)) in out.gimbal_angle_rad.iter_mut().enumerate() {
+            series.push(q[sys.gimbal_index[c]]);
+        }
     };
     let mut w0 = spins(0.0);
+    let mut d0 = reference(0.0);
     record(&mut out, 0.0, &q, &v, &w0);
+    // The step matrix without its stiffness part S = 2M/h + D + G(avg) + G(dw)/2, its
+    // full form A = S + hK/2 factored, for the speeds they were built at.
     let mut cache: Option<(Vec<f64>, Vec<f64>, BandLu, CsrMatrix)> = None;
     let (mut mv, mut kq, mut gq) = (vec![0.0; n], vec![0.0; n], vec![0.0; n]);
+    let (mut sx, mut kx) = (vec![0.0; n], vec![0.0; n]);
     for step in 1..=steps {
         let t1 = step as f64 * h;
         let w1 = spins(t1);
+        let d1 = reference(t1);
         let avg: Vec<f64> = w0.iter().zip(&w1).map(|(a, b)| 0.5 * (a + b)).collect();
         let dw: Vec<f64> = w0.iter().zip(&w1).map(|(a, b)| b - a).collect();
         let fresh = cache
@@ -568,21 +482,21 @@ pub fn simulate(
         if fresh {
             let g = sys.gyroscopic_at(&avg);
             let gd = sys.gyroscopic_at(&dw);
-            let a = sys
+            let s = sys
                 .mass
-                .combine(2.0 / h, &sys.stiffness, 0.5 * h)
-                .combine(1.0, &sys.damping, 1.0)
+                .combine(2.0 / h, &sys.damping, 1.0)
                 .combine(1.0, &g, 1.0)
                 .combine(1.0, &gd, 0.5);
+            let a = s.combine(1.0, &sys.stiffness, 0.5 * h);
             let lu = BandLu::factor(&a).ok_or_else(|| StructureError::Numerical {
                 what: "simulate".into(),
                 reason: format!("step matrix singular at t = {t1} s"),
             })?;
-            cache = Some((avg, dw.clone(), lu, a));
+            cache = Some((avg, dw.clone(), lu, s));
         }
-        let (_, _, lu, amat) = cache.as_ref().expect("factored above");
+        let (_, _, lu, smat) = cache.as_ref().expect("factored above");
         sys.mass.mul_vec(&v, &mut mv);
-        sys.stiffness.mul_vec(&q, &mut kq);
+        stiffness.apply(&q, &mut kq);
         let gd = sys.gyroscopic_at(&dw);
         gd.mul_vec(&q, &mut gq);
         let mut rhs: Vec<f64> = (0..n)
@@ -596,15 +510,24 @@ pub fn simulate(
                 }
             }
         }
-        // Two rounds of iterative refinement keep the solve's residual at round-off, on
-        // which the exact momentum balance rests.
+        // Servo of a commanded gimbal: k_g (delta_ref)_m + c_g (delta_ref)'_m on the gimbal
+        // angle only (an internal torque between node and gimbal frame).
+        for (c, cmg) in cmgs.iter().enumerate() {
+            if gimbal[c].is_some() {
+                rhs[sys.gimbal_index[c]] += cmg.gimbal_stiffness_n_m_rad * 0.5 * (d0[c] + d1[c])
+                    + cmg.gimbal_damping_n_m_s_rad * (d1[c] - d0[c]) / h;
+            }
+        }
+        // Two rounds of iterative refinement, the residual with the elastic stiffness
+        // product, keep the solve's residual at round-off of the elastic forces.
         let b = rhs.clone();
         lu.solve(&mut rhs);
         let mut r = vec![0.0; n];
         for _ in 0..2 {
-            amat.mul_vec(&rhs, &mut r);
+            smat.mul_vec(&rhs, &mut sx);
+            stiffness.apply(&rhs, &mut kx);
             for i in 0..n {
-                r[i] = b[i] - r[i];
+                r[i] = b[i] - sx[i] - 0.5 * h * kx[i];
             }
             lu.solve(&mut r);
             for i in 0..n {
@@ -616,6 +539,7 @@ pub fn simulate(
             v[i] = 2.0 * rhs[i] - v[i];
         }
         w0 = w1;
+        d0 = d1;
         if step % params.every == 0 || step == steps {
             record(&mut out, t1, &q, &v, &w0);
         }
@@ -623,3 +547,4 @@ pub fn simulate(
     out.final_state = (q, v);
     Ok(out)
 }
+

@@ -1,0 +1,248 @@
+//! Rate profiles of `simulate`: a rotor's relative spin or a CMG's commanded gimbal rate as
+//! a function of time (step, ramp, sine, or a piecewise linear table read from CSV), with
+//! its exact time integral from $t = 0$ (the commanded gimbal angle).
+
+use crate::error::StructureError;
+
+/// A rate as a function of time \[rad/s\]: a rotor's relative spin, or a CMG's commanded
+/// gimbal rate.
+#[derive(Debug, Clone, PartialEq)]
+#[non_exhaustive]
+pub enum SpinProfile {
+    /// `from_rad_s` before `at_s`, `to_rad_s` from `at_s` on.
+    Step {
+        /// Speed before.
+        from_rad_s: f64,
+        /// Speed after.
+        to_rad_s: f64,
+        /// Time of the step \[s\].
+        at_s: f64,
+    },
+    /// Linear from `from_rad_s` at $t = 0$ to `to_rad_s` at `end_s`, held after.
+    Ramp {
+        /// Start speed.
+        from_rad_s: f64,
+        /// End speed.
+        to_rad_s: f64,
+        /// End of the ramp \[s\] (positive).
+        end_s: f64,
+    },
+    /// $\Omega = \bar\Omega + A\sin(2\pi f t)$.
+    Sine {
+        /// Mean speed.
+        mean_rad_s: f64,
+        /// Amplitude.
+        amplitude_rad_s: f64,
+        /// Frequency \[Hz\].
+        frequency_hz: f64,
+    },
+    /// Piecewise linear through `(t_s, spin_rad_s)` points (increasing times), held
+    /// constant outside.
+    Table(Vec<(f64, f64)>),
+}
+
+fn num(field: &str, s: &str) -> Result<f64, StructureError> {
+    s.trim()
+        .parse::<f64>()
+        .ok()
+        .filter(|v| v.is_finite())
+        .ok_or_else(|| StructureError::Request {
+            option: field.into(),
+            reason: format!("\"{s}\" is not a finite number"),
+        })
+}
+
+impl SpinProfile {
+    /// Parses `step:FROM:TO:AT_S`, `ramp:FROM:TO:END_S`, `sine:MEAN:AMP:FREQ_HZ` or
+    /// `csv:PATH` (a file of `t_s,spin_rad_s` lines; a first line that is not numeric is a
+    /// header). `field` names the option in errors.
+    pub fn parse(field: &str, text: &str) -> Result<Self, StructureError> {
+        let bad = |reason: String| StructureError::Request {
+            option: field.into(),
+            reason,
+        };
+        if let Some(path) = text.strip_prefix("csv:") {
+            let body = std::fs::read_to_string(path).map_err(|e| StructureError::Io {
+                field: field.into(),
+                path: path.into(),
+                message: e.to_string(),
+            })?;
+            let mut pts: Vec<(f64, f64)> = Vec::new();
+            for (i, line) in body.lines().enumerate() {
+                let line = line.trim();
+                if line.is_empty() {
+                    continue;
+                }
+                let cols: Vec<&str> = line.split(',').collect();
+                let parsed = (cols.len() == 2)
+                    .then(|| (num(field, cols[0]), num(field, cols[1])))
+                    .and_then(|(a, b)| a.ok().zip(b.ok()));
+                match parsed {
+                    Some(p) => pts.push(p),
+                    None if i == 0 => continue,
+                    None => {
+                        return Err(bad(format!(
+                            "{path} line {}: expected t_s,spin_rad_s",
+                            i + 1
+                        )))
+                    }
+                }
+            }
+            if pts.is_empty() {
+                return Err(bad(format!("{path}: no data lines")));
+            }
+            if pts.windows(2).any(|w| w[1].0 <= w[0].0) {
+                return Err(bad(format!("{path}: times must increase")));
+            }
+            return Ok(SpinProfile::Table(pts));
+        }
+        let parts: Vec<&str> = text.split(':').collect();
+        if parts.len() != 4 {
+            return Err(bad(format!(
+                "\"{text}\": expected step:FROM:TO:AT_S, ramp:FROM:TO:END_S, sine:MEAN:AMP:FREQ_HZ or csv:PATH"
+            )));
+        }
+        let (a, b, c) = (
+            num(field, parts[1])?,
+            num(field, parts[2])?,
+            num(field, parts[3])?,
+        );
+        match parts[0] {
+            "step" => Ok(SpinProfile::Step {
+                from_rad_s: a,
+                to_rad_s: b,
+                at_s: c,
+            }),
+            "ramp" if c > 0.0 => Ok(SpinProfile::Ramp {
+                from_rad_s: a,
+                to_rad_s: b,
+                end_s: c,
+            }),
+            "ramp" => Err(bad("ramp end time must be positive".into())),
+            "sine" => Ok(SpinProfile::Sine {
+                mean_rad_s: a,
+                amplitude_rad_s: b,
+                frequency_hz: c,
+            }),
+            other => Err(bad(format!(
+                "unknown profile kind \"{other}\" (step, ramp, sine, csv)"
+            ))),
+        }
+    }
+
+    /// The speed at time `t_s`.
+    pub fn at(&self, t_s: f64) -> f64 {
+        match self {
+            SpinProfile::Step {
+                from_rad_s,
+                to_rad_s,
+                at_s,
+            } => {
+                if t_s < *at_s {
+                    *from_rad_s
+                } else {
+                    *to_rad_s
+                }
+            }
+            SpinProfile::Ramp {
+                from_rad_s,
+                to_rad_s,
+                end_s,
+            } => {
+                let s = (t_s / end_s).clamp(0.0, 1.0);
+                from_rad_s + (to_rad_s - from_rad_s) * s
+            }
+            SpinProfile::Sine {
+                mean_rad_s,
+                amplitude_rad_s,
+                frequency_hz,
+            } => {
+                mean_rad_s
+                    + amplitude_rad_s * (2.0 * std::f64::consts::PI * frequency_hz * t_s).sin()
+            }
+            SpinProfile::Table(p) => {
+                let (first, last) = (p[0], p[p.len() - 1]);
+                if t_s <= first.0 {
+                    return first.1;
+                }
+                if t_s >= last.0 {
+                    return last.1;
+                }
+                let k = p.partition_point(|x| x.0 <= t_s);
+                let (a, b) = (p[k - 1], p[k]);
+                a.1 + (b.1 - a.1) * (t_s - a.0) / (b.0 - a.0)
+            }
+        }
+    }
+
+    /// $\int_0^{t} p(s)\,ds$ in closed form (negative `t_s` integrates backwards): the
+    /// commanded gimbal angle of a gimbal-rate profile \[rad\].
+    pub fn integral(&self, t_s: f64) -> f64 {
+        match self {
+            SpinProfile::Step {
+                from_rad_s,
+                to_rad_s,
+                at_s,
+            } => {
+                // from on (-inf, at), to on [at, inf): the integral of each over [0, t].
+                let before = t_s.min(*at_s) - 0.0f64.min(*at_s);
+                let after = t_s.max(*at_s) - 0.0f64.max(*at_s);
+                from_rad_s * before + to_rad_s * after
+            }
+            SpinProfile::Ramp {
+                from_rad_s,
+                to_rad_s,
+                end_s,
+            } => {
+                let slope = (to_rad_s - from_rad_s) / end_s;
+                let lin = |t: f64| from_rad_s * t + 0.5 * slope * t * t;
+                if t_s <= 0.0 {
+                    from_rad_s * t_s
+                } else if t_s <= *end_s {
+                    lin(t_s)
+                } else {
+                    lin(*end_s) + to_rad_s * (t_s - end_s)
+                }
+            }
+            SpinProfile::Sine {
+                mean_rad_s,
+                amplitude_rad_s,
+                frequency_hz,
+            } => {
+                let w = 2.0 * std::f64::consts::PI * frequency_hz;
+                let osc = if w == 0.0 {
+                    0.0
+                } else {
+                    // (1 - cos wt) / w = 2 sin^2(wt/2) / w, free of cancellation at small wt.
+                    2.0 * (0.5 * w * t_s).sin().powi(2) / w
+                };
+                mean_rad_s * t_s + amplitude_rad_s * osc
+            }
+            SpinProfile::Table(p) => {
+                // Integral from the first point to t of the piecewise linear, held function.
+                let from_first = |t: f64| -> f64 {
+                    let (first, last) = (p[0], p[p.len() - 1]);
+                    if t <= first.0 {
+                        return first.1 * (t - first.0);
+                    }
+                    let mut acc = 0.0;
+                    for w in p.windows(2) {
+                        let (a, b) = (w[0], w[1]);
+                        if t <= a.0 {
+                            break;
+                        }
+                        let e = t.min(b.0);
+                        let ve = a.1 + (b.1 - a.1) * (e - a.0) / (b.0 - a.0);
+                        acc += 0.5 * (a.1 + ve) * (e - a.0);
+                    }
+                    if t > last.0 {
+                        acc += last.1 * (t - last.0);
+                    }
+                    acc
+                };
+                from_first(t_s) - from_first(0.0)
+            }
+        }
+    }
+}
+
