@@ -52,7 +52,10 @@ pub(crate) fn structure_config(
     if st::detect_kind(&text).ok() != Some(st::ModelKind::Structure) {
         return Ok(None);
     }
-    let model = st::StructureModel::from_json_str(&text)
+    let dir = std::path::Path::new(path)
+        .parent()
+        .unwrap_or(std::path::Path::new("."));
+    let model = st::StructureModel::from_json_str_in(&text, dir)
         .map_err(|e| Failure(format!("--config {path}: {e}")))?;
     Ok(Some(model))
 }
@@ -276,6 +279,10 @@ pub(crate) struct MatricesArgs {
     /// Output directory (created if absent).
     #[arg(long)]
     out: String,
+    /// Write the structure alone (beams and imported matrices: no rigid bodies, rotors,
+    /// CMGs, supports) plus a model.json that imports it and attaches them again.
+    #[arg(long)]
+    structure_only: bool,
 }
 
 /// Writes M.mtx, K.mtx, G_<part>.mtx, dofs.csv into `--out`.
@@ -284,13 +291,26 @@ pub(crate) fn matrices(args: MatricesArgs) -> Result<(), Failure> {
     let model = structure_config(&config)?
         .ok_or_else(|| Failure(format!("--config {}: not a structure model (a beam model has no matrices to export; see `gyrobeam model --example`)", args.config)))?;
     let sys = st::AssembledSystem::new(&model);
+    let files = if args.structure_only {
+        st::export_structure_files(&model)
+            .map_err(|e| Failure(format!("--config {}: {e}", args.config)))?
+    } else {
+        st::export_files(&model, &sys)
+    };
     std::fs::create_dir_all(&args.out).map_err(|e| Failure(format!("--out {}: {e}", args.out)))?;
-    for (name, text) in st::export_files(&model, &sys) {
+    for (name, text) in files {
         let p = std::path::Path::new(&args.out).join(&name);
         std::fs::write(&p, text).map_err(|e| Failure(format!("--out {}: {e}", p.display())))?;
     }
     say_read(&model);
-    eprintln!("gyrobeam: wrote {} coordinates to {}", sys.dim(), args.out);
+    if args.structure_only {
+        eprintln!(
+            "gyrobeam: wrote the structure alone and model.json (imports it, attaches the rest) to {}",
+            args.out
+        );
+    } else {
+        eprintln!("gyrobeam: wrote {} coordinates to {}", sys.dim(), args.out);
+    }
     Ok(())
 }
 

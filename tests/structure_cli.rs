@@ -125,3 +125,64 @@ fn bad_structure_input_is_one_line_exit_2() {
     assert!(String::from_utf8_lossy(&o.stderr)
         .contains("beams[0].section_y: parallel to the beam axis"));
 }
+
+/// `matrices --structure-only` writes a model.json that every structure command reads
+/// back (the attachments named again, the matrices imported); a broken imported file is
+/// one line on stderr and exit code 2.
+#[test]
+fn structure_only_export_feeds_every_structure_command() {
+    let f = example_file("l-frame");
+    let out = std::env::temp_dir().join(format!("gyrobeam-structure-only-{}", std::process::id()));
+    let out_s = out.to_string_lossy().into_owned();
+    let o = gyrobeam(&[
+        "matrices",
+        "--config",
+        &f,
+        "--out",
+        &out_s,
+        "--structure-only",
+    ]);
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let model = out.join("model.json").to_string_lossy().into_owned();
+    for args in [
+        vec![
+            "campbell", "--config", &model, "--spin", "0:300:2", "--modes", "3",
+        ],
+        vec!["modes", "--config", &model, "--spin", "100", "--modes", "2"],
+        vec![
+            "simulate",
+            "--config",
+            &model,
+            "--duration",
+            "0.01",
+            "--profile",
+            "wheel_tip=ramp:400:500:0.01",
+            "--gimbal-rate",
+            "cmg_bus=sine:0:0.1:5",
+            "--format",
+            "json",
+        ],
+        vec!["matrices", "--config", &model, "--out", &out_s],
+    ] {
+        let o = gyrobeam(&args);
+        assert!(
+            o.status.success(),
+            "{args:?}: {}",
+            String::from_utf8_lossy(&o.stderr)
+        );
+    }
+    let k = out.join("K.mtx");
+    let text = std::fs::read_to_string(&k).unwrap();
+    std::fs::write(&k, text.replacen("symmetric", "general", 1)).unwrap();
+    let o = gyrobeam(&[
+        "campbell", "--config", &model, "--spin", "0", "--modes", "2",
+    ]);
+    assert_eq!(o.status.code(), Some(2));
+    let err = String::from_utf8_lossy(&o.stderr);
+    assert_eq!(err.lines().count(), 1, "{err}");
+    assert!(
+        err.contains("imported.stiffness_matrix: K.mtx line "),
+        "{err}"
+    );
+    std::fs::remove_dir_all(&out).unwrap();
+}

@@ -96,7 +96,10 @@ fn angular_momentum_is_conserved_through_a_gimbal_slew() {
         let peak = delta.iter().fold(0.0f64, |a, d| a.max(d.abs()));
         let drift = momentum_drift(&model, &params);
         eprintln!("{name}: gimbal slew to {peak:.3e} rad, relative drift {drift:.3e}");
-        assert!(peak > 1e-3, "{name}: the command moved the gimbal by {peak}");
+        assert!(
+            peak > 1e-3,
+            "{name}: the command moved the gimbal by {peak}"
+        );
         assert!(drift < 1e-12, "{name}: {drift}");
         tested += 1;
     }
@@ -128,7 +131,8 @@ fn rigid_gyrostat(
     let mut a = Matrix4::zeros();
     a.fixed_view_mut::<3, 3>(0, 0).copy_from(&j);
     a.fixed_view_mut::<3, 1>(0, 3).copy_from(&(g * ig));
-    a.fixed_view_mut::<1, 3>(3, 0).copy_from(&(g.transpose() * ig));
+    a.fixed_view_mut::<1, 3>(3, 0)
+        .copy_from(&(g.transpose() * ig));
     a[(3, 3)] = ig;
     let a_inv = a.try_inverse().unwrap();
     // State: theta (3), omega (3), delta, delta'.
@@ -156,7 +160,9 @@ fn rigid_gyrostat(
             let k2 = rhs(time + step / 2.0, &add(&x, &k1, step / 2.0));
             let k3 = rhs(time + step / 2.0, &add(&x, &k2, step / 2.0));
             let k4 = rhs(time + step, &add(&x, &k3, step));
-            x = std::array::from_fn(|i| x[i] + step / 6.0 * (k1[i] + 2.0 * k2[i] + 2.0 * k3[i] + k4[i]));
+            x = std::array::from_fn(|i| {
+                x[i] + step / 6.0 * (k1[i] + 2.0 * k2[i] + 2.0 * k3[i] + k4[i])
+            });
             time += step;
         }
         out.push(Vector3::new(x[0], x[1], x[2]) + j_inv * g * (ig * x[6]));

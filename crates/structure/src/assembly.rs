@@ -161,6 +161,9 @@ pub struct AssembledSystem {
     pub damping: CsrMatrix,
     /// Gyroscopic matrix per unit speed of each spinning part (rotors, then CMGs).
     pub gyroscopic: Vec<CsrMatrix>,
+    /// The imported structure's mass on the system coordinates (its part of $M$), if the
+    /// model has `imported` matrices.
+    pub imported_mass: Option<CsrMatrix>,
 }
 
 impl AssembledSystem {
@@ -210,8 +213,27 @@ impl AssembledSystem {
             adjacency[e.points[0]].push(e.points[1]);
             adjacency[e.points[1]].push(e.points[0]);
         }
+        if let Some(imp) = model.imported() {
+            for (r, c, _) in imp.stiffness.triplets().chain(imp.mass.triplets()) {
+                let (a, b) = (imp.rows[r].0, imp.rows[c].0);
+                if a != b {
+                    adjacency[a].push(b);
+                }
+            }
+            for list in &mut adjacency {
+                list.sort_unstable();
+                list.dedup();
+            }
+        }
         let order = reverse_cuthill_mckee(&adjacency);
+        // Dofs that do not exist (imported nodes with fewer than six rows) count as fixed.
         let mut fixed = vec![[false; 6]; points.len()];
+        for (p, f) in fixed.iter_mut().enumerate().take(model.nodes().len()) {
+            let present = model.node_dofs(p);
+            for k in 0..6 {
+                f[k] = !present[k];
+            }
+        }
         for s in model.supports() {
             for k in 0..6 {
                 fixed[s.node][k] |= s.fixed[k];
@@ -249,6 +271,26 @@ impl AssembledSystem {
                     tm.push((gr, gc, me[(r, c)]));
                 }
             }
+        }
+        let mut imported_mass = None;
+        if let Some(imp) = model.imported() {
+            let at = |row: usize| {
+                let (node, dof) = imp.rows[row];
+                index[node][dof.index()]
+            };
+            let mut ti = Vec::new();
+            for (r, c, v) in imp.mass.triplets() {
+                if let (Some(i), Some(j)) = (at(r), at(c)) {
+                    tm.push((i, j, v));
+                    ti.push((i, j, v));
+                }
+            }
+            for (r, c, v) in imp.stiffness.triplets() {
+                if let (Some(i), Some(j)) = (at(r), at(c)) {
+                    tk.push((i, j, v));
+                }
+            }
+            imported_mass = Some(CsrMatrix::from_triplets(n, ti));
         }
         for node in 0..model.nodes().len() {
             let m6 = node_lumped_mass(model, node);
@@ -301,6 +343,7 @@ impl AssembledSystem {
             stiffness: CsrMatrix::from_triplets(n, tk),
             damping: CsrMatrix::from_triplets(n, td),
             gyroscopic,
+            imported_mass,
         }
     }
 

@@ -2,12 +2,19 @@
 //! unit speed of each rotor / CMG) and `dofs.csv` (`node,dof,x_m,y_m,z_m`, one row per
 //! matrix row). Points inside beam members are named `<member>#<k>` (k = 1.. from the
 //! member's `from` end); a CMG's gimbal angle is the row `<cmg>,gimbal,...` at its node.
+//!
+//! [`export_structure_files`] writes the structure alone (beams and imported matrices,
+//! unconstrained, no attachments): exactly what the model file's `imported` key reads,
+//! with a `model.json` that imports it and attaches the original rigid bodies, rotors,
+//! CMGs and supports again.
 
 use std::fmt::Write as _;
 
 use crate::assembly::{AssembledSystem, Coordinate};
 use crate::model::StructureModel;
 use crate::sparse::CsrMatrix;
+use crate::spec::{ImportedSpec, StructureSpec};
+use crate::StructureError;
 
 /// A matrix in Matrix Market coordinate form: `symmetric` writes the lower triangle of a
 /// symmetric matrix, otherwise every stored entry (`general`).
@@ -71,4 +78,42 @@ pub fn export_files(model: &StructureModel, sys: &AssembledSystem) -> Vec<(Strin
     }
     out.push(("dofs.csv".to_string(), dof_table(model, sys)));
     out
+}
+
+/// The structure-only export of `model` as `(file name, content)`: `M.mtx`, `K.mtx` of
+/// the structure's own beams and imported matrices (no rigid bodies, rotors, CMGs; no
+/// supports: every dof free), `dofs.csv`, and `model.json`, a model file that imports
+/// them and attaches the rigid bodies, rotors, CMGs and supports of `model` again (same
+/// node names), so that it describes the same system.
+pub fn export_structure_files(
+    model: &StructureModel,
+) -> Result<Vec<(String, String)>, StructureError> {
+    let bare = model.without_attachments().ok_or_else(|| {
+        StructureError::invalid(
+            "beams",
+            "empty: a model without beams or imported matrices has no structure of its own to export",
+        )
+    })?;
+    let sys = AssembledSystem::new(&bare);
+    let spec = model.spec();
+    let attach = StructureSpec {
+        rigid_bodies: spec.rigid_bodies.clone(),
+        rotors: spec.rotors.clone(),
+        cmgs: spec.cmgs.clone(),
+        supports: spec.supports.clone(),
+        imported: Some(ImportedSpec {
+            mass_matrix: "M.mtx".into(),
+            stiffness_matrix: "K.mtx".into(),
+            dofs: "dofs.csv".into(),
+        }),
+        ..StructureSpec::default()
+    };
+    let mut json = serde_json::to_string_pretty(&attach).expect("plain data serialises");
+    json.push('\n');
+    Ok(vec![
+        ("M.mtx".to_string(), matrix_market(&sys.mass, true)),
+        ("K.mtx".to_string(), matrix_market(&sys.stiffness, true)),
+        ("dofs.csv".to_string(), dof_table(&bare, &sys)),
+        ("model.json".to_string(), json),
+    ])
 }

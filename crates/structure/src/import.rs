@@ -22,6 +22,8 @@ pub struct DofRow {
     pub dof: Dof,
     /// Position of the node \[m\].
     pub position_m: [f64; 3],
+    /// Line of the row in the file (1-based).
+    pub line: usize,
 }
 
 fn bad(field: &str, file: &str, line: usize, reason: impl std::fmt::Display) -> StructureError {
@@ -46,6 +48,15 @@ pub fn read_matrix_market(
     field: &str,
     file: &str,
 ) -> Result<CsrMatrix, StructureError> {
+    read_matrix_market_sized(text, field, file).map(|(a, _)| a)
+}
+
+/// [`read_matrix_market`], also returning the line number of the size line.
+pub(crate) fn read_matrix_market_sized(
+    text: &str,
+    field: &str,
+    file: &str,
+) -> Result<(CsrMatrix, usize), StructureError> {
     let mut lines = text.lines().enumerate().map(|(i, l)| (i + 1, l));
     let (_, header) = lines.next().ok_or_else(|| {
         bad(
@@ -188,7 +199,7 @@ pub fn read_matrix_market(
                 triplets.push((c, r, v));
             }
         }
-        return Ok(CsrMatrix::from_triplets(n, triplets));
+        return Ok((CsrMatrix::from_triplets(n, triplets), size_line));
     }
     let mut sum: HashMap<(usize, usize), (f64, usize)> = HashMap::new();
     let mut scale = 0.0_f64;
@@ -221,7 +232,7 @@ pub fn read_matrix_market(
             ),
         ));
     }
-    Ok(CsrMatrix::from_triplets(n, triplets))
+    Ok((CsrMatrix::from_triplets(n, triplets), size_line))
 }
 
 /// Reads `dofs.csv`: the header `node,dof,x_m,y_m,z_m`, then one row per matrix row with a
@@ -275,6 +286,14 @@ pub fn read_dof_table(text: &str, field: &str, file: &str) -> Result<Vec<DofRow>
         if w[0].is_empty() {
             return Err(bad(field, file, line, "empty node name"));
         }
+        if w[1] == "gimbal" {
+            return Err(bad(
+                field,
+                file,
+                line,
+                format!("\"{},gimbal\" is a CMG's gimbal angle, not structure: import the structure-only export (`gyrobeam matrices --structure-only`) and attach the CMG under `cmgs`", w[0]),
+            ));
+        }
         let dof = Dof::parse(w[1]).ok_or_else(|| {
             bad(
                 field,
@@ -327,6 +346,7 @@ pub fn read_dof_table(text: &str, field: &str, file: &str) -> Result<Vec<DofRow>
             node: w[0].to_string(),
             dof,
             position_m: p,
+            line,
         });
     }
     if rows.is_empty() {

@@ -24,6 +24,7 @@ pub mod examples;
 mod export;
 mod frozen;
 mod import;
+mod imported;
 mod model;
 mod modes;
 mod parse;
@@ -39,15 +40,18 @@ pub use analysis::{FeOptions, ShaftEllipse, StructureAnalysis};
 pub use assembly::{node_lumped_mass, AssembledSystem, Coordinate, MeshElement, MeshPoint};
 pub use campbell::{campbell, SpinSelection, StructureCampbell};
 pub use error::StructureError;
-pub use export::{dof_table, export_files, matrix_market};
+pub use export::{dof_table, export_files, export_structure_files, matrix_market};
 pub use frozen::{FrozenModes, DENSE_LIMIT};
 pub use import::{read_dof_table, read_matrix_market, DofRow, SYMMETRY_TOLERANCE};
+pub use imported::{ImportedStructure, PIVOT_TOLERANCE, RIGID_STRAIN_TOLERANCE};
 pub use model::{Beam, Cmg, Node, RigidBody, Rotor, StructureModel, Support};
-pub use modes::{modes, EnergyShares, NodeMotion, StructureMode, StructureModes, NORMALISATION};
+pub use modes::{
+    modes, EnergyShares, NodeMotion, StructureMode, StructureModes, IMPORTED_MEMBER, NORMALISATION,
+};
 pub use num_complex::Complex64;
 pub use parse::{detect_kind, parse_spec, spec_from_value, ModelKind};
-pub use rigid::RigidModes;
 pub use profile::SpinProfile;
+pub use rigid::RigidModes;
 pub use simulate::{simulate, Simulation, SimulationParams, WORK_LIMIT};
 pub use sparse::{reverse_cuthill_mckee, BandCholesky, CsrMatrix};
 pub use spec::{

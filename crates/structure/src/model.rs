@@ -2,6 +2,9 @@
 //! axes built, every property checked. A [`StructureModel`] cannot exist unvalidated.
 
 use std::collections::HashMap;
+use std::path::Path;
+
+use crate::imported::ImportedStructure;
 
 use crate::parse::parse_spec;
 use crate::spec::{Dof, StructureSpec};
@@ -126,6 +129,7 @@ pub struct StructureModel {
     rotors: Vec<Rotor>,
     cmgs: Vec<Cmg>,
     supports: Vec<Support>,
+    imported: Option<ImportedStructure>,
 }
 
 pub(crate) fn dot(a: [f64; 3], b: [f64; 3]) -> f64 {
@@ -254,23 +258,32 @@ impl StructureModel {
     /// assert_eq!(err.to_string(), "beams[0].section_y: parallel to the beam axis");
     /// ```
     pub fn new(spec: StructureSpec) -> Result<Self, StructureError> {
-        if spec.imported.is_some() {
-            return Err(StructureError::invalid(
-                "imported",
-                "imported matrices are not supported by this version",
-            ));
-        }
-        if spec.nodes.is_empty() {
+        Self::new_in(spec, Path::new("."))
+    }
+
+    /// Validates a model file's content whose `imported` paths are relative to `dir`.
+    pub fn new_in(spec: StructureSpec, dir: &Path) -> Result<Self, StructureError> {
+        let imported = match &spec.imported {
+            Some(files) => Some(ImportedStructure::read(files, dir)?),
+            None => None,
+        };
+        if spec.nodes.is_empty() && imported.is_none() {
             return Err(StructureError::invalid(
                 "nodes",
-                "empty: a structure needs at least one node",
+                "empty: a structure needs at least one node (or `imported` matrices)",
             ));
         }
+        let imported_nodes: &[Node] = imported.as_ref().map_or(&[], |i| &i.nodes);
         unique(
-            spec.nodes
+            imported_nodes
                 .iter()
-                .enumerate()
-                .map(|(i, n)| (format!("nodes[{i}].name"), n.name.as_str())),
+                .map(|n| ("imported.dofs".to_string(), n.name.as_str()))
+                .chain(
+                    spec.nodes
+                        .iter()
+                        .enumerate()
+                        .map(|(i, n)| (format!("nodes[{i}].name"), n.name.as_str())),
+                ),
         )?;
         unique(
             spec.beams
@@ -297,7 +310,11 @@ impl StructureModel {
                 ),
         )?;
         let mut index: HashMap<&str, usize> = HashMap::new();
-        let mut nodes = Vec::with_capacity(spec.nodes.len());
+        let mut nodes = Vec::with_capacity(imported_nodes.len() + spec.nodes.len());
+        for (i, n) in imported_nodes.iter().enumerate() {
+            index.insert(n.name.as_str(), i);
+            nodes.push(n.clone());
+        }
         for (i, n) in spec.nodes.iter().enumerate() {
             for (k, x) in n.position_m.iter().enumerate() {
                 finite(*x, format!("nodes[{i}].position_m[{k}]"))?;
@@ -486,10 +503,116 @@ impl StructureModel {
             rotors,
             cmgs,
             supports,
+            imported,
         };
         model.check_connected()?;
         model.check_lone_node_mass()?;
+        model.check_imported_dofs()?;
+        model.check_imported_mass()?;
         Ok(model)
+    }
+
+    /// Parses and validates a model file's text whose `imported` paths are relative to
+    /// `dir` (the model file's directory).
+    pub fn from_json_str_in(text: &str, dir: &Path) -> Result<Self, StructureError> {
+        Self::new_in(parse_spec(text)?, dir)
+    }
+
+    /// Reads, parses and validates a model file (`imported` paths relative to it).
+    pub fn from_file(path: &Path) -> Result<Self, StructureError> {
+        let text = std::fs::read_to_string(path).map_err(|e| StructureError::Io {
+            field: "model".into(),
+            path: path.display().to_string(),
+            message: e.to_string(),
+        })?;
+        Self::from_json_str_in(&text, path.parent().unwrap_or(Path::new(".")))
+    }
+
+    /// Which of node `node`'s six global dofs exist: all six at a node of `nodes` or a
+    /// beam end, the rows of `dofs.csv` at an imported node that no beam reaches.
+    pub fn node_dofs(&self, node: usize) -> [bool; 6] {
+        match &self.imported {
+            Some(imp) if node < imp.nodes.len() => {
+                if self.beams.iter().any(|b| b.from == node || b.to == node) {
+                    [true; 6]
+                } else {
+                    imp.node_dofs(node)
+                }
+            }
+            _ => [true; 6],
+        }
+    }
+
+    /// Attachments need every dof of their node; supports name existing dofs.
+    fn check_imported_dofs(&self) -> Result<(), StructureError> {
+        if self.imported.is_none() {
+            return Ok(());
+        }
+        let need_all = |node: usize, field: String, what: &str| -> Result<(), StructureError> {
+            let d = self.node_dofs(node);
+            match Dof::ALL.into_iter().find(|x| !d[x.index()]) {
+                Some(missing) => Err(StructureError::invalid(
+                    field,
+                    format!(
+                        "imported node \"{}\" has no {} row in the dof table ({what} needs all six dofs of its node)",
+                        self.nodes[node].name,
+                        missing.name()
+                    ),
+                )),
+                None => Ok(()),
+            }
+        };
+        for (i, b) in self.rigid_bodies.iter().enumerate() {
+            need_all(b.node, format!("rigid_bodies[{i}].node"), "a rigid body")?;
+        }
+        for (i, r) in self.rotors.iter().enumerate() {
+            need_all(r.node, format!("rotors[{i}].node"), "a rotor")?;
+        }
+        for (i, c) in self.cmgs.iter().enumerate() {
+            need_all(c.node, format!("cmgs[{i}].node"), "a CMG")?;
+        }
+        for (i, s) in self.supports.iter().enumerate() {
+            let d = self.node_dofs(s.node);
+            if let Some(k) = (0..6).find(|&k| s.fixed[k] && !d[k]) {
+                return Err(StructureError::invalid(
+                    format!("supports[{i}].dofs"),
+                    format!(
+                        "imported node \"{}\" has no {} row in the dof table",
+                        self.nodes[s.node].name,
+                        Dof::ALL[k].name()
+                    ),
+                ));
+            }
+        }
+        Ok(())
+    }
+
+    /// The assembled mass (attachments included) must be positive definite; a failure
+    /// names the imported dof.
+    fn check_imported_mass(&self) -> Result<(), StructureError> {
+        let Some(imp) = &self.imported else {
+            return Ok(());
+        };
+        let sys = crate::assembly::AssembledSystem::new(self);
+        let Err(i) = crate::sparse::BandCholesky::factor_checked(&sys.mass, 1e-13) else {
+            return Ok(());
+        };
+        let where_ = match sys.coordinates[i] {
+            crate::assembly::Coordinate::Node { point, dof } if point < imp.nodes.len() => imp
+                .rows
+                .iter()
+                .position(|&(n, d)| n == point && d == dof)
+                .map(|row| imp.describe(row)),
+            _ => None,
+        };
+        Err(StructureError::invalid(
+            "imported.mass_matrix",
+            format!(
+                "{}: the mass (attachments included) is singular or not positive definite at {} (give every dof mass, or condense massless dofs before import)",
+                self.spec.imported.as_ref().map_or("", |f| f.mass_matrix.as_str()),
+                where_.unwrap_or_else(|| format!("coordinate {i}"))
+            ),
+        ))
     }
 
     /// Parses and validates a model file's text; errors name the field.
@@ -511,14 +634,31 @@ impl StructureModel {
             let (x, y) = (find(&mut parent, b.from), find(&mut parent, b.to));
             parent[x] = y;
         }
+        if let Some(imp) = &self.imported {
+            for (r, c, v) in imp.stiffness.triplets().chain(imp.mass.triplets()) {
+                let (a, b) = (imp.rows[r].0, imp.rows[c].0);
+                if a != b && v != 0.0 {
+                    let (x, y) = (find(&mut parent, a), find(&mut parent, b));
+                    parent[x] = y;
+                }
+            }
+        }
+        let n_imported = self.imported.as_ref().map_or(0, |i| i.nodes.len());
         let root = find(&mut parent, 0);
         for i in 1..n {
             if find(&mut parent, i) != root {
+                let field = if i < n_imported {
+                    "imported.dofs".to_string()
+                } else {
+                    format!("nodes[{}]", i - n_imported)
+                };
                 return Err(StructureError::invalid(
-                    format!("nodes[{i}]"),
+                    field,
                     format!(
-                        "node \"{}\" is not connected to node \"{}\" by beams (the structure is in several pieces)",
-                        self.nodes[i].name, self.nodes[0].name
+                        "node \"{}\" is not connected to node \"{}\" by beams{} (the structure is in several pieces)",
+                        self.nodes[i].name,
+                        self.nodes[0].name,
+                        if n_imported > 0 { " or imported matrices" } else { "" }
                     ),
                 ));
             }
@@ -528,7 +668,7 @@ impl StructureModel {
 
     /// A structure of one node and no beams must carry its own mass and inertia.
     fn check_lone_node_mass(&self) -> Result<(), StructureError> {
-        if !self.beams.is_empty() {
+        if !self.beams.is_empty() || self.imported.is_some() {
             return Ok(());
         }
         let m = crate::assembly::node_lumped_mass(self, 0);
@@ -543,6 +683,33 @@ impl StructureModel {
                 "a structure without beams needs a rigid body (or rotor) giving its node positive mass and inertia",
             ))
         }
+    }
+
+    /// The imported structure matrices, if the model file has `imported`.
+    pub fn imported(&self) -> Option<&ImportedStructure> {
+        self.imported.as_ref()
+    }
+
+    /// The structure alone: the same nodes, beams and imported matrices, without rigid
+    /// bodies, rotors, CMGs and supports (what a structure-only export writes). `None` for
+    /// a model without beams or imported matrices (it has no structure of its own).
+    pub fn without_attachments(&self) -> Option<Self> {
+        if self.beams.is_empty() && self.imported.is_none() {
+            return None;
+        }
+        let mut spec = self.spec.clone();
+        spec.rigid_bodies.clear();
+        spec.rotors.clear();
+        spec.cmgs.clear();
+        spec.supports.clear();
+        Some(StructureModel {
+            spec,
+            rigid_bodies: Vec::new(),
+            rotors: Vec::new(),
+            cmgs: Vec::new(),
+            supports: Vec::new(),
+            ..self.clone()
+        })
     }
 
     /// The model file content it was built from.

@@ -13,6 +13,9 @@ use crate::assembly::{element_global, rigid_body_mass, spinner_mass};
 use crate::campbell::SpinSelection;
 use crate::StructureError;
 
+/// The key of the imported structure's share in [`EnergyShares::by_member`].
+pub const IMPORTED_MEMBER: &str = "imported";
+
 /// Statement of the shape scaling in [`StructureModes`].
 pub const NORMALISATION: &str = "x^H M x = 1 (kg, kg m^2 units); the largest coordinate real and positive; motion Re(x e^{iwt}); complex values as [re, im]";
 
@@ -30,7 +33,7 @@ pub struct NodeMotion {
 /// Kinetic-energy shares of a mode (fractions of $x^H M x$, summing to 1).
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct EnergyShares {
-    /// By beam member.
+    /// By beam member (and [`IMPORTED_MEMBER`] for imported matrices).
     pub by_member: BTreeMap<String, f64>,
     /// By rigid body.
     pub by_rigid_body: BTreeMap<String, f64>,
@@ -189,6 +192,16 @@ pub fn modes(
             *by_member
                 .get_mut(&model.beams()[e.beam].name)
                 .expect("member") += quad(&v, &me);
+        }
+        if let Some(mi) = &sys.imported_mass {
+            let re: Vec<f64> = x.iter().map(|c| c.re).collect();
+            let im: Vec<f64> = x.iter().map(|c| c.im).collect();
+            let mut y = vec![0.0; re.len()];
+            mi.mul_vec(&re, &mut y);
+            let a: f64 = re.iter().zip(&y).map(|(p, q)| p * q).sum();
+            mi.mul_vec(&im, &mut y);
+            let b: f64 = im.iter().zip(&y).map(|(p, q)| p * q).sum();
+            by_member.insert(IMPORTED_MEMBER.to_string(), a + b);
         }
         let by_rigid_body = model
             .rigid_bodies()

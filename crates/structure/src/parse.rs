@@ -23,7 +23,7 @@ enum Kind {
 type Table = &'static [(&'static str, Kind, bool)];
 
 const TOP: Table = &[
-    ("nodes", Kind::List, true),
+    ("nodes", Kind::List, false),
     ("beams", Kind::List, false),
     ("rigid_bodies", Kind::List, false),
     ("rotors", Kind::List, false),

@@ -80,9 +80,9 @@
 use nalgebra::{DMatrix, DVector, Vector3};
 
 use crate::assembly::{AssembledSystem, Coordinate};
+use crate::band_lu::BandLu;
 use crate::error::StructureError;
 use crate::model::StructureModel;
-use crate::band_lu::BandLu;
 use crate::profile::SpinProfile;
 use crate::rigid::RigidModes;
 use crate::sparse::CsrMatrix;
@@ -547,4 +547,3 @@ pub fn simulate(
     out.final_state = (q, v);
     Ok(out)
 }
-

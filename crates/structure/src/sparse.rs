@@ -108,6 +108,13 @@ impl BandCholesky {
     /// Factors `a` (symmetric; only the lower triangle is read). `None` if not positive
     /// definite.
     pub fn factor(a: &CsrMatrix) -> Option<Self> {
+        Self::factor_checked(a, 0.0).ok()
+    }
+
+    /// Factors `a`, or returns the first row `i` whose pivot is not above `relative` times
+    /// the diagonal entry $A_{ii}$ (a matrix that is not positive definite, or numerically
+    /// singular at that row).
+    pub(crate) fn factor_checked(a: &CsrMatrix, relative: f64) -> Result<Self, usize> {
         let n = a.dim();
         let w = a.half_bandwidth();
         let stride = w + 1;
@@ -127,8 +134,9 @@ impl BandCholesky {
                     s -= band[i * stride + (k + w - i)] * band[j * stride + (k + w - j)];
                 }
                 if j == i {
-                    if s.is_nan() || s <= 0.0 || !s.is_finite() {
-                        return None;
+                    let diag = a.get(i, i);
+                    if s.is_nan() || s <= relative * diag.abs() || s <= 0.0 || !s.is_finite() {
+                        return Err(i);
                     }
                     band[i * stride + w] = s.sqrt();
                 } else {
@@ -136,7 +144,7 @@ impl BandCholesky {
                 }
             }
         }
-        Some(BandCholesky { n, w, band })
+        Ok(BandCholesky { n, w, band })
     }
 
     /// Solves $A x = b$ in place.

@@ -175,7 +175,8 @@ pub struct ImportedSpec {
 #[derive(Debug, Clone, PartialEq, Default, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct StructureSpec {
-    /// The nodes.
+    /// The nodes (may be empty when `imported` gives them).
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
     pub nodes: Vec<NodeSpec>,
     /// Beam members.
     #[serde(default, skip_serializing_if = "Vec::is_empty")]
