@@ -16,6 +16,7 @@
 
 mod analysis;
 mod assembly;
+mod band_lu;
 mod campbell;
 mod element;
 mod error;
@@ -23,9 +24,11 @@ pub mod examples;
 mod export;
 mod frozen;
 mod import;
+mod imported;
 mod model;
 mod modes;
 mod parse;
+mod profile;
 mod response_keys;
 mod rigid;
 mod simulate;
@@ -38,18 +41,22 @@ pub use analysis::{FeOptions, ShaftEllipse, StructureAnalysis, MAX_KEEP};
 pub use assembly::{node_lumped_mass, AssembledSystem, Coordinate, MeshElement, MeshPoint};
 pub use campbell::{campbell, SpinSelection, StructureCampbell};
 pub use error::StructureError;
-pub use export::{dof_table, export_files, matrix_market};
+pub use export::{dof_table, export_files, export_structure_files, matrix_market};
 pub use frozen::{FrozenModes, DENSE_LIMIT};
 pub use import::{read_dof_table, read_matrix_market, DofRow, SYMMETRY_TOLERANCE};
+pub use imported::{ImportedStructure, PIVOT_TOLERANCE, RIGID_STRAIN_TOLERANCE};
 pub use model::{
     Beam, Cmg, Node, RigidBody, Rotor, StructureModel, Support, BEAM_FREQUENCY_SCALE_RANGE_RAD_S,
 };
-pub use modes::{modes, EnergyShares, NodeMotion, StructureMode, StructureModes, NORMALISATION};
+pub use modes::{
+    modes, EnergyShares, NodeMotion, StructureMode, StructureModes, IMPORTED_MEMBER, NORMALISATION,
+};
 pub use num_complex::Complex64;
 pub use parse::{detect_kind, parse_spec, spec_from_value, ModelKind};
+pub use profile::SpinProfile;
 pub use response_keys::{DampingSpec, LineOfSightSpec, LineOfSightTerm};
 pub use rigid::RigidModes;
-pub use simulate::{simulate, Simulation, SimulationParams, SpinProfile, WORK_LIMIT};
+pub use simulate::{simulate, Simulation, SimulationParams, WORK_LIMIT};
 pub use sparse::{reverse_cuthill_mckee, BandCholesky, CsrMatrix};
 pub use spec::{
     BeamSpec, CmgSpec, Dof, ImportedSpec, NodeSpec, RigidBodySpec, RotorSpec, StructureSpec,
