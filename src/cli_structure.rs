@@ -13,18 +13,28 @@ pub(crate) struct StructureFlags {
     /// the others keep their file speed).
     #[arg(long, value_delimiter = ',')]
     rotor: Vec<String>,
-    /// Structure models: the solver (`fe`, the finite-element method).
+    /// Structure models: the solver, `exact` (dynamic stiffness, every root certified by
+    /// the count; the default where the model allows it) or `fe` (finite elements; the
+    /// default for imported matrices, a damped or free CMG gimbal, or with --keep).
     #[arg(long, value_enum)]
     method: Option<Method>,
-    /// Structure models: frozen modes kept in the reduced problem (default 3x --modes, at
-    /// least 60).
+    /// Structure models, --method fe: frozen modes kept in the reduced problem (default 3x
+    /// --modes, at least 60).
     #[arg(long, value_parser = clap::value_parser!(u32).range(1..=100_000))]
     keep: Option<u32>,
 }
 
 #[derive(Clone, Copy, Debug, clap::ValueEnum, PartialEq, Eq)]
 enum Method {
+    /// Exact dynamic stiffness of the uniform members.
+    Exact,
     /// Finite elements.
+    Fe,
+}
+
+/// The solver chosen for one structure command.
+enum Solver {
+    Exact(Box<gyrobeam_exact::ExactStructure>),
     Fe,
 }
 
@@ -84,12 +94,37 @@ impl StructureFlags {
         Ok(())
     }
 
+    /// The solver: `--method`, else exact where the model allows it and no FE option is
+    /// given.
+    fn solver(&self, model: &st::StructureModel) -> Result<Solver, Failure> {
+        use gyrobeam_exact::{ExactError, ExactStructure};
+        match self.method {
+            Some(Method::Fe) => Ok(Solver::Fe),
+            Some(Method::Exact) => {
+                if self.keep.is_some() {
+                    return Err(Failure(
+                        "--keep: only for --method fe (the exact method has no frozen modes)"
+                            .into(),
+                    ));
+                }
+                ExactStructure::new(model)
+                    .map(|e| Solver::Exact(Box::new(e)))
+                    .map_err(|e| Failure(format!("--method exact: {e}")))
+            }
+            None if self.keep.is_some() => Ok(Solver::Fe),
+            None => match ExactStructure::new(model) {
+                Ok(e) => Ok(Solver::Exact(Box::new(e))),
+                Err(ExactError::Unsupported { .. }) => Ok(Solver::Fe),
+                Err(e) => Err(Failure(e.to_string())),
+            },
+        }
+    }
+
     fn analysis(
         &self,
         model: &st::StructureModel,
         modes: usize,
     ) -> Result<(st::StructureAnalysis, st::SpinSelection), Failure> {
-        let _ = self.method; // `fe` is the only solver for structures
         let mut opts = st::FeOptions::default();
         if let Some(k) = self.keep {
             opts = opts.keep(k as usize);
@@ -116,8 +151,16 @@ pub(crate) fn campbell(
     modes: usize,
     format: Format,
 ) -> Result<String, Failure> {
-    let (a, sel) = flags.analysis(model, modes)?;
-    let r = st::campbell(&a, &sel, spins, modes)?;
+    let r = match flags.solver(model)? {
+        Solver::Exact(e) => {
+            let sel = e.selection(&flags.rotor)?;
+            e.campbell(&sel, spins, modes)?
+        }
+        Solver::Fe => {
+            let (a, sel) = flags.analysis(model, modes)?;
+            st::campbell(&a, &sel, spins, modes)?
+        }
+    };
     say_read(model);
     let mut s = String::new();
     match format {
@@ -191,16 +234,37 @@ pub(crate) fn modes(
     flags: &StructureFlags,
     spin: f64,
     modes: usize,
+    points: usize,
     format: Format,
 ) -> Result<String, Failure> {
-    let (a, sel) = flags.analysis(model, modes)?;
-    let r = st::modes(&a, &sel, spin, modes)?;
+    let (r, json) = match flags.solver(model)? {
+        Solver::Exact(e) => {
+            let samples = modes * points * model.beams().len().max(1);
+            if samples > gyrobeam::MAX_MODE_SAMPLES {
+                return Err(Failure(format!(
+                    "--modes {modes} x --points {points} x {} beams = {samples} shape samples exceeds the limit of {}",
+                    model.beams().len(),
+                    gyrobeam::MAX_MODE_SAMPLES
+                )));
+            }
+            let sel = e.selection(&flags.rotor)?;
+            let x = e.modes(&sel, spin, modes, points)?;
+            let json = serde_json::to_string(&x).expect("report serialises");
+            (x.report, json)
+        }
+        Solver::Fe => {
+            let (a, sel) = flags.analysis(model, modes)?;
+            let r = st::modes(&a, &sel, spin, modes)?;
+            let json = serde_json::to_string(&r).expect("report serialises");
+            (r, json)
+        }
+    };
     say_read(model);
     let mut s = String::new();
     let c = |z: &st::Complex64| format!("{:e},{:e}", z.re, z.im);
     match format {
         Format::Json => {
-            s = serde_json::to_string(&r).expect("report serialises");
+            s = json;
             s.push('\n');
         }
         Format::Csv => {

@@ -1,4 +1,5 @@
-//! `gyrobeam validate`: FE natural frequencies against the closed form.
+//! `gyrobeam validate`: FE natural frequencies against the closed form (the beam) or the
+//! exact dynamic-stiffness method (a structure file).
 
 use clap::Args;
 use gyrobeam::campbell::SpinSpec;
@@ -6,6 +7,8 @@ use gyrobeam::fe::validation::{
     read_fe_frequencies_csv, validate_discretisation, validate_frequencies, Validation,
 };
 use gyrobeam::fe::{consistent_model, FeError};
+use gyrobeam_exact::{validate_mesh, ExactError, MeshValidation};
+use gyrobeam_structure as st;
 
 use crate::cli_args::parse_spin;
 use crate::cli_campbell::unsigned_zero;
@@ -15,7 +18,8 @@ use crate::{emit, load_model, Failure, Format, Io};
 /// Arguments of `gyrobeam validate`.
 #[derive(Args, Debug)]
 pub struct ValidateArgs {
-    /// Consistent elements of the built-in FE model (ignored with --against).
+    /// Consistent elements of the built-in FE model (ignored with --against); for a
+    /// structure file (--config), the elements of every beam.
     #[arg(long, default_value_t = 200, value_parser = clap::value_parser!(u32).range(1..=256))]
     elements: u32,
     /// Spin rate(s) [rad/s]: W, or START:STOP:COUNT (ignored with --against).
@@ -80,8 +84,82 @@ fn text(v: &Validation, format: Format) -> String {
     }
 }
 
+fn structure_text(v: &MeshValidation, format: Format) -> String {
+    match format {
+        Format::Json => serde_json::to_string(v).expect("report serialises") + "\n",
+        Format::Csv => {
+            let mut t = String::from("spin_rad_s,mode,fe_hz,exact_hz,rel_error\n");
+            for r in &v.rows {
+                t += &format!(
+                    "{},{},{:e},{:e},{:e}\n",
+                    unsigned_zero(r.spin_rad_s),
+                    r.mode,
+                    r.fe_hz,
+                    r.exact_hz,
+                    r.rel_error
+                );
+            }
+            t
+        }
+        Format::Table => {
+            let mut t = format!(
+                "FE with {} elements per beam ({} frozen modes) against the exact method\n{:>12} {:>5} {:>16} {:>16} {:>10}\n",
+                v.elements, v.frozen_modes, "spin [rad/s]", "mode", "FE [Hz]", "exact [Hz]", "rel error"
+            );
+            for r in &v.rows {
+                t += &format!(
+                    "{:>12.4} {:>5} {:>16.9} {:>16.9} {:>10.2e}\n",
+                    unsigned_zero(r.spin_rad_s),
+                    r.mode,
+                    r.fe_hz,
+                    r.exact_hz,
+                    r.rel_error
+                );
+            }
+            t += &format!(
+                "max relative error {:.3e}{}\n",
+                v.max_rel_error,
+                match v.tol {
+                    Some(tol) =>
+                        format!(" (tol {tol:e}: {})", if v.pass { "pass" } else { "FAIL" }),
+                    None => String::new(),
+                }
+            );
+            t
+        }
+    }
+}
+
+/// `gyrobeam validate --config STRUCTURE`: the FE mesh against the exact frequencies.
+fn run_structure(a: &ValidateArgs, model: &st::StructureModel) -> Result<bool, Failure> {
+    if a.against.is_some() {
+        return Err(Failure(
+            "--against: only for the beam model (a structure is checked against the exact method)"
+                .into(),
+        ));
+    }
+    let v = validate_mesh(
+        model,
+        a.elements as usize,
+        a.spin.values(),
+        a.modes as usize,
+        &st::FeOptions::default(),
+        a.tol,
+    )
+    .map_err(|e| match e {
+        ExactError::Unsupported { .. } => Failure(format!("--config: {e}")),
+        other => Failure(other.to_string()),
+    })?;
+    crate::cli_structure::say_read(model);
+    emit(&a.io.output.out, &structure_text(&v, a.io.output.format))?;
+    Ok(v.pass)
+}
+
 /// Runs `gyrobeam validate`; returns whether the tolerance (if any) held.
 pub fn run(a: ValidateArgs) -> Result<bool, Failure> {
+    if let Some(m) = crate::cli_structure::structure_config(&a.io.config)? {
+        return run_structure(&a, &m);
+    }
     let model = load_model(&a.io.config)?;
     let v = match &a.against {
         Some(path) => {

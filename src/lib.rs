@@ -9,6 +9,8 @@
 //! * [`pde`]: the continuum model, its boundary-value problem, characteristic function,
 //!   root count and complex mode shapes (thesis chapter 5).
 //! * [`campbell`]: natural frequencies at any spin, and sweeps against spin rate.
+//! * [`exact`]: exact natural frequencies and modes of frames of uniform members with
+//!   rotors (dynamic stiffness, Wittrick-Williams count).
 //! * [`fe`]: finite-element models (chapters 4 and 6): lumped and consistent meshes,
 //!   frozen and spinning modes, truncation, the section 6.3 experiment.
 //! * [`frames`]: floating reference frames of a deformable body (chapters 2-3).
@@ -31,6 +33,7 @@
 #![deny(clippy::float_cmp)]
 
 pub use gyrobeam_campbell as campbell;
+pub use gyrobeam_exact as exact;
 pub use gyrobeam_fe as fe;
 pub use gyrobeam_figures as figures;
 pub use gyrobeam_frames as frames;

@@ -69,7 +69,8 @@ enum Command {
         #[command(subcommand)]
         cmd: cli_fe::FeCommand,
     },
-    /// FE natural frequencies against the closed form (exit 1 if --tol is exceeded).
+    /// FE natural frequencies against the closed form, or for a structure file against the
+    /// exact method (exit 1 if --tol is exceeded).
     Validate(cli_validate::ValidateArgs),
     /// Print a model file.
     Model {
@@ -183,7 +184,14 @@ fn run(cli: Cli) -> Result<(), Failure> {
         } => {
             if let Some(m) = cli_structure::structure_config(&io.config)? {
                 let f = io.output.format;
-                let text = cli_structure::modes(&m, &structure, spin, modes as usize, f)?;
+                let text = cli_structure::modes(
+                    &m,
+                    &structure,
+                    spin,
+                    modes as usize,
+                    points as usize,
+                    f,
+                )?;
                 return emit(&io.output.out, &text);
             }
             structure.check_beam()?;

@@ -31,6 +31,8 @@ fn campbell_of_a_structure_file_has_the_beam_keys_plus_whirl_by_rotor() {
         "4",
         "--rotor",
         "wheel_tip",
+        "--method",
+        "fe",
         "--format",
         "json",
     ]);

@@ -40,7 +40,7 @@
 use num_complex::Complex64 as C64;
 
 use crate::error::{invalid, ExactError};
-use crate::frame::{norm, Frame};
+use crate::frame::{norm, Cmg, Frame, RigidBody, Rotor};
 use crate::ldlh::{HermitianLdl, HermitianMatrix, Inertia};
 use crate::member::MemberStiffness;
 use crate::rigid::{skew_rows, RigidBasis, ZeroFrequencyRule};
@@ -488,6 +488,58 @@ fn scatter(out: &mut [f64], n: usize, dofs: &[Option<usize>; 12], k: &[[f64; 12]
     }
 }
 
+/// The $6\times6$ joint mass block of a rigid body (offset centre of mass).
+pub(crate) fn rigid_body_block(b: &RigidBody) -> [[f64; 6]; 6] {
+    let c = skew_rows(&b.offset_m);
+    let mut blk = [[0.0; 6]; 6];
+    for p in 0..3 {
+        blk[p][p] = b.mass_kg;
+        for q in 0..3 {
+            blk[p][3 + q] = -b.mass_kg * c[p][q];
+            blk[3 + p][q] = b.mass_kg * c[p][q];
+            // I - m [c]x [c]x
+            let mut cc = 0.0;
+            for k in 0..3 {
+                cc += c[p][k] * c[k][q];
+            }
+            blk[3 + p][3 + q] = b.inertia_kg_m2[p][q] - b.mass_kg * cc;
+        }
+    }
+    blk
+}
+
+/// The $6\times6$ joint mass block of a rotor.
+pub(crate) fn rotor_block(r: &Rotor) -> [[f64; 6]; 6] {
+    let a = unit(&r.axis);
+    let mut blk = [[0.0; 6]; 6];
+    for p in 0..3 {
+        blk[p][p] = r.mass_kg;
+        for q in 0..3 {
+            let delta = if p == q { 1.0 } else { 0.0 };
+            blk[3 + p][3 + q] = r.transverse_inertia_kg_m2 * (delta - a[p] * a[q])
+                + r.spin_inertia_kg_m2 * a[p] * a[q];
+        }
+    }
+    blk
+}
+
+/// The $6\times6$ joint mass block of a CMG, its gimbal coupling $I_T + J_g$ and unit
+/// gimbal axis ($M_{\theta\delta} = (I_T + J_g)g$, $M_{\delta\delta} = I_T + J_g$).
+pub(crate) fn cmg_block(c: &Cmg) -> ([[f64; 6]; 6], f64, [f64; 3]) {
+    let (gax, s0, _) = c.axes();
+    let mut blk = [[0.0; 6]; 6];
+    for p in 0..3 {
+        blk[p][p] = c.mass_kg;
+        for q in 0..3 {
+            let delta = if p == q { 1.0 } else { 0.0 };
+            blk[3 + p][3 + q] = c.transverse_inertia_kg_m2 * (delta - s0[p] * s0[q])
+                + c.spin_inertia_kg_m2 * s0[p] * s0[q]
+                + c.gimbal_inertia_kg_m2 * gax[p] * gax[q];
+        }
+    }
+    (blk, c.transverse_inertia_kg_m2 + c.gimbal_inertia_kg_m2, gax)
+}
+
 /// Joint mass matrix: rigid bodies with offsets, rotor masses and inertias.
 fn joint_mass(frame: &Frame, dof: &[Option<usize>], n: usize) -> Vec<f64> {
     let mut m = vec![0.0; n * n];
@@ -501,51 +553,15 @@ fn joint_mass(frame: &Frame, dof: &[Option<usize>], n: usize) -> Vec<f64> {
         }
     };
     for b in &frame.rigid_bodies {
-        let c = skew_rows(&b.offset_m);
-        let mut blk = [[0.0; 6]; 6];
-        for p in 0..3 {
-            blk[p][p] = b.mass_kg;
-            for q in 0..3 {
-                blk[p][3 + q] = -b.mass_kg * c[p][q];
-                blk[3 + p][q] = b.mass_kg * c[p][q];
-                // I - m [c]x [c]x
-                let mut cc = 0.0;
-                for k in 0..3 {
-                    cc += c[p][k] * c[k][q];
-                }
-                blk[3 + p][3 + q] = b.inertia_kg_m2[p][q] - b.mass_kg * cc;
-            }
-        }
-        add(&mut m, b.joint, &blk);
+        add(&mut m, b.joint, &rigid_body_block(b));
     }
     for r in &frame.rotors {
-        let a = unit(&r.axis);
-        let mut blk = [[0.0; 6]; 6];
-        for p in 0..3 {
-            blk[p][p] = r.mass_kg;
-            for q in 0..3 {
-                let delta = if p == q { 1.0 } else { 0.0 };
-                blk[3 + p][3 + q] = r.transverse_inertia_kg_m2 * (delta - a[p] * a[q])
-                    + r.spin_inertia_kg_m2 * a[p] * a[q];
-            }
-        }
-        add(&mut m, r.joint, &blk);
+        add(&mut m, r.joint, &rotor_block(r));
     }
     let nj = frame.joints.len();
     for (ci, c) in frame.cmgs.iter().enumerate() {
-        let (gax, s0, _) = c.axes();
-        let mut blk = [[0.0; 6]; 6];
-        for p in 0..3 {
-            blk[p][p] = c.mass_kg;
-            for q in 0..3 {
-                let delta = if p == q { 1.0 } else { 0.0 };
-                blk[3 + p][3 + q] = c.transverse_inertia_kg_m2 * (delta - s0[p] * s0[q])
-                    + c.spin_inertia_kg_m2 * s0[p] * s0[q]
-                    + c.gimbal_inertia_kg_m2 * gax[p] * gax[q];
-            }
-        }
+        let (blk, coupling, gax) = cmg_block(c);
         add(&mut m, c.joint, &blk);
-        let coupling = c.transverse_inertia_kg_m2 + c.gimbal_inertia_kg_m2;
         if let Some(d) = dof[6 * nj + ci] {
             m[d + d * n] += coupling;
             for p in 0..3 {

@@ -13,7 +13,7 @@ pub enum ExactError {
         reason: String,
     },
     /// The model uses a feature the exact method cannot take.
-    #[error("{field}: {reason} (the exact method needs uniform members and no imported matrices)")]
+    #[error("{field}: {reason} (not supported by the exact method)")]
     Unsupported {
         /// The field that carries the feature.
         field: String,

@@ -43,7 +43,10 @@ pub mod modes;
 pub mod rigid;
 mod series;
 pub mod spectrum;
+mod structure;
+mod structure_modes;
 mod sweep;
+mod validation;
 
 pub use continuation::{extrapolate_roots, RootGuess};
 pub use dynamic::{Evaluation, ExactModel};
@@ -54,4 +57,7 @@ pub use ldlh::{HermitianLdl, HermitianMatrix, Inertia};
 pub use member::{MemberStiffness, Section};
 pub use modes::ExactMode;
 pub use rigid::ZeroFrequencyRule;
+pub use structure::ExactStructure;
+pub use validation::{remeshed, validate_mesh, MeshValidation, MeshValidationRow};
+pub use structure_modes::{ExactStructureModes, MemberShape};
 pub use spectrum::{NaturalFrequency, SearchStats, CLUSTER_RTOL, CONTINUATION_WIDTH, ROOT_RTOL};

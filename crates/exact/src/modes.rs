@@ -34,10 +34,39 @@ pub struct ExactMode {
     member_forces: Vec<[C64; 12]>,
 }
 
+impl ExactMode {
+    /// Multiplies the mode by the complex factor `f` (amplitudes, end forces, ellipses).
+    pub fn scale(&mut self, f: C64) {
+        for j in self.joints.iter_mut() {
+            j.iter_mut().for_each(|v| *v *= f);
+        }
+        self.gimbals.iter_mut().for_each(|v| *v *= f);
+        for m in self.member_forces.iter_mut() {
+            m.iter_mut().for_each(|v| *v *= f);
+        }
+        let a = f.norm();
+        for e in self.ellipses.iter_mut() {
+            e.semi_major_rad *= a;
+            e.semi_minor_rad *= a;
+        }
+    }
+}
+
 impl ExactModel {
     /// The complex mode at natural frequency `omega_rad_s` (> 0, a root from
     /// [`ExactModel::natural_frequencies`]).
     pub fn mode(&self, omega_rad_s: f64) -> Result<ExactMode, ExactError> {
+        Ok(self.modes_at(omega_rad_s, 1)?.remove(0))
+    }
+
+    /// `multiplicity` independent complex modes at a natural frequency of that multiplicity
+    /// (block inverse iteration, the iterates orthonormalised in the coordinates of the
+    /// factorised matrix after every step; for a simple root this is [`ExactModel::mode`]).
+    pub fn modes_at(
+        &self,
+        omega_rad_s: f64,
+        multiplicity: usize,
+    ) -> Result<Vec<ExactMode>, ExactError> {
         if !(omega_rad_s.is_finite() && omega_rad_s > 0.0) {
             return Err(ExactError::InvalidArgument {
                 name: "omega_rad_s",
@@ -48,17 +77,34 @@ impl ExactModel {
         let (_, f) = self.evaluate_with_factor(omega_rad_s);
         let t = self.transformed_matrix(omega_rad_s);
         let n = t.matrix.order();
-        let mut x: Vec<C64> = (0..n)
-            .map(|i| C64::new(1.0 + 0.37 * (i as f64).sin(), 0.21 * (i as f64).cos()))
+        let m = multiplicity.clamp(1, n.max(1));
+        let mut block: Vec<Vec<C64>> = (0..m)
+            .map(|k| {
+                (0..n)
+                    .map(|i| {
+                        let p = (i + 7 * k) as f64;
+                        C64::new(1.0 + 0.37 * p.sin(), 0.21 * (1.3 * p).cos())
+                    })
+                    .collect()
+            })
             .collect();
         for _ in 0..3 {
-            f.solve(&mut x);
-            let s = x.iter().map(|v| v.norm()).fold(0.0, f64::max);
-            if s.is_finite() && s > 0.0 {
-                x.iter_mut().for_each(|v| *v /= s);
+            for x in block.iter_mut() {
+                f.solve(x);
+                let s = x.iter().map(|v| v.norm()).fold(0.0, f64::max);
+                if s.is_finite() && s > 0.0 {
+                    x.iter_mut().for_each(|v| *v /= s);
+                }
             }
+            orthonormalise(&mut block);
         }
-        let no_nr = n - t.extra;
+        Ok(block
+            .iter()
+            .map(|x| self.mode_from_vector(omega_rad_s, x, n - t.extra))
+            .collect())
+    }
+
+    fn mode_from_vector(&self, omega_rad_s: f64, x: &[C64], no_nr: usize) -> ExactMode {
         let q = self.to_joint_coordinates(&x[..no_nr], omega_rad_s);
         let z = &x[no_nr..];
         let frame = self.frame();
@@ -99,13 +145,13 @@ impl ExactModel {
             ellipses.push(ShaftEllipse::new([th[3], th[4], th[5]], c.axes().1));
         }
         let member_forces = self.member_end_forces(omega_rad_s, &joints, &z);
-        Ok(ExactMode {
+        ExactMode {
             omega_rad_s,
             joints,
             gimbals,
             ellipses,
             member_forces,
-        })
+        }
     }
 
     /// Local end forces of every member: $(K_s + \omega^2\Delta + X)d + \sum_k c_k z_k$.
@@ -114,7 +160,6 @@ impl ExactModel {
         let mut k_aug = 0;
         for i in 0..self.frame().members.len() {
             let (m, _) = self.member(i);
-            let mem = &self.frame().members[i];
             let d = self.local_end_values(i, joints);
             let parts = m.local_parts(w);
             let ks = m.static_local_matrix();
@@ -132,7 +177,6 @@ impl ExactModel {
                 }
                 k_aug += 1;
             }
-            let _ = mem;
             out.push(f);
         }
         out
@@ -167,6 +211,17 @@ impl ExactModel {
         member: usize,
         s: f64,
     ) -> Result<[C64; 6], ExactError> {
+        Ok(self.member_points(mode, member, &[s])?[0])
+    }
+
+    /// [`ExactModel::member_point`] at each of the fractions `s` (the member solution is
+    /// fitted once).
+    pub fn member_points(
+        &self,
+        mode: &ExactMode,
+        member: usize,
+        s: &[f64],
+    ) -> Result<Vec<[C64; 6]>, ExactError> {
         if member >= self.frame().members.len() {
             return Err(ExactError::InvalidArgument {
                 name: "member",
@@ -174,10 +229,10 @@ impl ExactModel {
                 requirement: "an index of the frame's members",
             });
         }
-        if !(0.0..=1.0).contains(&s) {
+        if let Some(&bad) = s.iter().find(|v| !(0.0..=1.0).contains(*v)) {
             return Err(ExactError::InvalidArgument {
                 name: "s",
-                value: s,
+                value: bad,
                 requirement: "in [0, 1]",
             });
         }
@@ -187,42 +242,68 @@ impl ExactModel {
         let sec = m.section;
         let l = m.length_m;
         let [ya, yt, xy, xz] = m.wavenumbers(mode.omega_rad_s);
-        let mut local = [C64::new(0.0, 0.0); 6];
-        local[0] = rod_point(ya, sec.ea_n / l, [d[0], d[6]], [f[0], f[6]], s);
-        local[3] = rod_point(yt, sec.gj_n_m2 / l, [d[3], d[9]], [f[3], f[9]], s);
-        let (v, vp) = bend_point(
+        let axial = Rod::fit(ya, sec.ea_n / l, [d[0], d[6]], [f[0], f[6]]);
+        let torsion = Rod::fit(yt, sec.gj_n_m2 / l, [d[3], d[9]], [f[3], f[9]]);
+        let bend_y = Bend::fit(
             xy,
             sec.ei_y_n_m2,
             l,
             [d[1], d[5], d[7], d[11]],
             [f[1], f[5], f[7], f[11]],
-            s,
         );
-        local[1] = v;
-        local[5] = vp;
         // xz plane: theta_y = -w', moments likewise of opposite sign in the pattern.
-        let (wv, wp) = bend_point(
+        let bend_z = Bend::fit(
             xz,
             sec.ei_z_n_m2,
             l,
             [d[2], -d[4], d[8], -d[10]],
             [f[2], -f[4], f[8], -f[10]],
-            s,
         );
-        local[2] = wv;
-        local[4] = -wp;
         let lam = m.axes;
-        let mut out = [C64::new(0.0, 0.0); 6];
-        for blk in 0..2 {
-            for k in 0..3 {
-                let mut acc = C64::new(0.0, 0.0);
-                for r in 0..3 {
-                    acc += local[3 * blk + r] * lam[r][k];
+        Ok(s.iter()
+            .map(|&s| {
+                let mut local = [C64::new(0.0, 0.0); 6];
+                local[0] = axial.at(s);
+                local[3] = torsion.at(s);
+                let (v, vp) = bend_y.at(s);
+                local[1] = v;
+                local[5] = vp;
+                let (wv, wp) = bend_z.at(s);
+                local[2] = wv;
+                local[4] = -wp;
+                let mut out = [C64::new(0.0, 0.0); 6];
+                for blk in 0..2 {
+                    for k in 0..3 {
+                        let mut acc = C64::new(0.0, 0.0);
+                        for r in 0..3 {
+                            acc += local[3 * blk + r] * lam[r][k];
+                        }
+                        out[3 * blk + k] = acc;
+                    }
                 }
-                out[3 * blk + k] = acc;
+                out
+            })
+            .collect())
+    }
+}
+
+/// Gram-Schmidt (twice) on the block; a vector that vanishes is left as it is.
+fn orthonormalise(block: &mut [Vec<C64>]) {
+    for k in 0..block.len() {
+        let (head, tail) = block.split_at_mut(k);
+        let x = &mut tail[0];
+        for _ in 0..2 {
+            for qj in head.iter() {
+                let dot: C64 = qj.iter().zip(x.iter()).map(|(a, b)| a.conj() * b).sum();
+                for (xi, qi) in x.iter_mut().zip(qj) {
+                    *xi -= dot * qi;
+                }
             }
         }
-        Ok(out)
+        let nrm = x.iter().map(|v| v.norm_sqr()).sum::<f64>().sqrt();
+        if nrm.is_finite() && nrm > 0.0 {
+            x.iter_mut().for_each(|v| *v /= nrm);
+        }
     }
 }
 
@@ -237,26 +318,40 @@ fn fit(rows: DMatrix<f64>, data: &[C64]) -> (DVector<f64>, DVector<f64>) {
     )
 }
 
-/// Rod (axial or torsion) at fraction `s`: $u = a\cos ys + b\,\sin(ys)/y$ (well conditioned
-/// as $y \to 0$), data $u_1$, $u_2$ and the end forces $N_1 = -k\,du/ds(0)$,
+/// Rod (axial or torsion): $u = a\cos ys + b\,\sin(ys)/y$ (well conditioned as
+/// $y \to 0$), fitted to $u_1$, $u_2$ and the end forces $N_1 = -k\,du/ds(0)$,
 /// $N_2 = k\,du/ds(1)$ ($k = EA/L$ or $GJ/L$).
-fn rod_point(y: f64, k: f64, u: [C64; 2], n: [C64; 2], s: f64) -> C64 {
-    let sinc = |t: f64| {
-        if t.abs() < 1e-8 {
-            1.0 - t * t / 6.0
-        } else {
-            t.sin() / t
-        }
-    };
-    let (sy, cy) = y.sin_cos();
-    let rows = DMatrix::from_row_slice(4, 2, &[1.0, 0.0, cy, sinc(y), 0.0, -1.0, -y * sy, cy]);
-    let data = [u[0], u[1], n[0] / k, n[1] / k];
-    let (a, b) = fit(rows, &data);
-    if a.len() < 2 {
-        return u[0] * (1.0 - s) + u[1] * s;
+struct Rod {
+    y: f64,
+    /// Coefficients $(a, b)$, or `None` for the linear fallback through the end values.
+    c: Option<[C64; 2]>,
+    u: [C64; 2],
+}
+
+fn sinc(t: f64) -> f64 {
+    if t.abs() < 1e-8 {
+        1.0 - t * t / 6.0
+    } else {
+        t.sin() / t
     }
-    let (cs, sn) = ((y * s).cos(), s * sinc(y * s));
-    C64::new(a[0] * cs + a[1] * sn, b[0] * cs + b[1] * sn)
+}
+
+impl Rod {
+    fn fit(y: f64, k: f64, u: [C64; 2], n: [C64; 2]) -> Rod {
+        let (sy, cy) = y.sin_cos();
+        let rows = DMatrix::from_row_slice(4, 2, &[1.0, 0.0, cy, sinc(y), 0.0, -1.0, -y * sy, cy]);
+        let data = [u[0], u[1], n[0] / k, n[1] / k];
+        let (a, b) = fit(rows, &data);
+        let c = (a.len() == 2).then(|| [C64::new(a[0], b[0]), C64::new(a[1], b[1])]);
+        Rod { y, c, u }
+    }
+
+    fn at(&self, s: f64) -> C64 {
+        match self.c {
+            None => self.u[0] * (1.0 - s) + self.u[1] * s,
+            Some(c) => c[0] * (self.y * s).cos() + c[1] * (s * sinc(self.y * s)),
+        }
+    }
 }
 
 /// Four solutions of $\phi^{(4)} = x^4\phi$ on $t \in [0, 1]$ and their first three
@@ -302,44 +397,59 @@ fn bend_basis(x: f64, t: f64) -> [[f64; 4]; 4] {
     [k, d1, d2, d3]
 }
 
-/// Bending at fraction `s`: value and slope $(v, v')$ from $(v_1, \theta_1, v_2, \theta_2)$
-/// and $(F_1, M_1, F_2, M_2)$ ($F_1 = EIv'''(0)$, $M_1 = -EIv''(0)$, $F_2 = -EIv'''(L)$,
+/// Bending: value and slope $(v, v')$ fitted to $(v_1, \theta_1, v_2, \theta_2)$ and
+/// $(F_1, M_1, F_2, M_2)$ ($F_1 = EIv'''(0)$, $M_1 = -EIv''(0)$, $F_2 = -EIv'''(L)$,
 /// $M_2 = EIv''(L)$).
-fn bend_point(x: f64, ei: f64, l: f64, d: [C64; 4], f: [C64; 4], s: f64) -> (C64, C64) {
-    let (p0, p1) = (bend_basis(x, 0.0), bend_basis(x, 1.0));
-    let mut rows = DMatrix::zeros(8, 4);
-    for j in 0..4 {
-        rows[(0, j)] = p0[0][j];
-        rows[(1, j)] = p0[1][j];
-        rows[(2, j)] = p1[0][j];
-        rows[(3, j)] = p1[1][j];
-        rows[(4, j)] = p0[3][j];
-        rows[(5, j)] = -p0[2][j];
-        rows[(6, j)] = -p1[3][j];
-        rows[(7, j)] = p1[2][j];
+struct Bend {
+    x: f64,
+    l: f64,
+    /// Coefficients of [`bend_basis`], or `None` for the linear fallback.
+    c: Option<[C64; 4]>,
+    d: [C64; 4],
+}
+
+impl Bend {
+    fn fit(x: f64, ei: f64, l: f64, d: [C64; 4], f: [C64; 4]) -> Bend {
+        let (p0, p1) = (bend_basis(x, 0.0), bend_basis(x, 1.0));
+        let mut rows = DMatrix::zeros(8, 4);
+        for j in 0..4 {
+            rows[(0, j)] = p0[0][j];
+            rows[(1, j)] = p0[1][j];
+            rows[(2, j)] = p1[0][j];
+            rows[(3, j)] = p1[1][j];
+            rows[(4, j)] = p0[3][j];
+            rows[(5, j)] = -p0[2][j];
+            rows[(6, j)] = -p1[3][j];
+            rows[(7, j)] = p1[2][j];
+        }
+        let (fs, ms) = (l * l * l / ei, l * l / ei);
+        let data = [
+            d[0],
+            d[1] * l,
+            d[2],
+            d[3] * l,
+            f[0] * fs,
+            f[1] * ms,
+            f[2] * fs,
+            f[3] * ms,
+        ];
+        let (cr, ci) = fit(rows, &data);
+        let c = (cr.len() == 4).then(|| std::array::from_fn(|j| C64::new(cr[j], ci[j])));
+        Bend { x, l, c, d }
     }
-    let (fs, ms) = (l * l * l / ei, l * l / ei);
-    let data = [
-        d[0],
-        d[1] * l,
-        d[2],
-        d[3] * l,
-        f[0] * fs,
-        f[1] * ms,
-        f[2] * fs,
-        f[3] * ms,
-    ];
-    let (cr, ci) = fit(rows, &data);
-    if cr.len() < 4 {
-        return (d[0] * (1.0 - s) + d[2] * s, (d[2] - d[0]) / l);
+
+    fn at(&self, s: f64) -> (C64, C64) {
+        let Some(c) = self.c else {
+            let d = &self.d;
+            return (d[0] * (1.0 - s) + d[2] * s, (d[2] - d[0]) / self.l);
+        };
+        let p = bend_basis(self.x, s);
+        let mut v = C64::new(0.0, 0.0);
+        let mut vp = C64::new(0.0, 0.0);
+        for j in 0..4 {
+            v += c[j] * p[0][j];
+            vp += c[j] * p[1][j] / self.l;
+        }
+        (v, vp)
     }
-    let p = bend_basis(x, s);
-    let mut v = C64::new(0.0, 0.0);
-    let mut vp = C64::new(0.0, 0.0);
-    for j in 0..4 {
-        let c = C64::new(cr[j], ci[j]);
-        v += c * p[0][j];
-        vp += c * p[1][j] / l;
-    }
-    (v, vp)
 }

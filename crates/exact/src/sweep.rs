@@ -34,6 +34,21 @@ impl ExactModel {
         n: usize,
         chunk_len: usize,
     ) -> Result<Sweep, ExactError> {
+        self.sweep_with(speeds, n, chunk_len, |m, w| m.set_all_spins(w))
+    }
+
+    /// [`ExactModel::campbell_sweep`] with the spins at each speed set by `set` (e.g. only
+    /// some rotors driven).
+    pub fn sweep_with<F>(
+        &self,
+        speeds: &[f64],
+        n: usize,
+        chunk_len: usize,
+        set: F,
+    ) -> Result<Sweep, ExactError>
+    where
+        F: Fn(&mut ExactModel, f64) -> Result<(), ExactError> + Sync,
+    {
         let chunks: Vec<Result<Sweep, ExactError>> = speeds
             .par_chunks(chunk_len.max(1))
             .map(|chunk| {
@@ -41,7 +56,7 @@ impl ExactModel {
                 let mut out: Vec<Vec<NaturalFrequency>> = Vec::with_capacity(chunk.len());
                 let mut stats = SearchStats::default();
                 for (j, &w) in chunk.iter().enumerate() {
-                    model.set_all_spins(w)?;
+                    set(&mut model, w)?;
                     let start = j.saturating_sub(3);
                     let history: Vec<(f64, &[NaturalFrequency])> =
                         (start..j).map(|i| (chunk[i], out[i].as_slice())).collect();

@@ -1,0 +1,337 @@
+//! Structure model files through the exact method: spin selection by name and Campbell
+//! diagrams in the JSON contract of the finite-element report
+//! ([`gyrobeam_structure::StructureCampbell`]), so that either method gives the same keys.
+//!
+//! At each speed the roots come from [`ExactModel::sweep_with`] (every one certified by the
+//! count), the shapes from the null vectors ([`ExactModel::modes_at`]). Whirl follows the
+//! finite-element report's rule: the shaft-tip ellipse of each spinning part
+//! ([`ShaftEllipse`]), no whirl when nothing spins, when the ellipse is a line (minor axis
+//! below $10^{-8}$ of the mode's largest joint rotation) or for a 0 Hz entry. Modes are
+//! carried across speeds by shape correlation (MAC) of their joint amplitudes, which gives
+//! the `branch` identities and the crossings; veerings are local minima of a neighbour gap
+//! below 2 % with no exchange of identity.
+
+use std::collections::BTreeMap;
+
+use gyrobeam_campbell::{BranchEvent, EventKind};
+use gyrobeam_pde::Whirl;
+use gyrobeam_structure::{ShaftEllipse, SpinSelection, StructureCampbell, StructureModel};
+use num_complex::Complex64 as C64;
+use rayon::prelude::*;
+
+use crate::dynamic::ExactModel;
+use crate::error::{invalid, ExactError};
+use crate::frame::Frame;
+use crate::spectrum::NaturalFrequency;
+
+/// A structure model prepared for the exact method.
+#[derive(Debug, Clone)]
+pub struct ExactStructure {
+    model: StructureModel,
+    exact: ExactModel,
+}
+
+/// One listed frequency with its shape at one speed.
+pub(crate) struct Shaped {
+    /// Joint amplitudes (6 per joint), gimbal angles, then one indicator per 0 Hz entry.
+    pub(crate) shape: Vec<C64>,
+    /// Ellipse of each spinning part (rotors, then CMGs).
+    pub(crate) ellipses: Vec<ShaftEllipse>,
+}
+
+impl ExactStructure {
+    /// Converts and prepares `model`; a model the exact method cannot take is refused with
+    /// the field that carries the feature ([`ExactError::Unsupported`]).
+    pub fn new(model: &StructureModel) -> Result<Self, ExactError> {
+        let frame = Frame::from_structure(model)?;
+        Ok(ExactStructure {
+            model: model.clone(),
+            exact: ExactModel::new(&frame)?,
+        })
+    }
+
+    /// The structure model.
+    pub fn structure(&self) -> &StructureModel {
+        &self.model
+    }
+
+    /// The exact model at the file spins.
+    pub fn exact(&self) -> &ExactModel {
+        &self.exact
+    }
+
+    /// The spinning parts named (all if `names` is empty), in the order of
+    /// [`StructureModel::spinner_names`]; an unknown name is an error on `--rotor`.
+    pub fn selection(&self, names: &[String]) -> Result<SpinSelection, ExactError> {
+        let all = self.model.spinner_names();
+        if names.is_empty() {
+            return Ok(SpinSelection {
+                driven: (0..all.len()).collect(),
+            });
+        }
+        let mut driven = Vec::new();
+        for n in names {
+            let i = all.iter().position(|a| a == n).ok_or_else(|| {
+                invalid(
+                    "--rotor",
+                    format!(
+                        "no rotor or CMG named \"{n}\" (the model has: {})",
+                        if all.is_empty() {
+                            "none".to_string()
+                        } else {
+                            all.join(", ")
+                        }
+                    ),
+                )
+            })?;
+            if !driven.contains(&i) {
+                driven.push(i);
+            }
+        }
+        Ok(SpinSelection { driven })
+    }
+
+    /// Sets the driven parts of `model` to `spin_rad_s` (the others keep their file spin).
+    pub fn set_driven(
+        &self,
+        model: &mut ExactModel,
+        selection: &SpinSelection,
+        spin_rad_s: f64,
+    ) -> Result<(), ExactError> {
+        let nr = self.model.rotors().len();
+        for &i in &selection.driven {
+            if i < nr {
+                model.set_spin(i, spin_rad_s)?;
+            } else {
+                model.set_cmg_spin(i - nr, spin_rad_s)?;
+            }
+        }
+        Ok(())
+    }
+
+    /// The exact model with the driven parts at `spin_rad_s`.
+    pub fn at_spin(
+        &self,
+        selection: &SpinSelection,
+        spin_rad_s: f64,
+    ) -> Result<ExactModel, ExactError> {
+        let mut m = self.exact.clone();
+        self.set_driven(&mut m, selection, spin_rad_s)?;
+        Ok(m)
+    }
+
+    /// The first `modes` natural frequencies at each speed of the driven parts.
+    pub fn frequencies(
+        &self,
+        selection: &SpinSelection,
+        spins_rad_s: &[f64],
+        modes: usize,
+    ) -> Result<Vec<Vec<NaturalFrequency>>, ExactError> {
+        let threads = rayon::current_num_threads().max(1);
+        let chunk = spins_rad_s.len().div_ceil(threads).max(1);
+        let (roots, _) = self.exact.sweep_with(spins_rad_s, modes, chunk, |m, w| {
+            self.set_driven(m, selection, w)
+        })?;
+        Ok(roots)
+    }
+
+    /// Shapes and ellipses of the listed `roots` of `model` (a cluster of multiplicity
+    /// $m$ gets $m$ independent shapes).
+    pub(crate) fn shapes(
+        &self,
+        model: &ExactModel,
+        roots: &[NaturalFrequency],
+    ) -> Result<Vec<Shaped>, ExactError> {
+        let frame = model.frame();
+        let z0 = roots.iter().filter(|r| r.omega_rad_s == 0.0).count();
+        let len = 6 * frame.joints.len() + frame.cmgs.len() + z0;
+        let spinning = frame.rotors.iter().any(|r| r.spin_rad_s != 0.0)
+            || frame.cmgs.iter().any(|c| c.spin_rad_s != 0.0);
+        let parts = frame.rotors.len() + frame.cmgs.len();
+        let mut out = Vec::with_capacity(roots.len());
+        let mut k = 0;
+        while k < roots.len() {
+            let r = roots[k];
+            if r.omega_rad_s == 0.0 {
+                let mut shape = vec![C64::new(0.0, 0.0); len];
+                shape[len - z0 + k.min(z0 - 1)] = C64::new(1.0, 0.0);
+                let none = ShaftEllipse {
+                    semi_major_rad: 0.0,
+                    semi_minor_rad: 0.0,
+                    whirl: Whirl::None,
+                };
+                out.push(Shaped {
+                    shape,
+                    ellipses: vec![none; parts],
+                });
+                k += 1;
+                continue;
+            }
+            let m = r.multiplicity.clamp(1, roots.len() - k);
+            for mode in model.modes_at(r.omega_rad_s, m)? {
+                let mut shape: Vec<C64> = mode.joints.iter().flatten().copied().collect();
+                shape.extend(&mode.gimbals);
+                shape.resize(len, C64::new(0.0, 0.0));
+                let scale = mode
+                    .joints
+                    .iter()
+                    .flat_map(|j| j[3..].iter())
+                    .map(|v| v.norm())
+                    .fold(0.0, f64::max);
+                let ellipses = mode
+                    .ellipses
+                    .iter()
+                    .map(|e| {
+                        let mut e = *e;
+                        if !spinning || e.semi_minor_rad <= 1e-8 * scale {
+                            e.whirl = Whirl::None;
+                        }
+                        e
+                    })
+                    .collect();
+                out.push(Shaped { shape, ellipses });
+            }
+            k += m;
+        }
+        Ok(out)
+    }
+
+    /// The Campbell diagram of the first `modes` natural frequencies at each of
+    /// `spins_rad_s` of the driven parts, in the finite-element report's contract
+    /// (`method` `"exact"`, `frozen_modes` 0).
+    pub fn campbell(
+        &self,
+        selection: &SpinSelection,
+        spins_rad_s: &[f64],
+        modes: usize,
+    ) -> Result<StructureCampbell, ExactError> {
+        let names: Vec<String> = self
+            .model
+            .spinner_names()
+            .iter()
+            .map(|s| s.to_string())
+            .collect();
+        let main = selection.driven.first().copied().unwrap_or(0);
+        let roots = self.frequencies(selection, spins_rad_s, modes)?;
+        let shaped: Vec<Result<Vec<Shaped>, ExactError>> = spins_rad_s
+            .par_iter()
+            .zip(&roots)
+            .map(|(&spin, r)| self.shapes(&self.at_spin(selection, spin)?, r))
+            .collect();
+        let mut freq: Vec<Vec<f64>> = Vec::with_capacity(spins_rad_s.len());
+        let mut whirl = Vec::with_capacity(spins_rad_s.len());
+        let mut by_rotor: Vec<Vec<Vec<Whirl>>> = vec![Vec::new(); names.len()];
+        let mut branch: Vec<Vec<usize>> = Vec::new();
+        let mut events = Vec::new();
+        let mut prev: Option<Vec<Shaped>> = None;
+        let mut next_id = modes;
+        for ((&spin, r), s) in spins_rad_s.iter().zip(&roots).zip(shaped) {
+            let s = s?;
+            let ids = match (&prev, branch.last()) {
+                (Some(p), Some(prev_ids)) => track(&s, p, prev_ids, &mut next_id),
+                _ => (0..modes).collect(),
+            };
+            let fw: Vec<f64> = r.iter().map(|x| x.frequency_hz).collect();
+            let mut rotor_whirl = vec![Vec::with_capacity(modes); names.len()];
+            for sh in &s {
+                for (p, e) in sh.ellipses.iter().enumerate() {
+                    rotor_whirl[p].push(e.whirl);
+                }
+            }
+            let main_whirl: Vec<Whirl> = (0..modes)
+                .map(|k| rotor_whirl.get(main).map_or(Whirl::None, |v| v[k]))
+                .collect();
+            if let (Some(last_f), Some(last_ids)) = (freq.last(), branch.last()) {
+                for k in 0..modes.saturating_sub(1) {
+                    if ids[k] == last_ids[k + 1] && ids[k + 1] == last_ids[k] {
+                        events.push(BranchEvent {
+                            kind: EventKind::Crossing,
+                            lower: k + 1,
+                            spin_rad_s: spin,
+                            gap_hz: (fw[k + 1] - fw[k]).min(last_f[k + 1] - last_f[k]).abs(),
+                            relative_gap: ((fw[k + 1] - fw[k]) / fw[k + 1]).abs(),
+                        });
+                    }
+                }
+            }
+            freq.push(fw);
+            whirl.push(main_whirl);
+            for (p, v) in rotor_whirl.into_iter().enumerate() {
+                by_rotor[p].push(v);
+            }
+            branch.push(ids);
+            prev = Some(s);
+        }
+        for k in 0..modes.saturating_sub(1) {
+            for j in 1..freq.len().saturating_sub(1) {
+                let gap = |j: usize| freq[j][k + 1] - freq[j][k];
+                let rel = gap(j) / freq[j][k + 1];
+                if gap(j) < gap(j - 1) && gap(j) < gap(j + 1) && rel < 0.02 && rel > 0.0 {
+                    events.push(BranchEvent {
+                        kind: EventKind::Veering,
+                        lower: k + 1,
+                        spin_rad_s: spins_rad_s[j],
+                        gap_hz: gap(j),
+                        relative_gap: rel,
+                    });
+                }
+            }
+        }
+        events.sort_by(|a, b| {
+            a.spin_rad_s
+                .total_cmp(&b.spin_rad_s)
+                .then(a.lower.cmp(&b.lower))
+        });
+        Ok(StructureCampbell {
+            model_kind: "structure",
+            model: self.model.spec().clone(),
+            method: "exact",
+            driven: selection.driven.iter().map(|&i| names[i].clone()).collect(),
+            spin_rad_s: spins_rad_s.to_vec(),
+            frequency_hz: freq,
+            whirl,
+            whirl_by_rotor: names.into_iter().zip(by_rotor).collect::<BTreeMap<_, _>>(),
+            branch,
+            events,
+            frozen_modes: 0,
+        })
+    }
+}
+
+fn mac(a: &[C64], b: &[C64]) -> f64 {
+    let ab: C64 = a.iter().zip(b).map(|(x, y)| x.conj() * y).sum();
+    let d: f64 = a.iter().map(|x| x.norm_sqr()).sum::<f64>() * b.iter().map(|x| x.norm_sqr()).sum::<f64>();
+    if d > 0.0 {
+        ab.norm_sqr() / d
+    } else {
+        0.0
+    }
+}
+
+/// Identities of the modes at this speed from the previous speed's by greatest MAC.
+fn track(now: &[Shaped], prev: &[Shaped], prev_ids: &[usize], next_id: &mut usize) -> Vec<usize> {
+    let n = now.len();
+    let mut pairs = Vec::with_capacity(n * prev.len());
+    for (a, sa) in now.iter().enumerate() {
+        for (b, sb) in prev.iter().enumerate() {
+            if sa.shape.len() == sb.shape.len() {
+                pairs.push((mac(&sa.shape, &sb.shape), a, b));
+            }
+        }
+    }
+    pairs.sort_by(|x, y| y.0.total_cmp(&x.0));
+    let mut ids = vec![usize::MAX; n];
+    let mut used = vec![false; prev.len()];
+    for (m, a, b) in pairs {
+        if m < 0.5 || ids[a] != usize::MAX || used[b] {
+            continue;
+        }
+        ids[a] = prev_ids[b];
+        used[b] = true;
+    }
+    for id in ids.iter_mut().filter(|i| **i == usize::MAX) {
+        *id = *next_id;
+        *next_id += 1;
+    }
+    ids
+}
