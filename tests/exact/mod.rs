@@ -1,8 +1,10 @@
 //! The exact dynamic-stiffness method (gyrobeam-exact) against closed forms, the beam
 //! solver and textbook frequency equations.
 
+mod cli;
 mod continuation;
 mod examples;
+mod fe_count;
 
 use std::f64::consts::PI;
 

@@ -63,6 +63,10 @@ pub struct ExactModel {
     mj: Vec<f64>,
     g: Vec<f64>,
     rigid: RigidBasis,
+    /// Nonzeros $(i, R_{ic})$ of each column $c$ of $R$.
+    r_nz: Vec<Vec<(usize, f64)>>,
+    /// $R^TG$ ($n_R\times n$, column-major) at the current spins.
+    rg: Vec<f64>,
     rule: ZeroFrequencyRule,
 }
 
@@ -167,6 +171,16 @@ impl ExactModel {
         }
         let mj = joint_mass(frame, &dof, n_free);
         let rigid = RigidBasis::new(frame, &dof, n_free);
+        let r_nz = (0..rigid.n_r)
+            .map(|c| {
+                (0..n_free)
+                    .filter_map(|i| {
+                        let rv = rigid.r[i + c * n_free];
+                        (rv != 0.0).then_some((i, rv))
+                    })
+                    .collect()
+            })
+            .collect();
         let mut model = ExactModel {
             frame: frame.clone(),
             members,
@@ -176,6 +190,8 @@ impl ExactModel {
             mj,
             g: Vec::new(),
             rigid,
+            r_nz,
+            rg: Vec::new(),
             rule: ZeroFrequencyRule {
                 rigid_motions: 0,
                 negative_at_zero: 0,
@@ -224,6 +240,7 @@ impl ExactModel {
                 }
             }
         }
+        self.rg = project(&self.r_nz, &g, n);
         self.g = g;
         self.rule = self.rigid.rule(&self.frame.rotor_momentum_kg_m2_s());
     }
@@ -348,34 +365,12 @@ impl ExactModel {
                 );
             }
         }
-        // R^T Y, R^T X, R^T G (nr x n).
-        // Nonzeros of each column of R (the same terms, in the same order, as a dense sum
-        // skipping zeros).
-        let r_nz: Vec<Vec<(usize, f64)>> = (0..nr)
-            .map(|c| {
-                (0..n)
-                    .filter_map(|i| {
-                        let rv = rb.r[i + c * n];
-                        (rv != 0.0).then_some((i, rv))
-                    })
-                    .collect()
-            })
-            .collect();
-        let project = |m: &[f64]| -> Vec<f64> {
-            let mut out = vec![0.0; nr * n];
-            for c in 0..nr {
-                for j in 0..n {
-                    let col = &m[j * n..(j + 1) * n];
-                    let mut acc = 0.0;
-                    for &(i, rv) in &r_nz[c] {
-                        acc += col[i] * rv;
-                    }
-                    out[c + j * nr] = acc;
-                }
-            }
-            out
-        };
-        let (ry, rx, rg) = (project(&part.y), project(&part.extra), project(&self.g));
+        // R^T Y, R^T X (nr x n), over the nonzeros of R; R^T G is kept per spin.
+        let (ry, rx) = (
+            project(&self.r_nz, &part.y, n),
+            project(&self.r_nz, &part.extra, n),
+        );
+        let rg = &self.rg;
         for c in 0..nr {
             for (jj, &j) in rb.others.iter().enumerate() {
                 let k = c + j * nr;
@@ -470,6 +465,24 @@ impl ExactModel {
             f,
         )
     }
+}
+
+/// $R^TA$ ($n_R\times n$, column-major) for a column-major $n\times n$ $A$, summing over
+/// the nonzeros of $R$ (the same terms, in the same order, as a dense sum skipping zeros).
+fn project(r_nz: &[Vec<(usize, f64)>], m: &[f64], n: usize) -> Vec<f64> {
+    let nr = r_nz.len();
+    let mut out = vec![0.0; nr * n];
+    for (c, col_nz) in r_nz.iter().enumerate() {
+        for j in 0..n {
+            let col = &m[j * n..(j + 1) * n];
+            let mut acc = 0.0;
+            for &(i, rv) in col_nz {
+                acc += col[i] * rv;
+            }
+            out[c + j * nr] = acc;
+        }
+    }
+    out
 }
 
 fn unit(a: &[f64; 3]) -> [f64; 3] {

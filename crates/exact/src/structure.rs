@@ -33,7 +33,8 @@ pub struct ExactStructure {
 
 /// One listed frequency with its shape at one speed.
 pub(crate) struct Shaped {
-    /// Joint amplitudes (6 per joint), gimbal angles, then one indicator per 0 Hz entry.
+    /// Joint amplitudes (6 per joint), gimbal angles, then one indicator slot per listed
+    /// entry (1 at its own index for a 0 Hz entry, else 0).
     pub(crate) shape: Vec<C64>,
     /// Ellipse of each spinning part (rotors, then CMGs).
     pub(crate) ellipses: Vec<ShaftEllipse>,
@@ -143,8 +144,9 @@ impl ExactStructure {
         roots: &[NaturalFrequency],
     ) -> Result<Vec<Shaped>, ExactError> {
         let frame = model.frame();
-        let z0 = roots.iter().filter(|r| r.omega_rad_s == 0.0).count();
-        let len = 6 * frame.joints.len() + frame.cmgs.len() + z0;
+        // One indicator slot per listed entry, so shapes at every speed have one length.
+        let base = 6 * frame.joints.len() + frame.cmgs.len();
+        let len = base + roots.len();
         let spinning = frame.rotors.iter().any(|r| r.spin_rad_s != 0.0)
             || frame.cmgs.iter().any(|c| c.spin_rad_s != 0.0);
         let parts = frame.rotors.len() + frame.cmgs.len();
@@ -154,7 +156,7 @@ impl ExactStructure {
             let r = roots[k];
             if r.omega_rad_s == 0.0 {
                 let mut shape = vec![C64::new(0.0, 0.0); len];
-                shape[len - z0 + k.min(z0 - 1)] = C64::new(1.0, 0.0);
+                shape[base + k] = C64::new(1.0, 0.0);
                 let none = ShaftEllipse {
                     semi_major_rad: 0.0,
                     semi_minor_rad: 0.0,
