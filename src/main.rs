@@ -184,14 +184,8 @@ fn run(cli: Cli) -> Result<(), Failure> {
         } => {
             if let Some(m) = cli_structure::structure_config(&io.config)? {
                 let f = io.output.format;
-                let text = cli_structure::modes(
-                    &m,
-                    &structure,
-                    spin,
-                    modes as usize,
-                    points as usize,
-                    f,
-                )?;
+                let text =
+                    cli_structure::modes(&m, &structure, spin, modes as usize, points as usize, f)?;
                 return emit(&io.output.out, &text);
             }
             structure.check_beam()?;

@@ -95,9 +95,8 @@ fn modes_exact_reports_member_interiors_consistent_with_the_nodes() {
     let mut k_fe = keys(&fe);
     k_fe.extend(["method", "member_points", "certificate"].map(String::from));
     assert_eq!(keys(&ex), k_fe);
-    let c = |v: &serde_json::Value| -> (f64, f64) {
-        (v[0].as_f64().unwrap(), v[1].as_f64().unwrap())
-    };
+    let c =
+        |v: &serde_json::Value| -> (f64, f64) { (v[0].as_f64().unwrap(), v[1].as_f64().unwrap()) };
     for k in 0..3 {
         let m = &ex["modes"][k];
         assert_eq!(keys(m), keys(&fe["modes"][k]));
@@ -143,8 +142,19 @@ fn modes_exact_reports_member_interiors_consistent_with_the_nodes() {
 fn validate_a_structure_mesh_against_the_exact_frequencies() {
     let f = example_file("tripod", "validate");
     let o = gyrobeam(&[
-        "validate", "--config", &f, "--elements", "2", "--modes", "3", "--spin", "100", "--tol",
-        "1e-9", "--format", "json",
+        "validate",
+        "--config",
+        &f,
+        "--elements",
+        "2",
+        "--modes",
+        "3",
+        "--spin",
+        "100",
+        "--tol",
+        "1e-9",
+        "--format",
+        "json",
     ]);
     assert_eq!(o.status.code(), Some(1));
     let v: serde_json::Value = serde_json::from_slice(&o.stdout).unwrap();
@@ -157,8 +167,19 @@ fn validate_a_structure_mesh_against_the_exact_frequencies() {
     assert!(max > 1e-6 && max < 1e-2, "{max}");
     // A finer mesh is closer to the exact frequencies.
     let fine = json(&gyrobeam(&[
-        "validate", "--config", &f, "--elements", "8", "--modes", "3", "--spin", "100",
-        "--format", "json", "--tol", "1",
+        "validate",
+        "--config",
+        &f,
+        "--elements",
+        "8",
+        "--modes",
+        "3",
+        "--spin",
+        "100",
+        "--format",
+        "json",
+        "--tol",
+        "1",
     ]));
     assert_eq!(fine["pass"], true);
     assert!(fine["max_rel_error"].as_f64().unwrap() < max / 8.0);
@@ -199,8 +220,7 @@ fn method_exact_on_a_model_it_cannot_take_is_one_line_exit_2() {
     ]));
     assert_eq!(v["method"], "fe");
     let o = gyrobeam(&[
-        "modes", "--config", &f, "--spin", "1", "--modes", "2", "--method", "exact", "--keep",
-        "9",
+        "modes", "--config", &f, "--spin", "1", "--modes", "2", "--method", "exact", "--keep", "9",
     ]);
     assert_eq!(o.status.code(), Some(2));
     assert!(String::from_utf8_lossy(&o.stderr).contains("--keep"));

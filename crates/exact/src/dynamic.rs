@@ -550,7 +550,11 @@ pub(crate) fn cmg_block(c: &Cmg) -> ([[f64; 6]; 6], f64, [f64; 3]) {
                 + c.gimbal_inertia_kg_m2 * gax[p] * gax[q];
         }
     }
-    (blk, c.transverse_inertia_kg_m2 + c.gimbal_inertia_kg_m2, gax)
+    (
+        blk,
+        c.transverse_inertia_kg_m2 + c.gimbal_inertia_kg_m2,
+        gax,
+    )
 }
 
 /// Joint mass matrix: rigid bodies with offsets, rotor masses and inertias.

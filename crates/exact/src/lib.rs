@@ -7,6 +7,11 @@
 //! of natural frequencies below any $\omega$ (Wittrick-Williams, with the gyroscopic proof
 //! in [`dynamic`] and the rule at $\omega \to 0^+$ in [`rigid`]), so none is missed.
 //!
+//! Structure model files ([`gyrobeam_structure::StructureModel`]) go through
+//! [`ExactStructure`]: Campbell diagrams and complex modes (with the motion inside every
+//! member) in the contract of the finite-element reports, and [`validate_mesh`], a
+//! finite-element mesh against the exact frequencies.
+//!
 //! # Performance
 //!
 //! `cargo bench --bench exact` (criterion, 10 samples, release; 2 cores shared with other
@@ -57,7 +62,7 @@ pub use ldlh::{HermitianLdl, HermitianMatrix, Inertia};
 pub use member::{MemberStiffness, Section};
 pub use modes::ExactMode;
 pub use rigid::ZeroFrequencyRule;
-pub use structure::ExactStructure;
-pub use validation::{remeshed, validate_mesh, MeshValidation, MeshValidationRow};
-pub use structure_modes::{ExactStructureModes, MemberShape};
 pub use spectrum::{NaturalFrequency, SearchStats, CLUSTER_RTOL, CONTINUATION_WIDTH, ROOT_RTOL};
+pub use structure::ExactStructure;
+pub use structure_modes::{ExactStructureModes, MemberShape};
+pub use validation::{remeshed, validate_mesh, MeshValidation, MeshValidationRow};

@@ -302,7 +302,8 @@ impl ExactStructure {
 
 fn mac(a: &[C64], b: &[C64]) -> f64 {
     let ab: C64 = a.iter().zip(b).map(|(x, y)| x.conj() * y).sum();
-    let d: f64 = a.iter().map(|x| x.norm_sqr()).sum::<f64>() * b.iter().map(|x| x.norm_sqr()).sum::<f64>();
+    let d: f64 =
+        a.iter().map(|x| x.norm_sqr()).sum::<f64>() * b.iter().map(|x| x.norm_sqr()).sum::<f64>();
     if d > 0.0 {
         ab.norm_sqr() / d
     } else {

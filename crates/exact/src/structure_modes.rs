@@ -80,7 +80,8 @@ fn energies(model: &ExactModel, mode: &ExactMode) -> Result<[Vec<f64>; 3], Exact
             let tx: C64 = (0..3).map(|k| p[3 + k] * axes[0][k]).sum();
             e += w
                 * l
-                * (sec.mass_per_length_kg_m * u2 + sec.polar_inertia_per_length_kg_m * tx.norm_sqr());
+                * (sec.mass_per_length_kg_m * u2
+                    + sec.polar_inertia_per_length_kg_m * tx.norm_sqr());
         }
         members.push(e);
     }
@@ -135,7 +136,11 @@ impl ExactStructure {
                 vec![None]
             } else {
                 let m = r.multiplicity.clamp(1, roots.len() - k);
-                model.modes_at(r.omega_rad_s, m)?.into_iter().map(Some).collect()
+                model
+                    .modes_at(r.omega_rad_s, m)?
+                    .into_iter()
+                    .map(Some)
+                    .collect()
             };
             for mode in group {
                 let r = roots[k];
@@ -161,7 +166,10 @@ impl ExactStructure {
                         };
                         mode.scale(f);
                         let t = if total > 0.0 { total } else { 1.0 };
-                        (Some(mode), [em, eb, ep].map(|v| v.iter().map(|e| e / t).collect()))
+                        (
+                            Some(mode),
+                            [em, eb, ep].map(|v| v.iter().map(|e| e / t).collect()),
+                        )
                     }
                     None => (
                         None,
@@ -218,7 +226,12 @@ impl ExactStructure {
                     .cmgs()
                     .iter()
                     .enumerate()
-                    .map(|(ci, c)| (c.name.clone(), mode.as_ref().map_or(zero, |m| m.gimbals[ci])))
+                    .map(|(ci, c)| {
+                        (
+                            c.name.clone(),
+                            mode.as_ref().map_or(zero, |m| m.gimbals[ci]),
+                        )
+                    })
                     .collect();
                 let kinetic_energy_share = EnergyShares {
                     by_member: st.beams().iter().map(|b| b.name.clone()).zip(sm).collect(),

@@ -83,7 +83,8 @@ pub fn validate_mesh(
     let fe_sel = SpinSelection {
         driven: selection.driven.clone(),
     };
-    let fe = gyrobeam_structure::campbell(&analysis, &fe_sel, spins_rad_s, modes).map_err(fe_err)?;
+    let fe =
+        gyrobeam_structure::campbell(&analysis, &fe_sel, spins_rad_s, modes).map_err(fe_err)?;
     let mut rows = Vec::with_capacity(spins_rad_s.len() * modes);
     for (j, &spin) in spins_rad_s.iter().enumerate() {
         for k in 0..modes {
