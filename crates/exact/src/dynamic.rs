@@ -40,7 +40,7 @@
 use num_complex::Complex64 as C64;
 
 use crate::error::{invalid, ExactError};
-use crate::frame::{norm, Frame};
+use crate::frame::{norm, Cmg, Frame, RigidBody, Rotor};
 use crate::ldlh::{HermitianLdl, HermitianMatrix, Inertia};
 use crate::member::MemberStiffness;
 use crate::rigid::{skew_rows, RigidBasis, ZeroFrequencyRule};
@@ -63,6 +63,10 @@ pub struct ExactModel {
     mj: Vec<f64>,
     g: Vec<f64>,
     rigid: RigidBasis,
+    /// Nonzeros $(i, R_{ic})$ of each column $c$ of $R$.
+    r_nz: Vec<Vec<(usize, f64)>>,
+    /// $R^TG$ ($n_R\times n$, column-major) at the current spins.
+    rg: Vec<f64>,
     rule: ZeroFrequencyRule,
 }
 
@@ -167,6 +171,16 @@ impl ExactModel {
         }
         let mj = joint_mass(frame, &dof, n_free);
         let rigid = RigidBasis::new(frame, &dof, n_free);
+        let r_nz = (0..rigid.n_r)
+            .map(|c| {
+                (0..n_free)
+                    .filter_map(|i| {
+                        let rv = rigid.r[i + c * n_free];
+                        (rv != 0.0).then_some((i, rv))
+                    })
+                    .collect()
+            })
+            .collect();
         let mut model = ExactModel {
             frame: frame.clone(),
             members,
@@ -176,6 +190,8 @@ impl ExactModel {
             mj,
             g: Vec::new(),
             rigid,
+            r_nz,
+            rg: Vec::new(),
             rule: ZeroFrequencyRule {
                 rigid_motions: 0,
                 negative_at_zero: 0,
@@ -224,6 +240,7 @@ impl ExactModel {
                 }
             }
         }
+        self.rg = project(&self.r_nz, &g, n);
         self.g = g;
         self.rule = self.rigid.rule(&self.frame.rotor_momentum_kg_m2_s());
     }
@@ -348,34 +365,12 @@ impl ExactModel {
                 );
             }
         }
-        // R^T Y, R^T X, R^T G (nr x n).
-        // Nonzeros of each column of R (the same terms, in the same order, as a dense sum
-        // skipping zeros).
-        let r_nz: Vec<Vec<(usize, f64)>> = (0..nr)
-            .map(|c| {
-                (0..n)
-                    .filter_map(|i| {
-                        let rv = rb.r[i + c * n];
-                        (rv != 0.0).then_some((i, rv))
-                    })
-                    .collect()
-            })
-            .collect();
-        let project = |m: &[f64]| -> Vec<f64> {
-            let mut out = vec![0.0; nr * n];
-            for c in 0..nr {
-                for j in 0..n {
-                    let col = &m[j * n..(j + 1) * n];
-                    let mut acc = 0.0;
-                    for &(i, rv) in &r_nz[c] {
-                        acc += col[i] * rv;
-                    }
-                    out[c + j * nr] = acc;
-                }
-            }
-            out
-        };
-        let (ry, rx, rg) = (project(&part.y), project(&part.extra), project(&self.g));
+        // R^T Y, R^T X (nr x n), over the nonzeros of R; R^T G is kept per spin.
+        let (ry, rx) = (
+            project(&self.r_nz, &part.y, n),
+            project(&self.r_nz, &part.extra, n),
+        );
+        let rg = &self.rg;
         for c in 0..nr {
             for (jj, &j) in rb.others.iter().enumerate() {
                 let k = c + j * nr;
@@ -472,6 +467,24 @@ impl ExactModel {
     }
 }
 
+/// $R^TA$ ($n_R\times n$, column-major) for a column-major $n\times n$ $A$, summing over
+/// the nonzeros of $R$ (the same terms, in the same order, as a dense sum skipping zeros).
+fn project(r_nz: &[Vec<(usize, f64)>], m: &[f64], n: usize) -> Vec<f64> {
+    let nr = r_nz.len();
+    let mut out = vec![0.0; nr * n];
+    for (c, col_nz) in r_nz.iter().enumerate() {
+        for j in 0..n {
+            let col = &m[j * n..(j + 1) * n];
+            let mut acc = 0.0;
+            for &(i, rv) in col_nz {
+                acc += col[i] * rv;
+            }
+            out[c + j * nr] = acc;
+        }
+    }
+    out
+}
+
 fn unit(a: &[f64; 3]) -> [f64; 3] {
     let n = norm(a);
     [a[0] / n, a[1] / n, a[2] / n]
@@ -488,6 +501,62 @@ fn scatter(out: &mut [f64], n: usize, dofs: &[Option<usize>; 12], k: &[[f64; 12]
     }
 }
 
+/// The $6\times6$ joint mass block of a rigid body (offset centre of mass).
+pub(crate) fn rigid_body_block(b: &RigidBody) -> [[f64; 6]; 6] {
+    let c = skew_rows(&b.offset_m);
+    let mut blk = [[0.0; 6]; 6];
+    for p in 0..3 {
+        blk[p][p] = b.mass_kg;
+        for q in 0..3 {
+            blk[p][3 + q] = -b.mass_kg * c[p][q];
+            blk[3 + p][q] = b.mass_kg * c[p][q];
+            // I - m [c]x [c]x
+            let mut cc = 0.0;
+            for k in 0..3 {
+                cc += c[p][k] * c[k][q];
+            }
+            blk[3 + p][3 + q] = b.inertia_kg_m2[p][q] - b.mass_kg * cc;
+        }
+    }
+    blk
+}
+
+/// The $6\times6$ joint mass block of a rotor.
+pub(crate) fn rotor_block(r: &Rotor) -> [[f64; 6]; 6] {
+    let a = unit(&r.axis);
+    let mut blk = [[0.0; 6]; 6];
+    for p in 0..3 {
+        blk[p][p] = r.mass_kg;
+        for q in 0..3 {
+            let delta = if p == q { 1.0 } else { 0.0 };
+            blk[3 + p][3 + q] = r.transverse_inertia_kg_m2 * (delta - a[p] * a[q])
+                + r.spin_inertia_kg_m2 * a[p] * a[q];
+        }
+    }
+    blk
+}
+
+/// The $6\times6$ joint mass block of a CMG, its gimbal coupling $I_T + J_g$ and unit
+/// gimbal axis ($M_{\theta\delta} = (I_T + J_g)g$, $M_{\delta\delta} = I_T + J_g$).
+pub(crate) fn cmg_block(c: &Cmg) -> ([[f64; 6]; 6], f64, [f64; 3]) {
+    let (gax, s0, _) = c.axes();
+    let mut blk = [[0.0; 6]; 6];
+    for p in 0..3 {
+        blk[p][p] = c.mass_kg;
+        for q in 0..3 {
+            let delta = if p == q { 1.0 } else { 0.0 };
+            blk[3 + p][3 + q] = c.transverse_inertia_kg_m2 * (delta - s0[p] * s0[q])
+                + c.spin_inertia_kg_m2 * s0[p] * s0[q]
+                + c.gimbal_inertia_kg_m2 * gax[p] * gax[q];
+        }
+    }
+    (
+        blk,
+        c.transverse_inertia_kg_m2 + c.gimbal_inertia_kg_m2,
+        gax,
+    )
+}
+
 /// Joint mass matrix: rigid bodies with offsets, rotor masses and inertias.
 fn joint_mass(frame: &Frame, dof: &[Option<usize>], n: usize) -> Vec<f64> {
     let mut m = vec![0.0; n * n];
@@ -501,51 +570,15 @@ fn joint_mass(frame: &Frame, dof: &[Option<usize>], n: usize) -> Vec<f64> {
         }
     };
     for b in &frame.rigid_bodies {
-        let c = skew_rows(&b.offset_m);
-        let mut blk = [[0.0; 6]; 6];
-        for p in 0..3 {
-            blk[p][p] = b.mass_kg;
-            for q in 0..3 {
-                blk[p][3 + q] = -b.mass_kg * c[p][q];
-                blk[3 + p][q] = b.mass_kg * c[p][q];
-                // I - m [c]x [c]x
-                let mut cc = 0.0;
-                for k in 0..3 {
-                    cc += c[p][k] * c[k][q];
-                }
-                blk[3 + p][3 + q] = b.inertia_kg_m2[p][q] - b.mass_kg * cc;
-            }
-        }
-        add(&mut m, b.joint, &blk);
+        add(&mut m, b.joint, &rigid_body_block(b));
     }
     for r in &frame.rotors {
-        let a = unit(&r.axis);
-        let mut blk = [[0.0; 6]; 6];
-        for p in 0..3 {
-            blk[p][p] = r.mass_kg;
-            for q in 0..3 {
-                let delta = if p == q { 1.0 } else { 0.0 };
-                blk[3 + p][3 + q] = r.transverse_inertia_kg_m2 * (delta - a[p] * a[q])
-                    + r.spin_inertia_kg_m2 * a[p] * a[q];
-            }
-        }
-        add(&mut m, r.joint, &blk);
+        add(&mut m, r.joint, &rotor_block(r));
     }
     let nj = frame.joints.len();
     for (ci, c) in frame.cmgs.iter().enumerate() {
-        let (gax, s0, _) = c.axes();
-        let mut blk = [[0.0; 6]; 6];
-        for p in 0..3 {
-            blk[p][p] = c.mass_kg;
-            for q in 0..3 {
-                let delta = if p == q { 1.0 } else { 0.0 };
-                blk[3 + p][3 + q] = c.transverse_inertia_kg_m2 * (delta - s0[p] * s0[q])
-                    + c.spin_inertia_kg_m2 * s0[p] * s0[q]
-                    + c.gimbal_inertia_kg_m2 * gax[p] * gax[q];
-            }
-        }
+        let (blk, coupling, gax) = cmg_block(c);
         add(&mut m, c.joint, &blk);
-        let coupling = c.transverse_inertia_kg_m2 + c.gimbal_inertia_kg_m2;
         if let Some(d) = dof[6 * nj + ci] {
             m[d + d * n] += coupling;
             for p in 0..3 {
