@@ -9,6 +9,9 @@ use gyrobeam_plot::{render, Format, PlotError};
 
 use super::{load_model, Failure};
 
+#[path = "cli_figures_structure.rs"]
+mod structure;
+
 fn only_help() -> String {
     format!(
         "Comma-separated figure names; every figure if absent. The figures:\n{}",
@@ -27,9 +30,23 @@ pub struct FiguresArgs {
     format: String,
     #[arg(long, help = "Comma-separated figure names (e.g. fig5_3,fig5_10,campbell); every figure if absent", long_help = only_help())]
     only: Option<String>,
-    /// Model file (JSON); the thesis' model if absent.
+    /// Model file (JSON); the thesis' model if absent. A structure model file draws the
+    /// structure figures instead (structure_campbell, structure_modes, structure_orbits,
+    /// structure_convergence).
     #[arg(long)]
     config: Option<String>,
+    /// Draw the structure figures of a ready structure model (as `gyrobeam model
+    /// --example NAME`): thesis-beam, l-frame, tripod, cantilever-rotor.
+    #[arg(long, conflicts_with = "config")]
+    example: Option<String>,
+    /// Structure figures: spin rate(s) of every rotor and CMG for the Campbell diagram
+    /// [rad/s], W or START:STOP:COUNT (default 0:1000:101).
+    #[arg(long, value_parser = crate::cli_args::parse_spin, allow_hyphen_values = true)]
+    spin: Option<gyrobeam::campbell::SpinSpec>,
+    /// Structure figures: spin of the mode-shape and orbit figures [rad/s] (default the
+    /// last of --spin).
+    #[arg(long, value_parser = crate::cli_args::finite, allow_hyphen_values = true)]
+    shape_spin: Option<f64>,
     /// Also write the numbers behind each figure as NAME.csv beside it.
     #[arg(long)]
     data: bool,
@@ -74,6 +91,19 @@ where
 
 /// Runs `gyrobeam figures`.
 pub fn run(args: FiguresArgs) -> Result<(), Failure> {
+    if let Some(model) = structure::source(&args)? {
+        return structure::run(&args, model);
+    }
+    if args.spin.is_some() || args.shape_spin.is_some() {
+        let flag = if args.spin.is_some() {
+            "--spin"
+        } else {
+            "--shape-spin"
+        };
+        return Err(Failure(format!(
+            "{flag}: only for structure models (--config STRUCTURE_FILE or --example NAME)"
+        )));
+    }
     if args.index {
         print!("{}", gyrobeam_figures::index_markdown());
         return Ok(());

@@ -499,11 +499,17 @@ fn the_readme_commands_run() {
                 .map(str::to_string)
                 .collect::<Vec<_>>()
         });
+        // A structure model (`--example`, `--config`) draws the structure family.
+        let structure = args.iter().any(|a| a == "--example" || a == "--config");
         let names: Vec<String> = only.unwrap_or_else(|| {
-            gyrobeam_figures::names()
-                .iter()
-                .map(|n| n.to_string())
-                .collect()
+            if structure {
+                gyrobeam_figures::structure::structure_names()
+            } else {
+                gyrobeam_figures::names()
+            }
+            .iter()
+            .map(|n| n.to_string())
+            .collect()
         });
         let formats = args
             .iter()

@@ -167,34 +167,40 @@ fn every_figure_is_smooth_uncut_and_the_same_in_both_formats() {
         "{}",
         String::from_utf8_lossy(&out.stderr)
     );
-    let face = Face::parse(dejavu::sans::regular(), 0).unwrap();
     for name in gyrobeam_figures::names() {
-        let svg_path = dir.join(format!("{name}.svg"));
-        let (w, h) = check_svg(&svg_path, &face);
-        // The PNG is the SVG rasterised at its nominal size.
-        let (pw, ph, png) = decode_rgba(&dir.join(format!("{name}.png")));
-        assert_eq!((pw, ph), (w, h), "{name}");
-        let svg = std::fs::read_to_string(&svg_path).unwrap();
-        let tree = resvg::usvg::Tree::from_str(&svg, &resvg::usvg::Options::default()).unwrap();
-        let mut pixmap = resvg::tiny_skia::Pixmap::new(w, h).unwrap();
-        pixmap.fill(resvg::tiny_skia::Color::WHITE);
-        resvg::render(
-            &tree,
-            resvg::tiny_skia::Transform::identity(),
-            &mut pixmap.as_mut(),
-        );
-        let worst = pixmap
-            .data()
-            .iter()
-            .zip(&png)
-            .map(|(a, b)| a.abs_diff(*b))
-            .max()
-            .unwrap_or(0);
-        assert!(worst <= 1, "{name}: PNG differs from the SVG by {worst}");
-        // Anti-aliased: edges leave many intermediate shades.
-        let shades: std::collections::BTreeSet<[u8; 3]> =
-            png.chunks(4).map(|p| [p[0], p[1], p[2]]).collect();
-        assert!(shades.len() > 100, "{name}: {} colours", shades.len());
+        look_at(&dir, name);
     }
     std::fs::remove_dir_all(&dir).ok();
+}
+
+/// Looks at figure `name` (its SVG and PNG in `dir`) as a reader would: smooth curves, no
+/// text outside the canvas, the PNG the rasterised SVG, anti-aliased.
+pub(super) fn look_at(dir: &Path, name: &str) {
+    let face = Face::parse(dejavu::sans::regular(), 0).unwrap();
+    let svg_path = dir.join(format!("{name}.svg"));
+    let (w, h) = check_svg(&svg_path, &face);
+    // The PNG is the SVG rasterised at its nominal size.
+    let (pw, ph, png) = decode_rgba(&dir.join(format!("{name}.png")));
+    assert_eq!((pw, ph), (w, h), "{name}");
+    let svg = std::fs::read_to_string(&svg_path).unwrap();
+    let tree = resvg::usvg::Tree::from_str(&svg, &resvg::usvg::Options::default()).unwrap();
+    let mut pixmap = resvg::tiny_skia::Pixmap::new(w, h).unwrap();
+    pixmap.fill(resvg::tiny_skia::Color::WHITE);
+    resvg::render(
+        &tree,
+        resvg::tiny_skia::Transform::identity(),
+        &mut pixmap.as_mut(),
+    );
+    let worst = pixmap
+        .data()
+        .iter()
+        .zip(&png)
+        .map(|(a, b)| a.abs_diff(*b))
+        .max()
+        .unwrap_or(0);
+    assert!(worst <= 1, "{name}: PNG differs from the SVG by {worst}");
+    // Anti-aliased: edges leave many intermediate shades.
+    let shades: std::collections::BTreeSet<[u8; 3]> =
+        png.chunks(4).map(|p| [p[0], p[1], p[2]]).collect();
+    assert!(shades.len() > 100, "{name}: {} colours", shades.len());
 }

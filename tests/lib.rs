@@ -24,4 +24,5 @@ mod response;
 mod spectrum;
 mod structure;
 mod structure_cli;
+mod structure_figures;
 mod structure_sim;

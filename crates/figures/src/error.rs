@@ -52,6 +52,22 @@ pub enum FiguresError {
         /// The finite-element crate's error.
         source: gyrobeam_fe::FeError,
     },
+    /// From the finite-element model of a structure.
+    #[error("figure {figure}: {source}")]
+    Structure {
+        /// Figure name.
+        figure: String,
+        /// The structure crate's error.
+        source: gyrobeam_structure::StructureError,
+    },
+    /// From the exact (dynamic-stiffness) method of a structure.
+    #[error("figure {figure}: {source}")]
+    Exact {
+        /// Figure name.
+        figure: String,
+        /// The exact method's error.
+        source: gyrobeam_exact::ExactError,
+    },
     /// From drawing or writing the files.
     #[error(transparent)]
     Plot(#[from] gyrobeam_plot::PlotError),

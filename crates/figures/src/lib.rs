@@ -10,7 +10,9 @@
 //! [`frames`]; Chapter 5 (closed form: frequencies, mode shapes, tip paths) in [`chapter5`];
 //! Chapter 6 (the lumped model, its modes and the section 6.3 experiment) in [`chapter6`];
 //! beyond the thesis, the Campbell diagram in [`campbell`] and the finite-element
-//! convergence in [`convergence`]. Numbers several figures share are computed once per run
+//! convergence in [`convergence`]; figures of general structure models (Campbell diagram,
+//! 3-D mode shapes, rotor-axis orbits, convergence to the exact method) in [`structure`],
+//! a family with its own catalogue. Numbers several figures share are computed once per run
 //! by [`FigureData`].
 //!
 //! ```
@@ -34,6 +36,11 @@ mod error;
 pub mod frames;
 mod layout;
 mod matching;
+pub mod structure;
+mod structure_campbell;
+pub mod structure_convergence;
+mod structure_orbits;
+mod structure_shapes;
 
 pub use catalogue::{build, index_markdown, names, Entry, FigureId, CATALOGUE};
 pub use data::{FigureData, BODIES, CHAPTER5_SPINS, DEFAULT_ORDERS, MODE_SHAPE_SPIN_RAD_S};

@@ -1,0 +1,307 @@
+//! The structure family: figures of a general structure model (3-D frames with rigid
+//! bodies, rotors and CMGs, `gyrobeam model --example`), computed with `gyrobeam-structure`
+//! (finite elements) and `gyrobeam-exact` (dynamic stiffness). Its own catalogue
+//! ([`STRUCTURE_CATALOGUE`]) drives `gyrobeam figures --config STRUCTURE_FILE` (or
+//! `--example NAME`) and generates the structure index of figures/README.md; the thesis
+//! catalogue and its run are untouched by it.
+//!
+//! ```
+//! use gyrobeam_figures::structure::{build_structure, StructureFigureData};
+//! use gyrobeam_structure::{examples, StructureModel};
+//! let model = StructureModel::from_json_str(examples::l_frame()).unwrap();
+//! let mut data = StructureFigureData::new(&model, "l-frame").spins(&[0.0, 250.0, 500.0]);
+//! let built = build_structure("structure_orbits", &mut data).unwrap();
+//! assert_eq!(built.figure.panels.len(), 3); // two wheels and a CMG
+//! ```
+
+use gyrobeam_structure::{
+    FeOptions, SpinSelection, SpinSpectrum, StructureAnalysis, StructureCampbell, StructureError,
+    StructureModel,
+};
+
+use crate::error::FiguresError;
+use crate::layout::BuiltFigure;
+
+/// Default spin sweep of the structure Campbell diagram \[rad/s\]: start, stop, count.
+pub const STRUCTURE_SPINS: (f64, f64, usize) = (0.0, 1000.0, 101);
+/// Modes of the structure Campbell diagram.
+pub const STRUCTURE_CAMPBELL_MODES: usize = 10;
+/// Modes drawn in the mode-shape figure (the first nonzero ones).
+pub const STRUCTURE_SHAPE_MODES: usize = 4;
+/// Modes whose rotor-axis orbits are drawn (the first nonzero ones).
+pub const STRUCTURE_ORBIT_MODES: usize = 6;
+
+/// A figure of the structure family.
+#[derive(Debug, Clone, Copy)]
+pub struct StructureEntry {
+    /// File stem, e.g. `"structure_campbell"`.
+    pub name: &'static str,
+    /// A short title.
+    pub title: &'static str,
+    /// What it shows (the index's last column).
+    pub description: &'static str,
+    /// Computes the figure's data and lays it out.
+    pub build: fn(&StructureEntry, &mut StructureFigureData) -> Result<BuiltFigure, FiguresError>,
+}
+
+/// Every figure of the structure family, in document order.
+pub const STRUCTURE_CATALOGUE: &[StructureEntry] = &[
+    StructureEntry {
+        name: "structure_campbell",
+        title: "Campbell diagram of a structure",
+        description: "Finite-element Campbell diagram of the structure (every rotor and CMG driven at the same spin, `--spin`), first 10 modes, one panel per spinning part: the same branches, each coloured by its identity (tracked across speeds by shape correlation, labelled with its frequency at the first speed and the part holding most of its kinetic energy), the line pattern giving the whirl about that part's own axis (solid forward or none, dashed backward); the 1X line Ω/2π in thin grey",
+        build: |e, d| crate::structure_campbell::campbell(e.name, d),
+    },
+    StructureEntry {
+        name: "structure_modes",
+        title: "mode shapes of a structure",
+        description: "The first 4 nonzero-frequency modes at the shape spin (`--shape-spin`, default the sweep's last speed), one row each, as three orthographic views (x-z, x-y, y-z): the undeformed frame thin grey, the deformed one in the mode's Campbell colour (Hermite interpolation inside each element, real part at the phase of largest displacement, scaled to 15 % of the structure's size), rotors black dots, rigid bodies hollow circles",
+        build: |e, d| crate::structure_shapes::mode_shapes(e.name, d),
+    },
+    StructureEntry {
+        name: "structure_orbits",
+        title: "whirl orbits of the rotor axes",
+        description: "The ellipse the tip of each rotor's (and CMG's) unit spin axis traces in the first 6 nonzero-frequency modes at the shape spin, one panel per part, seen from the tip of its axis (counter-clockwise = forward), each orbit scaled to unit semi-major axis (the true one at unit modal mass in the legend), arrows along the sense of travel, dashed when backward",
+        build: |e, d| crate::structure_orbits::orbits(e.name, d),
+    },
+    StructureEntry {
+        name: "structure_convergence",
+        title: "FE convergence to the exact method, four examples",
+        description: "Relative error of the first 5 nonzero finite-element frequencies of each example model (`gyrobeam model --example`, file spins) against the exact dynamic-stiffness method, against elements per member (2-16; 60 frozen modes, whose truncation error is about 1e-11), log-log, with a slope triangle: order 2 from the linear axial and torsion elements where those modes lead, 4 for pure Hermite bending",
+        build: |e, _| crate::structure_convergence::convergence(e.name),
+    },
+];
+
+/// The file stems of the structure family, in order.
+pub fn structure_names() -> Vec<&'static str> {
+    STRUCTURE_CATALOGUE.iter().map(|e| e.name).collect()
+}
+
+/// The structure figure of that name; unknown names list the known ones.
+pub fn structure_entry(name: &str) -> Result<&'static StructureEntry, FiguresError> {
+    let name = name.trim();
+    STRUCTURE_CATALOGUE
+        .iter()
+        .find(|e| e.name == name)
+        .ok_or_else(|| FiguresError::UnknownFigure {
+            name: name.to_string(),
+            known: structure_names().join(", "),
+        })
+}
+
+/// Computes structure figure `name` (with the shared numbers of `data`) and lays it out.
+pub fn build_structure(
+    name: &str,
+    data: &mut StructureFigureData,
+) -> Result<BuiltFigure, FiguresError> {
+    let e = structure_entry(name)?;
+    (e.build)(e, data)
+}
+
+/// First line of the generated structure index of figures/README.md.
+pub const STRUCTURE_INDEX_BEGIN: &str =
+    "<!-- structure figure index: generated by `gyrobeam figures --example l-frame --index` -->";
+/// Last line of the generated structure index.
+pub const STRUCTURE_INDEX_END: &str = "<!-- end of structure figure index -->";
+
+/// The structure index of figures/README.md, from [`STRUCTURE_INDEX_BEGIN`] to
+/// [`STRUCTURE_INDEX_END`] (each on its own line, ending in a newline).
+pub fn structure_index_markdown() -> String {
+    let n = STRUCTURE_CATALOGUE.len();
+    let mut s = format!(
+        "{STRUCTURE_INDEX_BEGIN}\n{n} figures of the `l-frame` example; `gyrobeam figures --example l-frame --data` writes {} files (the SVG, PNG and CSV of each).\n\n| file | what it shows |\n| --- | --- |\n",
+        3 * n
+    );
+    for e in STRUCTURE_CATALOGUE {
+        let f = e.name;
+        s.push_str(&format!(
+            "| [{f}.png]({f}.png) ([svg]({f}.svg), [csv]({f}.csv)) | {} |\n",
+            e.description
+        ));
+    }
+    s.push_str(STRUCTURE_INDEX_END);
+    s.push('\n');
+    s
+}
+
+/// One line per structure figure, `name  title`.
+pub fn structure_help_list() -> String {
+    let width = STRUCTURE_CATALOGUE
+        .iter()
+        .map(|e| e.name.len())
+        .max()
+        .unwrap_or(0);
+    STRUCTURE_CATALOGUE
+        .iter()
+        .map(|e| format!("  {:width$}  {}", e.name, e.title))
+        .collect::<Vec<_>>()
+        .join("\n")
+}
+
+/// Wraps a structure error with the figure's name.
+pub(crate) fn structure_err(figure: &str) -> impl Fn(StructureError) -> FiguresError + '_ {
+    move |source| FiguresError::Structure {
+        figure: figure.to_string(),
+        source,
+    }
+}
+
+/// Wraps an exact-method error with the figure's name.
+pub(crate) fn exact_err(figure: &str) -> impl Fn(gyrobeam_exact::ExactError) -> FiguresError + '_ {
+    move |source| FiguresError::Exact {
+        figure: figure.to_string(),
+        source,
+    }
+}
+
+/// The model of a structure run, its settings, and the results its figures share (the
+/// reduced finite-element analysis, the Campbell sweep, the spectrum at the shape spin),
+/// each computed on first use.
+pub struct StructureFigureData {
+    model: StructureModel,
+    label: String,
+    spins: Vec<f64>,
+    shape_spin: Option<f64>,
+    analysis: Option<StructureAnalysis>,
+    campbell: Option<StructureCampbell>,
+    shapes: Option<SpinSpectrum>,
+}
+
+impl StructureFigureData {
+    /// A run for `model`, called `label` in the titles, with the default sweep
+    /// [`STRUCTURE_SPINS`] and the shape spin at its last speed.
+    pub fn new(model: &StructureModel, label: &str) -> Self {
+        let (a, b, n) = STRUCTURE_SPINS;
+        StructureFigureData {
+            model: model.clone(),
+            label: label.to_string(),
+            spins: (0..n)
+                .map(|i| a + (b - a) * i as f64 / (n - 1) as f64)
+                .collect(),
+            shape_spin: None,
+            analysis: None,
+            campbell: None,
+            shapes: None,
+        }
+    }
+
+    /// The spins of the Campbell sweep \[rad/s\] (every rotor and CMG at each).
+    pub fn spins(mut self, spins_rad_s: &[f64]) -> Self {
+        self.spins = spins_rad_s.to_vec();
+        self.campbell = None;
+        self
+    }
+
+    /// The spin of the mode-shape and orbit figures \[rad/s\] (default: the sweep's last).
+    pub fn shape_spin(mut self, spin_rad_s: f64) -> Self {
+        self.shape_spin = Some(spin_rad_s);
+        self.shapes = None;
+        self
+    }
+
+    /// The model.
+    pub fn model(&self) -> &StructureModel {
+        &self.model
+    }
+
+    /// The model's name in titles.
+    pub fn label(&self) -> &str {
+        &self.label
+    }
+
+    /// The Campbell sweep's spins \[rad/s\].
+    pub fn sweep(&self) -> &[f64] {
+        &self.spins
+    }
+
+    /// The spin of the mode-shape and orbit figures \[rad/s\].
+    pub fn spin_of_shapes(&self) -> f64 {
+        self.shape_spin
+            .or_else(|| self.spins.last().copied())
+            .unwrap_or(0.0)
+    }
+
+    /// The reduced finite-element analysis (frozen modes for the Campbell modes).
+    pub(crate) fn analysis(&mut self, figure: &str) -> Result<&StructureAnalysis, FiguresError> {
+        if self.analysis.is_none() {
+            let a = StructureAnalysis::new(
+                &self.model,
+                STRUCTURE_CAMPBELL_MODES,
+                &FeOptions::default(),
+            )
+            .map_err(structure_err(figure))?;
+            self.analysis = Some(a);
+        }
+        Ok(self.analysis.as_ref().expect("just set"))
+    }
+
+    /// The Campbell sweep, every spinning part driven.
+    pub(crate) fn campbell(&mut self, figure: &str) -> Result<&StructureCampbell, FiguresError> {
+        if self.campbell.is_none() {
+            if self.spins.len() < 2 {
+                return Err(FiguresError::Data {
+                    figure: figure.into(),
+                    message: "the Campbell diagram needs at least two spins".into(),
+                });
+            }
+            let spins = self.spins.clone();
+            let a = self.analysis(figure)?;
+            let sel = SpinSelection::new(a, &[]).map_err(structure_err(figure))?;
+            let c = gyrobeam_structure::campbell(a, &sel, &spins, STRUCTURE_CAMPBELL_MODES)
+                .map_err(structure_err(figure))?;
+            self.campbell = Some(c);
+        }
+        Ok(self.campbell.as_ref().expect("just set"))
+    }
+
+    /// The spectrum (reduced shapes) at the shape spin, enough modes for the shape and
+    /// orbit figures after the 0 Hz entries.
+    pub(crate) fn shapes(&mut self, figure: &str) -> Result<&SpinSpectrum, FiguresError> {
+        if self.shapes.is_none() {
+            let spin = self.spin_of_shapes();
+            let a = self.analysis(figure)?;
+            let sel = SpinSelection::new(a, &[]).map_err(structure_err(figure))?;
+            let spins = sel.spins(a, spin);
+            let want = STRUCTURE_SHAPE_MODES.max(STRUCTURE_ORBIT_MODES) + 12;
+            let s = a.reduced.spectrum_first(&spins, want);
+            self.shapes = Some(s);
+        }
+        Ok(self.shapes.as_ref().expect("just set"))
+    }
+
+    /// The colour index of mode `k` (0-based) at the shape spin: its Campbell branch when
+    /// the shape spin is one of the sweep's speeds (the same mode, the same colour), else
+    /// its position.
+    pub(crate) fn colour_index(&mut self, figure: &str, k: usize) -> Result<usize, FiguresError> {
+        let spin = self.spin_of_shapes();
+        let c = self.campbell(figure)?;
+        let scale = c.spin_rad_s.iter().fold(1.0f64, |m, s| m.max(s.abs()));
+        let j = c
+            .spin_rad_s
+            .iter()
+            .position(|s| (s - spin).abs() <= 1e-12 * scale);
+        Ok(match j {
+            Some(j) if k < c.branch[j].len() => c.branch[j][k],
+            _ => k,
+        })
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_structure_index_has_one_row_per_figure() {
+        let index = structure_index_markdown();
+        assert!(index.starts_with(STRUCTURE_INDEX_BEGIN));
+        assert!(index.ends_with(&format!("{STRUCTURE_INDEX_END}\n")));
+        for e in STRUCTURE_CATALOGUE {
+            assert!(e.name.starts_with("structure_"), "{}", e.name);
+            let row = format!("| [{0}.png]({0}.png) ", e.name);
+            assert_eq!(index.matches(&row).count(), 1, "{}", e.name);
+        }
+        let err = structure_entry("structure_nothing").err().expect("unknown");
+        assert!(err.to_string().contains("structure_orbits"), "{err}");
+    }
+}

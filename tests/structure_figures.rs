@@ -1,0 +1,280 @@
+//! `gyrobeam figures` on a structure model: the structure family is written in both
+//! formats with its data, looks right (the checks of `figures_look`), its numbers follow
+//! the physics (orbit sense against the whirl, orbit semi-axes against the shaft ellipse,
+//! mesh convergence at the orders of the elements), its index in figures/README.md is the
+//! generated one, and bad input is one line with exit status 2.
+
+use std::path::{Path, PathBuf};
+use std::process::{Command, Output};
+
+use gyrobeam_figures::structure::{self as sf, STRUCTURE_INDEX_BEGIN, STRUCTURE_INDEX_END};
+
+fn temp_dir(tag: &str) -> PathBuf {
+    let dir = std::env::temp_dir().join(format!(
+        "gyrobeam-structure-figures-{tag}-{}",
+        std::process::id()
+    ));
+    std::fs::create_dir_all(&dir).unwrap();
+    dir
+}
+
+fn gyrobeam(args: &[&str]) -> Output {
+    Command::new(env!("CARGO_BIN_EXE_gyrobeam"))
+        .args(args)
+        .output()
+        .expect("gyrobeam runs")
+}
+
+fn csv(path: &Path) -> (Vec<String>, Vec<Vec<String>>) {
+    let text = std::fs::read_to_string(path).unwrap();
+    let mut lines = text.lines();
+    let header = lines
+        .next()
+        .unwrap()
+        .split(',')
+        .map(str::to_string)
+        .collect();
+    let rows = lines
+        .map(|l| l.split(',').map(str::to_string).collect())
+        .collect();
+    (header, rows)
+}
+
+fn col(header: &[String], name: &str) -> usize {
+    header
+        .iter()
+        .position(|h| h == name)
+        .unwrap_or_else(|| panic!("no column {name}"))
+}
+
+#[test]
+fn the_structure_figures_are_written_look_right_and_follow_the_physics() {
+    let dir = temp_dir("all");
+    let out = gyrobeam(&[
+        "figures",
+        "--example",
+        "l-frame",
+        "--spin",
+        "0:1000:21",
+        "--out",
+        dir.to_str().unwrap(),
+        "--data",
+    ]);
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let mut files: Vec<String> = std::fs::read_dir(&dir)
+        .unwrap()
+        .map(|e| e.unwrap().file_name().to_string_lossy().into_owned())
+        .collect();
+    files.sort();
+    let mut want: Vec<String> = sf::structure_names()
+        .iter()
+        .flat_map(|n| ["csv", "png", "svg"].map(|e| format!("{n}.{e}")))
+        .collect();
+    want.sort();
+    assert_eq!(files, want);
+    for name in sf::structure_names() {
+        super::figures_look::look_at(&dir, name);
+    }
+
+    // Campbell: 21 speeds x 10 modes, a whirl column per spinning part (two wheels, a CMG).
+    let (h, rows) = csv(&dir.join("structure_campbell.csv"));
+    assert_eq!(rows.len(), 21 * 10);
+    for part in ["wheel_elbow", "wheel_tip", "cmg_bus"] {
+        col(&h, &format!("whirl_{part}"));
+    }
+
+    // Orbits: on axes p, q with p x q = a, counter-clockwise (positive shoelace area) is
+    // the positive sense about the axis, which ShaftEllipse calls forward; the sampled
+    // path, scaled to unit semi-major axis, spans radii 1 and minor/major (the ellipse's
+    // semi-axes from the singular values of [Re d, Im d]).
+    let (h, rows) = csv(&dir.join("structure_orbits.csv"));
+    let (cp, cm, cw) = (col(&h, "part"), col(&h, "mode"), col(&h, "whirl"));
+    let (ca, cb) = (col(&h, "semi_major_rad"), col(&h, "semi_minor_rad"));
+    let (cx, cy) = (col(&h, "p"), col(&h, "q"));
+    let mut keys: Vec<(String, String)> = rows
+        .iter()
+        .map(|r| (r[cp].clone(), r[cm].clone()))
+        .collect();
+    keys.dedup();
+    assert!(keys.len() >= 12, "{keys:?}");
+    let (mut forward, mut backward) = (0, 0);
+    for (part, mode) in &keys {
+        let path: Vec<&Vec<String>> = rows
+            .iter()
+            .filter(|r| &r[cp] == part && &r[cm] == mode)
+            .collect();
+        let pts: Vec<(f64, f64)> = path
+            .iter()
+            .map(|r| (r[cx].parse().unwrap(), r[cy].parse().unwrap()))
+            .collect();
+        let area: f64 = pts
+            .windows(2)
+            .map(|w| w[0].0 * w[1].1 - w[1].0 * w[0].1)
+            .sum::<f64>()
+            / 2.0;
+        let ratio = path[0][cb].parse::<f64>().unwrap() / path[0][ca].parse::<f64>().unwrap();
+        let radii: Vec<f64> = pts.iter().map(|(x, y)| x.hypot(*y)).collect();
+        let rmax = radii.iter().cloned().fold(0.0, f64::max);
+        let rmin = radii.iter().cloned().fold(f64::INFINITY, f64::min);
+        // 120 samples per period, each within half a step (pi/120 in phase) of the
+        // extremes: 1 >= rmax >= cos(pi/120), ratio <= rmin <= hypot(ratio, sin(pi/120)).
+        let (s, c) = (std::f64::consts::PI / 120.0).sin_cos();
+        assert!(
+            rmax <= 1.0 + 1e-9 && rmax >= c - 1e-9,
+            "{part} mode {mode}: {rmax}"
+        );
+        assert!(
+            rmin >= ratio - 1e-9 && rmin <= ratio.hypot(s) + 1e-9,
+            "{part} mode {mode}: {rmin} vs {ratio}"
+        );
+        // Area of the ellipse: pi * 1 * ratio, the sign the sense.
+        match path[0][cw].as_str() {
+            "forward" => {
+                forward += 1;
+                assert!(area > 0.0, "{part} mode {mode}: {area}");
+            }
+            "backward" => {
+                backward += 1;
+                assert!(area < 0.0, "{part} mode {mode}: {area}");
+            }
+            _ => {}
+        }
+        if path[0][cw] != "none" {
+            let expect = std::f64::consts::PI * ratio;
+            assert!(
+                (area.abs() - expect).abs() < 2e-3 * expect.max(1e-3),
+                "{part} mode {mode}: {area} vs {expect}"
+            );
+        }
+    }
+    assert!(
+        forward > 0 && backward > 0,
+        "{forward} forward, {backward} backward"
+    );
+
+    // Convergence: Hermite bending elements converge at order 4 (frequency error ~ h^4),
+    // the linear axial and torsion elements at order 2 (textbook FE error estimates:
+    // Strang & Fix, ch. 6); every example has a mode at order ~4 and the thesis beam's
+    // sixth (the first torsion mode, T1 about 5 Hz) is at order ~2. Errors fall under refinement.
+    let (h, rows) = csv(&dir.join("structure_convergence.csv"));
+    let (cf, cm, co, ce) = (
+        col(&h, "family"),
+        col(&h, "mode"),
+        col(&h, "observed_order"),
+        col(&h, "relative_error"),
+    );
+    for example in gyrobeam_structure::examples::NAMES {
+        let orders: Vec<f64> = rows
+            .iter()
+            .filter(|r| r[cf] == example)
+            .filter_map(|r| r[co].parse().ok())
+            .collect();
+        assert!(
+            orders.iter().any(|p| (3.7..4.3).contains(p)),
+            "{example}: {orders:?}"
+        );
+        let coarse: f64 = rows
+            .iter()
+            .filter(|r| r[cf] == example)
+            .map(|r| r[ce].parse::<f64>().unwrap())
+            .fold(0.0, f64::max);
+        assert!(coarse < 0.2, "{example}: {coarse}");
+    }
+    let torsion: Vec<f64> = rows
+        .iter()
+        .filter(|r| r[cf] == "thesis-beam" && r[cm] == "6")
+        .filter_map(|r| r[co].parse().ok())
+        .collect();
+    assert!(
+        torsion.iter().all(|p| (1.8..2.2).contains(p)) && !torsion.is_empty(),
+        "{torsion:?}"
+    );
+    std::fs::remove_dir_all(&dir).ok();
+}
+
+/// The committed structure index is the generated one: regenerate it with
+/// `gyrobeam figures --example l-frame --index`.
+#[test]
+fn the_committed_structure_index_is_the_catalogue() {
+    let path = Path::new(env!("CARGO_MANIFEST_DIR")).join("figures/README.md");
+    let text = std::fs::read_to_string(path).unwrap();
+    let begin = text
+        .find(STRUCTURE_INDEX_BEGIN)
+        .expect("figures/README.md has the structure index");
+    let end = text[begin..]
+        .find(STRUCTURE_INDEX_END)
+        .map(|e| begin + e + STRUCTURE_INDEX_END.len() + 1)
+        .expect("the structure index ends");
+    assert_eq!(&text[begin..end], sf::structure_index_markdown());
+    let out = gyrobeam(&["figures", "--example", "l-frame", "--index"]);
+    assert!(out.status.success());
+    assert_eq!(String::from_utf8_lossy(&out.stdout), &text[begin..end]);
+    // The committed files exist for every figure of the family.
+    let figures = Path::new(env!("CARGO_MANIFEST_DIR")).join("figures");
+    for name in sf::structure_names() {
+        for ext in ["svg", "png", "csv"] {
+            assert!(
+                figures.join(format!("{name}.{ext}")).exists(),
+                "{name}.{ext}"
+            );
+        }
+    }
+}
+
+fn assert_usage_error(out: &Output, needles: &[&str]) {
+    assert_eq!(out.status.code(), Some(2), "{out:?}");
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert_eq!(err.lines().count(), 1, "one line: {err}");
+    for n in needles {
+        assert!(err.contains(n), "{err:?} lacks {n:?}");
+    }
+}
+
+#[test]
+fn bad_structure_figure_requests_are_exit_2() {
+    let dir = temp_dir("bad");
+    let d = dir.to_str().unwrap();
+    assert_usage_error(
+        &gyrobeam(&["figures", "--example", "nope", "--out", d]),
+        &["--example", "l-frame"],
+    );
+    assert_usage_error(
+        &gyrobeam(&[
+            "figures",
+            "--example",
+            "l-frame",
+            "--only",
+            "fig5_3",
+            "--out",
+            d,
+        ]),
+        &["--only", "fig5_3", "structure_orbits"],
+    );
+    assert_usage_error(
+        &gyrobeam(&[
+            "figures",
+            "--example",
+            "l-frame",
+            "--spin",
+            "10",
+            "--out",
+            d,
+        ]),
+        &["--spin", "COUNT"],
+    );
+    assert_usage_error(
+        &gyrobeam(&["figures", "--spin", "0:10:3", "--out", d]),
+        &["--spin", "structure"],
+    );
+    assert_usage_error(
+        &gyrobeam(&["figures", "--shape-spin", "10", "--out", d]),
+        &["--shape-spin", "structure"],
+    );
+    let entries = std::fs::read_dir(&dir).unwrap().count();
+    assert_eq!(entries, 0, "nothing written by the failed runs");
+    std::fs::remove_dir_all(&dir).ok();
+}
