@@ -301,7 +301,7 @@ mod tests {
             let row = format!("| [{0}.png]({0}.png) ", e.name);
             assert_eq!(index.matches(&row).count(), 1, "{}", e.name);
         }
-        let err = structure_entry("structure_nothing").err().expect("unknown");
+        let err = structure_entry("structure_nothing").expect_err("unknown");
         assert!(err.to_string().contains("structure_orbits"), "{err}");
     }
 }

@@ -18,6 +18,9 @@ const DEFORMATION_FRACTION: f64 = 0.15;
 const VIEWS: [(&str, usize, usize); 3] = [("x-z", 0, 2), ("x-y", 0, 1), ("y-z", 1, 2)];
 const AXIS_NAMES: [&str; 3] = ["x", "y", "z"];
 
+/// One member drawn: the deformed and the undeformed polyline.
+pub(crate) type MemberLine = (Vec<Vector3<f64>>, Vec<Vector3<f64>>);
+
 /// The real displacement and rotation of every mesh point of a complex shape at the phase
 /// where the displacements are largest (least squares over the points).
 pub(crate) fn real_motion(
@@ -48,9 +51,9 @@ pub(crate) fn member_lines(
     u: &[Vector3<f64>],
     r: &[Vector3<f64>],
     scale: f64,
-) -> Vec<(Vec<Vector3<f64>>, Vec<Vector3<f64>>)> {
+) -> Vec<MemberLine> {
     let pos = |i: usize| Vector3::from(a.system.points[i].position_m);
-    let mut lines: Vec<(Vec<Vector3<f64>>, Vec<Vector3<f64>>)> = Vec::new();
+    let mut lines: Vec<MemberLine> = Vec::new();
     let mut last: Option<(usize, usize)> = None; // (beam, end point) of the previous element
     for el in &a.system.elements {
         let [pa, pb] = el.points;
