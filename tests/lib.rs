@@ -24,5 +24,6 @@ mod response;
 mod spectrum;
 mod structure;
 mod structure_cli;
+mod structure_figures;
 mod structure_import;
 mod structure_sim;
