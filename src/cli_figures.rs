@@ -94,15 +94,12 @@ pub fn run(args: FiguresArgs) -> Result<(), Failure> {
         PlotError::Io { path, message } => Failure(format!("--out {path}: {message}")),
         other => Failure(other.to_string()),
     };
-    // Build in catalogue order (the figures share computed data), then draw and write in
-    // parallel: rasterising the PNGs is most of the time.
+    // Built in catalogue order on this thread (the figures share computed data) while
+    // worker threads draw and write each one as soon as it is ready: rasterising the PNGs
+    // is most of the time.
     let orders = parse_list("--orders", &args.orders, parse_order)?;
     let mut data = FigureData::new(&model).with_orders(&orders);
-    let mut built = Vec::with_capacity(figures.len());
-    for id in &figures {
-        built.push((*id, gyrobeam_figures::build(*id, &mut data)?));
-    }
-    let write = |(id, b): &(FigureId, gyrobeam_figures::BuiltFigure)| {
+    let write = |id: FigureId, b: &gyrobeam_figures::BuiltFigure| {
         let mut written = render::write_figure(&b.figure, dir, &formats).map_err(out_err)?;
         if args.data {
             let path = dir.join(format!("{}.csv", b.figure.name));
@@ -116,29 +113,55 @@ pub fn run(args: FiguresArgs) -> Result<(), Failure> {
     let threads = std::thread::available_parallelism()
         .map_or(1, |n| n.get())
         .clamp(1, 8);
-    // Interleaved, so the heavy figures at the end of the catalogue spread over threads.
-    let mut results: Vec<(usize, Written)> = std::thread::scope(|scope| {
-        let handles: Vec<_> = (0..threads)
-            .map(|t| {
-                let built = &built;
-                let write = &write;
-                scope.spawn(move || {
-                    (t..built.len())
-                        .step_by(threads)
-                        .map(|i| (i, write(&built[i])))
-                        .collect::<Vec<_>>()
+    let (send, receive) =
+        std::sync::mpsc::channel::<(usize, FigureId, gyrobeam_figures::BuiltFigure)>();
+    let receive = std::sync::Mutex::new(receive);
+    let (built, mut results): (Result<(), Failure>, Vec<(usize, Written)>) =
+        std::thread::scope(|scope| {
+            let handles: Vec<_> = (0..threads)
+                .map(|_| {
+                    let (receive, write) = (&receive, &write);
+                    scope.spawn(move || {
+                        let mut done = Vec::new();
+                        loop {
+                            // The lock is held only to take the next figure.
+                            let next = match receive.lock() {
+                                Ok(r) => r.recv(),
+                                Err(_) => break,
+                            };
+                            let Ok((i, id, b)) = next else { break };
+                            done.push((i, write(id, &b)));
+                        }
+                        done
+                    })
                 })
-            })
-            .collect();
-        handles
-            .into_iter()
-            .flat_map(|h| {
-                h.join().unwrap_or_else(|_| {
-                    vec![(usize::MAX, Err(Failure("a figure writer panicked".into())))]
+                .collect();
+            let mut built = Ok(());
+            for (i, id) in figures.iter().enumerate() {
+                match gyrobeam_figures::build(*id, &mut data) {
+                    Ok(b) => {
+                        if send.send((i, *id, b)).is_err() {
+                            break;
+                        }
+                    }
+                    Err(e) => {
+                        built = Err(Failure::from(e));
+                        break;
+                    }
+                }
+            }
+            drop(send);
+            let results = handles
+                .into_iter()
+                .flat_map(|h| {
+                    h.join().unwrap_or_else(|_| {
+                        vec![(usize::MAX, Err(Failure("a figure writer panicked".into())))]
+                    })
                 })
-            })
-            .collect()
-    });
+                .collect();
+            (built, results)
+        });
+    built?;
     results.sort_by_key(|r| r.0);
     let mut files = 0;
     for (_, r) in results {

@@ -149,9 +149,14 @@ fn decode_rgba(path: &Path) -> (u32, u32, Vec<u8>) {
         .unwrap();
     let mut buf = vec![0; reader.output_buffer_size()];
     let info = reader.next_frame(&mut buf).unwrap();
-    assert_eq!(info.color_type, png::ColorType::Rgba, "{}", path.display());
+    // Opaque 8-bit RGB, expanded here to the rasteriser's RGBA.
+    assert_eq!(info.color_type, png::ColorType::Rgb, "{}", path.display());
     buf.truncate(info.buffer_size());
-    (info.width, info.height, buf)
+    let rgba = buf
+        .chunks_exact(3)
+        .flat_map(|p| [p[0], p[1], p[2], 255])
+        .collect();
+    (info.width, info.height, rgba)
 }
 
 /// Every figure, as a reader would look at it.

@@ -45,9 +45,30 @@ pub fn svg_to_png(svg: &str, name: &str) -> Result<Vec<u8>, PlotError> {
         resvg::tiny_skia::Transform::identity(),
         &mut pixmap.as_mut(),
     );
-    pixmap
-        .encode_png()
-        .map_err(|e| err(format!("PNG encoding: {e}")))
+    encode_opaque_png(&pixmap).map_err(|e| err(format!("PNG encoding: {e}")))
+}
+
+/// Encodes an opaque pixmap (white ground) as 8-bit RGB: with every alpha 255 the
+/// premultiplied pixels are the colours themselves, so they are copied without the
+/// division, and the fast deflate keeps the encoding a small part of the time.
+fn encode_opaque_png(pixmap: &resvg::tiny_skia::Pixmap) -> Result<Vec<u8>, png::EncodingError> {
+    let rgb: Vec<u8> = pixmap
+        .data()
+        .chunks_exact(4)
+        .flat_map(|p| [p[0], p[1], p[2]])
+        .collect();
+    let mut out = Vec::with_capacity(rgb.len() / 8);
+    {
+        let mut encoder = png::Encoder::new(&mut out, pixmap.width(), pixmap.height());
+        encoder.set_color(png::ColorType::Rgb);
+        encoder.set_depth(png::BitDepth::Eight);
+        encoder.set_compression(png::Compression::Fast);
+        encoder.set_filter(png::FilterType::Paeth);
+        encoder.set_adaptive_filter(png::AdaptiveFilterType::NonAdaptive);
+        let mut writer = encoder.write_header()?;
+        writer.write_image_data(&rgb)?;
+    }
+    Ok(out)
 }
 
 /// Renders `figure` as an encoded PNG image of `width_px` x `height_px` pixels, rasterised

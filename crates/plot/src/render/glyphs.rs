@@ -24,6 +24,8 @@ const SUB_DROP_EM: f64 = 0.16;
 pub(crate) struct Font {
     face: Face<'static>,
     units_per_em: f64,
+    /// Each glyph's outline as SVG path data, converted on first use.
+    outlines: Vec<OnceLock<String>>,
 }
 
 /// One glyph of a laid-out line, in font units from the start of the baseline (y up).
@@ -45,7 +47,14 @@ pub(crate) fn font() -> Result<&'static Font, PlotError> {
     FONT.get_or_init(|| {
         let face = Face::parse(dejavu::sans::regular(), 0).ok()?;
         let units_per_em = f64::from(face.units_per_em());
-        Some(Font { face, units_per_em })
+        let outlines = (0..face.number_of_glyphs())
+            .map(|_| OnceLock::new())
+            .collect();
+        Some(Font {
+            face,
+            units_per_em,
+            outlines,
+        })
     })
     .as_ref()
     .ok_or(PlotError::Font {
@@ -149,11 +158,18 @@ impl Font {
         (glyphs, x / self.units_per_em)
     }
 
-    /// SVG path data of a glyph's outline in font units, y up; empty for a blank glyph.
-    pub fn outline(&self, glyph: u16) -> String {
-        let mut b = PathData(String::new());
-        self.face.outline_glyph(GlyphId(glyph), &mut b);
-        b.0
+    /// SVG path data of a glyph's outline in font units, y up; empty for a blank glyph
+    /// (converted once per process, then cached).
+    pub fn outline(&self, glyph: u16) -> &str {
+        let convert = || {
+            let mut b = PathData(String::new());
+            self.face.outline_glyph(GlyphId(glyph), &mut b);
+            b.0
+        };
+        match self.outlines.get(usize::from(glyph)) {
+            Some(cell) => cell.get_or_init(convert),
+            None => "",
+        }
     }
 }
 

@@ -149,15 +149,15 @@ mod tests {
         let mut buf = vec![0; reader.output_buffer_size()];
         let info = reader.next_frame(&mut buf).unwrap();
         assert_eq!((info.width, info.height), (900, 500));
+        // Opaque: 8-bit RGB, no alpha channel.
+        assert_eq!(info.color_type, png::ColorType::Rgb);
+        buf.truncate(info.buffer_size());
         // Not blank: the curves and text leave dark pixels on the white background.
-        let dark = buf
-            .chunks(4)
-            .filter(|p| p[..3].iter().all(|&c| c < 100))
-            .count();
+        let dark = buf.chunks(3).filter(|p| p.iter().all(|&c| c < 100)).count();
         assert!(dark > 1000, "{dark} dark pixels");
         // Anti-aliased: edges leave intermediate greys, not only the palette's colours.
         let mut levels = std::collections::BTreeSet::new();
-        for p in buf.chunks(4) {
+        for p in buf.chunks(3) {
             levels.insert((p[0], p[1], p[2]));
         }
         assert!(levels.len() > 200, "{} distinct colours", levels.len());
