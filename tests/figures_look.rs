@@ -1,8 +1,9 @@
 //! A test that looks at every figure as a reader would: its SVG parses; the curves keep
 //! sub-pixel coordinates (no polyline of whole pixels where the data are smooth); no letter
 //! lies outside the canvas, each glyph's box computed here from DejaVu Sans' advance widths
-//! and ascender/descender through the SVG's own transforms; and the PNG is the
-//! rasterisation of the SVG.
+//! and ascender/descender through the SVG's own transforms; no two lines of text overlap;
+//! no placed label lies on a curve or a marker; and the PNG is the rasterisation of the
+//! SVG.
 
 use std::path::{Path, PathBuf};
 use std::process::Command;
@@ -65,6 +66,50 @@ fn parse_transform(text: &str) -> Affine {
     m
 }
 
+/// An axis-aligned box `(left, top, right, bottom)` in SVG units.
+type Bbox = (f64, f64, f64, f64);
+
+fn overlaps(a: Bbox, b: Bbox) -> bool {
+    a.0 < b.2 && b.0 < a.2 && a.1 < b.3 && b.1 < a.3
+}
+
+fn points_box(pts: &[(f64, f64)]) -> Option<Bbox> {
+    pts.iter().fold(None, |b: Option<Bbox>, &(x, y)| {
+        Some(b.map_or((x, y, x, y), |b| {
+            (b.0.min(x), b.1.min(y), b.2.max(x), b.3.max(y))
+        }))
+    })
+}
+
+/// Whether the segment `p`-`q` meets the box `b` (clipped against its four sides).
+fn segment_hits(p: (f64, f64), q: (f64, f64), b: Bbox) -> bool {
+    let (dx, dy) = (q.0 - p.0, q.1 - p.1);
+    let (mut t0, mut t1) = (0.0f64, 1.0f64);
+    for (den, num) in [
+        (-dx, p.0 - b.0),
+        (dx, b.2 - p.0),
+        (-dy, p.1 - b.1),
+        (dy, b.3 - p.1),
+    ] {
+        if den.abs() < 1e-12 {
+            if num < 0.0 {
+                return false;
+            }
+        } else {
+            let t = num / den;
+            if den < 0.0 {
+                t0 = t0.max(t);
+            } else {
+                t1 = t1.min(t);
+            }
+            if t0 > t1 {
+                return false;
+            }
+        }
+    }
+    true
+}
+
 fn check_svg(path: &Path, face: &Face) -> (u32, u32) {
     let text = std::fs::read_to_string(path).unwrap();
     let doc = roxmltree::Document::parse(&text)
@@ -105,12 +150,15 @@ fn check_svg(path: &Path, face: &Face) -> (u32, u32) {
     // Text: every glyph's box inside the canvas.
     let (asc, desc) = (f64::from(face.ascender()), f64::from(face.descender()));
     let mut glyphs = 0;
+    // Each line of text's box (union of its glyphs' boxes), and whether it is a placed label.
+    let mut lines: Vec<(String, Bbox, bool)> = Vec::new();
     for g in doc
         .descendants()
         .filter(|n| n.attribute("class") == Some("text"))
     {
         let label = g.attribute("aria-label").unwrap_or_default();
         let outer = parse_transform(g.attribute("transform").expect("text transform"));
+        let mut bbox: Option<Bbox> = None;
         for u in g.children().filter(|n| n.has_tag_name("use")) {
             let href = u
                 .attribute(("http://www.w3.org/1999/xlink", "href"))
@@ -131,6 +179,9 @@ fn check_svg(path: &Path, face: &Face) -> (u32, u32) {
             let m = outer.then(inner);
             for corner in [(0.0, desc), (adv, desc), (0.0, asc), (adv, asc)] {
                 let (x, y) = m.apply(corner);
+                bbox = Some(bbox.map_or((x, y, x, y), |b| {
+                    (b.0.min(x), b.1.min(y), b.2.max(x), b.3.max(y))
+                }));
                 assert!(
                     (-0.5..=w + 0.5).contains(&x) && (-0.5..=h + 0.5).contains(&y),
                     "{name}: text {label:?} reaches ({x:.1}, {y:.1}) outside {w}x{h}"
@@ -138,8 +189,86 @@ fn check_svg(path: &Path, face: &Face) -> (u32, u32) {
             }
             glyphs += 1;
         }
+        if let Some(b) = bbox {
+            let placed = g.attribute("class") == Some("text label");
+            lines.push((label.to_string(), b, placed));
+        }
     }
     assert!(glyphs > 20, "{name}: only {glyphs} glyphs");
+
+    // No two lines of text overlap. A glyph box spans the font's whole ascender to
+    // descender (1.16 em), more than the ink, so boxes are shrunk by a tenth of their
+    // height before comparing: letters touching at the ink would still be caught.
+    let shrink = |b: Bbox| {
+        let d = 0.1 * (b.3 - b.1).min(b.2 - b.0);
+        (b.0 + d, b.1 + d, b.2 - d, b.3 - d)
+    };
+    for (i, (ta, a, _)) in lines.iter().enumerate() {
+        for (tb, b, _) in &lines[i + 1..] {
+            assert!(
+                !overlaps(shrink(*a), shrink(*b)),
+                "{name}: text {ta:?} overlaps text {tb:?}"
+            );
+        }
+    }
+
+    // Placed labels touch no curve, marker or dot: their boxes against every drawn
+    // polyline's segments (but the light-grey grid) and every marker polygon and circle.
+    let mut segments: Vec<((f64, f64), (f64, f64))> = Vec::new();
+    let mut blobs: Vec<Bbox> = Vec::new();
+    let pair = |t: &str| -> (f64, f64) {
+        let (x, y) = t.split_once(',').expect("x,y");
+        (x.parse().unwrap(), y.parse().unwrap())
+    };
+    for n in doc.descendants() {
+        match n.tag_name().name() {
+            "polyline" if n.attribute("stroke") != Some("#e1e1e1") => {
+                let pts: Vec<(f64, f64)> = n
+                    .attribute("points")
+                    .unwrap_or_default()
+                    .split(' ')
+                    .filter(|t| !t.is_empty())
+                    .map(pair)
+                    .collect();
+                segments.extend(pts.windows(2).map(|w| (w[0], w[1])));
+            }
+            "polygon" => {
+                let pts: Vec<(f64, f64)> = n
+                    .attribute("points")
+                    .unwrap_or_default()
+                    .split(' ')
+                    .filter(|t| !t.is_empty())
+                    .map(pair)
+                    .collect();
+                if let Some(b) = points_box(&pts) {
+                    blobs.push(b);
+                }
+            }
+            "circle" => {
+                let f = |a: &str| -> f64 { n.attribute(a).unwrap().parse().unwrap() };
+                let (x, y, r) = (f("cx"), f("cy"), f("r"));
+                blobs.push((x - r, y - r, x + r, y + r));
+            }
+            _ => {}
+        }
+    }
+    for (text, b, _) in lines.iter().filter(|l| l.2) {
+        let inner = shrink(*b);
+        for (p, q) in &segments {
+            // A leader line ends on its label's edge: only a segment reaching into the box
+            // (beyond the shrunk margin) collides.
+            assert!(
+                !segment_hits(*p, *q, inner),
+                "{name}: label {text:?} lies on the line {p:?}-{q:?}"
+            );
+        }
+        for m in &blobs {
+            assert!(
+                !overlaps(inner, *m),
+                "{name}: label {text:?} covers the marker at {m:?}"
+            );
+        }
+    }
     (w as u32, h as u32)
 }
 

@@ -6,9 +6,7 @@
 use gyrobeam_campbell::CriticalSpeed;
 use gyrobeam_pde::Whirl;
 use gyrobeam_plot::style::{self, Colour, Dash, Marker, BLACK, GREY};
-use gyrobeam_plot::{
-    Anchor, Axis, Figure, LegendPosition, Panel, Series, SeriesStyle, Shape, Table,
-};
+use gyrobeam_plot::{Axis, Figure, LegendPosition, Panel, Series, SeriesStyle, Shape, Table};
 
 use crate::campbell::{branch_series, push_branch_rows, FrequencyBranch};
 use crate::layout::{
@@ -96,11 +94,9 @@ fn campbell_panel(
         // Labelled at the top unless the line is too steep to tell apart there (the
         // magnified panel labels its crossings instead).
         if s_top > 0.05 * smax {
-            shapes.push(Shape::Text {
+            shapes.push(Shape::Label {
                 text: order_label(h),
                 at: (s_top, h * s_top / std::f64::consts::TAU),
-                offset_px: (6, 12),
-                anchor: Anchor::Left,
                 size_px: style::NOTE_PX,
                 colour: GREY,
             });
@@ -111,11 +107,9 @@ fn campbell_panel(
         series.extend(branch_series(b, mode_colour(b.mode)));
         if let (Some(&x), Some(&y)) = (b.spin_rad_s.last(), b.frequency_hz.last()) {
             let family = data.families.get(k).map_or("", String::as_str);
-            shapes.push(Shape::Text {
+            shapes.push(Shape::Label {
                 text: format!("{} {family}", b.mode),
                 at: (x, y),
-                offset_px: (8, 0),
-                anchor: Anchor::Left,
                 size_px: style::NOTE_PX,
                 colour: mode_colour(b.mode),
             });
@@ -164,8 +158,8 @@ fn campbell_panel(
         style: SeriesStyle::markers(BLACK, Marker::Diamond),
     });
     if shown.len() <= 2 {
-        for (i, c) in crit.iter().enumerate() {
-            shapes.push(Shape::Text {
+        for c in &crit {
+            shapes.push(Shape::Label {
                 text: format!(
                     "{} crosses mode {} at Ω = {:.2} rad/s ({:.0} rpm)",
                     order_label(c.order),
@@ -174,8 +168,6 @@ fn campbell_panel(
                     c.spin_rad_s * RPM_PER_RAD_S
                 ),
                 at: (c.spin_rad_s, c.frequency_hz),
-                offset_px: (18, -40 - 26 * i as i32),
-                anchor: Anchor::Left,
                 size_px: style::NOTE_PX,
                 colour: BLACK,
             });
@@ -189,11 +181,9 @@ fn campbell_panel(
                 colour: BLACK,
                 filled: false,
             });
-            shapes.push(Shape::Text {
+            shapes.push(Shape::Label {
                 text: "veering".into(),
                 at: (s, f),
-                offset_px: (0, -28),
-                anchor: Anchor::Centre,
                 size_px: style::NOTE_PX,
                 colour: BLACK,
             });
@@ -243,7 +233,7 @@ fn campbell_panel(
     }
     Panel {
         title: title.into(),
-        x_axis: Axis::fixed(SPIN_LABEL, 0.0, smax * 1.12)
+        x_axis: Axis::fixed(SPIN_LABEL, 0.0, smax * 1.22)
             .with_secondary("spin rate [rpm]", RPM_PER_RAD_S),
         y_axis: Axis::fixed(FREQ_LABEL, y_range.0, y_range.1),
         series,
@@ -316,7 +306,11 @@ pub fn campbell_figure(data: &CampbellData) -> BuiltFigure {
         campbell_panel(
             data,
             &all,
-            (smax, (0.0, (fmax * 1.6).max(1e-3))),
+            // A little room below zero, for the labels of the lowest branches.
+            (
+                smax,
+                (-0.03 * (fmax * 1.6).max(1e-3), (fmax * 1.6).max(1e-3)),
+            ),
             "all modes",
             true,
         ),

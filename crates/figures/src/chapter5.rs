@@ -327,12 +327,6 @@ pub fn mode_shape_figure(name: &str, thesis_figure: &str, data: &ModeShapeData) 
         let span = (hi - lo).max(1e-12);
         let y_axis = Axis::fixed(ylabel, lo - 0.1 * span, hi + 0.32 * span);
         let tip = values.last().copied().unwrap_or(0.0);
-        // Label the rotor on the side of the tip away from the curve just before it.
-        let before = values
-            .get(values.len().saturating_sub(1 + values.len() / 12))
-            .copied()
-            .unwrap_or(tip);
-        let label_dy = if before > tip { 20 } else { -20 };
         panels.push(Panel {
             title: title.into(),
             x_axis: Axis::fixed(Z_LABEL, 0.0, l),
@@ -345,7 +339,12 @@ pub fn mode_shape_figure(name: &str, thesis_figure: &str, data: &ModeShapeData) 
                     colour: BLACK,
                     filled: true,
                 },
-                text("rotor", (l, tip), (-14, label_dy), Anchor::Right),
+                Shape::Label {
+                    text: "rotor".into(),
+                    at: (l, tip),
+                    size_px: gyrobeam_plot::style::NOTE_PX,
+                    colour: BLACK,
+                },
             ],
             equal_aspect: false,
             legend: LegendPosition::UpperLeft,
@@ -422,12 +421,12 @@ pub fn tip_path_figure(name: &str, title: &str, paths: &[TipPathData]) -> BuiltF
                 colour: BLACK,
                 filled: true,
             });
-            shapes.push(text(
-                "t = 0",
-                (p.b2_rad[0], p.b3_rad[0]),
-                (10, 14),
-                Anchor::Left,
-            ));
+            shapes.push(Shape::Label {
+                text: "t = 0".into(),
+                at: (p.b2_rad[0], p.b3_rad[0]),
+                size_px: gyrobeam_plot::style::NOTE_PX,
+                colour: BLACK,
+            });
         }
         if let Some(o) = &p.overlay {
             series.push(Series {

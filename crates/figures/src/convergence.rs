@@ -5,9 +5,7 @@
 use gyrobeam_fe::convergence::{study, Family};
 use gyrobeam_pde::Model;
 use gyrobeam_plot::style::{self, Dash, BLACK};
-use gyrobeam_plot::{
-    Anchor, Axis, Figure, LegendPosition, Panel, Series, SeriesStyle, Shape, Table,
-};
+use gyrobeam_plot::{Axis, Figure, LegendPosition, Panel, Series, SeriesStyle, Shape, Table};
 
 use crate::error::{self, FiguresError};
 use crate::layout::{mode_colour, num, sci, BuiltFigure, CONSISTENT_MARKER, LUMPED_MARKER};
@@ -182,10 +180,7 @@ pub fn convergence_figure(name: &str, title: &str, families: &[ConvergenceFamily
             }
         }
         let y_range = if fmin.is_finite() && fmax > fmin {
-            (
-                fmin / 2.0,
-                fmax * 10f64.powf(0.3 * (fmax / fmin).log10().max(1.0)),
-            )
+            (fmin / 1.5, fmax * 1.2)
         } else {
             y_range
         };
@@ -205,11 +200,9 @@ pub fn convergence_figure(name: &str, title: &str, families: &[ConvergenceFamily
                 dash: Dash::Solid,
                 width_px: 1,
             });
-            shapes.push(Shape::Text {
+            shapes.push(Shape::Label {
                 text: format!("slope −{p:.0}: error ∝ size^{{−{p:.0}}}"),
                 at: (xb, ya),
-                offset_px: (8, -12),
-                anchor: Anchor::Left,
                 size_px: style::NOTE_PX,
                 colour: BLACK,
             });
@@ -227,7 +220,8 @@ pub fn convergence_figure(name: &str, title: &str, families: &[ConvergenceFamily
             series,
             shapes,
             equal_aspect: false,
-            legend: LegendPosition::UpperRight,
+            // Under the plot: the error range stays fitted to the data.
+            legend: LegendPosition::Below,
         });
     }
     let cols = panels.len().max(1);
@@ -236,7 +230,7 @@ pub fn convergence_figure(name: &str, title: &str, families: &[ConvergenceFamily
             name: name.into(),
             title: title.into(),
             width_px: 760 * cols as u32,
-            height_px: 820,
+            height_px: 960,
             grid: (1, cols),
             panels,
         },

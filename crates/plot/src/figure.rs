@@ -186,6 +186,9 @@ pub enum LegendPosition {
     LowerLeft,
     /// Inside the plot, lower right.
     LowerRight,
+    /// Under the plot, below the x axis, in room of its own (the plot keeps its data
+    /// range free of the box).
+    Below,
 }
 
 /// Horizontal anchoring of a text shape relative to its position.
@@ -234,6 +237,20 @@ pub enum Shape {
         offset_px: (i32, i32),
         /// Horizontal anchoring.
         anchor: Anchor,
+        /// Font size \[px\].
+        size_px: u32,
+        /// Colour.
+        colour: Colour,
+    },
+    /// Text naming the point `at` (a curve's end, a crossing), placed by the renderer at
+    /// the nearest position around the point where it collides with no curve, marker,
+    /// annotation, text, legend or other label and stays inside the plot; a thin grey
+    /// leader line joins a label placed far from its point.
+    Label {
+        /// The text.
+        text: String,
+        /// The point it names `(x, y)`.
+        at: (f64, f64),
         /// Font size \[px\].
         size_px: u32,
         /// Colour.

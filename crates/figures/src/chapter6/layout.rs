@@ -3,9 +3,7 @@
 //! holds every number drawn.
 
 use gyrobeam_plot::style::{self, Colour, Dash, Marker, BLACK, GREY};
-use gyrobeam_plot::{
-    Anchor, Axis, Figure, LegendPosition, Panel, Series, SeriesStyle, Shape, Table,
-};
+use gyrobeam_plot::{Axis, Figure, LegendPosition, Panel, Series, SeriesStyle, Shape, Table};
 
 use gyrobeam_pde::Whirl;
 
@@ -127,7 +125,8 @@ pub struct BeamProfile {
     pub closed_form: Vec<f64>,
     /// Discrete (finite-element) values, drawn as markers in order.
     pub points: Vec<ProfilePoints>,
-    /// Half-range of the vertical axis (the same for a series of figures, so they compare).
+    /// The least half-range of the vertical axis (0: fitted to the data alone); the range
+    /// covers the data of the panel's row of the figure and at least `±limit`.
     pub limit: f64,
     /// Colour of the closed-form line (the quantity: [`crate::BENDING`], [`crate::TORSION`]).
     pub colour: Colour,
@@ -148,9 +147,35 @@ pub fn beam_profiles_figure(
     profiles: &[BeamProfile],
     columns: usize,
 ) -> BuiltFigure {
+    let cols = columns.max(1);
+    // Vertical ranges fitted to the data, shared by the panels of a row (the inertial
+    // values and the deformation of one quantity compare on one scale).
+    let extent = |p: &BeamProfile| {
+        let values = p
+            .closed_form
+            .iter()
+            .chain(p.points.iter().flat_map(|q| q.values.iter()))
+            .chain(p.rigid.iter().flat_map(|r| r.values.iter()))
+            .copied();
+        values.fold((0.0f64, 0.0f64), |(lo, hi), v| (lo.min(v), hi.max(v)))
+    };
+    let row_range: Vec<(f64, f64)> = profiles
+        .chunks(cols)
+        .map(|row| {
+            let (lo, hi) = row
+                .iter()
+                .map(|p| {
+                    let (lo, hi) = extent(p);
+                    (lo.min(-p.limit.abs()), hi.max(p.limit.abs()))
+                })
+                .fold((0.0f64, 0.0f64), |a, b| (a.0.min(b.0), a.1.max(b.1)));
+            let span = (hi - lo).max(1e-300);
+            (lo - 0.08 * span, hi + 0.08 * span)
+        })
+        .collect();
     let mut panels = Vec::new();
     let mut table = Table::new(&["quantity", "source", "z_m", "value"]);
-    for p in profiles {
+    for (i, p) in profiles.iter().enumerate() {
         let l = p.closed_form_z_m.last().copied().unwrap_or(1.0).max(
             p.points
                 .iter()
@@ -191,8 +216,6 @@ pub fn beam_profiles_figure(
         for (z, v) in p.closed_form_z_m.iter().zip(&p.closed_form) {
             table.push(vec![p.key.clone(), "closed form".into(), num(*z), sci(*v)]);
         }
-        let lim = p.limit.abs().max(1e-300);
-        let entries = 1 + p.points.len() + usize::from(p.rigid.is_some()) + p.notes.len();
         for line in &p.notes {
             series.push(Series {
                 label: Some(line.clone()),
@@ -205,28 +228,39 @@ pub fn beam_profiles_figure(
                 },
             });
         }
-        // Room above the curves for the legend box (about 0.16 of the range per row).
-        let top = 1.0 + (0.55 * entries as f64).max(0.55);
-        let shapes: Vec<Shape> = Vec::new();
+        let (y0, y1) = row_range[i / cols];
         panels.push(Panel {
             title: p.title.clone(),
             x_axis: Axis::fixed(Z_LABEL, 0.0, l),
-            // Room above the curves for the legend and the notes.
-            y_axis: Axis::fixed(p.value_label.as_str(), -lim, top * lim),
+            y_axis: Axis::fixed(p.value_label.as_str(), y0, y1),
             series,
-            shapes,
+            shapes: Vec::new(),
             equal_aspect: false,
-            legend: LegendPosition::UpperLeft,
+            // Under the plot, so the range fits the data and no curve hides behind it.
+            legend: LegendPosition::Below,
         });
     }
-    let cols = columns.max(1);
     let rows = panels.len().div_ceil(cols).max(1);
+    // Room for the legend under each plot: the longest legend of a row.
+    let legend_rows: Vec<usize> = profiles
+        .chunks(cols)
+        .map(|row| {
+            row.iter()
+                .map(|p| 1 + p.points.len() + usize::from(p.rigid.is_some()) + p.notes.len())
+                .max()
+                .unwrap_or(1)
+        })
+        .collect();
+    let height = legend_rows
+        .iter()
+        .map(|&n| 420 + 25 * n as u32)
+        .sum::<u32>();
     BuiltFigure {
         figure: Figure {
             name: name.into(),
             title: title.into(),
             width_px: 1100 + 700 * (cols as u32 - 1),
-            height_px: 540 * rows as u32 + 70,
+            height_px: height + 60,
             grid: (rows, cols),
             panels,
         },
@@ -268,11 +302,9 @@ pub fn fe_tip_path_figure(name: &str, title: &str, data: &TipPathData, unit: &st
             colour: BLACK,
             filled: true,
         });
-        shapes.push(Shape::Text {
+        shapes.push(Shape::Label {
             text: "t = 0".into(),
             at: (data.b2_rad[0], data.b3_rad[0]),
-            offset_px: (12, 16),
-            anchor: Anchor::Left,
             size_px: style::NOTE_PX,
             colour: BLACK,
         });
@@ -310,11 +342,9 @@ pub fn fe_tip_path_figure(name: &str, title: &str, data: &TipPathData, unit: &st
     }
     // The undeformed shaft.
     shapes.push(centre_cross(GREY));
-    shapes.push(Shape::Text {
-        text: "+ undeformed shaft".into(),
+    shapes.push(Shape::Label {
+        text: "undeformed shaft (+)".into(),
         at: (0.0, 0.0),
-        offset_px: (8, 18),
-        anchor: Anchor::Left,
         size_px: style::NOTE_PX,
         colour: GREY,
     });

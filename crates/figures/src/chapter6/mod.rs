@@ -88,23 +88,6 @@ pub fn profiles(
             .map(|&z| experiment::reference_motion(shape, r.amplitude, t, z)[q])
             .collect()
     };
-    // Shared vertical ranges: the closed-form envelope and every FE value.
-    let envelope = |q: usize, scale: f64| {
-        let period = r.closed_form_period_s;
-        (0..=16)
-            .flat_map(|k| at(period * k as f64 / 16.0, q))
-            .map(|v| (v * scale).abs())
-            .fold(0.0, f64::max)
-    };
-    let fe_max = |pick: fn(&experiment::Snapshot) -> &Vec<f64>, scale: f64| {
-        r.snapshots
-            .iter()
-            .flat_map(|sn| pick(sn).iter())
-            .map(|v| (v * scale).abs())
-            .fold(0.0, f64::max)
-    };
-    let bend_lim = 1.1 * envelope(0, MM).max(fe_max(|s| &s.bending_m, MM));
-    let tors_lim = 1.1 * envelope(2, MICRORAD).max(fe_max(|s| &s.torsion_rad, MICRORAD));
     let scaled = |v: &[f64], k: f64| v.iter().map(|x| x * k).collect::<Vec<f64>>();
     let label = format!(
         "{BODIES}-body model: {} bending + {} torsion mode(s)",
@@ -119,7 +102,6 @@ pub fn profiles(
                 .map(|&z| k * experiment::reference_motion(shape, r.amplitude, 0.0, z)[q])
                 .collect()
         };
-        let w = shape.omega_rad_s();
         let points = |v: Vec<f64>, colour| {
             vec![ProfilePoints {
                 label: format!("sampled on the {BODIES} bodies"),
@@ -149,12 +131,12 @@ pub fn profiles(
                     rigid: None,
                     notes: vec![
                         format!(
-                            "initial frame rate dθ_{{2}}/dt = {:.4e} rad/s (the thesis, with",
+                            "initial frame rate dθ_{{2}}/dt = {:.4e} rad/s; Table 6.1 prints",
                             r.initial.theta_rate_rad_s[0]
                         ),
-                        "Table 6.1: -1.7337e-4 rad/s; see figures/README.md)".into(),
+                        "-1.7337e-4 rad/s (the difference: figures/README.md)".into(),
                     ],
-                    limit: 1.1 * bend_lim * w,
+                    limit: 0.0,
                 },
                 BeamProfile {
                     title: "torsion ψ(z, 0) (at rest)".into(),
@@ -170,7 +152,7 @@ pub fn profiles(
                         "initial θ_{{3}} = {:.5e} rad (thesis: -1.7515e-5)",
                         r.initial.theta_rad[1]
                     )],
-                    limit: tors_lim,
+                    limit: 0.0,
                 },
             ],
             1,
@@ -299,7 +281,7 @@ pub fn profiles(
                     "bending_mm",
                     cf_u.clone(),
                     fe_points(fe_u.clone(), BENDING),
-                    bend_lim,
+                    0.0,
                     BENDING,
                     Some(rigid_u),
                     tilt_note,
@@ -310,7 +292,7 @@ pub fn profiles(
                     "bending_deformation_mm",
                     minus_line(&cf_u, ca, cb, &dense),
                     fe_points(minus_line(&fe_u, a, b, z), BENDING),
-                    bend_lim,
+                    0.0,
                     BENDING,
                     None,
                     u_note,
@@ -321,7 +303,7 @@ pub fn profiles(
                     "torsion_urad",
                     cf_psi.clone(),
                     fe_points(fe_psi.clone(), TORSION),
-                    tors_lim,
+                    0.0,
                     TORSION,
                     Some(rigid_psi),
                     vec![],
@@ -332,7 +314,7 @@ pub fn profiles(
                     "torsion_deformation_urad",
                     minus(&cf_psi, cpm),
                     fe_points(minus(&fe_psi, pm), TORSION),
-                    tors_lim,
+                    0.0,
                     TORSION,
                     None,
                     psi_note,

@@ -41,9 +41,10 @@ pub(super) fn panel_points(panel: &Panel) -> Vec<(f64, f64)> {
     for shape in &panel.shapes {
         match shape {
             Shape::Arrow { from, to, .. } => pts.extend([*from, *to]),
-            Shape::Arrowhead { at, .. } | Shape::Text { at, .. } | Shape::Dot { at, .. } => {
-                pts.push(*at)
-            }
+            Shape::Arrowhead { at, .. }
+            | Shape::Text { at, .. }
+            | Shape::Label { at, .. }
+            | Shape::Dot { at, .. } => pts.push(*at),
             Shape::Rectangle {
                 corner_a, corner_b, ..
             }
@@ -125,9 +126,10 @@ pub(super) fn log_space(panel: &Panel) -> Panel {
                 *from = p(*from);
                 *to = p(*to);
             }
-            Shape::Arrowhead { at, .. } | Shape::Text { at, .. } | Shape::Dot { at, .. } => {
-                *at = p(*at)
-            }
+            Shape::Arrowhead { at, .. }
+            | Shape::Text { at, .. }
+            | Shape::Label { at, .. }
+            | Shape::Dot { at, .. } => *at = p(*at),
             Shape::Rectangle {
                 corner_a, corner_b, ..
             }
@@ -144,12 +146,14 @@ pub(super) fn log_space(panel: &Panel) -> Panel {
 }
 
 /// Draws the grid, ticks and axis titles of a panel over the ranges `xr`, `yr` (in log
-/// space for logarithmic axes); nothing for a panel with both axes hidden.
+/// space for logarithmic axes); nothing for a panel with both axes hidden. `titles` says
+/// whether the x and y axis titles are drawn here (not where the figure shares them).
 pub(super) fn draw_mesh<'a, DB: DrawingBackend + 'a>(
     chart: &mut Chart<'a, DB>,
     panel: &Panel,
     xr: (f64, f64),
     yr: (f64, f64),
+    titles: (bool, bool),
 ) -> Result<(), DrawingAreaErrorKind<DB::ErrorType>> {
     if panel.x_axis.visible || panel.y_axis.visible {
         let (xs, ys) = (xr.1 - xr.0, yr.1 - yr.0);
@@ -179,9 +183,13 @@ pub(super) fn draw_mesh<'a, DB: DrawingBackend + 'a>(
         };
         let (xn, yn) = (labels(xlog, xs), labels(ylog, ys));
         let mut mesh = chart.configure_mesh();
-        mesh.x_desc(panel.x_axis.label.as_str())
-            .y_desc(panel.y_axis.label.as_str())
-            .axis_desc_style(font(style::AXIS_TITLE_PX))
+        if titles.0 {
+            mesh.x_desc(panel.x_axis.label.as_str());
+        }
+        if titles.1 {
+            mesh.y_desc(panel.y_axis.label.as_str());
+        }
+        mesh.axis_desc_style(font(style::AXIS_TITLE_PX))
             .label_style(font(style::TICK_PX))
             .x_labels(xn)
             .y_labels(yn)

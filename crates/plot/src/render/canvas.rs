@@ -337,9 +337,15 @@ impl DrawingBackend for SvgCanvas<'_> {
         };
         let s = f64::from(SCALE);
         let k = size / font.units_per_em() / s;
+        // Placed labels are marked, so a reader of the SVG can check what they avoid.
+        let class = if style.family().as_str() == super::labels::LABEL_FAMILY {
+            "text label"
+        } else {
+            "text"
+        };
         let _ = write!(
             self.doc.body,
-            "<g class=\"text\" aria-label=\"{}\" {} transform=\"translate({} {}){rotate} \
+            "<g class=\"{class}\" aria-label=\"{}\" {} transform=\"translate({} {}){rotate} \
              translate({:.2} {:.2}) scale({:.6} {:.6})\">",
             escape(&glyphs::plain(text)),
             paint("fill", colour),

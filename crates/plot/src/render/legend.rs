@@ -19,24 +19,16 @@ use crate::style::{self, Marker};
 const GLYPH_PX: i32 = 36;
 /// Inner margin of the box and gap between glyph and text \[nominal px\].
 const PAD_PX: i32 = 8;
-/// Inset of the box from the plot's corner \[nominal px\].
-const INSET_PX: i32 = 10;
 
-/// Draws the legend of `series` on the plotting area `area` (backend units); nothing if
-/// no series has a label or the position is [`LegendPosition::None`].
-pub(super) fn draw_legend<DB: DrawingBackend>(
-    area: &DrawingArea<DB, Shift>,
-    series: &[Series],
-    position: LegendPosition,
-    font_metrics: &Font,
-) -> Result<(), DrawingAreaErrorKind<DB::ErrorType>> {
+/// Width and height of the legend box of `series` in backend units, `None` if no series
+/// has a label.
+pub(super) fn legend_size(series: &[Series], font_metrics: &Font) -> Option<(i32, i32)> {
     let rows: Vec<(&str, &Series)> = series
         .iter()
         .filter_map(|s| s.label.as_deref().map(|l| (l, s)))
         .collect();
-    let is_note = |s: &Series| s.style.dash.is_none() && s.style.marker.is_none();
-    if rows.is_empty() || position == LegendPosition::None {
-        return Ok(());
+    if rows.is_empty() {
+        return None;
     }
     let size = f64::from(px(style::LEGEND_PX));
     let row_h = (1.35 * size).round() as i32;
@@ -53,17 +45,47 @@ pub(super) fn draw_legend<DB: DrawingBackend>(
         })
         .max()
         .unwrap_or(0);
-    let h = pad + row_h * rows.len() as i32 + pad;
+    Some((w, pad + row_h * rows.len() as i32 + pad))
+}
+
+/// A labelled series with neither line nor marker: a line of note text.
+fn is_note(s: &Series) -> bool {
+    s.style.dash.is_none() && s.style.marker.is_none()
+}
+
+/// Draws the legend of `series` on the plotting area `area` (backend units) at the corner
+/// `position`, `inset` (backend units) from it; nothing if no series has a label or the
+/// position is [`LegendPosition::None`] ([`LegendPosition::Below`] is drawn upper left:
+/// the panel hands it the strip under the plot).
+pub(super) fn draw_legend<DB: DrawingBackend>(
+    area: &DrawingArea<DB, Shift>,
+    series: &[Series],
+    position: LegendPosition,
+    font_metrics: &Font,
+    inset: i32,
+) -> Result<(), DrawingAreaErrorKind<DB::ErrorType>> {
+    let rows: Vec<(&str, &Series)> = series
+        .iter()
+        .filter_map(|s| s.label.as_deref().map(|l| (l, s)))
+        .collect();
+    if position == LegendPosition::None {
+        return Ok(());
+    }
+    let Some((w, h)) = legend_size(series, font_metrics) else {
+        return Ok(());
+    };
+    let size = f64::from(px(style::LEGEND_PX));
+    let row_h = (1.35 * size).round() as i32;
+    let (pad, glyph) = (px_i(PAD_PX), px_i(GLYPH_PX));
     let (aw, ah) = area.dim_in_pixel();
     let (aw, ah) = (aw as i32, ah as i32);
-    let inset = px_i(INSET_PX);
     let x0 = match position {
-        LegendPosition::UpperLeft | LegendPosition::LowerLeft => inset,
-        _ => aw - inset - w,
+        LegendPosition::UpperRight | LegendPosition::LowerRight => aw - inset - w,
+        _ => inset,
     };
     let y0 = match position {
-        LegendPosition::UpperLeft | LegendPosition::UpperRight => inset,
-        _ => ah - inset - h,
+        LegendPosition::LowerLeft | LegendPosition::LowerRight => ah - inset - h,
+        _ => inset,
     };
     area.draw(&Rectangle::new(
         [(x0, y0), (x0 + w, y0 + h)],

@@ -11,6 +11,7 @@ mod canvas;
 mod chart;
 mod format;
 mod glyphs;
+mod labels;
 mod legend;
 mod panel;
 mod series;

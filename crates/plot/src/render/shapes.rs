@@ -116,8 +116,8 @@ pub(super) fn draw_shape<'a, DB: DrawingBackend + 'a>(
                 }
             }
         }
-        // Drawn by the panel, which owns the layout.
-        Shape::Inset { .. } => {}
+        // Drawn by the panel, which owns the layout (labels last, placed around the rest).
+        Shape::Inset { .. } | Shape::Label { .. } => {}
         Shape::Dot {
             at,
             radius_px,
