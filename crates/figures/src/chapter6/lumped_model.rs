@@ -23,7 +23,7 @@ pub fn fig6_1(name: &str, thesis: &str, fd: &mut FigureData) -> Result<BuiltFigu
     if let Some(panel) = built.figure.panels.first_mut() {
         panel.shapes.push(text(
             format!(
-                "system inertias of this model I1, I2, I3 = {i1:.2}, {i2:.2}, {i3:.2} kg m²; section 6.2 prints 1262.8, 1263.1, 25.6"
+                "system inertias of this model I_{{1}}, I_{{2}}, I_{{3}} = {i1:.2}, {i2:.2}, {i3:.2} kg m²; section 6.2 prints 1262.8, 1263.1, 25.6"
             ),
             (0.0, -1.25),
             (0, 30),
@@ -147,7 +147,7 @@ pub fn lumped_model_figure(name: &str, title: &str, g: &LumpedModelGeometry) -> 
         ));
         shapes.push(text(
             format!(
-                "rotor {} kg, IS = {} kg m², IT = {} kg m²",
+                "rotor {} kg, I_{{S}} = {} kg m², I_{{T}} = {} kg m²",
                 g.rotor_mass_kg, g.rotor_spin_inertia_kg_m2, g.rotor_transverse_inertia_kg_m2
             ),
             (zr - disc_half, 0.65),
@@ -188,7 +188,7 @@ pub fn lumped_model_figure(name: &str, title: &str, g: &LumpedModelGeometry) -> 
     }
     shapes.push(text(
         format!(
-            "{n} rigid bodies of {:.3} kg, I3 = {:.4} kg m² each (body numbers below)",
+            "{n} rigid bodies of {:.3} kg, I_{{3}} = {:.4} kg m² each (body numbers below)",
             g.body_mass_kg, g.body_inertia_3_kg_m2
         ),
         (0.0, -1.25),
