@@ -23,6 +23,7 @@ pub mod examples;
 mod export;
 mod frozen;
 mod import;
+mod inertia;
 mod model;
 mod modes;
 mod parse;

@@ -259,54 +259,32 @@ impl ReducedSystem {
 
     /// The number of natural frequencies in $(0, w)$ (module docs), from the inertia of
     /// the Hermitian $Q(w)$, independent of the eigen-solution.
+    ///
+    /// With $T = \mathrm{diag}(I/(iw), I)$, $T^HQT$ is the Hermitian
+    /// $W = \begin{pmatrix} E & G_{eR} \\ G_{eR}^T & iG_{RR}/w - I\end{pmatrix}$ (elastic
+    /// block first), so $\mathrm{neg}\,Q = \mathrm{neg}\,W$ (Sylvester) for every $w > 0$;
+    /// eliminating $E$ first leaves the Schur complement $(S/w)/w$ (Haynsworth), so the
+    /// count is taken from one Bunch-Kaufman factorisation of $W$.
     pub fn count_below(&self, spins_rad_s: &[f64], w: f64) -> usize {
         let (k, n) = (self.rigid, self.elastic());
         let g = self.gyroscopic_at(spins_rad_s);
-        let c = |x: f64| Complex64::new(x, 0.0);
-        let iw = Complex64::new(0.0, w);
-        let e = DMatrix::from_fn(n, n, |r, cc| {
-            let d = if r == cc {
-                c(self.eigenvalues[r] - w * w)
-            } else {
-                c(0.0)
-            };
-            d + iw * g[(k + r, k + cc)]
-        });
-        let e = (&e + e.adjoint()) * c(0.5);
-        let neg_e = if hermitian_positive_definite(&e) {
-            0
-        } else {
-            e.symmetric_eigenvalues()
-                .iter()
-                .filter(|&&x| x < 0.0)
-                .count()
-        };
-        let mut neg = neg_e;
-        if k > 0 {
-            let ger = g.view((k, 0), (n, k)).map(c);
-            let gre = g.view((0, k), (k, n)).map(c);
-            let sol = e
-                .clone()
-                .lu()
-                .solve(&ger)
-                .expect("E is nonsingular off the frozen roots");
-            let mut s = &gre * sol;
+        let mut h = crate::inertia::Hermitian::zeros(n + k);
+        for c in 0..n {
+            h.set(c, c, Complex64::new(self.eigenvalues[c] - w * w, 0.0));
+            for r in c + 1..n {
+                h.set(r, c, Complex64::new(0.0, w * g[(k + r, k + c)]));
+            }
             for i in 0..k {
-                s[(i, i)] -= c(1.0);
+                h.set(n + i, c, Complex64::new(g[(k + c, i)], 0.0));
             }
-            let mut s = s * c(w);
-            for r in 0..k {
-                for cc in 0..k {
-                    s[(r, cc)] += Complex64::new(0.0, g[(r, cc)]);
-                }
-            }
-            let s = (&s + s.adjoint()) * c(0.5);
-            neg += s
-                .symmetric_eigenvalues()
-                .iter()
-                .filter(|&&x| x < 0.0)
-                .count();
         }
+        for c in 0..k {
+            h.set(n + c, n + c, Complex64::new(-1.0, 0.0));
+            for r in c + 1..k {
+                h.set(n + r, n + c, Complex64::new(0.0, g[(r, c)] / w));
+            }
+        }
+        let neg = h.negative_count(n);
         neg - self.count_at_zero(spins_rad_s).min(neg)
     }
 
@@ -332,30 +310,4 @@ impl ReducedSystem {
         }
         0.5 * (lo + hi)
     }
-}
-
-/// Whether a Hermitian matrix is positive definite: Cholesky with real positive pivots
-/// (nalgebra's complex Cholesky takes complex square roots and never refuses).
-fn hermitian_positive_definite(a: &DMatrix<Complex64>) -> bool {
-    let n = a.nrows();
-    let mut l = a.clone();
-    for j in 0..n {
-        let mut d = l[(j, j)].re;
-        for k in 0..j {
-            d -= l[(j, k)].norm_sqr();
-        }
-        if d.is_nan() || d <= 0.0 {
-            return false;
-        }
-        let d = d.sqrt();
-        l[(j, j)] = Complex64::new(d, 0.0);
-        for i in (j + 1)..n {
-            let mut s = l[(i, j)];
-            for k in 0..j {
-                s -= l[(i, k)] * l[(j, k)].conj();
-            }
-            l[(i, j)] = s / d;
-        }
-    }
-    true
 }
