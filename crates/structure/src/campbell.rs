@@ -91,9 +91,9 @@ pub struct StructureCampbell {
     pub frozen_modes: usize,
 }
 
-fn mac(a: &nalgebra::DVector<Complex64>, b: &nalgebra::DVector<Complex64>) -> f64 {
+/// Modal assurance criterion $|a^Hb|^2/(|a|^2|b|^2)$ with the squared norms given.
+fn mac(a: &nalgebra::DVector<Complex64>, b: &nalgebra::DVector<Complex64>, d: f64) -> f64 {
     let ab = a.dotc(b).norm_sqr();
-    let d = a.norm_squared() * b.norm_squared();
     if d > 0.0 {
         ab / d
     } else {
@@ -186,10 +186,12 @@ pub fn campbell(
             }
             Some(prev) => {
                 let prev_ids = branch.last().expect("previous speed");
-                let mut pairs = Vec::new();
+                let mut pairs = Vec::with_capacity(modes * modes);
+                let prev_norms: Vec<f64> = prev.iter().map(|v| v.norm_squared()).collect();
                 for (a, sa) in s.states.iter().take(modes).enumerate() {
+                    let na = sa.norm_squared();
                     for (b, sb) in prev.iter().enumerate().take(modes) {
-                        pairs.push((mac(sa, sb), a, b));
+                        pairs.push((mac(sa, sb, na * prev_norms[b]), a, b));
                     }
                 }
                 pairs.sort_by(|x, y| y.0.total_cmp(&x.0));

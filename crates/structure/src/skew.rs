@@ -1,7 +1,8 @@
 //! Eigenpairs of a real skew-symmetric matrix $A$ ($-iA$ Hermitian), lowest positive first.
 //!
 //! 1. Householder reduction $A = P T P^T$ to skew-tridiagonal $T$ ($T_{k+1,k} = e_k$) with
-//!    rank-2 skew updates $B \leftarrow B + 2vp^T - 2pv^T$, $p = Bv$ (real arithmetic).
+//!    rank-2 skew updates $B \leftarrow B + 2vp^T - 2pv^T$, $p = Bv$ (real arithmetic, on the
+//!    strictly lower triangle only: $4m^2$ operations per step of an $m$-block).
 //! 2. With $D = \mathrm{diag}(i^k)$, $D^H(-iT)D = S$ is real symmetric tridiagonal with zero
 //!    diagonal and off-diagonal $-e_k$; its eigenvalues are those of $-iA$ and an
 //!    eigenvector $z$ of $S$ gives $P D z$ for $-iA$.
@@ -20,6 +21,21 @@ pub(crate) struct Reflectors {
 }
 
 impl Reflectors {
+    /// Applies $H_0 H_1 \cdots$ to each length-`n` column of the flat buffer `x`.
+    fn apply_real(&self, x: &mut [f64], n: usize) {
+        for (start, v) in self.list.iter().rev() {
+            let v = v.as_slice();
+            for col in x.chunks_exact_mut(n) {
+                let seg = &mut col[*start..*start + v.len()];
+                let d: f64 = seg.iter().zip(v).map(|(a, b)| a * b).sum();
+                let f = 2.0 * d;
+                for (a, b) in seg.iter_mut().zip(v) {
+                    *a -= f * b;
+                }
+            }
+        }
+    }
+
     /// Applies $H_0 H_1 \cdots$ (the product in stored order) to a complex vector.
     pub(crate) fn apply(&self, x: &mut DVector<Complex64>) {
         for (start, v) in self.list.iter().rev() {
@@ -90,26 +106,29 @@ fn two_sided(a: &mut DMatrix<f64>, start: usize, v: &DVector<f64>) {
     }
 }
 
-/// $B \leftarrow HBH$ for the trailing skew block $B$ = `a[start.., start..]` only:
-/// with $p = Bv$ and $v^TB = -p^T$, $HBH = B + 2vp^T - 2pv^T$ (as $v^TBv = 0$).
-fn trailing(a: &mut DMatrix<f64>, start: usize, v: &DVector<f64>) {
-    let n = a.nrows();
+/// $B \leftarrow HBH$ for the trailing skew block $B$ = `a[start.., start..]` of the flat
+/// column-major `n` x `n` buffer `a`, strictly lower triangle only (the upper is its
+/// negative, the diagonal zero): with $p = Bv$ and $v^TB = -p^T$,
+/// $HBH = B + 2vp^T - 2pv^T$ (as $v^TBv = 0$). `p` is scratch of length `n - start`.
+fn trailing(a: &mut [f64], n: usize, start: usize, v: &[f64], p: &mut [f64]) {
     let m = n - start;
-    let mut p = vec![0.0; m];
+    p.iter_mut().for_each(|x| *x = 0.0);
+    // p_r = sum_{c<r} L_rc v_c - sum_{c>r} L_cr v_c, column by column of L.
     for c in 0..m {
-        let vc = v[c];
-        if vc != 0.0 {
-            let col = a.column(start + c);
-            for r in 0..m {
-                p[r] += col[start + r] * vc;
-            }
+        let col = &a[(start + c) * n + start + c + 1..(start + c + 1) * n];
+        let (vc, vt, pt) = (v[c], &v[c + 1..], &mut p[c + 1..]);
+        let mut dot = 0.0;
+        for ((l, &vr), pr) in col.iter().zip(vt).zip(pt.iter_mut()) {
+            *pr += l * vc;
+            dot += l * vr;
         }
+        p[c] -= dot;
     }
     for c in 0..m {
         let (vc, pc) = (2.0 * v[c], 2.0 * p[c]);
-        let mut col = a.column_mut(start + c);
-        for r in 0..m {
-            col[start + r] += v[r] * pc - p[r] * vc;
+        let col = &mut a[(start + c) * n + start + c + 1..(start + c + 1) * n];
+        for ((l, &vr), &pr) in col.iter_mut().zip(&v[c + 1..]).zip(&p[c + 1..]) {
+            *l += vr * pc - pr * vc;
         }
     }
 }
@@ -150,21 +169,22 @@ pub(crate) fn lowest_positive(
     if n == 0 || count == 0 {
         return (Vec::new(), Vec::new());
     }
-    // 1. Tridiagonalise.
-    let mut t = a.clone();
-    let mut refl = Vec::new();
+    // 1. Tridiagonalise (strictly lower triangle of a flat column-major copy).
+    let mut t: Vec<f64> = a.as_slice().to_vec();
+    let mut refl = Vec::with_capacity(n.saturating_sub(2));
     let mut e = vec![0.0; n - 1];
+    let mut scratch = vec![0.0; n];
     for j in 0..n - 1 {
-        let x: Vec<f64> = (j + 1..n).map(|r| t[(r, j)]).collect();
+        let x = &t[j * n + j + 1..(j + 1) * n];
         if x.len() > 1 {
-            if let Some((v, alpha)) = reflector(&x) {
-                trailing(&mut t, j + 1, &v);
+            if let Some((v, alpha)) = reflector(x) {
+                trailing(&mut t, n, j + 1, v.as_slice(), &mut scratch[..n - j - 1]);
                 refl.push((j + 1, v));
                 e[j] = alpha;
                 continue;
             }
         }
-        e[j] = t[(j + 1, j)];
+        e[j] = x[0];
     }
     // 2. S: zero diagonal, off-diagonal s_k = -e_k.
     let s: Vec<f64> = e.iter().map(|x| -x).collect();
@@ -262,20 +282,27 @@ pub(crate) fn lowest_positive(
         vectors.push(x);
     }
     let values = rayleigh;
-    // 5. Back to -iA: y = D z, then P y.
+    // 5. Back to -iA: y = D z, then P y. P is real, so P is applied to the real and the
+    //    imaginary parts of all the vectors together (one pass over each reflector).
     let refl = Reflectors { list: refl };
-    let powers = [
-        Complex64::new(1.0, 0.0),
-        Complex64::new(0.0, 1.0),
-        Complex64::new(-1.0, 0.0),
-        Complex64::new(0.0, -1.0),
-    ];
-    let out = vectors
-        .iter()
-        .map(|z| {
-            let mut y = DVector::from_fn(n, |k, _| powers[k % 4] * z[k]);
-            refl.apply(&mut y);
-            y
+    let count = vectors.len();
+    let mut parts = vec![0.0; n * 2 * count];
+    for (j, z) in vectors.iter().enumerate() {
+        let (re, im) = parts[2 * j * n..(2 * j + 2) * n].split_at_mut(n);
+        for k in 0..n {
+            let sign = if k % 4 < 2 { 1.0 } else { -1.0 };
+            if k % 2 == 0 {
+                re[k] = sign * z[k];
+            } else {
+                im[k] = sign * z[k];
+            }
+        }
+    }
+    refl.apply_real(&mut parts, n);
+    let out = (0..count)
+        .map(|j| {
+            let (re, im) = parts[2 * j * n..(2 * j + 2) * n].split_at(n);
+            DVector::from_fn(n, |k, _| Complex64::new(re[k], im[k]))
         })
         .collect();
     (values, out)
