@@ -115,18 +115,31 @@ fn finish(
         m.mul_vec(b.as_slice(), &mut mb);
         a.iter().zip(&mb).map(|(x, y)| x * y).sum::<f64>()
     };
+    // M times each accepted column, so that a projection is one dot product.
+    let mut mcols: Vec<DVector<f64>> = cols
+        .iter()
+        .map(|c| {
+            let mut mc = vec![0.0; n];
+            m.mul_vec(c.as_slice(), &mut mc);
+            DVector::from_vec(mc)
+        })
+        .collect();
     for x in extra {
         let before = mdot(x, x).sqrt();
         let mut v = x.clone();
         for _ in 0..2 {
-            for c in &cols {
-                let p = mdot(c, &v);
+            for (c, mc) in cols.iter().zip(&mcols) {
+                let p = mc.dot(&v);
                 v.axpy(-p, c, 1.0);
             }
         }
         let after = mdot(&v, &v).sqrt();
         if after > 1e-8 * before {
-            cols.push(v / after);
+            let v = v / after;
+            let mut mc = vec![0.0; n];
+            m.mul_vec(v.as_slice(), &mut mc);
+            mcols.push(DVector::from_vec(mc));
+            cols.push(v);
         }
     }
     let phi = DMatrix::from_fn(n, cols.len() - kr, |r, c| cols[kr + c][r]);
@@ -181,6 +194,25 @@ fn shifted_factor(m: &CsrMatrix, k: &CsrMatrix) -> Result<(BandCholesky, f64), S
     }
 }
 
+/// Classical Gram-Schmidt, twice, of `v` against the M-orthonormal columns `basis` (flat,
+/// `n` per column) with `m_basis` their products with M: $v \leftarrow v - B(MB)^Tv$.
+fn project(v: &mut [f64], basis: &[f64], m_basis: &[f64], n: usize) {
+    let mut c = Vec::with_capacity(basis.len() / n.max(1));
+    for _ in 0..2 {
+        c.clear();
+        c.extend(
+            m_basis
+                .chunks_exact(n)
+                .map(|mb| mb.iter().zip(v.iter()).map(|(x, y)| x * y).sum::<f64>()),
+        );
+        for (b, &cj) in basis.chunks_exact(n).zip(&c) {
+            for (x, y) in v.iter_mut().zip(b) {
+                *x -= cj * y;
+            }
+        }
+    }
+}
+
 fn lanczos(
     m: &CsrMatrix,
     k: &CsrMatrix,
@@ -191,13 +223,6 @@ fn lanczos(
 ) -> Result<DMatrix<f64>, StructureError> {
     let n = m.dim();
     let r = &rigid.vectors;
-    let mr: Vec<DVector<f64>> = (0..r.ncols())
-        .map(|j| {
-            let mut out = vec![0.0; n];
-            m.mul_vec(r.column(j).as_slice(), &mut out);
-            DVector::from_vec(out)
-        })
-        .collect();
     let row_sum = |a: &CsrMatrix| {
         (0..n)
             .map(|i| a.row(i).map(|(_, v)| v.abs()).sum::<f64>())
@@ -206,50 +231,48 @@ fn lanczos(
     let (k_norm, m_norm) = (row_sum(k), row_sum(m));
     let avail = n - r.ncols();
     let mut steps = (2 * keep + 40).min(avail);
+    // The basis, flat: the rigid motions first, then the Lanczos vectors; with M times
+    // each. Full reorthogonalisation keeps it M-orthonormal, so a longer run extends a
+    // shorter one (same start vector) and a retry continues where the last stopped.
+    let kr = r.ncols();
+    let mut q: Vec<f64> = Vec::with_capacity(n * (kr + steps));
+    let mut mq: Vec<f64> = Vec::with_capacity(n * (kr + steps));
+    q.extend_from_slice(r.as_slice());
+    let mut mv = vec![0.0; n];
+    for j in 0..kr {
+        m.mul_vec(&r.as_slice()[j * n..(j + 1) * n], &mut mv);
+        mq.extend_from_slice(&mv);
+    }
+    let mut alpha: Vec<f64> = Vec::with_capacity(steps);
+    let mut beta: Vec<f64> = Vec::with_capacity(steps);
+    // A deterministic start vector with every component nonzero.
+    let mut v: Vec<f64> = (0..n)
+        .map(|i| 1.0 + ((i as f64) * 0.618_033_988_749_895).fract())
+        .collect();
+    project(&mut v, &q, &mq, n);
+    let mut broke = false;
     loop {
-        let mut q: Vec<DVector<f64>> = Vec::with_capacity(steps);
-        let mut mq: Vec<DVector<f64>> = Vec::with_capacity(steps);
-        let mut alpha = Vec::with_capacity(steps);
-        let mut beta: Vec<f64> = Vec::with_capacity(steps);
-        // A deterministic start vector with every component nonzero.
-        let mut v = DVector::from_fn(n, |i, _| 1.0 + ((i as f64) * 0.618_033_988_749_895).fract());
-        let project = |v: &mut DVector<f64>, q: &[DVector<f64>], mq: &[DVector<f64>]| {
-            for _ in 0..2 {
-                for (j, mrj) in mr.iter().enumerate() {
-                    let c = mrj.dot(v);
-                    v.axpy(-c, &r.column(j).clone_owned(), 1.0);
-                }
-                for (qj, mqj) in q.iter().zip(mq) {
-                    let c = mqj.dot(v);
-                    v.axpy(-c, qj, 1.0);
-                }
-            }
-        };
-        project(&mut v, &q, &mq);
-        for step in 0..steps {
-            let mut mv = vec![0.0; n];
-            m.mul_vec(v.as_slice(), &mut mv);
-            let mv = DVector::from_vec(mv);
-            let nrm = mv.dot(&v).sqrt();
+        while alpha.len() < steps && !broke {
+            m.mul_vec(&v, &mut mv);
+            let nrm = mv.iter().zip(&v).map(|(a, b)| a * b).sum::<f64>().sqrt();
             if nrm.is_nan() || nrm <= 0.0 {
+                broke = true;
                 break;
             }
-            let qj = &v / nrm;
-            let mqj = mv / nrm;
-            let mut w = mqj.clone();
-            factor.solve_in_place(w.as_mut_slice());
-            alpha.push(mqj.dot(&w));
-            q.push(qj);
-            mq.push(mqj);
-            project(&mut w, &q, &mq);
-            if step + 1 < steps {
-                let mut mw = vec![0.0; n];
-                m.mul_vec(w.as_slice(), &mut mw);
-                beta.push(DVector::from_vec(mw).dot(&w).max(0.0).sqrt());
+            if !alpha.is_empty() {
+                beta.push(nrm);
             }
-            v = w;
+            v.iter_mut().for_each(|x| *x /= nrm);
+            mv.iter_mut().for_each(|x| *x /= nrm);
+            q.extend_from_slice(&v);
+            mq.extend_from_slice(&mv);
+            // w = (K + mu M)^{-1} M q_j
+            v.copy_from_slice(&mv);
+            factor.solve_in_place(&mut v);
+            alpha.push(mv.iter().zip(&v).map(|(a, b)| a * b).sum());
+            project(&mut v, &q, &mq, n);
         }
-        let s = q.len();
+        let s = alpha.len();
         let t = DMatrix::from_fn(s, s, |i, j| {
             if i == j {
                 alpha[i]
@@ -264,33 +287,40 @@ fn lanczos(
         idx.sort_by(|&a, &b| eig.eigenvalues[b].total_cmp(&eig.eigenvalues[a]));
         let want = keep.min(s);
         idx.truncate(want);
-        let qm = DMatrix::from_fn(n, s, |i, j| q[j][i]);
+        let qm = nalgebra::DMatrixView::from_slice(&q[kr * n..], n, s);
         let ritz = DMatrix::from_fn(s, want, |i, j| eig.eigenvectors[(i, idx[j])]);
-        let phi = &qm * ritz;
+        let phi = qm * ritz;
         // True residuals of the wanted Ritz pairs.
         let mut ok = true;
+        let (mut kx, mut mx) = (vec![0.0; n], vec![0.0; n]);
         for j in 0..want {
             let lam = 1.0 / eig.eigenvalues[idx[j]] - mu;
-            let x = phi.column(j).clone_owned();
-            let (mut kx, mut mx) = (vec![0.0; n], vec![0.0; n]);
-            k.mul_vec(x.as_slice(), &mut kx);
-            m.mul_vec(x.as_slice(), &mut mx);
-            let (kx, mx) = (DVector::from_vec(kx), DVector::from_vec(mx));
+            let x = phi.column(j);
+            let x = x.as_slice();
+            k.mul_vec(x, &mut kx);
+            m.mul_vec(x, &mut mx);
+            let xn = x.iter().map(|a| a * a).sum::<f64>().sqrt();
+            let rn = kx
+                .iter()
+                .zip(&mx)
+                .map(|(a, b)| (a - b * lam) * (a - b * lam))
+                .sum::<f64>()
+                .sqrt();
             // Backward-error form: relative to the matrices' norms, not to |K x| (which
             // cancels for smooth shapes).
-            let res = (&kx - &mx * lam).norm() / ((k_norm + lam.abs() * m_norm) * x.norm());
+            let res = rn / ((k_norm + lam.abs() * m_norm) * xn);
             // The low half must be converged to working accuracy; the rest only spans the
             // reduction basis (Rayleigh-Ritz on it is exact whatever its quality).
             let tol = if 2 * j < want { 1e-11 } else { 1e-7 };
             if std::env::var_os("GYROBEAM_LANCZOS_DEBUG").is_some() {
-                eprintln!("lanczos steps {steps} mode {j} lambda {lam:e} residual {res:e}");
+                eprintln!("lanczos steps {s} mode {j} lambda {lam:e} residual {res:e}");
             }
             if res.is_nan() || res >= tol {
                 ok = false;
                 break;
             }
         }
-        if ok || steps >= avail {
+        if ok || steps >= avail || broke {
             return Ok(phi);
         }
         steps = (steps + steps / 2).min(avail);

@@ -23,28 +23,29 @@ pub struct RigidModes {
     pub rotational: usize,
 }
 
-fn m_dot(m: &crate::CsrMatrix, a: &[f64], b: &[f64]) -> f64 {
-    let mut mb = vec![0.0; b.len()];
-    m.mul_vec(b, &mut mb);
-    a.iter().zip(&mb).map(|(x, y)| x * y).sum()
-}
-
 /// M-orthonormalises the columns of `v` in order (modified Gram-Schmidt, twice), dropping
 /// none: the columns are independent by construction.
 pub(crate) fn m_orthonormalise(m: &crate::CsrMatrix, v: &mut DMatrix<f64>) {
-    let k = v.ncols();
+    let (n, k) = v.shape();
+    // M times each finished column, so that every projection is one dot product.
+    let mut mv: Vec<Vec<f64>> = Vec::with_capacity(k);
+    let mut mb = vec![0.0; n];
     for j in 0..k {
+        let (done, rest) = v.as_mut_slice().split_at_mut(j * n);
+        let col = &mut rest[..n];
         for _ in 0..2 {
             for i in 0..j {
-                let (a, b) = (v.column(i).clone_owned(), v.column(j).clone_owned());
-                let c = m_dot(m, a.as_slice(), b.as_slice());
-                let new = b - a * c;
-                v.set_column(j, &new);
+                let a = &done[i * n..(i + 1) * n];
+                let c: f64 = mv[i].iter().zip(col.iter()).map(|(x, y)| x * y).sum();
+                for (y, x) in col.iter_mut().zip(a) {
+                    *y -= c * x;
+                }
             }
         }
-        let col = v.column(j).clone_owned();
-        let nrm = m_dot(m, col.as_slice(), col.as_slice()).sqrt();
-        v.set_column(j, &(col / nrm));
+        m.mul_vec(col, &mut mb);
+        let nrm = mb.iter().zip(col.iter()).map(|(x, y)| x * y).sum::<f64>().sqrt();
+        col.iter_mut().for_each(|x| *x /= nrm);
+        mv.push(mb.iter().map(|x| x / nrm).collect());
     }
 }
 
