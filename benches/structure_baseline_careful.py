@@ -18,6 +18,7 @@ from structure_baseline_naive import export
 def main():
     M, K, G = export()
     t = time.perf_counter()
+    cpu = time.process_time()
     lam, phi = scipy.linalg.eigh(K, M, subset_by_index=[0, 65])
     keep = lam > 1e-6 * lam[-1]
     lam, phi = lam[keep][:60], phi[:, keep][:, :60]
@@ -32,7 +33,8 @@ def main():
         f = np.sort(np.abs(w.imag[w.imag > 1e-9]))[:20] / (2 * np.pi)
         out.append(f.tolist())
     dt = time.perf_counter() - t
-    print(json.dumps({"seconds": dt}), file=sys.stderr)
+    dcpu = time.process_time() - cpu
+    print(json.dumps({"seconds": dt, "cpu_seconds": dcpu}), file=sys.stderr)
     json.dump(out, sys.stdout)
 
 

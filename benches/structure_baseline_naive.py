@@ -4,7 +4,9 @@ member), exports it with `gyrobeam matrices`, then at each of 1001 spins 0..3000
 solves the full state-space eigenproblem with scipy.linalg.eig and keeps the 20 lowest
 positive frequencies above a cutoff (the rigid-body zeros smear, so a cutoff is needed).
 Run from the repository root after `cargo build --release`:
-    python3 benches/structure_baseline_naive.py   (needs numpy, scipy)
+    python3 benches/structure_baseline_naive.py [SPINS]   (needs numpy, scipy)
+SPINS (default 1001) solves only the first SPINS spins; the time is also reported scaled
+linearly to 1001 (each spin costs the same full eigen-solve).
 Not part of the test suite.
 """
 import json
@@ -45,6 +47,7 @@ def main():
     count = int(sys.argv[1]) if len(sys.argv) > 1 else len(spins)
     Minv = np.linalg.inv(M)
     t = time.perf_counter()
+    cpu = time.process_time()
     out = []
     for spin in spins[:count]:
         Gs = spin * sum(G)
@@ -53,7 +56,8 @@ def main():
         f = np.sort(np.abs(w.imag[w.imag > 1e-6]))[:20] / (2 * np.pi)
         out.append(f.tolist())
     dt = time.perf_counter() - t
-    print(json.dumps({"spins": count, "seconds": dt, "seconds_per_1001": dt * 1001 / count}), file=sys.stderr)
+    dcpu = time.process_time() - cpu
+    print(json.dumps({"spins": count, "seconds": dt, "seconds_per_1001": dt * 1001 / count, "cpu_seconds": dcpu, "cpu_seconds_per_1001": dcpu * 1001 / count}), file=sys.stderr)
     json.dump(out, sys.stdout)
 
 
