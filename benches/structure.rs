@@ -85,13 +85,17 @@ fn growth(c: &mut Criterion) {
         if elements == 2500 {
             // The 30,006-dof acceptance case: frozen modes and a 101-spin sweep together.
             let sweep = spins(101);
-            g.bench_with_input(BenchmarkId::new("setup_and_101_spins_dof", dof), &m, |b, m| {
-                b.iter(|| {
-                    let a = StructureAnalysis::new(m, 20, &FeOptions::default()).unwrap();
-                    let sel = SpinSelection::new(&a, &[]).unwrap();
-                    campbell(&a, &sel, &sweep, 20).unwrap().frequency_hz[100][19]
-                })
-            });
+            g.bench_with_input(
+                BenchmarkId::new("setup_and_101_spins_dof", dof),
+                &m,
+                |b, m| {
+                    b.iter(|| {
+                        let a = StructureAnalysis::new(m, 20, &FeOptions::default()).unwrap();
+                        let sel = SpinSelection::new(&a, &[]).unwrap();
+                        campbell(&a, &sel, &sweep, 20).unwrap().frequency_hz[100][19]
+                    })
+                },
+            );
         }
     }
     let m = model(250);

@@ -43,7 +43,12 @@ pub(crate) fn m_orthonormalise(m: &crate::CsrMatrix, v: &mut DMatrix<f64>) {
             }
         }
         m.mul_vec(col, &mut mb);
-        let nrm = mb.iter().zip(col.iter()).map(|(x, y)| x * y).sum::<f64>().sqrt();
+        let nrm = mb
+            .iter()
+            .zip(col.iter())
+            .map(|(x, y)| x * y)
+            .sum::<f64>()
+            .sqrt();
         col.iter_mut().for_each(|x| *x /= nrm);
         mv.push(mb.iter().map(|x| x / nrm).collect());
     }
