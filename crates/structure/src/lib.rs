@@ -25,6 +25,7 @@ mod export;
 mod frozen;
 mod import;
 mod imported;
+mod inertia;
 mod model;
 mod modes;
 mod parse;
