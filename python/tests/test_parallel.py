@@ -79,6 +79,9 @@ def test_ctrl_c_stops_a_long_sweep_and_leaves_the_module_usable():
         import os, signal, threading, time
         import numpy as np
         import gyrobeam
+        # A parent that ignores SIGINT (a shell's background job) passes SIG_IGN on, and
+        # Python then installs no KeyboardInterrupt handler: install it explicitly.
+        signal.signal(signal.SIGINT, signal.default_int_handler)
         m = gyrobeam.Model.thesis()
         spins = np.linspace(0.0, 1000.0, 1_000_000)
         sent = []
