@@ -19,7 +19,7 @@ pub use error::CampbellError;
 pub use report::{campbell_report, campbell_report_with_progress, CampbellReport};
 pub use spectrum::{natural_frequencies, NaturalFrequency, SearchStats, Spectrum, ROOT_RTOL};
 pub use sweep::{
-    branch_events, sweep, sweep_with_progress, BranchEvent, CampbellDiagram, EventKind, SpinSpec,
-    SweepOptions, MAX_MODES, VEERING_GAP,
+    add_veerings, branch_events, sweep, sweep_with_progress, BranchEvent, CampbellDiagram,
+    EventKind, SpinSpec, SweepOptions, MAX_MODES, VEERING_GAP,
 };
 pub use zeroin::{zeroin, Bracketed, RelativeConvergency};

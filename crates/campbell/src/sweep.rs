@@ -328,6 +328,40 @@ pub fn sweep(
     sweep_with_progress(model, spins, modes, options, &|_| {})
 }
 
+/// The veerings of tracked branches: `freq_hz[j][k]` is branch `k + 1` at `spins[j]`, every
+/// row at least `modes` long. A veering is a strict local minimum in spin of the gap
+/// $f_{k+1} - f_k$ whose relative gap $(f_{k+1} - f_k)/f_{k+1}$ lies in $(0,$
+/// [`VEERING_GAP`]$)$. For solvers that track branches by shape, which report crossings
+/// (identity exchanges) themselves; the events come sorted by spin, then by lower branch,
+/// merged with `events`.
+pub fn add_veerings(
+    events: &mut Vec<BranchEvent>,
+    spins: &[f64],
+    freq_hz: &[Vec<f64>],
+    modes: usize,
+) {
+    for k in 0..modes.saturating_sub(1) {
+        for j in 1..freq_hz.len().saturating_sub(1) {
+            let gap = |j: usize| freq_hz[j][k + 1] - freq_hz[j][k];
+            let rel = gap(j) / freq_hz[j][k + 1];
+            if gap(j) < gap(j - 1) && gap(j) < gap(j + 1) && rel < VEERING_GAP && rel > 0.0 {
+                events.push(BranchEvent {
+                    kind: EventKind::Veering,
+                    lower: k + 1,
+                    spin_rad_s: spins[j],
+                    gap_hz: gap(j),
+                    relative_gap: rel,
+                });
+            }
+        }
+    }
+    events.sort_by(|a, b| {
+        a.spin_rad_s
+            .total_cmp(&b.spin_rad_s)
+            .then(a.lower.cmp(&b.lower))
+    });
+}
+
 /// The veerings and crossings of a table of branches: `rows[j][k]` is mode `k + 1` at
 /// `spins[j]`, every row the same length (the rule of the module docs). Used by [`sweep()`]
 /// and by any other solver's Campbell diagram (e.g. a finite-element one), so both report

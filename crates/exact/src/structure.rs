@@ -264,26 +264,7 @@ impl ExactStructure {
             branch.push(ids);
             prev = Some(s);
         }
-        for k in 0..modes.saturating_sub(1) {
-            for j in 1..freq.len().saturating_sub(1) {
-                let gap = |j: usize| freq[j][k + 1] - freq[j][k];
-                let rel = gap(j) / freq[j][k + 1];
-                if gap(j) < gap(j - 1) && gap(j) < gap(j + 1) && rel < 0.02 && rel > 0.0 {
-                    events.push(BranchEvent {
-                        kind: EventKind::Veering,
-                        lower: k + 1,
-                        spin_rad_s: spins_rad_s[j],
-                        gap_hz: gap(j),
-                        relative_gap: rel,
-                    });
-                }
-            }
-        }
-        events.sort_by(|a, b| {
-            a.spin_rad_s
-                .total_cmp(&b.spin_rad_s)
-                .then(a.lower.cmp(&b.lower))
-        });
+        gyrobeam_campbell::add_veerings(&mut events, spins_rad_s, &freq, modes);
         Ok(StructureCampbell {
             model_kind: "structure",
             model: self.model.spec().clone(),
