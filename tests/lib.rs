@@ -27,3 +27,4 @@ mod structure_cli;
 mod structure_figures;
 mod structure_import;
 mod structure_sim;
+mod unit;

@@ -98,33 +98,3 @@ impl CantileverMode {
         self.beta().powi(2) * (ei_n_m2 / mass_per_length_kg_m).sqrt()
     }
 }
-
-#[cfg(test)]
-mod tests {
-    use super::*;
-
-    #[test]
-    fn roots_and_boundary_conditions() {
-        // References: beta_n l = 1.875104068711961, 4.694091132974175, 7.854757438237613
-        // (Blevins, Formulas for Natural Frequency and Mode Shape, table 8-1).
-        let want = [
-            1.875_104_068_711_961,
-            4.694_091_132_974_175,
-            7.854_757_438_237_613,
-        ];
-        for (n, w) in want.iter().enumerate() {
-            assert!((cantilever_root(n + 1) - w).abs() < 1e-13);
-        }
-        for n in [1, 2, 5, 20, 40] {
-            let m = CantileverMode::new(n, 3.0);
-            let (a, b) = (m.eval(0.0), m.eval(3.0));
-            let scale = m.beta().powi(3);
-            assert!(a[0].abs() < 1e-12 && a[1].abs() < 1e-12 * m.beta(), "n {n}");
-            assert!(
-                b[2].abs() < 1e-10 * scale && b[3].abs() < 1e-10 * scale,
-                "n {n}"
-            );
-            assert!((b[0].abs() - 2.0).abs() < 1e-10, "n {n}: tip {}", b[0]);
-        }
-    }
-}

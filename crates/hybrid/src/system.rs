@@ -201,39 +201,3 @@ impl HubAppendage {
             + a.mass_per_length_kg_m * ((r + a.length_m).powi(3) - r.powi(3)) / 3.0
     }
 }
-
-#[cfg(test)]
-mod tests {
-    use super::*;
-
-    #[test]
-    fn errors_name_the_field() {
-        let e = HubAppendage::from_json_str(
-            r#"{"hub": {"mass_kg": 1, "inertia_kg_m2": -2, "attachment_radius_m": 0},
-                "appendage": {"length_m": 1, "mass_per_length_kg_m": 1, "ei_n_m2": 1}}"#,
-        )
-        .unwrap_err();
-        assert_eq!(
-            e.to_string(),
-            "hub.inertia_kg_m2 must be finite and > 0, got -2"
-        );
-        let e = HubAppendage::from_json_str(r#"{"hub": {"mass_kg": 1}}"#).unwrap_err();
-        assert!(e.to_string().contains("missing field"), "{e}");
-        let json = serde_json::to_string(&HubAppendage::default_system()).unwrap();
-        assert_eq!(
-            HubAppendage::from_json_str(&json).unwrap(),
-            HubAppendage::default_system()
-        );
-    }
-
-    #[test]
-    fn parallel_axis_inertia() {
-        // Independent route: inertia about the hub centre minus M c^2 (parallel axes).
-        let s = HubAppendage::default_system();
-        let (m, l, r): (f64, f64, f64) = (15.0, 10.0, 1.0);
-        let about_b = 50.0 + m * ((r + l).powi(3) - r.powi(3)) / 3.0;
-        let c = s.centre_of_mass_m();
-        let want = about_b - s.total_mass_kg() * c * c;
-        assert!((s.inertia_star_kg_m2() - want).abs() < 1e-9 * want);
-    }
-}

@@ -48,33 +48,3 @@ pub fn expm(a: &DMatrix<f64>) -> DMatrix<f64> {
     }
     e
 }
-
-#[cfg(test)]
-mod tests {
-    use super::*;
-
-    #[test]
-    fn rotation_generator_gives_cos_and_sin() {
-        // e^{[[0, w], [-w, 0]] t} = [[cos wt, sin wt], [-sin wt, cos wt]] (closed form).
-        for wt in [0.3, 2.0, 40.0] {
-            let a = DMatrix::from_row_slice(2, 2, &[0.0, wt, -wt, 0.0]);
-            let e = expm(&a);
-            let want = DMatrix::from_row_slice(2, 2, &[wt.cos(), wt.sin(), -wt.sin(), wt.cos()]);
-            assert!((e - want).amax() < 1e-14 * wt.max(1.0), "wt {wt}");
-        }
-    }
-
-    #[test]
-    fn nilpotent_and_diagonal_are_exact() {
-        // e^N = I + N + N^2/2 for a 3x3 nilpotent shift (N^3 = 0).
-        let nmat = DMatrix::from_row_slice(3, 3, &[0.0, 2.0, 0.0, 0.0, 0.0, 3.0, 0.0, 0.0, 0.0]);
-        let want = DMatrix::identity(3, 3) + &nmat + &nmat * &nmat * 0.5;
-        assert!((expm(&nmat) - want).amax() < 1e-14);
-        let d = DMatrix::from_diagonal(&nalgebra::DVector::from_vec(vec![-5.0, 0.1, 3.0]));
-        let e = expm(&d);
-        for (i, v) in [-5.0f64, 0.1, 3.0].iter().enumerate() {
-            // Four squarings (|A| = 5) each double the relative rounding error.
-            assert!((e[(i, i)] - v.exp()).abs() < 1e-14 * v.exp().max(1.0));
-        }
-    }
-}

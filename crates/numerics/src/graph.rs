@@ -27,26 +27,3 @@ pub fn first_unconnected(
     let root = find(&mut parent, 0);
     (1..n).find(|&i| find(&mut parent, i) != root)
 }
-
-#[cfg(test)]
-mod tests {
-    use super::first_unconnected;
-
-    #[test]
-    fn finds_the_first_piece_apart() {
-        assert_eq!(first_unconnected(0, []), None);
-        assert_eq!(first_unconnected(1, []), None);
-        assert_eq!(first_unconnected(2, []), Some(1));
-        // A chain 0-1-2 in any edge order and direction.
-        assert_eq!(first_unconnected(3, [(2, 1), (0, 1)]), None);
-        // 0-1 and 2-3: vertex 2 is the first apart.
-        assert_eq!(first_unconnected(4, [(0, 1), (3, 2)]), Some(2));
-        // A long reversed chain (path halving keeps this linear).
-        let n = 100_000;
-        assert_eq!(first_unconnected(n, (1..n).rev().map(|i| (i, i - 1))), None);
-        assert_eq!(
-            first_unconnected(n + 1, (1..n).map(|i| (i, i - 1))),
-            Some(n)
-        );
-    }
-}

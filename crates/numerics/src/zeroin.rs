@@ -119,37 +119,3 @@ pub fn zeroin<F: FnMut(f64) -> f64>(
         evaluations += 1;
     }
 }
-
-#[cfg(test)]
-mod tests {
-    use super::*;
-
-    #[test]
-    fn finds_tiny_root_of_tiny_function_to_relative_precision() {
-        // f(x) = 1e-300 (x - 3e-7): |f| is below any absolute tolerance everywhere.
-        let r = zeroin(
-            |x| 1e-300 * (x - 3e-7),
-            1e-7,
-            -2e-307,
-            1e-6,
-            7e-307,
-            1e-15,
-            200,
-        )
-        .unwrap();
-        assert!((r.x - 3e-7).abs() <= 1e-15 * 3e-7, "{r:?}");
-    }
-
-    #[test]
-    fn rejects_non_bracket() {
-        assert!(zeroin(|x| x * x + 1.0, -1.0, 2.0, 1.0, 2.0, 1e-15, 100).is_none());
-    }
-
-    #[test]
-    fn cubic_converges_superlinearly() {
-        let f = |x: f64| x * x * x - 2.0;
-        let r = zeroin(f, 1.0, f(1.0), 2.0, f(2.0), 1e-15, 100).unwrap();
-        assert!((r.x - 2f64.cbrt()).abs() < 4e-16 * 2.0);
-        assert!(r.evaluations < 15, "{r:?}");
-    }
-}

@@ -1,0 +1,5 @@
+//! Unit tests of the library crates that need only their public API.
+
+mod campbell;
+mod hybrid;
+mod numerics;
