@@ -68,9 +68,9 @@ mod banded {
             f.solve_in_place(&mut x);
             let cond_guard = eig.iter().map(|e| e.abs()).fold(f64::INFINITY, f64::min);
             prop_assume!(cond_guard > 1e-4 * scale);
-            for i in 0..n {
+            for (i, bi) in b.iter().enumerate() {
                 let hx: Complex64 = (0..n).map(|j| h.get(i, j) * x[j][0]).sum();
-                prop_assert!((hx - b[i][0]).norm() < 1e-8 * (n as f64) * scale / cond_guard);
+                prop_assert!((hx - bi[0]).norm() < 1e-8 * (n as f64) * scale / cond_guard);
             }
         }
     }
