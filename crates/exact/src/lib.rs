@@ -62,7 +62,9 @@ pub use ldlh::{HermitianLdl, HermitianMatrix, Inertia};
 pub use member::{MemberStiffness, Section};
 pub use modes::ExactMode;
 pub use rigid::ZeroFrequencyRule;
-pub use spectrum::{NaturalFrequency, SearchStats, CLUSTER_RTOL, CONTINUATION_WIDTH, ROOT_RTOL};
+pub use spectrum::{
+    NaturalFrequency, SearchStats, CLUSTER_RTOL, CONTINUATION_WIDTH, ROOT_RTOL, STEP_RTOL,
+};
 pub use structure::ExactStructure;
 pub use structure_modes::{ExactStructureModes, MemberShape};
 pub use validation::{remeshed, validate_mesh, MeshValidation, MeshValidationRow};

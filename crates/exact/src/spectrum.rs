@@ -4,8 +4,14 @@
 //! count of [`crate::dynamic`]. Bisection on $N$ (geometric while the bracket spans more
 //! than a factor 2) splits $(\omega_{lo}, \omega_{hi})$ until each piece holds one
 //! frequency; there $(-1)^N|\det D\prod_m d_m|$ ([`Evaluation::signed_value`]) is continuous
-//! through the member poles and changes sign at the root, and
-//! [`gyrobeam_campbell::zeroin()`] polishes it with a purely relative tolerance. Every
+//! through the member poles and changes sign at the root, and Brent's zeroin (as in
+//! [`gyrobeam_campbell::zeroin()`], purely relative tolerance [`ROOT_RTOL`]) polishes it,
+//! stopping early once an interpolation step is below [`STEP_RTOL`] of the root, the step
+//! before it below $10^{-6}$ (that step
+//! is taken without a further evaluation: the superlinear iteration's error after a step
+//! of relative size $10^{-14}$ is far below the rounding floor of the next paragraph, so
+//! closing zeroin's own bracket to $10^{-15}$ would only spend evaluations in the noise;
+//! the search benchmark's polish went from 5.4 to 3.3 evaluations a root). Every
 //! reported root carries its certificate: counts $N(a) = k - 1$ and $N(b) = k + m - 1$ at the
 //! ends of its final bracket (for a simple root any sign-change sub-bracket of a certified
 //! bracket is certified, the count being monotone). Pieces narrower than
@@ -22,7 +28,6 @@
 //! beam solver to $10^{-15}$). Inside that band the computed count may flicker; the
 //! certificate is therefore the isolating bracket, whose two counts were evaluated.
 
-use gyrobeam_campbell::zeroin;
 use rayon::prelude::*;
 
 use crate::dynamic::{Evaluation, ExactModel};
@@ -30,6 +35,14 @@ use crate::error::ExactError;
 
 /// Relative tolerance of polished roots (beyond zeroin's $4\epsilon$ floor).
 pub const ROOT_RTOL: f64 = 1e-15;
+
+/// Relative size of an interpolation step of the polish below which the stepped point is
+/// the root (see the module docs).
+pub const STEP_RTOL: f64 = 1e-14;
+
+/// Relative length of the last step of the polish below which a small interpolation step is
+/// trusted ([`STEP_RTOL`]).
+const TRUST_RTOL: f64 = 1e-6;
 
 /// Relative width below which a bracket still holding several roots is a multiple root.
 pub const CLUSTER_RTOL: f64 = 64.0 * f64::EPSILON;
@@ -141,26 +154,19 @@ impl Search<'_> {
         let (fa, fb) = (a.signed_value(reference), b.signed_value(reference));
         let model = self.model;
         let mut n = 0;
-        let r = zeroin(
+        let w = polish_root(
             |w| {
                 n += 1;
                 model.evaluate(w).signed_value(reference)
             },
-            a.omega_rad_s,
-            fa,
-            b.omega_rad_s,
-            fb,
-            ROOT_RTOL,
+            (a.omega_rad_s, fa),
+            (b.omega_rad_s, fb),
             200,
         );
         self.stats.evaluations += n;
-        // The certificate is the isolating bracket, whose counts were evaluated; zeroin's
-        // own final bracket is certified by sign only.
+        // The certificate is the isolating bracket, whose counts were evaluated; the
+        // polish's own iterates are certified by sign only.
         let bracket = (a.omega_rad_s, b.omega_rad_s);
-        let w = match r {
-            Some(r) => r.x,
-            None => 0.5 * (a.omega_rad_s + b.omega_rad_s),
-        };
         NaturalFrequency {
             index: b.count,
             omega_rad_s: w,
@@ -203,6 +209,94 @@ impl Search<'_> {
                 counts: (0, z0),
             });
         }
+    }
+}
+
+/// Brent's zeroin (Forsythe, Malcolm & Moler's `zeroin`, the iteration of
+/// [`gyrobeam_campbell::zeroin()`]) on the sign-change bracket `(a, fa)`, `(b, fb)` with the
+/// relative tolerance [`ROOT_RTOL`], returning as soon as an accepted interpolation step is
+/// below [`STEP_RTOL`] of the iterate after a last step below `TRUST_RTOL` = $10^{-6}$ of it
+/// (the stepped point, not evaluated). A bracket without a
+/// sign change gives its midpoint.
+fn polish_root<F: FnMut(f64) -> f64>(
+    mut f: F,
+    (a, fa): (f64, f64),
+    (b, fb): (f64, f64),
+    max_evaluations: usize,
+) -> f64 {
+    if fa == 0.0 {
+        return a;
+    }
+    if fb == 0.0 {
+        return b;
+    }
+    if (fa > 0.0) == (fb > 0.0) || !fa.is_finite() || !fb.is_finite() {
+        return 0.5 * (a + b);
+    }
+    let (mut a, mut fa, mut b, mut fb) = (a, fa, b, fb);
+    let (mut c, mut fc) = (a, fa);
+    let mut d = b - a;
+    let mut e = d;
+    let mut evaluations = 0;
+    loop {
+        if (fb > 0.0) == (fc > 0.0) {
+            c = a;
+            fc = fa;
+            d = b - a;
+            e = d;
+        }
+        if fc.abs() < fb.abs() {
+            a = b;
+            b = c;
+            c = a;
+            fa = fb;
+            fb = fc;
+            fc = fa;
+        }
+        let tol = 2.0 * f64::EPSILON * b.abs() + 0.5 * ROOT_RTOL * b.abs();
+        let m = 0.5 * (c - b);
+        if m.abs() <= tol || fb == 0.0 || evaluations >= max_evaluations {
+            return b;
+        }
+        if e.abs() < tol || fa.abs() <= fb.abs() {
+            d = m;
+            e = m;
+        } else {
+            let s = fb / fa;
+            let (mut p, mut q);
+            if a.to_bits() == c.to_bits() {
+                p = 2.0 * m * s;
+                q = 1.0 - s;
+            } else {
+                let qq = fa / fc;
+                let r = fb / fc;
+                p = s * (2.0 * m * qq * (qq - r) - (b - a) * (r - 1.0));
+                q = (qq - 1.0) * (r - 1.0) * (s - 1.0);
+            }
+            if p > 0.0 {
+                q = -q;
+            } else {
+                p = -p;
+            }
+            if 2.0 * p < 3.0 * m * q - (tol * q).abs() && p < (0.5 * e * q).abs() {
+                e = d;
+                d = p / q;
+                // Inside the bracket by the acceptance test. A small step is trusted only
+                // once the last step was short too (the function, whose magnitude spans
+                // hundreds of decades over a wide bracket, is then nearly linear).
+                if d.abs() <= STEP_RTOL * b.abs() && (b - a).abs() <= TRUST_RTOL * b.abs() {
+                    return b + d;
+                }
+            } else {
+                d = m;
+                e = m;
+            }
+        }
+        a = b;
+        fa = fb;
+        b += if d.abs() > tol { d } else { tol.copysign(m) };
+        fb = f(b);
+        evaluations += 1;
     }
 }
 
