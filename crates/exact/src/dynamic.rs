@@ -366,22 +366,27 @@ impl ExactModel {
             }
         }
         // R^T Y, R^T X (nr x n), over the nonzeros of R; R^T G is kept per spin.
-        let (ry, rx) = (
-            project(&self.r_nz, &part.y, n),
-            project(&self.r_nz, &part.extra, n),
-        );
+        // X is zero unless a member block sits in an extra coordinate.
+        let ry = project(&self.r_nz, &part.y, n);
+        let rx = if part.aug.is_empty() {
+            None
+        } else {
+            Some(project(&self.r_nz, &part.extra, n))
+        };
         let rg = &self.rg;
         for c in 0..nr {
             for (jj, &j) in rb.others.iter().enumerate() {
                 let k = c + j * nr;
-                a.set(no + c, jj, C64::new(w * ry[k] + rx[k] / w, rg[k]));
+                let x = rx.as_ref().map_or(0.0, |rx| rx[k] / w);
+                a.set(no + c, jj, C64::new(w * ry[k] + x, rg[k]));
             }
             for c2 in 0..=c {
                 let (mut re, mut im) = (0.0, 0.0);
-                for j in 0..n {
+                // Over the nonzeros of column c2 of R (the dense sum's nonzero terms).
+                for &(j, r) in &self.r_nz[c2] {
                     let k = c + j * nr;
-                    let r = rb.r[j + c2 * n];
-                    re += (ry[k] + rx[k] / w / w) * r;
+                    let x = rx.as_ref().map_or(0.0, |rx| rx[k] / w / w);
+                    re += (ry[k] + x) * r;
                     im += rg[k] * r;
                 }
                 a.set(no + c, no + c2, C64::new(re, im / w));
@@ -398,8 +403,8 @@ impl ExactModel {
             }
             for c in 0..nr {
                 let mut acc = 0.0;
-                for i in 0..n {
-                    acc += rb.r[i + c * n] * col[i];
+                for &(i, r) in &self.r_nz[c] {
+                    acc += r * col[i];
                 }
                 a.set(row, no + c, C64::new(acc / w, 0.0));
             }
@@ -446,6 +451,16 @@ impl ExactModel {
 
     /// [`ExactModel::evaluate`] and the factorisation itself.
     pub fn evaluate_with_factor(&self, omega_rad_s: f64) -> (Evaluation, HermitianLdl) {
+        let (e, f, _) = self.evaluate_with_extra(omega_rad_s);
+        (e, f)
+    }
+
+    /// [`ExactModel::evaluate_with_factor`] and the number of extra coordinates (last in
+    /// the factorised matrix).
+    pub(crate) fn evaluate_with_extra(
+        &self,
+        omega_rad_s: f64,
+    ) -> (Evaluation, HermitianLdl, usize) {
         let t = self.transformed_matrix(omega_rad_s);
         let (j0, ln_pole) = (t.clamped_count, t.ln_pole);
         let f = HermitianLdl::factor(t.matrix);
@@ -463,6 +478,7 @@ impl ExactModel {
                 ln_abs_scaled_det: f.ln_abs_det() + ln_pole,
             },
             f,
+            t.extra,
         )
     }
 }
@@ -472,9 +488,8 @@ impl ExactModel {
 fn project(r_nz: &[Vec<(usize, f64)>], m: &[f64], n: usize) -> Vec<f64> {
     let nr = r_nz.len();
     let mut out = vec![0.0; nr * n];
-    for (c, col_nz) in r_nz.iter().enumerate() {
-        for j in 0..n {
-            let col = &m[j * n..(j + 1) * n];
+    for (j, col) in m.chunks_exact(n).enumerate() {
+        for (c, col_nz) in r_nz.iter().enumerate() {
             let mut acc = 0.0;
             for &(i, rv) in col_nz {
                 acc += col[i] * rv;

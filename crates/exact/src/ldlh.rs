@@ -3,7 +3,8 @@
 //! $D$ is block diagonal with $1\times1$ and $2\times2$ Hermitian blocks; by Sylvester's law
 //! the numbers of negative, zero and positive eigenvalues of $A$ are those of $D$, read off
 //! block by block. The factorisation is backward stable (Bunch & Kaufman 1977, growth
-//! bounded with $\alpha = (1 + \sqrt{17})/8$), so the inertia is exact for a matrix within
+//! bounded with $\alpha = (1 + \sqrt{17})/8$; the pivot search measures entries by
+//! $|\mathrm{Re}| + |\mathrm{Im}|$ as LAPACK's `zhetrf` does), so the inertia is exact for a matrix within
 //! a few ulps of $A$. The type stands alone so that a banded factorisation with the same
 //! interface can replace it for large frames.
 
@@ -93,6 +94,14 @@ pub struct HermitianLdl {
 
 const ALPHA: f64 = 0.640_388_203_202_208; // (1 + sqrt 17)/8
 
+/// $|\mathrm{Re}\,z| + |\mathrm{Im}\,z|$, the pivot-search size of LAPACK's `zhetrf`: within
+/// $\sqrt2$ of $|z|$ (the growth bound changes by that constant) and free of the `hypot`
+/// call that took a tenth of a Campbell sweep's time.
+#[inline]
+fn cabs1(z: C64) -> f64 {
+    z.re.abs() + z.im.abs()
+}
+
 impl HermitianLdl {
     /// Factorises `m` (consumed). Never fails: exactly singular pivots are recorded as zero
     /// eigenvalues.
@@ -108,7 +117,7 @@ impl HermitianLdl {
             let absakk = a[idx(k, k)].re.abs();
             let (mut imax, mut colmax) = (k, 0.0);
             for i in k + 1..n {
-                let v = a[idx(i, k)].norm();
+                let v = cabs1(a[idx(i, k)]);
                 if v > colmax {
                     colmax = v;
                     imax = i;
@@ -121,10 +130,10 @@ impl HermitianLdl {
             } else {
                 let mut rowmax: f64 = 0.0;
                 for j in k..imax {
-                    rowmax = rowmax.max(a[idx(imax, j)].norm());
+                    rowmax = rowmax.max(cabs1(a[idx(imax, j)]));
                 }
                 for j in imax + 1..n {
-                    rowmax = rowmax.max(a[idx(j, imax)].norm());
+                    rowmax = rowmax.max(cabs1(a[idx(j, imax)]));
                 }
                 if absakk >= ALPHA * colmax * (colmax / rowmax) {
                     size = 1;
@@ -174,9 +183,11 @@ impl HermitianLdl {
                             continue;
                         }
                         let c = ajk.conj() * dinv;
-                        for i in j..n {
-                            let aik = a[idx(i, k)];
-                            a[idx(i, j)] -= aik * c;
+                        // Column k (left of j) updates column j below the diagonal.
+                        let (left, right) = a.split_at_mut(j * n);
+                        let src = &left[k * n + j..k * n + n];
+                        for (t, &aik) in right[j..n].iter_mut().zip(src) {
+                            *t -= aik * c;
                         }
                     }
                     for i in k + 1..n {
@@ -210,23 +221,30 @@ impl HermitianLdl {
                     }
                 }
                 ln_abs_det += det.abs().ln();
+                // L = W D^{-1} for the rows below, then the update column by column (the
+                // same terms per entry as row by row).
+                let m = n - (k + 2);
+                let mut l0 = Vec::with_capacity(m);
+                let mut l1 = Vec::with_capacity(m);
                 for i in k + 2..n {
                     let w0 = a[idx(i, k)];
                     let w1 = a[idx(i, k + 1)];
-                    let l0 = (w0 * d22 - w1 * d21) / det;
-                    let l1 = (w1 * d11 - w0 * d21.conj()) / det;
-                    for j in k + 2..=i {
-                        let v0 = a[idx(j, k)];
-                        let v1 = a[idx(j, k + 1)];
-                        a[idx(i, j)] -= l0 * v0.conj() + l1 * v1.conj();
+                    l0.push((w0 * d22 - w1 * d21) / det);
+                    l1.push((w1 * d11 - w0 * d21.conj()) / det);
+                }
+                for j in k + 2..n {
+                    let v0 = a[idx(j, k)].conj();
+                    let v1 = a[idx(j, k + 1)].conj();
+                    let col = &mut a[j * n + j..j * n + n];
+                    let r = j - (k + 2);
+                    for ((t, &x0), &x1) in col.iter_mut().zip(&l0[r..]).zip(&l1[r..]) {
+                        *t -= x0 * v0 + x1 * v1;
                     }
                 }
                 // The updates read W = (A_ik, A_i,k+1); only now replace it by L = W D^{-1}.
-                for i in k + 2..n {
-                    let w0 = a[idx(i, k)];
-                    let w1 = a[idx(i, k + 1)];
-                    a[idx(i, k)] = (w0 * d22 - w1 * d21) / det;
-                    a[idx(i, k + 1)] = (w1 * d11 - w0 * d21.conj()) / det;
+                for (r, i) in (k + 2..n).enumerate() {
+                    a[idx(i, k)] = l0[r];
+                    a[idx(i, k + 1)] = l1[r];
                 }
             }
             pivots.push(Pivot { k, size, swap: kp });
@@ -239,6 +257,11 @@ impl HermitianLdl {
             inertia,
             ln_abs_det,
         }
+    }
+
+    /// Order of the factorised matrix.
+    pub fn order(&self) -> usize {
+        self.n
     }
 
     /// The inertia of the factorised matrix.

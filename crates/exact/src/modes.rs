@@ -74,9 +74,8 @@ impl ExactModel {
                 requirement: "finite and > 0",
             });
         }
-        let (_, f) = self.evaluate_with_factor(omega_rad_s);
-        let t = self.transformed_matrix(omega_rad_s);
-        let n = t.matrix.order();
+        let (_, f, extra) = self.evaluate_with_extra(omega_rad_s);
+        let n = f.order();
         let m = multiplicity.clamp(1, n.max(1));
         let mut block: Vec<Vec<C64>> = (0..m)
             .map(|k| {
@@ -100,7 +99,7 @@ impl ExactModel {
         }
         Ok(block
             .iter()
-            .map(|x| self.mode_from_vector(omega_rad_s, x, n - t.extra))
+            .map(|x| self.mode_from_vector(omega_rad_s, x, n - extra))
             .collect())
     }
 
