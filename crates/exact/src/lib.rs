@@ -14,20 +14,30 @@
 //!
 //! # Performance
 //!
-//! `cargo bench --bench exact` (criterion, 10 samples, release; 2 cores shared with other
-//! jobs at load average 7-9, so times are upper bounds):
+//! `cargo bench --bench exact` (criterion, 10 samples, release) on 2 cores shared with other
+//! jobs, so times are upper bounds. The first two columns are the code before the last
+//! round of changes (at two loads), the third after it:
 //!
-//! | benchmark | before | now | evaluations per root |
-//! |---|---|---|---|
-//! | `l-frame`, 1001 speeds x 20 modes, sequential continuation | 7.85 s | 1.7-2.6 s | 11.6 -> 7.0 |
-//! | the same, one chunk of speeds per core ([`ExactModel::campbell_sweep`]) | | 1.1-1.8 s | 7.0 |
-//! | 20-member chain (126 dofs), 200 modes at one speed | 4.46 s | 1.2-1.3 s | 11.0 |
+//! | benchmark | before, load 7-9 | before, load 19-26 | now, load 11-14 | evaluations per root |
+//! |---|---|---|---|---|
+//! | `l-frame`, 1001 speeds x 20 modes, sequential continuation | 1.7-2.6 s | 5.3 s | 2.2 s | 7.0 -> 5.0 |
+//! | the same, one chunk of speeds per core ([`ExactModel::campbell_sweep`]) | 1.1-1.8 s | 5.1 s | 2.2 s | 7.0 -> 5.0 |
+//! | 20-member chain (126 dofs), 200 modes at one speed | 1.2-1.3 s | 2.9 s | 1.8 s | 11.0 -> 9.25 |
+//!
+//! The whole `gyrobeam campbell --method exact` of the `l-frame` (1001 speeds, 20 modes,
+//! shapes and whirl included) took 2.2-2.3 s CPU before the last round and 1.1-1.3 s CPU
+//! after it, measured one after the other at load 12-14.
 //!
 //! The gains: the projection on the rigid basis runs over the nonzeros of $R$ only
 //! (assembly of the chain 1.17 -> 0.35 ms), continuation brackets each root around its
-//! extrapolated position ([`continuation`]), and independent speeds and isolated roots are
-//! solved in parallel. The factorisation is the dense Bunch-Kaufman $LDL^H$ (about 0.55 ms
-//! at the chain's order); an unpivoted banded $LDL^H$ in reverse Cuthill-McKee order was
+//! extrapolated position ([`continuation`]), independent speeds and isolated roots are
+//! solved in parallel, and then: the polish stops once an interpolation step is below
+//! [`STEP_RTOL`] ([`spectrum`]: 7.0 -> 5.0 evaluations a root on the sweep; roots move
+//! within their rounding band, at most $8\cdot10^{-12}$ relative on the `l-frame`, whose
+//! second root's count flickers over $10^{-11}$), the pivot search of the $LDL^H$ without
+//! `hypot` and its updates by columns, and one factorisation per mode shape instead of two
+//! assemblies. The factorisation is the dense Bunch-Kaufman $LDL^H$; an unpivoted banded
+//! $LDL^H$ in reverse Cuthill-McKee order was
 //! tried and rejected: on the chain its growth test (backward error within $\tau$ of a
 //! pivoted factorisation) fails at 96 % of the evaluations for $\tau = 4$, 80 % for
 //! $\tau = 64$ and 12 % for $\tau = 10^3$, and with $\tau = 10^3$ the thesis beam at
