@@ -67,6 +67,26 @@ impl ExactModel {
         omega_rad_s: f64,
         multiplicity: usize,
     ) -> Result<Vec<ExactMode>, ExactError> {
+        self.modes_with(omega_rad_s, multiplicity, true)
+    }
+
+    /// [`ExactModel::modes_at`] without the member end forces (joint amplitudes, gimbals
+    /// and ellipses only, all the Campbell diagram needs): no member is evaluated again
+    /// after the factorisation. The modes cannot be sampled inside the members.
+    pub(crate) fn joint_modes_at(
+        &self,
+        omega_rad_s: f64,
+        multiplicity: usize,
+    ) -> Result<Vec<ExactMode>, ExactError> {
+        self.modes_with(omega_rad_s, multiplicity, false)
+    }
+
+    fn modes_with(
+        &self,
+        omega_rad_s: f64,
+        multiplicity: usize,
+        forces: bool,
+    ) -> Result<Vec<ExactMode>, ExactError> {
         if !(omega_rad_s.is_finite() && omega_rad_s > 0.0) {
             return Err(ExactError::InvalidArgument {
                 name: "omega_rad_s",
@@ -99,11 +119,17 @@ impl ExactModel {
         }
         Ok(block
             .iter()
-            .map(|x| self.mode_from_vector(omega_rad_s, x, n - extra))
+            .map(|x| self.mode_from_vector(omega_rad_s, x, n - extra, forces))
             .collect())
     }
 
-    fn mode_from_vector(&self, omega_rad_s: f64, x: &[C64], no_nr: usize) -> ExactMode {
+    fn mode_from_vector(
+        &self,
+        omega_rad_s: f64,
+        x: &[C64],
+        no_nr: usize,
+        forces: bool,
+    ) -> ExactMode {
         let q = self.to_joint_coordinates(&x[..no_nr], omega_rad_s);
         let z = &x[no_nr..];
         let frame = self.frame();
@@ -129,7 +155,6 @@ impl ExactModel {
         let inv = if scale > 0.0 { 1.0 / scale } else { 1.0 };
         let joints: Vec<[C64; 6]> = joints.iter().map(|j| j.map(|v| v * inv)).collect();
         let gimbals: Vec<C64> = gimbals.iter().map(|v| v * inv).collect();
-        let z: Vec<C64> = z.iter().map(|v| v * inv).collect();
         let mut ellipses = Vec::new();
         for r in &frame.rotors {
             let th = joints[r.joint];
@@ -143,7 +168,12 @@ impl ExactModel {
             let th = joints[c.joint];
             ellipses.push(ShaftEllipse::new([th[3], th[4], th[5]], c.axes().1));
         }
-        let member_forces = self.member_end_forces(omega_rad_s, &joints, &z);
+        let member_forces = if forces {
+            let z: Vec<C64> = z.iter().map(|v| v * inv).collect();
+            self.member_end_forces(omega_rad_s, &joints, &z)
+        } else {
+            Vec::new()
+        };
         ExactMode {
             omega_rad_s,
             joints,

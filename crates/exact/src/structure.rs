@@ -170,7 +170,7 @@ impl ExactStructure {
                 continue;
             }
             let m = r.multiplicity.clamp(1, roots.len() - k);
-            for mode in model.modes_at(r.omega_rad_s, m)? {
+            for mode in model.joint_modes_at(r.omega_rad_s, m)? {
                 let mut shape: Vec<C64> = mode.joints.iter().flatten().copied().collect();
                 shape.extend(&mode.gimbals);
                 shape.resize(len, C64::new(0.0, 0.0));
