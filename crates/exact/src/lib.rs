@@ -26,7 +26,10 @@
 //!
 //! The whole `gyrobeam campbell --method exact` of the `l-frame` (1001 speeds, 20 modes,
 //! shapes and whirl included) took 2.2-2.3 s CPU before the last round and 1.1-1.3 s CPU
-//! after it, measured one after the other at load 12-14.
+//! after it, measured one after the other at load 12-14. Shapes for the diagram without the
+//! member end forces (only joint amplitudes, gimbals and ellipses are needed, so no member
+//! is evaluated again after the factorisation at a root) then took it from 1.12-1.13 s to
+//! 1.01-1.04 s CPU (back to back, load 9-11), the output identical.
 //!
 //! The gains: the projection on the rigid basis runs over the nonzeros of $R$ only
 //! (assembly of the chain 1.17 -> 0.35 ms), continuation brackets each root around its
