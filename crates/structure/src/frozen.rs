@@ -7,9 +7,12 @@
 //!   rigid space is $z \perp L^T R$, spanned by the last columns of the Householder
 //!   reflector that maps $L^T R$ to the leading unit vectors.
 //! * Larger systems: shift-invert Lanczos in the $M$ inner product with the operator
-//!   $(K + \mu M)^{-1} M$ (banded Cholesky after reverse Cuthill-McKee), full
+//!   $(K + \mu M)^{-1} M$ (banded Cholesky after reverse Cuthill-McKee), the shift placed
+//!   at or below the lowest elastic eigenvalue by a short probe run, full
 //!   reorthogonalisation against the rigid motions and the Lanczos basis, and Ritz vectors
 //!   accepted on their true residual $\|K\phi - \lambda M\phi\|$.
+//! * Both end in Rayleigh-Ritz on the modes and the attachment vectors with $K\phi$ summed
+//!   in compensated arithmetic, so that the eigenvalues keep their digits on fine meshes.
 
 use nalgebra::{DMatrix, DVector};
 
@@ -143,12 +146,18 @@ fn finish(
         }
     }
     let phi = DMatrix::from_fn(n, cols.len() - kr, |r, c| cols[kr + c][r]);
-    // Rayleigh-Ritz on the final basis (exact energies, ascending).
+    // Rayleigh-Ritz on the final basis (exact energies, ascending). K phi is summed with
+    // compensated products: for a smooth shape its rows are small differences of terms of
+    // order K_ii |phi| (about h^-4 times larger on a bending mesh of element length h), so
+    // the plain product loses about eps max_i(K_ii/M_ii)/lambda_1 of lambda_1 (1e-6 at
+    // 9,006 dof, 5e-5 at 30,006 on the l-frame example) where the compensated one keeps it
+    // to rounding of the matrices' own entries.
     let nk = phi.ncols();
     let mut kphi = DMatrix::zeros(n, nk);
     for j in 0..nk {
         let mut out = vec![0.0; n];
-        k.mul_vec(phi.column(j).as_slice(), &mut out);
+        let mut lo = vec![0.0; n];
+        k.accumulate_compensated(1.0, phi.column(j).as_slice(), &mut out, &mut lo);
         kphi.set_column(j, &DVector::from_vec(out));
     }
     let kred = phi.transpose() * &kphi;
@@ -171,15 +180,23 @@ fn finish(
     })
 }
 
-/// The banded Cholesky factor of $K + \mu M$ with $\mu = 10^{-8}\max_i K_{ii}/M_{ii}$
-/// (raised tenfold until positive definite).
-fn shifted_factor(m: &CsrMatrix, k: &CsrMatrix) -> Result<(BandCholesky, f64), StructureError> {
-    let n = m.dim();
-    let ratio = (0..n)
+/// Largest finite $K_{ii}/M_{ii}$: the scale of the mesh's highest frequency squared.
+fn diagonal_ratio(m: &CsrMatrix, k: &CsrMatrix) -> f64 {
+    (0..m.dim())
         .map(|i| k.get(i, i) / m.get(i, i))
         .filter(|x| x.is_finite())
-        .fold(0.0f64, f64::max);
-    let mut mu = (1e-8 * ratio).max(f64::MIN_POSITIVE);
+        .fold(0.0f64, f64::max)
+}
+
+/// The banded Cholesky factor of $K + \mu M$, $\mu$ starting at `mu` (raised tenfold
+/// until positive definite), with the $\mu$ used.
+fn factor_at(
+    m: &CsrMatrix,
+    k: &CsrMatrix,
+    mu: f64,
+    ratio: f64,
+) -> Result<(BandCholesky, f64), StructureError> {
+    let mut mu = mu.max(f64::MIN_POSITIVE);
     loop {
         if let Some(f) = BandCholesky::factor(&k.combine(1.0, m, mu)) {
             return Ok((f, mu));
@@ -193,6 +210,21 @@ fn shifted_factor(m: &CsrMatrix, k: &CsrMatrix) -> Result<(BandCholesky, f64), S
         }
     }
 }
+
+/// The first shift, $\mu_0 = 10^{-8}\max_i K_{ii}/M_{ii}$: far below the mesh's highest
+/// eigenvalue, so $K + \mu_0 M$ keeps eight digits of condition in hand, and below the
+/// lowest elastic eigenvalue on coarse meshes. On fine meshes (the ratio grows as
+/// $h^{-4}$ with the bending elements' length $h$) it can lie above the wanted
+/// eigenvalues; [`placed_run`] then lowers it.
+fn first_shift(ratio: f64) -> f64 {
+    1e-8 * ratio
+}
+
+/// Lanczos steps of the short run that checks the shift against the low end of the
+/// spectrum.
+const PROBE_STEPS: usize = 20;
+/// The shift is lowered at most this many times.
+const SHIFT_MOVES: usize = 8;
 
 /// Classical Gram-Schmidt, twice, of `v` against the M-orthonormal columns `basis` (flat,
 /// `n` per column) with `m_basis` their products with M: $v \leftarrow v - B(MB)^Tv$.
@@ -213,71 +245,110 @@ fn project(v: &mut [f64], basis: &[f64], m_basis: &[f64], n: usize) {
     }
 }
 
-fn lanczos(
-    m: &CsrMatrix,
-    k: &CsrMatrix,
-    rigid: &RigidModes,
-    keep: usize,
-    factor: &BandCholesky,
-    mu: f64,
-) -> Result<DMatrix<f64>, StructureError> {
-    let n = m.dim();
-    let r = &rigid.vectors;
-    let row_sum = |a: &CsrMatrix| {
-        (0..n)
-            .map(|i| a.row(i).map(|(_, v)| v.abs()).sum::<f64>())
-            .fold(0.0, f64::max)
-    };
-    let (k_norm, m_norm) = (row_sum(k), row_sum(m));
-    let avail = n - r.ncols();
-    let mut steps = (2 * keep + 40).min(avail);
-    // The basis, flat: the rigid motions first, then the Lanczos vectors; with M times
-    // each. Full reorthogonalisation keeps it M-orthonormal, so a longer run extends a
-    // shorter one (same start vector) and a retry continues where the last stopped.
-    let kr = r.ncols();
-    let mut q: Vec<f64> = Vec::with_capacity(n * (kr + steps));
-    let mut mq: Vec<f64> = Vec::with_capacity(n * (kr + steps));
-    q.extend_from_slice(r.as_slice());
-    let mut mv = vec![0.0; n];
-    for j in 0..kr {
-        m.mul_vec(&r.as_slice()[j * n..(j + 1) * n], &mut mv);
-        mq.extend_from_slice(&mv);
+/// A shift-invert Lanczos run in the M inner product on $S = (K + \sigma M)^{-1} M$,
+/// restricted to the M-orthogonal complement of the rigid motions.
+///
+/// The basis is flat: the rigid motions first, then the Lanczos vectors, with M times
+/// each. Full reorthogonalisation keeps it M-orthonormal, so a longer run extends a
+/// shorter one (same start vector) and a retry continues where the last stopped.
+struct Run<'a> {
+    m: &'a CsrMatrix,
+    factor: BandCholesky,
+    sigma: f64,
+    n: usize,
+    kr: usize,
+    q: Vec<f64>,
+    mq: Vec<f64>,
+    alpha: Vec<f64>,
+    beta: Vec<f64>,
+    v: Vec<f64>,
+    mv: Vec<f64>,
+    broke: bool,
+}
+
+impl<'a> Run<'a> {
+    fn new(m: &'a CsrMatrix, rigid: &RigidModes, factor: BandCholesky, sigma: f64) -> Self {
+        let n = m.dim();
+        let r = &rigid.vectors;
+        let kr = r.ncols();
+        let mut q: Vec<f64> = Vec::with_capacity(n * (kr + PROBE_STEPS));
+        let mut mq: Vec<f64> = Vec::with_capacity(n * (kr + PROBE_STEPS));
+        q.extend_from_slice(r.as_slice());
+        let mut mv = vec![0.0; n];
+        for j in 0..kr {
+            m.mul_vec(&r.as_slice()[j * n..(j + 1) * n], &mut mv);
+            mq.extend_from_slice(&mv);
+        }
+        // A deterministic start vector with every component nonzero.
+        let mut v: Vec<f64> = (0..n)
+            .map(|i| 1.0 + ((i as f64) * 0.618_033_988_749_895).fract())
+            .collect();
+        project(&mut v, &q, &mq, n);
+        Run {
+            m,
+            factor,
+            sigma,
+            n,
+            kr,
+            q,
+            mq,
+            alpha: Vec::new(),
+            beta: Vec::new(),
+            v,
+            mv,
+            broke: false,
+        }
     }
-    let mut alpha: Vec<f64> = Vec::with_capacity(steps);
-    let mut beta: Vec<f64> = Vec::with_capacity(steps);
-    // A deterministic start vector with every component nonzero.
-    let mut v: Vec<f64> = (0..n)
-        .map(|i| 1.0 + ((i as f64) * 0.618_033_988_749_895).fract())
-        .collect();
-    project(&mut v, &q, &mq, n);
-    let mut broke = false;
-    loop {
-        while alpha.len() < steps && !broke {
-            m.mul_vec(&v, &mut mv);
-            let nrm = mv.iter().zip(&v).map(|(a, b)| a * b).sum::<f64>().sqrt();
+
+    /// Number of Lanczos vectors.
+    fn len(&self) -> usize {
+        self.alpha.len()
+    }
+
+    /// Runs until `steps` Lanczos vectors (or an invariant subspace) are reached.
+    fn extend(&mut self, steps: usize) {
+        let n = self.n;
+        let more = steps.saturating_sub(self.len()) * n;
+        self.q.reserve(more);
+        self.mq.reserve(more);
+        while self.alpha.len() < steps && !self.broke {
+            let (v, mv) = (&mut self.v, &mut self.mv);
+            self.m.mul_vec(v, mv);
+            let nrm = mv
+                .iter()
+                .zip(v.iter())
+                .map(|(a, b)| a * b)
+                .sum::<f64>()
+                .sqrt();
             if nrm.is_nan() || nrm <= 0.0 {
-                broke = true;
+                self.broke = true;
                 break;
             }
-            if !alpha.is_empty() {
-                beta.push(nrm);
+            if !self.alpha.is_empty() {
+                self.beta.push(nrm);
             }
             v.iter_mut().for_each(|x| *x /= nrm);
             mv.iter_mut().for_each(|x| *x /= nrm);
-            q.extend_from_slice(&v);
-            mq.extend_from_slice(&mv);
-            // w = (K + mu M)^{-1} M q_j
-            v.copy_from_slice(&mv);
-            factor.solve_in_place(&mut v);
-            alpha.push(mv.iter().zip(&v).map(|(a, b)| a * b).sum());
-            project(&mut v, &q, &mq, n);
+            self.q.extend_from_slice(v);
+            self.mq.extend_from_slice(mv);
+            // w = (K + sigma M)^{-1} M q_j
+            v.copy_from_slice(mv);
+            self.factor.solve_in_place(v);
+            self.alpha
+                .push(mv.iter().zip(v.iter()).map(|(a, b)| a * b).sum());
+            project(v, &self.q, &self.mq, n);
         }
-        let s = alpha.len();
+    }
+
+    /// The `want` largest Ritz values $\theta$ of $S$, descending, with their coefficient
+    /// vectors in the Lanczos basis (columns).
+    fn ritz(&self, want: usize) -> (Vec<f64>, DMatrix<f64>) {
+        let s = self.len();
         let t = DMatrix::from_fn(s, s, |i, j| {
             if i == j {
-                alpha[i]
+                self.alpha[i]
             } else if i.abs_diff(j) == 1 {
-                beta[i.min(j)]
+                self.beta[i.min(j)]
             } else {
                 0.0
             }
@@ -285,16 +356,91 @@ fn lanczos(
         let eig = t.symmetric_eigen();
         let mut idx: Vec<usize> = (0..s).collect();
         idx.sort_by(|&a, &b| eig.eigenvalues[b].total_cmp(&eig.eigenvalues[a]));
+        idx.truncate(want.min(s));
+        let theta = idx.iter().map(|&i| eig.eigenvalues[i]).collect();
+        let y = DMatrix::from_fn(s, idx.len(), |i, j| eig.eigenvectors[(i, idx[j])]);
+        (theta, y)
+    }
+
+    /// The Ritz vectors of coefficient columns `y`.
+    fn vectors(&self, y: &DMatrix<f64>) -> DMatrix<f64> {
+        let qm = nalgebra::DMatrixView::from_slice(&self.q[self.kr * self.n..], self.n, self.len());
+        qm * y
+    }
+}
+
+/// A Lanczos run whose shift lies at or below the low end of the elastic spectrum.
+///
+/// Shift-invert separates the wanted eigenvalues only if the shift $\sigma$ is not far above
+/// them: $\theta = 1/(\lambda + \sigma)$ crowds near $1/\sigma$ for every $\lambda \ll
+/// \sigma$, and the run needs many more steps. Nor may $\sigma$ be far below them: the rigid
+/// motions are deflated, but $K + \sigma M$ has the eigenvalue $\sigma$ on them, so each
+/// solve's rounding lands on the rigid space amplified by $\lambda_1/\sigma$. A short run
+/// ([`PROBE_STEPS`]) estimates the lowest elastic eigenvalue $\hat\lambda_1 = 1/\theta_1 -
+/// \sigma$ (a Ritz value: an upper bound); while $\hat\lambda_1 < \sigma/2$ the shift moves
+/// to $\hat\lambda_1$ (at most a millionfold at a time, so that the estimate's rounding,
+/// $\varepsilon\sigma/\hat\lambda_1$ relative, stays small), $K + \sigma M$ is factored
+/// again and the probe repeats. On coarse meshes the first shift already lies below
+/// $\lambda_1$ and the probe is the first part of the run itself, which then continues.
+fn placed_run<'a>(
+    m: &'a CsrMatrix,
+    k: &CsrMatrix,
+    rigid: &RigidModes,
+) -> Result<Run<'a>, StructureError> {
+    let ratio = diagonal_ratio(m, k);
+    let (factor, mu) = factor_at(m, k, first_shift(ratio), ratio)?;
+    let mut run = Run::new(m, rigid, factor, mu);
+    let probe = PROBE_STEPS.min(m.dim() - rigid.count());
+    for _ in 0..SHIFT_MOVES {
+        run.extend(probe);
+        let (theta, _) = run.ritz(1);
+        let Some(&t) = theta.first() else { break };
+        let lam = 1.0 / t - run.sigma;
+        if !lam.is_finite() || lam >= 0.5 * run.sigma {
+            break;
+        }
+        let next = lam.max(1e-6 * run.sigma);
+        if std::env::var_os("GYROBEAM_LANCZOS_DEBUG").is_some() {
+            eprintln!(
+                "lanczos shift {:e} -> {next:e} (estimate {lam:e})",
+                run.sigma
+            );
+        }
+        let (factor, mu) = factor_at(m, k, next, ratio)?;
+        run = Run::new(m, rigid, factor, mu);
+    }
+    Ok(run)
+}
+
+fn lanczos(
+    m: &CsrMatrix,
+    k: &CsrMatrix,
+    rigid: &RigidModes,
+    keep: usize,
+    run: &mut Run<'_>,
+) -> Result<DMatrix<f64>, StructureError> {
+    let n = m.dim();
+    let row_sum = |a: &CsrMatrix| {
+        (0..n)
+            .map(|i| a.row(i).map(|(_, v)| v.abs()).sum::<f64>())
+            .fold(0.0, f64::max)
+    };
+    let (k_norm, m_norm) = (row_sum(k), row_sum(m));
+    let avail = n - rigid.count();
+    let mut steps = (2 * keep + 40).min(avail);
+    let mu = run.sigma;
+    let debug = std::env::var_os("GYROBEAM_LANCZOS_DEBUG").is_some();
+    loop {
+        run.extend(steps);
+        let s = run.len();
         let want = keep.min(s);
-        idx.truncate(want);
-        let qm = nalgebra::DMatrixView::from_slice(&q[kr * n..], n, s);
-        let ritz = DMatrix::from_fn(s, want, |i, j| eig.eigenvectors[(i, idx[j])]);
-        let phi = qm * ritz;
+        let (theta, y) = run.ritz(want);
+        let phi = run.vectors(&y);
         // True residuals of the wanted Ritz pairs.
         let mut ok = true;
         let (mut kx, mut mx) = (vec![0.0; n], vec![0.0; n]);
-        for j in 0..want {
-            let lam = 1.0 / eig.eigenvalues[idx[j]] - mu;
+        for (j, &t) in theta.iter().enumerate() {
+            let lam = 1.0 / t - mu;
             let x = phi.column(j);
             let x = x.as_slice();
             k.mul_vec(x, &mut kx);
@@ -312,15 +458,17 @@ fn lanczos(
             // The low half must be converged to working accuracy; the rest only spans the
             // reduction basis (Rayleigh-Ritz on it is exact whatever its quality).
             let tol = if 2 * j < want { 1e-11 } else { 1e-7 };
-            if std::env::var_os("GYROBEAM_LANCZOS_DEBUG").is_some() {
+            if debug {
                 eprintln!("lanczos steps {s} mode {j} lambda {lam:e} residual {res:e}");
             }
             if res.is_nan() || res >= tol {
                 ok = false;
-                break;
+                if !debug {
+                    break;
+                }
             }
         }
-        if ok || steps >= avail || broke {
+        if ok || steps >= avail || run.broke {
             return Ok(phi);
         }
         steps = (steps + steps / 2).min(avail);
@@ -359,11 +507,14 @@ impl FrozenModes {
                 vectors: DMatrix::zeros(m.dim(), 0),
             });
         }
-        let (factor, mu) = shifted_factor(m, k)?;
-        let phi = if m.dim() <= DENSE_LIMIT {
-            dense(m, k, rigid, keep)?
+        let (phi, factor) = if m.dim() <= DENSE_LIMIT {
+            let ratio = diagonal_ratio(m, k);
+            let (factor, _) = factor_at(m, k, first_shift(ratio), ratio)?;
+            (dense(m, k, rigid, keep)?, factor)
         } else {
-            lanczos(m, k, rigid, keep, &factor, mu)?
+            let mut run = placed_run(m, k, rigid)?;
+            let phi = lanczos(m, k, rigid, keep, &mut run)?;
+            (phi, run.factor)
         };
         let extra: Vec<DVector<f64>> = attach
             .iter()
