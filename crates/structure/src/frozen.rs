@@ -11,8 +11,9 @@
 //!   at or below the lowest elastic eigenvalue by a short probe run, full
 //!   reorthogonalisation against the rigid motions and the Lanczos basis, and Ritz vectors
 //!   accepted on their true residual $\|K\phi - \lambda M\phi\|$.
-//! * Both end in Rayleigh-Ritz on the modes and the attachment vectors with $K\phi$ summed
-//!   in compensated arithmetic, so that the eigenvalues keep their digits on fine meshes.
+//! * Both end in Rayleigh-Ritz on the modes and the attachment vectors; on the Lanczos path
+//!   $K\phi$ is summed in compensated arithmetic, so that the eigenvalues keep their digits
+//!   on fine meshes.
 
 use nalgebra::{DMatrix, DVector};
 
@@ -101,6 +102,7 @@ fn finish(
     rigid: &RigidModes,
     phi: DMatrix<f64>,
     extra: &[DVector<f64>],
+    compensated: bool,
 ) -> Result<FrozenModes, StructureError> {
     let n = m.dim();
     let kr = rigid.count();
@@ -151,13 +153,19 @@ fn finish(
     // order K_ii |phi| (about h^-4 times larger on a bending mesh of element length h), so
     // the plain product loses about eps max_i(K_ii/M_ii)/lambda_1 of lambda_1 (1e-6 at
     // 9,006 dof, 5e-5 at 30,006 on the l-frame example) where the compensated one keeps it
-    // to rounding of the matrices' own entries.
+    // to rounding of the matrices' own entries. Done on the Lanczos path (above
+    // DENSE_LIMIT coordinates), where the loss grows with the mesh; the dense path's
+    // results are kept as they were (the loss there is about 1e-11 on the examples).
     let nk = phi.ncols();
     let mut kphi = DMatrix::zeros(n, nk);
     for j in 0..nk {
         let mut out = vec![0.0; n];
-        let mut lo = vec![0.0; n];
-        k.accumulate_compensated(1.0, phi.column(j).as_slice(), &mut out, &mut lo);
+        if compensated {
+            let mut lo = vec![0.0; n];
+            k.accumulate_compensated(1.0, phi.column(j).as_slice(), &mut out, &mut lo);
+        } else {
+            k.mul_vec(phi.column(j).as_slice(), &mut out);
+        }
         kphi.set_column(j, &DVector::from_vec(out));
     }
     let kred = phi.transpose() * &kphi;
@@ -386,9 +394,10 @@ fn placed_run<'a>(
     m: &'a CsrMatrix,
     k: &CsrMatrix,
     rigid: &RigidModes,
+    factor: BandCholesky,
+    mu: f64,
+    ratio: f64,
 ) -> Result<Run<'a>, StructureError> {
-    let ratio = diagonal_ratio(m, k);
-    let (factor, mu) = factor_at(m, k, first_shift(ratio), ratio)?;
     let mut run = Run::new(m, rigid, factor, mu);
     let probe = PROBE_STEPS.min(m.dim() - rigid.count());
     for _ in 0..SHIFT_MOVES {
@@ -507,25 +516,63 @@ impl FrozenModes {
                 vectors: DMatrix::zeros(m.dim(), 0),
             });
         }
-        let (phi, factor) = if m.dim() <= DENSE_LIMIT {
-            let ratio = diagonal_ratio(m, k);
-            let (factor, _) = factor_at(m, k, first_shift(ratio), ratio)?;
-            (dense(m, k, rigid, keep)?, factor)
-        } else {
-            let mut run = placed_run(m, k, rigid)?;
-            let phi = lanczos(m, k, rigid, keep, &mut run)?;
-            (phi, run.factor)
-        };
+        let ratio = diagonal_ratio(m, k);
+        let (factor, mu) = factor_at(m, k, first_shift(ratio), ratio)?;
+        if m.dim() <= DENSE_LIMIT {
+            let phi = dense(m, k, rigid, keep)?;
+            let extra: Vec<DVector<f64>> = attach
+                .iter()
+                .map(|&i| {
+                    let mut x = DVector::zeros(m.dim());
+                    x[i] = 1.0;
+                    factor.solve_in_place(x.as_mut_slice());
+                    x
+                })
+                .collect();
+            return finish(m, k, rigid, phi, &extra, false);
+        }
+        let mut run = placed_run(m, k, rigid, factor, mu, ratio)?;
+        let phi = lanczos(m, k, rigid, keep, &mut run)?;
+        // Attachment vectors at the placed shift sigma (near lambda_1): the load is made
+        // M-orthogonal to the rigid motions, so that no rigid response 1/sigma swamps the
+        // elastic one, and the Neumann series K^+ = A^{-1} sum_j (sigma M A^{-1})^j,
+        // A = K + sigma M, is summed to three terms: each weighs mode k's share by a further
+        // sigma/(lambda_k + sigma), so the truncated modes get their static weight 1/lambda_k
+        // to (lambda_1/lambda_k)^3 (one term alone moved the high-spin modes of a supported
+        // rotor by 5e-10 relative; the first shift far above lambda_1 left the 30,006-dof
+        // sweep 3.8e-4 off at 3000 rad/s).
+        let n = m.dim();
+        let r = &rigid.vectors;
+        let mut mr = DMatrix::zeros(n, r.ncols());
+        let mut tmp = vec![0.0; n];
+        for j in 0..r.ncols() {
+            m.mul_vec(r.column(j).as_slice(), &mut tmp);
+            mr.column_mut(j).copy_from_slice(&tmp);
+        }
         let extra: Vec<DVector<f64>> = attach
             .iter()
             .map(|&i| {
-                let mut x = DVector::zeros(m.dim());
-                x[i] = 1.0;
-                factor.solve_in_place(x.as_mut_slice());
+                let mut f = DVector::zeros(n);
+                f[i] = 1.0;
+                // f - M R R^T f (R is M-orthonormal).
+                let c = r.row(i).transpose();
+                f -= &mr * c;
+                let mut term = f;
+                run.factor.solve_in_place(term.as_mut_slice());
+                let mut x = term.clone();
+                for _ in 1..3 {
+                    m.mul_vec(term.as_slice(), &mut tmp);
+                    term.as_mut_slice()
+                        .iter_mut()
+                        .zip(&tmp)
+                        .for_each(|(t, v)| *t = run.sigma * v);
+                    run.factor.solve_in_place(term.as_mut_slice());
+                    x += &term;
+                }
                 x
             })
             .collect();
-        finish(m, k, rigid, phi, &extra)
+        finish(m, k, rigid, phi, &extra, true)
     }
 
     /// Number of modes.
