@@ -610,3 +610,77 @@ fn matrices_export_round_trips_entry_for_entry() {
     assert_eq!(dofs.lines().count(), sys.dim() + 1);
     assert!(dofs.starts_with("node,dof,x_m,y_m,z_m\n"));
 }
+
+/// The l-frame example without its CMG at `elements` per member, both wheels at `spin`.
+fn l_frame_at(elements: usize, spin: f64) -> StructureModel {
+    let m = StructureModel::from_json_str(examples::example("l-frame").unwrap()).unwrap();
+    let mut spec = m.spec().clone();
+    spec.cmgs.clear();
+    for b in &mut spec.beams {
+        b.elements = elements;
+    }
+    for r in &mut spec.rotors {
+        r.spin_rad_s = spin;
+    }
+    StructureModel::new(spec).unwrap()
+}
+
+/// Largest relative difference per listed mode between the finite elements at `elements`
+/// per member and the exact dynamic-stiffness method (gyrobeam-exact, mesh-free: the
+/// reference) over `spins`, first `modes` frequencies (0 Hz entries compared absolutely).
+fn l_frame_fe_against_exact(elements: usize, spins: &[f64], modes: usize) -> Vec<f64> {
+    let fe =
+        StructureAnalysis::new(&l_frame_at(elements, 0.0), modes, &FeOptions::default()).unwrap();
+    let mut worst = vec![0.0f64; modes];
+    for &w in spins {
+        let f = fe.spectrum(&[w, w]).omega_rad_s;
+        let frame = gyrobeam_exact::Frame::from_structure(&l_frame_at(elements, w)).unwrap();
+        let exact = gyrobeam_exact::ExactModel::new(&frame)
+            .unwrap()
+            .natural_frequencies(modes)
+            .unwrap();
+        for k in 0..modes {
+            let e = exact[k].omega_rad_s;
+            let d = if e > 0.0 {
+                (f[k] - e).abs() / e
+            } else {
+                f[k].abs()
+            };
+            worst[k] = worst[k].max(d);
+        }
+    }
+    println!("{elements} elements per member: {worst:?}");
+    worst
+}
+
+/// The l-frame (no CMG) at 750 elements per member, 9,006 dof, where the Lanczos shift
+/// must be placed below the wanted eigenvalues and the Rayleigh quotients summed with
+/// compensated products: against the exact method at 0, 1500 and 3000 rad/s. Bounds from
+/// the measured differences (101 speeds 0..3000 rad/s, `gyrobeam campbell --method fe`
+/// against `--method exact`): at most 1.0e-7, the discretisation error of mode 20 (a
+/// torsion mode of linear elements, order 2: 9.4e-7 at 250 elements per member, 1.0e-7 at
+/// 750), and at most 7.4e-10 on the first ten listed frequencies (bending-dominated,
+/// order 4: at rounding). The former fixed shift gave up to 3.1e-5 here, the placed shift with plain
+/// (uncompensated) Rayleigh quotients 9.2e-7.
+#[test]
+fn l_frame_9006_dof_matches_the_exact_method() {
+    let worst = l_frame_fe_against_exact(750, &[0.0, 1500.0, 3000.0], 20);
+    assert!(worst.iter().all(|&d| d < 3e-7), "{worst:?}");
+    assert!(worst[..10].iter().all(|&d| d < 1e-9), "{worst:?}");
+}
+
+/// The same at 2500 elements per member, 30,006 dof (the benchmark size; a few seconds in
+/// release). Run it with
+/// `cargo test --release --test lib structure::l_frame_30006_dof_matches_the_exact_method -- --ignored`.
+/// Measured over 101 speeds 0..3000 rad/s: at most 1.2e-8 (mode 20, torsion, order 2:
+/// (750/2500)^2 of the 1.0e-7 at 750), at most 3.2e-9 on the first ten listed frequencies
+/// (the Lanczos vectors' accuracy through the Rayleigh quotients); the former fixed shift
+/// gave up to 3.8e-4 in 110 s, the placed shift with plain Rayleigh quotients 2.7e-5.
+#[test]
+#[ignore = "30,006 dof: run in release with --ignored"]
+fn l_frame_30006_dof_matches_the_exact_method() {
+    let spins: Vec<f64> = (0..=10).map(|i| 300.0 * i as f64).collect();
+    let worst = l_frame_fe_against_exact(2500, &spins, 20);
+    assert!(worst.iter().all(|&d| d < 3e-8), "{worst:?}");
+    assert!(worst[..10].iter().all(|&d| d < 1e-8), "{worst:?}");
+}
