@@ -210,6 +210,26 @@ fn model_file_damping_and_line_of_sight_reach_the_system() {
     assert!((los - (tip * 2.0 - bus)).amax() < 1e-15);
 }
 
+#[test]
+fn every_dof_table_name_is_a_response_output_of_that_coordinate() {
+    // One naming of mesh points (`<member>#<k>` counted per member) in `dofs.csv` and in
+    // the response outputs: row i of the table names the output that reads coordinate i.
+    let model = l_frame(4, serde_json::json!({}));
+    let sys = structure_system(&model).unwrap();
+    let table =
+        gyrobeam_structure::dof_table(&model, &gyrobeam_structure::AssembledSystem::new(&model));
+    let rows: Vec<&str> = table.lines().skip(1).collect();
+    assert_eq!(rows.len(), sys.dim());
+    assert!(rows.iter().any(|r| r.starts_with("arm2#1,")), "{table}");
+    for (i, r) in rows.iter().enumerate() {
+        let mut f = r.split(',');
+        let name = format!("{}.{}", f.next().unwrap(), f.next().unwrap());
+        let row = &sys.output("o", &name).unwrap().row;
+        assert_eq!(row[i], 1.0, "{name}");
+        assert_eq!(row.iter().map(|v| v.abs()).sum::<f64>(), 1.0, "{name}");
+    }
+}
+
 fn cli(args: &[&str]) -> (i32, String, String) {
     let o = std::process::Command::new(env!("CARGO_BIN_EXE_gyrobeam"))
         .args(args)

@@ -4,7 +4,8 @@
 //! The assembled $M$, $K$ and $G_r$ per unit speed (rotors, then CMGs) are taken as they
 //! are (dense copies: the dense modal reduction of [`crate::ModalModel::new`] bounds the
 //! size to a few thousand degrees of freedom). Degrees of freedom are labelled by node name
-//! (`beam#point` for points inside a member) and `ux` ... `rz`, CMG gimbal angles as
+//! (`<member>#<k>` for the k-th point inside a member, as in `dofs.csv`:
+//! [`gyrobeam_structure::point_names`]) and `ux` ... `rz`, CMG gimbal angles as
 //! `CMG.gimbal`. The rigid motions are the structure's own ([`gyrobeam_structure::RigidModes`],
 //! from geometry and mass, already M-orthonormal), labelled `rigid1` ...; their state-space
 //! amplitudes are therefore in M-normalised units (kg^{1/2} m). The CMG servo damping of
@@ -13,8 +14,8 @@
 use nalgebra::DMatrix;
 
 use gyrobeam_structure::{
-    AssembledSystem, BandCholesky, Coordinate, CsrMatrix, FeOptions, RigidModes, StructureAnalysis,
-    StructureModel,
+    point_names, AssembledSystem, BandCholesky, Coordinate, CsrMatrix, FeOptions, RigidModes,
+    StructureAnalysis, StructureModel,
 };
 
 use crate::damping::{Damping, ModalDamping};
@@ -46,22 +47,15 @@ fn system_of(
     rigid: &RigidModes,
 ) -> Result<LinearGyroscopicSystem, ResponseError> {
     const KINDS: [&str; 6] = ["ux", "uy", "uz", "rx", "ry", "rz"];
+    let names = point_names(model, sys);
     let dofs = sys
         .coordinates
         .iter()
         .map(|c| match *c {
-            Coordinate::Node { point, dof } => {
-                let p = &sys.points[point];
-                let node = match (p.node, p.beam) {
-                    (Some(i), _) => model.nodes()[i].name.clone(),
-                    (None, Some(b)) => format!("{}#{point}", model.beams()[b].name),
-                    (None, None) => format!("#{point}"),
-                };
-                DofLabel {
-                    node,
-                    kind: KINDS[dof.index()].into(),
-                }
-            }
+            Coordinate::Node { point, dof } => DofLabel {
+                node: names[point].clone(),
+                kind: KINDS[dof.index()].into(),
+            },
             Coordinate::Gimbal { cmg } => DofLabel {
                 node: model.cmgs()[cmg].name.clone(),
                 kind: "gimbal".into(),

@@ -36,16 +36,29 @@ pub fn matrix_market(a: &CsrMatrix, symmetric: bool) -> String {
     s
 }
 
+/// The name of every mesh point of `sys` (`sys.points` order): a model node by its name,
+/// a point inside a member as `<member>#<k>`, k = 1, 2, ... counted along that member.
+/// These are the names of `dofs.csv` and of the response outputs (`<name>.ux` ...).
+pub fn point_names(model: &StructureModel, sys: &AssembledSystem) -> Vec<String> {
+    let mut counter = vec![0usize; model.beams().len()];
+    sys.points
+        .iter()
+        .enumerate()
+        .map(|(j, p)| match (p.node, p.beam) {
+            (Some(i), _) => model.nodes()[i].name.clone(),
+            (None, Some(b)) => {
+                counter[b] += 1;
+                format!("{}#{}", model.beams()[b].name, counter[b])
+            }
+            // Not built by the assembly (every point is a node or inside a member).
+            (None, None) => format!("#{}", j + 1),
+        })
+        .collect()
+}
+
 /// The `dofs.csv` table of the coordinates of `sys`.
 pub fn dof_table(model: &StructureModel, sys: &AssembledSystem) -> String {
-    // Names of the mesh points: model nodes, then `<member>#<k>`.
-    let mut names: Vec<String> = model.nodes().iter().map(|n| n.name.clone()).collect();
-    let mut counter = vec![0usize; model.beams().len()];
-    for p in &sys.points[names.len()..] {
-        let b = p.beam.expect("interior points lie in a member");
-        counter[b] += 1;
-        names.push(format!("{}#{}", model.beams()[b].name, counter[b]));
-    }
+    let names = point_names(model, sys);
     let mut s = String::from("node,dof,x_m,y_m,z_m\n");
     for c in &sys.coordinates {
         let (name, dof, x) = match *c {

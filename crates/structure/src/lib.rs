@@ -42,7 +42,7 @@ pub use analysis::{FeOptions, ShaftEllipse, StructureAnalysis, MAX_KEEP};
 pub use assembly::{node_lumped_mass, AssembledSystem, Coordinate, MeshElement, MeshPoint};
 pub use campbell::{campbell, SpinSelection, StructureCampbell};
 pub use error::StructureError;
-pub use export::{dof_table, export_files, export_structure_files, matrix_market};
+pub use export::{dof_table, export_files, export_structure_files, matrix_market, point_names};
 pub use frozen::{FrozenModes, DENSE_LIMIT};
 pub use import::{read_dof_table, read_matrix_market, DofRow, SYMMETRY_TOLERANCE};
 pub use imported::{ImportedStructure, PIVOT_TOLERANCE, RIGID_STRAIN_TOLERANCE};
