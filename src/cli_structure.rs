@@ -32,12 +32,6 @@ enum Method {
     Fe,
 }
 
-/// The solver chosen for one structure command.
-enum Solver {
-    Exact(Box<gyrobeam_exact::ExactStructure>),
-    Fe,
-}
-
 /// The example model of that name as JSON text.
 pub(crate) fn example(name: &str) -> Result<String, Failure> {
     st::examples::example(name)
@@ -98,29 +92,17 @@ impl StructureFlags {
     }
 
     /// The solver: `--method`, else exact where the model allows it and no FE option is
-    /// given.
-    fn solver(&self, model: &st::StructureModel) -> Result<Solver, Failure> {
-        use gyrobeam_exact::{ExactError, ExactStructure};
-        match self.method {
-            Some(Method::Fe) => Ok(Solver::Fe),
-            Some(Method::Exact) => {
-                if self.keep.is_some() {
-                    return Err(Failure(
-                        "--keep: only for --method fe (the exact method has no frozen modes)"
-                            .into(),
-                    ));
-                }
-                ExactStructure::new(model)
-                    .map(|e| Solver::Exact(Box::new(e)))
-                    .map_err(|e| Failure(format!("--method exact: {e}")))
-            }
-            None if self.keep.is_some() => Ok(Solver::Fe),
-            None => match ExactStructure::new(model) {
-                Ok(e) => Ok(Solver::Exact(Box::new(e))),
-                Err(ExactError::Unsupported { .. }) => Ok(Solver::Fe),
-                Err(e) => Err(Failure(e.to_string())),
-            },
-        }
+    /// given ([`gyrobeam::structure_solver::choose`]); `None` for finite elements.
+    fn solver(
+        &self,
+        model: &st::StructureModel,
+    ) -> Result<Option<Box<gyrobeam_exact::ExactStructure>>, Failure> {
+        use gyrobeam::structure_solver::{self as solver, Method as M};
+        let method = self.method.map(|m| match m {
+            Method::Exact => M::Exact,
+            Method::Fe => M::Fe,
+        });
+        Ok(solver::choose_for(model, method, self.keep.is_some())?)
     }
 
     fn analysis(
@@ -155,11 +137,11 @@ pub(crate) fn campbell(
     format: Format,
 ) -> Result<String, Failure> {
     let r = match flags.solver(model)? {
-        Solver::Exact(e) => {
+        Some(e) => {
             let sel = e.selection(&flags.rotor)?;
             e.campbell(&sel, spins, modes)?
         }
-        Solver::Fe => {
+        None => {
             let (a, sel) = flags.analysis(model, modes)?;
             st::campbell(&a, &sel, spins, modes)?
         }
@@ -241,21 +223,14 @@ pub(crate) fn modes(
     format: Format,
 ) -> Result<String, Failure> {
     let (r, json) = match flags.solver(model)? {
-        Solver::Exact(e) => {
-            let samples = modes * points * model.beams().len().max(1);
-            if samples > gyrobeam::MAX_MODE_SAMPLES {
-                return Err(Failure(format!(
-                    "--modes {modes} x --points {points} x {} beams = {samples} shape samples exceeds the limit of {}",
-                    model.beams().len(),
-                    gyrobeam::MAX_MODE_SAMPLES
-                )));
-            }
+        Some(e) => {
+            gyrobeam::structure_solver::check_exact_samples(model, modes, points)?;
             let sel = e.selection(&flags.rotor)?;
             let x = e.modes(&sel, spin, modes, points)?;
             let json = serde_json::to_string(&x).expect("report serialises");
             (x.report, json)
         }
-        Solver::Fe => {
+        None => {
             let (a, sel) = flags.analysis(model, modes)?;
             let r = st::modes(&a, &sel, spin, modes)?;
             let json = serde_json::to_string(&r).expect("report serialises");

@@ -128,9 +128,22 @@ impl ExactStructure {
         spins_rad_s: &[f64],
         modes: usize,
     ) -> Result<Vec<Vec<NaturalFrequency>>, ExactError> {
+        self.frequencies_with_progress(selection, spins_rad_s, modes, &|_| {})
+    }
+
+    /// [`ExactStructure::frequencies`], calling `progress(0)` before each speed's root
+    /// search (from the threads that solve the speeds in parallel).
+    fn frequencies_with_progress(
+        &self,
+        selection: &SpinSelection,
+        spins_rad_s: &[f64],
+        modes: usize,
+        progress: &(dyn Fn(usize) + Sync),
+    ) -> Result<Vec<Vec<NaturalFrequency>>, ExactError> {
         let threads = rayon::current_num_threads().max(1);
         let chunk = spins_rad_s.len().div_ceil(threads).max(1);
         let (roots, _) = self.exact.sweep_with(spins_rad_s, modes, chunk, |m, w| {
+            progress(0);
             self.set_driven(m, selection, w)
         })?;
         Ok(roots)
@@ -207,6 +220,21 @@ impl ExactStructure {
         spins_rad_s: &[f64],
         modes: usize,
     ) -> Result<StructureCampbell, ExactError> {
+        self.campbell_with_progress(selection, spins_rad_s, modes, &|_| {})
+    }
+
+    /// [`ExactStructure::campbell`], calling `progress` between speeds: with 0 before each
+    /// speed's root search and before its shapes, with 1 when its shapes are done (speeds
+    /// run in parallel, so from several threads). A caller can stop a long sweep by
+    /// unwinding from `progress`; the unwinding reaches the caller of this function (a
+    /// parallel part that has not started a speed yet stops at the call before it).
+    pub fn campbell_with_progress(
+        &self,
+        selection: &SpinSelection,
+        spins_rad_s: &[f64],
+        modes: usize,
+        progress: &(dyn Fn(usize) + Sync),
+    ) -> Result<StructureCampbell, ExactError> {
         let names: Vec<String> = self
             .model
             .spinner_names()
@@ -214,11 +242,16 @@ impl ExactStructure {
             .map(|s| s.to_string())
             .collect();
         let main = selection.driven.first().copied().unwrap_or(0);
-        let roots = self.frequencies(selection, spins_rad_s, modes)?;
+        let roots = self.frequencies_with_progress(selection, spins_rad_s, modes, progress)?;
         let shaped: Vec<Result<Vec<Shaped>, ExactError>> = spins_rad_s
             .par_iter()
             .zip(&roots)
-            .map(|(&spin, r)| self.shapes(&self.at_spin(selection, spin)?, r))
+            .map(|(&spin, r)| {
+                progress(0);
+                let s = self.shapes(&self.at_spin(selection, spin)?, r);
+                progress(1);
+                s
+            })
             .collect();
         let mut freq: Vec<Vec<f64>> = Vec::with_capacity(spins_rad_s.len());
         let mut whirl = Vec::with_capacity(spins_rad_s.len());

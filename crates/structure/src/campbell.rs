@@ -143,6 +143,22 @@ pub fn campbell(
     spins_rad_s: &[f64],
     modes: usize,
 ) -> Result<StructureCampbell, StructureError> {
+    campbell_with_progress(analysis, selection, spins_rad_s, modes, &|_| {})
+}
+
+/// [`campbell`], calling `progress` between speeds: with 0 before and 1 after each
+/// speed's spectrum (speeds are solved in parallel, so from several threads), then with 0
+/// before each speed's whirl and identity tracking (in order, on the calling thread). A
+/// caller can stop a long sweep by unwinding from `progress`; the unwinding reaches the
+/// caller of this function (a parallel part that has not started a speed yet stops at
+/// the call before it).
+pub fn campbell_with_progress(
+    analysis: &StructureAnalysis,
+    selection: &SpinSelection,
+    spins_rad_s: &[f64],
+    modes: usize,
+    progress: &(dyn Fn(usize) + Sync),
+) -> Result<StructureCampbell, StructureError> {
     let names: Vec<String> = analysis
         .model
         .spinner_names()
@@ -162,6 +178,7 @@ pub fn campbell(
     let solved: Vec<Result<(Vec<f64>, SpinSpectrum), StructureError>> = spins_rad_s
         .par_iter()
         .map(|&spin| {
+            progress(0);
             let spins = selection.spins(analysis, spin);
             let s = analysis.reduced.spectrum_first(&spins, modes + 1);
             if s.omega_rad_s.len() < modes {
@@ -174,10 +191,12 @@ pub fn campbell(
                 });
             }
             certify(analysis, &spins, &s, modes)?;
+            progress(1);
             Ok((spins, s))
         })
         .collect();
     for (&spin, item) in spins_rad_s.iter().zip(solved) {
+        progress(0);
         let (spins, s) = item?;
         let ids = match &prev_states {
             None => {

@@ -1,0 +1,156 @@
+//! The solver of a structure model file's Campbell diagram or complex modes: the exact
+//! dynamic-stiffness method ([`crate::exact::ExactStructure`]) where the model allows it,
+//! else finite elements ([`gyrobeam_structure::StructureAnalysis`]). One rule for the
+//! command line (`--method`, `--keep`) and the Python package (`method=`, `keep=`).
+
+use gyrobeam_exact::{ExactError, ExactStructure};
+use gyrobeam_structure::StructureModel;
+
+/// A solver of structure models.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Method {
+    /// Exact dynamic stiffness of uniform members (every root certified by the count).
+    Exact,
+    /// Finite elements (frozen modes of the mesh, reduced).
+    Fe,
+}
+
+impl Method {
+    /// The names [`Method::parse`] accepts.
+    pub const NAMES: [&'static str; 2] = ["exact", "fe"];
+
+    /// `"exact"` or `"fe"`.
+    pub fn parse(text: &str) -> Result<Method, SolverError> {
+        match text {
+            "exact" => Ok(Method::Exact),
+            "fe" => Ok(Method::Fe),
+            _ => Err(SolverError::UnknownMethod {
+                given: text.to_string(),
+            }),
+        }
+    }
+}
+
+/// Why no solver was chosen.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+#[non_exhaustive]
+pub enum SolverError {
+    /// Frozen modes kept (`--keep`) with the exact method, which has none.
+    #[error("--keep: only for --method fe (the exact method has no frozen modes)")]
+    KeepWithExact,
+    /// The exact method was asked for a model it cannot take.
+    #[error("--method exact: {reason}")]
+    ExactRefused {
+        /// Why (the field that carries the feature).
+        reason: ExactError,
+    },
+    /// The model could not be prepared for the exact method (not a missing feature).
+    #[error(transparent)]
+    Exact(#[from] ExactError),
+    /// A method name that is not one of [`Method::NAMES`].
+    #[error("--method: unknown method \"{given}\" (one of: exact, fe)")]
+    UnknownMethod {
+        /// The name given.
+        given: String,
+    },
+    /// Too many shape samples along the members for one exact modes report.
+    #[error("--modes {modes} x --points {points} x {beams} beams = {samples} shape samples exceeds the limit of {limit}")]
+    TooManySamples {
+        /// Modes requested.
+        modes: usize,
+        /// Points per member.
+        points: usize,
+        /// Members of the model.
+        beams: usize,
+        /// Their product.
+        samples: usize,
+        /// [`crate::MAX_MODE_SAMPLES`].
+        limit: usize,
+    },
+}
+
+/// The solver chosen for a request: `method` if given, else exact where the model allows
+/// it and no finite-element option (`keep`) is given. `exact` prepares the model for the
+/// exact method (called only if that method is chosen or tried); its result is returned
+/// as `Some`, `None` meaning finite elements.
+pub fn choose<E>(
+    method: Option<Method>,
+    keep: bool,
+    exact: impl FnOnce() -> Result<E, ExactError>,
+) -> Result<Option<E>, SolverError> {
+    match method {
+        Some(Method::Fe) => Ok(None),
+        Some(Method::Exact) if keep => Err(SolverError::KeepWithExact),
+        Some(Method::Exact) => exact()
+            .map(Some)
+            .map_err(|reason| SolverError::ExactRefused { reason }),
+        None if keep => Ok(None),
+        None => match exact() {
+            Ok(e) => Ok(Some(e)),
+            Err(ExactError::Unsupported { .. }) => Ok(None),
+            Err(e) => Err(e.into()),
+        },
+    }
+}
+
+/// [`choose`] with the model prepared by [`ExactStructure::new`].
+pub fn choose_for(
+    model: &StructureModel,
+    method: Option<Method>,
+    keep: bool,
+) -> Result<Option<Box<ExactStructure>>, SolverError> {
+    choose(method, keep, || ExactStructure::new(model).map(Box::new))
+}
+
+/// Refuses exact modes of `model` sampled at `points` along each member whose samples
+/// (modes x points x members) exceed [`crate::MAX_MODE_SAMPLES`].
+pub fn check_exact_samples(
+    model: &StructureModel,
+    modes: usize,
+    points: usize,
+) -> Result<(), SolverError> {
+    let beams = model.beams().len();
+    let samples = modes.saturating_mul(points).saturating_mul(beams.max(1));
+    if samples > crate::MAX_MODE_SAMPLES {
+        return Err(SolverError::TooManySamples {
+            modes,
+            points,
+            beams,
+            samples,
+            limit: crate::MAX_MODE_SAMPLES,
+        });
+    }
+    Ok(())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn unsupported() -> Result<(), ExactError> {
+        Err(ExactError::Unsupported {
+            field: "imported".into(),
+            reason: "imported matrices".into(),
+        })
+    }
+
+    #[test]
+    fn the_default_falls_back_to_fe_only_for_a_missing_feature() {
+        assert_eq!(choose(None, false, || Ok(1)), Ok(Some(1)));
+        assert_eq!(choose(None, true, || Ok(1)), Ok(None));
+        assert_eq!(choose(None, false, unsupported), Ok(None));
+        assert_eq!(choose(Some(Method::Fe), false, || Ok(1)), Ok(None));
+        let e = choose(Some(Method::Exact), false, unsupported).unwrap_err();
+        assert_eq!(
+            e.to_string(),
+            "--method exact: imported: imported matrices (not supported by the exact method)"
+        );
+        let e = choose(Some(Method::Exact), true, || Ok(1)).unwrap_err();
+        assert_eq!(e, SolverError::KeepWithExact);
+        assert_eq!(Method::parse("fe"), Ok(Method::Fe));
+        assert_eq!(
+            Method::parse("x").unwrap_err().to_string(),
+            "--method: unknown method \"x\" (one of: exact, fe)"
+        );
+    }
+}
