@@ -148,27 +148,58 @@ class Event:
     def relative_gap(self) -> float:
         """The gap relative to the upper frequency."""
 
-class CampbellResult:
-    """A Campbell diagram: the first ``modes`` natural frequencies at ``n`` spin rates.
+class _CampbellArrays:
+    """What both Campbell results have (not a runtime class: documents the shared part)."""
+
+    @property
+    def spin_rad_s(self) -> npt.NDArray[np.float64]:
+        """Spin rates [rad/s] (of the driven parts, for a structure), shape (n,)."""
+    @property
+    def frequency_hz(self) -> npt.NDArray[np.float64]:
+        """Natural frequencies [Hz], shape (n, modes): ``frequency_hz[j, k]`` is mode
+        k + 1 at spin j, ascending in each row."""
+    @property
+    def whirl(self) -> npt.NDArray[np.int8]:
+        """Whirl codes, shape (n, modes): +1 forward, -1 backward, 0 none
+        (``gyrobeam.WHIRL_NAMES``); for a structure about the first driven part's axis
+        (forward: the shaft tip counter-clockwise seen from +axis)."""
+    @property
+    def events(self) -> List[Event]:
+        """Veerings and crossings between neighbouring modes (one rule for every
+        solver)."""
+    def whirl_names(self) -> npt.NDArray[np.str_]:
+        """The whirl labels, ``"forward"``, ``"backward"`` or ``"none"``, shape (n, modes)."""
+    def critical_speeds(
+        self, orders: Sequence[float] = (1.0,)
+    ) -> Dict[str, npt.NDArray[Any]]:
+        """Critical speeds: spins [rad/s] where mode k's frequency (k by ascending
+        frequency) equals ``order`` times the spin, omega_k(spin) = order |spin| (1 for
+        unbalance). Found as sign changes on this diagram's spin grid (two crossings
+        within one grid step can be missed; spin 0 is skipped), solved by zeroin, every
+        evaluation a certified spectrum by the diagram's solver (the closed form to
+        1e-13; a structure's solver to 1e-12).
+
+        Returns 1-D arrays ``{"order": float64, "mode": int64, "spin_rad_s": float64,
+        "frequency_hz": float64, "whirl": int8}``, one entry per crossing. ``ValueError``
+        for an order not finite and > 0, and for beam FE results (closed form only).
+        """
+    def to_json(self) -> str:
+        """The JSON the command line prints for the same input (``gyrobeam campbell
+        [--config FILE] --format json``, or ``gyrobeam fe campbell --format json`` for
+        beam FE results)."""
+    def plot(self, ax: Any = None, **kwargs: Any) -> Any:
+        """Frequency [Hz] against spin [rad/s] with matplotlib (forward whirl solid,
+        backward dashed) on ``ax`` or a new figure; returns the axes. ``ImportError``
+        if matplotlib is not installed."""
+    def __len__(self) -> int: ...
+
+class CampbellResult(_CampbellArrays):
+    """A Campbell diagram of the beam model: the first ``modes`` natural frequencies at
+    ``n`` spin rates.
 
     The arrays are NumPy arrays owned by the result (no copy on access).
     """
 
-    @property
-    def spin_rad_s(self) -> npt.NDArray[np.float64]:
-        """Spin rates [rad/s], shape (n,)."""
-    @property
-    def frequency_hz(self) -> npt.NDArray[np.float64]:
-        """Natural frequencies [Hz], shape (n, modes): ``frequency_hz[j, k]`` is mode
-        k + 1 at spin j."""
-    @property
-    def whirl(self) -> npt.NDArray[np.int8]:
-        """Whirl codes, shape (n, modes): +1 forward, -1 backward, 0 none
-        (``gyrobeam.WHIRL_NAMES``)."""
-    @property
-    def events(self) -> List[Event]:
-        """Veerings and crossings between neighbouring modes (the same rule for the
-        closed form and FE results)."""
     @property
     def model(self) -> Model:
         """The model the diagram belongs to."""
@@ -176,42 +207,17 @@ class CampbellResult:
     def discretisation(self) -> Optional[Dict[str, Dict[str, int]]]:
         """``None`` for the closed form; ``{"consistent": {"elements": N}}`` or
         ``{"lumped": {"bodies": N}}`` for FE results."""
-    def whirl_names(self) -> npt.NDArray[np.str_]:
-        """The whirl labels, ``"forward"``, ``"backward"`` or ``"none"``, shape (n, modes)."""
-    def critical_speeds(
-        self, orders: Sequence[float] = (1.0,)
-    ) -> Dict[str, npt.NDArray[Any]]:
-        """Critical speeds: spins [rad/s] where mode k's frequency equals ``order`` times
-        the spin rate, omega_k(spin) = order |spin| (1 for unbalance). Found as sign
-        changes on this diagram's spin grid (two crossings within one grid step can be
-        missed; spin 0 is skipped), solved by zeroin on the closed form to 1e-13.
 
-        Returns 1-D arrays ``{"order": float64, "mode": int64, "spin_rad_s": float64,
-        "frequency_hz": float64, "whirl": int8}``, one entry per crossing, by order,
-        mode and spin. ``ValueError`` for FE results or an order not finite and > 0.
-        """
-    def to_json(self) -> str:
-        """The JSON the command line prints for the same input (``gyrobeam campbell
-        --format json``, or ``gyrobeam fe campbell --format json`` for FE results)."""
-    def plot(self, ax: Any = None, **kwargs: Any) -> Any:
-        """Frequency [Hz] against spin [rad/s] with matplotlib (forward whirl solid,
-        backward dashed) on ``ax`` or a new figure; returns the axes. ``ImportError``
-        if matplotlib is not installed."""
-    def __len__(self) -> int: ...
-
-class ModesResult:
-    """The first modes at one spin rate (``gyrobeam modes``).
-
-    Real motion of mode k: u1(z, t) = bending_m[k] cos(omega t) [m],
-    psi(z, t) = torsion_rad[k] sin(omega t) [rad]. Normalisation: ``normalisation``.
-    """
+class _ModeArrays:
+    """What both modes results have (not a runtime class: documents the shared part)."""
 
     @property
     def spin_rad_s(self) -> float:
-        """Spin rate [rad/s]."""
+        """Spin rate [rad/s] (of the driven parts, for a structure)."""
     @property
     def index(self) -> npt.NDArray[np.int64]:
-        """Mode numbers (1 = nutation branch), shape (modes,)."""
+        """Mode numbers (1-based, ascending frequency; 1 = nutation branch of the beam
+        model), shape (modes,)."""
     @property
     def frequency_hz(self) -> npt.NDArray[np.float64]:
         """Natural frequencies [Hz], shape (modes,)."""
@@ -220,10 +226,29 @@ class ModesResult:
         """Circular frequencies [rad/s], shape (modes,)."""
     @property
     def period_s(self) -> npt.NDArray[np.float64]:
-        """Periods [s], shape (modes,); inf for the 0 Hz mode at zero spin."""
+        """Periods [s] (inf for a 0 Hz entry), shape (modes,)."""
     @property
     def whirl(self) -> npt.NDArray[np.int8]:
-        """Whirl codes, shape (modes,): +1 forward, -1 backward, 0 none."""
+        """Whirl codes, shape (modes,): +1 forward, -1 backward, 0 none (for a structure
+        about the first driven part's axis)."""
+    @property
+    def normalisation(self) -> str:
+        """How the shapes are scaled."""
+    def whirl_names(self) -> List[str]:
+        """The whirl labels, one per mode."""
+    def to_json(self) -> str:
+        """The JSON ``gyrobeam modes [--config FILE] --format json`` prints for the same
+        input."""
+    def __len__(self) -> int: ...
+
+class ModesResult(_ModeArrays):
+    """The first modes of the beam model at one spin rate (``gyrobeam modes``).
+
+    Real motion of mode k: u1(z, t) = bending_m[k] cos(omega t) [m],
+    psi(z, t) = torsion_rad[k] sin(omega t) [rad]. Normalisation: ``normalisation``
+    (unit modal mass, f(L) > 0).
+    """
+
     @property
     def tip_slope_rad(self) -> npt.NDArray[np.float64]:
         """f'(L) [rad]: tip bending slope, the tip ellipse's semi-axis along b3."""
@@ -240,9 +265,6 @@ class ModesResult:
     def torsion_rad(self) -> npt.NDArray[np.float64]:
         """g(z) [rad], shape (modes, points)."""
     @property
-    def normalisation(self) -> str:
-        """How the shapes are scaled (unit modal mass, f(L) > 0)."""
-    @property
     def model(self) -> Model:
         """The model."""
     def complex_shapes(
@@ -255,14 +277,9 @@ class ModesResult:
         (along b2, along b3) = (g(L) sin(omega t), -f'(L) cos(omega t)) [rad, i.e. m per m
         of shaft], at omega t = 2 pi i / (samples - 1). Forward whirl runs
         counter-clockwise in this plane."""
-    def whirl_names(self) -> List[str]:
-        """The whirl labels, one per mode."""
-    def to_json(self) -> str:
-        """The JSON ``gyrobeam modes --format json`` prints for the same input."""
     def plot(self, axes: Any = None, **kwargs: Any) -> Any:
         """Bending and torsion shapes against z with matplotlib (two axes, given or new);
         returns the axes. ``ImportError`` if matplotlib is not installed."""
-    def __len__(self) -> int: ...
 
 class FeModel:
     """A discretised beam (consistent elements or the thesis' rigid-body chain) with its
@@ -338,11 +355,14 @@ class Structure:
     offset centres of mass, rotors and single-gimbal CMGs on any node and axis, supports
     (the schema of ``gyrobeam model --example NAME``). Global right-handed axes; SI units.
 
-    Analyses use the command line's finite-element method (``--method fe``): assembly,
-    rigid motions from geometry and mass (deflated exactly), frozen-rotor modes, the
-    reduced gyroscopic problem; it is built once per (modes, keep) and reused. Calls run
-    without the interpreter lock (threads run in parallel). Structures compare equal by
-    their model file and pickle as it.
+    Analyses choose their solver as the command line does (``method=None``): the exact
+    dynamic-stiffness method (every root certified by the Wittrick-Williams count) where
+    every member is uniform and no ``keep`` is given, else finite elements (assembly,
+    rigid motions from geometry and mass deflated exactly, frozen-rotor modes, the
+    reduced gyroscopic problem). The exact model is prepared once and the finite-element
+    model once per (modes, keep), both reused. Calls run without the interpreter lock
+    (threads run in parallel); Ctrl-C stops a sweep. Structures compare equal by their
+    model file and pickle as it.
     """
 
     @staticmethod
@@ -385,24 +405,30 @@ class Structure:
         modes: int = 10,
         rotor: Union[None, str, Sequence[str]] = None,
         keep: Optional[int] = None,
-        method: str = "fe",
+        method: Optional[str] = None,
     ) -> "StructureCampbellResult":
         """The first ``modes`` natural frequencies at each spin [rad/s] of the driven
         parts (``rotor``: a name, several, or all if None; the others keep their file
         speed), each speed certified by an inertia count; ``gyrobeam campbell --config
-        FILE [--rotor ...] [--keep N]``. ``keep``: frozen modes in the reduced problem
-        (default 3 x modes, at least 60; 1..=100000). ``modes`` in 1..=100000.
-        ``method``: ``"fe"`` (the only solver for structures here)."""
+        FILE [--rotor ...] [--keep N] [--method M]``. ``method``: ``"exact"``, ``"fe"``
+        or None (exact where the model allows it and ``keep`` is None, else FE); a
+        model the exact method cannot take (imported matrices, a damped or free CMG
+        gimbal) with ``"exact"`` is a ``ValueError`` naming the field. ``keep``: frozen
+        modes in the reduced FE problem (default 3 x modes, at least 60; 1..=100000).
+        ``modes`` in 1..=100000. ``KeyboardInterrupt`` on Ctrl-C."""
     def modes(
         self,
         spin: float,
         modes: int = 5,
         rotor: Union[None, str, Sequence[str]] = None,
         keep: Optional[int] = None,
-        method: str = "fe",
+        method: Optional[str] = None,
+        points: int = 21,
     ) -> "StructureModesResult":
         """The first ``modes`` complex modes (1..=2000) with the driven parts at ``spin``
-        [rad/s]; ``gyrobeam modes --config FILE``."""
+        [rad/s]; ``gyrobeam modes --config FILE``. ``method`` and ``keep`` as in
+        ``campbell``; ``points``: samples along each member of the exact method's
+        ``member_points`` (2..=1000000, ``--points``)."""
     def matrices(self) -> Dict[str, Any]:
         """The assembled system M q'' + (D + sum_r Omega_r G_r) q' + K q = 0 as SciPy
         sparse CSR matrices, what ``gyrobeam matrices`` writes: ``"M"`` [kg, kg m,
@@ -427,22 +453,14 @@ class Structure:
         None), from the assembled structure (its rigid motions ``rigid1`` ... in
         M-normalised units). ``inputs``: ``PART.radial_force|radial_torque|axial_force|
         motor_torque`` or ``NODE.fx|fy|fz|tx|ty|tz`` [N, N m]; ``outputs``:
-        ``NODE.ux`` ... ``NODE.rz`` [m, rad]. Other arguments as ``Model.statespace``."""
+        ``NODE.ux`` ... ``NODE.rz`` [m, rad], NODE a model node or a point inside a member
+        as ``matrices()["dofs"]`` names it (``<member>#<k>``). Other arguments as
+        ``Model.statespace``."""
 
-class StructureCampbellResult:
-    """A structure's Campbell diagram: the first ``modes`` frequencies at ``n`` spins."""
+class StructureCampbellResult(_CampbellArrays):
+    """A structure's Campbell diagram: the first ``modes`` frequencies at ``n`` spins
+    (0 Hz entries first where the rigid motions give them)."""
 
-    @property
-    def spin_rad_s(self) -> npt.NDArray[np.float64]:
-        """Spin rates of the driven parts [rad/s], shape (n,)."""
-    @property
-    def frequency_hz(self) -> npt.NDArray[np.float64]:
-        """Natural frequencies [Hz], shape (n, modes), ascending in each row (0 Hz
-        entries first where the rigid motions give them)."""
-    @property
-    def whirl(self) -> npt.NDArray[np.int8]:
-        """Whirl codes about the first driven part's axis, shape (n, modes): +1 forward
-        (the shaft tip counter-clockwise seen from +axis), -1 backward, 0 none."""
     @property
     def whirl_by_rotor(self) -> Dict[str, npt.NDArray[np.int8]]:
         """``{part: whirl codes (n, modes)}`` about each part's own axis."""
@@ -451,38 +469,19 @@ class StructureCampbellResult:
         """Mode identity carried across spins by shape correlation (MAC), shape
         (n, modes): equal numbers are the same mode."""
     @property
-    def events(self) -> List[Event]:
-        """Veerings and crossings between neighbouring modes."""
-    @property
     def driven(self) -> List[str]:
         """The spinning parts the sweep drives."""
     @property
     def frozen_modes(self) -> int:
-        """Frozen elastic modes kept in the reduced problem."""
+        """Frozen elastic modes kept in the reduced problem (0 for ``"exact"``)."""
     @property
     def method(self) -> str:
-        """The solver, ``"fe"``."""
+        """The solver, ``"exact"`` or ``"fe"``."""
     @property
     def structure(self) -> Structure:
         """The structure."""
-    def whirl_names(self) -> npt.NDArray[np.str_]:
-        """The whirl labels as strings, shape (n, modes)."""
-    def critical_speeds(
-        self, orders: Sequence[float] = (1.0,)
-    ) -> Dict[str, npt.NDArray[Any]]:
-        """Critical speeds: spins [rad/s] of the driven parts where mode k's frequency
-        (k by ascending frequency) equals ``order`` times the spin, omega_k = order
-        |spin|. Bracketed by sign changes on this diagram's grid (two within one step can
-        be missed; spin 0 is skipped), solved by zeroin to 1e-12, every evaluation a
-        certified spectrum of the same reduced model. Returns 1-D arrays ``{"order",
-        "mode", "spin_rad_s", "frequency_hz", "whirl"}``, one entry per crossing."""
-    def to_json(self) -> str:
-        """The JSON ``gyrobeam campbell --config FILE --format json`` prints."""
-    def plot(self, ax: Any = None, **kwargs: Any) -> Any:
-        """Frequency [Hz] against spin [rad/s] with matplotlib; returns the axes."""
-    def __len__(self) -> int: ...
 
-class StructureModesResult:
+class StructureModesResult(_ModeArrays):
     """A structure's complex modes at one spin (``gyrobeam modes --config FILE``).
 
     Motion of mode k: Re(x e^{i omega t}); shapes scaled to x^H M x = 1 with the largest
@@ -490,26 +489,8 @@ class StructureModesResult:
     """
 
     @property
-    def spin_rad_s(self) -> float:
-        """Spin of the driven parts [rad/s]."""
-    @property
     def spins_rad_s(self) -> Dict[str, float]:
         """Spin of every spinning part [rad/s]."""
-    @property
-    def index(self) -> npt.NDArray[np.int64]:
-        """Mode numbers (1-based, ascending frequency), shape (modes,)."""
-    @property
-    def frequency_hz(self) -> npt.NDArray[np.float64]:
-        """Natural frequencies [Hz], shape (modes,)."""
-    @property
-    def omega_rad_s(self) -> npt.NDArray[np.float64]:
-        """Circular frequencies [rad/s], shape (modes,)."""
-    @property
-    def period_s(self) -> npt.NDArray[np.float64]:
-        """Periods [s] (inf for a 0 Hz entry), shape (modes,)."""
-    @property
-    def whirl(self) -> npt.NDArray[np.int8]:
-        """Whirl codes about the first driven part's axis, shape (modes,)."""
     @property
     def whirl_by_rotor(self) -> Dict[str, npt.NDArray[np.int8]]:
         """``{part: whirl codes (modes,)}`` about each part's own axis."""
@@ -536,13 +517,14 @@ class StructureModesResult:
         """``{"by_member" | "by_rigid_body" | "by_rotor": {name: share (modes,)}}``:
         fractions of each mode's kinetic energy x^H M x (they sum to 1)."""
     @property
-    def normalisation(self) -> str:
-        """How the shapes are scaled."""
-    def whirl_names(self) -> List[str]:
-        """The whirl labels, one per mode."""
-    def to_json(self) -> str:
-        """The JSON ``gyrobeam modes --config FILE --format json`` prints."""
-    def __len__(self) -> int: ...
+    def method(self) -> str:
+        """The solver, ``"exact"`` or ``"fe"``."""
+    @property
+    def member_points(self) -> Dict[str, Dict[str, npt.NDArray[Any]]]:
+        """``{member: {"s": fractions of the length from its first node (points,)
+        float64, "displacement_m": [m] and "rotation_rad": [rad] (modes, points, 3)
+        complex128, global x, y, z}}``: the motion inside each member from its exact
+        solution, same scaling; empty for ``"fe"``."""
 
 class StateSpaceResult:
     """A labelled state-space model x' = A x + B u, y = C x + D u.

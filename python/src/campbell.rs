@@ -6,8 +6,9 @@ use gyrobeam::CampbellReport;
 use numpy::ndarray::Array2;
 use numpy::{IntoPyArray, PyArray1, PyArray2, PyUntypedArrayMethods};
 use pyo3::prelude::*;
-use pyo3::types::PyList;
+use pyo3::types::{PyDict, PyList};
 
+use crate::critical::CriticalSpeed;
 use crate::model::Model;
 use crate::value_error;
 use crate::{critical, interrupt, pool};
@@ -107,7 +108,7 @@ pub struct CampbellResult {
 }
 
 /// Flattens `rows[j][k]` (every row `modes` long) into an (n, modes) array.
-fn table<T: Copy, U: numpy::Element>(
+pub(crate) fn table<T: Copy, U: numpy::Element>(
     py: Python<'_>,
     rows: &[Vec<T>],
     modes: usize,
@@ -116,6 +117,57 @@ fn table<T: Copy, U: numpy::Element>(
     let flat: Vec<U> = rows.iter().flat_map(|r| r.iter().map(|&x| f(x))).collect();
     let a = Array2::from_shape_vec((rows.len(), modes), flat).map_err(value_error)?;
     Ok(a.into_pyarray(py).unbind())
+}
+
+/// The whirl labels of whirl codes: `"forward"`, `"backward"` or `"none"`, same shape.
+pub(crate) fn whirl_names<'py>(
+    py: Python<'py>,
+    codes: &Py<PyArray2<i8>>,
+) -> PyResult<Bound<'py, PyAny>> {
+    let np = py.import("numpy")?;
+    let names = np.call_method1("array", (["none", "forward", "backward"],))?;
+    // code 0 -> 0, +1 -> 1, -1 -> 2 (negative index -1 would pick the last entry).
+    let codes = codes.bind(py);
+    let idx = np.call_method1("where", (codes.call_method1("__lt__", (0,))?, 2, codes))?;
+    names.call_method1("__getitem__", (idx,))
+}
+
+/// Refuses excitation orders that are not finite and positive.
+pub(crate) fn check_orders(orders: &[f64]) -> PyResult<()> {
+    match orders.iter().find(|o| !(o.is_finite() && **o > 0.0)) {
+        Some(bad) => Err(PyValueError::new_err(format!(
+            "orders must be finite and > 0, got {bad}"
+        ))),
+        None => Ok(()),
+    }
+}
+
+/// `{"order", "mode", "spin_rad_s", "frequency_hz", "whirl"}`: 1-D arrays, one entry per
+/// critical speed.
+pub(crate) fn critical_dict<'py>(
+    py: Python<'py>,
+    found: &[CriticalSpeed],
+) -> PyResult<Bound<'py, PyDict>> {
+    let f64s = |f: fn(&CriticalSpeed) -> f64| found.iter().map(f).collect::<Vec<f64>>();
+    let d = PyDict::new(py);
+    d.set_item("order", f64s(|c| c.order).into_pyarray(py))?;
+    let mode: Vec<i64> = found.iter().map(|c| c.mode as i64).collect();
+    d.set_item("mode", mode.into_pyarray(py))?;
+    d.set_item("spin_rad_s", f64s(|c| c.spin_rad_s).into_pyarray(py))?;
+    d.set_item("frequency_hz", f64s(|c| c.frequency_hz).into_pyarray(py))?;
+    let whirl: Vec<i8> = found.iter().map(|c| whirl_code(c.whirl)).collect();
+    d.set_item("whirl", whirl.into_pyarray(py))?;
+    Ok(d)
+}
+
+/// Draws a Campbell result with `gyrobeam._plot.campbell`; returns the axes.
+pub(crate) fn plot<'py>(
+    result: &Bound<'py, PyAny>,
+    ax: Option<Bound<'py, PyAny>>,
+    kwargs: Option<&Bound<'py, PyDict>>,
+) -> PyResult<Bound<'py, PyAny>> {
+    let plot = result.py().import("gyrobeam._plot")?;
+    plot.getattr("campbell")?.call((result, ax), kwargs)
 }
 
 impl CampbellResult {
@@ -174,12 +226,7 @@ pub fn closed_form(
 impl CampbellResult {
     /// The whirl labels as strings: `"forward"`, `"backward"` or `"none"`, shape (n, modes).
     fn whirl_names<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyAny>> {
-        let np = py.import("numpy")?;
-        let names = np.call_method1("array", (["none", "forward", "backward"],))?;
-        // code 0 -> 0, +1 -> 1, -1 -> 2 (negative index -1 would pick the last entry).
-        let codes = self.whirl.bind(py);
-        let idx = np.call_method1("where", (codes.call_method1("__lt__", (0,))?, 2, codes))?;
-        names.call_method1("__getitem__", (idx,))
+        whirl_names(py, &self.whirl)
     }
 
     /// The JSON the command line prints for the same diagram (`gyrobeam campbell --format
@@ -194,10 +241,9 @@ impl CampbellResult {
     fn plot<'py>(
         slf: &Bound<'py, Self>,
         ax: Option<Bound<'py, PyAny>>,
-        kwargs: Option<&Bound<'py, pyo3::types::PyDict>>,
+        kwargs: Option<&Bound<'py, PyDict>>,
     ) -> PyResult<Bound<'py, PyAny>> {
-        let plot = slf.py().import("gyrobeam._plot")?;
-        plot.getattr("campbell")?.call((slf, ax), kwargs)
+        plot(slf.as_any(), ax, kwargs)
     }
 
     /// Critical speeds: spins where mode k's frequency equals `order` times the spin rate,
@@ -212,64 +258,18 @@ impl CampbellResult {
         &self,
         py: Python<'py>,
         orders: Vec<f64>,
-    ) -> PyResult<Bound<'py, pyo3::types::PyDict>> {
+    ) -> PyResult<Bound<'py, PyDict>> {
         if self.fe {
             return Err(PyValueError::new_err(
                 "critical speeds need a closed-form diagram (Model.campbell)",
             ));
         }
-        let r = &self.report;
-        if let Some(&bad) = orders.iter().find(|o| !(o.is_finite() && **o > 0.0)) {
-            return Err(PyValueError::new_err(format!(
-                "orders must be finite and > 0, got {bad}"
-            )));
-        }
-        let model = self.model.inner;
+        check_orders(&orders)?;
+        let (model, r) = (self.model.inner, &self.report);
         let found = py
             .detach(|| critical::speeds(&model, r, &orders))
             .map_err(value_error)?;
-        let d = pyo3::types::PyDict::new(py);
-        d.set_item(
-            "order",
-            found
-                .iter()
-                .map(|c| c.order)
-                .collect::<Vec<f64>>()
-                .into_pyarray(py),
-        )?;
-        d.set_item(
-            "mode",
-            found
-                .iter()
-                .map(|c| c.mode as i64)
-                .collect::<Vec<i64>>()
-                .into_pyarray(py),
-        )?;
-        d.set_item(
-            "spin_rad_s",
-            found
-                .iter()
-                .map(|c| c.spin_rad_s)
-                .collect::<Vec<f64>>()
-                .into_pyarray(py),
-        )?;
-        d.set_item(
-            "frequency_hz",
-            found
-                .iter()
-                .map(|c| c.frequency_hz)
-                .collect::<Vec<f64>>()
-                .into_pyarray(py),
-        )?;
-        d.set_item(
-            "whirl",
-            found
-                .iter()
-                .map(|c| whirl_code(c.whirl))
-                .collect::<Vec<i8>>()
-                .into_pyarray(py),
-        )?;
-        Ok(d)
+        critical_dict(py, &found)
     }
 
     fn __len__(&self, py: Python<'_>) -> usize {

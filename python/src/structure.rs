@@ -1,16 +1,18 @@
 //! `gyrobeam.Structure`: a structure model file (3-D frames, rigid bodies, rotors, CMGs),
 //! validated, with its finite-element analyses cached per request size.
 
-use std::sync::{Arc, Mutex};
+use std::sync::{Arc, Mutex, OnceLock};
 
+use gyrobeam::exact::{ExactError, ExactStructure};
+use gyrobeam::structure_solver::{self as solver, Method};
 use gyrobeam_structure::{self as st, StructureAnalysis, StructureModel};
 use pyo3::exceptions::{PyFileNotFoundError, PyOSError, PyTypeError, PyValueError};
 use pyo3::prelude::*;
 use pyo3::types::PyTuple;
 
 use crate::args::{self, bounds};
-use crate::pool;
 use crate::structure_results::{StructureCampbellResult, StructureModesResult};
+use crate::{interrupt, pool};
 
 /// The `ValueError` of a structure or response error: its one-line message with the
 /// command line's `--flag` written as the Python argument (`--rotor: ...` -> `rotor: ...`).
@@ -22,13 +24,24 @@ pub fn structure_error(e: impl std::fmt::Display) -> PyErr {
 /// A structure model file, validated (the schema of `gyrobeam model --example NAME`).
 ///
 /// Build with `Structure.from_json(path)`, `Structure.from_json_str(text)` or
-/// `Structure.example(name)`. Analyses (`campbell`, `modes`) use the finite-element
-/// method of the command line (`--method fe`); the assembled, reduced model is computed
-/// once per (modes, keep) and reused.
+/// `Structure.example(name)`. Analyses (`campbell`, `modes`) choose their solver as the
+/// command line does (`method=None`: exact where every member is uniform, else finite
+/// elements); the exact model is prepared once, the assembled, reduced finite-element
+/// model once per (modes, keep), and both are reused.
 #[pyclass(frozen, module = "gyrobeam")]
 pub struct Structure {
     pub(crate) model: StructureModel,
     cache: Mutex<Vec<(Key, Arc<StructureAnalysis>)>>,
+    exact: OnceLock<Result<Arc<ExactStructure>, ExactError>>,
+}
+
+/// The solver of one request, prepared.
+#[derive(Clone)]
+pub enum Solved {
+    /// Finite elements: the reduced model.
+    Fe(Arc<StructureAnalysis>),
+    /// The exact method.
+    Exact(Arc<ExactStructure>),
 }
 
 /// What a cached analysis was built for: the modes requested and the frozen modes kept.
@@ -42,7 +55,47 @@ impl Structure {
         Structure {
             model,
             cache: Mutex::new(Vec::new()),
+            exact: OnceLock::new(),
         }
+    }
+
+    /// The model prepared for the exact method (built once, without the interpreter lock).
+    fn exact(&self, py: Python<'_>) -> Result<Arc<ExactStructure>, ExactError> {
+        let model = &self.model;
+        py.detach(|| {
+            self.exact
+                .get_or_init(|| ExactStructure::new(model).map(Arc::new))
+                .clone()
+        })
+    }
+
+    /// The solver of `method` (`None`: the command line's default) for `modes` frequencies
+    /// and `keep` frozen modes, with the spin selection of the parts `rotor` names.
+    fn solver(
+        &self,
+        py: Python<'_>,
+        method: Option<&str>,
+        modes: usize,
+        keep: Option<usize>,
+        names: &[String],
+    ) -> PyResult<(Solved, st::SpinSelection)> {
+        let method = method
+            .map(Method::parse)
+            .transpose()
+            .map_err(structure_error)?;
+        let exact =
+            solver::choose(method, keep.is_some(), || self.exact(py)).map_err(structure_error)?;
+        Ok(match exact {
+            Some(e) => {
+                let sel = e.selection(names).map_err(structure_error)?;
+                (Solved::Exact(e), sel)
+            }
+            None => {
+                let a = self.analysis(py, modes, keep)?;
+                let sel = st::SpinSelection::new(&a, names).map_err(structure_error)?;
+                (Solved::Fe(a), sel)
+            }
+        })
     }
 
     /// The analysis for `modes` frequencies and `keep` frozen modes (the command line's
@@ -82,11 +135,17 @@ impl Structure {
         Ok(a)
     }
 
-    fn from_text(text: &str) -> Result<StructureModel, String> {
+    /// Parses a model file's text; `imported` paths are relative to `dir` (the file's
+    /// directory, as for the command line's `--config`) or to the working directory.
+    fn from_text(text: &str, dir: Option<&std::path::Path>) -> Result<StructureModel, String> {
         if st::detect_kind(text).ok() == Some(st::ModelKind::Beam) {
             return Err("a beam model file (read it with gyrobeam.Model)".into());
         }
-        StructureModel::from_json_str(text).map_err(|e| e.to_string())
+        match dir {
+            Some(d) => StructureModel::from_json_str_in(text, d),
+            None => StructureModel::from_json_str(text),
+        }
+        .map_err(|e| e.to_string())
     }
 }
 
@@ -127,16 +186,6 @@ fn structure_spins(obj: &Bound<'_, PyAny>) -> PyResult<Vec<f64>> {
     Ok(spins)
 }
 
-fn method_fe(method: &str) -> PyResult<()> {
-    if method == "fe" {
-        Ok(())
-    } else {
-        Err(PyValueError::new_err(format!(
-            "method: \"{method}\" is not available for structures here (one of: fe)"
-        )))
-    }
-}
-
 #[pymethods]
 impl Structure {
     /// Reads a structure model file. `OSError` if it cannot be read; `ValueError("PATH:
@@ -153,7 +202,8 @@ impl Structure {
                 PyOSError::new_err(msg)
             }
         })?;
-        Self::from_text(&text)
+        let dir = path.parent().unwrap_or(std::path::Path::new("."));
+        Self::from_text(&text, Some(dir))
             .map(Self::new)
             .map_err(|e| PyValueError::new_err(format!("{shown}: {e}")))
     }
@@ -161,7 +211,7 @@ impl Structure {
     /// Parses the text of a structure model file.
     #[staticmethod]
     fn from_json_str(text: &str) -> PyResult<Self> {
-        Self::from_text(text)
+        Self::from_text(text, None)
             .map(Self::new)
             .map_err(PyValueError::new_err)
     }
@@ -231,42 +281,56 @@ impl Structure {
 
     /// The first `modes` natural frequencies at each spin of the driven parts (`rotor`:
     /// one name, several, or all if None; the others keep their file speed); the command
-    /// line's `gyrobeam campbell --config FILE`. `keep`: frozen modes kept in the reduced
-    /// problem (default 3 x modes, at least 60).
-    #[pyo3(signature = (spins, modes=10, rotor=None, keep=None, method="fe"))]
+    /// line's `gyrobeam campbell --config FILE`. `method`: `"exact"`, `"fe"` or None (exact
+    /// where every member is uniform and `keep` is not given, else finite elements).
+    /// `keep`: frozen modes kept in the reduced finite-element problem (default 3 x modes,
+    /// at least 60). Ctrl-C stops the sweep (`KeyboardInterrupt`).
+    #[pyo3(signature = (spins, modes=10, rotor=None, keep=None, method=None))]
     fn campbell(
         slf: &Bound<'_, Self>,
         spins: &Bound<'_, PyAny>,
         modes: i64,
         rotor: Option<&Bound<'_, PyAny>>,
         keep: Option<i64>,
-        method: &str,
+        method: Option<&str>,
     ) -> PyResult<StructureCampbellResult> {
         let py = slf.py();
         let me = slf.get();
         let spins = structure_spins(spins)?;
         let modes = args::count("modes", modes, 1, bounds::CAMPBELL_MODES)?;
         let keep = keep_count(keep)?;
-        method_fe(method)?;
         let names = rotor_names(rotor)?;
-        let a = me.analysis(py, modes, keep)?;
-        let sel = st::SpinSelection::new(&a, &names).map_err(structure_error)?;
-        let report = py
-            .detach(|| pool::install(|| st::campbell(&a, &sel, &spins, modes)))
-            .map_err(structure_error)?;
-        StructureCampbellResult::build(py, slf.clone().unbind(), a, sel, report)
+        let (solved, sel) = me.solver(py, method, modes, keep, &names)?;
+        let report = interrupt::run(py, |cancel| {
+            pool::install(|| {
+                let progress = |_| cancel.check();
+                match &solved {
+                    Solved::Fe(a) => st::campbell_with_progress(a, &sel, &spins, modes, &progress)
+                        .map_err(|e| e.to_string()),
+                    Solved::Exact(e) => e
+                        .campbell_with_progress(&sel, &spins, modes, &progress)
+                        .map_err(|e| e.to_string()),
+                }
+            })
+        })?
+        .map_err(structure_error)?;
+        StructureCampbellResult::build(py, slf.clone().unbind(), solved, sel, report)
     }
 
     /// The first `modes` complex modes with the driven parts at `spin` [rad/s]; the
-    /// command line's `gyrobeam modes --config FILE`.
-    #[pyo3(signature = (spin, modes=5, rotor=None, keep=None, method="fe"))]
+    /// command line's `gyrobeam modes --config FILE`. `method` and `keep` as in
+    /// `campbell`; `points`: samples along each member of the exact method's shapes
+    /// (`member_points`).
+    #[pyo3(signature = (spin, modes=5, rotor=None, keep=None, method=None, points=21))]
+    #[allow(clippy::too_many_arguments)]
     fn modes(
         slf: &Bound<'_, Self>,
         spin: f64,
         modes: i64,
         rotor: Option<&Bound<'_, PyAny>>,
         keep: Option<i64>,
-        method: &str,
+        method: Option<&str>,
+        points: i64,
     ) -> PyResult<StructureModesResult> {
         let py = slf.py();
         let me = slf.get();
@@ -278,13 +342,21 @@ impl Structure {
         }
         let modes = args::count("modes", modes, 1, bounds::MODES_MODES)?;
         let keep = keep_count(keep)?;
-        method_fe(method)?;
+        let points = args::count("points", points, 2, bounds::POINTS)?;
         let names = rotor_names(rotor)?;
-        let a = me.analysis(py, modes, keep)?;
-        let sel = st::SpinSelection::new(&a, &names).map_err(structure_error)?;
-        let report = py
-            .detach(|| pool::install(|| st::modes(&a, &sel, spin, modes)))
-            .map_err(structure_error)?;
+        let (solved, sel) = me.solver(py, method, modes, keep, &names)?;
+        let report = match &solved {
+            Solved::Fe(a) => py
+                .detach(|| pool::install(|| st::modes(a, &sel, spin, modes)))
+                .map(crate::structure_results::ModesReport::Fe)
+                .map_err(structure_error)?,
+            Solved::Exact(e) => {
+                solver::check_exact_samples(&me.model, modes, points).map_err(structure_error)?;
+                py.detach(|| pool::install(|| e.modes(&sel, spin, modes, points)))
+                    .map(|r| crate::structure_results::ModesReport::Exact(Box::new(r)))
+                    .map_err(structure_error)?
+            }
+        };
         StructureModesResult::build(py, &me.model, report)
     }
 

@@ -2,36 +2,23 @@
 //! complex modes as NumPy arrays.
 
 use std::collections::BTreeMap;
-use std::sync::Arc;
 
-use gyrobeam::campbell::{crossings, ExcitationLine};
+use gyrobeam::campbell::{crossings, CriticalSpeed, ExcitationLine};
+use gyrobeam::exact::ExactStructureModes;
 use gyrobeam::pde::Whirl;
-use gyrobeam_structure::{self as st, StructureAnalysis};
-use numpy::ndarray::{Array2, Array3};
+use gyrobeam_structure as st;
+use numpy::ndarray::Array3;
 use numpy::{Complex64, IntoPyArray, PyArray1, PyArray2, PyArray3, PyUntypedArrayMethods};
-use pyo3::exceptions::PyValueError;
 use pyo3::prelude::*;
 use pyo3::types::{PyDict, PyList};
 
-use crate::campbell::{whirl_code, Event};
+use crate::campbell::{check_orders, critical_dict, plot, table, whirl_code, whirl_names, Event};
 use crate::pool;
-use crate::structure::{structure_error, Structure};
+use crate::structure::{structure_error, Solved, Structure};
 use crate::value_error;
 
 /// Relative tolerance of a critical spin.
 const CRITICAL_RTOL: f64 = 1e-12;
-
-/// Flattens `rows[j][k]` into an (n, modes) array.
-fn table<T: Copy, U: numpy::Element>(
-    py: Python<'_>,
-    rows: &[Vec<T>],
-    modes: usize,
-    f: impl Fn(T) -> U,
-) -> PyResult<Py<PyArray2<U>>> {
-    let flat: Vec<U> = rows.iter().flat_map(|r| r.iter().map(|&x| f(x))).collect();
-    let a = Array2::from_shape_vec((rows.len(), modes), flat).map_err(value_error)?;
-    Ok(a.into_pyarray(py).unbind())
-}
 
 /// A structure's Campbell diagram (`gyrobeam campbell --config FILE`).
 #[pyclass(frozen, module = "gyrobeam")]
@@ -60,13 +47,13 @@ pub struct StructureCampbellResult {
     /// Frozen elastic modes kept in the reduced problem.
     #[pyo3(get)]
     frozen_modes: usize,
-    /// The solver, `"fe"`.
+    /// The solver, `"exact"` or `"fe"`.
     #[pyo3(get)]
     method: &'static str,
     /// The structure.
     #[pyo3(get)]
     structure: Py<Structure>,
-    analysis: Arc<StructureAnalysis>,
+    solved: Solved,
     selection: st::SpinSelection,
     report: st::StructureCampbell,
 }
@@ -76,7 +63,7 @@ impl StructureCampbellResult {
     pub fn build(
         py: Python<'_>,
         structure: Py<Structure>,
-        analysis: Arc<StructureAnalysis>,
+        solved: Solved,
         selection: st::SpinSelection,
         report: st::StructureCampbell,
     ) -> PyResult<Self> {
@@ -97,21 +84,25 @@ impl StructureCampbellResult {
             frozen_modes: report.frozen_modes,
             method: report.method,
             structure,
-            analysis,
+            solved,
             selection,
             report,
         })
     }
 }
 
-/// Frequency [Hz] and whirl of mode `k` (0-based) at one spin of the driven parts.
+/// Frequency [Hz] and whirl of mode `k` (0-based) at one spin of the driven parts, by the
+/// solver of the diagram.
 fn mode_at(
-    a: &StructureAnalysis,
+    solved: &Solved,
     sel: &st::SpinSelection,
     spin: f64,
     k: usize,
-) -> Result<(f64, Whirl), st::StructureError> {
-    let r = st::campbell(a, sel, &[spin], k + 1)?;
+) -> Result<(f64, Whirl), String> {
+    let r = match solved {
+        Solved::Fe(a) => st::campbell(a, sel, &[spin], k + 1).map_err(|e| e.to_string())?,
+        Solved::Exact(e) => e.campbell(sel, &[spin], k + 1).map_err(|e| e.to_string())?,
+    };
     Ok((r.frequency_hz[0][k], r.whirl[0][k]))
 }
 
@@ -119,11 +110,7 @@ fn mode_at(
 impl StructureCampbellResult {
     /// The whirl labels as strings, shape (n, modes).
     fn whirl_names<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyAny>> {
-        let np = py.import("numpy")?;
-        let names = np.call_method1("array", (["none", "forward", "backward"],))?;
-        let codes = self.whirl.bind(py);
-        let idx = np.call_method1("where", (codes.call_method1("__lt__", (0,))?, 2, codes))?;
-        names.call_method1("__getitem__", (idx,))
+        whirl_names(py, &self.whirl)
     }
 
     /// The JSON `gyrobeam campbell --config FILE --format json` prints for the same input.
@@ -138,15 +125,14 @@ impl StructureCampbellResult {
         ax: Option<Bound<'py, PyAny>>,
         kwargs: Option<&Bound<'py, PyDict>>,
     ) -> PyResult<Bound<'py, PyAny>> {
-        let plot = slf.py().import("gyrobeam._plot")?;
-        plot.getattr("campbell")?.call((slf, ax), kwargs)
+        plot(slf.as_any(), ax, kwargs)
     }
 
     /// Critical speeds: spins of the driven parts where mode k's frequency equals `order`
     /// times the spin, omega_k = order |spin| (mode k by ascending frequency). Bracketed by
     /// sign changes on this diagram's spin grid (two within one grid step can be missed;
     /// spin 0 is skipped) and solved by Brent's zeroin, each evaluation a certified
-    /// spectrum of the same reduced model. Returns `{"order", "mode", "spin_rad_s",
+    /// spectrum by the diagram's solver (the same reduced model for `"fe"`). Returns `{"order", "mode", "spin_rad_s",
     /// "frequency_hz", "whirl"}`, 1-D arrays, one entry per crossing.
     #[pyo3(signature = (orders=vec![1.0]))]
     fn critical_speeds<'py>(
@@ -154,28 +140,21 @@ impl StructureCampbellResult {
         py: Python<'py>,
         orders: Vec<f64>,
     ) -> PyResult<Bound<'py, PyDict>> {
-        if let Some(&bad) = orders.iter().find(|o| !(o.is_finite() && **o > 0.0)) {
-            return Err(PyValueError::new_err(format!(
-                "orders must be finite and > 0, got {bad}"
-            )));
-        }
+        check_orders(&orders)?;
         let r = &self.report;
-        let (a, sel) = (&*self.analysis, &self.selection);
+        let (solved, sel) = (&self.solved, &self.selection);
         let modes = r.frequency_hz.first().map_or(0, Vec::len);
         let found = py
             .detach(|| {
                 pool::install(|| {
                     let tau = std::f64::consts::TAU;
-                    let samples: Vec<Vec<f64>> = r
-                        .frequency_hz
-                        .iter()
-                        .map(|row| row.iter().map(|f| tau * f).collect())
-                        .collect();
                     let mut order: Vec<usize> = (0..r.spin_rad_s.len()).collect();
                     order.sort_by(|&i, &j| r.spin_rad_s[i].total_cmp(&r.spin_rad_s[j]));
                     let grid: Vec<f64> = order.iter().map(|&i| r.spin_rad_s[i]).collect();
-                    let samples: Vec<Vec<f64>> =
-                        order.iter().map(|&i| samples[i].clone()).collect();
+                    let samples: Vec<Vec<f64>> = order
+                        .iter()
+                        .map(|&i| r.frequency_hz[i].iter().map(|f| tau * f).collect())
+                        .collect();
                     let found = crossings(
                         &grid,
                         &samples,
@@ -183,60 +162,25 @@ impl StructureCampbellResult {
                         modes,
                         ExcitationLine::Magnitude,
                         CRITICAL_RTOL,
-                        |s, k| mode_at(a, sel, s, k).map(|(f, _)| Some(tau * f)),
+                        |s, k| mode_at(solved, sel, s, k).map(|(f, _)| Some(tau * f)),
                     )?;
                     found
                         .into_iter()
                         .map(|c| {
-                            let (f, w) = mode_at(a, sel, c.spin_rad_s, c.mode - 1)?;
-                            Ok((c.order, c.mode, c.spin_rad_s, f, w))
+                            let (f, w) = mode_at(solved, sel, c.spin_rad_s, c.mode - 1)?;
+                            Ok(CriticalSpeed {
+                                order: c.order,
+                                mode: c.mode,
+                                spin_rad_s: c.spin_rad_s,
+                                frequency_hz: f,
+                                whirl: w,
+                            })
                         })
-                        .collect::<Result<Vec<_>, st::StructureError>>()
+                        .collect::<Result<Vec<_>, String>>()
                 })
             })
             .map_err(structure_error)?;
-        let d = PyDict::new(py);
-        d.set_item(
-            "order",
-            found
-                .iter()
-                .map(|c| c.0)
-                .collect::<Vec<f64>>()
-                .into_pyarray(py),
-        )?;
-        d.set_item(
-            "mode",
-            found
-                .iter()
-                .map(|c| c.1 as i64)
-                .collect::<Vec<i64>>()
-                .into_pyarray(py),
-        )?;
-        d.set_item(
-            "spin_rad_s",
-            found
-                .iter()
-                .map(|c| c.2)
-                .collect::<Vec<f64>>()
-                .into_pyarray(py),
-        )?;
-        d.set_item(
-            "frequency_hz",
-            found
-                .iter()
-                .map(|c| c.3)
-                .collect::<Vec<f64>>()
-                .into_pyarray(py),
-        )?;
-        d.set_item(
-            "whirl",
-            found
-                .iter()
-                .map(|c| whirl_code(c.4))
-                .collect::<Vec<i8>>()
-                .into_pyarray(py),
-        )?;
-        Ok(d)
+        critical_dict(py, &found)
     }
 
     fn __len__(&self, py: Python<'_>) -> usize {
@@ -307,7 +251,62 @@ pub struct StructureModesResult {
     /// How the shapes are scaled.
     #[pyo3(get)]
     normalisation: &'static str,
-    report: st::StructureModes,
+    /// The solver, `"exact"` or `"fe"`.
+    #[pyo3(get)]
+    method: &'static str,
+    /// `{member: {"s": fractions of the length (points,), "displacement_m": (modes, points,
+    /// 3) complex, "rotation_rad": (modes, points, 3) complex}}`: the motion inside each
+    /// member, global axes, same scaling (exact method; empty for `"fe"`).
+    #[pyo3(get)]
+    member_points: Py<PyDict>,
+    report: ModesReport,
+}
+
+/// The report of one modes request, by solver.
+pub enum ModesReport {
+    /// Finite elements.
+    Fe(st::StructureModes),
+    /// The exact method, with the motion inside the members.
+    Exact(Box<ExactStructureModes>),
+}
+
+impl ModesReport {
+    /// The keys both solvers give.
+    fn modes(&self) -> &st::StructureModes {
+        match self {
+            ModesReport::Fe(r) => r,
+            ModesReport::Exact(x) => &x.report,
+        }
+    }
+}
+
+/// `member_points` of exact modes.
+fn member_points<'py>(py: Python<'py>, x: &ExactStructureModes) -> PyResult<Py<PyDict>> {
+    let d = PyDict::new(py);
+    if let Some(first) = x.member_points.first() {
+        for (name, shape) in first {
+            let pts = shape.s.len();
+            let m = x.member_points.len();
+            let mut u = Array3::<Complex64>::zeros((m, pts, 3));
+            let mut r = Array3::<Complex64>::zeros((m, pts, 3));
+            for (k, mode) in x.member_points.iter().enumerate() {
+                let sh = &mode[name];
+                for j in 0..pts {
+                    for c in 0..3 {
+                        let (a, b) = (sh.displacement_m[j][c], sh.rotation_rad[j][c]);
+                        u[[k, j, c]] = Complex64::new(a.re, a.im);
+                        r[[k, j, c]] = Complex64::new(b.re, b.im);
+                    }
+                }
+            }
+            let e = PyDict::new(py);
+            e.set_item("s", shape.s.clone().into_pyarray(py))?;
+            e.set_item("displacement_m", u.into_pyarray(py))?;
+            e.set_item("rotation_rad", r.into_pyarray(py))?;
+            d.set_item(name, e)?;
+        }
+    }
+    Ok(d.unbind())
 }
 
 /// `{name: (modes,) array}` of a per-mode map.
@@ -332,9 +331,14 @@ impl StructureModesResult {
     pub fn build(
         py: Python<'_>,
         model: &st::StructureModel,
-        report: st::StructureModes,
+        report: ModesReport,
     ) -> PyResult<Self> {
-        let m = &report.modes;
+        let (method, points) = match &report {
+            ModesReport::Fe(_) => ("fe", PyDict::new(py).unbind()),
+            ModesReport::Exact(x) => ("exact", member_points(py, x)?),
+        };
+        let modes = report.modes();
+        let m = &modes.modes;
         let col = |f: &dyn Fn(&st::StructureMode) -> f64| {
             m.iter()
                 .map(f)
@@ -369,8 +373,8 @@ impl StructureModesResult {
         )?;
         let c = |z: &st::Complex64| Complex64::new(z.re, z.im);
         Ok(StructureModesResult {
-            spin_rad_s: report.spin_rad_s,
-            spins_rad_s: report.spins_rad_s.clone(),
+            spin_rad_s: modes.spin_rad_s,
+            spins_rad_s: modes.spins_rad_s.clone(),
             index: m
                 .iter()
                 .map(|x| x.index as i64)
@@ -394,7 +398,9 @@ impl StructureModesResult {
             rotation_rad: shape(&|n| n.rotation_rad.map(|z| c(&z))),
             nodes,
             kinetic_energy_share: energy.unbind(),
-            normalisation: report.normalisation,
+            normalisation: modes.normalisation,
+            method,
+            member_points: points,
             report,
         })
     }
@@ -404,23 +410,28 @@ impl StructureModesResult {
 impl StructureModesResult {
     /// The whirl labels, one per mode.
     fn whirl_names(&self) -> Vec<&'static str> {
-        self.report.modes.iter().map(|m| m.whirl.as_str()).collect()
+        let r = self.report.modes();
+        r.modes.iter().map(|m| m.whirl.as_str()).collect()
     }
 
     /// The JSON `gyrobeam modes --config FILE --format json` prints for the same input.
     fn to_json(&self) -> PyResult<String> {
-        serde_json::to_string(&self.report).map_err(value_error)
+        match &self.report {
+            ModesReport::Fe(r) => serde_json::to_string(r),
+            ModesReport::Exact(x) => serde_json::to_string(x),
+        }
+        .map_err(value_error)
     }
 
     fn __len__(&self) -> usize {
-        self.report.modes.len()
+        self.report.modes().modes.len()
     }
 
     fn __repr__(&self) -> String {
         format!(
             "StructureModesResult({} modes at {:?} rad/s, {} nodes)",
-            self.report.modes.len(),
-            self.report.spin_rad_s,
+            self.report.modes().modes.len(),
+            self.report.modes().spin_rad_s,
             self.nodes.len()
         )
     }

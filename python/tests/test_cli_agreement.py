@@ -134,3 +134,91 @@ def test_model_file_round_trip(cli, custom_file):
     assert gyrobeam.Model.from_json(custom_file).to_json() + "\n" == p.stdout
     p = cli.run("model", "--default")
     assert gyrobeam.Model.thesis().to_json() + "\n" == p.stdout
+
+
+def _structure_file(tmp_path: Path, name: str) -> Path:
+    p = tmp_path / f"{name}.json"
+    p.write_text(gyrobeam.Structure.example(name).to_json())
+    return p
+
+
+#: Exact roots are polished to ROOT_RTOL = 1e-15 relative above zeroin's 4 eps floor
+#: (crates/exact/src/spectrum.rs); a last-bit change of D(omega) between the debug and
+#: release builds moves them by a few of those: 1e-13.
+RTOL_EXACT_ROOTS = 1e-13
+
+
+def test_structure_campbell_default_is_the_command_lines_exact_method(cli, tmp_path):
+    # The command line's default for a model of uniform members is the exact method;
+    # Python's default (method=None) is the same choice, and method="exact" the same run.
+    path = _structure_file(tmp_path, "l-frame")
+    s = gyrobeam.Structure.from_json(path)
+    ref = cli.json("campbell", "--config", str(path), "--spin", "0:600:7", "--modes", "6")
+    assert ref["method"] == "exact"
+    for method in (None, "exact"):
+        got = s.campbell(gyrobeam.spin_spec("0:600:7"), modes=6, method=method)
+        assert got.method == "exact" and got.frozen_modes == 0
+        assert_close(json.loads(got.to_json()), ref, RTOL_EXACT_ROOTS)
+        np.testing.assert_allclose(got.frequency_hz, ref["frequency_hz"], rtol=RTOL_EXACT_ROOTS, atol=0)
+        assert got.whirl_names().tolist() == ref["whirl"]
+    # With keep= the default is finite elements, as with --keep.
+    ref = cli.json("campbell", "--config", str(path), "--spin", "0:600:3", "--modes", "4", "--keep", "30")
+    got = s.campbell(gyrobeam.spin_spec("0:600:3"), modes=4, keep=30)
+    assert ref["method"] == got.method == "fe"
+    assert json.loads(got.to_json()) == ref
+
+
+def test_structure_modes_by_the_exact_method(cli, tmp_path):
+    # Shapes are null vectors of D(omega) at a root: a last-bit change of the root moves
+    # them by about (condition of the null vector) x eps; atol 1e-9 of the unit-mass
+    # shapes (largest entries of order 1e-1) covers that, as for the beam's shapes.
+    path = _structure_file(tmp_path, "cantilever-rotor")
+    s = gyrobeam.Structure.from_json(path)
+    ref = cli.json("modes", "--config", str(path), "--spin", "150", "--modes", "4", "--points", "5")
+    assert ref["method"] == "exact"
+    got = s.modes(150.0, modes=4, points=5)
+    assert got.method == "exact"
+    assert_close(json.loads(got.to_json()), ref, 1e-9, 1e-9)
+    np.testing.assert_allclose(got.frequency_hz, [m["frequency_hz"] for m in ref["modes"]], rtol=RTOL_EXACT_ROOTS)
+    # The member interiors are the JSON's, as arrays.
+    for k, mode in enumerate(ref["member_points"]):
+        for name, shape in mode.items():
+            pts = got.member_points[name]
+            np.testing.assert_array_equal(pts["s"], shape["s"])
+            assert pts["displacement_m"].shape == (4, len(shape["s"]), 3)
+            np.testing.assert_allclose(
+                pts["displacement_m"][k], [[complex(*z) for z in row] for row in shape["displacement_m"]],
+                rtol=0, atol=1e-9,
+            )
+    assert s.modes(150.0, modes=4, method="fe").member_points == {}
+
+
+def test_structure_method_errors_are_the_command_lines(cli, tmp_path):
+    path = _structure_file(tmp_path, "cantilever-rotor")
+    s = gyrobeam.Structure.from_json(path)
+    line = cli.error("campbell", "--config", str(path), "--method", "exact", "--keep", "40", "--spin", "10", "--modes", "3")
+    with pytest.raises(ValueError) as e:
+        s.campbell(10.0, modes=3, keep=40, method="exact")
+    assert line == f"gyrobeam: --{e.value}"
+    line = cli.error("modes", "--config", str(path), "--spin", "10", "--modes", "2000", "--points", "1000")
+    with pytest.raises(ValueError) as e:
+        s.modes(10.0, modes=2000, points=1000)
+    assert line == f"gyrobeam: --{e.value}"
+    with pytest.raises(ValueError, match=r'^method: unknown method "x" \(one of: exact, fe\)$'):
+        s.campbell(10.0, modes=2, method="x")
+    # An imported-matrix model (the structure alone as `gyrobeam matrices --structure-only`
+    # writes it, and the model.json that attaches the rest): the exact method refuses it
+    # with one line naming the field; the default is finite elements.
+    out = tmp_path / "export"
+    assert cli.run("matrices", "--config", str(path), "--out", str(out), "--structure-only").returncode == 0
+    imported = out / "model.json"
+    line = cli.error("campbell", "--config", str(imported), "--method", "exact", "--spin", "10", "--modes", "3")
+    s = gyrobeam.Structure.from_json(imported)
+    with pytest.raises(ValueError) as e:
+        s.campbell(10.0, modes=3, method="exact")
+    assert line == f"gyrobeam: --{e.value}"
+    assert str(e.value).startswith("method exact: imported")
+    ref = cli.json("campbell", "--config", str(imported), "--spin", "0:300:2", "--modes", "3")
+    got = s.campbell([0.0, 300.0], modes=3)
+    assert ref["method"] == got.method == "fe"
+    assert json.loads(got.to_json()) == ref

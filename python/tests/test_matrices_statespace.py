@@ -142,9 +142,24 @@ def test_structure_statespace_poles_are_the_campbell_frequencies():
     np.testing.assert_array_equal(ss.spins_rad_s, [120.0, 120.0])
     poles = np.linalg.eigvals(ss.A)
     w = np.sort(poles.imag[poles.imag > 1e-3]) / (2 * np.pi)
-    c = CANTILEVER.campbell([120.0], modes=6).frequency_hz[0]
+    c = CANTILEVER.campbell([120.0], modes=6, method="fe").frequency_hz[0]
     np.testing.assert_allclose(w[:6], c, rtol=1e-6)
     assert np.abs(poles.real).max() <= 1e-9 * np.abs(poles).max()
+
+
+def test_dof_table_names_are_statespace_outputs():
+    # Points inside a member are `<member>#<k>` (k along that member) in the dof table and
+    # in the outputs (the Rust test every_dof_table_name_is_a_response_output_of_that_
+    # coordinate checks that each selects its own coordinate).
+    pytest.importorskip("scipy.sparse")
+    dofs = LFRAME.matrices()["dofs"]
+    names = [f"{n}.{d}" for n, d in zip(dofs["node"], dofs["dof"]) if "#" in n]
+    assert "arm2#1.uy" in names and "arm1#19.rz" in names
+    ss = LFRAME.statespace(0.0, ["tip.fx"], names[:3] + ["arm2#1.uy"], modes=6)
+    assert ss.outputs == names[:3] + ["arm2#1.uy"]
+    assert ss.C.shape == (4, len(ss.states)) and np.abs(ss.C).max() > 0.0
+    with pytest.raises(ValueError, match="arm2#99"):
+        LFRAME.statespace(0.0, ["tip.fx"], ["arm2#99.uy"], modes=6)
 
 
 def test_to_control_carries_matrices_and_names():

@@ -151,3 +151,47 @@ def test_structure_calls_release_the_interpreter():
     worker.join()
     assert done and done[0].frequency_hz.shape == (2, 20)
     assert ticks > 1000
+
+
+@pytest.mark.parametrize("method", ["fe", "exact"])
+def test_ctrl_c_stops_a_long_structure_sweep(method):
+    # 10^5 speeds of the L-frame (tens of seconds on two threads at the least) in a child
+    # process, SIGINT 0.3 s into the call: the cancel flag is checked between speeds
+    # inside the library's parallel sweep, so the KeyboardInterrupt comes out long before
+    # the sweep could finish; the structure computes correctly afterwards.
+    code = textwrap.dedent(
+        f"""
+        import os, signal, threading, time
+        import numpy as np
+        import gyrobeam
+        signal.signal(signal.SIGINT, signal.default_int_handler)
+        s = gyrobeam.Structure.example("l-frame")
+        spins = np.linspace(0.0, 600.0, 100_000)
+        sent = []
+        def interrupt():
+            sent.append(time.perf_counter())
+            os.kill(os.getpid(), signal.SIGINT)
+        threading.Timer(0.3, interrupt).start()
+        try:
+            s.campbell(spins, modes=10, method={method!r})
+            print("finished", flush=True)
+        except KeyboardInterrupt:
+            print(f"interrupted {{time.perf_counter() - sent[0]:.3f}} s after SIGINT", flush=True)
+        r = s.campbell([0.0, 600.0], modes=3, method={method!r})
+        print("after", repr(r.frequency_hz.tolist()), flush=True)
+        """
+    )
+    env = dict(os.environ, RAYON_NUM_THREADS="2")
+    child = subprocess.run(
+        [sys.executable, "-c", code], capture_output=True, text=True, timeout=600, env=env
+    )
+    assert child.returncode == 0, child.stderr
+    lines = child.stdout.splitlines()
+    assert lines[0].startswith("interrupted"), child.stdout
+    print(method, lines[0])
+    s = gyrobeam.Structure.example("l-frame")
+    ref = s.campbell([0.0, 600.0], modes=3, method=method).frequency_hz
+    # This process' pool may have another size (the exact sweep's chunks follow it):
+    # roots agree to their polishing tolerance, 1e-15 relative, not bit for bit.
+    assert lines[1].startswith("after ")
+    np.testing.assert_allclose(json.loads(lines[1][6:]), ref, rtol=1e-13, atol=0)

@@ -1,6 +1,6 @@
 """Structure model files from Python: the same library calls as `gyrobeam campbell|modes
 --config FILE --method fe`, so the JSON agrees with the command line's exactly; the arrays
-carry it."""
+carry it. (The exact method, the default, is compared in test_cli_agreement.py.)"""
 
 from __future__ import annotations
 
@@ -45,7 +45,7 @@ def test_examples_and_files_read_alike(cli, tmp_path):
 def test_campbell_equals_the_command_line(cli, tmp_path):
     path = _file(tmp_path, LFRAME)
     expected = cli.json("campbell", "--config", str(path), "--method", "fe", "--spin", "0:200:3", "--modes", "6")
-    r = LFRAME.campbell(gyrobeam.spin_spec("0:200:3"), modes=6)
+    r = LFRAME.campbell(gyrobeam.spin_spec("0:200:3"), modes=6, method="fe")
     assert json.loads(r.to_json()) == expected
     # The arrays are the JSON's numbers, not a recomputation.
     assert r.spin_rad_s.dtype == np.float64 and r.spin_rad_s.shape == (3,)
@@ -84,7 +84,7 @@ def test_driven_rotor_and_keep_equal_the_command_line(cli, tmp_path):
 def test_modes_equal_the_command_line(cli, tmp_path):
     path = _file(tmp_path, CANTILEVER)
     expected = cli.json("modes", "--config", str(path), "--method", "fe", "--spin", "150", "--modes", "4")
-    m = CANTILEVER.modes(150.0, modes=4)
+    m = CANTILEVER.modes(150.0, modes=4, method="fe")
     assert json.loads(m.to_json()) == expected
     assert m.nodes == [n["name"] for n in CANTILEVER.to_dict()["nodes"]]
     assert m.displacement_m.dtype == np.complex128
@@ -109,18 +109,21 @@ def test_modes_equal_the_command_line(cli, tmp_path):
     assert m.whirl_names() == [x["whirl"] for x in expected["modes"]]
 
 
-def test_modes_and_campbell_list_the_same_frequencies():
-    # Two library entry points on one reduced model: the same eigenvalues.
-    c = LFRAME.campbell([250.0], modes=5)
-    m = LFRAME.modes(250.0, modes=5)
+@pytest.mark.parametrize("method", ["fe", "exact"])
+def test_modes_and_campbell_list_the_same_frequencies(method):
+    # Two library entry points on one solver (for FE one reduced model): the same roots.
+    c = LFRAME.campbell([250.0], modes=5, method=method)
+    m = LFRAME.modes(250.0, modes=5, method=method)
+    assert c.method == m.method == method
     np.testing.assert_allclose(m.frequency_hz, c.frequency_hz[0], rtol=1e-12, atol=0.0)
     # Energy shares of every mode sum to one (fractions of x^H M x).
     total = sum(v for g in m.kinetic_energy_share.values() for v in g.values())
     np.testing.assert_allclose(total, np.ones(5), rtol=1e-10)
 
 
-def test_critical_speeds_meet_the_order_lines():
-    r = LFRAME.campbell(np.linspace(0.0, 60.0, 13), modes=6, rotor="wheel_tip")
+@pytest.mark.parametrize("method", ["fe", "exact"])
+def test_critical_speeds_meet_the_order_lines(method):
+    r = LFRAME.campbell(np.linspace(0.0, 60.0, 13), modes=6, rotor="wheel_tip", method=method)
     cs = r.critical_speeds(orders=[1.0, 2.0])
     assert set(cs) == {"order", "mode", "spin_rad_s", "frequency_hz", "whirl"}
     assert cs["mode"].dtype == np.int64 and cs["whirl"].dtype == np.int8
@@ -128,7 +131,7 @@ def test_critical_speeds_meet_the_order_lines():
     for h, k, spin, f in zip(cs["order"], cs["mode"], cs["spin_rad_s"], cs["frequency_hz"]):
         # The definition, checked by an independent call at the reported spin:
         # omega_k(spin) = h |spin| to the solver's tolerance.
-        again = LFRAME.campbell([spin], modes=int(k), rotor="wheel_tip").frequency_hz[0, k - 1]
+        again = LFRAME.campbell([spin], modes=int(k), rotor="wheel_tip", method=method).frequency_hz[0, k - 1]
         assert again == pytest.approx(f, rel=1e-12)
         assert 2 * np.pi * f == pytest.approx(h * abs(spin), rel=1e-9)
         assert 0.0 < spin <= 60.0
@@ -177,5 +180,5 @@ def test_structure_errors_equal_the_command_line(cli, tmp_path):
         gyrobeam.Structure.example("x")
     with pytest.raises(ValueError, match="beam model file"):
         gyrobeam.Structure.from_json_str(gyrobeam.Model.thesis().to_json())
-    with pytest.raises(ValueError, match='^method: "exact"'):
-        CANTILEVER.campbell(10.0, modes=2, method="exact")
+    with pytest.raises(ValueError, match='^method: unknown method "FE"'):
+        CANTILEVER.campbell(10.0, modes=2, method="FE")
