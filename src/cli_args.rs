@@ -50,7 +50,10 @@ pub(crate) fn finite(s: &str) -> Result<f64, String> {
     if v.is_finite() {
         Ok(v)
     } else {
-        Err(format!("must be finite, got {v}"))
+        Err(format!(
+            "must be finite, got {}",
+            gyrobeam::numerics::compact(v)
+        ))
     }
 }
 
@@ -60,6 +63,9 @@ pub(crate) fn positive(s: &str) -> Result<f64, String> {
     if v > 0.0 {
         Ok(v)
     } else {
-        Err(format!("must be > 0, got {v}"))
+        Err(format!(
+            "must be > 0, got {}",
+            gyrobeam::numerics::compact(v)
+        ))
     }
 }

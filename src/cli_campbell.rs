@@ -140,7 +140,8 @@ pub(crate) fn modes_text(r: &ModesReport, format: Format) -> String {
         Format::Table => {
             s.push_str(&format!(
                 "spin {} rad/s; shapes: {}\n",
-                r.spin_rad_s, r.normalisation
+                gyrobeam::numerics::compact(r.spin_rad_s),
+                r.normalisation
             ));
             s.push_str(&format!(
                 "{:>4} {:>14} {:>10} {:>8} {:>14} {:>14}\n",

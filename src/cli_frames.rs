@@ -44,7 +44,10 @@ fn parse_alpha(s: &str) -> Result<f64, String> {
     if v > 0.0 && v <= 3.0 {
         Ok(v)
     } else {
-        Err(format!("alpha must be in (0, 3] rad, got {v}"))
+        Err(format!(
+            "alpha must be in (0, 3] rad, got {}",
+            gyrobeam::numerics::compact(v)
+        ))
     }
 }
 

@@ -18,7 +18,7 @@ pub enum CampbellError {
         reason: String,
     },
     /// A spin rate is not finite.
-    #[error("spin must be finite, got {value}")]
+    #[error("spin must be finite, got {}", gyrobeam_numerics::compact(.value))]
     InvalidSpin {
         /// The rejected value [rad/s].
         value: f64,
@@ -30,14 +30,14 @@ pub enum CampbellError {
         value: usize,
     },
     /// A frequency bound is not finite and positive.
-    #[error("the frequency bound must be finite and > 0, got {value}")]
+    #[error("the frequency bound must be finite and > 0, got {}", gyrobeam_numerics::compact(.value))]
     InvalidBound {
         /// The rejected value [rad/s].
         value: f64,
     },
     /// The root count did not reach the requested number of modes below the largest
     /// representable frequency (should not happen for a valid model).
-    #[error("found only {found} of {requested} natural frequencies below {omega_max_rad_s} rad/s")]
+    #[error("found only {found} of {requested} natural frequencies below {} rad/s", gyrobeam_numerics::compact(.omega_max_rad_s))]
     TooFewRoots {
         /// Number requested.
         requested: usize,

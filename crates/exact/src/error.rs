@@ -21,7 +21,7 @@ pub enum ExactError {
         reason: String,
     },
     /// An argument of a solver call is out of its domain.
-    #[error("{name} must be {requirement}, got {value}")]
+    #[error("{name} must be {requirement}, got {}", gyrobeam_numerics::compact(.value))]
     InvalidArgument {
         /// Argument name.
         name: &'static str,
@@ -32,7 +32,7 @@ pub enum ExactError {
     },
     /// The count did not reach the requested number of frequencies below the largest
     /// frequency tried.
-    #[error("found only {found} of {requested} natural frequencies below {omega_max_rad_s} rad/s")]
+    #[error("found only {found} of {requested} natural frequencies below {} rad/s", gyrobeam_numerics::compact(.omega_max_rad_s))]
     TooFewRoots {
         /// Number requested.
         requested: usize,

@@ -160,7 +160,10 @@ fn positive(field: String, v: f64) -> Result<(), ExactError> {
     if v.is_finite() && v > 0.0 {
         Ok(())
     } else {
-        Err(invalid(field, format!("must be > 0, got {v}")))
+        Err(invalid(
+            field,
+            format!("must be > 0, got {}", gyrobeam_numerics::compact(v)),
+        ))
     }
 }
 
@@ -168,7 +171,10 @@ fn non_negative(field: String, v: f64) -> Result<(), ExactError> {
     if v.is_finite() && v >= 0.0 {
         Ok(())
     } else {
-        Err(invalid(field, format!("must be >= 0, got {v}")))
+        Err(invalid(
+            field,
+            format!("must be >= 0, got {}", gyrobeam_numerics::compact(v)),
+        ))
     }
 }
 

@@ -33,7 +33,7 @@ pub enum FeError {
         dofs: usize,
     },
     /// An argument is out of its domain.
-    #[error("{name} must be {requirement}, got {value}")]
+    #[error("{name} must be {requirement}, got {}", gyrobeam_numerics::compact(.value))]
     InvalidArgument {
         /// The argument's name (a CLI flag or a field).
         name: &'static str,
@@ -61,7 +61,7 @@ pub enum FeError {
         limit: f64,
     },
     /// A root search failed to bracket a frequency.
-    #[error("could not bracket mode {mode} below {omega_max_rad_s} rad/s")]
+    #[error("could not bracket mode {mode} below {} rad/s", gyrobeam_numerics::compact(.omega_max_rad_s))]
     NoBracket {
         /// The 1-based mode number.
         mode: usize,
@@ -69,7 +69,7 @@ pub enum FeError {
         omega_max_rad_s: f64,
     },
     /// A time step longer than the run: no step would be taken.
-    #[error("dt_s {dt_s} must not exceed t_end_s {t_end_s} (no step would be taken)")]
+    #[error("dt_s {} must not exceed t_end_s {} (no step would be taken)", gyrobeam_numerics::compact(.dt_s), gyrobeam_numerics::compact(.t_end_s))]
     StepTooLong {
         /// The step \[s\].
         dt_s: f64,
@@ -77,9 +77,7 @@ pub enum FeError {
         t_end_s: f64,
     },
     /// A time step so small that the run would take too many steps.
-    #[error(
-        "dt_s {dt_s:e} is too small: t_end_s {t_end_s} would take more than {max_steps:e} steps"
-    )]
+    #[error("dt_s {dt_s:e} is too small: t_end_s {} would take more than {max_steps:e} steps", gyrobeam_numerics::compact(.t_end_s))]
     TooManySteps {
         /// The step \[s\].
         dt_s: f64,
@@ -89,7 +87,7 @@ pub enum FeError {
         max_steps: f64,
     },
     /// An integration went non-finite (an unstable step).
-    #[error("integration diverged at t = {time_s} s with step {step_s} s")]
+    #[error("integration diverged at t = {} s with step {} s", gyrobeam_numerics::compact(.time_s), gyrobeam_numerics::compact(.step_s))]
     Diverged {
         /// Time reached \[s\].
         time_s: f64,

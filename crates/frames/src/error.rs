@@ -13,7 +13,7 @@ pub enum FramesError {
         found: usize,
     },
     /// A numerical input violates its requirement.
-    #[error("{field} must be {requirement}, got {value}")]
+    #[error("{field} must be {requirement}, got {}", gyrobeam_numerics::compact(.value))]
     InvalidValue {
         /// Dotted path of the value, e.g. `elements[3].mass_kg`.
         field: String,
@@ -34,13 +34,13 @@ pub enum FramesError {
     },
     /// The undeformed body has equal in-plane principal moments, so the principal-axis
     /// frame is undefined.
-    #[error("principal axes undefined: in-plane second moments are equal ({moment_kg_m2} kg m^2 each) and the product of inertia is zero")]
+    #[error("principal axes undefined: in-plane second moments are equal ({} kg m^2 each) and the product of inertia is zero", gyrobeam_numerics::compact(.moment_kg_m2))]
     IsotropicInertia {
         /// The common second moment.
         moment_kg_m2: f64,
     },
     /// The inertia about the centre of mass vanished (all mass at one point).
-    #[error("polar moment of inertia about the centre of mass is {polar_kg_m2} kg m^2 at path parameter {parameter}")]
+    #[error("polar moment of inertia about the centre of mass is {} kg m^2 at path parameter {}", gyrobeam_numerics::compact(.polar_kg_m2), gyrobeam_numerics::compact(.parameter))]
     DegenerateInertia {
         /// The polar moment.
         polar_kg_m2: f64,

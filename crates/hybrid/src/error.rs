@@ -5,7 +5,7 @@
 #[non_exhaustive]
 pub enum HybridError {
     /// A parameter or argument is out of its domain.
-    #[error("{name} must be {requirement}, got {value}")]
+    #[error("{name} must be {requirement}, got {}", gyrobeam_numerics::compact(.value))]
     InvalidParameter {
         /// Dotted field name (`hub.mass_kg`) or argument name (`modes`).
         name: String,

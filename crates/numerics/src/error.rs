@@ -5,7 +5,7 @@
 #[non_exhaustive]
 pub enum NumericsError {
     /// An argument is out of its domain.
-    #[error("{name} must be {requirement}, got {value}")]
+    #[error("{name} must be {requirement}, got {}", crate::compact(.value))]
     InvalidArgument {
         /// The argument's name.
         name: &'static str,
@@ -15,7 +15,7 @@ pub enum NumericsError {
         requirement: &'static str,
     },
     /// A counting function never reached the requested root below a finite bound.
-    #[error("could not bracket root {root} below {x_max}")]
+    #[error("could not bracket root {root} below {}", crate::compact(.x_max))]
     NoBracket {
         /// The 1-based root number.
         root: usize,
@@ -23,7 +23,7 @@ pub enum NumericsError {
         x_max: f64,
     },
     /// A time integration went non-finite or grew by more than $10^{12}$ (an unstable step).
-    #[error("integration diverged at t = {time_s} s with step {step_s} s")]
+    #[error("integration diverged at t = {} s with step {} s", crate::compact(.time_s), crate::compact(.step_s))]
     Diverged {
         /// Time reached \[s\].
         time_s: f64,

@@ -18,6 +18,7 @@
 //!   ([`assemble_line`], [`scatter_elements`]);
 //! * the whirl rule [`ellipse_sense`] (forward = counter-clockwise about $+\hat b_1$), and
 //!   [`orbit_sense`], the same rule for a point moving in space seen from an axis;
+//! * messages: [`Compact`], a number short at any magnitude;
 //! * linear algebra: [`BandedHermitian`] and its $LDL^H$ factorisation [`BandedLdlh`],
 //!   whose negative pivots count negative eigenvalues (Sylvester's law of inertia).
 //!
@@ -30,6 +31,7 @@
 #![allow(clippy::needless_range_loop)]
 
 mod banded;
+mod compact;
 mod error;
 mod expm;
 mod graph;
@@ -42,6 +44,7 @@ mod whirl;
 mod zeroin;
 
 pub use banded::{BandedHermitian, BandedLdlh};
+pub use compact::{compact, Compact};
 pub use error::NumericsError;
 pub use expm::expm;
 pub use graph::first_unconnected;

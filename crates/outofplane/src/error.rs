@@ -8,7 +8,7 @@ pub enum OutOfPlaneError {
     #[error(transparent)]
     Model(#[from] gyrobeam_pde::PdeError),
     /// A numerical argument violates its requirement.
-    #[error("{name} must be {requirement}, got {value}")]
+    #[error("{name} must be {requirement}, got {}", gyrobeam_numerics::compact(.value))]
     InvalidArgument {
         /// Name of the argument, e.g. `duration_s`.
         name: String,
@@ -26,7 +26,7 @@ pub enum OutOfPlaneError {
         message: String,
     },
     /// The eigenvalue scan did not find the requested number of modes.
-    #[error("found only {found} of {requested} elastic modes below beta L = {limit}")]
+    #[error("found only {found} of {requested} elastic modes below beta L = {}", gyrobeam_numerics::compact(.limit))]
     ModesNotFound {
         /// Modes found.
         found: usize,

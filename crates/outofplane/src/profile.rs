@@ -83,13 +83,19 @@ impl SpinProfile {
         if samples[0].0.abs() > 0.0 || samples[0].0.is_nan() {
             return Err(OutOfPlaneError::Csv {
                 line: 1,
-                message: format!("the first time must be 0, got {}", samples[0].0),
+                message: format!(
+                    "the first time must be 0, got {}",
+                    gyrobeam_numerics::compact(samples[0].0)
+                ),
             });
         }
         if !samples[0].1.is_finite() {
             return Err(OutOfPlaneError::Csv {
                 line: 1,
-                message: format!("the spin must be finite, got {}", samples[0].1),
+                message: format!(
+                    "the spin must be finite, got {}",
+                    gyrobeam_numerics::compact(samples[0].1)
+                ),
             });
         }
         let mut times = Vec::new();

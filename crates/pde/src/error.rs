@@ -8,7 +8,7 @@
 #[non_exhaustive]
 pub enum PdeError {
     /// A physical parameter violates its requirement (finite, positive, ...).
-    #[error("{field} must be {requirement}, got {value}")]
+    #[error("{field} must be {requirement}, got {}", gyrobeam_numerics::compact(.value))]
     InvalidParameter {
         /// Dotted path of the parameter, e.g. `beam.gj_n_m2`.
         field: String,
@@ -50,7 +50,7 @@ pub enum PdeError {
         message: String,
     },
     /// A frequency or spin argument is unusable (not finite, or negative where it must not be).
-    #[error("{name} must be {requirement}, got {value}")]
+    #[error("{name} must be {requirement}, got {}", gyrobeam_numerics::compact(.value))]
     InvalidArgument {
         /// Name of the argument, e.g. `omega_rad_s`.
         name: &'static str,
@@ -61,9 +61,7 @@ pub enum PdeError {
     },
     /// The null vector of the boundary matrix could not be determined (the frequency
     /// passed is not a natural frequency, or two modes coincide).
-    #[error(
-        "no unique mode shape at {omega_rad_s} rad/s: smallest singular value ratio {ratio:e}"
-    )]
+    #[error("no unique mode shape at {} rad/s: smallest singular value ratio {ratio:e}", gyrobeam_numerics::compact(.omega_rad_s))]
     NotAnEigenvalue {
         /// The frequency that was passed.
         omega_rad_s: f64,

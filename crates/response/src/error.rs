@@ -17,7 +17,7 @@ pub enum ResponseError {
     #[error(transparent)]
     Structure(#[from] gyrobeam_structure::StructureError),
     /// A numeric argument is out of its domain.
-    #[error("{name}: must be {requirement}, got {value}")]
+    #[error("{name}: must be {requirement}, got {}", gyrobeam_numerics::compact(.value))]
     InvalidArgument {
         /// The argument's name (a CLI flag or a field).
         name: String,
@@ -66,13 +66,13 @@ pub enum ResponseError {
         residual: f64,
     },
     /// A linear solve met a singular matrix (a frequency at an undamped resonance).
-    #[error("singular dynamic stiffness at {omega_rad_s} rad/s (an undamped resonance)")]
+    #[error("singular dynamic stiffness at {} rad/s (an undamped resonance)", gyrobeam_numerics::compact(.omega_rad_s))]
     Singular {
         /// The frequency \[rad/s\].
         omega_rad_s: f64,
     },
     /// A root search did not converge.
-    #[error("critical-speed search for mode {mode} did not converge near {speed_rad_s} rad/s")]
+    #[error("critical-speed search for mode {mode} did not converge near {} rad/s", gyrobeam_numerics::compact(.speed_rad_s))]
     NoConvergence {
         /// The mode number (1-based).
         mode: usize,
