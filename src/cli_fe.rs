@@ -8,6 +8,7 @@ use gyrobeam::fe::integrate::Integrator;
 use gyrobeam::fe::truncation::{study, study_kept_set, Ordering, ResponseOptions, StudyOptions};
 use gyrobeam::fe::StructuralModel;
 use gyrobeam::fe::{consistent_model, lumped_model, FeError, FrozenModes, Keep};
+use gyrobeam::numerics::compact;
 
 use crate::cli_args::{finite, parse_spin};
 use crate::cli_fe_text::{self, ModesOut};
@@ -25,8 +26,9 @@ pub enum FeCommand {
     },
     /// The thesis' section 6.3 experiment (defaults), or a variant of it.
     Simulate {
-        /// Number of rigid bodies of the lumped model (at most 100).
-        #[arg(long, default_value_t = 15, value_parser = clap::value_parser!(u32).range(gyrobeam::fe::MIN_BODIES as i64..=gyrobeam::fe::MAX_BODIES as i64))]
+        /// Number of rigid bodies of the lumped model (at most `gyrobeam::fe::MAX_BODIES`).
+        #[arg(long, default_value_t = 15, value_parser = clap::value_parser!(u32).range(gyrobeam::fe::MIN_BODIES as i64..=gyrobeam::fe::MAX_BODIES as i64),
+            help = format!("Number of rigid bodies of the lumped model (at most {})", gyrobeam::fe::MAX_BODIES))]
         bodies: u32,
         /// Spin [rad/s], nonzero.
         #[arg(long, default_value_t = 10.0, value_parser = finite, allow_hyphen_values = true)]
@@ -105,12 +107,14 @@ pub enum FeCommand {
 #[derive(Args, Debug)]
 #[group(required = false, multiple = false)]
 pub struct Mesh {
-    /// Consistent Hermite elements (at most 256: dense eigensolves of the whole mesh).
-    #[arg(long, value_parser = clap::value_parser!(u32).range(1..=gyrobeam::fe::MAX_ELEMENTS as i64))]
+    /// Consistent Hermite elements (at most `gyrobeam::fe::MAX_ELEMENTS`).
+    #[arg(long, value_parser = clap::value_parser!(u32).range(1..=gyrobeam::fe::MAX_ELEMENTS as i64),
+        help = format!("Consistent Hermite elements (at most {}: dense eigensolves of the whole mesh)", gyrobeam::fe::MAX_ELEMENTS))]
     elements: Option<u32>,
     /// Rigid bodies of the thesis' lumped model (default 15 if neither is given; at most
-    /// 100).
-    #[arg(long, value_parser = clap::value_parser!(u32).range(gyrobeam::fe::MIN_BODIES as i64..=gyrobeam::fe::MAX_BODIES as i64))]
+    /// `gyrobeam::fe::MAX_BODIES`).
+    #[arg(long, value_parser = clap::value_parser!(u32).range(gyrobeam::fe::MIN_BODIES as i64..=gyrobeam::fe::MAX_BODIES as i64),
+        help = format!("Rigid bodies of the thesis' lumped model (default 15 if neither is given; at most {})", gyrobeam::fe::MAX_BODIES))]
     bodies: Option<u32>,
 }
 
@@ -206,16 +210,23 @@ pub(crate) fn fe_failure(e: FeError) -> Failure {
             name,
             value,
             requirement,
-        } if !name.contains(' ') => format!("{} must be {requirement}, got {value}", flag(name)),
+        } if !name.contains(' ') => format!(
+            "{} must be {requirement}, got {}",
+            flag(name),
+            compact(value)
+        ),
         FeError::StepTooLong { dt_s, t_end_s } => format!(
-            "--dt-s {dt_s} must not exceed --t-end-s {t_end_s} (no step would be taken)"
+            "--dt-s {} must not exceed --t-end-s {} (no step would be taken)",
+            compact(dt_s),
+            compact(t_end_s)
         ),
         FeError::TooManySteps {
             dt_s,
             t_end_s,
             max_steps,
         } => format!(
-            "--dt-s {dt_s:e} is too small: --t-end-s {t_end_s} would take more than {max_steps:e} steps"
+            "--dt-s {dt_s:e} is too small: --t-end-s {} would take more than {max_steps:e} steps",
+            compact(t_end_s)
         ),
         e @ FeError::TooManyModes { .. } => format!("--{e}"),
         other => other.to_string(),

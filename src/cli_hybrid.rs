@@ -9,6 +9,10 @@ use crate::cli_args::{finite, positive};
 use crate::cli_campbell::unsigned_zero as z;
 use crate::{emit, Failure, Format, Output};
 
+/// The most elements of `--fe-elements` (a dense eigensolve of the whole mesh; 500 elements
+/// take well under a second).
+pub(crate) const MAX_FE_ELEMENTS: u32 = 500;
+
 #[derive(Clone, Copy, Debug, ValueEnum, PartialEq, Eq)]
 pub(crate) enum ProfileArg {
     /// T0 on [0, duration), then zero.
@@ -46,8 +50,9 @@ pub(crate) struct HybridArgs {
     #[arg(long, default_value_t = 101, value_parser = clap::value_parser!(u32).range(2..=1_000_000))]
     samples: u32,
     /// Also report the free-free frequencies of the consistent FE model with this many
-    /// elements.
-    #[arg(long, value_parser = clap::value_parser!(u32).range(1..=500))]
+    /// elements (at most [`MAX_FE_ELEMENTS`]).
+    #[arg(long, value_parser = clap::value_parser!(u32).range(1..=MAX_FE_ELEMENTS as i64),
+        help = format!("Also report the free-free frequencies of the consistent FE model with this many elements (at most {MAX_FE_ELEMENTS})"))]
     fe_elements: Option<u32>,
     #[command(flatten)]
     output: Output,

@@ -51,8 +51,9 @@ enum Command {
         /// Spin rate [rad/s].
         #[arg(long, value_parser = cli_args::finite, allow_hyphen_values = true)]
         spin: f64,
-        /// Number of modes (at most 2000: each needs its own root search and null vector).
-        #[arg(long, value_parser = clap::value_parser!(u32).range(1..=gyrobeam::MAX_SHAPE_MODES as i64))]
+        /// Number of modes (at most `gyrobeam::MAX_SHAPE_MODES`).
+        #[arg(long, value_parser = clap::value_parser!(u32).range(1..=gyrobeam::MAX_SHAPE_MODES as i64),
+            help = format!("Number of modes (at most {}: each needs its own root search and null vector)", gyrobeam::MAX_SHAPE_MODES))]
         modes: u32,
         /// Sample points along the beam, z = 0 to L.
         #[arg(long, default_value_t = 21, value_parser = clap::value_parser!(u32).range(2..=gyrobeam::MAX_SHAPE_POINTS as i64))]
