@@ -146,6 +146,39 @@ fn mark(w: gyrobeam::pde::Whirl) -> char {
     }
 }
 
+/// Refuses an exact-method request above
+/// [`MAX_EXACT_WORK`](st::limits::MAX_EXACT_WORK): roots x max(order, 40)^3, the order of
+/// the dynamic matrix being 6 per node plus one per CMG.
+fn exact_work(model: &st::StructureModel, speeds: usize, modes: usize) -> Result<(), Failure> {
+    let order = 6 * model.nodes().len() + model.cmgs().len();
+    let roots = speeds as f64 * modes as f64;
+    st::limits::check_work(
+        "--spin/--modes",
+        &format!(
+            "{speeds} speeds x {modes} modes x {}^3 (dynamic matrix order)",
+            order.max(40)
+        ),
+        roots * (order.max(40) as f64).powi(3),
+        st::limits::MAX_EXACT_WORK,
+        "ask for fewer speeds or modes, or use --method fe",
+    )?;
+    Ok(())
+}
+
+/// Refuses a finite-element sweep above [`MAX_SWEEP_WORK`](st::limits::MAX_SWEEP_WORK):
+/// speeds x (reduced coordinates)^3.
+fn sweep_work(a: &st::StructureAnalysis, speeds: usize) -> Result<(), Failure> {
+    let n = a.reduced.basis.ncols();
+    st::limits::check_work(
+        "--spin",
+        &format!("{speeds} speeds x {n}^3 (reduced coordinates)"),
+        speeds as f64 * (n as f64).powi(3),
+        st::limits::MAX_SWEEP_WORK,
+        "ask for fewer speeds or modes",
+    )?;
+    Ok(())
+}
+
 /// `gyrobeam campbell` on a structure.
 pub(crate) fn campbell(
     model: &st::StructureModel,
@@ -154,13 +187,17 @@ pub(crate) fn campbell(
     modes: usize,
     format: Format,
 ) -> Result<String, Failure> {
+    let top = spins.iter().fold(0.0f64, |a, w| a.max(w.abs()));
+    model.check_spin("--spin", &flags.rotor, top)?;
     let r = match flags.solver(model)? {
         Solver::Exact(e) => {
             let sel = e.selection(&flags.rotor)?;
+            exact_work(model, spins.len(), modes)?;
             e.campbell(&sel, spins, modes)?
         }
         Solver::Fe => {
             let (a, sel) = flags.analysis(model, modes)?;
+            sweep_work(&a, spins.len())?;
             st::campbell(&a, &sel, spins, modes)?
         }
     };
@@ -240,8 +277,10 @@ pub(crate) fn modes(
     points: usize,
     format: Format,
 ) -> Result<String, Failure> {
+    model.check_spin("--spin", &flags.rotor, spin)?;
     let (r, json) = match flags.solver(model)? {
         Solver::Exact(e) => {
+            exact_work(model, 1, modes)?;
             let samples = modes * points * model.beams().len().max(1);
             if samples > gyrobeam::MAX_MODE_SAMPLES {
                 return Err(Failure(format!(
@@ -257,6 +296,7 @@ pub(crate) fn modes(
         }
         Solver::Fe => {
             let (a, sel) = flags.analysis(model, modes)?;
+            sweep_work(&a, 1)?;
             let r = st::modes(&a, &sel, spin, modes)?;
             let json = serde_json::to_string(&r).expect("report serialises");
             (r, json)
@@ -294,12 +334,19 @@ pub(crate) fn modes(
         Format::Table => {
             s.push_str(&format!(
                 "spin {} rad/s; shapes: {}\n",
-                r.spin_rad_s, r.normalisation
+                gyrobeam::numerics::compact(r.spin_rad_s),
+                r.normalisation
             ));
             for m in &r.modes {
+                // A 0 Hz mode (a rigid motion at zero spin) has no period.
+                let period = if m.period_s.is_finite() {
+                    format!("{:.4} s", m.period_s)
+                } else {
+                    "none (0 Hz)".to_string()
+                };
                 s.push_str(&format!(
-                    "\nmode {}: {:.6} Hz, period {:.4} s, whirl {}\n",
-                    m.index, m.frequency_hz, m.period_s, m.whirl
+                    "\nmode {}: {:.6} Hz, period {period}, whirl {}\n",
+                    m.index, m.frequency_hz, m.whirl
                 ));
                 for (name, e) in &m.ellipses {
                     s.push_str(&format!(

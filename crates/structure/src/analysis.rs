@@ -97,6 +97,19 @@ impl StructureAnalysis {
             attach.sort_unstable();
             attach.dedup();
         }
+        let dof = system.dim();
+        let vectors = keep.min(dof.saturating_sub(rigid.count())) + attach.len();
+        crate::limits::check_work(
+            if options.keep.is_some() {
+                "--keep"
+            } else {
+                "--modes"
+            },
+            &format!("{dof} coordinates x ({vectors} frozen modes and attachment vectors)^2"),
+            dof as f64 * (vectors as f64).powi(2),
+            crate::limits::MAX_SETUP_WORK,
+            "ask for fewer modes (or --keep), or use fewer elements",
+        )?;
         let frozen =
             FrozenModes::with_attachments(&system.mass, &system.stiffness, &rigid, keep, &attach)?;
         let reduced = ReducedSystem::new(&system, &rigid, &frozen);

@@ -26,6 +26,7 @@ mod frozen;
 mod import;
 mod imported;
 mod inertia;
+pub mod limits;
 mod model;
 mod modes;
 mod parse;

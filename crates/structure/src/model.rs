@@ -202,13 +202,48 @@ fn check_frequency_scales(b: &Beam, p: &str) -> Result<(), StructureError> {
     Ok(())
 }
 
+/// Refuses a mesh of more than [`MAX_DOF`](crate::limits::MAX_DOF) coordinates before it is
+/// built, naming the beam with the most elements.
+fn check_dof_count(spec: &StructureSpec, imported_rows: usize) -> Result<(), StructureError> {
+    let limit = crate::limits::MAX_DOF;
+    let interior = spec.beams.iter().fold(0usize, |a, b| {
+        a.saturating_add(b.elements.saturating_sub(1))
+    });
+    let dof = spec
+        .nodes
+        .len()
+        .saturating_add(interior)
+        .saturating_mul(6)
+        .saturating_add(spec.cmgs.len())
+        .saturating_add(imported_rows);
+    if dof <= limit {
+        return Ok(());
+    }
+    let field = match spec
+        .beams
+        .iter()
+        .enumerate()
+        .max_by_key(|(_, b)| b.elements)
+    {
+        Some((i, b)) if b.elements > 1 => format!("beams[{i}].elements"),
+        _ => "nodes".to_string(),
+    };
+    Err(StructureError::invalid(
+        field,
+        format!(
+            "the mesh would have {dof} coordinates, above the limit of {limit} (6 per node, \
+             beams add elements - 1 nodes each; README: Input domain)"
+        ),
+    ))
+}
+
 fn positive(v: f64, field: String) -> Result<f64, StructureError> {
     if v.is_finite() && v > 0.0 {
         Ok(v)
     } else {
         Err(StructureError::invalid(
             field,
-            format!("must be > 0, got {v}"),
+            format!("must be > 0, got {}", gyrobeam_numerics::compact(v)),
         ))
     }
 }
@@ -219,7 +254,7 @@ fn non_negative(v: f64, field: String) -> Result<f64, StructureError> {
     } else {
         Err(StructureError::invalid(
             field,
-            format!("must be >= 0, got {v}"),
+            format!("must be >= 0, got {}", gyrobeam_numerics::compact(v)),
         ))
     }
 }
@@ -230,7 +265,7 @@ fn finite(v: f64, field: String) -> Result<f64, StructureError> {
     } else {
         Err(StructureError::invalid(
             field,
-            format!("must be finite, got {v}"),
+            format!("must be finite, got {}", gyrobeam_numerics::compact(v)),
         ))
     }
 }
@@ -259,7 +294,11 @@ fn inertia_tensor(j: [[f64; 3]; 3], field: &str) -> Result<[[f64; 3]; 3], Struct
         if (j[r][c] - j[c][r]).abs() > 1e-9 * size {
             return Err(StructureError::invalid(
                 format!("{field}[{r}][{c}]"),
-                format!("inertia tensor not symmetric ({} vs {})", j[r][c], j[c][r]),
+                format!(
+                    "inertia tensor not symmetric ({} vs {})",
+                    gyrobeam_numerics::compact(j[r][c]),
+                    gyrobeam_numerics::compact(j[c][r])
+                ),
             ));
         }
     }
@@ -442,6 +481,7 @@ impl StructureModel {
             }
             check_frequency_scales(beams.last().expect("pushed"), &p)?;
         }
+        check_dof_count(&spec, imported.as_ref().map_or(0, |i| i.rows.len()))?;
         let mut rigid_bodies = Vec::new();
         for (i, r) in spec.rigid_bodies.iter().enumerate() {
             let p = format!("rigid_bodies[{i}]");
@@ -547,10 +587,114 @@ impl StructureModel {
             imported,
         };
         model.check_connected()?;
+        model.check_file_spins()?;
         model.check_lone_node_mass()?;
         model.check_imported_dofs()?;
         model.check_imported_mass()?;
         Ok(model)
+    }
+
+    /// The highest frequency scale of the structure [rad/s]: over its beams
+    /// $\sqrt{EA/m}/L$, $\sqrt{GJ/I_P}/L$ and $\sqrt{EI/m}/L^2$ (both planes), and for
+    /// imported matrices $\sqrt{\max_i K_{ii}/M_{ii}}$; `None` for rigid bodies alone.
+    pub fn frequency_scale_rad_s(&self) -> Option<f64> {
+        let mut hi: Option<f64> = None;
+        let mut take = |s: f64| {
+            if s.is_finite() && s > 0.0 {
+                hi = Some(hi.map_or(s, |h| h.max(s)));
+            }
+        };
+        for b in &self.beams {
+            let (l, m) = (b.length_m, b.mass_per_length_kg_m);
+            take((b.ea_n / m).sqrt() / l);
+            take((b.gj_n_m2 / b.polar_inertia_per_length_kg_m).sqrt() / l);
+            take((b.ei_y_n_m2 / m).sqrt() / (l * l));
+            take((b.ei_z_n_m2 / m).sqrt() / (l * l));
+        }
+        if let Some(imp) = &self.imported {
+            for i in 0..imp.mass.dim() {
+                let (k, m) = (imp.stiffness.get(i, i), imp.mass.get(i, i));
+                if m > 0.0 {
+                    take((k / m).sqrt());
+                }
+            }
+        }
+        hi
+    }
+
+    /// The largest speed magnitude [rad/s] of spinning part `part` (rotors first, then
+    /// CMGs, as in [`StructureModel::spinner_names`]) that the solvers resolve:
+    /// [`MAX_GYROSCOPIC_RATIO`](crate::limits::MAX_GYROSCOPIC_RATIO) times
+    /// [`StructureModel::frequency_scale_rad_s`] times $I_T/I_S$ (infinite without a scale).
+    pub fn spin_limit_rad_s(&self, part: usize) -> f64 {
+        let (is, it) = match part.checked_sub(self.rotors.len()) {
+            None => {
+                let r = &self.rotors[part];
+                (r.spin_inertia_kg_m2, r.transverse_inertia_kg_m2)
+            }
+            Some(c) => {
+                let c = &self.cmgs[c];
+                (c.spin_inertia_kg_m2, c.transverse_inertia_kg_m2)
+            }
+        };
+        self.frequency_scale_rad_s().map_or(f64::INFINITY, |w| {
+            crate::limits::MAX_GYROSCOPIC_RATIO * w * (it / is)
+        })
+    }
+
+    /// Refuses `spin_rad_s` for the parts named in `names` (all if empty; unknown names are
+    /// left to the selection) above their [`StructureModel::spin_limit_rad_s`], naming
+    /// `option`.
+    pub fn check_spin(
+        &self,
+        option: &str,
+        names: &[String],
+        spin_rad_s: f64,
+    ) -> Result<(), StructureError> {
+        for (part, name) in self.spinner_names().iter().enumerate() {
+            if !names.is_empty() && !names.iter().any(|n| n == name) {
+                continue;
+            }
+            let limit = self.spin_limit_rad_s(part);
+            if spin_rad_s.abs() > limit {
+                return Err(StructureError::Request {
+                    option: option.to_string(),
+                    reason: format!(
+                        "|{}| rad/s exceeds the limit of {limit:.3e} rad/s for {name} ({:e} x the \
+                         structure's frequency scale x I_T/I_S; README: Input domain)",
+                        gyrobeam_numerics::compact(spin_rad_s),
+                        crate::limits::MAX_GYROSCOPIC_RATIO
+                    ),
+                });
+            }
+        }
+        Ok(())
+    }
+
+    /// Every file speed within its part's [`StructureModel::spin_limit_rad_s`].
+    fn check_file_spins(&self) -> Result<(), StructureError> {
+        let speeds = self
+            .rotors
+            .iter()
+            .map(|r| r.spin_rad_s)
+            .chain(self.cmgs.iter().map(|c| c.spin_rad_s));
+        for (part, w) in speeds.enumerate() {
+            let limit = self.spin_limit_rad_s(part);
+            if w.abs() > limit {
+                let field = match part.checked_sub(self.rotors.len()) {
+                    None => format!("rotors[{part}].spin_rad_s"),
+                    Some(c) => format!("cmgs[{c}].spin_rad_s"),
+                };
+                return Err(StructureError::invalid(
+                    field,
+                    format!(
+                        "|{}| rad/s exceeds the limit of {limit:.3e} rad/s (README: Input domain)",
+                        gyrobeam_numerics::compact(w)
+                    ),
+                ));
+            }
+        }
+        Ok(())
     }
 
     /// Parses and validates a model file's text whose `imported` paths are relative to

@@ -1,0 +1,60 @@
+//! Request-size limits of the structure solvers, each checked before the work it bounds
+//! starts and refused in one line naming the option or field and the limit.
+//!
+//! Each limit is sized so that a request just inside it finishes within about 10 s in a
+//! release build on a 2-core machine (the measurements are in the README, "Input domain").
+//! The work of a finite-element analysis is estimated from its sizes: the frozen-mode setup
+//! (shift-invert Lanczos with full reorthogonalisation) costs about
+//! $n_{dof}\,n_{keep}^2$ and a sweep about $n_{speeds}\,n_r^3$ ($n_r$ reduced coordinates:
+//! one dense skew eigenproblem per speed); the exact method costs about
+//! $n_{roots}\,n_e^3$ ($n_e$ the order of its dynamic matrix, one dense $LDL^H$ per
+//! evaluation and several evaluations per root).
+
+use crate::StructureError;
+
+/// The most finite-element coordinates a structure model may have (6 per mesh node, plus
+/// one per CMG gimbal; beams add `elements - 1` interior mesh nodes each). Refused at
+/// validation naming the beam with the most `elements`.
+pub const MAX_DOF: usize = 10_000;
+
+/// The largest frozen-mode setup of one finite-element analysis:
+/// coordinates x (kept modes + attachment vectors)^2 (6,007 coordinates with 256 vectors,
+/// 3.9e8, took 4.3 s CPU under load; with 310 vectors 6.4 s).
+pub const MAX_SETUP_WORK: f64 = 4e8;
+
+/// The largest finite-element sweep: speeds x (reduced coordinates)^3 (3,500 speeds of the
+/// 75-coordinate tripod reduction, 1.5e9, took 7.7 s CPU under load).
+pub const MAX_SWEEP_WORK: f64 = 1e9;
+
+/// The largest exact-method request: roots x max(order of the dynamic matrix, 40)^3 (31,000
+/// roots of the tripod, 2e9, took 6.3 s CPU under load).
+pub const MAX_EXACT_WORK: f64 = 1.5e9;
+
+/// The largest spinning-part speed relative to the structure, as a ratio: every driven rotor
+/// or CMG must keep $I_S|\Omega|/I_T$ (its gyroscopic frequency) within this many times the
+/// highest frequency scale of the structure's beams ($\sqrt{EA/m}/L$, $\sqrt{GJ/I_P}/L$,
+/// $\sqrt{EI/m}/L^2$). Beyond about $10^{11}$ the gyroscopic terms swamp the stiffness in
+/// `f64` (the finite-element nutation root is lost first, the exact frequencies drift next);
+/// at this ratio every example model agrees with its $10^{-2}$-smaller-speed frequencies.
+pub const MAX_GYROSCOPIC_RATIO: f64 = 1e10;
+
+/// Refuses a work estimate above its limit: `what` says what was counted, `hint` how to
+/// reduce it.
+pub fn check_work(
+    option: &str,
+    what: &str,
+    work: f64,
+    limit: f64,
+    hint: &str,
+) -> Result<(), StructureError> {
+    if work <= limit {
+        Ok(())
+    } else {
+        Err(StructureError::Request {
+            option: option.to_string(),
+            reason: format!(
+                "{what} = {work:.2e} exceeds the limit of {limit:.1e} ({hint}; README: Input domain)"
+            ),
+        })
+    }
+}
