@@ -31,12 +31,13 @@ pub struct ModelArgs {
     #[arg(long)]
     config: Option<String>,
     /// Beam models: consistent Hermite elements of the FE model.
-    #[arg(long, default_value_t = 20)]
-    elements: usize,
+    #[arg(long, default_value_t = 20, value_parser = clap::value_parser!(u32).range(1..=MAX_RESPONSE_ELEMENTS as i64),
+        help = format!("Beam models: consistent Hermite elements of the FE model (at most {MAX_RESPONSE_ELEMENTS})"))]
+    elements: u32,
     /// Elastic modes kept (beam: all if absent; structure: 60 if absent); the rest enter as
     /// a static correction.
-    #[arg(long)]
-    modes: Option<usize>,
+    #[arg(long, value_parser = clap::value_parser!(u32).range(1..=gyrobeam_structure::MAX_KEEP as i64))]
+    modes: Option<u32>,
     /// Structure models: the rotor whose speed --spin sets (default the first); the others
     /// keep their file speeds.
     #[arg(long)]
@@ -145,7 +146,8 @@ pub enum ResponseCommand {
         )]
         orders: Vec<f64>,
         /// Branches searched.
-        #[arg(long, default_value_t = 6)]
+        #[arg(long, default_value_t = 6, value_parser = parse_branches,
+            help = format!("Branches searched (at most {})", gyrobeam::campbell::MAX_MODES))]
         branches: usize,
         /// Branches from the FE model instead of the closed form.
         #[arg(long)]
@@ -161,11 +163,22 @@ pub enum ResponseCommand {
     },
 }
 
+fn parse_branches(s: &str) -> Result<usize, String> {
+    let max = gyrobeam::campbell::MAX_MODES;
+    match s.trim().parse::<usize>() {
+        Ok(n) if (1..=max).contains(&n) => Ok(n),
+        _ => Err(format!("must be an integer in 1..={max}, got {s:?}")),
+    }
+}
+
 fn check(name: &str, v: f64, ok: bool, req: &str) -> Result<(), String> {
     if ok && v.is_finite() {
         Ok(())
     } else {
-        Err(format!("{name}: must be {req}, got {v}"))
+        Err(format!(
+            "{name}: must be {req}, got {}",
+            gyrobeam::numerics::compact(v)
+        ))
     }
 }
 
@@ -188,7 +201,65 @@ impl Built {
 /// Largest structure model solved densely for `--direct`.
 const DIRECT_LIMIT: usize = 1500;
 
-fn build(m: &ModelArgs, spin: f64, dense: bool) -> Result<Built, String> {
+// Work limits of the response commands, each checked before the work it bounds and each
+// sized so that a request just inside it finishes within about 10 s in a release build on a
+// 2-core machine (README: Input domain). `n` is the size of the modal model (rigid plus
+// kept elastic modes), `N` the number of coordinates of the full model.
+
+/// Most elements of the beam's FE model (`--elements`): every elastic mode is kept by
+/// default, and the dense reduction grows with the cube of the mesh (64 elements took 2.3 s
+/// CPU under load, 128 took 16.5 s).
+pub(crate) const MAX_RESPONSE_ELEMENTS: usize = 80;
+
+/// Most points of one `--freq` or `--spin` grid (COUNT), checked before the grid exists.
+pub(crate) const MAX_GRID_POINTS: usize = gyrobeam::campbell::sweep::MAX_SPIN_COUNT;
+
+/// Largest modal `frf` or `jitter` sweep: points x n^2 (`jitter`: speeds x (harmonics + 1)
+/// x n^2), one triangular solve of order n per point.
+pub(crate) const MAX_SWEEP_WORK: f64 = 1e9;
+
+/// Largest `frf --direct` sweep: frequencies x N^3, one dense complex LU per frequency.
+pub(crate) const MAX_DIRECT_WORK: f64 = 5e9;
+
+/// Largest `complex-modes` eigenproblem: (2n)^3, a dense non-symmetric eigenproblem with
+/// vectors (the tripod with 200 modes, 8e7, took 1.5 s CPU under load).
+pub(crate) const MAX_EIGEN_WORK: f64 = 1e8;
+
+/// Largest `critical-speeds` scan of a modal model: grid points x (2n)^3, Hermitian
+/// eigenvalues at each grid point (60 points of the tripod, 2e8, took 0.9 s CPU under
+/// load).
+pub(crate) const MAX_SCAN_WORK: f64 = 1.5e9;
+
+/// Most closed-form roots of one `critical-speeds` scan: grid points x --branches.
+pub(crate) const MAX_SCAN_ROOTS: usize = 2_000_000;
+
+/// Refuses `work` above `limit`, naming `flag`.
+fn check_work(flag: &str, what: String, work: f64, limit: f64) -> Result<(), String> {
+    if work <= limit {
+        Ok(())
+    } else {
+        Err(format!(
+            "{flag}: {what} = {work:.2e} exceeds the limit of {limit:.1e} (README: Input domain)"
+        ))
+    }
+}
+
+/// Refuses a `START:STOP:COUNT` grid of more than [`MAX_GRID_POINTS`] before it is built.
+fn check_grid(flag: &str, text: &str) -> Result<(), String> {
+    let parts: Vec<&str> = text.split(':').collect();
+    if let [_, _, n] = parts.as_slice() {
+        if let Ok(n) = n.trim().parse::<u128>() {
+            if n > MAX_GRID_POINTS as u128 {
+                return Err(format!(
+                    "{flag}: COUNT must be at most {MAX_GRID_POINTS}, got {n}"
+                ));
+            }
+        }
+    }
+    Ok(())
+}
+
+fn build(m: &ModelArgs, spin: f64, top_spin: f64, dense: bool) -> Result<Built, String> {
     let flags = [
         ("--damping", m.damping, "in [0, 1)"),
         ("--rayleigh-alpha", m.rayleigh_alpha, ">= 0"),
@@ -201,12 +272,6 @@ fn build(m: &ModelArgs, spin: f64, dense: bool) -> Result<Built, String> {
         }
     }
     check("--spin", spin, true, "finite")?;
-    if m.elements == 0 {
-        return Err("--elements: must be >= 1".into());
-    }
-    if m.modes == Some(0) {
-        return Err("--modes: must be >= 1".into());
-    }
     let damping_given =
         m.damping.is_some() || m.rayleigh_alpha.is_some() || m.rayleigh_beta.is_some();
     let damping = Damping::modal(m.damping.unwrap_or(0.0)).with_rayleigh(
@@ -249,7 +314,7 @@ fn build(m: &ModelArgs, spin: f64, dense: bool) -> Result<Built, String> {
                     gyrobeam::read_model_file(p).map_err(|e| format!("--config {p}: {e}"))?
                 }
             };
-            let sys = gyrobeam_response::thesis_beam_system(&model, m.elements, spin)
+            let sys = gyrobeam_response::thesis_beam_system(&model, m.elements as usize, spin)
                 .map_err(|e| format!("--config: {e}"))?;
             (sys, Some(model), None)
         }
@@ -260,6 +325,12 @@ fn build(m: &ModelArgs, spin: f64, dense: bool) -> Result<Built, String> {
             .map_err(|e| e.to_string())?,
         None => 0,
     };
+    if let Some(model) = &sm {
+        let name = sys.rotors()[rotor].name.clone();
+        model
+            .check_spin("--spin", &[name], top_spin)
+            .map_err(|e| e.to_string())?;
+    }
     if damping_given || beam.is_some() {
         sys.damping = damping;
     }
@@ -283,6 +354,7 @@ fn build(m: &ModelArgs, spin: f64, dense: bool) -> Result<Built, String> {
         sys.add_line_of_sight(&field, name.trim(), &parsed)
             .map_err(|e| e.to_string())?;
     }
+    let modes = m.modes.map(|k| k as usize);
     let modal = match &sm {
         Some(_) if dense => {
             if sys.dim() > DIRECT_LIMIT {
@@ -291,10 +363,10 @@ fn build(m: &ModelArgs, spin: f64, dense: bool) -> Result<Built, String> {
                     sys.dim()
                 ));
             }
-            ModalModel::new(&sys, Some(m.modes.unwrap_or(60))).map_err(|e| e.to_string())?
+            ModalModel::new(&sys, Some(modes.unwrap_or(60))).map_err(|e| e.to_string())?
         }
         Some(model) => {
-            let mut modal = gyrobeam_response::structure_modal_model(model, m.modes.unwrap_or(60))
+            let mut modal = gyrobeam_response::structure_modal_model(model, modes.unwrap_or(60))
                 .map_err(|e| format!("--config: {e}"))?;
             // The reduction copies the file's system: carry the flags' damping and lines of
             // sight over by rebuilding from the same reduction.
@@ -303,7 +375,7 @@ fn build(m: &ModelArgs, spin: f64, dense: bool) -> Result<Built, String> {
             }
             modal
         }
-        None => ModalModel::new(&sys, m.modes).map_err(|e| e.to_string())?,
+        None => ModalModel::new(&sys, modes).map_err(|e| e.to_string())?,
     };
     Ok(Built { modal, beam, rotor })
 }
@@ -324,15 +396,15 @@ fn check_names(
     Ok(())
 }
 
+/// Writes through the command line's one output path: no NaN or infinity as a success,
+/// and a failed write to stdout or `--out` named (exit 1).
 fn emit(out: &Option<String>, text: &str) -> Result<(), String> {
-    match out {
-        None => {
-            use std::io::Write;
-            let _ = std::io::stdout().lock().write_all(text.as_bytes());
-            Ok(())
-        }
-        Some(p) => std::fs::write(p, text).map_err(|e| format!("--out {p}: {e}")),
-    }
+    crate::emit(out, text).map_err(|f| f.0)
+}
+
+/// The largest speed magnitude of a list.
+fn top(speeds: &[f64]) -> f64 {
+    speeds.iter().fold(0.0f64, |a, w| a.max(w.abs()))
 }
 
 fn json<T: serde::Serialize>(v: &T) -> String {
@@ -356,11 +428,34 @@ pub fn run(cmd: ResponseCommand) -> Result<(), String> {
             freq,
             direct,
         } => {
-            let built = build(&model, spin, direct)?;
+            check_grid("--freq", &freq)?;
+            let built = build(&model, spin, spin.abs(), direct)?;
             let modal = &built.modal;
             check_names(&modal.system, &input, &output, "--input", "--output")?;
             let f = log_grid("--freq", &freq).map_err(|e| e.to_string())?;
             check_ascending("--freq", &f).map_err(|e| e.to_string())?;
+            let cols = (input.len() * output.len()).max(1) as f64;
+            if direct {
+                let big = modal.system.dim();
+                check_work(
+                    "--freq",
+                    format!("{} frequencies x {big}^3 coordinates", f.len()),
+                    f.len() as f64 * (big as f64).powi(3),
+                    MAX_DIRECT_WORK,
+                )?;
+            } else {
+                let n = modal.size();
+                check_work(
+                    "--freq",
+                    format!(
+                        "{} frequencies x {} transfer functions x {n}^2",
+                        f.len(),
+                        cols
+                    ),
+                    f.len() as f64 * cols * (n as f64).powi(2),
+                    MAX_SWEEP_WORK,
+                )?;
+            }
             let method = if direct {
                 FrfMethod::Direct
             } else {
@@ -426,10 +521,22 @@ pub fn run(cmd: ResponseCommand) -> Result<(), String> {
             spin,
             output,
         } => {
+            check_grid("--spin", &spin)?;
             let sp = speeds(&spin)?;
-            let built = build(&model, sp.first().copied().unwrap_or(0.0), false)?;
+            let built = build(&model, sp.first().copied().unwrap_or(0.0), top(&sp), false)?;
             let modal = &built.modal;
             check_names(&modal.system, &[], &output, "--output", "--output")?;
+            let n = modal.size();
+            let terms = (disturbance.harmonics.len() + 1) * output.len().max(1);
+            check_work(
+                "--spin",
+                format!(
+                    "{} speeds x {terms} (harmonics + 1) x outputs x {n}^2",
+                    sp.len()
+                ),
+                sp.len() as f64 * terms as f64 * (n as f64).powi(2),
+                MAX_SWEEP_WORK,
+            )?;
             let mut harmonics = Vec::new();
             for (k, h) in disturbance.harmonics.iter().enumerate() {
                 let v: Vec<f64> = h
@@ -506,7 +613,7 @@ pub fn run(cmd: ResponseCommand) -> Result<(), String> {
             outputs,
             npz,
         } => {
-            let built = build(&model, spin, false)?;
+            let built = build(&model, spin, spin.abs(), false)?;
             let modal = &built.modal;
             check_names(&modal.system, &inputs, &outputs, "--inputs", "--outputs")?;
             let ss = state_space(modal, &built.spins(spin), &inputs, &outputs, true)
@@ -554,12 +661,27 @@ pub fn run(cmd: ResponseCommand) -> Result<(), String> {
             fe,
         } => {
             check_orders("--orders", &orders).map_err(|e| e.to_string())?;
+            check_grid("--spin", &spin)?;
             let sp = speeds(&spin)?;
             if sp.windows(2).any(|w| w[1] <= w[0]) {
                 return Err("--spin: the scan grid must ascend".into());
             }
-            let built = build(&model, 0.0, false)?;
+            let built = build(&model, 0.0, top(&sp), false)?;
             let fe = fe || built.beam.is_none();
+            if fe {
+                let n = 2 * built.modal.size();
+                check_work(
+                    "--spin",
+                    format!("{} grid points x {n}^3 (states)", sp.len()),
+                    sp.len() as f64 * (n as f64).powi(3),
+                    MAX_SCAN_WORK,
+                )?;
+            } else if sp.len().saturating_mul(branches) > MAX_SCAN_ROOTS {
+                return Err(format!(
+                    "--spin/--branches: {} grid points x {branches} branches exceeds the limit of {MAX_SCAN_ROOTS} roots (README: Input domain)",
+                    sp.len()
+                ));
+            }
             let rows = match &built.beam {
                 Some(beam) if !fe => closed_form_critical_speeds(beam, &orders, &sp, branches),
                 _ => modal_critical_speeds(&built.modal, built.rotor, &orders, &sp, branches),
@@ -605,8 +727,15 @@ pub fn run(cmd: ResponseCommand) -> Result<(), String> {
             emit(&model.out, &text)
         }
         ResponseCommand::ComplexModes { model, spin } => {
-            let built = build(&model, spin, false)?;
+            let built = build(&model, spin, spin.abs(), false)?;
             let modal = &built.modal;
+            let n = 2 * modal.size();
+            check_work(
+                "--modes",
+                format!("{n}^3 (states of the complex eigenproblem)"),
+                (n as f64).powi(3),
+                MAX_EIGEN_WORK,
+            )?;
             let cm = StateModel::new(modal, &built.spins(spin))
                 .map_err(|e| e.to_string())?
                 .complex_modes(modal);
