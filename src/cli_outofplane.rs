@@ -10,6 +10,10 @@ use crate::cli_args::{finite, positive};
 use crate::cli_campbell::unsigned_zero as z;
 use crate::{emit, load_model, Failure, Format, Output};
 
+/// The most modal evaluations (`--samples` x `--modes`) of one `outofplane` run: at 10^7 the
+/// run took more than 10 s of CPU under load, at 2 x 10^6 about 1.5 s.
+pub(crate) const MAX_OUTOFPLANE_EVALUATIONS: usize = 2_000_000;
+
 #[derive(Clone, Debug, PartialEq)]
 pub(crate) enum ProfileArg {
     Step,
@@ -148,7 +152,7 @@ pub(crate) fn run(a: OutofplaneArgs) -> Result<(), Failure> {
         }
     };
     // Each output time sums every mode: refuse a product that would run for minutes.
-    const MAX_SAMPLE_MODES: usize = 10_000_000;
+    const MAX_SAMPLE_MODES: usize = MAX_OUTOFPLANE_EVALUATIONS;
     if a.samples as usize * a.modes as usize > MAX_SAMPLE_MODES {
         return Err(Failure(format!(
             "--samples {} x --modes {} exceeds the limit of {MAX_SAMPLE_MODES} modal evaluations",

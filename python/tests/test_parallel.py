@@ -69,7 +69,8 @@ def test_process_pool_equals_serial(start):
 
 
 def test_ctrl_c_stops_a_long_sweep_and_leaves_the_module_usable():
-    # A sweep of several seconds (a million spins on two threads) in a child process, and
+    # A sweep of a second or more (200,000 spins x 10 modes, the most one sweep computes, on
+    # two threads) in a child process, and
     # a timer thread in that child that sends SIGINT 0.2 s into it. The timer can only run
     # if the sweep released the interpreter; the KeyboardInterrupt must come out of the
     # call (the cancel path unwinds through the parallel sweep without crashing or
@@ -83,7 +84,7 @@ def test_ctrl_c_stops_a_long_sweep_and_leaves_the_module_usable():
         # Python then installs no KeyboardInterrupt handler: install it explicitly.
         signal.signal(signal.SIGINT, signal.default_int_handler)
         m = gyrobeam.Model.thesis()
-        spins = np.linspace(0.0, 1000.0, 1_000_000)
+        spins = np.linspace(0.0, 1000.0, 200_000)
         sent = []
         def interrupt():
             sent.append(time.perf_counter())

@@ -29,8 +29,9 @@ pub const MAX_SPIN_COUNT: usize = 1_000_000;
 pub const MAX_MODES: usize = 100_000;
 
 /// The most frequencies (spins times modes) one sweep may compute: its table alone takes
-/// about 40 bytes per entry.
-pub const MAX_SWEEP_ENTRIES: usize = 10_000_000;
+/// about 40 bytes per entry, and a sweep at this limit (200,000 spins x 10 modes of the
+/// thesis model) takes a few seconds (10^7 entries took more than 10 s of CPU under load).
+pub const MAX_SWEEP_ENTRIES: usize = 2_000_000;
 
 /// A spin specification: one value, or COUNT evenly spaced values from START to STOP
 /// inclusive (`START:STOP:COUNT`, descending allowed, COUNT at most [`MAX_SPIN_COUNT`]).
