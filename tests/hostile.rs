@@ -719,3 +719,216 @@ fn frf_unknown_input_is_refused_naming_input() {
         &["--input"],
     );
 }
+
+/// A structure command on the tripod example, held to the promise.
+fn tripod_case(args: &[&str], names: &[&str]) {
+    let path = structure_file("tripod_plain", "tripod", |_| {});
+    let mut a = strings(args);
+    a.extend(["--config".to_string(), path]);
+    holds(&a, names);
+}
+
+#[test]
+fn structure_extreme_spins_answer_or_name_the_limit() {
+    // Up to the gyroscopic limit (about 6e12 rad/s for the tripod) both methods answer;
+    // beyond it `--spin` is refused with the limit, never a wrong answer or a hang.
+    for method in ["exact", "fe"] {
+        for spin in [
+            "1e6",
+            "1e9",
+            "1e12",
+            "1.7976931348623157e308",
+            "-1e6",
+            "-1e300",
+        ] {
+            for cmd in ["campbell", "modes"] {
+                let spin = format!("--spin={spin}");
+                tripod_case(
+                    &[cmd, "--method", method, &spin, "--modes", "4"],
+                    &["--spin"],
+                );
+            }
+        }
+    }
+}
+
+/// The CSV frequencies of a tripod Campbell run.
+fn tripod_frequencies(method: &str, spin: &str) -> Vec<f64> {
+    let path = structure_file("tripod_freqs", "tripod", |_| {});
+    let spin = format!("--spin={spin}");
+    let args = strings(&[
+        "campbell", "--config", &path, "--method", method, &spin, "--modes", "4", "--format", "csv",
+    ]);
+    let r = wait(spawn(&args, Stdio::piped(), Stdio::piped())).expect("finishes");
+    assert_eq!(r.status.code(), Some(0), "{}", r.stderr);
+    r.stdout
+        .lines()
+        .skip(1)
+        .map(|l| l.split(',').nth(2).unwrap().parse().unwrap())
+        .collect()
+}
+
+#[test]
+fn structure_spin_1e12_methods_agree() {
+    // At 1e12 rad/s (inside the limit) the exact and FE methods agree to the mesh's
+    // discretisation error (4e-9 relative at 1000 rad/s and here alike: the elastic
+    // frequencies have reached their tip-constrained limit), so neither lost its digits.
+    let e = tripod_frequencies("exact", "1e12");
+    let f = tripod_frequencies("fe", "1e12");
+    assert_eq!(e.len(), 4);
+    for (a, b) in e.iter().zip(&f) {
+        assert!((a - b).abs() <= 1e-7 * a.abs(), "{e:?} vs {f:?}");
+    }
+}
+
+#[test]
+fn structure_huge_meshes_and_file_speeds_are_refused_by_field() {
+    let fine = structure_file("tripod_fine", "tripod", |v| {
+        v["beams"][0]["elements"] = 1_000_000_000_000_000u64.into();
+    });
+    let fast = structure_file("tripod_fast", "tripod", |v| {
+        v["rotors"][0]["spin_rad_s"] = 1e300.into();
+    });
+    for args in [
+        vec!["campbell", "--spin", "0", "--modes", "4"],
+        vec!["modes", "--spin", "0", "--modes", "4"],
+        vec!["simulate", "--duration", "0.01"],
+        vec!["critical-speeds", "--spin", "0:1000:11"],
+        vec!["complex-modes", "--spin", "100"],
+    ] {
+        for (path, name) in [
+            (&fine, "beams[0].elements"),
+            (&fast, "rotors[0].spin_rad_s"),
+        ] {
+            let mut a = strings(&args);
+            a.extend(["--config".to_string(), path.clone()]);
+            holds(&a, &[name]);
+        }
+    }
+}
+
+// Huge requests of the structure and response commands: refused before any work starts.
+cli_cases! {
+    frf_freq_count_u64_max: ["frf", "--spin", "100", "--input", "wheel.radial_force",
+        "--output", "tip.ux", "--freq", "0.01:100:18446744073709551615"] => ["--freq"];
+    frf_freq_count_1e8: ["frf", "--spin", "100", "--input", "wheel.radial_force",
+        "--output", "tip.ux", "--freq", "0.01:100:100000000"] => ["--freq"];
+    frf_elements_100000: ["frf", "--spin", "100", "--elements", "100000", "--input",
+        "wheel.radial_force", "--output", "tip.ux", "--freq", "1"] => ["--elements"];
+    statespace_elements_100000: ["statespace", "--spin", "100", "--elements", "100000",
+        "--inputs", "wheel.radial_force", "--outputs", "tip.ux"] => ["--elements"];
+    statespace_modes_u32_overflow: ["statespace", "--spin", "100", "--modes", "10000000000",
+        "--inputs", "wheel.radial_force", "--outputs", "tip.ux"] => ["--modes"];
+    jitter_speeds_1e6: ["jitter", "--spin", "0:1000:1000000", "--static-imbalance", "1e-4",
+        "--output", "tip.ux"] => ["--spin"];
+    critical_speeds_grid_1e6: ["critical-speeds", "--spin", "0:1000:1000000"] => ["--spin"];
+    critical_speeds_branches_100000: ["critical-speeds", "--spin", "0:1000:1000",
+        "--branches", "100000"] => ["--spin", "--branches"];
+    complex_modes_elements_100000: ["complex-modes", "--spin", "100", "--elements", "100000"]
+        => ["--elements"];
+}
+
+#[test]
+fn structure_response_requests_are_refused_naming_the_flag() {
+    tripod_case(
+        &[
+            "jitter",
+            "--spin",
+            "0:1000:1000000",
+            "--static-imbalance",
+            "1e-4",
+            "--output",
+            "apex.ux",
+        ],
+        &["--spin"],
+    );
+    tripod_case(&["critical-speeds", "--spin", "0:1000:100000"], &["--spin"]);
+    tripod_case(
+        &[
+            "campbell",
+            "--method",
+            "exact",
+            "--spin",
+            "0:1000:1000000",
+            "--modes",
+            "10",
+        ],
+        &["--spin"],
+    );
+    tripod_case(
+        &[
+            "campbell",
+            "--method",
+            "fe",
+            "--spin",
+            "0:1000:1000000",
+            "--modes",
+            "10",
+        ],
+        &["--spin"],
+    );
+    tripod_case(
+        &[
+            "campbell", "--method", "fe", "--spin", "0", "--modes", "100000",
+        ],
+        &["--modes"],
+    );
+    tripod_case(
+        &[
+            "frf",
+            "--spin",
+            "1e300",
+            "--input",
+            "wheel_a.radial_force",
+            "--output",
+            "apex.ux",
+            "--freq",
+            "1",
+        ],
+        &["--spin"],
+    );
+}
+
+#[test]
+fn limit_messages_write_extreme_numbers_compactly() {
+    // 1e300 as "1e300", not 301 digits.
+    let r = wait(spawn(
+        &strings(&["outofplane", "--profile", "step", "--t-end", "1e300"]),
+        Stdio::piped(),
+        Stdio::piped(),
+    ))
+    .expect("finishes");
+    assert_eq!(r.status.code(), Some(2), "{}", r.stderr);
+    assert!(r.stderr.contains("1e300"), "{}", r.stderr);
+    assert!(!r.stderr.contains("000000000000"), "{}", r.stderr);
+}
+
+#[test]
+fn help_texts_state_the_limits_of_the_constants() {
+    let help = |args: &[&str]| {
+        let out = Command::new(env!("CARGO_BIN_EXE_gyrobeam"))
+            .args(args)
+            .arg("--help")
+            .output()
+            .expect("binary starts");
+        String::from_utf8_lossy(&out.stdout).into_owned()
+    };
+    let at_most = |n: usize| format!("at most {n}");
+    let modes = help(&["modes"]);
+    assert!(
+        modes.contains(&at_most(gyrobeam::MAX_SHAPE_MODES)),
+        "{modes}"
+    );
+    let fe = help(&["fe", "modes"]);
+    assert!(fe.contains(&at_most(gyrobeam::fe::MAX_ELEMENTS)), "{fe}");
+    assert!(fe.contains(&at_most(gyrobeam::fe::MAX_BODIES)), "{fe}");
+    let sim = help(&["fe", "simulate"]);
+    assert!(sim.contains(&at_most(gyrobeam::fe::MAX_BODIES)), "{sim}");
+    let frf = help(&["frf"]);
+    assert!(frf.contains("at most "), "{frf}");
+    let crit = help(&["critical-speeds"]);
+    assert!(
+        crit.contains(&at_most(gyrobeam::campbell::MAX_MODES)),
+        "{crit}"
+    );
+}
