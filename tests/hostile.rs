@@ -771,8 +771,9 @@ fn tripod_frequencies(method: &str, spin: &str) -> Vec<f64> {
 #[test]
 fn structure_spin_1e12_methods_agree() {
     // At 1e12 rad/s (inside the limit) the exact and FE methods agree to the mesh's
-    // discretisation error (4e-9 relative at 1000 rad/s and here alike: the elastic
-    // frequencies have reached their tip-constrained limit), so neither lost its digits.
+    // discretisation error, so neither lost its digits. Measured (release build): the four
+    // frequencies differ by at most 8.2e-8 relative at 1000 rad/s and 5.6e-8 at 1e12 rad/s;
+    // beyond the limit (1e15 rad/s) the FE nutation root was off by a factor 3e7.
     let e = tripod_frequencies("exact", "1e12");
     let f = tripod_frequencies("fe", "1e12");
     assert_eq!(e.len(), 4);
