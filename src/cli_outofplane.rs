@@ -14,6 +14,11 @@ use crate::{emit, load_model, Failure, Format, Output};
 /// run took more than 10 s of CPU under load, at 2 x 10^6 about 1.5 s.
 pub(crate) const MAX_OUTOFPLANE_EVALUATIONS: usize = 2_000_000;
 
+/// The most deformational modes (`--modes`) of one `outofplane` run: the setup grows
+/// faster than linearly with the modes (1000 modes took 1.5 s of CPU under load, 5000 more
+/// than 13.6 s).
+pub(crate) const MAX_OUTOFPLANE_MODES: usize = 1500;
+
 #[derive(Clone, Debug, PartialEq)]
 pub(crate) enum ProfileArg {
     Step,
@@ -91,8 +96,9 @@ pub(crate) struct OutofplaneArgs {
     /// Which model.
     #[arg(long, value_enum, default_value_t = ModelArg::Full)]
     model: ModelArg,
-    /// Number of deformational modes.
-    #[arg(long, default_value_t = 20, value_parser = clap::value_parser!(u32).range(1..=5000))]
+    /// Number of deformational modes (at most [`MAX_OUTOFPLANE_MODES`]).
+    #[arg(long, default_value_t = 20, value_parser = clap::value_parser!(u32).range(1..=MAX_OUTOFPLANE_MODES as i64),
+        help = format!("Number of deformational modes (at most {MAX_OUTOFPLANE_MODES})"))]
     modes: u32,
     /// The homogenising S of eq. 5.30 (simplified model only).
     #[arg(long, value_enum, default_value_t = SShape::None)]

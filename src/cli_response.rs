@@ -198,8 +198,10 @@ impl Built {
     }
 }
 
-/// Largest structure model solved densely for `--direct`.
-const DIRECT_LIMIT: usize = 1500;
+/// Largest structure model solved densely for `--direct` (the dense reduction and solves
+/// grow with the cube of the coordinates: 1,495 coordinates took more than 20 s of CPU
+/// under load for one frequency, so 600 should take about 1.3 s).
+const DIRECT_LIMIT: usize = 600;
 
 // Work limits of the response commands, each checked before the work it bounds and each
 // sized so that a request just inside it finishes within about 10 s in a release build on a
@@ -215,11 +217,13 @@ pub(crate) const MAX_RESPONSE_ELEMENTS: usize = 80;
 pub(crate) const MAX_GRID_POINTS: usize = gyrobeam::campbell::sweep::MAX_SPIN_COUNT;
 
 /// Largest modal `frf` or `jitter` sweep: points x n^2 (`jitter`: speeds x (harmonics + 1)
-/// x n^2), one triangular solve of order n per point.
-pub(crate) const MAX_SWEEP_WORK: f64 = 1e9;
+/// x n^2), one triangular solve of order n per point (9,500 frequencies of the 80-element
+/// beam, n = 324, 1e9, took 7.2 s CPU under load).
+pub(crate) const MAX_SWEEP_WORK: f64 = 5e8;
 
-/// Largest `frf --direct` sweep: frequencies x N^3, one dense complex LU per frequency.
-pub(crate) const MAX_DIRECT_WORK: f64 = 5e9;
+/// Largest `frf --direct` sweep: frequencies x N^3, one dense complex LU per frequency (4
+/// frequencies of a 595-coordinate L-frame, 8.4e8, took 2.3 s CPU under load).
+pub(crate) const MAX_DIRECT_WORK: f64 = 1e9;
 
 /// Largest `complex-modes` eigenproblem: (2n)^3, a dense non-symmetric eigenproblem with
 /// vectors (the tripod with 200 modes, 8e7, took 1.5 s CPU under load).
