@@ -288,6 +288,9 @@ pub enum Shape {
         /// The opposite corner `(x, y)`.
         corner_b: (f64, f64),
     },
+    /// A colour map over a grid of cells, drawn under everything else of the panel, with
+    /// its colour bar to the right of the plot (see [`HeatMap`]).
+    HeatMap(Box<HeatMap>),
     /// A circle of fixed pixel radius (a point marker, a node, "out of the page" symbol).
     Dot {
         /// Centre `(x, y)`.
@@ -299,4 +302,38 @@ pub enum Shape {
         /// Filled or outline only.
         filled: bool,
     },
+}
+
+/// A colour map: cell `(i, j)` spans `x_edges[i]..x_edges[i + 1]` by
+/// `y_edges[j]..y_edges[j + 1]` (data coordinates) and is filled with the colour of
+/// `values[i][j]` on the [`crate::style::viridis`] scale over `range`. Values outside the
+/// range take the colour of its nearer end; a non-finite cell (or, on a logarithmic
+/// scale, a non-positive one) is left blank.
+#[derive(Debug, Clone, PartialEq)]
+pub struct HeatMap {
+    /// Cell edges along x, ascending (one more than the cells).
+    pub x_edges: Vec<f64>,
+    /// Cell edges along y, ascending (one more than the cells).
+    pub y_edges: Vec<f64>,
+    /// `values[i][j]`: x cell `i`, y cell `j`.
+    pub values: Vec<Vec<f64>>,
+    /// The values at the two ends of the colour scale `(low, high)`, `low < high` (both
+    /// positive on a logarithmic scale).
+    pub range: (f64, f64),
+    /// Logarithmic colour scale (base 10): decades equally spaced, ticks 10ⁿ.
+    pub log10: bool,
+    /// Title of the colour bar with its unit, e.g. `"PSD [rad²/Hz]"`.
+    pub colour_bar: String,
+}
+
+impl HeatMap {
+    /// Position `0..=1` of `value` on the colour scale, `None` for a blank cell.
+    pub fn scale_position(&self, value: f64) -> Option<f64> {
+        let map = |v: f64| if self.log10 { v.log10() } else { v };
+        if !value.is_finite() || (self.log10 && value <= 0.0) {
+            return None;
+        }
+        let (lo, hi) = (map(self.range.0), map(self.range.1));
+        Some(((map(value) - lo) / (hi - lo)).clamp(0.0, 1.0))
+    }
 }

@@ -3,7 +3,8 @@
 //! A figure is plain data: a [`Figure`] is a grid of [`Panel`]s; a panel has two [`Axis`]
 //! (title with unit, fixed or fitted range, linear or logarithmic), [`Series`] (polylines
 //! and markers with a [`SeriesStyle`]: colour, line pattern, width, marker), annotation
-//! [`Shape`]s (arrows, arrowheads, text, rectangles, polylines, dots) and a legend. The
+//! [`Shape`]s (arrows, arrowheads, text, rectangles, polylines, dots, colour maps with
+//! their colour bar: [`HeatMap`]) and a legend. The
 //! numbers behind a figure are a [`Table`], written as CSV. [`render`] draws a figure into
 //! SVG or PNG with one drawing code for both.
 //!
@@ -56,7 +57,8 @@ mod table;
 
 pub use error::PlotError;
 pub use figure::{
-    Anchor, Axis, Figure, LegendPosition, Panel, SecondaryScale, Series, SeriesStyle, Shape,
+    Anchor, Axis, Figure, HeatMap, LegendPosition, Panel, SecondaryScale, Series, SeriesStyle,
+    Shape,
 };
 pub use render::Format;
 pub use table::Table;

@@ -53,6 +53,31 @@ pub fn palette(i: usize) -> Colour {
     PALETTE[i % PALETTE.len()]
 }
 
+/// The viridis colour map (van der Walt & Smith, matplotlib 2.0, 2015: perceptually
+/// uniform, readable in grey and by colour-blind readers) at `t` in `0..=1` (clamped):
+/// linear interpolation between its values at 0, 1/8, ..., 1 (matplotlib's table,
+/// rounded to 8 bits).
+pub fn viridis(t: f64) -> Colour {
+    const STOPS: [(u8, u8, u8); 9] = [
+        (68, 1, 84),
+        (71, 45, 123),
+        (59, 82, 139),
+        (44, 114, 142),
+        (33, 145, 140),
+        (40, 174, 128),
+        (94, 201, 98),
+        (173, 220, 48),
+        (253, 231, 37),
+    ];
+    let t = if t.is_nan() { 0.0 } else { t.clamp(0.0, 1.0) };
+    let x = t * (STOPS.len() - 1) as f64;
+    let k = (x.floor() as usize).min(STOPS.len() - 2);
+    let f = x - k as f64;
+    let mix = |a: u8, b: u8| (f64::from(a) + f * (f64::from(b) - f64::from(a))).round() as u8;
+    let (a, b) = (STOPS[k], STOPS[k + 1]);
+    Colour::rgb(mix(a.0, b.0), mix(a.1, b.1), mix(a.2, b.2))
+}
+
 /// A line pattern.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum Dash {

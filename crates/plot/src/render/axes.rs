@@ -52,6 +52,16 @@ pub(super) fn panel_points(panel: &Panel) -> Vec<(f64, f64)> {
                 corner_a, corner_b, ..
             } => pts.extend([*corner_a, *corner_b]),
             Shape::Polyline { points, .. } => pts.extend(points.iter().copied()),
+            Shape::HeatMap(h) => {
+                if let (Some(x0), Some(x1), Some(y0), Some(y1)) = (
+                    h.x_edges.first(),
+                    h.x_edges.last(),
+                    h.y_edges.first(),
+                    h.y_edges.last(),
+                ) {
+                    pts.extend([(*x0, *y0), (*x1, *y1)]);
+                }
+            }
         }
     }
     pts
@@ -140,6 +150,10 @@ pub(super) fn log_space(panel: &Panel) -> Panel {
                 *corner_b = p(*corner_b);
             }
             Shape::Polyline { points, .. } => points.iter_mut().for_each(|q| *q = p(*q)),
+            Shape::HeatMap(h) => {
+                h.x_edges.iter_mut().for_each(|v| *v = fx(*v));
+                h.y_edges.iter_mut().for_each(|v| *v = fy(*v));
+            }
         }
     }
     out

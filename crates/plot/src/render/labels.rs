@@ -162,7 +162,8 @@ pub(super) fn obstacles<'a, DB: DrawingBackend + 'a>(
                 };
                 o.boxes.push((left, b.1, left + w, b.3));
             }
-            Shape::Label { .. } => {}
+            // The colour map is the ground labels sit on, not an obstacle.
+            Shape::Label { .. } | Shape::HeatMap(_) => {}
         }
     }
     o.boxes.extend(legend);

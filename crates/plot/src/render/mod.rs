@@ -3,7 +3,7 @@
 //! outlines, and the PNG is rasterised from that SVG.
 //!
 //! One private module per concern: the output formats and backends (SVG, PNG, files), the
-//! checks, the panel layout, axes and ticks, series and markers, shapes, text.
+//! checks, the panel layout, axes and ticks, series and markers, shapes, colour maps, text.
 
 mod axes;
 mod backend;
@@ -11,6 +11,7 @@ mod canvas;
 mod chart;
 mod format;
 mod glyphs;
+mod heatmap;
 mod labels;
 mod legend;
 mod panel;
@@ -187,5 +188,86 @@ mod tests {
         let mut f = synthetic();
         f.grid = (1, 1);
         assert!(matches!(to_svg(&f), Err(PlotError::Layout { .. })));
+    }
+
+    /// A 20 x 10 colour map on a logarithmic scale with its colour bar.
+    fn heat() -> Figure {
+        let x_edges: Vec<f64> = (0..=20).map(f64::from).collect();
+        let y_edges: Vec<f64> = (0..=10).map(|j| f64::from(j) * 0.5).collect();
+        let values = (0..20)
+            .map(|i| {
+                (0..10)
+                    .map(|j| {
+                        if j == 3 {
+                            f64::NAN
+                        } else {
+                            10f64.powi(-(i + j) / 4)
+                        }
+                    })
+                    .collect()
+            })
+            .collect();
+        Figure {
+            name: "heat".into(),
+            title: "a colour map".into(),
+            width_px: 700,
+            height_px: 450,
+            grid: (1, 1),
+            panels: vec![Panel {
+                title: String::new(),
+                x_axis: Axis::auto("speed [rad/s]"),
+                y_axis: Axis::auto("frequency [Hz]"),
+                series: vec![],
+                shapes: vec![Shape::HeatMap(Box::new(crate::HeatMap {
+                    x_edges,
+                    y_edges,
+                    values,
+                    range: (1e-6, 1.0),
+                    log10: true,
+                    colour_bar: "power [W]".into(),
+                }))],
+                equal_aspect: false,
+                legend: LegendPosition::None,
+            }],
+        }
+    }
+
+    #[test]
+    fn a_colour_map_has_its_cells_and_its_bar() {
+        let svg = to_svg(&heat()).unwrap();
+        let doc = roxmltree::Document::parse(&svg).unwrap();
+        let texts: Vec<&str> = doc
+            .descendants()
+            .filter_map(|n| n.attribute("aria-label"))
+            .collect();
+        // The bar's title and its decades 10^-6 .. 1.
+        for want in ["power [W]", "10⁻⁶", "10⁻³", "1"] {
+            assert!(texts.contains(&want), "{want:?} not in {texts:?}");
+        }
+        // The top of the scale (viridis yellow) and its bottom (dark purple) are drawn.
+        assert!(svg.contains("#fde725") && svg.contains("#440154"));
+        // Blank cells (NaN) leave the ground: fewer than 20 x 10 cells plus 128 slices.
+        let rects = doc.descendants().filter(|n| n.has_tag_name("rect")).count();
+        assert!(rects < 20 * 10 + 128 + 10, "{rects} rectangles");
+        to_png(&heat()).unwrap();
+        let mut f = heat();
+        if let Shape::HeatMap(h) = &mut f.panels[0].shapes[0] {
+            h.values[4].pop();
+        }
+        assert!(
+            matches!(to_svg(&f), Err(PlotError::Layout { ref message, .. }) if message.contains("20 columns of 10"))
+        );
+        let mut f = heat();
+        if let Shape::HeatMap(h) = &mut f.panels[0].shapes[0] {
+            h.range = (0.0, 1.0);
+        }
+        assert!(matches!(to_svg(&f), Err(PlotError::Layout { .. })));
+    }
+
+    #[test]
+    fn viridis_runs_from_purple_to_yellow() {
+        assert_eq!(style::viridis(0.0), style::Colour::rgb(68, 1, 84));
+        assert_eq!(style::viridis(0.5), style::Colour::rgb(33, 145, 140));
+        assert_eq!(style::viridis(2.0), style::Colour::rgb(253, 231, 37));
     }
 }

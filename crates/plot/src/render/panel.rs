@@ -10,7 +10,7 @@ use super::canvas::{px, px_i, SCALE};
 use super::chart::rgb;
 use super::glyphs::{self, Font};
 use super::text::font;
-use super::{axes, labels, legend, series, shapes};
+use super::{axes, heatmap, labels, legend, series, shapes};
 use crate::error::PlotError;
 use crate::figure::{Figure, LegendPosition, Panel, Shape};
 use crate::style;
@@ -297,6 +297,8 @@ fn draw_panel<DB: DrawingBackend>(
         (true, true) => px(96),
         (true, false) => px(72),
     };
+    // A colour map's bar takes a strip of its own right of the plot.
+    let bar_strip = heatmap::heat_map(panel).map_or(0, |h| heatmap::bar_strip(h, metrics));
     let top_area = if panel.x_axis.visible && panel.x_axis.secondary.is_some() {
         px(64)
     } else {
@@ -309,7 +311,7 @@ fn draw_panel<DB: DrawingBackend>(
             .margin_top(px(8) + top_area)
             .margin_bottom(px(8))
             .margin_left(px(8))
-            .margin_right(px(24))
+            .margin_right(px(24) + bar_strip)
             .x_label_area_size(x_area)
             .y_label_area_size(y_area)
             .build_cartesian_2d(xr.0..xr.1, yr.0..yr.1)
@@ -331,6 +333,12 @@ fn draw_panel<DB: DrawingBackend>(
         h.max(1) as f64 / (yr.1 - yr.0),
     );
 
+    // Colour maps lie under the grid lines, the series and the annotations.
+    for shape in &panel.shapes {
+        if let Shape::HeatMap(h) = shape {
+            heatmap::draw_cells(&chart, h).map_err(e2s)?;
+        }
+    }
     axes::draw_mesh(&mut chart, panel, xr, yr, titles).map_err(e2s)?;
 
     for s in &panel.series {
@@ -370,6 +378,10 @@ fn draw_panel<DB: DrawingBackend>(
     }
     let plot = chart.plotting_area().strip_coord_spec();
     let (pb, (pw, ph)) = (plot.get_base_pixel(), plot.dim_in_pixel());
+    if let Some(h) = heatmap::heat_map(panel) {
+        let corners = (pb.0, pb.1, pb.0 + pw as i32, pb.1 + ph as i32);
+        heatmap::draw_colour_bar(&area, corners, h, metrics).map_err(e2s)?;
+    }
     // Labels last but the legend: placed around everything else, the legend box included.
     let inside_legend = match (strip.is_some(), panel.legend) {
         (false, LegendPosition::None) | (true, _) => None,

@@ -117,7 +117,7 @@ pub(super) fn draw_shape<'a, DB: DrawingBackend + 'a>(
             }
         }
         // Drawn by the panel, which owns the layout (labels last, placed around the rest).
-        Shape::Inset { .. } | Shape::Label { .. } => {}
+        Shape::Inset { .. } | Shape::Label { .. } | Shape::HeatMap(_) => {}
         Shape::Dot {
             at,
             radius_px,

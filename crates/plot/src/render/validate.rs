@@ -59,6 +59,11 @@ pub(super) fn validate(figure: &Figure) -> Result<(), PlotError> {
                 }
             }
         }
+        for shape in &panel.shapes {
+            if let crate::figure::Shape::HeatMap(h) = shape {
+                heat_map(figure, h)?;
+            }
+        }
         for axis in [&panel.x_axis, &panel.y_axis] {
             if let Some((a, b)) = axis.range {
                 if !(a.is_finite() && b.is_finite() && a < b && (!axis.log10 || a > 0.0)) {
@@ -69,6 +74,36 @@ pub(super) fn validate(figure: &Figure) -> Result<(), PlotError> {
                 }
             }
         }
+    }
+    Ok(())
+}
+
+/// A colour map can be drawn: ascending finite edges, one value per cell, a finite
+/// increasing colour range (positive on a logarithmic scale).
+fn heat_map(figure: &Figure, h: &crate::figure::HeatMap) -> Result<(), PlotError> {
+    let bad = |message: String| PlotError::Layout {
+        figure: figure.name.clone(),
+        message: format!("colour map {:?}: {message}", h.colour_bar),
+    };
+    for (axis, edges) in [("x", &h.x_edges), ("y", &h.y_edges)] {
+        if edges.len() < 2 || edges.windows(2).any(|w| !(w[0].is_finite() && w[0] < w[1])) {
+            return Err(bad(format!(
+                "the {axis} edges must be at least two, finite and ascending"
+            )));
+        }
+        if edges.last().is_some_and(|v| !v.is_finite()) {
+            return Err(bad(format!("the {axis} edges must be finite")));
+        }
+    }
+    let (nx, ny) = (h.x_edges.len() - 1, h.y_edges.len() - 1);
+    if h.values.len() != nx || h.values.iter().any(|c| c.len() != ny) {
+        return Err(bad(format!(
+            "the values must be {nx} columns of {ny} cells"
+        )));
+    }
+    let (lo, hi) = h.range;
+    if !(lo.is_finite() && hi.is_finite() && lo < hi && (!h.log10 || lo > 0.0)) {
+        return Err(bad(format!("the colour range is {lo}..{hi}")));
     }
     Ok(())
 }
