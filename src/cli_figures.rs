@@ -32,6 +32,7 @@ pub struct FiguresArgs {
     only: Option<String>,
     /// Model file (JSON); the thesis' model if absent. A structure model file draws the
     /// structure figures instead (structure_campbell, structure_modes, structure_orbits,
+    /// structure_critical_speeds, structure_bode, structure_jitter, structure_waterfall,
     /// structure_convergence).
     #[arg(long)]
     config: Option<String>,
@@ -47,6 +48,10 @@ pub struct FiguresArgs {
     /// last of --spin).
     #[arg(long, value_parser = crate::cli_args::finite, allow_hyphen_values = true)]
     shape_spin: Option<f64>,
+    /// Structure figures: the rotor (or CMG) whose speed the critical-speed, Bode, jitter
+    /// and waterfall figures sweep (default the first rotor).
+    #[arg(long)]
+    rotor: Option<String>,
     /// Also write the numbers behind each figure as NAME.csv beside it.
     #[arg(long)]
     data: bool,
@@ -94,11 +99,13 @@ pub fn run(args: FiguresArgs) -> Result<(), Failure> {
     if let Some(model) = structure::source(&args)? {
         return structure::run(&args, model);
     }
-    if args.spin.is_some() || args.shape_spin.is_some() {
+    if args.spin.is_some() || args.shape_spin.is_some() || args.rotor.is_some() {
         let flag = if args.spin.is_some() {
             "--spin"
-        } else {
+        } else if args.shape_spin.is_some() {
             "--shape-spin"
+        } else {
+            "--rotor"
         };
         return Err(Failure(format!(
             "{flag}: only for structure models (--config STRUCTURE_FILE or --example NAME)"

@@ -66,6 +66,9 @@ pub(super) fn run(
     if let Some(w) = args.shape_spin {
         data = data.shape_spin(w);
     }
+    if let Some(r) = &args.rotor {
+        data = data.rotor(r);
+    }
     if args.out.trim().is_empty() {
         return Err(Failure("--out: the directory path is empty".into()));
     }

@@ -56,6 +56,8 @@ fn the_structure_figures_are_written_look_right_and_follow_the_physics() {
         "l-frame",
         "--spin",
         "0:1000:21",
+        "--rotor",
+        "wheel_tip",
         "--out",
         dir.to_str().unwrap(),
         "--data",
@@ -193,7 +195,121 @@ fn the_structure_figures_are_written_look_right_and_follow_the_physics() {
         torsion.iter().all(|p| (1.8..2.2).contains(p)) && !torsion.is_empty(),
         "{torsion:?}"
     );
+    response_figures_follow_the_physics(&dir);
     std::fs::remove_dir_all(&dir).ok();
+}
+
+/// The numbers of the critical-speed, Bode, jitter and waterfall figures (wheel_tip swept).
+fn response_figures_follow_the_physics(dir: &Path) {
+    let two_pi = std::f64::consts::TAU;
+    // Critical speeds: on the order line by definition (f = h Omega / 2 pi), only forward
+    // whirl at order 1 flagged as driven by the imbalance.
+    let (h, rows) = csv(&dir.join("structure_critical_speeds.csv"));
+    let (ck, cs, co, cf) = (
+        col(&h, "kind"),
+        col(&h, "spin_rad_s"),
+        col(&h, "order"),
+        col(&h, "frequency_hz"),
+    );
+    let (cw, ce) = (col(&h, "whirl"), col(&h, "excited_by_imbalance"));
+    let critical: Vec<&Vec<String>> = rows.iter().filter(|r| r[ck] == "critical").collect();
+    assert!(critical.len() >= 10, "{} critical speeds", critical.len());
+    let mut order1 = Vec::new();
+    for r in &critical {
+        let (s, o, f): (f64, f64, f64) = (
+            r[cs].parse().unwrap(),
+            r[co].parse().unwrap(),
+            r[cf].parse().unwrap(),
+        );
+        assert!((f - o * s / two_pi).abs() <= 1e-12 * f, "{r:?}");
+        assert_eq!(r[ce] == "true", o == 1.0 && r[cw] == "forward", "{r:?}");
+        if o == 1.0 {
+            order1.push(s);
+        }
+    }
+    // Jitter: the worst RMS of each output lies at an imbalance critical speed (within the
+    // resonance's width at 0.5 % damping, well under one rad/s here).
+    let (h, rows) = csv(&dir.join("structure_jitter.csv"));
+    let speeds: Vec<f64> = rows.iter().map(|r| r[0].parse().unwrap()).collect();
+    let (wh, wrows) = csv(&dir.join("structure_waterfall.csv"));
+    let (wo, wf, wb, wp) = (
+        col(&wh, "output"),
+        col(&wh, "spin_from_rad_s"),
+        col(&wh, "bin_width_hz"),
+        col(&wh, "psd"),
+    );
+    for out in ["tip.ry", "tip.rz"] {
+        let c = col(&h, &format!("{out}_rms"));
+        let rms: Vec<f64> = rows.iter().map(|r| r[c].parse().unwrap()).collect();
+        let k = (0..rms.len())
+            .max_by(|&a, &b| rms[a].total_cmp(&rms[b]))
+            .unwrap();
+        let near = order1
+            .iter()
+            .map(|s| (s - speeds[k]).abs())
+            .fold(f64::INFINITY, f64::min);
+        assert!(
+            near < 1.0,
+            "{out}: worst at {} rad/s, critical {order1:?}",
+            speeds[k]
+        );
+        // Waterfall: the first column (the first 4 speeds, every harmonic below the top
+        // of the frequency axis) holds the mean square of the sum: the sum of PSD x bin
+        // width is the mean over its speeds of RMS^2.
+        let first = &wrows.iter().find(|r| r[wo] == out).unwrap()[wf];
+        let power: f64 = wrows
+            .iter()
+            .filter(|r| r[wo] == out && &r[wf] == first)
+            .map(|r| r[wp].parse::<f64>().unwrap() * r[wb].parse::<f64>().unwrap())
+            .sum();
+        let mean_square = rms[..4].iter().map(|v| v * v).sum::<f64>() / 4.0;
+        assert!(
+            (power - mean_square).abs() <= 1e-9 * mean_square,
+            "{out}: {power} vs {mean_square}"
+        );
+    }
+    // Bode: the figure's numbers are those of `gyrobeam frf` at the same point.
+    let (h, rows) = csv(&dir.join("structure_bode.csv"));
+    let (co, cf, cm) = (
+        col(&h, "output"),
+        col(&h, "frequency_hz"),
+        col(&h, "magnitude"),
+    );
+    let row = rows.iter().filter(|r| r[co] == "tip.rz").nth(500).unwrap();
+    let model = dir.join("l-frame.json");
+    let text = gyrobeam(&["model", "--example", "l-frame"]);
+    std::fs::write(&model, &text.stdout).unwrap();
+    let out = gyrobeam(&[
+        "frf",
+        "--config",
+        model.to_str().unwrap(),
+        "--rotor",
+        "wheel_tip",
+        "--spin",
+        "400",
+        "--damping",
+        "0.005",
+        "--input",
+        "wheel_tip.radial_torque",
+        "--output",
+        "tip.rz",
+        "--freq",
+        &row[cf],
+        "--format",
+        "csv",
+    ]);
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let text = String::from_utf8_lossy(&out.stdout);
+    let mut lines = text.lines();
+    let header: Vec<&str> = lines.next().unwrap().split(',').collect();
+    let values: Vec<&str> = lines.next().unwrap().split(',').collect();
+    let mag = header.iter().position(|c| *c == "magnitude").unwrap();
+    let (a, b): (f64, f64) = (values[mag].parse().unwrap(), row[cm].parse().unwrap());
+    assert!((a - b).abs() <= 1e-9 * b, "frf {a} vs figure {b}");
 }
 
 /// The committed structure index is the generated one: regenerate it with

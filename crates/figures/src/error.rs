@@ -68,6 +68,14 @@ pub enum FiguresError {
         /// The exact method's error.
         source: gyrobeam_exact::ExactError,
     },
+    /// From the forced-response computations of a structure.
+    #[error("figure {figure}: {source}")]
+    Response {
+        /// Figure name.
+        figure: String,
+        /// The response crate's error.
+        source: gyrobeam_response::ResponseError,
+    },
     /// From drawing or writing the files.
     #[error(transparent)]
     Plot(#[from] gyrobeam_plot::PlotError),

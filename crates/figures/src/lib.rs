@@ -11,8 +11,9 @@
 //! Chapter 6 (the lumped model, its modes and the section 6.3 experiment) in [`chapter6`];
 //! beyond the thesis, the Campbell diagram in [`campbell`] and the finite-element
 //! convergence in [`convergence`]; figures of general structure models (Campbell diagram,
-//! 3-D mode shapes, rotor-axis orbits, convergence to the exact method) in [`structure`],
-//! a family with its own catalogue. Numbers several figures share are computed once per run
+//! 3-D mode shapes, rotor-axis orbits, convergence to the exact method, and what a wheel
+//! does to pointing: critical speeds, Bode diagram, jitter and its waterfall, in
+//! [`structure_response`]) in [`structure`], a family with its own catalogue. Numbers several figures share are computed once per run
 //! by [`FigureData`].
 //!
 //! ```
@@ -40,6 +41,7 @@ pub mod structure;
 mod structure_campbell;
 pub mod structure_convergence;
 mod structure_orbits;
+pub mod structure_response;
 mod structure_shapes;
 
 pub use catalogue::{build, index_markdown, names, Entry, FigureId, CATALOGUE};

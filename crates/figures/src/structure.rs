@@ -65,6 +65,30 @@ pub const STRUCTURE_CATALOGUE: &[StructureEntry] = &[
         build: |e, d| crate::structure_orbits::orbits(e.name, d),
     },
     StructureEntry {
+        name: "structure_critical_speeds",
+        title: "critical speeds of a wheel on a structure",
+        description: "Campbell diagram of one wheel swept 1-100 rad/s (`--rotor`, default the first; the other rotors and CMGs at their file speeds) from the damped modal model of `gyrobeam-response` (60 frozen modes, static correction): the first 10 branches coloured by mode, solid forward and dashed backward whirl about the wheel's axis, the order lines hΩ/2π of the imbalance (1X) and the wheel harmonics 2X and 3.4X in thin grey, and every critical speed where a line meets one of these branches (root-found, `gyrobeam critical-speeds`) as a black diamond",
+        build: |e, d| crate::structure_response::critical_speeds(e.name, d),
+    },
+    StructureEntry {
+        name: "structure_bode",
+        title: "Bode diagram of a structure",
+        description: "Transfer functions from the wheel's unit radial torque rotating forward with it to the outputs (the file's lines of sight, else the rotations of the wheel's node across its axis), at the wheel's file speed, 0.1-100 Hz: magnitude log-log and unwrapped phase, modal superposition with the static correction (`gyrobeam frf`); modal damping 0.005 when the file gives none",
+        build: |e, d| crate::structure_response::bode(e.name, d),
+    },
+    StructureEntry {
+        name: "structure_jitter",
+        title: "jitter against wheel speed",
+        description: "Steady amplitude of each output against the wheel's speed (1-100 rad/s, 1981 speeds) for a Masterson-Miller disturbance (static imbalance 1e-5 kg m, dynamic 1e-6 kg m², order 2 with 1e-7 N and 1e-8 N m per (rad/s)², order 3.4 with 5e-8 and 5e-9), each harmonic and the RMS of their sum, log scale, the critical speeds of the first 10 branches as black diamonds on the harmonic of their order; worst speed and RMS over uniform speeds in each title (`gyrobeam jitter`)",
+        build: |e, d| crate::structure_response::jitter(e.name, d),
+    },
+    StructureEntry {
+        name: "structure_waterfall",
+        title: "waterfall of the jitter",
+        description: "Waterfall of the same sweep: PSD of each output as a colour map (viridis, 6 decades, log scale with its colour bar) against wheel speed and frequency, each harmonic's power A²/2 in the 150 frequency bins at hΩ/2π, 4 speeds averaged per column, blank where no harmonic falls; the Campbell branches in thin grey, so the bright spots sit where an order line meets a mode",
+        build: |e, d| crate::structure_response::waterfall(e.name, d),
+    },
+    StructureEntry {
         name: "structure_convergence",
         title: "FE convergence to the exact method, four examples",
         description: "Relative error of the first 5 nonzero finite-element frequencies of each example model (`gyrobeam model --example`, file spins) against the exact dynamic-stiffness method, against elements per member (2-16; 60 frozen modes, whose truncation error is about 1e-11), log-log, with a slope triangle: order 2 from the linear axial and torsion elements where those modes lead, 4 for pure Hermite bending",
@@ -109,7 +133,7 @@ pub const STRUCTURE_INDEX_END: &str = "<!-- end of structure figure index -->";
 pub fn structure_index_markdown() -> String {
     let n = STRUCTURE_CATALOGUE.len();
     let mut s = format!(
-        "{STRUCTURE_INDEX_BEGIN}\n{n} figures of the `l-frame` example; `gyrobeam figures --example l-frame --data` writes {} files (the SVG, PNG and CSV of each).\n\n| file | what it shows |\n| --- | --- |\n",
+        "{STRUCTURE_INDEX_BEGIN}\n{n} figures of the `l-frame` example; `gyrobeam figures --example l-frame --rotor wheel_tip --data` writes {} files (the SVG, PNG and CSV of each).\n\n| file | what it shows |\n| --- | --- |\n",
         3 * n
     );
     for e in STRUCTURE_CATALOGUE {
@@ -165,6 +189,8 @@ pub struct StructureFigureData {
     analysis: Option<StructureAnalysis>,
     campbell: Option<StructureCampbell>,
     shapes: Option<SpinSpectrum>,
+    rotor: Option<String>,
+    response: Option<crate::structure_response::ResponseData>,
 }
 
 impl StructureFigureData {
@@ -182,7 +208,34 @@ impl StructureFigureData {
             analysis: None,
             campbell: None,
             shapes: None,
+            rotor: None,
+            response: None,
         }
+    }
+
+    /// The wheel (rotor or CMG) whose speed the response figures sweep (default the
+    /// first).
+    pub fn rotor(mut self, name: &str) -> Self {
+        self.rotor = Some(name.to_string());
+        self.response = None;
+        self
+    }
+
+    /// The wheel the response figures sweep, if one was named.
+    pub fn response_rotor(&self) -> Option<&str> {
+        self.rotor.as_deref()
+    }
+
+    /// The response results shared by the critical-speed, Bode, jitter and waterfall
+    /// figures.
+    pub(crate) fn response(
+        &mut self,
+        figure: &str,
+    ) -> Result<&crate::structure_response::ResponseData, FiguresError> {
+        if self.response.is_none() {
+            self.response = Some(crate::structure_response::compute(figure, self)?);
+        }
+        Ok(self.response.as_ref().expect("just set"))
     }
 
     /// The spins of the Campbell sweep \[rad/s\] (every rotor and CMG at each).
