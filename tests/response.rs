@@ -120,7 +120,7 @@ fn negative_spring(k: f64, g: f64) -> LinearGyroscopicSystem {
             axis: [0.0, 0.0, 1.0],
             spin_inertia_kg_m2: g,
             spin_rad_s: 0.0,
-            gyroscopic_per_unit_speed: gm,
+            gyroscopic_per_unit_speed: gm.into(),
         }],
     )
     .unwrap()

@@ -190,7 +190,7 @@ pub fn frequency_response(
         .collect::<Result<_, _>>()?;
     let rows: Vec<DVector<f64>> = outputs
         .iter()
-        .map(|n| sys.output("output", n).map(|o| o.row.clone()))
+        .map(|n| sys.output("output", n).map(|o| o.row))
         .collect::<Result<_, _>>()?;
     let mut values =
         vec![vec![vec![Complex64::new(0.0, 0.0); frequency_hz.len()]; loads.len()]; rows.len()];

@@ -63,7 +63,7 @@ pub fn jitter_sweep(
     let harmonics = dist.effective_harmonics();
     let rows: Vec<DVector<f64>> = outputs
         .iter()
-        .map(|n| sys.output("output", n).map(|o| o.row.clone()))
+        .map(|n| sys.output("output", n).map(|o| o.row))
         .collect::<Result<_, _>>()?;
     let cm: Vec<DVector<Complex64>> = rows
         .iter()

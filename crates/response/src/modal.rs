@@ -253,7 +253,7 @@ impl ModalModel {
             .rotors()
             .iter()
             .map(|r| {
-                let g = basis.transpose() * &r.gyroscopic_per_unit_speed * &basis;
+                let g = basis.transpose() * r.gyroscopic_per_unit_speed.mul_mat(&basis);
                 (&g - g.transpose()) * 0.5
             })
             .collect();

@@ -131,7 +131,7 @@ pub fn state_space(
     }
     let out_rows: Vec<DVector<f64>> = outputs
         .iter()
-        .map(|o| sys.output("outputs", o).map(|x| x.row.clone()))
+        .map(|o| sys.output("outputs", o).map(|x| x.row))
         .collect::<Result<_, _>>()?;
     let mut c = DMatrix::zeros(out_rows.len(), n);
     let mut d = DMatrix::zeros(out_rows.len(), loads.len());

@@ -1,9 +1,10 @@
 //! Adapter: a general structure (`gyrobeam_structure`, the model-file schema) as a
 //! [`LinearGyroscopicSystem`].
 //!
-//! The assembled $M$, $K$ and $G_r$ per unit speed (rotors, then CMGs) are taken as they
-//! are (dense copies: the dense modal reduction of [`crate::ModalModel::new`] bounds the
-//! size to a few thousand degrees of freedom). Degrees of freedom are labelled by node name
+//! The assembled $M$, $K$ and $G_r$ per unit speed (rotors, then CMGs) are kept sparse as
+//! assembled ([`crate::system::SystemMatrix::Sparse`]): the sparse reduction of
+//! [`structure_modal_model`] forms no $n\times n$ dense matrix; only the dense modal
+//! reduction of [`crate::ModalModel::new`] and a direct solve make dense copies. Degrees of freedom are labelled by node name
 //! (`beam#point` for points inside a member) and `ux` ... `rz`, CMG gimbal angles as
 //! `CMG.gimbal`. The rigid motions are the structure's own ([`gyrobeam_structure::RigidModes`],
 //! from geometry and mass, already M-orthonormal), labelled `rigid1` ...; their state-space
@@ -21,15 +22,6 @@ use crate::damping::{Damping, ModalDamping};
 use crate::modal::{Flexibility, ModalModel};
 use crate::system::{DofLabel, LinearGyroscopicSystem, RotorPort};
 use crate::ResponseError;
-
-fn dense(a: &CsrMatrix) -> DMatrix<f64> {
-    let n = a.dim();
-    let mut m = DMatrix::zeros(n, n);
-    for (r, c, v) in a.triplets() {
-        m[(r, c)] += v;
-    }
-    m
-}
 
 /// The structure `model` as a system (rotor and CMG speeds from the file).
 /// The damping and lines of sight of the model file are applied
@@ -76,7 +68,7 @@ fn system_of(
             axis: r.axis,
             spin_inertia_kg_m2: r.spin_inertia_kg_m2,
             spin_rad_s: r.spin_rad_s,
-            gyroscopic_per_unit_speed: dense(&sys.gyroscopic[i]),
+            gyroscopic_per_unit_speed: sys.gyroscopic[i].clone().into(),
         });
     }
     let nr = model.rotors().len();
@@ -87,13 +79,13 @@ fn system_of(
             axis: c.spin_axis,
             spin_inertia_kg_m2: c.spin_inertia_kg_m2,
             spin_rad_s: c.spin_rad_s,
-            gyroscopic_per_unit_speed: dense(&sys.gyroscopic[nr + j]),
+            gyroscopic_per_unit_speed: sys.gyroscopic[nr + j].clone().into(),
         });
     }
     let labels = (1..=rigid.count()).map(|k| format!("rigid{k}")).collect();
-    let mut out = LinearGyroscopicSystem::new(
-        dense(&sys.mass),
-        dense(&sys.stiffness),
+    let mut out = LinearGyroscopicSystem::with_matrices(
+        sys.mass.clone().into(),
+        sys.stiffness.clone().into(),
         rigid.vectors.clone(),
         labels,
         dofs,

@@ -14,6 +14,9 @@
 //! * Rigid-body motions are given from geometry (unit translations, unit rotations), never
 //!   found from the spectrum; [`LinearGyroscopicSystem::new`] checks $Kr = 0$.
 
+use std::sync::OnceLock;
+
+use gyrobeam_structure::CsrMatrix;
 use nalgebra::{DMatrix, DVector};
 use num_complex::Complex64;
 
@@ -38,6 +41,90 @@ pub struct NodeDofs {
     pub rotation: [Option<usize>; 3],
 }
 
+/// A matrix of the system: dense, or sparse as a structure assembles it (a sparse system is
+/// never copied densely by the modal analyses; only a direct solve asks for the dense form).
+#[derive(Debug, Clone, PartialEq)]
+pub enum SystemMatrix {
+    /// Dense storage.
+    Dense(DMatrix<f64>),
+    /// Compressed rows.
+    Sparse(CsrMatrix),
+}
+
+impl From<DMatrix<f64>> for SystemMatrix {
+    fn from(m: DMatrix<f64>) -> Self {
+        SystemMatrix::Dense(m)
+    }
+}
+
+impl From<CsrMatrix> for SystemMatrix {
+    fn from(m: CsrMatrix) -> Self {
+        SystemMatrix::Sparse(m)
+    }
+}
+
+impl SystemMatrix {
+    /// `(rows, columns)`.
+    pub fn shape(&self) -> (usize, usize) {
+        match self {
+            SystemMatrix::Dense(m) => m.shape(),
+            SystemMatrix::Sparse(m) => (m.dim(), m.dim()),
+        }
+    }
+
+    /// The dense copy.
+    pub fn to_dense(&self) -> DMatrix<f64> {
+        match self {
+            SystemMatrix::Dense(m) => m.clone(),
+            SystemMatrix::Sparse(a) => {
+                let n = a.dim();
+                let mut m = DMatrix::zeros(n, n);
+                for (r, c, v) in a.triplets() {
+                    m[(r, c)] += v;
+                }
+                m
+            }
+        }
+    }
+
+    /// $Ax$.
+    pub fn mul_vec(&self, x: &DVector<f64>) -> DVector<f64> {
+        match self {
+            SystemMatrix::Dense(m) => m * x,
+            SystemMatrix::Sparse(a) => {
+                let mut y = DVector::zeros(a.dim());
+                a.mul_vec(x.as_slice(), y.as_mut_slice());
+                y
+            }
+        }
+    }
+
+    /// $AX$ for the columns of `x`.
+    pub fn mul_mat(&self, x: &DMatrix<f64>) -> DMatrix<f64> {
+        match self {
+            SystemMatrix::Dense(m) => m * x,
+            SystemMatrix::Sparse(a) => {
+                let mut y = DMatrix::zeros(a.dim(), x.ncols());
+                for j in 0..x.ncols() {
+                    let col: Vec<f64> = x.column(j).iter().copied().collect();
+                    let mut out = vec![0.0; a.dim()];
+                    a.mul_vec(&col, &mut out);
+                    y.column_mut(j).copy_from_slice(&out);
+                }
+                y
+            }
+        }
+    }
+
+    /// Frobenius norm.
+    pub fn norm(&self) -> f64 {
+        match self {
+            SystemMatrix::Dense(m) => m.norm(),
+            SystemMatrix::Sparse(a) => a.triplets().map(|(_, _, v)| v * v).sum::<f64>().sqrt(),
+        }
+    }
+}
+
 /// A rotor of the model: where it sits, its axis and its gyroscopic matrix.
 #[derive(Debug, Clone, PartialEq)]
 pub struct RotorPort {
@@ -52,7 +139,7 @@ pub struct RotorPort {
     /// Speed the model file gives \[rad/s\] (used when a sweep does not set it).
     pub spin_rad_s: f64,
     /// $G_r$ per unit speed, skew ($n\times n$).
-    pub gyroscopic_per_unit_speed: DMatrix<f64>,
+    pub gyroscopic_per_unit_speed: SystemMatrix,
 }
 
 /// A named output: $y = c^Tq$ (a node's translation or rotation along a direction, or a
@@ -66,21 +153,39 @@ pub struct Output {
 }
 
 /// The linear gyroscopic model every analysis of this crate takes.
-#[derive(Debug, Clone, PartialEq)]
+#[derive(Debug, Clone)]
 pub struct LinearGyroscopicSystem {
-    mass: DMatrix<f64>,
-    stiffness: DMatrix<f64>,
+    mass: SystemMatrix,
+    stiffness: SystemMatrix,
+    /// Dense copies of a sparse $M$ and $K$, made on first request.
+    dense_mass: OnceLock<DMatrix<f64>>,
+    dense_stiffness: OnceLock<DMatrix<f64>>,
     rigid: DMatrix<f64>,
     rigid_labels: Vec<String>,
     dofs: Vec<DofLabel>,
     rotors: Vec<RotorPort>,
-    outputs: Vec<Output>,
+    lines_of_sight: Vec<Output>,
     /// Damping applied by the analyses.
     pub damping: Damping,
 }
 
-fn square(what: &str, m: &DMatrix<f64>, n: usize) -> Result<(), ResponseError> {
-    for got in [m.nrows(), m.ncols()] {
+impl PartialEq for LinearGyroscopicSystem {
+    /// Equal models (the dense copies made on request are not part of the model).
+    fn eq(&self, other: &Self) -> bool {
+        self.mass == other.mass
+            && self.stiffness == other.stiffness
+            && self.rigid == other.rigid
+            && self.rigid_labels == other.rigid_labels
+            && self.dofs == other.dofs
+            && self.rotors == other.rotors
+            && self.lines_of_sight == other.lines_of_sight
+            && self.damping == other.damping
+    }
+}
+
+fn square(what: &str, m: &SystemMatrix, n: usize) -> Result<(), ResponseError> {
+    let (rows, cols) = m.shape();
+    for got in [rows, cols] {
         if got != n {
             return Err(ResponseError::DimensionMismatch {
                 what: what.to_string(),
@@ -100,6 +205,27 @@ impl LinearGyroscopicSystem {
     pub fn new(
         mass: DMatrix<f64>,
         stiffness: DMatrix<f64>,
+        rigid: DMatrix<f64>,
+        rigid_labels: Vec<String>,
+        dofs: Vec<DofLabel>,
+        rotors: Vec<RotorPort>,
+    ) -> Result<Self, ResponseError> {
+        Self::with_matrices(
+            mass.into(),
+            stiffness.into(),
+            rigid,
+            rigid_labels,
+            dofs,
+            rotors,
+        )
+    }
+
+    /// As [`LinearGyroscopicSystem::new`], with $M$ and $K$ (and the rotors' $G_r$) dense or
+    /// sparse: a sparse system keeps its compressed rows, and the analyses that reduce it
+    /// ([`crate::structure_modal_model`]) form no $n\times n$ dense matrix.
+    pub fn with_matrices(
+        mass: SystemMatrix,
+        stiffness: SystemMatrix,
         rigid: DMatrix<f64>,
         rigid_labels: Vec<String>,
         dofs: Vec<DofLabel>,
@@ -131,31 +257,21 @@ impl LinearGyroscopicSystem {
         }
         let knorm = stiffness.norm().max(f64::MIN_POSITIVE);
         for (index, col) in rigid.column_iter().enumerate() {
-            let residual = (&stiffness * col).norm() / (knorm * col.norm());
+            let residual = stiffness.mul_vec(&col.into_owned()).norm() / (knorm * col.norm());
             if residual.is_nan() || residual > 1e-9 {
                 return Err(ResponseError::NotRigid { index, residual });
             }
         }
-        let outputs = dofs
-            .iter()
-            .enumerate()
-            .map(|(i, d)| {
-                let mut row = DVector::zeros(n);
-                row[i] = 1.0;
-                Output {
-                    name: format!("{}.{}", d.node, d.kind),
-                    row,
-                }
-            })
-            .collect();
         Ok(LinearGyroscopicSystem {
             mass,
             stiffness,
+            dense_mass: OnceLock::new(),
+            dense_stiffness: OnceLock::new(),
             rigid,
             rigid_labels,
             dofs,
             rotors,
-            outputs,
+            lines_of_sight: Vec::new(),
             damping: Damping::default(),
         })
     }
@@ -164,12 +280,21 @@ impl LinearGyroscopicSystem {
     pub fn dim(&self) -> usize {
         self.dofs.len()
     }
-    /// Mass matrix $M$.
+    /// Mass matrix $M$, dense (a sparse system makes its dense copy on the first call).
     pub fn mass(&self) -> &DMatrix<f64> {
+        self.dense_mass.get_or_init(|| self.mass.to_dense())
+    }
+    /// Stiffness matrix $K$, dense (a sparse system makes its dense copy on the first call).
+    pub fn stiffness(&self) -> &DMatrix<f64> {
+        self.dense_stiffness
+            .get_or_init(|| self.stiffness.to_dense())
+    }
+    /// $M$ as stored.
+    pub fn mass_matrix(&self) -> &SystemMatrix {
         &self.mass
     }
-    /// Stiffness matrix $K$.
-    pub fn stiffness(&self) -> &DMatrix<f64> {
+    /// $K$ as stored.
+    pub fn stiffness_matrix(&self) -> &SystemMatrix {
         &self.stiffness
     }
     /// Rigid-body motions (columns).
@@ -188,9 +313,10 @@ impl LinearGyroscopicSystem {
     pub fn rotors(&self) -> &[RotorPort] {
         &self.rotors
     }
-    /// The named outputs (every `node.kind`, then the lines of sight added).
-    pub fn outputs(&self) -> &[Output] {
-        &self.outputs
+    /// The lines of sight added ([`LinearGyroscopicSystem::add_line_of_sight`]); every
+    /// degree of freedom is an output `node.kind` besides ([`LinearGyroscopicSystem::output`]).
+    pub fn lines_of_sight(&self) -> &[Output] {
+        &self.lines_of_sight
     }
 
     /// $\sum_r\Omega_rG_r$ for the speeds given (one per rotor).
@@ -198,7 +324,14 @@ impl LinearGyroscopicSystem {
         let n = self.dim();
         let mut g = DMatrix::zeros(n, n);
         for (r, &w) in self.rotors.iter().zip(spins_rad_s) {
-            g += &r.gyroscopic_per_unit_speed * w;
+            match &r.gyroscopic_per_unit_speed {
+                SystemMatrix::Dense(m) => g += m * w,
+                SystemMatrix::Sparse(a) => {
+                    for (i, j, v) in a.triplets() {
+                        g[(i, j)] += w * v;
+                    }
+                }
+            }
         }
         g
     }
@@ -269,19 +402,33 @@ impl LinearGyroscopicSystem {
         }
     }
 
-    /// The output named `name`.
-    pub fn output(&self, field: &str, name: &str) -> Result<&Output, ResponseError> {
-        self.outputs
+    /// The output named `name`: a degree of freedom `node.kind` (a unit row) or a line of
+    /// sight.
+    pub fn output(&self, field: &str, name: &str) -> Result<Output, ResponseError> {
+        if let Some(i) = self.dofs.iter().position(|d| {
+            name.len() == d.node.len() + 1 + d.kind.len()
+                && name == format!("{}.{}", d.node, d.kind)
+        }) {
+            let mut row = DVector::zeros(self.dim());
+            row[i] = 1.0;
+            return Ok(Output {
+                name: name.to_string(),
+                row,
+            });
+        }
+        self.lines_of_sight
             .iter()
             .find(|o| o.name == name)
+            .cloned()
             .ok_or_else(|| ResponseError::UnknownName {
                 field: field.to_string(),
                 what: "output",
                 name: name.to_string(),
                 known: self
-                    .outputs
+                    .dofs
                     .iter()
-                    .map(|o| o.name.as_str())
+                    .map(|d| format!("{}.{}", d.node, d.kind))
+                    .chain(self.lines_of_sight.iter().map(|o| o.name.clone()))
                     .collect::<Vec<_>>()
                     .join(", "),
             })
@@ -311,7 +458,7 @@ impl LinearGyroscopicSystem {
             )?;
             row += &self.output(&format!("{field}.terms[{k}]"), out)?.row * *w;
         }
-        self.outputs.push(Output {
+        self.lines_of_sight.push(Output {
             name: name.to_string(),
             row,
         });

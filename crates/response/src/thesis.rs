@@ -86,7 +86,7 @@ pub fn thesis_beam_system(
         axis: [1.0, 0.0, 0.0],
         spin_inertia_kg_m2: is,
         spin_rad_s,
-        gyroscopic_per_unit_speed: g,
+        gyroscopic_per_unit_speed: g.into(),
     };
     LinearGyroscopicSystem::new(
         mass,
