@@ -56,6 +56,46 @@ pub(crate) fn num(v: f64, width: usize, decimals: usize) -> String {
     }
 }
 
+/// Refuses `--orders` that are not finite and positive, with a CSV table (one table per
+/// file), or with a spin grid that does not ascend.
+pub(crate) fn check_orders(orders: &[f64], spins: &[f64], format: Format) -> Result<(), Failure> {
+    if orders.is_empty() {
+        return Ok(());
+    }
+    gyrobeam_response::critical::check_orders("--orders", orders)?;
+    if format == Format::Csv {
+        return Err(Failure(
+            "--orders: not with --format csv (use --format json, or `gyrobeam critical-speeds --format csv`)".into(),
+        ));
+    }
+    if spins.len() < 2 || spins.windows(2).any(|w| w[1] <= w[0]) {
+        return Err(Failure(
+            "--orders: needs an ascending --spin grid START:STOP:COUNT with START < STOP and COUNT >= 2".into(),
+        ));
+    }
+    Ok(())
+}
+
+/// A Campbell `text` (table or JSON) with the critical speeds `rows` added: a
+/// `critical_speeds` key in JSON, a second table below the first otherwise.
+pub(crate) fn with_critical_speeds(
+    text: String,
+    rows: &[gyrobeam_response::CriticalSpeed],
+    format: Format,
+) -> String {
+    match format {
+        Format::Json => {
+            let mut v: serde_json::Value = serde_json::from_str(&text).expect("own JSON parses");
+            v["critical_speeds"] = serde_json::to_value(rows).expect("rows serialise");
+            json(&v)
+        }
+        _ => format!(
+            "{text}\ncritical speeds (a listed mode on an order line h x spin):\n{}",
+            crate::cli_response::critical_table(rows, " ")
+        ),
+    }
+}
+
 fn json<T: serde::Serialize>(v: &T) -> String {
     serde_json::to_string(v).expect("report serialises") + "\n"
 }

@@ -701,31 +701,7 @@ pub fn run(cmd: ResponseCommand) -> Result<(), String> {
                     } else {
                         " "
                     };
-                    let mut s = [
-                        "rotor",
-                        "order",
-                        "mode",
-                        "speed_rad_s",
-                        "frequency_hz",
-                        "whirl",
-                        "excited_by_imbalance",
-                    ]
-                    .join(sep)
-                        + "\n";
-                    for r in &rows {
-                        s += &[
-                            r.rotor.clone(),
-                            r.order.to_string(),
-                            r.mode.to_string(),
-                            format!("{:.12e}", r.speed_rad_s),
-                            format!("{:.12e}", r.frequency_hz),
-                            r.whirl.to_string(),
-                            r.excited_by_imbalance.to_string(),
-                        ]
-                        .join(sep);
-                        s.push('\n');
-                    }
-                    s
+                    critical_table(&rows, sep)
                 }
             };
             emit(&model.out, &text)
@@ -786,4 +762,34 @@ pub fn run(cmd: ResponseCommand) -> Result<(), String> {
             emit(&model.out, &text)
         }
     }
+}
+
+/// Critical-speed rows as a table with `sep` between columns (header first), as
+/// `critical-speeds` and `campbell --orders` print them.
+pub(crate) fn critical_table(rows: &[gyrobeam_response::CriticalSpeed], sep: &str) -> String {
+    let mut s = [
+        "rotor",
+        "order",
+        "mode",
+        "speed_rad_s",
+        "frequency_hz",
+        "whirl",
+        "excited_by_imbalance",
+    ]
+    .join(sep)
+        + "\n";
+    for r in rows {
+        s += &[
+            r.rotor.clone(),
+            r.order.to_string(),
+            r.mode.to_string(),
+            format!("{:.12e}", r.speed_rad_s),
+            format!("{:.12e}", r.frequency_hz),
+            r.whirl.to_string(),
+            r.excited_by_imbalance.to_string(),
+        ]
+        .join(sep);
+        s.push('\n');
+    }
+    s
 }

@@ -167,22 +167,54 @@ pub(crate) fn campbell(
     flags: &StructureFlags,
     spins: &[f64],
     modes: usize,
+    orders: &[f64],
     format: Format,
 ) -> Result<String, Failure> {
+    use gyrobeam::structure_solver::structure_critical_speeds as critical;
     let top = spins.iter().fold(0.0f64, |a, w| a.max(w.abs()));
     model.check_spin("--spin", &flags.rotor, top)?;
-    let r = match flags.solver(model)? {
+    // The critical-speed search evaluates the branches once per grid speed and a few
+    // times per crossing: about twice the sweep's work.
+    let work = if orders.is_empty() { 1 } else { 3 };
+    let (r, rows) = match flags.solver(model)? {
         Some(e) => {
             let sel = e.selection(&flags.rotor)?;
-            exact_work(model, spins.len(), modes)?;
-            e.campbell(&sel, spins, modes)?
+            exact_work(model, work * spins.len(), modes)?;
+            let r = e.campbell(&sel, spins, modes)?;
+            let rows = match r.driven.first() {
+                Some(rotor) if !orders.is_empty() => Some(critical(
+                    |s| e.campbell(&sel, &[s], modes),
+                    rotor,
+                    orders,
+                    spins,
+                    modes,
+                )?),
+                _ => None,
+            };
+            (r, rows)
         }
         None => {
             let (a, sel) = flags.analysis(model, modes)?;
-            sweep_work(&a, spins.len())?;
-            st::campbell(&a, &sel, spins, modes)?
+            sweep_work(&a, work * spins.len())?;
+            let r = st::campbell(&a, &sel, spins, modes)?;
+            let rows = match r.driven.first() {
+                Some(rotor) if !orders.is_empty() => Some(critical(
+                    |s| st::campbell(&a, &sel, &[s], modes),
+                    rotor,
+                    orders,
+                    spins,
+                    modes,
+                )?),
+                _ => None,
+            };
+            (r, rows)
         }
     };
+    if !orders.is_empty() && rows.is_none() {
+        return Err(Failure(
+            "--orders: the model has no rotor or CMG to sweep".into(),
+        ));
+    }
     say_read(model);
     let mut s = String::new();
     match format {
@@ -247,7 +279,10 @@ pub(crate) fn campbell(
             }
         }
     }
-    Ok(s)
+    Ok(match rows {
+        Some(rows) => crate::cli_campbell::with_critical_speeds(s, &rows, format),
+        None => s,
+    })
 }
 
 /// `gyrobeam modes` on a structure.

@@ -41,6 +41,11 @@ enum Command {
         /// Number of modes (mode 1 is the nutation branch).
         #[arg(long, value_parser = clap::value_parser!(u32).range(1..=gyrobeam::campbell::MAX_MODES as i64))]
         modes: u32,
+        /// Excitation orders h, comma separated (fractional allowed): adds the critical
+        /// speeds, where a listed mode meets the line h x spin, to the table and JSON (needs an
+        /// ascending --spin grid).
+        #[arg(long, value_delimiter = ',', allow_hyphen_values = true)]
+        orders: Vec<f64>,
         #[command(flatten)]
         io: Io,
         #[command(flatten)]
@@ -159,22 +164,37 @@ fn run(cli: Cli) -> Result<(), Failure> {
         Command::Campbell {
             spin,
             modes,
+            orders,
             io,
             structure,
         } => {
+            let f = io.output.format;
+            cli_campbell::check_orders(&orders, spin.values(), f)?;
             if let Some(m) = cli_structure::structure_config(&io.config)? {
-                let f = io.output.format;
-                let text =
-                    cli_structure::campbell(&m, &structure, spin.values(), modes as usize, f)?;
+                let text = cli_structure::campbell(
+                    &m,
+                    &structure,
+                    spin.values(),
+                    modes as usize,
+                    &orders,
+                    f,
+                )?;
                 return emit(&io.output.out, &text);
             }
             structure.check_beam()?;
             let model = load_model(&io.config)?;
             let report = cli_campbell::closed_form(&model, spin.values(), modes as usize)?;
-            emit(
-                &io.output.out,
-                &cli_campbell::campbell_text(&report, io.output.format),
-            )
+            let mut text = cli_campbell::campbell_text(&report, f);
+            if !orders.is_empty() {
+                let rows = gyrobeam_response::closed_form_critical_speeds(
+                    &model,
+                    &orders,
+                    spin.values(),
+                    modes as usize,
+                )?;
+                text = cli_campbell::with_critical_speeds(text, &rows, f);
+            }
+            emit(&io.output.out, &text)
         }
         Command::Modes {
             spin,

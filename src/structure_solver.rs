@@ -123,6 +123,69 @@ pub fn check_exact_samples(
     Ok(())
 }
 
+/// Why critical speeds on a structure's branches could not be found.
+#[derive(Debug, thiserror::Error)]
+#[non_exhaustive]
+pub enum OrdersError<E: std::error::Error + 'static> {
+    /// The solver failed at one speed of the scan.
+    #[error(transparent)]
+    Solver(E),
+    /// The orders or the scan grid were refused, or a polish failed.
+    #[error(transparent)]
+    Search(#[from] gyrobeam_response::ResponseError),
+}
+
+/// Critical speeds on the Campbell branches of a structure (`gyrobeam campbell --orders`):
+/// every crossing of a listed mode $\omega_k(\Omega)$ with an order line $h|\Omega|$, found
+/// by [`gyrobeam_response::find_critical_speeds`] (sign changes on the ascending grid
+/// `speeds_rad_s`, then root finding on the branch). `at(Ω)` is the solver's Campbell
+/// report at the one speed Ω of the driven part, exact or finite elements as [`choose_for`]
+/// chose; `rotor` names that part in the rows.
+pub fn structure_critical_speeds<E: std::error::Error + 'static>(
+    at: impl FnMut(f64) -> Result<gyrobeam_structure::StructureCampbell, E>,
+    rotor: &str,
+    orders: &[f64],
+    speeds_rad_s: &[f64],
+    modes: usize,
+) -> Result<Vec<gyrobeam_response::CriticalSpeed>, OrdersError<E>> {
+    use std::cell::RefCell;
+    let at = RefCell::new(at);
+    let failed: RefCell<Option<E>> = RefCell::new(None);
+    // The report at one speed, or the solver's error kept aside (the search only sees
+    // that the evaluation failed).
+    let report = |s: f64| -> Result<
+        gyrobeam_structure::StructureCampbell,
+        gyrobeam_response::ResponseError,
+    > {
+        (at.borrow_mut())(s).map_err(|e| {
+            failed.borrow_mut().get_or_insert(e);
+            gyrobeam_response::ResponseError::InvalidArgument {
+                name: "--spin".into(),
+                requirement: "a speed the solver can take",
+                value: s,
+            }
+        })
+    };
+    let found = gyrobeam_response::find_critical_speeds(
+        |s| {
+            let r = report(s)?;
+            Ok(r.frequency_hz[0]
+                .iter()
+                .map(|f| f * std::f64::consts::TAU)
+                .collect())
+        },
+        |s, k| Ok(report(s)?.whirl[0][k]),
+        rotor,
+        orders,
+        speeds_rad_s,
+        modes,
+    );
+    match (found, failed.into_inner()) {
+        (_, Some(e)) => Err(OrdersError::Solver(e)),
+        (r, None) => Ok(r?),
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

@@ -413,3 +413,135 @@ fn truncation_keep_set_errors() {
         "--keep: bending mode number 9",
     );
 }
+
+fn critical_rows(o: &Output) -> Vec<serde_json::Value> {
+    assert_eq!(
+        o.status.code(),
+        Some(0),
+        "{}",
+        String::from_utf8_lossy(&o.stderr)
+    );
+    let v: serde_json::Value = serde_json::from_slice(&o.stdout).unwrap();
+    v["critical_speeds"].as_array().unwrap().clone()
+}
+
+fn field(r: &serde_json::Value, k: &str) -> f64 {
+    r[k].as_f64().unwrap()
+}
+
+/// `campbell --orders` adds the rows of `critical-speeds` to the Campbell JSON: on the
+/// thesis beam both are the closed form on the same grid, so they must agree to the
+/// polish tolerance (1e-12 relative); every row lies on its order line
+/// $2\pi f = h\Omega$; and the first 1X speed is the README's 5.911 rad/s (the thesis
+/// beam's critical speeds, tests/response.rs).
+#[test]
+fn campbell_orders_equal_the_critical_speeds_command() {
+    let grid = ["--spin", "0:60:61", "--orders", "1,2"];
+    let c = critical_rows(&gyrobeam(
+        &[
+            &["campbell", "--modes", "4", "--format", "json"][..],
+            &grid[..],
+        ]
+        .concat(),
+    ));
+    let d = critical_rows(&gyrobeam(
+        &[
+            &["critical-speeds", "--branches", "4", "--format", "json"][..],
+            &grid[..],
+        ]
+        .concat(),
+    ));
+    assert!(!c.is_empty());
+    assert_eq!(c.len(), d.len());
+    for (a, b) in c.iter().zip(&d) {
+        assert_eq!(a["mode"], b["mode"]);
+        assert_eq!(a["order"], b["order"]);
+        assert_eq!(a["whirl"], b["whirl"]);
+        let (sa, sb) = (field(a, "speed_rad_s"), field(b, "speed_rad_s"));
+        assert!((sa - sb).abs() <= 1e-12 * sb, "{a} {b}");
+        let h = field(a, "order");
+        let line = h * sa / std::f64::consts::TAU;
+        assert!(
+            (field(a, "frequency_hz") - line).abs() <= 1e-10 * line,
+            "{a}"
+        );
+    }
+    assert!(
+        (field(&c[0], "speed_rad_s") - 5.911).abs() < 5e-4,
+        "{}",
+        c[0]
+    );
+}
+
+/// On a structure file `campbell --orders` searches the solver's own branches (here the
+/// exact method, the default for uniform members); `critical-speeds` uses the modal FE
+/// model of the same file. Same rows, speeds equal to the FE discretisation error
+/// (the l-frame's FE branches agree with the exact method to ~1e-6, tests/exact).
+#[test]
+fn structure_campbell_orders_match_the_fe_critical_speeds() {
+    let f = tmp(
+        "orders-lframe.json",
+        &String::from_utf8(gyrobeam(&["model", "--example", "l-frame"]).stdout).unwrap(),
+    );
+    let grid = [
+        "--rotor",
+        "wheel_tip",
+        "--spin",
+        "1:3000:61",
+        "--orders",
+        "1,2",
+    ];
+    let c = critical_rows(&gyrobeam(
+        &[
+            &[
+                "campbell", "--config", &f, "--modes", "5", "--format", "json",
+            ][..],
+            &grid[..],
+        ]
+        .concat(),
+    ));
+    let d = critical_rows(&gyrobeam(
+        &[
+            &[
+                "critical-speeds",
+                "--config",
+                &f,
+                "--branches",
+                "5",
+                "--format",
+                "json",
+            ][..],
+            &grid[..],
+        ]
+        .concat(),
+    ));
+    assert_eq!(c.len(), 8);
+    assert_eq!(c.len(), d.len());
+    for (a, b) in c.iter().zip(&d) {
+        assert_eq!(a["mode"], b["mode"]);
+        assert_eq!(a["whirl"], b["whirl"]);
+        assert_eq!(a["excited_by_imbalance"], b["excited_by_imbalance"]);
+        let (sa, sb) = (field(a, "speed_rad_s"), field(b, "speed_rad_s"));
+        assert!((sa - sb).abs() <= 1e-6 * sb, "{a} {b}");
+    }
+}
+
+#[test]
+fn campbell_orders_bad_input_names_the_flag() {
+    assert_usage_error(
+        &[
+            "campbell", "--spin", "0:60:61", "--modes", "3", "--orders", "0",
+        ],
+        "--orders",
+    );
+    assert_usage_error(
+        &["campbell", "--spin", "5", "--modes", "3", "--orders", "1"],
+        "--orders",
+    );
+    assert_usage_error(
+        &[
+            "campbell", "--spin", "0:60:61", "--modes", "3", "--orders", "1", "--format", "csv",
+        ],
+        "--orders",
+    );
+}

@@ -3,8 +3,8 @@
 
 /// `crates/campbell/src/critical.rs`
 mod critical {
-    use gyrobeam_campbell::{natural_frequencies, CampbellError};
     use gyrobeam_campbell::critical::*;
+    use gyrobeam_campbell::{natural_frequencies, CampbellError};
     use gyrobeam_pde::Model;
 
     #[test]
