@@ -14,8 +14,11 @@ use crate::StructureError;
 
 /// The most finite-element coordinates a structure model may have (6 per mesh node, plus
 /// one per CMG gimbal; beams add `elements - 1` interior mesh nodes each). Refused at
-/// validation naming the beam with the most `elements`.
-pub const MAX_DOF: usize = 10_000;
+/// validation naming the beam with the most `elements`. At 30,006 coordinates (the L-frame
+/// at 2,500 elements per member) a 101-speed x 20-mode Campbell took 3.8 s and 221 MB,
+/// `frf` 3.5 s, `simulate` 2.7 s, `matrices` 0.2 s (release, idle machine); the setup and
+/// sweep limits below bound the modes and speeds asked of such a mesh.
+pub const MAX_DOF: usize = 32_000;
 
 /// The largest frozen-mode setup of one finite-element analysis:
 /// coordinates x (kept modes + attachment vectors)^2 (6,007 coordinates with 256 vectors,
