@@ -218,8 +218,9 @@ pub(crate) const MAX_GRID_POINTS: usize = gyrobeam::campbell::sweep::MAX_SPIN_CO
 
 /// Largest modal `frf` or `jitter` sweep: points x n^2 (`jitter`: speeds x (harmonics + 1)
 /// x n^2), one triangular solve of order n per point (9,500 frequencies of the 80-element
-/// beam, n = 324, 1e9, took 7.2 s CPU under load).
-pub(crate) const MAX_SWEEP_WORK: f64 = 5e8;
+/// beam, n = 324, 1e9, took 8.9 s on the idle machine; the jitter benchmark, 3001 speeds x
+/// 5 harmonics x 3 outputs of the 3,006-dof L-frame at 100 modes, 5.65e8, 2.4 s).
+pub(crate) const MAX_SWEEP_WORK: f64 = 6e8;
 
 /// Largest `frf --direct` sweep: frequencies x N^3, one dense complex LU per frequency (4
 /// frequencies of a 595-coordinate L-frame, 8.4e8, took 2.3 s CPU under load).
