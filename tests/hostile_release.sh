@@ -231,7 +231,9 @@ for cmd in "campbell --spin 0 --modes 4" "modes --spin 0 --modes 4" "simulate --
     case_ "tripod 1e15 elements: ${cmd%% *}" refuse $cmd --config tripod_fine.json
 done
 structure tripod_dense.json tripod 'm["beams"][0]["elements"] = 5000'
-case_ "tripod 5000 elements (30,000 dof)" refuse campbell --config tripod_dense.json --spin 0 --modes 4
+case_ "tripod 5000 elements (30,000 dof, just inside)" answer campbell --config tripod_dense.json --method fe --spin 0:1000:101 --modes 20
+structure tripod_denser.json tripod 'm["beams"][0]["elements"] = 6000'
+case_ "tripod 6000 elements (36,000 dof)" refuse campbell --config tripod_denser.json --spin 0 --modes 4
 structure l6k.json l-frame 'for b in m["beams"]: b["elements"] = 500'
 case_ "l-frame 6,007 dof, 100 modes" refuse campbell --config l6k.json --method fe --spin 0 --modes 100
 case_ "l-frame 6,007 dof, 60 modes (just inside)" answer campbell --config l6k.json --method fe --spin 0 --modes 60
