@@ -161,6 +161,27 @@ fn sweep_work(a: &st::StructureAnalysis, speeds: usize) -> Result<(), Failure> {
     Ok(())
 }
 
+/// The critical speeds of `campbell --orders` on the branches of `at` (the solver's report at
+/// one speed), swept for the first driven part of `r`; `None` without orders.
+fn orders_rows<E: std::error::Error + 'static>(
+    r: &st::StructureCampbell,
+    orders: &[f64],
+    spins: &[f64],
+    modes: usize,
+    at: impl FnMut(f64) -> Result<st::StructureCampbell, E>,
+) -> Result<Option<Vec<gyrobeam_response::CriticalSpeed>>, Failure> {
+    if orders.is_empty() {
+        return Ok(None);
+    }
+    let rotor = r
+        .driven
+        .first()
+        .ok_or_else(|| Failure("--orders: the model has no rotor or CMG to sweep".into()))?;
+    let rows =
+        gyrobeam::structure_solver::structure_critical_speeds(at, rotor, orders, spins, modes)?;
+    Ok(Some(rows))
+}
+
 /// `gyrobeam campbell` on a structure.
 pub(crate) fn campbell(
     model: &st::StructureModel,
@@ -170,7 +191,6 @@ pub(crate) fn campbell(
     orders: &[f64],
     format: Format,
 ) -> Result<String, Failure> {
-    use gyrobeam::structure_solver::structure_critical_speeds as critical;
     let top = spins.iter().fold(0.0f64, |a, w| a.max(w.abs()));
     model.check_spin("--spin", &flags.rotor, top)?;
     // The critical-speed search evaluates the branches once per grid speed and a few
@@ -181,40 +201,19 @@ pub(crate) fn campbell(
             let sel = e.selection(&flags.rotor)?;
             exact_work(model, work * spins.len(), modes)?;
             let r = e.campbell(&sel, spins, modes)?;
-            let rows = match r.driven.first() {
-                Some(rotor) if !orders.is_empty() => Some(critical(
-                    |s| e.campbell(&sel, &[s], modes),
-                    rotor,
-                    orders,
-                    spins,
-                    modes,
-                )?),
-                _ => None,
-            };
+            let rows = orders_rows(&r, orders, spins, modes, |s| e.campbell(&sel, &[s], modes))?;
             (r, rows)
         }
         None => {
             let (a, sel) = flags.analysis(model, modes)?;
             sweep_work(&a, work * spins.len())?;
             let r = st::campbell(&a, &sel, spins, modes)?;
-            let rows = match r.driven.first() {
-                Some(rotor) if !orders.is_empty() => Some(critical(
-                    |s| st::campbell(&a, &sel, &[s], modes),
-                    rotor,
-                    orders,
-                    spins,
-                    modes,
-                )?),
-                _ => None,
-            };
+            let rows = orders_rows(&r, orders, spins, modes, |s| {
+                st::campbell(&a, &sel, &[s], modes)
+            })?;
             (r, rows)
         }
     };
-    if !orders.is_empty() && rows.is_none() {
-        return Err(Failure(
-            "--orders: the model has no rotor or CMG to sweep".into(),
-        ));
-    }
     say_read(model);
     let mut s = String::new();
     match format {
