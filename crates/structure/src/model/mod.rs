@@ -10,6 +10,11 @@ use crate::parse::parse_spec;
 use crate::spec::{Dof, StructureSpec};
 use crate::StructureError;
 
+mod checks;
+use checks::{
+    check_dof_count, check_frequency_scales, finite, inertia_tensor, non_negative, positive, unique,
+};
+
 /// A node of the model.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Node {
@@ -170,161 +175,6 @@ fn unit(v: [f64; 3], field: &str) -> Result<[f64; 3], StructureError> {
 /// away from it is refused by field here rather than left to a singular shift or a search
 /// that never ends.
 pub const BEAM_FREQUENCY_SCALE_RANGE_RAD_S: (f64, f64) = (1e-8, 1e10);
-
-fn check_frequency_scales(b: &Beam, p: &str) -> Result<(), StructureError> {
-    let l = b.length_m;
-    let m = b.mass_per_length_kg_m;
-    let (lo, hi) = BEAM_FREQUENCY_SCALE_RANGE_RAD_S;
-    for (stiffness, name, inertia, inertia_name, power) in [
-        (b.ei_y_n_m2, "ei_y_n_m2", m, "mass_per_length_kg_m", 2),
-        (b.ei_z_n_m2, "ei_z_n_m2", m, "mass_per_length_kg_m", 2),
-        (b.ea_n, "ea_n", m, "mass_per_length_kg_m", 1),
-        (
-            b.gj_n_m2,
-            "gj_n_m2",
-            b.polar_inertia_per_length_kg_m,
-            "polar_inertia_per_length_kg_m",
-            1,
-        ),
-    ] {
-        // sqrt(k / i) / l^power without overflow: in logarithms.
-        let log_scale = 0.5 * (stiffness.ln() - inertia.ln()) - f64::from(power) * l.ln();
-        if !(log_scale >= lo.ln() && log_scale <= hi.ln()) {
-            return Err(StructureError::invalid(
-                format!("{p}.{inertia_name}"),
-                format!(
-                    "with {p}.{name} and the length gives a frequency scale of {:.3e} rad/s, outside [{lo:e}, {hi:e}] rad/s",
-                    log_scale.exp()
-                ),
-            ));
-        }
-    }
-    Ok(())
-}
-
-/// Refuses a mesh of more than [`MAX_DOF`](crate::limits::MAX_DOF) coordinates before it is
-/// built, naming the beam with the most elements.
-fn check_dof_count(spec: &StructureSpec, imported_rows: usize) -> Result<(), StructureError> {
-    let limit = crate::limits::MAX_DOF;
-    let interior = spec.beams.iter().fold(0usize, |a, b| {
-        a.saturating_add(b.elements.saturating_sub(1))
-    });
-    let dof = spec
-        .nodes
-        .len()
-        .saturating_add(interior)
-        .saturating_mul(6)
-        .saturating_add(spec.cmgs.len())
-        .saturating_add(imported_rows);
-    if dof <= limit {
-        return Ok(());
-    }
-    let field = match spec
-        .beams
-        .iter()
-        .enumerate()
-        .max_by_key(|(_, b)| b.elements)
-    {
-        Some((i, b)) if b.elements > 1 => format!("beams[{i}].elements"),
-        _ => "nodes".to_string(),
-    };
-    Err(StructureError::invalid(
-        field,
-        format!(
-            "the mesh would have {dof} coordinates, above the limit of {limit} (6 per node, \
-             beams add elements - 1 nodes each; README: Input domain)"
-        ),
-    ))
-}
-
-fn positive(v: f64, field: String) -> Result<f64, StructureError> {
-    if v.is_finite() && v > 0.0 {
-        Ok(v)
-    } else {
-        Err(StructureError::invalid(
-            field,
-            format!("must be > 0, got {}", gyrobeam_numerics::compact(v)),
-        ))
-    }
-}
-
-fn non_negative(v: f64, field: String) -> Result<f64, StructureError> {
-    if v.is_finite() && v >= 0.0 {
-        Ok(v)
-    } else {
-        Err(StructureError::invalid(
-            field,
-            format!("must be >= 0, got {}", gyrobeam_numerics::compact(v)),
-        ))
-    }
-}
-
-fn finite(v: f64, field: String) -> Result<f64, StructureError> {
-    if v.is_finite() {
-        Ok(v)
-    } else {
-        Err(StructureError::invalid(
-            field,
-            format!("must be finite, got {}", gyrobeam_numerics::compact(v)),
-        ))
-    }
-}
-
-/// Checks that `names` are unique; `what` is the list key.
-fn unique<'a>(names: impl Iterator<Item = (String, &'a str)>) -> Result<(), StructureError> {
-    let mut seen: HashMap<&str, String> = HashMap::new();
-    for (path, name) in names {
-        if name.is_empty() {
-            return Err(StructureError::invalid(path, "empty name"));
-        }
-        if let Some(first) = seen.get(name) {
-            return Err(StructureError::invalid(
-                path,
-                format!("duplicate name \"{name}\" (first used at {first})"),
-            ));
-        }
-        seen.insert(name, path.trim_end_matches(".name").to_string());
-    }
-    Ok(())
-}
-
-fn inertia_tensor(j: [[f64; 3]; 3], field: &str) -> Result<[[f64; 3]; 3], StructureError> {
-    let size = j.iter().flatten().fold(0.0f64, |a, v| a.max(v.abs()));
-    for (r, c) in [(0, 1), (0, 2), (1, 2)] {
-        if (j[r][c] - j[c][r]).abs() > 1e-9 * size {
-            return Err(StructureError::invalid(
-                format!("{field}[{r}][{c}]"),
-                format!(
-                    "inertia tensor not symmetric ({} vs {})",
-                    gyrobeam_numerics::compact(j[r][c]),
-                    gyrobeam_numerics::compact(j[c][r])
-                ),
-            ));
-        }
-    }
-    let mut s = j;
-    for (r, c) in [(0, 1), (0, 2), (1, 2)] {
-        let m = 0.5 * (j[r][c] + j[c][r]);
-        s[r][c] = m;
-        s[c][r] = m;
-    }
-    let e = nalgebra::Matrix3::from_fn(|r, c| s[r][c]).symmetric_eigenvalues();
-    let tol = 1e-12 * size;
-    let (a, b, c) = (e[0], e[1], e[2]);
-    if a < -tol || b < -tol || c < -tol {
-        return Err(StructureError::invalid(
-            field,
-            format!("not positive semidefinite (principal moments {a:e}, {b:e}, {c:e})"),
-        ));
-    }
-    if a > b + c + tol || b > a + c + tol || c > a + b + tol {
-        return Err(StructureError::invalid(
-            field,
-            format!("principal moments {a:e}, {b:e}, {c:e} violate the triangle inequality of a physical body"),
-        ));
-    }
-    Ok(s)
-}
 
 impl StructureModel {
     /// Validates a model file's content.
@@ -671,32 +521,6 @@ impl StructureModel {
         Ok(())
     }
 
-    /// Every file speed within its part's [`StructureModel::spin_limit_rad_s`].
-    fn check_file_spins(&self) -> Result<(), StructureError> {
-        let speeds = self
-            .rotors
-            .iter()
-            .map(|r| r.spin_rad_s)
-            .chain(self.cmgs.iter().map(|c| c.spin_rad_s));
-        for (part, w) in speeds.enumerate() {
-            let limit = self.spin_limit_rad_s(part);
-            if w.abs() > limit {
-                let field = match part.checked_sub(self.rotors.len()) {
-                    None => format!("rotors[{part}].spin_rad_s"),
-                    Some(c) => format!("cmgs[{c}].spin_rad_s"),
-                };
-                return Err(StructureError::invalid(
-                    field,
-                    format!(
-                        "|{}| rad/s exceeds the limit of {limit:.3e} rad/s (README: Input domain)",
-                        gyrobeam_numerics::compact(w)
-                    ),
-                ));
-            }
-        }
-        Ok(())
-    }
-
     /// Parses and validates a model file's text whose `imported` paths are relative to
     /// `dir` (the model file's directory).
     pub fn from_json_str_in(text: &str, dir: &Path) -> Result<Self, StructureError> {
@@ -728,133 +552,9 @@ impl StructureModel {
         }
     }
 
-    /// Attachments need every dof of their node; supports name existing dofs.
-    fn check_imported_dofs(&self) -> Result<(), StructureError> {
-        if self.imported.is_none() {
-            return Ok(());
-        }
-        let need_all = |node: usize, field: String, what: &str| -> Result<(), StructureError> {
-            let d = self.node_dofs(node);
-            match Dof::ALL.into_iter().find(|x| !d[x.index()]) {
-                Some(missing) => Err(StructureError::invalid(
-                    field,
-                    format!(
-                        "imported node \"{}\" has no {} row in the dof table ({what} needs all six dofs of its node)",
-                        self.nodes[node].name,
-                        missing.name()
-                    ),
-                )),
-                None => Ok(()),
-            }
-        };
-        for (i, b) in self.rigid_bodies.iter().enumerate() {
-            need_all(b.node, format!("rigid_bodies[{i}].node"), "a rigid body")?;
-        }
-        for (i, r) in self.rotors.iter().enumerate() {
-            need_all(r.node, format!("rotors[{i}].node"), "a rotor")?;
-        }
-        for (i, c) in self.cmgs.iter().enumerate() {
-            need_all(c.node, format!("cmgs[{i}].node"), "a CMG")?;
-        }
-        for (i, s) in self.supports.iter().enumerate() {
-            let d = self.node_dofs(s.node);
-            if let Some(k) = (0..6).find(|&k| s.fixed[k] && !d[k]) {
-                return Err(StructureError::invalid(
-                    format!("supports[{i}].dofs"),
-                    format!(
-                        "imported node \"{}\" has no {} row in the dof table",
-                        self.nodes[s.node].name,
-                        Dof::ALL[k].name()
-                    ),
-                ));
-            }
-        }
-        Ok(())
-    }
-
-    /// The assembled mass (attachments included) must be positive definite; a failure
-    /// names the imported dof.
-    fn check_imported_mass(&self) -> Result<(), StructureError> {
-        let Some(imp) = &self.imported else {
-            return Ok(());
-        };
-        let sys = crate::assembly::AssembledSystem::new(self);
-        let Err(i) = crate::sparse::BandCholesky::factor_checked(&sys.mass, 1e-13) else {
-            return Ok(());
-        };
-        let where_ = match sys.coordinates[i] {
-            crate::assembly::Coordinate::Node { point, dof } if point < imp.nodes.len() => imp
-                .rows
-                .iter()
-                .position(|&(n, d)| n == point && d == dof)
-                .map(|row| imp.describe(row)),
-            _ => None,
-        };
-        Err(StructureError::invalid(
-            "imported.mass_matrix",
-            format!(
-                "{}: the mass (attachments included) is singular or not positive definite at {} (give every dof mass, or condense massless dofs before import)",
-                self.spec.imported.as_ref().map_or("", |f| f.mass_matrix.as_str()),
-                where_.unwrap_or_else(|| format!("coordinate {i}"))
-            ),
-        ))
-    }
-
     /// Parses and validates a model file's text; errors name the field.
     pub fn from_json_str(text: &str) -> Result<Self, StructureError> {
         Self::new(parse_spec(text)?)
-    }
-
-    fn check_connected(&self) -> Result<(), StructureError> {
-        let beams = self.beams.iter().map(|b| (b.from, b.to));
-        // Imported nodes are joined by the imported matrices' off-diagonal couplings.
-        let imported = self.imported.iter().flat_map(|imp| {
-            imp.stiffness
-                .triplets()
-                .chain(imp.mass.triplets())
-                .filter(|&(_, _, v)| v != 0.0)
-                .map(move |(r, c, _)| (imp.rows[r].0, imp.rows[c].0))
-                .filter(|(a, b)| a != b)
-        });
-        let n_imported = self.imported.as_ref().map_or(0, |i| i.nodes.len());
-        match gyrobeam_numerics::first_unconnected(self.nodes.len(), beams.chain(imported)) {
-            Some(i) => {
-                let field = if i < n_imported {
-                    "imported.dofs".to_string()
-                } else {
-                    format!("nodes[{}]", i - n_imported)
-                };
-                Err(StructureError::invalid(
-                    field,
-                    format!(
-                        "node \"{}\" is not connected to node \"{}\" by beams{} (the structure is in several pieces)",
-                        self.nodes[i].name,
-                        self.nodes[0].name,
-                        if n_imported > 0 { " or imported matrices" } else { "" }
-                    ),
-                ))
-            }
-            None => Ok(()),
-        }
-    }
-
-    /// A structure of one node and no beams must carry its own mass and inertia.
-    fn check_lone_node_mass(&self) -> Result<(), StructureError> {
-        if !self.beams.is_empty() || self.imported.is_some() {
-            return Ok(());
-        }
-        let m = crate::assembly::node_lumped_mass(self, 0);
-        let translation = m[(0, 0)];
-        let rot = m.fixed_view::<3, 3>(3, 3).into_owned();
-        let pd = translation > 0.0 && rot.cholesky().is_some();
-        if pd {
-            Ok(())
-        } else {
-            Err(StructureError::invalid(
-                "rigid_bodies",
-                "a structure without beams needs a rigid body (or rotor) giving its node positive mass and inertia",
-            ))
-        }
     }
 
     /// The imported structure matrices, if the model file has `imported`.

@@ -1,0 +1,242 @@
+//! The model a response command works on, built from its arguments, and the work limits
+//! checked before each command starts.
+
+use super::*;
+
+pub(super) fn parse_branches(s: &str) -> Result<usize, String> {
+    let max = gyrobeam::campbell::MAX_MODES;
+    match s.trim().parse::<usize>() {
+        Ok(n) if (1..=max).contains(&n) => Ok(n),
+        _ => Err(format!("must be an integer in 1..={max}, got {s:?}")),
+    }
+}
+
+pub(super) fn check(name: &str, v: f64, ok: bool, req: &str) -> Result<(), String> {
+    if ok && v.is_finite() {
+        Ok(())
+    } else {
+        Err(format!(
+            "{name}: must be {req}, got {}",
+            gyrobeam::numerics::compact(v)
+        ))
+    }
+}
+
+/// The model a response command works on.
+pub(super) struct Built {
+    pub(super) modal: ModalModel,
+    /// The closed-form beam (`None` for a structure model).
+    pub(super) beam: Option<gyrobeam::pde::Model>,
+    /// Index of the rotor `--spin` drives.
+    pub(super) rotor: usize,
+}
+
+impl Built {
+    /// The rotor speeds with the driven rotor at `spin`.
+    pub(super) fn spins(&self, spin: f64) -> Vec<f64> {
+        self.modal.system.spins_with(Some(self.rotor), spin)
+    }
+}
+
+/// Largest structure model solved densely for `--direct` (the dense reduction and solves
+/// grow with the cube of the coordinates: 1,495 coordinates took more than 20 s of CPU
+/// under load for one frequency, so 600 should take about 1.3 s).
+pub(super) const DIRECT_LIMIT: usize = 600;
+
+// Work limits of the response commands, each checked before the work it bounds and each
+// sized so that a request just inside it finishes within about 10 s in a release build on a
+// 2-core machine (README: Input domain). `n` is the size of the modal model (rigid plus
+// kept elastic modes), `N` the number of coordinates of the full model.
+
+/// Most elements of the beam's FE model (`--elements`): every elastic mode is kept by
+/// default, and the dense reduction grows with the cube of the mesh (64 elements took 2.3 s
+/// CPU under load, 128 took 16.5 s).
+pub(crate) const MAX_RESPONSE_ELEMENTS: usize = 80;
+
+/// Most points of one `--freq` or `--spin` grid (COUNT), checked before the grid exists.
+pub(crate) const MAX_GRID_POINTS: usize = gyrobeam::campbell::sweep::MAX_SPIN_COUNT;
+
+/// Largest modal `frf` or `jitter` sweep: points x n^2 (`jitter`: speeds x (harmonics + 1)
+/// x n^2), one triangular solve of order n per point (9,500 frequencies of the 80-element
+/// beam, n = 324, 1e9, took 8.9 s on the idle machine; the jitter benchmark, 3001 speeds x
+/// 5 harmonics x 3 outputs of the 3,006-dof L-frame at 100 modes, 5.65e8, 2.4 s).
+pub(crate) const MAX_SWEEP_WORK: f64 = 6e8;
+
+/// Largest `frf --direct` sweep: frequencies x N^3, one dense complex LU per frequency (4
+/// frequencies of a 595-coordinate L-frame, 8.4e8, took 2.3 s CPU under load).
+pub(crate) const MAX_DIRECT_WORK: f64 = 1e9;
+
+/// Largest `complex-modes` eigenproblem: (2n)^3, a dense non-symmetric eigenproblem with
+/// vectors (the tripod with 200 modes, 8e7, took 1.5 s CPU under load).
+pub(crate) const MAX_EIGEN_WORK: f64 = 1e8;
+
+/// Largest `critical-speeds` scan of a modal model: grid points x (2n)^3, Hermitian
+/// eigenvalues at each grid point (60 points of the tripod, 2e8, took 0.9 s CPU under
+/// load).
+pub(crate) const MAX_SCAN_WORK: f64 = 1.5e9;
+
+/// Most closed-form roots of one `critical-speeds` scan: grid points x --branches.
+pub(crate) const MAX_SCAN_ROOTS: usize = 2_000_000;
+
+/// Refuses `work` above `limit`, naming `flag`.
+pub(super) fn check_work(flag: &str, what: String, work: f64, limit: f64) -> Result<(), String> {
+    if work <= limit {
+        Ok(())
+    } else {
+        Err(format!(
+            "{flag}: {what} = {work:.2e} exceeds the limit of {limit:.1e} (README: Input domain)"
+        ))
+    }
+}
+
+/// Refuses a `START:STOP:COUNT` grid of more than [`MAX_GRID_POINTS`] before it is built.
+pub(super) fn check_grid(flag: &str, text: &str) -> Result<(), String> {
+    let parts: Vec<&str> = text.split(':').collect();
+    if let [_, _, n] = parts.as_slice() {
+        if let Ok(n) = n.trim().parse::<u128>() {
+            if n > MAX_GRID_POINTS as u128 {
+                return Err(format!(
+                    "{flag}: COUNT must be at most {MAX_GRID_POINTS}, got {n}"
+                ));
+            }
+        }
+    }
+    Ok(())
+}
+
+pub(super) fn build(m: &ModelArgs, spin: f64, top_spin: f64, dense: bool) -> Result<Built, String> {
+    let flags = [
+        ("--damping", m.damping, "in [0, 1)"),
+        ("--rayleigh-alpha", m.rayleigh_alpha, ">= 0"),
+        ("--rayleigh-beta", m.rayleigh_beta, ">= 0"),
+    ];
+    for (name, v, req) in flags {
+        if let Some(v) = v {
+            let ok = v >= 0.0 && (name != "--damping" || v < 1.0);
+            check(name, v, ok, req)?;
+        }
+    }
+    check("--spin", spin, true, "finite")?;
+    let damping_given =
+        m.damping.is_some() || m.rayleigh_alpha.is_some() || m.rayleigh_beta.is_some();
+    let damping = Damping::modal(m.damping.unwrap_or(0.0)).with_rayleigh(
+        m.rayleigh_alpha.unwrap_or(0.0),
+        m.rayleigh_beta.unwrap_or(0.0),
+    );
+    let structure = match &m.config {
+        Some(p) => match std::fs::read_to_string(p) {
+            Ok(text)
+                if gyrobeam_structure::detect_kind(&text).ok()
+                    == Some(gyrobeam_structure::ModelKind::Structure) =>
+            {
+                Some(
+                    gyrobeam_structure::StructureModel::from_json_str(&text)
+                        .map_err(|e| format!("--config {p}: {e}"))?,
+                )
+            }
+            _ => None,
+        },
+        None => None,
+    };
+    let (mut sys, beam, sm) = match structure {
+        Some(sm) => {
+            if sm.rotors().is_empty() && sm.cmgs().is_empty() {
+                return Err("--config: the structure has no rotor or CMG to drive".into());
+            }
+            let sys =
+                gyrobeam_response::structure_system(&sm).map_err(|e| format!("--config: {e}"))?;
+            (sys, None, Some(sm))
+        }
+        None => {
+            if m.rotor.is_some() {
+                return Err(
+                    "--rotor: only for structure models (the beam model has one rotor)".into(),
+                );
+            }
+            let model = match &m.config {
+                None => gyrobeam::pde::Model::thesis(),
+                Some(p) => {
+                    gyrobeam::read_model_file(p).map_err(|e| format!("--config {p}: {e}"))?
+                }
+            };
+            let sys = gyrobeam_response::thesis_beam_system(&model, m.elements as usize, spin)
+                .map_err(|e| format!("--config: {e}"))?;
+            (sys, Some(model), None)
+        }
+    };
+    let rotor = match &m.rotor {
+        Some(name) => sys
+            .rotor_index("--rotor", name)
+            .map_err(|e| e.to_string())?,
+        None => 0,
+    };
+    if let Some(model) = &sm {
+        let name = sys.rotors()[rotor].name.clone();
+        model
+            .check_spin("--spin", &[name], top_spin)
+            .map_err(|e| e.to_string())?;
+    }
+    if damping_given || beam.is_some() {
+        sys.damping = damping;
+    }
+    sys.damping
+        .validate("--config: damping")
+        .map_err(|e| e.to_string())?;
+    for (k, text) in m.los.iter().enumerate() {
+        let field = format!("--los[{k}]");
+        let (name, terms) = text
+            .split_once('=')
+            .ok_or_else(|| format!("{field}: expected NAME=OUTPUT:WEIGHT,..."))?;
+        let mut parsed = Vec::new();
+        for t in terms.split(',').filter(|t| !t.trim().is_empty()) {
+            let (o, w) = t.rsplit_once(':').unwrap_or((t, "1"));
+            let w: f64 = w
+                .trim()
+                .parse()
+                .map_err(|_| format!("{field}: weight {w:?} is not a number"))?;
+            parsed.push((o.trim().to_string(), w));
+        }
+        sys.add_line_of_sight(&field, name.trim(), &parsed)
+            .map_err(|e| e.to_string())?;
+    }
+    let modes = m.modes.map(|k| k as usize);
+    let modal = match &sm {
+        Some(_) if dense => {
+            if sys.dim() > DIRECT_LIMIT {
+                return Err(format!(
+                    "--direct: the direct solve is dense; this model has {} degrees of freedom (at most {DIRECT_LIMIT})",
+                    sys.dim()
+                ));
+            }
+            ModalModel::new(&sys, Some(modes.unwrap_or(60))).map_err(|e| e.to_string())?
+        }
+        Some(model) => {
+            let mut modal = gyrobeam_response::structure_modal_model(model, modes.unwrap_or(60))
+                .map_err(|e| format!("--config: {e}"))?;
+            // The reduction copies the file's system: carry the flags' damping and lines of
+            // sight over by rebuilding from the same reduction.
+            if damping_given || !m.los.is_empty() {
+                modal = modal.with_system(&sys).map_err(|e| e.to_string())?;
+            }
+            modal
+        }
+        None => ModalModel::new(&sys, modes).map_err(|e| e.to_string())?,
+    };
+    Ok(Built { modal, beam, rotor })
+}
+
+pub(super) fn check_names(
+    sys: &LinearGyroscopicSystem,
+    inputs: &[String],
+    outputs: &[String],
+    fi: &str,
+    fo: &str,
+) -> Result<(), String> {
+    for i in inputs {
+        input_load(sys, fi, i, &[1.0]).map_err(|e| e.to_string())?;
+    }
+    for o in outputs {
+        sys.output(fo, o).map_err(|e| e.to_string())?;
+    }
+    Ok(())
+}
