@@ -38,96 +38,85 @@ pub struct ValidateArgs {
     io: Io,
 }
 
-fn text(v: &Validation, format: Format) -> String {
-    match format {
-        Format::Json => serde_json::to_string(v).expect("report serialises") + "\n",
-        Format::Csv => {
-            let mut t = String::from("spin_rad_s,mode,fe_hz,closed_form_hz,rel_error\n");
-            for r in &v.rows {
-                t += &format!(
-                    "{},{},{:e},{:e},{:e}\n",
-                    unsigned_zero(r.spin_rad_s),
-                    r.mode,
-                    r.fe_hz,
-                    r.closed_form_hz,
-                    r.rel_error
-                );
-            }
-            t
+/// One compared frequency: spin [rad/s], mode, FE [Hz], reference [Hz], relative error.
+type Row = (f64, usize, f64, f64, f64);
+
+/// The CSV or table of a comparison against a reference method; `reference` is its CSV
+/// column and table header, `heading` a first table line (may be empty).
+fn comparison_text(
+    rows: &[Row],
+    reference: (&str, &str),
+    heading: &str,
+    max_rel_error: f64,
+    tol: Option<f64>,
+    pass: bool,
+    csv: bool,
+) -> String {
+    if csv {
+        let mut t = format!("spin_rad_s,mode,fe_hz,{},rel_error\n", reference.0);
+        for &(spin, mode, fe, r, e) in rows {
+            t += &format!("{},{mode},{fe:e},{r:e},{e:e}\n", unsigned_zero(spin));
         }
-        Format::Table => {
-            let mut t = format!(
-                "{:>12} {:>5} {:>16} {:>16} {:>10}\n",
-                "spin [rad/s]", "mode", "FE [Hz]", "closed [Hz]", "rel error"
-            );
-            for r in &v.rows {
-                t += &format!(
-                    "{:>12.4} {:>5} {:>16.9} {:>16.9} {:>10.2e}\n",
-                    unsigned_zero(r.spin_rad_s),
-                    r.mode,
-                    r.fe_hz,
-                    r.closed_form_hz,
-                    r.rel_error
-                );
-            }
-            t += &format!(
-                "max relative error {:.3e}{}\n",
-                v.max_rel_error,
-                match v.tol {
-                    Some(tol) =>
-                        format!(" (tol {tol:e}: {})", if v.pass { "pass" } else { "FAIL" }),
-                    None => String::new(),
-                }
-            );
-            t
-        }
+        return t;
     }
+    let mut t = format!(
+        "{heading}{:>12} {:>5} {:>16} {:>16} {:>10}\n",
+        "spin [rad/s]", "mode", "FE [Hz]", reference.1, "rel error"
+    );
+    for &(spin, mode, fe, r, e) in rows {
+        t += &format!(
+            "{:>12.4} {mode:>5} {fe:>16.9} {r:>16.9} {e:>10.2e}\n",
+            unsigned_zero(spin)
+        );
+    }
+    t += &format!(
+        "max relative error {max_rel_error:.3e}{}\n",
+        match tol {
+            Some(tol) => format!(" (tol {tol:e}: {})", if pass { "pass" } else { "FAIL" }),
+            None => String::new(),
+        }
+    );
+    t
+}
+
+fn text(v: &Validation, format: Format) -> String {
+    if format == Format::Json {
+        return serde_json::to_string(v).expect("report serialises") + "\n";
+    }
+    let rows: Vec<Row> = v
+        .rows
+        .iter()
+        .map(|r| (r.spin_rad_s, r.mode, r.fe_hz, r.closed_form_hz, r.rel_error))
+        .collect();
+    let reference = ("closed_form_hz", "closed [Hz]");
+    let csv = format == Format::Csv;
+    comparison_text(&rows, reference, "", v.max_rel_error, v.tol, v.pass, csv)
 }
 
 fn structure_text(v: &MeshValidation, format: Format) -> String {
-    match format {
-        Format::Json => serde_json::to_string(v).expect("report serialises") + "\n",
-        Format::Csv => {
-            let mut t = String::from("spin_rad_s,mode,fe_hz,exact_hz,rel_error\n");
-            for r in &v.rows {
-                t += &format!(
-                    "{},{},{:e},{:e},{:e}\n",
-                    unsigned_zero(r.spin_rad_s),
-                    r.mode,
-                    r.fe_hz,
-                    r.exact_hz,
-                    r.rel_error
-                );
-            }
-            t
-        }
-        Format::Table => {
-            let mut t = format!(
-                "FE with {} elements per beam ({} frozen modes) against the exact method\n{:>12} {:>5} {:>16} {:>16} {:>10}\n",
-                v.elements, v.frozen_modes, "spin [rad/s]", "mode", "FE [Hz]", "exact [Hz]", "rel error"
-            );
-            for r in &v.rows {
-                t += &format!(
-                    "{:>12.4} {:>5} {:>16.9} {:>16.9} {:>10.2e}\n",
-                    unsigned_zero(r.spin_rad_s),
-                    r.mode,
-                    r.fe_hz,
-                    r.exact_hz,
-                    r.rel_error
-                );
-            }
-            t += &format!(
-                "max relative error {:.3e}{}\n",
-                v.max_rel_error,
-                match v.tol {
-                    Some(tol) =>
-                        format!(" (tol {tol:e}: {})", if v.pass { "pass" } else { "FAIL" }),
-                    None => String::new(),
-                }
-            );
-            t
-        }
+    if format == Format::Json {
+        return serde_json::to_string(v).expect("report serialises") + "\n";
     }
+    let rows: Vec<Row> = v
+        .rows
+        .iter()
+        .map(|r| (r.spin_rad_s, r.mode, r.fe_hz, r.exact_hz, r.rel_error))
+        .collect();
+    let heading = format!(
+        "FE with {} elements per beam ({} frozen modes) against the exact method\n",
+        v.elements, v.frozen_modes
+    );
+    let csv = format == Format::Csv;
+    let reference = ("exact_hz", "exact [Hz]");
+    comparison_text(
+        &rows,
+        reference,
+        &heading,
+        v.max_rel_error,
+        v.tol,
+        v.pass,
+        csv,
+    )
 }
 
 /// `gyrobeam validate --config STRUCTURE`: the FE mesh against the exact frequencies.

@@ -217,6 +217,29 @@ fn orders_text() -> String {
         .join(", ")
 }
 
+/// A figure of `panels` stacked in one column, 1100 px wide, `height_px.0` px for the
+/// title and legend plus `height_px.1` px per panel.
+fn stacked(
+    name: &str,
+    title: String,
+    height_px: (u32, u32),
+    panels: Vec<Panel>,
+    table: Table,
+) -> BuiltFigure {
+    let n = panels.len().max(1);
+    BuiltFigure {
+        figure: Figure {
+            name: name.into(),
+            title,
+            width_px: 1100,
+            height_px: height_px.0 + height_px.1 * n as u32,
+            grid: (n, 1),
+            panels,
+        },
+        table,
+    }
+}
+
 /// Unwraps a phase in degrees: each step shifted by whole turns to the nearest value.
 fn unwrap_deg(phase: &[f64]) -> Vec<f64> {
     let mut out: Vec<f64> = Vec::with_capacity(phase.len());
@@ -305,20 +328,17 @@ pub fn bode(name: &str, data: &mut StructureFigureData) -> Result<BuiltFigure, F
         equal_aspect: false,
         legend: LegendPosition::None,
     };
-    Ok(BuiltFigure {
-        figure: Figure {
-            name: name.into(),
-            title: format!(
-                "Bode diagram of {label}: rotating radial torque of {wheel} at {spin} rad/s, {}",
-                damping_text(data.model())
-            ),
-            width_px: 1100,
-            height_px: 1000,
-            grid: (2, 1),
-            panels: vec![magnitude, phase],
-        },
+    let title = format!(
+        "Bode diagram of {label}: rotating radial torque of {wheel} at {spin} rad/s, {}",
+        damping_text(data.model())
+    );
+    Ok(stacked(
+        name,
+        title,
+        (0, 500),
+        vec![magnitude, phase],
         table,
-    })
+    ))
 }
 
 /// The damping in a title.
@@ -441,21 +461,11 @@ pub fn jitter(name: &str, data: &mut StructureFigureData) -> Result<BuiltFigure,
             },
         });
     }
-    let n = panels.len().max(1);
-    Ok(BuiltFigure {
-        figure: Figure {
-            name: name.into(),
-            title: format!(
-                "Jitter of {label} against the speed of {wheel}: orders {} (1: imbalance), {damping}",
-                orders_text()
-            ),
-            width_px: 1100,
-            height_px: 200 + 520 * n as u32,
-            grid: (n, 1),
-            panels,
-        },
-        table,
-    })
+    let title = format!(
+        "Jitter of {label} against the speed of {wheel}: orders {} (1: imbalance), {damping}",
+        orders_text()
+    );
+    Ok(stacked(name, title, (200, 520), panels, table))
 }
 
 /// The waterfall: PSD of each output against wheel speed and frequency, each harmonic's
@@ -574,19 +584,9 @@ pub fn waterfall(name: &str, data: &mut StructureFigureData) -> Result<BuiltFigu
             },
         });
     }
-    let n = panels.len().max(1);
-    Ok(BuiltFigure {
-        figure: Figure {
-            name: name.into(),
-            title: format!(
-                "Waterfall of {label} against the speed of {wheel}: orders {}",
-                orders_text()
-            ),
-            width_px: 1100,
-            height_px: 60 + 560 * n as u32,
-            grid: (n, 1),
-            panels,
-        },
-        table,
-    })
+    let title = format!(
+        "Waterfall of {label} against the speed of {wheel}: orders {}",
+        orders_text()
+    );
+    Ok(stacked(name, title, (60, 560), panels, table))
 }
