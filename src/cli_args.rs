@@ -69,3 +69,21 @@ pub(crate) fn positive(s: &str) -> Result<f64, String> {
         ))
     }
 }
+
+/// A time-history CSV: `header`, then one row per sample with the `plain` columns in
+/// shortest round-trip form and the `sci` columns in exponential form (signed zeros printed
+/// as 0). Every column has the same length.
+pub(crate) fn history_csv(header: &str, plain: &[&[f64]], sci: &[&[f64]]) -> String {
+    let z = crate::cli_campbell::unsigned_zero;
+    let n = plain.first().or(sci.first()).map_or(0, |c| c.len());
+    let mut s = format!("{header}\n");
+    for k in 0..n {
+        let cells = plain
+            .iter()
+            .map(|c| format!("{}", z(c[k])))
+            .chain(sci.iter().map(|c| format!("{:e}", z(c[k]))));
+        s.push_str(&cells.collect::<Vec<_>>().join(","));
+        s.push('\n');
+    }
+    s
+}

@@ -5,7 +5,7 @@ use clap::{Args, ValueEnum};
 use gyrobeam_hybrid::{AssumedModesModel, FeModel, HubAppendage, MassModel, TorqueProfile};
 use serde_json::json;
 
-use crate::cli_args::{finite, positive};
+use crate::cli_args::{finite, history_csv, positive};
 use crate::cli_campbell::unsigned_zero as z;
 use crate::{emit, Failure, Format, Output};
 
@@ -109,22 +109,11 @@ pub(crate) fn run(a: HybridArgs) -> Result<(), Failure> {
             });
             format!("{v}\n")
         }
-        Format::Csv => {
-            let mut s = String::from("t_s,torque_n_m,hub_angle_rad,hub_rate_rad_s,tip_deflection_m,root_moment_n_m,angular_momentum_n_m_s\n");
-            for k in 0..n {
-                s.push_str(&format!(
-                    "{},{},{:e},{:e},{:e},{:e},{:e}\n",
-                    z(h.t_s[k]),
-                    z(h.torque_n_m[k]),
-                    z(h.hub_angle_rad[k]),
-                    z(h.hub_rate_rad_s[k]),
-                    z(h.tip_deflection_m[k]),
-                    z(h.root_moment_n_m[k]),
-                    z(h.angular_momentum_n_m_s[k])
-                ));
-            }
-            s
-        }
+        Format::Csv => history_csv(
+            "t_s,torque_n_m,hub_angle_rad,hub_rate_rad_s,tip_deflection_m,root_moment_n_m,angular_momentum_n_m_s",
+            &[&h.t_s, &h.torque_n_m],
+            &[&h.hub_angle_rad, &h.hub_rate_rad_s, &h.tip_deflection_m, &h.root_moment_n_m, &h.angular_momentum_n_m_s],
+        ),
         Format::Table => {
             let mut s = format!(
                 "hub + appendage, {} assumed modes: M = {:.4} kg, I* = {:.6e} kg m^2, root at {:.6} m from the centre of mass\n",

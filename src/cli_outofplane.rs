@@ -6,7 +6,7 @@ use gyrobeam_outofplane::profile::SpinProfile;
 use gyrobeam_outofplane::response::{ModelKind, OutOfPlane};
 use serde_json::json;
 
-use crate::cli_args::{finite, positive};
+use crate::cli_args::{finite, history_csv, positive};
 use crate::cli_campbell::unsigned_zero as z;
 use crate::{emit, load_model, Failure, Format, Output};
 
@@ -198,22 +198,11 @@ pub(crate) fn run(a: OutofplaneArgs) -> Result<(), Failure> {
             });
             format!("{v}\n")
         }
-        Format::Csv => {
-            let mut s = String::from("t_s,spin_rad_s,tip_deflection_m,tip_rotation_rad,structure_rotation_rad,structure_rate_rad_s,angular_momentum_kg_m2_s\n");
-            for k in 0..n {
-                s.push_str(&format!(
-                    "{},{},{:e},{:e},{:e},{:e},{:e}\n",
-                    z(h.t_s[k]),
-                    z(h.spin_rad_s[k]),
-                    z(h.tip_deflection_m[k]),
-                    z(h.tip_rotation_rad[k]),
-                    z(h.structure_rotation_rad[k]),
-                    z(h.structure_rate_rad_s[k]),
-                    z(h.angular_momentum_kg_m2_s[k])
-                ));
-            }
-            s
-        }
+        Format::Csv => history_csv(
+            "t_s,spin_rad_s,tip_deflection_m,tip_rotation_rad,structure_rotation_rad,structure_rate_rad_s,angular_momentum_kg_m2_s",
+            &[&h.t_s, &h.spin_rad_s],
+            &[&h.tip_deflection_m, &h.tip_rotation_rad, &h.structure_rotation_rad, &h.structure_rate_rad_s, &h.angular_momentum_kg_m2_s],
+        ),
         Format::Table => {
             let mut s = format!(
                 "{kind:?} model, {} deformational modes; structure rate at t_end {:.6e} rad/s (expected -I_S dOmega/(J + tip inertia) = {:.6e}; simplified: no tip inertia)\n",
