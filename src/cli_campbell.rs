@@ -35,6 +35,24 @@ pub(crate) fn closed_form(
     )?)
 }
 
+/// One line per close approach or crossing of neighbouring branches, for the tables.
+pub(crate) fn event_lines(events: &[gyrobeam::campbell::BranchEvent]) -> String {
+    events
+        .iter()
+        .map(|e| {
+            format!(
+                "{:?} of modes {} and {} near spin {} rad/s: gap {:.4e} Hz ({:.2e} relative)\n",
+                e.kind,
+                e.lower,
+                e.lower + 1,
+                e.spin_rad_s,
+                e.gap_hz,
+                e.relative_gap
+            )
+        })
+        .collect()
+}
+
 /// `v` without the sign of a negative zero (so no `-0.000000e0` is printed).
 pub(crate) fn unsigned_zero(v: f64) -> f64 {
     if v == 0.0 {
@@ -139,17 +157,7 @@ pub(crate) fn campbell_text(r: &CampbellReport, format: Format) -> String {
                 s.push('\n');
             }
             s.push_str("F/B = forward/backward whirl: the shaft tip travels counter-clockwise/clockwise about +b1 (the sense of a positive spin)\n");
-            for e in &r.events {
-                s.push_str(&format!(
-                    "{:?} of modes {} and {} near spin {} rad/s: gap {:.4e} Hz ({:.2e} relative)\n",
-                    e.kind,
-                    e.lower,
-                    e.lower + 1,
-                    e.spin_rad_s,
-                    e.gap_hz,
-                    e.relative_gap
-                ));
-            }
+            s.push_str(&crate::cli_campbell::event_lines(&r.events));
         }
     }
     s

@@ -265,17 +265,7 @@ pub(crate) fn campbell(
                 r.driven.join(", "),
                 r.driven.first().map_or("-", String::as_str)
             ));
-            for e in &r.events {
-                s.push_str(&format!(
-                    "{:?} of modes {} and {} near spin {} rad/s: gap {:.4e} Hz ({:.2e} relative)\n",
-                    e.kind,
-                    e.lower,
-                    e.lower + 1,
-                    e.spin_rad_s,
-                    e.gap_hz,
-                    e.relative_gap
-                ));
-            }
+            s.push_str(&crate::cli_campbell::event_lines(&r.events));
         }
     }
     Ok(match rows {
