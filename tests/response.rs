@@ -665,3 +665,4 @@ fn cli_frf_modal_and_direct_agree() {
 
 mod exact;
 mod structure;
+mod tisserand;

@@ -450,8 +450,11 @@ class Structure:
         static_correction: bool = True,
     ) -> "StateSpaceResult":
         """A state-space model at ``spin`` [rad/s] of the driven parts (``rotor``; all if
-        None), from the assembled structure (its rigid motions ``rigid1`` ... in
-        M-normalised units). ``inputs``: ``PART.radial_force|radial_torque|axial_force|
+        None), from the assembled structure. A free structure's rigid states are the
+        Tisserand frame coordinates: ``rigid.x_cm``, ``rigid.y_cm``, ``rigid.z_cm`` [m] and
+        ``rigid.theta_x``, ``rigid.theta_y``, ``rigid.theta_z`` [rad] (centre of mass and
+        small frame angles), then their ``.rate``; a supported structure has none (or
+        ``rigid1`` ..., M-normalised, for motions its supports leave free). ``inputs``: ``PART.radial_force|radial_torque|axial_force|
         motor_torque`` or ``NODE.fx|fy|fz|tx|ty|tz`` [N, N m]; ``outputs``:
         ``NODE.ux`` ... ``NODE.rz`` [m, rad], NODE a model node or a point inside a member
         as ``matrices()["dofs"]`` names it (``<member>#<k>``). Other arguments as

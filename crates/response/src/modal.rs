@@ -2,9 +2,10 @@
 //!
 //! $q = R\rho + \Phi\eta$: $R$ holds the rigid motions of the system (from geometry),
 //! M-orthonormalised by Gram-Schmidt, $R = R_gT$ with $R_g$ the given motions and $T$ upper
-//! triangular (so the physical rigid amplitudes are $a = T\rho$: metres and radians, the
-//! Tisserand frame coordinates of eq. 4.54 when $R_g$ are unit translations and rotations
-//! about the centre of mass); $\Phi$ the unit-modal-mass elastic modes, $\Phi^TMR = 0$ (the
+//! triangular (a reduction done elsewhere brings its own $R$ and the exact $T$ of
+//! [`rigid_scale_of`]), so the physical rigid amplitudes are $a = T\rho$: metres and
+//! radians, the Tisserand frame coordinates of eq. 4.54 when $R_g$ are unit translations
+//! and rotations about the centre of mass (a free structure's, [`crate::structure`]); $\Phi$ the unit-modal-mass elastic modes, $\Phi^TMR = 0$ (the
 //! mode-shape constraint, eq. 4.52), $\Phi^TK\Phi = \Lambda$. The elastic modes come from a
 //! dense Cholesky-reduced symmetric eigen-solve of which the $n_r$ lowest vectors are
 //! replaced by $R$ (their number is known from geometry, never from a cutoff) and the rest
@@ -106,6 +107,45 @@ fn m_orthonormalise(
     }
     // r = given * t: physical amplitudes a = t * rho.
     Ok((r, t))
+}
+
+/// $T$ with $R = R_gT$, for M-orthonormal rigid motions `rigid` $R$ that span the system's
+/// rigid motions $R_g$ ([`LinearGyroscopicSystem::rigid_motions`], physical units):
+/// $T = (R_g^TMR_g)^{-1}R_g^TMR$, so that the physical amplitudes are $a = T\rho$ (for a
+/// free structure the Tisserand frame coordinates). Exact: $R$ lies in the span of $R_g$
+/// (checked, `NotRigid` with the column and its relative residual otherwise). When $R$
+/// is $R_g$ itself $T$ is the identity. Uses $M$ as stored (no dense copy of a sparse $M$).
+pub fn rigid_scale_of(
+    system: &LinearGyroscopicSystem,
+    rigid: &DMatrix<f64>,
+) -> Result<DMatrix<f64>, ResponseError> {
+    let given = system.rigid_motions();
+    let k = rigid.ncols();
+    if given.shape() != rigid.shape() {
+        return Err(ResponseError::DimensionMismatch {
+            what: "rigid motions".into(),
+            expected: given.ncols(),
+            got: k,
+        });
+    }
+    if given == rigid {
+        return Ok(DMatrix::identity(k, k));
+    }
+    let mg = system.mass_matrix().mul_mat(given);
+    let gram = given.transpose() * &mg;
+    let gram = (&gram + gram.transpose()) * 0.5;
+    let t = Cholesky::new(gram)
+        .ok_or(ResponseError::SingularMass)?
+        .solve(&(mg.transpose() * rigid));
+    let back = given * &t;
+    for j in 0..k {
+        let col = rigid.column(j);
+        let residual = (back.column(j) - col).amax() / col.amax().max(f64::MIN_POSITIVE);
+        if residual.is_nan() || residual > 1e-8 {
+            return Err(ResponseError::NotRigid { index: j, residual });
+        }
+    }
+    Ok(t)
 }
 
 impl ModalModel {

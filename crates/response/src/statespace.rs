@@ -1,12 +1,31 @@
 //! State-space export $\dot x = Ax + Bu$, $y = Cx + Du$ for control design.
 //!
-//! States $x = (a, \dot a, \eta, \dot\eta)$: the physical rigid amplitudes $a = T\rho$ (the
-//! Tisserand frame translations and angles of eq. 4.54, labelled `rigid.<label>`), their
-//! rates, and the kept elastic modal coordinates (`mode<j>.q`, `mode<j>.v`, unit modal
-//! mass). From [`crate::modal`] with $\rho = T^{-1}a$:
-//! $\ddot a = -TB_{RR}T^{-1}\dot a - TB_{Re}\dot\eta + TR^Tf$,
-//! $\ddot\eta = -B_{eR}T^{-1}\dot a - B_{ee}\dot\eta - \Lambda\eta + \Phi^Tf$,
-//! $y = c^TRT^{-1}a + c^T\Phi\eta$ (+ the static residual of the modes not kept in $D$).
+//! States $x = (a, \dot a, \eta, \dot\eta)$: the physical rigid amplitudes $a = T\rho$
+//! (labelled `rigid.<label>`), their rates (`rigid.<label>.rate`), and the kept elastic
+//! modal coordinates (`mode<j>.q`, `mode<j>.v`, unit modal mass).
+//!
+//! # Convention (stated once)
+//!
+//! $q = R_ga + \Phi\eta$, with $R_g$ the system's rigid motions in physical units
+//! ([`crate::LinearGyroscopicSystem::rigid_motions`]) and $R = R_gT$ the M-orthonormal basis
+//! of [`crate::modal`]. For a free structure $R_g$ holds the unit translations and the unit
+//! small rotations about the centre of mass, so $a = (x_{cm}, y_{cm}, z_{cm}, \theta_x,
+//! \theta_y, \theta_z)$ \[m, rad\] are the coordinates of the Tisserand frame of eq. 4.54,
+//! $a = (R_g^TMR_g)^{-1}R_g^TMq$ (the elastic part $\Phi\eta$ has none, eq. 4.52); the beam
+//! model's are `translation_x`, `rotation_y`, `rotation_z` about its centre of mass. With
+//! $R^TMR = 1$, $TT^T = (R_g^TMR_g)^{-1}$, and from [`crate::modal`] with $\rho = T^{-1}a$
+//! ($\mathcal B = D + \sum_r\Omega_rG_r$ in the modal damping's form):
+//! $\ddot a = (R_g^TMR_g)^{-1}R_g^T(f - \mathcal BR_g\dot a - \mathcal B\Phi\dot\eta)$,
+//! i.e. $-TB_{RR}T^{-1}\dot a - TB_{Re}\dot\eta + TR^Tf$;
+//! $\ddot\eta = -B_{eR}T^{-1}\dot a - B_{ee}\dot\eta - \Lambda\eta + \Phi^Tf$;
+//! $y = c^TR_ga + c^T\Phi\eta$ (+ the static residual of the modes not kept in $D$). For a
+//! free structure $R_g^TMR_g = \mathrm{diag}(m1, I_c)$ (total mass, inertia about the
+//! centre of mass, rotors included), so a force $F$ at $x$ enters as $F/m$ on the
+//! centre-of-mass rates and $I_c^{-1}((x - x_c)\times F)$ on the angle rates, a torque
+//! $\tau$ as $I_c^{-1}\tau$, and the wheels' momentum $h = \sum_rI_{S,r}\Omega_ra_r$ gives
+//! the rigid block $I_c\ddot\theta - h\times\dot\theta = \tau$ (the assembly's
+//! $G_r = -I_S\[a\]_\times$; eq. 4.54 without damping).
+//!
 //! Inputs are real load patterns: a rotating load's two components are exported as
 //! `NAME.radial_force.u` and `.v` (unit loads along $u$ and $v$ of
 //! [`crate::system::plane_basis`]).

@@ -7,20 +7,26 @@
 //! reduction of [`crate::ModalModel::new`] and a direct solve make dense copies. Degrees of
 //! freedom are labelled by node name (`<member>#<k>` for the k-th point inside a member, as
 //! in `dofs.csv`: [`gyrobeam_structure::point_names`]) and `ux` ... `rz`, CMG gimbal angles as
-//! `CMG.gimbal`. The rigid motions are the structure's own ([`gyrobeam_structure::RigidModes`],
-//! from geometry and mass, already M-orthonormal), labelled `rigid1` ...; their state-space
-//! amplitudes are therefore in M-normalised units (kg^{1/2} m). The CMG servo damping of
-//! the assembly is not carried over (damping here is modal or Rayleigh only).
+//! `CMG.gimbal`. The rigid motions of a free structure (no supports) are its unit motions
+//! about the centre of mass ([`gyrobeam_structure::MeanAxes`], from geometry and mass),
+//! labelled `x_cm y_cm z_cm` \[m\], `theta_x theta_y theta_z` \[rad\] and `CMG.gimbal` for a
+//! free gimbal: the rigid amplitudes of the modal model and the state space are then the
+//! Tisserand frame coordinates of eq. 4.54, $a = (R_g^TMR_g)^{-1}R_g^TMq$. The M-orthonormal
+//! basis the reduction works in ([`gyrobeam_structure::RigidModes`]) is $R = R_gT$ with the
+//! exact $T$ of [`crate::modal::rigid_scale_of`]. A supported structure keeps the
+//! M-orthonormal motions that survive its supports (`rigid1` ..., M-normalised units; none
+//! when the supports hold the body). The CMG servo damping of the assembly is not carried
+//! over (damping here is modal or Rayleigh only).
 
 use nalgebra::DMatrix;
 
 use gyrobeam_structure::{
-    point_names, AssembledSystem, BandCholesky, Coordinate, CsrMatrix, FeOptions, RigidModes,
-    StructureAnalysis, StructureModel,
+    point_names, AssembledSystem, BandCholesky, Coordinate, CsrMatrix, FeOptions, MeanAxes,
+    RigidModes, StructureAnalysis, StructureModel,
 };
 
 use crate::damping::{Damping, ModalDamping};
-use crate::modal::{Flexibility, ModalModel};
+use crate::modal::{rigid_scale_of, Flexibility, ModalModel};
 use crate::system::{DofLabel, LinearGyroscopicSystem, RotorPort};
 use crate::ResponseError;
 
@@ -76,11 +82,11 @@ fn system_of(
             gyroscopic_per_unit_speed: sys.gyroscopic[nr + j].clone().into(),
         });
     }
-    let labels = (1..=rigid.count()).map(|k| format!("rigid{k}")).collect();
+    let (motions, labels) = frame_motions(model, sys, rigid);
     let mut out = LinearGyroscopicSystem::with_matrices(
         sys.mass.clone().into(),
         sys.stiffness.clone().into(),
-        rigid.vectors.clone(),
+        motions,
         labels,
         dofs,
         rotors,
@@ -107,6 +113,38 @@ fn system_of(
         out.add_line_of_sight(&format!("lines_of_sight[{i}]"), &l.name, &terms)?;
     }
     Ok(out)
+}
+
+/// The labels of the Tisserand frame coordinates of a free structure, in the column order
+/// of [`MeanAxes::motions`]: centre-of-mass translations \[m\], frame angles \[rad\], then
+/// the free gimbal angles `CMG.gimbal` \[rad\].
+pub const FRAME_LABELS: [&str; 6] = ["x_cm", "y_cm", "z_cm", "theta_x", "theta_y", "theta_z"];
+
+/// The rigid motions a structure system carries and their labels: for a free structure the
+/// unit motions about the centre of mass ([`MeanAxes`], labels [`FRAME_LABELS`] and
+/// `CMG.gimbal`), so that the rigid amplitudes are the Tisserand frame coordinates; for a
+/// supported one the M-orthonormal rigid motions that survive the supports (`rigid1` ...,
+/// in M-normalised units; none when the supports hold every rigid motion).
+fn frame_motions(
+    model: &StructureModel,
+    sys: &AssembledSystem,
+    rigid: &RigidModes,
+) -> (DMatrix<f64>, Vec<String>) {
+    match MeanAxes::new(model, sys) {
+        Some(axes) => {
+            let mut labels: Vec<String> = FRAME_LABELS.iter().map(|l| l.to_string()).collect();
+            labels.extend(
+                axes.free_gimbals
+                    .iter()
+                    .map(|&c| format!("{}.gimbal", model.cmgs()[c].name)),
+            );
+            (axes.motions, labels)
+        }
+        None => (
+            rigid.vectors.clone(),
+            (1..=rigid.count()).map(|k| format!("rigid{k}")).collect(),
+        ),
+    }
 }
 
 /// One coordinate per rigid motion to hold for inertia relief: greedy pivoting on the
@@ -182,11 +220,11 @@ pub fn structure_modal_model(
     let a = StructureAnalysis::new(model, modes, &FeOptions::default().keep(modes.max(1)))?;
     let system = system_of(model, &a.system, &a.rigid)?;
     let flex = inertia_relief(&a.system, &a.rigid)?;
-    let k = a.rigid.count();
+    let scale = rigid_scale_of(&system, &a.rigid.vectors)?;
     ModalModel::from_reduction(
         &system,
         a.rigid.vectors.clone(),
-        DMatrix::identity(k, k),
+        scale,
         a.frozen.vectors.clone(),
         a.frozen.eigenvalues.clone(),
         a.reduced.gyroscopic.clone(),

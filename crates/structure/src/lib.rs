@@ -57,7 +57,7 @@ pub use num_complex::Complex64;
 pub use parse::{detect_kind, parse_spec, spec_from_value, ModelKind};
 pub use profile::SpinProfile;
 pub use response_keys::{DampingSpec, LineOfSightSpec, LineOfSightTerm};
-pub use rigid::RigidModes;
+pub use rigid::{MeanAxes, RigidModes};
 pub use simulate::{simulate, Simulation, SimulationParams, WORK_LIMIT};
 pub use sparse::{reverse_cuthill_mckee, BandCholesky, CsrMatrix};
 pub use spec::{

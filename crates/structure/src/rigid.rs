@@ -181,3 +181,125 @@ impl RigidModes {
         self.vectors.ncols()
     }
 }
+
+/// The rigid motions of a free structure (no supports) in physical units: the frame of the
+/// Tisserand (mean) axes, linearised.
+///
+/// Columns of [`MeanAxes::motions`] $R_g$: the unit translations along $x, y, z$ (\[m\]),
+/// the unit small rotations about $x, y, z$ through the centre of mass (\[rad\]: $u = e_j
+/// \times (x - x_c)$, $\theta = e_j$ at every mesh point, gimbal angles zero), then one unit
+/// angle per free gimbal ($k_g = 0$, CMG order), the same space as [`RigidModes`] spans.
+/// The frame coordinates of a displacement $q$ are $a = (R_g^TMR_g)^{-1}R_g^TMq$
+/// ([`MeanAxes::coordinates`]): the displacement less $R_ga$ has no linear momentum and no
+/// angular momentum about the centre of mass (first order), which is the Tisserand
+/// constraint; a rigid motion $q = R_ga$ gives back $a$ exactly. Built from the mesh
+/// points' positions and the assembled mass only, never from an eigenvalue.
+#[derive(Debug, Clone)]
+pub struct MeanAxes {
+    /// $R_g$ ($n\times(6 + $ free gimbals$)$).
+    pub motions: DMatrix<f64>,
+    /// Centre of mass \[m\].
+    pub centre_of_mass_m: [f64; 3],
+    /// Total mass \[kg\] (the translation block of $R_g^TMR_g$).
+    pub mass_kg: f64,
+    /// Inertia about the centre of mass \[kg m^2\] (the rotation block of $R_g^TMR_g$:
+    /// members, rigid bodies, rotors and CMGs with their gimbals held).
+    pub inertia_kg_m2: [[f64; 3]; 3],
+    /// The CMGs whose gimbal angle is a rigid coordinate (indices into
+    /// [`StructureModel::cmgs`]), in column order after the six motions.
+    pub free_gimbals: Vec<usize>,
+    /// $R_g^TMR_g$.
+    gram: DMatrix<f64>,
+}
+
+/// The six unit rigid motions about `centre` on the coordinates of `sys`.
+fn unit_motions(sys: &AssembledSystem, centre: [f64; 3]) -> DMatrix<f64> {
+    let mut b = DMatrix::zeros(sys.dim(), 6);
+    for (i, c) in sys.coordinates.iter().enumerate() {
+        if let Coordinate::Node { point, dof } = *c {
+            let p = sys.points[point].position_m;
+            let x = [p[0] - centre[0], p[1] - centre[1], p[2] - centre[2]];
+            let k = dof.index();
+            for j in 0..3 {
+                let mut e = [0.0; 3];
+                e[j] = 1.0;
+                if k < 3 {
+                    b[(i, j)] = e[k];
+                    b[(i, 3 + j)] = cross(e, x)[k];
+                } else {
+                    b[(i, 3 + j)] = e[k - 3];
+                }
+            }
+        }
+    }
+    b
+}
+
+/// $MB$ for the columns of `b`.
+fn mass_times(m: &crate::CsrMatrix, b: &DMatrix<f64>) -> DMatrix<f64> {
+    let mut out = DMatrix::zeros(b.nrows(), b.ncols());
+    let mut y = vec![0.0; b.nrows()];
+    for j in 0..b.ncols() {
+        m.mul_vec(b.column(j).as_slice(), &mut y);
+        out.column_mut(j).copy_from_slice(&y);
+    }
+    out
+}
+
+impl MeanAxes {
+    /// The mean axes of `sys` (assembled from `model`); `None` when the model has supports
+    /// (its rigid motions, if any survive, are not those of a free body).
+    pub fn new(model: &StructureModel, sys: &AssembledSystem) -> Option<Self> {
+        if !model.supports().is_empty() {
+            return None;
+        }
+        let b0 = unit_motions(sys, [0.0; 3]);
+        let g0 = b0.transpose() * mass_times(&sys.mass, &b0);
+        let m = g0[(0, 0)];
+        // Rotation j against translation k: sum m_p (e_j x x_p) . e_k = m [x_c]x_{jk}.
+        let s = g0.view((3, 0), (3, 3)) / m;
+        let centre = [s[(2, 1)], s[(0, 2)], s[(1, 0)]];
+        let six = unit_motions(sys, centre);
+        let free_gimbals: Vec<usize> = model
+            .cmgs()
+            .iter()
+            .enumerate()
+            .filter(|(_, c)| c.gimbal_stiffness_n_m_rad == 0.0)
+            .map(|(i, _)| i)
+            .collect();
+        let mut motions = DMatrix::zeros(sys.dim(), 6 + free_gimbals.len());
+        motions.columns_mut(0, 6).copy_from(&six);
+        for (k, &c) in free_gimbals.iter().enumerate() {
+            motions[(sys.gimbal_index[c], 6 + k)] = 1.0;
+        }
+        let gram = motions.transpose() * mass_times(&sys.mass, &motions);
+        let gram = (&gram + gram.transpose()) * 0.5;
+        let inertia_kg_m2 = [0, 1, 2].map(|r| [0, 1, 2].map(|c| gram[(3 + r, 3 + c)]));
+        Some(MeanAxes {
+            motions,
+            centre_of_mass_m: centre,
+            mass_kg: gram[(0, 0)],
+            inertia_kg_m2,
+            free_gimbals,
+            gram,
+        })
+    }
+
+    /// Number of frame coordinates ($6 +$ free gimbals).
+    pub fn count(&self) -> usize {
+        self.motions.ncols()
+    }
+
+    /// $R_g^TMR_g$: the rigid-body mass matrix of the structure in these coordinates.
+    pub fn gram(&self) -> &DMatrix<f64> {
+        &self.gram
+    }
+
+    /// The frame coordinates $(R_g^TMR_g)^{-1}R_g^TMq$ of each column $q$ of `q` (one
+    /// column of the result per column of `q`); `mass` is the assembled $M$. `None` if
+    /// $R_g^TMR_g$ is not positive definite (no mass off a line).
+    pub fn coordinates(&self, mass: &crate::CsrMatrix, q: &DMatrix<f64>) -> Option<DMatrix<f64>> {
+        let rhs = self.motions.transpose() * mass_times(mass, q);
+        Some(self.gram.clone().cholesky()?.solve(&rhs))
+    }
+}
