@@ -365,6 +365,11 @@ fn state_labels_name_the_frame_coordinates() {
             "cmg_bus.gimbal"
         ])[..]
     );
+    // The reduction's M-orthonormal basis is R_g T exactly (rigid_scale_of checks the span).
+    let modal = structure_modal_model(&model(&v), 3).unwrap();
+    assert_eq!(modal.rigid(), 7);
+    let back = modal.system.rigid_motions() * &modal.rigid_scale;
+    assert!((back - &modal.rigid_basis).amax() < 1e-12 * modal.rigid_basis.amax());
     // Supported: the cantilever example is clamped, no rigid states.
     let cantilever = StructureModel::from_json_str(
         gyrobeam_structure::examples::example("cantilever-rotor").unwrap(),
