@@ -606,6 +606,24 @@ mod zeroin {
     }
 
     #[test]
+    fn default_params_are_the_plain_iteration_and_the_step_stop_saves_evaluations() {
+        // exp(x) - 3 on [0, 2]: the root ln 3 (a smooth, strongly curved function).
+        let f = |x: f64| x.exp() - 3.0;
+        let plain = zeroin(f, 0.0, f(0.0), 2.0, f(2.0), 1e-15, 200).unwrap();
+        let with = zeroin_with(f, 0.0, f(0.0), 2.0, f(2.0), &ZeroinParams::default()).unwrap();
+        assert_eq!(plain, with);
+        let params = ZeroinParams::default().step_stop(1e-14, 1e-6);
+        let early = zeroin_with(f, 0.0, f(0.0), 2.0, f(2.0), &params).unwrap();
+        assert!(early.converged);
+        assert!(early.evaluations < plain.evaluations, "{early:?} {plain:?}");
+        assert!(
+            (early.x - 3f64.ln()).abs() <= 1e-14 * 3f64.ln(),
+            "{early:?}"
+        );
+        assert!(early.bracket.0 <= early.x && early.x <= early.bracket.1);
+    }
+
+    #[test]
     fn cubic_converges_superlinearly() {
         let f = |x: f64| x * x * x - 2.0;
         let r = zeroin(f, 1.0, f(1.0), 2.0, f(2.0), 1e-15, 100).unwrap();

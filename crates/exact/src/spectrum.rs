@@ -4,9 +4,9 @@
 //! count of [`crate::dynamic`]. Bisection on $N$ (geometric while the bracket spans more
 //! than a factor 2) splits $(\omega_{lo}, \omega_{hi})$ until each piece holds one
 //! frequency; there $(-1)^N|\det D\prod_m d_m|$ ([`Evaluation::signed_value`]) is continuous
-//! through the member poles and changes sign at the root, and Brent's zeroin (as in
-//! [`gyrobeam_campbell::zeroin()`], purely relative tolerance [`ROOT_RTOL`]) polishes it,
-//! stopping early once an interpolation step is below [`STEP_RTOL`] of the root, the step
+//! through the member poles and changes sign at the root, and Brent's zeroin
+//! ([`gyrobeam_numerics::zeroin_with`], purely relative tolerance [`ROOT_RTOL`]) polishes
+//! it, stopping early ([`gyrobeam_numerics::StepStop`]) once an interpolation step is below [`STEP_RTOL`] of the root, the step
 //! before it below $10^{-6}$ (that step
 //! is taken without a further evaluation: the superlinear iteration's error after a step
 //! of relative size $10^{-14}$ is far below the rounding floor of the next paragraph, so
@@ -28,6 +28,7 @@
 //! beam solver to $10^{-15}$). Inside that band the computed count may flicker; the
 //! certificate is therefore the isolating bracket, whose two counts were evaluated.
 
+use gyrobeam_numerics::{zeroin_with, ZeroinParams};
 use rayon::prelude::*;
 
 use crate::dynamic::{Evaluation, ExactModel};
@@ -154,15 +155,25 @@ impl Search<'_> {
         let (fa, fb) = (a.signed_value(reference), b.signed_value(reference));
         let model = self.model;
         let mut n = 0;
-        let w = polish_root(
+        let params = ZeroinParams::default()
+            .rtol(ROOT_RTOL)
+            .max_evaluations(200)
+            .step_stop(STEP_RTOL, TRUST_RTOL);
+        let (wa, wb) = (a.omega_rad_s, b.omega_rad_s);
+        // A bracket without a sign change (not reached from a certified one) gives its
+        // midpoint.
+        let w = zeroin_with(
             |w| {
                 n += 1;
                 model.evaluate(w).signed_value(reference)
             },
-            (a.omega_rad_s, fa),
-            (b.omega_rad_s, fb),
-            200,
-        );
+            wa,
+            fa,
+            wb,
+            fb,
+            &params,
+        )
+        .map_or(0.5 * (wa + wb), |r| r.x);
         self.stats.evaluations += n;
         // The certificate is the isolating bracket, whose counts were evaluated; the
         // polish's own iterates are certified by sign only.
@@ -209,94 +220,6 @@ impl Search<'_> {
                 counts: (0, z0),
             });
         }
-    }
-}
-
-/// Brent's zeroin (Forsythe, Malcolm & Moler's `zeroin`, the iteration of
-/// [`gyrobeam_campbell::zeroin()`]) on the sign-change bracket `(a, fa)`, `(b, fb)` with the
-/// relative tolerance [`ROOT_RTOL`], returning as soon as an accepted interpolation step is
-/// below [`STEP_RTOL`] of the iterate after a last step below `TRUST_RTOL` = $10^{-6}$ of it
-/// (the stepped point, not evaluated). A bracket without a
-/// sign change gives its midpoint.
-fn polish_root<F: FnMut(f64) -> f64>(
-    mut f: F,
-    (a, fa): (f64, f64),
-    (b, fb): (f64, f64),
-    max_evaluations: usize,
-) -> f64 {
-    if fa == 0.0 {
-        return a;
-    }
-    if fb == 0.0 {
-        return b;
-    }
-    if (fa > 0.0) == (fb > 0.0) || !fa.is_finite() || !fb.is_finite() {
-        return 0.5 * (a + b);
-    }
-    let (mut a, mut fa, mut b, mut fb) = (a, fa, b, fb);
-    let (mut c, mut fc) = (a, fa);
-    let mut d = b - a;
-    let mut e = d;
-    let mut evaluations = 0;
-    loop {
-        if (fb > 0.0) == (fc > 0.0) {
-            c = a;
-            fc = fa;
-            d = b - a;
-            e = d;
-        }
-        if fc.abs() < fb.abs() {
-            a = b;
-            b = c;
-            c = a;
-            fa = fb;
-            fb = fc;
-            fc = fa;
-        }
-        let tol = 2.0 * f64::EPSILON * b.abs() + 0.5 * ROOT_RTOL * b.abs();
-        let m = 0.5 * (c - b);
-        if m.abs() <= tol || fb == 0.0 || evaluations >= max_evaluations {
-            return b;
-        }
-        if e.abs() < tol || fa.abs() <= fb.abs() {
-            d = m;
-            e = m;
-        } else {
-            let s = fb / fa;
-            let (mut p, mut q);
-            if a.to_bits() == c.to_bits() {
-                p = 2.0 * m * s;
-                q = 1.0 - s;
-            } else {
-                let qq = fa / fc;
-                let r = fb / fc;
-                p = s * (2.0 * m * qq * (qq - r) - (b - a) * (r - 1.0));
-                q = (qq - 1.0) * (r - 1.0) * (s - 1.0);
-            }
-            if p > 0.0 {
-                q = -q;
-            } else {
-                p = -p;
-            }
-            if 2.0 * p < 3.0 * m * q - (tol * q).abs() && p < (0.5 * e * q).abs() {
-                e = d;
-                d = p / q;
-                // Inside the bracket by the acceptance test. A small step is trusted only
-                // once the last step was short too (the function, whose magnitude spans
-                // hundreds of decades over a wide bracket, is then nearly linear).
-                if d.abs() <= STEP_RTOL * b.abs() && (b - a).abs() <= TRUST_RTOL * b.abs() {
-                    return b + d;
-                }
-            } else {
-                d = m;
-                e = m;
-            }
-        }
-        a = b;
-        fa = fb;
-        b += if d.abs() > tol { d } else { tol.copysign(m) };
-        fb = f(b);
-        evaluations += 1;
     }
 }
 

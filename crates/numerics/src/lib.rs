@@ -3,7 +3,8 @@
 //! One algorithm per module, everything re-exported at the crate root:
 //!
 //! * roots: [`zeroin()`] (Brent's method with a *relative* bracket tolerance, for functions
-//!   whose magnitude spans hundreds of decades); [`isolate_root`] and [`first_roots`]
+//!   whose magnitude spans hundreds of decades; [`zeroin_with`] and [`ZeroinParams`] add an
+//!   early stop on a small interpolation step); [`isolate_root`] and [`first_roots`]
 //!   (root isolation certified by an exact root count, multiplicity reported);
 //!   [`bisect_sign`];
 //! * quadrature: [`gauss_legendre`] ($n$-point rule), [`composite_rule`],
@@ -57,4 +58,4 @@ pub use isolate::{bisect_sign, first_roots, isolate_root, CountedRoot, Isolation
 pub use linspace::linspace;
 pub use quadrature::{composite_rule, gauss_legendre, integrate_gauss, integrate_gauss_n};
 pub use whirl::{ellipse_sense, orbit_sense, EllipseSense};
-pub use zeroin::{zeroin, Bracketed};
+pub use zeroin::{zeroin, zeroin_with, Bracketed, StepStop, ZeroinParams};

@@ -7,6 +7,11 @@
 //! Forsythe-Malcolm-Moler `zeroin` (Brent 1973, ch. 4). It takes the already-evaluated
 //! bracket ends, so a root polished after a bracketing search costs no extra evaluations
 //! for the ends.
+//!
+//! [`zeroin_with`] takes a [`ZeroinParams`]; besides the tolerance and the evaluation limit
+//! it can stop early on a small interpolation step ([`ZeroinParams::step_stop`]), for
+//! functions whose every evaluation is expensive and whose last digits are rounding noise.
+//! Without that option [`zeroin_with`] is [`zeroin`], iterate for iterate.
 
 /// A root found by [`zeroin`].
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -21,11 +26,68 @@ pub struct Bracketed {
     pub converged: bool,
 }
 
+/// The early stop of [`ZeroinParams::step_stop`]: an accepted interpolation step $d$ from
+/// the iterate $b$ with $|d| \le$ `step_rtol` $|b|$, taken when $|b - a|$ (the iterate's
+/// distance to zeroin's previous point $a$) is below `trust_rtol` $|b|$, ends the
+/// iteration at $b + d$ without evaluating it.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct StepStop {
+    /// Relative size of an interpolation step below which the stepped point is the root.
+    pub step_rtol: f64,
+    /// Relative length of the last step below which a small step is trusted (the function
+    /// is then nearly linear over the bracket).
+    pub trust_rtol: f64,
+}
+
+/// Parameters of [`zeroin_with`].
+#[derive(Debug, Clone, Copy, PartialEq)]
+#[non_exhaustive]
+pub struct ZeroinParams {
+    /// Relative tolerance on the bracket width (default $10^{-15}$).
+    pub rtol: f64,
+    /// Evaluation limit inside the iteration (default 200).
+    pub max_evaluations: usize,
+    /// Early stop on a small interpolation step (default none).
+    pub step_stop: Option<StepStop>,
+}
+
+impl Default for ZeroinParams {
+    fn default() -> Self {
+        ZeroinParams {
+            rtol: 1e-15,
+            max_evaluations: 200,
+            step_stop: None,
+        }
+    }
+}
+
+impl ZeroinParams {
+    /// Sets the relative tolerance.
+    pub fn rtol(mut self, rtol: f64) -> Self {
+        self.rtol = rtol;
+        self
+    }
+    /// Sets the evaluation limit.
+    pub fn max_evaluations(mut self, n: usize) -> Self {
+        self.max_evaluations = n;
+        self
+    }
+    /// Stops once an interpolation step is below `step_rtol` of the iterate after a last
+    /// step below `trust_rtol` of it ([`StepStop`]).
+    pub fn step_stop(mut self, step_rtol: f64, trust_rtol: f64) -> Self {
+        self.step_stop = Some(StepStop {
+            step_rtol,
+            trust_rtol,
+        });
+        self
+    }
+}
+
 /// Finds a zero of `f` in $[a, b]$ given $f(a) = f_a$ and $f(b) = f_b$ of opposite sign (or
 /// zero). Stops when the bracket is narrower than $4\epsilon|x| + r_{tol}|x|$ or after
 /// `max_evaluations`. Returns `None` if the end values do not bracket a sign change.
 pub fn zeroin<F: FnMut(f64) -> f64>(
-    mut f: F,
+    f: F,
     a: f64,
     fa: f64,
     b: f64,
@@ -33,6 +95,32 @@ pub fn zeroin<F: FnMut(f64) -> f64>(
     rtol: f64,
     max_evaluations: usize,
 ) -> Option<Bracketed> {
+    zeroin_with(
+        f,
+        a,
+        fa,
+        b,
+        fb,
+        &ZeroinParams {
+            rtol,
+            max_evaluations,
+            step_stop: None,
+        },
+    )
+}
+
+/// [`zeroin`] with its parameters in a [`ZeroinParams`]. With a [`StepStop`] the iteration
+/// can also end on a small interpolation step: the result is then the stepped point $x$
+/// (not evaluated), `converged` is true and `bracket` is the sign-change bracket around it.
+pub fn zeroin_with<F: FnMut(f64) -> f64>(
+    mut f: F,
+    a: f64,
+    fa: f64,
+    b: f64,
+    fb: f64,
+    params: &ZeroinParams,
+) -> Option<Bracketed> {
+    let (rtol, max_evaluations) = (params.rtol, params.max_evaluations);
     if fa == 0.0 {
         return Some(Bracketed {
             x: a,
@@ -107,6 +195,20 @@ pub fn zeroin<F: FnMut(f64) -> f64>(
             if 2.0 * p < 3.0 * m * q - (tol * q).abs() && p < (0.5 * e * q).abs() {
                 e = d;
                 d = p / q;
+                // Inside the bracket by the acceptance test.
+                if let Some(stop) = params.step_stop {
+                    if d.abs() <= stop.step_rtol * b.abs()
+                        && (b - a).abs() <= stop.trust_rtol * b.abs()
+                    {
+                        let (lo, hi) = if b < c { (b, c) } else { (c, b) };
+                        return Some(Bracketed {
+                            x: b + d,
+                            bracket: (lo, hi),
+                            evaluations,
+                            converged: true,
+                        });
+                    }
+                }
             } else {
                 d = m;
                 e = m;
