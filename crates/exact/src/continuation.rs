@@ -14,7 +14,9 @@
 
 use crate::dynamic::{Evaluation, ExactModel};
 use crate::error::ExactError;
-use crate::spectrum::{NaturalFrequency, Search, SearchStats, CLUSTER_RTOL, CONTINUATION_WIDTH};
+use crate::spectrum::{
+    NaturalFrequency, RootFactor, Search, SearchStats, CLUSTER_RTOL, CONTINUATION_WIDTH,
+};
 
 /// A guessed natural frequency and the half-width of the bracket to try around it.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -117,13 +119,26 @@ impl ExactModel {
         n: usize,
         guesses: &[RootGuess],
     ) -> Result<(Vec<NaturalFrequency>, SearchStats), ExactError> {
+        let (roots, stats, _) = self.near_keeping(n, guesses, false)?;
+        Ok((roots, stats))
+    }
+
+    /// [`ExactModel::natural_frequencies_near`]; with `keep`, also the factorisation kept
+    /// by the polish of each root ([`RootFactor`]; `None` for a 0 Hz entry, a root whose
+    /// polish ended away from an evaluation, or all of them after a cold search).
+    pub(crate) fn near_keeping(
+        &self,
+        n: usize,
+        guesses: &[RootGuess],
+        keep: bool,
+    ) -> Result<NearRoots, ExactError> {
         let z0 = self.zero_frequency_rule().listed_zeros;
-        let mut s = Search {
-            model: self,
-            stats: SearchStats::default(),
-        };
+        let mut s = Search::new(self);
+        s.keep_factors = keep;
         let mut out = Vec::with_capacity(n);
         s.zeros(&mut out);
+        let mut factors: Vec<Option<RootFactor>> = Vec::with_capacity(n);
+        factors.resize_with(out.len(), || None);
         let ok = z0 <= n && guesses.len() == n - z0 && {
             let mut prev_b: Option<Evaluation> = None;
             let mut ok = true;
@@ -131,7 +146,9 @@ impl ExactModel {
                 let k = z0 + i + 1;
                 match certify(&mut s, k, *g, prev_b) {
                     Some((a, b)) => {
-                        out.push(s.polish(a, b));
+                        let (r, f) = s.polish(a, b);
+                        out.push(r);
+                        factors.push(f);
                         prev_b = Some(b);
                     }
                     None => {
@@ -144,18 +161,23 @@ impl ExactModel {
         };
         if !ok {
             let (cold, stats) = self.natural_frequencies_with_stats(n)?;
+            let none = (0..cold.len()).map(|_| None).collect();
             return Ok((
                 cold,
                 SearchStats {
                     evaluations: stats.evaluations + s.stats.evaluations,
                     roots: stats.roots,
                 },
+                none,
             ));
         }
         s.stats.roots = out.len();
-        Ok((out, s.stats))
+        Ok((out, s.stats, factors))
     }
 }
+
+/// Roots, statistics and the kept factorisations of [`ExactModel::near_keeping`].
+pub(crate) type NearRoots = (Vec<NaturalFrequency>, SearchStats, Vec<Option<RootFactor>>);
 
 /// A bracket with $N(a) = k - 1$, $N(b) = k$ near the guess, or `None`.
 fn certify(

@@ -17,6 +17,8 @@ use num_complex::Complex64 as C64;
 
 use crate::dynamic::ExactModel;
 use crate::error::ExactError;
+use crate::ldlh::HermitianLdl;
+use crate::spectrum::RootFactor;
 
 /// One complex mode.
 #[derive(Debug, Clone)]
@@ -95,6 +97,25 @@ impl ExactModel {
             });
         }
         let (_, f, extra) = self.evaluate_with_extra(omega_rad_s);
+        Ok(self.modes_from_factor(omega_rad_s, multiplicity, &f, extra, forces))
+    }
+
+    /// The joint modes ([`ExactModel::joint_modes_at`]) of a simple root from the
+    /// factorisation of a polish evaluation next to it ([`RootFactor`]), without a new one.
+    pub(crate) fn joint_mode_from(&self, omega_rad_s: f64, root: &RootFactor) -> Vec<ExactMode> {
+        self.modes_from_factor(omega_rad_s, 1, &root.factor, root.extra, false)
+    }
+
+    /// Block inverse iteration on the factorisation `f` (its last `extra` coordinates the
+    /// member extra coordinates).
+    fn modes_from_factor(
+        &self,
+        omega_rad_s: f64,
+        multiplicity: usize,
+        f: &HermitianLdl,
+        extra: usize,
+        forces: bool,
+    ) -> Vec<ExactMode> {
         let n = f.order();
         let m = multiplicity.clamp(1, n.max(1));
         let mut block: Vec<Vec<C64>> = (0..m)
@@ -117,10 +138,10 @@ impl ExactModel {
             }
             orthonormalise(&mut block);
         }
-        Ok(block
+        block
             .iter()
             .map(|x| self.mode_from_vector(omega_rad_s, x, n - extra, forces))
-            .collect())
+            .collect()
     }
 
     fn mode_from_vector(

@@ -33,6 +33,7 @@ use rayon::prelude::*;
 
 use crate::dynamic::{Evaluation, ExactModel};
 use crate::error::ExactError;
+use crate::ldlh::HermitianLdl;
 
 /// Relative tolerance of polished roots (beyond zeroin's $4\epsilon$ floor).
 pub const ROOT_RTOL: f64 = 1e-15;
@@ -76,12 +77,38 @@ pub struct SearchStats {
     pub roots: usize,
 }
 
+/// The factorisation of the polish evaluation nearest a root (within
+/// [`FACTOR_REUSE_RTOL`] of it), kept so the root's mode needs no factorisation of its own.
+#[derive(Debug, Clone)]
+pub(crate) struct RootFactor {
+    /// The factorised $T^HD(\omega)T$.
+    pub(crate) factor: HermitianLdl,
+    /// Its number of member extra coordinates (last).
+    pub(crate) extra: usize,
+}
+
+/// Relative distance from a root within which the factorisation of a polish evaluation
+/// stands for the root's own in the inverse iteration for its mode: the polish ends on an
+/// evaluated point or on a step below [`STEP_RTOL`] from one, so the shift is that close
+/// to the root and the iteration's vector is the null vector's to rounding.
+const FACTOR_REUSE_RTOL: f64 = 1e-13;
+
 pub(crate) struct Search<'a> {
     pub(crate) model: &'a ExactModel,
     pub(crate) stats: SearchStats,
+    /// Whether [`Search::polish`] keeps the factorisation nearest the root.
+    pub(crate) keep_factors: bool,
 }
 
-impl Search<'_> {
+impl<'a> Search<'a> {
+    pub(crate) fn new(model: &'a ExactModel) -> Self {
+        Search {
+            model,
+            stats: SearchStats::default(),
+            keep_factors: false,
+        }
+    }
+
     pub(crate) fn eval(&mut self, w: f64) -> Evaluation {
         self.stats.evaluations += 1;
         self.model.evaluate(w)
@@ -136,11 +163,8 @@ impl Search<'_> {
         let polished: Vec<(NaturalFrequency, usize)> = isolated
             .par_iter()
             .map(|&(a, b)| {
-                let mut s = Search {
-                    model,
-                    stats: SearchStats::default(),
-                };
-                let r = s.polish(a, b);
+                let mut s = Search::new(model);
+                let (r, _) = s.polish(a, b);
                 (r, s.stats.evaluations)
             })
             .collect();
@@ -150,10 +174,19 @@ impl Search<'_> {
         }
     }
 
-    pub(crate) fn polish(&mut self, a: Evaluation, b: Evaluation) -> NaturalFrequency {
+    /// Polishes the root in the certified bracket `(a, b)`; with
+    /// [`Search::keep_factors`] also returns the factorisation of the polish evaluation
+    /// nearest the root if it is within [`FACTOR_REUSE_RTOL`] of it.
+    pub(crate) fn polish(
+        &mut self,
+        a: Evaluation,
+        b: Evaluation,
+    ) -> (NaturalFrequency, Option<RootFactor>) {
         let reference = a.ln_abs_scaled_det.max(b.ln_abs_scaled_det);
         let (fa, fb) = (a.signed_value(reference), b.signed_value(reference));
         let model = self.model;
+        let keep = self.keep_factors;
+        let mut kept: Vec<(f64, RootFactor)> = Vec::new();
         let mut n = 0;
         let params = ZeroinParams::default()
             .rtol(ROOT_RTOL)
@@ -165,7 +198,13 @@ impl Search<'_> {
         let w = zeroin_with(
             |w| {
                 n += 1;
-                model.evaluate(w).signed_value(reference)
+                if keep {
+                    let (e, factor, extra) = model.evaluate_with_extra(w);
+                    kept.push((w, RootFactor { factor, extra }));
+                    e.signed_value(reference)
+                } else {
+                    model.evaluate(w).signed_value(reference)
+                }
             },
             wa,
             fa,
@@ -178,14 +217,22 @@ impl Search<'_> {
         // The certificate is the isolating bracket, whose counts were evaluated; the
         // polish's own iterates are certified by sign only.
         let bracket = (a.omega_rad_s, b.omega_rad_s);
-        NaturalFrequency {
-            index: b.count,
-            omega_rad_s: w,
-            frequency_hz: w / (2.0 * std::f64::consts::PI),
-            multiplicity: 1,
-            bracket,
-            counts: (a.count, b.count),
-        }
+        let factor = kept
+            .into_iter()
+            .min_by(|x, y| (x.0 - w).abs().total_cmp(&(y.0 - w).abs()))
+            .filter(|(we, _)| (we - w).abs() <= FACTOR_REUSE_RTOL * w)
+            .map(|(_, f)| f);
+        (
+            NaturalFrequency {
+                index: b.count,
+                omega_rad_s: w,
+                frequency_hz: w / (2.0 * std::f64::consts::PI),
+                multiplicity: 1,
+                bracket,
+                counts: (a.count, b.count),
+            },
+            factor,
+        )
     }
 
     /// A frequency below every positive root ($N = z_0$).
@@ -249,10 +296,7 @@ impl ExactModel {
         &self,
         n: usize,
     ) -> Result<(Vec<NaturalFrequency>, SearchStats), ExactError> {
-        let mut s = Search {
-            model: self,
-            stats: SearchStats::default(),
-        };
+        let mut s = Search::new(self);
         let mut out = Vec::with_capacity(n);
         s.zeros(&mut out);
         if out.len() >= n {
@@ -296,10 +340,7 @@ impl ExactModel {
                 requirement: "finite and > 0",
             });
         }
-        let mut s = Search {
-            model: self,
-            stats: SearchStats::default(),
-        };
+        let mut s = Search::new(self);
         let mut out = Vec::new();
         s.zeros(&mut out);
         let hi = s.eval(omega_max_rad_s);
@@ -345,10 +386,7 @@ impl ExactModel {
         if !usable {
             return self.natural_frequencies_with_stats(n);
         }
-        let mut s = Search {
-            model: self,
-            stats: SearchStats::default(),
-        };
+        let mut s = Search::new(self);
         let mut out = Vec::with_capacity(n);
         s.zeros(&mut out);
         for prev in previous.iter().take(n).skip(z0) {
@@ -366,7 +404,7 @@ impl ExactModel {
                     },
                 ));
             }
-            out.push(s.polish(a, b));
+            out.push(s.polish(a, b).0);
         }
         s.stats.roots = out.len();
         Ok((out, s.stats))

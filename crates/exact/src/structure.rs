@@ -17,12 +17,11 @@ use gyrobeam_campbell::{BranchEvent, EventKind};
 use gyrobeam_pde::Whirl;
 use gyrobeam_structure::{ShaftEllipse, SpinSelection, StructureCampbell, StructureModel};
 use num_complex::Complex64 as C64;
-use rayon::prelude::*;
 
 use crate::dynamic::ExactModel;
 use crate::error::{invalid, ExactError};
 use crate::frame::Frame;
-use crate::spectrum::NaturalFrequency;
+use crate::spectrum::{NaturalFrequency, RootFactor};
 
 /// A structure model prepared for the exact method.
 #[derive(Debug, Clone)]
@@ -150,11 +149,13 @@ impl ExactStructure {
     }
 
     /// Shapes and ellipses of the listed `roots` of `model` (a cluster of multiplicity
-    /// $m$ gets $m$ independent shapes).
+    /// $m$ gets $m$ independent shapes); a simple root with a factorisation kept by its
+    /// polish (`factors`, one slot per root, or empty) takes its shape from that one.
     pub(crate) fn shapes(
         &self,
         model: &ExactModel,
         roots: &[NaturalFrequency],
+        factors: &[Option<RootFactor>],
     ) -> Result<Vec<Shaped>, ExactError> {
         let frame = model.frame();
         // One indicator slot per listed entry, so shapes at every speed have one length.
@@ -183,7 +184,11 @@ impl ExactStructure {
                 continue;
             }
             let m = r.multiplicity.clamp(1, roots.len() - k);
-            for mode in model.joint_modes_at(r.omega_rad_s, m)? {
+            let modes = match factors.get(k) {
+                Some(Some(f)) if m == 1 => model.joint_mode_from(r.omega_rad_s, f),
+                _ => model.joint_modes_at(r.omega_rad_s, m)?,
+            };
+            for mode in modes {
                 let mut shape: Vec<C64> = mode.joints.iter().flatten().copied().collect();
                 shape.extend(&mode.gimbals);
                 shape.resize(len, C64::new(0.0, 0.0));
@@ -242,17 +247,27 @@ impl ExactStructure {
             .map(|s| s.to_string())
             .collect();
         let main = selection.driven.first().copied().unwrap_or(0);
-        let roots = self.frequencies_with_progress(selection, spins_rad_s, modes, progress)?;
-        let shaped: Vec<Result<Vec<Shaped>, ExactError>> = spins_rad_s
-            .par_iter()
-            .zip(&roots)
-            .map(|(&spin, r)| {
+        // Shapes at each speed right after its roots, on the same model, from the
+        // factorisations the polish kept (no factorisation of their own).
+        let threads = rayon::current_num_threads().max(1);
+        let chunk = spins_rad_s.len().div_ceil(threads).max(1);
+        let (solved, _) = self.exact.sweep_map(
+            spins_rad_s,
+            modes,
+            chunk,
+            true,
+            |m, w| {
                 progress(0);
-                let s = self.shapes(&self.at_spin(selection, spin)?, r);
+                self.set_driven(m, selection, w)
+            },
+            |m, r, factors| {
+                progress(0);
+                let s = self.shapes(m, r, &factors);
                 progress(1);
                 s
-            })
-            .collect();
+            },
+        )?;
+        let (roots, shaped): (Vec<_>, Vec<_>) = solved.into_iter().unzip();
         let mut freq: Vec<Vec<f64>> = Vec::with_capacity(spins_rad_s.len());
         let mut whirl = Vec::with_capacity(spins_rad_s.len());
         let mut by_rotor: Vec<Vec<Vec<Whirl>>> = vec![Vec::new(); names.len()];
@@ -261,7 +276,6 @@ impl ExactStructure {
         let mut prev: Option<Vec<Shaped>> = None;
         let mut next_id = modes;
         for ((&spin, r), s) in spins_rad_s.iter().zip(&roots).zip(shaped) {
-            let s = s?;
             let ids = match (&prev, branch.last()) {
                 (Some(p), Some(prev_ids)) => track(&s, p, prev_ids, &mut next_id),
                 _ => (0..modes).collect(),

@@ -5,10 +5,13 @@ use rayon::prelude::*;
 use crate::continuation::extrapolate_roots;
 use crate::dynamic::ExactModel;
 use crate::error::ExactError;
-use crate::spectrum::{NaturalFrequency, SearchStats};
+use crate::spectrum::{NaturalFrequency, RootFactor, SearchStats};
 
 /// The roots at each speed of a sweep and the evaluation counts.
 type Sweep = (Vec<Vec<NaturalFrequency>>, SearchStats);
+
+/// The roots at each speed with the result of the per-speed call, and the evaluation counts.
+pub(crate) type MappedSweep<T> = (Vec<(Vec<NaturalFrequency>, T)>, SearchStats);
 
 impl ExactModel {
     /// Sets the spin of every rotor and CMG to `spin_rad_s`.
@@ -49,33 +52,62 @@ impl ExactModel {
     where
         F: Fn(&mut ExactModel, f64) -> Result<(), ExactError> + Sync,
     {
-        let chunks: Vec<Result<Sweep, ExactError>> = speeds
+        let (all, stats) = self.sweep_map(speeds, n, chunk_len, false, set, |_, _, _| Ok(()))?;
+        Ok((all.into_iter().map(|(r, ())| r).collect(), stats))
+    }
+
+    /// [`ExactModel::sweep_with`], with `post` called at each speed on the model at that
+    /// speed, its roots and (with `keep`) the factorisations the polish kept
+    /// ([`RootFactor`], one slot per root): its results are returned with the roots.
+    pub(crate) fn sweep_map<F, P, T>(
+        &self,
+        speeds: &[f64],
+        n: usize,
+        chunk_len: usize,
+        keep: bool,
+        set: F,
+        post: P,
+    ) -> Result<MappedSweep<T>, ExactError>
+    where
+        F: Fn(&mut ExactModel, f64) -> Result<(), ExactError> + Sync,
+        P: Fn(&ExactModel, &[NaturalFrequency], Vec<Option<RootFactor>>) -> Result<T, ExactError>
+            + Sync,
+        T: Send,
+    {
+        type Chunk<T> = (Vec<Vec<NaturalFrequency>>, Vec<T>, SearchStats);
+        let chunks: Vec<Result<Chunk<T>, ExactError>> = speeds
             .par_chunks(chunk_len.max(1))
             .map(|chunk| {
                 let mut model = self.clone();
                 let mut out: Vec<Vec<NaturalFrequency>> = Vec::with_capacity(chunk.len());
+                let mut posts = Vec::with_capacity(chunk.len());
                 let mut stats = SearchStats::default();
                 for (j, &w) in chunk.iter().enumerate() {
                     set(&mut model, w)?;
                     let start = j.saturating_sub(3);
                     let history: Vec<(f64, &[NaturalFrequency])> =
                         (start..j).map(|i| (chunk[i], out[i].as_slice())).collect();
-                    let (roots, s) = match extrapolate_roots(&history, w, n) {
-                        Some(g) => model.natural_frequencies_near(n, &g)?,
-                        None => model.natural_frequencies_with_stats(n)?,
+                    let (roots, s, factors) = match extrapolate_roots(&history, w, n) {
+                        Some(g) => model.near_keeping(n, &g, keep)?,
+                        None => {
+                            let (r, s) = model.natural_frequencies_with_stats(n)?;
+                            let none = (0..r.len()).map(|_| None).collect();
+                            (r, s, none)
+                        }
                     };
                     stats.evaluations += s.evaluations;
                     stats.roots += s.roots;
+                    posts.push(post(&model, &roots, factors)?);
                     out.push(roots);
                 }
-                Ok((out, stats))
+                Ok((out, posts, stats))
             })
             .collect();
         let mut all = Vec::with_capacity(speeds.len());
         let mut stats = SearchStats::default();
         for c in chunks {
-            let (r, s) = c?;
-            all.extend(r);
+            let (r, p, s) = c?;
+            all.extend(r.into_iter().zip(p));
             stats.evaluations += s.evaluations;
             stats.roots += s.roots;
         }
