@@ -2,7 +2,7 @@
 //!
 //! * `exact/l_frame_campbell_1001x20`: the `l-frame` example, every rotor and the CMG at
 //!   the same speed, 0..3000 rad/s in 1001 speeds, 20 modes each, by continuation
-//!   from roots extrapolated from the previous speeds (each speed certified by the count).
+//!   from roots extrapolated from the previous (up to four) speeds (each speed certified by the count).
 //! * `exact/l_frame_campbell_1001x20_parallel`: the same in one chunk of speeds per core
 //!   (each chunk a cold search then continuation).
 //! * `exact/chain20_200_modes`: 200 modes of a free-free 20-member frame (a bent chain
@@ -25,7 +25,7 @@ fn campbell(
     let mut evaluations = 0;
     for &w in speeds {
         model.set_all_spins(w).unwrap();
-        let start = out.len().saturating_sub(3);
+        let start = out.len().saturating_sub(4);
         let history: Vec<(f64, &[NaturalFrequency])> = (start..out.len())
             .map(|i| (speeds[i], out[i].as_slice()))
             .collect();

@@ -1,8 +1,10 @@
 //! Campbell continuation from extrapolated guesses.
 //!
 //! Along a sweep of speeds, each natural frequency at the next speed is predicted by
-//! Lagrange extrapolation through the last (up to three) speeds ([`extrapolate_roots`]),
-//! with a half-width from the difference between the quadratic and the linear prediction.
+//! Lagrange extrapolation through the last (up to four) speeds ([`extrapolate_roots`]),
+//! with a half-width from the difference between that prediction and the one of a degree
+//! less (cubic and quadratic from four speeds: the bracket is then about $\Delta\Omega$
+//! times narrower than from three, and zeroin starts closer to the root).
 //! [`ExactModel::natural_frequencies_near`] then certifies a bracket $(a, b)$ around each
 //! guess by the count, $N(a) = k - 1$, $N(b) = k$, and polishes it with zeroin. A bracket
 //! end that fails is repaired, never trusted: a lower end with $N(a) > k - 1$ moves down
@@ -31,9 +33,10 @@ pub struct RootGuess {
 pub const MIN_GUESS_RTOL: f64 = 1e-9;
 
 /// Guesses of the positive roots (indices $z_0 + 1..n$) at `speed` from the roots at
-/// earlier speeds (`history`, oldest first; the last three are used): linear extrapolation
-/// from two speeds, quadratic from three, half-width twice the difference between the two
-/// predictions (from one speed: the previous roots with half-width [`CONTINUATION_WIDTH`]).
+/// earlier speeds (`history`, oldest first; the last four are used): linear extrapolation
+/// from two speeds, quadratic from three, cubic from four, half-width twice the difference
+/// between that prediction and the one of a degree less (linear, quadratic); from one
+/// speed: the previous roots with half-width [`CONTINUATION_WIDTH`].
 /// `None` if the history is empty or holds a multiple positive root or too few roots.
 pub fn extrapolate_roots(
     history: &[(f64, &[NaturalFrequency])],
@@ -41,7 +44,7 @@ pub fn extrapolate_roots(
     n: usize,
 ) -> Option<Vec<RootGuess>> {
     let last = history.len().checked_sub(1)?;
-    let pts = &history[last.saturating_sub(2)..];
+    let pts = &history[last.saturating_sub(3)..];
     let (_, newest) = pts[pts.len() - 1];
     if pts.iter().any(|(_, r)| {
         r.len() < n
@@ -76,8 +79,13 @@ pub fn extrapolate_roots(
                     // No curvature known: allow a tenth of the last step.
                     (lin, 0.1 * (lin - wl).abs())
                 } else {
-                    let quad = lagrange(&s, &w, speed);
-                    (quad, 2.0 * (quad - lin).abs())
+                    let quad = lagrange(&s[m - 3..], &w[m - 3..], speed);
+                    if m == 3 {
+                        (quad, 2.0 * (quad - lin).abs())
+                    } else {
+                        let cubic = lagrange(&s, &w, speed);
+                        (cubic, 2.0 * (cubic - quad).abs())
+                    }
                 }
             }
         };

@@ -84,7 +84,7 @@ impl ExactModel {
                 let mut stats = SearchStats::default();
                 for (j, &w) in chunk.iter().enumerate() {
                     set(&mut model, w)?;
-                    let start = j.saturating_sub(3);
+                    let start = j.saturating_sub(4);
                     let history: Vec<(f64, &[NaturalFrequency])> =
                         (start..j).map(|i| (chunk[i], out[i].as_slice())).collect();
                     let (roots, s, factors) = match extrapolate_roots(&history, w, n) {
