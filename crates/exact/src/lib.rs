@@ -31,6 +31,12 @@
 //! is evaluated again after the factorisation at a root) then took it from 1.12-1.13 s to
 //! 1.01-1.04 s CPU (back to back, load 9-11), the output identical.
 //!
+//! Since then each Campbell mode shape is found on the factorisation its root's polish
+//! already made (none of its own), and the continuation extrapolates cubically from four
+//! speeds ([`continuation`]): 5.02 -> 4.18 factorisations per root in the `l-frame` search,
+//! the whole process 1.08-1.83 s -> 0.83-0.95 s CPU (back to back, load 6-8), roots within
+//! their rounding band (at most $8\cdot10^{-12}$ relative, the flickering second root).
+//!
 //! The gains: the projection on the rigid basis runs over the nonzeros of $R$ only
 //! (assembly of the chain 1.17 -> 0.35 ms), continuation brackets each root around its
 //! extrapolated position ([`continuation`]), independent speeds and isolated roots are
