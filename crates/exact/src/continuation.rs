@@ -1,8 +1,10 @@
 //! Campbell continuation from extrapolated guesses.
 //!
 //! Along a sweep of speeds, each natural frequency at the next speed is predicted by
-//! Lagrange extrapolation through the last (up to three) speeds ([`extrapolate_roots`]),
-//! with a half-width from the difference between the quadratic and the linear prediction.
+//! Lagrange extrapolation through the last (up to four) speeds ([`extrapolate_roots`]),
+//! with a half-width from the difference between that prediction and the one of a degree
+//! less (cubic and quadratic from four speeds: the bracket is then about $\Delta\Omega$
+//! times narrower than from three, and zeroin starts closer to the root).
 //! [`ExactModel::natural_frequencies_near`] then certifies a bracket $(a, b)$ around each
 //! guess by the count, $N(a) = k - 1$, $N(b) = k$, and polishes it with zeroin. A bracket
 //! end that fails is repaired, never trusted: a lower end with $N(a) > k - 1$ moves down
@@ -14,7 +16,9 @@
 
 use crate::dynamic::{Evaluation, ExactModel};
 use crate::error::ExactError;
-use crate::spectrum::{NaturalFrequency, Search, SearchStats, CLUSTER_RTOL, CONTINUATION_WIDTH};
+use crate::spectrum::{
+    NaturalFrequency, RootFactor, Search, SearchStats, CLUSTER_RTOL, CONTINUATION_WIDTH,
+};
 
 /// A guessed natural frequency and the half-width of the bracket to try around it.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -29,9 +33,10 @@ pub struct RootGuess {
 pub const MIN_GUESS_RTOL: f64 = 1e-9;
 
 /// Guesses of the positive roots (indices $z_0 + 1..n$) at `speed` from the roots at
-/// earlier speeds (`history`, oldest first; the last three are used): linear extrapolation
-/// from two speeds, quadratic from three, half-width twice the difference between the two
-/// predictions (from one speed: the previous roots with half-width [`CONTINUATION_WIDTH`]).
+/// earlier speeds (`history`, oldest first; the last four are used): linear extrapolation
+/// from two speeds, quadratic from three, cubic from four, half-width twice the difference
+/// between that prediction and the one of a degree less (linear, quadratic); from one
+/// speed: the previous roots with half-width [`CONTINUATION_WIDTH`].
 /// `None` if the history is empty or holds a multiple positive root or too few roots.
 pub fn extrapolate_roots(
     history: &[(f64, &[NaturalFrequency])],
@@ -39,7 +44,7 @@ pub fn extrapolate_roots(
     n: usize,
 ) -> Option<Vec<RootGuess>> {
     let last = history.len().checked_sub(1)?;
-    let pts = &history[last.saturating_sub(2)..];
+    let pts = &history[last.saturating_sub(3)..];
     let (_, newest) = pts[pts.len() - 1];
     if pts.iter().any(|(_, r)| {
         r.len() < n
@@ -74,8 +79,13 @@ pub fn extrapolate_roots(
                     // No curvature known: allow a tenth of the last step.
                     (lin, 0.1 * (lin - wl).abs())
                 } else {
-                    let quad = lagrange(&s, &w, speed);
-                    (quad, 2.0 * (quad - lin).abs())
+                    let quad = lagrange(&s[m - 3..], &w[m - 3..], speed);
+                    if m == 3 {
+                        (quad, 2.0 * (quad - lin).abs())
+                    } else {
+                        let cubic = lagrange(&s, &w, speed);
+                        (cubic, 2.0 * (cubic - quad).abs())
+                    }
                 }
             }
         };
@@ -117,13 +127,26 @@ impl ExactModel {
         n: usize,
         guesses: &[RootGuess],
     ) -> Result<(Vec<NaturalFrequency>, SearchStats), ExactError> {
+        let (roots, stats, _) = self.near_keeping(n, guesses, false)?;
+        Ok((roots, stats))
+    }
+
+    /// [`ExactModel::natural_frequencies_near`]; with `keep`, also the factorisation kept
+    /// by the polish of each root ([`RootFactor`]; `None` for a 0 Hz entry, a root whose
+    /// polish ended away from an evaluation, or all of them after a cold search).
+    pub(crate) fn near_keeping(
+        &self,
+        n: usize,
+        guesses: &[RootGuess],
+        keep: bool,
+    ) -> Result<NearRoots, ExactError> {
         let z0 = self.zero_frequency_rule().listed_zeros;
-        let mut s = Search {
-            model: self,
-            stats: SearchStats::default(),
-        };
+        let mut s = Search::new(self);
+        s.keep_factors = keep;
         let mut out = Vec::with_capacity(n);
         s.zeros(&mut out);
+        let mut factors: Vec<Option<RootFactor>> = Vec::with_capacity(n);
+        factors.resize_with(out.len(), || None);
         let ok = z0 <= n && guesses.len() == n - z0 && {
             let mut prev_b: Option<Evaluation> = None;
             let mut ok = true;
@@ -131,7 +154,9 @@ impl ExactModel {
                 let k = z0 + i + 1;
                 match certify(&mut s, k, *g, prev_b) {
                     Some((a, b)) => {
-                        out.push(s.polish(a, b));
+                        let (r, f) = s.polish(a, b);
+                        out.push(r);
+                        factors.push(f);
                         prev_b = Some(b);
                     }
                     None => {
@@ -144,18 +169,23 @@ impl ExactModel {
         };
         if !ok {
             let (cold, stats) = self.natural_frequencies_with_stats(n)?;
+            let none = (0..cold.len()).map(|_| None).collect();
             return Ok((
                 cold,
                 SearchStats {
                     evaluations: stats.evaluations + s.stats.evaluations,
                     roots: stats.roots,
                 },
+                none,
             ));
         }
         s.stats.roots = out.len();
-        Ok((out, s.stats))
+        Ok((out, s.stats, factors))
     }
 }
+
+/// Roots, statistics and the kept factorisations of [`ExactModel::near_keeping`].
+pub(crate) type NearRoots = (Vec<NaturalFrequency>, SearchStats, Vec<Option<RootFactor>>);
 
 /// A bracket with $N(a) = k - 1$, $N(b) = k$ near the guess, or `None`.
 fn certify(
