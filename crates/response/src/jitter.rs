@@ -14,6 +14,7 @@
 
 use nalgebra::DVector;
 use num_complex::Complex64;
+use rayon::prelude::*;
 
 use crate::disturbance::WheelDisturbance;
 use crate::frf::input_load;
@@ -96,78 +97,51 @@ pub fn jitter_sweep(
     for &speed in speeds_rad_s {
         crate::error::check_range("speed_rad_s", speed, f64::MIN, f64::MAX, "finite")?;
     }
-    let mut amplitude = vec![vec![vec![0.0; ns]; nh]; no];
-    let mut rms = vec![vec![0.0; ns]; no];
-    // One operator per harmonic and sense present, built on first use.
-    let mut ops: Vec<[Option<Option<SpeedOperator>>; 2]> = vec![[None, None]; nh];
-    let mut work = vec![Complex64::default(); 2 * modal.size()];
-    for (s, &speed) in speeds_rad_s.iter().enumerate() {
-        if speed == 0.0 {
-            continue;
-        }
-        let back = usize::from(speed < 0.0);
-        let loads = &unit[back];
-        for (i, h) in harmonics.iter().enumerate() {
-            let w = h.order * speed.abs();
-            let coef = [
-                h.radial_force_n_s2,
-                h.radial_torque_n_m_s2,
-                h.axial_force_n_s2,
-            ];
-            let op = ops[i][back].get_or_insert_with(|| {
-                let bms: Vec<&DVector<Complex64>> = loads.iter().map(|l| &l.0).collect();
-                SpeedOperator::new(modal, rotor, h.order, [1.0, -1.0][back], &bms, &cm).ok()
-            });
-            let mut ms = vec![0.0; no];
-            match op {
-                Some(op) => {
-                    for (kind, (_, res)) in loads.iter().enumerate() {
-                        if coef[kind] == 0.0 {
-                            continue;
-                        }
-                        op.schur.solve(
-                            Complex64::new(speed.abs(), 0.0),
-                            &op.inputs[kind],
-                            &mut work,
-                        );
-                        for o in 0..no {
-                            let y: Complex64 = op.outputs[o]
-                                .iter()
-                                .zip(work.iter())
-                                .map(|(a, b)| *a * *b)
-                                .sum::<Complex64>()
-                                + res[o];
-                            ms[o] += (y.norm() * coef[kind]).powi(2);
-                        }
-                    }
-                }
-                None => {
-                    let spins = sys.spins_with(Some(rotor), speed);
-                    let lu = modal.dynamic_stiffness(w, &spins).lu();
-                    for (kind, (bm, res)) in loads.iter().enumerate() {
-                        if coef[kind] == 0.0 {
-                            continue;
-                        }
-                        match lu.solve(bm) {
-                            Some(x) => {
-                                for o in 0..no {
-                                    let y = cm[o].dot(&x) + res[o];
-                                    ms[o] += (y.norm() * coef[kind]).powi(2);
-                                }
-                            }
-                            None => ms.iter_mut().for_each(|v| *v = f64::INFINITY),
-                        }
-                    }
-                }
-            }
-            for o in 0..no {
-                let a = speed * speed * ms[o].sqrt();
-                amplitude[o][i][s] = a;
-                rms[o][s] += 0.5 * a * a;
-            }
-        }
+    // One operator per harmonic and sense present (forward for positive speeds, backward
+    // for negative ones), the Schur forms built in parallel; `None` where the operator is
+    // ill-conditioned, and those speeds are solved directly.
+    let present = [false, true].map(|b| speeds_rad_s.iter().any(|&v| v != 0.0 && (v < 0.0) == b));
+    let tasks: Vec<(usize, usize)> = (0..nh)
+        .flat_map(|i| (0..2).map(move |b| (i, b)))
+        .filter(|&(_, b)| present[b])
+        .collect();
+    let built: Vec<Option<SpeedOperator>> = tasks
+        .par_iter()
+        .map(|&(i, b)| {
+            let bms: Vec<&DVector<Complex64>> = unit[b].iter().map(|l| &l.0).collect();
+            let sense = [1.0, -1.0][b];
+            SpeedOperator::new(modal, rotor, harmonics[i].order, sense, &bms, &cm).ok()
+        })
+        .collect();
+    let mut ops: Vec<[Option<SpeedOperator>; 2]> = vec![[None, None]; nh];
+    for (&(i, b), op) in tasks.iter().zip(built) {
+        ops[i][b] = op;
+    }
+    // The speeds in one contiguous chunk per thread; each speed's numbers do not depend on
+    // the chunking.
+    let sweep = Sweep {
+        modal,
+        rotor,
+        harmonics: &harmonics,
+        unit: &unit,
+        cm: &cm,
+        ops: &ops,
+        outputs: no,
+    };
+    let threads = rayon::current_num_threads().max(1);
+    let chunk = ns.div_ceil(threads).max(1);
+    let parts: Vec<Amplitudes> = speeds_rad_s
+        .par_chunks(chunk)
+        .map(|sp| sweep.run(sp))
+        .collect();
+    let mut amplitude = vec![vec![Vec::with_capacity(ns); nh]; no];
+    let mut rms = vec![Vec::with_capacity(ns); no];
+    for (a, r) in parts {
         for o in 0..no {
-            rms[o][s] = rms[o][s].sqrt();
+            for i in 0..nh {
+                amplitude[o][i].extend_from_slice(&a[o][i]);
+            }
+            rms[o].extend_from_slice(&r[o]);
         }
     }
     Ok(JitterSweep {
@@ -178,6 +152,145 @@ pub fn jitter_sweep(
         amplitude,
         rms,
     })
+}
+
+/// Right-hand sides solved together by one [`crate::schur::ShiftedSchur::solve_block`]:
+/// each speed's three load components and the next speeds' share one pass over the Schur
+/// factor.
+const BLOCK: usize = 4;
+
+/// Unit-load modal loads and static residuals per sense (forward, backward) and load
+/// component (radial force, radial torque, axial force).
+type UnitLoads = Vec<Vec<(DVector<Complex64>, Vec<Complex64>)>>;
+
+/// `(amplitude[o][i][s], rms[o][s])` of a run of speeds, as in [`JitterSweep`].
+type Amplitudes = (Vec<Vec<Vec<f64>>>, Vec<Vec<f64>>);
+
+/// What every chunk of speeds of one sweep shares.
+struct Sweep<'a> {
+    modal: &'a ModalModel,
+    rotor: usize,
+    harmonics: &'a [crate::disturbance::WheelHarmonic],
+    unit: &'a UnitLoads,
+    cm: &'a [DVector<Complex64>],
+    ops: &'a [[Option<SpeedOperator>; 2]],
+    outputs: usize,
+}
+
+impl Sweep<'_> {
+    /// `(amplitude[o][i][s], rms[o][s])` over the speeds `speeds`.
+    fn run(&self, speeds: &[f64]) -> Amplitudes {
+        let (no, nh, ns) = (self.outputs, self.harmonics.len(), speeds.len());
+        let sys = &self.modal.system;
+        let mut amplitude = vec![vec![vec![0.0; ns]; nh]; no];
+        let mut rms = vec![vec![0.0; ns]; no];
+        // |y| per speed, load component and output.
+        let mut norms = vec![0.0; ns * 3 * no];
+        let size = 2 * self.modal.size();
+        let (mut zr, mut zi) = (vec![[0.0; BLOCK]; size], vec![[0.0; BLOCK]; size]);
+        let (mut ar, mut ai) = (vec![[0.0; BLOCK]; no], vec![[0.0; BLOCK]; no]);
+        for (i, h) in self.harmonics.iter().enumerate() {
+            let coef = [
+                h.radial_force_n_s2,
+                h.radial_torque_n_m_s2,
+                h.axial_force_n_s2,
+            ];
+            for back in 0..2 {
+                let Some(op) = &self.ops[i][back] else {
+                    continue;
+                };
+                let loads = &self.unit[back];
+                // (speed, component) pairs of this sense, speed by speed.
+                let jobs: Vec<(usize, usize)> = speeds
+                    .iter()
+                    .enumerate()
+                    .filter(|&(_, &v)| v != 0.0 && usize::from(v < 0.0) == back)
+                    .flat_map(|(s, _)| (0..3).map(move |kind| (s, kind)))
+                    .filter(|&(_, kind)| coef[kind] != 0.0)
+                    .collect();
+                for block in jobs.chunks(BLOCK) {
+                    // A short last block repeats its last entry (solved, not used).
+                    let job = |k: usize| block[k.min(block.len() - 1)];
+                    let shifts =
+                        std::array::from_fn(|k| Complex64::new(speeds[job(k).0].abs(), 0.0));
+                    let inputs = std::array::from_fn(|k| op.inputs[job(k).1].as_slice());
+                    op.schur
+                        .solve_block::<BLOCK>(shifts, inputs, &mut zr, &mut zi);
+                    // y = c . z summed from zero in index order (as `Iterator::sum`), each
+                    // product and sum as Complex64 computes them.
+                    for o in 0..no {
+                        ar[o] = [0.0; BLOCK];
+                        ai[o] = [0.0; BLOCK];
+                    }
+                    for (x, (xr, xi)) in zr.iter().zip(&zi).enumerate() {
+                        for ((a_r, a_i), c) in ar.iter_mut().zip(ai.iter_mut()).zip(&op.outputs) {
+                            let c = c[x];
+                            for k in 0..BLOCK {
+                                a_r[k] += c.re * xr[k] - c.im * xi[k];
+                                a_i[k] += c.re * xi[k] + c.im * xr[k];
+                            }
+                        }
+                    }
+                    for (k, &(s, kind)) in block.iter().enumerate() {
+                        let res = &loads[kind].1;
+                        for o in 0..no {
+                            norms[(s * 3 + kind) * no + o] =
+                                (Complex64::new(ar[o][k], ai[o][k]) + res[o]).norm();
+                        }
+                    }
+                }
+            }
+            for (s, &speed) in speeds.iter().enumerate() {
+                if speed == 0.0 {
+                    continue;
+                }
+                let back = usize::from(speed < 0.0);
+                let loads = &self.unit[back];
+                let mut ms = vec![0.0; no];
+                if self.ops[i][back].is_some() {
+                    for kind in 0..3 {
+                        if coef[kind] == 0.0 {
+                            continue;
+                        }
+                        for o in 0..no {
+                            ms[o] += (norms[(s * 3 + kind) * no + o] * coef[kind]).powi(2);
+                        }
+                    }
+                } else {
+                    let w = h.order * speed.abs();
+                    let spins = sys.spins_with(Some(self.rotor), speed);
+                    let lu = self.modal.dynamic_stiffness(w, &spins).lu();
+                    for (kind, (bm, res)) in loads.iter().enumerate() {
+                        if coef[kind] == 0.0 {
+                            continue;
+                        }
+                        match lu.solve(bm) {
+                            Some(x) => {
+                                for o in 0..no {
+                                    let y = self.cm[o].dot(&x) + res[o];
+                                    ms[o] += (y.norm() * coef[kind]).powi(2);
+                                }
+                            }
+                            None => ms.iter_mut().for_each(|v| *v = f64::INFINITY),
+                        }
+                    }
+                }
+                for o in 0..no {
+                    let a = speed * speed * ms[o].sqrt();
+                    amplitude[o][i][s] = a;
+                    rms[o][s] += 0.5 * a * a;
+                }
+            }
+        }
+        for r in rms.iter_mut() {
+            for (s, v) in r.iter_mut().enumerate() {
+                if speeds[s] != 0.0 {
+                    *v = v.sqrt();
+                }
+            }
+        }
+        (amplitude, rms)
+    }
 }
 
 /// The response to harmonic $h$ as a function of the wheel speed $w = |\Omega|$ with sense

@@ -84,6 +84,43 @@ impl ShiftedSchur {
         }
     }
 
+    /// [`ShiftedSchur::solve`] for `K` right-hand sides at once: $z_k = (s_kI - T)^{-1}r_k$,
+    /// its real and imaginary parts into `re` and `im` by rows (`re[i][k]` is the real
+    /// part of entry `i` of solution `k`; at least $N$ rows). Every entry is computed with
+    /// the same operations in the same order as `solve` (so the same bits); the `K` back
+    /// substitutions run side by side, each row of $T$ read once for all of them, the parts
+    /// kept apart so that the `K` products of an entry are one vector operation.
+    pub fn solve_block<const K: usize>(
+        &self,
+        s: [Complex64; K],
+        r: [&[Complex64]; K],
+        re: &mut [[f64; K]],
+        im: &mut [[f64; K]],
+    ) {
+        let n = self.n;
+        let (re, im) = (&mut re[..n], &mut im[..n]);
+        for i in (0..n).rev() {
+            let row = &self.upper[self.start[i]..self.start[i + 1]];
+            let mut ar: [f64; K] = std::array::from_fn(|k| r[k][i].re);
+            let mut ai: [f64; K] = std::array::from_fn(|k| r[k][i].im);
+            let (re_head, re_tail) = re.split_at_mut(i + 1);
+            let (im_head, im_tail) = im.split_at_mut(i + 1);
+            for ((t, xr), xi) in row.iter().zip(re_tail.iter()).zip(im_tail.iter()) {
+                // acc += t * x, as Complex64's `*` and `+=` compute it.
+                for k in 0..K {
+                    ar[k] += t.re * xr[k] - t.im * xi[k];
+                    ai[k] += t.re * xi[k] + t.im * xr[k];
+                }
+            }
+            let d = self.diagonal[i];
+            for k in 0..K {
+                let z = Complex64::new(ar[k], ai[k]) / (s[k] - d);
+                re_head[i][k] = z.re;
+                im_head[i][k] = z.im;
+            }
+        }
+    }
+
     /// $c'\cdot(sI - T)^{-1}r$ for the projected output `c_proj` and input `r`, using `work`.
     pub fn transfer(
         &self,

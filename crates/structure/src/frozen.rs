@@ -236,16 +236,59 @@ const SHIFT_MOVES: usize = 8;
 
 /// Classical Gram-Schmidt, twice, of `v` against the M-orthonormal columns `basis` (flat,
 /// `n` per column) with `m_basis` their products with M: $v \leftarrow v - B(MB)^Tv$.
+///
+/// Each coefficient is the plain sum $\sum_i (MB)_{ij}v_i$ in index order and each update
+/// subtracts the columns in order, as a column-at-a-time loop would; four columns are
+/// taken per pass over `v` so that four independent sums run side by side (a single
+/// running sum waits on each addition's latency) and `v` is read and written a quarter as
+/// often. The results are the same to the bit.
 fn project(v: &mut [f64], basis: &[f64], m_basis: &[f64], n: usize) {
-    let mut c = Vec::with_capacity(basis.len() / n.max(1));
+    if n == 0 {
+        return;
+    }
+    let v = &mut v[..n];
+    let mut c = Vec::with_capacity(basis.len() / n);
     for _ in 0..2 {
         c.clear();
-        c.extend(
-            m_basis
-                .chunks_exact(n)
-                .map(|mb| mb.iter().zip(v.iter()).map(|(x, y)| x * y).sum::<f64>()),
-        );
-        for (b, &cj) in basis.chunks_exact(n).zip(&c) {
+        let mut blocks = m_basis.chunks_exact(4 * n);
+        for blk in &mut blocks {
+            let (a, rest) = blk.split_at(n);
+            let (b, rest) = rest.split_at(n);
+            let (d, e) = rest.split_at(n);
+            let (a, b, d, e) = (&a[..n], &b[..n], &d[..n], &e[..n]);
+            // -0.0: the neutral element that `Iterator::sum` starts from.
+            let mut s = [-0.0f64; 4];
+            for i in 0..n {
+                let x = v[i];
+                s[0] += a[i] * x;
+                s[1] += b[i] * x;
+                s[2] += d[i] * x;
+                s[3] += e[i] * x;
+            }
+            c.extend_from_slice(&s);
+        }
+        for mb in blocks.remainder().chunks_exact(n) {
+            c.push(mb.iter().zip(v.iter()).map(|(x, y)| x * y).sum::<f64>());
+        }
+        let mut blocks = basis.chunks_exact(4 * n);
+        let mut k = 0;
+        for blk in &mut blocks {
+            let (a, rest) = blk.split_at(n);
+            let (b, rest) = rest.split_at(n);
+            let (d, e) = rest.split_at(n);
+            let (a, b, d, e) = (&a[..n], &b[..n], &d[..n], &e[..n]);
+            let [ca, cb, cd, ce] = [c[k], c[k + 1], c[k + 2], c[k + 3]];
+            for i in 0..n {
+                let mut x = v[i];
+                x -= ca * a[i];
+                x -= cb * b[i];
+                x -= cd * d[i];
+                x -= ce * e[i];
+                v[i] = x;
+            }
+            k += 4;
+        }
+        for (b, &cj) in blocks.remainder().chunks_exact(n).zip(&c[k..]) {
             for (x, y) in v.iter_mut().zip(b) {
                 *x -= cj * y;
             }
