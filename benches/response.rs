@@ -2,12 +2,16 @@
 //! elements per member (3,007 coordinates), 100 frozen modes kept (plus the rotor-node
 //! attachment vectors and the 6 rigid motions), 0.5 % modal damping.
 //!
+//! * `modal_reduction`: the model build of `frf` and `jitter` (assembly, rigid motions,
+//!   Lanczos frozen modes with the attachment vectors, reduced gyroscopic matrices and the
+//!   inertia-relief factor of the static correction).
 //! * `frf_2000_frequencies`: one input (the tip wheel's radial torque), one output (the
 //!   tip's `rz`), 2000 log-spaced frequencies, static correction, at 400 rad/s: the Schur
-//!   form of the modal state matrix and the sweep (the modal reduction is outside the loop,
-//!   timed on its own as `modal_reduction`).
+//!   form of the modal state matrix and the sweep, from the built modal model.
 //! * `jitter_3001speeds_5harmonics_3outputs`: the tip wheel swept over 3001 speeds, five
-//!   harmonics with all three components, three outputs.
+//!   harmonics with all three components, three outputs, from the built modal model: the
+//!   five Schur forms and the sweep, on the default thread pool (one thread per core);
+//!   `..._serial` the same on one thread.
 //!
 //! Baseline: `benches/response_baseline_numpy.py` (a numpy direct solve per frequency on
 //! the exported state-space matrices of the same model).
@@ -74,6 +78,13 @@ fn benches(c: &mut Criterion) {
         .collect();
     g.bench_function("jitter_3001speeds_5harmonics_3outputs", |b| {
         b.iter(|| jitter_sweep(&modal, 1, &dist, &outputs, &speeds).unwrap())
+    });
+    let serial = rayon::ThreadPoolBuilder::new()
+        .num_threads(1)
+        .build()
+        .unwrap();
+    g.bench_function("jitter_3001speeds_5harmonics_3outputs_serial", |b| {
+        b.iter(|| serial.install(|| jitter_sweep(&modal, 1, &dist, &outputs, &speeds).unwrap()))
     });
     g.finish();
 }

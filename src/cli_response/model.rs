@@ -138,13 +138,18 @@ pub(super) fn build(m: &ModelArgs, spin: f64, top_spin: f64, dense: bool) -> Res
         },
         None => None,
     };
+    // A structure is assembled once: its system here, its reduction below from the same
+    // assembly.
+    let mut parts = None;
     let (mut sys, beam, sm) = match structure {
         Some(sm) => {
             if sm.rotors().is_empty() && sm.cmgs().is_empty() {
                 return Err("--config: the structure has no rotor or CMG to drive".into());
             }
-            let sys =
-                gyrobeam_response::structure_system(&sm).map_err(|e| format!("--config: {e}"))?;
+            let p = gyrobeam_response::StructureParts::new(&sm)
+                .map_err(|e| format!("--config: {e}"))?;
+            let sys = p.system.clone();
+            parts = Some(p);
             (sys, None, Some(sm))
         }
         None => {
@@ -211,7 +216,13 @@ pub(super) fn build(m: &ModelArgs, spin: f64, top_spin: f64, dense: bool) -> Res
             ModalModel::new(&sys, Some(modes.unwrap_or(60))).map_err(|e| e.to_string())?
         }
         Some(model) => {
-            let mut modal = gyrobeam_response::structure_modal_model(model, modes.unwrap_or(60))
+            let parts = match parts {
+                Some(p) => p,
+                None => gyrobeam_response::StructureParts::new(model)
+                    .map_err(|e| format!("--config: {e}"))?,
+            };
+            let mut modal = parts
+                .modal_model(model, modes.unwrap_or(60))
                 .map_err(|e| format!("--config: {e}"))?;
             // The reduction copies the file's system: carry the flags' damping and lines of
             // sight over by rebuilding from the same reduction.

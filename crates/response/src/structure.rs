@@ -28,9 +28,55 @@ use crate::ResponseError;
 /// The damping and lines of sight of the model file are applied
 /// ([`gyrobeam_structure::DampingSpec`], [`gyrobeam_structure::LineOfSightSpec`]).
 pub fn structure_system(model: &StructureModel) -> Result<LinearGyroscopicSystem, ResponseError> {
-    let sys = AssembledSystem::new(model);
-    let rigid = RigidModes::new(model, &sys);
-    system_of(model, &sys, &rigid)
+    Ok(StructureParts::new(model)?.system)
+}
+
+/// A structure assembled once: its system ([`structure_system`]) and the assembly and
+/// rigid motions its sparse reduction starts from, so that a caller that needs the system
+/// before the modal model (to check names and speeds, or set damping) does not assemble
+/// the model a second time in [`structure_modal_model`].
+#[derive(Debug, Clone)]
+pub struct StructureParts {
+    /// The system, as [`structure_system`] gives it.
+    pub system: LinearGyroscopicSystem,
+    assembled: AssembledSystem,
+    rigid: RigidModes,
+}
+
+impl StructureParts {
+    /// Assembles `model` and finds its rigid motions.
+    pub fn new(model: &StructureModel) -> Result<Self, ResponseError> {
+        let assembled = AssembledSystem::new(model);
+        let rigid = RigidModes::new(model, &assembled);
+        let system = system_of(model, &assembled, &rigid)?;
+        Ok(StructureParts {
+            system,
+            assembled,
+            rigid,
+        })
+    }
+
+    /// [`structure_modal_model`] of `model` (the model these parts were made from), on
+    /// this system.
+    pub fn modal_model(
+        self,
+        model: &StructureModel,
+        modes: usize,
+    ) -> Result<ModalModel, ResponseError> {
+        let StructureParts {
+            system,
+            assembled,
+            rigid,
+        } = self;
+        let a = StructureAnalysis::from_assembly(
+            model,
+            assembled,
+            rigid,
+            modes,
+            &FeOptions::default().keep(modes.max(1)),
+        )?;
+        modal_of(&system, &a)
+    }
 }
 
 fn system_of(
@@ -179,12 +225,18 @@ pub fn structure_modal_model(
     model: &StructureModel,
     modes: usize,
 ) -> Result<ModalModel, ResponseError> {
-    let a = StructureAnalysis::new(model, modes, &FeOptions::default().keep(modes.max(1)))?;
-    let system = system_of(model, &a.system, &a.rigid)?;
+    StructureParts::new(model)?.modal_model(model, modes)
+}
+
+/// The modal model of the reduction `a` of the structure whose system is `system`.
+fn modal_of(
+    system: &LinearGyroscopicSystem,
+    a: &StructureAnalysis,
+) -> Result<ModalModel, ResponseError> {
     let flex = inertia_relief(&a.system, &a.rigid)?;
     let k = a.rigid.count();
     ModalModel::from_reduction(
-        &system,
+        system,
         a.rigid.vectors.clone(),
         DMatrix::identity(k, k),
         a.frozen.vectors.clone(),

@@ -76,6 +76,19 @@ impl StructureAnalysis {
     ) -> Result<Self, StructureError> {
         let system = AssembledSystem::new(model);
         let rigid = RigidModes::new(model, &system);
+        Self::from_assembly(model, system, rigid, modes, options)
+    }
+
+    /// [`StructureAnalysis::new`] on the assembly `system` of `model` and its rigid motions
+    /// `rigid` (from [`AssembledSystem::new`] and [`RigidModes::new`]), for a caller that
+    /// needs them before the reduction and would otherwise assemble the model twice.
+    pub fn from_assembly(
+        model: &StructureModel,
+        system: AssembledSystem,
+        rigid: RigidModes,
+        modes: usize,
+        options: &FeOptions,
+    ) -> Result<Self, StructureError> {
         let keep = options.keep.unwrap_or((3 * modes).max(60));
         if keep == 0 {
             return Err(StructureError::Request {
