@@ -272,7 +272,7 @@ fn modal_of(
     a: &StructureAnalysis,
 ) -> Result<ModalModel, ResponseError> {
     let flex = inertia_relief(&a.system, &a.rigid)?;
-    let scale = rigid_scale_of(&system, &a.rigid.vectors)?;
+    let scale = rigid_scale_of(system, &a.rigid.vectors)?;
     ModalModel::from_reduction(
         system,
         a.rigid.vectors.clone(),
