@@ -374,6 +374,15 @@ mod isolate {
             first_roots(|_| 0, 1, false),
             Err(NumericsError::NoBracket { root: 1, .. })
         ));
+        // Roots hundreds of decades apart (a torsion family far below the bending modes, a
+        // root near the top of the range) are bracketed: the doubling may cross the whole
+        // `f64` range.
+        let spread = [1e-77, 1.0, 1e300];
+        let c = |x: f64| spread.iter().filter(|&&r| r < x).count();
+        let r = first_roots(c, 3, false).unwrap();
+        for (x, want) in r.iter().zip(spread) {
+            assert!((x - want).abs() <= 4.0 * f64::EPSILON * want, "{r:?}");
+        }
     }
 
     #[test]

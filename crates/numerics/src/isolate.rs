@@ -173,6 +173,12 @@ where
     }
 }
 
+/// The most doublings [`first_roots`] takes to bracket one root: enough to cross the whole
+/// `f64` range, from the least subnormal ($2^{-1074}$) to above `f64::MAX` ($2^{1024}$), so
+/// that a spectrum spanning hundreds of decades (a torsion family at $10^{-77}$ rad/s below
+/// bending modes near 1 rad/s) is bracketed; the search stays bounded.
+const MAX_DOUBLINGS: usize = 2100;
+
 /// The first `n` roots in $[0, \infty)$ of a count `count(x)` = number of roots in
 /// $(0, x)$. If `zero_root` is set, root 1 is $x = 0$ itself (not seen by the count, which
 /// then counts it among the roots in $(0, x)$) and is returned as 0.
@@ -197,7 +203,7 @@ pub fn first_roots(
             lo = lo.max(hi);
             hi *= 2.0;
             tries += 1;
-            if tries > 200 || !hi.is_finite() {
+            if tries > MAX_DOUBLINGS || !hi.is_finite() {
                 return Err(NumericsError::NoBracket { root: k, x_max: hi });
             }
         }
