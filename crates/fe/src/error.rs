@@ -86,6 +86,34 @@ pub enum FeError {
         /// The limit.
         max_steps: f64,
     },
+    /// A damping ratio so large that the most damped mode decays faster than the step can
+    /// follow ([`crate::experiment::check_damping`]).
+    #[error(
+        "damping ratio {} is too large for the {integrator} step {} s: mode {} rad/s would decay at {} rad/s, beyond {} / dt = {} rad/s (damping ratio {})",
+        gyrobeam_numerics::compact(.damping_ratio),
+        gyrobeam_numerics::compact(.dt_s),
+        four_digits(*.omega_rad_s),
+        four_digits(*.rate_rad_s),
+        four_digits(*.bound),
+        four_digits(.bound / .dt_s),
+        if *.max_damping_ratio > 1.0 { format!("at most {}", four_digits(*.max_damping_ratio)) } else { "below 1 at this step".to_string() }
+    )]
+    DampingTooLarge {
+        /// The damping ratio asked for.
+        damping_ratio: f64,
+        /// The step \[s\].
+        dt_s: f64,
+        /// The integrator's name (`rk4` or `midpoint`).
+        integrator: &'static str,
+        /// Natural frequency of the most damped kept mode \[rad/s\].
+        omega_rad_s: f64,
+        /// Its fast decay rate $\omega(\zeta + \sqrt{\zeta^2 - 1})$ \[rad/s\].
+        rate_rad_s: f64,
+        /// The largest decay rate times step the integrator follows.
+        bound: f64,
+        /// The largest damping ratio the step follows (1 when only underdamped ratios do).
+        max_damping_ratio: f64,
+    },
     /// An integration went non-finite (an unstable step).
     #[error("integration diverged at t = {} s with step {} s", gyrobeam_numerics::compact(.time_s), gyrobeam_numerics::compact(.step_s))]
     Diverged {
@@ -94,6 +122,19 @@ pub enum FeError {
         /// Step used \[s\].
         step_s: f64,
     },
+}
+
+/// `x` (finite, > 0) cut to four significant digits toward zero, written compactly: a
+/// limit so written is never above the exact one.
+fn four_digits(x: f64) -> String {
+    if !(x.is_finite() && x > 0.0) {
+        return gyrobeam_numerics::compact(x).to_string();
+    }
+    let unit = 10f64.powf(x.log10().floor() - 3.0);
+    let cut: f64 = format!("{:.3e}", (x / unit).floor() * unit)
+        .parse()
+        .unwrap_or(x);
+    gyrobeam_numerics::compact(cut).to_string()
 }
 
 /// Checks that a mesh has at least one element.

@@ -378,6 +378,57 @@ pub fn closed_form_initial_state(
     Ok(st)
 }
 
+/// The largest $|z| = |\lambda|\,\Delta t$ of a real decay $e^{\lambda t}$ that classical
+/// RK4 keeps bounded: the negative real root of $1 + z + z^2/2 + z^3/6 + z^4/24 = 1$
+/// (scipy `brentq` on that polynomial).
+pub const RK4_REAL_STABILITY: f64 = 2.785293563405282;
+
+/// The largest $|z|$ of a real decay that the implicit midpoint rule follows: its step
+/// factor $(1 + z/2)/(1 - z/2)$ falls from 1 to 0 over $z \in [-2, 0]$ and turns negative
+/// beyond, a decay turned into a sign-flipping oscillation.
+pub const MIDPOINT_REAL_DECAY: f64 = 2.0;
+
+/// Refuses a damping ratio whose fastest decay the step cannot follow. With modal damping
+/// $\zeta \ge 1$ a mode of natural frequency $\omega_n$ has the real root
+/// $-\omega_n(\zeta + \sqrt{\zeta^2 - 1})$; its product with the step must stay within
+/// [`RK4_REAL_STABILITY`] (RK4) or [`MIDPOINT_REAL_DECAY`] (implicit midpoint). The
+/// largest admissible ratio is $(x + 1/x)/2$ with $x$ = bound / ($\omega_n\Delta t$), for
+/// the stiffest of the elastic `eigenvalues` ($\omega_n^2$) kept.
+pub fn check_damping(
+    eigenvalues: &[f64],
+    damping_ratio: f64,
+    dt_s: f64,
+    integrator: Integrator,
+) -> Result<(), FeError> {
+    if damping_ratio < 1.0 {
+        return Ok(());
+    }
+    let (bound, name) = match integrator {
+        Integrator::Rk4 => (RK4_REAL_STABILITY, "rk4"),
+        Integrator::ImplicitMidpoint => (MIDPOINT_REAL_DECAY, "midpoint"),
+    };
+    let w = eigenvalues
+        .iter()
+        .map(|l| l.max(0.0).sqrt())
+        .fold(0.0, f64::max);
+    // zeta + sqrt(zeta^2 - 1) without squaring a huge zeta.
+    let z = damping_ratio;
+    let rate = w * (z + (z - 1.0).sqrt() * (z + 1.0).sqrt());
+    if rate * dt_s <= bound {
+        return Ok(());
+    }
+    let x = bound / (w * dt_s);
+    Err(FeError::DampingTooLarge {
+        damping_ratio,
+        dt_s,
+        integrator: name,
+        omega_rad_s: w,
+        rate_rad_s: rate,
+        bound,
+        max_damping_ratio: if x >= 1.0 { 0.5 * (x + 1.0 / x) } else { 1.0 },
+    })
+}
+
 /// Runs the experiment on `s`.
 pub fn run(s: &StructuralModel, options: &ExperimentOptions) -> Result<ExperimentResult, FeError> {
     let spin = options.spin_rad_s;
@@ -400,6 +451,12 @@ pub fn run(s: &StructuralModel, options: &ExperimentOptions) -> Result<Experimen
     let (w, shape, amp) = (init.omega_rad_s, init.shape, init.amplitude);
     let period = std::f64::consts::TAU / w;
     let sys = TisserandSystem::new(s, &frozen, spin, options.keep, options.damping_ratio);
+    check_damping(
+        &sys.eigenvalues,
+        options.damping_ratio,
+        options.dt_s,
+        options.integrator,
+    )?;
     let y0 = init.state_of(&sys);
     let (s2, s3) = (sys.inertia_kg_m2[0].sqrt(), sys.inertia_kg_m2[1].sqrt());
     let nb = frozen.bending.eigenvalues.len();
@@ -516,6 +573,33 @@ pub fn run(s: &StructuralModel, options: &ExperimentOptions) -> Result<Experimen
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn damping_limit_is_the_fast_root_at_the_stability_bound() {
+        // One kept mode at 30 rad/s, step 0.01 s: x = bound / (w dt), the largest ratio
+        // (x + 1/x) / 2 puts the fast root w (zeta + sqrt(zeta^2 - 1)) exactly at bound / dt.
+        let (w, dt) = (30.0_f64, 0.01);
+        for (integrator, bound) in [
+            (Integrator::Rk4, RK4_REAL_STABILITY),
+            (Integrator::ImplicitMidpoint, MIDPOINT_REAL_DECAY),
+        ] {
+            let x = bound / (w * dt);
+            let max = 0.5 * (x + 1.0 / x);
+            let ev = [0.0, w * w];
+            assert!(check_damping(&ev, max * (1.0 - 1e-12), dt, integrator).is_ok());
+            assert!(check_damping(&ev, 0.99, dt, integrator).is_ok());
+            let e = check_damping(&ev, max * (1.0 + 1e-12), dt, integrator).unwrap_err();
+            assert!(
+                matches!(e, FeError::DampingTooLarge { max_damping_ratio, .. }
+                    if (max_damping_ratio - max).abs() <= 1e-12 * max),
+                "{e}"
+            );
+            assert!(check_damping(&ev, 1e300, dt, integrator).is_err());
+        }
+        // A step too long for critical damping leaves only underdamped ratios.
+        let e = check_damping(&[1e6], 1.0, 0.01, Integrator::Rk4).unwrap_err();
+        assert!(e.to_string().contains("below 1"), "{e}");
+    }
 
     #[test]
     fn reference_motion_is_the_snapshots_closed_form() {
