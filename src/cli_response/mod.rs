@@ -436,7 +436,13 @@ pub fn run(cmd: ResponseCommand) -> Result<(), String> {
             if sp.windows(2).any(|w| w[1] <= w[0]) {
                 return Err("--spin: the scan grid must ascend".into());
             }
-            let built = build(&model, 0.0, top(&sp), false)?;
+            // The closed form (the beam without --fe) takes any speed; a modal scan is bounded.
+            let modal_top = if fe || !is_beam(&model) {
+                top(&sp)
+            } else {
+                0.0
+            };
+            let built = build(&model, 0.0, modal_top, false)?;
             let fe = fe || built.beam.is_none();
             if fe {
                 let n = 2 * built.modal.size();

@@ -104,6 +104,17 @@ pub(super) fn check_grid(flag: &str, text: &str) -> Result<(), String> {
     Ok(())
 }
 
+/// Whether `m.config` is a beam model (or absent: the thesis beam), decided as [`build`]
+/// decides it.
+pub(super) fn is_beam(m: &ModelArgs) -> bool {
+    m.config.as_ref().is_none_or(|p| {
+        std::fs::read_to_string(p).map_or(true, |text| {
+            gyrobeam_structure::detect_kind(&text).ok()
+                != Some(gyrobeam_structure::ModelKind::Structure)
+        })
+    })
+}
+
 pub(super) fn build(m: &ModelArgs, spin: f64, top_spin: f64, dense: bool) -> Result<Built, String> {
     let flags = [
         ("--damping", m.damping, "in [0, 1)"),
@@ -159,6 +170,15 @@ pub(super) fn build(m: &ModelArgs, spin: f64, top_spin: f64, dense: bool) -> Res
                     gyrobeam::read_model_file(p).map_err(|e| format!("--config {p}: {e}"))?
                 }
             };
+            let limit = gyrobeam::beam_spin_limit_rad_s(&model);
+            if top_spin > limit {
+                return Err(format!(
+                    "--spin: |{}| rad/s exceeds the limit of {limit:.3e} rad/s for the beam model \
+                     ({:e} x min(L sqrt(EI m), sqrt(GJ I_P)) / I_S; README: Input domain)",
+                    gyrobeam::numerics::compact(top_spin),
+                    gyrobeam::MAX_BEAM_GYROSCOPIC_RATIO
+                ));
+            }
             let sys = gyrobeam_response::thesis_beam_system(&model, m.elements as usize, spin)
                 .map_err(|e| format!("--config: {e}"))?;
             (sys, Some(model), None)
