@@ -252,6 +252,14 @@ model_cases! {
     zero_rotor_campbell: {"rotor.mass_kg": "0", "rotor.spin_inertia_kg_m2": "0",
         "rotor.transverse_inertia_kg_m2": "0"}
         ["campbell", "--spin", "0:1000:3", "--modes", "4"] => [];
+    length_1e300_validate: {"beam.length_m": "1e300"}
+        ["validate", "--elements", "20", "--modes", "3", "--spin", "0:100:2"] => [L];
+    length_1e300_frf: {"beam.length_m": "1e300"}
+        ["frf", "--spin", "100", "--input", "tip.fx", "--output", "tip.ux", "--freq", "1"] => [L];
+    gj_1e_150_fe_truncation: {"beam.gj_n_m2": "1e-150"}
+        ["fe", "truncation", "--no-response"] => [];
+    gj_1e_300_fe_truncation: {"beam.gj_n_m2": "1e-300"}
+        ["fe", "truncation", "--no-response"] => [];
     literal_1e309: {"beam.length_m": "1e309"} ["campbell", "--spin", "0", "--modes", "2"] => [L];
     literal_nan: {"beam.gj_n_m2": "NaN"} ["campbell", "--spin", "0", "--modes", "2"] => [GJ];
     literal_infinity: {"rotor.mass_kg": "Infinity"}
@@ -300,6 +308,21 @@ cli_cases! {
     negative_modes_named: ["campbell", "--spin", "5", "--modes", "-3"] => ["--modes"];
     fe_truncation_modes_beyond_model: ["fe", "truncation", "--no-response", "--modes", "1000"]
         => ["--modes"];
+    fe_simulate_damping_1e300: ["fe", "simulate", "--damping", "1e300"] => ["--damping"];
+    fe_simulate_damping_1e300_midpoint: ["fe", "simulate", "--damping", "1e300", "--integrator",
+        "midpoint"] => ["--damping"];
+    fe_simulate_damping_inside: ["fe", "simulate", "--damping", "4.59"] => [];
+    frf_beam_spin_1e300: ["frf", "--spin", "1e300", "--input", "tip.fx", "--output", "tip.ux",
+        "--freq", "1"] => ["--spin"];
+    jitter_beam_spin_1e300: ["jitter", "--spin", "0:1e300:3", "--static-imbalance", "1e-4",
+        "--output", "tip.ux"] => ["--spin"];
+    statespace_beam_spin_1e300: ["statespace", "--spin", "1e300", "--inputs",
+        "wheel.radial_force", "--outputs", "tip.ux"] => ["--spin"];
+    complex_modes_beam_spin_1e300: ["complex-modes", "--spin", "1e300"] => ["--spin"];
+    critical_speeds_beam_fe_spin_1e300: ["critical-speeds", "--fe", "--spin", "0:1e300:5"]
+        => ["--spin"];
+    critical_speeds_beam_closed_form_spin_1e300: ["critical-speeds", "--spin", "0:1e300:5"]
+        => [];
 }
 
 #[test]

@@ -52,9 +52,11 @@ EOF
 }
 
 # case NAME EXPECT ARGS...: EXPECT is `any` (answer or refusal), `refuse`, `answer`, or
-# `write` (exit 1 naming the destination; stdout goes to /dev/full).
+# `write` (exit 1 naming the destination; stdout goes to /dev/full). `any=WORD` and
+# `refuse=WORD` also require a refusal to contain WORD (the field or flag it must name).
 case_() {
-    local name="$1" expect="$2"
+    local name="$1" expect="${2%%=*}" word=""
+    [ "$2" != "$expect" ] && word="${2#*=}"
     shift 2
     local out="$work/out" err="$work/err" t="$work/time" stdout_to="$work/out"
     [ "$expect" = write ] && stdout_to=/dev/full
@@ -78,7 +80,8 @@ case_() {
         [ -n "$first" ] || first="$(head -c 100 "$out" | head -1)"
         ;;
     1) [ "$expect" = write ] && [ "$lines" = 1 ] && verdict=ok ;;
-    2) [ "$expect" != answer ] && [ "$expect" != write ] && [ "$lines" = 1 ] && verdict=ok ;;
+    2) [ "$expect" != answer ] && [ "$expect" != write ] && [ "$lines" = 1 ] &&
+        case "$first" in *"$word"*) true ;; *) false ;; esac && verdict=ok ;;
     esac
     [ "$verdict" = ok ] || failures=$((failures + 1))
     printf '%-4s %-44s exit %-3s %6ss wall %6ss cpu  %s\n' "$verdict" "$name" "$rc" "$wall" "$cpu" \
@@ -102,17 +105,25 @@ case_ modes_points_1e6_modes_1000 refuse modes --spin 100 --points 1000000 --mod
 case_ fe_simulate_dt_1e-5_t_end_1000 refuse fe simulate --dt 1e-5 --t-end 1000
 
 # --- hangs on extreme fields -------------------------------------------------------------
-for spec in beam.length_m=1e50 beam.length_m=1e300 beam.gj_n_m2=1e-150 \
+# A refusal must name the field (the limit is in the same line).
+for spec in beam.length_m=1e50 beam.length_m=1e300 beam.gj_n_m2=1e-150 beam.gj_n_m2=1e-300 \
     beam.ei_in_plane_n_m2=1e-300 beam.mass_per_length_kg_m=1e200 \
-    beam.polar_inertia_per_length_kg_m=1e150; do
+    beam.mass_per_length_kg_m=1e300 beam.polar_inertia_per_length_kg_m=1e150 \
+    beam.polar_inertia_per_length_kg_m=1e300; do
     f="field_${spec//[^a-z0-9]/_}.json"
+    field="${spec%%=*}"
     model "$f" "$spec"
-    case_ "campbell $spec" any campbell --spin 0 --modes 4 --config "$f"
-    case_ "modes $spec" any modes --spin 0 --modes 3 --config "$f"
-    case_ "fe simulate $spec" any fe simulate --config "$f"
-    case_ "fe truncation $spec" any fe truncation --no-response --config "$f"
-    case_ "validate $spec" any validate --elements 20 --modes 3 --spin 0:100:2 --config "$f"
+    case_ "campbell $spec" "any=$field" campbell --spin 0 --modes 4 --config "$f"
+    case_ "modes $spec" "any=$field" modes --spin 0 --modes 3 --config "$f"
+    case_ "fe simulate $spec" "any=$field" fe simulate --config "$f"
+    case_ "fe truncation $spec" "any=$field" fe truncation --no-response --config "$f"
+    case_ "validate $spec" "any=$field" validate --elements 20 --modes 3 --spin 0:100:2 --config "$f"
 done
+# Formerly refused without the field: validate (FE mass matrix), fe truncation (no bracket).
+case_ "validate beam.length_m=1e300 names it" refuse=beam.length_m validate --elements 20 --modes 3 \
+    --spin 0:100:2 --config field_beam_length_m_1e300.json
+case_ "fe truncation beam.gj_n_m2=1e-150 answers" answer fe truncation --config field_beam_gj_n_m2_1e_150.json
+case_ "fe truncation beam.gj_n_m2=1e-300 answers" answer fe truncation --no-response --config field_beam_gj_n_m2_1e_300.json
 
 # --- huge requests -----------------------------------------------------------------------
 case_ modes_10000 refuse modes --spin 100 --modes 10000
@@ -143,6 +154,9 @@ case_ outofplane_accel_1e300_t_end_1e10 refuse outofplane --profile step --accel
 case_ outofplane_t_end_1e300 refuse outofplane --profile step --t-end 1e300
 case_ hybrid_torque_1e308 refuse hybrid --torque-profile pulse --torque-n-m 1e308
 case_ hybrid_t_end_1e300 refuse hybrid --torque-profile pulse --t-end-s 1e300
+case_ fe_simulate_damping_1e300 refuse=--damping fe simulate --damping 1e300
+case_ fe_simulate_damping_1e300_midpoint refuse=--damping fe simulate --damping 1e300 --integrator midpoint
+case_ "fe simulate --damping 4.59 (just inside)" answer fe simulate --damping 4.59
 cat >tiny.json <<'EOF'
 {"hub": {"mass_kg": 100.0, "inertia_kg_m2": 50.0, "attachment_radius_m": 1.0},
  "appendage": {"length_m": 1e-80, "mass_per_length_kg_m": 15.0, "ei_n_m2": 11820.0}}
@@ -175,6 +189,14 @@ case_ full_disk_fe_modes write fe modes
 case_ full_disk_frf write frf --spin 100 --input wheel.radial_force --output tip.ux --freq 1:10:5
 case_ full_disk_model write model --example tripod
 case_ full_disk_figures write figures --only fig5_3 --out "$work/figs"
+case_ full_disk_validate write validate --elements 20 --modes 3 --spin 0:100:2
+case_ full_disk_fe_simulate write fe simulate
+case_ full_disk_outofplane write outofplane --profile step --t-end 1
+case_ full_disk_hybrid write hybrid --torque-profile pulse
+case_ full_disk_jitter write jitter --spin 0:1000:11 --static-imbalance 1e-4 --output tip.ux
+case_ full_disk_statespace write statespace --spin 100 --inputs wheel.radial_force --outputs tip.ux
+case_ full_disk_critical_speeds write critical-speeds --spin 0:1000:11
+case_ full_disk_complex_modes write complex-modes --spin 100
 "$bin" campbell --spin 5 --modes 0 2>/dev/full
 rc=$?
 if [ "$rc" = 2 ]; then v=ok; else v=FAIL; failures=$((failures + 1)); fi
@@ -188,6 +210,15 @@ else
     failures=$((failures + 1))
 fi
 printf '%-4s %-44s exit %-3s\n' "$v" closed_pipe_campbell "$rc"
+"$bin" figures --only fig5_3 --out "$work/pfigs" 2>"$work/err" | head -c 0
+rc="${PIPESTATUS[0]}"
+if [ "$rc" != 101 ] && [ "$rc" != 134 ] && ! grep -q panicked "$work/err"; then
+    v=ok
+else
+    v=FAIL
+    failures=$((failures + 1))
+fi
+printf '%-4s %-44s exit %-3s\n' "$v" closed_pipe_figures "$rc"
 
 # --- valid input accepted (or named) -----------------------------------------------------
 case_ fe_campbell_spin_-5 answer fe campbell --spin -5 --modes 3
@@ -260,6 +291,15 @@ case_ critical_speeds_tripod_grid_1e5 refuse critical-speeds --config tripod.jso
 case_ complex_modes_elements_100000 refuse complex-modes --spin 100 --elements 100000
 case_ complex_modes_tripod_modes_100000 any complex-modes --spin 100 --config tripod.json --modes 100000
 case_ frf_tripod_spin_1e300 refuse frf --config tripod.json --spin 1e300 --input wheel_a.radial_force --output apex.ux --freq 1
+# The beam's modal model: the spin limit of its rotor momentum (the closed form takes any).
+case_ frf_beam_spin_1e300 refuse=--spin frf --spin 1e300 --input wheel.radial_force --output tip.ux --freq 1
+case_ frf_beam_spin_1e20 refuse=--spin frf --spin 1e20 --input tip.fx --output tip.ux --freq 1
+case_ "frf beam spin 8e6 (just inside)" answer frf --spin 8e6 --input wheel.radial_torque --output tip.ry --freq 1
+case_ jitter_beam_spin_1e300 refuse=--spin jitter --spin 0:1e300:3 --static-imbalance 1e-4 --output tip.ux
+case_ statespace_beam_spin_1e300 refuse=--spin statespace --spin 1e300 --inputs wheel.radial_force --outputs tip.ux
+case_ complex_modes_beam_spin_1e300 refuse=--spin complex-modes --spin 1e300
+case_ critical_speeds_beam_fe_spin_1e300 refuse=--spin critical-speeds --fe --spin 0:1e300:5
+case_ critical_speeds_beam_closed_form_spin_1e300 answer critical-speeds --spin 0:1e300:5
 
 echo "# $failures failure(s)"
 exit "$failures"
