@@ -5,7 +5,7 @@ use gyrobeam::fe::truncation::{Family, ModeRef, TruncationStudy};
 use gyrobeam::fe::Discretisation;
 use serde::Serialize;
 
-use crate::cli_campbell::unsigned_zero;
+use crate::cli_campbell::{num, unsigned_zero};
 use crate::Format;
 
 fn json<T: Serialize>(v: &T) -> String {
@@ -47,7 +47,7 @@ pub(crate) fn modes(out: &ModesOut, format: Format) -> String {
                 "torsion [Hz]"
             );
             for k in 0..out.bending_hz.len().max(out.torsion_hz.len()) {
-                let cell = |v: &[f64]| v.get(k).map_or(String::new(), |x| format!("{x:.6}"));
+                let cell = |v: &[f64]| v.get(k).map_or(String::new(), |&x| num(x, 0, 6));
                 t += &format!(
                     "{:>4} {:>14} {:>14}\n",
                     k + 1,
@@ -68,21 +68,22 @@ pub(crate) fn simulate(r: &ExperimentResult, format: Format) -> String {
     let q = &r.quarter_times_s;
     let row = |v: &[f64]| {
         v.iter()
-            .map(|t| format!("{t:.4}"))
+            .map(|&t| num(t, 0, 4))
             .collect::<Vec<_>>()
             .join(" ")
     };
     let energy = if r.options.damping_ratio > 0.0 {
         format!(
             "energy change {:.2e} (dissipated by the modal damping ratio {})",
-            r.energy_drift, r.options.damping_ratio
+            r.energy_drift,
+            gyrobeam::numerics::compact(r.options.damping_ratio)
         )
     } else {
         format!("energy drift {:.2e}", r.energy_drift)
     };
     format!(
-        "closed-form period {:.4} s\nquarter-cycle times [s]\n  closed form: {}\n  bending (floating frame): {}\n  torsion (floating frame): {}\n  bending (inertial): {}\n  torsion (inertial): {}\n{energy}, angular momentum drift {:.2e}\n",
-        r.closed_form_period_s,
+        "closed-form period {} s\nquarter-cycle times [s]\n  closed form: {}\n  bending (floating frame): {}\n  torsion (floating frame): {}\n  bending (inertial): {}\n  torsion (inertial): {}\n{energy}, angular momentum drift {:.2e}\n",
+        num(r.closed_form_period_s, 0, 4),
         row(&q.closed_form),
         row(&q.bending),
         row(&q.torsion),
