@@ -60,7 +60,12 @@ fn scratch() -> PathBuf {
 
 fn file(name: &str, text: &str) -> String {
     let p = scratch().join(name);
-    std::fs::write(&p, text).unwrap();
+    // Tests running in parallel write the same file (each the same text): write a copy and
+    // rename it into place, so that a command started by another test never reads the file
+    // truncated and not yet written.
+    let copy = scratch().join(format!("{name}.{:?}", std::thread::current().id()));
+    std::fs::write(&copy, text).unwrap();
+    std::fs::rename(&copy, &p).unwrap();
     p.to_string_lossy().into_owned()
 }
 
