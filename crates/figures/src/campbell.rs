@@ -202,28 +202,3 @@ pub fn campbell(name: &str, data: &mut FigureData) -> Result<BuiltFigure, Figure
     );
     Ok(built)
 }
-
-#[cfg(test)]
-mod tests {
-    use super::*;
-
-    #[test]
-    fn whirl_runs_join_and_absorb_zero_spin() {
-        let b = FrequencyBranch {
-            mode: 1,
-            spin_rad_s: vec![0.0, 1.0, 2.0, 3.0],
-            frequency_hz: vec![0.0, 1.0, 2.0, 3.0],
-            whirl: vec![
-                Whirl::None,
-                Whirl::Forward,
-                Whirl::Backward,
-                Whirl::Backward,
-            ],
-        };
-        let runs = b.whirl_runs();
-        assert_eq!(runs.len(), 2);
-        assert_eq!(runs[0].0, Whirl::Forward);
-        assert_eq!(runs[0].1, vec![0.0, 1.0]);
-        assert_eq!(runs[1].1, vec![1.0, 2.0, 3.0]);
-    }
-}

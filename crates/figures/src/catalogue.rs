@@ -374,33 +374,3 @@ pub fn index_markdown() -> String {
     s.push('\n');
     s
 }
-
-#[cfg(test)]
-mod tests {
-    use super::*;
-
-    #[test]
-    fn names_round_trip_and_are_unique() {
-        for f in FigureId::all() {
-            assert_eq!(FigureId::parse(f.name()).unwrap(), f);
-        }
-        let mut v = names();
-        v.sort_unstable();
-        v.dedup();
-        assert_eq!(v.len(), CATALOGUE.len());
-        let ids: std::collections::HashSet<FigureId> = FigureId::all().into_iter().collect();
-        assert_eq!(ids.len(), CATALOGUE.len(), "each figure listed once");
-        let e = FigureId::parse("fig9_9").unwrap_err();
-        assert!(e.to_string().contains("fig5_10"), "{e}");
-    }
-
-    #[test]
-    fn the_index_has_one_row_per_figure() {
-        let index = index_markdown();
-        assert!(index.starts_with(INDEX_BEGIN) && index.ends_with(&format!("{INDEX_END}\n")));
-        for e in CATALOGUE {
-            let row = format!("| [{0}.png]({0}.png) ", e.name);
-            assert_eq!(index.matches(&row).count(), 1, "{}", e.name);
-        }
-    }
-}

@@ -129,16 +129,3 @@ pub fn matched_fe_modes(
     }
     Ok(MatchedFeModes { branches, matched })
 }
-
-#[cfg(test)]
-mod tests {
-    use super::*;
-
-    #[test]
-    fn correlation_ignores_scale_and_sign() {
-        let a = [1.0, 2.0, -1.0];
-        assert!((shape_correlation(&a, &[-2.0, -4.0, 2.0]) - 1.0).abs() < 1e-15);
-        assert!(shape_correlation(&[1.0, 0.0], &[0.0, 1.0]).abs() < 1e-15);
-        assert!(shape_correlation(&[0.0, 0.0], &[1.0, 0.0]).abs() < 1e-300);
-    }
-}

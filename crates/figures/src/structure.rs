@@ -339,22 +339,3 @@ impl StructureFigureData {
         })
     }
 }
-
-#[cfg(test)]
-mod tests {
-    use super::*;
-
-    #[test]
-    fn the_structure_index_has_one_row_per_figure() {
-        let index = structure_index_markdown();
-        assert!(index.starts_with(STRUCTURE_INDEX_BEGIN));
-        assert!(index.ends_with(&format!("{STRUCTURE_INDEX_END}\n")));
-        for e in STRUCTURE_CATALOGUE {
-            assert!(e.name.starts_with("structure_"), "{}", e.name);
-            let row = format!("| [{0}.png]({0}.png) ", e.name);
-            assert_eq!(index.matches(&row).count(), 1, "{}", e.name);
-        }
-        let err = structure_entry("structure_nothing").expect_err("unknown");
-        assert!(err.to_string().contains("structure_orbits"), "{err}");
-    }
-}

@@ -136,13 +136,3 @@ impl NpzWriter {
         out
     }
 }
-
-#[cfg(test)]
-mod tests {
-    #[test]
-    fn crc32_of_the_standard_check_string() {
-        // The CRC-32/ISO-HDLC check value of "123456789" is 0xCBF43926 (the catalogue of
-        // parametrised CRC algorithms).
-        assert_eq!(super::crc32(b"123456789"), 0xCBF4_3926);
-    }
-}

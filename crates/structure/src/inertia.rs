@@ -185,6 +185,8 @@ impl Hermitian {
     }
 }
 
+// The crate has no test harness of its own: the integration binary compiles this file as a
+// module of its own (tests/unit/structure.rs), these tests included.
 #[cfg(test)]
 mod tests {
     use super::*;

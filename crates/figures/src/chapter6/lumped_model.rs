@@ -263,19 +263,3 @@ pub fn lumped_model_figure(name: &str, title: &str, g: &LumpedModelGeometry) -> 
         table,
     }
 }
-
-#[cfg(test)]
-mod tests {
-    use super::*;
-
-    #[test]
-    fn lumped_model_matches_section_6_2() {
-        // Section 6.2: 15 bodies of 10 kg (15 kg/m times dz = 10 m / 15), the last at
-        // 14 dz = 9.333 m; I3 = 2.5 kg m (polar inertia per length) times dz = 1.6667 kg m^2.
-        let g = LumpedModelGeometry::equal_bodies(&Model::thesis(), 15);
-        assert_eq!(g.body_z_m.len(), 15);
-        assert!((g.body_mass_kg - 10.0).abs() < 1e-12);
-        assert!((g.body_z_m[14] - 9.333_333).abs() < 1e-5);
-        assert!((g.body_inertia_3_kg_m2 - 1.666_667).abs() < 1e-5);
-    }
-}
