@@ -213,7 +213,7 @@ pub struct MeanAxes {
 }
 
 /// The six unit rigid motions about `centre` on the coordinates of `sys`.
-fn unit_motions(sys: &AssembledSystem, centre: [f64; 3]) -> DMatrix<f64> {
+pub(crate) fn unit_motions(sys: &AssembledSystem, centre: [f64; 3]) -> DMatrix<f64> {
     let mut b = DMatrix::zeros(sys.dim(), 6);
     for (i, c) in sys.coordinates.iter().enumerate() {
         if let Coordinate::Node { point, dof } = *c {
@@ -235,8 +235,24 @@ fn unit_motions(sys: &AssembledSystem, centre: [f64; 3]) -> DMatrix<f64> {
     b
 }
 
+/// The six unit rigid motions of `sys` about its centre of mass, and the centre \[m\]
+/// (the origin when the structure has no free translation, e.g. no mass off its supports).
+pub(crate) fn motions_about_centre(sys: &AssembledSystem) -> (DMatrix<f64>, [f64; 3]) {
+    let b0 = unit_motions(sys, [0.0; 3]);
+    let g0 = b0.transpose() * mass_times(&sys.mass, &b0);
+    let m = g0[(0, 0)];
+    let centre = if m > 0.0 && g0[(1, 1)] > 0.0 && g0[(2, 2)] > 0.0 {
+        // Rotation j against translation k: sum m_p (e_j x x_p) . e_k = m [x_c]x_{jk}.
+        let s = g0.view((3, 0), (3, 3)) / m;
+        [s[(2, 1)], s[(0, 2)], s[(1, 0)]]
+    } else {
+        [0.0; 3]
+    };
+    (unit_motions(sys, centre), centre)
+}
+
 /// $MB$ for the columns of `b`.
-fn mass_times(m: &crate::CsrMatrix, b: &DMatrix<f64>) -> DMatrix<f64> {
+pub(crate) fn mass_times(m: &crate::CsrMatrix, b: &DMatrix<f64>) -> DMatrix<f64> {
     let mut out = DMatrix::zeros(b.nrows(), b.ncols());
     let mut y = vec![0.0; b.nrows()];
     for j in 0..b.ncols() {
@@ -253,13 +269,7 @@ impl MeanAxes {
         if !model.supports().is_empty() {
             return None;
         }
-        let b0 = unit_motions(sys, [0.0; 3]);
-        let g0 = b0.transpose() * mass_times(&sys.mass, &b0);
-        let m = g0[(0, 0)];
-        // Rotation j against translation k: sum m_p (e_j x x_p) . e_k = m [x_c]x_{jk}.
-        let s = g0.view((3, 0), (3, 3)) / m;
-        let centre = [s[(2, 1)], s[(0, 2)], s[(1, 0)]];
-        let six = unit_motions(sys, centre);
+        let (six, centre) = motions_about_centre(sys);
         let free_gimbals: Vec<usize> = model
             .cmgs()
             .iter()

@@ -79,7 +79,7 @@
 
 use nalgebra::{DMatrix, DVector, Vector3};
 
-use crate::assembly::{AssembledSystem, Coordinate};
+use crate::assembly::AssembledSystem;
 use crate::band_lu::BandLu;
 use crate::error::StructureError;
 use crate::model::StructureModel;
@@ -186,57 +186,6 @@ pub struct Simulation {
     pub gimbal_angle_rad: Vec<(String, Vec<f64>)>,
     /// The final coordinates $q$ and rates $q'$.
     pub final_state: (Vec<f64>, Vec<f64>),
-}
-
-fn cross(a: Vector3<f64>, b: Vector3<f64>) -> Vector3<f64> {
-    a.cross(&b)
-}
-
-/// The rigid basis $[T, R]$ (translations, rotations about the centre of mass) on the free
-/// coordinates, and the centre of mass.
-fn rigid_basis(sys: &AssembledSystem) -> (DMatrix<f64>, Vector3<f64>) {
-    let n = sys.dim();
-    let build = |centre: Vector3<f64>| {
-        let mut b = DMatrix::zeros(n, 6);
-        for (i, c) in sys.coordinates.iter().enumerate() {
-            if let Coordinate::Node { point, dof } = c {
-                let x = Vector3::from(sys.points[*point].position_m) - centre;
-                let k = dof.index();
-                for j in 0..3 {
-                    let e = Vector3::ith(j, 1.0);
-                    if k < 3 {
-                        b[(i, j)] = if k == j { 1.0 } else { 0.0 };
-                        b[(i, 3 + j)] = cross(e, x)[k];
-                    } else {
-                        b[(i, 3 + j)] = if k - 3 == j { 1.0 } else { 0.0 };
-                    }
-                }
-            }
-        }
-        b
-    };
-    let b0 = build(Vector3::zeros());
-    let mb = mul_cols(&sys.mass, &b0);
-    let g = b0.transpose() * &mb;
-    // R_j^T M T_k = m [x_c]x_{jk}; a structure with no free translation keeps the origin.
-    let m = g[(0, 0)];
-    let centre = if m > 0.0 && g[(1, 1)] > 0.0 && g[(2, 2)] > 0.0 {
-        let s = g.view((3, 0), (3, 3)) / m;
-        Vector3::new(s[(2, 1)], s[(0, 2)], s[(1, 0)])
-    } else {
-        Vector3::zeros()
-    };
-    (build(centre), centre)
-}
-
-fn mul_cols(m: &CsrMatrix, b: &DMatrix<f64>) -> DMatrix<f64> {
-    let mut out = DMatrix::zeros(b.nrows(), b.ncols());
-    let mut y = vec![0.0; b.nrows()];
-    for j in 0..b.ncols() {
-        m.mul_vec(b.column(j).as_slice(), &mut y);
-        out.set_column(j, &DVector::from_column_slice(&y));
-    }
-    out
 }
 
 fn rot_of(sys: &AssembledSystem, q: &[f64], point: usize) -> Vector3<f64> {
@@ -396,14 +345,14 @@ pub fn simulate(
     if q.len() != n || v.len() != n {
         return Err(req("initial_state", format!("expected {n} coordinates")));
     }
-    let (basis, _centre) = rigid_basis(&sys);
-    let mb = mul_cols(&sys.mass, &basis);
+    let (basis, _centre) = crate::rigid::motions_about_centre(&sys);
+    let mb = crate::rigid::mass_times(&sys.mass, &basis);
     let gram = basis.transpose() * &mb;
     let gram_inv = gram.clone().try_inverse();
     let rigid = RigidModes::new(model, &sys);
     let stiffness = ElasticStiffness {
         k: &sys.stiffness,
-        mv: mul_cols(&sys.mass, &rigid.vectors),
+        mv: crate::rigid::mass_times(&sys.mass, &rigid.vectors),
         v: rigid.vectors,
     };
     let node_of_rotor: Vec<usize> = rotors.iter().map(|r| r.node).collect();
