@@ -290,6 +290,49 @@ fn modal_frf_with_all_modes_equals_the_direct_solve_and_power_balances() {
 }
 
 #[test]
+fn a_torsion_family_far_below_the_bending_is_not_taken_for_a_rigid_motion() {
+    // GJ 1e-12 N m^2 under EI 11820 N m^2: the torsion modes' eigenvalues (~1e-13 rad^2/s^2)
+    // sit inside the rounding of the rigid zeros (~eps ||K||/||M||). Rigid motions dropped by
+    // eigenvalue order once swapped a torsion mode for a rigid one and gave |H| = 6.48e7 for
+    // tip.fx -> tip.ux at 1 Hz. Reference: the direct solve of the same full FE system.
+    let thesis_beam = *Model::thesis().beam();
+    let beam = gyrobeam::pde::Beam {
+        gj_n_m2: 1e-12,
+        ..thesis_beam
+    };
+    let model = Model::thesis().with_beam(beam).unwrap();
+    let sys = thesis_beam_system(&model, 10, 0.0).unwrap();
+    let modal = ModalModel::new(&sys, None).unwrap();
+    assert!(modal.mode_shape_constraint_residual() < 1e-12);
+    let f = [0.3, 1.0, 7.0];
+    let (i, o) = (
+        names(&["tip.fx", "tip.ty"]),
+        names(&["tip.ux", "tip.rz", "tip.ry"]),
+    );
+    let m = frequency_response(&modal, &[0.0], &i, &o, &f, FrfMethod::Modal).unwrap();
+    let d = frequency_response(&modal, &[0.0], &i, &o, &f, FrfMethod::Direct).unwrap();
+    // Every mode is kept, so there is no static correction; scale: the largest response of
+    // the input over all outputs (tip.fx -> tip.rz is exactly 0 in the direct solve).
+    // Tolerance: the eigenvectors separate bending from torsion to eps ||A|| / lambda_1,
+    // about 2e-8 on 10 elements (measured 8e-9 for tip.fx -> tip.rz at 1 Hz).
+    for b in 0..i.len() {
+        let peak = (0..o.len())
+            .flat_map(|a| d.values[a][b].iter().map(|z| z.norm()))
+            .fold(0.0, f64::max);
+        for a in 0..o.len() {
+            for (x, y) in m.values[a][b].iter().zip(&d.values[a][b]) {
+                assert!(
+                    (x - y).norm() <= 1e-7 * peak,
+                    "{}->{}: {x} vs {y}",
+                    i[b],
+                    o[a]
+                );
+            }
+        }
+    }
+}
+
+#[test]
 fn rigid_body_mass_line_is_exact_below_the_first_mode() {
     // Free-free, no spin, no damping: tip force to tip translation tends to the rigid
     // inertance -(1/m + d^2/I_2)/w^2, d the tip's distance from the centre of mass, plus the

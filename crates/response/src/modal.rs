@@ -22,6 +22,9 @@
 //! $x = (K + MRR^TM)^{-1}(f - MRR^Tf)$ (the shifted matrix is positive definite, and the
 //! inertia-relief load has no rigid part, so $x$ has none either). The residual of the
 //! modes not kept is $F_ef - \Phi\Lambda^{-1}\Phi^Tf$ ([`ModalModel::residual_response`]).
+//! A dense reduction ([`ModalModel::new`]) knows every mode and sums the modes not kept
+//! directly instead (no subtraction, so no cancellation when kept eigenvalues are tiny);
+//! with every mode kept there is no residual.
 
 use nalgebra::{Cholesky, DMatrix, DVector, SymmetricEigen};
 use num_complex::Complex64;
@@ -67,6 +70,16 @@ pub enum Flexibility {
         mass: gyrobeam_structure::CsrMatrix,
         /// The held coordinates.
         fixed: Vec<usize>,
+    },
+    /// The modes not kept themselves (a dense reduction knows every mode): the residual is
+    /// $\sum_{j\ not\ kept}\phi_j\phi_j^Tf/\lambda_j$ directly, with no cancellation
+    /// between $F_ef$ and the kept modes' part (which loses every digit when a kept
+    /// family's eigenvalues are tiny: $1/\lambda$ of a torsion of GJ 1e-12 N m^2).
+    Truncated {
+        /// M-orthonormal shapes of the modes not kept.
+        shapes: DMatrix<f64>,
+        /// Their eigenvalues $\lambda_j = \omega_j^2$ [rad^2/s^2].
+        eigenvalues: Vec<f64>,
     },
 }
 
@@ -168,17 +181,29 @@ impl ModalModel {
             .solve_lower_triangular(&lk.transpose())
             .ok_or(ResponseError::SingularMass)?;
         let a = (&a + a.transpose()) * 0.5;
-        let eig = SymmetricEigen::new(a);
-        let mut order: Vec<usize> = (0..n).collect();
-        order.sort_by(|&i, &j| eig.eigenvalues[i].total_cmp(&eig.eigenvalues[j]));
         let lt = l.transpose();
         let ne = n - nr;
+        // Deflate the rigid motions exactly, from geometry and mass, never by an eigenvalue
+        // cutoff: in y = L^T x they are the orthonormal columns U = L^T R; V completes them
+        // to an orthonormal basis, and the elastic problem is V^T A V (a family of elastic
+        // modes far below the others, e.g. a torsion of GJ 1e-9 N m^2 under a bending of EI
+        // 1e4 N m^2, is then never confused with the rigid zeros).
+        let v = if nr > 0 {
+            let qr = (&lt * &r).qr();
+            let mut q_t = DMatrix::<f64>::identity(n, n);
+            qr.q_tr_mul(&mut q_t);
+            q_t.rows(nr, ne).transpose()
+        } else {
+            DMatrix::identity(n, n)
+        };
+        let ae = v.transpose() * &a * &v;
+        let eig = SymmetricEigen::new((&ae + ae.transpose()) * 0.5);
+        let mut order: Vec<usize> = (0..ne).collect();
+        order.sort_by(|&i, &j| eig.eigenvalues[i].total_cmp(&eig.eigenvalues[j]));
         let mut shapes = DMatrix::zeros(n, ne);
         let mut eigenvalues = Vec::with_capacity(ne);
-        // Rigid motions are the nr lowest (K >= 0 on a structure): drop that many.
-        let skip = if nr > 0 { nr } else { 0 };
-        for (j, &k) in order.iter().skip(skip).enumerate() {
-            let y = eig.eigenvectors.column(k).into_owned();
+        for (j, &k) in order.iter().enumerate() {
+            let y = &v * eig.eigenvectors.column(k);
             let mut phi = lt
                 .solve_upper_triangular(&y)
                 .ok_or(ResponseError::SingularMass)?;
@@ -205,6 +230,11 @@ impl ModalModel {
             shapes.columns(0, keep).into_owned(),
             eigenvalues[..keep].to_vec(),
         )?;
+        // The residual of the modes not kept, from those modes (none when all are kept).
+        model.flexibility = (keep < ne).then(|| Flexibility::Truncated {
+            shapes: all.0.columns(keep, ne - keep).into_owned(),
+            eigenvalues: all.1[keep..].to_vec(),
+        });
         model.all_modes = Some(all);
         Ok(model)
     }
@@ -439,6 +469,16 @@ impl ModalModel {
                     let c = r.transpose() * mx;
                     g - r * c
                 }
+                Flexibility::Truncated {
+                    shapes,
+                    eigenvalues,
+                } => {
+                    let mut c = shapes.transpose() * p;
+                    for (cj, l) in c.iter_mut().zip(eigenvalues) {
+                        *cj /= *l;
+                    }
+                    shapes * c
+                }
             };
             solved.push(x);
         }
@@ -449,6 +489,9 @@ impl ModalModel {
                 .zip(solved[1].iter())
                 .map(|(a, b)| Complex64::new(*a, *b)),
         );
+        if matches!(flex, Flexibility::Truncated { .. }) {
+            return Some(x);
+        }
         let phi = self.shapes.map(|v| Complex64::new(v, 0.0));
         let coef = phi.transpose() * f;
         let scaled = DVector::from_iterator(
