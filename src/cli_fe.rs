@@ -232,6 +232,9 @@ pub(crate) fn fe_failure(e: FeError) -> Failure {
         e @ FeError::DampingTooLarge { .. } => {
             format!("--damping: {e}; use a smaller --dt-s or a smaller --damping")
         }
+        e @ FeError::Diverged { .. } => {
+            format!("--dt-s: {e}; use a smaller --dt-s or --integrator midpoint")
+        }
         other => other.to_string(),
     })
 }
@@ -288,9 +291,9 @@ pub fn run_fe(cmd: FeCommand) -> Result<(), Failure> {
             let model = load_model(&io.config)?;
             let s = lumped_model(&model, bodies as usize).map_err(fe_failure)?;
             let r = run_experiment(&s, &opts).map_err(|e| match e {
-                e @ (FeError::InvalidArgument { .. } | FeError::DampingTooLarge { .. }) => {
-                    fe_failure(e)
-                }
+                e @ (FeError::InvalidArgument { .. }
+                | FeError::DampingTooLarge { .. }
+                | FeError::Diverged { .. }) => fe_failure(e),
                 other => Failure(format!("simulate: {other}")),
             })?;
             emit(&io.output.out, &cli_fe_text::simulate(&r, io.output.format))

@@ -330,6 +330,22 @@ cli_cases! {
         => [];
 }
 
+/// A step past rk4's stability interval ($|\omega\,\Delta t| \le 2\sqrt 2$ on the imaginary
+/// axis) makes the integration diverge; the refusal names `--dt-s` (and points to the
+/// A-stable midpoint rule), and the same step with `--integrator midpoint` runs.
+#[test]
+fn fe_simulate_step_too_long_names_the_step() {
+    let args = strings(&["fe", "simulate", "--dt-s", "0.1", "--t-end-s", "50"]);
+    let r = wait(spawn(&args, Stdio::piped(), Stdio::piped())).expect("finishes");
+    let err = r.stderr.trim_end();
+    assert_eq!(r.status.code(), Some(2), "{err}");
+    assert_eq!(err.lines().count(), 1, "{err}");
+    assert!(err.contains("--dt-s") && err.contains("midpoint"), "{err}");
+    let mut args = args;
+    args.extend(strings(&["--integrator", "midpoint"]));
+    holds(&args, &[]);
+}
+
 #[test]
 fn figures_out_empty_is_refused() {
     // Refused, not written into the current directory.
