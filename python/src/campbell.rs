@@ -9,8 +9,8 @@ use pyo3::prelude::*;
 use pyo3::types::{PyDict, PyList};
 
 use crate::critical::CriticalSpeed;
+use crate::errors::value_error;
 use crate::model::Model;
-use crate::value_error;
 use crate::{critical, interrupt, pool};
 use pyo3::exceptions::PyValueError;
 

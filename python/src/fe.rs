@@ -15,8 +15,8 @@ use serde::Serialize;
 
 use crate::args::{self, bounds};
 use crate::campbell::CampbellResult;
+use crate::errors::value_error;
 use crate::model::Model;
-use crate::value_error;
 
 /// Spins solved between two looks for Ctrl-C (a few milliseconds at 200 elements).
 const SPINS_PER_CHUNK: usize = 16;

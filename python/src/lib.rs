@@ -9,14 +9,17 @@
 mod args;
 mod campbell;
 mod critical;
+mod errors;
 mod fe;
 mod interrupt;
 mod matrices;
 mod model;
+mod model_methods;
 mod modes;
 mod pool;
 mod statespace;
 mod structure;
+mod structure_methods;
 mod structure_results;
 
 use pyo3::prelude::*;
@@ -57,11 +60,6 @@ mod _gyrobeam {
 #[pyfunction]
 fn spin_spec<'py>(py: Python<'py>, spec: &str) -> PyResult<Bound<'py, numpy::PyArray1<f64>>> {
     use numpy::IntoPyArray;
-    let s = gyrobeam::campbell::SpinSpec::parse(spec).map_err(value_error)?;
+    let s = gyrobeam::campbell::SpinSpec::parse(spec).map_err(errors::value_error)?;
     Ok(s.values().to_vec().into_pyarray(py))
-}
-
-/// The `ValueError` of a library error (its one-line message).
-pub(crate) fn value_error(e: impl std::fmt::Display) -> PyErr {
-    pyo3::exceptions::PyValueError::new_err(e.to_string())
 }

@@ -86,7 +86,7 @@ pub fn matrices<'py>(py: Python<'py>, model: &StructureModel) -> PyResult<Bound<
     t.set_item("node", node)?;
     t.set_item("dof", dof)?;
     let flat: Vec<f64> = pos.iter().flatten().copied().collect();
-    let p = Array2::from_shape_vec((pos.len(), 3), flat).map_err(crate::value_error)?;
+    let p = Array2::from_shape_vec((pos.len(), 3), flat).map_err(crate::errors::value_error)?;
     t.set_item("position_m", p.into_pyarray(py))?;
     d.set_item("dofs", t)?;
     Ok(d)

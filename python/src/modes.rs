@@ -7,8 +7,8 @@ use numpy::{Complex64, IntoPyArray, PyArray1, PyArray2, PyArray3};
 use pyo3::prelude::*;
 
 use crate::campbell::whirl_code;
+use crate::errors::value_error;
 use crate::model::Model;
-use crate::value_error;
 
 /// The first modes at one spin rate, as `gyrobeam modes` gives them.
 ///

@@ -15,8 +15,8 @@ use pyo3::prelude::*;
 use pyo3::types::PyDict;
 
 use crate::args::{self, bounds};
-use crate::structure::structure_error;
-use crate::value_error;
+use crate::errors::structure_error;
+use crate::errors::value_error;
 
 /// The options both models share.
 pub struct Options {

@@ -13,9 +13,10 @@ use pyo3::prelude::*;
 use pyo3::types::{PyDict, PyList};
 
 use crate::campbell::{check_orders, critical_dict, plot, table, whirl_code, whirl_names, Event};
+use crate::errors::structure_error;
+use crate::errors::value_error;
 use crate::pool;
-use crate::structure::{structure_error, Solved, Structure};
-use crate::value_error;
+use crate::structure::{Solved, Structure};
 
 /// Relative tolerance of a critical spin.
 const CRITICAL_RTOL: f64 = 1e-12;

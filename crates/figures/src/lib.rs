@@ -26,6 +26,7 @@
 #![warn(missing_docs)]
 #![deny(clippy::float_cmp)]
 
+mod branch;
 pub mod campbell;
 mod campbell_layout;
 pub mod catalogue;
@@ -40,6 +41,7 @@ mod matching;
 pub mod structure;
 mod structure_campbell;
 pub mod structure_convergence;
+mod structure_data;
 mod structure_orbits;
 pub mod structure_response;
 mod structure_shapes;

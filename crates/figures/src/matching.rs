@@ -9,7 +9,7 @@
 use gyrobeam_fe::{FrozenModes, StructuralModel};
 use gyrobeam_pde::{ModeShape, Model, Whirl};
 
-use crate::campbell::FrequencyBranch;
+use crate::branch::FrequencyBranch;
 use crate::error::{self, FiguresError};
 
 /// Correlation below which a finite-element mode is not matched to any branch.

@@ -11,7 +11,7 @@ use gyrobeam_structure::{SpinSelection, StructureCampbell};
 
 use crate::error::FiguresError;
 use crate::layout::{mode_colour, num, sci, whirl_dash, whirl_legend, BuiltFigure};
-use crate::structure::{structure_err, StructureFigureData, STRUCTURE_CAMPBELL_MODES};
+use crate::structure_data::{structure_err, StructureFigureData, STRUCTURE_CAMPBELL_MODES};
 
 /// Points of one tracked branch: `(speed index, frequency [Hz], whirl per part)`.
 type BranchPoints = Vec<(usize, f64, Vec<Whirl>)>;

@@ -7,7 +7,7 @@ use gyrobeam_structure::{examples, FeOptions, StructureAnalysis, StructureModel}
 use crate::convergence::{convergence_figure, ConvergenceCurve, ConvergenceFamily};
 use crate::error::FiguresError;
 use crate::layout::BuiltFigure;
-use crate::structure::{exact_err, structure_err};
+use crate::structure_data::{exact_err, structure_err};
 
 /// Elements per member of the convergence study.
 pub const STRUCTURE_MESHES: [usize; 7] = [2, 3, 4, 6, 8, 12, 16];

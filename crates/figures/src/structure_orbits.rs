@@ -14,7 +14,7 @@ use nalgebra::Vector3;
 
 use crate::error::FiguresError;
 use crate::layout::{mode_colour, num, sci, whirl_dash, whirl_legend, BuiltFigure};
-use crate::structure::{StructureFigureData, STRUCTURE_ORBIT_MODES};
+use crate::structure_data::{StructureFigureData, STRUCTURE_ORBIT_MODES};
 
 /// Samples per period.
 const SAMPLES: usize = 120;

@@ -8,7 +8,7 @@ use nalgebra::{DVector, Vector3};
 
 use crate::error::FiguresError;
 use crate::layout::{mode_colour, num, sci, BuiltFigure};
-use crate::structure::{StructureFigureData, STRUCTURE_SHAPE_MODES};
+use crate::structure_data::{StructureFigureData, STRUCTURE_SHAPE_MODES};
 
 /// Points drawn inside each element (Hermite interpolation).
 const SUBDIVISIONS: usize = 6;

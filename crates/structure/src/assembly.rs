@@ -316,7 +316,7 @@ impl AssembledSystem {
             let d = gimbal_index[ci];
             let is = c.spin_inertia_kg_m2;
             let g = skew(c.spin_axis) * (-is);
-            let cv = crate::model::cross(c.gimbal_axis, c.spin_axis);
+            let cv = crate::geometry::cross(c.gimbal_axis, c.spin_axis);
             let mut t = Vec::new();
             push_rot(&mut t, &index[c.node], &g);
             let coupling = c.transverse_inertia_kg_m2 + c.gimbal_inertia_kg_m2;

@@ -23,8 +23,8 @@
 use std::collections::HashMap;
 use std::path::Path;
 
+use crate::geometry::{cross, Node};
 use crate::import::{read_dof_table, read_matrix_market_sized, DofRow};
-use crate::model::{cross, Node};
 use crate::sparse::{reverse_cuthill_mckee, BandCholesky, CsrMatrix};
 use crate::spec::{Dof, ImportedSpec};
 use crate::StructureError;

@@ -23,6 +23,7 @@ mod error;
 pub mod examples;
 mod export;
 mod frozen;
+mod geometry;
 mod import;
 mod imported;
 mod inertia;

@@ -12,7 +12,8 @@
 use nalgebra::{DMatrix, DVector};
 
 use crate::assembly::{AssembledSystem, Coordinate};
-use crate::model::{cross, StructureModel};
+use crate::geometry::cross;
+use crate::model::StructureModel;
 
 /// The rigid-body motions of an assembled structure.
 #[derive(Debug, Clone)]

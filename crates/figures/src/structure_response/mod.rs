@@ -16,13 +16,14 @@ use gyrobeam_plot::{
 use gyrobeam_response::critical::modal_branches;
 use gyrobeam_response::frf::log_grid;
 use gyrobeam_response::{
-    frequency_response, jitter_sweep, modal_critical_speeds, CriticalSpeed, Damping, FrfMethod,
-    JitterSweep, ModalModel, WheelDisturbance, WheelHarmonic,
+    frequency_response, jitter_sweep, modal_critical_speeds, Damping, FrfMethod, WheelDisturbance,
+    WheelHarmonic,
 };
 
 use crate::error::FiguresError;
 use crate::layout::{mode_colour, num, sci, whirl_dash, BuiltFigure, SPIN_LABEL};
-use crate::structure::StructureFigureData;
+pub use crate::structure_data::ResponseData;
+use crate::structure_data::StructureFigureData;
 
 mod campbell;
 pub use campbell::critical_speeds;
@@ -70,30 +71,21 @@ pub fn disturbance() -> WheelDisturbance {
     d
 }
 
-/// The response results the four figures share, computed once.
-#[derive(Debug, Clone)]
-pub struct ResponseData {
-    /// The damped modal model.
-    pub modal: ModalModel,
-    /// Index of the swept wheel among the system's rotors (rotors, then CMGs).
-    pub rotor: usize,
-    /// Outputs drawn.
-    pub outputs: Vec<String>,
-    /// The speeds of the branches and the critical-speed scan \[rad/s\].
-    pub speeds_rad_s: Vec<f64>,
-    /// Per speed, the first [`RESPONSE_BRANCHES`] branches: frequency \[Hz\] and whirl
-    /// about the wheel's axis.
-    pub branches: Vec<Vec<(f64, Whirl)>>,
-    /// The critical speeds of [`RESPONSE_ORDERS`] on those branches.
-    pub critical: Vec<CriticalSpeed>,
-    /// The jitter sweep over [`JITTER_SPEEDS`] with [`disturbance`].
-    pub jitter: JitterSweep,
-}
-
 fn response_err(figure: &str) -> impl Fn(gyrobeam_response::ResponseError) -> FiguresError + '_ {
     move |source| FiguresError::Response {
         figure: figure.to_string(),
         source,
+    }
+}
+
+impl StructureFigureData {
+    /// The response results shared by the critical-speed, Bode, jitter and waterfall
+    /// figures.
+    pub(crate) fn response(&mut self, figure: &str) -> Result<&ResponseData, FiguresError> {
+        if self.response.is_none() {
+            self.response = Some(compute(figure, self)?);
+        }
+        Ok(self.response.as_ref().expect("just set"))
     }
 }
 

@@ -19,6 +19,10 @@ use plotters_backend::{
 
 use super::glyphs::{self, Font};
 
+/// Font family name under which label text reaches this backend, which marks it as
+/// `class="text label"` (the same DejaVu Sans outlines).
+pub(super) const LABEL_FAMILY: &str = "gyrobeam-label";
+
 /// Integer units per nominal pixel in which plotters lays the figure out.
 pub(crate) const SCALE: u32 = 10;
 
@@ -338,7 +342,7 @@ impl DrawingBackend for SvgCanvas<'_> {
         let s = f64::from(SCALE);
         let k = size / font.units_per_em() / s;
         // Placed labels are marked, so a reader of the SVG can check what they avoid.
-        let class = if style.family().as_str() == super::labels::LABEL_FAMILY {
+        let class = if style.family().as_str() == LABEL_FAMILY {
             "text label"
         } else {
             "text"

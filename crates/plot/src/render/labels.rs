@@ -7,15 +7,11 @@
 use plotters::prelude::*;
 use plotters::style::text_anchor::{HPos, Pos, VPos};
 
-use super::canvas::{px, px_i};
+use super::canvas::{px, px_i, LABEL_FAMILY};
 use super::chart::{rgb, Chart};
 use super::glyphs::Font;
 use crate::figure::{Anchor, Panel, Shape};
 use crate::style::{self, GREY};
-
-/// Font family name under which label text reaches the SVG backend, which marks it as
-/// `class="text label"` (the same DejaVu Sans outlines).
-pub(super) const LABEL_FAMILY: &str = "gyrobeam-label";
 
 /// An axis-aligned box in backend units, `(left, top, right, bottom)`.
 pub(super) type BoxPx = (f64, f64, f64, f64);

@@ -1,7 +1,13 @@
 //! The model-file checks that need more than one field: frequency scales, the dof count,
 //! inertia tensors, name uniqueness, connectivity, file speeds and imported matrices.
 
-use super::*;
+use std::collections::HashMap;
+
+use super::{Beam, StructureModel, BEAM_FREQUENCY_SCALE_RANGE_RAD_S};
+use crate::assembly::{node_lumped_mass, AssembledSystem, Coordinate};
+use crate::sparse::BandCholesky;
+use crate::spec::{Dof, StructureSpec};
+use crate::StructureError;
 
 pub(super) fn check_frequency_scales(b: &Beam, p: &str) -> Result<(), StructureError> {
     let l = b.length_m;
@@ -243,12 +249,12 @@ impl StructureModel {
         let Some(imp) = &self.imported else {
             return Ok(());
         };
-        let sys = crate::assembly::AssembledSystem::new(self);
-        let Err(i) = crate::sparse::BandCholesky::factor_checked(&sys.mass, 1e-13) else {
+        let sys = AssembledSystem::new(self);
+        let Err(i) = BandCholesky::factor_checked(&sys.mass, 1e-13) else {
             return Ok(());
         };
         let where_ = match sys.coordinates[i] {
-            crate::assembly::Coordinate::Node { point, dof } if point < imp.nodes.len() => imp
+            Coordinate::Node { point, dof } if point < imp.nodes.len() => imp
                 .rows
                 .iter()
                 .position(|&(n, d)| n == point && d == dof)
@@ -303,7 +309,7 @@ impl StructureModel {
         if !self.beams.is_empty() || self.imported.is_some() {
             return Ok(());
         }
-        let m = crate::assembly::node_lumped_mass(self, 0);
+        let m = node_lumped_mass(self, 0);
         let translation = m[(0, 0)];
         let rot = m.fixed_view::<3, 3>(3, 3).into_owned();
         let pd = translation > 0.0 && rot.cholesky().is_some();
