@@ -707,5 +707,6 @@ fn cli_frf_modal_and_direct_agree() {
 }
 
 mod exact;
+mod schur;
 mod structure;
 mod tisserand;

@@ -282,20 +282,20 @@ impl ModalSweep {
             .iter()
             .map(|&l| if l > 0.0 { l.sqrt() } else { 1.0 })
             .collect();
-        let mut a = DMatrix::<Complex64>::zeros(n, n);
-        let re = |x: f64| Complex64::new(x, 0.0);
+        let mut a = DMatrix::<f64>::zeros(n, n);
         // Rows/columns: u = 0..nr, S eta = nr..nr+ne, eta' = nr+ne..n.
         let vel = |i: usize| if i < nr { i } else { i + ne };
         for i in 0..nr + ne {
             for j in 0..nr + ne {
-                a[(vel(i), vel(j))] = re(-b[(i, j)]);
+                a[(vel(i), vel(j))] = -b[(i, j)];
             }
         }
         for j in 0..ne {
-            a[(nr + j, nr + ne + j)] = re(scale[j]);
-            a[(nr + ne + j, nr + j)] = re(-modal.eigenvalues[j] / scale[j]);
+            a[(nr + j, nr + ne + j)] = scale[j];
+            a[(nr + ne + j, nr + j)] = -modal.eigenvalues[j] / scale[j];
         }
-        let schur = crate::schur::ShiftedSchur::new(a)?;
+        let schur = crate::schur::ShiftedSchur::from_real(a)?;
+        let re = |x: f64| Complex64::new(x, 0.0);
         let inputs = loads
             .iter()
             .map(|f| {

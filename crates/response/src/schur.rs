@@ -5,6 +5,12 @@
 //! complex multiply-adds, and an output $c^TUz$ is a dot product with the precomputed
 //! $U^Tc$. Unlike a sum over eigenvectors, no ill-conditioned eigenvector basis enters, so
 //! close or crossing modes cost no accuracy: the result is as accurate as a direct solve.
+//!
+//! A real $A$ (the modal state matrix of an FRF) is reduced by the real Schur form
+//! $A = QSQ^T$ ($S$ quasi-triangular, a $2\times2$ block per complex pair), about a sixth of
+//! the work of a complex QR iteration, and each $2\times2$ block is then triangularised by
+//! one complex plane rotation (the `rsf2csf` step: $O(N)$ per block), giving the same kind
+//! of complex Schur form $A = UTU^H$, as backward stable.
 
 use nalgebra::{DMatrix, DVector};
 use num_complex::Complex64;
@@ -25,18 +31,84 @@ pub struct ShiftedSchur {
     unitary: DMatrix<Complex64>,
 }
 
+fn not_converged(n: usize) -> ResponseError {
+    ResponseError::DimensionMismatch {
+        what: "Schur form (QR iteration did not converge)".into(),
+        expected: n,
+        got: 0,
+    }
+}
+
 impl ShiftedSchur {
     /// Schur form of `a`.
     pub fn new(a: DMatrix<Complex64>) -> Result<Self, ResponseError> {
         let n = a.nrows();
-        let schur = nalgebra::linalg::Schur::try_new(a, f64::EPSILON, 100 * n.max(10)).ok_or(
-            ResponseError::DimensionMismatch {
-                what: "Schur form (QR iteration did not converge)".into(),
-                expected: n,
-                got: 0,
-            },
-        )?;
+        let schur = nalgebra::linalg::Schur::try_new(a, f64::EPSILON, 100 * n.max(10))
+            .ok_or_else(|| not_converged(n))?;
         let (u, t) = schur.unpack();
+        Ok(Self::from_triangular(u, t))
+    }
+
+    /// Schur form of a real `a`: the real Schur form, its $2\times2$ blocks triangularised
+    /// by complex rotations (module docs).
+    pub fn from_real(a: DMatrix<f64>) -> Result<Self, ResponseError> {
+        let n = a.nrows();
+        let schur = nalgebra::linalg::Schur::try_new(a, f64::EPSILON, 100 * n.max(10))
+            .ok_or_else(|| not_converged(n))?;
+        let (q, s) = schur.unpack();
+        let mut u = q.map(|x| Complex64::new(x, 0.0));
+        let mut t = s.map(|x| Complex64::new(x, 0.0));
+        // Bottom up, as the block above a treated one is still real (Golub & Van Loan
+        // 7.4.1; MATLAB's rsf2csf): nalgebra leaves exact zeros below the diagonal except
+        // inside the blocks of complex pairs.
+        for m in (1..n).rev() {
+            let sub = t[(m, m - 1)].re;
+            if sub == 0.0 {
+                continue;
+            }
+            let k = m - 1;
+            // An eigenvalue of the block, less T[m][m].
+            let (a11, a12, a21, a22) = (t[(k, k)].re, t[(k, m)].re, sub, t[(m, m)].re);
+            let half = 0.5 * (a11 - a22);
+            let disc = half * half + a12 * a21;
+            let root = if disc < 0.0 {
+                Complex64::new(0.0, (-disc).sqrt())
+            } else {
+                Complex64::new(disc.sqrt(), 0.0)
+            };
+            let mu = Complex64::new(half, 0.0) + root;
+            let r = mu.norm().hypot(sub);
+            let (c, sn) = (mu / r, sub / r);
+            // G = [conj(c) s; -s c]: rows k, m of T from column k on, then columns k, m of
+            // T (rows 0..=m) and U by G^H.
+            for j in k..n {
+                let (x, y) = (t[(k, j)], t[(m, j)]);
+                t[(k, j)] = c.conj() * x + y * sn;
+                t[(m, j)] = c * y - x * sn;
+            }
+            let rotate_columns = |mat: &mut DMatrix<Complex64>, rows: usize| {
+                for i in 0..rows {
+                    let (x, y) = (mat[(i, k)], mat[(i, m)]);
+                    mat[(i, k)] = x * c + y * sn;
+                    mat[(i, m)] = y * c.conj() - x * sn;
+                }
+            };
+            rotate_columns(&mut t, m + 1);
+            rotate_columns(&mut u, n);
+            // The rotation leaves rounding below the diagonal (a block of an unconverged
+            // or non-standard form would leave more): refuse rather than drop it.
+            let block = a11.abs() + a12.abs() + a21.abs() + a22.abs();
+            if t[(m, k)].norm() > 1e-12 * block {
+                return Err(not_converged(n));
+            }
+            t[(m, k)] = Complex64::new(0.0, 0.0);
+        }
+        Ok(Self::from_triangular(u, t))
+    }
+
+    /// From $U$ and the upper triangle of $T$.
+    fn from_triangular(u: DMatrix<Complex64>, t: DMatrix<Complex64>) -> Self {
+        let n = t.nrows();
         let mut upper = Vec::with_capacity(n * n.saturating_sub(1) / 2);
         let mut start = Vec::with_capacity(n + 1);
         for i in 0..n {
@@ -47,13 +119,13 @@ impl ShiftedSchur {
         }
         start.push(upper.len());
         let diagonal = (0..n).map(|i| t[(i, i)]).collect();
-        Ok(ShiftedSchur {
+        ShiftedSchur {
             n,
             upper,
             start,
             diagonal,
             unitary: u,
-        })
+        }
     }
 
     /// The eigenvalues of $A$ (diagonal of $T$).
