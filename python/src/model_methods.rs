@@ -3,13 +3,14 @@
 //! validation, state space), each handing its work to the module that owns it.
 
 use gyrobeam::pde::{Model as RustModel, Rotor};
-use pyo3::exceptions::{PyFileNotFoundError, PyOSError, PyValueError};
+use pyo3::exceptions::PyValueError;
 use pyo3::prelude::*;
 use pyo3::types::PyTuple;
 use serde_json::{Map, Value};
 
 use crate::args::{self, bounds};
 use crate::campbell::{self, CampbellResult};
+use crate::errors::read_file;
 use crate::errors::value_error;
 use crate::fe::{FeModel, ValidationResult};
 use crate::model::{as_dict, json_loads, section, with_patches, Model};
@@ -55,14 +56,7 @@ impl Model {
     #[staticmethod]
     fn from_json(path: std::path::PathBuf) -> PyResult<Self> {
         let shown = path.display().to_string();
-        let text = std::fs::read_to_string(&path).map_err(|e| {
-            let msg = format!("{shown}: {e}");
-            if e.kind() == std::io::ErrorKind::NotFound {
-                PyFileNotFoundError::new_err(msg)
-            } else {
-                PyOSError::new_err(msg)
-            }
-        })?;
+        let text = read_file(&path)?;
         RustModel::from_json_str(&text)
             .map(|inner| Model { inner })
             .map_err(|e| PyValueError::new_err(format!("{shown}: {e}")))

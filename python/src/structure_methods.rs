@@ -3,11 +3,12 @@
 
 use gyrobeam::structure_solver::{self as solver};
 use gyrobeam_structure::{self as st};
-use pyo3::exceptions::{PyFileNotFoundError, PyOSError, PyValueError};
+use pyo3::exceptions::PyValueError;
 use pyo3::prelude::*;
 use pyo3::types::PyTuple;
 
 use crate::args::{self, bounds};
+use crate::errors::read_file;
 use crate::errors::structure_error;
 use crate::structure::{keep_count, rotor_names, structure_spins, Solved, Structure};
 use crate::structure_results::{StructureCampbellResult, StructureModesResult};
@@ -21,14 +22,7 @@ impl Structure {
     #[staticmethod]
     fn from_json(path: std::path::PathBuf) -> PyResult<Self> {
         let shown = path.display().to_string();
-        let text = std::fs::read_to_string(&path).map_err(|e| {
-            let msg = format!("{shown}: {e}");
-            if e.kind() == std::io::ErrorKind::NotFound {
-                PyFileNotFoundError::new_err(msg)
-            } else {
-                PyOSError::new_err(msg)
-            }
-        })?;
+        let text = read_file(&path)?;
         let dir = path.parent().unwrap_or(std::path::Path::new("."));
         Self::from_text(&text, Some(dir))
             .map(Self::new)
