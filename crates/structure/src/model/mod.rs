@@ -110,7 +110,7 @@ pub struct Cmg {
 pub struct Support {
     /// Index of the node.
     pub node: usize,
-    /// `fixed[d.index()]` for each [`Dof`].
+    /// `fixed[d.index()]` for each [`Dof`](crate::Dof).
     pub fixed: [bool; 6],
 }
 
