@@ -443,9 +443,9 @@ class Structure:
         inputs: Sequence[str],
         outputs: Sequence[str],
         modes: Optional[int] = None,
-        damping: float = 0.0,
-        rayleigh_alpha: float = 0.0,
-        rayleigh_beta: float = 0.0,
+        damping: Optional[float] = None,
+        rayleigh_alpha: Optional[float] = None,
+        rayleigh_beta: Optional[float] = None,
         rotor: Union[None, str, Sequence[str]] = None,
         static_correction: bool = True,
     ) -> "StateSpaceResult":
@@ -457,8 +457,11 @@ class Structure:
         ``rigid1`` ..., M-normalised, for motions its supports leave free). ``inputs``: ``PART.radial_force|radial_torque|axial_force|
         motor_torque`` or ``NODE.fx|fy|fz|tx|ty|tz`` [N, N m]; ``outputs``:
         ``NODE.ux`` ... ``NODE.rz`` [m, rad], NODE a model node or a point inside a member
-        as ``matrices()["dofs"]`` names it (``<member>#<k>``). Other arguments as
-        ``Model.statespace``."""
+        as ``matrices()["dofs"]`` names it (``<member>#<k>``). As ``gyrobeam statespace``
+        on the file: the sparse reduction with ``modes`` frozen elastic modes (60 if None)
+        and the static correction of the rest; ``damping`` (modal ratio) and
+        ``rayleigh_alpha``/``rayleigh_beta`` replace the model file's damping, which is kept
+        when all three are None. Other arguments as ``Model.statespace``."""
 
 class StructureCampbellResult(_CampbellArrays):
     """A structure's Campbell diagram: the first ``modes`` frequencies at ``n`` spins

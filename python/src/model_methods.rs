@@ -185,9 +185,9 @@ impl Model {
         let opts = crate::statespace::Options {
             spin,
             modes,
-            damping,
-            rayleigh_alpha,
-            rayleigh_beta,
+            damping: Some(damping),
+            rayleigh_alpha: Some(rayleigh_alpha),
+            rayleigh_beta: Some(rayleigh_beta),
             static_correction,
         };
         crate::statespace::beam(py, &self.inner, elements, &inputs, &outputs, &opts)

@@ -4,8 +4,8 @@
 
 use gyrobeam_response::frf::input_load;
 use gyrobeam_response::{
-    state_space, structure_system, thesis_beam_system, Damping, LinearGyroscopicSystem, ModalModel,
-    StateSpace,
+    state_space, thesis_beam_system, Damping, ModalModel, ResponseError, StateSpace,
+    StructureParts, STRUCTURE_MODES,
 };
 use gyrobeam_structure::StructureModel;
 use numpy::ndarray::Array2;
@@ -24,14 +24,37 @@ pub struct Options {
     pub spin: f64,
     /// Elastic modes kept (all if `None`).
     pub modes: Option<i64>,
-    /// Modal damping ratio.
-    pub damping: f64,
+    /// Modal damping ratio (`None` with both Rayleigh terms `None`: a structure keeps its
+    /// model file's damping; the beam has none).
+    pub damping: Option<f64>,
     /// Rayleigh alpha [1/s].
-    pub rayleigh_alpha: f64,
+    pub rayleigh_alpha: Option<f64>,
     /// Rayleigh beta [s].
-    pub rayleigh_beta: f64,
+    pub rayleigh_beta: Option<f64>,
     /// Static residual of the modes not kept in D.
     pub static_correction: bool,
+}
+
+impl Options {
+    /// The modal ratio and Rayleigh terms, 0 where not given.
+    fn damping_values(&self) -> (f64, f64, f64) {
+        (
+            self.damping.unwrap_or(0.0),
+            self.rayleigh_alpha.unwrap_or(0.0),
+            self.rayleigh_beta.unwrap_or(0.0),
+        )
+    }
+
+    /// Whether any damping argument was given.
+    fn damping_given(&self) -> bool {
+        self.damping.is_some() || self.rayleigh_alpha.is_some() || self.rayleigh_beta.is_some()
+    }
+
+    /// The damping the arguments give.
+    fn damping(&self) -> Damping {
+        let (z, a, b) = self.damping_values();
+        Damping::modal(z).with_rayleigh(a, b)
+    }
 }
 
 /// The command line's checks of `gyrobeam statespace`, with the argument names.
@@ -45,54 +68,31 @@ fn check(o: &Options) -> PyResult<Option<usize>> {
             )))
         }
     };
-    bad(
-        "damping",
-        o.damping,
-        (0.0..1.0).contains(&o.damping),
-        "in [0, 1)",
-    )?;
-    bad(
-        "rayleigh_alpha",
-        o.rayleigh_alpha,
-        o.rayleigh_alpha >= 0.0,
-        ">= 0",
-    )?;
-    bad(
-        "rayleigh_beta",
-        o.rayleigh_beta,
-        o.rayleigh_beta >= 0.0,
-        ">= 0",
-    )?;
+    let (z, a, b) = o.damping_values();
+    bad("damping", z, (0.0..1.0).contains(&z), "in [0, 1)")?;
+    bad("rayleigh_alpha", a, a >= 0.0, ">= 0")?;
+    bad("rayleigh_beta", b, b >= 0.0, ">= 0")?;
     bad("spin", o.spin, true, "finite")?;
     o.modes
         .map(|m| args::count("modes", m, 1, bounds::FE_MODES))
         .transpose()
 }
 
-/// Builds the modal model of `sys`, checks the names and exports the state space.
-fn finish(
-    py: Python<'_>,
-    mut sys: LinearGyroscopicSystem,
+/// The state space of `modal` at `spins` after checking the names.
+fn export(
+    modal: &ModalModel,
     spins: &[f64],
     inputs: &[String],
     outputs: &[String],
-    o: &Options,
-    modes: Option<usize>,
-) -> PyResult<StateSpaceResult> {
-    sys.damping = Damping::modal(o.damping).with_rayleigh(o.rayleigh_alpha, o.rayleigh_beta);
-    let ss = py
-        .detach(|| {
-            let modal = ModalModel::new(&sys, modes)?;
-            for i in inputs {
-                input_load(&modal.system, "inputs", i, &[1.0])?;
-            }
-            for out in outputs {
-                modal.system.output("outputs", out)?;
-            }
-            state_space(&modal, spins, inputs, outputs, o.static_correction)
-        })
-        .map_err(structure_error)?;
-    StateSpaceResult::new(py, ss)
+    static_correction: bool,
+) -> Result<StateSpace, ResponseError> {
+    for i in inputs {
+        input_load(&modal.system, "inputs", i, &[1.0])?;
+    }
+    for out in outputs {
+        modal.system.output("outputs", out)?;
+    }
+    state_space(modal, spins, inputs, outputs, static_correction)
 }
 
 /// `Model.statespace`: the thesis beam's consistent FE model (`elements`) at `spin`.
@@ -106,10 +106,15 @@ pub fn beam(
 ) -> PyResult<StateSpaceResult> {
     let modes = check(o)?;
     let elements = args::count("elements", elements, 1, bounds::ELEMENTS)?;
-    let sys = py
-        .detach(|| thesis_beam_system(model, elements, o.spin))
-        .map_err(value_error)?;
-    finish(py, sys, &[o.spin], inputs, outputs, o, modes)
+    let ss = py
+        .detach(|| {
+            let mut sys = thesis_beam_system(model, elements, o.spin)?;
+            sys.damping = o.damping();
+            let modal = ModalModel::new(&sys, modes)?;
+            export(&modal, &[o.spin], inputs, outputs, o.static_correction)
+        })
+        .map_err(structure_error)?;
+    StateSpaceResult::new(py, ss)
 }
 
 /// `Structure.statespace`: the driven parts (`rotor`; all if empty) at `spin`, the others
@@ -122,19 +127,32 @@ pub fn structure(
     outputs: &[String],
     o: &Options,
 ) -> PyResult<StateSpaceResult> {
-    let modes = check(o)?;
-    let sys = py
-        .detach(|| structure_system(model))
+    let modes = check(o)?.unwrap_or(STRUCTURE_MODES);
+    model
+        .check_spin("spin", rotor, o.spin)
         .map_err(structure_error)?;
-    let mut spins: Vec<f64> = sys.rotors().iter().map(|r| r.spin_rad_s).collect();
-    if rotor.is_empty() {
-        spins.iter_mut().for_each(|s| *s = o.spin);
-    }
-    for name in rotor {
-        let i = sys.rotor_index("rotor", name).map_err(structure_error)?;
-        spins[i] = o.spin;
-    }
-    finish(py, sys, &spins, inputs, outputs, o, modes)
+    // As `gyrobeam statespace`: assembled once, the sparse reduction, the arguments'
+    // damping (if any) carried onto the reduced model.
+    let ss = py
+        .detach(|| {
+            let parts = StructureParts::new(model)?;
+            let mut sys = parts.system.clone();
+            let mut spins: Vec<f64> = sys.rotors().iter().map(|r| r.spin_rad_s).collect();
+            if rotor.is_empty() {
+                spins.iter_mut().for_each(|s| *s = o.spin);
+            }
+            for name in rotor {
+                spins[sys.rotor_index("rotor", name)?] = o.spin;
+            }
+            let mut modal = parts.modal_model(model, modes)?;
+            if o.damping_given() {
+                sys.damping = o.damping();
+                modal = modal.with_system(&sys)?;
+            }
+            export(&modal, &spins, inputs, outputs, o.static_correction)
+        })
+        .map_err(structure_error)?;
+    StateSpaceResult::new(py, ss)
 }
 
 /// A labelled state-space model x' = A x + B u, y = C x + D u.

@@ -188,7 +188,7 @@ impl Structure {
     }
 
     /// A state-space model A, B, C, D at `spin` of the driven parts; see the stubs.
-    #[pyo3(signature = (spin, inputs, outputs, modes=None, damping=0.0, rayleigh_alpha=0.0, rayleigh_beta=0.0, rotor=None, static_correction=true))]
+    #[pyo3(signature = (spin, inputs, outputs, modes=None, damping=None, rayleigh_alpha=None, rayleigh_beta=None, rotor=None, static_correction=true))]
     #[allow(clippy::too_many_arguments)]
     fn statespace(
         &self,
@@ -197,9 +197,9 @@ impl Structure {
         inputs: Vec<String>,
         outputs: Vec<String>,
         modes: Option<i64>,
-        damping: f64,
-        rayleigh_alpha: f64,
-        rayleigh_beta: f64,
+        damping: Option<f64>,
+        rayleigh_alpha: Option<f64>,
+        rayleigh_beta: Option<f64>,
         rotor: Option<&Bound<'_, PyAny>>,
         static_correction: bool,
     ) -> PyResult<crate::statespace::StateSpaceResult> {

@@ -111,6 +111,23 @@ def test_beam_statespace_equals_the_command_line(cli):
     np.testing.assert_array_equal(ss.mode_frequency_hz, ranking["frequency_hz"])
 
 
+@pytest.mark.parametrize("damping", [None, 0.01])
+def test_structure_statespace_equals_the_command_line(cli, tmp_path, damping):
+    """The same sparse reduction (60 modes by default, here 20) and damping rule as
+    `gyrobeam statespace --config`: the file's damping unless an argument replaces it."""
+    path = tmp_path / "l-frame.json"
+    path.write_text(LFRAME.to_json())
+    args = ["statespace", "--config", str(path), "--rotor", "wheel_tip", "--spin", "400",
+            "--modes", "20", "--inputs", "wheel_tip.radial_torque", "--outputs", "tip.rz,tip.ux"]
+    if damping is not None:
+        args += ["--damping", str(damping)]
+    expected = cli.json(*args)
+    ss = LFRAME.statespace(400.0, ["wheel_tip.radial_torque"], ["tip.rz", "tip.ux"], modes=20,
+                           damping=damping, rotor="wheel_tip")
+    assert json.loads(ss.to_json()) == expected
+    assert ss.states[:2] == ["rigid.x_cm", "rigid.y_cm"]
+
+
 def test_statespace_errors_equal_the_command_line(cli):
     model = gyrobeam.Model.thesis()
     base = ["statespace", "--spin", "25", "--elements", "6"]

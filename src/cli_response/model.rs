@@ -233,7 +233,11 @@ pub(super) fn build(m: &ModelArgs, spin: f64, top_spin: f64, dense: bool) -> Res
                     sys.dim()
                 ));
             }
-            ModalModel::new(&sys, Some(modes.unwrap_or(60))).map_err(|e| e.to_string())?
+            ModalModel::new(
+                &sys,
+                Some(modes.unwrap_or(gyrobeam_response::STRUCTURE_MODES)),
+            )
+            .map_err(|e| e.to_string())?
         }
         Some(model) => {
             let parts = match parts {
@@ -242,7 +246,7 @@ pub(super) fn build(m: &ModelArgs, spin: f64, top_spin: f64, dense: bool) -> Res
                     .map_err(|e| format!("--config: {e}"))?,
             };
             let mut modal = parts
-                .modal_model(model, modes.unwrap_or(60))
+                .modal_model(model, modes.unwrap_or(gyrobeam_response::STRUCTURE_MODES))
                 .map_err(|e| format!("--config: {e}"))?;
             // The reduction copies the file's system: carry the flags' damping and lines of
             // sight over by rebuilding from the same reduction.

@@ -51,6 +51,8 @@ pub use jitter::{jitter_sweep, JitterSummary, JitterSweep};
 pub use modal::{Flexibility, ModalModel};
 pub use state::{ComplexModes, DampedMode, StateModel};
 pub use statespace::{state_space, StateSpace};
-pub use structure::{inertia_relief, structure_modal_model, structure_system, StructureParts};
+pub use structure::{
+    inertia_relief, structure_modal_model, structure_system, StructureParts, STRUCTURE_MODES,
+};
 pub use system::{DofLabel, LinearGyroscopicSystem, Output, RotorPort, SystemMatrix};
 pub use thesis::thesis_beam_system;

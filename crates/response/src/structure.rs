@@ -37,6 +37,11 @@ pub fn structure_system(model: &StructureModel) -> Result<LinearGyroscopicSystem
     Ok(StructureParts::new(model)?.system)
 }
 
+/// Frozen elastic modes a structure's modal model keeps when the caller names none (the
+/// command line's `--modes` default for structures and Python's `modes=None`); the rest
+/// enter as the static correction.
+pub const STRUCTURE_MODES: usize = 60;
+
 /// A structure assembled once: its system ([`structure_system`]) and the assembly and
 /// rigid motions its sparse reduction starts from, so that a caller that needs the system
 /// before the modal model (to check names and speeds, or set damping) does not assemble
