@@ -99,4 +99,18 @@ impl Damping {
             + self.rayleigh_alpha_per_s
             + self.rayleigh_beta_s * lambda
     }
+
+    /// The diagonal modal damping \[1/s\] of a modal model: $\alpha$ on each of `rigid`
+    /// rigid coordinates (their stiffness is zero), then [`Damping::elastic_coefficient`]
+    /// of each elastic mode with $\lambda_j$ from `eigenvalues`.
+    pub fn modal_coefficients(&self, rigid: usize, eigenvalues: &[f64]) -> Vec<f64> {
+        let mut c = vec![self.rayleigh_alpha_per_s; rigid];
+        c.extend(
+            eigenvalues
+                .iter()
+                .enumerate()
+                .map(|(j, &l)| self.elastic_coefficient(j, l)),
+        );
+        c
+    }
 }

@@ -271,14 +271,7 @@ impl ModalModel {
             });
         }
         let nr = rigid.ncols();
-        let d = &system.damping;
-        let mut damping = vec![d.rayleigh_alpha_per_s; nr];
-        damping.extend(
-            eigenvalues
-                .iter()
-                .enumerate()
-                .map(|(j, &l)| d.elastic_coefficient(j, l)),
-        );
+        let damping = system.damping.modal_coefficients(nr, &eigenvalues);
         Ok(ModalModel {
             system: system.clone(),
             rigid_basis: rigid,
@@ -327,14 +320,7 @@ impl ModalModel {
                 (&g - g.transpose()) * 0.5
             })
             .collect();
-        let d = &system.damping;
-        let mut damping = vec![d.rayleigh_alpha_per_s; nr];
-        damping.extend(
-            eigenvalues
-                .iter()
-                .enumerate()
-                .map(|(j, &l)| d.elastic_coefficient(j, l)),
-        );
+        let damping = system.damping.modal_coefficients(nr, &eigenvalues);
         let shifted =
             system.stiffness() + system.mass() * &rigid * rigid.transpose() * system.mass();
         let flexibility = Cholesky::new(shifted).map(Flexibility::Dense);
@@ -362,15 +348,9 @@ impl ModalModel {
                 got: system.dim(),
             });
         }
-        let d = &system.damping;
-        let mut damping = vec![d.rayleigh_alpha_per_s; self.rigid()];
-        damping.extend(
-            self.eigenvalues
-                .iter()
-                .enumerate()
-                .map(|(j, &l)| d.elastic_coefficient(j, l)),
-        );
-        self.damping = damping;
+        self.damping = system
+            .damping
+            .modal_coefficients(self.rigid(), &self.eigenvalues);
         self.system = system.clone();
         Ok(self)
     }
