@@ -11,11 +11,10 @@
 //! the `branch` identities and the crossings; veerings are local minima of a neighbour gap
 //! below 2 % with no exchange of identity.
 
-use std::collections::BTreeMap;
-
-use gyrobeam_campbell::{BranchEvent, EventKind};
 use gyrobeam_pde::Whirl;
-use gyrobeam_structure::{ShaftEllipse, SpinSelection, StructureCampbell, StructureModel};
+use gyrobeam_structure::{
+    CampbellTable, ShaftEllipse, SpinSelection, StructureCampbell, StructureModel,
+};
 use num_complex::Complex64 as C64;
 
 use crate::dynamic::ExactModel;
@@ -268,15 +267,11 @@ impl ExactStructure {
             },
         )?;
         let (roots, shaped): (Vec<_>, Vec<_>) = solved.into_iter().unzip();
-        let mut freq: Vec<Vec<f64>> = Vec::with_capacity(spins_rad_s.len());
-        let mut whirl = Vec::with_capacity(spins_rad_s.len());
-        let mut by_rotor: Vec<Vec<Vec<Whirl>>> = vec![Vec::new(); names.len()];
-        let mut branch: Vec<Vec<usize>> = Vec::new();
-        let mut events = Vec::new();
+        let mut table = CampbellTable::new(names.len(), modes, main);
         let mut prev: Option<Vec<Shaped>> = None;
         let mut next_id = modes;
         for ((&spin, r), s) in spins_rad_s.iter().zip(&roots).zip(shaped) {
-            let ids = match (&prev, branch.last()) {
+            let ids = match (&prev, table.last_branch()) {
                 (Some(p), Some(prev_ids)) => track(&s, p, prev_ids, &mut next_id),
                 _ => (0..modes).collect(),
             };
@@ -287,44 +282,11 @@ impl ExactStructure {
                     rotor_whirl[p].push(e.whirl);
                 }
             }
-            let main_whirl: Vec<Whirl> = (0..modes)
-                .map(|k| rotor_whirl.get(main).map_or(Whirl::None, |v| v[k]))
-                .collect();
-            if let (Some(last_f), Some(last_ids)) = (freq.last(), branch.last()) {
-                for k in 0..modes.saturating_sub(1) {
-                    if ids[k] == last_ids[k + 1] && ids[k + 1] == last_ids[k] {
-                        events.push(BranchEvent {
-                            kind: EventKind::Crossing,
-                            lower: k + 1,
-                            spin_rad_s: spin,
-                            gap_hz: (fw[k + 1] - fw[k]).min(last_f[k + 1] - last_f[k]).abs(),
-                            relative_gap: ((fw[k + 1] - fw[k]) / fw[k + 1]).abs(),
-                        });
-                    }
-                }
-            }
-            freq.push(fw);
-            whirl.push(main_whirl);
-            for (p, v) in rotor_whirl.into_iter().enumerate() {
-                by_rotor[p].push(v);
-            }
-            branch.push(ids);
+            table.push(spin, fw, ids, rotor_whirl);
             prev = Some(s);
         }
-        gyrobeam_campbell::add_veerings(&mut events, spins_rad_s, &freq, modes);
-        Ok(StructureCampbell {
-            model_kind: "structure",
-            model: self.model.spec().clone(),
-            method: "exact",
-            driven: selection.driven.iter().map(|&i| names[i].clone()).collect(),
-            spin_rad_s: spins_rad_s.to_vec(),
-            frequency_hz: freq,
-            whirl,
-            whirl_by_rotor: names.into_iter().zip(by_rotor).collect::<BTreeMap<_, _>>(),
-            branch,
-            events,
-            frozen_modes: 0,
-        })
+        let driven = selection.driven.iter().map(|&i| names[i].clone()).collect();
+        Ok(table.finish(self.model.spec().clone(), "exact", names, driven, 0))
     }
 }
 

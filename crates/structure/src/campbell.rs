@@ -91,6 +91,114 @@ pub struct StructureCampbell {
     pub frozen_modes: usize,
 }
 
+/// A structure Campbell diagram built speed by speed, as the finite-element and exact
+/// sweeps both do: each speed's frequencies, branch identities and whirl about each
+/// spinning part's axis; a crossing wherever two neighbouring modes exchange identities
+/// between consecutive speeds; the veerings ([`gyrobeam_campbell::add_veerings`]) when
+/// [`CampbellTable::finish`] closes it.
+#[derive(Debug, Clone)]
+pub struct CampbellTable {
+    modes: usize,
+    main: usize,
+    spin_rad_s: Vec<f64>,
+    frequency_hz: Vec<Vec<f64>>,
+    whirl: Vec<Vec<Whirl>>,
+    by_part: Vec<Vec<Vec<Whirl>>>,
+    branch: Vec<Vec<usize>>,
+    events: Vec<BranchEvent>,
+}
+
+impl CampbellTable {
+    /// An empty table of `modes` modes for `parts` spinning parts; the `whirl` column is
+    /// taken about part `main`'s axis.
+    pub fn new(parts: usize, modes: usize, main: usize) -> Self {
+        CampbellTable {
+            modes,
+            main,
+            spin_rad_s: Vec::new(),
+            frequency_hz: Vec::new(),
+            whirl: Vec::new(),
+            by_part: vec![Vec::new(); parts],
+            branch: Vec::new(),
+            events: Vec::new(),
+        }
+    }
+
+    /// The branch identities of the last speed pushed.
+    pub fn last_branch(&self) -> Option<&[usize]> {
+        self.branch.last().map(Vec::as_slice)
+    }
+
+    /// Adds speed `spin_rad_s`: `frequency_hz[k]` and `branch[k]` of mode `k + 1`,
+    /// `whirl_by_part[p][k]` its whirl about part `p`'s axis.
+    pub fn push(
+        &mut self,
+        spin_rad_s: f64,
+        frequency_hz: Vec<f64>,
+        branch: Vec<usize>,
+        whirl_by_part: Vec<Vec<Whirl>>,
+    ) {
+        let (modes, fw, ids) = (self.modes, &frequency_hz, &branch);
+        if let (Some(last_f), Some(last_ids)) = (self.frequency_hz.last(), self.branch.last()) {
+            for k in 0..modes.saturating_sub(1) {
+                if ids[k] == last_ids[k + 1] && ids[k + 1] == last_ids[k] {
+                    self.events.push(BranchEvent {
+                        kind: EventKind::Crossing,
+                        lower: k + 1,
+                        spin_rad_s,
+                        gap_hz: (fw[k + 1] - fw[k]).min(last_f[k + 1] - last_f[k]).abs(),
+                        relative_gap: ((fw[k + 1] - fw[k]) / fw[k + 1]).abs(),
+                    });
+                }
+            }
+        }
+        let main = whirl_by_part.get(self.main);
+        self.whirl.push(
+            (0..modes)
+                .map(|k| main.map_or(Whirl::None, |v| v[k]))
+                .collect(),
+        );
+        for (p, v) in whirl_by_part.into_iter().enumerate() {
+            self.by_part[p].push(v);
+        }
+        self.spin_rad_s.push(spin_rad_s);
+        self.frequency_hz.push(frequency_hz);
+        self.branch.push(branch);
+    }
+
+    /// The diagram, with the veerings added: `names` the spinning parts (file order),
+    /// `driven` those the sweep drove, `method` the solver, `frozen_modes` the reduced
+    /// model's kept modes (0 for the exact method).
+    pub fn finish(
+        mut self,
+        model: StructureSpec,
+        method: &'static str,
+        names: Vec<String>,
+        driven: Vec<String>,
+        frozen_modes: usize,
+    ) -> StructureCampbell {
+        gyrobeam_campbell::add_veerings(
+            &mut self.events,
+            &self.spin_rad_s,
+            &self.frequency_hz,
+            self.modes,
+        );
+        StructureCampbell {
+            model_kind: "structure",
+            model,
+            method,
+            driven,
+            spin_rad_s: self.spin_rad_s,
+            frequency_hz: self.frequency_hz,
+            whirl: self.whirl,
+            whirl_by_rotor: names.into_iter().zip(self.by_part).collect(),
+            branch: self.branch,
+            events: self.events,
+            frozen_modes,
+        }
+    }
+}
+
 /// Modal assurance criterion $|a^Hb|^2/(|a|^2|b|^2)$ with the squared norms given.
 fn mac(a: &nalgebra::DVector<Complex64>, b: &nalgebra::DVector<Complex64>, d: f64) -> f64 {
     let ab = a.dotc(b).norm_sqr();
@@ -166,13 +274,9 @@ pub fn campbell_with_progress(
         .map(|s| s.to_string())
         .collect();
     let main = selection.driven.first().copied().unwrap_or(0);
-    let mut freq = Vec::new();
-    let mut whirl = Vec::new();
-    let mut by_rotor: Vec<Vec<Vec<Whirl>>> = vec![Vec::new(); names.len()];
-    let mut branch: Vec<Vec<usize>> = Vec::new();
+    let mut table = CampbellTable::new(names.len(), modes, main);
     let mut prev_states: Option<Vec<nalgebra::DVector<Complex64>>> = None;
     let mut next_id = 0;
-    let mut events = Vec::new();
     // Spectra and their certification in parallel; identity tracking in order after.
     use rayon::prelude::*;
     let solved: Vec<Result<(Vec<f64>, SpinSpectrum), StructureError>> = spins_rad_s
@@ -204,7 +308,7 @@ pub fn campbell_with_progress(
                 (0..modes).collect::<Vec<_>>()
             }
             Some(prev) => {
-                let prev_ids = branch.last().expect("previous speed");
+                let prev_ids = table.last_branch().expect("previous speed");
                 let mut pairs = Vec::with_capacity(modes * modes);
                 let prev_norms: Vec<f64> = prev.iter().map(|v| v.norm_squared()).collect();
                 for (a, sa) in s.states.iter().take(modes).enumerate() {
@@ -231,7 +335,6 @@ pub fn campbell_with_progress(
             }
         };
         let mut fw = Vec::with_capacity(modes);
-        let mut main_whirl = Vec::with_capacity(modes);
         let mut rotor_whirl = vec![Vec::with_capacity(modes); names.len()];
         for k in 0..modes {
             fw.push(s.omega_rad_s[k] / (2.0 * std::f64::consts::PI));
@@ -244,43 +347,16 @@ pub fn campbell_with_progress(
             {
                 rotor_whirl[r].push(if zero { Whirl::None } else { e.whirl });
             }
-            main_whirl.push(rotor_whirl.get(main).map_or(Whirl::None, |v| v[k]));
         }
-        if let (Some(last_f), Some(last_ids)) = (freq.last(), branch.last()) {
-            let last_f: &Vec<f64> = last_f;
-            for k in 0..modes.saturating_sub(1) {
-                if ids[k] == last_ids[k + 1] && ids[k + 1] == last_ids[k] {
-                    events.push(BranchEvent {
-                        kind: EventKind::Crossing,
-                        lower: k + 1,
-                        spin_rad_s: spin,
-                        gap_hz: (fw[k + 1] - fw[k]).min(last_f[k + 1] - last_f[k]).abs(),
-                        relative_gap: ((fw[k + 1] - fw[k]) / fw[k + 1]).abs(),
-                    });
-                }
-            }
-        }
-        freq.push(fw);
-        whirl.push(main_whirl);
-        for (r, v) in rotor_whirl.into_iter().enumerate() {
-            by_rotor[r].push(v);
-        }
-        branch.push(ids);
+        table.push(spin, fw, ids, rotor_whirl);
         prev_states = Some(s.states.into_iter().take(modes).collect());
     }
-    // Veerings: a local minimum of a neighbour gap below 2 % with no exchange of identity.
-    gyrobeam_campbell::add_veerings(&mut events, spins_rad_s, &freq, modes);
-    Ok(StructureCampbell {
-        model_kind: "structure",
-        model: analysis.model.spec().clone(),
-        method: "fe",
-        driven: selection.driven.iter().map(|&i| names[i].clone()).collect(),
-        spin_rad_s: spins_rad_s.to_vec(),
-        frequency_hz: freq,
-        whirl,
-        whirl_by_rotor: names.into_iter().zip(by_rotor).collect(),
-        branch,
-        events,
-        frozen_modes: analysis.frozen.count(),
-    })
+    let driven = selection.driven.iter().map(|&i| names[i].clone()).collect();
+    Ok(table.finish(
+        analysis.model.spec().clone(),
+        "fe",
+        names,
+        driven,
+        analysis.frozen.count(),
+    ))
 }

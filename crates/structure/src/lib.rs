@@ -42,7 +42,9 @@ mod spinning;
 
 pub use analysis::{FeOptions, ShaftEllipse, StructureAnalysis, MAX_KEEP};
 pub use assembly::{node_lumped_mass, AssembledSystem, Coordinate, MeshElement, MeshPoint};
-pub use campbell::{campbell, campbell_with_progress, SpinSelection, StructureCampbell};
+pub use campbell::{
+    campbell, campbell_with_progress, CampbellTable, SpinSelection, StructureCampbell,
+};
 pub use error::StructureError;
 pub use export::{dof_table, export_files, export_structure_files, matrix_market, point_names};
 pub use frozen::{FrozenModes, DENSE_LIMIT};
