@@ -93,18 +93,7 @@ impl FeModel {
         for chunk in spins.chunks(SPINS_PER_CHUNK) {
             py.detach(|| {
                 for &spin in chunk {
-                    rows.push(
-                        gm.modes(spin, modes)?
-                            .iter()
-                            .map(|m| NaturalFrequency {
-                                index: m.index,
-                                omega_rad_s: m.omega_rad_s,
-                                frequency_hz: m.frequency_hz,
-                                whirl: m.whirl,
-                                multiplicity: 1,
-                            })
-                            .collect(),
-                    );
+                    rows.push(gyrobeam_fe::campbell_row(&gm, spin, modes)?);
                 }
                 Ok::<_, gyrobeam_fe::FeError>(())
             })

@@ -82,19 +82,27 @@ pub fn campbell_of(
     let gm = full_modal_model_of(s, frozen, modes)?;
     let rows = spins_rad_s
         .iter()
-        .map(|&spin| {
-            Ok(gm
-                .modes(spin, modes)?
-                .iter()
-                .map(|m| NaturalFrequency {
-                    index: m.index,
-                    omega_rad_s: m.omega_rad_s,
-                    frequency_hz: m.frequency_hz,
-                    whirl: m.whirl,
-                    multiplicity: 1,
-                })
-                .collect())
-        })
+        .map(|&spin| campbell_row(&gm, spin, modes))
         .collect::<Result<Vec<Vec<_>>, FeError>>()?;
     Ok(CampbellReport::from_rows(&s.model, spins_rad_s, &rows))
+}
+
+/// One spin's row of a Campbell diagram of `gm`: its first `modes` natural frequencies
+/// with whirl, in the closed form's report type (simple roots: the count separates them).
+pub fn campbell_row(
+    gm: &GyroscopicModalModel,
+    spin_rad_s: f64,
+    modes: usize,
+) -> Result<Vec<NaturalFrequency>, FeError> {
+    Ok(gm
+        .modes(spin_rad_s, modes)?
+        .iter()
+        .map(|m| NaturalFrequency {
+            index: m.index,
+            omega_rad_s: m.omega_rad_s,
+            frequency_hz: m.frequency_hz,
+            whirl: m.whirl,
+            multiplicity: 1,
+        })
+        .collect())
 }

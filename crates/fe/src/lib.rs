@@ -44,7 +44,7 @@ pub mod truncation;
 pub mod validation;
 
 pub use campbell::{
-    campbell, campbell_of, full_modal_model, full_modal_model_of, MAX_CAMPBELL_MODES,
+    campbell, campbell_of, campbell_row, full_modal_model, full_modal_model_of, MAX_CAMPBELL_MODES,
 };
 pub use consistent::{consistent_model, MAX_ELEMENTS};
 pub use error::FeError;
