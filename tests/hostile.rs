@@ -346,6 +346,67 @@ fn fe_simulate_step_too_long_names_the_step() {
     holds(&args, &[]);
 }
 
+/// `--modes` above a model's elastic count is refused by every response command, naming
+/// the flag and the count (it used to keep all modes silently).
+#[test]
+fn response_modes_beyond_the_model_are_refused() {
+    let refused = |args: &[String]| {
+        let r = wait(spawn(args, Stdio::piped(), Stdio::piped())).expect("finishes");
+        let err = r.stderr.trim_end();
+        assert_eq!(r.status.code(), Some(2), "{args:?}: {err}");
+        assert_eq!(err.lines().count(), 1, "{err}");
+        assert!(
+            err.starts_with("gyrobeam: --modes 100000: this model has only")
+                && err.contains("elastic modes"),
+            "{args:?}: {err}"
+        );
+    };
+    let beam = [
+        vec![
+            "frf", "--spin", "10", "--input", "tip.fx", "--output", "tip.ux", "--freq", "1",
+        ],
+        vec![
+            "statespace",
+            "--spin",
+            "10",
+            "--inputs",
+            "wheel.radial_force",
+            "--outputs",
+            "tip.ux",
+        ],
+        vec![
+            "jitter",
+            "--spin",
+            "1:10:3",
+            "--static-imbalance",
+            "1e-4",
+            "--output",
+            "tip.ux",
+        ],
+        vec!["complex-modes", "--spin", "10"],
+    ];
+    for args in beam {
+        let mut a = strings(&args);
+        a.extend(strings(&["--modes", "100000"]));
+        refused(&a);
+    }
+    let tripod = structure_file("tripod_modes", "tripod", |_| {});
+    let mut a = strings(&[
+        "statespace",
+        "--spin",
+        "10",
+        "--inputs",
+        "hub.fx",
+        "--outputs",
+        "hub.ux",
+        "--modes",
+        "100000",
+        "--config",
+    ]);
+    a.push(tripod);
+    refused(&a);
+}
+
 #[test]
 fn figures_out_empty_is_refused() {
     // Refused, not written into the current directory.

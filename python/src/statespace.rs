@@ -4,8 +4,7 @@
 
 use gyrobeam_response::frf::input_load;
 use gyrobeam_response::{
-    state_space, thesis_beam_system, Damping, ModalModel, ResponseError, StateSpace,
-    StructureParts, STRUCTURE_MODES,
+    state_space, thesis_beam_system, Damping, ModalModel, ResponseError, StateSpace, StructureParts,
 };
 use gyrobeam_structure::StructureModel;
 use numpy::ndarray::Array2;
@@ -127,7 +126,7 @@ pub fn structure(
     outputs: &[String],
     o: &Options,
 ) -> PyResult<StateSpaceResult> {
-    let modes = check(o)?.unwrap_or(STRUCTURE_MODES);
+    let modes = check(o)?;
     model
         .check_spin("spin", rotor, o.spin)
         .map_err(structure_error)?;
@@ -136,6 +135,7 @@ pub fn structure(
     let ss = py
         .detach(|| {
             let parts = StructureParts::new(model)?;
+            let modes = parts.modes_to_keep(modes);
             let mut sys = parts.system.clone();
             let mut spins: Vec<f64> = sys.rotors().iter().map(|r| r.spin_rad_s).collect();
             if rotor.is_empty() {

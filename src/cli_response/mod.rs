@@ -37,8 +37,8 @@ pub struct ModelArgs {
     #[arg(long, default_value_t = 20, value_parser = clap::value_parser!(u32).range(1..=MAX_RESPONSE_ELEMENTS as i64),
         help = format!("Beam models: consistent Hermite elements of the FE model (at most {MAX_RESPONSE_ELEMENTS})"))]
     elements: u32,
-    /// Elastic modes kept (beam: all if absent; structure: 60 if absent); the rest enter as
-    /// a static correction.
+    /// Elastic modes kept, at most the model's (beam: all if absent; structure: 60, or all
+    /// if fewer, if absent); the rest enter as a static correction.
     #[arg(long, value_parser = clap::value_parser!(u32).range(1..=gyrobeam_structure::MAX_KEEP as i64))]
     modes: Option<u32>,
     /// Structure models: the rotor whose speed --spin sets (default the first); the others

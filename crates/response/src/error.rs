@@ -54,6 +54,18 @@ pub enum ResponseError {
         /// The size it has.
         got: usize,
     },
+    /// More elastic modes were asked for than the model has.
+    #[error("--modes {requested}: this model has only {available} elastic modes (its {dofs} degrees of freedom less {rigid} rigid motions)")]
+    TooManyModes {
+        /// Elastic modes asked for.
+        requested: usize,
+        /// Elastic modes the model has.
+        available: usize,
+        /// Its degrees of freedom.
+        dofs: usize,
+        /// Its rigid motions.
+        rigid: usize,
+    },
     /// The mass matrix is not positive definite.
     #[error("the mass matrix is not positive definite")]
     SingularMass,

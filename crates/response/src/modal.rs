@@ -161,6 +161,24 @@ pub fn rigid_scale_of(
     Ok(t)
 }
 
+/// Refuses `keep` elastic modes above the `dofs - rigid` a model has.
+pub(crate) fn check_mode_count(
+    keep: Option<usize>,
+    dofs: usize,
+    rigid: usize,
+) -> Result<(), ResponseError> {
+    let available = dofs.saturating_sub(rigid);
+    match keep {
+        Some(requested) if requested > available => Err(ResponseError::TooManyModes {
+            requested,
+            available,
+            dofs,
+            rigid,
+        }),
+        _ => Ok(()),
+    }
+}
+
 impl ModalModel {
     /// Dense frozen-mode reduction keeping the lowest `keep` elastic modes (all if `None`).
     pub fn new(
@@ -172,6 +190,7 @@ impl ModalModel {
         let n = system.dim();
         let (r, t) = m_orthonormalise(mass, system.rigid_motions())?;
         let nr = r.ncols();
+        check_mode_count(keep, n, nr)?;
         let chol = Cholesky::new(mass.clone()).ok_or(ResponseError::SingularMass)?;
         let l = chol.l();
         let lk = l

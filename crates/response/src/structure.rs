@@ -38,8 +38,8 @@ pub fn structure_system(model: &StructureModel) -> Result<LinearGyroscopicSystem
 }
 
 /// Frozen elastic modes a structure's modal model keeps when the caller names none (the
-/// command line's `--modes` default for structures and Python's `modes=None`); the rest
-/// enter as the static correction.
+/// command line's `--modes` default for structures and Python's `modes=None`; all of them
+/// for a structure with fewer); the rest enter as the static correction.
 pub const STRUCTURE_MODES: usize = 60;
 
 /// A structure assembled once: its system ([`structure_system`]) and the assembly and
@@ -67,6 +67,18 @@ impl StructureParts {
         })
     }
 
+    /// The elastic modes the structure has: its coordinates less its rigid motions (the
+    /// most [`StructureParts::modal_model`] keeps).
+    pub fn elastic_modes(&self) -> usize {
+        self.system.dim().saturating_sub(self.rigid.count())
+    }
+
+    /// The modes to keep for a request of `modes` (`None`: [`STRUCTURE_MODES`], or all the
+    /// structure has if fewer).
+    pub fn modes_to_keep(&self, modes: Option<usize>) -> usize {
+        modes.unwrap_or_else(|| STRUCTURE_MODES.min(self.elastic_modes()))
+    }
+
     /// [`structure_modal_model`] of `model` (the model these parts were made from), on
     /// this system.
     pub fn modal_model(
@@ -79,6 +91,7 @@ impl StructureParts {
             assembled,
             rigid,
         } = self;
+        crate::modal::check_mode_count(Some(modes), system.dim(), rigid.count())?;
         let a = StructureAnalysis::from_assembly(
             model,
             assembled,
