@@ -13,6 +13,7 @@ use gyrobeam_response::{
 };
 
 mod model;
+use gyrobeam_response::limits::*;
 use model::*;
 
 /// Output format.
@@ -198,7 +199,7 @@ pub fn run(cmd: ResponseCommand) -> Result<(), String> {
             freq,
             direct,
         } => {
-            check_grid("--freq", &freq)?;
+            check_grid("--freq", &freq).map_err(|e| e.to_string())?;
             let built = build(&model, spin, spin.abs(), direct)?;
             let modal = &built.modal;
             check_names(&modal.system, &input, &output, "--input", "--output")?;
@@ -212,7 +213,8 @@ pub fn run(cmd: ResponseCommand) -> Result<(), String> {
                     format!("{} frequencies x {big}^3 coordinates", f.len()),
                     f.len() as f64 * (big as f64).powi(3),
                     MAX_DIRECT_WORK,
-                )?;
+                )
+                .map_err(|e| e.to_string())?;
             } else {
                 let n = modal.size();
                 check_work(
@@ -224,7 +226,8 @@ pub fn run(cmd: ResponseCommand) -> Result<(), String> {
                     ),
                     f.len() as f64 * cols * (n as f64).powi(2),
                     MAX_SWEEP_WORK,
-                )?;
+                )
+                .map_err(|e| e.to_string())?;
             }
             let method = if direct {
                 FrfMethod::Direct
@@ -291,7 +294,7 @@ pub fn run(cmd: ResponseCommand) -> Result<(), String> {
             spin,
             output,
         } => {
-            check_grid("--spin", &spin)?;
+            check_grid("--spin", &spin).map_err(|e| e.to_string())?;
             let sp = speeds(&spin)?;
             let built = build(&model, sp.first().copied().unwrap_or(0.0), top(&sp), false)?;
             let modal = &built.modal;
@@ -306,7 +309,8 @@ pub fn run(cmd: ResponseCommand) -> Result<(), String> {
                 ),
                 sp.len() as f64 * terms as f64 * (n as f64).powi(2),
                 MAX_SWEEP_WORK,
-            )?;
+            )
+            .map_err(|e| e.to_string())?;
             let mut harmonics = Vec::new();
             for (k, h) in disturbance.harmonics.iter().enumerate() {
                 let v: Vec<f64> = h
@@ -431,7 +435,7 @@ pub fn run(cmd: ResponseCommand) -> Result<(), String> {
             fe,
         } => {
             check_orders("--orders", &orders).map_err(|e| e.to_string())?;
-            check_grid("--spin", &spin)?;
+            check_grid("--spin", &spin).map_err(|e| e.to_string())?;
             let sp = speeds(&spin)?;
             if sp.windows(2).any(|w| w[1] <= w[0]) {
                 return Err("--spin: the scan grid must ascend".into());
@@ -451,7 +455,8 @@ pub fn run(cmd: ResponseCommand) -> Result<(), String> {
                     format!("{} grid points x {n}^3 (states)", sp.len()),
                     sp.len() as f64 * (n as f64).powi(3),
                     MAX_SCAN_WORK,
-                )?;
+                )
+                .map_err(|e| e.to_string())?;
             } else if sp.len().saturating_mul(branches) > MAX_SCAN_ROOTS {
                 return Err(format!(
                     "--spin/--branches: {} grid points x {branches} branches exceeds the limit of {MAX_SCAN_ROOTS} roots (README: Input domain)",
@@ -487,7 +492,8 @@ pub fn run(cmd: ResponseCommand) -> Result<(), String> {
                 format!("{n}^3 (states of the complex eigenproblem)"),
                 (n as f64).powi(3),
                 MAX_EIGEN_WORK,
-            )?;
+            )
+            .map_err(|e| e.to_string())?;
             let cm = StateModel::new(modal, &built.spins(spin))
                 .map_err(|e| e.to_string())?
                 .complex_modes(modal);

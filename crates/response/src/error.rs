@@ -54,6 +54,30 @@ pub enum ResponseError {
         /// The size it has.
         got: usize,
     },
+    /// A request whose work exceeds its limit ([`crate::limits`]).
+    #[error(
+        "{option}: {what} = {work:.2e} exceeds the limit of {limit:.1e} (README: Input domain)"
+    )]
+    TooMuchWork {
+        /// The option (flag or argument) whose value sets the work.
+        option: String,
+        /// What was counted, e.g. `2000 frequencies x 1 transfer functions x 228^2`.
+        what: String,
+        /// The work.
+        work: f64,
+        /// Its limit.
+        limit: f64,
+    },
+    /// A `START:STOP:COUNT` grid with more points than [`crate::limits::MAX_GRID_POINTS`].
+    #[error("{option}: COUNT must be at most {limit}, got {count}")]
+    GridTooLarge {
+        /// The option giving the grid.
+        option: String,
+        /// Its COUNT, as written.
+        count: String,
+        /// The limit.
+        limit: usize,
+    },
     /// More elastic modes were asked for than the model has.
     #[error("--modes {requested}: this model has only {available} elastic modes (its {dofs} degrees of freedom less {rigid} rigid motions)")]
     TooManyModes {

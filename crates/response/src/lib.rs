@@ -30,6 +30,7 @@ mod error;
 pub mod frf;
 pub mod hermitian;
 pub mod jitter;
+pub mod limits;
 pub mod modal;
 pub mod npz;
 pub mod schur;
