@@ -135,7 +135,7 @@ pub fn structure(
     let ss = py
         .detach(|| {
             let parts = StructureParts::new(model)?;
-            let modes = parts.modes_to_keep(modes);
+            let modes = parts.modes_to_keep(modes)?;
             let mut sys = parts.system.clone();
             let mut spins: Vec<f64> = sys.rotors().iter().map(|r| r.spin_rad_s).collect();
             if rotor.is_empty() {

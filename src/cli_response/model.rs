@@ -168,7 +168,7 @@ pub(super) fn build(m: &ModelArgs, spin: f64, top_spin: f64, dense: bool) -> Res
                 ));
             }
             let keep = match &parts {
-                Some(p) => p.modes_to_keep(modes),
+                Some(p) => p.modes_to_keep(modes).map_err(|e| e.to_string())?,
                 None => modes.unwrap_or(gyrobeam_response::STRUCTURE_MODES),
             };
             ModalModel::new(&sys, Some(keep)).map_err(|e| e.to_string())?
@@ -179,11 +179,10 @@ pub(super) fn build(m: &ModelArgs, spin: f64, top_spin: f64, dense: bool) -> Res
                 None => gyrobeam_response::StructureParts::new(model)
                     .map_err(|e| format!("--config: {e}"))?,
             };
-            let keep = parts.modes_to_keep(modes);
-            let mut modal = parts.modal_model(model, keep).map_err(|e| match e {
-                e @ gyrobeam_response::ResponseError::TooManyModes { .. } => e.to_string(),
-                e => format!("--config: {e}"),
-            })?;
+            let keep = parts.modes_to_keep(modes).map_err(|e| e.to_string())?;
+            let mut modal = parts
+                .modal_model(model, keep)
+                .map_err(|e| format!("--config: {e}"))?;
             // The reduction copies the file's system: carry the flags' damping and lines of
             // sight over by rebuilding from the same reduction.
             if damping_given || !m.los.is_empty() {

@@ -74,9 +74,11 @@ impl StructureParts {
     }
 
     /// The modes to keep for a request of `modes` (`None`: [`STRUCTURE_MODES`], or all the
-    /// structure has if fewer).
-    pub fn modes_to_keep(&self, modes: Option<usize>) -> usize {
-        modes.unwrap_or_else(|| STRUCTURE_MODES.min(self.elastic_modes()))
+    /// structure has if fewer); more than [`StructureParts::elastic_modes`] is refused
+    /// ([`ResponseError::TooManyModes`]).
+    pub fn modes_to_keep(&self, modes: Option<usize>) -> Result<usize, ResponseError> {
+        crate::modal::check_mode_count(modes, self.system.dim(), self.rigid.count())?;
+        Ok(modes.unwrap_or_else(|| STRUCTURE_MODES.min(self.elastic_modes())))
     }
 
     /// [`structure_modal_model`] of `model` (the model these parts were made from), on
