@@ -77,7 +77,79 @@ pub(crate) fn say_read(model: &st::StructureModel) {
     );
 }
 
+/// The speeds a structure command runs at: the parts `--rotor` names (all by default) at
+/// each `--spin` value, or, without `--spin`, every rotor and CMG at its file speed (no part
+/// driven; one speed, reported as the first part's file speed).
+#[derive(Debug, Clone, PartialEq)]
+pub(crate) struct Speeds {
+    /// The driven parts' spin at each row [rad/s] (the first part's file speed when
+    /// `file` is true; 0 for a model without spinning parts).
+    pub(crate) spins_rad_s: Vec<f64>,
+    /// True without `--spin`: no part is driven, all run at their file speeds.
+    pub(crate) file: bool,
+}
+
+impl Speeds {
+    /// The selection with no part driven when every part runs at its file speed.
+    fn select(&self, sel: st::SpinSelection) -> st::SpinSelection {
+        if self.file {
+            st::SpinSelection { driven: Vec::new() }
+        } else {
+            sel
+        }
+    }
+
+    /// What the table's footer says drives the rows.
+    fn drives(&self, model: &st::StructureModel, driven: &[String]) -> String {
+        if !self.file {
+            return format!("spin drives: {}", driven.join(", "));
+        }
+        let parts: Vec<String> = model
+            .spinner_names()
+            .iter()
+            .zip(model.file_spins_rad_s())
+            .map(|(n, w)| format!("{n} {} rad/s", gyrobeam::numerics::compact(w)))
+            .collect();
+        format!(
+            "no --spin: every rotor and CMG at its file speed ({})",
+            if parts.is_empty() {
+                "none in the model".to_string()
+            } else {
+                parts.join(", ")
+            }
+        )
+    }
+}
+
 impl StructureFlags {
+    /// The speeds of a structure command: `--spin`'s values, or the file speeds (then
+    /// `--rotor`, which names what `--spin` drives, is refused).
+    pub(crate) fn speeds(
+        &self,
+        model: &st::StructureModel,
+        spin: Option<&[f64]>,
+    ) -> Result<Speeds, Failure> {
+        match spin {
+            Some(v) => {
+                let top = v.iter().fold(0.0f64, |a, w| a.max(w.abs()));
+                model.check_spin("--spin", &self.rotor, top)?;
+                Ok(Speeds {
+                    spins_rad_s: v.to_vec(),
+                    file: false,
+                })
+            }
+            None if !self.rotor.is_empty() => Err(Failure(
+                "--rotor: names the parts that --spin drives; give --spin too (without it every \
+                 rotor and CMG runs at its file speed)"
+                    .into(),
+            )),
+            None => Ok(Speeds {
+                spins_rad_s: vec![model.file_spins_rad_s().first().copied().unwrap_or(0.0)],
+                file: true,
+            }),
+        }
+    }
+
     /// Rejects structure-only flags with a beam model.
     pub(crate) fn check_beam(&self) -> Result<(), Failure> {
         if !self.rotor.is_empty() {
@@ -128,16 +200,33 @@ fn mark(w: gyrobeam::pde::Whirl) -> char {
     }
 }
 
+/// How a work message names the passes over the speeds the user asked for: nothing for
+/// one pass, "x 3 (the --orders search)" for the critical-speed search's extra evaluations.
+fn passes(work: usize) -> String {
+    if work > 1 {
+        format!(" x {work} (the --orders search)")
+    } else {
+        String::new()
+    }
+}
+
 /// Refuses an exact-method request above
 /// [`MAX_EXACT_WORK`](st::limits::MAX_EXACT_WORK): roots x max(order, 40)^3, the order of
-/// the dynamic matrix being 6 per node plus one per CMG.
-fn exact_work(model: &st::StructureModel, speeds: usize, modes: usize) -> Result<(), Failure> {
+/// the dynamic matrix being 6 per node plus one per CMG; `work` passes over the `speeds`
+/// the user asked for.
+fn exact_work(
+    model: &st::StructureModel,
+    speeds: usize,
+    work: usize,
+    modes: usize,
+) -> Result<(), Failure> {
     let order = 6 * model.nodes().len() + model.cmgs().len();
-    let roots = speeds as f64 * modes as f64;
+    let roots = (work * speeds) as f64 * modes as f64;
     st::limits::check_work(
         "--spin/--modes",
         &format!(
-            "{speeds} speeds x {modes} modes x {}^3 (dynamic matrix order)",
+            "{speeds} speeds{} x {modes} modes x {}^3 (dynamic matrix order)",
+            passes(work),
             order.max(40)
         ),
         roots * (order.max(40) as f64).powi(3),
@@ -148,13 +237,16 @@ fn exact_work(model: &st::StructureModel, speeds: usize, modes: usize) -> Result
 }
 
 /// Refuses a finite-element sweep above [`MAX_SWEEP_WORK`](st::limits::MAX_SWEEP_WORK):
-/// speeds x (reduced coordinates)^3.
-fn sweep_work(a: &st::StructureAnalysis, speeds: usize) -> Result<(), Failure> {
+/// speeds x (reduced coordinates)^3, `work` passes over the `speeds` the user asked for.
+fn sweep_work(a: &st::StructureAnalysis, speeds: usize, work: usize) -> Result<(), Failure> {
     let n = a.reduced.basis.ncols();
     st::limits::check_work(
         "--spin",
-        &format!("{speeds} speeds x {n}^3 (reduced coordinates)"),
-        speeds as f64 * (n as f64).powi(3),
+        &format!(
+            "{speeds} speeds{} x {n}^3 (reduced coordinates)",
+            passes(work)
+        ),
+        (work * speeds) as f64 * (n as f64).powi(3),
         st::limits::MAX_SWEEP_WORK,
         "ask for fewer speeds or modes",
     )?;
@@ -186,27 +278,27 @@ fn orders_rows<E: std::error::Error + 'static>(
 pub(crate) fn campbell(
     model: &st::StructureModel,
     flags: &StructureFlags,
-    spins: &[f64],
+    speeds: &Speeds,
     modes: usize,
     orders: &[f64],
     format: Format,
 ) -> Result<String, Failure> {
-    let top = spins.iter().fold(0.0f64, |a, w| a.max(w.abs()));
-    model.check_spin("--spin", &flags.rotor, top)?;
+    let spins = &speeds.spins_rad_s[..];
     // The critical-speed search evaluates the branches once per grid speed and a few
     // times per crossing: about twice the sweep's work.
     let work = if orders.is_empty() { 1 } else { 3 };
     let (r, rows) = match flags.solver(model)? {
         Some(e) => {
-            let sel = e.selection(&flags.rotor)?;
-            exact_work(model, work * spins.len(), modes)?;
+            let sel = speeds.select(e.selection(&flags.rotor)?);
+            exact_work(model, spins.len(), work, modes)?;
             let r = e.campbell(&sel, spins, modes)?;
             let rows = orders_rows(&r, orders, spins, modes, |s| e.campbell(&sel, &[s], modes))?;
             (r, rows)
         }
         None => {
             let (a, sel) = flags.analysis(model, modes)?;
-            sweep_work(&a, work * spins.len())?;
+            let sel = speeds.select(sel);
+            sweep_work(&a, spins.len(), work)?;
             let r = st::campbell(&a, &sel, spins, modes)?;
             let rows = orders_rows(&r, orders, spins, modes, |s| {
                 st::campbell(&a, &sel, &[s], modes)
@@ -260,10 +352,15 @@ pub(crate) fn campbell(
                 }
                 s.push('\n');
             }
+            let main = r
+                .driven
+                .first()
+                .cloned()
+                .or_else(|| model.spinner_names().first().map(|n| n.to_string()));
             s.push_str(&format!(
-                "spin drives: {}; F/B = forward/backward whirl about the axis of {} (counter-clockwise/clockwise seen from +axis)\n",
-                r.driven.join(", "),
-                r.driven.first().map_or("-", String::as_str)
+                "{}; F/B = forward/backward whirl about the axis of {} (counter-clockwise/clockwise seen from +axis)\n",
+                speeds.drives(model, &r.driven),
+                main.as_deref().unwrap_or("-")
             ));
             s.push_str(&crate::cli_campbell::event_lines(&r.events));
         }
@@ -278,24 +375,25 @@ pub(crate) fn campbell(
 pub(crate) fn modes(
     model: &st::StructureModel,
     flags: &StructureFlags,
-    spin: f64,
+    speeds: &Speeds,
     modes: usize,
     points: usize,
     format: Format,
 ) -> Result<String, Failure> {
-    model.check_spin("--spin", &flags.rotor, spin)?;
+    let spin = speeds.spins_rad_s[0];
     let (r, json) = match flags.solver(model)? {
         Some(e) => {
-            exact_work(model, 1, modes)?;
+            exact_work(model, 1, 1, modes)?;
             gyrobeam::structure_solver::check_exact_samples(model, modes, points)?;
-            let sel = e.selection(&flags.rotor)?;
+            let sel = speeds.select(e.selection(&flags.rotor)?);
             let x = e.modes(&sel, spin, modes, points)?;
             let json = serde_json::to_string(&x).expect("report serialises");
             (x.report, json)
         }
         None => {
             let (a, sel) = flags.analysis(model, modes)?;
-            sweep_work(&a, 1)?;
+            let sel = speeds.select(sel);
+            sweep_work(&a, 1, 1)?;
             let r = st::modes(&a, &sel, spin, modes)?;
             let json = serde_json::to_string(&r).expect("report serialises");
             (r, json)
@@ -331,11 +429,12 @@ pub(crate) fn modes(
             }
         }
         Format::Table => {
-            s.push_str(&format!(
-                "spin {} rad/s; shapes: {}\n",
-                gyrobeam::numerics::compact(r.spin_rad_s),
-                r.normalisation
-            ));
+            let at = if speeds.file {
+                speeds.drives(model, &[])
+            } else {
+                format!("spin {} rad/s", gyrobeam::numerics::compact(r.spin_rad_s))
+            };
+            s.push_str(&format!("{at}; shapes: {}\n", r.normalisation));
             for m in &r.modes {
                 // A 0 Hz mode (a rigid motion at zero spin) has no period.
                 let period = if m.period_s.is_finite() {

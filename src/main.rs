@@ -35,9 +35,11 @@ struct Cli {
 enum Command {
     /// Natural frequencies against spin rate (a Campbell diagram).
     Campbell {
-        /// Spin rate(s) [rad/s]: W, or START:STOP:COUNT (COUNT values, STOP included).
+        /// Spin rate(s) [rad/s]: W, or START:STOP:COUNT (COUNT values, STOP included), of
+        /// the parts --rotor names. Structure models without --spin: every rotor and CMG at
+        /// its file speed (one row). Required for the beam model.
         #[arg(long, value_parser = cli_args::parse_spin, allow_hyphen_values = true)]
-        spin: SpinSpec,
+        spin: Option<SpinSpec>,
         /// Number of modes (mode 1 is the nutation branch).
         #[arg(long, value_parser = clap::value_parser!(u32).range(1..=gyrobeam::campbell::MAX_MODES as i64))]
         modes: u32,
@@ -53,9 +55,10 @@ enum Command {
     },
     /// Complex mode shapes, whirl and tip amplitudes at one spin rate.
     Modes {
-        /// Spin rate [rad/s].
+        /// Spin rate [rad/s] of the parts --rotor names. Structure models without --spin:
+        /// every rotor and CMG at its file speed. Required for the beam model.
         #[arg(long, value_parser = cli_args::finite, allow_hyphen_values = true)]
-        spin: f64,
+        spin: Option<f64>,
         /// Number of modes (at most `gyrobeam::MAX_SHAPE_MODES`).
         #[arg(long, value_parser = clap::value_parser!(u32).range(1..=gyrobeam::MAX_SHAPE_MODES as i64),
             help = format!("Number of modes (at most {}: each needs its own root search and null vector)", gyrobeam::MAX_SHAPE_MODES))]
@@ -111,6 +114,12 @@ impl<E: std::fmt::Display> From<E> for Failure {
     fn from(e: E) -> Self {
         Failure(e.to_string())
     }
+}
+
+/// The refusal of a command without `--spin` on the beam model (a structure file's rotors
+/// have file speeds; the beam model's rotor has none).
+pub(crate) fn spin_required() -> Failure {
+    Failure("missing required argument --spin <SPIN> (the beam model has no file speed)".into())
 }
 
 pub(crate) fn load_model(config: &Option<String>) -> Result<Model, Failure> {
@@ -169,18 +178,15 @@ fn run(cli: Cli) -> Result<(), Failure> {
             structure,
         } => {
             let f = io.output.format;
-            cli_campbell::check_orders(&orders, spin.values(), f)?;
             if let Some(m) = cli_structure::structure_config(&io.config)? {
-                let text = cli_structure::campbell(
-                    &m,
-                    &structure,
-                    spin.values(),
-                    modes as usize,
-                    &orders,
-                    f,
-                )?;
+                let speeds = structure.speeds(&m, spin.as_ref().map(SpinSpec::values))?;
+                cli_campbell::check_orders(&orders, &speeds.spins_rad_s, f)?;
+                let text =
+                    cli_structure::campbell(&m, &structure, &speeds, modes as usize, &orders, f)?;
                 return emit(&io.output.out, &text);
             }
+            let spin = spin.ok_or_else(spin_required)?;
+            cli_campbell::check_orders(&orders, spin.values(), f)?;
             structure.check_beam()?;
             let model = load_model(&io.config)?;
             let report = cli_campbell::closed_form(&model, spin.values(), modes as usize)?;
@@ -205,10 +211,18 @@ fn run(cli: Cli) -> Result<(), Failure> {
         } => {
             if let Some(m) = cli_structure::structure_config(&io.config)? {
                 let f = io.output.format;
-                let text =
-                    cli_structure::modes(&m, &structure, spin, modes as usize, points as usize, f)?;
+                let speeds = structure.speeds(&m, spin.as_ref().map(std::slice::from_ref))?;
+                let text = cli_structure::modes(
+                    &m,
+                    &structure,
+                    &speeds,
+                    modes as usize,
+                    points as usize,
+                    f,
+                )?;
                 return emit(&io.output.out, &text);
             }
+            let spin = spin.ok_or_else(spin_required)?;
             structure.check_beam()?;
             let model = load_model(&io.config)?;
             let samples = modes as usize * points as usize;

@@ -10,6 +10,7 @@ mod exact;
 mod fe;
 mod figures;
 mod figures_look;
+mod file_speeds;
 mod frames;
 mod fuzz;
 mod highprec;

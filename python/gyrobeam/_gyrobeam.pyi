@@ -371,8 +371,12 @@ class Structure:
         be read; ``ValueError("PATH: FIELD: ...")`` naming the field if it is invalid,
         where the command line prints ``gyrobeam: --config PATH: FIELD: ...``."""
     @staticmethod
-    def from_json_str(text: str) -> "Structure":
-        """Parses the text of a structure model file; ``ValueError`` naming the field."""
+    def from_json_str(
+        text: str, dir: Optional[Union[str, "PathLike[str]"]] = None
+    ) -> "Structure":
+        """Parses the text of a structure model file; ``ValueError`` naming the field.
+        Its ``imported`` matrix files are read relative to ``dir`` (default: the working
+        directory); a pickle carries that folder as an absolute path."""
     @staticmethod
     def example(name: str) -> "Structure":
         """A ready model (``gyrobeam model --example NAME``): ``"thesis-beam"``,
@@ -401,7 +405,7 @@ class Structure:
         """True if no degree of freedom is supported."""
     def campbell(
         self,
-        spins: Spins,
+        spins: Optional[Spins] = None,
         modes: int = 10,
         rotor: Union[None, str, Sequence[str]] = None,
         keep: Optional[int] = None,
@@ -410,7 +414,8 @@ class Structure:
         """The first ``modes`` natural frequencies at each spin [rad/s] of the driven
         parts (``rotor``: a name, several, or all if None; the others keep their file
         speed), each speed certified by an inertia count; ``gyrobeam campbell --config
-        FILE [--rotor ...] [--keep N] [--method M]``. ``method``: ``"exact"``, ``"fe"``
+        FILE [--rotor ...] [--keep N] [--method M]``. ``spins=None``: every rotor and
+        CMG at its file speed (one row, no part driven; ``rotor`` must then be None). ``method``: ``"exact"``, ``"fe"``
         or None (exact where the model allows it and ``keep`` is None, else FE); a
         model the exact method cannot take (imported matrices, a damped or free CMG
         gimbal) with ``"exact"`` is a ``ValueError`` naming the field. ``keep``: frozen
@@ -418,7 +423,7 @@ class Structure:
         ``modes`` in 1..=100000. ``KeyboardInterrupt`` on Ctrl-C."""
     def modes(
         self,
-        spin: float,
+        spin: Optional[float] = None,
         modes: int = 5,
         rotor: Union[None, str, Sequence[str]] = None,
         keep: Optional[int] = None,
@@ -426,7 +431,8 @@ class Structure:
         points: int = 21,
     ) -> "StructureModesResult":
         """The first ``modes`` complex modes (1..=2000) with the driven parts at ``spin``
-        [rad/s]; ``gyrobeam modes --config FILE``. ``method`` and ``keep`` as in
+        [rad/s] (None: every rotor and CMG at its file speed); ``gyrobeam modes --config
+        FILE``. ``method`` and ``keep`` as in
         ``campbell``; ``points``: samples along each member of the exact method's
         ``member_points`` (2..=1000000, ``--points``)."""
     def matrices(self) -> Dict[str, Any]:

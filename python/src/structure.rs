@@ -24,6 +24,10 @@ use crate::pool;
 #[pyclass(frozen, module = "gyrobeam")]
 pub struct Structure {
     pub(crate) model: StructureModel,
+    /// The absolute folder its `imported` paths were resolved against (`None`: the working
+    /// directory at parse time, or no imported matrices); a pickle carries it, so that an
+    /// unpickled copy reads the same files wherever it is unpickled.
+    pub(crate) dir: Option<std::path::PathBuf>,
     cache: Mutex<Vec<(Key, Arc<StructureAnalysis>)>>,
     exact: OnceLock<Result<Arc<ExactStructure>, ExactError>>,
 }
@@ -44,12 +48,30 @@ type Key = (usize, Option<usize>);
 const CACHE: usize = 4;
 
 impl Structure {
-    pub(crate) fn new(model: StructureModel) -> Self {
+    pub(crate) fn new(model: StructureModel, dir: Option<&std::path::Path>) -> Self {
+        let dir = if model.imported().is_some() {
+            std::path::absolute(dir.unwrap_or(std::path::Path::new("."))).ok()
+        } else {
+            None
+        };
         Structure {
             model,
+            dir,
             cache: Mutex::new(Vec::new()),
             exact: OnceLock::new(),
         }
+    }
+
+    /// The speed reported for a request without spins: the first part's file speed (0
+    /// without spinning parts); `rotor`, which names what the spins drive, is refused.
+    pub(crate) fn file_speed(&self, names: &[String]) -> PyResult<f64> {
+        if !names.is_empty() {
+            return Err(PyValueError::new_err(
+                "rotor: names the parts that the spins drive; give the spins too (without them \
+                 every rotor and CMG runs at its file speed)",
+            ));
+        }
+        Ok(self.model.file_spins_rad_s().first().copied().unwrap_or(0.0))
     }
 
     /// The model prepared for the exact method (built once, without the interpreter lock).

@@ -14,6 +14,15 @@ use crate::structure::{keep_count, rotor_names, structure_spins, Solved, Structu
 use crate::structure_results::{StructureCampbellResult, StructureModesResult};
 use crate::{interrupt, pool};
 
+/// No part driven when every part runs at its file speed (`file`).
+fn file_selection(sel: st::SpinSelection, file: bool) -> st::SpinSelection {
+    if file {
+        st::SpinSelection { driven: Vec::new() }
+    } else {
+        sel
+    }
+}
+
 #[pymethods]
 impl Structure {
     /// Reads a structure model file. `OSError` if it cannot be read; `ValueError("PATH:
@@ -25,15 +34,17 @@ impl Structure {
         let text = read_file(&path)?;
         let dir = path.parent().unwrap_or(std::path::Path::new("."));
         Self::from_text(&text, Some(dir))
-            .map(Self::new)
+            .map(|m| Self::new(m, Some(dir)))
             .map_err(|e| PyValueError::new_err(format!("{shown}: {e}")))
     }
 
-    /// Parses the text of a structure model file.
+    /// Parses the text of a structure model file; its `imported` matrix files are read
+    /// relative to `dir` (default: the working directory).
     #[staticmethod]
-    fn from_json_str(text: &str) -> PyResult<Self> {
-        Self::from_text(text, None)
-            .map(Self::new)
+    #[pyo3(signature = (text, dir=None))]
+    fn from_json_str(text: &str, dir: Option<std::path::PathBuf>) -> PyResult<Self> {
+        Self::from_text(text, dir.as_deref())
+            .map(|m| Self::new(m, dir.as_deref()))
             .map_err(PyValueError::new_err)
     }
 
@@ -46,7 +57,7 @@ impl Structure {
                 st::examples::NAMES.join(", ")
             ))
         })?;
-        Self::from_json_str(text)
+        Self::from_json_str(text, None)
     }
 
     /// The names `example` accepts.
@@ -105,11 +116,13 @@ impl Structure {
     /// line's `gyrobeam campbell --config FILE`. `method`: `"exact"`, `"fe"` or None (exact
     /// where every member is uniform and `keep` is not given, else finite elements).
     /// `keep`: frozen modes kept in the reduced finite-element problem (default 3 x modes,
-    /// at least 60). Ctrl-C stops the sweep (`KeyboardInterrupt`).
-    #[pyo3(signature = (spins, modes=10, rotor=None, keep=None, method=None))]
+    /// at least 60). `spins=None`: every rotor and CMG at its file speed (one row, no part
+    /// driven, as the command line without `--spin`). Ctrl-C stops the sweep
+    /// (`KeyboardInterrupt`).
+    #[pyo3(signature = (spins=None, modes=10, rotor=None, keep=None, method=None))]
     fn campbell(
         slf: &Bound<'_, Self>,
-        spins: &Bound<'_, PyAny>,
+        spins: Option<&Bound<'_, PyAny>>,
         modes: i64,
         rotor: Option<&Bound<'_, PyAny>>,
         keep: Option<i64>,
@@ -117,11 +130,15 @@ impl Structure {
     ) -> PyResult<StructureCampbellResult> {
         let py = slf.py();
         let me = slf.get();
-        let spins = structure_spins(spins)?;
+        let names = rotor_names(rotor)?;
+        let (spins, file) = match spins {
+            Some(s) => (structure_spins(s)?, false),
+            None => (vec![me.file_speed(&names)?], true),
+        };
         let modes = args::count("modes", modes, 1, bounds::CAMPBELL_MODES)?;
         let keep = keep_count(keep)?;
-        let names = rotor_names(rotor)?;
         let (solved, sel) = me.solver(py, method, modes, keep, &names)?;
+        let sel = file_selection(sel, file);
         let report = interrupt::run(py, |cancel| {
             pool::install(|| {
                 let progress = |_| cancel.check();
@@ -141,12 +158,12 @@ impl Structure {
     /// The first `modes` complex modes with the driven parts at `spin` [rad/s]; the
     /// command line's `gyrobeam modes --config FILE`. `method` and `keep` as in
     /// `campbell`; `points`: samples along each member of the exact method's shapes
-    /// (`member_points`).
-    #[pyo3(signature = (spin, modes=5, rotor=None, keep=None, method=None, points=21))]
+    /// (`member_points`). `spin=None`: every rotor and CMG at its file speed.
+    #[pyo3(signature = (spin=None, modes=5, rotor=None, keep=None, method=None, points=21))]
     #[allow(clippy::too_many_arguments)]
     fn modes(
         slf: &Bound<'_, Self>,
-        spin: f64,
+        spin: Option<f64>,
         modes: i64,
         rotor: Option<&Bound<'_, PyAny>>,
         keep: Option<i64>,
@@ -155,6 +172,11 @@ impl Structure {
     ) -> PyResult<StructureModesResult> {
         let py = slf.py();
         let me = slf.get();
+        let names = rotor_names(rotor)?;
+        let (spin, file) = match spin {
+            Some(w) => (w, false),
+            None => (me.file_speed(&names)?, true),
+        };
         if !spin.is_finite() {
             return Err(PyValueError::new_err(format!(
                 "spin must be finite, got {}",
@@ -164,8 +186,8 @@ impl Structure {
         let modes = args::count("modes", modes, 1, bounds::MODES_MODES)?;
         let keep = keep_count(keep)?;
         let points = args::count("points", points, 2, bounds::POINTS)?;
-        let names = rotor_names(rotor)?;
         let (solved, sel) = me.solver(py, method, modes, keep, &names)?;
+        let sel = file_selection(sel, file);
         let report = match &solved {
             Solved::Fe(a) => py
                 .detach(|| pool::install(|| st::modes(a, &sel, spin, modes)))
@@ -239,12 +261,17 @@ impl Structure {
             .is_ok_and(|o| o.get().model.spec() == self.model.spec())
     }
 
-    /// Pickles as its model file (for process pools).
+    /// Pickles as its model file and the absolute folder its `imported` files were read
+    /// from (for process pools: an unpickled copy reads the same files, not those of its
+    /// own working directory).
     fn __reduce__<'py>(
         slf: &Bound<'py, Self>,
     ) -> PyResult<(Bound<'py, PyAny>, Bound<'py, PyTuple>)> {
         let py = slf.py();
         let ctor = py.get_type::<Structure>().getattr("from_json_str")?;
-        Ok((ctor, PyTuple::new(py, [slf.get().model.to_json_pretty()])?))
+        let s = slf.get();
+        let text = s.model.to_json_pretty().into_pyobject(py)?.into_any();
+        let dir = s.dir.clone().into_pyobject(py)?.into_any();
+        Ok((ctor, PyTuple::new(py, [text, dir])?))
     }
 }

@@ -182,3 +182,43 @@ def test_structure_errors_equal_the_command_line(cli, tmp_path):
         gyrobeam.Structure.from_json_str(gyrobeam.Model.thesis().to_json())
     with pytest.raises(ValueError, match='^method: unknown method "FE"'):
         CANTILEVER.campbell(10.0, modes=2, method="FE")
+
+
+def test_file_speeds_without_spins(cli, tmp_path):
+    """``spins=None`` / ``spin=None``: every rotor and CMG at its file speed, as the command
+    line without ``--spin``; that is also driving one part at its own file speed."""
+    path = _file(tmp_path, LFRAME)
+    expected = cli.json("campbell", "--config", str(path), "--method", "fe", "--modes", "6")
+    r = LFRAME.campbell(modes=6, method="fe")
+    assert json.loads(r.to_json()) == expected
+    assert expected["driven"] == [] and expected["spin_rad_s"] == [300.0]
+    one = LFRAME.campbell([300.0], modes=6, method="fe", rotor="wheel_elbow")
+    np.testing.assert_array_equal(r.frequency_hz, one.frequency_hz)
+    m = LFRAME.modes(modes=3, method="fe")
+    m1 = LFRAME.modes(300.0, modes=3, method="fe", rotor="wheel_elbow")
+    assert [x["frequency_hz"] for x in json.loads(m.to_json())["modes"]] == [
+        x["frequency_hz"] for x in json.loads(m1.to_json())["modes"]
+    ]
+    with pytest.raises(ValueError, match="rotor"):
+        LFRAME.campbell(modes=6, rotor="wheel_tip")
+
+
+def test_an_unpickled_imported_model_reads_its_own_files(cli, tmp_path, monkeypatch):
+    """A pickle carries the absolute folder of the imported matrices: unpickled in a folder
+    holding a decoy export with the same file names, it still answers for its own files."""
+    real, decoy = tmp_path / "real", tmp_path / "decoy"
+    spec = json.loads(CANTILEVER.to_json())
+    spec["beams"][0]["ei_y_n_m2"] *= 1.3
+    stiff = json.dumps(spec)
+    for folder, text in [(real, CANTILEVER.to_json()), (decoy, stiff)]:
+        folder.mkdir()
+        (folder / "in.json").write_text(text)
+        cli.run("matrices", "--config", str(folder / "in.json"), "--out", str(folder), "--structure-only")
+    s = gyrobeam.Structure.from_json(real / "model.json")
+    blob = pickle.dumps(s)
+    monkeypatch.chdir(decoy)
+    again = pickle.loads(blob)
+    mine = s.campbell([0.0, 100.0], modes=4).frequency_hz
+    np.testing.assert_array_equal(again.campbell([0.0, 100.0], modes=4).frequency_hz, mine)
+    theirs = gyrobeam.Structure.from_json_str((decoy / "model.json").read_text()).campbell([0.0, 100.0], modes=4)
+    assert not np.array_equal(theirs.frequency_hz, mine)

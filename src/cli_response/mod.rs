@@ -88,9 +88,10 @@ pub enum ResponseCommand {
     Frf {
         #[command(flatten)]
         model: ModelArgs,
-        /// Wheel speed [rad/s].
+        /// Wheel speed [rad/s] of the --rotor rotor; structure models without --spin: every
+        /// rotor and CMG at its file speed. Required for the beam model.
         #[arg(long, allow_hyphen_values = true)]
-        spin: f64,
+        spin: Option<f64>,
         /// Inputs: ROTOR.radial_force|radial_torque|axial_force|motor_torque, NODE.fx..tz.
         #[arg(long, value_delimiter = ',', required = true)]
         input: Vec<String>,
@@ -110,9 +111,11 @@ pub enum ResponseCommand {
         model: ModelArgs,
         #[command(flatten)]
         disturbance: DisturbanceArgs,
-        /// Wheel speeds [rad/s]: W or START:STOP:COUNT.
+        /// Wheel speeds [rad/s] of the --rotor rotor: W or START:STOP:COUNT; structure
+        /// models without --spin: every rotor and CMG at its file speed (one speed).
+        /// Required for the beam model.
         #[arg(long, allow_hyphen_values = true)]
-        spin: String,
+        spin: Option<String>,
         /// Outputs (as for frf).
         #[arg(long, value_delimiter = ',', required = true)]
         output: Vec<String>,
@@ -121,9 +124,10 @@ pub enum ResponseCommand {
     Statespace {
         #[command(flatten)]
         model: ModelArgs,
-        /// Wheel speed [rad/s].
+        /// Wheel speed [rad/s] of the --rotor rotor; structure models without --spin: every
+        /// rotor and CMG at its file speed. Required for the beam model.
         #[arg(long, allow_hyphen_values = true)]
-        spin: f64,
+        spin: Option<f64>,
         /// Inputs (as for frf).
         #[arg(long, value_delimiter = ',', required = true)]
         inputs: Vec<String>,
@@ -161,9 +165,10 @@ pub enum ResponseCommand {
     ComplexModes {
         #[command(flatten)]
         model: ModelArgs,
-        /// Wheel speed [rad/s].
+        /// Wheel speed [rad/s] of the --rotor rotor; structure models without --spin: every
+        /// rotor and CMG at its file speed. Required for the beam model.
         #[arg(long, allow_hyphen_values = true)]
-        spin: f64,
+        spin: Option<f64>,
     },
 }
 
@@ -200,7 +205,13 @@ pub fn run(cmd: ResponseCommand) -> Result<(), String> {
             direct,
         } => {
             check_grid("--freq", &freq).map_err(|e| e.to_string())?;
-            let built = build(&model, spin, spin.abs(), direct)?;
+            let built = build(
+                &model,
+                spin.unwrap_or(0.0),
+                spin.map_or(0.0, f64::abs),
+                direct,
+            )?;
+            let spin = built.speed(spin)?;
             let modal = &built.modal;
             check_names(&modal.system, &input, &output, "--input", "--output")?;
             let f = log_grid("--freq", &freq).map_err(|e| e.to_string())?;
@@ -294,9 +305,19 @@ pub fn run(cmd: ResponseCommand) -> Result<(), String> {
             spin,
             output,
         } => {
-            check_grid("--spin", &spin).map_err(|e| e.to_string())?;
-            let sp = speeds(&spin)?;
+            let sp = match &spin {
+                Some(spin) => {
+                    check_grid("--spin", spin).map_err(|e| e.to_string())?;
+                    speeds(spin)?
+                }
+                None => Vec::new(),
+            };
             let built = build(&model, sp.first().copied().unwrap_or(0.0), top(&sp), false)?;
+            let sp = if sp.is_empty() {
+                vec![built.speed(None)?]
+            } else {
+                sp
+            };
             let modal = &built.modal;
             check_names(&modal.system, &[], &output, "--output", "--output")?;
             let n = modal.size();
@@ -387,7 +408,13 @@ pub fn run(cmd: ResponseCommand) -> Result<(), String> {
             outputs,
             npz,
         } => {
-            let built = build(&model, spin, spin.abs(), false)?;
+            let built = build(
+                &model,
+                spin.unwrap_or(0.0),
+                spin.map_or(0.0, f64::abs),
+                false,
+            )?;
+            let spin = built.speed(spin)?;
             let modal = &built.modal;
             check_names(&modal.system, &inputs, &outputs, "--inputs", "--outputs")?;
             let ss = state_space(modal, &built.spins(spin), &inputs, &outputs, true)
@@ -484,7 +511,13 @@ pub fn run(cmd: ResponseCommand) -> Result<(), String> {
             emit(&model.out, &text)
         }
         ResponseCommand::ComplexModes { model, spin } => {
-            let built = build(&model, spin, spin.abs(), false)?;
+            let built = build(
+                &model,
+                spin.unwrap_or(0.0),
+                spin.map_or(0.0, f64::abs),
+                false,
+            )?;
+            let spin = built.speed(spin)?;
             let modal = &built.modal;
             let n = 2 * modal.size();
             check_work(

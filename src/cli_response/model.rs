@@ -32,6 +32,22 @@ pub(super) struct Built {
 }
 
 impl Built {
+    /// The speed of a one-speed command: `--spin`, else the driven rotor's file speed
+    /// (a structure file's rotors run at their file speeds without `--spin`; the beam
+    /// model has none).
+    pub(super) fn speed(&self, spin: Option<f64>) -> Result<f64, String> {
+        match spin {
+            Some(w) => Ok(w),
+            None if self.beam.is_some() => Err(crate::spin_required().0),
+            None => Ok(self
+                .modal
+                .system
+                .rotors()
+                .get(self.rotor)
+                .map_or(0.0, |r| r.spin_rad_s)),
+        }
+    }
+
     /// The rotor speeds with the driven rotor at `spin`.
     pub(super) fn spins(&self, spin: f64) -> Vec<f64> {
         self.modal.system.spins_with(Some(self.rotor), spin)
@@ -68,21 +84,9 @@ pub(super) fn build(m: &ModelArgs, spin: f64, top_spin: f64, dense: bool) -> Res
         m.rayleigh_alpha.unwrap_or(0.0),
         m.rayleigh_beta.unwrap_or(0.0),
     );
-    let structure = match &m.config {
-        Some(p) => match std::fs::read_to_string(p) {
-            Ok(text)
-                if gyrobeam_structure::detect_kind(&text).ok()
-                    == Some(gyrobeam_structure::ModelKind::Structure) =>
-            {
-                Some(
-                    gyrobeam_structure::StructureModel::from_json_str(&text)
-                        .map_err(|e| format!("--config {p}: {e}"))?,
-                )
-            }
-            _ => None,
-        },
-        None => None,
-    };
+    // The one structure-file reader of the command line: `imported` paths are relative
+    // to the model file, not to the working directory.
+    let structure = crate::cli_structure::structure_config(&m.config).map_err(|e| e.0)?;
     // A structure is assembled once: its system here, its reduction below from the same
     // assembly.
     let mut parts = None;
