@@ -115,7 +115,7 @@ pub(crate) fn with_critical_speeds(
 }
 
 fn json<T: serde::Serialize>(v: &T) -> String {
-    serde_json::to_string(v).expect("report serialises") + "\n"
+    crate::cli_io::json_text(v, false)
 }
 
 /// A Campbell report as table, JSON or CSV.

@@ -9,7 +9,7 @@ use crate::cli_campbell::{num, unsigned_zero};
 use crate::Format;
 
 fn json<T: Serialize>(v: &T) -> String {
-    serde_json::to_string(v).expect("report serialises") + "\n"
+    crate::cli_io::json_text(v, false)
 }
 
 /// The JSON contract of `gyrobeam fe modes`.

@@ -125,8 +125,10 @@ pub fn run(args: FiguresArgs) -> Result<(), Failure> {
     if args.out.trim().is_empty() {
         return Err(Failure("--out: the directory path is empty".into()));
     }
-    let dir = Path::new(&args.out);
-    std::fs::create_dir_all(dir).map_err(|e| Failure(format!("--out {}: {e}", args.out)))?;
+    // The whole set or nothing: every file staged in the target folder, renamed in when
+    // all are written.
+    let staging = crate::cli_io::Staging::new("--out", Path::new(&args.out))?;
+    let dir = staging.dir();
     let out_err = |e: PlotError| match e {
         PlotError::Io { path, message } => Failure(format!("--out {path}: {message}")),
         other => Failure(other.to_string()),
@@ -144,7 +146,10 @@ pub fn run(args: FiguresArgs) -> Result<(), Failure> {
                 .map_err(|e| Failure(format!("--out {}: {e}", path.display())))?;
             written.push(path);
         }
-        let names: Vec<String> = written.iter().map(|p| p.display().to_string()).collect();
+        let names: Vec<String> = written
+            .iter()
+            .map(|p| staging.landed(p).display().to_string())
+            .collect();
         Ok::<_, Failure>((format!("{}: {}", id.name(), names.join(" ")), written.len()))
     };
     let threads = std::thread::available_parallelism()
@@ -200,9 +205,13 @@ pub fn run(args: FiguresArgs) -> Result<(), Failure> {
         });
     built?;
     results.sort_by_key(|r| r.0);
+    let lines = results
+        .into_iter()
+        .map(|(_, r)| r)
+        .collect::<Result<Vec<_>, Failure>>()?;
+    staging.commit()?;
     let mut files = 0;
-    for (_, r) in results {
-        let (line, n) = r?;
+    for (line, n) in lines {
         println!("{line}");
         files += n;
     }

@@ -72,12 +72,13 @@ pub(super) fn run(
     if args.out.trim().is_empty() {
         return Err(Failure("--out: the directory path is empty".into()));
     }
-    let dir = Path::new(&args.out);
     let mut built = Vec::with_capacity(names.len());
     for n in &names {
         built.push(sf::build_structure(n, &mut data)?);
     }
-    std::fs::create_dir_all(dir).map_err(|e| Failure(format!("--out {}: {e}", args.out)))?;
+    // The whole set or nothing, as for the thesis figures.
+    let staging = crate::cli_io::Staging::new("--out", Path::new(&args.out))?;
+    let dir = staging.dir();
     let out_err = |e: PlotError| match e {
         PlotError::Io { path, message } => Failure(format!("--out {path}: {message}")),
         other => Failure(other.to_string()),
@@ -103,13 +104,21 @@ pub(super) fn run(
             })
             .collect()
     });
+    let results = results.into_iter().collect::<Result<Vec<_>, Failure>>()?;
+    let landed: Vec<Vec<String>> = results
+        .iter()
+        .map(|w| {
+            w.iter()
+                .map(|p| staging.landed(p).display().to_string())
+                .collect()
+        })
+        .collect();
+    staging.commit()?;
     crate::cli_structure::say_read(&model);
     let mut files = 0;
-    for (n, r) in names.iter().zip(results) {
-        let written = r?;
-        let shown: Vec<String> = written.iter().map(|p| p.display().to_string()).collect();
+    for (n, shown) in names.iter().zip(landed) {
         println!("{n}: {}", shown.join(" "));
-        files += written.len();
+        files += shown.len();
     }
     println!(
         "{} structure figures of {label}, {files} files in {:.2} s",

@@ -7,14 +7,39 @@
 //! allowed.
 
 use std::io::{ErrorKind, Write};
+use std::path::{Path, PathBuf};
 use std::process::ExitCode;
+use std::sync::Mutex;
 
 /// Status of a program whose reader went away.
 const CLOSED_PIPE: u8 = 141;
 
 /// Writes one `gyrobeam: MESSAGE` line to standard error, ignoring a failure to do so.
+/// A message echoes what the user typed; a word of it longer than [`ECHO_LIMIT`]
+/// characters (a 100 kB `--spin` value) is shortened to its start and its length.
 pub(crate) fn report(message: &str) {
-    let _ = writeln!(std::io::stderr().lock(), "gyrobeam: {message}");
+    let _ = writeln!(std::io::stderr().lock(), "gyrobeam: {}", shorten(message));
+}
+
+/// The longest word of a message echoed in full.
+const ECHO_LIMIT: usize = 80;
+
+/// `message` with every word (a run without spaces) over [`ECHO_LIMIT`] characters cut
+/// to its first 40 and a count of the rest.
+fn shorten(message: &str) -> String {
+    message
+        .split(' ')
+        .map(|w| {
+            let n = w.chars().count();
+            if n > ECHO_LIMIT {
+                let head: String = w.chars().take(40).collect();
+                format!("{head}...({} more characters)", n - 40)
+            } else {
+                w.to_string()
+            }
+        })
+        .collect::<Vec<_>>()
+        .join(" ")
 }
 
 /// Ends the program after a failed write to `target` (`stdout` or `--out PATH`).
@@ -26,32 +51,202 @@ pub(crate) fn write_failed(target: &str, e: &std::io::Error) -> ! {
     std::process::exit(1)
 }
 
-/// Writes `text` to standard output and flushes it, ending the program on failure.
+/// Whether standard output was closed when the program started (`gyrobeam ... >&-`).
+/// Rust's runtime reopens a closed descriptor 0-2 on `/dev/null` read-write before `main`,
+/// so output would vanish with exit 0; a shell's `>/dev/null` opens it write-only, which
+/// tells the two apart (Linux: `/proc/self/fd/1` and the access mode in its fdinfo).
+fn stdout_was_closed() -> bool {
+    #[cfg(target_os = "linux")]
+    {
+        let null = std::fs::read_link("/proc/self/fd/1").is_ok_and(|p| p == Path::new("/dev/null"));
+        let read_write = std::fs::read_to_string("/proc/self/fdinfo/1").is_ok_and(|t| {
+            t.lines()
+                .find_map(|l| l.strip_prefix("flags:"))
+                .and_then(|f| u32::from_str_radix(f.trim(), 8).ok())
+                .is_some_and(|f| f & 0o3 == 0o2)
+        });
+        null && read_write
+    }
+    #[cfg(not(target_os = "linux"))]
+    {
+        false
+    }
+}
+
+/// Writes `text` to standard output and flushes it, ending the program on failure,
+/// including a standard output closed at start ([`stdout_was_closed`]).
 pub(crate) fn stdout(text: &str) {
+    if stdout_was_closed() {
+        report("stdout: closed (nothing can be written; redirect to a file or /dev/null)");
+        std::process::exit(1);
+    }
     let mut out = std::io::stdout().lock();
     if let Err(e) = out.write_all(text.as_bytes()).and_then(|()| out.flush()) {
         write_failed("stdout", &e);
     }
 }
 
-/// Writes `text` to the file `path`. A file that cannot be created is a bad `--out` value
-/// (the message is returned, for the usage exit); a failure while writing it ends the
-/// program (status 1).
+/// The files this run reads (model files, imported matrices, profiles), canonical: an
+/// output that would overwrite one of them is refused.
+static INPUTS: Mutex<Vec<PathBuf>> = Mutex::new(Vec::new());
+
+/// Records `path` as an input of this run (see [`INPUTS`]); a path that does not resolve
+/// is no file and is skipped.
+pub(crate) fn input(path: &Path) {
+    if let Ok(p) = path.canonicalize() {
+        INPUTS.lock().unwrap_or_else(|p| p.into_inner()).push(p);
+    }
+}
+
+/// Refuses an output path that resolves to an input of this run.
+fn not_an_input(flag: &str, path: &Path) -> Result<(), String> {
+    let Ok(p) = path.canonicalize() else {
+        return Ok(()); // not there yet: no input
+    };
+    if INPUTS
+        .lock()
+        .unwrap_or_else(|p| p.into_inner())
+        .contains(&p)
+    {
+        return Err(format!(
+            "{flag} {}: is an input of this command; write the output elsewhere",
+            path.display()
+        ));
+    }
+    Ok(())
+}
+
+/// Syncs a written file: surfaces a full disk that the page cache hid; a pipe or a
+/// terminal cannot be synced (EINVAL), which is no failure.
+fn synced(f: &std::fs::File) -> std::io::Result<()> {
+    match f.sync_data() {
+        Err(e) if e.kind() == ErrorKind::InvalidInput => Ok(()),
+        other => other,
+    }
+}
+
+/// A temporary name beside `target` in its own folder (the same file system, so the
+/// rename that replaces `target` is atomic).
+fn temporary_beside(target: &Path) -> PathBuf {
+    let name = target
+        .file_name()
+        .map_or_else(|| "out".into(), |n| n.to_string_lossy().into_owned());
+    target.with_file_name(format!(".{name}.gyrobeam-{}.tmp", std::process::id()))
+}
+
+/// Writes `text` to the file `path` atomically: to a temporary file in the same folder,
+/// synced, then renamed over `path`, so a signal, a full disk or a failed write leaves the
+/// old content (or no file), never a truncated one. A path that exists and is not a regular
+/// file (a pipe, a terminal, `/dev/null`) is written in place. A path that cannot be created
+/// or is an input of the command is a bad `--out` value (the message is returned, for the
+/// usage exit); a failure while writing ends the program (status 1).
 pub(crate) fn file(path: &str, text: &str) -> Result<(), String> {
     if path.is_empty() {
         return Err("--out: the path is empty".into());
     }
-    let mut f = std::fs::File::create(path).map_err(|e| format!("--out {path}: {e}"))?;
-    // Syncing surfaces a full disk that the page cache hid; a pipe or a terminal given as
-    // the path cannot be synced (EINVAL), which is no failure.
-    let synced = |f: &std::fs::File| match f.sync_data() {
-        Err(e) if e.kind() == ErrorKind::InvalidInput => Ok(()),
-        other => other,
-    };
-    if let Err(e) = f.write_all(text.as_bytes()).and_then(|()| synced(&f)) {
+    let target = Path::new(path);
+    not_an_input("--out", target)?;
+    let special = std::fs::metadata(target).is_ok_and(|m| !m.is_file());
+    if special {
+        let mut f = std::fs::OpenOptions::new()
+            .write(true)
+            .open(target)
+            .map_err(|e| format!("--out {path}: {e}"))?;
+        if let Err(e) = f.write_all(text.as_bytes()).and_then(|()| synced(&f)) {
+            write_failed(&format!("--out {path}"), &e);
+        }
+        return Ok(());
+    }
+    let tmp = temporary_beside(target);
+    let mut f = std::fs::File::create(&tmp).map_err(|e| format!("--out {path}: {e}"))?;
+    let written = f
+        .write_all(text.as_bytes())
+        .and_then(|()| synced(&f))
+        .and_then(|()| std::fs::rename(&tmp, target));
+    if let Err(e) = written {
+        let _ = std::fs::remove_file(&tmp);
         write_failed(&format!("--out {path}"), &e);
     }
     Ok(())
+}
+
+/// A set of output files written completely or not at all: each file is written into a
+/// hidden staging folder inside the target folder, and [`Staging::commit`] syncs them and
+/// renames each into place only when every one is written. An error or a dropped staging
+/// removes the staged files and leaves the target folder as it was.
+pub(crate) struct Staging {
+    target: PathBuf,
+    staged: PathBuf,
+    flag: &'static str,
+}
+
+impl Staging {
+    /// A staging folder for outputs into `target` (created if absent); `flag` names the
+    /// option in messages.
+    pub(crate) fn new(flag: &'static str, target: &Path) -> Result<Self, String> {
+        std::fs::create_dir_all(target).map_err(|e| format!("{flag} {}: {e}", target.display()))?;
+        let staged = target.join(format!(".gyrobeam-{}.staging", std::process::id()));
+        let _ = std::fs::remove_dir_all(&staged);
+        std::fs::create_dir(&staged).map_err(|e| format!("{flag} {}: {e}", target.display()))?;
+        Ok(Staging {
+            target: target.to_path_buf(),
+            staged,
+            flag,
+        })
+    }
+
+    /// The folder to write the files into.
+    pub(crate) fn dir(&self) -> &Path {
+        &self.staged
+    }
+
+    /// Where a staged file lands: its name in the target folder.
+    pub(crate) fn landed(&self, staged_file: &Path) -> PathBuf {
+        match staged_file.file_name() {
+            Some(n) => self.target.join(n),
+            None => staged_file.to_path_buf(),
+        }
+    }
+
+    /// Syncs every staged file, refuses the set if one would replace an input of the
+    /// command, then renames them all into the target folder.
+    pub(crate) fn commit(self) -> Result<(), String> {
+        let mut files = Vec::new();
+        let entries = std::fs::read_dir(&self.staged)
+            .map_err(|e| format!("{} {}: {e}", self.flag, self.target.display()))?;
+        for entry in entries {
+            let p = entry
+                .map_err(|e| format!("{} {}: {e}", self.flag, self.target.display()))?
+                .path();
+            let dest = self.landed(&p);
+            not_an_input(self.flag, &dest)?;
+            if dest.is_dir() {
+                return Err(format!(
+                    "{} {}: is a directory; nothing was written",
+                    self.flag,
+                    dest.display()
+                ));
+            }
+            if let Err(e) = std::fs::File::open(&p).and_then(|f| f.sync_all()) {
+                let _ = std::fs::remove_dir_all(&self.staged);
+                write_failed(&format!("{} {}", self.flag, dest.display()), &e);
+            }
+            files.push((p, dest));
+        }
+        for (p, dest) in files {
+            if let Err(e) = std::fs::rename(&p, &dest) {
+                let _ = std::fs::remove_dir_all(&self.staged);
+                write_failed(&format!("{} {}", self.flag, dest.display()), &e);
+            }
+        }
+        Ok(())
+    }
+}
+
+impl Drop for Staging {
+    fn drop(&mut self) {
+        let _ = std::fs::remove_dir_all(&self.staged);
+    }
 }
 
 /// Lets every value-taking argument of `cmd` and its subcommands start with `-` followed
@@ -101,6 +296,33 @@ fn print_failure(message: &str) -> Option<&str> {
     message
         .strip_prefix("failed printing to stdout: ")
         .or_else(|| message.strip_prefix("failed printing to stderr: "))
+}
+
+/// The path of a non-finite number met by [`json_text`] since the program started: JSON
+/// writes NaN and infinity as `null`, which the output guard cannot see in the text.
+static NON_FINITE: Mutex<Option<String>> = Mutex::new(None);
+
+/// A report as one line of compact JSON (`pretty`: indented), the command line's one JSON
+/// writer. A NaN or infinity in it is recorded, so that [`non_finite_json`] refuses the
+/// output as the table and CSV are refused.
+pub(crate) fn json_text<T: serde::Serialize + ?Sized>(v: &T, pretty: bool) -> String {
+    if let Some(path) = gyrobeam::numerics::first_non_finite(v) {
+        NON_FINITE
+            .lock()
+            .unwrap_or_else(|p| p.into_inner())
+            .get_or_insert(path);
+    }
+    let text = if pretty {
+        serde_json::to_string_pretty(v)
+    } else {
+        serde_json::to_string(v)
+    };
+    text.unwrap_or_default() + "\n"
+}
+
+/// The path of the first non-finite number a JSON report held ([`json_text`]), if any.
+pub(crate) fn non_finite_json() -> Option<String> {
+    NON_FINITE.lock().unwrap_or_else(|p| p.into_inner()).clone()
 }
 
 /// The first `NaN` or infinity written as a word of `text` (`NaN`, `inf`, `-inf`,

@@ -50,9 +50,11 @@ pub(crate) fn structure_config(
     config: &Option<String>,
 ) -> Result<Option<st::StructureModel>, Failure> {
     let Some(path) = config else { return Ok(None) };
-    let Ok(text) = std::fs::read_to_string(path) else {
-        return Ok(None); // the beam path reports the I/O error
-    };
+    crate::cli_io::input(std::path::Path::new(path));
+    // A file that cannot be read is named here for every command (the ones that take only
+    // structure files would otherwise call it "not a structure model").
+    let text = st::limits::read_text(std::path::Path::new(path))
+        .map_err(|e| Failure(format!("--config {path}: {e}")))?;
     if st::detect_kind(&text).ok() != Some(st::ModelKind::Structure) {
         return Ok(None);
     }
@@ -61,6 +63,11 @@ pub(crate) fn structure_config(
         .unwrap_or(std::path::Path::new("."));
     let model = st::StructureModel::from_json_str_in(&text, dir)
         .map_err(|e| Failure(format!("--config {path}: {e}")))?;
+    if let Some(files) = &model.spec().imported {
+        for f in [&files.mass_matrix, &files.stiffness_matrix, &files.dofs] {
+            crate::cli_io::input(&dir.join(f));
+        }
+    }
     Ok(Some(model))
 }
 
@@ -310,8 +317,7 @@ pub(crate) fn campbell(
     let mut s = String::new();
     match format {
         Format::Json => {
-            s = serde_json::to_string(&r).expect("report serialises");
-            s.push('\n');
+            s = crate::cli_io::json_text(&r, false);
         }
         Format::Csv => {
             s.push_str("spin_rad_s,mode,frequency_hz,whirl,branch");
@@ -387,7 +393,7 @@ pub(crate) fn modes(
             gyrobeam::structure_solver::check_exact_samples(model, modes, points)?;
             let sel = speeds.select(e.selection(&flags.rotor)?);
             let x = e.modes(&sel, spin, modes, points)?;
-            let json = serde_json::to_string(&x).expect("report serialises");
+            let json = crate::cli_io::json_text(&x, false);
             (x.report, json)
         }
         None => {
@@ -395,7 +401,7 @@ pub(crate) fn modes(
             let sel = speeds.select(sel);
             sweep_work(&a, 1, 1)?;
             let r = st::modes(&a, &sel, spin, modes)?;
-            let json = serde_json::to_string(&r).expect("report serialises");
+            let json = crate::cli_io::json_text(&r, false);
             (r, json)
         }
     };
@@ -403,10 +409,7 @@ pub(crate) fn modes(
     let mut s = String::new();
     let c = |z: &st::Complex64| format!("{:e},{:e}", z.re, z.im);
     match format {
-        Format::Json => {
-            s = json;
-            s.push('\n');
-        }
+        Format::Json => s = json,
         Format::Csv => {
             s.push_str("mode,frequency_hz,whirl,node,ux_re,ux_im,uy_re,uy_im,uz_re,uz_im,rx_re,rx_im,ry_re,ry_im,rz_re,rz_im\n");
             for m in &r.modes {
@@ -506,11 +509,14 @@ pub(crate) fn matrices(args: MatricesArgs) -> Result<(), Failure> {
     } else {
         st::export_files(&model, &sys)
     };
-    std::fs::create_dir_all(&args.out).map_err(|e| Failure(format!("--out {}: {e}", args.out)))?;
+    // The whole set or nothing: staged in the target folder, renamed in when complete.
+    let staging = crate::cli_io::Staging::new("--out", std::path::Path::new(&args.out))?;
     for (name, text) in files {
-        let p = std::path::Path::new(&args.out).join(&name);
-        std::fs::write(&p, text).map_err(|e| Failure(format!("--out {}: {e}", p.display())))?;
+        let p = staging.dir().join(&name);
+        std::fs::write(&p, text)
+            .map_err(|e| Failure(format!("--out {}: {e}", staging.landed(&p).display())))?;
     }
+    staging.commit()?;
     say_read(&model);
     if args.structure_only {
         eprintln!(
@@ -617,8 +623,7 @@ pub(crate) fn simulate(args: SimulateArgs) -> Result<(), Failure> {
                 "spin_rad_s": spins,
                 "gimbal_angle_rad": gimbals,
             });
-            s = serde_json::to_string(&v).expect("serialises");
-            s.push('\n');
+            s = crate::cli_io::json_text(&v, false);
         }
         _ => {
             s.push_str(&format!(

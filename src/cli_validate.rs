@@ -81,7 +81,7 @@ fn comparison_text(
 
 fn text(v: &Validation, format: Format) -> String {
     if format == Format::Json {
-        return serde_json::to_string(v).expect("report serialises") + "\n";
+        return crate::cli_io::json_text(v, false);
     }
     let rows: Vec<Row> = v
         .rows
@@ -95,7 +95,7 @@ fn text(v: &Validation, format: Format) -> String {
 
 fn structure_text(v: &MeshValidation, format: Format) -> String {
     if format == Format::Json {
-        return serde_json::to_string(v).expect("report serialises") + "\n";
+        return crate::cli_io::json_text(v, false);
     }
     let rows: Vec<Row> = v
         .rows

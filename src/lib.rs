@@ -99,6 +99,7 @@ pub struct ModeReport {
     /// Circular frequency \[rad/s\].
     pub omega_rad_s: f64,
     /// Period \[s\] (infinite for the 0 Hz mode at zero spin).
+    #[serde(serialize_with = "gyrobeam_numerics::infinite_as_none")]
     pub period_s: f64,
     /// Whirl direction.
     pub whirl: Whirl,
@@ -223,10 +224,13 @@ pub fn beam_spin_limit_rad_s(model: &Model) -> f64 {
 /// that pushes the scale furthest out, so that every command (closed form, finite
 /// elements, response) refuses it alike instead of failing later in its own solver.
 pub fn read_model_file(path: &str) -> Result<Model, Error> {
-    let text = std::fs::read_to_string(path).map_err(|e| Error::Io {
-        path: path.to_string(),
-        message: e.to_string(),
-    })?;
+    let text =
+        gyrobeam_structure::limits::read_text(std::path::Path::new(path)).map_err(|message| {
+            Error::Io {
+                path: path.to_string(),
+                message,
+            }
+        })?;
     let model = Model::from_json_str(&text)?;
     pde::Characteristic::new(&model, 0.0)?;
     Ok(model)

@@ -125,7 +125,11 @@ pub(crate) fn spin_required() -> Failure {
 pub(crate) fn load_model(config: &Option<String>) -> Result<Model, Failure> {
     match config {
         None => Ok(Model::thesis()),
-        Some(path) => gyrobeam::read_model_file(path).map_err(|e| match e {
+        Some(path) => {
+            cli_io::input(std::path::Path::new(path));
+            gyrobeam::read_model_file(path)
+        }
+        .map_err(|e| match e {
             gyrobeam::Error::Io { .. } => Failure(format!("--config {e}")),
             other => Failure(format!("--config {path}: {other}")),
         }),
@@ -133,7 +137,14 @@ pub(crate) fn load_model(config: &Option<String>) -> Result<Model, Failure> {
 }
 
 pub(crate) fn emit(out: &Option<String>, text: &str) -> Result<(), Failure> {
-    // The last guard: no NaN or infinity leaves the program as a success.
+    // The last guard: no NaN or infinity leaves the program as a success (JSON writes
+    // them as `null`: its writer records where).
+    if let Some(path) = cli_io::non_finite_json() {
+        return Err(Failure(format!(
+            "the result is not finite ({path} in the output): an input lies outside the range \
+             this command computes (README: Input domain)"
+        )));
+    }
     if let Some(token) = cli_io::non_finite_token(text) {
         return Err(Failure(format!(
             "the result is not finite ({token} in the output): an input lies outside the range \

@@ -15,6 +15,7 @@ mod frames;
 mod fuzz;
 mod highprec;
 mod hostile;
+mod hostile_files;
 mod hybrid;
 mod model;
 mod modes;

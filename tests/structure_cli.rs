@@ -146,6 +146,8 @@ fn structure_only_export_feeds_every_structure_command() {
     ]);
     assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
     let model = out.join("model.json").to_string_lossy().into_owned();
+    let again = out.with_extension("again");
+    let again_s = again.to_string_lossy().into_owned();
     for args in [
         vec![
             "campbell", "--config", &model, "--spin", "0:300:2", "--modes", "3",
@@ -164,7 +166,7 @@ fn structure_only_export_feeds_every_structure_command() {
             "--format",
             "json",
         ],
-        vec!["matrices", "--config", &model, "--out", &out_s],
+        vec!["matrices", "--config", &model, "--out", &again_s],
     ] {
         let o = gyrobeam(&args);
         assert!(
@@ -173,6 +175,14 @@ fn structure_only_export_feeds_every_structure_command() {
             String::from_utf8_lossy(&o.stderr)
         );
     }
+    // The full export over the folder of its own imported model would replace the
+    // matrices it reads (and make the model unreadable): refused, the folder unchanged.
+    let before = std::fs::read(out.join("K.mtx")).unwrap();
+    let o = gyrobeam(&["matrices", "--config", &model, "--out", &out_s]);
+    assert_eq!(o.status.code(), Some(2));
+    assert!(String::from_utf8_lossy(&o.stderr).contains("is an input"));
+    assert_eq!(std::fs::read(out.join("K.mtx")).unwrap(), before);
+    std::fs::remove_dir_all(&again).unwrap();
     let k = out.join("K.mtx");
     let text = std::fs::read_to_string(&k).unwrap();
     std::fs::write(&k, text.replacen("symmetric", "general", 1)).unwrap();

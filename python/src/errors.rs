@@ -18,12 +18,14 @@ pub(crate) fn structure_error(e: impl std::fmt::Display) -> PyErr {
 /// The text of a model file; `FileNotFoundError` or `OSError("PATH: ...")` if it cannot be
 /// read.
 pub(crate) fn read_file(path: &std::path::Path) -> Result<String, PyErr> {
-    std::fs::read_to_string(path).map_err(|e| {
-        let msg = format!("{}: {e}", path.display());
-        if e.kind() == std::io::ErrorKind::NotFound {
-            PyFileNotFoundError::new_err(msg)
-        } else {
-            PyOSError::new_err(msg)
-        }
-    })
+    if !path.exists() {
+        return Err(PyFileNotFoundError::new_err(format!(
+            "{}: No such file or directory (os error 2)",
+            path.display()
+        )));
+    }
+    // Bounded as the command line reads it (an endless file such as /dev/zero is refused
+    // after gyrobeam_structure::limits::MAX_FILE_BYTES, not read until memory runs out).
+    gyrobeam_structure::limits::read_text(path)
+        .map_err(|e| PyOSError::new_err(format!("{}: {e}", path.display())))
 }

@@ -184,7 +184,7 @@ fn top(speeds: &[f64]) -> f64 {
 }
 
 fn json<T: serde::Serialize>(v: &T) -> String {
-    serde_json::to_string_pretty(v).unwrap_or_default() + "\n"
+    crate::cli_io::json_text(v, true)
 }
 
 fn speeds(text: &str) -> Result<Vec<f64>, String> {
@@ -346,12 +346,25 @@ pub fn run(cmd: ResponseCommand) -> Result<(), String> {
                     ));
                 }
                 check(&format!("--harmonic[{k}] order"), v[0], v[0] > 0.0, "> 0")?;
+                for (name, x) in [
+                    ("radial force", v[1]),
+                    ("radial torque", v[2]),
+                    ("axial force", v[3]),
+                ] {
+                    check(&format!("--harmonic[{k}] {name}"), x, true, "finite")?;
+                }
                 harmonics.push(WheelHarmonic {
                     order: v[0],
                     radial_force_n_s2: v[1],
                     radial_torque_n_m_s2: v[2],
                     axial_force_n_s2: v[3],
                 });
+            }
+            for (flag, x) in [
+                ("--static-imbalance", disturbance.static_imbalance),
+                ("--dynamic-imbalance", disturbance.dynamic_imbalance),
+            ] {
+                check(flag, x, true, "finite")?;
             }
             let dist = WheelDisturbance {
                 harmonics,

@@ -150,6 +150,9 @@ pub(super) fn build(m: &ModelArgs, spin: f64, top_spin: f64, dense: bool) -> Res
         let (name, terms) = text
             .split_once('=')
             .ok_or_else(|| format!("{field}: expected NAME=OUTPUT:WEIGHT,..."))?;
+        // The model file's name rule: a line of sight can never be named like an output
+        // (`NODE.ux`), which would shadow it.
+        gyrobeam_structure::check_name(&field, name.trim()).map_err(|e| e.to_string())?;
         let mut parsed = Vec::new();
         for t in terms.split(',').filter(|t| !t.trim().is_empty()) {
             let (o, w) = t.rsplit_once(':').unwrap_or((t, "1"));

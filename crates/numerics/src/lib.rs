@@ -20,6 +20,8 @@
 //! * the whirl rule [`ellipse_sense`] (forward = counter-clockwise about $+\hat b_1$), and
 //!   [`orbit_sense`], the same rule for a point moving in space seen from an axis;
 //! * messages: [`Compact`], a number short at any magnitude;
+//! * model files: [`duplicate_key`], the path of a key given twice in one JSON object;
+//!   reports: [`first_non_finite`], the path of a NaN or infinity about to be written;
 //! * linear algebra: [`BandedHermitian`] and its $LDL^H$ factorisation [`BandedLdlh`],
 //!   whose negative pivots count negative eigenvalues (Sylvester's law of inertia).
 //!
@@ -35,10 +37,12 @@ mod banded;
 mod compact;
 mod error;
 mod expm;
+mod finite;
 mod graph;
 mod hermite;
 mod integrate;
 mod isolate;
+mod json_keys;
 mod linspace;
 mod quadrature;
 mod whirl;
@@ -48,6 +52,7 @@ pub use banded::{BandedHermitian, BandedLdlh};
 pub use compact::{compact, Compact};
 pub use error::NumericsError;
 pub use expm::expm;
+pub use finite::{first_non_finite, infinite_as_none};
 pub use graph::first_unconnected;
 pub use hermite::{
     assemble_line, bending_stiffness, consistent_mass, derivative_gram, scatter_elements,
@@ -55,6 +60,7 @@ pub use hermite::{
 };
 pub use integrate::{integrate_linear, step_matrix, LinearIntegrator};
 pub use isolate::{bisect_sign, first_roots, isolate_root, CountedRoot, IsolationParams, Polish};
+pub use json_keys::duplicate_key;
 pub use linspace::linspace;
 pub use quadrature::{composite_rule, gauss_legendre, integrate_gauss, integrate_gauss_n};
 pub use whirl::{ellipse_sense, orbit_sense, EllipseSense};

@@ -31,6 +31,13 @@ pub enum PdeError {
         /// The keys that are accepted at that level.
         expected: &'static str,
     },
+    /// A key appears twice in one object of a model file (a JSON parser would keep the
+    /// last one silently).
+    #[error("{field} is given twice (each key may appear once)")]
+    DuplicateKey {
+        /// Dotted path of the repeated key.
+        field: String,
+    },
     /// A parameter is present but is not a JSON number.
     #[error("{field} must be a number, got {found}")]
     NotANumber {

@@ -240,6 +240,9 @@ impl Model {
     /// assert_eq!(err.to_string(), "beam.mass_per_length_kg_m is missing");
     /// ```
     pub fn from_json_str(text: &str) -> Result<Self, PdeError> {
+        if let Some(field) = gyrobeam_numerics::duplicate_key(text) {
+            return Err(PdeError::DuplicateKey { field });
+        }
         let value: Value = serde_json::from_str(text).map_err(|e| {
             // A literal JSON cannot hold (1e309, NaN, Infinity) is named by its field.
             match literal_at(text, e.line(), e.column()) {

@@ -80,7 +80,13 @@ pub fn undamped_frequencies(
     let ac = w.transpose() * &a * &w;
     let h = ac.map(|x| Complex64::new(0.0, -x));
     let h = (&h + h.adjoint()) * Complex64::new(0.5, 0.0);
-    let mut ev: Vec<f64> = h.symmetric_eigenvalues().iter().copied().collect();
+    // A model whose every state is a rigid null vector (a lone free rigid body) has no
+    // elastic frequency: the empty spectrum (nalgebra refuses an empty matrix).
+    let mut ev: Vec<f64> = if h.nrows() == 0 {
+        Vec::new()
+    } else {
+        h.symmetric_eigenvalues().iter().copied().collect()
+    };
     ev.sort_by(f64::total_cmp);
     let half = ev.len() / 2;
     Ok((ev[ev.len() - half..].to_vec(), nz))

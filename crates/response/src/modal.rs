@@ -216,7 +216,16 @@ impl ModalModel {
             DMatrix::identity(n, n)
         };
         let ae = v.transpose() * &a * &v;
-        let eig = SymmetricEigen::new((&ae + ae.transpose()) * 0.5);
+        // No elastic coordinate (a lone free rigid body): an empty spectrum (nalgebra
+        // refuses an empty matrix).
+        let eig = if ne == 0 {
+            SymmetricEigen {
+                eigenvectors: DMatrix::zeros(0, 0),
+                eigenvalues: DVector::zeros(0),
+            }
+        } else {
+            SymmetricEigen::new((&ae + ae.transpose()) * 0.5)
+        };
         let mut order: Vec<usize> = (0..ne).collect();
         order.sort_by(|&i, &j| eig.eigenvalues[i].total_cmp(&eig.eigenvalues[j]));
         let mut shapes = DMatrix::zeros(n, ne);

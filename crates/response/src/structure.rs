@@ -58,6 +58,7 @@ impl StructureParts {
     /// Assembles `model` and finds its rigid motions.
     pub fn new(model: &StructureModel) -> Result<Self, ResponseError> {
         let assembled = AssembledSystem::new(model);
+        assembled.check_moves()?;
         let rigid = RigidModes::new(model, &assembled);
         let system = system_of(model, &assembled, &rigid)?;
         Ok(StructureParts {

@@ -75,6 +75,7 @@ impl StructureAnalysis {
         options: &FeOptions,
     ) -> Result<Self, StructureError> {
         let system = AssembledSystem::new(model);
+        system.check_moves()?;
         let rigid = RigidModes::new(model, &system);
         Self::from_assembly(model, system, rigid, modes, options)
     }

@@ -38,6 +38,7 @@ use crate::element::{local_matrices, rotation, Matrix12};
 use crate::model::StructureModel;
 use crate::sparse::{reverse_cuthill_mckee, CsrMatrix};
 use crate::spec::Dof;
+use crate::StructureError;
 
 pub(crate) fn skew(v: [f64; 3]) -> Matrix3<f64> {
     Matrix3::new(0.0, -v[2], v[1], v[2], 0.0, -v[0], -v[1], v[0], 0.0)
@@ -167,6 +168,22 @@ pub struct AssembledSystem {
 }
 
 impl AssembledSystem {
+    /// Refuses a mesh with no free coordinate (every degree of freedom of every mesh node
+    /// supported, no CMG gimbal): nothing can move, so there is no natural frequency and no
+    /// response to compute. The exact method still has the members' own clamped modes.
+    pub fn check_moves(&self) -> Result<(), StructureError> {
+        if self.coordinates.is_empty() {
+            return Err(StructureError::invalid(
+                "supports",
+                "every degree of freedom of the mesh is supported, so nothing moves (no \
+                 natural frequency, no response); free a degree of freedom, give a beam \
+                 more `elements`, or use the exact method, which keeps each member's \
+                 clamped modes",
+            ));
+        }
+        Ok(())
+    }
+
     /// Assembles `model`.
     pub fn new(model: &StructureModel) -> Self {
         let mut points: Vec<MeshPoint> = model

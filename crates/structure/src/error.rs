@@ -61,4 +61,15 @@ impl StructureError {
             reason: reason.into(),
         }
     }
+
+    /// The same error with `parent.` before its field path (an error of a nested list).
+    pub(crate) fn under(self, parent: &str) -> Self {
+        match self {
+            StructureError::Invalid { field, reason } => StructureError::Invalid {
+                field: format!("{parent}.{field}"),
+                reason,
+            },
+            other => other,
+        }
+    }
 }

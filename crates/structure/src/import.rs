@@ -130,6 +130,40 @@ pub(crate) fn read_matrix_market_sized(
     if n == 0 {
         return Err(bad(field, file, size_line, "the matrix is empty"));
     }
+    // The size line is checked against what the file can hold before it sizes anything:
+    // an entry line is at least 6 bytes ("1 1 0\n"), a matrix at most n^2 entries (the
+    // lower triangle when symmetric), the order at most the mesh limit.
+    if n > crate::limits::MAX_DOF {
+        return Err(bad(
+            field,
+            file,
+            size_line,
+            format!(
+                "order {n} exceeds the limit of {} coordinates (README: Input domain)",
+                crate::limits::MAX_DOF
+            ),
+        ));
+    }
+    let most = if symmetric { n * (n + 1) / 2 } else { n * n };
+    if nnz > most {
+        return Err(bad(
+            field,
+            file,
+            size_line,
+            format!("{nnz} entries declared, more than a {n} x {n} matrix holds ({most})"),
+        ));
+    }
+    if nnz > text.len() / 6 {
+        return Err(bad(
+            field,
+            file,
+            size_line,
+            format!(
+                "{nnz} entries declared, more than the file's {} bytes can hold",
+                text.len()
+            ),
+        ));
+    }
     let mut entries: Vec<(usize, usize, f64, usize)> = Vec::with_capacity(nnz);
     for (line, l) in data {
         if entries.len() == nnz {

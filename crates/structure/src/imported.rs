@@ -55,10 +55,10 @@ pub struct ImportedStructure {
 
 fn read(field: &str, dir: &Path, name: &str) -> Result<String, StructureError> {
     let path = dir.join(name);
-    std::fs::read_to_string(&path).map_err(|e| StructureError::Io {
+    crate::limits::read_text(&path).map_err(|message| StructureError::Io {
         field: field.into(),
         path: path.display().to_string(),
-        message: e.to_string(),
+        message,
     })
 }
 

@@ -51,7 +51,8 @@ pub use frozen::{FrozenModes, DENSE_LIMIT};
 pub use import::{read_dof_table, read_matrix_market, DofRow, SYMMETRY_TOLERANCE};
 pub use imported::{ImportedStructure, PIVOT_TOLERANCE, RIGID_STRAIN_TOLERANCE};
 pub use model::{
-    Beam, Cmg, Node, RigidBody, Rotor, StructureModel, Support, BEAM_FREQUENCY_SCALE_RANGE_RAD_S,
+    check_name, Beam, Cmg, Node, RigidBody, Rotor, StructureModel, Support,
+    BEAM_FREQUENCY_SCALE_RANGE_RAD_S, MAX_NAME_LEN, NAME_RULE,
 };
 pub use modes::{
     modes, EnergyShares, NodeMotion, StructureMode, StructureModes, IMPORTED_MEMBER, NORMALISATION,

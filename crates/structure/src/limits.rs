@@ -41,6 +41,29 @@ pub const MAX_EXACT_WORK: f64 = 1.5e9;
 /// at this ratio every example model agrees with its $10^{-2}$-smaller-speed frequencies.
 pub const MAX_GYROSCOPIC_RATIO: f64 = 1e10;
 
+/// The largest input file read (model files, imported matrices, dof tables, profiles), in
+/// bytes: 256 MiB holds a Matrix Market stiffness of a 32,000-coordinate mesh many times
+/// over; a larger file, or an endless one (`/dev/zero`), is refused after reading this much.
+pub const MAX_FILE_BYTES: u64 = 256 << 20;
+
+/// Reads a text file of at most [`MAX_FILE_BYTES`]; the error is the message to show
+/// after the file's name (`No such file or directory (os error 2)`, `larger than ...`).
+pub fn read_text(path: &std::path::Path) -> Result<String, String> {
+    use std::io::Read;
+    let f = std::fs::File::open(path).map_err(|e| e.to_string())?;
+    let mut bytes = Vec::new();
+    f.take(MAX_FILE_BYTES + 1)
+        .read_to_end(&mut bytes)
+        .map_err(|e| e.to_string())?;
+    if bytes.len() as u64 > MAX_FILE_BYTES {
+        return Err(format!(
+            "larger than the limit of {} MiB for an input file (README: Input domain)",
+            MAX_FILE_BYTES >> 20
+        ));
+    }
+    String::from_utf8(bytes).map_err(|_| "stream did not contain valid UTF-8".to_string())
+}
+
 /// Refuses a work estimate above its limit: `what` says what was counted, `hint` how to
 /// reduce it.
 pub fn check_work(

@@ -51,6 +51,7 @@ pub struct StructureMode {
     /// Circular frequency [rad/s].
     pub omega_rad_s: f64,
     /// Period \[s\] (null for a 0 Hz entry).
+    #[serde(serialize_with = "gyrobeam_numerics::infinite_as_none")]
     pub period_s: f64,
     /// Whirl about the first driven part's axis.
     pub whirl: Whirl,

@@ -16,6 +16,7 @@ enum Kind {
     Vec3,
     Mat3,
     DofList,
+    Dof,
     Object,
     List,
 }
@@ -40,6 +41,11 @@ const DAMPING: Table = &[
     ("rayleigh_beta_s", Kind::Number, false),
 ];
 const LINE_OF_SIGHT: Table = &[("name", Kind::Text, true), ("terms", Kind::List, true)];
+const LOS_TERM: Table = &[
+    ("node", Kind::Text, true),
+    ("dof", Kind::Dof, true),
+    ("weight", Kind::Number, true),
+];
 const NODE: Table = &[("name", Kind::Text, true), ("position_m", Kind::Vec3, true)];
 const BEAM: Table = &[
     ("name", Kind::Text, true),
@@ -160,6 +166,11 @@ fn check_kind(v: &Value, kind: Kind, path: &str) -> Result<(), StructureError> {
             }
             Ok(())
         }
+        Kind::Dof => v
+            .as_str()
+            .and_then(crate::spec::Dof::parse)
+            .map(|_| ())
+            .ok_or_else(|| bad("one of ux uy uz rx ry rz")),
         Kind::Object => v.as_object().map(|_| ()).ok_or_else(|| bad("an object")),
         Kind::List => v.as_array().map(|_| ()).ok_or_else(|| bad("a list")),
     }
@@ -205,6 +216,12 @@ fn check_list(top: &Map<String, Value>, key: &str, table: Table) -> Result<(), S
 
 /// Decodes JSON text to a [`StructureSpec`], naming the field of every error.
 pub fn parse_spec(text: &str) -> Result<StructureSpec, StructureError> {
+    if let Some(path) = gyrobeam_numerics::duplicate_key(text) {
+        return Err(StructureError::invalid(
+            path,
+            "given twice (each key may appear once)",
+        ));
+    }
     let value: Value = serde_json::from_str(text).map_err(json_error)?;
     spec_from_value(&value)
 }
@@ -245,6 +262,23 @@ pub fn spec_from_value(value: &Value) -> Result<StructureSpec, StructureError> {
         check_object(obj, DAMPING, "damping")?;
     }
     check_list(top, "lines_of_sight", LINE_OF_SIGHT)?;
+    if let Some(list) = top.get("lines_of_sight").and_then(Value::as_array) {
+        for (i, l) in list.iter().enumerate() {
+            if let Some(obj) = l.as_object() {
+                check_list(obj, "terms", LOS_TERM)
+                    .map_err(|e| e.under(&format!("lines_of_sight[{i}]")))?;
+            }
+        }
+    }
+    if let Some(list) = top
+        .get("damping")
+        .and_then(|d| d.get("modal_ratios"))
+        .and_then(Value::as_array)
+    {
+        for (k, z) in list.iter().enumerate() {
+            number(z, &format!("damping.modal_ratios[{k}]"))?;
+        }
+    }
     serde_json::from_value(value.clone())
         .map_err(|e| StructureError::invalid("model", e.to_string()))
 }

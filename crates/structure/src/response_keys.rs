@@ -105,9 +105,7 @@ pub(crate) fn check(spec: &StructureSpec) -> Result<(), StructureError> {
     let mut names = HashSet::new();
     for (i, l) in spec.lines_of_sight.iter().enumerate() {
         let p = format!("lines_of_sight[{i}]");
-        if l.name.trim().is_empty() {
-            return Err(StructureError::invalid(format!("{p}.name"), "empty"));
-        }
+        crate::model::check_name(&format!("{p}.name"), &l.name)?;
         if !names.insert(l.name.as_str()) {
             return Err(StructureError::invalid(
                 format!("{p}.name"),

@@ -290,10 +290,10 @@ impl StructureModel {
 
     /// Reads, parses and validates a model file (`imported` paths relative to it).
     pub fn from_file(path: &Path) -> Result<Self, StructureError> {
-        let text = std::fs::read_to_string(path).map_err(|e| StructureError::Io {
+        let text = crate::limits::read_text(path).map_err(|message| StructureError::Io {
             field: "model".into(),
             path: path.display().to_string(),
-            message: e.to_string(),
+            message,
         })?;
         Self::from_json_str_in(&text, path.parent().unwrap_or(Path::new(".")))
     }

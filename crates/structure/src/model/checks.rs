@@ -111,14 +111,79 @@ pub(super) fn finite(v: f64, field: String) -> Result<f64, StructureError> {
     }
 }
 
-/// Checks that `names` are unique; `what` is the list key.
+/// The characters a name in a model file may hold: [`NAME_RULE`]. Names become CSV
+/// fields (`dofs.csv`), file names (`G_<part>.mtx`), response keys (`NODE.ux`,
+/// `ROTOR.radial_force`, `<member>#<k>` for points inside a member) and command-line
+/// values, so separators, path characters, white space and a leading `-` are refused.
+pub fn check_name(path: &str, name: &str) -> Result<(), StructureError> {
+    let ok = !name.is_empty()
+        && name.len() <= MAX_NAME_LEN
+        && !name.starts_with('-')
+        && name
+            .bytes()
+            .all(|b| b.is_ascii_alphanumeric() || b == b'_' || b == b'-');
+    if ok {
+        Ok(())
+    } else if name.is_empty() {
+        Err(StructureError::invalid(path, "empty name"))
+    } else {
+        Err(StructureError::invalid(
+            path,
+            format!("{:?} is not a valid name ({NAME_RULE})", shown(name)),
+        ))
+    }
+}
+
+/// Longest name accepted, in bytes.
+pub const MAX_NAME_LEN: usize = 64;
+
+/// What [`check_name`] accepts, as its messages say it.
+pub const NAME_RULE: &str = "1 to 64 ASCII letters, digits, '_' and '-', not starting with '-'";
+
+/// A name as a message shows it: at most 40 characters.
+fn shown(name: &str) -> String {
+    if name.chars().count() <= 40 {
+        name.to_string()
+    } else {
+        name.chars().take(37).collect::<String>() + "..."
+    }
+}
+
+/// A node name of an imported `dofs.csv`: a name ([`check_name`]), or the name of a point
+/// inside a member as gyrobeam's own export writes it, `<member>#<k>` with `k` a positive
+/// integer.
+pub(super) fn check_point_name(path: &str, name: &str) -> Result<(), StructureError> {
+    match name.split_once('#') {
+        Some((member, k))
+            if check_name(path, member).is_ok()
+                && !k.is_empty()
+                && k.bytes().all(|b| b.is_ascii_digit()) =>
+        {
+            Ok(())
+        }
+        _ => check_name(path, name).map_err(|_| {
+            StructureError::invalid(
+                path,
+                format!(
+                    "{:?} is not a valid name ({NAME_RULE}; or <member>#<k> for a point inside a member)",
+                    shown(name)
+                ),
+            )
+        }),
+    }
+}
+
+/// Checks that `names` are valid ([`check_name`], or [`check_point_name`] for the rows of
+/// an imported `dofs.csv`, whose path is `imported.dofs`) and unique.
 pub(super) fn unique<'a>(
     names: impl Iterator<Item = (String, &'a str)>,
 ) -> Result<(), StructureError> {
     let mut seen: HashMap<&str, String> = HashMap::new();
     for (path, name) in names {
-        if name.is_empty() {
-            return Err(StructureError::invalid(path, "empty name"));
+        if path == "imported.dofs" {
+            check_point_name(&path, name)?;
+        } else {
+            check_name(&path, name)?;
         }
         if let Some(first) = seen.get(name) {
             return Err(StructureError::invalid(
@@ -183,15 +248,33 @@ impl StructureModel {
         for (part, w) in speeds.enumerate() {
             let limit = self.spin_limit_rad_s(part);
             if w.abs() > limit {
-                let field = match part.checked_sub(self.rotors.len()) {
-                    None => format!("rotors[{part}].spin_rad_s"),
-                    Some(c) => format!("cmgs[{c}].spin_rad_s"),
+                let (list, k, is, it) = match part.checked_sub(self.rotors.len()) {
+                    None => {
+                        let r = &self.rotors[part];
+                        (
+                            "rotors",
+                            part,
+                            r.spin_inertia_kg_m2,
+                            r.transverse_inertia_kg_m2,
+                        )
+                    }
+                    Some(c) => {
+                        let g = &self.cmgs[c];
+                        ("cmgs", c, g.spin_inertia_kg_m2, g.transverse_inertia_kg_m2)
+                    }
                 };
+                // The limit is set by the speed and the inertia ratio together: both named.
                 return Err(StructureError::invalid(
-                    field,
+                    format!("{list}[{k}].spin_rad_s"),
                     format!(
-                        "|{}| rad/s exceeds the limit of {limit:.3e} rad/s (README: Input domain)",
-                        gyrobeam_numerics::compact(w)
+                        "|{}| rad/s exceeds the limit of {limit:.3e} rad/s that \
+                         {list}[{k}].spin_inertia_kg_m2 = {} over transverse_inertia_kg_m2 = {} \
+                         allows (I_S |W| / I_T at most {:e} x the structure's frequency scale; \
+                         README: Input domain)",
+                        gyrobeam_numerics::compact(w),
+                        gyrobeam_numerics::compact(is),
+                        gyrobeam_numerics::compact(it),
+                        crate::limits::MAX_GYROSCOPIC_RATIO
                     ),
                 ));
             }

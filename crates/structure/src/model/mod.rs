@@ -14,6 +14,8 @@ use crate::StructureError;
 mod build;
 mod checks;
 
+pub use checks::{check_name, MAX_NAME_LEN, NAME_RULE};
+
 /// A validated beam member.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Beam {
