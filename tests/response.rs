@@ -524,12 +524,14 @@ fn jitter_amplitude_is_the_frf_times_the_harmonic_coefficient() {
     let summary = sweep.summary(None);
     let r = &sweep.rms[0];
     let worst = r.iter().cloned().fold(0.0, f64::max);
-    assert_eq!(summary[0].worst_rms, worst);
+    assert_eq!(summary[0].grid_worst_rms, worst);
+    // The located worst lies at or above every sample.
+    assert!(summary[0].worst_rms >= worst);
     // Uniform distribution on an evenly spaced grid: trapezoidal mean square.
     let n = r.len() - 1;
     let ms = (0.5 * r[0] * r[0] + 0.5 * r[n] * r[n] + r[1..n].iter().map(|v| v * v).sum::<f64>())
         / n as f64;
-    assert!((summary[0].rms_over_speeds - ms.sqrt()).abs() < 1e-12 * ms.sqrt());
+    assert!((summary[0].grid_rms_over_speeds - ms.sqrt()).abs() < 1e-12 * ms.sqrt());
     // The waterfall puts each harmonic's power A^2/2 in its bin.
     let wf = sweep.waterfall(0, 20.0, 200);
     let total: f64 = wf[5].iter().sum::<f64>() * 0.1;
@@ -707,6 +709,7 @@ fn cli_frf_modal_and_direct_agree() {
 }
 
 mod exact;
+mod peaks;
 mod schur;
 mod structure;
 mod tisserand;

@@ -7,9 +7,9 @@ use gyrobeam::campbell::SpinSpec;
 use gyrobeam_response::critical::check_orders;
 use gyrobeam_response::frf::{check_ascending, input_load, log_grid};
 use gyrobeam_response::{
-    closed_form_critical_speeds, frequency_response, jitter_sweep, modal_critical_speeds,
-    state_space, Damping, FrfMethod, LinearGyroscopicSystem, ModalModel, StateModel,
-    WheelDisturbance, WheelHarmonic,
+    closed_form_critical_speeds, frequency_response, frf_peaks, jitter_sweep,
+    modal_critical_speeds, state_space, Damping, FrfMethod, LinearGyroscopicSystem, ModalModel,
+    StateModel, WheelDisturbance, WheelHarmonic,
 };
 
 mod model;
@@ -254,13 +254,31 @@ pub fn run(cmd: ResponseCommand) -> Result<(), String> {
                 }
             }
             let text = match model.format {
-                Format::Json => json(&serde_json::json!({
-                    "spin_rad_s": spin,
-                    "method": if direct { "direct" } else { "modal" },
-                    "rows": rows.iter().map(|r| serde_json::json!({
-                        "output": r.0, "input": r.1, "frequency_hz": r.2,
-                        "magnitude": r.3, "phase_deg": r.4, "re": r.5, "im": r.6})).collect::<Vec<_>>(),
-                })),
+                Format::Json => {
+                    let mut v = serde_json::json!({
+                        "spin_rad_s": spin,
+                        "method": if direct { "direct" } else { "modal" },
+                        "rows": rows.iter().map(|r| serde_json::json!({
+                            "output": r.0, "input": r.1, "frequency_hz": r.2,
+                            "magnitude": r.3, "phase_deg": r.4, "re": r.5, "im": r.6})).collect::<Vec<_>>(),
+                    });
+                    if !direct {
+                        // The peaks of |H| on the band, located between the grid points.
+                        let band = (f[0], f[f.len() - 1]);
+                        let peaks = frf_peaks(
+                            modal,
+                            &built.spins(spin),
+                            &input,
+                            &output,
+                            band,
+                            true,
+                            Some(&r),
+                        )
+                        .map_err(|e| e.to_string())?;
+                        v["peaks"] = serde_json::json!(peaks);
+                    }
+                    json(&v)
+                }
                 Format::Csv => {
                     let mut s =
                         String::from("output,input,frequency_hz,magnitude,phase_deg,re,im\n");
@@ -338,9 +356,21 @@ pub fn run(cmd: ResponseCommand) -> Result<(), String> {
                 dynamic_imbalance_kg_m2: disturbance.dynamic_imbalance,
             };
             dist.validate("--disturbance").map_err(|e| e.to_string())?;
-            let r =
-                jitter_sweep(modal, built.rotor, &dist, &output, &sp).map_err(|e| e.to_string())?;
+            // CSV prints the grid alone; the table's last lines and JSON's summary take the
+            // located peaks and the band integrals.
+            let sweep = if model.format == Format::Csv {
+                gyrobeam_response::jitter_sweep_on_grid
+            } else {
+                jitter_sweep
+            };
+            let r = sweep(modal, built.rotor, &dist, &output, &sp).map_err(|e| e.to_string())?;
             let summary = r.summary(None);
+            if let Some(m) = summary.iter().find(|m| !m.worst_rms.is_finite()) {
+                return Err(format!(
+                    "--damping: {} is unbounded at {} rad/s (an undamped resonance in the sweep); give damping",
+                    m.output, m.worst_speed_rad_s
+                ));
+            }
             let text = match model.format {
                 Format::Json => json(&serde_json::json!({"sweep": r, "summary": summary})),
                 Format::Csv | Format::Table => {

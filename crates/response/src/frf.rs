@@ -217,24 +217,20 @@ pub fn frequency_response(
             }
         }
         FrfMethod::Modal | FrfMethod::ModalUncorrected => {
-            let mut rstat = vec![vec![Complex64::default(); loads.len()]; rows.len()];
-            if method == FrfMethod::Modal {
-                for (j, f) in loads.iter().enumerate() {
-                    if let Some(r) = modal.residual_response(f) {
-                        for (i, c) in rows.iter().enumerate() {
-                            rstat[i][j] = c.iter().zip(r.iter()).map(|(a, b)| *b * *a).sum();
-                        }
-                    }
-                }
-            }
-            let sweep = ModalSweep::new(modal, spins_rad_s, &loads, &rows)?;
-            let mut work = vec![Complex64::default(); sweep.schur.eigenvalues().len()];
+            let frf = ModalFrf::new(
+                modal,
+                spins_rad_s,
+                &loads,
+                &rows,
+                method == FrfMethod::Modal,
+            )?;
+            let mut work = vec![Complex64::default(); frf.sweep.schur.eigenvalues().len()];
             for (k, &fz) in frequency_hz.iter().enumerate() {
                 let w = fz * std::f64::consts::TAU;
                 for j in 0..loads.len() {
-                    sweep.solve(w, j, &mut work);
+                    frf.sweep.solve(w, j, &mut work);
                     for i in 0..rows.len() {
-                        values[i][j][k] = sweep.output(w, i, &work) + rstat[i][j];
+                        values[i][j][k] = frf.sweep.output(w, i, &work) + frf.rstat[i][j];
                     }
                 }
             }
@@ -247,6 +243,128 @@ pub fn frequency_response(
         outputs: outputs.to_vec(),
         values,
     })
+}
+
+/// The modal transfer functions with their static correction (zero if uncorrected).
+struct ModalFrf {
+    sweep: ModalSweep,
+    rstat: Vec<Vec<Complex64>>,
+}
+
+impl ModalFrf {
+    fn new(
+        modal: &ModalModel,
+        spins_rad_s: &[f64],
+        loads: &[DVector<Complex64>],
+        rows: &[DVector<f64>],
+        corrected: bool,
+    ) -> Result<Self, ResponseError> {
+        let mut rstat = vec![vec![Complex64::default(); loads.len()]; rows.len()];
+        if corrected {
+            for (j, f) in loads.iter().enumerate() {
+                if let Some(r) = modal.residual_response(f) {
+                    for (i, c) in rows.iter().enumerate() {
+                        rstat[i][j] = c.iter().zip(r.iter()).map(|(a, b)| *b * *a).sum();
+                    }
+                }
+            }
+        }
+        let sweep = ModalSweep::new(modal, spins_rad_s, loads, rows)?;
+        Ok(ModalFrf { sweep, rstat })
+    }
+
+    /// $H_{ij}$ at $\omega$ \[rad/s\].
+    fn value(&self, omega_rad_s: f64, i: usize, j: usize) -> Complex64 {
+        let mut work = vec![Complex64::default(); self.sweep.schur.eigenvalues().len()];
+        self.sweep.solve(omega_rad_s, j, &mut work);
+        self.sweep.output(omega_rad_s, i, &work) + self.rstat[i][j]
+    }
+}
+
+/// A located local maximum of one transfer function's magnitude.
+#[derive(Debug, Clone, PartialEq, serde::Serialize)]
+pub struct FrfPeak {
+    /// Output name.
+    pub output: String,
+    /// Input name.
+    pub input: String,
+    /// Frequency of the maximum \[Hz\].
+    pub frequency_hz: f64,
+    /// $|H|$ there (infinite at an undamped resonance).
+    pub magnitude: f64,
+    /// Phase there \[deg\].
+    pub phase_deg: f64,
+    /// Real part of $H$.
+    pub re: f64,
+    /// Imaginary part of $H$.
+    pub im: f64,
+}
+
+/// The local maxima of $|H_{ij}|$ of the modal FRF (with the static correction if
+/// `corrected`) on the band `band_hz` \[Hz\], located by [`crate::peaks::locate_peaks`]:
+/// searches seeded from the poles $\lambda$ of the modal state matrix (centre
+/// $\mathrm{Im}\,\lambda/2\pi$, half-width $|\mathrm{Re}\,\lambda|/2\pi$) and from the
+/// maxima of `grid` (an FRF of the same pairs on a grid, if given), to
+/// [`crate::peaks::AMPLITUDE_RTOL`] in magnitude. By output, input, then frequency.
+pub fn frf_peaks(
+    modal: &ModalModel,
+    spins_rad_s: &[f64],
+    inputs: &[String],
+    outputs: &[String],
+    band_hz: (f64, f64),
+    corrected: bool,
+    grid: Option<&FrequencyResponse>,
+) -> Result<Vec<FrfPeak>, ResponseError> {
+    let sys = &modal.system;
+    let loads: Vec<DVector<Complex64>> = inputs
+        .iter()
+        .map(|n| input_load(sys, "input", n, spins_rad_s))
+        .collect::<Result<_, _>>()?;
+    let rows: Vec<DVector<f64>> = outputs
+        .iter()
+        .map(|n| sys.output("output", n).map(|o| o.row))
+        .collect::<Result<_, _>>()?;
+    let frf = ModalFrf::new(modal, spins_rad_s, &loads, &rows, corrected)?;
+    let tau = std::f64::consts::TAU;
+    let resonances: Vec<crate::peaks::Resonance> = frf
+        .sweep
+        .schur
+        .eigenvalues()
+        .iter()
+        .filter(|l| l.im > 0.0)
+        .map(|l| crate::peaks::Resonance {
+            centre: l.im / tau,
+            half_width: l.re.abs() / tau,
+        })
+        .collect();
+    let mut out = Vec::new();
+    for (i, o) in outputs.iter().enumerate() {
+        for (j, n) in inputs.iter().enumerate() {
+            let samples: Vec<(f64, f64)> = match grid {
+                Some(g) => g
+                    .frequency_hz
+                    .iter()
+                    .zip(&g.values[i][j])
+                    .map(|(f, z)| (*f, z.norm()))
+                    .collect(),
+                None => Vec::new(),
+            };
+            let mag = |f: f64| frf.value(f * tau, i, j).norm();
+            for p in crate::peaks::locate_peaks(mag, band_hz, &resonances, &samples) {
+                let z = frf.value(p.x * tau, i, j);
+                out.push(FrfPeak {
+                    output: o.clone(),
+                    input: n.clone(),
+                    frequency_hz: p.x,
+                    magnitude: p.value,
+                    phase_deg: z.arg().to_degrees(),
+                    re: z.re,
+                    im: z.im,
+                });
+            }
+        }
+    }
+    Ok(out)
 }
 
 /// The modal transfer functions on the balanced first-order form of the modal model.

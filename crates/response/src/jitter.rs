@@ -9,8 +9,30 @@
 //! the modes not kept is added. Amplitude of output $y$ for harmonic $i$:
 //! $A_i = \Omega^2\sqrt{|y_F|^2C_i^2 + |y_T|^2T_i^2 + |y_A|^2A_i^2}$ (unit-load responses of the
 //! three independent-phase components); the RMS over time of the sum of harmonics at
-//! distinct frequencies is $\sqrt{\sum_iA_i^2/2}$. An undamped resonance exactly on the
-//! grid gives an infinite amplitude.
+//! distinct frequencies is $r(\Omega) = \sqrt{\sum_iA_i^2/2}$. An undamped resonance exactly
+//! on the grid gives an infinite amplitude.
+//!
+//! The summary ([`JitterSweep::summary`]) does not read the grid (a resonance at 0.5 %
+//! damping is narrower than most grids): on the band $[\Omega_a, \Omega_b]$ from the least
+//! to the largest speed of the grid,
+//!
+//! * the **worst RMS** is $\max r(\Omega)$ over the band, the largest of $r$ at the band's
+//!   ends and of its local maxima located by [`crate::peaks::locate_peaks`], to
+//!   [`crate::peaks::AMPLITUDE_RTOL`] relative: each harmonic's amplitude is searched from
+//!   the poles of its response in the speed (the eigenvalues of its speed operator, i.e.
+//!   the damped critical speeds of its order), the RMS from those located maxima (its
+//!   narrow peaks), and both from the grid's own maxima (its broad ones); an undamped
+//!   resonance in the band makes it infinite;
+//! * the **RMS over speeds** is that of a speed uniformly distributed on the band,
+//!   $\sqrt{\frac1{\Omega_b - \Omega_a}\int_{\Omega_a}^{\Omega_b} r(\Omega)^2\,d\Omega}$, by
+//!   adaptive Gauss-Kronrod ([`crate::peaks::integrate`]) with breakpoints at the located
+//!   peaks (at one speed, $r$ there);
+//! * the grid's own largest sample and trapezoidal mean are kept beside them
+//!   (`grid_worst_rms`, `grid_worst_speed_rad_s`, `grid_rms_over_speeds`).
+//!
+//! [`JitterSweep::peaks`] lists the located local maxima of the RMS and of each harmonic's
+//! amplitude (which peaks at its own order's resonances), for figures to draw the true
+//! peaks between grid points.
 
 use nalgebra::DVector;
 use num_complex::Complex64;
@@ -19,6 +41,7 @@ use rayon::prelude::*;
 use crate::disturbance::WheelDisturbance;
 use crate::frf::input_load;
 use crate::modal::ModalModel;
+use crate::peaks::{integrate, locate_peaks, Resonance};
 use crate::ResponseError;
 
 /// Amplitudes against wheel speed.
@@ -36,22 +59,48 @@ pub struct JitterSweep {
     pub amplitude: Vec<Vec<Vec<f64>>>,
     /// `rms[o][s]`: $\sqrt{\sum_iA_i^2/2}$.
     pub rms: Vec<Vec<f64>>,
+    /// `peaks[o]`: the located local maxima of output `o`'s RMS and harmonic amplitudes
+    /// on the band, by position within each curve (module docs).
+    pub peaks: Vec<Vec<JitterPeak>>,
+    /// The located summary per output (module docs).
+    #[serde(skip)]
+    pub located: Vec<JitterSummary>,
 }
 
-/// Summary of one output over the sweep.
+/// A located local maximum of one curve of a sweep.
+#[derive(Debug, Clone, PartialEq, serde::Serialize)]
+pub struct JitterPeak {
+    /// The harmonic's order whose amplitude peaks; `None` for the RMS.
+    pub order: Option<f64>,
+    /// Speed of the maximum \[rad/s\].
+    pub speed_rad_s: f64,
+    /// The curve's value there (output units; infinite at an undamped resonance).
+    pub value: f64,
+}
+
+/// Summary of one output over the sweep's band (module docs).
 #[derive(Debug, Clone, PartialEq, serde::Serialize)]
 pub struct JitterSummary {
     /// Output name.
     pub output: String,
-    /// Speed of the largest RMS \[rad/s\] (grid point).
+    /// Speed of the largest RMS on the band \[rad/s\] (located).
     pub worst_speed_rad_s: f64,
     /// That RMS.
     pub worst_rms: f64,
-    /// RMS over the speed distribution (uniform on the sweep unless weights are given).
+    /// RMS over a speed uniform on the band (an integral), or over the weights given to
+    /// [`JitterSweep::summary`].
     pub rms_over_speeds: f64,
+    /// Speed of the grid's largest RMS sample \[rad/s\].
+    pub grid_worst_speed_rad_s: f64,
+    /// The grid's largest RMS sample.
+    pub grid_worst_rms: f64,
+    /// The grid's trapezoidal RMS over speeds (the grid's weights when given).
+    pub grid_rms_over_speeds: f64,
 }
 
-/// The sweep of `rotor` over `speeds_rad_s` with disturbance `dist`, for named outputs.
+/// The sweep of `rotor` over `speeds_rad_s` with disturbance `dist`, for named outputs:
+/// the grid's amplitudes, and the located peaks and band integrals of the summary (module
+/// docs).
 pub fn jitter_sweep(
     modal: &ModalModel,
     rotor: usize,
@@ -59,99 +108,347 @@ pub fn jitter_sweep(
     outputs: &[String],
     speeds_rad_s: &[f64],
 ) -> Result<JitterSweep, ResponseError> {
-    dist.validate("disturbance")?;
-    let sys = &modal.system;
-    let harmonics = dist.effective_harmonics();
-    let rows: Vec<DVector<f64>> = outputs
-        .iter()
-        .map(|n| sys.output("output", n).map(|o| o.row))
-        .collect::<Result<_, _>>()?;
-    let cm: Vec<DVector<Complex64>> = rows
-        .iter()
-        .map(|c| modal.project_output(c).map(|x| Complex64::new(x, 0.0)))
-        .collect();
-    let name = sys.rotors()[rotor].name.clone();
-    let kinds = ["radial_force", "radial_torque", "axial_force"];
-    // Unit loads for forward and backward sense, their modal loads and static residuals.
-    let mut unit = Vec::new();
-    for sense in [1.0, -1.0] {
-        let spins = vec![sense; sys.rotors().len()];
-        let mut per_kind = Vec::new();
-        for k in kinds {
-            let f = input_load(sys, "rotor", &format!("{name}.{k}"), &spins)?;
-            let bm = modal.project_load(&f);
-            let res: Vec<Complex64> = match modal.residual_response(&f) {
-                Some(r) => rows
-                    .iter()
-                    .map(|c| c.iter().zip(r.iter()).map(|(a, b)| *b * *a).sum())
-                    .collect(),
-                None => vec![Complex64::default(); rows.len()],
-            };
-            per_kind.push((bm, res));
-        }
-        unit.push(per_kind);
+    let (mut sweep, model) = grid_sweep(modal, rotor, dist, outputs, speeds_rad_s)?;
+    if !speeds_rad_s.is_empty() {
+        sweep.peaks = model.peaks(&sweep);
+        sweep.located = model.located_summary(&sweep);
     }
-    let no = rows.len();
-    let nh = harmonics.len();
-    let ns = speeds_rad_s.len();
+    Ok(sweep)
+}
+
+/// [`jitter_sweep`] on the grid alone: no located peaks (`peaks` and `located` empty), so
+/// [`JitterSweep::summary`] gives the grid's sample maximum and trapezoidal mean (what a
+/// caller that prints only the grid needs).
+pub fn jitter_sweep_on_grid(
+    modal: &ModalModel,
+    rotor: usize,
+    dist: &WheelDisturbance,
+    outputs: &[String],
+    speeds_rad_s: &[f64],
+) -> Result<JitterSweep, ResponseError> {
+    Ok(grid_sweep(modal, rotor, dist, outputs, speeds_rad_s)?.0)
+}
+
+/// The grid sweep and the model that computed it.
+fn grid_sweep<'a>(
+    modal: &'a ModalModel,
+    rotor: usize,
+    dist: &WheelDisturbance,
+    outputs: &[String],
+    speeds_rad_s: &[f64],
+) -> Result<(JitterSweep, JitterModel<'a>), ResponseError> {
     for &speed in speeds_rad_s {
         crate::error::check_range("speed_rad_s", speed, f64::MIN, f64::MAX, "finite")?;
     }
-    // One operator per harmonic and sense present (forward for positive speeds, backward
-    // for negative ones), the Schur forms built in parallel; `None` where the operator is
-    // ill-conditioned, and those speeds are solved directly.
-    let present = [false, true].map(|b| speeds_rad_s.iter().any(|&v| v != 0.0 && (v < 0.0) == b));
-    let tasks: Vec<(usize, usize)> = (0..nh)
-        .flat_map(|i| (0..2).map(move |b| (i, b)))
-        .filter(|&(_, b)| present[b])
-        .collect();
-    let built: Vec<Option<SpeedOperator>> = tasks
-        .par_iter()
-        .map(|&(i, b)| {
-            let bms: Vec<&DVector<Complex64>> = unit[b].iter().map(|l| &l.0).collect();
-            let sense = [1.0, -1.0][b];
-            SpeedOperator::new(modal, rotor, harmonics[i].order, sense, &bms, &cm).ok()
-        })
-        .collect();
-    let mut ops: Vec<[Option<SpeedOperator>; 2]> = vec![[None, None]; nh];
-    for (&(i, b), op) in tasks.iter().zip(built) {
-        ops[i][b] = op;
-    }
-    // The speeds in one contiguous chunk per thread; each speed's numbers do not depend on
-    // the chunking.
-    let sweep = Sweep {
-        modal,
-        rotor,
-        harmonics: &harmonics,
-        unit: &unit,
-        cm: &cm,
-        ops: &ops,
-        outputs: no,
-    };
-    let threads = rayon::current_num_threads().max(1);
-    let chunk = ns.div_ceil(threads).max(1);
-    let parts: Vec<Amplitudes> = speeds_rad_s
-        .par_chunks(chunk)
-        .map(|sp| sweep.run(sp))
-        .collect();
-    let mut amplitude = vec![vec![Vec::with_capacity(ns); nh]; no];
-    let mut rms = vec![Vec::with_capacity(ns); no];
-    for (a, r) in parts {
-        for o in 0..no {
-            for i in 0..nh {
-                amplitude[o][i].extend_from_slice(&a[o][i]);
-            }
-            rms[o].extend_from_slice(&r[o]);
-        }
-    }
-    Ok(JitterSweep {
-        rotor: name,
+    let (lo, hi) = band_of(speeds_rad_s);
+    let model = JitterModel::new(modal, rotor, dist, outputs, (lo.min(hi), hi.max(lo)))?;
+    let (amplitude, rms) = model.evaluate(speeds_rad_s);
+    let sweep = JitterSweep {
+        rotor: model.name.clone(),
         speed_rad_s: speeds_rad_s.to_vec(),
-        orders: harmonics.iter().map(|h| h.order).collect(),
+        orders: model.harmonics.iter().map(|h| h.order).collect(),
         outputs: outputs.to_vec(),
         amplitude,
         rms,
-    })
+        peaks: Vec::new(),
+        located: Vec::new(),
+    };
+    Ok((sweep, model))
+}
+
+/// The prepared response of one swept wheel: unit loads, their modal loads and static
+/// residuals, and one speed operator per harmonic and sense, so that any speed in the
+/// band it was built for costs triangular solves.
+pub struct JitterModel<'a> {
+    modal: &'a ModalModel,
+    rotor: usize,
+    name: String,
+    harmonics: Vec<crate::disturbance::WheelHarmonic>,
+    unit: UnitLoads,
+    cm: Vec<DVector<Complex64>>,
+    ops: Vec<[Option<SpeedOperator>; 2]>,
+    outputs: usize,
+}
+
+impl<'a> JitterModel<'a> {
+    /// The model of `rotor` with disturbance `dist` for named outputs, for speeds in
+    /// `band_rad_s` (forward operators if it reaches above 0, backward below).
+    pub fn new(
+        modal: &'a ModalModel,
+        rotor: usize,
+        dist: &WheelDisturbance,
+        outputs: &[String],
+        band_rad_s: (f64, f64),
+    ) -> Result<Self, ResponseError> {
+        dist.validate("disturbance")?;
+        let sys = &modal.system;
+        let harmonics = dist.effective_harmonics();
+        let rows: Vec<DVector<f64>> = outputs
+            .iter()
+            .map(|n| sys.output("output", n).map(|o| o.row))
+            .collect::<Result<_, _>>()?;
+        let cm: Vec<DVector<Complex64>> = rows
+            .iter()
+            .map(|c| modal.project_output(c).map(|x| Complex64::new(x, 0.0)))
+            .collect();
+        let name = sys.rotors()[rotor].name.clone();
+        let kinds = ["radial_force", "radial_torque", "axial_force"];
+        // Unit loads for forward and backward sense, their modal loads and static residuals.
+        let mut unit = Vec::new();
+        for sense in [1.0, -1.0] {
+            let spins = vec![sense; sys.rotors().len()];
+            let mut per_kind = Vec::new();
+            for k in kinds {
+                let f = input_load(sys, "rotor", &format!("{name}.{k}"), &spins)?;
+                let bm = modal.project_load(&f);
+                let res: Vec<Complex64> = match modal.residual_response(&f) {
+                    Some(r) => rows
+                        .iter()
+                        .map(|c| c.iter().zip(r.iter()).map(|(a, b)| *b * *a).sum())
+                        .collect(),
+                    None => vec![Complex64::default(); rows.len()],
+                };
+                per_kind.push((bm, res));
+            }
+            unit.push(per_kind);
+        }
+        let nh = harmonics.len();
+        // One operator per harmonic and sense present (forward for positive speeds, backward
+        // for negative ones), the Schur forms built in parallel; `None` where the operator is
+        // ill-conditioned, and those speeds are solved directly.
+        let present = [band_rad_s.1 > 0.0, band_rad_s.0 < 0.0];
+        let tasks: Vec<(usize, usize)> = (0..nh)
+            .flat_map(|i| (0..2).map(move |b| (i, b)))
+            .filter(|&(_, b)| present[b])
+            .collect();
+        let built: Vec<Option<SpeedOperator>> = tasks
+            .par_iter()
+            .map(|&(i, b)| {
+                let bms: Vec<&DVector<Complex64>> = unit[b].iter().map(|l| &l.0).collect();
+                let sense = [1.0, -1.0][b];
+                SpeedOperator::new(modal, rotor, harmonics[i].order, sense, &bms, &cm).ok()
+            })
+            .collect();
+        let mut ops: Vec<[Option<SpeedOperator>; 2]> = vec![[None, None]; nh];
+        for (&(i, b), op) in tasks.iter().zip(built) {
+            ops[i][b] = op;
+        }
+        Ok(JitterModel {
+            modal,
+            rotor,
+            name,
+            harmonics,
+            unit,
+            cm,
+            ops,
+            outputs: rows.len(),
+        })
+    }
+
+    /// `(amplitude[o][i][s], rms[o][s])` at `speeds_rad_s`, as in [`JitterSweep`]: the
+    /// speeds in one contiguous chunk per thread (each speed's numbers do not depend on
+    /// the chunking).
+    pub fn evaluate(&self, speeds_rad_s: &[f64]) -> (Vec<Vec<Vec<f64>>>, Vec<Vec<f64>>) {
+        let (no, nh, ns) = (self.outputs, self.harmonics.len(), speeds_rad_s.len());
+        let threads = rayon::current_num_threads().max(1);
+        let chunk = ns.div_ceil(threads).max(1);
+        let parts: Vec<Amplitudes> = speeds_rad_s
+            .par_chunks(chunk)
+            .map(|sp| self.run(sp, None))
+            .collect();
+        let mut amplitude = vec![vec![Vec::with_capacity(ns); nh]; no];
+        let mut rms = vec![Vec::with_capacity(ns); no];
+        for (a, r) in parts {
+            for o in 0..no {
+                for i in 0..nh {
+                    amplitude[o][i].extend_from_slice(&a[o][i]);
+                }
+                rms[o].extend_from_slice(&r[o]);
+            }
+        }
+        (amplitude, rms)
+    }
+
+    /// The poles of harmonic `i`'s response in the speed (all harmonics' if `None`), from
+    /// the eigenvalues $w$ of its speed operators: centre $\pm\mathrm{Re}\,w$ (forward,
+    /// backward), half-width $|\mathrm{Im}\,w|$; a harmonic solved directly (no operator)
+    /// takes the frozen natural frequencies over its order, each its modal damping wide.
+    pub fn resonances(&self, i: Option<usize>) -> Vec<Resonance> {
+        let mut out = Vec::new();
+        for (k, h) in self.harmonics.iter().enumerate() {
+            if i.is_some_and(|i| i != k) {
+                continue;
+            }
+            for (b, sense) in [1.0, -1.0].into_iter().enumerate() {
+                match &self.ops[k][b] {
+                    Some(op) => out.extend(
+                        op.schur
+                            .eigenvalues()
+                            .iter()
+                            .filter(|w| w.re > 0.0 && w.re.is_finite())
+                            .map(|w| Resonance {
+                                centre: sense * w.re,
+                                half_width: w.im.abs(),
+                            }),
+                    ),
+                    None => {
+                        let lam = &self.modal.eigenvalues;
+                        let coef = self.modal.system.damping.modal_coefficients(0, lam);
+                        out.extend(lam.iter().zip(coef).filter(|(l, _)| **l > 0.0).map(
+                            |(l, c)| Resonance {
+                                centre: sense * l.sqrt() / h.order,
+                                half_width: (0.5 * c).max(1e-3 * l.sqrt()) / h.order,
+                            },
+                        ));
+                    }
+                }
+            }
+        }
+        out
+    }
+
+    /// The located local maxima of every curve of `sweep` (computed by this model): each
+    /// harmonic's amplitude (searches seeded from its poles), then the RMS (seeded from
+    /// the harmonics' located maxima, where its narrow peaks lie, each with the half-width
+    /// of the nearest pole of its harmonic), per output.
+    pub fn peaks(&self, sweep: &JitterSweep) -> Vec<Vec<JitterPeak>> {
+        let s = &sweep.speed_rad_s;
+        let band = band_of(s);
+        let poles: Vec<Vec<Resonance>> = (0..self.harmonics.len())
+            .map(|i| self.resonances(Some(i)))
+            .collect();
+        (0..self.outputs)
+            .map(|o| {
+                let mut out = Vec::new();
+                let mut seeds = Vec::new();
+                for (i, h) in self.harmonics.iter().enumerate() {
+                    let grid: Vec<(f64, f64)> = s
+                        .iter()
+                        .copied()
+                        .zip(sweep.amplitude[o][i].iter().copied())
+                        .collect();
+                    let amp = |x: f64| self.run(&[x], Some(i)).0[o][i][0];
+                    for p in locate_peaks(amp, band, &poles[i], &grid) {
+                        let nearest = poles[i]
+                            .iter()
+                            .min_by(|a, b| {
+                                (a.centre - p.x).abs().total_cmp(&(b.centre - p.x).abs())
+                            })
+                            .map_or(1e-6 * p.x.abs(), |r| r.half_width);
+                        seeds.push(Resonance {
+                            centre: p.x,
+                            half_width: nearest,
+                        });
+                        out.push(JitterPeak {
+                            order: Some(h.order),
+                            speed_rad_s: p.x,
+                            value: p.value,
+                        });
+                    }
+                }
+                let grid: Vec<(f64, f64)> = s
+                    .iter()
+                    .copied()
+                    .zip(sweep.rms[o].iter().copied())
+                    .collect();
+                let rms = |x: f64| self.run(&[x], None).1[o][0];
+                let mut rms_peaks: Vec<JitterPeak> = locate_peaks(rms, band, &seeds, &grid)
+                    .into_iter()
+                    .map(|p| JitterPeak {
+                        order: None,
+                        speed_rad_s: p.x,
+                        value: p.value,
+                    })
+                    .collect();
+                rms_peaks.append(&mut out);
+                rms_peaks
+            })
+            .collect()
+    }
+
+    /// The located worst RMS and the integral RMS over the band of each output (module
+    /// docs), with the grid's values beside them.
+    fn located_summary(&self, sweep: &JitterSweep) -> Vec<JitterSummary> {
+        let s = &sweep.speed_rad_s;
+        let (a, b) = band_of(s);
+        let grid = sweep.grid_summary(None);
+        // An output with an unbounded peak has an infinite integral (a double pole); the
+        // others are integrated together.
+        let finite: Vec<usize> = (0..self.outputs)
+            .filter(|&o| sweep.peaks[o].iter().all(|p| p.value.is_finite()))
+            .collect();
+        let mut mean_square = vec![f64::INFINITY; self.outputs];
+        if b > a && !finite.is_empty() {
+            // Breakpoints at every located RMS peak of every output, where the narrow features
+            // are (a pole that shows no peak adds nothing narrow to the integrand).
+            let marks: Vec<f64> = sweep
+                .peaks
+                .iter()
+                .flatten()
+                .filter(|p| p.order.is_none())
+                .map(|p| p.speed_rad_s)
+                .collect();
+            let f = |xs: &[f64]| -> Vec<Vec<f64>> {
+                let rms = self.evaluate(xs).1;
+                finite
+                    .iter()
+                    .map(|&o| rms[o].iter().map(|v| v * v).collect())
+                    .collect()
+            };
+            let integral = integrate(f, finite.len(), a, b, &marks);
+            for (k, &o) in finite.iter().enumerate() {
+                mean_square[o] = integral.value[k] / (b - a);
+            }
+        } else if b <= a {
+            for &o in &finite {
+                mean_square[o] = grid[o].grid_worst_rms.powi(2);
+            }
+        }
+        grid.into_iter()
+            .enumerate()
+            .map(|(o, g)| {
+                // Candidates: the band's ends (grid points) and the located RMS maxima.
+                let ends = [(a, rms_at(sweep, o, a)), (b, rms_at(sweep, o, b))];
+                let located = sweep.peaks[o]
+                    .iter()
+                    .filter(|p| p.order.is_none())
+                    .map(|p| (p.speed_rad_s, p.value));
+                let worst = ends.into_iter().chain(located).fold(
+                    (g.grid_worst_speed_rad_s, f64::NEG_INFINITY),
+                    |w, c| {
+                        if c.1 > w.1 {
+                            c
+                        } else {
+                            w
+                        }
+                    },
+                );
+                JitterSummary {
+                    worst_speed_rad_s: worst.0,
+                    worst_rms: worst.1,
+                    rms_over_speeds: mean_square[o].sqrt(),
+                    ..g
+                }
+            })
+            .collect()
+    }
+}
+
+/// The grid RMS of output `o` at the grid speed `x`.
+fn rms_at(sweep: &JitterSweep, o: usize, x: f64) -> f64 {
+    let k = sweep
+        .speed_rad_s
+        .iter()
+        .position(|v| v.to_bits() == x.to_bits())
+        .unwrap_or(0);
+    sweep.rms[o][k]
+}
+
+/// `[min, max]` of a list of speeds.
+fn band_of(s: &[f64]) -> (f64, f64) {
+    let lo = s.iter().copied().fold(f64::INFINITY, f64::min);
+    let hi = s.iter().copied().fold(f64::NEG_INFINITY, f64::max);
+    (lo, hi)
 }
 
 /// Right-hand sides solved together by one [`crate::schur::ShiftedSchur::solve_block`]:
@@ -166,20 +463,10 @@ type UnitLoads = Vec<Vec<(DVector<Complex64>, Vec<Complex64>)>>;
 /// `(amplitude[o][i][s], rms[o][s])` of a run of speeds, as in [`JitterSweep`].
 type Amplitudes = (Vec<Vec<Vec<f64>>>, Vec<Vec<f64>>);
 
-/// What every chunk of speeds of one sweep shares.
-struct Sweep<'a> {
-    modal: &'a ModalModel,
-    rotor: usize,
-    harmonics: &'a [crate::disturbance::WheelHarmonic],
-    unit: &'a UnitLoads,
-    cm: &'a [DVector<Complex64>],
-    ops: &'a [[Option<SpeedOperator>; 2]],
-    outputs: usize,
-}
-
-impl Sweep<'_> {
-    /// `(amplitude[o][i][s], rms[o][s])` over the speeds `speeds`.
-    fn run(&self, speeds: &[f64]) -> Amplitudes {
+impl JitterModel<'_> {
+    /// `(amplitude[o][i][s], rms[o][s])` over the speeds `speeds`; with `only = Some(i)`
+    /// harmonic `i` alone (the others' amplitudes and the RMS are then left out).
+    fn run(&self, speeds: &[f64], only: Option<usize>) -> Amplitudes {
         let (no, nh, ns) = (self.outputs, self.harmonics.len(), speeds.len());
         let sys = &self.modal.system;
         let mut amplitude = vec![vec![vec![0.0; ns]; nh]; no];
@@ -190,6 +477,9 @@ impl Sweep<'_> {
         let (mut zr, mut zi) = (vec![[0.0; BLOCK]; size], vec![[0.0; BLOCK]; size]);
         let (mut ar, mut ai) = (vec![[0.0; BLOCK]; no], vec![[0.0; BLOCK]; no]);
         for (i, h) in self.harmonics.iter().enumerate() {
+            if only.is_some_and(|k| k != i) {
+                continue;
+            }
             let coef = [
                 h.radial_force_n_s2,
                 h.radial_torque_n_m_s2,
@@ -389,9 +679,31 @@ impl SpeedOperator {
 }
 
 impl JitterSweep {
-    /// Worst case and RMS over speeds of each output; `weights` (one per speed, $\ge 0$) is
-    /// the speed distribution, uniform (trapezoidal in speed) when `None`.
+    /// Worst case and RMS over speeds of each output (module docs). `weights` (one per
+    /// speed, $\ge 0$) replaces the uniform distribution on the band by a distribution on
+    /// the grid: the RMS over speeds is then the weighted grid mean.
     pub fn summary(&self, weights: Option<&[f64]>) -> Vec<JitterSummary> {
+        let grid = self.grid_summary(weights);
+        if self.located.len() != grid.len() {
+            return grid;
+        }
+        self.located
+            .iter()
+            .zip(grid)
+            .map(|(l, g)| JitterSummary {
+                rms_over_speeds: if weights.is_some() {
+                    g.grid_rms_over_speeds
+                } else {
+                    l.rms_over_speeds
+                },
+                ..l.clone()
+            })
+            .collect()
+    }
+
+    /// The grid's worst sample and weighted mean (uniform: trapezoidal in speed) in every
+    /// field.
+    fn grid_summary(&self, weights: Option<&[f64]>) -> Vec<JitterSummary> {
         let s = &self.speed_rad_s;
         let w: Vec<f64> = match weights {
             Some(w) => w.to_vec(),
@@ -422,11 +734,15 @@ impl JitterSweep {
                         );
                 let ms: f64 = r.iter().zip(&w).map(|(v, w)| v * v * w).sum::<f64>()
                     / if total > 0.0 { total } else { 1.0 };
+                let speed = s.get(kw).copied().unwrap_or(0.0);
                 JitterSummary {
                     output: name.clone(),
-                    worst_speed_rad_s: s.get(kw).copied().unwrap_or(0.0),
+                    worst_speed_rad_s: speed,
                     worst_rms: worst,
                     rms_over_speeds: ms.sqrt(),
+                    grid_worst_speed_rad_s: speed,
+                    grid_worst_rms: worst,
+                    grid_rms_over_speeds: ms.sqrt(),
                 }
             })
             .collect()

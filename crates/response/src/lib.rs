@@ -33,6 +33,7 @@ pub mod jitter;
 pub mod limits;
 pub mod modal;
 pub mod npz;
+pub mod peaks;
 pub mod schur;
 pub mod state;
 pub mod statespace;
@@ -47,8 +48,10 @@ pub use critical::{
 pub use damping::{Damping, ModalDamping};
 pub use disturbance::{WheelDisturbance, WheelHarmonic};
 pub use error::ResponseError;
-pub use frf::{frequency_response, FrequencyResponse, FrfMethod};
-pub use jitter::{jitter_sweep, JitterSummary, JitterSweep};
+pub use frf::{frequency_response, frf_peaks, FrequencyResponse, FrfMethod, FrfPeak};
+pub use jitter::{
+    jitter_sweep, jitter_sweep_on_grid, JitterModel, JitterPeak, JitterSummary, JitterSweep,
+};
 pub use modal::{Flexibility, ModalModel};
 pub use state::{ComplexModes, DampedMode, StateModel};
 pub use statespace::{state_space, StateSpace};
