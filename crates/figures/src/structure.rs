@@ -63,13 +63,13 @@ pub const STRUCTURE_CATALOGUE: &[StructureEntry] = &[
     StructureEntry {
         name: "structure_bode",
         title: "Bode diagram of a structure",
-        description: "Transfer functions from the wheel's unit radial torque rotating forward with it to the outputs (the file's lines of sight, else the rotations of the wheel's node across its axis), at the wheel's file speed, 0.1-100 Hz: magnitude log-log and unwrapped phase, modal superposition with the static correction (`gyrobeam frf`); modal damping 0.005 when the file gives none",
+        description: "Transfer functions from the wheel's unit radial torque rotating forward with it to the outputs (the file's lines of sight, else the rotations of the wheel's node across its axis), at the wheel's file speed, 0.1-100 Hz: magnitude log-log and unwrapped phase, modal superposition with the static correction (`gyrobeam frf`), the curves drawn through the peaks of |H| located between the 1000 grid frequencies (the CSV keeps the grid); modal damping 0.005 when the file gives none",
         build: |e, d| crate::structure_response::bode(e.name, d),
     },
     StructureEntry {
         name: "structure_jitter",
         title: "jitter against wheel speed",
-        description: "Steady amplitude of each output against the wheel's speed (1-100 rad/s, 1981 speeds) for a Masterson-Miller disturbance (static imbalance 1e-5 kg m, dynamic 1e-6 kg m², order 2 with 1e-7 N and 1e-8 N m per (rad/s)², order 3.4 with 5e-8 and 5e-9), each harmonic and the RMS of their sum, log scale, the critical speeds of the first 10 branches as black diamonds on the harmonic of their order; worst speed and RMS over uniform speeds in each title (`gyrobeam jitter`)",
+        description: "Steady amplitude of each output against the wheel's speed (1-100 rad/s, 1981 speeds) for a Masterson-Miller disturbance (static imbalance 1e-5 kg m, dynamic 1e-6 kg m², order 2 with 1e-7 N and 1e-8 N m per (rad/s)², order 3.4 with 5e-8 and 5e-9), each harmonic and the RMS of their sum, log scale, the curves drawn through their peaks located between the grid speeds (the CSV keeps the grid), the critical speeds of the first 10 branches as black diamonds on the harmonic of their order (its amplitude computed at that speed); in each title the worst RMS and its speed, located, and the RMS over uniform speeds, an integral over the band (`gyrobeam jitter`)",
         build: |e, d| crate::structure_response::jitter(e.name, d),
     },
     StructureEntry {

@@ -16,8 +16,8 @@ use gyrobeam_plot::{
 use gyrobeam_response::critical::modal_branches;
 use gyrobeam_response::frf::log_grid;
 use gyrobeam_response::{
-    frequency_response, jitter_sweep, modal_critical_speeds, Damping, FrfMethod, WheelDisturbance,
-    WheelHarmonic,
+    frequency_response, frf_peaks, jitter_sweep, modal_critical_speeds, Damping, FrfMethod,
+    JitterModel, WheelDisturbance, WheelHarmonic,
 };
 
 use crate::error::FiguresError;
@@ -265,6 +265,18 @@ pub fn bode(name: &str, data: &mut StructureFigureData) -> Result<BuiltFigure, F
         FrfMethod::Modal,
     )
     .map_err(&err)?;
+    // The drawn curves take the located peaks of |H| between the grid points, so that a
+    // drawn peak is the true one; the table keeps the grid.
+    let peaks = frf_peaks(
+        &r.modal,
+        &spins,
+        std::slice::from_ref(&input),
+        &r.outputs,
+        (freq[0], freq[freq.len() - 1]),
+        true,
+        Some(&frf),
+    )
+    .map_err(&err)?;
     let mut mag_series = Vec::new();
     let mut phase_series = Vec::new();
     let mut table = Table::new(&["output", "input", "frequency_hz", "magnitude", "phase_deg"]);
@@ -280,19 +292,40 @@ pub fn bode(name: &str, data: &mut StructureFigureData) -> Result<BuiltFigure, F
                 num(phase[k]),
             ]);
         }
-        let keep: Vec<usize> = (0..freq.len())
+        // (frequency, re, im) of the grid and of the peaks, by frequency.
+        let mut points: Vec<(f64, f64, f64)> = freq
+            .iter()
+            .zip(&frf.values[i][0])
+            .map(|(f, z)| (*f, z.re, z.im))
+            .chain(
+                peaks
+                    .iter()
+                    .filter(|p| &p.output == out)
+                    .map(|p| (p.frequency_hz, p.re, p.im)),
+            )
+            .collect();
+        points.sort_by(|a, b| a.0.total_cmp(&b.0));
+        let x: Vec<f64> = points.iter().map(|p| p.0).collect();
+        let mag: Vec<f64> = points.iter().map(|p| p.1.hypot(p.2)).collect();
+        let phase = unwrap_deg(
+            &points
+                .iter()
+                .map(|p| p.2.atan2(p.1).to_degrees())
+                .collect::<Vec<_>>(),
+        );
+        let keep: Vec<usize> = (0..x.len())
             .filter(|&k| mag[k] > 0.0 && mag[k].is_finite())
             .collect();
         let colour = style::palette(i);
         mag_series.push(Series {
             label: Some(format!("{out} per unit {input}")),
-            x_data: keep.iter().map(|&k| freq[k]).collect(),
+            x_data: keep.iter().map(|&k| x[k]).collect(),
             y_data: keep.iter().map(|&k| mag[k]).collect(),
             style: SeriesStyle::line(colour, Dash::Solid),
         });
         phase_series.push(Series {
             label: None,
-            x_data: freq.clone(),
+            x_data: x,
             y_data: phase,
             style: SeriesStyle::line(colour, Dash::Solid),
         });
@@ -341,14 +374,6 @@ fn damping_text(model: &gyrobeam_structure::StructureModel) -> String {
     }
 }
 
-/// The RMS of a harmonic's amplitude at the critical speed `c` of its order, linearly
-/// interpolated on the sweep.
-fn at_speed(speeds: &[f64], values: &[f64], x: f64) -> Option<f64> {
-    let k = speeds.windows(2).position(|w| w[0] <= x && x <= w[1])?;
-    let t = (x - speeds[k]) / (speeds[k + 1] - speeds[k]);
-    Some(values[k] + t * (values[k + 1] - values[k]))
-}
-
 /// Steady amplitude of each output against wheel speed, each harmonic and their RMS, the
 /// critical speeds marked on the harmonic of their order.
 pub fn jitter(name: &str, data: &mut StructureFigureData) -> Result<BuiltFigure, FiguresError> {
@@ -378,16 +403,51 @@ pub fn jitter(name: &str, data: &mut StructureFigureData) -> Result<BuiltFigure,
         table.push(row);
     }
     let summary = j.summary(None);
-    let positive = |v: &[f64]| -> (Vec<f64>, Vec<f64>) {
-        (0..s.len())
-            .filter(|&k| v[k] > 0.0 && v[k].is_finite())
-            .map(|k| (s[k], v[k]))
-            .unzip()
+    // The curves take their located peaks between the grid points (a drawn peak is the true
+    // one); the table keeps the grid.
+    let positive = |v: &[f64], order: Option<f64>, o: usize| -> (Vec<f64>, Vec<f64>) {
+        let mut points: Vec<(f64, f64)> = s
+            .iter()
+            .copied()
+            .zip(v.iter().copied())
+            .chain(
+                j.peaks[o]
+                    .iter()
+                    .filter(|p| p.order == order)
+                    .map(|p| (p.speed_rad_s, p.value)),
+            )
+            .filter(|p| p.1 > 0.0 && p.1.is_finite())
+            .collect();
+        points.sort_by(|a, b| a.0.total_cmp(&b.0));
+        points.into_iter().unzip()
     };
+    // The response at the critical speeds themselves, evaluated there.
+    let on_grid: Vec<(usize, f64)> = r
+        .critical
+        .iter()
+        .filter_map(|c| {
+            let i = j
+                .orders
+                .iter()
+                .position(|h| (h - c.order).abs() <= 1e-12 * h)?;
+            (s[0] <= c.speed_rad_s && c.speed_rad_s <= s[s.len() - 1]).then_some((i, c.speed_rad_s))
+        })
+        .collect();
+    let model = JitterModel::new(
+        &r.modal,
+        r.rotor,
+        &disturbance(),
+        &j.outputs,
+        (s[0], s[s.len() - 1]),
+    )
+    .map_err(response_err(name))?;
+    let critical_amplitude = model
+        .evaluate(&on_grid.iter().map(|c| c.1).collect::<Vec<_>>())
+        .0;
     for (o, out) in j.outputs.iter().enumerate() {
         let mut series = Vec::new();
         for (i, h) in j.orders.iter().enumerate() {
-            let (x, y) = positive(&j.amplitude[o][i]);
+            let (x, y) = positive(&j.amplitude[o][i], Some(*h), o);
             let last = o + 1 == j.outputs.len();
             series.push(Series {
                 label: last.then(|| format!("order {h} amplitude")),
@@ -399,7 +459,7 @@ pub fn jitter(name: &str, data: &mut StructureFigureData) -> Result<BuiltFigure,
                 },
             });
         }
-        let (x, y) = positive(&j.rms[o]);
+        let (x, y) = positive(&j.rms[o], None, o);
         series.push(Series {
             label: (o + 1 == j.outputs.len()).then(|| "RMS over time of the sum".into()),
             x_data: x,
@@ -407,19 +467,11 @@ pub fn jitter(name: &str, data: &mut StructureFigureData) -> Result<BuiltFigure,
             style: SeriesStyle::line(BLACK, Dash::Solid),
         });
         let (mut cx, mut cy) = (Vec::new(), Vec::new());
-        for c in &r.critical {
-            let Some(i) = j
-                .orders
-                .iter()
-                .position(|h| (h - c.order).abs() <= 1e-12 * h)
-            else {
-                continue;
-            };
-            if let Some(v) = at_speed(s, &j.amplitude[o][i], c.speed_rad_s) {
-                if v > 0.0 && v.is_finite() {
-                    cx.push(c.speed_rad_s);
-                    cy.push(v);
-                }
+        for (c, &(i, speed)) in on_grid.iter().enumerate() {
+            let v = critical_amplitude[o][i][c];
+            if v > 0.0 && v.is_finite() {
+                cx.push(speed);
+                cy.push(v);
             }
         }
         series.push(Series {
