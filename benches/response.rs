@@ -19,7 +19,7 @@
 use criterion::{criterion_group, criterion_main, Criterion};
 use gyrobeam_response::frf::log_grid;
 use gyrobeam_response::{
-    frequency_response, jitter_sweep, structure_modal_model, FrfMethod, WheelDisturbance,
+    frequency_response, jitter_sweep_on_grid, structure_modal_model, FrfMethod, WheelDisturbance,
     WheelHarmonic,
 };
 use gyrobeam_structure::StructureModel;
@@ -77,14 +77,16 @@ fn benches(c: &mut Criterion) {
         .map(|s| s.to_string())
         .collect();
     g.bench_function("jitter_3001speeds_5harmonics_3outputs", |b| {
-        b.iter(|| jitter_sweep(&modal, 1, &dist, &outputs, &speeds).unwrap())
+        b.iter(|| jitter_sweep_on_grid(&modal, 1, &dist, &outputs, &speeds).unwrap())
     });
     let serial = rayon::ThreadPoolBuilder::new()
         .num_threads(1)
         .build()
         .unwrap();
     g.bench_function("jitter_3001speeds_5harmonics_3outputs_serial", |b| {
-        b.iter(|| serial.install(|| jitter_sweep(&modal, 1, &dist, &outputs, &speeds).unwrap()))
+        b.iter(|| {
+            serial.install(|| jitter_sweep_on_grid(&modal, 1, &dist, &outputs, &speeds).unwrap())
+        })
     });
     g.finish();
 }
