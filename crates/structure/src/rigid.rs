@@ -5,7 +5,7 @@
 //! zero; $K$ annihilates them exactly because every element's shape functions contain the
 //! rigid motions. With supports, the rigid motions that survive are the intersection of
 //! that 6-D space with the constraints: the null space of the small matrix $C$ (one row
-//! per fixed dof, six columns), found by its SVD. A free gimbal ($k_g = 0$) adds its angle
+//! per fixed dof, six columns, entries of order one; see [`surviving_motions`]). A free gimbal ($k_g = 0$) adds its angle
 //! as a rigid coordinate. The basis is M-orthonormalised (translations first, so the
 //! rotations become rotations about the centre of mass).
 
@@ -55,6 +55,97 @@ pub(crate) fn m_orthonormalise(m: &crate::CsrMatrix, v: &mut DMatrix<f64>) {
     }
 }
 
+/// Tolerance of the geometric rank decisions on the supports' constraint matrix: an
+/// eigenvalue of $C^TC$ (rows of order one) at or below `1e-14` times the number of
+/// rows is zero. The exact method's rigid basis uses the same matrix and rule, so both
+/// methods find the same rigid motions.
+const CONSTRAINT_RANK_TOLERANCE: f64 = 1e-14;
+
+/// The rigid motions the supports leave free, as columns $(t, \theta)$ (translation and
+/// small rotation about the origin, the parameters of [`RigidModes::new`]'s motions), the
+/// pure translations first, and how many of them are pure translations.
+///
+/// With the model nodes' centroid $x_0$ and their largest distance $\ell$ from it, a motion
+/// is $u = t_0 + \phi\times d$, $r = \phi/\ell$ with $d = (x - x_0)/\ell$, so every entry of
+/// the constraint matrix $C$ (a row $e_k^T(1, -\[d\]_\times)$ per fixed translation, $e_k^T(0, 1)$
+/// per fixed rotation) is of order one whatever the units and the placement. The free
+/// motions are the null space of $C^TC$ ([`CONSTRAINT_RANK_TOLERANCE`]); their rotation
+/// parts $\Phi$ split them into pure translations (the null space of $\Phi^T\Phi$, same
+/// tolerance) and the rest. A structure without supports keeps all six unit motions.
+fn surviving_motions(model: &StructureModel, sys: &AssembledSystem) -> (DMatrix<f64>, usize) {
+    if model.supports().is_empty() {
+        return (DMatrix::identity(6, 6), 3);
+    }
+    let nodes = model.nodes().len().max(1);
+    let mut x0 = [0.0; 3];
+    for p in sys.points.iter().take(nodes) {
+        for k in 0..3 {
+            x0[k] += p.position_m[k] / nodes as f64;
+        }
+    }
+    let ell = sys
+        .points
+        .iter()
+        .take(nodes)
+        .map(|p| {
+            let d = [0, 1, 2].map(|k| p.position_m[k] - x0[k]);
+            (d[0] * d[0] + d[1] * d[1] + d[2] * d[2]).sqrt()
+        })
+        .fold(0.0f64, f64::max);
+    let ell = if ell > 0.0 { ell } else { 1.0 };
+    let mut rows: Vec<[f64; 6]> = Vec::new();
+    for s in model.supports() {
+        let x = sys.points[s.node].position_m;
+        let d = [0, 1, 2].map(|k| (x[k] - x0[k]) / ell);
+        for k in 0..6 {
+            if !s.fixed[k] {
+                continue;
+            }
+            let mut row = [0.0; 6];
+            if k < 3 {
+                row[k] = 1.0;
+                // (phi x d)_k = -([d]x phi)_k: the row of -[d]x.
+                for j in 0..3 {
+                    let mut e = [0.0; 3];
+                    e[j] = 1.0;
+                    row[3 + j] = cross(e, d)[k];
+                }
+            } else {
+                row[k] = 1.0;
+            }
+            rows.push(row);
+        }
+    }
+    let tol = CONSTRAINT_RANK_TOLERANCE * rows.len() as f64;
+    let c = DMatrix::from_fn(rows.len(), 6, |r, j| rows[r][j]);
+    let eig = (c.transpose() * &c).symmetric_eigen();
+    let null: Vec<usize> = (0..6).filter(|&i| eig.eigenvalues[i] <= tol).collect();
+    let z = DMatrix::from_fn(6, null.len(), |j, c| eig.eigenvectors[(j, null[c])]);
+    if z.ncols() == 0 {
+        return (z, 0);
+    }
+    // Pure translations first: the null space of the rotation parts.
+    let phi = z.rows(3, 3).into_owned();
+    let split = (phi.transpose() * &phi).symmetric_eigen();
+    let mut order: Vec<usize> = (0..z.ncols()).collect();
+    order.sort_by(|&a, &b| split.eigenvalues[a].total_cmp(&split.eigenvalues[b]));
+    let translations = order
+        .iter()
+        .filter(|&&i| split.eigenvalues[i] <= CONSTRAINT_RANK_TOLERANCE)
+        .count();
+    // Back to (t, theta) about the origin: theta = phi / ell, t = t0 - theta x x0.
+    let combos = DMatrix::from_fn(6, z.ncols(), |j, c| {
+        let v = &z * split.eigenvectors.column(order[c]);
+        let theta = [v[3] / ell, v[4] / ell, v[5] / ell];
+        if j < 3 {
+            v[j] - cross(theta, x0)[j]
+        } else {
+            theta[j - 3]
+        }
+    });
+    (combos, translations)
+}
+
 impl RigidModes {
     /// The rigid motions of `sys` (assembled from `model`).
     pub fn new(model: &StructureModel, sys: &AssembledSystem) -> Self {
@@ -80,58 +171,12 @@ impl RigidModes {
                 }
             }
         };
-        let extent = sys
-            .points
-            .iter()
-            .flat_map(|p| p.position_m)
-            .fold(0.0f64, |a, x| a.max(x.abs()))
-            .max(1.0);
-        // Constraint rows (rotation columns scaled by 1/extent to balance the SVD).
-        let mut rows = Vec::new();
-        for s in model.supports() {
-            for k in 0..6 {
-                if s.fixed[k] {
-                    rows.push(
-                        (0..6)
-                            .map(|j| full(s.node, k, j) / if j < 3 { 1.0 } else { extent })
-                            .collect::<Vec<_>>(),
-                    );
-                }
-            }
-        }
-        let combos: DMatrix<f64> = if rows.is_empty() {
-            DMatrix::identity(6, 6)
-        } else {
-            let c = DMatrix::from_fn(rows.len(), 6, |r, j| rows[r][j]);
-            let ctc = c.transpose() * &c;
-            let eig = ctc.symmetric_eigen();
-            let top = eig.eigenvalues.iter().fold(0.0f64, |a, &x| a.max(x));
-            let keep: Vec<usize> = (0..6)
-                .filter(|&i| eig.eigenvalues[i] <= 1e-20 * top)
-                .collect();
-            DMatrix::from_fn(6, keep.len(), |j, c| {
-                eig.eigenvectors[(j, keep[c])] / if j < 3 { 1.0 } else { extent }
-            })
-        };
-        // Translations first: split the surviving space into pure translations (null space of
-        // its rotation rows) and the rest.
+        let (combos, trans_cols) = surviving_motions(model, sys);
         let k6 = combos.ncols();
         if k6 == 0 {
             return Self::finish(model, sys, Vec::new(), 0);
         }
-        let rot = DMatrix::from_fn(3, k6, |r, c| combos[(3 + r, c)]);
-        let eig = (rot.transpose() * &rot).symmetric_eigen();
-        let top = eig.eigenvalues.iter().fold(0.0f64, |a, &x| a.max(x));
-        let mut order: Vec<usize> = (0..k6).collect();
-        order.sort_by(|&a, &b| eig.eigenvalues[a].total_cmp(&eig.eigenvalues[b]));
-        let mut trans_cols = 0;
-        let mut basis = Vec::new();
-        for i in order {
-            if eig.eigenvalues[i] <= 1e-20 * top.max(f64::MIN_POSITIVE) || top == 0.0 {
-                trans_cols += 1;
-            }
-            basis.push(&combos * eig.eigenvectors.column(i));
-        }
+        let basis: Vec<DVector<f64>> = (0..k6).map(|c| combos.column(c).into_owned()).collect();
         let mut cols: Vec<DVector<f64>> = Vec::new();
         for c in basis {
             let mut v = DVector::zeros(n);
