@@ -17,7 +17,8 @@
 
 use nalgebra::{DMatrix, DVector};
 
-use crate::rigid::{m_orthonormalise, RigidModes};
+use crate::rigid::RigidModes;
+use crate::ritz::{attachment_vectors, rayleigh_ritz};
 use crate::sparse::{BandCholesky, CsrMatrix};
 use crate::StructureError;
 
@@ -61,131 +62,42 @@ pub(crate) fn householder_complement(z: &DMatrix<f64>) -> DMatrix<f64> {
     q.columns(m, n - m).into_owned()
 }
 
+/// The lowest `keep` elastic modes, dense, in the energy form: with $K + \sigma M = LL^T$
+/// the problem is $Sz = \nu z$, $S = L^{-1}ML^{-T}$, $\nu = 1/(\lambda + \sigma)$,
+/// $\psi = L^{-T}z$ ($\psi^T(K + \sigma M)\psi = 1$). The rigid motions span the invariant
+/// subspace $L^TR$ of $S$ ($SL^TR = L^TR/\sigma$, as $KR = 0$), deflated exactly as
+/// $z \perp L^TR$. The eigenvalues of $S$ lie in $[0, 1/\sigma]$, so its rounding,
+/// $\varepsilon/\sigma$, is small against the wanted $\nu$ for a shift near $\lambda_1$,
+/// however light or stiff some freedoms are (a massless one has $\nu = 0$). Returns the
+/// columns $\psi$ and the factor (`None` if $K + \sigma M$ is not positive definite).
 fn dense(
     m: &CsrMatrix,
     k: &CsrMatrix,
     rigid: &RigidModes,
     keep: usize,
-) -> Result<DMatrix<f64>, StructureError> {
+    sigma: f64,
+) -> Option<(Vec<DVector<f64>>, nalgebra::Cholesky<f64, nalgebra::Dyn>)> {
     let n = m.dim();
     let md = DMatrix::from_fn(n, n, |r, c| m.get(r, c));
-    let kd = DMatrix::from_fn(n, n, |r, c| k.get(r, c));
-    let chol = md.cholesky().ok_or_else(|| StructureError::Numerical {
-        what: "mass matrix".into(),
-        reason: "not positive definite".into(),
-    })?;
+    let ad = DMatrix::from_fn(n, n, |r, c| k.get(r, c) + sigma * m.get(r, c));
+    let chol = ad.cholesky()?;
     let l = chol.l();
-    let linv_k = l.solve_lower_triangular(&kd).expect("nonsingular");
-    let c = l
-        .solve_lower_triangular(&linv_k.transpose())
-        .expect("nonsingular");
-    let c = (&c + c.transpose()) * 0.5;
+    let linv_m = l.solve_lower_triangular(&md)?;
+    let s = l.solve_lower_triangular(&linv_m.transpose())?;
+    let s = (&s + s.transpose()) * 0.5;
     let ltr = l.transpose() * &rigid.vectors;
     let q = householder_complement(&ltr);
-    let cd = q.transpose() * &c * &q;
-    let eig = cd.symmetric_eigen();
+    let sd = q.transpose() * &s * &q;
+    let eig = sd.symmetric_eigen();
     let mut idx: Vec<usize> = (0..eig.eigenvalues.len()).collect();
-    idx.sort_by(|&a, &b| eig.eigenvalues[a].total_cmp(&eig.eigenvalues[b]));
+    idx.sort_by(|&a, &b| eig.eigenvalues[b].total_cmp(&eig.eigenvalues[a]));
     idx.truncate(keep);
     let z = DMatrix::from_fn(q.ncols(), idx.len(), |r, j| eig.eigenvectors[(r, idx[j])]);
-    let phi = l
-        .transpose()
-        .solve_upper_triangular(&(q * z))
-        .expect("nonsingular");
-    Ok(phi)
-}
-
-/// Rayleigh quotients, ordering and a final M-orthonormalisation of accepted vectors.
-fn finish(
-    m: &CsrMatrix,
-    k: &CsrMatrix,
-    rigid: &RigidModes,
-    phi: DMatrix<f64>,
-    extra: &[DVector<f64>],
-    compensated: bool,
-) -> Result<FrozenModes, StructureError> {
-    let n = m.dim();
-    let kr = rigid.count();
-    let mut all = DMatrix::zeros(n, kr + phi.ncols());
-    all.columns_mut(0, kr).copy_from(&rigid.vectors);
-    all.columns_mut(kr, phi.ncols()).copy_from(&phi);
-    m_orthonormalise(m, &mut all);
-    // Attachment vectors: kept if they add a direction (M-norm after orthogonalisation
-    // above 1e-8 of before), M-orthonormalised against everything before them.
-    let mut cols: Vec<DVector<f64>> = (0..all.ncols())
-        .map(|j| all.column(j).clone_owned())
+    let psi = l.transpose().solve_upper_triangular(&(q * z))?;
+    let cols = (0..psi.ncols())
+        .map(|j| psi.column(j).into_owned())
         .collect();
-    let mdot = |a: &DVector<f64>, b: &DVector<f64>| {
-        let mut mb = vec![0.0; n];
-        m.mul_vec(b.as_slice(), &mut mb);
-        a.iter().zip(&mb).map(|(x, y)| x * y).sum::<f64>()
-    };
-    // M times each accepted column, so that a projection is one dot product.
-    let mut mcols: Vec<DVector<f64>> = cols
-        .iter()
-        .map(|c| {
-            let mut mc = vec![0.0; n];
-            m.mul_vec(c.as_slice(), &mut mc);
-            DVector::from_vec(mc)
-        })
-        .collect();
-    for x in extra {
-        let before = mdot(x, x).sqrt();
-        let mut v = x.clone();
-        for _ in 0..2 {
-            for (c, mc) in cols.iter().zip(&mcols) {
-                let p = mc.dot(&v);
-                v.axpy(-p, c, 1.0);
-            }
-        }
-        let after = mdot(&v, &v).sqrt();
-        if after > 1e-8 * before {
-            let v = v / after;
-            let mut mc = vec![0.0; n];
-            m.mul_vec(v.as_slice(), &mut mc);
-            mcols.push(DVector::from_vec(mc));
-            cols.push(v);
-        }
-    }
-    let phi = DMatrix::from_fn(n, cols.len() - kr, |r, c| cols[kr + c][r]);
-    // Rayleigh-Ritz on the final basis (exact energies, ascending). K phi is summed with
-    // compensated products: for a smooth shape its rows are small differences of terms of
-    // order K_ii |phi| (about h^-4 times larger on a bending mesh of element length h), so
-    // the plain product loses about eps max_i(K_ii/M_ii)/lambda_1 of lambda_1 (1e-6 at
-    // 9,006 dof, 5e-5 at 30,006 on the l-frame example) where the compensated one keeps it
-    // to rounding of the matrices' own entries. Done on the Lanczos path (above
-    // DENSE_LIMIT coordinates), where the loss grows with the mesh; the dense path's
-    // results are kept as they were (the loss there is about 1e-11 on the examples).
-    let nk = phi.ncols();
-    let mut kphi = DMatrix::zeros(n, nk);
-    for j in 0..nk {
-        let mut out = vec![0.0; n];
-        if compensated {
-            let mut lo = vec![0.0; n];
-            k.accumulate_compensated(1.0, phi.column(j).as_slice(), &mut out, &mut lo);
-        } else {
-            k.mul_vec(phi.column(j).as_slice(), &mut out);
-        }
-        kphi.set_column(j, &DVector::from_vec(out));
-    }
-    let kred = phi.transpose() * &kphi;
-    let kred = (&kred + kred.transpose()) * 0.5;
-    let eig = kred.symmetric_eigen();
-    let mut idx: Vec<usize> = (0..nk).collect();
-    idx.sort_by(|&a, &b| eig.eigenvalues[a].total_cmp(&eig.eigenvalues[b]));
-    let rot = DMatrix::from_fn(nk, nk, |r, c| eig.eigenvectors[(r, idx[c])]);
-    let vectors = phi * rot;
-    let eigenvalues: Vec<f64> = idx.iter().map(|&i| eig.eigenvalues[i]).collect();
-    if let Some(bad) = eigenvalues.iter().find(|&&l| l.is_nan() || l <= 0.0) {
-        return Err(StructureError::Numerical {
-            what: "frozen modes".into(),
-            reason: format!("an elastic eigenvalue {bad:e} is not positive (a mechanism: the structure is not connected stiffly)"),
-        });
-    }
-    Ok(FrozenModes {
-        eigenvalues,
-        vectors,
-    })
+    Some((cols, chol))
 }
 
 /// Largest finite $K_{ii}/M_{ii}$: the scale of the mesh's highest frequency squared.
@@ -561,61 +473,45 @@ impl FrozenModes {
         }
         let ratio = diagonal_ratio(m, k);
         let (factor, mu) = factor_at(m, k, first_shift(ratio), ratio)?;
-        if m.dim() <= DENSE_LIMIT {
-            let phi = dense(m, k, rigid, keep)?;
-            let extra: Vec<DVector<f64>> = attach
-                .iter()
-                .map(|&i| {
-                    let mut x = DVector::zeros(m.dim());
-                    x[i] = 1.0;
-                    factor.solve_in_place(x.as_mut_slice());
-                    x
-                })
-                .collect();
-            return finish(m, k, rigid, phi, &extra, false);
-        }
         let mut run = placed_run(m, k, rigid, factor, mu, ratio)?;
-        let phi = lanczos(m, k, rigid, keep, &mut run)?;
-        // Attachment vectors at the placed shift sigma (near lambda_1): the load is made
-        // M-orthogonal to the rigid motions, so that no rigid response 1/sigma swamps the
-        // elastic one, and the Neumann series K^+ = A^{-1} sum_j (sigma M A^{-1})^j,
-        // A = K + sigma M, is summed to three terms: each weighs mode k's share by a further
-        // sigma/(lambda_k + sigma), so the truncated modes get their static weight 1/lambda_k
-        // to (lambda_1/lambda_k)^3 (one term alone moved the high-spin modes of a supported
-        // rotor by 5e-10 relative; the first shift far above lambda_1 left the 30,006-dof
-        // sweep 3.8e-4 off at 3000 rad/s).
-        let n = m.dim();
-        let r = &rigid.vectors;
-        let mut mr = DMatrix::zeros(n, r.ncols());
-        let mut tmp = vec![0.0; n];
-        for j in 0..r.ncols() {
-            m.mul_vec(r.column(j).as_slice(), &mut tmp);
-            mr.column_mut(j).copy_from_slice(&tmp);
+        if m.dim() <= DENSE_LIMIT {
+            // The probe's estimate of lambda_1 (a Ritz value: an upper bound) as the shift.
+            if run.len() == 0 {
+                run.extend(PROBE_STEPS.min(avail));
+            }
+            let estimate = run
+                .ritz(1)
+                .0
+                .first()
+                .map_or(f64::NAN, |t| 1.0 / t - run.sigma);
+            let placed = [estimate, run.sigma]
+                .into_iter()
+                .filter(|s| s.is_finite() && *s > 0.0)
+                .find_map(|s| dense(m, k, rigid, keep, s).map(|d| (s, d)));
+            let Some((sigma, (phi, chol))) = placed else {
+                return Err(StructureError::Numerical {
+                    what: "K + mu M".into(),
+                    reason: "not positive definite".into(),
+                });
+            };
+            let solve = |b: &mut [f64]| {
+                let x = chol.solve(&DVector::from_column_slice(b));
+                b.copy_from_slice(x.as_slice());
+            };
+            let extra = attachment_vectors(m, rigid, sigma, &solve, attach);
+            let basis: Vec<DVector<f64>> = phi.into_iter().chain(extra).collect();
+            return rayleigh_ritz(m, k, rigid, sigma, &basis);
         }
-        let extra: Vec<DVector<f64>> = attach
-            .iter()
-            .map(|&i| {
-                let mut f = DVector::zeros(n);
-                f[i] = 1.0;
-                // f - M R R^T f (R is M-orthonormal).
-                let c = r.row(i).transpose();
-                f -= &mr * c;
-                let mut term = f;
-                run.factor.solve_in_place(term.as_mut_slice());
-                let mut x = term.clone();
-                for _ in 1..3 {
-                    m.mul_vec(term.as_slice(), &mut tmp);
-                    term.as_mut_slice()
-                        .iter_mut()
-                        .zip(&tmp)
-                        .for_each(|(t, v)| *t = run.sigma * v);
-                    run.factor.solve_in_place(term.as_mut_slice());
-                    x += &term;
-                }
-                x
-            })
+        let phi = lanczos(m, k, rigid, keep, &mut run)?;
+        let sigma = run.sigma;
+        let factor = &run.factor;
+        let solve = |b: &mut [f64]| factor.solve_in_place(b);
+        let extra = attachment_vectors(m, rigid, sigma, &solve, attach);
+        let basis: Vec<DVector<f64>> = (0..phi.ncols())
+            .map(|j| phi.column(j).into_owned())
+            .chain(extra)
             .collect();
-        finish(m, k, rigid, phi, &extra, true)
+        rayleigh_ritz(m, k, rigid, sigma, &basis)
     }
 
     /// Number of modes.

@@ -34,6 +34,7 @@ mod parse;
 mod profile;
 mod response_keys;
 mod rigid;
+mod ritz;
 mod simulate;
 mod skew;
 mod sparse;

@@ -234,6 +234,22 @@ impl ReducedSystem {
             for e in 0..n {
                 x[k + e] = s[k + e] / self.eigenvalues[e].sqrt();
             }
+            if w >= 1e-8 * norm_a {
+                w = self.rayleigh_functional(&g, &x, w, norm_a);
+            }
+            omega.push(w);
+            shapes.push(x);
+            states.push(s);
+        }
+        // The refined values of a (near-)degenerate group may swap by a rounding: ascending.
+        let found: Vec<_> = omega
+            .drain(zero_listed..)
+            .zip(shapes.drain(zero_listed..))
+            .zip(states.drain(zero_listed..))
+            .collect();
+        let mut found = found;
+        found.sort_by(|a, b| a.0 .0.total_cmp(&b.0 .0));
+        for ((w, x), s) in found {
             omega.push(w);
             shapes.push(x);
             states.push(s);
@@ -243,6 +259,39 @@ impl ReducedSystem {
             shapes,
             states,
             zero_listed,
+        }
+    }
+
+    /// The Rayleigh functional of the reduced shape $x$: the positive root of
+    /// $x^H(\Lambda - w^2 + iwG)x = 0$ (reduced $M = 1$, $K = \mathrm{diag}(0, \Lambda)$),
+    /// $w = (g + \sqrt{g^2 + 4mk})/(2m)$ with $m = x^Hx$, $k = \sum_e\lambda_e|\eta_e|^2$,
+    /// $g = x^H(iG)x$. It is stationary at an eigenvector, so its error is quadratic in the
+    /// shape's, where the skew solver's eigenvalue carries the absolute error
+    /// $\varepsilon\|A\|$ of its tridiagonal reduction: $\|A\| \ge \sqrt{\lambda_{max}}$,
+    /// and a locked servo or a light member puts $\lambda_{max}$ twenty decades above
+    /// $\lambda_1$ (it split the degenerate pair of an axisymmetric rotor by 6e-11). The
+    /// root `w` of the solver is kept if the functional moves it by more than
+    /// $10^{-8}\|A\|$ (far outside that error: the shape is not an eigenvector's).
+    fn rayleigh_functional(
+        &self,
+        g: &DMatrix<f64>,
+        x: &DVector<Complex64>,
+        w: f64,
+        norm_a: f64,
+    ) -> f64 {
+        let k = self.rigid;
+        let m = x.norm_squared();
+        let stiff: f64 = (0..self.elastic())
+            .map(|e| self.eigenvalues[e] * x[k + e].norm_sqr())
+            .sum();
+        let gx = g.map(|v| Complex64::new(v, 0.0)) * x;
+        // x^H (iG) x = i x^H G x, real as G is skew.
+        let gyro = -x.dotc(&gx).im;
+        let refined = (gyro + (gyro * gyro + 4.0 * m * stiff).sqrt()) / (2.0 * m);
+        if refined.is_finite() && (refined - w).abs() <= 1e-8 * norm_a {
+            refined
+        } else {
+            w
         }
     }
 
