@@ -26,5 +26,6 @@ mod structure;
 mod structure_cli;
 mod structure_figures;
 mod structure_import;
+mod structure_light;
 mod structure_sim;
 mod unit;

@@ -2,18 +2,26 @@
 //! the rigid motions $R$, so that no rigid motion is ever mistaken for (or mixed into) an
 //! elastic one.
 //!
-//! * Small systems (up to [`DENSE_LIMIT`] coordinates): dense. With $M = LL^T$ the problem
-//!   is $C z = \lambda z$, $C = L^{-1}KL^{-T}$, $\phi = L^{-T}z$; the complement of the
-//!   rigid space is $z \perp L^T R$, spanned by the last columns of the Householder
-//!   reflector that maps $L^T R$ to the leading unit vectors.
+//! Nothing here inverts $M$: a structure may have freedoms of almost no mass (a light
+//! shaft under a heavy disk) or of enormous stiffness (a locked servo), and both paths
+//! work on the shift-invert operator of $A = K + \sigma M$, positive definite when the
+//! rigid motions are the only null space of $K$, with eigenvalues
+//! $\nu = 1/(\lambda + \sigma)$ bounded by $1/\sigma$ (a massless freedom has $\nu = 0$).
+//!
+//! * A short Lanczos probe places the shift at or below the lowest elastic eigenvalue
+//!   ([`placed_run`]).
+//! * Small systems (up to [`DENSE_LIMIT`] coordinates): dense, with $\sigma$ at the probe's
+//!   estimate of $\lambda_1$. With $A = LL^T$ the problem is $Sz = \nu z$,
+//!   $S = L^{-1}ML^{-T}$, $\psi = L^{-T}z$; the complement of the rigid space is
+//!   $z \perp L^TR$, spanned by the last columns of the Householder reflector that maps
+//!   $L^TR$ to the leading unit vectors.
 //! * Larger systems: shift-invert Lanczos in the $M$ inner product with the operator
-//!   $(K + \mu M)^{-1} M$ (banded Cholesky after reverse Cuthill-McKee), the shift placed
-//!   at or below the lowest elastic eigenvalue by a short probe run, full
+//!   $(K + \sigma M)^{-1} M$ (banded Cholesky after reverse Cuthill-McKee), full
 //!   reorthogonalisation against the rigid motions and the Lanczos basis, and Ritz vectors
 //!   accepted on their true residual $\|K\phi - \lambda M\phi\|$.
-//! * Both end in Rayleigh-Ritz on the modes and the attachment vectors; on the Lanczos path
-//!   $K\phi$ is summed in compensated arithmetic, so that the eigenvalues keep their digits
-//!   on fine meshes.
+//! * Both end in Rayleigh-Ritz on the modes and the attachment vectors in the energy inner
+//!   product of $A$, each eigenvalue its Ritz vector's own Rayleigh quotient with $K\phi$
+//!   summed in compensated arithmetic ([`crate::ritz`]).
 
 use nalgebra::{DMatrix, DVector};
 
@@ -62,6 +70,9 @@ pub(crate) fn householder_complement(z: &DMatrix<f64>) -> DMatrix<f64> {
     q.columns(m, n - m).into_owned()
 }
 
+/// Dense modes $\psi$ with the Cholesky factor of $K + \sigma M$.
+type DenseModes = (Vec<DVector<f64>>, nalgebra::Cholesky<f64, nalgebra::Dyn>);
+
 /// The lowest `keep` elastic modes, dense, in the energy form: with $K + \sigma M = LL^T$
 /// the problem is $Sz = \nu z$, $S = L^{-1}ML^{-T}$, $\nu = 1/(\lambda + \sigma)$,
 /// $\psi = L^{-T}z$ ($\psi^T(K + \sigma M)\psi = 1$). The rigid motions span the invariant
@@ -76,7 +87,7 @@ fn dense(
     rigid: &RigidModes,
     keep: usize,
     sigma: f64,
-) -> Option<(Vec<DVector<f64>>, nalgebra::Cholesky<f64, nalgebra::Dyn>)> {
+) -> Option<DenseModes> {
     let n = m.dim();
     let md = DMatrix::from_fn(n, n, |r, c| m.get(r, c));
     let ad = DMatrix::from_fn(n, n, |r, c| k.get(r, c) + sigma * m.get(r, c));
@@ -450,12 +461,14 @@ impl FrozenModes {
         Self::with_attachments(m, k, rigid, keep, &[])
     }
 
-    /// [`FrozenModes::new`] with the basis enriched by attachment vectors
-    /// $(K + \mu M)^{-1} e_i$ for the coordinates `attach` (the rotor node rotations and
-    /// gimbal angles, where the gyroscopic forces act), followed by Rayleigh-Ritz on the
-    /// whole basis: the low eigenpairs are unchanged, the high-spin response (where the
-    /// rotors stiffen their nodes) converges with far fewer modes. The extra Ritz pairs
-    /// are kept with the modes.
+    /// [`FrozenModes::new`] with the basis enriched by attachment vectors: the elastic
+    /// static responses $x_i \approx K^+(e_i - MRR^Te_i)$ to unit loads at the
+    /// coordinates `attach` (the rotor node rotations and gimbal angles, where the
+    /// gyroscopic forces act), followed by Rayleigh-Ritz on the whole basis in the energy
+    /// inner product of $K + \sigma M$: the low eigenpairs are unchanged, the high-spin
+    /// response (where the rotors stiffen their nodes) converges with far fewer modes. The
+    /// extra Ritz pairs are kept with the modes; a Ritz direction whose mass is below the
+    /// rounding of the small eigen-solve (numerically massless) is left out.
     pub fn with_attachments(
         m: &CsrMatrix,
         k: &CsrMatrix,
