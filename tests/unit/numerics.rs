@@ -346,6 +346,33 @@ mod isolate {
     }
 
     #[test]
+    fn a_count_that_is_not_monotone_near_a_cluster_never_inflates_the_multiplicity() {
+        // A triple root at 2 whose computed count is wrong within 1e-10 of it (5 just above,
+        // as a rounding-perturbed cluster's inertia can be): the count outside the band is
+        // 0 below and 3 above, so the cluster holds 3 roots, never 5.
+        let flicker = |x: f64| {
+            if (x - 2.0).abs() < 1e-10 {
+                if x > 2.0 {
+                    5
+                } else {
+                    0
+                }
+            } else if x < 2.0 {
+                0
+            } else {
+                3
+            }
+        };
+        let none: Option<fn(f64) -> f64> = None;
+        let p = IsolationParams::default();
+        for k in 1..=3 {
+            let r = isolate_root(flicker, none, k, 0.0, 10.0, &p).unwrap();
+            assert_eq!(r.multiplicity, 3, "root {k}: {r:?}");
+            assert!((r.x - 2.0).abs() <= 1e-10, "{r:?}");
+        }
+    }
+
+    #[test]
     fn rejects_a_bracket_without_the_root() {
         let none: Option<fn(f64) -> f64> = None;
         let p = IsolationParams::default();

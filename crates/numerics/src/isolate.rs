@@ -12,7 +12,10 @@
 //!   Bisects on the count until the bracket holds exactly one root, then (if a continuous
 //!   function that changes sign at the root is given) polishes it ([`Polish`]). If the
 //!   bracket shrinks to rounding width with more than one root inside, the root is
-//!   multiple to working precision: the midpoint is returned with that multiplicity.
+//!   multiple to working precision: the midpoint is returned with that multiplicity. A
+//!   count evaluated inside the bracket is clamped into $[N(a), N(b)]$ (a computed count
+//!   need not be monotone within the rounding band of a cluster), so the multiplicity
+//!   never exceeds the roots the bracket holds.
 //! * [`first_roots`]: the first $n$ positive roots of a count on $(0, \infty)$, found by
 //!   doubling an upper bound and bisecting the count to $4\epsilon$ relative.
 //! * [`bisect_sign`]: plain bisection on a sign change, to full precision.
@@ -162,7 +165,10 @@ where
             });
         }
         let m = 0.5 * (a + b);
-        let nm = count(m);
+        // Clamped into the bracket's range: a count that is not monotone (inside the
+        // rounding band of a cluster) can neither credit the bracket with roots it did not
+        // hold nor lose the ones it did.
+        let nm = count(m).clamp(na, nb);
         if nm >= k {
             b = m;
             nb = nm;
