@@ -27,4 +27,5 @@ mod structure_cli;
 mod structure_figures;
 mod structure_import;
 mod structure_sim;
+mod structure_stars;
 mod unit;

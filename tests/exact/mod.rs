@@ -2,6 +2,7 @@
 //! solver and textbook frequency equations.
 
 mod cli;
+mod clusters;
 mod continuation;
 mod examples;
 mod fe_count;

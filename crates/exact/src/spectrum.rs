@@ -16,8 +16,26 @@
 //! ends of its final bracket (for a simple root any sign-change sub-bracket of a certified
 //! bracket is certified, the count being monotone). Pieces narrower than
 //! [`CLUSTER_RTOL`] that still hold $m \ge 2$ frequencies are one root of multiplicity $m$
-//! (a symmetric structure, a crossing). The isolated roots are polished in parallel
-//! (rayon); each polish is independent, so the result does not depend on the threads.
+//! (a symmetric structure, a crossing). The isolated roots are polished in
+//! parallel (rayon); each polish is independent, so the result does not depend on the
+//! threads.
+//!
+//! # Clusters
+//!
+//! Inside the rounding band of the next section the computed count need not be monotone:
+//! at an $m$-fold root (the $N - 3$ copies of a spoke's cantilever frequency in a star of
+//! $N$ identical spokes) $m$ eigenvalues of $D$ pass zero together, and rounding of order
+//! the band decides their signs independently. A midpoint sampled there may count more
+//! roots than the bracket's upper end or fewer than its lower end. The isolation
+//! therefore credits every piece with its evaluated counts clamped into its parent's
+//! range: the two halves share out exactly the parent's roots, so no two pieces claim the
+//! same index and no piece holds more roots than its parent's counts allow. Away from a
+//! band the clamp changes nothing (the count is exact there). Finally, neighbouring roots
+//! within [`ExactModel::cluster_rtol`] of the first of their group, which the model cannot
+//! tell apart, are listed as one root of the group's multiplicity at the mean of their
+//! values, its bracket from the first's lower end to the last's upper end and its
+//! certificate the counts credited there. A root's `counts` are thus the evaluated
+//! counts, except within a band, where they are those credited by the clamp.
 //!
 //! # Accuracy
 //!
@@ -46,7 +64,8 @@ pub const STEP_RTOL: f64 = 1e-14;
 /// trusted ([`STEP_RTOL`]).
 const TRUST_RTOL: f64 = 1e-6;
 
-/// Relative width below which a bracket still holding several roots is a multiple root.
+/// Relative width below which a bracket still holding several roots is a multiple root
+/// (neighbours within [`ExactModel::cluster_rtol`] are merged into one afterwards).
 pub const CLUSTER_RTOL: f64 = 64.0 * f64::EPSILON;
 
 /// One listed natural frequency.
@@ -61,7 +80,8 @@ pub struct NaturalFrequency {
     /// How many listed frequencies coincide here.
     pub multiplicity: usize,
     /// The certified bracket $(a, b)$, $a \le \omega \le b$: the counts below were
-    /// evaluated at exactly these two frequencies.
+    /// evaluated at exactly these two frequencies (within a cluster's rounding band,
+    /// clamped into the enclosing bracket's range: module docs, "Clusters").
     pub bracket: (f64, f64),
     /// Certificate: $(N(a), N(b))$, equal to $(k - 1, k + m - 1)$ for the first index $k$
     /// of the cluster (both $(0, z_0)$ by the rule at $0^+$ for listed zeros).
@@ -100,6 +120,15 @@ pub(crate) struct Search<'a> {
     pub(crate) keep_factors: bool,
 }
 
+/// A bracket of the isolation and the counts it is credited with.
+#[derive(Debug, Clone, Copy)]
+struct Piece {
+    a: Evaluation,
+    b: Evaluation,
+    /// $(N(a), N(b))$ as evaluated, clamped into the parent piece's range.
+    counts: (usize, usize),
+}
+
 impl<'a> Search<'a> {
     pub(crate) fn new(model: &'a ExactModel) -> Self {
         Search {
@@ -115,6 +144,10 @@ impl<'a> Search<'a> {
     }
 
     /// All roots with index in `(lo.count, min(hi.count, want)]` between the two samples.
+    ///
+    /// Each piece carries the counts it is credited with: those evaluated at its ends,
+    /// a midpoint's clamped into its parent's range (module docs, "Clusters"), so the
+    /// pieces always share out exactly the parent's roots.
     fn isolate(
         &mut self,
         lo: Evaluation,
@@ -123,27 +156,32 @@ impl<'a> Search<'a> {
         out: &mut Vec<NaturalFrequency>,
     ) {
         let mut isolated = Vec::new();
-        let mut stack = vec![(lo, hi)];
-        while let Some((a, b)) = stack.pop() {
-            let k = b.count.saturating_sub(a.count);
-            if k == 0 || a.count >= want {
+        let mut stack = vec![Piece {
+            a: lo,
+            b: hi,
+            counts: (lo.count, hi.count.max(lo.count)),
+        }];
+        while let Some(p) = stack.pop() {
+            let (ca, cb) = p.counts;
+            let k = cb - ca;
+            if k == 0 || ca >= want {
                 continue;
             }
-            let (wa, wb) = (a.omega_rad_s, b.omega_rad_s);
+            let (wa, wb) = (p.a.omega_rad_s, p.b.omega_rad_s);
             if k == 1 {
-                isolated.push((a, b));
+                isolated.push(p);
                 continue;
             }
             if wb - wa <= CLUSTER_RTOL * wb {
                 let w = 0.5 * (wa + wb);
                 for i in 0..k {
                     out.push(NaturalFrequency {
-                        index: a.count + i + 1,
+                        index: ca + i + 1,
                         omega_rad_s: w,
                         frequency_hz: w / (2.0 * std::f64::consts::PI),
                         multiplicity: k,
                         bracket: (wa, wb),
-                        counts: (a.count, b.count),
+                        counts: (ca, cb),
                     });
                 }
                 continue;
@@ -154,17 +192,26 @@ impl<'a> Search<'a> {
                 0.5 * (wa + wb)
             };
             let m = self.eval(mid);
+            let cm = m.count.clamp(ca, cb);
             // Upper half first on the stack so the lower half is done first.
-            stack.push((m, b));
-            stack.push((a, m));
+            stack.push(Piece {
+                a: m,
+                b: p.b,
+                counts: (cm, cb),
+            });
+            stack.push(Piece {
+                a: p.a,
+                b: m,
+                counts: (ca, cm),
+            });
         }
         // Isolated simple roots are independent: polish them in parallel.
         let model = self.model;
         let polished: Vec<(NaturalFrequency, usize)> = isolated
             .par_iter()
-            .map(|&(a, b)| {
+            .map(|p| {
                 let mut s = Search::new(model);
-                let (r, _) = s.polish(a, b);
+                let (r, _) = s.polish_credited(p.a, p.b, p.counts);
                 (r, s.stats.evaluations)
             })
             .collect();
@@ -181,6 +228,17 @@ impl<'a> Search<'a> {
         &mut self,
         a: Evaluation,
         b: Evaluation,
+    ) -> (NaturalFrequency, Option<RootFactor>) {
+        self.polish_credited(a, b, (a.count, b.count))
+    }
+
+    /// [`Search::polish`] of a piece credited with `counts` (its evaluated counts clamped
+    /// into its parent's range): the root's index and certificate are the credited ones.
+    fn polish_credited(
+        &mut self,
+        a: Evaluation,
+        b: Evaluation,
+        counts: (usize, usize),
     ) -> (NaturalFrequency, Option<RootFactor>) {
         let reference = a.ln_abs_scaled_det.max(b.ln_abs_scaled_det);
         let (fa, fb) = (a.signed_value(reference), b.signed_value(reference));
@@ -224,12 +282,12 @@ impl<'a> Search<'a> {
             .map(|(_, f)| f);
         (
             NaturalFrequency {
-                index: b.count,
+                index: counts.1,
                 omega_rad_s: w,
                 frequency_hz: w / (2.0 * std::f64::consts::PI),
                 multiplicity: 1,
                 bracket,
-                counts: (a.count, b.count),
+                counts,
             },
             factor,
         )
@@ -290,6 +348,22 @@ impl ExactModel {
         }
     }
 
+    /// Relative width below which neighbouring roots are one root of multiplicity $m$:
+    /// the rounding floor $\epsilon\max_m \max(EA, GJ)L^2/\min(EI_y, EI_z)$ of the
+    /// module docs ("Accuracy"), at least [`CLUSTER_RTOL`].
+    pub fn cluster_rtol(&self) -> f64 {
+        let mut ratio: f64 = 0.0;
+        for i in 0..self.frame().members.len() {
+            let (m, _) = self.member(i);
+            let s = &m.section;
+            let r = s.ea_n.max(s.gj_n_m2) * m.length_m * m.length_m / s.ei_y_n_m2.min(s.ei_z_n_m2);
+            if r.is_finite() {
+                ratio = ratio.max(r);
+            }
+        }
+        (f64::EPSILON * ratio).max(CLUSTER_RTOL)
+    }
+
     /// The first `n` listed natural frequencies, ascending (listing rule of
     /// [`crate::rigid`]), with search statistics.
     pub fn natural_frequencies_with_stats(
@@ -321,6 +395,7 @@ impl ExactModel {
         };
         s.isolate(lo, hi, n, &mut out);
         out.sort_by_key(|r| r.index);
+        merge_clusters(&mut out, self.cluster_rtol());
         out.truncate(n);
         s.stats.roots = out.len();
         Ok((out, s.stats))
@@ -352,7 +427,39 @@ impl ExactModel {
             s.isolate(lo, hi, hi.count, &mut out);
         }
         out.sort_by_key(|r| r.index);
+        merge_clusters(&mut out, self.cluster_rtol());
         Ok(out)
+    }
+}
+
+/// Lists neighbouring positive roots of `out` (sorted by index) that lie within `tol`
+/// (relative) of the first of their group as one root of the group's size, at the mean of
+/// their values: the bracket runs from the first's lower end to the last's upper end and
+/// the certificate is the counts there (module docs, "Clusters").
+fn merge_clusters(out: &mut [NaturalFrequency], tol: f64) {
+    let mut i = 0;
+    while i < out.len() {
+        let w0 = out[i].omega_rad_s;
+        let mut j = i + 1;
+        while w0 > 0.0 && j < out.len() && out[j].omega_rad_s - w0 <= tol * out[j].omega_rad_s {
+            j += 1;
+        }
+        let group = &mut out[i..j];
+        let distinct = group.iter().any(|r| r.bracket != group[0].bracket);
+        if group.len() > 1 && distinct {
+            let mean = group.iter().map(|r| r.omega_rad_s).sum::<f64>() / group.len() as f64;
+            let bracket = (group[0].bracket.0, group[group.len() - 1].bracket.1);
+            let counts = (group[0].counts.0, group[group.len() - 1].counts.1);
+            let m = group.len();
+            for r in group.iter_mut() {
+                r.omega_rad_s = mean;
+                r.frequency_hz = mean / (2.0 * std::f64::consts::PI);
+                r.multiplicity = m;
+                r.bracket = bracket;
+                r.counts = counts;
+            }
+        }
+        i = j;
     }
 }
 

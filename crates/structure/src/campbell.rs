@@ -209,39 +209,57 @@ fn mac(a: &nalgebra::DVector<Complex64>, b: &nalgebra::DVector<Complex64>, d: f6
     }
 }
 
-/// Checks the listed count against the inertia count at the gap above mode `modes`.
+/// Relative gap between neighbouring listed frequencies above which a count is taken
+/// between them; closer neighbours are one cluster (a repeated frequency of a symmetric
+/// structure, split only by the rounding of the eigensolution).
+const GAP_RTOL: f64 = 1e-9;
+
+/// Checks the listed count against the inertia count ([`crate::ReducedSystem::count_below`]).
+///
+/// Normally at the first clear gap ([`GAP_RTOL`]) at or above mode `modes`: the count there
+/// must equal the number listed below it. If the listing ends inside a cluster (a repeated
+/// frequency with more copies than were asked for, so no gap follows the last one listed),
+/// the cluster is certified from both sides: the count at the last clear gap below it must
+/// equal the number listed there, and the count just above its top must be at least the
+/// number listed (exactly that number when the spectrum was not cut off): every listed
+/// frequency of the cluster is then the root of its index in that interval.
 fn certify(
     analysis: &StructureAnalysis,
     spins: &[f64],
     s: &SpinSpectrum,
     modes: usize,
+    asked: usize,
 ) -> Result<(), StructureError> {
     let w = &s.omega_rad_s;
-    let positive_listed = modes - s.zero_listed.min(modes);
+    let z = s.zero_listed;
+    let positive_listed = modes - z.min(modes);
     if positive_listed == 0 {
         return Ok(());
     }
-    let top = w[modes - 1];
-    // The first clear gap at or above the last listed mode.
-    let mut probe = None;
-    for j in modes..w.len() {
-        if w[j] - w[j - 1] > 1e-9 * w[j] {
-            probe = Some((0.5 * (w[j] + w[j - 1]), j - s.zero_listed));
-            break;
+    let gap = |j: usize| w[j] - w[j - 1] > GAP_RTOL * w[j];
+    let check = |at: f64, expected: usize, at_least: bool| {
+        let n = analysis.reduced.count_below(spins, at);
+        if n == expected || (at_least && n > expected) {
+            Ok(())
+        } else {
+            Err(StructureError::Numerical {
+                what: "root count".into(),
+                reason: format!(
+                    "{expected} frequencies listed below {at:e} rad/s but the inertia count gives {n}"
+                ),
+            })
         }
+    };
+    if let Some(j) = (modes..w.len()).find(|&j| gap(j)) {
+        return check(0.5 * (w[j] + w[j - 1]), j - z, false);
     }
-    let (at, expected) = probe.unwrap_or((top * (1.0 + 1e-6), w.len() - s.zero_listed));
-    let n = analysis.reduced.count_below(spins, at);
-    if n == expected {
-        Ok(())
-    } else {
-        Err(StructureError::Numerical {
-            what: "root count".into(),
-            reason: format!(
-                "{expected} frequencies listed below {at:e} rad/s but the inertia count gives {n}"
-            ),
-        })
+    // The listing ends inside its top cluster: certify the cluster from below and above.
+    if let Some(j) = (z + 1..modes).rev().find(|&j| gap(j)) {
+        check(0.5 * (w[j] + w[j - 1]), j - z, false)?;
     }
+    // The positive spectrum is cut off if the solver returned as many as were asked for.
+    let cut = w.len() - z >= asked;
+    check(w[w.len() - 1] * (1.0 + 1e-6), w.len() - z, cut)
 }
 
 /// The first `modes` natural frequencies at each of `spins_rad_s` of the driven parts.
@@ -294,7 +312,7 @@ pub fn campbell_with_progress(
                     ),
                 });
             }
-            certify(analysis, &spins, &s, modes)?;
+            certify(analysis, &spins, &s, modes, modes + 1)?;
             progress(1);
             Ok((spins, s))
         })
