@@ -30,4 +30,5 @@ mod structure_figures;
 mod structure_import;
 mod structure_light;
 mod structure_sim;
+mod structure_stars;
 mod unit;
