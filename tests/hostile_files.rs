@@ -496,6 +496,37 @@ fn degenerate_models_are_answered_or_refused_clearly() {
             "{cmd:?}: {e}"
         );
     }
+    // The exact method keeps the member's own clamped modes. Provenance: the clamped-clamped
+    // Euler-Bernoulli beam, (beta L)^2 sqrt(EI/(m L^4)) with beta L = 4.730040744862704 (the
+    // first root of cos x cosh x = 1), twice (two bending planes, EI equal), and the
+    // clamped-clamped shaft's torsion pi sqrt(GJ/I_P)/L.
+    let out = run(
+        &d,
+        &[
+            "campbell",
+            "--config",
+            "fixed.json",
+            "--modes",
+            "3",
+            "--spin",
+            "0",
+            "--format",
+            "json",
+        ],
+    );
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let v: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+    let f: Vec<f64> = serde_json::from_value(v["frequency_hz"][0].clone()).unwrap();
+    let tau = 2.0 * std::f64::consts::PI;
+    let bending = 4.730040744862704f64.powi(2) * (1e4f64 / 1.0).sqrt() / tau;
+    let torsion = std::f64::consts::PI * (1e4f64 / 0.01).sqrt() / tau;
+    for (got, want) in f.iter().zip([bending, bending, torsion]) {
+        assert!((got - want).abs() <= 1e-9 * want, "{got} vs {want}");
+    }
     let lone = r#"{"nodes": [{"name": "c", "position_m": [0, 0, 0]}],
  "rigid_bodies": [{"name": "b", "node": "c", "mass_kg": 10, "inertia_kg_m2": [[1, 0, 0], [0, 2, 0], [0, 0, 3]]}],
  "rotors": [{"name": "w", "node": "c", "axis": [1, 0, 0], "mass_kg": 1, "spin_inertia_kg_m2": 0.1,

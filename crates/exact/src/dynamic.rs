@@ -488,6 +488,11 @@ impl ExactModel {
 fn project(r_nz: &[Vec<(usize, f64)>], m: &[f64], n: usize) -> Vec<f64> {
     let nr = r_nz.len();
     let mut out = vec![0.0; nr * n];
+    if n == 0 {
+        // Every joint freedom supported: no joint coordinate, only the members' own
+        // clamped modes (the count's J0).
+        return out;
+    }
     for (j, col) in m.chunks_exact(n).enumerate() {
         for (c, col_nz) in r_nz.iter().enumerate() {
             let mut acc = 0.0;
