@@ -306,12 +306,26 @@ static NON_FINITE: Mutex<Option<String>> = Mutex::new(None);
 /// writer. A NaN or infinity in it is recorded, so that [`non_finite_json`] refuses the
 /// output as the table and CSV are refused.
 pub(crate) fn json_text<T: serde::Serialize + ?Sized>(v: &T, pretty: bool) -> String {
+    check_report(v);
+    json_unchecked(v, pretty)
+}
+
+/// Records the first non-finite number of a typed report (see [`json_text`]). A JSON value
+/// assembled with `json!` from typed parts is checked part by part with this, then written
+/// by [`json_unchecked`]: inside a `serde_json::Value` an absent `Option` and a NaN are
+/// both `Null`, so only the typed parts tell them apart.
+pub(crate) fn check_report<T: serde::Serialize + ?Sized>(v: &T) {
     if let Some(path) = gyrobeam::numerics::first_non_finite(v) {
         NON_FINITE
             .lock()
             .unwrap_or_else(|p| p.into_inner())
             .get_or_insert(path);
     }
+}
+
+/// [`json_text`] without the check, for a value whose typed parts were checked with
+/// [`check_report`].
+pub(crate) fn json_unchecked<T: serde::Serialize + ?Sized>(v: &T, pretty: bool) -> String {
     let text = if pretty {
         serde_json::to_string_pretty(v)
     } else {

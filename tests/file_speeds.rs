@@ -185,7 +185,15 @@ fn without_spin_every_part_runs_at_its_file_speed() {
             "--freq",
             "0.5:50:7",
         ][..],
-        &["jitter", "--output", "tip.uy", "--static-imbalance", "1e-5"],
+        &[
+            "jitter",
+            "--output",
+            "tip.uy",
+            "--static-imbalance",
+            "1e-5",
+            "--damping",
+            "0.01",
+        ],
         &[
             "statespace",
             "--inputs",
@@ -267,6 +275,8 @@ fn imported_matrices_are_read_beside_the_model_file() {
             "1e-5",
             "--spin",
             "10:100:4",
+            "--damping",
+            "0.01",
         ],
         &[
             "statespace",

@@ -432,7 +432,7 @@ fn messages_name_the_real_cause() {
             "{e}"
         );
     }
-    // A non-finite result is refused in JSON too (serde would write `null`).
+    // A load that overflows at the top speed is named by its flag.
     let e = refused(
         &d,
         &[
@@ -445,12 +445,17 @@ fn messages_name_the_real_cause() {
             "1e308",
             "--spin",
             "100",
+            "--damping",
+            "0.01",
             "--format",
             "json",
         ],
         2,
     );
-    assert!(e.contains("not finite"), "{e}");
+    assert!(
+        e.contains("--static-imbalance") && e.contains("not a finite load"),
+        "{e}"
+    );
     std::fs::remove_dir_all(&d).unwrap();
 }
 

@@ -286,6 +286,12 @@ pub fn run(cmd: ResponseCommand) -> Result<(), String> {
                             Some(&r),
                         )
                         .map_err(|e| e.to_string())?;
+                        // An undamped resonance has no finite peak: it is not listed (the
+                        // grid's values stay finite; give damping to locate its height).
+                        let peaks: Vec<_> = peaks
+                            .into_iter()
+                            .filter(|p| p.magnitude.is_finite())
+                            .collect();
                         v["peaks"] = serde_json::json!(peaks);
                     }
                     json(&v)
@@ -378,11 +384,31 @@ pub fn run(cmd: ResponseCommand) -> Result<(), String> {
                     axial_force_n_s2: v[3],
                 });
             }
-            for (flag, x) in [
-                ("--static-imbalance", disturbance.static_imbalance),
-                ("--dynamic-imbalance", disturbance.dynamic_imbalance),
-            ] {
-                check(flag, x, true, "finite")?;
+            // Each load is its coefficient times the squared speed: finite at the top speed.
+            let w2 = top(&sp).powi(2);
+            let mut loads = vec![
+                (
+                    "--static-imbalance".to_string(),
+                    disturbance.static_imbalance,
+                ),
+                (
+                    "--dynamic-imbalance".to_string(),
+                    disturbance.dynamic_imbalance,
+                ),
+            ];
+            for (k, h) in harmonics.iter().enumerate() {
+                let c = h.radial_force_n_s2.abs().max(h.radial_torque_n_m_s2.abs());
+                loads.push((format!("--harmonic[{k}]"), c.max(h.axial_force_n_s2.abs())));
+            }
+            for (flag, x) in loads {
+                check(&flag, x, true, "finite")?;
+                if !(x * w2).is_finite() {
+                    return Err(format!(
+                        "{flag}: {} x ({} rad/s)^2 is not a finite load",
+                        gyrobeam::numerics::compact(x),
+                        gyrobeam::numerics::compact(top(&sp))
+                    ));
+                }
             }
             let dist = WheelDisturbance {
                 harmonics,
@@ -406,7 +432,12 @@ pub fn run(cmd: ResponseCommand) -> Result<(), String> {
                 ));
             }
             let text = match model.format {
-                Format::Json => json(&serde_json::json!({"sweep": r, "summary": summary})),
+                Format::Json => {
+                    crate::cli_io::check_report(&r);
+                    crate::cli_io::check_report(&summary);
+                    let v = serde_json::json!({"sweep": r, "summary": summary});
+                    crate::cli_io::json_unchecked(&v, true)
+                }
                 Format::Csv | Format::Table => {
                     let sep = if model.format == Format::Csv {
                         ","
@@ -539,9 +570,11 @@ pub fn run(cmd: ResponseCommand) -> Result<(), String> {
             }
             .map_err(|e| e.to_string())?;
             let text = match model.format {
-                Format::Json => json(
-                    &serde_json::json!({"method": if fe {"fe"} else {"closed_form"}, "critical_speeds": rows}),
-                ),
+                Format::Json => {
+                    crate::cli_io::check_report(&rows);
+                    let v = serde_json::json!({"method": if fe {"fe"} else {"closed_form"}, "critical_speeds": rows});
+                    crate::cli_io::json_unchecked(&v, true)
+                }
                 _ => {
                     let sep = if model.format == Format::Csv {
                         ","
