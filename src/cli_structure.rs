@@ -164,6 +164,7 @@ fn sweep_work(a: &st::StructureAnalysis, speeds: usize) -> Result<(), Failure> {
 /// The critical speeds of `campbell --orders` on the branches of `at` (the solver's report at
 /// one speed), swept for the first driven part of `r`; `None` without orders.
 fn orders_rows<E: std::error::Error + 'static>(
+    model: &st::StructureModel,
     r: &st::StructureCampbell,
     orders: &[f64],
     spins: &[f64],
@@ -177,9 +178,47 @@ fn orders_rows<E: std::error::Error + 'static>(
         .driven
         .first()
         .ok_or_else(|| Failure("--orders: the model has no rotor or CMG to sweep".into()))?;
-    let rows =
+    let mut rows =
         gyrobeam::structure_solver::structure_critical_speeds(at, rotor, orders, spins, modes)?;
+    add_shares(model, r, &mut rows)?;
     Ok(Some(rows))
+}
+
+/// The load shares of each row (`gyrobeam_response::participation`) from the structure's
+/// modal model (the one `critical-speeds` searches), in the listed mode nearest the
+/// crossing's frequency at its speed. Left absent when the sweep drives several parts (a
+/// group) or a part the modal model has no rotor for.
+fn add_shares(
+    model: &st::StructureModel,
+    r: &st::StructureCampbell,
+    rows: &mut [gyrobeam_response::CriticalSpeed],
+) -> Result<(), Failure> {
+    let [driven] = r.driven.as_slice() else {
+        return Ok(());
+    };
+    if rows.is_empty() {
+        return Ok(());
+    }
+    let parts =
+        gyrobeam_response::StructureParts::new(model).map_err(|e| Failure(e.to_string()))?;
+    let Some(rotor) = parts.system.rotors().iter().position(|p| &p.name == driven) else {
+        return Ok(());
+    };
+    let keep = parts
+        .modes_to_keep(None)
+        .map_err(|e| Failure(e.to_string()))?;
+    let modal = parts
+        .modal_model(model, keep)
+        .map_err(|e| Failure(e.to_string()))?;
+    for row in rows.iter_mut() {
+        let w = row.frequency_hz * std::f64::consts::TAU;
+        if let Some(sh) = gyrobeam_response::shares_near(&modal, rotor, row.speed_rad_s, w)
+            .map_err(|e| Failure(e.to_string()))?
+        {
+            row.set_shares(sh);
+        }
+    }
+    Ok(())
 }
 
 /// `gyrobeam campbell` on a structure.
@@ -201,14 +240,16 @@ pub(crate) fn campbell(
             let sel = e.selection(&flags.rotor)?;
             exact_work(model, work * spins.len(), modes)?;
             let r = e.campbell(&sel, spins, modes)?;
-            let rows = orders_rows(&r, orders, spins, modes, |s| e.campbell(&sel, &[s], modes))?;
+            let rows = orders_rows(model, &r, orders, spins, modes, |s| {
+                e.campbell(&sel, &[s], modes)
+            })?;
             (r, rows)
         }
         None => {
             let (a, sel) = flags.analysis(model, modes)?;
             sweep_work(&a, work * spins.len())?;
             let r = st::campbell(&a, &sel, spins, modes)?;
-            let rows = orders_rows(&r, orders, spins, modes, |s| {
+            let rows = orders_rows(model, &r, orders, spins, modes, |s| {
                 st::campbell(&a, &sel, &[s], modes)
             })?;
             (r, rows)

@@ -174,7 +174,7 @@ pub fn structure_critical_speeds<E: std::error::Error + 'static>(
                 .map(|f| f * std::f64::consts::TAU)
                 .collect())
         },
-        |s, k| Ok(report(s)?.whirl[0][k]),
+        |s, k| Ok((report(s)?.whirl[0][k], None)),
         rotor,
         orders,
         speeds_rad_s,

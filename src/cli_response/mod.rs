@@ -552,10 +552,16 @@ pub(crate) fn critical_table(rows: &[gyrobeam_response::CriticalSpeed], sep: &st
         "speed_rad_s",
         "frequency_hz",
         "whirl",
+        "radial_force_share",
+        "radial_torque_share",
+        "axial_force_share",
+        "excited",
         "excited_by_imbalance",
     ]
     .join(sep)
         + "\n";
+    // A share absent (the closed form has no shapes) prints as `-`.
+    let share = |v: Option<f64>| v.map_or("-".to_string(), |v| format!("{v:.3e}"));
     for r in rows {
         s += &[
             r.rotor.clone(),
@@ -564,6 +570,10 @@ pub(crate) fn critical_table(rows: &[gyrobeam_response::CriticalSpeed], sep: &st
             format!("{:.12e}", r.speed_rad_s),
             format!("{:.12e}", r.frequency_hz),
             r.whirl.to_string(),
+            share(r.radial_force_share),
+            share(r.radial_torque_share),
+            share(r.axial_force_share),
+            r.excited.to_string(),
             r.excited_by_imbalance.to_string(),
         ]
         .join(sep);

@@ -191,22 +191,11 @@ impl ExactStructure {
                 let mut shape: Vec<C64> = mode.joints.iter().flatten().copied().collect();
                 shape.extend(&mode.gimbals);
                 shape.resize(len, C64::new(0.0, 0.0));
-                let scale = mode
-                    .joints
-                    .iter()
-                    .flat_map(|j| j[3..].iter())
-                    .map(|v| v.norm())
-                    .fold(0.0, f64::max);
+                let largest = joint_rotation(&mode.joints);
                 let ellipses = mode
                     .ellipses
                     .iter()
-                    .map(|e| {
-                        let mut e = *e;
-                        if !spinning || e.semi_minor_rad <= 1e-8 * scale {
-                            e.whirl = Whirl::None;
-                        }
-                        e
-                    })
+                    .map(|e| e.classified(largest, spinning))
                     .collect();
                 out.push(Shaped { shape, ellipses });
             }
@@ -327,4 +316,11 @@ fn track(now: &[Shaped], prev: &[Shaped], prev_ids: &[usize], next_id: &mut usiz
         *next_id += 1;
     }
     ids
+}
+
+/// The largest rotation amplitude of a mode over its joints, the scale of the whirl rule
+/// ([`gyrobeam_numerics::largest_rotation`]; the exact method samples no point inside a
+/// member, so the joints stand for the mesh points of the finite-element rule).
+pub(crate) fn joint_rotation(joints: &[[C64; 6]]) -> f64 {
+    gyrobeam_numerics::largest_rotation(joints.iter().map(|j| [j[3], j[4], j[5]]))
 }

@@ -194,18 +194,14 @@ impl ExactStructure {
                         }
                     })
                     .collect();
-                let scale = mode.as_ref().map_or(0.0, |m| {
-                    m.joints
-                        .iter()
-                        .flat_map(|j| j[3..].iter())
-                        .map(|v| v.norm())
-                        .fold(0.0, f64::max)
-                });
+                let largest = mode
+                    .as_ref()
+                    .map_or(0.0, |m| crate::structure::joint_rotation(&m.joints));
                 let mut whirl_by_rotor = BTreeMap::new();
                 let mut ellipses = BTreeMap::new();
                 let mut main_whirl = Whirl::None;
                 for (p, name) in names.iter().enumerate() {
-                    let mut e = mode.as_ref().map_or(
+                    let e = mode.as_ref().map_or(
                         gyrobeam_structure::ShaftEllipse {
                             semi_major_rad: 0.0,
                             semi_minor_rad: 0.0,
@@ -213,9 +209,7 @@ impl ExactStructure {
                         },
                         |m| m.ellipses[p],
                     );
-                    if !spinning || e.semi_minor_rad <= 1e-8 * scale {
-                        e.whirl = Whirl::None;
-                    }
+                    let e = e.classified(largest, spinning);
                     if p == main {
                         main_whirl = e.whirl;
                     }

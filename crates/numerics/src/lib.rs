@@ -17,8 +17,9 @@
 //! * finite elements: the Hermite-cubic beam element ([`shape_functions`],
 //!   [`bending_stiffness`], [`consistent_mass`], [`derivative_gram`]) and its assembly
 //!   ([`assemble_line`], [`scatter_elements`]);
-//! * the whirl rule [`ellipse_sense`] (forward = counter-clockwise about $+\hat b_1$), and
-//!   [`orbit_sense`], the same rule for a point moving in space seen from an axis;
+//! * the whirl rule [`ellipse_sense`] (forward = counter-clockwise about $+\hat b_1$),
+//!   [`orbit_sense`], the same rule for a point moving in space seen from an axis, and
+//!   [`tilt_ellipse`], the whirl of a rotor in a structure's mode (every analysis calls it);
 //! * messages: [`Compact`], a number short at any magnitude;
 //! * linear algebra: [`BandedHermitian`] and its $LDL^H$ factorisation [`BandedLdlh`],
 //!   whose negative pivots count negative eigenvalues (Sylvester's law of inertia).
@@ -57,5 +58,8 @@ pub use integrate::{integrate_linear, step_matrix, LinearIntegrator};
 pub use isolate::{bisect_sign, first_roots, isolate_root, CountedRoot, IsolationParams, Polish};
 pub use linspace::linspace;
 pub use quadrature::{composite_rule, gauss_legendre, integrate_gauss, integrate_gauss_n};
-pub use whirl::{ellipse_sense, orbit_sense, EllipseSense};
+pub use whirl::{
+    ellipse_sense, largest_rotation, orbit_sense, tilt_ellipse, whirls, EllipseSense, TiltEllipse,
+    WHIRL_MIN_ELLIPTICITY, WHIRL_MIN_TILT,
+};
 pub use zeroin::{zeroin, zeroin_with, Bracketed, StepStop, ZeroinParams};

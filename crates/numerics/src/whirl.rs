@@ -69,3 +69,105 @@ pub fn orbit_sense(p: [Complex64; 3], axis: [f64; 3]) -> EllipseSense {
     let dot = |e: [f64; 3]| p[0] * e[0] + p[1] * e[1] + p[2] * e[2];
     ellipse_sense(dot(e2), dot(e3))
 }
+
+/// A rotor's tilt ellipse is no whirl when the rotor tilts less than this fraction of the
+/// mode's largest rotation ([`tilt_ellipse`]).
+pub const WHIRL_MIN_TILT: f64 = 1e-4;
+
+/// A rotor's tilt ellipse is no whirl (a line) when its minor axis is at most this fraction
+/// of its major axis ([`tilt_ellipse`]).
+pub const WHIRL_MIN_ELLIPTICITY: f64 = 1e-4;
+
+/// The ellipse a rotor's unit shaft tip travels in a mode, and its whirl sense by the
+/// project's one rule ([`tilt_ellipse`]).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct TiltEllipse {
+    /// Semi-major axis \[rad\]: the tilt amplitude.
+    pub semi_major_rad: f64,
+    /// Semi-minor axis \[rad\].
+    pub semi_minor_rad: f64,
+    /// Sense about the rotor's $+a$ ([`EllipseSense::Degenerate`]: no whirl).
+    pub sense: EllipseSense,
+}
+
+/// The largest rotation amplitude \[rad\] of a mode: $R = \max_p \lVert\hat\theta_p\rVert$
+/// over the complex rotation amplitudes $\hat\theta_p \in \mathbb{C}^3$ of its points
+/// (Euclidean norm, $\lVert\hat\theta\rVert^2 = \sum_c|\hat\theta_c|^2$); 0 for none.
+pub fn largest_rotation(rotations: impl IntoIterator<Item = [Complex64; 3]>) -> f64 {
+    rotations
+        .into_iter()
+        .map(|t| (t[0].norm_sqr() + t[1].norm_sqr() + t[2].norm_sqr()).sqrt())
+        .fold(0.0, f64::max)
+}
+
+/// The thresholds of [`tilt_ellipse`] on an ellipse of semi-axes `semi_major_rad` $\ge$
+/// `semi_minor_rad` (a rotor's tilt) in a mode whose largest rotation is
+/// `largest_rotation_rad`: true when the ellipse has a whirl sense, false when it is no
+/// whirl (nothing spins, the rotor hardly tilts, or the ellipse is a line).
+pub fn whirls(
+    semi_major_rad: f64,
+    semi_minor_rad: f64,
+    largest_rotation_rad: f64,
+    spinning: bool,
+) -> bool {
+    spinning
+        && semi_major_rad > WHIRL_MIN_TILT * largest_rotation_rad
+        && semi_minor_rad > WHIRL_MIN_ELLIPTICITY * semi_major_rad
+}
+
+/// The whirl rule for a rotor in a mode of a structure, the one every analysis uses.
+///
+/// The rotor's node rotates as $\mathrm{Re}(\hat\theta e^{i\omega t})$, $\omega > 0$; its
+/// unit shaft tip moves as the tilt $\hat d = \hat\theta\times\hat a$ ($\hat a$ the unit
+/// spin axis), an ellipse with semi-axes $d_1 \ge d_2$ (the singular values of
+/// $[\mathrm{Re}\,\hat d, \mathrm{Im}\,\hat d]$). The sense is that of
+/// [`orbit_sense`]$(\hat\theta, a)$ (the tip turns with $\hat\theta$ about $a$), and it is
+/// [`EllipseSense::Degenerate`] (no whirl) when
+///
+/// * no part of the structure spins (`spinning` false: an undamped mode is then real), or
+/// * the rotor hardly tilts: $d_1 \le$ [`WHIRL_MIN_TILT`]$\,R$, $R$ = `largest_rotation_rad`,
+///   the mode's largest rotation amplitude over its points ([`largest_rotation`]; radians
+///   against radians, so the rule does not depend on how the shape is normalised nor on
+///   its translations in metres), or
+/// * the ellipse is a line: $d_2 \le$ [`WHIRL_MIN_ELLIPTICITY`]$\,d_1$.
+///
+/// Both thresholds are ratios, so a labelled ellipse has $d_2 > 10^{-8}R$, far above the
+/// rounding of an eigenvector ($\sim 10^{-12}R$): the label cannot flip with the last digits
+/// of a solve, so it is the same on any sweep grid and by any method that resolves the
+/// mode.
+pub fn tilt_ellipse(
+    theta: [Complex64; 3],
+    axis: [f64; 3],
+    largest_rotation_rad: f64,
+    spinning: bool,
+) -> TiltEllipse {
+    let n = (axis[0] * axis[0] + axis[1] * axis[1] + axis[2] * axis[2]).sqrt();
+    let a = axis.map(|x| x / n);
+    let re = [theta[0].re, theta[1].re, theta[2].re];
+    let im = [theta[0].im, theta[1].im, theta[2].im];
+    let cross = |v: [f64; 3]| {
+        [
+            v[1] * a[2] - v[2] * a[1],
+            v[2] * a[0] - v[0] * a[2],
+            v[0] * a[1] - v[1] * a[0],
+        ]
+    };
+    let dot = |u: [f64; 3], v: [f64; 3]| u[0] * v[0] + u[1] * v[1] + u[2] * v[2];
+    let (dr, di) = (cross(re), cross(im));
+    // Semi-axes of t -> dr cos - di sin: singular values of [dr, di].
+    let (p, q, r) = (dot(dr, dr), dot(di, di), dot(dr, di));
+    let mean = 0.5 * (p + q);
+    let dev = (0.25 * (p - q) * (p - q) + r * r).sqrt();
+    let major = (mean + dev).max(0.0).sqrt();
+    let minor = (mean - dev).max(0.0).sqrt();
+    let whirls = n.is_finite() && n > 0.0 && whirls(major, minor, largest_rotation_rad, spinning);
+    TiltEllipse {
+        semi_major_rad: major,
+        semi_minor_rad: minor,
+        sense: if whirls {
+            orbit_sense(theta, a)
+        } else {
+            EllipseSense::Degenerate
+        },
+    }
+}

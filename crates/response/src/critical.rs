@@ -10,14 +10,24 @@
 //! for the order line (frequencies are positive); a speed of zero is never reported (the
 //! nutation branch meets every line there trivially).
 //!
-//! A rotating disturbance of order $h > 0$ turns forward with the wheel, so it excites
-//! forward-whirl modes; at $h = 1$ (imbalance) such a crossing is flagged
-//! [`CriticalSpeed::excited_by_imbalance`].
+//! Each crossing carries how much the rotor's loads of that harmonic drive the mode there:
+//! the shares of [`crate::participation`] of the radial force and torque rotating with the
+//! wheel and of the axial force (the modal compliance each load puts in the mode, over its
+//! total, dimensionless), computed from the mode shape at the located speed. A crossing is
+//! [`CriticalSpeed::excited`] when a share is at least
+//! [`crate::participation::EXCITED_SHARE`] $= 10^{-6}$, and
+//! [`CriticalSpeed::excited_by_imbalance`] when at $h = 1$ the rotating force or torque
+//! (static or dynamic imbalance) reaches it. Whirl does not decide it: on an anisotropic
+//! structure a mode the rotor meets on a line, or a backward one, can resonate under a
+//! forward-rotating imbalance. The closed form of the axisymmetric thesis beam has no
+//! shapes here: its shares are absent and its flags keep the isotropic rule (exact there),
+//! forward whirl at $h = 1$ (every order for [`CriticalSpeed::excited`]).
 
 use gyrobeam_campbell::{crossings, ExcitationLine, Spectrum};
 use gyrobeam_pde::{Model, Whirl};
 
 use crate::modal::ModalModel;
+use crate::participation::LoadShares;
 use crate::state::StateModel;
 use crate::ResponseError;
 
@@ -36,8 +46,33 @@ pub struct CriticalSpeed {
     pub frequency_hz: f64,
     /// Whirl of the mode there (about the rotor's axis).
     pub whirl: Whirl,
-    /// A forward-whirl mode met by the synchronous ($h = 1$) line.
+    /// Share of the rotating radial force (module docs); absent for the closed form.
+    pub radial_force_share: Option<f64>,
+    /// Share of the rotating radial torque; absent for the closed form.
+    pub radial_torque_share: Option<f64>,
+    /// Share of the axial force; absent for the closed form.
+    pub axial_force_share: Option<f64>,
+    /// The harmonic of this order drives the mode: a share at least
+    /// [`crate::participation::EXCITED_SHARE`] (closed form: forward whirl).
+    pub excited: bool,
+    /// At $h = 1$, the rotating imbalance (radial force or torque) drives the mode: its
+    /// share at least [`crate::participation::EXCITED_SHARE`] (closed form: forward whirl).
     pub excited_by_imbalance: bool,
+}
+
+impl CriticalSpeed {
+    /// Sets the shares and the flags from `shares` (the mode at this crossing).
+    pub fn set_shares(&mut self, shares: LoadShares) {
+        self.radial_force_share = Some(shares.radial_force);
+        self.radial_torque_share = Some(shares.radial_torque);
+        self.axial_force_share = Some(shares.axial_force);
+        self.excited = shares.driven();
+        self.excited_by_imbalance = is_one(self.order) && shares.driven_by_rotating();
+    }
+}
+
+fn is_one(h: f64) -> bool {
+    (h - 1.0).abs() <= f64::EPSILON
 }
 
 /// Relative tolerance of the critical speeds.
@@ -58,11 +93,13 @@ pub fn check_orders(field: &str, orders: &[f64]) -> Result<(), ResponseError> {
 }
 
 /// The generic search: `branches(Ω)` returns the first `modes` listed frequencies \[rad/s\],
-/// `whirl(Ω, k)` the whirl of mode `k` (0-based) there; `speeds` the ascending scan grid.
-/// The bracketing and polish are [`gyrobeam_campbell::crossings`] on the line $h|\Omega|$.
+/// `mode_at(Ω, k)` the whirl of mode `k` (0-based) there and the shares of the rotor's
+/// loads in it (`None`: the flags keep the isotropic rule, module docs); `speeds` the
+/// ascending scan grid. The bracketing and polish are [`gyrobeam_campbell::crossings`] on
+/// the line $h|\Omega|$; `mode_at` is called at each located speed.
 pub fn find_critical_speeds<F, W>(
     mut branches: F,
-    mut whirl_of: W,
+    mut mode_at: W,
     rotor: &str,
     orders: &[f64],
     speeds_rad_s: &[f64],
@@ -70,7 +107,7 @@ pub fn find_critical_speeds<F, W>(
 ) -> Result<Vec<CriticalSpeed>, ResponseError>
 where
     F: FnMut(f64) -> Result<Vec<f64>, ResponseError>,
-    W: FnMut(f64, usize) -> Result<Whirl, ResponseError>,
+    W: FnMut(f64, usize) -> Result<(Whirl, Option<LoadShares>), ResponseError>,
 {
     check_orders("orders", orders)?;
     let samples: Vec<Vec<f64>> = speeds_rad_s
@@ -95,22 +132,30 @@ where
             });
         }
         let (h, x) = (c.order, c.spin_rad_s);
-        let whirl = whirl_of(x, c.mode - 1)?;
+        let (whirl, shares) = mode_at(x, c.mode - 1)?;
         let fwd = whirl
             == (if x >= 0.0 {
                 Whirl::Forward
             } else {
                 Whirl::Backward
             });
-        out.push(CriticalSpeed {
+        let mut row = CriticalSpeed {
             rotor: rotor.to_string(),
             order: h,
             mode: c.mode,
             speed_rad_s: x,
             frequency_hz: h * x.abs() / std::f64::consts::TAU,
             whirl,
-            excited_by_imbalance: fwd && (h - 1.0).abs() <= f64::EPSILON,
-        });
+            radial_force_share: None,
+            radial_torque_share: None,
+            axial_force_share: None,
+            excited: fwd,
+            excited_by_imbalance: fwd && is_one(h),
+        };
+        if let Some(sh) = shares {
+            row.set_shares(sh);
+        }
+        out.push(row);
     }
     out.sort_by(|a, b| {
         a.order
@@ -133,7 +178,7 @@ pub fn closed_form_critical_speeds(
             let f = Spectrum::new(model, s)?.first(modes)?;
             Ok(f.iter().map(|x| x.omega_rad_s).collect())
         },
-        |s, k| Ok(Spectrum::new(model, s)?.first(k + 1)?[k].whirl),
+        |s, k| Ok((Spectrum::new(model, s)?.first(k + 1)?[k].whirl, None)),
         "wheel",
         orders,
         speeds_rad_s,
@@ -151,19 +196,59 @@ pub fn modal_branches(
     rotor: usize,
     speed_rad_s: f64,
 ) -> Result<Vec<(f64, Whirl)>, ResponseError> {
+    Ok(modal_modes(modal, rotor, speed_rad_s)?
+        .into_iter()
+        .map(|(w, h, _)| (w, h))
+        .collect())
+}
+
+/// [`modal_branches`] with the shares of `rotor`'s loads in each listed mode
+/// ([`crate::participation::load_shares`]; zero for the 0 Hz entries).
+pub fn modal_modes(
+    modal: &ModalModel,
+    rotor: usize,
+    speed_rad_s: f64,
+) -> Result<Vec<(f64, Whirl, LoadShares)>, ResponseError> {
     let reference = reference_zeros(modal)?;
     let spins = modal.system.spins_with(Some(rotor), speed_rad_s);
     let st = StateModel::undamped(modal, &spins)?;
     let cm = st.complex_modes(modal);
+    let shares = crate::participation::load_shares(modal, &st, rotor)?;
     let extra = st.zeros().saturating_sub(reference) / 2;
-    let mut out: Vec<(f64, Whirl)> = vec![(0.0, Whirl::None); extra];
-    out.extend(cm.modes.iter().map(|m| {
+    let none = LoadShares {
+        radial_force: 0.0,
+        radial_torque: 0.0,
+        axial_force: 0.0,
+    };
+    let mut out = vec![(0.0, Whirl::None, none); extra];
+    out.extend(cm.modes.iter().zip(shares).map(|(m, sh)| {
         (
             m.imag_rad_s,
             m.whirl_by_rotor.get(rotor).copied().unwrap_or(Whirl::None),
+            sh,
         )
     }));
     Ok(out)
+}
+
+/// The shares of `rotor`'s loads in the listed mode of `modal` nearest in frequency to
+/// `frequency_rad_s` at `speed_rad_s` (for critical speeds found on another solver's
+/// branches, `gyrobeam campbell --orders`); `None` if nothing is listed.
+pub fn shares_near(
+    modal: &ModalModel,
+    rotor: usize,
+    speed_rad_s: f64,
+    frequency_rad_s: f64,
+) -> Result<Option<LoadShares>, ResponseError> {
+    Ok(modal_modes(modal, rotor, speed_rad_s)?
+        .into_iter()
+        .filter(|m| m.0 > 0.0)
+        .min_by(|a, b| {
+            (a.0 - frequency_rad_s)
+                .abs()
+                .total_cmp(&(b.0 - frequency_rad_s).abs())
+        })
+        .map(|m| m.2))
 }
 
 fn reference_zeros(modal: &ModalModel) -> Result<usize, ResponseError> {
@@ -191,10 +276,9 @@ pub fn modal_critical_speeds(
             Ok(out)
         },
         |s, k| {
-            Ok(modal_branches(modal, rotor, s)?
+            Ok(modal_modes(modal, rotor, s)?
                 .get(k)
-                .map(|x| x.1)
-                .unwrap_or(Whirl::None))
+                .map_or((Whirl::None, None), |x| (x.1, Some(x.2))))
         },
         &name,
         orders,

@@ -7,7 +7,8 @@
 //!   whirl and the stability check, with the exact zero eigenvalues of free rigid motion
 //!   deflated from geometry.
 //! * [`critical`]: harmonic order lines and critical wheel speeds by root finding, for the
-//!   closed-form thesis beam and for any modal model.
+//!   closed-form thesis beam and for any modal model; [`participation`]: how much a
+//!   rotor's rotating loads drive each mode (the excitation shares of a critical speed).
 //! * [`disturbance`]: the Masterson-Miller wheel model; [`frf`]: transfer functions by
 //!   modal superposition with static correction, and the direct solve that checks them;
 //!   [`jitter`]: response against wheel speed, RMS, worst case, waterfall.
@@ -33,6 +34,7 @@ pub mod jitter;
 pub mod limits;
 pub mod modal;
 pub mod npz;
+pub mod participation;
 pub mod schur;
 pub mod state;
 pub mod statespace;
@@ -42,7 +44,7 @@ pub mod thesis;
 
 pub use critical::{
     closed_form_critical_speeds, find_critical_speeds, modal_branches, modal_critical_speeds,
-    CriticalSpeed,
+    modal_modes, shares_near, CriticalSpeed,
 };
 pub use damping::{Damping, ModalDamping};
 pub use disturbance::{WheelDisturbance, WheelHarmonic};
@@ -50,6 +52,7 @@ pub use error::ResponseError;
 pub use frf::{frequency_response, FrequencyResponse, FrfMethod};
 pub use jitter::{jitter_sweep, JitterSummary, JitterSweep};
 pub use modal::{Flexibility, ModalModel};
+pub use participation::{load_shares, LoadShares, EXCITED_SHARE};
 pub use state::{ComplexModes, DampedMode, StateModel};
 pub use statespace::{state_space, StateSpace};
 pub use structure::{

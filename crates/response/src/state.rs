@@ -34,7 +34,10 @@
 //! overdamped (or rigid decay under $\alpha M$) and counted apart. Whirl about each rotor's
 //! axis $a$: with the node rotation amplitude $\Theta = X + iY$, the shaft tip $\theta\times a$
 //! travels forward (counter-clockwise about $+a$, the sense of a positive spin, as
-//! `gyrobeam_pde::Whirl`) iff $(X\times Y)\cdot a < 0$. Unstable: $\mathrm{Re}\,\lambda >
+//! `gyrobeam_pde::Whirl`) iff $(X\times Y)\cdot a < 0$; it is no whirl by the project's one
+//! rule ([`gyrobeam_numerics::tilt_ellipse`]) when nothing spins, when the rotor tilts at
+//! most $10^{-4}$ of the mode's largest node rotation, or when the ellipse is a line to
+//! $10^{-4}$. Unstable: $\mathrm{Re}\,\lambda >
 //! 10^{-9}\max|\lambda|$.
 
 use nalgebra::{DMatrix, DVector};
@@ -204,20 +207,28 @@ impl StateModel {
         self.w.map(|x| Complex64::new(x, 0.0)) * self.eigen.right.column(k)
     }
 
+    /// The eigenvalue numbers of the listed complex modes ($\mathrm{Im}\,\lambda >
+    /// 10^{-9}|\lambda|$), ascending in $|\lambda|$: mode $k$ of
+    /// [`StateModel::complex_modes`] is eigenvalue `listed()[k - 1]`.
+    pub fn listed(&self) -> Vec<usize> {
+        let vals = &self.eigen.values;
+        let mut listed: Vec<usize> = (0..vals.len())
+            .filter(|&k| vals[k].im > 1e-9 * vals[k].norm())
+            .collect();
+        listed.sort_by(|&i, &j| vals[i].norm().total_cmp(&vals[j].norm()));
+        listed
+    }
+
     /// The complex modes of `modal` at these speeds.
     pub fn complex_modes(&self, modal: &ModalModel) -> ComplexModes {
         let vals = &self.eigen.values;
         let top = vals.iter().map(|z| z.norm()).fold(0.0, f64::max);
-        let mut listed: Vec<usize> = Vec::new();
-        let mut real = Vec::new();
-        for (k, z) in vals.iter().enumerate() {
-            if z.im > 1e-9 * z.norm() {
-                listed.push(k);
-            } else if z.im.abs() <= 1e-9 * z.norm() {
-                real.push(z.re);
-            }
-        }
-        listed.sort_by(|&i, &j| vals[i].norm().total_cmp(&vals[j].norm()));
+        let listed = self.listed();
+        let mut real: Vec<f64> = vals
+            .iter()
+            .filter(|z| z.im.abs() <= 1e-9 * z.norm())
+            .map(|z| z.re)
+            .collect();
         real.sort_by(f64::total_cmp);
         let modes = listed
             .iter()
@@ -246,42 +257,92 @@ impl StateModel {
         }
     }
 
-    /// Whirl of eigenvector `k` about each rotor's axis.
-    pub fn whirl(&self, modal: &ModalModel, k: usize) -> Vec<Whirl> {
+    /// The second-order amplitudes $z = (\rho, \eta)$ of eigenvector `k` in the modal
+    /// coordinates ($\rho = u/\lambda$, $\eta = (S\eta)/S$): the shape is $q = [R\ \Phi]z$.
+    pub fn modal_amplitudes(&self, modal: &ModalModel, k: usize) -> DVector<Complex64> {
         let v = self.right_vector(k);
         let lambda = self.eigen.values[k];
         let (nr, ne) = (modal.rigid(), modal.elastic());
-        let sys = &modal.system;
-        sys.rotors()
-            .iter()
-            .map(|r| {
-                let Ok(d) = sys.node_dofs("rotor", &r.node) else {
-                    return Whirl::None;
-                };
-                let mut theta = [Complex64::new(0.0, 0.0); 3];
-                for (c, idx) in d.rotation.iter().enumerate() {
-                    let Some(i) = *idx else { continue };
-                    let mut s = Complex64::new(0.0, 0.0);
-                    for j in 0..nr {
-                        s += modal.rigid_basis[(i, j)] * v[j] / lambda;
-                    }
-                    for j in 0..ne {
-                        s += modal.shapes[(i, j)] * v[nr + j] / self.scale[j];
-                    }
-                    theta[c] = s;
-                }
-                whirl_of(&theta, r.axis, lambda.im)
-            })
-            .collect()
+        DVector::from_fn(nr + ne, |j, _| {
+            if j < nr {
+                v[j] / lambda
+            } else {
+                v[j] / self.scale[j - nr]
+            }
+        })
+    }
+
+    /// Whirl of eigenvector `k` about each rotor's axis by the project's one rule
+    /// ([`gyrobeam_numerics::tilt_ellipse`]: none when nothing spins, when the rotor tilts
+    /// at most $10^{-4}$ of the mode's largest rotation over all nodes, or when its ellipse
+    /// is a line to $10^{-4}$).
+    pub fn whirl(&self, modal: &ModalModel, k: usize) -> Vec<Whirl> {
+        let z = self.modal_amplitudes(modal, k);
+        let q = modal.basis().map(|x| Complex64::new(x, 0.0)) * z;
+        let lambda = self.eigen.values[k];
+        let spinning = self.spins_rad_s.iter().any(|&w| w != 0.0);
+        whirl_by_rotor(&modal.system, &q, lambda.im, spinning)
     }
 }
 
-/// Whirl of a rotation amplitude $\Theta$ about axis $a$ at frequency sign `omega`: the
-/// shaft tip $\Theta\times a$ moves in the sense of $\Theta$ about $a$
-/// (`gyrobeam_numerics::orbit_sense`, the project's one whirl rule); a negative frequency
-/// runs the orbit backwards.
-pub(crate) fn whirl_of(theta: &[Complex64; 3], a: [f64; 3], omega: f64) -> Whirl {
-    let w = Whirl::from(gyrobeam_numerics::orbit_sense(*theta, a));
+/// The whirl about each rotor's axis of a full shape `q` (the system's coordinates) at
+/// frequency sign `omega` ([`whirl_of`]; the scale is the largest rotation over every node
+/// with a rotation coordinate).
+pub(crate) fn whirl_by_rotor(
+    sys: &crate::system::LinearGyroscopicSystem,
+    q: &DVector<Complex64>,
+    omega: f64,
+    spinning: bool,
+) -> Vec<Whirl> {
+    let rotation = |d: &crate::system::NodeDofs| {
+        d.rotation
+            .map(|i| i.map_or(Complex64::new(0.0, 0.0), |i| q[i]))
+    };
+    let largest = gyrobeam_numerics::largest_rotation(node_rotations(sys).iter().map(rotation));
+    sys.rotors()
+        .iter()
+        .map(|r| match sys.node_dofs("rotor", &r.node) {
+            Ok(d) => whirl_of(&rotation(&d), r.axis, omega, largest, spinning),
+            Err(_) => Whirl::None,
+        })
+        .collect()
+}
+
+/// The rotation coordinates of every node that has one (in the order nodes first appear).
+pub(crate) fn node_rotations(
+    sys: &crate::system::LinearGyroscopicSystem,
+) -> Vec<crate::system::NodeDofs> {
+    let mut order: Vec<&str> = Vec::new();
+    let mut by_node: std::collections::HashMap<&str, crate::system::NodeDofs> =
+        std::collections::HashMap::new();
+    for (i, d) in sys.dofs().iter().enumerate() {
+        let c = match d.kind.as_str() {
+            "rx" => 0,
+            "ry" => 1,
+            "rz" => 2,
+            _ => continue,
+        };
+        let e = by_node.entry(d.node.as_str()).or_insert_with(|| {
+            order.push(d.node.as_str());
+            crate::system::NodeDofs::default()
+        });
+        e.rotation[c] = Some(i);
+    }
+    order.iter().map(|n| by_node[n]).collect()
+}
+
+/// Whirl of a rotation amplitude $\Theta$ about axis $a$ at frequency sign `omega`, in a
+/// mode whose largest rotation is `largest_rad`, by the project's one rule
+/// ([`gyrobeam_numerics::tilt_ellipse`]); a negative frequency runs the orbit backwards.
+pub(crate) fn whirl_of(
+    theta: &[Complex64; 3],
+    a: [f64; 3],
+    omega: f64,
+    largest_rad: f64,
+    spinning: bool,
+) -> Whirl {
+    let t = gyrobeam_numerics::tilt_ellipse(*theta, a, largest_rad, spinning);
+    let w = Whirl::from(t.sense);
     match (w, omega < 0.0) {
         (Whirl::Forward, true) => Whirl::Backward,
         (Whirl::Backward, true) => Whirl::Forward,

@@ -1,6 +1,6 @@
 //! One structure ready for spectra: assembled, rigid motions, frozen modes, reduced.
 
-use nalgebra::{DVector, Vector3};
+use nalgebra::DVector;
 use num_complex::Complex64;
 
 use gyrobeam_pde::Whirl;
@@ -65,6 +65,10 @@ pub struct StructureAnalysis {
     pub reduced: ReducedSystem,
     /// Rows of the reduced basis at the node rotations of each spinning part (3 x (k+n)).
     pub spinner_rows: Vec<nalgebra::DMatrix<f64>>,
+    /// Rows of the reduced basis at the rotations of every mesh point with a rotation
+    /// (3 rows a point, a held rotation a zero row), for the mode's largest rotation of
+    /// the whirl rule ([`gyrobeam_numerics::tilt_ellipse`]).
+    pub rotation_rows: nalgebra::DMatrix<f64>,
 }
 
 impl StructureAnalysis {
@@ -138,8 +142,17 @@ impl StructureAnalysis {
                 })
             })
             .collect();
+        let rotating: Vec<&[Option<usize>; 6]> = system
+            .index
+            .iter()
+            .filter(|idx| idx[3..].iter().any(Option::is_some))
+            .collect();
+        let rotation_rows = nalgebra::DMatrix::from_fn(3 * rotating.len(), dim, |r, c| {
+            rotating[r / 3][3 + r % 3].map_or(0.0, |i| reduced.basis[(i, c)])
+        });
         Ok(StructureAnalysis {
             spinner_rows,
+            rotation_rows,
             model: model.clone(),
             system,
             rigid,
@@ -181,43 +194,37 @@ impl StructureAnalysis {
             .collect()
     }
 
-    /// The shaft-tip ellipse of each spinning part for a reduced shape `x` (cheap: only
-    /// the rows at the parts' nodes); see [`StructureAnalysis::ellipses`] for the rules.
+    /// The shaft-tip ellipse of each spinning part for a reduced shape `x` (only the rows
+    /// at the mesh points' rotations); see [`StructureAnalysis::ellipses`] for the rule.
     pub fn ellipses_reduced(&self, x: &DVector<Complex64>, spinning: bool) -> Vec<ShaftEllipse> {
-        let scale = x.iter().fold(0.0f64, |a, v| a.max(v.norm()));
+        let rot = self.rotation_rows.map(|v| Complex64::new(v, 0.0)) * x;
+        let largest = gyrobeam_numerics::largest_rotation(
+            rot.as_slice().chunks_exact(3).map(|t| [t[0], t[1], t[2]]),
+        );
         self.spinner_axes()
             .into_iter()
             .zip(&self.spinner_rows)
             .map(|((_, axis), rows)| {
                 let th = rows.map(|v| Complex64::new(v, 0.0)) * x;
-                let mut e = ShaftEllipse::new([th[0], th[1], th[2]], axis);
-                if !spinning || e.semi_minor_rad <= 1e-8 * scale {
-                    e.whirl = Whirl::None;
-                }
-                e
+                ShaftEllipse::new([th[0], th[1], th[2]], axis).classified(largest, spinning)
             })
             .collect()
     }
 
-    /// The shaft-tip ellipse of each spinning part in a full shape. An ellipse whose
-    /// minor axis is below $10^{-8}$ of the shape's largest rotation is a line (no whirl),
-    /// as is every ellipse when no part spins (`spinning` false).
+    /// The shaft-tip ellipse of each spinning part in a full shape, its whirl by the
+    /// project's one rule ([`gyrobeam_numerics::tilt_ellipse`]): none when no part spins
+    /// (`spinning` false), when the part tilts at most $10^{-4}$ of the shape's largest
+    /// rotation over all mesh points, or when the ellipse's minor axis is at most $10^{-4}$
+    /// of its major axis.
     pub fn ellipses(&self, full: &DVector<Complex64>, spinning: bool) -> Vec<ShaftEllipse> {
-        let scale = self
-            .system
-            .coordinates
-            .iter()
-            .zip(full.iter())
-            .filter(|(c, _)| matches!(c, crate::Coordinate::Node { dof, .. } if dof.index() >= 3))
-            .fold(0.0f64, |a, (_, v)| a.max(v.norm()));
+        let largest = gyrobeam_numerics::largest_rotation(
+            (0..self.system.index.len()).map(|p| self.node_rotation(full, p)),
+        );
         self.spinner_axes()
             .into_iter()
             .map(|(node, axis)| {
-                let mut e = ShaftEllipse::new(self.node_rotation(full, node), axis);
-                if !spinning || e.semi_minor_rad <= 1e-8 * scale {
-                    e.whirl = Whirl::None;
-                }
-                e
+                ShaftEllipse::new(self.node_rotation(full, node), axis)
+                    .classified(largest, spinning)
             })
             .collect()
     }
@@ -239,27 +246,31 @@ impl ShaftEllipse {
     /// $\mathrm{Re}(\hat d e^{iwt})$, $\hat d = \hat\theta \times a$; its angular momentum
     /// about $a$ is $-w\, a\cdot(\mathrm{Re}\,\hat d \times \mathrm{Im}\,\hat d)$, so the
     /// whirl is forward when $a\cdot(\mathrm{Re}\,\hat d\times\mathrm{Im}\,\hat d) < 0$
-    /// (`gyrobeam_numerics::orbit_sense`, the project's one whirl rule).
+    /// (`gyrobeam_numerics::orbit_sense`). The ellipse alone: a line (minor axis at most
+    /// [`gyrobeam_numerics::WHIRL_MIN_ELLIPTICITY`] of the major) is no whirl; the rest of
+    /// the rule needs the whole mode ([`ShaftEllipse::classified`]).
     pub fn new(theta: [Complex64; 3], axis: [f64; 3]) -> Self {
-        let a = Vector3::from(axis);
-        let re = Vector3::new(theta[0].re, theta[1].re, theta[2].re).cross(&a);
-        let im = Vector3::new(theta[0].im, theta[1].im, theta[2].im).cross(&a);
-        // Semi-axes of t -> re cos - im sin: singular values of [re, im].
-        let (p, q, r) = (re.dot(&re), im.dot(&im), re.dot(&im));
-        let mean = 0.5 * (p + q);
-        let dev = (0.25 * (p - q) * (p - q) + r * r).sqrt();
-        let major = (mean + dev).max(0.0).sqrt();
-        let minor = (mean - dev).max(0.0).sqrt();
-        let d = |v: &Vector3<f64>, w: &Vector3<f64>| [0, 1, 2].map(|k| Complex64::new(v[k], w[k]));
-        let whirl = if major == 0.0 {
-            Whirl::None
-        } else {
-            Whirl::from(gyrobeam_numerics::orbit_sense(d(&re, &im), axis))
-        };
+        let t = gyrobeam_numerics::tilt_ellipse(theta, axis, 0.0, true);
         ShaftEllipse {
-            semi_major_rad: major,
-            semi_minor_rad: minor,
-            whirl,
+            semi_major_rad: t.semi_major_rad,
+            semi_minor_rad: t.semi_minor_rad,
+            whirl: Whirl::from(t.sense),
         }
+    }
+
+    /// The ellipse with the whole whirl rule applied ([`gyrobeam_numerics::tilt_ellipse`],
+    /// [`gyrobeam_numerics::whirls`]): no whirl unless a part spins (`spinning`) and the
+    /// rotor tilts more than [`gyrobeam_numerics::WHIRL_MIN_TILT`] of the mode's largest
+    /// rotation `largest_rotation_rad` ([`gyrobeam_numerics::largest_rotation`]).
+    pub fn classified(mut self, largest_rotation_rad: f64, spinning: bool) -> Self {
+        if !gyrobeam_numerics::whirls(
+            self.semi_major_rad,
+            self.semi_minor_rad,
+            largest_rotation_rad,
+            spinning,
+        ) {
+            self.whirl = Whirl::None;
+        }
+        self
     }
 }

@@ -90,6 +90,7 @@ pub fn critical_speeds(
         "order",
         "frequency_hz",
         "whirl",
+        "imbalance_share",
         "excited_by_imbalance",
     ]);
     for (j, b) in r.branches.iter().enumerate() {
@@ -102,6 +103,7 @@ pub fn critical_speeds(
                 sci(*f),
                 w.to_string(),
                 String::new(),
+                String::new(),
             ]);
         }
     }
@@ -113,6 +115,12 @@ pub fn critical_speeds(
             num(c.order),
             sci(c.frequency_hz),
             c.whirl.to_string(),
+            // The larger share of the rotating force and torque (the excitation measure of
+            // `gyrobeam_response::participation`).
+            match (c.radial_force_share, c.radial_torque_share) {
+                (Some(f), Some(t)) => sci(f.max(t)),
+                _ => String::new(),
+            },
             c.excited_by_imbalance.to_string(),
         ]);
     }
