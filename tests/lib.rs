@@ -28,3 +28,4 @@ mod structure_figures;
 mod structure_import;
 mod structure_sim;
 mod unit;
+mod whirl;

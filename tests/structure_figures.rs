@@ -202,8 +202,8 @@ fn the_structure_figures_are_written_look_right_and_follow_the_physics() {
 /// The numbers of the critical-speed, Bode, jitter and waterfall figures (wheel_tip swept).
 fn response_figures_follow_the_physics(dir: &Path) {
     let two_pi = std::f64::consts::TAU;
-    // Critical speeds: on the order line by definition (f = h Omega / 2 pi), only forward
-    // whirl at order 1 flagged as driven by the imbalance.
+    // Critical speeds: on the order line by definition (f = h Omega / 2 pi), flagged as
+    // driven by the imbalance at order 1 by the share of its rotating loads.
     let (h, rows) = csv(&dir.join("structure_critical_speeds.csv"));
     let (ck, cs, co, cf) = (
         col(&h, "kind"),
@@ -211,7 +211,7 @@ fn response_figures_follow_the_physics(dir: &Path) {
         col(&h, "order"),
         col(&h, "frequency_hz"),
     );
-    let (cw, ce) = (col(&h, "whirl"), col(&h, "excited_by_imbalance"));
+    let (ce, cshare) = (col(&h, "excited_by_imbalance"), col(&h, "imbalance_share"));
     let critical: Vec<&Vec<String>> = rows.iter().filter(|r| r[ck] == "critical").collect();
     assert!(critical.len() >= 10, "{} critical speeds", critical.len());
     let mut order1 = Vec::new();
@@ -222,7 +222,11 @@ fn response_figures_follow_the_physics(dir: &Path) {
             r[cf].parse().unwrap(),
         );
         assert!((f - o * s / two_pi).abs() <= 1e-12 * f, "{r:?}");
-        assert_eq!(r[ce] == "true", o == 1.0 && r[cw] == "forward", "{r:?}");
+        // Flagged by the share of the rotating imbalance (not by whirl: the structure is
+        // anisotropic), gyrobeam_response::participation.
+        let share: f64 = r[cshare].parse().unwrap();
+        assert!((0.0..=1.0).contains(&share), "{r:?}");
+        assert_eq!(r[ce] == "true", o == 1.0 && share >= 0.1, "{r:?}");
         if o == 1.0 {
             order1.push(s);
         }

@@ -60,6 +60,6 @@ pub use linspace::linspace;
 pub use quadrature::{composite_rule, gauss_legendre, integrate_gauss, integrate_gauss_n};
 pub use whirl::{
     ellipse_sense, largest_rotation, orbit_sense, tilt_ellipse, whirls, EllipseSense, TiltEllipse,
-    WHIRL_MIN_ELLIPTICITY, WHIRL_MIN_TILT,
+    WHIRL_MIN_MINOR, WHIRL_MIN_TILT,
 };
 pub use zeroin::{zeroin, zeroin_with, Bracketed, StepStop, ZeroinParams};

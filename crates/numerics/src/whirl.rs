@@ -75,8 +75,8 @@ pub fn orbit_sense(p: [Complex64; 3], axis: [f64; 3]) -> EllipseSense {
 pub const WHIRL_MIN_TILT: f64 = 1e-4;
 
 /// A rotor's tilt ellipse is no whirl (a line) when its minor axis is at most this fraction
-/// of its major axis ([`tilt_ellipse`]).
-pub const WHIRL_MIN_ELLIPTICITY: f64 = 1e-4;
+/// of the mode's largest rotation ([`tilt_ellipse`]).
+pub const WHIRL_MIN_MINOR: f64 = 1e-8;
 
 /// The ellipse a rotor's unit shaft tip travels in a mode, and its whirl sense by the
 /// project's one rule ([`tilt_ellipse`]).
@@ -112,7 +112,8 @@ pub fn whirls(
 ) -> bool {
     spinning
         && semi_major_rad > WHIRL_MIN_TILT * largest_rotation_rad
-        && semi_minor_rad > WHIRL_MIN_ELLIPTICITY * semi_major_rad
+        && semi_minor_rad > WHIRL_MIN_MINOR * largest_rotation_rad
+        && semi_minor_rad > 0.0
 }
 
 /// The whirl rule for a rotor in a mode of a structure, the one every analysis uses.
@@ -129,12 +130,13 @@ pub fn whirls(
 ///   the mode's largest rotation amplitude over its points ([`largest_rotation`]; radians
 ///   against radians, so the rule does not depend on how the shape is normalised nor on
 ///   its translations in metres), or
-/// * the ellipse is a line: $d_2 \le$ [`WHIRL_MIN_ELLIPTICITY`]$\,d_1$.
+/// * the ellipse is a line to the shape's precision: $d_2 \le$ [`WHIRL_MIN_MINOR`]$\,R$.
 ///
-/// Both thresholds are ratios, so a labelled ellipse has $d_2 > 10^{-8}R$, far above the
-/// rounding of an eigenvector ($\sim 10^{-12}R$): the label cannot flip with the last digits
-/// of a solve, so it is the same on any sweep grid and by any method that resolves the
-/// mode.
+/// Both thresholds are ratios of rotations, so a labelled ellipse has $d_2 > 10^{-8}R$, far
+/// above the rounding of an eigenvector ($\sim 10^{-12}R$): the label cannot flip with the
+/// last digits of a solve, so it is the same on any sweep grid and by any method that
+/// resolves the mode, while a genuinely flat ellipse (a slow spin, $d_2/d_1 \sim 10^{-5}$)
+/// keeps its sense.
 pub fn tilt_ellipse(
     theta: [Complex64; 3],
     axis: [f64; 3],
@@ -145,21 +147,31 @@ pub fn tilt_ellipse(
     let a = axis.map(|x| x / n);
     let re = [theta[0].re, theta[1].re, theta[2].re];
     let im = [theta[0].im, theta[1].im, theta[2].im];
-    let cross = |v: [f64; 3]| {
+    let cross = |u: [f64; 3], v: [f64; 3]| {
         [
-            v[1] * a[2] - v[2] * a[1],
-            v[2] * a[0] - v[0] * a[2],
-            v[0] * a[1] - v[1] * a[0],
+            u[1] * v[2] - u[2] * v[1],
+            u[2] * v[0] - u[0] * v[2],
+            u[0] * v[1] - u[1] * v[0],
         ]
     };
     let dot = |u: [f64; 3], v: [f64; 3]| u[0] * v[0] + u[1] * v[1] + u[2] * v[2];
-    let (dr, di) = (cross(re), cross(im));
+    let (dr, di) = (cross(re, a), cross(im, a));
     // Semi-axes of t -> dr cos - di sin: singular values of [dr, di].
     let (p, q, r) = (dot(dr, dr), dot(di, di), dot(dr, di));
     let mean = 0.5 * (p + q);
     let dev = (0.25 * (p - q) * (p - q) + r * r).sqrt();
     let major = (mean + dev).max(0.0).sqrt();
-    let minor = (mean - dev).max(0.0).sqrt();
+    // The product of the semi-axes is the area |dr x di| (no cancellation, unlike
+    // sqrt(mean - dev), which loses the minor axis below ~1e-8 of the major).
+    let area = {
+        let c = cross(dr, di);
+        dot(c, c).sqrt()
+    };
+    let minor = if major > 0.0 {
+        (area / major).min(major)
+    } else {
+        0.0
+    };
     let whirls = n.is_finite() && n > 0.0 && whirls(major, minor, largest_rotation_rad, spinning);
     TiltEllipse {
         semi_major_rad: major,

@@ -36,8 +36,8 @@
 //! travels forward (counter-clockwise about $+a$, the sense of a positive spin, as
 //! `gyrobeam_pde::Whirl`) iff $(X\times Y)\cdot a < 0$; it is no whirl by the project's one
 //! rule ([`gyrobeam_numerics::tilt_ellipse`]) when nothing spins, when the rotor tilts at
-//! most $10^{-4}$ of the mode's largest node rotation, or when the ellipse is a line to
-//! $10^{-4}$. Unstable: $\mathrm{Re}\,\lambda >
+//! most $10^{-4}$ of the mode's largest node rotation, or when the ellipse's minor axis is
+//! at most $10^{-8}$ of it. Unstable: $\mathrm{Re}\,\lambda >
 //! 10^{-9}\max|\lambda|$.
 
 use nalgebra::{DMatrix, DVector};
@@ -274,8 +274,8 @@ impl StateModel {
 
     /// Whirl of eigenvector `k` about each rotor's axis by the project's one rule
     /// ([`gyrobeam_numerics::tilt_ellipse`]: none when nothing spins, when the rotor tilts
-    /// at most $10^{-4}$ of the mode's largest rotation over all nodes, or when its ellipse
-    /// is a line to $10^{-4}$).
+    /// at most $10^{-4}$ of the mode's largest rotation over all nodes, or when its minor
+    /// axis is at most $10^{-8}$ of it).
     pub fn whirl(&self, modal: &ModalModel, k: usize) -> Vec<Whirl> {
         let z = self.modal_amplitudes(modal, k);
         let q = modal.basis().map(|x| Complex64::new(x, 0.0)) * z;

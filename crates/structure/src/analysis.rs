@@ -214,8 +214,8 @@ impl StructureAnalysis {
     /// The shaft-tip ellipse of each spinning part in a full shape, its whirl by the
     /// project's one rule ([`gyrobeam_numerics::tilt_ellipse`]): none when no part spins
     /// (`spinning` false), when the part tilts at most $10^{-4}$ of the shape's largest
-    /// rotation over all mesh points, or when the ellipse's minor axis is at most $10^{-4}$
-    /// of its major axis.
+    /// rotation over all mesh points, or when the ellipse's minor axis is at most $10^{-8}$
+    /// of that rotation.
     pub fn ellipses(&self, full: &DVector<Complex64>, spinning: bool) -> Vec<ShaftEllipse> {
         let largest = gyrobeam_numerics::largest_rotation(
             (0..self.system.index.len()).map(|p| self.node_rotation(full, p)),
@@ -246,9 +246,8 @@ impl ShaftEllipse {
     /// $\mathrm{Re}(\hat d e^{iwt})$, $\hat d = \hat\theta \times a$; its angular momentum
     /// about $a$ is $-w\, a\cdot(\mathrm{Re}\,\hat d \times \mathrm{Im}\,\hat d)$, so the
     /// whirl is forward when $a\cdot(\mathrm{Re}\,\hat d\times\mathrm{Im}\,\hat d) < 0$
-    /// (`gyrobeam_numerics::orbit_sense`). The ellipse alone: a line (minor axis at most
-    /// [`gyrobeam_numerics::WHIRL_MIN_ELLIPTICITY`] of the major) is no whirl; the rest of
-    /// the rule needs the whole mode ([`ShaftEllipse::classified`]).
+    /// (`gyrobeam_numerics::orbit_sense`). The ellipse alone (a point or a line of zero
+    /// minor axis is no whirl); the rule needs the whole mode ([`ShaftEllipse::classified`]).
     pub fn new(theta: [Complex64; 3], axis: [f64; 3]) -> Self {
         let t = gyrobeam_numerics::tilt_ellipse(theta, axis, 0.0, true);
         ShaftEllipse {
@@ -260,8 +259,9 @@ impl ShaftEllipse {
 
     /// The ellipse with the whole whirl rule applied ([`gyrobeam_numerics::tilt_ellipse`],
     /// [`gyrobeam_numerics::whirls`]): no whirl unless a part spins (`spinning`) and the
-    /// rotor tilts more than [`gyrobeam_numerics::WHIRL_MIN_TILT`] of the mode's largest
-    /// rotation `largest_rotation_rad` ([`gyrobeam_numerics::largest_rotation`]).
+    /// rotor tilts more than [`gyrobeam_numerics::WHIRL_MIN_TILT`] and its minor axis is
+    /// more than [`gyrobeam_numerics::WHIRL_MIN_MINOR`] of the mode's largest rotation
+    /// `largest_rotation_rad` ([`gyrobeam_numerics::largest_rotation`]).
     pub fn classified(mut self, largest_rotation_rad: f64, spinning: bool) -> Self {
         if !gyrobeam_numerics::whirls(
             self.semi_major_rad,
