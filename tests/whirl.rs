@@ -192,7 +192,7 @@ fn a_crossing_has_one_whirl_on_every_grid_and_in_every_analysis() {
             // translates along z without turning): none. The other out-of-plane modes
             // tilt the bus, and at speed the wheel's gyroscopic coupling makes it whirl.
             let oop = out_of_plane(&m.modes[k]);
-            assert!(oop < 1e-12 || oop > 1.0 - 1e-12, "{oop} {c:?}");
+            assert!(!(1e-12..=1.0 - 1e-12).contains(&oop), "{oop} {c:?}");
             let bus_tilt = {
                 let r = m.modes[k].nodes[0].rotation_rad;
                 (r[0].norm_sqr() + r[1].norm_sqr()).sqrt()

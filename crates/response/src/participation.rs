@@ -172,7 +172,7 @@ fn dynamic_stiffness(modal: &ModalModel, g: &DMatrix<f64>, w: f64) -> DMatrix<Co
 /// $\varepsilon = R/(R + |H - R|)$ with $R = c/\delta_0$, $c = |z^Hf|^2/d$ (module docs);
 /// 0 when the load misses the mode or $H$ is not finite.
 fn share(z: &DVector<Complex64>, f: &DVector<Complex64>, d: f64, h: f64) -> f64 {
-    if !(d > 0.0) || !h.is_finite() {
+    if d.is_nan() || d <= 0.0 || !h.is_finite() {
         return 0.0;
     }
     let r = z.dotc(f).norm_sqr() / d / DETUNING;
