@@ -32,3 +32,4 @@ mod structure_light;
 mod structure_sim;
 mod structure_stars;
 mod unit;
+mod whirl;
