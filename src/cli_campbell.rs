@@ -104,8 +104,11 @@ pub(crate) fn with_critical_speeds(
     match format {
         Format::Json => {
             let mut v: serde_json::Value = serde_json::from_str(&text).expect("own JSON parses");
+            // The report's text was checked when written; the rows are checked as typed
+            // values (inside a Value an absent share and a NaN are both null).
+            crate::cli_io::check_report(rows);
             v["critical_speeds"] = serde_json::to_value(rows).expect("rows serialise");
-            json(&v)
+            crate::cli_io::json_unchecked(&v, false)
         }
         _ => format!(
             "{text}\ncritical speeds (a listed mode on an order line h x spin):\n{}",

@@ -205,13 +205,7 @@ pub fn run(cmd: ResponseCommand) -> Result<(), String> {
             direct,
         } => {
             check_grid("--freq", &freq).map_err(|e| e.to_string())?;
-            let built = build(
-                &model,
-                spin.unwrap_or(0.0),
-                spin.map_or(0.0, f64::abs),
-                direct,
-            )?;
-            let spin = built.speed(spin)?;
+            let (built, spin) = build_at(&model, spin, direct)?;
             let modal = &built.modal;
             check_names(&modal.system, &input, &output, "--input", "--output")?;
             let f = log_grid("--freq", &freq).map_err(|e| e.to_string())?;
@@ -482,13 +476,7 @@ pub fn run(cmd: ResponseCommand) -> Result<(), String> {
             outputs,
             npz,
         } => {
-            let built = build(
-                &model,
-                spin.unwrap_or(0.0),
-                spin.map_or(0.0, f64::abs),
-                false,
-            )?;
-            let spin = built.speed(spin)?;
+            let (built, spin) = build_at(&model, spin, false)?;
             let modal = &built.modal;
             check_names(&modal.system, &inputs, &outputs, "--inputs", "--outputs")?;
             let ss = state_space(modal, &built.spins(spin), &inputs, &outputs, true)
@@ -587,13 +575,7 @@ pub fn run(cmd: ResponseCommand) -> Result<(), String> {
             emit(&model.out, &text)
         }
         ResponseCommand::ComplexModes { model, spin } => {
-            let built = build(
-                &model,
-                spin.unwrap_or(0.0),
-                spin.map_or(0.0, f64::abs),
-                false,
-            )?;
-            let spin = built.speed(spin)?;
+            let (built, spin) = build_at(&model, spin, false)?;
             let modal = &built.modal;
             let n = 2 * modal.size();
             check_work(

@@ -65,6 +65,18 @@ pub(super) fn is_beam(m: &ModelArgs) -> bool {
     })
 }
 
+/// [`build`] for a one-speed command: the model and its speed, `--spin` or, without it,
+/// the driven rotor's file speed ([`Built::speed`]).
+pub(super) fn build_at(
+    m: &ModelArgs,
+    spin: Option<f64>,
+    dense: bool,
+) -> Result<(Built, f64), String> {
+    let built = build(m, spin.unwrap_or(0.0), spin.map_or(0.0, f64::abs), dense)?;
+    let speed = built.speed(spin)?;
+    Ok((built, speed))
+}
+
 pub(super) fn build(m: &ModelArgs, spin: f64, top_spin: f64, dense: bool) -> Result<Built, String> {
     let flags = [
         ("--damping", m.damping, "in [0, 1)"),

@@ -184,14 +184,7 @@ pub fn frequency_response(
 ) -> Result<FrequencyResponse, ResponseError> {
     check_ascending("frequency_hz", frequency_hz)?;
     let sys = &modal.system;
-    let loads: Vec<DVector<Complex64>> = inputs
-        .iter()
-        .map(|n| input_load(sys, "input", n, spins_rad_s))
-        .collect::<Result<_, _>>()?;
-    let rows: Vec<DVector<f64>> = outputs
-        .iter()
-        .map(|n| sys.output("output", n).map(|o| o.row))
-        .collect::<Result<_, _>>()?;
+    let (loads, rows) = loads_and_rows(sys, inputs, outputs, spins_rad_s)?;
     let mut values =
         vec![vec![vec![Complex64::new(0.0, 0.0); frequency_hz.len()]; loads.len()]; rows.len()];
     match method {
@@ -316,14 +309,7 @@ pub fn frf_peaks(
     grid: Option<&FrequencyResponse>,
 ) -> Result<Vec<FrfPeak>, ResponseError> {
     let sys = &modal.system;
-    let loads: Vec<DVector<Complex64>> = inputs
-        .iter()
-        .map(|n| input_load(sys, "input", n, spins_rad_s))
-        .collect::<Result<_, _>>()?;
-    let rows: Vec<DVector<f64>> = outputs
-        .iter()
-        .map(|n| sys.output("output", n).map(|o| o.row))
-        .collect::<Result<_, _>>()?;
+    let (loads, rows) = loads_and_rows(sys, inputs, outputs, spins_rad_s)?;
     let frf = ModalFrf::new(modal, spins_rad_s, &loads, &rows, corrected)?;
     let tau = std::f64::consts::TAU;
     let resonances: Vec<crate::peaks::Resonance> = frf
@@ -502,4 +488,24 @@ pub fn power_balance(
     let dc = damping.map(|a| Complex64::new(a, 0.0));
     let dissipated = 0.5 * v.dotc(&(dc * &v)).re;
     (input, dissipated)
+}
+
+/// The load vector of each input and the output row of each output, errors naming the
+/// `input`/`output` argument.
+#[allow(clippy::type_complexity)]
+fn loads_and_rows(
+    sys: &crate::system::LinearGyroscopicSystem,
+    inputs: &[String],
+    outputs: &[String],
+    spins_rad_s: &[f64],
+) -> Result<(Vec<DVector<Complex64>>, Vec<DVector<f64>>), ResponseError> {
+    let loads = inputs
+        .iter()
+        .map(|n| input_load(sys, "input", n, spins_rad_s))
+        .collect::<Result<_, _>>()?;
+    let rows = outputs
+        .iter()
+        .map(|n| sys.output("output", n).map(|o| o.row))
+        .collect::<Result<_, _>>()?;
+    Ok((loads, rows))
 }
