@@ -71,7 +71,12 @@ impl Structure {
                  every rotor and CMG runs at its file speed)",
             ));
         }
-        Ok(self.model.file_spins_rad_s().first().copied().unwrap_or(0.0))
+        Ok(self
+            .model
+            .file_spins_rad_s()
+            .first()
+            .copied()
+            .unwrap_or(0.0))
     }
 
     /// The model prepared for the exact method (built once, without the interpreter lock).
