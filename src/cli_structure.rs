@@ -4,6 +4,7 @@
 
 use gyrobeam_structure as st;
 
+pub(crate) use crate::cli_config::structure_config;
 use crate::{Failure, Format};
 
 /// Flags that only structure models use.
@@ -42,33 +43,6 @@ pub(crate) fn example(name: &str) -> Result<String, Failure> {
                 st::examples::NAMES.join(", ")
             ))
         })
-}
-
-/// `Some(model)` if `--config` names a structure file (said on stderr), `None` for a beam
-/// model file or no file.
-pub(crate) fn structure_config(
-    config: &Option<String>,
-) -> Result<Option<st::StructureModel>, Failure> {
-    let Some(path) = config else { return Ok(None) };
-    crate::cli_io::input(std::path::Path::new(path));
-    // A file that cannot be read is named here for every command (the ones that take only
-    // structure files would otherwise call it "not a structure model").
-    let text = st::limits::read_text(std::path::Path::new(path))
-        .map_err(|e| Failure(format!("--config {path}: {e}")))?;
-    if st::detect_kind(&text).ok() != Some(st::ModelKind::Structure) {
-        return Ok(None);
-    }
-    let dir = std::path::Path::new(path)
-        .parent()
-        .unwrap_or(std::path::Path::new("."));
-    let model = st::StructureModel::from_json_str_in(&text, dir)
-        .map_err(|e| Failure(format!("--config {path}: {e}")))?;
-    if let Some(files) = &model.spec().imported {
-        for f in [&files.mass_matrix, &files.stiffness_matrix, &files.dofs] {
-            crate::cli_io::input(&dir.join(f));
-        }
-    }
-    Ok(Some(model))
 }
 
 /// Says on stderr which kind of file was read (after success, so that a failure stays a

@@ -4,6 +4,7 @@
 
 mod cli_args;
 mod cli_campbell;
+mod cli_config;
 mod cli_fe;
 mod cli_fe_text;
 mod cli_figures;

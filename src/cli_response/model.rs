@@ -98,7 +98,7 @@ pub(super) fn build(m: &ModelArgs, spin: f64, top_spin: f64, dense: bool) -> Res
     );
     // The one structure-file reader of the command line: `imported` paths are relative
     // to the model file, not to the working directory.
-    let structure = crate::cli_structure::structure_config(&m.config).map_err(|e| e.0)?;
+    let structure = crate::cli_config::structure_config(&m.config).map_err(|e| e.0)?;
     // A structure is assembled once: its system here, its reduction below from the same
     // assembly.
     let mut parts = None;

@@ -451,6 +451,14 @@ fn lanczos(
 }
 
 impl FrozenModes {
+    /// From the eigenvalues and unit-modal-mass columns of a Rayleigh-Ritz solve.
+    fn from_pairs((eigenvalues, vectors): (Vec<f64>, DMatrix<f64>)) -> Self {
+        FrozenModes {
+            eigenvalues,
+            vectors,
+        }
+    }
+
     /// The lowest `keep` elastic modes of $K\phi = \lambda M\phi$ outside the rigid space.
     pub fn new(
         m: &CsrMatrix,
@@ -513,7 +521,7 @@ impl FrozenModes {
             };
             let extra = attachment_vectors(m, rigid, sigma, &solve, attach);
             let basis: Vec<DVector<f64>> = phi.into_iter().chain(extra).collect();
-            return rayleigh_ritz(m, k, rigid, sigma, &basis);
+            return rayleigh_ritz(m, k, rigid, sigma, &basis).map(FrozenModes::from_pairs);
         }
         let phi = lanczos(m, k, rigid, keep, &mut run)?;
         let sigma = run.sigma;
@@ -524,7 +532,7 @@ impl FrozenModes {
             .map(|j| phi.column(j).into_owned())
             .chain(extra)
             .collect();
-        rayleigh_ritz(m, k, rigid, sigma, &basis)
+        rayleigh_ritz(m, k, rigid, sigma, &basis).map(FrozenModes::from_pairs)
     }
 
     /// Number of modes.

@@ -28,7 +28,6 @@
 
 use nalgebra::{DMatrix, DVector};
 
-use crate::frozen::FrozenModes;
 use crate::rigid::RigidModes;
 use crate::sparse::CsrMatrix;
 use crate::StructureError;
@@ -181,7 +180,7 @@ pub(crate) fn rayleigh_ritz(
     rigid: &RigidModes,
     sigma: f64,
     basis: &[DVector<f64>],
-) -> Result<FrozenModes, StructureError> {
+) -> Result<(Vec<f64>, DMatrix<f64>), StructureError> {
     let n = m.dim();
     let a = Shifted::new(m, k, sigma);
     let w = energy_orthonormal(&a, rigid, basis);
@@ -216,8 +215,5 @@ pub(crate) fn rayleigh_ritz(
         });
     }
     let vectors = DMatrix::from_fn(n, pairs.len(), |r, c| pairs[c].1[r]);
-    Ok(FrozenModes {
-        eigenvalues: pairs.into_iter().map(|(l, _)| l).collect(),
-        vectors,
-    })
+    Ok((pairs.into_iter().map(|(l, _)| l).collect(), vectors))
 }
