@@ -73,11 +73,7 @@ pub(crate) struct Speeds {
 impl Speeds {
     /// The selection with no part driven when every part runs at its file speed.
     fn select(&self, sel: st::SpinSelection) -> st::SpinSelection {
-        if self.file {
-            st::SpinSelection { driven: Vec::new() }
-        } else {
-            sel
-        }
+        sel.or_file_speeds(self.file)
     }
 
     /// What the table's footer says drives the rows.
@@ -125,7 +121,7 @@ impl StructureFlags {
                     .into(),
             )),
             None => Ok(Speeds {
-                spins_rad_s: vec![model.file_spins_rad_s().first().copied().unwrap_or(0.0)],
+                spins_rad_s: vec![model.first_file_spin_rad_s()],
                 file: true,
             }),
         }

@@ -71,12 +71,7 @@ impl Structure {
                  every rotor and CMG runs at its file speed)",
             ));
         }
-        Ok(self
-            .model
-            .file_spins_rad_s()
-            .first()
-            .copied()
-            .unwrap_or(0.0))
+        Ok(self.model.first_file_spin_rad_s())
     }
 
     /// The model prepared for the exact method (built once, without the interpreter lock).

@@ -14,15 +14,6 @@ use crate::structure::{keep_count, rotor_names, structure_spins, Solved, Structu
 use crate::structure_results::{StructureCampbellResult, StructureModesResult};
 use crate::{interrupt, pool};
 
-/// No part driven when every part runs at its file speed (`file`).
-fn file_selection(sel: st::SpinSelection, file: bool) -> st::SpinSelection {
-    if file {
-        st::SpinSelection { driven: Vec::new() }
-    } else {
-        sel
-    }
-}
-
 #[pymethods]
 impl Structure {
     /// Reads a structure model file. `OSError` if it cannot be read; `ValueError("PATH:
@@ -138,7 +129,7 @@ impl Structure {
         let modes = args::count("modes", modes, 1, bounds::CAMPBELL_MODES)?;
         let keep = keep_count(keep)?;
         let (solved, sel) = me.solver(py, method, modes, keep, &names)?;
-        let sel = file_selection(sel, file);
+        let sel = sel.or_file_speeds(file);
         let report = interrupt::run(py, |cancel| {
             pool::install(|| {
                 let progress = |_| cancel.check();
@@ -187,7 +178,7 @@ impl Structure {
         let keep = keep_count(keep)?;
         let points = args::count("points", points, 2, bounds::POINTS)?;
         let (solved, sel) = me.solver(py, method, modes, keep, &names)?;
-        let sel = file_selection(sel, file);
+        let sel = sel.or_file_speeds(file);
         let report = match &solved {
             Solved::Fe(a) => py
                 .detach(|| pool::install(|| st::modes(a, &sel, spin, modes)))

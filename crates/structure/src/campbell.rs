@@ -53,6 +53,21 @@ impl SpinSelection {
         Ok(SpinSelection { driven })
     }
 
+    /// No part driven: every rotor and CMG at its file speed (a request without spins,
+    /// as the command line without `--spin` and Python without `spins`).
+    pub fn file_speeds() -> Self {
+        SpinSelection { driven: Vec::new() }
+    }
+
+    /// `self`, or [`SpinSelection::file_speeds`] when `file` is true.
+    pub fn or_file_speeds(self, file: bool) -> Self {
+        if file {
+            Self::file_speeds()
+        } else {
+            self
+        }
+    }
+
     /// The spins of all parts when the driven ones run at `spin_rad_s`.
     pub fn spins(&self, analysis: &StructureAnalysis, spin_rad_s: f64) -> Vec<f64> {
         let mut s = analysis.model.file_spins_rad_s();

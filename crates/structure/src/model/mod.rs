@@ -186,6 +186,12 @@ impl StructureModel {
         })
     }
 
+    /// The speed a request at the file speeds reports as its one row: the first spinning
+    /// part's file speed, 0 without spinning parts.
+    pub fn first_file_spin_rad_s(&self) -> f64 {
+        self.file_spins_rad_s().first().copied().unwrap_or(0.0)
+    }
+
     /// Refuses `spin_rad_s` for the parts named in `names` (all if empty; unknown names are
     /// left to the selection) above their [`StructureModel::spin_limit_rad_s`], naming
     /// `option`.
