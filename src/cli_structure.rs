@@ -189,15 +189,22 @@ fn passes(work: usize) -> String {
 
 /// Refuses an exact-method request above
 /// [`MAX_EXACT_WORK`](st::limits::MAX_EXACT_WORK): roots x max(order, 40)^3, the order of
-/// the dynamic matrix being 6 per node plus one per CMG; `work` passes over the `speeds`
-/// the user asked for.
+/// the dynamic matrix being the nodes' free (unsupported) freedoms plus one per CMG; `work`
+/// passes over the `speeds` the user asked for.
 fn exact_work(
     model: &st::StructureModel,
     speeds: usize,
     work: usize,
     modes: usize,
 ) -> Result<(), Failure> {
-    let order = 6 * model.nodes().len() + model.cmgs().len();
+    let mut fixed = vec![[false; 6]; model.nodes().len()];
+    for sup in model.supports() {
+        for (f, &s) in fixed[sup.node].iter_mut().zip(&sup.fixed) {
+            *f |= s;
+        }
+    }
+    let supported: usize = fixed.iter().flatten().filter(|&&f| f).count();
+    let order = 6 * model.nodes().len() - supported + model.cmgs().len();
     let roots = (work * speeds) as f64 * modes as f64;
     st::limits::check_work(
         "--spin/--modes",

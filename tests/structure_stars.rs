@@ -233,15 +233,16 @@ fn both_methods_list_stars_of_12_spokes_alike() {
 /// (the 0 Hz entry and the spokes' 97-fold frequency with free tips; a pair, a single and
 /// the 97-fold clamped-clamped frequency with clamped tips) agree within the error of that
 /// spoke mesh (below $2\cdot10^{-3}$ for these modes at 12 spokes, the test above) and
-/// with the same multiplicities. With clamped tips the default 90 frozen modes hold only
-/// 25 of the 97 copies (the single-vector Lanczos of the frozen modes converges to copies
-/// of a repeated eigenvalue one at a time), so 200 are kept there.
+/// with the same multiplicities, with the default number of frozen modes. (The
+/// single-vector Lanczos of the frozen modes used to hold only 25 of the 97 clamped copies
+/// with the default 90 kept, and listed the next frequency in the place of the missing
+/// ones; the Sturm count of the frozen modes now finds them.)
 #[test]
 fn both_methods_list_stars_of_100_spokes_alike() {
     let modes = 30;
-    for (clamped, keep) in [(false, None), (true, Some(200))] {
+    for clamped in [false, true] {
         let (w_ex, g_ex, t_exact) = exact_listing(100, clamped, modes);
-        let (fe, t_fe) = fe_listing(&star(100, clamped, 0.0, 4), modes, keep);
+        let (fe, t_fe) = fe_listing(&star(100, clamped, 0.0, 4), modes, None);
         let worst = worst_difference(&fe, &w_ex);
         eprintln!(
             "100 spokes (clamped {clamped}): exact {t_exact:.2} s, FE 4 elements per spoke {t_fe:.2} s; worst difference {worst:.1e}"
@@ -250,4 +251,33 @@ fn both_methods_list_stars_of_100_spokes_alike() {
         assert_eq!(groups(&fe, 1e-8), g_ex, "clamped {clamped}");
         assert_eq!(g_ex[g_ex.len() - 1], if clamped { 26 } else { 29 });
     }
+}
+
+/// Stars of 1,000 spokes (24,006 freedoms with free tips): the finite-element method with
+/// its default frozen modes lists the spokes' 997-fold frequency as often as the listing
+/// has room for. With clamped tips it agrees with the exact method (whose dynamic matrix
+/// is the hub's 6 freedoms) within the spoke mesh's error and with the same multiplicities
+/// (a pair, two singles, then 26 of the 997 copies). With free tips every elastic entry of
+/// the first 30 is a copy of the cantilever frequency, within the mesh's error of its
+/// closed form ([`spoke_rad_s`]; 4 elements: below $10^{-4}$, as for 12 spokes).
+#[test]
+fn stars_of_1000_spokes_keep_every_copy() {
+    let modes = 30;
+    let (w_ex, g_ex, t_exact) = exact_listing(1000, true, modes);
+    let (fe, t_fe) = fe_listing(&star(1000, true, 0.0, 4), modes, None);
+    let worst = worst_difference(&fe, &w_ex);
+    eprintln!(
+        "1000 clamped spokes: exact {t_exact:.2} s, FE {t_fe:.2} s; worst difference {worst:.1e}"
+    );
+    assert!(worst < 2e-3, "{worst:e}");
+    assert_eq!(g_ex, vec![1, 2, 1, 26]);
+    assert_eq!(groups(&fe, 1e-8), g_ex);
+    let (fe, t_fe) = fe_listing(&star(1000, false, 0.0, 4), modes, None);
+    eprintln!("1000 free spokes: FE {t_fe:.2} s");
+    let w1 = spoke_rad_s(EI_OUT, false);
+    assert_eq!(fe[0], 0.0);
+    for &w in &fe[1..] {
+        assert!(((w - w1) / w1).abs() < 1e-4, "{w} vs {w1}");
+    }
+    assert_eq!(groups(&fe[1..], 1e-8), vec![29]);
 }

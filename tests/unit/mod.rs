@@ -4,6 +4,7 @@ mod campbell;
 mod facade;
 mod figures;
 mod hybrid;
+mod ldlt;
 mod numerics;
 mod response;
 mod structure;

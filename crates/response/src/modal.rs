@@ -64,8 +64,8 @@ pub enum Flexibility {
     /// $R^Tg = 0$ its solution solves $Kx = g$ (the reactions vanish by equilibrium) and
     /// $x - RR^TMx$ is $F_eg$.
     InertiaRelief {
-        /// Band Cholesky factor of $K$ with the held coordinates replaced by unit rows.
-        factor: gyrobeam_structure::BandCholesky,
+        /// Sparse $LDL^T$ factor of $K$ with the held coordinates replaced by unit rows.
+        factor: gyrobeam_structure::SparseLdlt,
         /// The sparse mass matrix.
         mass: gyrobeam_structure::CsrMatrix,
         /// The held coordinates.

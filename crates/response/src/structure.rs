@@ -21,8 +21,8 @@
 use nalgebra::DMatrix;
 
 use gyrobeam_structure::{
-    point_names, AssembledSystem, BandCholesky, Coordinate, CsrMatrix, FeOptions, MeanAxes,
-    RigidModes, StructureAnalysis, StructureModel,
+    point_names, AssembledSystem, Coordinate, CsrMatrix, FeOptions, MeanAxes, RigidModes,
+    SparseLdlt, StructureAnalysis, StructureModel,
 };
 
 use crate::damping::{Damping, ModalDamping};
@@ -261,7 +261,7 @@ pub fn inertia_relief(
         .filter(|&(r, c, _)| !held[r] && !held[c])
         .collect();
     t.extend(fixed.iter().map(|&i| (i, i, 1.0)));
-    let factor = BandCholesky::factor(&CsrMatrix::from_triplets(n, t)).ok_or(
+    let factor = SparseLdlt::factor(&CsrMatrix::from_triplets(n, t)).ok_or(
         ResponseError::DimensionMismatch {
             what: "stiffness with the rigid motions held (not positive definite)".into(),
             expected: n,

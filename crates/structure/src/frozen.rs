@@ -16,18 +16,23 @@
 //!   $z \perp L^TR$, spanned by the last columns of the Householder reflector that maps
 //!   $L^TR$ to the leading unit vectors.
 //! * Larger systems: shift-invert Lanczos in the $M$ inner product with the operator
-//!   $(K + \sigma M)^{-1} M$ (banded Cholesky after reverse Cuthill-McKee), full
-//!   reorthogonalisation against the rigid motions and the Lanczos basis, and Ritz vectors
-//!   accepted on their true residual $\|K\phi - \lambda M\phi\|$.
+//!   $(K + \sigma M)^{-1} M$ (the sparse $LDL^T$ of [`crate::SparseLdlt`], in
+//!   minimum-degree order), full reorthogonalisation against the rigid motions and the
+//!   Lanczos basis, Ritz vectors accepted on their true residual $\|K\phi - \lambda
+//!   M\phi\|$, and a Sturm count that every eigenvalue below the kept ones was found, the
+//!   missing copies of repeated frequencies completed ([`crate::krylov`],
+//!   [`crate::sturm`]).
 //! * Both end in Rayleigh-Ritz on the modes and the attachment vectors in the energy inner
 //!   product of $A$, each eigenvalue its Ritz vector's own Rayleigh quotient with $K\phi$
 //!   summed in compensated arithmetic ([`crate::ritz`]).
 
 use nalgebra::{DMatrix, DVector};
 
+use crate::krylov::{lanczos, Run};
+use crate::ldlt::SparseLdlt;
 use crate::rigid::RigidModes;
 use crate::ritz::{attachment_vectors, rayleigh_ritz};
-use crate::sparse::{BandCholesky, CsrMatrix};
+use crate::sparse::CsrMatrix;
 use crate::StructureError;
 
 /// Systems up to this many coordinates are solved densely.
@@ -119,17 +124,17 @@ fn diagonal_ratio(m: &CsrMatrix, k: &CsrMatrix) -> f64 {
         .fold(0.0f64, f64::max)
 }
 
-/// The banded Cholesky factor of $K + \mu M$, $\mu$ starting at `mu` (raised tenfold
+/// The sparse $LDL^T$ factor of $K + \mu M$, $\mu$ starting at `mu` (raised tenfold
 /// until positive definite), with the $\mu$ used.
 fn factor_at(
     m: &CsrMatrix,
     k: &CsrMatrix,
     mu: f64,
     ratio: f64,
-) -> Result<(BandCholesky, f64), StructureError> {
+) -> Result<(SparseLdlt, f64), StructureError> {
     let mut mu = mu.max(f64::MIN_POSITIVE);
     loop {
-        if let Some(f) = BandCholesky::factor(&k.combine(1.0, m, mu)) {
+        if let Some(f) = SparseLdlt::factor(&k.combine(1.0, m, mu)) {
             return Ok((f, mu));
         }
         mu *= 10.0;
@@ -157,192 +162,6 @@ const PROBE_STEPS: usize = 20;
 /// The shift is lowered at most this many times.
 const SHIFT_MOVES: usize = 8;
 
-/// Classical Gram-Schmidt, twice, of `v` against the M-orthonormal columns `basis` (flat,
-/// `n` per column) with `m_basis` their products with M: $v \leftarrow v - B(MB)^Tv$.
-///
-/// Each coefficient is the plain sum $\sum_i (MB)_{ij}v_i$ in index order and each update
-/// subtracts the columns in order, as a column-at-a-time loop would; four columns are
-/// taken per pass over `v` so that four independent sums run side by side (a single
-/// running sum waits on each addition's latency) and `v` is read and written a quarter as
-/// often. The results are the same to the bit.
-fn project(v: &mut [f64], basis: &[f64], m_basis: &[f64], n: usize) {
-    if n == 0 {
-        return;
-    }
-    let v = &mut v[..n];
-    let mut c = Vec::with_capacity(basis.len() / n);
-    for _ in 0..2 {
-        c.clear();
-        let mut blocks = m_basis.chunks_exact(4 * n);
-        for blk in &mut blocks {
-            let (a, rest) = blk.split_at(n);
-            let (b, rest) = rest.split_at(n);
-            let (d, e) = rest.split_at(n);
-            let (a, b, d, e) = (&a[..n], &b[..n], &d[..n], &e[..n]);
-            // -0.0: the neutral element that `Iterator::sum` starts from.
-            let mut s = [-0.0f64; 4];
-            for i in 0..n {
-                let x = v[i];
-                s[0] += a[i] * x;
-                s[1] += b[i] * x;
-                s[2] += d[i] * x;
-                s[3] += e[i] * x;
-            }
-            c.extend_from_slice(&s);
-        }
-        for mb in blocks.remainder().chunks_exact(n) {
-            c.push(mb.iter().zip(v.iter()).map(|(x, y)| x * y).sum::<f64>());
-        }
-        let mut blocks = basis.chunks_exact(4 * n);
-        let mut k = 0;
-        for blk in &mut blocks {
-            let (a, rest) = blk.split_at(n);
-            let (b, rest) = rest.split_at(n);
-            let (d, e) = rest.split_at(n);
-            let (a, b, d, e) = (&a[..n], &b[..n], &d[..n], &e[..n]);
-            let [ca, cb, cd, ce] = [c[k], c[k + 1], c[k + 2], c[k + 3]];
-            for i in 0..n {
-                let mut x = v[i];
-                x -= ca * a[i];
-                x -= cb * b[i];
-                x -= cd * d[i];
-                x -= ce * e[i];
-                v[i] = x;
-            }
-            k += 4;
-        }
-        for (b, &cj) in blocks.remainder().chunks_exact(n).zip(&c[k..]) {
-            for (x, y) in v.iter_mut().zip(b) {
-                *x -= cj * y;
-            }
-        }
-    }
-}
-
-/// A shift-invert Lanczos run in the M inner product on $S = (K + \sigma M)^{-1} M$,
-/// restricted to the M-orthogonal complement of the rigid motions.
-///
-/// The basis is flat: the rigid motions first, then the Lanczos vectors, with M times
-/// each. Full reorthogonalisation keeps it M-orthonormal, so a longer run extends a
-/// shorter one (same start vector) and a retry continues where the last stopped.
-struct Run<'a> {
-    m: &'a CsrMatrix,
-    factor: BandCholesky,
-    sigma: f64,
-    n: usize,
-    kr: usize,
-    q: Vec<f64>,
-    mq: Vec<f64>,
-    alpha: Vec<f64>,
-    beta: Vec<f64>,
-    v: Vec<f64>,
-    mv: Vec<f64>,
-    broke: bool,
-}
-
-impl<'a> Run<'a> {
-    fn new(m: &'a CsrMatrix, rigid: &RigidModes, factor: BandCholesky, sigma: f64) -> Self {
-        let n = m.dim();
-        let r = &rigid.vectors;
-        let kr = r.ncols();
-        let mut q: Vec<f64> = Vec::with_capacity(n * (kr + PROBE_STEPS));
-        let mut mq: Vec<f64> = Vec::with_capacity(n * (kr + PROBE_STEPS));
-        q.extend_from_slice(r.as_slice());
-        let mut mv = vec![0.0; n];
-        for j in 0..kr {
-            m.mul_vec(&r.as_slice()[j * n..(j + 1) * n], &mut mv);
-            mq.extend_from_slice(&mv);
-        }
-        // A deterministic start vector with every component nonzero.
-        let mut v: Vec<f64> = (0..n)
-            .map(|i| 1.0 + ((i as f64) * 0.618_033_988_749_895).fract())
-            .collect();
-        project(&mut v, &q, &mq, n);
-        Run {
-            m,
-            factor,
-            sigma,
-            n,
-            kr,
-            q,
-            mq,
-            alpha: Vec::new(),
-            beta: Vec::new(),
-            v,
-            mv,
-            broke: false,
-        }
-    }
-
-    /// Number of Lanczos vectors.
-    fn len(&self) -> usize {
-        self.alpha.len()
-    }
-
-    /// Runs until `steps` Lanczos vectors (or an invariant subspace) are reached.
-    fn extend(&mut self, steps: usize) {
-        let n = self.n;
-        let more = steps.saturating_sub(self.len()) * n;
-        self.q.reserve(more);
-        self.mq.reserve(more);
-        while self.alpha.len() < steps && !self.broke {
-            let (v, mv) = (&mut self.v, &mut self.mv);
-            self.m.mul_vec(v, mv);
-            let nrm = mv
-                .iter()
-                .zip(v.iter())
-                .map(|(a, b)| a * b)
-                .sum::<f64>()
-                .sqrt();
-            if nrm.is_nan() || nrm <= 0.0 {
-                self.broke = true;
-                break;
-            }
-            if !self.alpha.is_empty() {
-                self.beta.push(nrm);
-            }
-            v.iter_mut().for_each(|x| *x /= nrm);
-            mv.iter_mut().for_each(|x| *x /= nrm);
-            self.q.extend_from_slice(v);
-            self.mq.extend_from_slice(mv);
-            // w = (K + sigma M)^{-1} M q_j
-            v.copy_from_slice(mv);
-            self.factor.solve_in_place(v);
-            self.alpha
-                .push(mv.iter().zip(v.iter()).map(|(a, b)| a * b).sum());
-            project(v, &self.q, &self.mq, n);
-        }
-    }
-
-    /// The `want` largest Ritz values $\theta$ of $S$, descending, with their coefficient
-    /// vectors in the Lanczos basis (columns).
-    fn ritz(&self, want: usize) -> (Vec<f64>, DMatrix<f64>) {
-        let s = self.len();
-        let t = DMatrix::from_fn(s, s, |i, j| {
-            if i == j {
-                self.alpha[i]
-            } else if i.abs_diff(j) == 1 {
-                self.beta[i.min(j)]
-            } else {
-                0.0
-            }
-        });
-        let eig = t.symmetric_eigen();
-        let mut idx: Vec<usize> = (0..s).collect();
-        idx.sort_by(|&a, &b| eig.eigenvalues[b].total_cmp(&eig.eigenvalues[a]));
-        idx.truncate(want.min(s));
-        let theta = idx.iter().map(|&i| eig.eigenvalues[i]).collect();
-        let y = DMatrix::from_fn(s, idx.len(), |i, j| eig.eigenvectors[(i, idx[j])]);
-        (theta, y)
-    }
-
-    /// The Ritz vectors of coefficient columns `y`.
-    fn vectors(&self, y: &DMatrix<f64>) -> DMatrix<f64> {
-        let qm = nalgebra::DMatrixView::from_slice(&self.q[self.kr * self.n..], self.n, self.len());
-        qm * y
-    }
-}
-
 /// A Lanczos run whose shift lies at or below the low end of the elastic spectrum.
 ///
 /// Shift-invert separates the wanted eigenvalues only if the shift $\sigma$ is not far above
@@ -360,7 +179,7 @@ fn placed_run<'a>(
     m: &'a CsrMatrix,
     k: &CsrMatrix,
     rigid: &RigidModes,
-    factor: BandCholesky,
+    factor: SparseLdlt,
     mu: f64,
     ratio: f64,
 ) -> Result<Run<'a>, StructureError> {
@@ -385,69 +204,6 @@ fn placed_run<'a>(
         run = Run::new(m, rigid, factor, mu);
     }
     Ok(run)
-}
-
-fn lanczos(
-    m: &CsrMatrix,
-    k: &CsrMatrix,
-    rigid: &RigidModes,
-    keep: usize,
-    run: &mut Run<'_>,
-) -> Result<DMatrix<f64>, StructureError> {
-    let n = m.dim();
-    let row_sum = |a: &CsrMatrix| {
-        (0..n)
-            .map(|i| a.row(i).map(|(_, v)| v.abs()).sum::<f64>())
-            .fold(0.0, f64::max)
-    };
-    let (k_norm, m_norm) = (row_sum(k), row_sum(m));
-    let avail = n - rigid.count();
-    let mut steps = (2 * keep + 40).min(avail);
-    let mu = run.sigma;
-    let debug = std::env::var_os("GYROBEAM_LANCZOS_DEBUG").is_some();
-    loop {
-        run.extend(steps);
-        let s = run.len();
-        let want = keep.min(s);
-        let (theta, y) = run.ritz(want);
-        let phi = run.vectors(&y);
-        // True residuals of the wanted Ritz pairs.
-        let mut ok = true;
-        let (mut kx, mut mx) = (vec![0.0; n], vec![0.0; n]);
-        for (j, &t) in theta.iter().enumerate() {
-            let lam = 1.0 / t - mu;
-            let x = phi.column(j);
-            let x = x.as_slice();
-            k.mul_vec(x, &mut kx);
-            m.mul_vec(x, &mut mx);
-            let xn = x.iter().map(|a| a * a).sum::<f64>().sqrt();
-            let rn = kx
-                .iter()
-                .zip(&mx)
-                .map(|(a, b)| (a - b * lam) * (a - b * lam))
-                .sum::<f64>()
-                .sqrt();
-            // Backward-error form: relative to the matrices' norms, not to |K x| (which
-            // cancels for smooth shapes).
-            let res = rn / ((k_norm + lam.abs() * m_norm) * xn);
-            // The low half must be converged to working accuracy; the rest only spans the
-            // reduction basis (Rayleigh-Ritz on it is exact whatever its quality).
-            let tol = if 2 * j < want { 1e-11 } else { 1e-7 };
-            if debug {
-                eprintln!("lanczos steps {s} mode {j} lambda {lam:e} residual {res:e}");
-            }
-            if res.is_nan() || res >= tol {
-                ok = false;
-                if !debug {
-                    break;
-                }
-            }
-        }
-        if ok || steps >= avail || run.broke {
-            return Ok(phi);
-        }
-        steps = (steps + steps / 2).min(avail);
-    }
 }
 
 impl FrozenModes {

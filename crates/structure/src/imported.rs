@@ -25,7 +25,8 @@ use std::path::Path;
 
 use crate::geometry::{cross, Node};
 use crate::import::{read_dof_table, read_matrix_market_sized, DofRow};
-use crate::sparse::{reverse_cuthill_mckee, BandCholesky, CsrMatrix};
+use crate::ldlt::SparseLdlt;
+use crate::sparse::CsrMatrix;
 use crate::spec::{Dof, ImportedSpec};
 use crate::StructureError;
 
@@ -229,25 +230,14 @@ impl ImportedStructure {
         for (i, &r) in keep.iter().enumerate() {
             local[r] = i;
         }
-        let mut adjacency = vec![Vec::new(); keep.len()];
-        for (r, c, _) in self.stiffness.triplets() {
-            if r != c && local[r] != usize::MAX && local[c] != usize::MAX {
-                adjacency[local[r]].push(local[c]);
-            }
-        }
-        let order = reverse_cuthill_mckee(&adjacency);
-        let mut position = vec![0; keep.len()];
-        for (p, &v) in order.iter().enumerate() {
-            position[v] = p;
-        }
         let t = self
             .stiffness
             .triplets()
             .filter(|&(r, c, _)| local[r] != usize::MAX && local[c] != usize::MAX)
-            .map(|(r, c, v)| (position[local[r]], position[local[c]], v))
+            .map(|(r, c, v)| (local[r], local[c], v))
             .collect();
         let a = CsrMatrix::from_triplets(keep.len(), t);
-        match BandCholesky::factor_checked(&a, PIVOT_TOLERANCE) {
+        match SparseLdlt::factor_checked(&a, PIVOT_TOLERANCE) {
             Ok(_) => Ok(()),
             Err(p) => Err(StructureError::invalid(
                 "imported.stiffness_matrix",
@@ -255,7 +245,7 @@ impl ImportedStructure {
                     "{}: singular or indefinite beyond the rigid motions (a mechanism or a negative stiffness; supported at node \"{}\", the factor breaks down at {})",
                     self.files.stiffness_matrix,
                     self.nodes[base].name,
-                    self.describe(keep[order[p]])
+                    self.describe(keep[p])
                 ),
             )),
         }

@@ -27,9 +27,12 @@ mod geometry;
 mod import;
 mod imported;
 mod inertia;
+mod krylov;
+mod ldlt;
 pub mod limits;
 mod model;
 mod modes;
+mod ordering;
 mod parse;
 mod profile;
 mod response_keys;
@@ -40,6 +43,7 @@ mod skew;
 mod sparse;
 mod spec;
 mod spinning;
+mod sturm;
 
 pub use analysis::{FeOptions, ShaftEllipse, StructureAnalysis, MAX_KEEP};
 pub use assembly::{node_lumped_mass, AssembledSystem, Coordinate, MeshElement, MeshPoint};
@@ -51,12 +55,15 @@ pub use export::{dof_table, export_files, export_structure_files, matrix_market,
 pub use frozen::{FrozenModes, DENSE_LIMIT};
 pub use import::{read_dof_table, read_matrix_market, DofRow, SYMMETRY_TOLERANCE};
 pub use imported::{ImportedStructure, PIVOT_TOLERANCE, RIGID_STRAIN_TOLERANCE};
+pub use krylov::STURM_MARGIN;
+pub use ldlt::{PivotBreakdown, SparseLdlt};
 pub use model::{
     check_name, Beam, Cmg, Node, RigidBody, Rotor, StructureModel, Support,
     BEAM_FREQUENCY_SCALE_RANGE_RAD_S, MAX_NAME_LEN, NAME_RULE,
 };
 pub use modes::{
     modes, EnergyShares, NodeMotion, StructureMode, StructureModes, IMPORTED_MEMBER, NORMALISATION,
+    TIE_RTOL,
 };
 pub use num_complex::Complex64;
 pub use parse::{detect_kind, parse_spec, spec_from_value, ModelKind};
@@ -64,9 +71,10 @@ pub use profile::SpinProfile;
 pub use response_keys::{DampingSpec, LineOfSightSpec, LineOfSightTerm};
 pub use rigid::{MeanAxes, RigidModes};
 pub use simulate::{simulate, Simulation, SimulationParams, WORK_LIMIT};
-pub use sparse::{reverse_cuthill_mckee, BandCholesky, CsrMatrix};
+pub use sparse::{reverse_cuthill_mckee, CsrMatrix};
 pub use spec::{
     BeamSpec, CmgSpec, Dof, ImportedSpec, NodeSpec, RigidBodySpec, RotorSpec, StructureSpec,
     SupportSpec,
 };
 pub use spinning::{ReducedSystem, SpinSpectrum};
+pub use sturm::{CLUSTER_RTOL, INVERSE_SHIFT};

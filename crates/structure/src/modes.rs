@@ -16,8 +16,12 @@ use crate::StructureError;
 /// The key of the imported structure's share in [`EnergyShares::by_member`].
 pub const IMPORTED_MEMBER: &str = "imported";
 
+/// Moduli within this relative distance of the largest tie for the phase of a shape
+/// ([`NORMALISATION`]): the first in coordinate order is made real and positive.
+pub const TIE_RTOL: f64 = 1e-6;
+
 /// Statement of the shape scaling in [`StructureModes`].
-pub const NORMALISATION: &str = "x^H M x = 1 (kg, kg m^2 units); the largest coordinate real and positive; motion Re(x e^{iwt}); complex values as [re, im]";
+pub const NORMALISATION: &str = "x^H M x = 1 (kg, kg m^2 units); the largest coordinate (the first within 1e-6 of the largest modulus) real and positive; motion Re(x e^{iwt}); complex values as [re, im]";
 
 /// The motion of one model node in a mode.
 #[derive(Debug, Clone, PartialEq, Serialize)]
@@ -124,7 +128,7 @@ pub fn modes(
     for k in 0..modes {
         let w = s.omega_rad_s[k];
         let mut x = analysis.full_shape(&s.shapes[k]);
-        // Scale: unit x^H M x, largest coordinate real positive.
+        // Scale: unit x^H M x, largest coordinate real positive ([`NORMALISATION`]).
         let mut mx = vec![0.0; x.len()];
         let total = {
             let re: Vec<f64> = x.iter().map(|c| c.re).collect();
@@ -135,9 +139,14 @@ pub fn modes(
             let b: f64 = im.iter().zip(&mx).map(|(p, q)| p * q).sum();
             a + b
         };
+        // The first coordinate within TIE_RTOL of the largest modulus: a symmetric shape
+        // has ties that rounding alone would break, flipping the sign from run to run.
+        let top = x.iter().fold(0.0f64, |acc, c| acc.max(c.norm()));
         let big = x
             .iter()
-            .fold(zero, |acc, c| if c.norm() > acc.norm() { *c } else { acc });
+            .copied()
+            .find(|c| c.norm() >= (1.0 - TIE_RTOL) * top)
+            .unwrap_or(zero);
         let phase = if big.norm() > 0.0 {
             big.conj() / big.norm()
         } else {

@@ -1,6 +1,6 @@
-//! Sparse storage: compressed rows assembled from triplets, a symmetric band for the
-//! Cholesky factor of a positive definite combination $K + \mu M$, and the reverse
-//! Cuthill-McKee ordering that keeps that band narrow.
+//! Sparse storage: compressed rows assembled from triplets, and the reverse Cuthill-McKee
+//! ordering that keeps the band of the assembled coordinates narrow (the band LU of
+//! `simulate`'s step matrix). The symmetric factor is [`crate::SparseLdlt`].
 
 /// A square sparse matrix in compressed-row form (both triangles stored).
 #[derive(Debug, Clone, PartialEq)]
@@ -137,78 +137,6 @@ impl CsrMatrix {
             let (h, l) = two_sum(sum, err);
             hi[r] = h;
             lo[r] = l;
-        }
-    }
-}
-
-/// The Cholesky factor $L$ of a symmetric positive definite band matrix, $A = L L^T$,
-/// stored by rows: `band[i * (w + 1) + (j + w - i)]` holds $L_{ij}$ for $i - w \le j \le i$.
-#[derive(Debug, Clone)]
-pub struct BandCholesky {
-    n: usize,
-    w: usize,
-    band: Vec<f64>,
-}
-
-impl BandCholesky {
-    /// Factors `a` (symmetric; only the lower triangle is read). `None` if not positive
-    /// definite.
-    pub fn factor(a: &CsrMatrix) -> Option<Self> {
-        Self::factor_checked(a, 0.0).ok()
-    }
-
-    /// Factors `a`, or returns the first row `i` whose pivot is not above `relative` times
-    /// the diagonal entry $A_{ii}$ (a matrix that is not positive definite, or numerically
-    /// singular at that row).
-    pub(crate) fn factor_checked(a: &CsrMatrix, relative: f64) -> Result<Self, usize> {
-        let n = a.dim();
-        let w = a.half_bandwidth();
-        let stride = w + 1;
-        let mut band = vec![0.0; n * stride];
-        for (r, c, v) in a.triplets() {
-            if c <= r {
-                band[r * stride + (c + w - r)] += v;
-            }
-        }
-        for i in 0..n {
-            let j0 = i.saturating_sub(w);
-            for j in j0..=i {
-                // L_ij = (A_ij - sum_k L_ik L_jk) / L_jj, k from max(i, j) - w to j - 1.
-                let k0 = j0.max(j.saturating_sub(w));
-                let mut s = band[i * stride + (j + w - i)];
-                for k in k0..j {
-                    s -= band[i * stride + (k + w - i)] * band[j * stride + (k + w - j)];
-                }
-                if j == i {
-                    let diag = a.get(i, i);
-                    if s.is_nan() || s <= relative * diag.abs() || s <= 0.0 || !s.is_finite() {
-                        return Err(i);
-                    }
-                    band[i * stride + w] = s.sqrt();
-                } else {
-                    band[i * stride + (j + w - i)] = s / band[j * stride + w];
-                }
-            }
-        }
-        Ok(BandCholesky { n, w, band })
-    }
-
-    /// Solves $A x = b$ in place.
-    pub fn solve_in_place(&self, b: &mut [f64]) {
-        let (n, w, stride) = (self.n, self.w, self.w + 1);
-        for i in 0..n {
-            let mut s = b[i];
-            for k in i.saturating_sub(w)..i {
-                s -= self.band[i * stride + (k + w - i)] * b[k];
-            }
-            b[i] = s / self.band[i * stride + w];
-        }
-        for i in (0..n).rev() {
-            let mut s = b[i];
-            for k in (i + 1)..n.min(i + w + 1) {
-                s -= self.band[k * stride + (i + w - k)] * b[k];
-            }
-            b[i] = s / self.band[i * stride + w];
         }
     }
 }

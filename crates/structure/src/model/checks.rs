@@ -5,7 +5,7 @@ use std::collections::HashMap;
 
 use super::{Beam, StructureModel, BEAM_FREQUENCY_SCALE_RANGE_RAD_S};
 use crate::assembly::{node_lumped_mass, AssembledSystem, Coordinate};
-use crate::sparse::BandCholesky;
+use crate::ldlt::SparseLdlt;
 use crate::spec::{Dof, StructureSpec};
 use crate::StructureError;
 
@@ -333,7 +333,7 @@ impl StructureModel {
             return Ok(());
         };
         let sys = AssembledSystem::new(self);
-        let Err(i) = BandCholesky::factor_checked(&sys.mass, 1e-13) else {
+        let Err(i) = SparseLdlt::factor_checked(&sys.mass, 1e-13) else {
             return Ok(());
         };
         let where_ = match sys.coordinates[i] {
