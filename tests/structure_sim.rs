@@ -375,3 +375,24 @@ fn free_response_at_constant_speed_matches_the_exact_solution() {
     assert!(e2 < 1e-4, "{e2}");
     assert!((e1 / e2 - 4.0).abs() < 0.4, "{}", e1 / e2);
 }
+
+/// Provenance: as above (H(0) the reference, round-off the tolerance), on a hub with 5,000
+/// one-element spokes (30,006 freedoms) and a tilted wheel on the hub spinning up: the step
+/// matrix's LU (sparse, in minimum-degree order) has no fill on a star, where the band LU it
+/// replaced asked for 14.4 GB and aborted.
+#[test]
+fn a_star_of_5000_spokes_simulates_and_conserves_momentum() {
+    let mut v: serde_json::Value =
+        serde_json::from_str(&crate::structure_stars::star_json(5000, false, 0.0, 1)).unwrap();
+    v["rotors"] = serde_json::json!([{"name": "wheel", "node": "hub", "axis": [0.0, 0.6, 0.8],
+        "mass_kg": 6.0, "spin_inertia_kg_m2": 0.12, "transverse_inertia_kg_m2": 0.07,
+        "spin_rad_s": 0.0}]);
+    let model = StructureModel::from_json_str(&v.to_string()).unwrap();
+    let params = SimulationParams::default()
+        .duration_s(0.02)
+        .step_s(1e-3)
+        .profile("wheel", SpinProfile::parse("p", "ramp:0:300:0.01").unwrap());
+    let drift = momentum_drift(&model, &params);
+    eprintln!("5000-spoke star: relative angular momentum drift {drift:.3e}");
+    assert!(drift < 1e-12, "{drift}");
+}

@@ -96,45 +96,22 @@ impl SparseLdlt {
     /// non-finite pivot.
     fn build(a: &CsrMatrix, positive: Option<f64>) -> Result<Self, PivotBreakdown> {
         let n = a.dim();
-        let perm = minimum_degree(a);
-        let mut pinv = vec![0usize; n];
-        for (k, &i) in perm.iter().enumerate() {
-            pinv[i] = k;
-        }
-        // Symbolic: the elimination tree and the column counts (Davis' ldl_symbolic).
-        const NONE: usize = usize::MAX;
-        let mut parent = vec![NONE; n];
-        let mut flag = vec![NONE; n];
-        let mut lnz = vec![0usize; n];
-        for k in 0..n {
-            flag[k] = k;
-            for (c, _) in a.row(perm[k]) {
-                let mut i = pinv[c];
-                if i < k {
-                    while flag[i] != k {
-                        if parent[i] == NONE {
-                            parent[i] = k;
-                        }
-                        lnz[i] += 1;
-                        flag[i] = k;
-                        i = parent[i];
-                    }
-                }
-            }
-        }
-        let mut lp = vec![0usize; n + 1];
-        for k in 0..n {
-            lp[k + 1] = lp[k] + lnz[k];
-        }
+        let Symbolic {
+            perm,
+            pinv,
+            parent,
+            lp,
+        } = Symbolic::of(a);
         let nnz = lp[n];
         let mut li = vec![0usize; nnz];
         let mut lx = vec![0.0f64; nnz];
         let mut d = vec![0.0f64; n];
         // Numeric: row k of L by a sparse triangular solve (Davis' ldl_numeric).
+        const NONE: usize = usize::MAX;
         let mut y = vec![0.0f64; n];
         let mut pattern = vec![0usize; n];
-        lnz.iter_mut().for_each(|x| *x = 0);
-        flag.iter_mut().for_each(|x| *x = NONE);
+        let mut lnz = vec![0usize; n];
+        let mut flag = vec![NONE; n];
         for k in 0..n {
             y[k] = 0.0;
             let mut top = n;
@@ -226,6 +203,63 @@ impl SparseLdlt {
         }
         for (k, &i) in self.perm.iter().enumerate() {
             b[i] = x[k];
+        }
+    }
+}
+
+/// The symbolic factor shared by [`SparseLdlt`] and [`crate::lu::SparseLu`]: the
+/// elimination order, its inverse, the elimination tree and the column pointers of $L$.
+pub(crate) struct Symbolic {
+    /// `perm[k]`: the coordinate eliminated k-th.
+    pub(crate) perm: Vec<usize>,
+    /// `pinv[perm[k]] = k`.
+    pub(crate) pinv: Vec<usize>,
+    /// The elimination tree (`usize::MAX` at a root).
+    pub(crate) parent: Vec<usize>,
+    /// Column pointers of the strictly lower part of $L$.
+    pub(crate) lp: Vec<usize>,
+}
+
+impl Symbolic {
+    /// The minimum-degree order and the elimination tree and column counts of `a`'s
+    /// pattern (rows read as the pattern's rows; Davis' ldl_symbolic).
+    pub(crate) fn of(a: &CsrMatrix) -> Self {
+        let n = a.dim();
+        let perm = minimum_degree(a);
+        let mut pinv = vec![0usize; n];
+        for (k, &i) in perm.iter().enumerate() {
+            pinv[i] = k;
+        }
+        // Symbolic: the elimination tree and the column counts (Davis' ldl_symbolic).
+        const NONE: usize = usize::MAX;
+        let mut parent = vec![NONE; n];
+        let mut flag = vec![NONE; n];
+        let mut lnz = vec![0usize; n];
+        for k in 0..n {
+            flag[k] = k;
+            for (c, _) in a.row(perm[k]) {
+                let mut i = pinv[c];
+                if i < k {
+                    while flag[i] != k {
+                        if parent[i] == NONE {
+                            parent[i] = k;
+                        }
+                        lnz[i] += 1;
+                        flag[i] = k;
+                        i = parent[i];
+                    }
+                }
+            }
+        }
+        let mut lp = vec![0usize; n + 1];
+        for k in 0..n {
+            lp[k + 1] = lp[k] + lnz[k];
+        }
+        Symbolic {
+            perm,
+            pinv,
+            parent,
+            lp,
         }
     }
 }

@@ -16,7 +16,6 @@
 
 mod analysis;
 mod assembly;
-mod band_lu;
 mod campbell;
 mod element;
 mod error;
@@ -30,6 +29,7 @@ mod inertia;
 mod krylov;
 mod ldlt;
 pub mod limits;
+mod lu;
 mod model;
 mod modes;
 mod ordering;

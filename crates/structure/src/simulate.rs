@@ -31,9 +31,10 @@
 //! $-\sum_r (\Delta\Omega_r/h) G_r q_m$, so one step ($q_m = q_n + h v_m/2$) solves
 //! $$\big(2M/h + D + G(\bar\Omega) + \tfrac h2 K + \tfrac12 G(\Delta\Omega)\big) v_m
 //!   = 2Mv_n/h - (K + G(\Delta\Omega)/h) q_n - \sum_r I_S(\Delta\Omega_r/h) a_r,$$
-//! a band matrix (symmetric positive definite part $2M/h + h K/2 + D$ plus a skew part), factored
-//! by band LU without pivoting (every leading block has $x^T A x = x^T A_{sym} x > 0$, so no
-//! pivot vanishes), refactored only when the speeds change.
+//! a sparse matrix (symmetric positive definite part $2M/h + h K/2 + D$ plus a skew part),
+//! factored by sparse LU without pivoting in minimum-degree order (every leading block has
+//! $x^T A x = x^T A_{sym} x > 0$, so no pivot vanishes), refactored only when the speeds
+//! change.
 //!
 //! **Why this scheme.** It is second order, A-stable and symplectic, it adds no numerical
 //! damping to the undamped modes, and it conserves the linearised momenta exactly (to
@@ -67,7 +68,7 @@
 //! elastic deformation, and $P^T$ removes the net force and moment that the rounding of
 //! the product leaves (the net moment of the elastic forces is otherwise
 //! $\varepsilon\|K\|\,|q_{elastic}|$, where $\|K\|$ is $(L/l_e)^4$ times the force level).
-//! Mathematically $KV = 0$, so the scheme is unchanged; the band LU still factors the plain
+//! Mathematically $KV = 0$, so the scheme is unchanged; the LU still factors the plain
 //! $K$ (it only preconditions the refinement). Measured with $P$ only: $6.6\times10^{-12}$
 //! (thesis beam), $1.2\times10^{-13}$ (cantilever); with $P^T K P$: below $2\times10^{-14}$ on
 //! every example.
@@ -80,8 +81,8 @@
 use nalgebra::{DMatrix, DVector, Vector3};
 
 use crate::assembly::AssembledSystem;
-use crate::band_lu::BandLu;
 use crate::error::StructureError;
+use crate::lu::SparseLu;
 use crate::model::StructureModel;
 use crate::profile::SpinProfile;
 use crate::rigid::RigidModes;
@@ -416,7 +417,7 @@ pub fn simulate(
     record(&mut out, 0.0, &q, &v, &w0);
     // The step matrix without its stiffness part S = 2M/h + D + G(avg) + G(dw)/2, its
     // full form A = S + hK/2 factored, for the speeds they were built at.
-    let mut cache: Option<(Vec<f64>, Vec<f64>, BandLu, CsrMatrix)> = None;
+    let mut cache: Option<(Vec<f64>, Vec<f64>, SparseLu, CsrMatrix)> = None;
     let (mut mv, mut kq, mut gq) = (vec![0.0; n], vec![0.0; n], vec![0.0; n]);
     let (mut sx, mut kx) = (vec![0.0; n], vec![0.0; n]);
     for step in 1..=steps {
@@ -437,7 +438,7 @@ pub fn simulate(
                 .combine(1.0, &g, 1.0)
                 .combine(1.0, &gd, 0.5);
             let a = s.combine(1.0, &sys.stiffness, 0.5 * h);
-            let lu = BandLu::factor(&a).ok_or_else(|| StructureError::Numerical {
+            let lu = SparseLu::factor(&a).ok_or_else(|| StructureError::Numerical {
                 what: "simulate".into(),
                 reason: format!("step matrix singular at t = {t1} s"),
             })?;

@@ -1,6 +1,7 @@
 //! Sparse storage: compressed rows assembled from triplets, and the reverse Cuthill-McKee
-//! ordering that keeps the band of the assembled coordinates narrow (the band LU of
-//! `simulate`'s step matrix). The symmetric factor is [`crate::SparseLdlt`].
+//! ordering of the assembled coordinates (neighbours numbered near each other, which keeps
+//! the matrix products local). The factors are [`crate::SparseLdlt`] and, for `simulate`,
+//! a sparse LU, each in its own minimum-degree order.
 
 /// A square sparse matrix in compressed-row form (both triangles stored).
 #[derive(Debug, Clone, PartialEq)]
