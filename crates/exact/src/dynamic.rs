@@ -45,6 +45,13 @@ use crate::ldlh::{HermitianLdl, HermitianMatrix, Inertia};
 use crate::member::MemberStiffness;
 use crate::rigid::{skew_rows, RigidBasis, ZeroFrequencyRule};
 
+/// The largest number of free joint freedoms the exact method takes: its dynamic matrix is
+/// dense, about $56n^2$ bytes with the static stiffness, joint mass and gyroscopic arrays
+/// and each evaluation's work arrays (224 MB at 2,000), and each evaluation factors it in
+/// $n^3/3$ complex operations (several seconds at 2,000). Larger models are refused before
+/// anything is allocated (by default the finite-element method answers them).
+pub const MAX_DENSE_ORDER: usize = 2000;
+
 #[derive(Debug, Clone)]
 struct PreparedMember {
     dofs: [Option<usize>; 12],
@@ -150,6 +157,14 @@ impl ExactModel {
                 *d = Some(n_free);
                 n_free += 1;
             }
+        }
+        if n_free > MAX_DENSE_ORDER {
+            return Err(ExactError::Unsupported {
+                field: "nodes".into(),
+                reason: format!(
+                    "{n_free} free joint freedoms (6 per node less the supported ones, plus one per CMG) exceed the {MAX_DENSE_ORDER} of its dense dynamic matrix"
+                ),
+            });
         }
         let mut members = Vec::with_capacity(frame.members.len());
         let mut ks = vec![0.0; n_free * n_free];

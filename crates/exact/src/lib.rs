@@ -73,7 +73,7 @@ mod sweep;
 mod validation;
 
 pub use continuation::{extrapolate_roots, RootGuess};
-pub use dynamic::{Evaluation, ExactModel};
+pub use dynamic::{Evaluation, ExactModel, MAX_DENSE_ORDER};
 pub use error::ExactError;
 pub use frame::{Cmg, Frame, Joint, Member, RigidBody, Rotor, Support};
 pub use gyrobeam_structure::ShaftEllipse;
