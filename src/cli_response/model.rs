@@ -125,15 +125,7 @@ pub(super) fn build(m: &ModelArgs, spin: f64, top_spin: f64, dense: bool) -> Res
                     gyrobeam::read_model_file(p).map_err(|e| format!("--config {p}: {e}"))?
                 }
             };
-            let limit = gyrobeam::beam_spin_limit_rad_s(&model);
-            if top_spin > limit {
-                return Err(format!(
-                    "--spin: |{}| rad/s exceeds the limit of {limit:.3e} rad/s for the beam model \
-                     ({:e} x min(L sqrt(EI m), sqrt(GJ I_P)) / I_S; README: Input domain)",
-                    gyrobeam::numerics::compact(top_spin),
-                    gyrobeam::MAX_BEAM_GYROSCOPIC_RATIO
-                ));
-            }
+            gyrobeam::check_beam_spin(&model, "--spin", top_spin).map_err(|e| e.to_string())?;
             let sys = gyrobeam_response::thesis_beam_system(&model, m.elements as usize, spin)
                 .map_err(|e| format!("--config: {e}"))?;
             (sys, Some(model), None)

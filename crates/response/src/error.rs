@@ -26,6 +26,21 @@ pub enum ResponseError {
         /// What it must satisfy.
         requirement: &'static str,
     },
+    /// A spin above the beam model's limit ([`crate::thesis::beam_spin_limit_rad_s`]).
+    #[error(
+        "{option}: |{}| rad/s exceeds the limit of {limit_rad_s:.3e} rad/s for the beam model \
+         ({:e} x min(L sqrt(EI m), sqrt(GJ I_P)) / I_S; README: Input domain)",
+        gyrobeam_numerics::compact(.spin_rad_s),
+        crate::thesis::MAX_BEAM_GYROSCOPIC_RATIO
+    )]
+    SpinAboveLimit {
+        /// The flag or argument that gave the speed.
+        option: String,
+        /// The speed \[rad/s\].
+        spin_rad_s: f64,
+        /// Its limit \[rad/s\].
+        limit_rad_s: f64,
+    },
     /// A named input, output, rotor or node does not exist.
     #[error("{field}: unknown {what} `{name}` (known: {known})")]
     UnknownName {

@@ -28,12 +28,65 @@ fn node_name(i: usize, n: usize) -> String {
     }
 }
 
-/// The consistent model of `model` with `elements` elements, rotor at `spin_rad_s`.
+/// The largest rotor momentum the beam model's response commands take, as a multiple of the
+/// beam's own momentum scale: $I_S|\Omega| \le$ this $\times \min(L\sqrt{EI\,m},
+/// \sqrt{GJ\,I_P})$ ([`beam_spin_limit_rad_s`]).
+///
+/// The response commands on the beam work on a modal model of its finite-element mesh, and
+/// the rounding error of that model grows in proportion to the spin: on the thesis beam
+/// (momentum scale $\sqrt{GJ\,I_P} = 250$ kg m^2/s, $I_S = 0.2909$ kg m^2) the transfer
+/// function `wheel.radial_torque` to `tip.ry` at 1 Hz, against its gyroscopic asymptote
+/// $1/(\omega I_S\Omega)$ and the direct solve, was off by $2.4\cdot10^{-6}$ at
+/// $10^6$ rad/s and $2.4\cdot10^{-3}$ at $10^9$ rad/s with 80 elements (the finest mesh the
+/// commands take), $2\cdot10^{-6}$ at $10^9$ rad/s with 20. At this ratio (a limit of
+/// $8.6\cdot10^6$ rad/s there) the finest mesh stays within about $2\cdot10^{-5}$.
+pub const MAX_BEAM_GYROSCOPIC_RATIO: f64 = 1e4;
+
+/// The largest |spin| \[rad/s\] the response commands (`frf`, `jitter`, `statespace`,
+/// `complex-modes`, `critical-speeds --fe`) take on the beam model `model`:
+/// [`MAX_BEAM_GYROSCOPIC_RATIO`] $\times \min(L\sqrt{EI_{min}\,m}, \sqrt{GJ\,I_P})/I_S$,
+/// with $EI_{min}$ the smaller of the two bending stiffnesses; infinite without spin
+/// inertia. Formed in logarithms, so that no field's magnitude overflows it.
+pub fn beam_spin_limit_rad_s(model: &gyrobeam_pde::Model) -> f64 {
+    let b = model.beam();
+    let is = model.rotor().spin_inertia_kg_m2;
+    if is <= 0.0 {
+        return f64::INFINITY;
+    }
+    let ei = b.ei_in_plane_n_m2.min(b.ei_out_of_plane_n_m2);
+    let bending = b.length_m.log2() + 0.5 * (ei.log2() + b.mass_per_length_kg_m.log2());
+    let torsion = 0.5 * (b.gj_n_m2.log2() + b.polar_inertia_per_length_kg_m.log2());
+    (MAX_BEAM_GYROSCOPIC_RATIO.log2() + bending.min(torsion) - is.log2()).exp2()
+}
+
+/// Refuses `|spin_rad_s|` above [`beam_spin_limit_rad_s`] (or not finite), naming `option`
+/// (`--spin` on the command line, `spin` in Python): the one check of the beam's response
+/// commands, in [`thesis_beam_system`] for its own speed and before a sweep for its top
+/// speed.
+pub fn check_beam_spin(
+    model: &gyrobeam_pde::Model,
+    option: &str,
+    spin_rad_s: f64,
+) -> Result<(), ResponseError> {
+    let limit = beam_spin_limit_rad_s(model);
+    if spin_rad_s.abs() <= limit {
+        return Ok(());
+    }
+    Err(ResponseError::SpinAboveLimit {
+        option: option.to_string(),
+        spin_rad_s,
+        limit_rad_s: limit,
+    })
+}
+
+/// The consistent model of `model` with `elements` elements, rotor at `spin_rad_s`
+/// (refused, naming `spin`, above [`beam_spin_limit_rad_s`]).
 pub fn thesis_beam_system(
     model: &gyrobeam_pde::Model,
     elements: usize,
     spin_rad_s: f64,
 ) -> Result<LinearGyroscopicSystem, ResponseError> {
+    check_beam_spin(model, "spin", spin_rad_s)?;
     let s = gyrobeam_fe::consistent_model(model, elements)?;
     let nb = s.bending_dofs();
     let nt = s.torsion_dofs();

@@ -39,6 +39,27 @@ pub enum SpinProfile {
     /// Piecewise linear through `(t_s, spin_rad_s)` points (increasing times), held
     /// constant outside.
     Table(Vec<(f64, f64)>),
+    /// A [`SpinProfile::Table`] read from a CSV file: the same points, with the file and
+    /// the 1-based line of each point, so that a refused value is named where it was
+    /// written.
+    File {
+        /// The file as given.
+        path: String,
+        /// The `(t_s, spin_rad_s)` points.
+        points: Vec<(f64, f64)>,
+        /// The line of each point in the file.
+        lines: Vec<usize>,
+    },
+}
+
+/// Whether a CSV line is a header: every field starts with an ASCII letter or `_` and none
+/// reads as a number (`inf`, `nan` are numbers, not names). A line that looks numeric but
+/// does not parse (`0,1e6x`, `0;5`) is an error, never a header.
+fn is_header(line: &str) -> bool {
+    line.split(',').all(|f| {
+        let f = f.trim();
+        f.starts_with(|c: char| c.is_ascii_alphabetic() || c == '_') && f.parse::<f64>().is_err()
+    })
 }
 
 fn num(field: &str, s: &str) -> Result<f64, StructureError> {
@@ -54,47 +75,17 @@ fn num(field: &str, s: &str) -> Result<f64, StructureError> {
 
 impl SpinProfile {
     /// Parses `step:FROM:TO:AT_S`, `ramp:FROM:TO:END_S`, `sine:MEAN:AMP:FREQ_HZ` or
-    /// `csv:PATH` (a file of `t_s,spin_rad_s` lines; a first line that is not numeric is a
-    /// header). `field` names the option in errors.
+    /// `csv:PATH` (a file of `t_s,spin_rad_s` lines, blank lines skipped; the first
+    /// non-blank line may be a header of names, see [`is_header`]; any other line that
+    /// does not read as two finite numbers is refused naming the file and line). `field`
+    /// names the option in errors.
     pub fn parse(field: &str, text: &str) -> Result<Self, StructureError> {
         let bad = |reason: String| StructureError::Request {
             option: field.into(),
             reason,
         };
         if let Some(path) = text.strip_prefix("csv:") {
-            let body = std::fs::read_to_string(path).map_err(|e| StructureError::Io {
-                field: field.into(),
-                path: path.into(),
-                message: e.to_string(),
-            })?;
-            let mut pts: Vec<(f64, f64)> = Vec::new();
-            for (i, line) in body.lines().enumerate() {
-                let line = line.trim();
-                if line.is_empty() {
-                    continue;
-                }
-                let cols: Vec<&str> = line.split(',').collect();
-                let parsed = (cols.len() == 2)
-                    .then(|| (num(field, cols[0]), num(field, cols[1])))
-                    .and_then(|(a, b)| a.ok().zip(b.ok()));
-                match parsed {
-                    Some(p) => pts.push(p),
-                    None if i == 0 => continue,
-                    None => {
-                        return Err(bad(format!(
-                            "{path} line {}: expected t_s,spin_rad_s",
-                            i + 1
-                        )))
-                    }
-                }
-            }
-            if pts.is_empty() {
-                return Err(bad(format!("{path}: no data lines")));
-            }
-            if pts.windows(2).any(|w| w[1].0 <= w[0].0) {
-                return Err(bad(format!("{path}: times must increase")));
-            }
-            return Ok(SpinProfile::Table(pts));
+            return Self::read_csv(field, path);
         }
         let parts: Vec<&str> = text.split(':').collect();
         if parts.len() != 4 {
@@ -130,6 +121,163 @@ impl SpinProfile {
         }
     }
 
+    /// Reads a `csv:` table (at most [`MAX_FILE_BYTES`](crate::limits::MAX_FILE_BYTES)).
+    fn read_csv(field: &str, path: &str) -> Result<Self, StructureError> {
+        let bad = |reason: String| StructureError::Request {
+            option: field.into(),
+            reason,
+        };
+        let body =
+            crate::limits::read_text(std::path::Path::new(path)).map_err(|message| {
+                StructureError::Io {
+                    field: field.into(),
+                    path: path.into(),
+                    message,
+                }
+            })?;
+        let (mut points, mut lines) = (Vec::new(), Vec::new());
+        let mut first = true;
+        for (i, line) in body.lines().enumerate() {
+            let line = line.trim();
+            if line.is_empty() {
+                continue;
+            }
+            let header = first && is_header(line);
+            first = false;
+            if header {
+                continue;
+            }
+            let cols: Vec<&str> = line.split(',').collect();
+            let parsed = match cols[..] {
+                [t, w] => num(field, t).and_then(|t| Ok((t, num(field, w)?))),
+                _ => Err(bad(String::new())),
+            };
+            match parsed {
+                Ok(p) => {
+                    points.push(p);
+                    lines.push(i + 1);
+                }
+                Err(e) => {
+                    let why = match e {
+                        StructureError::Request { reason, .. } if !reason.is_empty() => {
+                            format!(" ({reason})")
+                        }
+                        _ => String::new(),
+                    };
+                    return Err(bad(format!(
+                        "{path} line {}: expected t_s,spin_rad_s, two finite numbers{why}",
+                        i + 1
+                    )));
+                }
+            }
+        }
+        if points.is_empty() {
+            return Err(bad(format!("{path}: no data lines")));
+        }
+        if let Some(k) = (1..points.len()).find(|&k| points[k].0 <= points[k - 1].0) {
+            return Err(bad(format!(
+                "{path} line {}: times must increase",
+                lines[k]
+            )));
+        }
+        Ok(SpinProfile::File {
+            path: path.into(),
+            points,
+            lines,
+        })
+    }
+
+    /// The first speed the profile names whose magnitude exceeds `limit_rad_s`, with where
+    /// it was written (`TO = 1e20`, `p.csv line 3`): every speed a profile can reach is
+    /// one it names (step FROM and TO, ramp FROM and TO, sine MEAN ± AMP, every table
+    /// value), so a profile within the limit at these stays within it at every time.
+    pub fn speed_above(&self, limit_rad_s: f64) -> Option<(String, f64)> {
+        let named: Vec<(String, f64)> = match self {
+            SpinProfile::Step {
+                from_rad_s,
+                to_rad_s,
+                ..
+            }
+            | SpinProfile::Ramp {
+                from_rad_s,
+                to_rad_s,
+                ..
+            } => vec![("FROM".into(), *from_rad_s), ("TO".into(), *to_rad_s)],
+            SpinProfile::Sine {
+                mean_rad_s,
+                amplitude_rad_s,
+                ..
+            } => vec![(
+                "|MEAN| + |AMP|".into(),
+                mean_rad_s.abs() + amplitude_rad_s.abs(),
+            )],
+            SpinProfile::Table(p) => p
+                .iter()
+                .enumerate()
+                .map(|(k, &(t, w))| {
+                    (
+                        format!("point {} (t = {} s)", k + 1, gyrobeam_numerics::compact(t)),
+                        w,
+                    )
+                })
+                .collect(),
+            SpinProfile::File {
+                path,
+                points,
+                lines,
+            } => points
+                .iter()
+                .zip(lines)
+                .map(|(&(_, w), l)| (format!("{path} line {l}"), w))
+                .collect(),
+        };
+        named
+            .into_iter()
+            .find(|(_, w)| !w.is_finite() || w.abs() > limit_rad_s)
+    }
+
+    /// Why the profile cannot be evaluated, if it cannot: a non-finite number, a ramp
+    /// that does not end after $t = 0$, a table without points or with times that do not
+    /// increase ([`SpinProfile::parse`] never builds one; a profile built in code may).
+    pub fn defect(&self) -> Option<String> {
+        let (values, points): (Vec<f64>, &[(f64, f64)]) = match self {
+            SpinProfile::Step {
+                from_rad_s,
+                to_rad_s,
+                at_s,
+            } => (vec![*from_rad_s, *to_rad_s, *at_s], &[]),
+            SpinProfile::Ramp {
+                from_rad_s,
+                to_rad_s,
+                end_s,
+            } => {
+                if !(*end_s > 0.0) {
+                    return Some("ramp end time must be positive".into());
+                }
+                (vec![*from_rad_s, *to_rad_s, *end_s], &[])
+            }
+            SpinProfile::Sine {
+                mean_rad_s,
+                amplitude_rad_s,
+                frequency_hz,
+            } => (vec![*mean_rad_s, *amplitude_rad_s, *frequency_hz], &[]),
+            SpinProfile::Table(p) | SpinProfile::File { points: p, .. } => {
+                if p.is_empty() {
+                    return Some("a table needs at least one point".into());
+                }
+                if p.windows(2).any(|w| !(w[1].0 > w[0].0)) {
+                    return Some("table times must increase".into());
+                }
+                (Vec::new(), p)
+            }
+        };
+        let finite = values
+            .iter()
+            .chain(points.iter().flat_map(|(t, w)| [t, w]))
+            .all(|v| v.is_finite());
+        (!finite).then(|| "every number of a profile must be finite".to_string())
+    }
+
     /// The speed at time `t_s`.
     pub fn at(&self, t_s: f64) -> f64 {
         match self {
@@ -160,7 +308,7 @@ impl SpinProfile {
                 mean_rad_s
                     + amplitude_rad_s * (2.0 * std::f64::consts::PI * frequency_hz * t_s).sin()
             }
-            SpinProfile::Table(p) => {
+            SpinProfile::Table(p) | SpinProfile::File { points: p, .. } => {
                 let (first, last) = (p[0], p[p.len() - 1]);
                 if t_s <= first.0 {
                     return first.1;
@@ -218,7 +366,7 @@ impl SpinProfile {
                 };
                 mean_rad_s * t_s + amplitude_rad_s * osc
             }
-            SpinProfile::Table(p) => {
+            SpinProfile::Table(p) | SpinProfile::File { points: p, .. } => {
                 // Integral from the first point to t of the piecewise linear, held function.
                 let from_first = |t: f64| -> f64 {
                     let (first, last) = (p[0], p[p.len() - 1]);

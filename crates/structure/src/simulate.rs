@@ -255,6 +255,48 @@ fn by_name<'a>(
     Ok(out)
 }
 
+/// Every profile evaluable ([`SpinProfile::defect`]) and every rotor profile within the
+/// rotor's [`StructureModel::spin_limit_rad_s`], the limit its file speed obeys (each speed
+/// the profile names, [`SpinProfile::speed_above`]).
+fn check_profiles(
+    model: &StructureModel,
+    prof: &[Option<&SpinProfile>],
+    gimbal: &[Option<&SpinProfile>],
+) -> Result<(), StructureError> {
+    let rotors = model.rotors();
+    let named = |list: &str, name: &str, reason: String| StructureError::Request {
+        option: list.into(),
+        reason: format!("{name}: {reason}"),
+    };
+    let parts = rotors.iter().map(|r| ("profile", r.name.as_str()));
+    let parts = parts.chain(model.cmgs().iter().map(|c| ("gimbal-rate", c.name.as_str())));
+    for ((option, name), p) in parts.zip(prof.iter().chain(gimbal)) {
+        if let Some(why) = p.and_then(SpinProfile::defect) {
+            return Err(named(option, name, why));
+        }
+    }
+    for (part, (r, p)) in rotors.iter().zip(prof).enumerate() {
+        let limit = model.spin_limit_rad_s(part);
+        if let Some((place, w)) = p.and_then(|p| p.speed_above(limit)) {
+            return Err(named(
+                "profile",
+                &r.name,
+                format!(
+                    "{place}: |{}| rad/s exceeds the limit of {limit:.3e} rad/s that its \
+                     spin_inertia_kg_m2 = {} over transverse_inertia_kg_m2 = {} allows, as for \
+                     its file speed (I_S |W| / I_T at most {:e} x the structure's frequency \
+                     scale; README: Input domain)",
+                    gyrobeam_numerics::compact(w),
+                    gyrobeam_numerics::compact(r.spin_inertia_kg_m2),
+                    gyrobeam_numerics::compact(r.transverse_inertia_kg_m2),
+                    crate::limits::MAX_GYROSCOPIC_RATIO
+                ),
+            ));
+        }
+    }
+    Ok(())
+}
+
 /// Integrates the structure's response to the rotor speed profiles and CMG gimbal-rate
 /// commands of `params` (see the module docs for the scheme and its exact momentum
 /// conservation).
@@ -295,6 +337,7 @@ pub fn simulate(
         &rotor_names,
         "is a rotor, not a CMG: give it a speed profile",
     )?;
+    check_profiles(model, &prof, &gimbal)?;
     for (c, g) in cmgs.iter().zip(&gimbal) {
         if g.is_some() && c.gimbal_stiffness_n_m_rad == 0.0 && c.gimbal_damping_n_m_s_rad == 0.0 {
             return Err(req(
