@@ -36,14 +36,23 @@ pub(crate) fn scale(a: [f64; 3], s: f64) -> [f64; 3] {
     [a[0] * s, a[1] * s, a[2] * s]
 }
 
-/// `v` normalised; a zero or non-finite vector is refused naming `field`.
+/// `v` divided by its largest component magnitude (ratios in $[-1, 1]$, one of them
+/// $\pm 1$), so that its norm neither overflows nor underflows: a direction given as
+/// `[1e200, 0, 0]` or `[1e-200, 0, 0]` is the x axis. `None` for the zero vector or a
+/// non-finite component.
+pub(crate) fn direction(v: [f64; 3]) -> Option<[f64; 3]> {
+    let m = v.iter().fold(0.0f64, |a, x| a.max(x.abs()));
+    (m.is_finite() && m > 0.0).then(|| v.map(|x| x / m))
+}
+
+/// `v` normalised (scaled by its largest component before the norm, see [`direction`]);
+/// a zero or non-finite vector is refused naming `field`.
 pub(crate) fn unit(v: [f64; 3], field: &str) -> Result<[f64; 3], StructureError> {
-    let n = norm(v);
-    if !(n.is_finite() && n > 0.0) {
+    let Some(w) = direction(v) else {
         return Err(StructureError::invalid(
             field,
             "zero vector (an axis needs a direction)",
         ));
-    }
-    Ok(scale(v, 1.0 / n))
+    };
+    Ok(scale(w, 1.0 / norm(w)))
 }

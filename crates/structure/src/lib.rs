@@ -53,7 +53,7 @@ pub use import::{read_dof_table, read_matrix_market, DofRow, SYMMETRY_TOLERANCE}
 pub use imported::{ImportedStructure, PIVOT_TOLERANCE, RIGID_STRAIN_TOLERANCE};
 pub use model::{
     check_name, Beam, Cmg, Node, RigidBody, Rotor, StructureModel, Support,
-    BEAM_FREQUENCY_SCALE_RANGE_RAD_S, MAX_NAME_LEN, NAME_RULE,
+    BEAM_FREQUENCY_SCALE_RANGE_RAD_S, MAX_NAME_LEN, MIN_LENGTH_TO_POSITION_RATIO, NAME_RULE,
 };
 pub use modes::{
     modes, EnergyShares, NodeMotion, StructureMode, StructureModes, IMPORTED_MEMBER, NORMALISATION,

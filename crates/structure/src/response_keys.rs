@@ -83,8 +83,13 @@ fn rayleigh(v: f64, field: &str) -> Result<(), StructureError> {
     }
 }
 
-/// Checks the damping and line-of-sight keys against the node names.
-pub(crate) fn check(spec: &StructureSpec) -> Result<(), StructureError> {
+/// Checks the damping and line-of-sight keys against the nodes: `dofs_of(name)` gives the
+/// dofs a node has (`None` for no such node; an imported node may lack some, see
+/// [`StructureModel::node_dofs`](crate::StructureModel::node_dofs)).
+pub(crate) fn check(
+    spec: &StructureSpec,
+    dofs_of: impl Fn(&str) -> Option<[bool; 6]>,
+) -> Result<(), StructureError> {
     if let Some(d) = &spec.damping {
         if d.modal_ratio.is_some() && !d.modal_ratios.is_empty() {
             return Err(StructureError::invalid(
@@ -101,7 +106,6 @@ pub(crate) fn check(spec: &StructureSpec) -> Result<(), StructureError> {
         rayleigh(d.rayleigh_alpha_per_s, "damping.rayleigh_alpha_per_s")?;
         rayleigh(d.rayleigh_beta_s, "damping.rayleigh_beta_s")?;
     }
-    let nodes: HashSet<&str> = spec.nodes.iter().map(|n| n.name.as_str()).collect();
     let mut names = HashSet::new();
     for (i, l) in spec.lines_of_sight.iter().enumerate() {
         let p = format!("lines_of_sight[{i}]");
@@ -119,10 +123,20 @@ pub(crate) fn check(spec: &StructureSpec) -> Result<(), StructureError> {
             ));
         }
         for (k, t) in l.terms.iter().enumerate() {
-            if !nodes.contains(t.node.as_str()) {
+            let Some(dofs) = dofs_of(&t.node) else {
                 return Err(StructureError::invalid(
                     format!("{p}.terms[{k}].node"),
                     format!("unknown node \"{}\"", t.node),
+                ));
+            };
+            if !dofs[t.dof.index()] {
+                return Err(StructureError::invalid(
+                    format!("{p}.terms[{k}].dof"),
+                    format!(
+                        "imported node \"{}\" has no {} row in the dof table",
+                        t.node,
+                        t.dof.name()
+                    ),
                 ));
             }
             if !t.weight.is_finite() {

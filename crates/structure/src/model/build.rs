@@ -5,10 +5,10 @@ use std::collections::HashMap;
 use std::path::Path;
 
 use super::checks::{
-    check_dof_count, check_frequency_scales, finite, inertia_tensor, non_negative, positive, unique,
+    check_dof_count, check_frequency_scales, check_resolution, finite, inertia_tensor, non_negative, positive, unique,
 };
 use super::{Beam, Cmg, RigidBody, Rotor, StructureModel, Support};
-use crate::geometry::{cross, dot, norm, scale, unit, Node};
+use crate::geometry::{cross, direction, dot, norm, scale, unit, Node};
 use crate::imported::ImportedStructure;
 use crate::parse::parse_spec;
 use crate::spec::{Dof, StructureSpec};
@@ -85,7 +85,8 @@ impl StructureModel {
             for (k, x) in n.position_m.iter().enumerate() {
                 finite(*x, format!("nodes[{i}].position_m[{k}]"))?;
             }
-            index.insert(n.name.as_str(), i);
+            // The model file's nodes follow the imported ones in `nodes`.
+            index.insert(n.name.as_str(), nodes.len());
             nodes.push(Node {
                 name: n.name.clone(),
                 position_m: n.position_m,
@@ -97,10 +98,6 @@ impl StructureModel {
                 .copied()
                 .ok_or_else(|| StructureError::invalid(field, format!("unknown node \"{name}\"")))
         };
-        let extent = nodes
-            .iter()
-            .flat_map(|n| n.position_m)
-            .fold(0.0f64, |a, x| a.max(x.abs()));
         let mut beams = Vec::with_capacity(spec.beams.len());
         for (i, b) in spec.beams.iter().enumerate() {
             let p = format!("beams[{i}]");
@@ -108,8 +105,20 @@ impl StructureModel {
             let to = node(&b.to, format!("{p}.to"))?;
             let (a, c) = (nodes[from].position_m, nodes[to].position_m);
             let d = [c[0] - a[0], c[1] - a[1], c[2] - a[2]];
-            let length_m = norm(d);
-            if length_m.is_nan() || length_m <= 1e-12 * extent.max(f64::MIN_POSITIVE) {
+            let length_m = direction(d).map_or(0.0, |w| {
+                let m = d.iter().fold(0.0f64, |a, x| a.max(x.abs()));
+                m * norm(w)
+            });
+            if !d.iter().all(|x| x.is_finite()) || length_m.is_infinite() {
+                return Err(StructureError::invalid(
+                    format!("{p}.to"),
+                    format!(
+                        "nodes \"{}\" and \"{}\" are farther apart than an f64 holds",
+                        b.from, b.to
+                    ),
+                ));
+            }
+            if !(length_m > 0.0) {
                 return Err(StructureError::invalid(
                     format!("{p}.to"),
                     format!(
@@ -118,15 +127,15 @@ impl StructureModel {
                     ),
                 ));
             }
+            check_resolution(&nodes, [from, to], length_m, &p, imported_nodes.len())?;
             let x = scale(d, 1.0 / length_m);
-            let ys = b.section_y;
-            let ny = norm(ys);
-            if !(ny.is_finite() && ny > 0.0) {
+            let Some(ys) = direction(b.section_y) else {
                 return Err(StructureError::invalid(
                     format!("{p}.section_y"),
                     "zero vector (an axis needs a direction)",
                 ));
-            }
+            };
+            let ny = norm(ys);
             let along = dot(ys, x);
             let yp = [
                 ys[0] - along * x[0],
@@ -263,7 +272,6 @@ impl StructureModel {
                 fixed,
             });
         }
-        crate::response_keys::check(&spec)?;
         let model = StructureModel {
             spec,
             nodes,
@@ -274,6 +282,12 @@ impl StructureModel {
             supports,
             imported,
         };
+        let by_name: HashMap<&str, usize> = (model.nodes.iter().enumerate())
+            .map(|(i, n)| (n.name.as_str(), i))
+            .collect();
+        crate::response_keys::check(&model.spec, |name| {
+            by_name.get(name).map(|&i| model.node_dofs(i))
+        })?;
         model.check_connected()?;
         model.check_file_spins()?;
         model.check_lone_node_mass()?;

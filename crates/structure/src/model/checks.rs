@@ -78,6 +78,48 @@ pub(super) fn check_dof_count(
     ))
 }
 
+/// A member's length resolved by its end nodes' positions
+/// ([`MIN_LENGTH_TO_POSITION_RATIO`](super::MIN_LENGTH_TO_POSITION_RATIO)); the refusal names
+/// the largest coordinate (`nodes[k].position_m[j]`, or `imported.dofs` for an imported
+/// node: `imported` nodes come first in `nodes`).
+pub(super) fn check_resolution(
+    nodes: &[crate::geometry::Node],
+    ends: [usize; 2],
+    length_m: f64,
+    beam: &str,
+    imported: usize,
+) -> Result<(), StructureError> {
+    let ratio = super::MIN_LENGTH_TO_POSITION_RATIO;
+    let (mut at, mut big) = ((ends[0], 0), 0.0f64);
+    for &n in &ends {
+        for (j, x) in nodes[n].position_m.iter().enumerate() {
+            if x.abs() > big {
+                (at, big) = ((n, j), x.abs());
+            }
+        }
+    }
+    if length_m >= ratio * big {
+        return Ok(());
+    }
+    let (n, j) = at;
+    let field = match n.checked_sub(imported) {
+        Some(k) => format!("nodes[{k}].position_m[{j}]"),
+        None => "imported.dofs".to_string(),
+    };
+    Err(StructureError::invalid(
+        field,
+        format!(
+            "|{}| m at node \"{}\" is more than {:e} times the length of {beam} ({} m): \
+             positions hold 16 significant digits, so that length would be lost to rounding \
+             (give positions relative to a point near the structure; README: Input domain)",
+            gyrobeam_numerics::compact(big),
+            nodes[n].name,
+            1.0 / ratio,
+            gyrobeam_numerics::compact(length_m)
+        ),
+    ))
+}
+
 pub(super) fn positive(v: f64, field: String) -> Result<f64, StructureError> {
     if v.is_finite() && v > 0.0 {
         Ok(v)

@@ -137,6 +137,17 @@ pub struct StructureModel {
 /// that never ends.
 pub const BEAM_FREQUENCY_SCALE_RANGE_RAD_S: (f64, f64) = (1e-8, 1e10);
 
+/// The shortest member a model file may give, relative to the largest coordinate magnitude
+/// of its two end nodes: $L \ge 10^{-10} \max|x_i|$. A position is held to 16 significant
+/// digits, so rounding it moves a node by up to $1.1\cdot10^{-16}|x|$ and a member of
+/// length $L$ changes by up to about $2\cdot10^{-16}\max|x|/L$ relative: at this ratio
+/// $2\cdot10^{-6}$, which the frequencies inherit (bending scales as $L^{-2}$). The
+/// finite-element solution itself also loses digits at a large offset (the l-frame, its
+/// positions exact in binary, moved by $10^{10}$ m agreed with the unmoved one to
+/// $5.7\cdot10^{-9}$, by $10^{12}$ m to $3.6\cdot10^{-7}$). A shorter member is refused naming
+/// the coordinate; positions relative to a point near the structure avoid it.
+pub const MIN_LENGTH_TO_POSITION_RATIO: f64 = 1e-10;
+
 impl StructureModel {
     /// The highest frequency scale of the structure [rad/s]: over its beams
     /// $\sqrt{EA/m}/L$, $\sqrt{GJ/I_P}/L$ and $\sqrt{EI/m}/L^2$ (both planes), and for
