@@ -16,6 +16,7 @@ mod fuzz;
 mod highprec;
 mod hostile;
 mod hostile_files;
+mod hostile_inputs;
 mod hybrid;
 mod model;
 mod modes;

@@ -127,14 +127,13 @@ impl SpinProfile {
             option: field.into(),
             reason,
         };
-        let body =
-            crate::limits::read_text(std::path::Path::new(path)).map_err(|message| {
-                StructureError::Io {
-                    field: field.into(),
-                    path: path.into(),
-                    message,
-                }
-            })?;
+        let body = crate::limits::read_text(std::path::Path::new(path)).map_err(|message| {
+            StructureError::Io {
+                field: field.into(),
+                path: path.into(),
+                message,
+            }
+        })?;
         let (mut points, mut lines) = (Vec::new(), Vec::new());
         let mut first = true;
         for (i, line) in body.lines().enumerate() {

@@ -269,7 +269,12 @@ fn check_profiles(
         reason: format!("{name}: {reason}"),
     };
     let parts = rotors.iter().map(|r| ("profile", r.name.as_str()));
-    let parts = parts.chain(model.cmgs().iter().map(|c| ("gimbal-rate", c.name.as_str())));
+    let parts = parts.chain(
+        model
+            .cmgs()
+            .iter()
+            .map(|c| ("gimbal-rate", c.name.as_str())),
+    );
     for ((option, name), p) in parts.zip(prof.iter().chain(gimbal)) {
         if let Some(why) = p.and_then(SpinProfile::defect) {
             return Err(named(option, name, why));

@@ -5,7 +5,8 @@ use std::collections::HashMap;
 use std::path::Path;
 
 use super::checks::{
-    check_dof_count, check_frequency_scales, check_resolution, finite, inertia_tensor, non_negative, positive, unique,
+    check_dof_count, check_frequency_scales, check_resolution, finite, inertia_tensor,
+    non_negative, positive, unique,
 };
 use super::{Beam, Cmg, RigidBody, Rotor, StructureModel, Support};
 use crate::geometry::{cross, direction, dot, norm, scale, unit, Node};
