@@ -5,8 +5,8 @@ use std::collections::HashMap;
 use std::path::Path;
 
 use super::checks::{
-    check_dof_count, check_frequency_scales, check_resolution, finite, inertia_tensor,
-    non_negative, positive, unique,
+    check_dof_count, check_frequency_scales, check_resolution, check_servo_frequency, finite,
+    inertia_tensor, non_negative, positive, unique,
 };
 use super::{Beam, Cmg, RigidBody, Rotor, StructureModel, Support};
 use crate::geometry::{cross, direction, dot, norm, scale, unit, Node};
@@ -254,6 +254,7 @@ impl StructureModel {
                 )?,
                 spin_rad_s: finite(c.spin_rad_s, format!("{p}.spin_rad_s"))?,
             });
+            check_servo_frequency(cmgs.last().expect("pushed"), &p)?;
         }
         let mut supports = Vec::new();
         for (i, s) in spec.supports.iter().enumerate() {

@@ -78,6 +78,30 @@ pub(super) fn check_dof_count(
     ))
 }
 
+/// A CMG servo's frequency $\sqrt{k_g/(J_g + I_T)}$ (the gimbal's inertia about its axis:
+/// frame and rotor, the axis normal to the spin) at most the top of
+/// [`BEAM_FREQUENCY_SCALE_RANGE_RAD_S`], $10^{10}$ rad/s: a stiffer servo is a locked
+/// gimbal (model it as a rotor). Far beyond it the stiffness swamps the structure's in the
+/// frozen-mode solve: the l-frame's CMG at $k_g = 10^{80}$ N m/rad gave 3077 Hz for its
+/// 1.1387 Hz mode, at $10^{300}$ $3\cdot10^{111}$ Hz, and at `f64::MAX` the solver panicked.
+pub(super) fn check_servo_frequency(c: &super::Cmg, p: &str) -> Result<(), StructureError> {
+    let (_, hi) = BEAM_FREQUENCY_SCALE_RANGE_RAD_S;
+    let w =
+        (c.gimbal_stiffness_n_m_rad / (c.gimbal_inertia_kg_m2 + c.transverse_inertia_kg_m2)).sqrt();
+    if w <= hi {
+        return Ok(());
+    }
+    Err(StructureError::invalid(
+        format!("{p}.gimbal_stiffness_n_m_rad"),
+        format!(
+            "the servo frequency sqrt(k_g / (gimbal_inertia_kg_m2 + transverse_inertia_kg_m2)) \
+             = {} rad/s exceeds {hi:e} rad/s (a servo that stiff is a locked gimbal: model \
+             the CMG as a rotor; README: Input domain)",
+            gyrobeam_numerics::compact(w)
+        ),
+    ))
+}
+
 /// A member's length resolved by its end nodes' positions
 /// ([`MIN_LENGTH_TO_POSITION_RATIO`](super::MIN_LENGTH_TO_POSITION_RATIO)); the refusal names
 /// the largest coordinate (`nodes[k].position_m[j]`, or `imported.dofs` for an imported
