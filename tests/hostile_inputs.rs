@@ -362,3 +362,27 @@ fn far_positions_are_answered_or_refused_for_their_precision() {
         "beams[1].to: zero length: nodes \"elbow\" and \"tip\" coincide"
     );
 }
+
+/// A servo stiff enough to swamp the structure (k_g = 1e80 gave 3077 Hz for the l-frame's
+/// 1.14 Hz mode; `f64::MAX` panicked in the frozen-mode solve) is refused by its frequency
+/// $\sqrt{k_g/(J_g + I_T)}$ against 1e10 rad/s; just inside, the model is read. Provenance:
+/// the l-frame's CMG has $J_g + I_T = 0.02 + 0.06 = 0.08$ kg m^2, so the limit is
+/// $k_g = 0.08 \times 10^{20}$ N m/rad.
+#[test]
+fn a_servo_stiffer_than_the_frequency_range_is_refused() {
+    for (k, ok) in [(0.99 * 8e18, true), (1.01 * 8e18, false), (f64::MAX, false)] {
+        let mut v = l_frame();
+        v["cmgs"][0]["gimbal_stiffness_n_m_rad"] = k.into();
+        match model(&v) {
+            Ok(_) => assert!(ok, "{k:e} accepted"),
+            Err(e) => {
+                assert!(!ok, "{k:e}: {e}");
+                assert!(
+                    e.to_string()
+                        .starts_with("cmgs[0].gimbal_stiffness_n_m_rad: the servo frequency"),
+                    "{e}"
+                );
+            }
+        }
+    }
+}
