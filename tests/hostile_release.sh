@@ -301,5 +301,33 @@ case_ complex_modes_beam_spin_1e300 refuse=--spin complex-modes --spin 1e300
 case_ critical_speeds_beam_fe_spin_1e300 refuse=--spin critical-speeds --fe --spin 0:1e300:5
 case_ critical_speeds_beam_closed_form_spin_1e300 answer critical-speeds --spin 0:1e300:5
 
+# --- profiles, imported matrices with beams, axes, far positions, servos (round 2) ---------
+"$bin" model --example l-frame >l.json 2>/dev/null
+printf '0,1e6x\n1,0\n' >typo.csv
+case_ profile_csv_unparsed_first_line refuse=typo.csv simulate --config l.json --profile wheel_tip=csv:typo.csv --duration 0.01
+printf 't_s,spin_rad_s\n0,0\n0.005,1e16\n' >fast.csv
+case_ profile_csv_above_speed_limit refuse=fast.csv simulate --config l.json --profile wheel_tip=csv:fast.csv --duration 0.01
+case_ profile_step_above_speed_limit refuse=--profile simulate --config l.json --profile wheel_tip=step:0:1e16:0.001 --duration 0.01
+"$bin" matrices --config l.json --out lsplit --structure-only >/dev/null 2>&1
+python3 - <<'EOF2'
+import json
+m = json.load(open("lsplit/model.json"))
+m["nodes"] = [{"name": "ext", "position_m": [5.0, 6.0, 0.0]}]
+m["beams"] = [{"name": "boom", "from": "tip", "to": "ext", "mass_per_length_kg_m": 2.0,
+               "ea_n": 5.0e7, "section_y": [-1.0, 0.0, 0.0], "ei_y_n_m2": 1.5e4,
+               "ei_z_n_m2": 1.0e4, "gj_n_m2": 8.0e3, "polar_inertia_per_length_kg_m": 0.01,
+               "elements": 4}]
+m["lines_of_sight"] = [{"name": "los", "terms": [{"node": "tip", "dof": "rz", "weight": 1.0}]}]
+json.dump(m, open("lsplit/ext.json", "w"))
+EOF2
+case_ imported_plus_beam answer campbell --config lsplit/ext.json --spin 0:600:3 --modes 6
+case_ imported_line_of_sight answer frf --config lsplit/ext.json --input wheel_tip.radial_torque --output los --freq 1
+structure axes.json l-frame 'm["rotors"][1]["axis"] = [1e200, 0, 0]; m["beams"][0]["section_y"] = [0, 1e-200, 0]'
+case_ axes_1e200_1e-200 answer campbell --config axes.json --spin 300 --modes 3
+structure far.json l-frame 'for n in m["nodes"]: n["position_m"] = [x + 1e15 for x in n["position_m"]]'
+case_ positions_offset_1e15 refuse=position_m campbell --config far.json --spin 300 --modes 3
+structure servo.json l-frame 'm["cmgs"][0]["gimbal_stiffness_n_m_rad"] = 1.7976931348623157e308'
+case_ servo_stiffness_f64_max refuse=gimbal_stiffness campbell --config servo.json --method fe --spin 0 --modes 4
+
 echo "# $failures failure(s)"
 exit "$failures"

@@ -177,6 +177,7 @@ impl CampbellResult {
         report: CampbellReport,
         discretisation: Option<gyrobeam_fe::Discretisation>,
     ) -> PyResult<Self> {
+        crate::errors::check_finite(&report)?;
         let modes = report.frequency_hz.first().map_or(0, Vec::len);
         let items: Vec<Event> = report.events.iter().map(Event::from_rust).collect();
         let events = PyList::new(py, items)?.into_any().unbind();

@@ -15,6 +15,19 @@ pub(crate) fn structure_error(e: impl std::fmt::Display) -> PyErr {
     PyValueError::new_err(text.strip_prefix("--").unwrap_or(&text).to_string())
 }
 
+/// `ValueError` if a result holds a NaN or an infinity, naming where
+/// (`gyrobeam_numerics::first_non_finite`): the command line's last guard, so that Python
+/// never hands out NaN arrays the command line would refuse to print.
+pub(crate) fn check_finite<T: serde::Serialize + ?Sized>(report: &T) -> Result<(), PyErr> {
+    match gyrobeam::numerics::first_non_finite(report) {
+        None => Ok(()),
+        Some(path) => Err(PyValueError::new_err(format!(
+            "the result is not finite ({path}): an input lies outside the range this method \
+             computes (README: Input domain)"
+        ))),
+    }
+}
+
 /// The text of a model file; `FileNotFoundError` or `OSError("PATH: ...")` if it cannot be
 /// read.
 pub(crate) fn read_file(path: &std::path::Path) -> Result<String, PyErr> {

@@ -98,6 +98,7 @@ pub fn compute(
     let report = py
         .detach(|| gyrobeam::modes_report(&model, spin, modes, points))
         .map_err(value_error)?;
+    crate::errors::check_finite(&report)?;
     Ok(ModesResult {
         spin_rad_s: report.spin_rad_s,
         index: column(py, &report, |m| m.index as i64),

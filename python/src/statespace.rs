@@ -203,6 +203,7 @@ fn array(py: Python<'_>, rows: &[Vec<f64>], cols: usize) -> PyResult<Py<PyArray2
 
 impl StateSpaceResult {
     fn new(py: Python<'_>, ss: StateSpace) -> PyResult<Self> {
+        crate::errors::check_finite(&ss)?;
         let (n, m) = (ss.states.len(), ss.inputs.len());
         Ok(StateSpaceResult {
             a: array(py, &ss.a, n)?,

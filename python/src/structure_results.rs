@@ -68,6 +68,7 @@ impl StructureCampbellResult {
         selection: st::SpinSelection,
         report: st::StructureCampbell,
     ) -> PyResult<Self> {
+        crate::errors::check_finite(&report)?;
         let modes = report.frequency_hz.first().map_or(0, Vec::len);
         let by_rotor = PyDict::new(py);
         for (name, w) in &report.whirl_by_rotor {
@@ -334,6 +335,10 @@ impl StructureModesResult {
         model: &st::StructureModel,
         report: ModesReport,
     ) -> PyResult<Self> {
+        match &report {
+            ModesReport::Fe(r) => crate::errors::check_finite(r)?,
+            ModesReport::Exact(x) => crate::errors::check_finite(x)?,
+        }
         let (method, points) = match &report {
             ModesReport::Fe(_) => ("fe", PyDict::new(py).unbind()),
             ModesReport::Exact(x) => ("exact", member_points(py, x)?),

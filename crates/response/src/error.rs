@@ -30,7 +30,7 @@ pub enum ResponseError {
     #[error(
         "{option}: |{}| rad/s exceeds the limit of {limit_rad_s:.3e} rad/s for the beam model \
          ({:e} x min(L sqrt(EI m), sqrt(GJ I_P)) / I_S; README: Input domain)",
-        gyrobeam_numerics::compact(.spin_rad_s),
+        gyrobeam_numerics::compact(.spin_rad_s.abs()),
         crate::thesis::MAX_BEAM_GYROSCOPIC_RATIO
     )]
     SpinAboveLimit {
