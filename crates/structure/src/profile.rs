@@ -2,6 +2,8 @@
 //! a function of time (step, ramp, sine, or a piecewise linear table read from CSV), with
 //! its exact time integral from $t = 0$ (the commanded gimbal angle).
 
+use std::cmp::Ordering;
+
 use crate::error::StructureError;
 
 /// A rate as a function of time \[rad/s\]: a rotor's relative spin, or a CMG's commanded
@@ -76,9 +78,10 @@ fn num(field: &str, s: &str) -> Result<f64, StructureError> {
 impl SpinProfile {
     /// Parses `step:FROM:TO:AT_S`, `ramp:FROM:TO:END_S`, `sine:MEAN:AMP:FREQ_HZ` or
     /// `csv:PATH` (a file of `t_s,spin_rad_s` lines, blank lines skipped; the first
-    /// non-blank line may be a header of names, see [`is_header`]; any other line that
-    /// does not read as two finite numbers is refused naming the file and line). `field`
-    /// names the option in errors.
+    /// non-blank line is a header if every field is a name: it starts with an ASCII letter
+    /// or `_` and does not read as a number, so `inf` and `nan` are not names; any other
+    /// line that does not read as two finite numbers, `0,1e6x` or `0;5`, is refused naming
+    /// the file and line). `field` names the option in errors.
     pub fn parse(field: &str, text: &str) -> Result<Self, StructureError> {
         let bad = |reason: String| StructureError::Request {
             option: field.into(),
@@ -250,7 +253,7 @@ impl SpinProfile {
                 to_rad_s,
                 end_s,
             } => {
-                if !(*end_s > 0.0) {
+                if end_s.is_nan() || *end_s <= 0.0 {
                     return Some("ramp end time must be positive".into());
                 }
                 (vec![*from_rad_s, *to_rad_s, *end_s], &[])
@@ -264,7 +267,9 @@ impl SpinProfile {
                 if p.is_empty() {
                     return Some("a table needs at least one point".into());
                 }
-                if p.windows(2).any(|w| !(w[1].0 > w[0].0)) {
+                let increasing =
+                    |w: &[(f64, f64)]| w[1].0.partial_cmp(&w[0].0) == Some(Ordering::Greater);
+                if !p.windows(2).all(increasing) {
                     return Some("table times must increase".into());
                 }
                 (Vec::new(), p)

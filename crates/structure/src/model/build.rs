@@ -119,7 +119,7 @@ impl StructureModel {
                     ),
                 ));
             }
-            if !(length_m > 0.0) {
+            if length_m.is_nan() || length_m <= 0.0 {
                 return Err(StructureError::invalid(
                     format!("{p}.to"),
                     format!(
