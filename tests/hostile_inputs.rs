@@ -386,3 +386,35 @@ fn a_servo_stiffer_than_the_frequency_range_is_refused() {
         }
     }
 }
+
+/// Python's `Structure.campbell` at 1e300 rad/s answered 5.5 Hz (the exact frequencies
+/// drift beyond 1e16 rad/s, README "Structure speeds"): the limit was checked by the
+/// command line only. The analyses now check their driven speeds themselves.
+/// Provenance: the limit is the model's `spin_limit_rad_s` of the first driven part.
+#[test]
+fn analyses_refuse_driven_speeds_above_the_limit() {
+    let m = model(&l_frame()).unwrap();
+    let names: Vec<String> = vec!["wheel_elbow".into()];
+    let over = 1.01 * m.spin_limit_rad_s(0);
+    let a = StructureAnalysis::new(&m, 3, &FeOptions::default()).unwrap();
+    let sel = SpinSelection::new(&a, &names).unwrap();
+    let fe = campbell(&a, &sel, &[0.0, over], 3).unwrap_err().to_string();
+    let fe_modes = gyrobeam_structure::modes(&a, &sel, -over, 3)
+        .unwrap_err()
+        .to_string();
+    let x = gyrobeam_exact::ExactStructure::new(&m).unwrap();
+    let xsel = x.selection(&names).unwrap();
+    let exact = x.frequencies(&xsel, &[over], 3).unwrap_err().to_string();
+    let exact_modes = x.modes(&xsel, over, 3, 5).unwrap_err().to_string();
+    for e in [fe, fe_modes, exact, exact_modes] {
+        assert!(
+            e.starts_with("spin: |")
+                && e.contains("exceeds the limit")
+                && e.contains("wheel_elbow"),
+            "{e}"
+        );
+    }
+    // Inside it, and at the file speeds (no part driven), both answer.
+    assert!(campbell(&a, &sel, &[0.99 * m.spin_limit_rad_s(0)], 3).is_ok());
+    assert!(x.frequencies(&xsel, &[1000.0], 3).is_ok());
+}

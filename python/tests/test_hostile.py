@@ -6,6 +6,7 @@ never the death of the interpreter."""
 from __future__ import annotations
 
 import json
+import math
 import subprocess
 import sys
 from pathlib import Path
@@ -241,3 +242,33 @@ def test_far_positions_name_the_coordinate():
         n["position_m"] = [x + 1e15 for x in n["position_m"]]
     e = _refused(lambda: _structure(d))
     assert str(e).startswith("nodes[1].position_m[0]: ") and "rounding" in str(e), e
+
+
+L_FRAME = gyrobeam.Structure.example("l-frame")
+THESIS = gyrobeam.Model.thesis()
+
+HOSTILE_ARGUMENTS = {
+    "modes 0": lambda: L_FRAME.campbell([0.0], modes=0),
+    "modes 1e20": lambda: L_FRAME.campbell([0.0], modes=10**20),
+    "modes -1": lambda: L_FRAME.modes(0.0, modes=-1),
+    "keep 0": lambda: L_FRAME.campbell([0.0], modes=3, keep=0),
+    "spin nan": lambda: L_FRAME.campbell([math.nan], modes=3),
+    "spin inf": lambda: L_FRAME.modes(math.inf, modes=3),
+    "spin 1e300": lambda: L_FRAME.campbell([1e300], modes=3),
+    "rotor unknown": lambda: L_FRAME.campbell([0.0], modes=3, rotor="nowhere"),
+    "method unknown": lambda: L_FRAME.campbell([0.0], modes=3, method="bogus"),
+    "points 1e9": lambda: L_FRAME.modes(0.0, modes=3, method="exact", points=10**9),
+    "input unknown": lambda: L_FRAME.statespace(100.0, ["nowhere.fx"], ["tip.ux"]),
+    "output unknown": lambda: L_FRAME.statespace(100.0, ["tip.fx"], ["tip"]),
+    "damping 1": lambda: L_FRAME.statespace(100.0, ["tip.fx"], ["tip.ux"], damping=1.0),
+    "damping nan": lambda: THESIS.statespace(100.0, ["tip.fx"], ["tip.ux"], damping=math.nan),
+    "elements 1e9": lambda: THESIS.statespace(100.0, ["tip.fx"], ["tip.ux"], elements=10**9),
+    "beam spin 1e300": lambda: THESIS.statespace(1e300, ["tip.fx"], ["tip.ux"]),
+    "beam modes 1e9": lambda: THESIS.modes(0.0, modes=10**9),
+    "beam points 0": lambda: THESIS.modes(0.0, modes=3, points=0),
+}
+
+
+@pytest.mark.parametrize("case", sorted(HOSTILE_ARGUMENTS))
+def test_hostile_arguments_raise_ordinary_exceptions(case):
+    _refused(HOSTILE_ARGUMENTS[case])

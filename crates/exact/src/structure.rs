@@ -90,13 +90,23 @@ impl ExactStructure {
         Ok(SpinSelection { driven })
     }
 
-    /// Sets the driven parts of `model` to `spin_rad_s` (the others keep their file spin).
+    /// Sets the driven parts of `model` to `spin_rad_s` (the others keep their file spin),
+    /// refused above their limit ([`SpinSelection::check_speeds`]).
     pub fn set_driven(
         &self,
         model: &mut ExactModel,
         selection: &SpinSelection,
         spin_rad_s: f64,
     ) -> Result<(), ExactError> {
+        // The limit the command line's --spin obeys, checked here for every caller.
+        selection
+            .check_speeds(&self.model, "spin", &[spin_rad_s])
+            .map_err(|e| match e {
+                gyrobeam_structure::StructureError::Request { option, reason } => {
+                    crate::error::invalid(option, reason)
+                }
+                other => crate::error::invalid("spin", other.to_string()),
+            })?;
         let nr = self.model.rotors().len();
         for &i in &selection.driven {
             if i < nr {

@@ -68,6 +68,26 @@ impl SpinSelection {
         }
     }
 
+    /// Refuses a speed of the driven parts above their
+    /// [`StructureModel::spin_limit_rad_s`](crate::StructureModel::spin_limit_rad_s),
+    /// naming `option` (the analyses check it themselves, so that no front end can skip
+    /// the limit the command line's `--spin` obeys; the file speeds were checked when the
+    /// model was read).
+    pub fn check_speeds(
+        &self,
+        model: &crate::StructureModel,
+        option: &str,
+        spins_rad_s: &[f64],
+    ) -> Result<(), StructureError> {
+        if self.driven.is_empty() {
+            return Ok(());
+        }
+        let all = model.spinner_names();
+        let names: Vec<String> = self.driven.iter().map(|&i| all[i].to_string()).collect();
+        let top = spins_rad_s.iter().fold(0.0f64, |a, w| a.max(w.abs()));
+        model.check_spin(option, &names, top)
+    }
+
     /// The spins of all parts when the driven ones run at `spin_rad_s`.
     pub fn spins(&self, analysis: &StructureAnalysis, spin_rad_s: f64) -> Vec<f64> {
         let mut s = analysis.model.file_spins_rad_s();
@@ -300,6 +320,7 @@ pub fn campbell_with_progress(
     modes: usize,
     progress: &(dyn Fn(usize) + Sync),
 ) -> Result<StructureCampbell, StructureError> {
+    selection.check_speeds(&analysis.model, "spin", spins_rad_s)?;
     let names: Vec<String> = analysis
         .model
         .spinner_names()

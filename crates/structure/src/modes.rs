@@ -101,6 +101,7 @@ pub fn modes(
     modes: usize,
 ) -> Result<StructureModes, StructureError> {
     let model = &analysis.model;
+    selection.check_speeds(model, "spin", &[spin_rad_s])?;
     let sys = &analysis.system;
     let spins = selection.spins(analysis, spin_rad_s);
     let s = analysis.reduced.spectrum_first(&spins, modes);
