@@ -18,13 +18,17 @@ import pytest
 import gyrobeam
 
 
+ORDINARY = (ValueError, OSError, OverflowError)
+
+
 def _refused(call: Callable[[], Any]) -> BaseException:
-    """The exception `call` raises: ValueError or OSError with a one-line message."""
+    """The exception `call` raises: ValueError or OSError with a one-line message
+    (OverflowError where Python itself cannot convert an argument, an int above 2^63)."""
     try:
         call()
     except BaseException as e:  # noqa: BLE001 - PanicException must be seen, not skipped
         assert type(e).__name__ != "PanicException", repr(e)
-        assert isinstance(e, (ValueError, OSError)), repr(e)
+        assert isinstance(e, ORDINARY), repr(e)
         assert str(e) and "\n" not in str(e), repr(e)
         return e
     raise AssertionError("accepted")
