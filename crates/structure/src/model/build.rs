@@ -9,7 +9,7 @@ use super::checks::{
     inertia_tensor, non_negative, positive, unique,
 };
 use super::{Beam, Cmg, RigidBody, Rotor, StructureModel, Support};
-use crate::geometry::{cross, direction, dot, norm, scale, unit, Node};
+use crate::geometry::{cross, direction, dot, norm, safe_norm, scale, unit, Node};
 use crate::imported::ImportedStructure;
 use crate::parse::parse_spec;
 use crate::spec::{Dof, StructureSpec};
@@ -106,10 +106,7 @@ impl StructureModel {
             let to = node(&b.to, format!("{p}.to"))?;
             let (a, c) = (nodes[from].position_m, nodes[to].position_m);
             let d = [c[0] - a[0], c[1] - a[1], c[2] - a[2]];
-            let length_m = direction(d).map_or(0.0, |w| {
-                let m = d.iter().fold(0.0f64, |a, x| a.max(x.abs()));
-                m * norm(w)
-            });
+            let length_m = safe_norm(d);
             if !d.iter().all(|x| x.is_finite()) || length_m.is_infinite() {
                 return Err(StructureError::invalid(
                     format!("{p}.to"),
