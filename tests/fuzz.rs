@@ -233,3 +233,9 @@ proptest! {
         }
     }
 }
+
+/// Hostile structure, imported-matrix, profile and response inputs (issue 21): fixed-seed
+/// random mutations of the l-frame example run through the library entry points. Each
+/// case is either refused with a one-line error or answered with finite numbers; a panic
+/// fails the test with the case's input. The counts are printed (`--nocapture`).
+mod structure_inputs;

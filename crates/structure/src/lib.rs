@@ -59,7 +59,7 @@ pub use krylov::STURM_MARGIN;
 pub use ldlt::{PivotBreakdown, SparseLdlt};
 pub use model::{
     check_name, Beam, Cmg, Node, RigidBody, Rotor, StructureModel, Support,
-    BEAM_FREQUENCY_SCALE_RANGE_RAD_S, MAX_NAME_LEN, NAME_RULE,
+    BEAM_FREQUENCY_SCALE_RANGE_RAD_S, MAX_NAME_LEN, MIN_LENGTH_TO_POSITION_RATIO, NAME_RULE,
 };
 pub use modes::{
     modes, EnergyShares, NodeMotion, StructureMode, StructureModes, IMPORTED_MEMBER, NORMALISATION,
