@@ -189,8 +189,8 @@ fn passes(work: usize) -> String {
 
 /// Refuses an exact-method request above
 /// [`MAX_EXACT_WORK`](st::limits::MAX_EXACT_WORK): roots x max(order, 40)^3, the order of
-/// the dynamic matrix being the nodes' free (unsupported) freedoms plus one per CMG; `work`
-/// passes over the `speeds` the user asked for.
+/// the dynamic matrix being the nodes' free (unsupported) freedoms plus one per CMG and one
+/// pole coordinate per member; `work` passes over the `speeds` the user asked for.
 fn exact_work(
     model: &st::StructureModel,
     speeds: usize,
@@ -204,12 +204,15 @@ fn exact_work(
         }
     }
     let supported: usize = fixed.iter().flatten().filter(|&&f| f).count();
-    let order = 6 * model.nodes().len() - supported + model.cmgs().len();
+    // Near a member's clamped-end frequencies its pole blocks add coordinates of their
+    // own (up to 8 a member; measured, one a member on average: 1,000 parallel members
+    // took 18.6 s for 10 modes, 300 took 0.6 s).
+    let order = 6 * model.nodes().len() - supported + model.cmgs().len() + model.beams().len();
     let roots = (work * speeds) as f64 * modes as f64;
     st::limits::check_work(
         "--spin/--modes",
         &format!(
-            "{speeds} speeds{} x {modes} modes x {}^3 (dynamic matrix order)",
+            "{speeds} speeds{} x {modes} modes x {}^3 (dynamic matrix order with the members' pole coordinates)",
             passes(work),
             order.max(40)
         ),

@@ -17,6 +17,7 @@ mod highprec;
 mod hostile;
 mod hostile_files;
 mod hostile_inputs;
+mod hostile_sizes;
 mod hybrid;
 mod model;
 mod modes;

@@ -198,3 +198,49 @@ fn structure_only_export_feeds_every_structure_command() {
     );
     std::fs::remove_dir_all(&out).unwrap();
 }
+
+/// The exact method's work estimate counts one pole coordinate per member (its pole blocks
+/// add coordinates near their clamped frequencies): 1,000 parallel members between the
+/// l-frame's nodes took 18.6 s for 10 modes where the estimate said 18 freedoms. Refused
+/// up front naming `--spin/--modes`; `--method fe` answers.
+#[test]
+fn exact_work_counts_the_members_pole_coordinates() {
+    let mut v: serde_json::Value =
+        serde_json::from_str(gyrobeam_structure::examples::l_frame()).unwrap();
+    let b = v["beams"][0].clone();
+    let extra: Vec<serde_json::Value> = (0..1000)
+        .map(|i| {
+            let mut b = b.clone();
+            b["name"] = format!("p{i}").into();
+            b["elements"] = 1.into();
+            b
+        })
+        .collect();
+    v["beams"].as_array_mut().unwrap().extend(extra);
+    let dir = std::env::temp_dir().join(format!("gyrobeam-par-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let path = dir.join("par.json");
+    std::fs::write(&path, v.to_string()).unwrap();
+    let run = |method: Option<&str>| {
+        let mut c = std::process::Command::new(env!("CARGO_BIN_EXE_gyrobeam"));
+        c.args(["campbell", "--modes", "10", "--config"]).arg(&path);
+        if let Some(m) = method {
+            c.args(["--method", m]);
+        }
+        c.output().unwrap()
+    };
+    let o = run(None);
+    assert_eq!(o.status.code(), Some(2));
+    let err = String::from_utf8_lossy(&o.stderr);
+    assert!(
+        err.contains("--spin/--modes") && err.contains("pole coordinates"),
+        "{err}"
+    );
+    let o = run(Some("fe"));
+    assert_eq!(
+        o.status.code(),
+        Some(0),
+        "{}",
+        String::from_utf8_lossy(&o.stderr)
+    );
+}

@@ -198,15 +198,24 @@ impl StructureAnalysis {
     /// The shaft-tip ellipse of each spinning part for a reduced shape `x` (only the rows
     /// at the mesh points' rotations); see [`StructureAnalysis::ellipses`] for the rule.
     pub fn ellipses_reduced(&self, x: &DVector<Complex64>, spinning: bool) -> Vec<ShaftEllipse> {
-        let rot = self.rotation_rows.map(|v| Complex64::new(v, 0.0)) * x;
-        let largest = gyrobeam_numerics::largest_rotation(
-            rot.as_slice().chunks_exact(3).map(|t| [t[0], t[1], t[2]]),
-        );
+        // Real rows times the real and imaginary parts: no complex copy of the (3 x mesh
+        // points) x basis rows for each shape.
+        let (re, im) = (x.map(|c| c.re), x.map(|c| c.im));
+        let times = |rows: &nalgebra::DMatrix<f64>| -> Vec<Complex64> {
+            let (a, b) = (rows * &re, rows * &im);
+            a.iter()
+                .zip(b.iter())
+                .map(|(&p, &q)| Complex64::new(p, q))
+                .collect()
+        };
+        let rot = times(&self.rotation_rows);
+        let largest =
+            gyrobeam_numerics::largest_rotation(rot.chunks_exact(3).map(|t| [t[0], t[1], t[2]]));
         self.spinner_axes()
             .into_iter()
             .zip(&self.spinner_rows)
             .map(|((_, axis), rows)| {
-                let th = rows.map(|v| Complex64::new(v, 0.0)) * x;
+                let th = times(rows);
                 ShaftEllipse::new([th[0], th[1], th[2]], axis).classified(largest, spinning)
             })
             .collect()

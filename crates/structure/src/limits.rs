@@ -20,6 +20,13 @@ use crate::StructureError;
 /// sweep limits below bound the modes and speeds asked of such a mesh.
 pub const MAX_DOF: usize = 32_000;
 
+/// The most (rotors + CMGs) x coordinates of a structure model: each spinning part's
+/// gyroscopic matrix $G_r$ is kept over every coordinate (8 bytes of row pointers a
+/// coordinate), so 20,000 CMGs on one node (20,018 coordinates) asked for 3.2 GB before
+/// any check. $2\cdot10^7$ is 160 MB: 600 parts on the largest mesh ([`MAX_DOF`]).
+/// Refused at validation naming `cmgs` or `rotors`.
+pub const MAX_PART_COORDINATES: usize = 20_000_000;
+
 /// The largest frozen-mode setup of one finite-element analysis:
 /// coordinates x (kept modes + attachment vectors)^2 (6,007 coordinates with 256 vectors,
 /// 3.9e8, took 4.3 s CPU under load; with 310 vectors 6.4 s).

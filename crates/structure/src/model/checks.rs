@@ -57,6 +57,25 @@ pub(super) fn check_dof_count(
         .saturating_mul(6)
         .saturating_add(spec.cmgs.len())
         .saturating_add(imported_rows);
+    // Each spinning part's gyroscopic matrix is a sparse matrix over every coordinate
+    // (its row pointers alone are 8 bytes a coordinate).
+    let parts = spec.rotors.len().saturating_add(spec.cmgs.len());
+    let entries = parts.saturating_mul(dof);
+    if dof <= limit && entries > crate::limits::MAX_PART_COORDINATES {
+        let field = if spec.cmgs.len() >= spec.rotors.len() {
+            "cmgs"
+        } else {
+            "rotors"
+        };
+        return Err(StructureError::invalid(
+            field,
+            format!(
+                "{parts} rotors and CMGs x {dof} coordinates = {entries} exceeds the limit of {} \
+                 (README: Input domain)",
+                crate::limits::MAX_PART_COORDINATES
+            ),
+        ));
+    }
     if dof <= limit {
         return Ok(());
     }
