@@ -54,3 +54,41 @@ fn the_exact_method_refuses_more_freedoms_than_its_dense_matrix_takes() {
     assert!(matches!(e, ExactError::Unsupported { .. }), "{e:?}");
     assert!(e.to_string().contains("exceed the 2000"), "{e}");
 }
+
+/// A model whose members couple every node to every other (the complete graph of 400
+/// nodes, 79,800 members, 2,400 coordinates: a dense factor of about $2.4^3/3\cdot10^9$
+/// multiply-adds times the blocks' 216): refused when read, naming `beams`, before the
+/// mesh is assembled (the complete graph of 700 nodes took 20.8 s and 2.6 GB to assemble
+/// and factor symbolically before the same refusal; now 5.3 s, the parse of its 56 MB).
+#[test]
+fn a_densely_coupled_mesh_is_refused_before_assembly() {
+    let n = 400;
+    let nodes: Vec<String> = (0..n)
+        .map(|i| {
+            let a = i as f64 * 2.4;
+            format!(
+                r#"{{"name": "n{i}", "position_m": [{:?}, {:?}, {:?}]}}"#,
+                a.cos() * (1.0 + 0.01 * i as f64),
+                a.sin() * (1.0 + 0.01 * i as f64),
+                0.05 * i as f64
+            )
+        })
+        .collect();
+    let mut beams = Vec::new();
+    for i in 0..n {
+        for j in i + 1..n {
+            beams.push(format!(
+                r#"{{"name": "b{i}_{j}", "from": "n{i}", "to": "n{j}", "mass_per_length_kg_m": 1.0, "ea_n": 1e7, "section_y": [1.0, 0.0, 0.0], "ei_y_n_m2": 1e3, "ei_z_n_m2": 1e3, "gj_n_m2": 1e3, "polar_inertia_per_length_kg_m": 0.01, "elements": 1}}"#
+            ));
+        }
+    }
+    let text = format!(
+        r#"{{"nodes": [{}], "beams": [{}]}}"#,
+        nodes.join(","),
+        beams.join(",")
+    );
+    let e = StructureModel::from_json_str(&text)
+        .unwrap_err()
+        .to_string();
+    assert!(e.starts_with("beams:") && e.contains("so densely"), "{e}");
+}

@@ -181,6 +181,32 @@ impl AssembledSystem {
                  clamped modes",
             ));
         }
+        self.check_factor_size()
+    }
+
+    /// Refuses a mesh whose sparse factor would hold more than
+    /// [`MAX_FACTOR_ENTRIES`](crate::limits::MAX_FACTOR_ENTRIES) entries or take more than
+    /// [`MAX_FACTOR_WORK`](crate::limits::MAX_FACTOR_WORK) multiply-adds (members coupling
+    /// almost every node to every other), naming `beams`.
+    pub fn check_factor_size(&self) -> Result<(), StructureError> {
+        let pattern = self.stiffness.combine(1.0, &self.mass, 1.0);
+        let (entries, work) = crate::SparseLdlt::factor_size(&pattern);
+        let (limit, most) = (
+            crate::limits::MAX_FACTOR_ENTRIES,
+            crate::limits::MAX_FACTOR_WORK,
+        );
+        if entries > limit || work > most {
+            return Err(StructureError::invalid(
+                "beams",
+                format!(
+                    "the members couple the mesh so densely that its factor would hold \
+                     {entries} entries and take {} multiply-adds, above the limits of {limit} \
+                     and {} (README: Input domain)",
+                    gyrobeam_numerics::compact(work),
+                    gyrobeam_numerics::compact(most)
+                ),
+            ));
+        }
         Ok(())
     }
 

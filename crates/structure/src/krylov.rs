@@ -285,6 +285,9 @@ impl<'a> Run<'a> {
     /// vectors in the processed part of the basis (columns).
     pub(crate) fn ritz(&self, want: usize) -> (Vec<f64>, DMatrix<f64>) {
         let s = self.len();
+        if s == 0 {
+            return (Vec::new(), DMatrix::zeros(0, 0));
+        }
         let entry = |i: usize, j: usize| -> f64 {
             match (self.coef[j].get(i), self.coef[i].get(j)) {
                 (Some(a), Some(b)) => 0.5 * (a + b),

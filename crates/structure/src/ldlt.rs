@@ -86,6 +86,19 @@ impl SparseLdlt {
         (neg, self.n - neg)
     }
 
+    /// The number of off-diagonal entries $L$ would have for `a` and the multiply-adds of
+    /// its numeric factorisation, $\sum_k c_k^2$ over the column counts $c_k$ (the ordering
+    /// and symbolic phase only, time proportional to the entries): the size check before a
+    /// factor.
+    pub fn factor_size(a: &CsrMatrix) -> (usize, f64) {
+        let s = Symbolic::of(a);
+        let work =
+            s.lp.windows(2)
+                .map(|w| ((w[1] - w[0]) as f64).powi(2))
+                .sum();
+        (s.lp[a.dim()], work)
+    }
+
     /// Number of stored off-diagonal entries of $L$.
     pub fn factor_nonzeros(&self) -> usize {
         self.lx.len()

@@ -27,6 +27,20 @@ pub const MAX_DOF: usize = 32_000;
 /// Refused at validation naming `cmgs` or `rotors`.
 pub const MAX_PART_COORDINATES: usize = 20_000_000;
 
+/// The most off-diagonal entries of the sparse factor of a structure's $K + \sigma M$ (its
+/// fill from the mesh's connectivity, [`crate::SparseLdlt::factor_entries`]): $2\cdot10^7$,
+/// 320 MB ($LDL^T$) or 480 MB (the LU of `simulate`). Frames stay far below it (a
+/// 5,000-spoke star: 255,015; the 30,006-coordinate L-frame: about 255,000); a mesh whose
+/// members couple almost every node to every other would fill the factor and is refused
+/// naming `beams` before anything is factored.
+pub const MAX_FACTOR_ENTRIES: usize = 20_000_000;
+
+/// The most multiply-adds of one sparse factorisation of a structure's $K + \sigma M$
+/// ($\sum_k c_k^2$ over its column counts): $2\cdot10^9$, about a second (the frozen
+/// modes factor a few times). A 5,000-spoke star needs about $10^6$, the 30,006-coordinate
+/// L-frame about $3\cdot10^6$. Refused naming `beams` with [`MAX_FACTOR_ENTRIES`].
+pub const MAX_FACTOR_WORK: f64 = 2e9;
+
 /// The largest frozen-mode setup of one finite-element analysis:
 /// coordinates x (kept modes + attachment vectors)^2 (6,007 coordinates with 256 vectors,
 /// 3.9e8, took 4.3 s CPU under load; with 310 vectors 6.4 s).

@@ -23,6 +23,11 @@ use std::collections::{BinaryHeap, HashMap};
 
 use crate::sparse::CsrMatrix;
 
+/// Entries merged into the elimination graph after which the ordering stops (the rest in
+/// index order): about a second of work; a frame's graph needs a small fraction of it (a
+/// 5,000-spoke star about $10^6$).
+const ORDERING_WORK: usize = 400_000_000;
+
 /// The elimination order of the coordinates of the symmetric pattern of `a`: `order[k]` is
 /// the coordinate eliminated `k`-th.
 pub(crate) fn minimum_degree(a: &CsrMatrix) -> Vec<usize> {
@@ -71,9 +76,18 @@ pub(crate) fn minimum_degree(a: &CsrMatrix) -> Vec<usize> {
     let mut current: Vec<usize> = (0..groups).map(|g| degree(&adj, g)).collect();
     let mut done = vec![false; groups];
     let mut order = Vec::with_capacity(n);
+    let mut work = 0usize;
     while let Some(Reverse((d, _, v))) = heap.pop() {
         if done[v] || d != current[v] {
             continue;
+        }
+        if work > ORDERING_WORK {
+            // A graph this dense fills its factor whatever the order: the rest in index
+            // order (the assembly's own), for the factor-size check to refuse.
+            for g in (0..groups).filter(|&g| !done[g]) {
+                order.extend_from_slice(&members[g]);
+            }
+            break;
         }
         done[v] = true;
         order.extend_from_slice(&members[v]);
@@ -112,6 +126,7 @@ pub(crate) fn minimum_degree(a: &CsrMatrix) -> Vec<usize> {
                     merged.push(x);
                 }
             }
+            work += merged.len();
             adj[u] = merged;
             let d = degree(&adj, u);
             current[u] = d;

@@ -185,6 +185,10 @@ pub(crate) fn rayleigh_ritz(
     let a = Shifted::new(m, k, sigma);
     let w = energy_orthonormal(&a, rigid, basis);
     let q = w.len();
+    if q == 0 {
+        // Nothing left of the basis (nalgebra's eigen-solver takes no empty matrix).
+        return Ok((Vec::new(), DMatrix::zeros(n, 0)));
+    }
     let mw: Vec<Vec<f64>> = w.iter().map(|c| a.m_times(c)).collect();
     let s = DMatrix::from_fn(q, q, |i, j| dot(&w[i], &mw[j]));
     let s = (&s + s.transpose()) * 0.5;

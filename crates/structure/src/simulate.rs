@@ -356,6 +356,7 @@ pub fn simulate(
         }
     }
     let sys = AssembledSystem::new(model);
+    sys.check_factor_size()?;
     let n = sys.dim();
     let work = steps_f * n as f64;
     if work > params.max_work {

@@ -5,8 +5,8 @@ use std::collections::HashMap;
 use std::path::Path;
 
 use super::checks::{
-    check_dof_count, check_frequency_scales, check_resolution, check_servo_frequency, finite,
-    inertia_tensor, non_negative, positive, unique,
+    check_dof_count, check_fill, check_frequency_scales, check_resolution, check_servo_frequency,
+    finite, inertia_tensor, non_negative, positive, unique,
 };
 use super::{Beam, Cmg, RigidBody, Rotor, StructureModel, Support};
 use crate::geometry::{cross, direction, dot, norm, safe_norm, scale, unit, Node};
@@ -177,6 +177,7 @@ impl StructureModel {
             check_frequency_scales(beams.last().expect("pushed"), &p)?;
         }
         check_dof_count(&spec, imported.as_ref().map_or(0, |i| i.rows.len()))?;
+        check_fill(nodes.len(), &beams)?;
         let mut rigid_bodies = Vec::new();
         for (i, r) in spec.rigid_bodies.iter().enumerate() {
             let p = format!("rigid_bodies[{i}]");

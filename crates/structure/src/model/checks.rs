@@ -40,6 +40,42 @@ pub(super) fn check_frequency_scales(b: &Beam, p: &str) -> Result<(), StructureE
     Ok(())
 }
 
+/// Refuses, before anything is assembled, a model whose members couple its nodes so densely
+/// that the sparse factor of its mesh would exceed
+/// [`MAX_FACTOR_ENTRIES`](crate::limits::MAX_FACTOR_ENTRIES) or
+/// [`MAX_FACTOR_WORK`](crate::limits::MAX_FACTOR_WORK): the factor of the graph of the
+/// model's nodes (an edge per member; a beam's interior mesh nodes are a chain, eliminated
+/// without fill) in 6 x 6 blocks, $36\times$ its entries and $216\times$ its work (the
+/// complete graph of 700 nodes: 8,817,900 entries, as the assembled mesh's factor has,
+/// where assembling 244,650 members had taken 20 s before the same refusal).
+pub(super) fn check_fill(nodes: usize, beams: &[Beam]) -> Result<(), StructureError> {
+    let mut t: Vec<(usize, usize, f64)> = (0..nodes).map(|i| (i, i, 1.0)).collect();
+    for b in beams {
+        t.push((b.from, b.to, 1.0));
+        t.push((b.to, b.from, 1.0));
+    }
+    let graph = crate::sparse::CsrMatrix::from_triplets(nodes, t);
+    let (entries, work) = crate::SparseLdlt::factor_size(&graph);
+    let (entries, work) = (entries.saturating_mul(36), work * 216.0);
+    let (limit, most) = (
+        crate::limits::MAX_FACTOR_ENTRIES,
+        crate::limits::MAX_FACTOR_WORK,
+    );
+    if entries > limit || work > most {
+        return Err(StructureError::invalid(
+            "beams",
+            format!(
+                "the members couple the nodes so densely that the mesh's factor would hold \
+                 about {entries} entries and take {} multiply-adds, above the limits of {limit} \
+                 and {} (README: Input domain)",
+                gyrobeam_numerics::compact(work),
+                gyrobeam_numerics::compact(most)
+            ),
+        ));
+    }
+    Ok(())
+}
+
 /// Refuses a mesh of more than [`MAX_DOF`](crate::limits::MAX_DOF) coordinates before it is
 /// built, naming the beam with the most elements.
 pub(super) fn check_dof_count(
