@@ -191,23 +191,7 @@ impl AssembledSystem {
     pub fn check_factor_size(&self) -> Result<(), StructureError> {
         let pattern = self.stiffness.combine(1.0, &self.mass, 1.0);
         let (entries, work) = crate::SparseLdlt::factor_size(&pattern);
-        let (limit, most) = (
-            crate::limits::MAX_FACTOR_ENTRIES,
-            crate::limits::MAX_FACTOR_WORK,
-        );
-        if entries > limit || work > most {
-            return Err(StructureError::invalid(
-                "beams",
-                format!(
-                    "the members couple the mesh so densely that its factor would hold \
-                     {entries} entries and take {} multiply-adds, above the limits of {limit} \
-                     and {} (README: Input domain)",
-                    gyrobeam_numerics::compact(work),
-                    gyrobeam_numerics::compact(most)
-                ),
-            ));
-        }
-        Ok(())
+        crate::limits::check_factor(entries, work, "the mesh", "")
     }
 
     /// Assembles `model`.

@@ -131,24 +131,13 @@ impl SparseLdlt {
             flag[k] = k;
             let mut diag = 0.0;
             for (c, v) in a.row(perm[k]) {
-                let mut i = pinv[c];
+                let i = pinv[c];
                 if i == k {
                     diag += v;
                 }
                 if i <= k {
                     y[i] += v;
-                    let mut len = 0;
-                    while flag[i] != k {
-                        pattern[len] = i;
-                        len += 1;
-                        flag[i] = k;
-                        i = parent[i];
-                    }
-                    while len > 0 {
-                        top -= 1;
-                        len -= 1;
-                        pattern[top] = pattern[len];
-                    }
+                    top = push_path(i, k, &parent, &mut flag, &mut pattern, top);
                 }
             }
             d[k] = y[k];
@@ -194,29 +183,17 @@ impl SparseLdlt {
 
     /// Solves $A x = b$ in place.
     pub fn solve_in_place(&self, b: &mut [f64]) {
-        let n = self.n;
-        let mut x: Vec<f64> = self.perm.iter().map(|&i| b[i]).collect();
-        for j in 0..n {
-            let xj = x[j];
-            if xj != 0.0 {
-                for p in self.lp[j]..self.lp[j + 1] {
-                    x[self.li[p]] -= self.lx[p] * xj;
-                }
-            }
-        }
-        for (xj, dj) in x.iter_mut().zip(&self.d) {
-            *xj /= dj;
-        }
-        for j in (0..n).rev() {
-            let mut s = x[j];
-            for p in self.lp[j]..self.lp[j + 1] {
-                s -= self.lx[p] * x[self.li[p]];
-            }
-            x[j] = s;
-        }
-        for (k, &i) in self.perm.iter().enumerate() {
-            b[i] = x[k];
-        }
+        solve_ldu(
+            Factors {
+                perm: &self.perm,
+                lp: &self.lp,
+                li: &self.li,
+                lx: &self.lx,
+                ux: &self.lx,
+                d: &self.d,
+            },
+            b,
+        );
     }
 }
 
@@ -275,4 +252,69 @@ impl Symbolic {
             lp,
         }
     }
+}
+
+/// The arrays of $PAP^T = LDU$ stored by columns of $L$ (rows of $U$ on the same pattern;
+/// $U = L^T$ for the symmetric factor).
+pub(crate) struct Factors<'a> {
+    pub(crate) perm: &'a [usize],
+    pub(crate) lp: &'a [usize],
+    pub(crate) li: &'a [usize],
+    pub(crate) lx: &'a [f64],
+    pub(crate) ux: &'a [f64],
+    pub(crate) d: &'a [f64],
+}
+
+/// Solves $Ax = b$ in place with the factors of $PAP^T = LDU$: $Lz = Pb$ by columns,
+/// $D$, then $U$ by rows, and the permutation undone.
+pub(crate) fn solve_ldu(f: Factors<'_>, b: &mut [f64]) {
+    let n = f.d.len();
+    let mut z: Vec<f64> = f.perm.iter().map(|&i| b[i]).collect();
+    for j in 0..n {
+        let zj = z[j];
+        if zj != 0.0 {
+            for p in f.lp[j]..f.lp[j + 1] {
+                z[f.li[p]] -= f.lx[p] * zj;
+            }
+        }
+    }
+    for (zj, dj) in z.iter_mut().zip(f.d) {
+        *zj /= dj;
+    }
+    for j in (0..n).rev() {
+        let mut s = z[j];
+        for p in f.lp[j]..f.lp[j + 1] {
+            s -= f.ux[p] * z[f.li[p]];
+        }
+        z[j] = s;
+    }
+    for (k, &i) in f.perm.iter().enumerate() {
+        b[i] = z[k];
+    }
+}
+
+/// Puts the path from `i` up the elimination tree `parent` to the first node already
+/// flagged for row `k` on the top of `stack` (below `top`, in topological order), flagging
+/// it; returns the new top. Davis' reach of one entry of row $k$.
+pub(crate) fn push_path(
+    mut i: usize,
+    k: usize,
+    parent: &[usize],
+    flag: &mut [usize],
+    stack: &mut [usize],
+    mut top: usize,
+) -> usize {
+    let mut len = 0;
+    while flag[i] != k {
+        stack[len] = i;
+        len += 1;
+        flag[i] = k;
+        i = parent[i];
+    }
+    while len > 0 {
+        top -= 1;
+        len -= 1;
+        stack[top] = stack[len];
+    }
+    top
 }

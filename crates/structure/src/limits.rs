@@ -105,3 +105,27 @@ pub fn check_work(
         })
     }
 }
+
+/// Refuses a factor of `entries` off-diagonal entries and `work` multiply-adds above
+/// [`MAX_FACTOR_ENTRIES`] or [`MAX_FACTOR_WORK`], naming `beams`; `what` says what couples
+/// densely ("the mesh", "the nodes") and `about` whether the numbers are estimates.
+pub(crate) fn check_factor(
+    entries: usize,
+    work: f64,
+    what: &str,
+    about: &str,
+) -> Result<(), crate::StructureError> {
+    if entries > MAX_FACTOR_ENTRIES || work > MAX_FACTOR_WORK {
+        return Err(crate::StructureError::invalid(
+            "beams",
+            format!(
+                "the members couple {what} so densely that the mesh's factor would hold \
+                 {about}{entries} entries and take {} multiply-adds, above the limits of \
+                 {MAX_FACTOR_ENTRIES} and {} (README: Input domain)",
+                gyrobeam_numerics::compact(work),
+                gyrobeam_numerics::compact(MAX_FACTOR_WORK)
+            ),
+        ));
+    }
+    Ok(())
+}

@@ -9,12 +9,11 @@
 //! the elimination tree (the up-looking algorithm of Davis' LDL, carried to the
 //! unsymmetric values). It replaced a band LU that asked a 5,000-spoke star for 14 GB.
 
-use crate::ldlt::Symbolic;
+use crate::ldlt::{push_path, solve_ldu, Factors, Symbolic};
 use crate::sparse::CsrMatrix;
 
 /// $PAP^T = LDU$ of a structurally symmetric sparse matrix ([module docs](self)).
 pub(crate) struct SparseLu {
-    n: usize,
     perm: Vec<usize>,
     lp: Vec<usize>,
     li: Vec<usize>,
@@ -55,20 +54,9 @@ impl SparseLu {
             flag[k] = k;
             let mut diag = 0.0;
             for (c, _) in pattern.row(perm[k]) {
-                let mut i = pinv[c];
+                let i = pinv[c];
                 if i < k {
-                    let mut len = 0;
-                    while flag[i] != k {
-                        stack[len] = i;
-                        len += 1;
-                        flag[i] = k;
-                        i = parent[i];
-                    }
-                    while len > 0 {
-                        top -= 1;
-                        len -= 1;
-                        stack[top] = stack[len];
-                    }
+                    top = push_path(i, k, &parent, &mut flag, &mut stack, top);
                 }
             }
             for (c, v) in a.row(perm[k]) {
@@ -109,7 +97,6 @@ impl SparseLu {
             d[k] = dk;
         }
         Some(SparseLu {
-            n,
             perm,
             lp,
             li,
@@ -121,28 +108,16 @@ impl SparseLu {
 
     /// Solves $Ax = b$ in place.
     pub(crate) fn solve(&self, b: &mut [f64]) {
-        let n = self.n;
-        let mut z: Vec<f64> = self.perm.iter().map(|&i| b[i]).collect();
-        for j in 0..n {
-            let zj = z[j];
-            if zj != 0.0 {
-                for p in self.lp[j]..self.lp[j + 1] {
-                    z[self.li[p]] -= self.lx[p] * zj;
-                }
-            }
-        }
-        for (zj, dj) in z.iter_mut().zip(&self.d) {
-            *zj /= dj;
-        }
-        for j in (0..n).rev() {
-            let mut s = z[j];
-            for p in self.lp[j]..self.lp[j + 1] {
-                s -= self.ux[p] * z[self.li[p]];
-            }
-            z[j] = s;
-        }
-        for (k, &i) in self.perm.iter().enumerate() {
-            b[i] = z[k];
-        }
+        solve_ldu(
+            Factors {
+                perm: &self.perm,
+                lp: &self.lp,
+                li: &self.li,
+                lx: &self.lx,
+                ux: &self.ux,
+                d: &self.d,
+            },
+            b,
+        );
     }
 }

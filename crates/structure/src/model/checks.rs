@@ -57,23 +57,7 @@ pub(super) fn check_fill(nodes: usize, beams: &[Beam]) -> Result<(), StructureEr
     let graph = crate::sparse::CsrMatrix::from_triplets(nodes, t);
     let (entries, work) = crate::SparseLdlt::factor_size(&graph);
     let (entries, work) = (entries.saturating_mul(36), work * 216.0);
-    let (limit, most) = (
-        crate::limits::MAX_FACTOR_ENTRIES,
-        crate::limits::MAX_FACTOR_WORK,
-    );
-    if entries > limit || work > most {
-        return Err(StructureError::invalid(
-            "beams",
-            format!(
-                "the members couple the nodes so densely that the mesh's factor would hold \
-                 about {entries} entries and take {} multiply-adds, above the limits of {limit} \
-                 and {} (README: Input domain)",
-                gyrobeam_numerics::compact(work),
-                gyrobeam_numerics::compact(most)
-            ),
-        ));
-    }
-    Ok(())
+    crate::limits::check_factor(entries, work, "the nodes", "about ")
 }
 
 /// Refuses a mesh of more than [`MAX_DOF`](crate::limits::MAX_DOF) coordinates before it is
