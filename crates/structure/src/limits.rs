@@ -28,7 +28,7 @@ pub const MAX_DOF: usize = 32_000;
 pub const MAX_PART_COORDINATES: usize = 20_000_000;
 
 /// The most off-diagonal entries of the sparse factor of a structure's $K + \sigma M$ (its
-/// fill from the mesh's connectivity, [`crate::SparseLdlt::factor_entries`]): $2\cdot10^7$,
+/// fill from the mesh's connectivity, [`crate::SparseLdlt::factor_size`]): $2\cdot10^7$,
 /// 320 MB ($LDL^T$) or 480 MB (the LU of `simulate`). Frames stay far below it (a
 /// 5,000-spoke star: 255,015; the 30,006-coordinate L-frame: about 255,000); a mesh whose
 /// members couple almost every node to every other would fill the factor and is refused
