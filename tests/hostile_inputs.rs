@@ -418,3 +418,26 @@ fn analyses_refuse_driven_speeds_above_the_limit() {
     assert!(campbell(&a, &sel, &[0.99 * m.spin_limit_rad_s(0)], 3).is_ok());
     assert!(x.frequencies(&xsel, &[1000.0], 3).is_ok());
 }
+
+/// Gimbal-rate commands had no limit: a step to 1e300 rad/s on the l-frame's CMG gave
+/// outputs of 1e290. They obey MAX_GYROSCOPIC_RATIO times the structure's frequency scale
+/// (provenance: the model's own `frequency_scale_rad_s`), probed on both sides.
+#[test]
+fn gimbal_rate_commands_obey_the_rate_limit() {
+    let l = model(&l_frame()).unwrap();
+    let limit =
+        gyrobeam_structure::limits::MAX_GYROSCOPIC_RATIO * l.frequency_scale_rad_s().unwrap();
+    let cmg = l.cmgs()[0].name.clone();
+    let run = |rate: f64| {
+        let p = SpinProfile::parse("--gimbal-rate", &format!("step:0:{rate:e}:0.002")).unwrap();
+        simulate(&l, &short_run().gimbal_rate(cmg.clone(), p))
+    };
+    let e = run(2.0 * limit).unwrap_err().to_string();
+    assert!(
+        e.contains("gimbal-rate") && e.contains("TO:") && e.contains(&cmg),
+        "{e}"
+    );
+    assert!(run(0.1).is_ok());
+    let e = run(1e300).unwrap_err().to_string();
+    assert!(e.contains("exceeds the limit"), "{e}");
+}

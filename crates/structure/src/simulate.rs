@@ -256,9 +256,11 @@ fn by_name<'a>(
     Ok(out)
 }
 
-/// Every profile evaluable ([`SpinProfile::defect`]) and every rotor profile within the
-/// rotor's [`StructureModel::spin_limit_rad_s`], the limit its file speed obeys (each speed
-/// the profile names, [`SpinProfile::speed_above`]).
+/// Every profile evaluable ([`SpinProfile::defect`]), every rotor profile within the
+/// rotor's [`StructureModel::spin_limit_rad_s`], the limit its file speed obeys, and every
+/// gimbal-rate command within [`MAX_GYROSCOPIC_RATIO`](crate::limits::MAX_GYROSCOPIC_RATIO)
+/// times [`StructureModel::frequency_scale_rad_s`] (each value the profile names,
+/// [`SpinProfile::speed_above`]).
 fn check_profiles(
     model: &StructureModel,
     prof: &[Option<&SpinProfile>],
@@ -295,6 +297,25 @@ fn check_profiles(
                     gyrobeam_numerics::compact(w),
                     gyrobeam_numerics::compact(r.spin_inertia_kg_m2),
                     gyrobeam_numerics::compact(r.transverse_inertia_kg_m2),
+                    crate::limits::MAX_GYROSCOPIC_RATIO
+                ),
+            ));
+        }
+    }
+    // A gimbal rate turns the rotor's axis: above the same ratio to the structure's highest
+    // frequency scale no term of the response is resolved (1e300 rad/s gave 1e290 outputs).
+    let rate_limit = model
+        .frequency_scale_rad_s()
+        .map_or(f64::INFINITY, |w| crate::limits::MAX_GYROSCOPIC_RATIO * w);
+    for (c, g) in model.cmgs().iter().zip(gimbal) {
+        if let Some((place, w)) = g.and_then(|p| p.speed_above(rate_limit)) {
+            return Err(named(
+                "gimbal-rate",
+                &c.name,
+                format!(
+                    "{place}: |{}| rad/s exceeds the limit of {rate_limit:.3e} rad/s ({:e} x the \
+                     structure's frequency scale; README: Input domain)",
+                    gyrobeam_numerics::compact(w),
                     crate::limits::MAX_GYROSCOPIC_RATIO
                 ),
             ));
