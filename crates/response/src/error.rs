@@ -31,7 +31,7 @@ pub enum ResponseError {
         "{option}: |{}| rad/s exceeds the limit of {limit_rad_s:.3e} rad/s for the beam model \
          ({:e} x min(L sqrt(EI m), sqrt(GJ I_P)) / I_S; README: Input domain)",
         gyrobeam_numerics::compact(.spin_rad_s.abs()),
-        crate::thesis::MAX_BEAM_GYROSCOPIC_RATIO
+        .ratio
     )]
     SpinAboveLimit {
         /// The flag or argument that gave the speed.
@@ -40,6 +40,8 @@ pub enum ResponseError {
         spin_rad_s: f64,
         /// Its limit \[rad/s\].
         limit_rad_s: f64,
+        /// The gyroscopic ratio the limit allows (`MAX_BEAM_GYROSCOPIC_RATIO`).
+        ratio: f64,
     },
     /// A named input, output, rotor or node does not exist.
     #[error("{field}: unknown {what} `{name}` (known: {known})")]

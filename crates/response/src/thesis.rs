@@ -76,6 +76,7 @@ pub fn check_beam_spin(
         option: option.to_string(),
         spin_rad_s,
         limit_rad_s: limit,
+        ratio: MAX_BEAM_GYROSCOPIC_RATIO,
     })
 }
 

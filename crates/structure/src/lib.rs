@@ -23,6 +23,7 @@ pub mod examples;
 mod export;
 mod frozen;
 mod geometry;
+mod gram;
 mod import;
 mod imported;
 mod inertia;

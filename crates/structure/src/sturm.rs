@@ -23,7 +23,7 @@
 
 use nalgebra::DMatrix;
 
-use crate::krylov::{project, splitmix};
+use crate::gram::{project, splitmix};
 use crate::ldlt::SparseLdlt;
 use crate::rigid::RigidModes;
 use crate::sparse::CsrMatrix;
