@@ -1,6 +1,8 @@
 //! Gram-Schmidt against a flat M-orthonormal basis and the deterministic start vectors
 //! of the frozen-mode eigen-solvers ([`crate::krylov`], [`crate::sturm`]).
 
+use crate::sparse::CsrMatrix;
+
 /// Classical Gram-Schmidt, twice, of `v` against the M-orthonormal columns `basis` (flat,
 /// `n` per column) with `m_basis` their products with M: $v \leftarrow v - B(MB)^Tv$.
 ///
@@ -81,4 +83,33 @@ pub(crate) fn splitmix(state: &mut u64) -> f64 {
     z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
     z ^= z >> 31;
     (z >> 11) as f64 / (1u64 << 52) as f64 - 1.0
+}
+
+/// $x^Ty$.
+pub(crate) fn dot(x: &[f64], y: &[f64]) -> f64 {
+    x.iter().zip(y).map(|(a, b)| a * b).sum()
+}
+
+/// Appends the projected `v` (whose M norm was `before` its projection), M-normalised, to
+/// the flat basis `q` with its product in `mq`, if a direction is left: its M norm above
+/// $10^{-10}$ of `before` (otherwise `v` lay in the basis to rounding). Returns whether it
+/// was appended.
+pub(crate) fn append_direction(
+    m: &CsrMatrix,
+    q: &mut Vec<f64>,
+    mq: &mut Vec<f64>,
+    mut v: Vec<f64>,
+    before: f64,
+) -> bool {
+    let mut mv = vec![0.0; v.len()];
+    m.mul_vec(&v, &mut mv);
+    let nrm = dot(&mv, &v).max(0.0).sqrt();
+    if !nrm.is_finite() || nrm <= 1e-10 * before || nrm <= 0.0 {
+        return false;
+    }
+    v.iter_mut().for_each(|x| *x /= nrm);
+    mv.iter_mut().for_each(|x| *x /= nrm);
+    q.extend_from_slice(&v);
+    mq.extend_from_slice(&mv);
+    true
 }

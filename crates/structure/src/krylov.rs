@@ -30,7 +30,7 @@
 
 use nalgebra::DMatrix;
 
-use crate::gram::{project, project_first, splitmix};
+use crate::gram::{append_direction, dot, project, project_first, splitmix};
 use crate::ldlt::SparseLdlt;
 use crate::rigid::RigidModes;
 use crate::sparse::CsrMatrix;
@@ -129,19 +129,8 @@ impl<'a> Run<'a> {
     }
 
     /// [`Run::append`] of a `v` already projected, whose M norm was `before`.
-    fn append_projected(&mut self, mut v: Vec<f64>, before: f64) -> bool {
-        let n = self.n;
-        let mut mv = vec![0.0; n];
-        self.m.mul_vec(&v, &mut mv);
-        let nrm = dot(&mv, &v).max(0.0).sqrt();
-        if !nrm.is_finite() || nrm <= 1e-10 * before || nrm <= 0.0 {
-            return false;
-        }
-        v.iter_mut().for_each(|x| *x /= nrm);
-        mv.iter_mut().for_each(|x| *x /= nrm);
-        self.q.extend_from_slice(&v);
-        self.mq.extend_from_slice(&mv);
-        true
+    fn append_projected(&mut self, v: Vec<f64>, before: f64) -> bool {
+        append_direction(self.m, &mut self.q, &mut self.mq, v, before)
     }
 
     /// Adds `count` start vectors: the first is $1 + \{i\varphi\}$ (every component
@@ -234,11 +223,6 @@ impl<'a> Run<'a> {
         );
         qm * y
     }
-}
-
-/// $x^Ty$.
-fn dot(x: &[f64], y: &[f64]) -> f64 {
-    x.iter().zip(y).map(|(a, b)| a * b).sum()
 }
 
 /// The lowest `keep` elastic modes (Ritz vectors of the run, columns), converged on their

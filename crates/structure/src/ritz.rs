@@ -28,6 +28,7 @@
 
 use nalgebra::{DMatrix, DVector};
 
+use crate::gram::dot;
 use crate::rigid::RigidModes;
 use crate::sparse::CsrMatrix;
 use crate::StructureError;
@@ -75,10 +76,6 @@ impl<'a> Shifted<'a> {
             .for_each(|(a, b)| *a += self.sigma * b);
         y
     }
-}
-
-fn dot(a: &[f64], b: &[f64]) -> f64 {
-    a.iter().zip(b).map(|(x, y)| x * y).sum()
 }
 
 /// $MR$ for the rigid motions.

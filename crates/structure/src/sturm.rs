@@ -23,7 +23,7 @@
 
 use nalgebra::DMatrix;
 
-use crate::gram::{project, splitmix};
+use crate::gram::{append_direction, dot, project, splitmix};
 use crate::ldlt::SparseLdlt;
 use crate::rigid::RigidModes;
 use crate::sparse::CsrMatrix;
@@ -199,29 +199,16 @@ pub(crate) fn fill_clusters(
 /// M-orthonormalises the columns of `block` against the flat basis `q` (with `mq` its
 /// products with M) and among themselves, dropping a column with no direction left.
 fn orthonormalise(m: &CsrMatrix, q: &[f64], mq: &[f64], n: usize, block: &mut Vec<Vec<f64>>) {
-    let mut done: Vec<f64> = q.to_vec();
-    let mut mdone: Vec<f64> = mq.to_vec();
+    let (mut done, mut mdone) = (q.to_vec(), mq.to_vec());
     let mut out = Vec::with_capacity(block.len());
     for mut x in block.drain(..) {
         let mut mx = vec![0.0; n];
         m.mul_vec(&x, &mut mx);
         let before = dot(&mx, &x).max(0.0).sqrt();
         project(&mut x, &done, &mdone, n);
-        m.mul_vec(&x, &mut mx);
-        let nrm = dot(&mx, &x).max(0.0).sqrt();
-        if !nrm.is_finite() || nrm <= 1e-10 * before || nrm <= 0.0 {
-            continue;
+        if append_direction(m, &mut done, &mut mdone, x, before) {
+            out.push(done[done.len() - n..].to_vec());
         }
-        x.iter_mut().for_each(|e| *e /= nrm);
-        mx.iter_mut().for_each(|e| *e /= nrm);
-        done.extend_from_slice(&x);
-        mdone.extend_from_slice(&mx);
-        out.push(x);
     }
     *block = out;
-}
-
-/// $x^Ty$.
-fn dot(x: &[f64], y: &[f64]) -> f64 {
-    x.iter().zip(y).map(|(a, b)| a * b).sum()
 }
