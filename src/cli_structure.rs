@@ -188,35 +188,25 @@ fn passes(work: usize) -> String {
 }
 
 /// Refuses an exact-method request above
-/// [`MAX_EXACT_WORK`](st::limits::MAX_EXACT_WORK): roots x max(order, 40)^3, the order of
-/// the dynamic matrix being the nodes' free (unsupported) freedoms plus one per CMG and one
-/// pole coordinate per member; `work` passes over the `speeds` the user asked for.
+/// [`MAX_EXACT_WORK`](st::limits::MAX_EXACT_WORK): roots x max(one evaluation's work, 40^3)
+/// ([`gyrobeam_exact::ExactModel::evaluation_work`]: the dense matrix's order cubed, its
+/// order the free freedoms with one pole coordinate a member, or the node-block factor's
+/// operations); `work` passes over the `speeds` the user asked for.
 fn exact_work(
-    model: &st::StructureModel,
+    exact: &gyrobeam_exact::ExactStructure,
     speeds: usize,
     work: usize,
     modes: usize,
 ) -> Result<(), Failure> {
-    let mut fixed = vec![[false; 6]; model.nodes().len()];
-    for sup in model.supports() {
-        for (f, &s) in fixed[sup.node].iter_mut().zip(&sup.fixed) {
-            *f |= s;
-        }
-    }
-    let supported: usize = fixed.iter().flatten().filter(|&&f| f).count();
-    // Near a member's clamped-end frequencies its pole blocks add coordinates of their
-    // own (up to 8 a member; measured, one a member on average: 1,000 parallel members
-    // took 18.6 s for 10 modes, 300 took 0.6 s).
-    let order = 6 * model.nodes().len() - supported + model.cmgs().len() + model.beams().len();
+    let per = exact.exact().evaluation_work().max(40f64.powi(3));
     let roots = (work * speeds) as f64 * modes as f64;
     st::limits::check_work(
         "--spin/--modes",
         &format!(
-            "{speeds} speeds{} x {modes} modes x {}^3 (dynamic matrix order with the members' pole coordinates)",
+            "{speeds} speeds{} x {modes} modes x {per:.3e} (one factorisation of the dynamic matrix with the members' pole coordinates)",
             passes(work),
-            order.max(40)
         ),
-        roots * (order.max(40) as f64).powi(3),
+        roots * per,
         st::limits::MAX_EXACT_WORK,
         "ask for fewer speeds or modes, or use --method fe",
     )?;
@@ -316,7 +306,7 @@ pub(crate) fn campbell(
     let (r, rows) = match flags.solver(model)? {
         Some(e) => {
             let sel = speeds.select(e.selection(&flags.rotor)?);
-            exact_work(model, spins.len(), work, modes)?;
+            exact_work(&e, spins.len(), work, modes)?;
             let r = e.campbell(&sel, spins, modes)?;
             let rows = orders_rows(model, &r, orders, spins, modes, |s| {
                 e.campbell(&sel, &[s], modes)
@@ -410,7 +400,7 @@ pub(crate) fn modes(
     let spin = speeds.spins_rad_s[0];
     let (r, json) = match flags.solver(model)? {
         Some(e) => {
-            exact_work(model, 1, 1, modes)?;
+            exact_work(&e, 1, 1, modes)?;
             gyrobeam::structure_solver::check_exact_samples(model, modes, points)?;
             let sel = speeds.select(e.selection(&flags.rotor)?);
             let x = e.modes(&sel, spin, modes, points)?;

@@ -199,12 +199,14 @@ fn structure_only_export_feeds_every_structure_command() {
     std::fs::remove_dir_all(&out).unwrap();
 }
 
-/// The exact method's work estimate counts one pole coordinate per member (its pole blocks
-/// add coordinates near their clamped frequencies): 1,000 parallel members between the
-/// l-frame's nodes took 18.6 s for 10 modes where the estimate said 18 freedoms. Refused
-/// up front naming `--spin/--modes`; `--method fe` answers.
+/// The exact method's work estimate is its factorisation's: 1,000 parallel members between
+/// the l-frame's nodes (the dense factor took 18.6 s for 10 modes, and an estimate of
+/// 18 freedoms had let it start) are answered on node blocks, the members' 1,000-fold
+/// clamped-clamped frequency (arm1 bending about its local z: $4.730^2\sqrt{EI_z/(mL^4)}
+/// /2\pi$ = 8.2234 Hz) listed from mode 5; 2,000 modes are refused up front naming
+/// `--spin/--modes`; `--method fe` answers.
 #[test]
-fn exact_work_counts_the_members_pole_coordinates() {
+fn exact_work_follows_the_factorisation() {
     let mut v: serde_json::Value =
         serde_json::from_str(gyrobeam_structure::examples::l_frame()).unwrap();
     let b = v["beams"][0].clone();
@@ -221,26 +223,51 @@ fn exact_work_counts_the_members_pole_coordinates() {
     std::fs::create_dir_all(&dir).unwrap();
     let path = dir.join("par.json");
     std::fs::write(&path, v.to_string()).unwrap();
-    let run = |method: Option<&str>| {
+    let run = |modes: &str, method: Option<&str>| {
         let mut c = std::process::Command::new(env!("CARGO_BIN_EXE_gyrobeam"));
-        c.args(["campbell", "--modes", "10", "--config"]).arg(&path);
+        c.args(["campbell", "--modes", modes, "--format", "csv", "--config"])
+            .arg(&path);
         if let Some(m) = method {
             c.args(["--method", m]);
         }
         c.output().unwrap()
     };
-    let o = run(None);
-    assert_eq!(o.status.code(), Some(2));
-    let err = String::from_utf8_lossy(&o.stderr);
-    assert!(
-        err.contains("--spin/--modes") && err.contains("pole coordinates"),
-        "{err}"
-    );
-    let o = run(Some("fe"));
+    let o = run("10", None);
     assert_eq!(
         o.status.code(),
         Some(0),
         "{}",
         String::from_utf8_lossy(&o.stderr)
     );
+    let out = String::from_utf8_lossy(&o.stdout);
+    // Long format: spin_rad_s, mode, frequency_hz, ...
+    let hz: Vec<f64> = out
+        .lines()
+        .skip(1)
+        .map(|l| l.split(',').nth(2).unwrap().parse().unwrap())
+        .collect();
+    assert_eq!(hz.len(), 10, "{out}");
+    let clamped_hz = 4.730_040_744_862_704f64.powi(2) * (2e4 / (6.0 * 625.0f64)).sqrt()
+        / (2.0 * std::f64::consts::PI);
+    for &f in &hz[4..] {
+        assert!(
+            ((f - clamped_hz) / clamped_hz).abs() < 1e-9,
+            "{f} vs {clamped_hz}: {out}"
+        );
+    }
+    let o = run("2000", None);
+    assert_eq!(o.status.code(), Some(2));
+    let err = String::from_utf8_lossy(&o.stderr);
+    assert!(
+        err.contains("--spin/--modes") && err.contains("pole coordinates"),
+        "{err}"
+    );
+    let o = run("10", Some("fe"));
+    assert_eq!(
+        o.status.code(),
+        Some(0),
+        "{}",
+        String::from_utf8_lossy(&o.stderr)
+    );
+    std::fs::remove_dir_all(&dir).unwrap();
 }

@@ -273,11 +273,73 @@ fn stars_of_1000_spokes_keep_every_copy() {
     assert_eq!(g_ex, vec![1, 2, 1, 26]);
     assert_eq!(groups(&fe, 1e-8), g_ex);
     let (fe, t_fe) = fe_listing(&star(1000, false, 0.0, 4), modes, None);
-    eprintln!("1000 free spokes: FE {t_fe:.2} s");
+    let (w_ex, g_ex, t_exact) = exact_listing(1000, false, modes);
+    let worst = worst_difference(&fe, &w_ex);
+    eprintln!(
+        "1000 free spokes: exact {t_exact:.2} s, FE {t_fe:.2} s; worst difference {worst:.1e}"
+    );
     let w1 = spoke_rad_s(EI_OUT, false);
     assert_eq!(fe[0], 0.0);
     for &w in &fe[1..] {
         assert!(((w - w1) / w1).abs() < 1e-4, "{w} vs {w1}");
     }
     assert_eq!(groups(&fe[1..], 1e-8), vec![29]);
+    // The exact method (node blocks: 6,006 joint freedoms) lists the 0 Hz entry and then
+    // the cantilever frequency, 997-fold (1,000 spokes less the 3 hub motions they drive),
+    // at its closed form to the root tolerance.
+    assert_eq!(g_ex, vec![1, 29]);
+    assert_eq!(w_ex[0], 0.0);
+    for &w in &w_ex[1..] {
+        assert!(((w - w1) / w1).abs() < 1e-12, "{w} vs {w1}");
+    }
+    assert!(worst < 1e-4, "{worst:e}");
+}
+
+/// Both factorisations of the exact method count across the spokes' cantilever frequency
+/// $\omega_c$ of stars of 3, 12 and 100 spokes, at $\omega_c(1 \pm \delta)$ for $\delta$ down to
+/// $10^{-12}$, as the closed form says: below it the 0 Hz entry of the free star (nothing
+/// with the hub clamped), above it $n - 3$ more copies (a free hub is driven by 3 of the $n$
+/// spoke motions) or $n$ (clamped hub). Each tip's block is near singular there, and the
+/// hub's complement is a difference of terms $\sim 1/\delta$: the node blocks in double
+/// precision gave 2 below and 96 above at $\delta = 10^{-9}$ for 100 spokes; carried in
+/// double-double they agree with the dense factor and the closed form everywhere.
+#[test]
+fn node_blocks_count_a_stars_cluster_as_the_dense_factor() {
+    use gyrobeam_exact::{Factorisation, Support};
+    for (n, hub_fixed) in [
+        (3, false),
+        (12, false),
+        (12, true),
+        (100, true),
+        (100, false),
+    ] {
+        let mut frame = star_frame(n, false, 0.0);
+        if hub_fixed {
+            frame.supports.push(Support {
+                joint: 0,
+                fixed: [true; 6],
+            });
+        }
+        let blocks = ExactModel::new(&frame)
+            .unwrap()
+            .with_factorisation(Factorisation::Sparse)
+            .unwrap();
+        let dense = ExactModel::new(&frame)
+            .unwrap()
+            .with_factorisation(Factorisation::Dense)
+            .unwrap();
+        let wc = spoke_rad_s(EI_OUT, false);
+        let below = usize::from(!hub_fixed);
+        let above = below + if hub_fixed { n } else { n - 3 };
+        for d in [1e-3, 1e-6, 1e-9, 1e-12] {
+            for (w, expect) in [(wc * (1.0 - d), below), (wc * (1.0 + d), above)] {
+                let (a, b) = (dense.evaluate(w).count, blocks.evaluate(w).count);
+                assert_eq!(
+                    (a, b),
+                    (expect, expect),
+                    "{n} spokes, hub fixed {hub_fixed}, delta {d:e}: dense {a}, node blocks {b}"
+                );
+            }
+        }
+    }
 }

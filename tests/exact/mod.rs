@@ -9,7 +9,10 @@ mod fe_count;
 
 use std::f64::consts::PI;
 
-use gyrobeam_exact::{Cmg, ExactModel, Frame, Joint, Member, RigidBody, Rotor, Section, Support};
+use gyrobeam_exact::{
+    Cmg, ExactModel, Factorisation, Frame, Joint, Member, RigidBody, Rotor, Section, Support,
+};
+use num_complex::Complex64 as C64;
 
 /// Free-free roots of cos x cosh x = 1 (Blevins, Formulas for Natural Frequency and Mode
 /// Shape, table 8-1, checked by a 30-digit mpmath root: 10.99560783800167 is the third
@@ -545,6 +548,44 @@ mod random_frames {
                 let c = model.evaluate(w).count;
                 prop_assert!(c >= last, "count fell from {} to {} at {}", last, c, w);
                 last = c;
+            }
+        }
+
+        /// The node-block factorisation (the default above `DENSE_ORDER`) against the dense
+        /// one on the same frames: the same count at every sample (member poles, gimbal and
+        /// rotor frequencies included), $\ln|\det|$ within $10^{-9}$, the same 12 roots
+        /// within $10^{-11}$ relative, and the same mode shape at the first simple root.
+        #[test]
+        fn node_blocks_and_the_dense_factor_agree(frame in arb_frame()) {
+            let dense = ExactModel::new(&frame).unwrap().with_factorisation(Factorisation::Dense).unwrap();
+            let blocks = ExactModel::new(&frame).unwrap().with_factorisation(Factorisation::Sparse).unwrap();
+            let rd = dense.natural_frequencies(12).unwrap();
+            let rb = blocks.natural_frequencies(12).unwrap();
+            for (a, b) in rd.iter().zip(&rb) {
+                let scale = a.omega_rad_s.max(1e-300);
+                prop_assert!((a.omega_rad_s - b.omega_rad_s).abs() <= 1e-11 * scale, "{:?} vs {:?}", a, b);
+                prop_assert_eq!(a.multiplicity, b.multiplicity);
+            }
+            let top = rd[11].omega_rad_s * 1.5;
+            for i in 1..=100 {
+                let w = top * (i as f64 / 100.0).powi(2);
+                let ed = dense.evaluate(w);
+                let eb = blocks.evaluate(w);
+                prop_assert_eq!(ed.count, eb.count, "at {}", w);
+                prop_assert!((ed.ln_abs_scaled_det - eb.ln_abs_scaled_det).abs() < 1e-9 * (1.0 + ed.ln_abs_scaled_det.abs()), "{} vs {} at {}", ed.ln_abs_scaled_det, eb.ln_abs_scaled_det, w);
+            }
+            // The mode of the first simple elastic root from each factor's inverse
+            // iteration: the same joint motion (|MAC| of the joint amplitudes above 1 - 1e-9).
+            if let Some(r) = rd.iter().find(|r| r.omega_rad_s > 0.0 && r.multiplicity == 1) {
+                let (md, mb) = (dense.mode(r.omega_rad_s).unwrap(), blocks.mode(r.omega_rad_s).unwrap());
+                let (mut dot, mut nd, mut nb) = (C64::new(0.0, 0.0), 0.0, 0.0);
+                for (a, b) in md.joints.iter().flatten().zip(mb.joints.iter().flatten()) {
+                    dot += a.conj() * b;
+                    nd += a.norm_sqr();
+                    nb += b.norm_sqr();
+                }
+                let mac = dot.norm_sqr() / (nd * nb);
+                prop_assert!(mac > 1.0 - 1e-9, "MAC {}", mac);
             }
         }
     }

@@ -36,21 +36,51 @@
 //! $$T^HDT = \begin{pmatrix} E^TK_sE + E^T\hat D E & E^T\hat D R\\ R^T\hat D E & R^T\hat DR
 //! \end{pmatrix},\qquad \hat D = \omega^2\textstyle\sum\Delta_m - \omega^2M_J + i\omega G_J,$$
 //! every block formed without cancellation; it has the inertia of $D$ (Sylvester).
+//!
+//! # Storage and factorisation
+//!
+//! $K_s$, $M_J$, $G_J$ and each evaluation's member terms are kept on the structural
+//! pattern of the free freedoms (`pattern.rs`), so memory grows with the members.
+//! Small frames ([`DENSE_ORDER`]) are factorised dense ([`HermitianLdl`]); larger ones by
+//! node blocks ([`crate::block_ldlh`]): a block per joint (its freedoms other than the
+//! rigid coordinates), per CMG gimbal and per member pole coordinate, the rigid coordinates
+//! a border eliminated last. Both give the inertia and $\ln|\det|$ of the same matrix.
 
 use num_complex::Complex64 as C64;
 
+use crate::block_ldlh::{BlockLdl, BlockMatrix, BlockStructure};
 use crate::error::{invalid, ExactError};
 use crate::frame::{norm, Cmg, Frame, RigidBody, Rotor};
 use crate::ldlh::{HermitianLdl, HermitianMatrix, Inertia};
 use crate::member::MemberStiffness;
+use crate::pattern::FreePattern;
 use crate::rigid::{skew_rows, RigidBasis, ZeroFrequencyRule};
+use gyrobeam_structure::limits::{MAX_FACTOR_ENTRIES, MAX_FACTOR_WORK};
+use gyrobeam_structure::{minimum_degree, CsrMatrix};
 
-/// The largest number of free joint freedoms the exact method takes: its dynamic matrix is
-/// dense, about $56n^2$ bytes with the static stiffness, joint mass and gyroscopic arrays
-/// and each evaluation's work arrays (224 MB at 2,000), and each evaluation factors it in
-/// $n^3/3$ complex operations (several seconds at 2,000). Larger models are refused before
-/// anything is allocated (by default the finite-element method answers them).
+/// The largest number of free joint freedoms the dense factorisation
+/// ([`Factorisation::Dense`]) takes: its matrix is about $16n^2$ bytes and each evaluation
+/// factors it in $n^3/3$ complex operations (several seconds at 2,000).
 pub const MAX_DENSE_ORDER: usize = 2000;
+
+/// Up to this many free joint freedoms and members together (a member's pole blocks add
+/// coordinates of their own near its clamped frequencies) the dynamic matrix is factorised
+/// dense (the choice of [`ExactModel::new`]); above it by node blocks
+/// ([`Factorisation::Sparse`]), whose cost grows with the members and their fill instead of
+/// $n^3$.
+pub const DENSE_ORDER: usize = 200;
+
+/// How the dynamic matrix is factorised. Both give the inertia and determinant of the same
+/// matrix; they differ in cost and in where pivoting may look.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+#[non_exhaustive]
+pub enum Factorisation {
+    /// Dense Bunch-Kaufman $LDL^H$ over the whole matrix ([`HermitianLdl`]).
+    Dense,
+    /// Sparse $LDL^H$ by node blocks in a minimum-degree order, Bunch-Kaufman within each
+    /// block ([`crate::block_ldlh`]).
+    Sparse,
+}
 
 #[derive(Debug, Clone)]
 struct PreparedMember {
@@ -58,23 +88,54 @@ struct PreparedMember {
     stiffness: MemberStiffness,
 }
 
+/// The node blocks of the sparse factorisation.
+#[derive(Debug, Clone)]
+struct Blocks {
+    structure: BlockStructure,
+    /// Group of each coordinate other than the rigid ones (in the order of `others`).
+    group_of_other: Vec<usize>,
+    /// The first of the extra-coordinate groups: member `m`'s `k`-th extra coordinate is
+    /// group `extra_base + MAX_EXTRA * m + k`.
+    extra_base: usize,
+}
+
+/// Double-precision complex multiply-adds one double-double complex multiply-add is worth
+/// ([`ExactModel::evaluation_work`]).
+const DD_COST: f64 = 14.0;
+
+/// Extra coordinates a member can have: one per block of its four families (axial,
+/// torsion, two bending planes, two blocks each).
+const MAX_EXTRA: usize = 8;
+
 /// A frame prepared for the exact method: static stiffness, joint mass, gyroscopic matrix
-/// and rigid basis over the free degrees of freedom.
+/// and rigid basis over the free degrees of freedom, stored on their structural pattern.
 #[derive(Debug, Clone)]
 pub struct ExactModel {
     frame: Frame,
     members: Vec<PreparedMember>,
     dof: Vec<Option<usize>>,
     n_free: usize,
+    pattern: FreePattern,
     ks: Vec<f64>,
     mj: Vec<f64>,
     g: Vec<f64>,
     rigid: RigidBasis,
     /// Nonzeros $(i, R_{ic})$ of each column $c$ of $R$.
     r_nz: Vec<Vec<(usize, f64)>>,
+    /// Index among the other coordinates of each free freedom (`None`: a rigid one).
+    other_index: Vec<Option<usize>>,
     /// $R^TG$ ($n_R\times n$, column-major) at the current spins.
     rg: Vec<f64>,
     rule: ZeroFrequencyRule,
+    blocks: Option<Blocks>,
+}
+
+/// A member's extra coordinate at one frequency: its member, column over the member's
+/// twelve end freedoms, and diagonal.
+struct Extra {
+    member: usize,
+    col: [f64; 12],
+    e: f64,
 }
 
 struct DynamicPart {
@@ -82,22 +143,64 @@ struct DynamicPart {
     extra: Vec<f64>,
     j0: usize,
     ln_pole: f64,
-    aug: Vec<(Vec<f64>, f64)>,
+    aug: Vec<Extra>,
 }
 
-/// $T^HD(\omega)T$ with the member poles moved to extra coordinates (last).
-#[derive(Debug, Clone)]
-pub struct TransformedMatrix {
-    /// The matrix, order (other coordinates, rigid coordinates, extra coordinates).
-    pub matrix: HermitianMatrix,
+/// What [`ExactModel::transformed`] reports besides the entries.
+struct Transformed {
+    /// Order (other coordinates, rigid coordinates, extra coordinates).
+    order: usize,
     /// $\sum_m J_0$.
-    pub clamped_count: usize,
+    clamped_count: usize,
     /// $\sum\ln|d_m| - \sum\ln|e_k|$.
-    pub ln_pole: f64,
+    ln_pole: f64,
     /// Extra coordinates with a negative diagonal.
-    pub negative_extra: usize,
-    /// Number of extra coordinates.
-    pub extra: usize,
+    negative_extra: usize,
+    /// The extra coordinates' members.
+    extra_members: Vec<usize>,
+}
+
+/// The factorisation of one evaluation's $T^HD(\omega)T$.
+#[derive(Debug, Clone)]
+pub enum DynamicFactor {
+    /// [`Factorisation::Dense`].
+    Dense(HermitianLdl),
+    /// [`Factorisation::Sparse`].
+    Sparse(BlockLdl),
+}
+
+impl DynamicFactor {
+    /// Order of the factorised matrix.
+    pub fn order(&self) -> usize {
+        match self {
+            DynamicFactor::Dense(f) => f.order(),
+            DynamicFactor::Sparse(f) => f.order(),
+        }
+    }
+
+    /// Its inertia.
+    pub fn inertia(&self) -> Inertia {
+        match self {
+            DynamicFactor::Dense(f) => f.inertia(),
+            DynamicFactor::Sparse(f) => f.inertia(),
+        }
+    }
+
+    /// $\ln|\det|$.
+    pub fn ln_abs_det(&self) -> f64 {
+        match self {
+            DynamicFactor::Dense(f) => f.ln_abs_det(),
+            DynamicFactor::Sparse(f) => f.ln_abs_det(),
+        }
+    }
+
+    /// Solves in place.
+    pub fn solve(&self, b: &mut [C64]) {
+        match self {
+            DynamicFactor::Dense(f) => f.solve(b),
+            DynamicFactor::Sparse(f) => f.solve(b),
+        }
+    }
 }
 
 /// One evaluation of the dynamic matrix at one frequency.
@@ -137,8 +240,52 @@ impl Evaluation {
 }
 
 impl ExactModel {
-    /// Validates `frame` and prepares it.
+    /// Validates `frame` and prepares it, factorised dense up to [`DENSE_ORDER`] free
+    /// freedoms and members and by node blocks above.
     pub fn new(frame: &Frame) -> Result<Self, ExactError> {
+        let mut model = Self::prepare(frame)?;
+        if model.n_free + model.members.len() > DENSE_ORDER {
+            model = model.with_factorisation(Factorisation::Sparse)?;
+        }
+        Ok(model)
+    }
+
+    /// The model factorised by `f`: [`Factorisation::Dense`] is refused above
+    /// [`MAX_DENSE_ORDER`] free freedoms, [`Factorisation::Sparse`] where its factor would
+    /// exceed the structure crate's factor limits (entries, multiply-adds).
+    pub fn with_factorisation(mut self, f: Factorisation) -> Result<Self, ExactError> {
+        match f {
+            Factorisation::Dense => {
+                if self.n_free > MAX_DENSE_ORDER {
+                    return Err(ExactError::Unsupported {
+                        field: "nodes".into(),
+                        reason: format!(
+                            "{} free joint freedoms (6 per node less the supported ones, plus one per CMG) exceed the {MAX_DENSE_ORDER} of the dense factorisation",
+                            self.n_free
+                        ),
+                    });
+                }
+                self.blocks = None;
+            }
+            Factorisation::Sparse => {
+                if self.blocks.is_none() {
+                    self.blocks = Some(self.node_blocks()?);
+                }
+            }
+        }
+        Ok(self)
+    }
+
+    /// The factorisation in use.
+    pub fn factorisation(&self) -> Factorisation {
+        if self.blocks.is_some() {
+            Factorisation::Sparse
+        } else {
+            Factorisation::Dense
+        }
+    }
+
+    fn prepare(frame: &Frame) -> Result<Self, ExactError> {
         frame.validate()?;
         let nj = frame.joints.len();
         let mut dof = vec![Some(0); 6 * nj];
@@ -158,16 +305,7 @@ impl ExactModel {
                 n_free += 1;
             }
         }
-        if n_free > MAX_DENSE_ORDER {
-            return Err(ExactError::Unsupported {
-                field: "nodes".into(),
-                reason: format!(
-                    "{n_free} free joint freedoms (6 per node less the supported ones, plus one per CMG) exceed the {MAX_DENSE_ORDER} of its dense dynamic matrix"
-                ),
-            });
-        }
         let mut members = Vec::with_capacity(frame.members.len());
-        let mut ks = vec![0.0; n_free * n_free];
         for (i, m) in frame.members.iter().enumerate() {
             let (axes, l) = frame.member_axes(i)?;
             let stiffness = MemberStiffness::new(l, axes, m.section);
@@ -176,15 +314,19 @@ impl ExactModel {
                 dofs[d] = dof[6 * m.from + d];
                 dofs[6 + d] = dof[6 * m.to + d];
             }
-            scatter(&mut ks, n_free, &dofs, &stiffness.static_global, 1.0);
             members.push(PreparedMember { dofs, stiffness });
+        }
+        let pattern = FreePattern::new(n_free, &cliques(frame, &dof, &members));
+        let mut ks = vec![0.0; pattern.nnz()];
+        for m in &members {
+            pattern.scatter(&mut ks, &m.dofs, &m.stiffness.static_global, 1.0);
         }
         for (ci, c) in frame.cmgs.iter().enumerate() {
             if let Some(i) = dof[6 * nj + ci] {
-                ks[i + i * n_free] += c.gimbal_stiffness_n_m_rad;
+                ks[pattern.index(i, i)] += c.gimbal_stiffness_n_m_rad;
             }
         }
-        let mj = joint_mass(frame, &dof, n_free);
+        let mj = joint_mass(frame, &dof, &pattern);
         let rigid = RigidBasis::new(frame, &dof, n_free);
         let r_nz = (0..rigid.n_r)
             .map(|c| {
@@ -196,30 +338,152 @@ impl ExactModel {
                     .collect()
             })
             .collect();
+        let mut other_index = vec![None; n_free];
+        for (ii, &i) in rigid.others.iter().enumerate() {
+            other_index[i] = Some(ii);
+        }
         let mut model = ExactModel {
             frame: frame.clone(),
             members,
             dof,
             n_free,
+            pattern,
             ks,
             mj,
             g: Vec::new(),
             rigid,
             r_nz,
+            other_index,
             rg: Vec::new(),
             rule: ZeroFrequencyRule {
                 rigid_motions: 0,
                 negative_at_zero: 0,
                 listed_zeros: 0,
             },
+            blocks: None,
         };
         model.update_gyroscopic();
         Ok(model)
     }
 
+    /// The node blocks: a group per joint (its freedoms other than the rigid coordinates)
+    /// and per CMG gimbal, ordered by minimum degree on the pattern; refused where the
+    /// factor would exceed the factor limits.
+    fn node_blocks(&self) -> Result<Blocks, ExactError> {
+        let nj = self.frame.joints.len();
+        let mut owner = vec![0; self.n_free];
+        for (slot, d) in self.dof.iter().enumerate() {
+            if let Some(i) = d {
+                owner[*i] = if slot < 6 * nj {
+                    slot / 6
+                } else {
+                    nj + slot - 6 * nj
+                };
+            }
+        }
+        let others = &self.rigid.others;
+        let mut id = vec![None; nj + self.frame.cmgs.len()];
+        let mut groups = 0;
+        let group_of_other: Vec<usize> = others
+            .iter()
+            .map(|&i| {
+                *id[owner[i]].get_or_insert_with(|| {
+                    groups += 1;
+                    groups - 1
+                })
+            })
+            .collect();
+        let no = others.len();
+        let mut triplets = Vec::new();
+        let mut adjacency = vec![Vec::new(); groups];
+        for (jj, &j) in others.iter().enumerate() {
+            for &i in self.pattern.column(j).0 {
+                if let Some(ii) = self.other_index[i] {
+                    triplets.push((ii, jj, 1.0));
+                    let (a, b) = (group_of_other[ii], group_of_other[jj]);
+                    if a != b {
+                        adjacency[a].push(b);
+                    }
+                }
+            }
+        }
+        // Each member's extra coordinates, a group each, eliminated first: each couples to
+        // the member's two end blocks only, already coupled to each other, so they add no
+        // fill (and no node block collects a hub's worth of them).
+        let joint_group: Vec<Option<usize>> = id[..nj].to_vec();
+        let extra_base = groups;
+        let mut order: Vec<usize> =
+            (extra_base..extra_base + MAX_EXTRA * self.members.len()).collect();
+        adjacency.resize(extra_base + order.len(), Vec::new());
+        for (mi, m) in self.frame.members.iter().enumerate() {
+            for end in [joint_group[m.from], joint_group[m.to]]
+                .into_iter()
+                .flatten()
+            {
+                for k in 0..MAX_EXTRA {
+                    let g = extra_base + MAX_EXTRA * mi + k;
+                    adjacency[g].push(end);
+                    adjacency[end].push(g);
+                }
+            }
+        }
+        for list in &mut adjacency {
+            list.sort_unstable();
+            list.dedup();
+        }
+        let mut placed = vec![false; groups];
+        for c in minimum_degree(&CsrMatrix::from_triplets(no, triplets)) {
+            let g = group_of_other[c];
+            if !placed[g] {
+                placed[g] = true;
+                order.push(g);
+            }
+        }
+        let blocks = Blocks {
+            structure: BlockStructure::new(&adjacency, order),
+            group_of_other,
+            extra_base,
+        };
+        let (entries, work) = self.block_cost(&blocks);
+        if entries > MAX_FACTOR_ENTRIES as f64 || work > MAX_FACTOR_WORK {
+            return Err(ExactError::Unsupported {
+                field: "beams".into(),
+                reason: format!(
+                    "the members couple the nodes so densely that the factor of the dynamic matrix would hold {entries:.3e} entries and take {work:.3e} multiply-adds (limits {MAX_FACTOR_ENTRIES:.0e}, {MAX_FACTOR_WORK:.0e})"
+                ),
+            });
+        }
+        Ok(blocks)
+    }
+
+    /// Entries and multiply-adds of one node-block factorisation, with one extra coordinate
+    /// a member (near its clamped frequencies a member's pole blocks add up to eight).
+    fn block_cost(&self, b: &Blocks) -> (f64, f64) {
+        let mut size = vec![0; b.structure.groups()];
+        for &g in &b.group_of_other {
+            size[g] += 1;
+        }
+        for mi in 0..self.members.len() {
+            size[b.extra_base + MAX_EXTRA * mi] = 1;
+        }
+        b.structure.cost(&size, self.rigid.n_r)
+    }
+
+    /// The work of one evaluation's factorisation in the units of the structure crate's
+    /// exact-work limit (`MAX_EXACT_WORK`): $n^3$ for the dense factor, $n$ its order with one
+    /// pole coordinate a member, and for the node blocks $3 \times 14\times$ their
+    /// multiply-adds (a dense factor takes $n^3/3$ of them; a double-double complex
+    /// multiply-add is about 112 floating-point operations against a double one's 8).
+    pub fn evaluation_work(&self) -> f64 {
+        match &self.blocks {
+            None => ((self.n_free + self.members.len()) as f64).powi(3),
+            Some(b) => 3.0 * DD_COST * self.block_cost(b).1,
+        }
+    }
+
     fn update_gyroscopic(&mut self) {
-        let n = self.n_free;
-        let mut g = vec![0.0; n * n];
+        let pat = &self.pattern;
+        let mut g = vec![0.0; pat.nnz()];
         for r in &self.frame.rotors {
             let a = unit(&r.axis);
             let s = skew_rows(&a);
@@ -229,7 +493,7 @@ impl ExactModel {
                     if let (Some(i), Some(j)) =
                         (self.dof[6 * r.joint + 3 + p], self.dof[6 * r.joint + 3 + q])
                     {
-                        g[i + j * n] -= h * s[p][q];
+                        g[pat.index(i, j)] -= h * s[p][q];
                     }
                 }
             }
@@ -246,16 +510,16 @@ impl ExactModel {
                 };
                 for q in 0..3 {
                     if let Some(j) = self.dof[6 * c.joint + 3 + q] {
-                        g[i + j * n] -= h * sk[p][q];
+                        g[pat.index(i, j)] -= h * sk[p][q];
                     }
                 }
                 if let Some(dd) = d {
-                    g[i + dd * n] += h * cv[p];
-                    g[dd + i * n] -= h * cv[p];
+                    g[pat.index(i, dd)] += h * cv[p];
+                    g[pat.index(dd, i)] -= h * cv[p];
                 }
             }
         }
-        self.rg = project(&self.r_nz, &g, n);
+        self.rg = pat.project(&self.rigid.r, self.rigid.n_r, &g);
         self.g = g;
         self.rule = self.rigid.rule(&self.frame.rotor_momentum_kg_m2_s());
     }
@@ -314,35 +578,33 @@ impl ExactModel {
         self.rule
     }
 
-    /// $\hat D(\omega)$ (the dynamic part, without the static stiffness), column-major,
+    /// $\hat D(\omega)$ (the dynamic part, without the static stiffness) on the pattern,
     /// and the member sums of $J_0$ and $\ln|d_m|$.
     fn dynamic_part(&self, w: f64) -> DynamicPart {
-        let n = self.n_free;
+        let nnz = self.pattern.nnz();
         let mut j0 = 0;
         let mut ln_pole = 0.0;
-        let mut y = vec![0.0; n * n];
-        let mut extra = vec![0.0; n * n];
+        let mut y = vec![0.0; nnz];
+        let mut extra = vec![0.0; nnz];
         let mut aug = Vec::new();
-        for m in &self.members {
+        for (member, m) in self.members.iter().enumerate() {
             let s = m.stiffness.sample(w);
             j0 += s.j0;
             ln_pole += s.ln_pole;
-            scatter(&mut y, n, &m.dofs, &s.delta_global, 1.0);
+            self.pattern.scatter(&mut y, &m.dofs, &s.delta_global, 1.0);
             if let Some(x) = &s.extra_global {
-                scatter(&mut extra, n, &m.dofs, x, 1.0);
+                self.pattern.scatter(&mut extra, &m.dofs, x, 1.0);
             }
             for (c, e) in &s.aug_global {
-                let mut col = vec![0.0; n];
-                for (a, dof) in m.dofs.iter().enumerate() {
-                    if let Some(i) = dof {
-                        col[*i] += c[a];
-                    }
-                }
-                aug.push((col, *e));
+                aug.push(Extra {
+                    member,
+                    col: *c,
+                    e: *e,
+                });
             }
         }
-        for i in 0..n * n {
-            y[i] -= self.mj[i];
+        for (yk, mk) in y.iter_mut().zip(&self.mj) {
+            *yk -= mk;
         }
         DynamicPart {
             y,
@@ -353,47 +615,52 @@ impl ExactModel {
         }
     }
 
-    /// $T^H D(\omega) T$, rigid coordinates scaled by $1/\omega$, in the order (other
-    /// coordinates, rigid coordinates, extra coordinates).
+    /// The lower triangle of $T^H D(\omega) T$, rigid coordinates scaled by $1/\omega$, in
+    /// the order (other coordinates, rigid coordinates, extra coordinates), passed entry by
+    /// entry to `set` (each once).
     ///
     /// With $\hat D = \omega^2 Y + X + i\omega G$ ($Y = \sum\Delta_m - M_J$, $X$ the
     /// pole-block corrections), the rigid blocks are $R^TYR + R^TXR/\omega^2 +
     /// iR^TGR/\omega$ and $\omega R^TYE + R^TXE/\omega + iR^TGE$: no power of $\omega$ that
     /// could underflow multiplies the rigid-body inertia.
-    pub fn transformed_matrix(&self, omega_rad_s: f64) -> TransformedMatrix {
+    fn transformed(&self, omega_rad_s: f64, set: &mut dyn FnMut(usize, usize, C64)) -> Transformed {
         let w = omega_rad_s;
         let w2 = w * w;
-        let n = self.n_free;
         let part = self.dynamic_part(w);
         let rb = &self.rigid;
         let no = rb.others.len();
         let nr = rb.n_r;
-        let na = part.aug.len();
-        let mut a = HermitianMatrix::zeros(no + nr + na);
+        let pat = &self.pattern;
         for (jj, &j) in rb.others.iter().enumerate() {
-            for (ii, &i) in rb.others.iter().enumerate().skip(jj) {
-                let k = i + j * n;
-                a.set(
-                    ii,
-                    jj,
-                    C64::new(self.ks[k] + w2 * part.y[k] + part.extra[k], w * self.g[k]),
-                );
+            let (rows, start) = pat.column(j);
+            for (t, &i) in rows.iter().enumerate() {
+                let Some(ii) = self.other_index[i] else {
+                    continue;
+                };
+                if ii >= jj {
+                    let k = start + t;
+                    set(
+                        ii,
+                        jj,
+                        C64::new(self.ks[k] + w2 * part.y[k] + part.extra[k], w * self.g[k]),
+                    );
+                }
             }
         }
         // R^T Y, R^T X (nr x n), over the nonzeros of R; R^T G is kept per spin.
         // X is zero unless a member block sits in an extra coordinate.
-        let ry = project(&self.r_nz, &part.y, n);
+        let ry = pat.project(&rb.r, nr, &part.y);
         let rx = if part.aug.is_empty() {
             None
         } else {
-            Some(project(&self.r_nz, &part.extra, n))
+            Some(pat.project(&rb.r, nr, &part.extra))
         };
         let rg = &self.rg;
         for c in 0..nr {
             for (jj, &j) in rb.others.iter().enumerate() {
                 let k = c + j * nr;
                 let x = rx.as_ref().map_or(0.0, |rx| rx[k] / w);
-                a.set(no + c, jj, C64::new(w * ry[k] + x, rg[k]));
+                set(no + c, jj, C64::new(w * ry[k] + x, rg[k]));
             }
             for c2 in 0..=c {
                 let (mut re, mut im) = (0.0, 0.0);
@@ -404,39 +671,53 @@ impl ExactModel {
                     re += (ry[k] + x) * r;
                     im += rg[k] * r;
                 }
-                a.set(no + c, no + c2, C64::new(re, im / w));
+                set(no + c, no + c2, C64::new(re, im / w));
             }
         }
         let mut negative_extra = 0;
         let mut ln_extra = 0.0;
-        for (k, (col, e)) in part.aug.iter().enumerate() {
+        let n = self.n_free;
+        for (k, x) in part.aug.iter().enumerate() {
             let row = no + nr + k;
-            for (ii, &i) in rb.others.iter().enumerate() {
-                if col[i] != 0.0 {
-                    a.set(row, ii, C64::new(col[i], 0.0));
+            // The member's free end freedoms, ascending (each once).
+            let mut col: Vec<(usize, f64)> = self.members[x.member]
+                .dofs
+                .iter()
+                .zip(x.col)
+                .filter_map(|(d, v)| d.map(|i| (i, v)))
+                .collect();
+            col.sort_unstable_by_key(|&(i, _)| i);
+            for &(i, v) in &col {
+                if let Some(ii) = self.other_index[i] {
+                    if v != 0.0 {
+                        set(row, ii, C64::new(v, 0.0));
+                    }
                 }
             }
             for c in 0..nr {
                 let mut acc = 0.0;
-                for &(i, r) in &self.r_nz[c] {
-                    acc += r * col[i];
+                for &(i, v) in &col {
+                    let r = rb.r[i + c * n];
+                    if r != 0.0 {
+                        acc += r * v;
+                    }
                 }
-                a.set(row, no + c, C64::new(acc / w, 0.0));
+                set(row, no + c, C64::new(acc / w, 0.0));
             }
-            a.set(row, row, C64::new(*e, 0.0));
-            negative_extra += usize::from(*e < 0.0);
-            ln_extra += e.abs().ln();
+            set(row, row, C64::new(x.e, 0.0));
+            negative_extra += usize::from(x.e < 0.0);
+            ln_extra += x.e.abs().ln();
         }
-        TransformedMatrix {
-            matrix: a,
+        Transformed {
+            order: no + nr + part.aug.len(),
             clamped_count: part.j0,
             ln_pole: part.ln_pole - ln_extra + 2.0 * nr as f64 * w.ln(),
             negative_extra,
-            extra: part.aug.len(),
+            extra_members: part.aug.iter().map(|x| x.member).collect(),
         }
     }
 
-    /// Maps coordinates of [`ExactModel::transformed_matrix`] back to free joint dofs.
+    /// Maps coordinates of the factorised matrix back to free joint dofs.
     /// (The rigid coordinates of that matrix are $\omega\eta$.)
     pub(crate) fn to_joint_coordinates(&self, y: &[C64], omega_rad_s: f64) -> Vec<C64> {
         let n = self.n_free;
@@ -465,9 +746,49 @@ impl ExactModel {
     }
 
     /// [`ExactModel::evaluate`] and the factorisation itself.
-    pub fn evaluate_with_factor(&self, omega_rad_s: f64) -> (Evaluation, HermitianLdl) {
+    pub fn evaluate_with_factor(&self, omega_rad_s: f64) -> (Evaluation, DynamicFactor) {
         let (e, f, _) = self.evaluate_with_extra(omega_rad_s);
         (e, f)
+    }
+
+    /// The factorisation of $T^HD(\omega)T$ and what [`ExactModel::transformed`] reports.
+    fn factorise(&self, omega_rad_s: f64) -> (DynamicFactor, Transformed) {
+        match &self.blocks {
+            None => {
+                let mut entries = Vec::new();
+                let t = self.transformed(omega_rad_s, &mut |i, j, v| entries.push((i, j, v)));
+                let mut a = HermitianMatrix::zeros(t.order);
+                for (i, j, v) in entries {
+                    a.set(i, j, v);
+                }
+                (DynamicFactor::Dense(HermitianLdl::factor(a)), t)
+            }
+            Some(b) => {
+                let mut entries = Vec::new();
+                let t = self.transformed(omega_rad_s, &mut |i, j, v| entries.push((i, j, v)));
+                let group_of = self.coordinate_groups(b, &t);
+                let mut a = BlockMatrix::zeros(&b.structure, &group_of);
+                for (i, j, v) in entries {
+                    a.set(i, j, v);
+                }
+                (DynamicFactor::Sparse(a.factor()), t)
+            }
+        }
+    }
+
+    /// The group of each coordinate of the transformed matrix: the other coordinates their
+    /// node's (or gimbal's), the rigid ones the border, and each extra coordinate its own.
+    fn coordinate_groups(&self, b: &Blocks, t: &Transformed) -> Vec<Option<usize>> {
+        let nr = self.rigid.n_r;
+        let mut group_of: Vec<Option<usize>> = b.group_of_other.iter().map(|&g| Some(g)).collect();
+        group_of.extend(std::iter::repeat_n(None, nr));
+        let mut last = (usize::MAX, 0);
+        for &member in &t.extra_members {
+            let k = if last.0 == member { last.1 + 1 } else { 0 };
+            last = (member, k);
+            group_of.push(Some(b.extra_base + MAX_EXTRA * member + k));
+        }
+        group_of
     }
 
     /// [`ExactModel::evaluate_with_factor`] and the number of extra coordinates (last in
@@ -475,13 +796,13 @@ impl ExactModel {
     pub(crate) fn evaluate_with_extra(
         &self,
         omega_rad_s: f64,
-    ) -> (Evaluation, HermitianLdl, usize) {
-        let t = self.transformed_matrix(omega_rad_s);
+    ) -> (Evaluation, DynamicFactor, usize) {
+        let (f, t) = self.factorise(omega_rad_s);
         let (j0, ln_pole) = (t.clamped_count, t.ln_pole);
-        let f = HermitianLdl::factor(t.matrix);
+        let extra = t.extra_members.len();
         let mut inertia = f.inertia();
         inertia.negative = inertia.negative.saturating_sub(t.negative_extra);
-        inertia.positive = inertia.positive.saturating_sub(t.extra - t.negative_extra);
+        inertia.positive = inertia.positive.saturating_sub(extra - t.negative_extra);
         let neg = j0 + inertia.negative + self.rule.listed_zeros;
         let count = neg.saturating_sub(self.rule.negative_at_zero);
         (
@@ -493,29 +814,26 @@ impl ExactModel {
                 ln_abs_scaled_det: f.ln_abs_det() + ln_pole,
             },
             f,
-            t.extra,
+            extra,
         )
     }
 }
 
-/// $R^TA$ ($n_R\times n$, column-major) for a column-major $n\times n$ $A$, summing over
-/// the nonzeros of $R$ (the same terms, in the same order, as a dense sum skipping zeros).
-fn project(r_nz: &[Vec<(usize, f64)>], m: &[f64], n: usize) -> Vec<f64> {
-    let nr = r_nz.len();
-    let mut out = vec![0.0; nr * n];
-    if n == 0 {
-        // Every joint freedom supported: no joint coordinate, only the members' own
-        // clamped modes (the count's J0).
-        return out;
-    }
-    for (j, col) in m.chunks_exact(n).enumerate() {
-        for (c, col_nz) in r_nz.iter().enumerate() {
-            let mut acc = 0.0;
-            for &(i, rv) in col_nz {
-                acc += col[i] * rv;
-            }
-            out[c + j * nr] = acc;
-        }
+/// The cliques of the structural pattern: each member's free end freedoms, each node that
+/// carries a rigid body, rotor or CMG, and each CMG's gimbal with its node's freedoms.
+fn cliques(frame: &Frame, dof: &[Option<usize>], members: &[PreparedMember]) -> Vec<Vec<usize>> {
+    let node = |j: usize| -> Vec<usize> { (0..6).filter_map(|d| dof[6 * j + d]).collect() };
+    let mut out: Vec<Vec<usize>> = members
+        .iter()
+        .map(|m| m.dofs.iter().filter_map(|d| *d).collect())
+        .collect();
+    out.extend(frame.rigid_bodies.iter().map(|b| node(b.joint)));
+    out.extend(frame.rotors.iter().map(|r| node(r.joint)));
+    let nj = frame.joints.len();
+    for (ci, c) in frame.cmgs.iter().enumerate() {
+        let mut v = node(c.joint);
+        v.extend(dof[6 * nj + ci]);
+        out.push(v);
     }
     out
 }
@@ -523,17 +841,6 @@ fn project(r_nz: &[Vec<(usize, f64)>], m: &[f64], n: usize) -> Vec<f64> {
 fn unit(a: &[f64; 3]) -> [f64; 3] {
     let n = norm(a);
     [a[0] / n, a[1] / n, a[2] / n]
-}
-
-fn scatter(out: &mut [f64], n: usize, dofs: &[Option<usize>; 12], k: &[[f64; 12]; 12], s: f64) {
-    for a in 0..12 {
-        let Some(i) = dofs[a] else { continue };
-        for b in 0..12 {
-            if let Some(j) = dofs[b] {
-                out[i + j * n] += s * k[a][b];
-            }
-        }
-    }
 }
 
 /// The $6\times6$ joint mass block of a rigid body (offset centre of mass).
@@ -592,14 +899,14 @@ pub(crate) fn cmg_block(c: &Cmg) -> ([[f64; 6]; 6], f64, [f64; 3]) {
     )
 }
 
-/// Joint mass matrix: rigid bodies with offsets, rotor masses and inertias.
-fn joint_mass(frame: &Frame, dof: &[Option<usize>], n: usize) -> Vec<f64> {
-    let mut m = vec![0.0; n * n];
+/// Joint mass matrix on the pattern: rigid bodies with offsets, rotor masses and inertias.
+fn joint_mass(frame: &Frame, dof: &[Option<usize>], pat: &FreePattern) -> Vec<f64> {
+    let mut m = vec![0.0; pat.nnz()];
     let add = |m: &mut Vec<f64>, joint: usize, blk: &[[f64; 6]; 6]| {
         for p in 0..6 {
             for q in 0..6 {
                 if let (Some(i), Some(j)) = (dof[6 * joint + p], dof[6 * joint + q]) {
-                    m[i + j * n] += blk[p][q];
+                    m[pat.index(i, j)] += blk[p][q];
                 }
             }
         }
@@ -615,11 +922,11 @@ fn joint_mass(frame: &Frame, dof: &[Option<usize>], n: usize) -> Vec<f64> {
         let (blk, coupling, gax) = cmg_block(c);
         add(&mut m, c.joint, &blk);
         if let Some(d) = dof[6 * nj + ci] {
-            m[d + d * n] += coupling;
+            m[pat.index(d, d)] += coupling;
             for p in 0..3 {
                 if let Some(i) = dof[6 * c.joint + 3 + p] {
-                    m[i + d * n] += coupling * gax[p];
-                    m[d + i * n] += coupling * gax[p];
+                    m[pat.index(i, d)] += coupling * gax[p];
+                    m[pat.index(d, i)] += coupling * gax[p];
                 }
             }
         }

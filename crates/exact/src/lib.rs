@@ -3,7 +3,8 @@
 //! Frames of uniform straight members ([`member`]: axial and torsion waves, Euler-Bernoulli
 //! bending in two planes) joined at joints that carry rigid bodies and spinning rotors.
 //! The assembled dynamic matrix $D(\omega)$ is Hermitian ([`dynamic`]); its inertia from a
-//! Bunch-Kaufman $LDL^H$ ([`ldlh`]) plus the clamped-member counts gives the exact number
+//! Bunch-Kaufman $LDL^H$ ([`ldlh`]; by node blocks for large frames, [`block_ldlh`]) plus
+//! the clamped-member counts gives the exact number
 //! of natural frequencies below any $\omega$ (Wittrick-Williams, with the gyroscopic proof
 //! in [`dynamic`] and the rule at $\omega \to 0^+$ in [`rigid`]), so none is missed.
 //!
@@ -55,8 +56,10 @@
 #![deny(clippy::float_cmp)]
 #![allow(clippy::needless_range_loop)]
 
+pub mod block_ldlh;
 mod blocks;
 pub mod continuation;
+mod dd;
 pub mod dynamic;
 mod error;
 pub mod frame;
@@ -64,6 +67,7 @@ pub mod ldlh;
 pub mod member;
 mod model;
 pub mod modes;
+mod pattern;
 pub mod rigid;
 mod series;
 pub mod spectrum;
@@ -72,8 +76,11 @@ mod structure_modes;
 mod sweep;
 mod validation;
 
+pub use block_ldlh::BlockLdl;
 pub use continuation::{extrapolate_roots, RootGuess};
-pub use dynamic::{Evaluation, ExactModel, MAX_DENSE_ORDER};
+pub use dynamic::{
+    DynamicFactor, Evaluation, ExactModel, Factorisation, DENSE_ORDER, MAX_DENSE_ORDER,
+};
 pub use error::ExactError;
 pub use frame::{Cmg, Frame, Joint, Member, RigidBody, Rotor, Support};
 pub use gyrobeam_structure::ShaftEllipse;

@@ -15,9 +15,9 @@ use gyrobeam_structure::ShaftEllipse;
 use nalgebra::{DMatrix, DVector};
 use num_complex::Complex64 as C64;
 
+use crate::dynamic::DynamicFactor;
 use crate::dynamic::ExactModel;
 use crate::error::ExactError;
-use crate::ldlh::HermitianLdl;
 use crate::spectrum::RootFactor;
 
 /// One complex mode.
@@ -112,7 +112,7 @@ impl ExactModel {
         &self,
         omega_rad_s: f64,
         multiplicity: usize,
-        f: &HermitianLdl,
+        f: &DynamicFactor,
         extra: usize,
         forces: bool,
     ) -> Vec<ExactMode> {

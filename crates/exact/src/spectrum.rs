@@ -49,9 +49,9 @@
 use gyrobeam_numerics::{zeroin_with, ZeroinParams};
 use rayon::prelude::*;
 
+use crate::dynamic::DynamicFactor;
 use crate::dynamic::{Evaluation, ExactModel};
 use crate::error::ExactError;
-use crate::ldlh::HermitianLdl;
 
 /// Relative tolerance of polished roots (beyond zeroin's $4\epsilon$ floor).
 pub const ROOT_RTOL: f64 = 1e-15;
@@ -102,7 +102,7 @@ pub struct SearchStats {
 #[derive(Debug, Clone)]
 pub(crate) struct RootFactor {
     /// The factorised $T^HD(\omega)T$.
-    pub(crate) factor: HermitianLdl,
+    pub(crate) factor: DynamicFactor,
     /// Its number of member extra coordinates (last).
     pub(crate) extra: usize,
 }

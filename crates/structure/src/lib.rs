@@ -67,6 +67,7 @@ pub use modes::{
     TIE_RTOL,
 };
 pub use num_complex::Complex64;
+pub use ordering::minimum_degree;
 pub use parse::{detect_kind, parse_spec, spec_from_value, ModelKind};
 pub use profile::SpinProfile;
 pub use response_keys::{DampingSpec, LineOfSightSpec, LineOfSightTerm};

@@ -50,7 +50,8 @@ pub const MAX_SETUP_WORK: f64 = 4e8;
 /// 75-coordinate tripod reduction, 1.5e9, took 7.7 s CPU under load).
 pub const MAX_SWEEP_WORK: f64 = 1e9;
 
-/// The largest exact-method request: roots x max(order of the dynamic matrix, 40)^3 (31,000
+/// The largest exact-method request: roots x max(one evaluation's work, 40^3), the work the
+/// cube of the dense dynamic matrix's order or the node-block factor's equivalent (31,000
 /// roots of the tripod, 2e9, took 6.3 s CPU under load).
 pub const MAX_EXACT_WORK: f64 = 1.5e9;
 

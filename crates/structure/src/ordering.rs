@@ -28,9 +28,9 @@ use crate::sparse::CsrMatrix;
 /// 5,000-spoke star about $10^6$).
 const ORDERING_WORK: usize = 400_000_000;
 
-/// The elimination order of the coordinates of the symmetric pattern of `a`: `order[k]` is
-/// the coordinate eliminated `k`-th.
-pub(crate) fn minimum_degree(a: &CsrMatrix) -> Vec<usize> {
+/// The elimination order of the coordinates of the symmetric pattern of `a` (its values are
+/// not read): `order[k]` is the coordinate eliminated `k`-th.
+pub fn minimum_degree(a: &CsrMatrix) -> Vec<usize> {
     let n = a.dim();
     // Closed neighbourhoods, sorted (the pattern is symmetrised: both triangles are stored,
     // but a caller's triplets need not be symmetric in pattern).
