@@ -337,3 +337,52 @@ fn a_crossing_flagged_excited_resonates_and_one_not_flagged_does_not() {
     // Both kinds, and flagged crossings of no whirl (the case).
     assert!(seen[0] >= 6 && seen[1] >= 6 && seen[2] >= 3, "{seen:?}");
 }
+
+/// Modes whose joints are at rest: the l-frame with two more copies of its first arm
+/// between the same nodes has the arm's clamped-clamped frequencies twice over, the three
+/// arms deforming against each other with the bus and the elbow still (the first at
+/// $4.730^2\sqrt{EI_z/(mL^4)}$, 8.2234 Hz). The wheels do not tilt in them, so they have no
+/// whirl. The exact method's joint amplitudes are then rounding; with them as the rule's
+/// scale it called both modes forward (the finite-element method, whose scale takes the
+/// arms' mesh points, none). The scale now includes the members' chords and the insides of
+/// members at a pole, and both methods call them none; every other mode gets the same
+/// label from both (the finite-element method with the model's 20 elements an arm).
+#[test]
+fn modes_with_the_joints_at_rest_have_no_whirl_by_either_method() {
+    let mut v: serde_json::Value =
+        serde_json::from_str(gyrobeam_structure::examples::l_frame()).unwrap();
+    let b = v["beams"][0].clone();
+    for name in ["copy1", "copy2"] {
+        let mut c = b.clone();
+        c["name"] = name.into();
+        v["beams"].as_array_mut().unwrap().push(c);
+    }
+    let model = StructureModel::from_json_str(&v.to_string()).unwrap();
+    let modes = 8;
+    let exact = gyrobeam_exact::ExactStructure::new(&model).unwrap();
+    let sel = exact.selection(&[]).unwrap();
+    let spins = [300.0];
+    let ex = exact.campbell(&sel, &spins, modes).unwrap();
+    let a = StructureAnalysis::new(&model, modes, &FeOptions::default()).unwrap();
+    let fe_sel = SpinSelection::new(&a, &[]).unwrap();
+    let fe = gyrobeam_structure::campbell(&a, &fe_sel, &spins, modes).unwrap();
+    let clamped_hz = 4.730_040_744_862_704f64.powi(2) * (2e4 / (6.0 * 625.0f64)).sqrt()
+        / (2.0 * std::f64::consts::PI);
+    let at_rest: Vec<usize> = (0..modes)
+        .filter(|&k| ((ex.frequency_hz[0][k] - clamped_hz) / clamped_hz).abs() < 1e-9)
+        .collect();
+    assert_eq!(at_rest.len(), 2, "{:?}", ex.frequency_hz[0]);
+    for k in 0..modes {
+        let f = ex.frequency_hz[0][k];
+        assert!(
+            ((fe.frequency_hz[0][k] - f) / f.max(1e-300)).abs() < 1e-3 || f < 1e-2,
+            "mode {}: exact {f} Hz, FE {} Hz",
+            k + 1,
+            fe.frequency_hz[0][k]
+        );
+        assert_eq!(ex.whirl[0][k], fe.whirl[0][k], "mode {} at {f} Hz", k + 1);
+        if at_rest.contains(&k) {
+            assert_eq!(ex.whirl[0][k], Whirl::None, "mode {} at {f} Hz", k + 1);
+        }
+    }
+}

@@ -86,6 +86,19 @@ pub enum Factorisation {
 struct PreparedMember {
     dofs: [Option<usize>; 12],
     stiffness: MemberStiffness,
+    /// Entry index on the pattern of each pair of its end freedoms ([`FreePattern::slots`]).
+    slots: Vec<usize>,
+}
+
+/// `out[slot] += k` over a member's entries.
+fn scatter(out: &mut [f64], slots: &[usize], k: &crate::member::Mat12) {
+    for (row, ks) in k.iter().zip(slots.chunks_exact(12)) {
+        for (v, &t) in row.iter().zip(ks) {
+            if t != usize::MAX {
+                out[t] += v;
+            }
+        }
+    }
 }
 
 /// The node blocks of the sparse factorisation.
@@ -122,6 +135,8 @@ pub struct ExactModel {
     rigid: RigidBasis,
     /// Nonzeros $(i, R_{ic})$ of each column $c$ of $R$.
     r_nz: Vec<Vec<(usize, f64)>>,
+    /// Nonzeros $(c, R_{ic})$ of each row $i$ of $R$.
+    rt: Vec<Vec<(usize, f64)>>,
     /// Index among the other coordinates of each free freedom (`None`: a rigid one).
     other_index: Vec<Option<usize>>,
     /// $R^TG$ ($n_R\times n$, column-major) at the current spins.
@@ -148,8 +163,6 @@ struct DynamicPart {
 
 /// What [`ExactModel::transformed`] reports besides the entries.
 struct Transformed {
-    /// Order (other coordinates, rigid coordinates, extra coordinates).
-    order: usize,
     /// $\sum_m J_0$.
     clamped_count: usize,
     /// $\sum\ln|d_m| - \sum\ln|e_k|$.
@@ -314,12 +327,17 @@ impl ExactModel {
                 dofs[d] = dof[6 * m.from + d];
                 dofs[6 + d] = dof[6 * m.to + d];
             }
-            members.push(PreparedMember { dofs, stiffness });
+            members.push(PreparedMember {
+                dofs,
+                stiffness,
+                slots: Vec::new(),
+            });
         }
         let pattern = FreePattern::new(n_free, &cliques(frame, &dof, &members));
         let mut ks = vec![0.0; pattern.nnz()];
-        for m in &members {
-            pattern.scatter(&mut ks, &m.dofs, &m.stiffness.static_global, 1.0);
+        for m in &mut members {
+            m.slots = pattern.slots(&m.dofs);
+            scatter(&mut ks, &m.slots, &m.stiffness.static_global);
         }
         for (ci, c) in frame.cmgs.iter().enumerate() {
             if let Some(i) = dof[6 * nj + ci] {
@@ -334,6 +352,17 @@ impl ExactModel {
                     .filter_map(|i| {
                         let rv = rigid.r[i + c * n_free];
                         (rv != 0.0).then_some((i, rv))
+                    })
+                    .collect()
+            })
+            .collect();
+        let nr = rigid.n_r;
+        let rt = (0..n_free)
+            .map(|i| {
+                (0..nr)
+                    .filter_map(|c| {
+                        let rv = rigid.r[i + c * n_free];
+                        (rv != 0.0).then_some((c, rv))
                     })
                     .collect()
             })
@@ -353,6 +382,7 @@ impl ExactModel {
             g: Vec::new(),
             rigid,
             r_nz,
+            rt,
             other_index,
             rg: Vec::new(),
             rule: ZeroFrequencyRule {
@@ -519,7 +549,7 @@ impl ExactModel {
                 }
             }
         }
-        self.rg = pat.project(&self.rigid.r, self.rigid.n_r, &g);
+        self.rg = pat.project(&self.rt, self.rigid.n_r, &g);
         self.g = g;
         self.rule = self.rigid.rule(&self.frame.rotor_momentum_kg_m2_s());
     }
@@ -591,9 +621,9 @@ impl ExactModel {
             let s = m.stiffness.sample(w);
             j0 += s.j0;
             ln_pole += s.ln_pole;
-            self.pattern.scatter(&mut y, &m.dofs, &s.delta_global, 1.0);
+            scatter(&mut y, &m.slots, &s.delta_global);
             if let Some(x) = &s.extra_global {
-                self.pattern.scatter(&mut extra, &m.dofs, x, 1.0);
+                scatter(&mut extra, &m.slots, x);
             }
             for (c, e) in &s.aug_global {
                 aug.push(Extra {
@@ -623,10 +653,14 @@ impl ExactModel {
     /// pole-block corrections), the rigid blocks are $R^TYR + R^TXR/\omega^2 +
     /// iR^TGR/\omega$ and $\omega R^TYE + R^TXE/\omega + iR^TGE$: no power of $\omega$ that
     /// could underflow multiplies the rigid-body inertia.
-    fn transformed(&self, omega_rad_s: f64, set: &mut dyn FnMut(usize, usize, C64)) -> Transformed {
+    fn transformed(
+        &self,
+        omega_rad_s: f64,
+        part: &DynamicPart,
+        set: &mut dyn FnMut(usize, usize, C64),
+    ) -> Transformed {
         let w = omega_rad_s;
         let w2 = w * w;
-        let part = self.dynamic_part(w);
         let rb = &self.rigid;
         let no = rb.others.len();
         let nr = rb.n_r;
@@ -649,11 +683,11 @@ impl ExactModel {
         }
         // R^T Y, R^T X (nr x n), over the nonzeros of R; R^T G is kept per spin.
         // X is zero unless a member block sits in an extra coordinate.
-        let ry = pat.project(&rb.r, nr, &part.y);
+        let ry = pat.project(&self.rt, nr, &part.y);
         let rx = if part.aug.is_empty() {
             None
         } else {
-            Some(pat.project(&rb.r, nr, &part.extra))
+            Some(pat.project(&self.rt, nr, &part.extra))
         };
         let rg = &self.rg;
         for c in 0..nr {
@@ -709,7 +743,6 @@ impl ExactModel {
             ln_extra += x.e.abs().ln();
         }
         Transformed {
-            order: no + nr + part.aug.len(),
             clamped_count: part.j0,
             ln_pole: part.ln_pole - ln_extra + 2.0 * nr as f64 * w.ln(),
             negative_extra,
@@ -753,24 +786,19 @@ impl ExactModel {
 
     /// The factorisation of $T^HD(\omega)T$ and what [`ExactModel::transformed`] reports.
     fn factorise(&self, omega_rad_s: f64) -> (DynamicFactor, Transformed) {
+        let part = self.dynamic_part(omega_rad_s);
+        let order = self.rigid.others.len() + self.rigid.n_r + part.aug.len();
         match &self.blocks {
             None => {
-                let mut entries = Vec::new();
-                let t = self.transformed(omega_rad_s, &mut |i, j, v| entries.push((i, j, v)));
-                let mut a = HermitianMatrix::zeros(t.order);
-                for (i, j, v) in entries {
-                    a.set(i, j, v);
-                }
+                let mut a = HermitianMatrix::zeros(order);
+                let t = self.transformed(omega_rad_s, &part, &mut |i, j, v| a.set(i, j, v));
                 (DynamicFactor::Dense(HermitianLdl::factor(a)), t)
             }
             Some(b) => {
-                let mut entries = Vec::new();
-                let t = self.transformed(omega_rad_s, &mut |i, j, v| entries.push((i, j, v)));
-                let group_of = self.coordinate_groups(b, &t);
+                let members: Vec<usize> = part.aug.iter().map(|x| x.member).collect();
+                let group_of = self.coordinate_groups(b, &members);
                 let mut a = BlockMatrix::zeros(&b.structure, &group_of);
-                for (i, j, v) in entries {
-                    a.set(i, j, v);
-                }
+                let t = self.transformed(omega_rad_s, &part, &mut |i, j, v| a.set(i, j, v));
                 (DynamicFactor::Sparse(a.factor()), t)
             }
         }
@@ -778,12 +806,12 @@ impl ExactModel {
 
     /// The group of each coordinate of the transformed matrix: the other coordinates their
     /// node's (or gimbal's), the rigid ones the border, and each extra coordinate its own.
-    fn coordinate_groups(&self, b: &Blocks, t: &Transformed) -> Vec<Option<usize>> {
+    fn coordinate_groups(&self, b: &Blocks, extra_members: &[usize]) -> Vec<Option<usize>> {
         let nr = self.rigid.n_r;
         let mut group_of: Vec<Option<usize>> = b.group_of_other.iter().map(|&g| Some(g)).collect();
         group_of.extend(std::iter::repeat_n(None, nr));
         let mut last = (usize::MAX, 0);
-        for &member in &t.extra_members {
+        for &member in extra_members {
             let k = if last.0 == member { last.1 + 1 } else { 0 };
             last = (member, k);
             group_of.push(Some(b.extra_base + MAX_EXTRA * member + k));

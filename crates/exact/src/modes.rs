@@ -34,6 +34,8 @@ pub struct ExactMode {
     pub ellipses: Vec<ShaftEllipse>,
     /// Member end forces (local axes, the joints' action on the member, both ends).
     member_forces: Vec<[C64; 12]>,
+    /// Members with a pole coordinate at this frequency (with the end forces only).
+    at_pole: Vec<usize>,
 }
 
 impl ExactMode {
@@ -72,15 +74,72 @@ impl ExactModel {
         self.modes_with(omega_rad_s, multiplicity, true)
     }
 
-    /// [`ExactModel::modes_at`] without the member end forces (joint amplitudes, gimbals
-    /// and ellipses only, all the Campbell diagram needs): no member is evaluated again
-    /// after the factorisation. The modes cannot be sampled inside the members.
+    /// [`ExactModel::modes_at`], with the member end forces only if `forces` (without them,
+    /// joint amplitudes, gimbals and ellipses only: no member is evaluated again after the
+    /// factorisation, and the modes cannot be sampled inside the members).
     pub(crate) fn joint_modes_at(
         &self,
         omega_rad_s: f64,
         multiplicity: usize,
+        forces: bool,
     ) -> Result<Vec<ExactMode>, ExactError> {
-        self.modes_with(omega_rad_s, multiplicity, false)
+        self.modes_with(omega_rad_s, multiplicity, forces)
+    }
+
+    /// The scale of the whirl rule ([`gyrobeam_numerics::largest_rotation`]): the largest
+    /// rotation amplitude of `mode` over its joints, the chords of its members
+    /// ($e\times\Delta u/L$: by the mean value theorem the real and imaginary parts of a
+    /// member's deflection take the chord's slope somewhere inside it, so its rotations
+    /// reach at least $1/\sqrt2$ of the chord's) and, with the end forces, points inside each member at
+    /// a pole of its clamped frequencies (two a half wave of its shortest wave). Away from
+    /// its poles a member's motion follows its ends with bounded gain; at a pole it can be
+    /// a clamped-clamped mode with its ends (and every joint) at rest to rounding, whose
+    /// joint amplitudes alone would make noise the scale. The finite-element rule takes
+    /// every mesh point.
+    pub(crate) fn largest_rotation(&self, mode: &ExactMode) -> Result<f64, ExactError> {
+        let frame = self.frame();
+        let joints = &mode.joints;
+        let mut r = gyrobeam_numerics::largest_rotation(joints.iter().map(|j| [j[3], j[4], j[5]]));
+        for (i, mem) in frame.members.iter().enumerate() {
+            let (m, _) = self.member(i);
+            let e = m.axes[0];
+            let du: [C64; 3] = std::array::from_fn(|k| joints[mem.to][k] - joints[mem.from][k]);
+            let l = m.length_m;
+            let chord = [
+                (du[2] * e[1] - du[1] * e[2]) / l,
+                (du[0] * e[2] - du[2] * e[0]) / l,
+                (du[1] * e[0] - du[0] * e[1]) / l,
+            ];
+            r = r.max(gyrobeam_numerics::largest_rotation([chord]));
+        }
+        for &i in &mode.at_pole {
+            let (m, _) = self.member(i);
+            let top = m
+                .wavenumbers(mode.omega_rad_s)
+                .iter()
+                .copied()
+                .fold(0.0, f64::max);
+            let k = 2 * (1 + (top / std::f64::consts::PI).ceil() as usize);
+            let s: Vec<f64> = (0..=k).map(|j| j as f64 / k as f64).collect();
+            let pts = self.member_points(mode, i, &s)?;
+            r = r.max(gyrobeam_numerics::largest_rotation(
+                pts.iter().map(|p| [p[3], p[4], p[5]]),
+            ));
+        }
+        Ok(r)
+    }
+
+    /// The composite 8-point Gauss rule over member `i`'s length fractions with a panel per
+    /// half wave of its shortest wave at `omega_rad_s` (and two more).
+    pub(crate) fn member_rule(&self, i: usize, omega_rad_s: f64) -> Vec<(f64, f64)> {
+        let (m, _) = self.member(i);
+        let top = m
+            .wavenumbers(omega_rad_s)
+            .iter()
+            .copied()
+            .fold(0.0, f64::max);
+        let panels = 2 + (top / std::f64::consts::PI).ceil() as usize;
+        gyrobeam_numerics::composite_rule(0.0, 1.0, panels)
     }
 
     fn modes_with(
@@ -102,8 +161,13 @@ impl ExactModel {
 
     /// The joint modes ([`ExactModel::joint_modes_at`]) of a simple root from the
     /// factorisation of a polish evaluation next to it ([`RootFactor`]), without a new one.
-    pub(crate) fn joint_mode_from(&self, omega_rad_s: f64, root: &RootFactor) -> Vec<ExactMode> {
-        self.modes_from_factor(omega_rad_s, 1, &root.factor, root.extra, false)
+    pub(crate) fn joint_mode_from(
+        &self,
+        omega_rad_s: f64,
+        root: &RootFactor,
+        forces: bool,
+    ) -> Vec<ExactMode> {
+        self.modes_from_factor(omega_rad_s, 1, &root.factor, root.extra, forces)
     }
 
     /// Block inverse iteration on the factorisation `f` (its last `extra` coordinates the
@@ -189,11 +253,11 @@ impl ExactModel {
             let th = joints[c.joint];
             ellipses.push(ShaftEllipse::new([th[3], th[4], th[5]], c.axes().1));
         }
-        let member_forces = if forces {
+        let (member_forces, at_pole) = if forces {
             let z: Vec<C64> = z.iter().map(|v| v * inv).collect();
             self.member_end_forces(omega_rad_s, &joints, &z)
         } else {
-            Vec::new()
+            (Vec::new(), Vec::new())
         };
         ExactMode {
             omega_rad_s,
@@ -201,12 +265,20 @@ impl ExactModel {
             gimbals,
             ellipses,
             member_forces,
+            at_pole,
         }
     }
 
-    /// Local end forces of every member: $(K_s + \omega^2\Delta + X)d + \sum_k c_k z_k$.
-    fn member_end_forces(&self, w: f64, joints: &[[C64; 6]], z: &[C64]) -> Vec<[C64; 12]> {
+    /// Local end forces of every member: $(K_s + \omega^2\Delta + X)d + \sum_k c_k z_k$, and
+    /// the members with pole coordinates.
+    fn member_end_forces(
+        &self,
+        w: f64,
+        joints: &[[C64; 6]],
+        z: &[C64],
+    ) -> (Vec<[C64; 12]>, Vec<usize>) {
         let mut out = Vec::new();
+        let mut at_pole = Vec::new();
         let mut k_aug = 0;
         for i in 0..self.frame().members.len() {
             let (m, _) = self.member(i);
@@ -227,9 +299,12 @@ impl ExactModel {
                 }
                 k_aug += 1;
             }
+            if !parts.aug.is_empty() {
+                at_pole.push(i);
+            }
             out.push(f);
         }
-        out
+        (out, at_pole)
     }
 
     /// End values of member `i` in its local axes.

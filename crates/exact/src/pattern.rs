@@ -3,8 +3,6 @@
 //! values over one structural pattern (both triangles, compressed columns, rows ascending),
 //! so a frame of thousands of joints needs memory in proportion to its members.
 
-use crate::member::Mat12;
-
 /// The structural pattern: every pair of freedoms of one member, of one node carrying a
 /// part, of a CMG's gimbal with its node's rotations, and every diagonal.
 #[derive(Debug, Clone)]
@@ -59,36 +57,38 @@ impl FreePattern {
                 .expect("every assembled entry is in the structural pattern")
     }
 
-    /// $\text{out} \mathrel{+}= s\,k$ over the free freedoms `dofs` of a member.
-    pub(crate) fn scatter(&self, out: &mut [f64], dofs: &[Option<usize>; 12], k: &Mat12, s: f64) {
-        for b in 0..12 {
-            let Some(j) = dofs[b] else { continue };
-            for a in 0..12 {
-                if let Some(i) = dofs[a] {
-                    out[self.index(i, j)] += s * k[a][b];
+    /// The entry index of each pair $(a, b)$ of a member's twelve end freedoms `dofs`
+    /// (row-major; `usize::MAX` where either is supported).
+    pub(crate) fn slots(&self, dofs: &[Option<usize>; 12]) -> Vec<usize> {
+        let mut out = vec![usize::MAX; 144];
+        for a in 0..12 {
+            for b in 0..12 {
+                if let (Some(i), Some(j)) = (dofs[a], dofs[b]) {
+                    out[12 * a + b] = self.index(i, j);
                 }
             }
         }
+        out
     }
 
     /// $R^TA$ ($n_R\times n$, column-major) for $A$ given by `values` on this pattern and
-    /// $R$ (`r`, $n\times n_R$ column-major): each entry the sum over the nonzeros of its
-    /// column of $R$ of $A_{ij}R_{ic}$, in ascending $i$.
-    pub(crate) fn project(&self, r: &[f64], nr: usize, values: &[f64]) -> Vec<f64> {
+    /// $R$ given by the nonzeros $(c, R_{ic})$ of each of its rows $i$ (`rows_nz`): each entry
+    /// the sum over the nonzeros of its column of $R$ of $A_{ij}R_{ic}$, in ascending $i$.
+    pub(crate) fn project(
+        &self,
+        rows_nz: &[Vec<(usize, f64)>],
+        nr: usize,
+        values: &[f64],
+    ) -> Vec<f64> {
         let n = self.n;
         let mut out = vec![0.0; nr * n];
         for j in 0..n {
             let (rows, start) = self.column(j);
-            for c in 0..nr {
-                let rc = &r[c * n..(c + 1) * n];
-                let mut acc = 0.0;
-                for (t, &i) in rows.iter().enumerate() {
-                    let rv = rc[i];
-                    if rv != 0.0 {
-                        acc += values[start + t] * rv;
-                    }
+            let acc = &mut out[j * nr..(j + 1) * nr];
+            for (&i, &v) in rows.iter().zip(&values[start..start + rows.len()]) {
+                for &(c, rv) in &rows_nz[i] {
+                    acc[c] += v * rv;
                 }
-                out[c + j * nr] = acc;
             }
         }
         out

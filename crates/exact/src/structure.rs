@@ -193,15 +193,17 @@ impl ExactStructure {
                 continue;
             }
             let m = r.multiplicity.clamp(1, roots.len() - k);
+            // With parts spinning the whirl rule's scale needs the members' motion (the end
+            // forces give it, [`ExactModel::largest_rotation`]); without, no label is drawn.
             let modes = match factors.get(k) {
-                Some(Some(f)) if m == 1 => model.joint_mode_from(r.omega_rad_s, f),
-                _ => model.joint_modes_at(r.omega_rad_s, m)?,
+                Some(Some(f)) if m == 1 => model.joint_mode_from(r.omega_rad_s, f, spinning),
+                _ => model.joint_modes_at(r.omega_rad_s, m, spinning)?,
             };
             for mode in modes {
                 let mut shape: Vec<C64> = mode.joints.iter().flatten().copied().collect();
                 shape.extend(&mode.gimbals);
                 shape.resize(len, C64::new(0.0, 0.0));
-                let largest = joint_rotation(&mode.joints);
+                let largest = model.largest_rotation(&mode)?;
                 let ellipses = mode
                     .ellipses
                     .iter()
@@ -326,11 +328,4 @@ fn track(now: &[Shaped], prev: &[Shaped], prev_ids: &[usize], next_id: &mut usiz
         *next_id += 1;
     }
     ids
-}
-
-/// The largest rotation amplitude of a mode over its joints, the scale of the whirl rule
-/// ([`gyrobeam_numerics::largest_rotation`]; the exact method samples no point inside a
-/// member, so the joints stand for the mesh points of the finite-element rule).
-pub(crate) fn joint_rotation(joints: &[[C64; 6]]) -> f64 {
-    gyrobeam_numerics::largest_rotation(joints.iter().map(|j| [j[3], j[4], j[5]]))
 }

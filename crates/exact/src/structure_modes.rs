@@ -12,7 +12,6 @@
 
 use std::collections::BTreeMap;
 
-use gyrobeam_numerics::composite_rule;
 use gyrobeam_pde::Whirl;
 use gyrobeam_structure::{EnergyShares, NodeMotion, StructureMode, StructureModes, NORMALISATION};
 use num_complex::Complex64 as C64;
@@ -67,11 +66,7 @@ fn energies(model: &ExactModel, mode: &ExactMode) -> Result<[Vec<f64>; 3], Exact
     for i in 0..frame.members.len() {
         let (axes, l) = frame.member_axes(i)?;
         let sec = frame.members[i].section;
-        let m = crate::member::MemberStiffness::new(l, axes, sec);
-        let waves = m.wavenumbers(mode.omega_rad_s);
-        let top = waves.iter().copied().fold(0.0, f64::max);
-        let panels = 2 + (top / std::f64::consts::PI).ceil() as usize;
-        let rule = composite_rule(0.0, 1.0, panels);
+        let rule = model.member_rule(i, mode.omega_rad_s);
         let s: Vec<f64> = rule.iter().map(|p| p.0).collect();
         let pts = model.member_points(mode, i, &s)?;
         let mut e = 0.0;
@@ -194,9 +189,10 @@ impl ExactStructure {
                         }
                     })
                     .collect();
-                let largest = mode
-                    .as_ref()
-                    .map_or(0.0, |m| crate::structure::joint_rotation(&m.joints));
+                let largest = match mode.as_ref() {
+                    Some(m) => model.largest_rotation(m)?,
+                    None => 0.0,
+                };
                 let mut whirl_by_rotor = BTreeMap::new();
                 let mut ellipses = BTreeMap::new();
                 let mut main_whirl = Whirl::None;
