@@ -176,7 +176,7 @@ proptest! {
     #[test]
     fn model_parser_survives_arbitrary_text(text in "\\PC{0,200}") {
         if let Ok(m) = Model::from_json_str(&text) {
-            prop_assert!(m.validate().is_ok());
+            prop_assert!(Model::new(*m.beam(), *m.rotor()).is_ok());
         }
     }
 
@@ -218,7 +218,7 @@ proptest! {
             }
         };
         match Model::from_json_str(&text) {
-            Ok(m) => prop_assert!(m.validate().is_ok()),
+            Ok(m) => prop_assert!(Model::new(*m.beam(), *m.rotor()).is_ok()),
             Err(e) => prop_assert!(!e.to_string().is_empty()),
         }
     }

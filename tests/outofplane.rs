@@ -1,8 +1,8 @@
 //! Out-of-plane bending under rotor acceleration (thesis section 5.3).
 
+use gyrobeam_numerics::integrate_gauss as integrate;
 use gyrobeam_outofplane::correction::{Correction, ShapeKind};
 use gyrobeam_outofplane::profile::SpinProfile;
-use gyrobeam_outofplane::quadrature::integrate;
 use gyrobeam_outofplane::response::{ModelKind, OutOfPlane};
 use gyrobeam_outofplane::study::epsilon_study;
 use gyrobeam_outofplane::tip_beam::TipLoadedBeam;

@@ -99,6 +99,33 @@ mod banded {
     }
 }
 
+/// `crates/numerics/src/compact.rs`
+mod compact {
+    use gyrobeam_numerics::Compact;
+
+    /// The two notations and their boundaries ($10^{-4}$ plain, $10^{16}$ scientific), the
+    /// signed zero, the extremes of `f64` and the non-finite values, each written by hand
+    /// from the rule in the type's docs (Rust's shortest round-trip digits).
+    #[test]
+    fn short_at_every_magnitude() {
+        for (x, s) in [
+            (0.0, "0"),
+            (-0.0, "-0"),
+            (1.5, "1.5"),
+            (1e-4, "0.0001"),
+            (9.9e-5, "9.9e-5"),
+            (1e15, "1000000000000000"),
+            (1e16, "1e16"),
+            (5e-324, "5e-324"),
+            (f64::MAX, "1.7976931348623157e308"),
+            (f64::INFINITY, "inf"),
+            (f64::NEG_INFINITY, "-inf"),
+        ] {
+            assert_eq!(Compact(x).to_string(), s);
+        }
+    }
+}
+
 /// `crates/numerics/src/expm.rs`
 mod expm {
     use gyrobeam_numerics::*;

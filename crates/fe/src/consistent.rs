@@ -14,9 +14,9 @@ use nalgebra::{DMatrix, DVector};
 
 use gyrobeam_numerics::assemble_line;
 
-use crate::element::{bending_stiffness, consistent_mass, derivative_gram};
 use crate::structure::{Discretisation, MatrixPair, StructuralModel};
 use crate::FeError;
+use gyrobeam_numerics::{bending_stiffness, consistent_mass, derivative_gram};
 
 /// The most consistent elements the command line (`--elements`) and the Python package
 /// accept: every analysis of the mesh makes dense eigensolves of its whole order.

@@ -30,9 +30,8 @@ use gyrobeam_numerics::{scatter_elements, BandedHermitian, BandedLdlh};
 use nalgebra::{DMatrix, Matrix3, SymmetricEigen};
 use num_complex::Complex64;
 
-use crate::element::{bending_stiffness, consistent_mass, derivative_gram};
-use crate::roots::bisect_roots;
 use crate::FeError;
+use gyrobeam_numerics::{bending_stiffness, consistent_mass, derivative_gram};
 
 mod mode;
 
@@ -343,6 +342,8 @@ impl BandedGyroscopicModel {
             });
         }
         let zero = self.spin_inertia * spin_rad_s == 0.0;
-        bisect_roots(|w| self.count(spin_rad_s, w), n, zero)
+        // Bisection on the exact count, each root to 4 eps relative.
+        gyrobeam_numerics::first_roots(|w| self.count(spin_rad_s, w), n, zero)
+            .map_err(crate::integrate::from_numerics)
     }
 }

@@ -48,9 +48,9 @@ use nalgebra::{DMatrix, DVector};
 
 use gyrobeam_numerics::scatter_elements;
 
-use crate::element::bending_stiffness;
 use crate::structure::{Discretisation, MatrixPair, StructuralModel};
 use crate::FeError;
+use gyrobeam_numerics::bending_stiffness;
 
 /// The compatibility matrix $C$ of eq. (6.5)-(6.6): $q = Cq'$ with the physical coordinates
 /// interleaved as $q = (u^1, \beta^1, u^2, \beta^2, \dots)$ and

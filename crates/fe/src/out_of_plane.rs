@@ -16,9 +16,9 @@ use nalgebra::{DMatrix, DVector};
 
 use gyrobeam_numerics::assemble_line;
 
-use crate::element::{bending_stiffness, consistent_mass};
 use crate::integrate::{integrate, Integrator};
 use crate::FeError;
+use gyrobeam_numerics::{bending_stiffness, consistent_mass};
 
 /// The out-of-plane FE model.
 #[derive(Debug, Clone, PartialEq)]

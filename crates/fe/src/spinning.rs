@@ -54,7 +54,6 @@ use crate::frozen::FrozenModes;
 
 /// Eigenvalues, tip couplings and frozen-mode indices of a kept set of one family.
 type Picked = (Vec<f64>, Vec<f64>, Vec<usize>);
-use crate::roots::bisect_roots;
 use crate::FeError;
 
 /// How many elastic frozen modes a modal model keeps (the rigid modes are always kept).
@@ -256,7 +255,9 @@ impl GyroscopicModalModel {
             });
         }
         let h = self.spin_inertia_kg_m2 * spin_rad_s;
-        let roots = bisect_roots(|w| self.count(spin_rad_s, w), n, h == 0.0)?;
+        // Bisection on the exact count, each root to 4 eps relative.
+        let roots = gyrobeam_numerics::first_roots(|w| self.count(spin_rad_s, w), n, h == 0.0)
+            .map_err(crate::integrate::from_numerics)?;
         Ok(roots
             .iter()
             .enumerate()

@@ -38,7 +38,7 @@
 use serde::Serialize;
 
 use crate::body::{DeformationPath, MassElement, PlanarBody};
-use crate::quadrature::gauss_legendre;
+use gyrobeam_numerics::gauss_legendre;
 
 /// $\kappa = 1/(2(1+\sqrt2))$: hinge offset from the centre of mass per unit $l$ and
 /// unit $(1-\cos\alpha, -\sin\alpha)$.

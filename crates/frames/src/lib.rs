@@ -36,7 +36,6 @@ pub mod hinge;
 mod history;
 pub mod mode_shape_constraint;
 pub mod principal;
-pub mod quadrature;
 pub mod rigid_body_mode;
 pub mod tisserand;
 mod track;

@@ -11,8 +11,8 @@
 //! in closed form at every $s$, so no ODE solver is needed in the plane).
 
 use crate::body::{mass_properties, DeformationPath, PlanarBody};
-use crate::quadrature::gauss_legendre;
 use crate::FramesError;
+use gyrobeam_numerics::gauss_legendre;
 
 /// The Pfaffian coefficient ratio $a(s)/I_{33}(s)$ of eq. 2.17 at one path point.
 pub fn rate(body: &PlanarBody, path: &dyn DeformationPath, s: f64) -> Result<f64, FramesError> {

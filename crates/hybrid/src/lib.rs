@@ -65,7 +65,6 @@ mod error;
 pub mod lumped;
 pub mod matrices;
 pub mod modes;
-pub mod quadrature;
 pub mod response;
 pub mod system;
 

@@ -19,9 +19,9 @@ use nalgebra::{DMatrix, DVector, SymmetricEigen};
 use serde::Serialize;
 
 use crate::modes::CantileverMode;
-use crate::quadrature::rule;
 use crate::system::HubAppendage;
 use crate::HybridError;
+use gyrobeam_numerics::composite_rule;
 
 /// The matrices of the reduced hybrid equations, whatever produced them (the continuum
 /// with assumed modes, [`HybridMatrices::assumed_modes`], or a finite-element model
@@ -94,7 +94,7 @@ impl HybridMatrices {
         let panels = 2 * (top / std::f64::consts::PI).ceil() as usize + 8;
         let (mut x1, mut x3, mut delta) = (DVector::zeros(n), DVector::zeros(n), DVector::zeros(n));
         let (mut x2, mut x4) = (DMatrix::zeros(n, n), DMatrix::zeros(n, n));
-        for (r, w) in rule(0.0, l, panels) {
+        for (r, w) in composite_rule(0.0, l, panels) {
             let v: Vec<[f64; 4]> = modes.iter().map(|p| p.eval(r)).collect();
             for i in 0..n {
                 x1[i] += w * m * v[i][0];

@@ -33,26 +33,3 @@ impl fmt::Display for Compact {
         }
     }
 }
-
-#[cfg(test)]
-mod tests {
-    use super::*;
-
-    #[test]
-    fn short_at_every_magnitude() {
-        for (x, s) in [
-            (0.0, "0"),
-            (-0.0, "-0"),
-            (1.5, "1.5"),
-            (1e-4, "0.0001"),
-            (9.9e-5, "9.9e-5"),
-            (1e15, "1000000000000000"),
-            (1e16, "1e16"),
-            (5e-324, "5e-324"),
-            (f64::MAX, "1.7976931348623157e308"),
-            (f64::INFINITY, "inf"),
-        ] {
-            assert_eq!(Compact(x).to_string(), s);
-        }
-    }
-}

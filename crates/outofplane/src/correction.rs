@@ -28,9 +28,9 @@
 
 use serde::Serialize;
 
-use crate::quadrature::integrate;
 use crate::tip_beam::{Mode, TipLoadedBeam};
 use crate::OutOfPlaneError;
+use gyrobeam_numerics::integrate_gauss;
 
 /// The shape of $S$ on $[L-\varepsilon, L]$ (zero before).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
@@ -99,7 +99,7 @@ impl Correction {
             .iter()
             .map(|g| {
                 let panels = TipLoadedBeam::panels_for(g.beta_l.max(1.0));
-                integrate(
+                integrate_gauss(
                     |z| m * g.eval(z)[0] * self.eval(z, ei, l)[0],
                     l - self.epsilon_m,
                     l,

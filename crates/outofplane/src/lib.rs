@@ -36,7 +36,6 @@
 pub mod correction;
 mod error;
 pub mod profile;
-pub mod quadrature;
 pub mod response;
 pub mod study;
 pub mod tip_beam;

@@ -20,9 +20,9 @@ use serde::Serialize;
 
 use crate::correction::Correction;
 use crate::profile::SpinProfile;
-use crate::quadrature::integrate;
 use crate::tip_beam::{Mode, ModeKind, TipLoadedBeam};
 use crate::OutOfPlaneError;
+use gyrobeam_numerics::integrate_gauss;
 use gyrobeam_pde::Model;
 
 /// Which model of section 5.3.
@@ -188,7 +188,7 @@ impl OutOfPlane {
             .iter()
             .map(|g| {
                 let gl = g.eval(l);
-                integrate(
+                integrate_gauss(
                     |z| m * z * g.eval(z)[0],
                     0.0,
                     l,

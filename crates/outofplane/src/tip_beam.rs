@@ -47,8 +47,8 @@ use gyrobeam_pde::functions::{clamped_free_count, ScaledBeamFunctions};
 use nalgebra::{Matrix4, SVD};
 use serde::Serialize;
 
-use crate::quadrature::integrate;
 use crate::OutOfPlaneError;
+use gyrobeam_numerics::integrate_gauss;
 
 /// A beam with tip mass and tip rotary inertia (about the bending axis) at $z = L$.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize)]
@@ -197,7 +197,7 @@ impl TipLoadedBeam {
         let l = self.length_m;
         let m = self.mass_per_length_kg_m;
         let (fl, gl) = (f.eval(l), g.eval(l));
-        integrate(|z| m * f.eval(z)[0] * g.eval(z)[0], 0.0, l, panels)
+        integrate_gauss(|z| m * f.eval(z)[0] * g.eval(z)[0], 0.0, l, panels)
             + self.tip_mass_kg * fl[0] * gl[0]
             + self.tip_inertia_kg_m2 * fl[1] * gl[1]
     }

@@ -47,7 +47,6 @@ pub mod functions;
 pub mod model;
 pub mod modes;
 pub mod natural_mode;
-pub mod quadrature;
 pub mod residuals;
 
 pub use boundary::{boundary_matrix, dynamic_stiffness};

@@ -202,12 +202,6 @@ impl Model {
         Model::new(self.beam, rotor)
     }
 
-    /// Always `Ok`: a `Model` is validated when it is made (see the type's docs). Kept for
-    /// callers written before the fields became private.
-    pub fn validate(&self) -> Result<(), PdeError> {
-        Ok(())
-    }
-
     /// The thesis' section 5.4 example: $L = 10$ m, 150 kg beam, $EI = 11820$ N m^2 in both
     /// planes, $GJ = 25000$ N m^2, $I_P = 2.5$ kg m, rotor 5.236 kg with $I_S = 0.2909$ kg m^2
     /// and $I_T = 0.5818$ kg m^2 (eq. 5.70 and the text after it).

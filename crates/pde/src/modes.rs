@@ -341,7 +341,7 @@ impl ModeShape {
         let b = &model.beam;
         let l = self.length;
         let panels = ((self.beta1.max(self.beta2) * l / 2.0).ceil() as usize).max(8);
-        let integral = crate::quadrature::integrate(
+        let integral = gyrobeam_numerics::integrate_gauss(
             |z| {
                 let (f, g) = (self.bending(z), self.torsion(z));
                 b.mass_per_length_kg_m * f * f + b.polar_inertia_per_length_kg_m * g * g

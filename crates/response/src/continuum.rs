@@ -46,7 +46,6 @@ impl ContinuumResponse {
         torque_y_n_m: Complex64,
         torque_z_n_m: Complex64,
     ) -> Result<Self, ResponseError> {
-        model.validate()?;
         let w = omega_rad_s;
         crate::error::check_range("omega_rad_s", w, f64::MIN_POSITIVE, f64::INFINITY, "> 0")?;
         let b = model.beam();
