@@ -93,6 +93,10 @@ enum Command {
         /// Print a ready structure model: thesis-beam, l-frame, tripod, cantilever-rotor.
         #[arg(long, conflicts_with_all = ["default", "config"])]
         example: Option<String>,
+        /// Print the JSON Schema of every model file (beam model, structure, imported
+        /// matrices): keys, units, ranges (docs/model-format.md).
+        #[arg(long, conflicts_with_all = ["default", "config", "example"])]
+        schema: bool,
     },
     /// Floating reference frames of a deformable body (thesis ch. 2-3).
     Frames(cli_frames::FramesArgs),
@@ -255,7 +259,12 @@ fn run(cli: Cli) -> Result<(), Failure> {
             default,
             config,
             example,
+            schema,
         } => {
+            if schema {
+                let text = serde_json::to_string_pretty(&gyrobeam::schema::model_schema())?;
+                return emit(&None, &(text + "\n"));
+            }
             if let Some(name) = example {
                 return emit(&None, &cli_structure::example(&name)?);
             }

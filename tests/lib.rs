@@ -20,6 +20,7 @@ mod hostile_inputs;
 mod hostile_sizes;
 mod hybrid;
 mod model;
+mod model_schema;
 mod modes;
 mod numerics;
 mod outofplane;

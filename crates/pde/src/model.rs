@@ -10,6 +10,7 @@
 //!            "transverse_inertia_kg_m2": 0.5818}}
 //! ```
 
+use schemars::JsonSchema;
 use serde::{Deserialize, Serialize};
 use serde_json::Value;
 
@@ -29,34 +30,45 @@ pub const THESIS_FREE_FREE_COEFFICIENT: f64 = 3.563;
 /// A uniform Bernoulli-Euler beam with torsion (thesis section 5.2).
 ///
 /// The beam lies along $z \in [0, L]$, free at $z = 0$; the rotor sits at $z = L$.
-#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize, JsonSchema)]
 #[serde(deny_unknown_fields)]
+#[schemars(rename = "ThesisBeam")]
 pub struct Beam {
     /// Length $L$ \[m\].
+    #[schemars(extend("exclusiveMinimum" = 0))]
     pub length_m: f64,
     /// Mass per unit length $m$ [kg/m].
+    #[schemars(extend("exclusiveMinimum" = 0))]
     pub mass_per_length_kg_m: f64,
     /// Flexural rigidity $EI_1$ for bending in the plane of beam and rotor axis [N m^2].
+    #[schemars(extend("exclusiveMinimum" = 0))]
     pub ei_in_plane_n_m2: f64,
     /// Flexural rigidity $EI_2$ for bending out of that plane [N m^2].
+    #[schemars(extend("exclusiveMinimum" = 0))]
     pub ei_out_of_plane_n_m2: f64,
     /// Torsional stiffness $GJ$ [N m^2].
+    #[schemars(extend("exclusiveMinimum" = 0))]
     pub gj_n_m2: f64,
     /// Polar mass moment of inertia per unit length $I_P$ (eq. 5.10) [kg m].
+    #[schemars(extend("exclusiveMinimum" = 0))]
     pub polar_inertia_per_length_kg_m: f64,
 }
 
 /// An axisymmetric, balanced rotor at the beam tip, spin axis $\hat b_1$ normal to the beam.
 ///
 /// All three values may be zero (no rotor).
-#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize, JsonSchema)]
 #[serde(deny_unknown_fields)]
+#[schemars(rename = "TipRotor")]
 pub struct Rotor {
     /// Mass $M_R$ \[kg\].
+    #[schemars(range(min = 0.0))]
     pub mass_kg: f64,
     /// Moment of inertia about the spin axis $I_S$ [kg m^2].
+    #[schemars(range(min = 0.0))]
     pub spin_inertia_kg_m2: f64,
     /// Transverse moment of inertia $I_T$ about $\hat b_2$ and $\hat b_3$ [kg m^2].
+    #[schemars(range(min = 0.0))]
     pub transverse_inertia_kg_m2: f64,
 }
 
@@ -67,9 +79,19 @@ pub struct Rotor {
 /// [`Model::with_rotor`] (from parts), [`Model::thesis`] (section 5.4), and
 /// [`Model::from_json_str`] / deserialisation (the model-file contract, with field-named
 /// errors). Read the parts with [`Model::beam`] and [`Model::rotor`].
-#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+///
+/// Its JSON Schema ([`JsonSchema`], `gyrobeam model --schema`) is that of the file: both
+/// keys required, no others; the ranges of [`Beam::validate`] and [`Rotor::validate`].
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, JsonSchema)]
+#[schemars(
+    rename = "BeamModel",
+    deny_unknown_fields,
+    description = "The thesis' beam model (Canavin 1976, section 5.2): a uniform free-free beam along z in [0, L] with an axisymmetric rotor at its tip z = L, spin axis normal to the beam. SI units in the key names. Every beam value finite and > 0, every rotor value finite and >= 0; the bending scale sqrt(EI/m)/L^2 and the torsion scale sqrt(GJ/I_P)/L must lie in [1e-280, 1e280] rad/s."
+)]
 pub struct Model {
+    /// The beam.
     pub(crate) beam: Beam,
+    /// The rotor at the tip (all zero: no rotor).
     pub(crate) rotor: Rotor,
 }
 

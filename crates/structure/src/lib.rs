@@ -75,7 +75,7 @@ pub use simulate::{simulate, Simulation, SimulationParams, WORK_LIMIT};
 pub use sparse::{reverse_cuthill_mckee, CsrMatrix};
 pub use spec::{
     BeamSpec, CmgSpec, Dof, ImportedSpec, NodeSpec, RigidBodySpec, RotorSpec, StructureSpec,
-    SupportSpec,
+    SupportSpec, NAME_PATTERN,
 };
 pub use spinning::{ReducedSystem, SpinSpectrum};
 pub use sturm::{CLUSTER_RTOL, INVERSE_SHIFT};

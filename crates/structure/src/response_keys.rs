@@ -16,31 +16,36 @@
 
 use std::collections::HashSet;
 
+use schemars::JsonSchema;
 use serde::{Deserialize, Serialize};
 
 use crate::spec::{Dof, StructureSpec};
 use crate::StructureError;
 
 /// Damping of the structure for forced response.
-#[derive(Debug, Clone, PartialEq, Default, Serialize, Deserialize)]
+#[derive(Debug, Clone, PartialEq, Default, Serialize, Deserialize, JsonSchema)]
 #[serde(deny_unknown_fields)]
 pub struct DampingSpec {
     /// One modal damping ratio for every elastic mode, in $[0, 1)$.
     #[serde(default, skip_serializing_if = "Option::is_none")]
+    #[schemars(range(min = 0.0), extend("exclusiveMaximum" = 1))]
     pub modal_ratio: Option<f64>,
     /// One ratio per elastic mode, lowest first (the last one repeats).
     #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    #[schemars(transform = ratio_items)]
     pub modal_ratios: Vec<f64>,
     /// Rayleigh mass coefficient $\alpha$ \[1/s\].
     #[serde(default)]
+    #[schemars(range(min = 0.0))]
     pub rayleigh_alpha_per_s: f64,
     /// Rayleigh stiffness coefficient $\beta$ \[s\].
     #[serde(default)]
+    #[schemars(range(min = 0.0))]
     pub rayleigh_beta_s: f64,
 }
 
 /// One term $w\,q$ of a line of sight.
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize, JsonSchema)]
 #[serde(deny_unknown_fields)]
 pub struct LineOfSightTerm {
     /// The node.
@@ -52,13 +57,23 @@ pub struct LineOfSightTerm {
 }
 
 /// A named line of sight: a linear combination of node motions.
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize, JsonSchema)]
 #[serde(deny_unknown_fields)]
 pub struct LineOfSightSpec {
     /// Name (an output of the response commands).
+    #[schemars(pattern(crate::spec::NAME_PATTERN))]
     pub name: String,
     /// Its terms (at least one).
+    #[schemars(length(min = 1))]
     pub terms: Vec<LineOfSightTerm>,
+}
+
+/// The schema of `modal_ratios`' items: each in $[0, 1)$ like `modal_ratio`.
+fn ratio_items(schema: &mut schemars::Schema) {
+    if let Some(items) = schema.get_mut("items").and_then(|i| i.as_object_mut()) {
+        items.insert("minimum".into(), 0.0.into());
+        items.insert("exclusiveMaximum".into(), 1.into());
+    }
 }
 
 fn ratio(v: f64, field: String) -> Result<(), StructureError> {
