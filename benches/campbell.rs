@@ -1,4 +1,4 @@
-//! Benchmarks behind the README's performance figures.
+//! Benchmarks behind the performance figures of the README and docs/performance.md.
 //!
 //! * `sweep_1001x10`: the thesis' Campbell sweep, 0..1000 rad/s, 1001 spins x 10 modes.
 //! * `single_root_cold`: mode 2 at 1000 rad/s from scratch (bisection on the count, then

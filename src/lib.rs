@@ -16,10 +16,18 @@
 //! * [`frames`]: floating reference frames of a deformable body (chapters 2-3).
 //! * [`outofplane`]: out-of-plane bending under a spin-rate change (section 5.3).
 //! * [`hybrid`]: hub and appendage in hybrid coordinates (appendix D).
+//! * [`structure`]: structure model files (members, rigid bodies, rotors, CMGs, supports,
+//!   imported matrices), their finite-element assembly, frozen modes and attachment
+//!   vectors, the reduced gyroscopic eigenproblem per speed with its inertia-count
+//!   certificate, matrix export and time simulation.
+//! * [`response`]: forced response: damping, complex modes, critical wheel speeds,
+//!   frequency response, wheel-speed jitter, state-space export.
 //! * [`numerics`]: what several crates share: count-certified zeroin, Gauss-Legendre,
 //!   time integrators, Hermite assembly, the whirl rule, banded LDL^H.
 //! * [`figures`]: the figure catalogue, computing every figure's data;
 //!   [`plot`]: draws them (SVG, PNG).
+//! * [`schema`]: the JSON Schema of the model files (`gyrobeam model --schema`);
+//!   [`structure_solver`]: the choice between the exact and the finite-element method.
 //!
 //! ```
 //! use gyrobeam::{campbell::campbell_report, modes_report, pde::Model};
@@ -42,6 +50,8 @@ pub use gyrobeam_numerics as numerics;
 pub use gyrobeam_outofplane as outofplane;
 pub use gyrobeam_pde as pde;
 pub use gyrobeam_plot as plot;
+pub use gyrobeam_response as response;
+pub use gyrobeam_structure as structure;
 pub mod schema;
 pub mod structure_solver;
 

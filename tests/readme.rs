@@ -9,7 +9,8 @@
 //!   `bad.json`, the thesis' model with `beam.gj_n_m2 = -1`, and `<name>.json` for each
 //!   structure example of `gyrobeam model --example <name>`.
 //! * In `sh` blocks, a line `gyrobeam ARGS` with no output shown is run with `--out`
-//!   pointed at a scratch directory and must succeed; a synopsis (a line with `[`
+//!   pointed at a scratch directory and must succeed (`gyrobeam ARGS > FILE` runs without
+//!   `--out` and writes FILE there); a synopsis (a line with `[`
 //!   options) must name only flags that the subcommand's `--help` lists.
 
 use std::path::{Path, PathBuf};
@@ -184,6 +185,20 @@ fn check_sh(file: &'static str) -> usize {
                         sub.join(" ")
                     );
                 }
+                continue;
+            }
+            // `gyrobeam ARGS > FILE`: standard output into FILE in the scratch directory
+            // (the README's own way of writing the example files it then reads).
+            if let Some(i) = args.iter().position(|a| a == ">") {
+                let target = dir.join(&args[i + 1]);
+                let o = run(&args[..i], &dir);
+                assert!(
+                    o.status.success() && !o.stdout.is_empty(),
+                    "{file}:{}: `gyrobeam {cmd}`: {}",
+                    first + k,
+                    String::from_utf8_lossy(&o.stderr)
+                );
+                std::fs::write(target, o.stdout).unwrap();
                 continue;
             }
             if let Some(i) = args.iter().position(|a| a == "--out") {
