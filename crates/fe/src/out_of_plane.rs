@@ -4,7 +4,7 @@
 //! section 5.3, eqs. 5.26-5.27): the finite-element counterpart of
 //! `gyrobeam_outofplane`'s full model, for the cross-check of the two.
 //!
-//! $N$ Hermite-cubic elements ([`crate::element`], plane-agnostic) with consistent mass,
+//! $N$ Hermite-cubic elements ([`gyrobeam_numerics::shape_functions`], plane-agnostic) with consistent mass,
 //! coordinates $(u_2(z_i), u_2'(z_i))$; $M_R$ is added on $u_2(L)$, $I_S$ on $u_2'(L)$,
 //! and the moment does virtual work $I_S\dot\Omega\,\delta u_2'(L)$, so
 //! $M\ddot q + Kq = I_S\dot\Omega(t)\,e_{u_2'(L)}$. The reported rotations follow the
