@@ -6,8 +6,9 @@
 //! `gyrobeam_numerics`' Hermite element ([`gyrobeam_numerics::consistent_mass`],
 //! [`gyrobeam_numerics::bending_stiffness`], [`gyrobeam_numerics::derivative_gram`]); the
 //! rotor adds $M_R$ to $u_1(L)$, $I_T$ to $u_1'(L)$ and to $\psi(L)$ (kinetic energy 5.18
-//! with the spin frozen). Hermite cubics are conforming for both the fourth-order bending and the second-order torsion operator, and they
-//! reproduce rigid motions exactly, so the frequencies converge from above, at
+//! with the spin frozen). Hermite cubics are conforming for both the fourth-order bending
+//! and the second-order torsion operator, and they reproduce rigid motions exactly, so the
+//! frequencies converge from above, at
 //! $O(h^4)$ for bending and $O(h^6)$ for torsion (energy-norm rates $h^2$ and $h^3$,
 //! squared); the convergence study in [`crate::convergence`] measures the rates.
 
