@@ -2,6 +2,7 @@
 //! `modes` when `--config` names a structure file. Parsing and printing only; the work
 //! is in `gyrobeam_structure`.
 
+use gyrobeam::structure_request::{CampbellRequest, ModesRequest, ValidCampbell, ValidModes};
 use gyrobeam_structure as st;
 
 pub(crate) use crate::cli_config::structure_config;
@@ -71,11 +72,6 @@ pub(crate) struct Speeds {
 }
 
 impl Speeds {
-    /// The selection with no part driven when every part runs at its file speed.
-    fn select(&self, sel: st::SpinSelection) -> st::SpinSelection {
-        sel.or_file_speeds(self.file)
-    }
-
     /// What the table's footer says drives the rows.
     fn drives(&self, model: &st::StructureModel, driven: &[String]) -> String {
         if !self.file {
@@ -99,32 +95,52 @@ impl Speeds {
 }
 
 impl StructureFlags {
-    /// The speeds of a structure command: `--spin`'s values, or the file speeds (then
-    /// `--rotor`, which names what `--spin` drives, is refused).
-    pub(crate) fn speeds(
+    fn method(&self) -> Option<gyrobeam::structure_solver::Method> {
+        use gyrobeam::structure_solver::Method as M;
+        self.method.map(|m| match m {
+            Method::Exact => M::Exact,
+            Method::Fe => M::Fe,
+        })
+    }
+
+    /// The library's Campbell request of these flags at `spin` (`None`: the file speeds),
+    /// validated against `model`; `orders`: with a critical-speed search.
+    pub(crate) fn campbell_request(
         &self,
         model: &st::StructureModel,
         spin: Option<&[f64]>,
-    ) -> Result<Speeds, Failure> {
-        match spin {
-            Some(v) => {
-                let top = v.iter().fold(0.0f64, |a, w| a.max(w.abs()));
-                model.check_spin("--spin", &self.rotor, top)?;
-                Ok(Speeds {
-                    spins_rad_s: v.to_vec(),
-                    file: false,
-                })
-            }
-            None if !self.rotor.is_empty() => Err(Failure(
-                "--rotor: names the parts that --spin drives; give --spin too (without it every \
-                 rotor and CMG runs at its file speed)"
-                    .into(),
-            )),
-            None => Ok(Speeds {
-                spins_rad_s: vec![model.first_file_spin_rad_s()],
-                file: true,
-            }),
+        modes: usize,
+        orders: bool,
+    ) -> Result<ValidCampbell, Failure> {
+        let mut req = CampbellRequest::new(modes)
+            .parts(&self.rotor)
+            .method(self.method())
+            .keep(self.keep.map(|k| k as usize))
+            .with_orders(orders);
+        if let Some(v) = spin {
+            req = req.spins(v);
         }
+        Ok(req.validate(model)?)
+    }
+
+    /// The library's modes request of these flags at `spin` (`None`: the file speeds),
+    /// validated against `model`.
+    pub(crate) fn modes_request(
+        &self,
+        model: &st::StructureModel,
+        spin: Option<f64>,
+        modes: usize,
+        points: usize,
+    ) -> Result<ValidModes, Failure> {
+        let mut req = ModesRequest::new(modes)
+            .parts(&self.rotor)
+            .method(self.method())
+            .keep(self.keep.map(|k| k as usize))
+            .points(points);
+        if let Some(w) = spin {
+            req = req.spin(w);
+        }
+        Ok(req.validate(model)?)
     }
 
     /// Rejects structure-only flags with a beam model.
@@ -146,26 +162,11 @@ impl StructureFlags {
         &self,
         model: &st::StructureModel,
     ) -> Result<Option<Box<gyrobeam_exact::ExactStructure>>, Failure> {
-        use gyrobeam::structure_solver::{self as solver, Method as M};
-        let method = self.method.map(|m| match m {
-            Method::Exact => M::Exact,
-            Method::Fe => M::Fe,
-        });
-        Ok(solver::choose_for(model, method, self.keep.is_some())?)
-    }
-
-    fn analysis(
-        &self,
-        model: &st::StructureModel,
-        modes: usize,
-    ) -> Result<(st::StructureAnalysis, st::SpinSelection), Failure> {
-        let mut opts = st::FeOptions::default();
-        if let Some(k) = self.keep {
-            opts = opts.keep(k as usize);
-        }
-        let a = st::StructureAnalysis::new(model, modes, &opts)?;
-        let sel = st::SpinSelection::new(&a, &self.rotor)?;
-        Ok((a, sel))
+        Ok(gyrobeam::structure_solver::choose_for(
+            model,
+            self.method(),
+            self.keep.is_some(),
+        )?)
     }
 }
 
@@ -175,69 +176,6 @@ fn mark(w: gyrobeam::pde::Whirl) -> char {
         gyrobeam::pde::Whirl::Backward => 'B',
         gyrobeam::pde::Whirl::None => ' ',
     }
-}
-
-/// How a work message names the passes over the speeds the user asked for: nothing for
-/// one pass, "x 3 (the --orders search)" for the critical-speed search's extra evaluations.
-fn passes(work: usize) -> String {
-    if work > 1 {
-        format!(" x {work} (the --orders search)")
-    } else {
-        String::new()
-    }
-}
-
-/// Refuses an exact-method request above
-/// [`MAX_EXACT_WORK`](st::limits::MAX_EXACT_WORK): roots x max(order, 40)^3, the order of
-/// the dynamic matrix being the nodes' free (unsupported) freedoms plus one per CMG and one
-/// pole coordinate per member; `work` passes over the `speeds` the user asked for.
-fn exact_work(
-    model: &st::StructureModel,
-    speeds: usize,
-    work: usize,
-    modes: usize,
-) -> Result<(), Failure> {
-    let mut fixed = vec![[false; 6]; model.nodes().len()];
-    for sup in model.supports() {
-        for (f, &s) in fixed[sup.node].iter_mut().zip(&sup.fixed) {
-            *f |= s;
-        }
-    }
-    let supported: usize = fixed.iter().flatten().filter(|&&f| f).count();
-    // Near a member's clamped-end frequencies its pole blocks add coordinates of their
-    // own (up to 8 a member; measured, one a member on average: 1,000 parallel members
-    // took 18.6 s for 10 modes, 300 took 0.6 s).
-    let order = 6 * model.nodes().len() - supported + model.cmgs().len() + model.beams().len();
-    let roots = (work * speeds) as f64 * modes as f64;
-    st::limits::check_work(
-        "--spin/--modes",
-        &format!(
-            "{speeds} speeds{} x {modes} modes x {}^3 (dynamic matrix order with the members' pole coordinates)",
-            passes(work),
-            order.max(40)
-        ),
-        roots * (order.max(40) as f64).powi(3),
-        st::limits::MAX_EXACT_WORK,
-        "ask for fewer speeds or modes, or use --method fe",
-    )?;
-    Ok(())
-}
-
-/// Refuses a finite-element sweep above [`MAX_SWEEP_WORK`](st::limits::MAX_SWEEP_WORK):
-/// speeds x (reduced coordinates)^3, `work` passes over the `speeds` the user asked for.
-fn sweep_work(a: &st::StructureAnalysis, speeds: usize, work: usize) -> Result<(), Failure> {
-    let n = a.reduced.basis.ncols();
-    st::limits::check_work(
-        "--spin",
-        &format!(
-            "{speeds} speeds{} x {n}^3 (reduced coordinates)",
-            passes(work)
-        ),
-        (work * speeds) as f64 * (n as f64).powi(3),
-        st::limits::MAX_SWEEP_WORK,
-        "ask for fewer speeds or modes",
-    )?;
-    Ok(())
 }
 
 /// The critical speeds of `campbell --orders` on the branches of `at` (the solver's report at
@@ -304,19 +242,20 @@ fn add_shares(
 pub(crate) fn campbell(
     model: &st::StructureModel,
     flags: &StructureFlags,
-    speeds: &Speeds,
-    modes: usize,
+    valid: &ValidCampbell,
     orders: &[f64],
     format: Format,
 ) -> Result<String, Failure> {
-    let spins = &speeds.spins_rad_s[..];
-    // The critical-speed search evaluates the branches once per grid speed and a few
-    // times per crossing: about twice the sweep's work.
-    let work = if orders.is_empty() { 1 } else { 3 };
+    let speeds = &Speeds {
+        spins_rad_s: valid.spins_rad_s().to_vec(),
+        file: valid.file_speeds(),
+    };
+    let spins = valid.spins_rad_s();
+    let modes = valid.request().modes;
+    let sel = valid.selection().clone();
     let (r, rows) = match flags.solver(model)? {
         Some(e) => {
-            let sel = speeds.select(e.selection(&flags.rotor)?);
-            exact_work(model, spins.len(), work, modes)?;
+            valid.check_exact(model)?;
             let r = e.campbell(&sel, spins, modes)?;
             let rows = orders_rows(model, &r, orders, spins, modes, |s| {
                 e.campbell(&sel, &[s], modes)
@@ -324,9 +263,8 @@ pub(crate) fn campbell(
             (r, rows)
         }
         None => {
-            let (a, sel) = flags.analysis(model, modes)?;
-            let sel = speeds.select(sel);
-            sweep_work(&a, spins.len(), work)?;
+            let a = st::StructureAnalysis::new(model, modes, &valid.fe_options())?;
+            valid.check_fe(&a)?;
             let r = st::campbell(&a, &sel, spins, modes)?;
             let rows = orders_rows(model, &r, orders, spins, modes, |s| {
                 st::campbell(&a, &sel, &[s], modes)
@@ -402,25 +340,26 @@ pub(crate) fn campbell(
 pub(crate) fn modes(
     model: &st::StructureModel,
     flags: &StructureFlags,
-    speeds: &Speeds,
-    modes: usize,
-    points: usize,
+    valid: &ValidModes,
     format: Format,
 ) -> Result<String, Failure> {
-    let spin = speeds.spins_rad_s[0];
+    let spin = valid.spin_rad_s();
+    let speeds = &Speeds {
+        spins_rad_s: vec![spin],
+        file: valid.file_speeds(),
+    };
+    let (modes, points) = (valid.request().modes, valid.request().points);
+    let sel = valid.selection().clone();
     let (r, json) = match flags.solver(model)? {
         Some(e) => {
-            exact_work(model, 1, 1, modes)?;
-            gyrobeam::structure_solver::check_exact_samples(model, modes, points)?;
-            let sel = speeds.select(e.selection(&flags.rotor)?);
+            valid.check_exact(model)?;
             let x = e.modes(&sel, spin, modes, points)?;
             let json = crate::cli_io::json_text(&x, false);
             (x.report, json)
         }
         None => {
-            let (a, sel) = flags.analysis(model, modes)?;
-            let sel = speeds.select(sel);
-            sweep_work(&a, 1, 1)?;
+            let a = st::StructureAnalysis::new(model, modes, &valid.fe_options())?;
+            valid.check_fe(&a)?;
             let r = st::modes(&a, &sel, spin, modes)?;
             let json = crate::cli_io::json_text(&r, false);
             (r, json)
@@ -605,18 +544,17 @@ pub(crate) fn simulate(args: SimulateArgs) -> Result<(), Failure> {
         let (name, spec) = p
             .split_once('=')
             .ok_or_else(|| Failure(format!("--profile {p}: expected NAME=KIND:...")))?;
-        let prof = st::SpinProfile::parse("--profile", spec)?;
+        let prof = st::SpinProfile::parse(st::Param::Profile, spec)?;
         params = params.profile(name, prof);
     }
     for p in &args.gimbal_rate {
         let (name, spec) = p
             .split_once('=')
             .ok_or_else(|| Failure(format!("--gimbal-rate {p}: expected NAME=KIND:...")))?;
-        let prof = st::SpinProfile::parse("--gimbal-rate", spec)?;
+        let prof = st::SpinProfile::parse(st::Param::GimbalRate, spec)?;
         params = params.gimbal_rate(name, prof);
     }
-    let sim = st::simulate(&model, &params)
-        .map_err(|e| Failure(format!("--{e}").replace("----", "--")))?;
+    let sim = st::simulate(&model, &params)?;
     say_read(&model);
     let mut s = String::new();
     match args.format {

@@ -42,6 +42,7 @@ pub use gyrobeam_numerics as numerics;
 pub use gyrobeam_outofplane as outofplane;
 pub use gyrobeam_pde as pde;
 pub use gyrobeam_plot as plot;
+pub mod structure_request;
 pub mod structure_solver;
 
 pub use campbell::{campbell_report, campbell_report_with_progress, CampbellReport};

@@ -111,10 +111,47 @@ enum Command {
 /// A failure reported as one line on standard error, exit status 2.
 pub(crate) struct Failure(pub String);
 
-impl<E: std::fmt::Display> From<E> for Failure {
+impl<E: std::fmt::Display + 'static> From<E> for Failure {
+    /// The error's one line; a library error that names a request parameter names it as
+    /// the command line's flag ([`flag`]).
     fn from(e: E) -> Self {
-        Failure(e.to_string())
+        Failure(flagged(&e).unwrap_or_else(|| e.to_string()))
     }
+}
+
+/// The command line's flag for a request parameter: `--` and its name with `-` for `_`
+/// (`rayleigh_alpha` -> `--rayleigh-alpha`, `los[2]` -> `--los[2]`).
+pub(crate) fn flag(p: &gyrobeam_structure::Param) -> String {
+    format!("--{}", p.to_string().replace('_', "-"))
+}
+
+/// The message of a library error that carries a [`gyrobeam_structure::Param`], rendered
+/// with [`flag`]; `None` for any other error.
+pub(crate) fn flagged(e: &dyn std::any::Any) -> Option<String> {
+    use gyrobeam::structure_solver::{OrdersError, SolverError};
+    use gyrobeam_structure::{ParamError, StructureError};
+    fn r(e: &dyn ParamError) -> String {
+        e.render(&flag)
+    }
+    if let Some(e) = e.downcast_ref::<StructureError>() {
+        return Some(r(e));
+    }
+    if let Some(e) = e.downcast_ref::<gyrobeam_response::ResponseError>() {
+        return Some(r(e));
+    }
+    if let Some(e) = e.downcast_ref::<gyrobeam_exact::ExactError>() {
+        return Some(r(e));
+    }
+    if let Some(e) = e.downcast_ref::<SolverError>() {
+        return Some(r(e));
+    }
+    if let Some(e) = e.downcast_ref::<OrdersError<StructureError>>() {
+        return Some(r(e));
+    }
+    if let Some(e) = e.downcast_ref::<OrdersError<gyrobeam_exact::ExactError>>() {
+        return Some(r(e));
+    }
+    None
 }
 
 /// The refusal of a command without `--spin` on the beam model (a structure file's rotors
@@ -191,10 +228,14 @@ fn run(cli: Cli) -> Result<(), Failure> {
         } => {
             let f = io.output.format;
             if let Some(m) = cli_structure::structure_config(&io.config)? {
-                let speeds = structure.speeds(&m, spin.as_ref().map(SpinSpec::values))?;
-                cli_campbell::check_orders(&orders, &speeds.spins_rad_s, f)?;
-                let text =
-                    cli_structure::campbell(&m, &structure, &speeds, modes as usize, &orders, f)?;
+                let valid = structure.campbell_request(
+                    &m,
+                    spin.as_ref().map(SpinSpec::values),
+                    modes as usize,
+                    !orders.is_empty(),
+                )?;
+                cli_campbell::check_orders(&orders, valid.spins_rad_s(), f)?;
+                let text = cli_structure::campbell(&m, &structure, &valid, &orders, f)?;
                 return emit(&io.output.out, &text);
             }
             let spin = spin.ok_or_else(spin_required)?;
@@ -223,15 +264,8 @@ fn run(cli: Cli) -> Result<(), Failure> {
         } => {
             if let Some(m) = cli_structure::structure_config(&io.config)? {
                 let f = io.output.format;
-                let speeds = structure.speeds(&m, spin.as_ref().map(std::slice::from_ref))?;
-                let text = cli_structure::modes(
-                    &m,
-                    &structure,
-                    &speeds,
-                    modes as usize,
-                    points as usize,
-                    f,
-                )?;
+                let valid = structure.modes_request(&m, spin, modes as usize, points as usize)?;
+                let text = cli_structure::modes(&m, &structure, &valid, f)?;
                 return emit(&io.output.out, &text);
             }
             let spin = spin.ok_or_else(spin_required)?;

@@ -4,7 +4,7 @@
 //! command line (`--method`, `--keep`) and the Python package (`method=`, `keep=`).
 
 use gyrobeam_exact::{ExactError, ExactStructure};
-use gyrobeam_structure::StructureModel;
+use gyrobeam_structure::{Param, ParamError, StructureModel};
 
 /// A solver of structure models.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -35,11 +35,11 @@ impl Method {
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
 #[non_exhaustive]
 pub enum SolverError {
-    /// Frozen modes kept (`--keep`) with the exact method, which has none.
-    #[error("--keep: only for --method fe (the exact method has no frozen modes)")]
+    /// Frozen modes kept (`keep`) with the exact method, which has none.
+    #[error("keep: only for method fe (the exact method has no frozen modes)")]
     KeepWithExact,
     /// The exact method was asked for a model it cannot take.
-    #[error("--method exact: {reason}")]
+    #[error("method exact: {reason}")]
     ExactRefused {
         /// Why (the field that carries the feature).
         reason: ExactError,
@@ -48,13 +48,20 @@ pub enum SolverError {
     #[error(transparent)]
     Exact(#[from] ExactError),
     /// A method name that is not one of [`Method::NAMES`].
-    #[error("--method: unknown method \"{given}\" (one of: exact, fe)")]
+    #[error("method: unknown method \"{given}\" (one of: exact, fe)")]
     UnknownMethod {
         /// The name given.
         given: String,
     },
+    /// A request the structure crate refuses (a count or speed out of range, an unknown
+    /// part, work above its limit), with its typed parameter.
+    #[error(transparent)]
+    Request(#[from] gyrobeam_structure::StructureError),
+    /// Parts named to drive without speeds to drive them at.
+    #[error("rotor: names the parts that spin drives; give spin too (without it every rotor and CMG runs at its file speed)")]
+    PartsWithoutSpins,
     /// Too many shape samples along the members for one exact modes report.
-    #[error("--modes {modes} x --points {points} x {beams} beams = {samples} shape samples exceeds the limit of {limit}")]
+    #[error("modes {modes} x points {points} x {beams} beams = {samples} shape samples exceeds the limit of {limit}")]
     TooManySamples {
         /// Modes requested.
         modes: usize,
@@ -67,6 +74,51 @@ pub enum SolverError {
         /// [`crate::MAX_MODE_SAMPLES`].
         limit: usize,
     },
+}
+
+impl ParamError for SolverError {
+    fn param(&self) -> Option<&Param> {
+        match self {
+            SolverError::KeepWithExact => Some(&Param::Keep),
+            SolverError::ExactRefused { .. } | SolverError::UnknownMethod { .. } => {
+                Some(&Param::Method)
+            }
+            SolverError::Exact(e) => e.param(),
+            SolverError::Request(e) => e.param(),
+            SolverError::PartsWithoutSpins => Some(&Param::Rotor),
+            SolverError::TooManySamples { .. } => Some(&Param::Modes),
+        }
+    }
+
+    fn render(&self, name: &dyn Fn(&Param) -> String) -> String {
+        match self {
+            SolverError::KeepWithExact => format!(
+                "{}: only for {} fe (the exact method has no frozen modes)",
+                name(&Param::Keep),
+                name(&Param::Method)
+            ),
+            SolverError::TooManySamples {
+                modes,
+                points,
+                beams,
+                samples,
+                limit,
+            } => format!(
+                "{} {modes} x {} {points} x {beams} beams = {samples} shape samples exceeds the limit of {limit}",
+                name(&Param::Modes),
+                name(&Param::Points)
+            ),
+            SolverError::Exact(e) => e.render(name),
+            SolverError::Request(e) => e.render(name),
+            SolverError::PartsWithoutSpins => format!(
+                "{}: names the parts that {spin} drives; give {spin} too (without it every rotor \
+                 and CMG runs at its file speed)",
+                name(&Param::Rotor),
+                spin = name(&Param::Spin)
+            ),
+            _ => gyrobeam_structure::render_leading(self.to_string(), self.param(), name),
+        }
+    }
 }
 
 /// The solver chosen for a request: `method` if given, else exact where the model allows
@@ -133,6 +185,22 @@ pub enum OrdersError<E: std::error::Error + 'static> {
     /// The orders or the scan grid were refused, or a polish failed.
     #[error(transparent)]
     Search(#[from] gyrobeam_response::ResponseError),
+}
+
+impl<E: ParamError + 'static> ParamError for OrdersError<E> {
+    fn param(&self) -> Option<&Param> {
+        match self {
+            OrdersError::Solver(e) => e.param(),
+            OrdersError::Search(e) => e.param(),
+        }
+    }
+
+    fn render(&self, name: &dyn Fn(&Param) -> String) -> String {
+        match self {
+            OrdersError::Solver(e) => e.render(name),
+            OrdersError::Search(e) => e.render(name),
+        }
+    }
 }
 
 /// Critical speeds on the Campbell branches of a structure (`gyrobeam campbell --orders`):

@@ -432,9 +432,11 @@ fn gimbal_rate_commands_obey_the_rate_limit() {
         let p = SpinProfile::parse("--gimbal-rate", &format!("step:0:{rate:e}:0.002")).unwrap();
         simulate(&l, &short_run().gimbal_rate(cmg.clone(), p))
     };
+    // The library names the parameter (`gimbal_rate`); the command line renders it
+    // `--gimbal-rate`.
     let e = run(2.0 * limit).unwrap_err().to_string();
     assert!(
-        e.contains("gimbal-rate") && e.contains("TO:") && e.contains(&cmg),
+        e.contains("gimbal_rate") && e.contains("TO:") && e.contains(&cmg),
         "{e}"
     );
     assert!(run(0.1).is_ok());

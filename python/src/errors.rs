@@ -8,11 +8,11 @@ pub(crate) fn value_error(e: impl std::fmt::Display) -> PyErr {
     PyValueError::new_err(e.to_string())
 }
 
-/// The `ValueError` of a structure or response error: its one-line message with the
-/// command line's `--flag` written as the Python argument (`--rotor: ...` -> `rotor: ...`).
+/// The `ValueError` of a structure or response error: its one-line message, whose request
+/// parameter (`gyrobeam_structure::Param`) the library already names as the Python
+/// argument (`rotor: ...`, `rayleigh_alpha: ...`).
 pub(crate) fn structure_error(e: impl std::fmt::Display) -> PyErr {
-    let text = e.to_string();
-    PyValueError::new_err(text.strip_prefix("--").unwrap_or(&text).to_string())
+    PyValueError::new_err(e.to_string())
 }
 
 /// `ValueError` if a result holds a NaN or an infinity, naming where

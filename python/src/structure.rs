@@ -62,18 +62,6 @@ impl Structure {
         }
     }
 
-    /// The speed reported for a request without spins: the first part's file speed (0
-    /// without spinning parts); `rotor`, which names what the spins drive, is refused.
-    pub(crate) fn file_speed(&self, names: &[String]) -> PyResult<f64> {
-        if !names.is_empty() {
-            return Err(PyValueError::new_err(
-                "rotor: names the parts that the spins drive; give the spins too (without them \
-                 every rotor and CMG runs at its file speed)",
-            ));
-        }
-        Ok(self.model.first_file_spin_rad_s())
-    }
-
     /// The model prepared for the exact method (built once, without the interpreter lock).
     pub(crate) fn exact(&self, py: Python<'_>) -> Result<Arc<ExactStructure>, ExactError> {
         let model = &self.model;
@@ -85,31 +73,19 @@ impl Structure {
     }
 
     /// The solver of `method` (`None`: the command line's default) for `modes` frequencies
-    /// and `keep` frozen modes, with the spin selection of the parts `rotor` names.
+    /// and `keep` frozen modes.
     pub(crate) fn solver(
         &self,
         py: Python<'_>,
-        method: Option<&str>,
+        method: Option<Method>,
         modes: usize,
         keep: Option<usize>,
-        names: &[String],
-    ) -> PyResult<(Solved, st::SpinSelection)> {
-        let method = method
-            .map(Method::parse)
-            .transpose()
-            .map_err(structure_error)?;
+    ) -> PyResult<Solved> {
         let exact =
             solver::choose(method, keep.is_some(), || self.exact(py)).map_err(structure_error)?;
         Ok(match exact {
-            Some(e) => {
-                let sel = e.selection(names).map_err(structure_error)?;
-                (Solved::Exact(e), sel)
-            }
-            None => {
-                let a = self.analysis(py, modes, keep)?;
-                let sel = st::SpinSelection::new(&a, names).map_err(structure_error)?;
-                (Solved::Fe(a), sel)
-            }
+            Some(e) => Solved::Exact(e),
+            None => Solved::Fe(self.analysis(py, modes, keep)?),
         })
     }
 

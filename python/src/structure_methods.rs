@@ -1,7 +1,8 @@
 //! The Python methods of `gyrobeam.Structure`: construction from a model file, its text or
 //! an example, and the analyses (Campbell diagram, modes, matrices, state space).
 
-use gyrobeam::structure_solver::{self as solver};
+use gyrobeam::structure_request::{CampbellRequest, ModesRequest};
+use gyrobeam::structure_solver::Method;
 use gyrobeam_structure::{self as st};
 use pyo3::exceptions::PyValueError;
 use pyo3::prelude::*;
@@ -13,6 +14,14 @@ use crate::errors::structure_error;
 use crate::structure::{keep_count, rotor_names, structure_spins, Solved, Structure};
 use crate::structure_results::{StructureCampbellResult, StructureModesResult};
 use crate::{interrupt, pool};
+
+/// `method=` as the library's [`Method`] (`None`: the default choice).
+fn parse_method(method: Option<&str>) -> PyResult<Option<Method>> {
+    method
+        .map(Method::parse)
+        .transpose()
+        .map_err(structure_error)
+}
 
 #[pymethods]
 impl Structure {
@@ -122,22 +131,32 @@ impl Structure {
         let py = slf.py();
         let me = slf.get();
         let names = rotor_names(rotor)?;
-        let (spins, file) = match spins {
-            Some(s) => (structure_spins(s)?, false),
-            None => (vec![me.file_speed(&names)?], true),
-        };
         let modes = args::count("modes", modes, 1, bounds::CAMPBELL_MODES)?;
         let keep = keep_count(keep)?;
-        let (solved, sel) = me.solver(py, method, modes, keep, &names)?;
-        let sel = sel.or_file_speeds(file);
+        let method = parse_method(method)?;
+        let mut req = CampbellRequest::new(modes)
+            .parts(&names)
+            .method(method)
+            .keep(keep);
+        if let Some(s) = spins {
+            req = req.spins(&structure_spins(s)?);
+        }
+        let valid = req.validate(&me.model).map_err(structure_error)?;
+        let solved = me.solver(py, method, modes, keep)?;
+        match &solved {
+            Solved::Fe(a) => valid.check_fe(a),
+            Solved::Exact(_) => valid.check_exact(&me.model),
+        }
+        .map_err(structure_error)?;
+        let (sel, spins) = (valid.selection().clone(), valid.spins_rad_s());
         let report = interrupt::run(py, |cancel| {
             pool::install(|| {
                 let progress = |_| cancel.check();
                 match &solved {
-                    Solved::Fe(a) => st::campbell_with_progress(a, &sel, &spins, modes, &progress)
+                    Solved::Fe(a) => st::campbell_with_progress(a, &sel, spins, modes, &progress)
                         .map_err(|e| e.to_string()),
                     Solved::Exact(e) => e
-                        .campbell_with_progress(&sel, &spins, modes, &progress)
+                        .campbell_with_progress(&sel, spins, modes, &progress)
                         .map_err(|e| e.to_string()),
                 }
             })
@@ -164,28 +183,36 @@ impl Structure {
         let py = slf.py();
         let me = slf.get();
         let names = rotor_names(rotor)?;
-        let (spin, file) = match spin {
-            Some(w) => (w, false),
-            None => (me.file_speed(&names)?, true),
-        };
-        if !spin.is_finite() {
+        if let Some(w) = spin.filter(|w| !w.is_finite()) {
             return Err(PyValueError::new_err(format!(
                 "spin must be finite, got {}",
-                spin
+                w
             )));
         }
         let modes = args::count("modes", modes, 1, bounds::MODES_MODES)?;
         let keep = keep_count(keep)?;
         let points = args::count("points", points, 2, bounds::POINTS)?;
-        let (solved, sel) = me.solver(py, method, modes, keep, &names)?;
-        let sel = sel.or_file_speeds(file);
+        let method = parse_method(method)?;
+        let mut req = ModesRequest::new(modes)
+            .parts(&names)
+            .method(method)
+            .keep(keep)
+            .points(points);
+        if let Some(w) = spin {
+            req = req.spin(w);
+        }
+        let valid = req.validate(&me.model).map_err(structure_error)?;
+        let solved = me.solver(py, method, modes, keep)?;
+        let (sel, spin) = (valid.selection().clone(), valid.spin_rad_s());
         let report = match &solved {
-            Solved::Fe(a) => py
-                .detach(|| pool::install(|| st::modes(a, &sel, spin, modes)))
-                .map(crate::structure_results::ModesReport::Fe)
-                .map_err(structure_error)?,
+            Solved::Fe(a) => {
+                valid.check_fe(a).map_err(structure_error)?;
+                py.detach(|| pool::install(|| st::modes(a, &sel, spin, modes)))
+                    .map(crate::structure_results::ModesReport::Fe)
+                    .map_err(structure_error)?
+            }
             Solved::Exact(e) => {
-                solver::check_exact_samples(&me.model, modes, points).map_err(structure_error)?;
+                valid.check_exact(&me.model).map_err(structure_error)?;
                 py.detach(|| pool::install(|| e.modes(&sel, spin, modes, points)))
                     .map(|r| crate::structure_results::ModesReport::Exact(Box::new(r)))
                     .map_err(structure_error)?

@@ -183,6 +183,11 @@ fn top(speeds: &[f64]) -> f64 {
     speeds.iter().fold(0.0f64, |a, w| a.max(w.abs()))
 }
 
+/// A library error's one line as the command line shows it (its parameter as a flag).
+pub(crate) fn cli_text<E: std::fmt::Display + 'static>(e: E) -> String {
+    crate::Failure::from(e).0
+}
+
 fn json<T: serde::Serialize>(v: &T) -> String {
     crate::cli_io::json_text(v, true)
 }
@@ -204,12 +209,12 @@ pub fn run(cmd: ResponseCommand) -> Result<(), String> {
             freq,
             direct,
         } => {
-            check_grid("--freq", &freq).map_err(|e| e.to_string())?;
+            check_grid("--freq", &freq).map_err(cli_text)?;
             let (built, spin) = build_at(&model, spin, direct)?;
             let modal = &built.modal;
             check_names(&modal.system, &input, &output, "--input", "--output")?;
-            let f = log_grid("--freq", &freq).map_err(|e| e.to_string())?;
-            check_ascending("--freq", &f).map_err(|e| e.to_string())?;
+            let f = log_grid("--freq", &freq).map_err(cli_text)?;
+            check_ascending("--freq", &f).map_err(cli_text)?;
             let cols = (input.len() * output.len()).max(1) as f64;
             if direct {
                 let big = modal.system.dim();
@@ -219,7 +224,7 @@ pub fn run(cmd: ResponseCommand) -> Result<(), String> {
                     f.len() as f64 * (big as f64).powi(3),
                     MAX_DIRECT_WORK,
                 )
-                .map_err(|e| e.to_string())?;
+                .map_err(cli_text)?;
             } else {
                 let n = modal.size();
                 check_work(
@@ -232,7 +237,7 @@ pub fn run(cmd: ResponseCommand) -> Result<(), String> {
                     f.len() as f64 * cols * (n as f64).powi(2),
                     MAX_SWEEP_WORK,
                 )
-                .map_err(|e| e.to_string())?;
+                .map_err(cli_text)?;
             }
             let method = if direct {
                 FrfMethod::Direct
@@ -240,7 +245,7 @@ pub fn run(cmd: ResponseCommand) -> Result<(), String> {
                 FrfMethod::Modal
             };
             let r = frequency_response(modal, &built.spins(spin), &input, &output, &f, method)
-                .map_err(|e| e.to_string())?;
+                .map_err(cli_text)?;
             let mut rows = Vec::new();
             for (i, o) in output.iter().enumerate() {
                 for (j, n) in input.iter().enumerate() {
@@ -279,7 +284,7 @@ pub fn run(cmd: ResponseCommand) -> Result<(), String> {
                             true,
                             Some(&r),
                         )
-                        .map_err(|e| e.to_string())?;
+                        .map_err(cli_text)?;
                         // An undamped resonance has no finite peak: it is not listed (the
                         // grid's values stay finite; give damping to locate its height).
                         let peaks: Vec<_> = peaks
@@ -325,7 +330,7 @@ pub fn run(cmd: ResponseCommand) -> Result<(), String> {
         } => {
             let sp = match &spin {
                 Some(spin) => {
-                    check_grid("--spin", spin).map_err(|e| e.to_string())?;
+                    check_grid("--spin", spin).map_err(cli_text)?;
                     speeds(spin)?
                 }
                 None => Vec::new(),
@@ -349,7 +354,7 @@ pub fn run(cmd: ResponseCommand) -> Result<(), String> {
                 sp.len() as f64 * terms as f64 * (n as f64).powi(2),
                 MAX_SWEEP_WORK,
             )
-            .map_err(|e| e.to_string())?;
+            .map_err(cli_text)?;
             let mut harmonics = Vec::new();
             for (k, h) in disturbance.harmonics.iter().enumerate() {
                 let v: Vec<f64> = h
@@ -409,7 +414,7 @@ pub fn run(cmd: ResponseCommand) -> Result<(), String> {
                 static_imbalance_kg_m: disturbance.static_imbalance,
                 dynamic_imbalance_kg_m2: disturbance.dynamic_imbalance,
             };
-            dist.validate("--disturbance").map_err(|e| e.to_string())?;
+            dist.validate("--disturbance").map_err(cli_text)?;
             // CSV prints the grid alone; the table's last lines and JSON's summary take the
             // located peaks and the band integrals.
             let sweep = if model.format == Format::Csv {
@@ -417,7 +422,7 @@ pub fn run(cmd: ResponseCommand) -> Result<(), String> {
             } else {
                 jitter_sweep
             };
-            let r = sweep(modal, built.rotor, &dist, &output, &sp).map_err(|e| e.to_string())?;
+            let r = sweep(modal, built.rotor, &dist, &output, &sp).map_err(cli_text)?;
             let summary = r.summary(None);
             if let Some(m) = summary.iter().find(|m| !m.worst_rms.is_finite()) {
                 return Err(format!(
@@ -480,7 +485,7 @@ pub fn run(cmd: ResponseCommand) -> Result<(), String> {
             let modal = &built.modal;
             check_names(&modal.system, &inputs, &outputs, "--inputs", "--outputs")?;
             let ss = state_space(modal, &built.spins(spin), &inputs, &outputs, true)
-                .map_err(|e| e.to_string())?;
+                .map_err(cli_text)?;
             if let Some(p) = &npz {
                 ss.write_npz(p).map_err(|e| format!("--npz {e}"))?;
             }
@@ -523,8 +528,8 @@ pub fn run(cmd: ResponseCommand) -> Result<(), String> {
             branches,
             fe,
         } => {
-            check_orders("--orders", &orders).map_err(|e| e.to_string())?;
-            check_grid("--spin", &spin).map_err(|e| e.to_string())?;
+            check_orders("--orders", &orders).map_err(cli_text)?;
+            check_grid("--spin", &spin).map_err(cli_text)?;
             let sp = speeds(&spin)?;
             if sp.windows(2).any(|w| w[1] <= w[0]) {
                 return Err("--spin: the scan grid must ascend".into());
@@ -545,7 +550,7 @@ pub fn run(cmd: ResponseCommand) -> Result<(), String> {
                     sp.len() as f64 * (n as f64).powi(3),
                     MAX_SCAN_WORK,
                 )
-                .map_err(|e| e.to_string())?;
+                .map_err(cli_text)?;
             } else if sp.len().saturating_mul(branches) > MAX_SCAN_ROOTS {
                 return Err(format!(
                     "--spin/--branches: {} grid points x {branches} branches exceeds the limit of {MAX_SCAN_ROOTS} roots (README: Input domain)",
@@ -556,7 +561,7 @@ pub fn run(cmd: ResponseCommand) -> Result<(), String> {
                 Some(beam) if !fe => closed_form_critical_speeds(beam, &orders, &sp, branches),
                 _ => modal_critical_speeds(&built.modal, built.rotor, &orders, &sp, branches),
             }
-            .map_err(|e| e.to_string())?;
+            .map_err(cli_text)?;
             let text = match model.format {
                 Format::Json => {
                     crate::cli_io::check_report(&rows);
@@ -584,9 +589,9 @@ pub fn run(cmd: ResponseCommand) -> Result<(), String> {
                 (n as f64).powi(3),
                 MAX_EIGEN_WORK,
             )
-            .map_err(|e| e.to_string())?;
+            .map_err(cli_text)?;
             let cm = StateModel::new(modal, &built.spins(spin))
-                .map_err(|e| e.to_string())?
+                .map_err(cli_text)?
                 .complex_modes(modal);
             let text = match model.format {
                 Format::Json => json(&cm),

@@ -125,30 +125,29 @@ pub(super) fn build(m: &ModelArgs, spin: f64, top_spin: f64, dense: bool) -> Res
                     gyrobeam::read_model_file(p).map_err(|e| format!("--config {p}: {e}"))?
                 }
             };
-            gyrobeam::check_beam_spin(&model, "--spin", top_spin).map_err(|e| e.to_string())?;
+            gyrobeam::check_beam_spin(&model, gyrobeam_structure::Param::Spin, top_spin)
+                .map_err(cli_text)?;
             let sys = gyrobeam_response::thesis_beam_system(&model, m.elements as usize, spin)
                 .map_err(|e| format!("--config: {e}"))?;
             (sys, Some(model), None)
         }
     };
     let rotor = match &m.rotor {
-        Some(name) => sys
-            .rotor_index("--rotor", name)
-            .map_err(|e| e.to_string())?,
+        Some(name) => sys.rotor_index("--rotor", name).map_err(cli_text)?,
         None => 0,
     };
     if let Some(model) = &sm {
         let name = sys.rotors()[rotor].name.clone();
         model
-            .check_spin("--spin", &[name], top_spin)
-            .map_err(|e| e.to_string())?;
+            .check_spin(gyrobeam_structure::Param::Spin, &[name], top_spin)
+            .map_err(cli_text)?;
     }
     if damping_given || beam.is_some() {
         sys.damping = damping;
     }
     sys.damping
         .validate("--config: damping")
-        .map_err(|e| e.to_string())?;
+        .map_err(cli_text)?;
     for (k, text) in m.los.iter().enumerate() {
         let field = format!("--los[{k}]");
         let (name, terms) = text
@@ -156,7 +155,7 @@ pub(super) fn build(m: &ModelArgs, spin: f64, top_spin: f64, dense: bool) -> Res
             .ok_or_else(|| format!("{field}: expected NAME=OUTPUT:WEIGHT,..."))?;
         // The model file's name rule: a line of sight can never be named like an output
         // (`NODE.ux`), which would shadow it.
-        gyrobeam_structure::check_name(&field, name.trim()).map_err(|e| e.to_string())?;
+        gyrobeam_structure::check_name(&field, name.trim()).map_err(cli_text)?;
         let mut parsed = Vec::new();
         for t in terms.split(',').filter(|t| !t.trim().is_empty()) {
             let (o, w) = t.rsplit_once(':').unwrap_or((t, "1"));
@@ -167,7 +166,7 @@ pub(super) fn build(m: &ModelArgs, spin: f64, top_spin: f64, dense: bool) -> Res
             parsed.push((o.trim().to_string(), w));
         }
         sys.add_line_of_sight(&field, name.trim(), &parsed)
-            .map_err(|e| e.to_string())?;
+            .map_err(cli_text)?;
     }
     let modes = m.modes.map(|k| k as usize);
     let modal = match &sm {
@@ -179,10 +178,10 @@ pub(super) fn build(m: &ModelArgs, spin: f64, top_spin: f64, dense: bool) -> Res
                 ));
             }
             let keep = match &parts {
-                Some(p) => p.modes_to_keep(modes).map_err(|e| e.to_string())?,
+                Some(p) => p.modes_to_keep(modes).map_err(cli_text)?,
                 None => modes.unwrap_or(gyrobeam_response::STRUCTURE_MODES),
             };
-            ModalModel::new(&sys, Some(keep)).map_err(|e| e.to_string())?
+            ModalModel::new(&sys, Some(keep)).map_err(cli_text)?
         }
         Some(model) => {
             let parts = match parts {
@@ -190,18 +189,18 @@ pub(super) fn build(m: &ModelArgs, spin: f64, top_spin: f64, dense: bool) -> Res
                 None => gyrobeam_response::StructureParts::new(model)
                     .map_err(|e| format!("--config: {e}"))?,
             };
-            let keep = parts.modes_to_keep(modes).map_err(|e| e.to_string())?;
+            let keep = parts.modes_to_keep(modes).map_err(cli_text)?;
             let mut modal = parts
                 .modal_model(model, keep)
                 .map_err(|e| format!("--config: {e}"))?;
             // The reduction copies the file's system: carry the flags' damping and lines of
             // sight over by rebuilding from the same reduction.
             if damping_given || !m.los.is_empty() {
-                modal = modal.with_system(&sys).map_err(|e| e.to_string())?;
+                modal = modal.with_system(&sys).map_err(cli_text)?;
             }
             modal
         }
-        None => ModalModel::new(&sys, modes).map_err(|e| e.to_string())?,
+        None => ModalModel::new(&sys, modes).map_err(cli_text)?,
     };
     Ok(Built { modal, beam, rotor })
 }
@@ -214,10 +213,10 @@ pub(super) fn check_names(
     fo: &str,
 ) -> Result<(), String> {
     for i in inputs {
-        input_load(sys, fi, i, &[1.0]).map_err(|e| e.to_string())?;
+        input_load(sys, fi, i, &[1.0]).map_err(cli_text)?;
     }
     for o in outputs {
-        sys.output(fo, o).map_err(|e| e.to_string())?;
+        sys.output(fo, o).map_err(cli_text)?;
     }
     Ok(())
 }

@@ -30,6 +30,10 @@ pub enum ExactError {
         /// The domain.
         requirement: &'static str,
     },
+    /// A request the structure crate's rules refuse (an unknown rotor, a speed above its
+    /// limit), with its typed parameter.
+    #[error(transparent)]
+    Structure(#[from] gyrobeam_structure::StructureError),
     /// The count did not reach the requested number of frequencies below the largest
     /// frequency tried.
     #[error("found only {found} of {requested} natural frequencies below {} rad/s", gyrobeam_numerics::compact(.omega_max_rad_s))]
@@ -41,6 +45,15 @@ pub enum ExactError {
         /// Largest frequency tried [rad/s].
         omega_max_rad_s: f64,
     },
+}
+
+impl gyrobeam_structure::ParamError for ExactError {
+    fn param(&self) -> Option<&gyrobeam_structure::Param> {
+        match self {
+            ExactError::Structure(e) => e.param(),
+            _ => None,
+        }
+    }
 }
 
 pub(crate) fn invalid(field: impl Into<String>, reason: impl Into<String>) -> ExactError {

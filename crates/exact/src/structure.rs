@@ -18,7 +18,7 @@ use gyrobeam_structure::{
 use num_complex::Complex64 as C64;
 
 use crate::dynamic::ExactModel;
-use crate::error::{invalid, ExactError};
+use crate::error::ExactError;
 use crate::frame::Frame;
 use crate::spectrum::{NaturalFrequency, RootFactor};
 
@@ -60,34 +60,10 @@ impl ExactStructure {
     }
 
     /// The spinning parts named (all if `names` is empty), in the order of
-    /// [`StructureModel::spinner_names`]; an unknown name is an error on `--rotor`.
+    /// [`StructureModel::spinner_names`]; an unknown name is refused naming the rotor
+    /// parameter ([`SpinSelection::named`], the finite-element method's rule).
     pub fn selection(&self, names: &[String]) -> Result<SpinSelection, ExactError> {
-        let all = self.model.spinner_names();
-        if names.is_empty() {
-            return Ok(SpinSelection {
-                driven: (0..all.len()).collect(),
-            });
-        }
-        let mut driven = Vec::new();
-        for n in names {
-            let i = all.iter().position(|a| a == n).ok_or_else(|| {
-                invalid(
-                    "--rotor",
-                    format!(
-                        "no rotor or CMG named \"{n}\" (the model has: {})",
-                        if all.is_empty() {
-                            "none".to_string()
-                        } else {
-                            all.join(", ")
-                        }
-                    ),
-                )
-            })?;
-            if !driven.contains(&i) {
-                driven.push(i);
-            }
-        }
-        Ok(SpinSelection { driven })
+        Ok(SpinSelection::named(&self.model, names)?)
     }
 
     /// Sets the driven parts of `model` to `spin_rad_s` (the others keep their file spin),
@@ -99,14 +75,7 @@ impl ExactStructure {
         spin_rad_s: f64,
     ) -> Result<(), ExactError> {
         // The limit the command line's --spin obeys, checked here for every caller.
-        selection
-            .check_speeds(&self.model, "spin", &[spin_rad_s])
-            .map_err(|e| match e {
-                gyrobeam_structure::StructureError::Request { option, reason } => {
-                    crate::error::invalid(option, reason)
-                }
-                other => crate::error::invalid("spin", other.to_string()),
-            })?;
+        selection.check_speeds(&self.model, gyrobeam_structure::Param::Spin, &[spin_rad_s])?;
         let nr = self.model.rotors().len();
         for &i in &selection.driven {
             if i < nr {

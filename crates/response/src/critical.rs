@@ -82,7 +82,7 @@ pub const SPEED_RTOL: f64 = 1e-12;
 pub fn check_orders(field: &str, orders: &[f64]) -> Result<(), ResponseError> {
     for (k, &h) in orders.iter().enumerate() {
         crate::error::check_range(
-            &format!("{field}[{k}]"),
+            format!("{field}[{k}]"),
             h,
             f64::MIN_POSITIVE,
             f64::INFINITY,

@@ -65,17 +65,17 @@ impl Damping {
                 ModalDamping::PerMode(_) => format!("{field}.modal[{k}]"),
                 _ => format!("{field}.modal"),
             };
-            check_range(&name, *z, 0.0, 1.0, "in [0, 1)")?;
+            check_range(name.as_str(), *z, 0.0, 1.0, "in [0, 1)")?;
         }
         check_range(
-            &format!("{field}.rayleigh_alpha_per_s"),
+            format!("{field}.rayleigh_alpha_per_s"),
             self.rayleigh_alpha_per_s,
             0.0,
             f64::INFINITY,
             "finite and >= 0",
         )?;
         check_range(
-            &format!("{field}.rayleigh_beta_s"),
+            format!("{field}.rayleigh_beta_s"),
             self.rayleigh_beta_s,
             0.0,
             f64::INFINITY,

@@ -57,7 +57,7 @@ impl WheelDisturbance {
     pub fn validate(&self, field: &str) -> Result<(), ResponseError> {
         for (k, h) in self.harmonics.iter().enumerate() {
             check_range(
-                &format!("{field}.harmonics[{k}].order"),
+                format!("{field}.harmonics[{k}].order"),
                 h.order,
                 f64::MIN_POSITIVE,
                 f64::INFINITY,
@@ -69,7 +69,7 @@ impl WheelDisturbance {
                 ("axial_force_n_s2", h.axial_force_n_s2),
             ] {
                 check_range(
-                    &format!("{field}.harmonics[{k}].{name}"),
+                    format!("{field}.harmonics[{k}].{name}"),
                     v,
                     f64::MIN,
                     f64::MAX,
@@ -78,14 +78,14 @@ impl WheelDisturbance {
             }
         }
         check_range(
-            &format!("{field}.static_imbalance_kg_m"),
+            format!("{field}.static_imbalance_kg_m"),
             self.static_imbalance_kg_m,
             0.0,
             f64::INFINITY,
             "finite and >= 0",
         )?;
         check_range(
-            &format!("{field}.dynamic_imbalance_kg_m2"),
+            format!("{field}.dynamic_imbalance_kg_m2"),
             self.dynamic_imbalance_kg_m2,
             0.0,
             f64::INFINITY,

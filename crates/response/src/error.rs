@@ -1,5 +1,7 @@
 //! The crate's error type.
 
+pub use gyrobeam_structure::{Param, ParamError};
+
 /// Everything that can go wrong in `gyrobeam-response`.
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
 #[non_exhaustive]
@@ -19,8 +21,8 @@ pub enum ResponseError {
     /// A numeric argument is out of its domain.
     #[error("{name}: must be {requirement}, got {}", gyrobeam_numerics::compact(.value))]
     InvalidArgument {
-        /// The argument's name (a CLI flag or a field).
-        name: String,
+        /// The argument (a request parameter or a field).
+        name: Param,
         /// The offending value.
         value: f64,
         /// What it must satisfy.
@@ -34,8 +36,8 @@ pub enum ResponseError {
         .ratio
     )]
     SpinAboveLimit {
-        /// The flag or argument that gave the speed.
-        option: String,
+        /// The parameter that gave the speed.
+        option: Param,
         /// The speed \[rad/s\].
         spin_rad_s: f64,
         /// Its limit \[rad/s\].
@@ -46,8 +48,8 @@ pub enum ResponseError {
     /// A named input, output, rotor or node does not exist.
     #[error("{field}: unknown {what} `{name}` (known: {known})")]
     UnknownName {
-        /// The field or flag that named it.
-        field: String,
+        /// The field or parameter that named it.
+        field: Param,
         /// What kind of thing (`output`, `rotor`, `node`, ...).
         what: &'static str,
         /// The name given.
@@ -58,8 +60,8 @@ pub enum ResponseError {
     /// A line of sight has no terms.
     #[error("{field}: a line of sight needs at least one term")]
     EmptyLineOfSight {
-        /// The field naming it.
-        field: String,
+        /// The field or parameter naming it.
+        field: Param,
     },
     /// Matrix dimensions do not agree.
     #[error("{what}: expected {expected} rows/columns, got {got}")]
@@ -76,8 +78,8 @@ pub enum ResponseError {
         "{option}: {what} = {work:.2e} exceeds the limit of {limit:.1e} (README: Input domain)"
     )]
     TooMuchWork {
-        /// The option (flag or argument) whose value sets the work.
-        option: String,
+        /// The parameter whose value sets the work.
+        option: Param,
         /// What was counted, e.g. `2000 frequencies x 1 transfer functions x 228^2`.
         what: String,
         /// The work.
@@ -88,15 +90,15 @@ pub enum ResponseError {
     /// A `START:STOP:COUNT` grid with more points than [`crate::limits::MAX_GRID_POINTS`].
     #[error("{option}: COUNT must be at most {limit}, got {count}")]
     GridTooLarge {
-        /// The option giving the grid.
-        option: String,
+        /// The parameter giving the grid.
+        option: Param,
         /// Its COUNT, as written.
         count: String,
         /// The limit.
         limit: usize,
     },
     /// More elastic modes were asked for than the model has.
-    #[error("--modes {requested}: this model has only {available} elastic modes (its {dofs} degrees of freedom less {rigid} rigid motions)")]
+    #[error("modes {requested}: this model has only {available} elastic modes (its {dofs} degrees of freedom less {rigid} rigid motions)")]
     TooManyModes {
         /// Elastic modes asked for.
         requested: usize,
@@ -142,9 +144,26 @@ pub enum ResponseError {
     },
 }
 
+impl ParamError for ResponseError {
+    fn param(&self) -> Option<&Param> {
+        const MODES: &Param = &Param::Modes;
+        match self {
+            ResponseError::Structure(e) => e.param(),
+            ResponseError::InvalidArgument { name: p, .. }
+            | ResponseError::SpinAboveLimit { option: p, .. }
+            | ResponseError::UnknownName { field: p, .. }
+            | ResponseError::EmptyLineOfSight { field: p }
+            | ResponseError::TooMuchWork { option: p, .. }
+            | ResponseError::GridTooLarge { option: p, .. } => Some(p),
+            ResponseError::TooManyModes { .. } => Some(MODES),
+            _ => None,
+        }
+    }
+}
+
 /// Checks a number is finite and inside `[lo, hi)` (`hi` exclusive when `open_hi`).
 pub(crate) fn check_range(
-    name: &str,
+    name: impl Into<Param>,
     value: f64,
     lo: f64,
     hi: f64,
@@ -154,7 +173,7 @@ pub(crate) fn check_range(
         Ok(())
     } else {
         Err(ResponseError::InvalidArgument {
-            name: name.to_string(),
+            name: name.into(),
             value,
             requirement,
         })

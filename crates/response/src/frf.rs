@@ -32,7 +32,7 @@ pub fn input_load(
 ) -> Result<DVector<Complex64>, ResponseError> {
     let unknown = || {
         ResponseError::UnknownName {
-        field: field.to_string(),
+        field: field.into(),
         what: "input",
         name: name.to_string(),
         known: "ROTOR.radial_force, ROTOR.radial_torque, ROTOR.axial_force, ROTOR.motor_torque, NODE.fx|fy|fz|tx|ty|tz".into(),
@@ -72,7 +72,7 @@ pub fn input_load(
 /// A log-spaced frequency grid `START:STOP:COUNT` \[Hz\] (or one value), validated.
 pub fn log_grid(field: &str, text: &str) -> Result<Vec<f64>, ResponseError> {
     let bad = |value: f64, requirement: &'static str| ResponseError::InvalidArgument {
-        name: field.to_string(),
+        name: field.into(),
         value,
         requirement,
     };
@@ -122,7 +122,7 @@ pub fn check_ascending(field: &str, f_hz: &[f64]) -> Result<(), ResponseError> {
         let ok = f.is_finite() && f > 0.0 && (k == 0 || f > f_hz[k - 1]);
         if !ok {
             return Err(ResponseError::InvalidArgument {
-                name: format!("{field}[{k}]"),
+                name: format!("{field}[{k}]").into(),
                 value: f,
                 requirement: "positive and strictly ascending",
             });

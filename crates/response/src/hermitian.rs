@@ -31,7 +31,7 @@ pub fn undamped_frequencies(
         .find(|(_, &l)| l.is_nan() || l <= 0.0)
     {
         return Err(ResponseError::InvalidArgument {
-            name: format!("elastic eigenvalue {j}"),
+            name: format!("elastic eigenvalue {j}").into(),
             value: l,
             requirement: "> 0 for the Hermitian frequency solve",
         });

@@ -49,7 +49,7 @@ pub use critical::{
 };
 pub use damping::{Damping, ModalDamping};
 pub use disturbance::{WheelDisturbance, WheelHarmonic};
-pub use error::ResponseError;
+pub use error::{Param, ParamError, ResponseError};
 pub use frf::{frequency_response, frf_peaks, FrequencyResponse, FrfMethod, FrfPeak};
 pub use jitter::{
     jitter_sweep, jitter_sweep_on_grid, JitterModel, JitterPeak, JitterSummary, JitterSweep,

@@ -4,7 +4,7 @@
 //! a release build on a 2-core machine (README: Input domain). `n` is the size of the modal
 //! model (rigid plus kept elastic modes), `N` the number of coordinates of the full model.
 
-use crate::ResponseError;
+use crate::{Param, ResponseError};
 
 /// Largest structure model solved densely for `--direct` (the dense reduction and solves
 /// grow with the cube of the coordinates: 1,495 coordinates took more than 20 s of CPU
@@ -43,12 +43,17 @@ pub const MAX_SCAN_WORK: f64 = 1.5e9;
 pub const MAX_SCAN_ROOTS: usize = 2_000_000;
 
 /// Refuses `work` above `limit`, naming `option` and what was counted.
-pub fn check_work(option: &str, what: String, work: f64, limit: f64) -> Result<(), ResponseError> {
+pub fn check_work(
+    option: impl Into<Param>,
+    what: String,
+    work: f64,
+    limit: f64,
+) -> Result<(), ResponseError> {
     if work <= limit {
         Ok(())
     } else {
         Err(ResponseError::TooMuchWork {
-            option: option.to_string(),
+            option: option.into(),
             what,
             work,
             limit,
@@ -57,13 +62,13 @@ pub fn check_work(option: &str, what: String, work: f64, limit: f64) -> Result<(
 }
 
 /// Refuses a `START:STOP:COUNT` grid of more than [`MAX_GRID_POINTS`] before it is built.
-pub fn check_grid(option: &str, text: &str) -> Result<(), ResponseError> {
+pub fn check_grid(option: impl Into<Param>, text: &str) -> Result<(), ResponseError> {
     let parts: Vec<&str> = text.split(':').collect();
     if let [_, _, n] = parts.as_slice() {
         if let Ok(n) = n.trim().parse::<u128>() {
             if n > MAX_GRID_POINTS as u128 {
                 return Err(ResponseError::GridTooLarge {
-                    option: option.to_string(),
+                    option: option.into(),
                     count: n.to_string(),
                     limit: MAX_GRID_POINTS,
                 });

@@ -357,7 +357,7 @@ impl LinearGyroscopicSystem {
             .iter()
             .position(|r| r.name == name)
             .ok_or_else(|| ResponseError::UnknownName {
-                field: field.to_string(),
+                field: field.into(),
                 what: "rotor",
                 name: name.to_string(),
                 known: self
@@ -394,7 +394,7 @@ impl LinearGyroscopicSystem {
             let mut nodes: Vec<&str> = self.dofs.iter().map(|d| d.node.as_str()).collect();
             nodes.dedup();
             Err(ResponseError::UnknownName {
-                field: field.to_string(),
+                field: field.into(),
                 what: "node",
                 name: node.to_string(),
                 known: nodes.join(", "),
@@ -421,7 +421,7 @@ impl LinearGyroscopicSystem {
             .find(|o| o.name == name)
             .cloned()
             .ok_or_else(|| ResponseError::UnknownName {
-                field: field.to_string(),
+                field: field.into(),
                 what: "output",
                 name: name.to_string(),
                 known: self
@@ -444,13 +444,13 @@ impl LinearGyroscopicSystem {
     ) -> Result<(), ResponseError> {
         if terms.is_empty() {
             return Err(ResponseError::EmptyLineOfSight {
-                field: field.to_string(),
+                field: field.into(),
             });
         }
         let mut row = DVector::zeros(self.dim());
         for (k, (out, w)) in terms.iter().enumerate() {
             crate::error::check_range(
-                &format!("{field}.terms[{k}]"),
+                format!("{field}.terms[{k}]"),
                 *w,
                 f64::MIN,
                 f64::MAX,

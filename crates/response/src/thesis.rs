@@ -65,7 +65,7 @@ pub fn beam_spin_limit_rad_s(model: &gyrobeam_pde::Model) -> f64 {
 /// speed.
 pub fn check_beam_spin(
     model: &gyrobeam_pde::Model,
-    option: &str,
+    option: impl Into<crate::Param>,
     spin_rad_s: f64,
 ) -> Result<(), ResponseError> {
     let limit = beam_spin_limit_rad_s(model);
@@ -73,7 +73,7 @@ pub fn check_beam_spin(
         return Ok(());
     }
     Err(ResponseError::SpinAboveLimit {
-        option: option.to_string(),
+        option: option.into(),
         spin_rad_s,
         limit_rad_s: limit,
         ratio: MAX_BEAM_GYROSCOPIC_RATIO,

@@ -97,7 +97,7 @@ impl StructureAnalysis {
         let keep = options.keep.unwrap_or((3 * modes).max(60));
         if keep == 0 {
             return Err(StructureError::Request {
-                option: "keep".into(),
+                param: crate::Param::Keep,
                 reason: "must be >= 1".into(),
             });
         }
@@ -119,14 +119,14 @@ impl StructureAnalysis {
         let vectors = keep.min(dof.saturating_sub(rigid.count())) + attach.len();
         crate::limits::check_work(
             if options.keep.is_some() {
-                "--keep"
+                crate::Param::Keep
             } else {
-                "--modes"
+                crate::Param::Modes
             },
             &format!("{dof} coordinates x ({vectors} frozen modes and attachment vectors)^2"),
             dof as f64 * (vectors as f64).powi(2),
             crate::limits::MAX_SETUP_WORK,
-            "ask for fewer modes (or --keep), or use fewer elements",
+            "ask for fewer modes (or keep fewer frozen modes), or use fewer elements",
         )?;
         let frozen =
             FrozenModes::with_attachments(&system.mass, &system.stiffness, &rigid, keep, &attach)?;

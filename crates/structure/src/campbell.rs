@@ -24,7 +24,14 @@ pub struct SpinSelection {
 impl SpinSelection {
     /// The parts named (all if `names` is empty); errors name the unknown one.
     pub fn new(analysis: &StructureAnalysis, names: &[String]) -> Result<Self, StructureError> {
-        let all = analysis.model.spinner_names();
+        Self::named(&analysis.model, names)
+    }
+
+    /// The parts of `model` named (all if `names` is empty), in the order of
+    /// [`crate::StructureModel::spinner_names`]; an unknown name is refused naming
+    /// [`Param::Rotor`](crate::Param::Rotor). One rule for every solver.
+    pub fn named(model: &crate::StructureModel, names: &[String]) -> Result<Self, StructureError> {
+        let all = model.spinner_names();
         if names.is_empty() {
             return Ok(SpinSelection {
                 driven: (0..all.len()).collect(),
@@ -36,7 +43,7 @@ impl SpinSelection {
                 .iter()
                 .position(|a| a == n)
                 .ok_or_else(|| StructureError::Request {
-                    option: "--rotor".into(),
+                    param: crate::Param::Rotor,
                     reason: format!(
                         "no rotor or CMG named \"{n}\" (the model has: {})",
                         if all.is_empty() {
@@ -76,7 +83,7 @@ impl SpinSelection {
     pub fn check_speeds(
         &self,
         model: &crate::StructureModel,
-        option: &str,
+        param: impl Into<crate::Param>,
         spins_rad_s: &[f64],
     ) -> Result<(), StructureError> {
         if self.driven.is_empty() {
@@ -85,7 +92,7 @@ impl SpinSelection {
         let all = model.spinner_names();
         let names: Vec<String> = self.driven.iter().map(|&i| all[i].to_string()).collect();
         let top = spins_rad_s.iter().fold(0.0f64, |a, w| a.max(w.abs()));
-        model.check_spin(option, &names, top)
+        model.check_spin(param, &names, top)
     }
 
     /// The spins of all parts when the driven ones run at `spin_rad_s`.
@@ -320,7 +327,7 @@ pub fn campbell_with_progress(
     modes: usize,
     progress: &(dyn Fn(usize) + Sync),
 ) -> Result<StructureCampbell, StructureError> {
-    selection.check_speeds(&analysis.model, "spin", spins_rad_s)?;
+    selection.check_speeds(&analysis.model, crate::Param::Spin, spins_rad_s)?;
     let names: Vec<String> = analysis
         .model
         .spinner_names()
@@ -341,7 +348,7 @@ pub fn campbell_with_progress(
             let s = analysis.reduced.spectrum_first(&spins, modes + 1);
             if s.omega_rad_s.len() < modes {
                 return Err(StructureError::Request {
-                    option: "--modes".into(),
+                    param: crate::Param::Modes,
                     reason: format!(
                         "the reduced model has {} natural frequencies at spin {spin} rad/s; ask for fewer or keep more frozen modes",
                         s.omega_rad_s.len()

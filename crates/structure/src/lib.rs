@@ -51,7 +51,7 @@ pub use assembly::{node_lumped_mass, AssembledSystem, Coordinate, MeshElement, M
 pub use campbell::{
     campbell, campbell_with_progress, CampbellTable, SpinSelection, StructureCampbell,
 };
-pub use error::StructureError;
+pub use error::{render_leading, Param, ParamError, StructureError};
 pub use export::{dof_table, export_files, export_structure_files, matrix_market, point_names};
 pub use frozen::{FrozenModes, DENSE_LIMIT};
 pub use import::{read_dof_table, read_matrix_market, DofRow, SYMMETRY_TOLERANCE};

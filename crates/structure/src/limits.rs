@@ -88,7 +88,7 @@ pub fn read_text(path: &std::path::Path) -> Result<String, String> {
 /// Refuses a work estimate above its limit: `what` says what was counted, `hint` how to
 /// reduce it.
 pub fn check_work(
-    option: &str,
+    param: impl Into<crate::Param>,
     what: &str,
     work: f64,
     limit: f64,
@@ -98,7 +98,7 @@ pub fn check_work(
         Ok(())
     } else {
         Err(StructureError::Request {
-            option: option.to_string(),
+            param: param.into(),
             reason: format!(
                 "{what} = {work:.2e} exceeds the limit of {limit:.1e} ({hint}; README: Input domain)"
             ),
@@ -128,4 +128,71 @@ pub(crate) fn check_factor(
         ));
     }
     Ok(())
+}
+
+/// How a work message names the passes over the speeds asked for: nothing for one pass,
+/// " x 3 (the orders search)" for a critical-speed search's extra evaluations.
+fn passes(work: usize) -> String {
+    if work > 1 {
+        format!(" x {work} (the orders search)")
+    } else {
+        String::new()
+    }
+}
+
+/// Refuses an exact-method request above [`MAX_EXACT_WORK`]: roots x max(order, 40)^3, the
+/// order of the dynamic matrix being the nodes' free (unsupported) freedoms plus one per
+/// CMG and one pole coordinate per member; `work` passes over the `speeds` asked for,
+/// `modes` roots at each. Refused naming [`Param::Spin`](crate::Param::Spin) and
+/// [`Param::Modes`](crate::Param::Modes).
+pub fn check_exact_work(
+    model: &crate::StructureModel,
+    speeds: usize,
+    work: usize,
+    modes: usize,
+) -> Result<(), StructureError> {
+    let mut fixed = vec![[false; 6]; model.nodes().len()];
+    for sup in model.supports() {
+        for (f, &s) in fixed[sup.node].iter_mut().zip(&sup.fixed) {
+            *f |= s;
+        }
+    }
+    let supported: usize = fixed.iter().flatten().filter(|&&f| f).count();
+    // Near a member's clamped-end frequencies its pole blocks add coordinates of their
+    // own (up to 8 a member; measured, one a member on average: 1,000 parallel members
+    // took 18.6 s for 10 modes, 300 took 0.6 s).
+    let order = 6 * model.nodes().len() - supported + model.cmgs().len() + model.beams().len();
+    let roots = (work * speeds) as f64 * modes as f64;
+    check_work(
+        crate::Param::both(crate::Param::Spin, crate::Param::Modes),
+        &format!(
+            "{speeds} speeds{} x {modes} modes x {}^3 (dynamic matrix order with the members' pole coordinates)",
+            passes(work),
+            order.max(40)
+        ),
+        roots * (order.max(40) as f64).powi(3),
+        MAX_EXACT_WORK,
+        "ask for fewer speeds or modes, or use the fe method",
+    )
+}
+
+/// Refuses a finite-element sweep above [`MAX_SWEEP_WORK`]: speeds x (reduced
+/// coordinates)^3, `work` passes over the `speeds` asked for. Refused naming
+/// [`Param::Spin`](crate::Param::Spin).
+pub fn check_sweep_work(
+    analysis: &crate::StructureAnalysis,
+    speeds: usize,
+    work: usize,
+) -> Result<(), StructureError> {
+    let n = analysis.reduced.basis.ncols();
+    check_work(
+        crate::Param::Spin,
+        &format!(
+            "{speeds} speeds{} x {n}^3 (reduced coordinates)",
+            passes(work)
+        ),
+        (work * speeds) as f64 * (n as f64).powi(3),
+        MAX_SWEEP_WORK,
+        "ask for fewer speeds or modes",
+    )
 }

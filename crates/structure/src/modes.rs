@@ -105,13 +105,13 @@ pub fn modes(
     modes: usize,
 ) -> Result<StructureModes, StructureError> {
     let model = &analysis.model;
-    selection.check_speeds(model, "spin", &[spin_rad_s])?;
+    selection.check_speeds(model, crate::Param::Spin, &[spin_rad_s])?;
     let sys = &analysis.system;
     let spins = selection.spins(analysis, spin_rad_s);
     let s = analysis.reduced.spectrum_first(&spins, modes);
     if s.omega_rad_s.len() < modes {
         return Err(StructureError::Request {
-            option: "--modes".into(),
+            param: crate::Param::Modes,
             reason: format!(
                 "the reduced model has {} natural frequencies",
                 s.omega_rad_s.len()

@@ -4,7 +4,7 @@
 
 use std::cmp::Ordering;
 
-use crate::error::StructureError;
+use crate::error::{Param, StructureError};
 
 /// A rate as a function of time \[rad/s\]: a rotor's relative spin, or a CMG's commanded
 /// gimbal rate.
@@ -64,13 +64,13 @@ fn is_header(line: &str) -> bool {
     })
 }
 
-fn num(field: &str, s: &str) -> Result<f64, StructureError> {
+fn num(field: &Param, s: &str) -> Result<f64, StructureError> {
     s.trim()
         .parse::<f64>()
         .ok()
         .filter(|v| v.is_finite())
         .ok_or_else(|| StructureError::Request {
-            option: field.into(),
+            param: field.clone(),
             reason: format!("\"{s}\" is not a finite number"),
         })
 }
@@ -81,10 +81,11 @@ impl SpinProfile {
     /// non-blank line is a header if every field is a name: it starts with an ASCII letter
     /// or `_` and does not read as a number, so `inf` and `nan` are not names; any other
     /// line that does not read as two finite numbers, `0,1e6x` or `0;5`, is refused naming
-    /// the file and line). `field` names the option in errors.
-    pub fn parse(field: &str, text: &str) -> Result<Self, StructureError> {
+    /// the file and line). `field` names the parameter in errors.
+    pub fn parse(field: impl Into<Param>, text: &str) -> Result<Self, StructureError> {
+        let field = &field.into();
         let bad = |reason: String| StructureError::Request {
-            option: field.into(),
+            param: field.clone(),
             reason,
         };
         if let Some(path) = text.strip_prefix("csv:") {
@@ -125,14 +126,14 @@ impl SpinProfile {
     }
 
     /// Reads a `csv:` table (at most [`MAX_FILE_BYTES`](crate::limits::MAX_FILE_BYTES)).
-    fn read_csv(field: &str, path: &str) -> Result<Self, StructureError> {
+    fn read_csv(field: &Param, path: &str) -> Result<Self, StructureError> {
         let bad = |reason: String| StructureError::Request {
-            option: field.into(),
+            param: field.clone(),
             reason,
         };
         let body = crate::limits::read_text(std::path::Path::new(path)).map_err(|message| {
             StructureError::Io {
-                field: field.into(),
+                field: field.clone(),
                 path: path.into(),
                 message,
             }

@@ -81,7 +81,7 @@
 use nalgebra::{DMatrix, DVector, Vector3};
 
 use crate::assembly::AssembledSystem;
-use crate::error::StructureError;
+use crate::error::{Param, StructureError};
 use crate::lu::SparseLu;
 use crate::model::StructureModel;
 use crate::profile::SpinProfile;
@@ -229,12 +229,12 @@ impl ElasticStiffness<'_> {
 fn by_name<'a>(
     list: &'a [(String, SpinProfile)],
     names: &[&str],
-    option: &str,
+    param: Param,
     other: &[&str],
     other_hint: &str,
 ) -> Result<Vec<Option<&'a SpinProfile>>, StructureError> {
     let req = |reason: String| StructureError::Request {
-        option: option.into(),
+        param: param.clone(),
         reason,
     };
     let mut out: Vec<Option<&SpinProfile>> = vec![None; names.len()];
@@ -249,7 +249,11 @@ fn by_name<'a>(
         } else {
             return Err(req(format!(
                 "no {} named \"{name}\"",
-                if option == "profile" { "rotor" } else { "CMG" }
+                if param == Param::Profile {
+                    "rotor"
+                } else {
+                    "CMG"
+                }
             )));
         }
     }
@@ -267,16 +271,16 @@ fn check_profiles(
     gimbal: &[Option<&SpinProfile>],
 ) -> Result<(), StructureError> {
     let rotors = model.rotors();
-    let named = |list: &str, name: &str, reason: String| StructureError::Request {
-        option: list.into(),
+    let named = |list: Param, name: &str, reason: String| StructureError::Request {
+        param: list,
         reason: format!("{name}: {reason}"),
     };
-    let parts = rotors.iter().map(|r| ("profile", r.name.as_str()));
+    let parts = rotors.iter().map(|r| (Param::Profile, r.name.as_str()));
     let parts = parts.chain(
         model
             .cmgs()
             .iter()
-            .map(|c| ("gimbal-rate", c.name.as_str())),
+            .map(|c| (Param::GimbalRate, c.name.as_str())),
     );
     for ((option, name), p) in parts.zip(prof.iter().chain(gimbal)) {
         if let Some(why) = p.and_then(SpinProfile::defect) {
@@ -287,7 +291,7 @@ fn check_profiles(
         let limit = model.spin_limit_rad_s(part);
         if let Some((place, w)) = p.and_then(|p| p.speed_above(limit)) {
             return Err(named(
-                "profile",
+                Param::Profile,
                 &r.name,
                 format!(
                     "{place}: |{}| rad/s exceeds the limit of {limit:.3e} rad/s that its \
@@ -310,7 +314,7 @@ fn check_profiles(
     for (c, g) in model.cmgs().iter().zip(gimbal) {
         if let Some((place, w)) = g.and_then(|p| p.speed_above(rate_limit)) {
             return Err(named(
-                "gimbal-rate",
+                Param::GimbalRate,
                 &c.name,
                 format!(
                     "{place}: |{}| rad/s exceeds the limit of {rate_limit:.3e} rad/s ({:e} x the \
@@ -331,19 +335,16 @@ pub fn simulate(
     model: &StructureModel,
     params: &SimulationParams,
 ) -> Result<Simulation, StructureError> {
-    let req = |option: &str, reason: String| StructureError::Request {
-        option: option.into(),
-        reason,
-    };
+    let req = |param: Param, reason: String| StructureError::Request { param, reason };
     let h = params.step_s;
     if h <= 0.0 || !h.is_finite() {
-        return Err(req("dt", "must be positive".into()));
+        return Err(req(Param::Step, "must be positive".into()));
     }
     if params.duration_s <= 0.0 || !params.duration_s.is_finite() {
-        return Err(req("duration", "must be positive".into()));
+        return Err(req(Param::Duration, "must be positive".into()));
     }
     if params.every == 0 {
-        return Err(req("every", "must be at least 1".into()));
+        return Err(req(Param::Every, "must be at least 1".into()));
     }
     let steps_f = (params.duration_s / h).round();
     let rotors = model.rotors();
@@ -353,14 +354,14 @@ pub fn simulate(
     let prof = by_name(
         &params.profiles,
         &rotor_names,
-        "profile",
+        Param::Profile,
         &cmg_names,
         "is a CMG: its rotor runs at its file speed; command its gimbal with a gimbal-rate profile",
     )?;
     let gimbal = by_name(
         &params.gimbal_rates,
         &cmg_names,
-        "gimbal-rate",
+        Param::GimbalRate,
         &rotor_names,
         "is a rotor, not a CMG: give it a speed profile",
     )?;
@@ -368,7 +369,7 @@ pub fn simulate(
     for (c, g) in cmgs.iter().zip(&gimbal) {
         if g.is_some() && c.gimbal_stiffness_n_m_rad == 0.0 && c.gimbal_damping_n_m_s_rad == 0.0 {
             return Err(req(
-                "gimbal-rate",
+                Param::GimbalRate,
                 format!(
                     "CMG \"{}\" has no servo (gimbal stiffness and damping zero): a command cannot act on its gimbal",
                     c.name
@@ -382,9 +383,9 @@ pub fn simulate(
     let work = steps_f * n as f64;
     if work > params.max_work {
         return Err(req(
-            "dt",
+            Param::Step,
             format!(
-                "{steps_f:.0} steps x {n} coordinates = {work:.3e} exceeds the limit {:.1e} (raise --dt, shorten --duration or raise --max-work)",
+                "{steps_f:.0} steps x {n} coordinates = {work:.3e} exceeds the limit {:.1e} (raise the time step dt, shorten the duration or raise max_work)",
                 params.max_work
             ),
         ));
@@ -414,7 +415,10 @@ pub fn simulate(
         .clone()
         .unwrap_or_else(|| vec![0.0; n]);
     if q.len() != n || v.len() != n {
-        return Err(req("initial_state", format!("expected {n} coordinates")));
+        return Err(req(
+            Param::Field("initial_state".into()),
+            format!("expected {n} coordinates"),
+        ));
     }
     let (basis, _centre) = crate::rigid::motions_about_centre(&sys);
     let mb = crate::rigid::mass_times(&sys.mass, &basis);

@@ -205,10 +205,10 @@ impl StructureModel {
 
     /// Refuses `spin_rad_s` for the parts named in `names` (all if empty; unknown names are
     /// left to the selection) above their [`StructureModel::spin_limit_rad_s`], naming
-    /// `option`.
+    /// `param`.
     pub fn check_spin(
         &self,
-        option: &str,
+        param: impl Into<crate::Param>,
         names: &[String],
         spin_rad_s: f64,
     ) -> Result<(), StructureError> {
@@ -219,7 +219,7 @@ impl StructureModel {
             let limit = self.spin_limit_rad_s(part);
             if spin_rad_s.abs() > limit {
                 return Err(StructureError::Request {
-                    option: option.to_string(),
+                    param: param.into(),
                     reason: format!(
                         "|{}| rad/s exceeds the limit of {limit:.3e} rad/s for {name} ({:e} x the \
                          structure's frequency scale x I_T/I_S; README: Input domain)",
