@@ -228,7 +228,7 @@ pub fn structure_critical_speeds<E: std::error::Error + 'static>(
         (at.borrow_mut())(s).map_err(|e| {
             failed.borrow_mut().get_or_insert(e);
             gyrobeam_response::ResponseError::InvalidArgument {
-                name: "--spin".into(),
+                name: Param::Spin,
                 requirement: "a speed the solver can take",
                 value: s,
             }

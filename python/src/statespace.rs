@@ -3,13 +3,15 @@
 //! and for structure models (`Structure.statespace`).
 
 use gyrobeam_response::frf::input_load;
+use gyrobeam_response::request::{check_value, DampingRequest};
+use gyrobeam_response::Param;
 use gyrobeam_response::{
     state_space, thesis_beam_system, Damping, ModalModel, ResponseError, StateSpace, StructureParts,
 };
 use gyrobeam_structure::StructureModel;
 use numpy::ndarray::Array2;
 use numpy::{IntoPyArray, PyArray1, PyArray2};
-use pyo3::exceptions::{PyImportError, PyValueError};
+use pyo3::exceptions::PyImportError;
 use pyo3::prelude::*;
 use pyo3::types::PyDict;
 
@@ -35,43 +37,27 @@ pub struct Options {
 }
 
 impl Options {
-    /// The modal ratio and Rayleigh terms, 0 where not given.
-    fn damping_values(&self) -> (f64, f64, f64) {
-        (
-            self.damping.unwrap_or(0.0),
-            self.rayleigh_alpha.unwrap_or(0.0),
-            self.rayleigh_beta.unwrap_or(0.0),
-        )
+    /// The damping arguments as the library's request.
+    fn damping_request(&self) -> DampingRequest {
+        DampingRequest::new(self.damping, self.rayleigh_alpha, self.rayleigh_beta)
     }
 
     /// Whether any damping argument was given.
     fn damping_given(&self) -> bool {
-        self.damping.is_some() || self.rayleigh_alpha.is_some() || self.rayleigh_beta.is_some()
+        self.damping_request().given()
     }
 
-    /// The damping the arguments give.
+    /// The damping the arguments give (checked by [`check`]).
     fn damping(&self) -> Damping {
-        let (z, a, b) = self.damping_values();
-        Damping::modal(z).with_rayleigh(a, b)
+        self.damping_request().validate().unwrap_or_default()
     }
 }
 
-/// The command line's checks of `gyrobeam statespace`, with the argument names.
+/// The checks of `gyrobeam statespace`: the library's, so the same words apart from the
+/// parameter's name (`damping` for `--damping`).
 fn check(o: &Options) -> PyResult<Option<usize>> {
-    let bad = |name: &str, v: f64, ok: bool, req: &str| {
-        if ok && v.is_finite() {
-            Ok(())
-        } else {
-            Err(PyValueError::new_err(format!(
-                "{name}: must be {req}, got {v}"
-            )))
-        }
-    };
-    let (z, a, b) = o.damping_values();
-    bad("damping", z, (0.0..1.0).contains(&z), "in [0, 1)")?;
-    bad("rayleigh_alpha", a, a >= 0.0, ">= 0")?;
-    bad("rayleigh_beta", b, b >= 0.0, ">= 0")?;
-    bad("spin", o.spin, true, "finite")?;
+    o.damping_request().validate().map_err(structure_error)?;
+    check_value(Param::Spin, o.spin, true, "finite").map_err(structure_error)?;
     o.modes
         .map(|m| args::count("modes", m, 1, bounds::FE_MODES))
         .transpose()
@@ -128,7 +114,7 @@ pub fn structure(
 ) -> PyResult<StateSpaceResult> {
     let modes = check(o)?;
     model
-        .check_spin("spin", rotor, o.spin)
+        .check_spin(Param::Spin, rotor, o.spin)
         .map_err(structure_error)?;
     // As `gyrobeam statespace`: assembled once, the sparse reduction, the arguments'
     // damping (if any) carried onto the reduced model.

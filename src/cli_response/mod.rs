@@ -8,7 +8,7 @@ use gyrobeam_response::critical::check_orders;
 use gyrobeam_response::frf::{check_ascending, input_load, log_grid};
 use gyrobeam_response::{
     closed_form_critical_speeds, frequency_response, frf_peaks, jitter_sweep,
-    modal_critical_speeds, state_space, Damping, FrfMethod, LinearGyroscopicSystem, ModalModel,
+    modal_critical_speeds, request, state_space, FrfMethod, LinearGyroscopicSystem, ModalModel,
     StateModel, WheelDisturbance, WheelHarmonic,
 };
 
@@ -208,434 +208,392 @@ pub fn run(cmd: ResponseCommand) -> Result<(), String> {
             output,
             freq,
             direct,
-        } => {
-            check_grid("--freq", &freq).map_err(cli_text)?;
-            let (built, spin) = build_at(&model, spin, direct)?;
-            let modal = &built.modal;
-            check_names(&modal.system, &input, &output, "--input", "--output")?;
-            let f = log_grid("--freq", &freq).map_err(cli_text)?;
-            check_ascending("--freq", &f).map_err(cli_text)?;
-            let cols = (input.len() * output.len()).max(1) as f64;
-            if direct {
-                let big = modal.system.dim();
-                check_work(
-                    "--freq",
-                    format!("{} frequencies x {big}^3 coordinates", f.len()),
-                    f.len() as f64 * (big as f64).powi(3),
-                    MAX_DIRECT_WORK,
-                )
-                .map_err(cli_text)?;
-            } else {
-                let n = modal.size();
-                check_work(
-                    "--freq",
-                    format!(
-                        "{} frequencies x {} transfer functions x {n}^2",
-                        f.len(),
-                        cols
-                    ),
-                    f.len() as f64 * cols * (n as f64).powi(2),
-                    MAX_SWEEP_WORK,
-                )
-                .map_err(cli_text)?;
-            }
-            let method = if direct {
-                FrfMethod::Direct
-            } else {
-                FrfMethod::Modal
-            };
-            let r = frequency_response(modal, &built.spins(spin), &input, &output, &f, method)
-                .map_err(cli_text)?;
-            let mut rows = Vec::new();
-            for (i, o) in output.iter().enumerate() {
-                for (j, n) in input.iter().enumerate() {
-                    for (k, hz) in f.iter().enumerate() {
-                        let z = r.values[i][j][k];
-                        rows.push((
-                            o.clone(),
-                            n.clone(),
-                            *hz,
-                            z.norm(),
-                            z.arg().to_degrees(),
-                            z.re,
-                            z.im,
-                        ));
-                    }
-                }
-            }
-            let text = match model.format {
-                Format::Json => {
-                    let mut v = serde_json::json!({
-                        "spin_rad_s": spin,
-                        "method": if direct { "direct" } else { "modal" },
-                        "rows": rows.iter().map(|r| serde_json::json!({
-                            "output": r.0, "input": r.1, "frequency_hz": r.2,
-                            "magnitude": r.3, "phase_deg": r.4, "re": r.5, "im": r.6})).collect::<Vec<_>>(),
-                    });
-                    if !direct {
-                        // The peaks of |H| on the band, located between the grid points.
-                        let band = (f[0], f[f.len() - 1]);
-                        let peaks = frf_peaks(
-                            modal,
-                            &built.spins(spin),
-                            &input,
-                            &output,
-                            band,
-                            true,
-                            Some(&r),
-                        )
-                        .map_err(cli_text)?;
-                        // An undamped resonance has no finite peak: it is not listed (the
-                        // grid's values stay finite; give damping to locate its height).
-                        let peaks: Vec<_> = peaks
-                            .into_iter()
-                            .filter(|p| p.magnitude.is_finite())
-                            .collect();
-                        v["peaks"] = serde_json::json!(peaks);
-                    }
-                    json(&v)
-                }
-                Format::Csv => {
-                    let mut s =
-                        String::from("output,input,frequency_hz,magnitude,phase_deg,re,im\n");
-                    for r in &rows {
-                        s += &format!(
-                            "{},{},{:e},{:e},{:.6},{:e},{:e}\n",
-                            r.0, r.1, r.2, r.3, r.4, r.5, r.6
-                        );
-                    }
-                    s
-                }
-                Format::Table => {
-                    let mut s = format!(
-                        "{:<14} {:<22} {:>12} {:>13} {:>10}\n",
-                        "output", "input", "f [Hz]", "|H|", "phase [deg]"
-                    );
-                    for r in &rows {
-                        s += &format!(
-                            "{:<14} {:<22} {:>12.6} {:>13.6e} {:>10.3}\n",
-                            r.0, r.1, r.2, r.3, r.4
-                        );
-                    }
-                    s
-                }
-            };
-            emit(&model.out, &text)
-        }
+        } => frf(model, spin, input, output, freq, direct),
         ResponseCommand::Jitter {
             model,
             disturbance,
             spin,
             output,
-        } => {
-            let sp = match &spin {
-                Some(spin) => {
-                    check_grid("--spin", spin).map_err(cli_text)?;
-                    speeds(spin)?
-                }
-                None => Vec::new(),
-            };
-            let built = build(&model, sp.first().copied().unwrap_or(0.0), top(&sp), false)?;
-            let sp = if sp.is_empty() {
-                vec![built.speed(None)?]
-            } else {
-                sp
-            };
-            let modal = &built.modal;
-            check_names(&modal.system, &[], &output, "--output", "--output")?;
-            let n = modal.size();
-            let terms = (disturbance.harmonics.len() + 1) * output.len().max(1);
-            check_work(
-                "--spin",
-                format!(
-                    "{} speeds x {terms} (harmonics + 1) x outputs x {n}^2",
-                    sp.len()
-                ),
-                sp.len() as f64 * terms as f64 * (n as f64).powi(2),
-                MAX_SWEEP_WORK,
-            )
-            .map_err(cli_text)?;
-            let mut harmonics = Vec::new();
-            for (k, h) in disturbance.harmonics.iter().enumerate() {
-                let v: Vec<f64> = h
-                    .split(':')
-                    .map(|x| x.trim().parse::<f64>())
-                    .collect::<Result<_, _>>()
-                    .map_err(|_| format!("--harmonic[{k}]: expected ORDER:RADIAL_FORCE:RADIAL_TORQUE:AXIAL_FORCE"))?;
-                if v.len() != 4 {
-                    return Err(format!(
-                        "--harmonic[{k}]: expected 4 numbers, got {}",
-                        v.len()
-                    ));
-                }
-                check(&format!("--harmonic[{k}] order"), v[0], v[0] > 0.0, "> 0")?;
-                for (name, x) in [
-                    ("radial force", v[1]),
-                    ("radial torque", v[2]),
-                    ("axial force", v[3]),
-                ] {
-                    check(&format!("--harmonic[{k}] {name}"), x, true, "finite")?;
-                }
-                harmonics.push(WheelHarmonic {
-                    order: v[0],
-                    radial_force_n_s2: v[1],
-                    radial_torque_n_m_s2: v[2],
-                    axial_force_n_s2: v[3],
-                });
-            }
-            // Each load is its coefficient times the squared speed: finite at the top speed.
-            let w2 = top(&sp).powi(2);
-            let mut loads = vec![
-                (
-                    "--static-imbalance".to_string(),
-                    disturbance.static_imbalance,
-                ),
-                (
-                    "--dynamic-imbalance".to_string(),
-                    disturbance.dynamic_imbalance,
-                ),
-            ];
-            for (k, h) in harmonics.iter().enumerate() {
-                let c = h.radial_force_n_s2.abs().max(h.radial_torque_n_m_s2.abs());
-                loads.push((format!("--harmonic[{k}]"), c.max(h.axial_force_n_s2.abs())));
-            }
-            for (flag, x) in loads {
-                check(&flag, x, true, "finite")?;
-                if !(x * w2).is_finite() {
-                    return Err(format!(
-                        "{flag}: {} x ({} rad/s)^2 is not a finite load",
-                        gyrobeam::numerics::compact(x),
-                        gyrobeam::numerics::compact(top(&sp))
-                    ));
-                }
-            }
-            let dist = WheelDisturbance {
-                harmonics,
-                static_imbalance_kg_m: disturbance.static_imbalance,
-                dynamic_imbalance_kg_m2: disturbance.dynamic_imbalance,
-            };
-            dist.validate("--disturbance").map_err(cli_text)?;
-            // CSV prints the grid alone; the table's last lines and JSON's summary take the
-            // located peaks and the band integrals.
-            let sweep = if model.format == Format::Csv {
-                gyrobeam_response::jitter_sweep_on_grid
-            } else {
-                jitter_sweep
-            };
-            let r = sweep(modal, built.rotor, &dist, &output, &sp).map_err(cli_text)?;
-            let summary = r.summary(None);
-            if let Some(m) = summary.iter().find(|m| !m.worst_rms.is_finite()) {
-                return Err(format!(
-                    "--damping: {} is unbounded at {} rad/s (an undamped resonance in the sweep); give damping",
-                    m.output, m.worst_speed_rad_s
-                ));
-            }
-            let text = match model.format {
-                Format::Json => {
-                    crate::cli_io::check_report(&r);
-                    crate::cli_io::check_report(&summary);
-                    let v = serde_json::json!({"sweep": r, "summary": summary});
-                    crate::cli_io::json_unchecked(&v, true)
-                }
-                Format::Csv | Format::Table => {
-                    let sep = if model.format == Format::Csv {
-                        ","
-                    } else {
-                        " "
-                    };
-                    let mut s = String::from("speed_rad_s");
-                    for o in &r.outputs {
-                        for h in &r.orders {
-                            s += &format!("{sep}{o}@h{h}");
-                        }
-                        s += &format!("{sep}{o}_rms");
-                    }
-                    s.push('\n');
-                    for (k, w) in r.speed_rad_s.iter().enumerate() {
-                        s += &format!("{w}");
-                        for o in 0..r.outputs.len() {
-                            for i in 0..r.orders.len() {
-                                s += &format!("{sep}{:e}", r.amplitude[o][i][k]);
-                            }
-                            s += &format!("{sep}{:e}", r.rms[o][k]);
-                        }
-                        s.push('\n');
-                    }
-                    if model.format == Format::Table {
-                        for m in &summary {
-                            s += &format!(
-                                "# {}: worst RMS {:e} at {} rad/s; RMS over uniform speeds {:e}\n",
-                                m.output, m.worst_rms, m.worst_speed_rad_s, m.rms_over_speeds
-                            );
-                        }
-                    }
-                    s
-                }
-            };
-            emit(&model.out, &text)
-        }
+        } => jitter(model, disturbance, spin, output),
         ResponseCommand::Statespace {
             model,
             spin,
             inputs,
             outputs,
             npz,
-        } => {
-            let (built, spin) = build_at(&model, spin, false)?;
-            let modal = &built.modal;
-            check_names(&modal.system, &inputs, &outputs, "--inputs", "--outputs")?;
-            let ss = state_space(modal, &built.spins(spin), &inputs, &outputs, true)
-                .map_err(cli_text)?;
-            if let Some(p) = &npz {
-                ss.write_npz(p).map_err(|e| format!("--npz {e}"))?;
-            }
-            let text = match model.format {
-                Format::Json => json(&ss),
-                _ => {
-                    let mut s = format!(
-                        "# {} states, {} inputs, {} outputs at {spin} rad/s\n",
-                        ss.states.len(),
-                        ss.inputs.len(),
-                        ss.outputs.len()
-                    );
-                    s += &format!("{:>6} {:>12} {:>14}", "mode", "f [Hz]", "gyro coupling");
-                    for i in &ss.inputs {
-                        s += &format!(" ctrl:{i}");
-                    }
-                    for o in &ss.outputs {
-                        s += &format!(" obs:{o}");
-                    }
-                    s.push('\n');
-                    for m in &ss.modes {
-                        s += &format!(
-                            "{:>6} {:>12.6} {:>14.6e}",
-                            m.mode, m.frequency_hz, m.gyroscopic_coupling
-                        );
-                        for c in m.controllability.iter().chain(&m.observability) {
-                            s += &format!(" {c:.6e}");
-                        }
-                        s.push('\n');
-                    }
-                    s
-                }
-            };
-            emit(&model.out, &text)
-        }
+        } => statespace(model, spin, inputs, outputs, npz),
         ResponseCommand::CriticalSpeeds {
             model,
             spin,
             orders,
             branches,
             fe,
-        } => {
-            check_orders("--orders", &orders).map_err(cli_text)?;
-            check_grid("--spin", &spin).map_err(cli_text)?;
-            let sp = speeds(&spin)?;
-            if sp.windows(2).any(|w| w[1] <= w[0]) {
-                return Err("--spin: the scan grid must ascend".into());
-            }
-            // The closed form (the beam without --fe) takes any speed; a modal scan is bounded.
-            let modal_top = if fe || !is_beam(&model) {
-                top(&sp)
-            } else {
-                0.0
-            };
-            let built = build(&model, 0.0, modal_top, false)?;
-            let fe = fe || built.beam.is_none();
-            if fe {
-                let n = 2 * built.modal.size();
-                check_work(
-                    "--spin",
-                    format!("{} grid points x {n}^3 (states)", sp.len()),
-                    sp.len() as f64 * (n as f64).powi(3),
-                    MAX_SCAN_WORK,
-                )
-                .map_err(cli_text)?;
-            } else if sp.len().saturating_mul(branches) > MAX_SCAN_ROOTS {
-                return Err(format!(
-                    "--spin/--branches: {} grid points x {branches} branches exceeds the limit of {MAX_SCAN_ROOTS} roots (README: Input domain)",
-                    sp.len()
+        } => critical_speeds(model, spin, orders, branches, fe),
+        ResponseCommand::ComplexModes { model, spin } => complex_modes(model, spin),
+    }
+}
+
+/// `gyrobeam frf`.
+fn frf(
+    model: ModelArgs,
+    spin: Option<f64>,
+    input: Vec<String>,
+    output: Vec<String>,
+    freq: String,
+    direct: bool,
+) -> Result<(), String> {
+    check_grid("--freq", &freq).map_err(cli_text)?;
+    let (built, spin) = build_at(&model, spin, direct)?;
+    let modal = &built.modal;
+    check_names(&modal.system, &input, &output, "--input", "--output")?;
+    let f = log_grid("--freq", &freq).map_err(cli_text)?;
+    check_ascending("--freq", &f).map_err(cli_text)?;
+    request::check_frf(modal, f.len(), input.len(), output.len(), direct).map_err(cli_text)?;
+    let method = if direct {
+        FrfMethod::Direct
+    } else {
+        FrfMethod::Modal
+    };
+    let r = frequency_response(modal, &built.spins(spin), &input, &output, &f, method)
+        .map_err(cli_text)?;
+    let mut rows = Vec::new();
+    for (i, o) in output.iter().enumerate() {
+        for (j, n) in input.iter().enumerate() {
+            for (k, hz) in f.iter().enumerate() {
+                let z = r.values[i][j][k];
+                rows.push((
+                    o.clone(),
+                    n.clone(),
+                    *hz,
+                    z.norm(),
+                    z.arg().to_degrees(),
+                    z.re,
+                    z.im,
                 ));
             }
-            let rows = match &built.beam {
-                Some(beam) if !fe => closed_form_critical_speeds(beam, &orders, &sp, branches),
-                _ => modal_critical_speeds(&built.modal, built.rotor, &orders, &sp, branches),
-            }
-            .map_err(cli_text)?;
-            let text = match model.format {
-                Format::Json => {
-                    crate::cli_io::check_report(&rows);
-                    let v = serde_json::json!({"method": if fe {"fe"} else {"closed_form"}, "critical_speeds": rows});
-                    crate::cli_io::json_unchecked(&v, true)
-                }
-                _ => {
-                    let sep = if model.format == Format::Csv {
-                        ","
-                    } else {
-                        " "
-                    };
-                    critical_table(&rows, sep)
-                }
-            };
-            emit(&model.out, &text)
-        }
-        ResponseCommand::ComplexModes { model, spin } => {
-            let (built, spin) = build_at(&model, spin, false)?;
-            let modal = &built.modal;
-            let n = 2 * modal.size();
-            check_work(
-                "--modes",
-                format!("{n}^3 (states of the complex eigenproblem)"),
-                (n as f64).powi(3),
-                MAX_EIGEN_WORK,
-            )
-            .map_err(cli_text)?;
-            let cm = StateModel::new(modal, &built.spins(spin))
-                .map_err(cli_text)?
-                .complex_modes(modal);
-            let text = match model.format {
-                Format::Json => json(&cm),
-                _ => {
-                    let sep = if model.format == Format::Csv {
-                        ","
-                    } else {
-                        " "
-                    };
-                    let mut s = [
-                        "mode",
-                        "frequency_hz",
-                        "natural_frequency_hz",
-                        "damping_ratio",
-                        "whirl",
-                    ]
-                    .join(sep)
-                        + "\n";
-                    for m in &cm.modes {
-                        s += &[
-                            m.index.to_string(),
-                            format!("{:.9e}", m.frequency_hz),
-                            format!("{:.9e}", m.natural_frequency_hz),
-                            format!("{:.6e}", m.damping_ratio),
-                            m.whirl_by_rotor
-                                .get(built.rotor)
-                                .map_or("none".into(), |w| w.to_string()),
-                        ]
-                        .join(sep);
-                        s.push('\n');
-                    }
-                    if model.format == Format::Table {
-                        s += &format!(
-                            "# {}: max real part {:e} 1/s at {spin} rad/s\n",
-                            if cm.unstable { "UNSTABLE" } else { "stable" },
-                            cm.max_real_per_s
-                        );
-                    }
-                    s
-                }
-            };
-            emit(&model.out, &text)
         }
     }
+    let text = match model.format {
+        Format::Json => {
+            let mut v = serde_json::json!({
+                "spin_rad_s": spin,
+                "method": if direct { "direct" } else { "modal" },
+                "rows": rows.iter().map(|r| serde_json::json!({
+                    "output": r.0, "input": r.1, "frequency_hz": r.2,
+                    "magnitude": r.3, "phase_deg": r.4, "re": r.5, "im": r.6})).collect::<Vec<_>>(),
+            });
+            if !direct {
+                // The peaks of |H| on the band, located between the grid points.
+                let band = (f[0], f[f.len() - 1]);
+                let peaks = frf_peaks(
+                    modal,
+                    &built.spins(spin),
+                    &input,
+                    &output,
+                    band,
+                    true,
+                    Some(&r),
+                )
+                .map_err(cli_text)?;
+                // An undamped resonance has no finite peak: it is not listed (the
+                // grid's values stay finite; give damping to locate its height).
+                let peaks: Vec<_> = peaks
+                    .into_iter()
+                    .filter(|p| p.magnitude.is_finite())
+                    .collect();
+                v["peaks"] = serde_json::json!(peaks);
+            }
+            json(&v)
+        }
+        Format::Csv => {
+            let mut s = String::from("output,input,frequency_hz,magnitude,phase_deg,re,im\n");
+            for r in &rows {
+                s += &format!(
+                    "{},{},{:e},{:e},{:.6},{:e},{:e}\n",
+                    r.0, r.1, r.2, r.3, r.4, r.5, r.6
+                );
+            }
+            s
+        }
+        Format::Table => {
+            let mut s = format!(
+                "{:<14} {:<22} {:>12} {:>13} {:>10}\n",
+                "output", "input", "f [Hz]", "|H|", "phase [deg]"
+            );
+            for r in &rows {
+                s += &format!(
+                    "{:<14} {:<22} {:>12.6} {:>13.6e} {:>10.3}\n",
+                    r.0, r.1, r.2, r.3, r.4
+                );
+            }
+            s
+        }
+    };
+    emit(&model.out, &text)
+}
+
+/// `gyrobeam jitter`.
+fn jitter(
+    model: ModelArgs,
+    disturbance: DisturbanceArgs,
+    spin: Option<String>,
+    output: Vec<String>,
+) -> Result<(), String> {
+    let sp = match &spin {
+        Some(spin) => {
+            check_grid("--spin", spin).map_err(cli_text)?;
+            speeds(spin)?
+        }
+        None => Vec::new(),
+    };
+    let built = build(&model, sp.first().copied().unwrap_or(0.0), top(&sp), false)?;
+    let sp = if sp.is_empty() {
+        vec![built.speed(None)?]
+    } else {
+        sp
+    };
+    let modal = &built.modal;
+    check_names(&modal.system, &[], &output, "--output", "--output")?;
+    let mut harmonics = Vec::new();
+    for (k, h) in disturbance.harmonics.iter().enumerate() {
+        let v: Vec<f64> = h
+            .split(':')
+            .map(|x| x.trim().parse::<f64>())
+            .collect::<Result<_, _>>()
+            .map_err(|_| {
+                format!("--harmonic[{k}]: expected ORDER:RADIAL_FORCE:RADIAL_TORQUE:AXIAL_FORCE")
+            })?;
+        if v.len() != 4 {
+            return Err(format!(
+                "--harmonic[{k}]: expected 4 numbers, got {}",
+                v.len()
+            ));
+        }
+        check(&format!("--harmonic[{k}] order"), v[0], v[0] > 0.0, "> 0")?;
+        for (name, x) in [
+            ("radial force", v[1]),
+            ("radial torque", v[2]),
+            ("axial force", v[3]),
+        ] {
+            check(&format!("--harmonic[{k}] {name}"), x, true, "finite")?;
+        }
+        harmonics.push(WheelHarmonic {
+            order: v[0],
+            radial_force_n_s2: v[1],
+            radial_torque_n_m_s2: v[2],
+            axial_force_n_s2: v[3],
+        });
+    }
+    let dist = WheelDisturbance {
+        harmonics,
+        static_imbalance_kg_m: disturbance.static_imbalance,
+        dynamic_imbalance_kg_m2: disturbance.dynamic_imbalance,
+    };
+    // The sweep's work, and each load (its coefficient times the squared speed)
+    // finite at the top speed.
+    request::check_jitter(modal, &sp, &dist, output.len()).map_err(cli_text)?;
+    dist.validate("--disturbance").map_err(cli_text)?;
+    // CSV prints the grid alone; the table's last lines and JSON's summary take the
+    // located peaks and the band integrals.
+    let sweep = if model.format == Format::Csv {
+        gyrobeam_response::jitter_sweep_on_grid
+    } else {
+        jitter_sweep
+    };
+    let r = sweep(modal, built.rotor, &dist, &output, &sp).map_err(cli_text)?;
+    let summary = r.summary(None);
+    if let Some(m) = summary.iter().find(|m| !m.worst_rms.is_finite()) {
+        return Err(format!(
+            "--damping: {} is unbounded at {} rad/s (an undamped resonance in the sweep); give damping",
+            m.output, m.worst_speed_rad_s
+        ));
+    }
+    let text = match model.format {
+        Format::Json => {
+            crate::cli_io::check_report(&r);
+            crate::cli_io::check_report(&summary);
+            let v = serde_json::json!({"sweep": r, "summary": summary});
+            crate::cli_io::json_unchecked(&v, true)
+        }
+        Format::Csv | Format::Table => {
+            let sep = if model.format == Format::Csv {
+                ","
+            } else {
+                " "
+            };
+            let mut s = String::from("speed_rad_s");
+            for o in &r.outputs {
+                for h in &r.orders {
+                    s += &format!("{sep}{o}@h{h}");
+                }
+                s += &format!("{sep}{o}_rms");
+            }
+            s.push('\n');
+            for (k, w) in r.speed_rad_s.iter().enumerate() {
+                s += &format!("{w}");
+                for o in 0..r.outputs.len() {
+                    for i in 0..r.orders.len() {
+                        s += &format!("{sep}{:e}", r.amplitude[o][i][k]);
+                    }
+                    s += &format!("{sep}{:e}", r.rms[o][k]);
+                }
+                s.push('\n');
+            }
+            if model.format == Format::Table {
+                for m in &summary {
+                    s += &format!(
+                        "# {}: worst RMS {:e} at {} rad/s; RMS over uniform speeds {:e}\n",
+                        m.output, m.worst_rms, m.worst_speed_rad_s, m.rms_over_speeds
+                    );
+                }
+            }
+            s
+        }
+    };
+    emit(&model.out, &text)
+}
+
+/// `gyrobeam statespace`.
+fn statespace(
+    model: ModelArgs,
+    spin: Option<f64>,
+    inputs: Vec<String>,
+    outputs: Vec<String>,
+    npz: Option<String>,
+) -> Result<(), String> {
+    let (built, spin) = build_at(&model, spin, false)?;
+    let modal = &built.modal;
+    check_names(&modal.system, &inputs, &outputs, "--inputs", "--outputs")?;
+    let ss = state_space(modal, &built.spins(spin), &inputs, &outputs, true).map_err(cli_text)?;
+    if let Some(p) = &npz {
+        ss.write_npz(p).map_err(|e| format!("--npz {e}"))?;
+    }
+    let text = match model.format {
+        Format::Json => json(&ss),
+        _ => {
+            let mut s = format!(
+                "# {} states, {} inputs, {} outputs at {spin} rad/s\n",
+                ss.states.len(),
+                ss.inputs.len(),
+                ss.outputs.len()
+            );
+            s += &format!("{:>6} {:>12} {:>14}", "mode", "f [Hz]", "gyro coupling");
+            for i in &ss.inputs {
+                s += &format!(" ctrl:{i}");
+            }
+            for o in &ss.outputs {
+                s += &format!(" obs:{o}");
+            }
+            s.push('\n');
+            for m in &ss.modes {
+                s += &format!(
+                    "{:>6} {:>12.6} {:>14.6e}",
+                    m.mode, m.frequency_hz, m.gyroscopic_coupling
+                );
+                for c in m.controllability.iter().chain(&m.observability) {
+                    s += &format!(" {c:.6e}");
+                }
+                s.push('\n');
+            }
+            s
+        }
+    };
+    emit(&model.out, &text)
+}
+
+/// `gyrobeam critical-speeds`.
+fn critical_speeds(
+    model: ModelArgs,
+    spin: String,
+    orders: Vec<f64>,
+    branches: usize,
+    fe: bool,
+) -> Result<(), String> {
+    check_orders("--orders", &orders).map_err(cli_text)?;
+    check_grid("--spin", &spin).map_err(cli_text)?;
+    let sp = speeds(&spin)?;
+    request::check_scan_grid(&sp).map_err(cli_text)?;
+    // The closed form (the beam without --fe) takes any speed; a modal scan is bounded.
+    let modal_top = if fe || !is_beam(&model) {
+        top(&sp)
+    } else {
+        0.0
+    };
+    let built = build(&model, 0.0, modal_top, false)?;
+    let fe = fe || built.beam.is_none();
+    request::check_scan(&sp, fe.then(|| built.modal.size()), branches).map_err(cli_text)?;
+    let rows = match &built.beam {
+        Some(beam) if !fe => closed_form_critical_speeds(beam, &orders, &sp, branches),
+        _ => modal_critical_speeds(&built.modal, built.rotor, &orders, &sp, branches),
+    }
+    .map_err(cli_text)?;
+    let text = match model.format {
+        Format::Json => {
+            crate::cli_io::check_report(&rows);
+            let v = serde_json::json!({"method": if fe {"fe"} else {"closed_form"}, "critical_speeds": rows});
+            crate::cli_io::json_unchecked(&v, true)
+        }
+        _ => {
+            let sep = if model.format == Format::Csv {
+                ","
+            } else {
+                " "
+            };
+            critical_table(&rows, sep)
+        }
+    };
+    emit(&model.out, &text)
+}
+
+/// `gyrobeam complex-modes`.
+fn complex_modes(model: ModelArgs, spin: Option<f64>) -> Result<(), String> {
+    let (built, spin) = build_at(&model, spin, false)?;
+    let modal = &built.modal;
+    request::check_complex_modes(modal).map_err(cli_text)?;
+    let cm = StateModel::new(modal, &built.spins(spin))
+        .map_err(cli_text)?
+        .complex_modes(modal);
+    let text = match model.format {
+        Format::Json => json(&cm),
+        _ => {
+            let sep = if model.format == Format::Csv {
+                ","
+            } else {
+                " "
+            };
+            let mut s = [
+                "mode",
+                "frequency_hz",
+                "natural_frequency_hz",
+                "damping_ratio",
+                "whirl",
+            ]
+            .join(sep)
+                + "\n";
+            for m in &cm.modes {
+                s += &[
+                    m.index.to_string(),
+                    format!("{:.9e}", m.frequency_hz),
+                    format!("{:.9e}", m.natural_frequency_hz),
+                    format!("{:.6e}", m.damping_ratio),
+                    m.whirl_by_rotor
+                        .get(built.rotor)
+                        .map_or("none".into(), |w| w.to_string()),
+                ]
+                .join(sep);
+                s.push('\n');
+            }
+            if model.format == Format::Table {
+                s += &format!(
+                    "# {}: max real part {:e} 1/s at {spin} rad/s\n",
+                    if cm.unstable { "UNSTABLE" } else { "stable" },
+                    cm.max_real_per_s
+                );
+            }
+            s
+        }
+    };
+    emit(&model.out, &text)
 }
 
 /// Critical-speed rows as a table with `sep` between columns (header first), as

@@ -78,24 +78,11 @@ pub(super) fn build_at(
 }
 
 pub(super) fn build(m: &ModelArgs, spin: f64, top_spin: f64, dense: bool) -> Result<Built, String> {
-    let flags = [
-        ("--damping", m.damping, "in [0, 1)"),
-        ("--rayleigh-alpha", m.rayleigh_alpha, ">= 0"),
-        ("--rayleigh-beta", m.rayleigh_beta, ">= 0"),
-    ];
-    for (name, v, req) in flags {
-        if let Some(v) = v {
-            let ok = v >= 0.0 && (name != "--damping" || v < 1.0);
-            check(name, v, ok, req)?;
-        }
-    }
-    check("--spin", spin, true, "finite")?;
-    let damping_given =
-        m.damping.is_some() || m.rayleigh_alpha.is_some() || m.rayleigh_beta.is_some();
-    let damping = Damping::modal(m.damping.unwrap_or(0.0)).with_rayleigh(
-        m.rayleigh_alpha.unwrap_or(0.0),
-        m.rayleigh_beta.unwrap_or(0.0),
-    );
+    let asked = request::DampingRequest::new(m.damping, m.rayleigh_alpha, m.rayleigh_beta);
+    let damping = asked.validate().map_err(cli_text)?;
+    request::check_value(gyrobeam_structure::Param::Spin, spin, true, "finite")
+        .map_err(cli_text)?;
+    let damping_given = asked.given();
     // The one structure-file reader of the command line: `imported` paths are relative
     // to the model file, not to the working directory.
     let structure = crate::cli_config::structure_config(&m.config).map_err(|e| e.0)?;

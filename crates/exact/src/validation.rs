@@ -42,13 +42,18 @@ pub struct MeshValidation {
     pub pass: bool,
 }
 
+/// A refused element count, naming the request's elements parameter.
+fn bad_elements(reason: String) -> ExactError {
+    gyrobeam_structure::StructureError::request(gyrobeam_structure::Param::Elements, reason).into()
+}
+
 /// `model` with every beam meshed by `elements` finite elements.
 pub fn remeshed(model: &StructureModel, elements: usize) -> Result<StructureModel, ExactError> {
     let mut spec = model.spec().clone();
     for b in spec.beams.iter_mut() {
         b.elements = elements;
     }
-    StructureModel::new(spec).map_err(|e| invalid("--elements", e.to_string()))
+    StructureModel::new(spec).map_err(|e| bad_elements(e.to_string()))
 }
 
 /// Compares the first `modes` frequencies of the finite-element model with `elements`
@@ -72,7 +77,7 @@ pub fn validate_mesh(
         }
     }
     if elements == 0 {
-        return Err(invalid("--elements", "must be >= 1"));
+        return Err(bad_elements("must be >= 1".into()));
     }
     let exact = ExactStructure::new(model)?;
     let selection = exact.selection(&[])?;

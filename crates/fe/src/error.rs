@@ -51,7 +51,7 @@ pub enum FeError {
     },
     /// The lumped chain's rotor tilt inertia is too small against the beam to be resolved
     /// ([`crate::lumped::MIN_ROTOR_TILT_RATIO`]).
-    #[error("rotor.transverse_inertia_kg_m2 {transverse_inertia_kg_m2:e} is {ratio:.3e} x beam.mass_per_length_kg_m beam.length_m^3, below the lumped model's limit {limit:e} (its tip rotation is lost to rounding): use 0 (condensed exactly) or the consistent model (--elements)")]
+    #[error("rotor.transverse_inertia_kg_m2 {transverse_inertia_kg_m2:e} is {ratio:.3e} x beam.mass_per_length_kg_m beam.length_m^3, below the lumped model's limit {limit:e} (its tip rotation is lost to rounding): use 0 (condensed exactly) or the consistent model")]
     RotorTiltUnresolved {
         /// $I_T$ \[kg m^2\].
         transverse_inertia_kg_m2: f64,

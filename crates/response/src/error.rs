@@ -97,6 +97,15 @@ pub enum ResponseError {
         /// The limit.
         limit: usize,
     },
+    /// A request refused for a reason of its own (an unordered grid, a load that is not
+    /// finite at the top speed, too many roots).
+    #[error("{param}: {reason}")]
+    Refused {
+        /// The parameter.
+        param: Param,
+        /// Why.
+        reason: String,
+    },
     /// More elastic modes were asked for than the model has.
     #[error("modes {requested}: this model has only {available} elastic modes (its {dofs} degrees of freedom less {rigid} rigid motions)")]
     TooManyModes {
@@ -154,7 +163,8 @@ impl ParamError for ResponseError {
             | ResponseError::UnknownName { field: p, .. }
             | ResponseError::EmptyLineOfSight { field: p }
             | ResponseError::TooMuchWork { option: p, .. }
-            | ResponseError::GridTooLarge { option: p, .. } => Some(p),
+            | ResponseError::GridTooLarge { option: p, .. }
+            | ResponseError::Refused { param: p, .. } => Some(p),
             ResponseError::TooManyModes { .. } => Some(MODES),
             _ => None,
         }

@@ -36,6 +36,7 @@ pub mod modal;
 pub mod npz;
 pub mod participation;
 pub mod peaks;
+pub mod request;
 pub mod schur;
 pub mod state;
 pub mod statespace;

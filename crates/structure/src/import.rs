@@ -325,7 +325,7 @@ pub fn read_dof_table(text: &str, field: &str, file: &str) -> Result<Vec<DofRow>
                 field,
                 file,
                 line,
-                format!("\"{},gimbal\" is a CMG's gimbal angle, not structure: import the structure-only export (`gyrobeam matrices --structure-only`) and attach the CMG under `cmgs`", w[0]),
+                format!("\"{},gimbal\" is a CMG's gimbal angle, not structure: import the structure-only export (what `gyrobeam matrices` writes with its structure-only option) and attach the CMG under `cmgs`", w[0]),
             ));
         }
         let dof = Dof::parse(w[1]).ok_or_else(|| {
