@@ -335,8 +335,9 @@ fn work_limits_count_the_speeds_asked() {
                 method,
             ],
         );
+        // The library's words name no flag: "the orders search" (was "the --orders search").
         assert!(
-            e.contains("100001 speeds x 3 (the --orders search)") && !e.contains("300003"),
+            e.contains("100001 speeds x 3 (the orders search)") && !e.contains("300003"),
             "{e}"
         );
     }

@@ -23,6 +23,7 @@ mod model;
 mod modes;
 mod numerics;
 mod outofplane;
+mod params;
 mod readme;
 mod response;
 mod spectrum;

@@ -199,11 +199,16 @@ def test_structure_method_errors_are_the_command_lines(cli, tmp_path):
     line = cli.error("campbell", "--config", str(path), "--method", "exact", "--keep", "40", "--spin", "10", "--modes", "3")
     with pytest.raises(ValueError) as e:
         s.campbell(10.0, modes=3, keep=40, method="exact")
-    assert line == f"gyrobeam: --{e.value}"
+    # Two parameters in one message: each rendered by its front end.
+    assert line == "gyrobeam: --keep: only for --method fe (the exact method has no frozen modes)"
+    assert str(e.value) == "keep: only for method fe (the exact method has no frozen modes)"
     line = cli.error("modes", "--config", str(path), "--spin", "10", "--modes", "2000", "--points", "1000")
     with pytest.raises(ValueError) as e:
         s.modes(10.0, modes=2000, points=1000)
-    assert line == f"gyrobeam: --{e.value}"
+    assert line == ("gyrobeam: --modes 2000 x --points 1000 x 2 beams = 4000000 shape samples "
+                    "exceeds the limit of 1000000")
+    assert str(e.value) == ("modes 2000 x points 1000 x 2 beams = 4000000 shape samples exceeds "
+                            "the limit of 1000000")
     with pytest.raises(ValueError, match=r'^method: unknown method "x" \(one of: exact, fe\)$'):
         s.campbell(10.0, modes=2, method="x")
     # An imported-matrix model (the structure alone as `gyrobeam matrices --structure-only`

@@ -156,10 +156,12 @@ def test_structure_calls_release_the_interpreter():
 
 @pytest.mark.parametrize("method", ["fe", "exact"])
 def test_ctrl_c_stops_a_long_structure_sweep(method):
-    # 10^5 speeds of the L-frame (tens of seconds on two threads at the least) in a child
-    # process, SIGINT 0.3 s into the call: the cancel flag is checked between speeds
-    # inside the library's parallel sweep, so the KeyboardInterrupt comes out long before
-    # the sweep could finish; the structure computes correctly afterwards.
+    # 2,000 speeds of the L-frame in a child process (just inside both methods' work
+    # limits, which Python obeys as the command line does: the finite-element sweep
+    # 2000 x 75^3 = 8.4e8 of 1e9, the exact 2000 x 10 x 40^3 = 1.3e9 of 1.5e9; seconds
+    # on two threads), SIGINT 0.3 s into the call: the cancel flag is checked between
+    # speeds inside the library's parallel sweep, so the KeyboardInterrupt comes out
+    # before the sweep could finish; the structure computes correctly afterwards.
     code = textwrap.dedent(
         f"""
         import os, signal, threading, time
@@ -167,7 +169,7 @@ def test_ctrl_c_stops_a_long_structure_sweep(method):
         import gyrobeam
         signal.signal(signal.SIGINT, signal.default_int_handler)
         s = gyrobeam.Structure.example("l-frame")
-        spins = np.linspace(0.0, 600.0, 100_000)
+        spins = np.linspace(0.0, 600.0, 2_000)
         sent = []
         def interrupt():
             sent.append(time.perf_counter())
