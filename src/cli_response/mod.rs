@@ -23,7 +23,7 @@ pub enum Format {
     Table,
     /// JSON.
     Json,
-    /// Comma-separated values.
+    /// Comma-separated values (not `statespace`).
     Csv,
 }
 
@@ -461,6 +461,10 @@ fn statespace(
     outputs: Vec<String>,
     npz: Option<String>,
 ) -> Result<(), String> {
+    // A state-space model has no rows to separate: csv printed the table (issue 22).
+    if model.format == Format::Csv {
+        return Err("--format csv: `statespace` writes table or json".into());
+    }
     let (built, spin) = build_at(&model, spin, false)?;
     let modal = &built.modal;
     check_names(&modal.system, &inputs, &outputs, "--inputs", "--outputs")?;
