@@ -16,6 +16,14 @@ use crate::fe::{FeModel, ValidationResult};
 use crate::model::{as_dict, json_loads, section, with_patches, Model};
 use crate::modes::{self, ModesResult};
 
+/// A model file's text as `gyrobeam::read_model_file` checks it: parsed and validated, and
+/// its characteristic function at rest computable.
+fn parsed(text: &str) -> Result<Model, String> {
+    let inner = RustModel::from_json_str(text).map_err(|e| e.to_string())?;
+    gyrobeam::pde::Characteristic::new(&inner, 0.0).map_err(|e| e.to_string())?;
+    Ok(Model { inner })
+}
+
 #[pymethods]
 impl Model {
     /// `Model(beam, rotor=None)`: `beam` and `rotor` are dicts with the model file's keys
@@ -36,9 +44,10 @@ impl Model {
         top.insert("beam".into(), bv);
         top.insert("rotor".into(), rv);
         let parsed = RustModel::from_json_value(&Value::Object(top)).map_err(value_error)?;
-        Ok(Model {
-            inner: with_patches(parsed, &patches)?,
-        })
+        let inner = with_patches(parsed, &patches)?;
+        // The check a model file gets when read (`gyrobeam::read_model_file`).
+        gyrobeam::pde::Characteristic::new(&inner, 0.0).map_err(value_error)?;
+        Ok(Model { inner })
     }
 
     /// The thesis' section 5.4 example (the command line's default model): L = 10 m,
@@ -52,22 +61,20 @@ impl Model {
     }
 
     /// Reads a model file (JSON, as `gyrobeam --config` takes). `OSError` if it cannot be
-    /// read; `ValueError("PATH: FIELD ...")` naming the field if it is invalid.
+    /// read; `ValueError("PATH: FIELD ...")` naming the field if it is invalid, with the
+    /// checks of `gyrobeam::read_model_file` (the model's characteristic function at rest
+    /// must be computable), as the command line reads it.
     #[staticmethod]
     fn from_json(path: std::path::PathBuf) -> PyResult<Self> {
         let shown = path.display().to_string();
         let text = read_file(&path)?;
-        RustModel::from_json_str(&text)
-            .map(|inner| Model { inner })
-            .map_err(|e| PyValueError::new_err(format!("{shown}: {e}")))
+        parsed(&text).map_err(|e| PyValueError::new_err(format!("{shown}: {e}")))
     }
 
-    /// Parses the text of a model file.
+    /// Parses the text of a model file (the checks of `from_json`).
     #[staticmethod]
     fn from_json_str(text: &str) -> PyResult<Self> {
-        RustModel::from_json_str(text)
-            .map(|inner| Model { inner })
-            .map_err(value_error)
+        parsed(text).map_err(value_error)
     }
 
     /// The model file (pretty JSON, as `gyrobeam model` prints it).

@@ -7,6 +7,7 @@ typed (`Param`) and each front end renders: `--rayleigh-alpha` on the command li
 
 from __future__ import annotations
 
+import json
 import math
 import re
 from pathlib import Path
@@ -169,3 +170,24 @@ def test_beam_statespace_refuses_as_the_command_line(cli, case):
         assert got is None, got
     else:
         assert got == python_names(want)
+
+
+def test_beam_model_files_are_read_with_the_command_line_s_checks(cli, tmp_path):
+    # `Model.from_json` skipped the check `gyrobeam --config` adds (the characteristic
+    # function's frequency scale): a 1e-200 m beam, whose sqrt(EI/m)/L^2 is about 1e402
+    # rad/s, was read by Python and refused by the command line.
+    d = gyrobeam.Model.thesis().to_dict()
+    d["beam"]["length_m"] = 1e-200
+    p = tmp_path / "tiny.json"
+    p.write_text(json.dumps(d))
+    line = _cli(cli, ["model", "--config", str(p)])
+    assert line is not None and line.startswith(f"--config {p}: ")
+    with pytest.raises(ValueError) as e:
+        gyrobeam.Model.from_json(p)
+    assert str(e.value) == line[len("--config "):]
+    with pytest.raises(ValueError) as e:
+        gyrobeam.Model.from_json_str(p.read_text())
+    assert f"{p}: {e.value}" == line[len("--config "):]
+    with pytest.raises(ValueError) as e:
+        gyrobeam.Model(d["beam"], d["rotor"])
+    assert f"{p}: {e.value}" == line[len("--config "):]
