@@ -97,6 +97,93 @@ fn quad(x: &[Complex64], m: &DMatrix<f64>) -> f64 {
     s
 }
 
+/// The kinetic energy of shape `x` in each part, from the parts' own mass matrices:
+/// $x^H M_e x$ per member (the imported matrices as one member), rigid body, rotor and
+/// CMG (its gimbal coordinate included).
+fn energy_shares(analysis: &StructureAnalysis, x: &DVector<Complex64>) -> EnergyShares {
+    let model = &analysis.model;
+    let sys = &analysis.system;
+    let zero = Complex64::new(0.0, 0.0);
+    let get = |idx: Option<usize>| idx.map_or(zero, |i| x[i]);
+    // Kinetic-energy shares from the parts' own mass matrices.
+    let node_x = |p: usize| -> Vec<Complex64> { (0..6).map(|d| get(sys.index[p][d])).collect() };
+    let mut by_member: BTreeMap<String, f64> = model
+        .beams()
+        .iter()
+        .map(|b| (b.name.clone(), 0.0))
+        .collect();
+    for e in &sys.elements {
+        let (_, me) = element_global(model, e);
+        let mut v = node_x(e.points[0]);
+        v.extend(node_x(e.points[1]));
+        let me = DMatrix::from_fn(12, 12, |r, c| me[(r, c)]);
+        *by_member
+            .get_mut(&model.beams()[e.beam].name)
+            .expect("member") += quad(&v, &me);
+    }
+    if let Some(mi) = &sys.imported_mass {
+        let re: Vec<f64> = x.iter().map(|c| c.re).collect();
+        let im: Vec<f64> = x.iter().map(|c| c.im).collect();
+        let mut y = vec![0.0; re.len()];
+        mi.mul_vec(&re, &mut y);
+        let a: f64 = re.iter().zip(&y).map(|(p, q)| p * q).sum();
+        mi.mul_vec(&im, &mut y);
+        let b: f64 = im.iter().zip(&y).map(|(p, q)| p * q).sum();
+        by_member.insert(IMPORTED_MEMBER.to_string(), a + b);
+    }
+    let by_rigid_body = model
+        .rigid_bodies()
+        .iter()
+        .map(|b| {
+            let m6 = rigid_body_mass(b);
+            (
+                b.name.clone(),
+                quad(&node_x(b.node), &DMatrix::from_fn(6, 6, |r, c| m6[(r, c)])),
+            )
+        })
+        .collect();
+    let mut by_rotor = BTreeMap::new();
+    for r in model.rotors() {
+        let m6 = spinner_mass(
+            r.axis,
+            r.mass_kg,
+            r.spin_inertia_kg_m2,
+            r.transverse_inertia_kg_m2,
+        );
+        by_rotor.insert(
+            r.name.clone(),
+            quad(&node_x(r.node), &DMatrix::from_fn(6, 6, |a, b| m6[(a, b)])),
+        );
+    }
+    for (ci, c) in model.cmgs().iter().enumerate() {
+        let m6 = spinner_mass(
+            c.spin_axis,
+            c.mass_kg,
+            c.spin_inertia_kg_m2,
+            c.transverse_inertia_kg_m2,
+        );
+        let mut m7 = DMatrix::from_fn(7, 7, |a, b| if a < 6 && b < 6 { m6[(a, b)] } else { 0.0 });
+        let coupling = c.transverse_inertia_kg_m2 + c.gimbal_inertia_kg_m2;
+        for kk in 0..3 {
+            for ll in 0..3 {
+                m7[(3 + kk, 3 + ll)] +=
+                    c.gimbal_inertia_kg_m2 * c.gimbal_axis[kk] * c.gimbal_axis[ll];
+            }
+            m7[(3 + kk, 6)] = coupling * c.gimbal_axis[kk];
+            m7[(6, 3 + kk)] = coupling * c.gimbal_axis[kk];
+        }
+        m7[(6, 6)] = coupling;
+        let mut v = node_x(c.node);
+        v.push(x[sys.gimbal_index[ci]]);
+        by_rotor.insert(c.name.clone(), quad(&v, &m7));
+    }
+    EnergyShares {
+        by_member,
+        by_rigid_body,
+        by_rotor,
+    }
+}
+
 /// The first `modes` complex modes with the driven parts at `spin_rad_s`.
 pub fn modes(
     analysis: &StructureAnalysis,
@@ -155,7 +242,6 @@ pub fn modes(
         };
         x *= phase / total.sqrt();
         let x: DVector<Complex64> = x;
-        let get = |idx: Option<usize>| idx.map_or(zero, |i| x[i]);
         let nodes = model
             .nodes()
             .iter()
@@ -187,80 +273,7 @@ pub fn modes(
             .enumerate()
             .map(|(ci, c)| (c.name.clone(), x[sys.gimbal_index[ci]]))
             .collect();
-        // Kinetic-energy shares from the parts' own mass matrices.
-        let node_x =
-            |p: usize| -> Vec<Complex64> { (0..6).map(|d| get(sys.index[p][d])).collect() };
-        let mut by_member: BTreeMap<String, f64> = model
-            .beams()
-            .iter()
-            .map(|b| (b.name.clone(), 0.0))
-            .collect();
-        for e in &sys.elements {
-            let (_, me) = element_global(model, e);
-            let mut v = node_x(e.points[0]);
-            v.extend(node_x(e.points[1]));
-            let me = DMatrix::from_fn(12, 12, |r, c| me[(r, c)]);
-            *by_member
-                .get_mut(&model.beams()[e.beam].name)
-                .expect("member") += quad(&v, &me);
-        }
-        if let Some(mi) = &sys.imported_mass {
-            let re: Vec<f64> = x.iter().map(|c| c.re).collect();
-            let im: Vec<f64> = x.iter().map(|c| c.im).collect();
-            let mut y = vec![0.0; re.len()];
-            mi.mul_vec(&re, &mut y);
-            let a: f64 = re.iter().zip(&y).map(|(p, q)| p * q).sum();
-            mi.mul_vec(&im, &mut y);
-            let b: f64 = im.iter().zip(&y).map(|(p, q)| p * q).sum();
-            by_member.insert(IMPORTED_MEMBER.to_string(), a + b);
-        }
-        let by_rigid_body = model
-            .rigid_bodies()
-            .iter()
-            .map(|b| {
-                let m6 = rigid_body_mass(b);
-                (
-                    b.name.clone(),
-                    quad(&node_x(b.node), &DMatrix::from_fn(6, 6, |r, c| m6[(r, c)])),
-                )
-            })
-            .collect();
-        let mut by_rotor = BTreeMap::new();
-        for r in model.rotors() {
-            let m6 = spinner_mass(
-                r.axis,
-                r.mass_kg,
-                r.spin_inertia_kg_m2,
-                r.transverse_inertia_kg_m2,
-            );
-            by_rotor.insert(
-                r.name.clone(),
-                quad(&node_x(r.node), &DMatrix::from_fn(6, 6, |a, b| m6[(a, b)])),
-            );
-        }
-        for (ci, c) in model.cmgs().iter().enumerate() {
-            let m6 = spinner_mass(
-                c.spin_axis,
-                c.mass_kg,
-                c.spin_inertia_kg_m2,
-                c.transverse_inertia_kg_m2,
-            );
-            let mut m7 =
-                DMatrix::from_fn(7, 7, |a, b| if a < 6 && b < 6 { m6[(a, b)] } else { 0.0 });
-            let coupling = c.transverse_inertia_kg_m2 + c.gimbal_inertia_kg_m2;
-            for kk in 0..3 {
-                for ll in 0..3 {
-                    m7[(3 + kk, 3 + ll)] +=
-                        c.gimbal_inertia_kg_m2 * c.gimbal_axis[kk] * c.gimbal_axis[ll];
-                }
-                m7[(3 + kk, 6)] = coupling * c.gimbal_axis[kk];
-                m7[(6, 3 + kk)] = coupling * c.gimbal_axis[kk];
-            }
-            m7[(6, 6)] = coupling;
-            let mut v = node_x(c.node);
-            v.push(x[sys.gimbal_index[ci]]);
-            by_rotor.insert(c.name.clone(), quad(&v, &m7));
-        }
+        let kinetic_energy_share = energy_shares(analysis, &x);
         out.push(StructureMode {
             index: k + 1,
             frequency_hz: w / (2.0 * std::f64::consts::PI),
@@ -278,11 +291,7 @@ pub fn modes(
             ellipses,
             gimbal_rad,
             nodes,
-            kinetic_energy_share: EnergyShares {
-                by_member,
-                by_rigid_body,
-                by_rotor,
-            },
+            kinetic_energy_share,
         });
     }
     Ok(StructureModes {

@@ -328,13 +328,122 @@ fn check_profiles(
     Ok(())
 }
 
-/// Integrates the structure's response to the rotor speed profiles and CMG gimbal-rate
-/// commands of `params` (see the module docs for the scheme and its exact momentum
-/// conservation).
-pub fn simulate(
+/// What one recorded step needs: the assembly, $M B$ and the inverse Gram matrix of the
+/// rigid motions $B$ about the centre of mass (none if singular), and the model's parts.
+struct Recorder<'a> {
+    sys: &'a AssembledSystem,
+    mb: &'a DMatrix<f64>,
+    gram_inv: Option<&'a DMatrix<f64>>,
+    model: &'a StructureModel,
+}
+
+impl Recorder<'_> {
+    /// Appends the state at `t` (`q`, `v`, the parts' speeds `w`) to `out`: the total
+    /// angular and linear momentum, the frame rotation, node displacements, speeds and
+    /// gimbal angles.
+    fn record(&self, out: &mut Simulation, t: f64, q: &[f64], v: &[f64], w: &[f64]) {
+        let (sys, mb) = (self.sys, self.mb);
+        let (rotors, cmgs) = (self.model.rotors(), self.model.cmgs());
+        let pm = mb.transpose() * DVector::from_column_slice(v);
+        let mut hv = Vector3::new(pm[3], pm[4], pm[5]);
+        for (r, rot) in rotors.iter().enumerate() {
+            let a = Vector3::from(rot.axis);
+            let th = rot_of(sys, q, rot.node);
+            hv += rot.spin_inertia_kg_m2 * w[r] * (a + th.cross(&a));
+        }
+        for (c, cmg) in cmgs.iter().enumerate() {
+            let s0 = Vector3::from(cmg.spin_axis);
+            let g = Vector3::from(cmg.gimbal_axis);
+            let th = rot_of(sys, q, cmg.node);
+            let delta = q[sys.gimbal_index[c]];
+            hv += cmg.spin_inertia_kg_m2
+                * w[rotors.len() + c]
+                * (s0 + th.cross(&s0) + delta * g.cross(&s0));
+        }
+        out.t_s.push(t);
+        out.angular_momentum_kg_m2_s.push([hv.x, hv.y, hv.z]);
+        out.linear_momentum_kg_m_s.push([pm[0], pm[1], pm[2]]);
+        let rot = self
+            .gram_inv
+            .map(|gi| gi * (mb.transpose() * DVector::from_column_slice(q)))
+            .map_or([0.0; 3], |c| [c[3], c[4], c[5]]);
+        out.frame_rotation_rad.push(rot);
+        for (i, (_, series)) in out.node_displacement_m.iter_mut().enumerate() {
+            let idx = &sys.index[i];
+            series.push([0, 1, 2].map(|k| idx[k].map_or(0.0, |j| q[j])));
+        }
+        for (r, (_, series)) in out.spin_rad_s.iter_mut().enumerate() {
+            series.push(w[r]);
+        }
+        for (c, (_, series)) in out.gimbal_angle_rad.iter_mut().enumerate() {
+            series.push(q[sys.gimbal_index[c]]);
+        }
+    }
+}
+
+impl Simulation {
+    /// No step recorded yet: a series per node, rotor and CMG of `model`.
+    fn empty(model: &StructureModel) -> Self {
+        Simulation {
+            t_s: Vec::new(),
+            angular_momentum_kg_m2_s: Vec::new(),
+            linear_momentum_kg_m_s: Vec::new(),
+            frame_rotation_rad: Vec::new(),
+            node_displacement_m: model
+                .nodes()
+                .iter()
+                .map(|nd| (nd.name.clone(), Vec::new()))
+                .collect(),
+            spin_rad_s: model
+                .rotors()
+                .iter()
+                .map(|r| (r.name.clone(), Vec::new()))
+                .collect(),
+            gimbal_angle_rad: model
+                .cmgs()
+                .iter()
+                .map(|c| (c.name.clone(), Vec::new()))
+                .collect(),
+            final_state: (Vec::new(), Vec::new()),
+        }
+    }
+}
+
+/// The step matrix without its stiffness part, $S = 2M/h + D + G(\bar w) + G(\Delta w)/2$,
+/// and the LU factors of its full form $A = S + hK/2$, at the step's mean speeds `avg` and
+/// speed change `dw`; refused if $A$ is singular (at `t1`).
+fn step_matrices(
+    sys: &AssembledSystem,
+    h: f64,
+    avg: &[f64],
+    dw: &[f64],
+    t1: f64,
+) -> Result<(SparseLu, CsrMatrix), StructureError> {
+    let g = sys.gyroscopic_at(avg);
+    let gd = sys.gyroscopic_at(dw);
+    let s = sys
+        .mass
+        .combine(2.0 / h, &sys.damping, 1.0)
+        .combine(1.0, &g, 1.0)
+        .combine(1.0, &gd, 0.5);
+    let a = s.combine(1.0, &sys.stiffness, 0.5 * h);
+    let lu = SparseLu::factor(&a).ok_or_else(|| StructureError::Numerical {
+        what: "simulate".into(),
+        reason: format!("step matrix singular at t = {t1} s"),
+    })?;
+    Ok((lu, s))
+}
+
+/// A rotor profile or gimbal-rate command per part (`None`: its default).
+type Profiles<'a> = Vec<Option<&'a SpinProfile>>;
+
+/// The time step, duration and reporting of `params` checked, and its rotor profiles and
+/// gimbal-rate commands by part: named parts of the right kind, each once, within their
+/// limits ([`check_profiles`]), every commanded CMG with a servo.
+fn checked_profiles<'a>(
     model: &StructureModel,
-    params: &SimulationParams,
-) -> Result<Simulation, StructureError> {
+    params: &'a SimulationParams,
+) -> Result<(Profiles<'a>, Profiles<'a>), StructureError> {
     let req = |param: Param, reason: String| StructureError::Request { param, reason };
     let h = params.step_s;
     if h <= 0.0 || !h.is_finite() {
@@ -346,10 +455,8 @@ pub fn simulate(
     if params.every == 0 {
         return Err(req(Param::Every, "must be at least 1".into()));
     }
-    let steps_f = (params.duration_s / h).round();
-    let rotors = model.rotors();
     let cmgs = model.cmgs();
-    let rotor_names: Vec<&str> = rotors.iter().map(|r| r.name.as_str()).collect();
+    let rotor_names: Vec<&str> = model.rotors().iter().map(|r| r.name.as_str()).collect();
     let cmg_names: Vec<&str> = cmgs.iter().map(|c| c.name.as_str()).collect();
     let prof = by_name(
         &params.profiles,
@@ -377,6 +484,21 @@ pub fn simulate(
             ));
         }
     }
+    Ok((prof, gimbal))
+}
+
+/// Integrates the structure's response to the rotor speed profiles and CMG gimbal-rate
+/// commands of `params` (see the module docs for the scheme and its exact momentum
+/// conservation).
+pub fn simulate(
+    model: &StructureModel,
+    params: &SimulationParams,
+) -> Result<Simulation, StructureError> {
+    let req = |param: Param, reason: String| StructureError::Request { param, reason };
+    let (prof, gimbal) = checked_profiles(model, params)?;
+    let h = params.step_s;
+    let steps_f = (params.duration_s / h).round();
+    let (rotors, cmgs) = (model.rotors(), model.cmgs());
     let sys = AssembledSystem::new(model);
     sys.check_factor_size()?;
     let n = sys.dim();
@@ -430,65 +552,16 @@ pub fn simulate(
         mv: crate::rigid::mass_times(&sys.mass, &rigid.vectors),
         v: rigid.vectors,
     };
-    let node_of_rotor: Vec<usize> = rotors.iter().map(|r| r.node).collect();
-    let node_of_cmg: Vec<usize> = cmgs.iter().map(|c| c.node).collect();
-
-    let mut out = Simulation {
-        t_s: Vec::new(),
-        angular_momentum_kg_m2_s: Vec::new(),
-        linear_momentum_kg_m_s: Vec::new(),
-        frame_rotation_rad: Vec::new(),
-        node_displacement_m: model
-            .nodes()
-            .iter()
-            .map(|nd| (nd.name.clone(), Vec::new()))
-            .collect(),
-        spin_rad_s: rotors
-            .iter()
-            .map(|r| (r.name.clone(), Vec::new()))
-            .collect(),
-        gimbal_angle_rad: cmgs.iter().map(|c| (c.name.clone(), Vec::new())).collect(),
-        final_state: (Vec::new(), Vec::new()),
+    let recorder = Recorder {
+        sys: &sys,
+        mb: &mb,
+        gram_inv: gram_inv.as_ref(),
+        model,
     };
-    let record = |out: &mut Simulation, t: f64, q: &[f64], v: &[f64], w: &[f64]| {
-        let pm = mb.transpose() * DVector::from_column_slice(v);
-        let mut hv = Vector3::new(pm[3], pm[4], pm[5]);
-        for (r, rot) in rotors.iter().enumerate() {
-            let a = Vector3::from(rot.axis);
-            let th = rot_of(&sys, q, node_of_rotor[r]);
-            hv += rot.spin_inertia_kg_m2 * w[r] * (a + th.cross(&a));
-        }
-        for (c, cmg) in cmgs.iter().enumerate() {
-            let s0 = Vector3::from(cmg.spin_axis);
-            let g = Vector3::from(cmg.gimbal_axis);
-            let th = rot_of(&sys, q, node_of_cmg[c]);
-            let delta = q[sys.gimbal_index[c]];
-            hv += cmg.spin_inertia_kg_m2
-                * w[rotors.len() + c]
-                * (s0 + th.cross(&s0) + delta * g.cross(&s0));
-        }
-        out.t_s.push(t);
-        out.angular_momentum_kg_m2_s.push([hv.x, hv.y, hv.z]);
-        out.linear_momentum_kg_m_s.push([pm[0], pm[1], pm[2]]);
-        let rot = gram_inv
-            .as_ref()
-            .map(|gi| gi * (mb.transpose() * DVector::from_column_slice(q)))
-            .map_or([0.0; 3], |c| [c[3], c[4], c[5]]);
-        out.frame_rotation_rad.push(rot);
-        for (i, (_, series)) in out.node_displacement_m.iter_mut().enumerate() {
-            let idx = &sys.index[i];
-            series.push([0, 1, 2].map(|k| idx[k].map_or(0.0, |j| q[j])));
-        }
-        for (r, (_, series)) in out.spin_rad_s.iter_mut().enumerate() {
-            series.push(w[r]);
-        }
-        for (c, (_, series)) in out.gimbal_angle_rad.iter_mut().enumerate() {
-            series.push(q[sys.gimbal_index[c]]);
-        }
-    };
+    let mut out = Simulation::empty(model);
     let mut w0 = spins(0.0);
     let mut d0 = reference(0.0);
-    record(&mut out, 0.0, &q, &v, &w0);
+    recorder.record(&mut out, 0.0, &q, &v, &w0);
     // The step matrix without its stiffness part S = 2M/h + D + G(avg) + G(dw)/2, its
     // full form A = S + hK/2 factored, for the speeds they were built at.
     let mut cache: Option<(Vec<f64>, Vec<f64>, SparseLu, CsrMatrix)> = None;
@@ -504,18 +577,7 @@ pub fn simulate(
             .as_ref()
             .is_none_or(|(a, d, _, _)| a != &avg || d != &dw);
         if fresh {
-            let g = sys.gyroscopic_at(&avg);
-            let gd = sys.gyroscopic_at(&dw);
-            let s = sys
-                .mass
-                .combine(2.0 / h, &sys.damping, 1.0)
-                .combine(1.0, &g, 1.0)
-                .combine(1.0, &gd, 0.5);
-            let a = s.combine(1.0, &sys.stiffness, 0.5 * h);
-            let lu = SparseLu::factor(&a).ok_or_else(|| StructureError::Numerical {
-                what: "simulate".into(),
-                reason: format!("step matrix singular at t = {t1} s"),
-            })?;
+            let (lu, s) = step_matrices(&sys, h, &avg, &dw, t1)?;
             cache = Some((avg, dw.clone(), lu, s));
         }
         let (_, _, lu, smat) = cache.as_ref().expect("factored above");
@@ -527,7 +589,7 @@ pub fn simulate(
             .map(|i| 2.0 / h * mv[i] - kq[i] - gq[i] / h)
             .collect();
         for (r, rot) in rotors.iter().enumerate() {
-            let idx = &sys.index[node_of_rotor[r]];
+            let idx = &sys.index[rot.node];
             for k in 0..3 {
                 if let Some(i) = idx[3 + k] {
                     rhs[i] -= rot.spin_inertia_kg_m2 * dw[r] / h * rot.axis[k];
@@ -565,7 +627,7 @@ pub fn simulate(
         w0 = w1;
         d0 = d1;
         if step % params.every == 0 || step == steps {
-            record(&mut out, t1, &q, &v, &w0);
+            recorder.record(&mut out, t1, &q, &v, &w0);
         }
     }
     out.final_state = (q, v);
