@@ -363,3 +363,44 @@ fn the_command_line_refuses_what_the_library_requests_refuse() {
     }
     std::fs::remove_dir_all(&d).unwrap();
 }
+
+/// The exit status, standard output and standard error of the command line.
+fn run(args: &[&str]) -> (i32, String, String) {
+    let o = Command::new(env!("CARGO_BIN_EXE_gyrobeam"))
+        .args(args)
+        .output()
+        .unwrap();
+    (
+        o.status.code().unwrap_or(-1),
+        String::from_utf8_lossy(&o.stdout).into_owned(),
+        String::from_utf8_lossy(&o.stderr).into_owned(),
+    )
+}
+
+/// `statespace --format csv` printed the table as if csv were written; it is refused as
+/// `simulate` refuses it, before any work, and the table and JSON are still written.
+#[test]
+fn statespace_refuses_the_csv_it_does_not_write() {
+    let args = [
+        "statespace",
+        "--spin",
+        "100",
+        "--inputs",
+        "wheel.radial_force",
+        "--outputs",
+        "tip.ux",
+        "--format",
+    ];
+    let (code, out, err) = run(&[&args[..], &["csv"]].concat());
+    assert_eq!(code, 2, "{out}");
+    assert_eq!(
+        err.trim(),
+        "gyrobeam: --format csv: `statespace` writes table or json"
+    );
+    assert!(out.is_empty());
+    for f in ["table", "json"] {
+        let (code, out, err) = run(&[&args[..], &[f]].concat());
+        assert_eq!(code, 0, "{f}: {err}");
+        assert!(out.contains("tip.ux"), "{f}: {out}");
+    }
+}

@@ -609,34 +609,6 @@ fn cli(args: &[&str]) -> (i32, String, String) {
     )
 }
 
-/// `statespace --format csv` printed the table as if csv were written; it is refused as
-/// `simulate` refuses it, before any work, and the table and JSON are still written.
-#[test]
-fn statespace_refuses_the_csv_it_does_not_write() {
-    let args = [
-        "statespace",
-        "--spin",
-        "100",
-        "--inputs",
-        "wheel.radial_force",
-        "--outputs",
-        "tip.ux",
-        "--format",
-    ];
-    let (code, out, err) = cli(&[&args[..], &["csv"]].concat());
-    assert_eq!(code, 2, "{out}");
-    assert_eq!(
-        err.trim(),
-        "gyrobeam: --format csv: `statespace` writes table or json"
-    );
-    assert!(out.is_empty());
-    for f in ["table", "json"] {
-        let (code, out, err) = cli(&[&args[..], &[f]].concat());
-        assert_eq!(code, 0, "{f}: {err}");
-        assert!(out.contains("tip.ux"), "{f}: {out}");
-    }
-}
-
 #[test]
 fn cli_rejects_bad_input_with_one_line_naming_the_flag() {
     let cases: [(&[&str], &str); 6] = [
