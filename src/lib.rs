@@ -53,6 +53,7 @@ pub use gyrobeam_plot as plot;
 pub use gyrobeam_response as response;
 pub use gyrobeam_structure as structure;
 pub mod schema;
+pub mod structure_request;
 pub mod structure_solver;
 
 pub use campbell::{campbell_report, campbell_report_with_progress, CampbellReport};

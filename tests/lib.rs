@@ -24,6 +24,7 @@ mod model_schema;
 mod modes;
 mod numerics;
 mod outofplane;
+mod params;
 mod readme;
 mod response;
 mod spectrum;

@@ -89,7 +89,7 @@ pub fn read_text(path: &std::path::Path) -> Result<String, String> {
 /// Refuses a work estimate above its limit: `what` says what was counted, `hint` how to
 /// reduce it.
 pub fn check_work(
-    option: &str,
+    param: impl Into<crate::Param>,
     what: &str,
     work: f64,
     limit: f64,
@@ -99,7 +99,7 @@ pub fn check_work(
         Ok(())
     } else {
         Err(StructureError::Request {
-            option: option.to_string(),
+            param: param.into(),
             reason: format!(
                 "{what} = {work:.2e} exceeds the limit of {limit:.1e} ({hint}; README: Input domain)"
             ),
@@ -129,4 +129,61 @@ pub(crate) fn check_factor(
         ));
     }
     Ok(())
+}
+
+/// How a work message names the passes over the speeds asked for: nothing for one pass,
+/// " x 3 (the orders search)" for a critical-speed search's extra evaluations.
+fn passes(work: usize) -> String {
+    if work > 1 {
+        format!(" x {work} (the orders search)")
+    } else {
+        String::new()
+    }
+}
+
+/// Refuses an exact-method request above [`MAX_EXACT_WORK`]: roots x max(one evaluation's
+/// work, 40^3), `per_evaluation` the exact method's own estimate (`ExactModel::
+/// evaluation_work`: the dense matrix's order cubed, its order the free freedoms with one
+/// pole coordinate a member, or the node-block factor's operations in the same units);
+/// `work` passes over the `speeds` asked for, `modes` roots at each. Refused naming
+/// [`Param::Spin`](crate::Param::Spin) and [`Param::Modes`](crate::Param::Modes).
+pub fn check_exact_work(
+    per_evaluation: f64,
+    speeds: usize,
+    work: usize,
+    modes: usize,
+) -> Result<(), StructureError> {
+    let per = per_evaluation.max(40f64.powi(3));
+    let roots = (work * speeds) as f64 * modes as f64;
+    check_work(
+        crate::Param::both(crate::Param::Spin, crate::Param::Modes),
+        &format!(
+            "{speeds} speeds{} x {modes} modes x {per:.3e} (one factorisation of the dynamic matrix with the members' pole coordinates)",
+            passes(work),
+        ),
+        roots * per,
+        MAX_EXACT_WORK,
+        "ask for fewer speeds or modes, or use the fe method",
+    )
+}
+
+/// Refuses a finite-element sweep above [`MAX_SWEEP_WORK`]: speeds x (reduced
+/// coordinates)^3, `work` passes over the `speeds` asked for. Refused naming
+/// [`Param::Spin`](crate::Param::Spin).
+pub fn check_sweep_work(
+    analysis: &crate::StructureAnalysis,
+    speeds: usize,
+    work: usize,
+) -> Result<(), StructureError> {
+    let n = analysis.reduced.basis.ncols();
+    check_work(
+        crate::Param::Spin,
+        &format!(
+            "{speeds} speeds{} x {n}^3 (reduced coordinates)",
+            passes(work)
+        ),
+        (work * speeds) as f64 * (n as f64).powi(3),
+        MAX_SWEEP_WORK,
+        "ask for fewer speeds or modes",
+    )
 }
