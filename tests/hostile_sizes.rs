@@ -146,7 +146,7 @@ fn a_densely_coupled_mesh_is_refused_before_assembly() {
 }
 
 /// The l-frame with its first beam copied `n` times between the same two nodes.
-fn parallel(n: usize) -> serde_json::Value {
+pub(crate) fn parallel(n: usize) -> serde_json::Value {
     let mut v = l_frame();
     let b = v["beams"][0].clone();
     let extra: Vec<serde_json::Value> = (0..n)

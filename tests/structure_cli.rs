@@ -207,18 +207,7 @@ fn structure_only_export_feeds_every_structure_command() {
 /// `--spin/--modes`; `--method fe` answers.
 #[test]
 fn exact_work_follows_the_factorisation() {
-    let mut v: serde_json::Value =
-        serde_json::from_str(gyrobeam_structure::examples::l_frame()).unwrap();
-    let b = v["beams"][0].clone();
-    let extra: Vec<serde_json::Value> = (0..1000)
-        .map(|i| {
-            let mut b = b.clone();
-            b["name"] = format!("p{i}").into();
-            b["elements"] = 1.into();
-            b
-        })
-        .collect();
-    v["beams"].as_array_mut().unwrap().extend(extra);
+    let v = crate::hostile_sizes::parallel(1000);
     let dir = std::env::temp_dir().join(format!("gyrobeam-par-{}", std::process::id()));
     std::fs::create_dir_all(&dir).unwrap();
     let path = dir.join("par.json");

@@ -694,3 +694,22 @@ mod zeroin {
         assert!(r.evaluations < 15, "{r:?}");
     }
 }
+
+mod eft {
+    use gyrobeam_numerics::eft::{quick_two_sum, two_prod, two_sum};
+
+    /// The errors are exact: $1 + 2^{-60}$ rounds to 1 with error $2^{-60}$;
+    /// $(1 + 2^{-30})^2 = 1 + 2^{-29} + 2^{-60}$ rounds to $1 + 2^{-29}$ with error
+    /// $2^{-60}$; $3 + 2^{-55}$ to 3 with error $2^{-55}$.
+    #[test]
+    #[allow(clippy::float_cmp)]
+    fn errors_are_exact() {
+        let (s, e) = two_sum(1.0, 2f64.powi(-60));
+        assert_eq!((s, e), (1.0, 2f64.powi(-60)));
+        let (p, e) = two_prod(1.0 + 2f64.powi(-30), 1.0 + 2f64.powi(-30));
+        assert_eq!(p, 1.0 + 2f64.powi(-29));
+        assert_eq!(e, 2f64.powi(-60));
+        let (s, e) = quick_two_sum(3.0, 2f64.powi(-55));
+        assert_eq!((s, e), (3.0, 2f64.powi(-55)));
+    }
+}

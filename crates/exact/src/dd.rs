@@ -14,18 +14,7 @@ pub(crate) struct Dd {
     pub lo: f64,
 }
 
-#[inline]
-fn two_sum(a: f64, b: f64) -> (f64, f64) {
-    let s = a + b;
-    let bb = s - a;
-    (s, (a - (s - bb)) + (b - bb))
-}
-
-#[inline]
-fn quick_two_sum(a: f64, b: f64) -> (f64, f64) {
-    let s = a + b;
-    (s, b - (s - a))
-}
+use gyrobeam_numerics::eft::{quick_two_sum, two_sum};
 
 impl Dd {
     /// The double `x`.

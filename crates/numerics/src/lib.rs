@@ -36,6 +36,7 @@
 
 mod banded;
 mod compact;
+pub mod eft;
 mod error;
 mod expm;
 mod finite;

@@ -96,31 +96,6 @@ impl CsrMatrix {
     }
 }
 
-/// $a + b = s + e$ exactly (Knuth's TwoSum).
-#[inline]
-fn two_sum(a: f64, b: f64) -> (f64, f64) {
-    let s = a + b;
-    let bb = s - a;
-    (s, (a - (s - bb)) + (b - bb))
-}
-
-/// $a = h + l$ with $h$ and $l$ of 26 significant bits each (Veltkamp's split).
-#[inline]
-fn split(a: f64) -> (f64, f64) {
-    let c = 134_217_729.0 * a; // 2^27 + 1
-    let h = c - (c - a);
-    (h, a - h)
-}
-
-/// $ab = p + e$ exactly (Dekker's TwoProduct; no fused multiply-add needed).
-#[inline]
-fn two_prod(a: f64, b: f64) -> (f64, f64) {
-    let p = a * b;
-    let (ah, al) = split(a);
-    let (bh, bl) = split(b);
-    (p, al * bl - (((p - ah * bh) - al * bh) - ah * bl))
-}
-
 impl CsrMatrix {
     /// Adds $s A x$ to the unevaluated sums `hi + lo`, row by row, with the products and
     /// sums carried to about twice the working precision (the compensated dot product of
@@ -130,12 +105,12 @@ impl CsrMatrix {
         for r in 0..self.n {
             let (mut sum, mut err) = (hi[r], lo[r]);
             for (c, v) in self.row(r) {
-                let (p, pe) = two_prod(s * v, x[c]);
-                let (t, te) = two_sum(sum, p);
+                let (p, pe) = gyrobeam_numerics::eft::two_prod(s * v, x[c]);
+                let (t, te) = gyrobeam_numerics::eft::two_sum(sum, p);
                 sum = t;
                 err += pe + te;
             }
-            let (h, l) = two_sum(sum, err);
+            let (h, l) = gyrobeam_numerics::eft::two_sum(sum, err);
             hi[r] = h;
             lo[r] = l;
         }
