@@ -38,6 +38,7 @@ pub mod member;
 mod model;
 pub mod modes;
 mod pattern;
+mod pivoted;
 pub mod rigid;
 mod series;
 pub mod spectrum;

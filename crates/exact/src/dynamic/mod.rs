@@ -48,15 +48,23 @@
 
 use num_complex::Complex64 as C64;
 
-use crate::block_ldlh::{BlockLdl, BlockMatrix, BlockStructure};
+mod factor;
+mod joint_mass;
+
+pub use factor::DynamicFactor;
+mod node_blocks;
+
+use joint_mass::{cliques, joint_mass, unit};
+pub(crate) use joint_mass::{cmg_block, rigid_body_block, rotor_block};
+use node_blocks::Blocks;
+
+use crate::block_ldlh::BlockMatrix;
 use crate::error::{invalid, ExactError};
-use crate::frame::{norm, Cmg, Frame, RigidBody, Rotor};
+use crate::frame::Frame;
 use crate::ldlh::{HermitianLdl, HermitianMatrix, Inertia};
 use crate::member::MemberStiffness;
 use crate::pattern::FreePattern;
 use crate::rigid::{skew_rows, RigidBasis, ZeroFrequencyRule};
-use gyrobeam_structure::limits::{MAX_FACTOR_ENTRIES, MAX_FACTOR_WORK};
-use gyrobeam_structure::{minimum_degree, CsrMatrix};
 
 /// The largest number of free joint freedoms the dense factorisation
 /// ([`Factorisation::Dense`]) takes: its matrix is about $16n^2$ bytes and each evaluation
@@ -100,25 +108,6 @@ fn scatter(out: &mut [f64], slots: &[usize], k: &crate::member::Mat12) {
         }
     }
 }
-
-/// The node blocks of the sparse factorisation.
-#[derive(Debug, Clone)]
-struct Blocks {
-    structure: BlockStructure,
-    /// Group of each coordinate other than the rigid ones (in the order of `others`).
-    group_of_other: Vec<usize>,
-    /// The first of the extra-coordinate groups: member `m`'s `k`-th extra coordinate is
-    /// group `extra_base + MAX_EXTRA * m + k`.
-    extra_base: usize,
-}
-
-/// Double-precision complex multiply-adds one double-double complex multiply-add is worth
-/// ([`ExactModel::evaluation_work`]).
-const DD_COST: f64 = 14.0;
-
-/// Extra coordinates a member can have: one per block of its four families (axial,
-/// torsion, two bending planes, two blocks each).
-const MAX_EXTRA: usize = 8;
 
 /// A frame prepared for the exact method: static stiffness, joint mass, gyroscopic matrix
 /// and rigid basis over the free degrees of freedom, stored on their structural pattern.
@@ -171,49 +160,6 @@ struct Transformed {
     negative_extra: usize,
     /// The extra coordinates' members.
     extra_members: Vec<usize>,
-}
-
-/// The factorisation of one evaluation's $T^HD(\omega)T$.
-#[derive(Debug, Clone)]
-pub enum DynamicFactor {
-    /// [`Factorisation::Dense`].
-    Dense(HermitianLdl),
-    /// [`Factorisation::Sparse`].
-    Sparse(BlockLdl),
-}
-
-impl DynamicFactor {
-    /// Order of the factorised matrix.
-    pub fn order(&self) -> usize {
-        match self {
-            DynamicFactor::Dense(f) => f.order(),
-            DynamicFactor::Sparse(f) => f.order(),
-        }
-    }
-
-    /// Its inertia.
-    pub fn inertia(&self) -> Inertia {
-        match self {
-            DynamicFactor::Dense(f) => f.inertia(),
-            DynamicFactor::Sparse(f) => f.inertia(),
-        }
-    }
-
-    /// $\ln|\det|$.
-    pub fn ln_abs_det(&self) -> f64 {
-        match self {
-            DynamicFactor::Dense(f) => f.ln_abs_det(),
-            DynamicFactor::Sparse(f) => f.ln_abs_det(),
-        }
-    }
-
-    /// Solves in place.
-    pub fn solve(&self, b: &mut [C64]) {
-        match self {
-            DynamicFactor::Dense(f) => f.solve(b),
-            DynamicFactor::Sparse(f) => f.solve(b),
-        }
-    }
 }
 
 /// One evaluation of the dynamic matrix at one frequency.
@@ -394,121 +340,6 @@ impl ExactModel {
         };
         model.update_gyroscopic();
         Ok(model)
-    }
-
-    /// The node blocks: a group per joint (its freedoms other than the rigid coordinates)
-    /// and per CMG gimbal, ordered by minimum degree on the pattern; refused where the
-    /// factor would exceed the factor limits.
-    fn node_blocks(&self) -> Result<Blocks, ExactError> {
-        let nj = self.frame.joints.len();
-        let mut owner = vec![0; self.n_free];
-        for (slot, d) in self.dof.iter().enumerate() {
-            if let Some(i) = d {
-                owner[*i] = if slot < 6 * nj {
-                    slot / 6
-                } else {
-                    nj + slot - 6 * nj
-                };
-            }
-        }
-        let others = &self.rigid.others;
-        let mut id = vec![None; nj + self.frame.cmgs.len()];
-        let mut groups = 0;
-        let group_of_other: Vec<usize> = others
-            .iter()
-            .map(|&i| {
-                *id[owner[i]].get_or_insert_with(|| {
-                    groups += 1;
-                    groups - 1
-                })
-            })
-            .collect();
-        let no = others.len();
-        let mut triplets = Vec::new();
-        let mut adjacency = vec![Vec::new(); groups];
-        for (jj, &j) in others.iter().enumerate() {
-            for &i in self.pattern.column(j).0 {
-                if let Some(ii) = self.other_index[i] {
-                    triplets.push((ii, jj, 1.0));
-                    let (a, b) = (group_of_other[ii], group_of_other[jj]);
-                    if a != b {
-                        adjacency[a].push(b);
-                    }
-                }
-            }
-        }
-        // Each member's extra coordinates, a group each, eliminated first: each couples to
-        // the member's two end blocks only, already coupled to each other, so they add no
-        // fill (and no node block collects a hub's worth of them).
-        let joint_group: Vec<Option<usize>> = id[..nj].to_vec();
-        let extra_base = groups;
-        let mut order: Vec<usize> =
-            (extra_base..extra_base + MAX_EXTRA * self.members.len()).collect();
-        adjacency.resize(extra_base + order.len(), Vec::new());
-        for (mi, m) in self.frame.members.iter().enumerate() {
-            for end in [joint_group[m.from], joint_group[m.to]]
-                .into_iter()
-                .flatten()
-            {
-                for k in 0..MAX_EXTRA {
-                    let g = extra_base + MAX_EXTRA * mi + k;
-                    adjacency[g].push(end);
-                    adjacency[end].push(g);
-                }
-            }
-        }
-        for list in &mut adjacency {
-            list.sort_unstable();
-            list.dedup();
-        }
-        let mut placed = vec![false; groups];
-        for c in minimum_degree(&CsrMatrix::from_triplets(no, triplets)) {
-            let g = group_of_other[c];
-            if !placed[g] {
-                placed[g] = true;
-                order.push(g);
-            }
-        }
-        let blocks = Blocks {
-            structure: BlockStructure::new(&adjacency, order),
-            group_of_other,
-            extra_base,
-        };
-        let (entries, work) = self.block_cost(&blocks);
-        if entries > MAX_FACTOR_ENTRIES as f64 || work > MAX_FACTOR_WORK {
-            return Err(ExactError::Unsupported {
-                field: "beams".into(),
-                reason: format!(
-                    "the members couple the nodes so densely that the factor of the dynamic matrix would hold {entries:.3e} entries and take {work:.3e} multiply-adds (limits {MAX_FACTOR_ENTRIES:.0e}, {MAX_FACTOR_WORK:.0e})"
-                ),
-            });
-        }
-        Ok(blocks)
-    }
-
-    /// Entries and multiply-adds of one node-block factorisation, with one extra coordinate
-    /// a member (near its clamped frequencies a member's pole blocks add up to eight).
-    fn block_cost(&self, b: &Blocks) -> (f64, f64) {
-        let mut size = vec![0; b.structure.groups()];
-        for &g in &b.group_of_other {
-            size[g] += 1;
-        }
-        for mi in 0..self.members.len() {
-            size[b.extra_base + MAX_EXTRA * mi] = 1;
-        }
-        b.structure.cost(&size, self.rigid.n_r)
-    }
-
-    /// The work of one evaluation's factorisation in the units of the structure crate's
-    /// exact-work limit (`MAX_EXACT_WORK`): $n^3$ for the dense factor, $n$ its order with one
-    /// pole coordinate a member, and for the node blocks $3 \times 14\times$ their
-    /// multiply-adds (a dense factor takes $n^3/3$ of them; a double-double complex
-    /// multiply-add is about 112 floating-point operations against a double one's 8).
-    pub fn evaluation_work(&self) -> f64 {
-        match &self.blocks {
-            None => ((self.n_free + self.members.len()) as f64).powi(3),
-            Some(b) => 3.0 * DD_COST * self.block_cost(b).1,
-        }
     }
 
     fn update_gyroscopic(&mut self) {
@@ -804,21 +635,6 @@ impl ExactModel {
         }
     }
 
-    /// The group of each coordinate of the transformed matrix: the other coordinates their
-    /// node's (or gimbal's), the rigid ones the border, and each extra coordinate its own.
-    fn coordinate_groups(&self, b: &Blocks, extra_members: &[usize]) -> Vec<Option<usize>> {
-        let nr = self.rigid.n_r;
-        let mut group_of: Vec<Option<usize>> = b.group_of_other.iter().map(|&g| Some(g)).collect();
-        group_of.extend(std::iter::repeat_n(None, nr));
-        let mut last = (usize::MAX, 0);
-        for &member in extra_members {
-            let k = if last.0 == member { last.1 + 1 } else { 0 };
-            last = (member, k);
-            group_of.push(Some(b.extra_base + MAX_EXTRA * member + k));
-        }
-        group_of
-    }
-
     /// [`ExactModel::evaluate_with_factor`] and the number of extra coordinates (last in
     /// the factorised matrix).
     pub(crate) fn evaluate_with_extra(
@@ -845,119 +661,4 @@ impl ExactModel {
             extra,
         )
     }
-}
-
-/// The cliques of the structural pattern: each member's free end freedoms, each node that
-/// carries a rigid body, rotor or CMG, and each CMG's gimbal with its node's freedoms.
-fn cliques(frame: &Frame, dof: &[Option<usize>], members: &[PreparedMember]) -> Vec<Vec<usize>> {
-    let node = |j: usize| -> Vec<usize> { (0..6).filter_map(|d| dof[6 * j + d]).collect() };
-    let mut out: Vec<Vec<usize>> = members
-        .iter()
-        .map(|m| m.dofs.iter().filter_map(|d| *d).collect())
-        .collect();
-    out.extend(frame.rigid_bodies.iter().map(|b| node(b.joint)));
-    out.extend(frame.rotors.iter().map(|r| node(r.joint)));
-    let nj = frame.joints.len();
-    for (ci, c) in frame.cmgs.iter().enumerate() {
-        let mut v = node(c.joint);
-        v.extend(dof[6 * nj + ci]);
-        out.push(v);
-    }
-    out
-}
-
-fn unit(a: &[f64; 3]) -> [f64; 3] {
-    let n = norm(a);
-    [a[0] / n, a[1] / n, a[2] / n]
-}
-
-/// The $6\times6$ joint mass block of a rigid body (offset centre of mass).
-pub(crate) fn rigid_body_block(b: &RigidBody) -> [[f64; 6]; 6] {
-    let c = skew_rows(&b.offset_m);
-    let mut blk = [[0.0; 6]; 6];
-    for p in 0..3 {
-        blk[p][p] = b.mass_kg;
-        for q in 0..3 {
-            blk[p][3 + q] = -b.mass_kg * c[p][q];
-            blk[3 + p][q] = b.mass_kg * c[p][q];
-            // I - m [c]x [c]x
-            let mut cc = 0.0;
-            for k in 0..3 {
-                cc += c[p][k] * c[k][q];
-            }
-            blk[3 + p][3 + q] = b.inertia_kg_m2[p][q] - b.mass_kg * cc;
-        }
-    }
-    blk
-}
-
-/// The $6\times6$ joint mass block of a rotor.
-pub(crate) fn rotor_block(r: &Rotor) -> [[f64; 6]; 6] {
-    let a = unit(&r.axis);
-    let mut blk = [[0.0; 6]; 6];
-    for p in 0..3 {
-        blk[p][p] = r.mass_kg;
-        for q in 0..3 {
-            let delta = if p == q { 1.0 } else { 0.0 };
-            blk[3 + p][3 + q] = r.transverse_inertia_kg_m2 * (delta - a[p] * a[q])
-                + r.spin_inertia_kg_m2 * a[p] * a[q];
-        }
-    }
-    blk
-}
-
-/// The $6\times6$ joint mass block of a CMG, its gimbal coupling $I_T + J_g$ and unit
-/// gimbal axis ($M_{\theta\delta} = (I_T + J_g)g$, $M_{\delta\delta} = I_T + J_g$).
-pub(crate) fn cmg_block(c: &Cmg) -> ([[f64; 6]; 6], f64, [f64; 3]) {
-    let (gax, s0, _) = c.axes();
-    let mut blk = [[0.0; 6]; 6];
-    for p in 0..3 {
-        blk[p][p] = c.mass_kg;
-        for q in 0..3 {
-            let delta = if p == q { 1.0 } else { 0.0 };
-            blk[3 + p][3 + q] = c.transverse_inertia_kg_m2 * (delta - s0[p] * s0[q])
-                + c.spin_inertia_kg_m2 * s0[p] * s0[q]
-                + c.gimbal_inertia_kg_m2 * gax[p] * gax[q];
-        }
-    }
-    (
-        blk,
-        c.transverse_inertia_kg_m2 + c.gimbal_inertia_kg_m2,
-        gax,
-    )
-}
-
-/// Joint mass matrix on the pattern: rigid bodies with offsets, rotor masses and inertias.
-fn joint_mass(frame: &Frame, dof: &[Option<usize>], pat: &FreePattern) -> Vec<f64> {
-    let mut m = vec![0.0; pat.nnz()];
-    let add = |m: &mut Vec<f64>, joint: usize, blk: &[[f64; 6]; 6]| {
-        for p in 0..6 {
-            for q in 0..6 {
-                if let (Some(i), Some(j)) = (dof[6 * joint + p], dof[6 * joint + q]) {
-                    m[pat.index(i, j)] += blk[p][q];
-                }
-            }
-        }
-    };
-    for b in &frame.rigid_bodies {
-        add(&mut m, b.joint, &rigid_body_block(b));
-    }
-    for r in &frame.rotors {
-        add(&mut m, r.joint, &rotor_block(r));
-    }
-    let nj = frame.joints.len();
-    for (ci, c) in frame.cmgs.iter().enumerate() {
-        let (blk, coupling, gax) = cmg_block(c);
-        add(&mut m, c.joint, &blk);
-        if let Some(d) = dof[6 * nj + ci] {
-            m[pat.index(d, d)] += coupling;
-            for p in 0..3 {
-                if let Some(i) = dof[6 * c.joint + 3 + p] {
-                    m[pat.index(i, d)] += coupling * gax[p];
-                    m[pat.index(d, i)] += coupling * gax[p];
-                }
-            }
-        }
-    }
-    m
 }
