@@ -97,3 +97,17 @@ pub fn integrate(f: impl Fn(f64) -> f64, l: f64, panels: usize) -> f64 {
 pub fn rel(a: f64, b: f64) -> f64 {
     (a - b).abs() / b.abs().max(f64::MIN_POSITIVE)
 }
+
+/// Runs the `gyrobeam` binary with `args`: its exit status (-1 if killed), standard output
+/// and standard error.
+pub fn run_cli(args: &[&str]) -> (i32, String, String) {
+    let o = std::process::Command::new(env!("CARGO_BIN_EXE_gyrobeam"))
+        .args(args)
+        .output()
+        .unwrap();
+    (
+        o.status.code().unwrap_or(-1),
+        String::from_utf8_lossy(&o.stdout).into_owned(),
+        String::from_utf8_lossy(&o.stderr).into_owned(),
+    )
+}

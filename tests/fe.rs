@@ -771,19 +771,8 @@ mod truncation {
 }
 
 mod cli {
-    use std::process::Command;
 
-    fn gyrobeam(args: &[&str]) -> (i32, String, String) {
-        let out = Command::new(env!("CARGO_BIN_EXE_gyrobeam"))
-            .args(args)
-            .output()
-            .unwrap();
-        (
-            out.status.code().unwrap_or(-1),
-            String::from_utf8_lossy(&out.stdout).into_owned(),
-            String::from_utf8_lossy(&out.stderr).into_owned(),
-        )
-    }
+    use crate::common::run_cli as gyrobeam;
 
     /// More modes than the model has: a one-line usage error (exit 2) naming `--modes` and
     /// the count, not a failed bracket. 2 bodies: 3 bending + 2 torsion coordinates, 3 rigid

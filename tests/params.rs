@@ -365,17 +365,7 @@ fn the_command_line_refuses_what_the_library_requests_refuse() {
 }
 
 /// The exit status, standard output and standard error of the command line.
-fn run(args: &[&str]) -> (i32, String, String) {
-    let o = Command::new(env!("CARGO_BIN_EXE_gyrobeam"))
-        .args(args)
-        .output()
-        .unwrap();
-    (
-        o.status.code().unwrap_or(-1),
-        String::from_utf8_lossy(&o.stdout).into_owned(),
-        String::from_utf8_lossy(&o.stderr).into_owned(),
-    )
-}
+use crate::common::run_cli as run;
 
 /// `statespace --format csv` printed the table as if csv were written; it is refused as
 /// `simulate` refuses it, before any work, and the table and JSON are still written.

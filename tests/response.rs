@@ -597,17 +597,7 @@ fn bad_input_names_the_field() {
     let _ = DVector::<f64>::zeros(1);
 }
 
-fn cli(args: &[&str]) -> (i32, String, String) {
-    let o = std::process::Command::new(env!("CARGO_BIN_EXE_gyrobeam"))
-        .args(args)
-        .output()
-        .unwrap();
-    (
-        o.status.code().unwrap_or(-1),
-        String::from_utf8_lossy(&o.stdout).into_owned(),
-        String::from_utf8_lossy(&o.stderr).into_owned(),
-    )
-}
+use crate::common::run_cli as cli;
 
 #[test]
 fn cli_rejects_bad_input_with_one_line_naming_the_flag() {

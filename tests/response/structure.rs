@@ -230,17 +230,7 @@ fn every_dof_table_name_is_a_response_output_of_that_coordinate() {
     }
 }
 
-fn cli(args: &[&str]) -> (i32, String, String) {
-    let o = std::process::Command::new(env!("CARGO_BIN_EXE_gyrobeam"))
-        .args(args)
-        .output()
-        .unwrap();
-    (
-        o.status.code().unwrap_or(-1),
-        String::from_utf8_lossy(&o.stdout).into_owned(),
-        String::from_utf8_lossy(&o.stderr).into_owned(),
-    )
-}
+use crate::common::run_cli as cli;
 
 fn write_model(tag: &str, extra: serde_json::Value) -> String {
     let mut v: serde_json::Value =
