@@ -113,13 +113,7 @@ impl ExactModel {
             r = r.max(gyrobeam_numerics::largest_rotation([chord]));
         }
         for &i in &mode.at_pole {
-            let (m, _) = self.member(i);
-            let top = m
-                .wavenumbers(mode.omega_rad_s)
-                .iter()
-                .copied()
-                .fold(0.0, f64::max);
-            let k = 2 * (1 + (top / std::f64::consts::PI).ceil() as usize);
+            let k = 2 * (1 + self.half_waves(i, mode.omega_rad_s));
             let s: Vec<f64> = (0..=k).map(|j| j as f64 / k as f64).collect();
             let pts = self.member_points(mode, i, &s)?;
             r = r.max(gyrobeam_numerics::largest_rotation(
@@ -132,14 +126,19 @@ impl ExactModel {
     /// The composite 8-point Gauss rule over member `i`'s length fractions with a panel per
     /// half wave of its shortest wave at `omega_rad_s` (and two more).
     pub(crate) fn member_rule(&self, i: usize, omega_rad_s: f64) -> Vec<(f64, f64)> {
-        let (m, _) = self.member(i);
-        let top = m
+        gyrobeam_numerics::composite_rule(0.0, 1.0, 2 + self.half_waves(i, omega_rad_s))
+    }
+
+    /// Half waves of member `i`'s shortest wave at `omega_rad_s`, rounded up.
+    fn half_waves(&self, i: usize, omega_rad_s: f64) -> usize {
+        let top = self
+            .member(i)
+            .0
             .wavenumbers(omega_rad_s)
             .iter()
             .copied()
             .fold(0.0, f64::max);
-        let panels = 2 + (top / std::f64::consts::PI).ceil() as usize;
-        gyrobeam_numerics::composite_rule(0.0, 1.0, panels)
+        (top / std::f64::consts::PI).ceil() as usize
     }
 
     fn modes_with(

@@ -158,8 +158,8 @@ struct Transformed {
     ln_pole: f64,
     /// Extra coordinates with a negative diagonal.
     negative_extra: usize,
-    /// The extra coordinates' members.
-    extra_members: Vec<usize>,
+    /// Number of extra coordinates.
+    extra: usize,
 }
 
 /// One evaluation of the dynamic matrix at one frequency.
@@ -577,7 +577,7 @@ impl ExactModel {
             clamped_count: part.j0,
             ln_pole: part.ln_pole - ln_extra + 2.0 * nr as f64 * w.ln(),
             negative_extra,
-            extra_members: part.aug.iter().map(|x| x.member).collect(),
+            extra: part.aug.len(),
         }
     }
 
@@ -643,7 +643,7 @@ impl ExactModel {
     ) -> (Evaluation, DynamicFactor, usize) {
         let (f, t) = self.factorise(omega_rad_s);
         let (j0, ln_pole) = (t.clamped_count, t.ln_pole);
-        let extra = t.extra_members.len();
+        let extra = t.extra;
         let mut inertia = f.inertia();
         inertia.negative = inertia.negative.saturating_sub(t.negative_extra);
         inertia.positive = inertia.positive.saturating_sub(extra - t.negative_extra);
